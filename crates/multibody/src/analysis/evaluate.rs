@@ -1,0 +1,211 @@
+//! Evaluation of every constraint equation at a state, and the refill of the
+//! KKT matrix values. No allocation.
+
+use crate::joint::primitives::MarkerKin;
+use crate::joint::{driver, gear, JointKind};
+use crate::math::wrap_angle;
+use crate::model::{ConstraintOwner, Model};
+use crate::state::State;
+use crate::workspace::Workspace;
+
+/// Computes the world kinematics of every body into the workspace.
+pub(crate) fn update_kinematics(state: &State, ws: &mut Workspace) {
+    for (k, kin) in ws.kin.iter_mut().enumerate() {
+        *kin = state.body_kin(crate::model::handles::BodyId(k));
+    }
+}
+
+fn marker_kin(model: &Model, ws: &Workspace, id: crate::model::handles::MarkerId) -> MarkerKin {
+    let m = model.marker(id);
+    let body = m
+        .body
+        .moving()
+        .map_or(crate::joint::primitives::BodyKin::GROUND, |k| ws.kin[k]);
+    MarkerKin::new(body, &m.position_b, &m.orientation_b)
+}
+
+fn body_kin(ws: &Workspace, b: crate::model::handles::BodyId) -> crate::joint::primitives::BodyKin {
+    b.moving()
+        .map_or(crate::joint::primitives::BodyKin::GROUND, |k| ws.kin[k])
+}
+
+/// The unwrapped gear angles of joint `k` for the current kinematics.
+fn gear_angles(
+    model: &Model,
+    ws: &Workspace,
+    state: &State,
+    k: usize,
+    g: &gear::GearGeometry,
+) -> (f64, f64) {
+    let p = &g.pair;
+    let (r1, r2) = gear::raw_angles(
+        &marker_kin(model, ws, p.carrier_axis_1),
+        &marker_kin(model, ws, p.gear_1),
+        &marker_kin(model, ws, p.carrier_axis_2),
+        &marker_kin(model, ws, p.gear_2),
+    );
+    let (m1, m2) = state.gear_angles[k];
+    (m1 + wrap_angle(r1 - m1), m2 + wrap_angle(r2 - m2))
+}
+
+/// Evaluates all equations (residuals, Jacobian rows, right-hand sides) at `state`.
+pub(crate) fn evaluate_rows(model: &Model, state: &State, ws: &mut Workspace) {
+    update_kinematics(state, ws);
+    ws.stats.evaluations += 1;
+    let t = state.time;
+    for block in model.constraint_blocks() {
+        let range = block.first_row..block.first_row + block.rows;
+        match block.owner {
+            ConstraintOwner::Joint(jid) => {
+                let joint = model.joint(jid);
+                if let JointKind::Gear(g) = &joint.kind {
+                    let theta = gear_angles(model, ws, state, jid.index(), g);
+                    let row = gear::row(
+                        g,
+                        &body_kin(ws, g.carrier),
+                        &body_kin(ws, block.body_i),
+                        &body_kin(ws, block.body_j),
+                        theta,
+                    );
+                    ws.rows[block.first_row] = row;
+                } else {
+                    let mi = marker_kin(model, ws, joint.marker_i);
+                    let mj = marker_kin(model, ws, joint.marker_j);
+                    joint.kind.rows(&mi, &mj, &mut ws.rows[range]);
+                }
+            }
+            ConstraintOwner::Driver(did) => {
+                let d = model.driver(did);
+                let joint = model.joint(d.joint);
+                let mi = marker_kin(model, ws, joint.marker_i);
+                let mj = marker_kin(model, ws, joint.marker_j);
+                ws.rows[block.first_row] = driver::row(d.coordinate, &d.profile, t, &mi, &mj);
+            }
+        }
+    }
+}
+
+/// Sets the stored gear angles to the raw angles of the state (at model start).
+pub(crate) fn reset_gear_angles(model: &Model, state: &mut State) {
+    for (k, j) in model.joints().iter().enumerate() {
+        if let JointKind::Gear(g) = &j.kind {
+            let p = &g.pair;
+            let (r1, r2) = gear::raw_angles(
+                &state.marker_kin(model, p.carrier_axis_1),
+                &state.marker_kin(model, p.gear_1),
+                &state.marker_kin(model, p.carrier_axis_2),
+                &state.marker_kin(model, p.gear_2),
+            );
+            state.gear_angles[k] = (r1, r2);
+        }
+    }
+}
+
+/// Stores the current unwrapped gear angles in the state (after convergence).
+pub(crate) fn commit_gear_angles(model: &Model, state: &mut State, ws: &mut Workspace) {
+    update_kinematics(state, ws);
+    for (k, j) in model.joints().iter().enumerate() {
+        if let JointKind::Gear(g) = &j.kind {
+            state.gear_angles[k] = gear_angles(model, ws, state, k, g);
+        }
+    }
+}
+
+/// Largest absolute residual over the active equations, and its row.
+pub(crate) fn max_residual(ws: &Workspace) -> (f64, usize) {
+    let mut worst = (0.0, 0);
+    for (r, row) in ws.rows.iter().enumerate() {
+        if ws.row_active[r] {
+            let a = row.phi.abs();
+            if !(a <= worst.0) {
+                worst = (a, r);
+            }
+        }
+    }
+    worst
+}
+
+/// Writes the scaled Jacobian rows into the KKT values (body columns in body frame).
+pub(crate) fn fill_matrix(model: &Model, ws: &mut Workspace) {
+    let vals = ws.pattern.lower.val_mut();
+    for block in model.constraint_blocks() {
+        let sides = [block.body_i.moving(), block.body_j.moving()];
+        for r in block.first_row..block.first_row + block.rows {
+            let slots = &ws.pattern.row_slots[r];
+            if !ws.row_active[r] {
+                for s in slots.iter().take(12) {
+                    if *s != crate::kkt::pattern::NO_SLOT {
+                        vals[*s] = 0.0;
+                    }
+                }
+                vals[slots[12]] = -1.0;
+                ws.row_scale[r] = 0.0;
+                continue;
+            }
+            let row = &ws.rows[r];
+            let mut coef = [[0.0; 6]; 2];
+            let mut schur = 0.0;
+            for (side, body) in sides.iter().enumerate() {
+                if let Some(k) = body {
+                    let (lin, ang) = if side == 0 {
+                        (row.lin_i, row.ang_i)
+                    } else {
+                        (row.lin_j, row.ang_j)
+                    };
+                    let ang_b = ws.kin[k.to_owned()].matrix.transpose() * ang;
+                    let b = &model.bodies()[*k];
+                    schur += lin.norm_squared() / b.mass + ang_b.dot(&(ws.inv_inertia[*k] * ang_b));
+                    coef[side] = [lin.x, lin.y, lin.z, ang_b.x, ang_b.y, ang_b.z];
+                }
+            }
+            let scale = if schur > 0.0 && schur.is_finite() {
+                1.0 / schur.sqrt()
+            } else {
+                1.0
+            };
+            ws.row_scale[r] = scale;
+            for side in 0..2 {
+                if sides[side].is_some() {
+                    for c in 0..6 {
+                        vals[slots[6 * side + c]] = scale * coef[side][c];
+                    }
+                }
+            }
+            vals[slots[12]] = 0.0;
+        }
+    }
+}
+
+/// A cheap fingerprint of the configuration and time, to know whether the
+/// current factorisation belongs to `state`.
+pub(crate) fn fingerprint(state: &State) -> u64 {
+    let mut h: u64 = state.time.to_bits();
+    for (p, q) in state.position_w.iter().zip(&state.orientation) {
+        for x in p.iter().chain(q.coords.iter()) {
+            h = h.rotate_left(7) ^ x.to_bits().wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        }
+    }
+    h
+}
+
+/// Evaluates, fills and factorises at `state`, remembering the fingerprint.
+pub(crate) fn factorize_at(model: &Model, state: &State, ws: &mut Workspace) -> crate::Result<()> {
+    evaluate_rows(model, state, ws);
+    fill_matrix(model, ws);
+    ws.stats.factorizations += 1;
+    ws.solver.factorize(&ws.pattern)?;
+    ws.factored_for = Some(fingerprint(state));
+    Ok(())
+}
+
+/// Makes sure the factorisation belongs to `state` (refactorises if not).
+pub(crate) fn ensure_factorized(
+    model: &Model,
+    state: &State,
+    ws: &mut Workspace,
+) -> crate::Result<()> {
+    if ws.factored_for != Some(fingerprint(state)) {
+        factorize_at(model, state, ws)?;
+    }
+    Ok(())
+}

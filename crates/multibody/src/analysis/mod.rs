@@ -1,0 +1,12 @@
+//! Analyses as free functions over (model, state, workspace).
+
+pub mod assemble;
+pub mod dynamics;
+pub mod energy;
+pub(crate) mod evaluate;
+pub mod step;
+
+pub use assemble::{assemble, AssemblyOptions, AssemblyReport, RedundancyPolicy};
+pub use dynamics::{inverse_dynamics, project_velocities};
+pub use energy::{applied_power, constraint_residual_norm};
+pub use step::{inverse_dynamics_step, predict};

@@ -1,0 +1,84 @@
+//! Applied forces: gravity (a model setting), point forces and torques given by
+//! user functions of time and state, spring-dampers, torques between bodies.
+
+use crate::math::Vec3;
+use crate::model::handles::{BodyId, MarkerId};
+use crate::state::State;
+use std::sync::Arc;
+
+/// A user function of time and state returning a world vector.
+pub type VectorFn = Arc<dyn Fn(f64, &State) -> Vec3 + Send + Sync>;
+
+/// An applied force element.
+#[derive(Clone)]
+pub enum ForceElement {
+    /// A force [N] (world) applied at a marker's origin.
+    PointForce {
+        /// Where it acts.
+        marker: MarkerId,
+        /// The force in the world frame.
+        force_w: VectorFn,
+    },
+    /// A torque [N m] (world) on one body.
+    BodyTorque {
+        /// The body.
+        body: BodyId,
+        /// The torque in the world frame.
+        torque_w: VectorFn,
+    },
+    /// A torque between two bodies: `+T` on body i, `-T` on body j [N m].
+    TorqueBetween {
+        /// Receives +T.
+        body_i: BodyId,
+        /// Receives -T.
+        body_j: BodyId,
+        /// The torque in the world frame.
+        torque_w: VectorFn,
+    },
+    /// A point-to-point spring-damper between two marker origins.
+    /// Tension `k (L - L0) + c dL/dt` pulls the points together.
+    SpringDamper {
+        /// First end.
+        marker_i: MarkerId,
+        /// Second end.
+        marker_j: MarkerId,
+        /// Stiffness [N/m].
+        stiffness: f64,
+        /// Damping [N s/m].
+        damping: f64,
+        /// Free length [m].
+        free_length: f64,
+    },
+}
+
+impl std::fmt::Debug for ForceElement {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ForceElement::PointForce { marker, .. } => write!(f, "PointForce({marker:?})"),
+            ForceElement::BodyTorque { body, .. } => write!(f, "BodyTorque({body:?})"),
+            ForceElement::TorqueBetween { body_i, body_j, .. } => write!(f, "TorqueBetween({body_i:?}, {body_j:?})"),
+            ForceElement::SpringDamper { marker_i, marker_j, stiffness, damping, free_length } => write!(
+                f,
+                "SpringDamper({marker_i:?}, {marker_j:?}, k={stiffness}, c={damping}, L0={free_length})"
+            ),
+        }
+    }
+}
+
+/// A named force element.
+#[derive(Debug, Clone)]
+pub struct Force {
+    /// Unique name.
+    pub name: String,
+    /// What it does.
+    pub element: ForceElement,
+}
+
+/// A force and torque about a body's centre of mass, both in the world frame.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Wrench {
+    /// Force [N].
+    pub force_w: Vec3,
+    /// Torque about the centre of mass [N m].
+    pub torque_w: Vec3,
+}

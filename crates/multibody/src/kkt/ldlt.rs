@@ -1,0 +1,130 @@
+//! Sparse LDL^T of the full KKT matrix in body-first order, with sign-aware
+//! dynamic regularisation as a safety net (it fires only on dependent rows).
+//! Symbolic analysis once; each step a numeric factorisation into a
+//! preallocated value array, with scratch memory allocated once.
+
+use super::pattern::KktPattern;
+use crate::{MultibodyError, Result};
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
+use faer::perm::PermRef;
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, CholeskySymbolicParams, LdltRef, SymbolicCholesky,
+    SymbolicCholeskyRaw, SymmetricOrdering,
+};
+use faer::sparse::linalg::SupernodalThreshold;
+use faer::{Conj, MatMut, Par, Side};
+
+/// Pivots of magnitude at most this (rows are scaled to unit Schur diagonal) are
+/// treated as dependent and replaced by `-DELTA`.
+pub const EPSILON: f64 = 1e-10;
+/// The value a dependent pivot is replaced with.
+pub const DELTA: f64 = 1e-8;
+
+/// The symbolic and numeric parts of the LDL^T factorisation.
+pub struct LdltSolver {
+    symbolic: SymbolicCholesky<usize>,
+    l_values: Vec<f64>,
+    signs: Vec<i8>,
+    /// For each original index, where its pivot D sits in `l_values`.
+    pivot_slot: Vec<usize>,
+    buffer: MemBuffer,
+}
+
+impl std::fmt::Debug for LdltSolver {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "LdltSolver {{ nnz(L) = {} }}", self.l_values.len())
+    }
+}
+
+impl LdltSolver {
+    /// Symbolic analysis of the pattern, with its body-first order.
+    pub fn new(pattern: &KktPattern) -> Result<Self> {
+        let dim = pattern.n + pattern.m;
+        let perm = PermRef::new_checked(&pattern.forward, &pattern.inverse, dim);
+        let params = CholeskySymbolicParams {
+            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
+            ..Default::default()
+        };
+        let symbolic = factorize_symbolic_cholesky(
+            pattern.lower.symbolic(),
+            Side::Lower,
+            SymmetricOrdering::Custom(perm),
+            params,
+        )
+        .map_err(|e| {
+            MultibodyError::LinearSolver(format!("symbolic LDL^T analysis failed: {e:?}"))
+        })?;
+        let col_ptr = match symbolic.raw() {
+            SymbolicCholeskyRaw::Simplicial(s) => s.col_ptr().to_vec(),
+            SymbolicCholeskyRaw::Supernodal(_) => {
+                return Err(MultibodyError::LinearSolver(
+                    "expected a simplicial factorisation".into(),
+                ))
+            }
+        };
+        let pivot_slot = (0..dim).map(|old| col_ptr[pattern.inverse[old]]).collect();
+        let signs = (0..dim)
+            .map(|i| if i < pattern.n { 1 } else { -1 })
+            .collect();
+        let req = StackReq::any_of(&[
+            symbolic.factorize_numeric_ldlt_scratch::<f64>(Par::Seq, Default::default()),
+            symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
+        ]);
+        Ok(LdltSolver {
+            l_values: vec![0.0; symbolic.len_val()],
+            symbolic,
+            signs,
+            pivot_slot,
+            buffer: MemBuffer::new(req),
+        })
+    }
+
+    /// Numeric factorisation of the current values of `pattern.lower`.
+    pub fn factorize(&mut self, pattern: &KktPattern) -> Result<()> {
+        let reg = LdltRegularization {
+            dynamic_regularization_signs: Some(&self.signs),
+            dynamic_regularization_delta: DELTA,
+            dynamic_regularization_epsilon: EPSILON,
+        };
+        self.symbolic
+            .factorize_numeric_ldlt(
+                &mut self.l_values,
+                pattern.lower.as_ref(),
+                Side::Lower,
+                reg,
+                Par::Seq,
+                MemStack::new(&mut self.buffer),
+                Default::default(),
+            )
+            .map_err(|e| MultibodyError::LinearSolver(format!("numeric LDL^T failed: {e:?}")))?;
+        Ok(())
+    }
+
+    /// Solves K x = rhs in place with the last factorisation.
+    pub fn solve_in_place(&mut self, rhs: &mut [f64]) {
+        let n = rhs.len();
+        let ldlt = LdltRef::new(&self.symbolic, &self.l_values);
+        ldlt.solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(rhs, n, 1),
+            Par::Seq,
+            MemStack::new(&mut self.buffer),
+        );
+    }
+
+    /// The pivot D of an unknown (original index) in the last factorisation.
+    pub fn pivot(&self, original_index: usize) -> f64 {
+        self.l_values[self.pivot_slot[original_index]]
+    }
+
+    /// `true` when the pivot of an equation row was regularised (a dependent row).
+    pub fn is_dependent(&self, original_index: usize) -> bool {
+        self.pivot(original_index).abs() <= 2.0 * DELTA
+    }
+
+    /// Number of stored factor values.
+    pub fn factor_nnz(&self) -> usize {
+        self.l_values.len()
+    }
+}
