@@ -147,6 +147,16 @@ impl Model {
                 name: name.into(),
             })
     }
+    /// The handle of the joint at position `index` of [`Model::joints`].
+    pub fn joint_by_index(&self, index: usize) -> JointId {
+        assert!(index < self.joints.len(), "joint index {index} out of range");
+        JointId(index)
+    }
+    /// The handle of the body at position `index` of [`Model::bodies`].
+    pub fn body_by_index(&self, index: usize) -> BodyId {
+        assert!(index < self.bodies.len(), "body index {index} out of range");
+        BodyId(index)
+    }
     /// Looks a joint up by name.
     pub fn joint_by_name(&self, name: &str) -> Result<JointId> {
         self.joints

@@ -1,0 +1,206 @@
+//! The 12-body mechanism of the spec, built on the generic joint-graph API.
+//!
+//! Bodies: shaft Z, wobble plate W, N piston rods, N pistons. Joints:
+//! `shaft_bearing` (revolute shaft-ground at O about N z, with the `brake`
+//! driver), `plate_bearing` (revolute plate-shaft at O about T z), `gear`
+//! (1:1 nutating bevel pair plate / crank case, carrier = shaft, tooth force at
+//! the pitch point C), `rod{k}_plate_ball`, `rod{k}_piston_ball` and
+//! `piston{k}_cylinder` (prismatic along N z), k = 1..N. Gravity along -z, and
+//! the steam force on each piston at its ball centre.
+//!
+//! Joint bodies are ordered so that every reaction is reported as the spec asks:
+//! ON the shaft BY the ground, ON the plate BY the shaft, ON the plate BY the
+//! crank-case gear, ON rod k BY the plate, ON rod k BY piston k, ON piston k
+//! BY its cylinder.
+
+use crate::geometry::ExpanderGeometry;
+use crate::params::ExpanderParams;
+use crate::steam::SteamModel;
+use crate::ExpanderError;
+use multibody::math::{frame_from_z_axis, twist_angle};
+use multibody::{
+    Body, BodyId, DriverId, DrivenCoordinate, ForceElement, GearPair, JointId, Model, ModelBuilder, MotionProfile,
+    Rot, State, Vec3,
+};
+use nalgebra::UnitQuaternion;
+use std::sync::Arc;
+
+/// How the shaft is held.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ShaftDrive {
+    /// The ideal engine brake: the shaft angle is prescribed, phi = omega t.
+    ConstantSpeed {
+        /// Shaft speed [rad/s].
+        omega: f64,
+    },
+    /// No driver: the shaft turns freely (loads come from force elements).
+    Free,
+}
+
+/// The built mechanism and the handles of everything the outputs need.
+#[derive(Debug, Clone)]
+pub struct Expander {
+    /// The generic model.
+    pub model: Model,
+    /// Resolved geometry.
+    pub geometry: ExpanderGeometry,
+    /// The steam model.
+    pub steam: Arc<SteamModel>,
+    /// Engine shaft.
+    pub shaft: BodyId,
+    /// Wobble plate.
+    pub plate: BodyId,
+    /// Piston rods, piston order.
+    pub rods: Vec<BodyId>,
+    /// Pistons.
+    pub pistons: Vec<BodyId>,
+    /// Shaft-ground revolute.
+    pub shaft_bearing: JointId,
+    /// Plate-shaft revolute.
+    pub plate_bearing: JointId,
+    /// Plate / crank-case gear.
+    pub gear: JointId,
+    /// Rod-plate ball joints.
+    pub rod_plate_balls: Vec<JointId>,
+    /// Rod-piston ball joints.
+    pub rod_piston_balls: Vec<JointId>,
+    /// Piston-cylinder prismatic joints.
+    pub cylinders: Vec<JointId>,
+    /// The brake driver (constant-speed runs only).
+    pub brake: Option<DriverId>,
+}
+
+/// The shaft angle of a state [rad], in (-pi, pi].
+pub fn shaft_angle(state: &State, shaft: BodyId) -> f64 {
+    twist_angle(&state.rotation(shaft), &Vec3::z())
+}
+
+fn rot(m: nalgebra::Rotation3<f64>) -> Rot {
+    UnitQuaternion::from_rotation_matrix(&m)
+}
+
+/// Builds the mechanism at phi = 0 (piston 1 at top dead centre).
+pub fn build_expander(params: &ExpanderParams, drive: ShaftDrive) -> Result<Expander, ExpanderError> {
+    params.validate()?;
+    let g = ExpanderGeometry::from_params(params);
+    let steam = Arc::new(SteamModel::from_params(params)?);
+    let n = g.piston_count;
+    let mut b = ModelBuilder::new();
+    b.gravity(Vec3::new(0.0, 0.0, -params.operation.gravity_mps2));
+    let ground = b.ground();
+    let bp = &params.bodies;
+
+    // Shaft: frame Rz(phi), centre of mass on the axis.
+    let shaft_com = Vec3::new(0.0, 0.0, g.shaft_com_z_m);
+    let shaft = b.add_body(
+        Body::new("shaft", bp.shaft.mass_kg, bp.shaft.inertia_kgm2).at(shaft_com, Rot::identity()),
+    )?;
+    let shaft_o = b.add_marker("shaft_at_o", shaft, -shaft_com, Rot::identity())?;
+    let ground_o = b.add_marker("ground_at_o", ground, Vec3::zeros(), Rot::identity())?;
+    let shaft_bearing = b.revolute("shaft_bearing", shaft_o, ground_o)?;
+    let brake = match drive {
+        ShaftDrive::ConstantSpeed { omega } => Some(b.add_driver(
+            "brake",
+            shaft_bearing,
+            DrivenCoordinate::Rotation,
+            MotionProfile::ConstantVelocity { initial: 0.0, rate: omega },
+        )?),
+        ShaftDrive::Free => None,
+    };
+
+    // Plate: W = Rz(phi) Rx(alpha) Rz(-phi), Rx(alpha) at phi = 0.
+    let w0 = rot(g.plate_rotation(0.0));
+    let plate_com = w0 * Vec3::new(0.0, 0.0, g.plate_com_z_m);
+    let plate = b.add_body(Body::new("plate", bp.plate.mass_kg, bp.plate.inertia_kgm2).at(plate_com, w0))?;
+    let plate_o = b.add_marker("plate_at_o", plate, Vec3::new(0.0, 0.0, -g.plate_com_z_m), Rot::identity())?;
+    let shaft_tilted = b.add_marker(
+        "shaft_tilted_at_o",
+        shaft,
+        -shaft_com,
+        rot(nalgebra::Rotation3::from_axis_angle(&Vec3::x_axis(), g.tilt_rad)),
+    )?;
+    let plate_bearing = b.revolute("plate_bearing", plate_o, shaft_tilted)?;
+
+    // Gear: plate (gear 1) on T z, crank case (gear 2) on N z, carrier = shaft.
+    let gear = b.add_gear(
+        "gear",
+        GearPair {
+            carrier_axis_1: shaft_tilted,
+            gear_1: plate_o,
+            carrier_axis_2: shaft_o,
+            gear_2: ground_o,
+            pitch_point_b: g.pitch_point(0.0) - shaft_com,
+        },
+    )?;
+
+    let mut rods = Vec::with_capacity(n);
+    let mut pistons = Vec::with_capacity(n);
+    let mut rod_plate_balls = Vec::with_capacity(n);
+    let mut rod_piston_balls = Vec::with_capacity(n);
+    let mut cylinders = Vec::with_capacity(n);
+    for i in 0..n {
+        let k = i + 1;
+        let plate_ball = g.plate_ball(0.0, i);
+        let piston_ball = g.piston_ball(0.0, i);
+        let axis = (piston_ball - plate_ball).normalize();
+        let rod_com = plate_ball + g.rod_com_fraction * g.rod_length_m * axis;
+        let rod_rot = frame_from_z_axis(&axis);
+        let rod = b.add_body(
+            Body::new(format!("rod{k}"), bp.rod.mass_kg, bp.rod.inertia_kgm2).at(rod_com, rod_rot),
+        )?;
+        let piston = b.add_body(
+            Body::new(format!("piston{k}"), bp.piston.mass_kg, bp.piston.inertia_kgm2)
+                .at(piston_ball, Rot::identity()),
+        )?;
+        let l = g.rod_length_m;
+        let rod_low = b.add_marker(&format!("rod{k}_plate_end"), rod, Vec3::new(0.0, 0.0, -g.rod_com_fraction * l), Rot::identity())?;
+        let rod_high = b.add_marker(
+            &format!("rod{k}_piston_end"),
+            rod,
+            Vec3::new(0.0, 0.0, (1.0 - g.rod_com_fraction) * l),
+            Rot::identity(),
+        )?;
+        let plate_socket = b.add_marker(
+            &format!("plate_socket{k}"),
+            plate,
+            g.plate_ball_local(i) - Vec3::new(0.0, 0.0, g.plate_com_z_m),
+            Rot::identity(),
+        )?;
+        let piston_wrist = b.add_marker(&format!("piston{k}_wrist"), piston, Vec3::zeros(), Rot::identity())?;
+        let cylinder_axis = b.add_marker(&format!("cylinder{k}_axis"), ground, g.cylinder_axis_point(i), Rot::identity())?;
+        rod_plate_balls.push(b.ball(&format!("rod{k}_plate_ball"), rod_low, plate_socket)?);
+        rod_piston_balls.push(b.ball(&format!("rod{k}_piston_ball"), rod_high, piston_wrist)?);
+        cylinders.push(b.prismatic(&format!("piston{k}_cylinder"), piston_wrist, cylinder_axis)?);
+        if steam.has_steam() {
+            let s = Arc::clone(&steam);
+            b.add_force(
+                &format!("steam{k}"),
+                ForceElement::PointForce {
+                    marker: piston_wrist,
+                    force_w: Arc::new(move |_t, state: &State| {
+                        let phi = shaft_angle(state, shaft);
+                        Vec3::new(0.0, 0.0, -s.gas_force_n(phi, i))
+                    }),
+                },
+            )?;
+        }
+        rods.push(rod);
+        pistons.push(piston);
+    }
+    Ok(Expander {
+        model: b.build()?,
+        geometry: g,
+        steam,
+        shaft,
+        plate,
+        rods,
+        pistons,
+        shaft_bearing,
+        plate_bearing,
+        gear,
+        rod_plate_balls,
+        rod_piston_balls,
+        cylinders,
+        brake,
+    })
+}
