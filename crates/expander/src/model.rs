@@ -33,6 +33,10 @@ pub enum ShaftDrive {
         /// Shaft speed [rad/s].
         omega: f64,
     },
+    /// A quasi-static sweep at zero speed: the shaft angle equals the time
+    /// variable (phi = t rad) with zero velocity and acceleration, so each step
+    /// is a configuration at rest.
+    QuasiStatic,
     /// No driver: the shaft turns freely (loads come from force elements).
     Free,
 }
@@ -104,6 +108,12 @@ pub fn build_expander(params: &ExpanderParams, drive: ShaftDrive) -> Result<Expa
             shaft_bearing,
             DrivenCoordinate::Rotation,
             MotionProfile::ConstantVelocity { initial: 0.0, rate: omega },
+        )?),
+        ShaftDrive::QuasiStatic => Some(b.add_driver(
+            "brake",
+            shaft_bearing,
+            DrivenCoordinate::Rotation,
+            MotionProfile::Function(Arc::new(|t| [t, 0.0, 0.0])),
         )?),
         ShaftDrive::Free => None,
     };

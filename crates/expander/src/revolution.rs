@@ -83,10 +83,9 @@ impl Revolution {
     }
 }
 
-fn record(ex: &Expander, state: &State, ws: &Workspace, newton_iterations: usize) -> StepRecord {
+fn record(ex: &Expander, phi: f64, state: &State, ws: &Workspace, newton_iterations: usize) -> StepRecord {
     let m = &ex.model;
     let g = &ex.geometry;
-    let phi = state.time * ex_omega(ex);
     let phi_state = shaft_angle(state, ex.shaft);
     let n = ex.pistons.len();
     let mut rec = StepRecord {
@@ -133,22 +132,19 @@ fn record(ex: &Expander, state: &State, ws: &Workspace, newton_iterations: usize
     rec
 }
 
-fn ex_omega(ex: &Expander) -> f64 {
-    match ex.brake {
-        Some(d) => match ex.model.driver(d).profile {
-            multibody::MotionProfile::ConstantVelocity { rate, .. } => rate,
-            _ => 0.0,
-        },
-        None => 0.0,
-    }
-}
-
-/// Runs one revolution at the speed and filling of `params.operation`,
+/// Runs one revolution at the speed and filling of `params.operation` (at zero
+/// speed, a quasi-static sweep of the shaft angle),
 /// `steps_per_revolution` steps from phi = 0. `progress(done, total)` is called
 /// after every step.
 pub fn run_revolution(params: &ExpanderParams, mut progress: impl FnMut(usize, usize)) -> Result<Revolution, ExpanderError> {
     let omega = params.omega_rad_s();
-    let ex = build_expander(params, ShaftDrive::ConstantSpeed { omega })?;
+    // At zero speed the revolution is a quasi-static sweep (time variable = angle).
+    let (drive, time_per_rad) = if omega > 0.0 {
+        (ShaftDrive::ConstantSpeed { omega }, 1.0 / omega)
+    } else {
+        (ShaftDrive::QuasiStatic, 1.0)
+    };
+    let ex = build_expander(params, drive)?;
     let m = &ex.model;
     let steps = params.operation.steps_per_revolution;
     let mut state = State::initial(m);
@@ -158,14 +154,12 @@ pub fn run_revolution(params: &ExpanderParams, mut progress: impl FnMut(usize, u
     project_velocities(m, &mut state, &mut ws)?;
     inverse_dynamics(m, &mut state, &mut ws)?;
     let mut records = Vec::with_capacity(steps);
-    records.push(record(&ex, &state, &ws, rep.iterations));
+    records.push(record(&ex, 0.0, &state, &ws, rep.iterations));
     progress(1, steps);
-    // At zero speed every step is the same configuration: one period is not defined.
-    let period = if omega > 0.0 { TAU / omega } else { 0.0 };
     for k in 1..steps {
-        let t = period * k as f64 / steps as f64;
-        let rep = inverse_dynamics_step(m, &mut state, &mut ws, t, &opts)?;
-        records.push(record(&ex, &state, &ws, rep.iterations));
+        let phi = TAU * k as f64 / steps as f64;
+        let rep = inverse_dynamics_step(m, &mut state, &mut ws, phi * time_per_rad, &opts)?;
+        records.push(record(&ex, phi, &state, &ws, rep.iterations));
         progress(k + 1, steps);
     }
     let dphi = TAU / steps as f64;
