@@ -1,0 +1,62 @@
+//! The hot step allocates nothing: a counting global allocator around
+//! inverse-dynamics steps of the expander (after the first step).
+
+use expander::{build_expander, ExpanderParams, ShaftDrive};
+use multibody::analysis::{assemble, inverse_dynamics_step, AssemblyOptions};
+use multibody::{State, Workspace};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+struct Counting;
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+static COUNTING: AtomicBool = AtomicBool::new(false);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        if COUNTING.load(Ordering::SeqCst) {
+            ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        }
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        if COUNTING.load(Ordering::SeqCst) {
+            ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        }
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn expander_steps_do_not_allocate() {
+    let mut p = ExpanderParams::default();
+    p.operation.filling_deg = Some(45.0);
+    let ex = build_expander(&p, ShaftDrive::ConstantSpeed { omega: p.omega_rad_s() }).unwrap();
+    let m = &ex.model;
+    let mut state = State::initial(m);
+    let mut ws = Workspace::new(m).unwrap();
+    let opts = AssemblyOptions::default();
+    assemble(m, &mut state, &mut ws, &opts).unwrap();
+    let dt = 1.0 / (p.omega_rad_s() / std::f64::consts::TAU) / 360.0;
+    inverse_dynamics_step(m, &mut state, &mut ws, dt, &opts).unwrap();
+    COUNTING.store(true, Ordering::SeqCst);
+    for k in 2..362 {
+        inverse_dynamics_step(m, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+    }
+    COUNTING.store(false, Ordering::SeqCst);
+    let n = ALLOCATIONS.load(Ordering::SeqCst);
+    // The counter is able to count: a Vec allocates.
+    COUNTING.store(true, Ordering::SeqCst);
+    let v: Vec<u64> = Vec::with_capacity(16);
+    COUNTING.store(false, Ordering::SeqCst);
+    drop(v);
+    assert!(ALLOCATIONS.load(Ordering::SeqCst) > n, "the counting allocator counts");
+    assert_eq!(n, 0, "{n} allocations in 360 steps");
+    let s = ws.stats();
+    println!("stats after 362 steps: {s:?}");
+}
