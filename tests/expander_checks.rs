@@ -23,22 +23,42 @@ fn check1_work_balance_converges_first_order() {
     for steps in [90, 180, 360, 720] {
         let (p, rev) = case(2000.0, Some(45.0), steps);
         let steam = SteamModel::from_params(&p).unwrap();
-        let scale = rev.steps.iter().map(|s| s.brake_torque_nm.abs()).fold(0.0, f64::max);
+        let scale = rev
+            .steps
+            .iter()
+            .map(|s| s.brake_torque_nm.abs())
+            .fold(0.0, f64::max);
         for s in &rev.steps {
             let oracle = steam.gas_brake_torque_nm(s.phi_rad);
             // 1e-9 of the peak: both are exact, up to round-off of the KKT solve.
-            assert!((s.brake_torque_nm - oracle).abs() < 1e-9 * scale, "T_zz {} vs {oracle}", s.brake_torque_nm);
+            assert!(
+                (s.brake_torque_nm - oracle).abs() < 1e-9 * scale,
+                "T_zz {} vs {oracle}",
+                s.brake_torque_nm
+            );
         }
         errors.push((rev.steam_work_j + rev.brake_work_j).abs());
-        assert!(rev.steam_work_j > 0.0 && rev.brake_work_j < 0.0, "the brake absorbs the steam's work");
+        assert!(
+            rev.steam_work_j > 0.0 && rev.brake_work_j < 0.0,
+            "the brake absorbs the steam's work"
+        );
     }
     // First order: the error times the step count stays of one size (its
     // constant depends on where the pressure jumps fall within a step, so it
     // wanders by up to 2x between grids) while the error itself falls.
-    let scaled: Vec<f64> = errors.iter().zip([90.0, 180.0, 360.0, 720.0]).map(|(e, n)| e * n).collect();
-    let (lo, hi) = scaled.iter().fold((f64::MAX, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+    let scaled: Vec<f64> = errors
+        .iter()
+        .zip([90.0, 180.0, 360.0, 720.0])
+        .map(|(e, n)| e * n)
+        .collect();
+    let (lo, hi) = scaled
+        .iter()
+        .fold((f64::MAX, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
     assert!(hi / lo < 2.5, "errors {errors:?} are not first order");
-    assert!(errors.windows(2).all(|w| w[1] < w[0]), "errors {errors:?} do not fall");
+    assert!(
+        errors.windows(2).all(|w| w[1] < w[0]),
+        "errors {errors:?} do not fall"
+    );
 }
 
 /// Check 2: without steam, at constant speed, T_zz is zero at every angle, and
@@ -54,7 +74,11 @@ fn check2_no_steam_needs_no_brake_torque() {
         let ke0 = rev.steps[0].kinetic_energy_j;
         let z0: f64 = rev.steps[0].piston_z_m.iter().sum();
         for s in &rev.steps {
-            assert!(s.brake_torque_nm.abs() < 1e-9 * scale, "T_zz = {} at {rpm} rpm", s.brake_torque_nm);
+            assert!(
+                s.brake_torque_nm.abs() < 1e-9 * scale,
+                "T_zz = {} at {rpm} rpm",
+                s.brake_torque_nm
+            );
             assert!((s.kinetic_energy_j - ke0).abs() < 1e-10 * ke0);
             assert!((s.piston_z_m.iter().sum::<f64>() - z0).abs() < 1e-12);
             assert!(s.piston_vz_mps.iter().sum::<f64>().abs() < 1e-12 * omega);
@@ -70,10 +94,17 @@ fn check3_at_rest_the_shaft_bearing_carries_the_weight() {
     let weight = p.total_mass_kg() * p.operation.gravity_mps2;
     let names = &rev.joint_names;
     for s in &rev.steps {
-        assert!((s.shaft_bearing_force_n.z - weight).abs() < 1e-10 * weight, "{} vs {weight}", s.shaft_bearing_force_n.z);
+        assert!(
+            (s.shaft_bearing_force_n.z - weight).abs() < 1e-10 * weight,
+            "{} vs {weight}",
+            s.shaft_bearing_force_n.z
+        );
         for (k, n) in names.iter().enumerate() {
             if n.ends_with("_cylinder") {
-                assert!(s.joints[k].force_on_i_n.z.abs() < 1e-10 * weight, "{n} carries axial load");
+                assert!(
+                    s.joints[k].force_on_i_n.z.abs() < 1e-10 * weight,
+                    "{n} carries axial load"
+                );
             }
         }
         assert!(s.gear_tooth_force_n.abs() < 1e-10 * weight);
@@ -134,11 +165,21 @@ fn piston_motion_and_rod_deflection_closed_forms() {
     let opts = multibody::analysis::AssemblyOptions::default();
     multibody::analysis::assemble(&ex.model, &mut state, &mut ws, &opts).unwrap();
     for k in 1..40 {
-        multibody::analysis::inverse_dynamics_step(&ex.model, &mut state, &mut ws, k as f64 * 1e-4, &opts).unwrap();
+        multibody::analysis::inverse_dynamics_step(
+            &ex.model,
+            &mut state,
+            &mut ws,
+            k as f64 * 1e-4,
+            &opts,
+        )
+        .unwrap();
         for &rod in &ex.rods {
             let axis = state.rotation(rod) * multibody::Vec3::z();
             let deflection = axis.z.acos().to_degrees();
-            assert!((deflection - 0.5054).abs() < 5e-5, "deflection {deflection}");
+            assert!(
+                (deflection - 0.5054).abs() < 5e-5,
+                "deflection {deflection}"
+            );
         }
     }
 }
@@ -148,7 +189,11 @@ fn piston_motion_and_rod_deflection_closed_forms() {
 #[test]
 fn lateral_force_traces_two_loops() {
     let (_, rev) = case(2000.0, None, 360);
-    let pts: Vec<(f64, f64)> = rev.steps.iter().map(|s| (s.lateral_radial_n[0], s.lateral_tangential_n[0])).collect();
+    let pts: Vec<(f64, f64)> = rev
+        .steps
+        .iter()
+        .map(|s| (s.lateral_radial_n[0], s.lateral_tangential_n[0]))
+        .collect();
     let cx = pts.iter().map(|p| p.0).sum::<f64>() / pts.len() as f64;
     let cy = pts.iter().map(|p| p.1).sum::<f64>() / pts.len() as f64;
     let mut turn = 0.0;
@@ -174,7 +219,11 @@ fn no_steam_forces_scale_with_speed_squared() {
         for j in 0..s0.joints.len() {
             let d1 = s1.joints[j].force_on_i_n - s0.joints[j].force_on_i_n;
             let d2 = s2.joints[j].force_on_i_n - s0.joints[j].force_on_i_n;
-            assert!((d2 - 9.0 * d1).norm() < 1e-9 * (1.0 + d2.norm()), "joint {} step {k}: {d1:?} {d2:?}", r0.joint_names[j]);
+            assert!(
+                (d2 - 9.0 * d1).norm() < 1e-9 * (1.0 + d2.norm()),
+                "joint {} step {k}: {d1:?} {d2:?}",
+                r0.joint_names[j]
+            );
         }
     }
 }
@@ -184,13 +233,24 @@ fn no_steam_forces_scale_with_speed_squared() {
 fn pistons_share_one_history_shifted_by_72_deg() {
     for fill in [None, Some(45.0)] {
         let (_, rev) = case(2000.0, fill, 360);
-        let scale = rev.steps.iter().map(|s| s.lateral_radial_n[0].abs().max(s.lateral_tangential_n[0].abs())).fold(1.0, f64::max);
+        let scale = rev
+            .steps
+            .iter()
+            .map(|s| {
+                s.lateral_radial_n[0]
+                    .abs()
+                    .max(s.lateral_tangential_n[0].abs())
+            })
+            .fold(1.0, f64::max);
         for k in 0..360 {
             for i in 1..5 {
                 let shifted = &rev.steps[(k + 360 - 72 * i) % 360];
                 let s = &rev.steps[k];
                 assert!((s.lateral_radial_n[i] - shifted.lateral_radial_n[0]).abs() < 1e-9 * scale);
-                assert!((s.lateral_tangential_n[i] - shifted.lateral_tangential_n[0]).abs() < 1e-9 * scale);
+                assert!(
+                    (s.lateral_tangential_n[i] - shifted.lateral_tangential_n[0]).abs()
+                        < 1e-9 * scale
+                );
                 assert_eq!(s.pressure_pa[i], shifted.pressure_pa[0]);
             }
         }

@@ -36,7 +36,13 @@ static GLOBAL: Counting = Counting;
 fn expander_steps_do_not_allocate() {
     let mut p = ExpanderParams::default();
     p.operation.filling_deg = Some(45.0);
-    let ex = build_expander(&p, ShaftDrive::ConstantSpeed { omega: p.omega_rad_s() }).unwrap();
+    let ex = build_expander(
+        &p,
+        ShaftDrive::ConstantSpeed {
+            omega: p.omega_rad_s(),
+        },
+    )
+    .unwrap();
     let m = &ex.model;
     let mut state = State::initial(m);
     let mut ws = Workspace::new(m).unwrap();
@@ -55,7 +61,10 @@ fn expander_steps_do_not_allocate() {
     let v: Vec<u64> = Vec::with_capacity(16);
     COUNTING.store(false, Ordering::SeqCst);
     drop(v);
-    assert!(ALLOCATIONS.load(Ordering::SeqCst) > n, "the counting allocator counts");
+    assert!(
+        ALLOCATIONS.load(Ordering::SeqCst) > n,
+        "the counting allocator counts"
+    );
     assert_eq!(n, 0, "{n} allocations in 360 steps");
     let s = ws.stats();
     println!("stats after 362 steps: {s:?}");

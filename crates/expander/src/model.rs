@@ -19,8 +19,8 @@ use crate::steam::SteamModel;
 use crate::ExpanderError;
 use multibody::math::{frame_from_z_axis, twist_angle};
 use multibody::{
-    Body, BodyId, DriverId, DrivenCoordinate, ForceElement, GearPair, JointId, Model, ModelBuilder, MotionProfile,
-    Rot, State, Vec3,
+    Body, BodyId, DrivenCoordinate, DriverId, ForceElement, GearPair, JointId, Model, ModelBuilder,
+    MotionProfile, Rot, State, Vec3,
 };
 use nalgebra::UnitQuaternion;
 use std::sync::Arc;
@@ -84,7 +84,10 @@ fn rot(m: nalgebra::Rotation3<f64>) -> Rot {
 }
 
 /// Builds the mechanism at phi = 0 (piston 1 at top dead centre).
-pub fn build_expander(params: &ExpanderParams, drive: ShaftDrive) -> Result<Expander, ExpanderError> {
+pub fn build_expander(
+    params: &ExpanderParams,
+    drive: ShaftDrive,
+) -> Result<Expander, ExpanderError> {
     params.validate()?;
     let g = ExpanderGeometry::from_params(params);
     let steam = Arc::new(SteamModel::from_params(params)?);
@@ -107,7 +110,10 @@ pub fn build_expander(params: &ExpanderParams, drive: ShaftDrive) -> Result<Expa
             "brake",
             shaft_bearing,
             DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity { initial: 0.0, rate: omega },
+            MotionProfile::ConstantVelocity {
+                initial: 0.0,
+                rate: omega,
+            },
         )?),
         ShaftDrive::QuasiStatic => Some(b.add_driver(
             "brake",
@@ -121,13 +127,22 @@ pub fn build_expander(params: &ExpanderParams, drive: ShaftDrive) -> Result<Expa
     // Plate: W = Rz(phi) Rx(alpha) Rz(-phi), Rx(alpha) at phi = 0.
     let w0 = rot(g.plate_rotation(0.0));
     let plate_com = w0 * Vec3::new(0.0, 0.0, g.plate_com_z_m);
-    let plate = b.add_body(Body::new("plate", bp.plate.mass_kg, bp.plate.inertia_kgm2).at(plate_com, w0))?;
-    let plate_o = b.add_marker("plate_at_o", plate, Vec3::new(0.0, 0.0, -g.plate_com_z_m), Rot::identity())?;
+    let plate =
+        b.add_body(Body::new("plate", bp.plate.mass_kg, bp.plate.inertia_kgm2).at(plate_com, w0))?;
+    let plate_o = b.add_marker(
+        "plate_at_o",
+        plate,
+        Vec3::new(0.0, 0.0, -g.plate_com_z_m),
+        Rot::identity(),
+    )?;
     let shaft_tilted = b.add_marker(
         "shaft_tilted_at_o",
         shaft,
         -shaft_com,
-        rot(nalgebra::Rotation3::from_axis_angle(&Vec3::x_axis(), g.tilt_rad)),
+        rot(nalgebra::Rotation3::from_axis_angle(
+            &Vec3::x_axis(),
+            g.tilt_rad,
+        )),
     )?;
     let plate_bearing = b.revolute("plate_bearing", plate_o, shaft_tilted)?;
 
@@ -159,11 +174,20 @@ pub fn build_expander(params: &ExpanderParams, drive: ShaftDrive) -> Result<Expa
             Body::new(format!("rod{k}"), bp.rod.mass_kg, bp.rod.inertia_kgm2).at(rod_com, rod_rot),
         )?;
         let piston = b.add_body(
-            Body::new(format!("piston{k}"), bp.piston.mass_kg, bp.piston.inertia_kgm2)
-                .at(piston_ball, Rot::identity()),
+            Body::new(
+                format!("piston{k}"),
+                bp.piston.mass_kg,
+                bp.piston.inertia_kgm2,
+            )
+            .at(piston_ball, Rot::identity()),
         )?;
         let l = g.rod_length_m;
-        let rod_low = b.add_marker(&format!("rod{k}_plate_end"), rod, Vec3::new(0.0, 0.0, -g.rod_com_fraction * l), Rot::identity())?;
+        let rod_low = b.add_marker(
+            &format!("rod{k}_plate_end"),
+            rod,
+            Vec3::new(0.0, 0.0, -g.rod_com_fraction * l),
+            Rot::identity(),
+        )?;
         let rod_high = b.add_marker(
             &format!("rod{k}_piston_end"),
             rod,
@@ -176,8 +200,18 @@ pub fn build_expander(params: &ExpanderParams, drive: ShaftDrive) -> Result<Expa
             g.plate_ball_local(i) - Vec3::new(0.0, 0.0, g.plate_com_z_m),
             Rot::identity(),
         )?;
-        let piston_wrist = b.add_marker(&format!("piston{k}_wrist"), piston, Vec3::zeros(), Rot::identity())?;
-        let cylinder_axis = b.add_marker(&format!("cylinder{k}_axis"), ground, g.cylinder_axis_point(i), Rot::identity())?;
+        let piston_wrist = b.add_marker(
+            &format!("piston{k}_wrist"),
+            piston,
+            Vec3::zeros(),
+            Rot::identity(),
+        )?;
+        let cylinder_axis = b.add_marker(
+            &format!("cylinder{k}_axis"),
+            ground,
+            g.cylinder_axis_point(i),
+            Rot::identity(),
+        )?;
         rod_plate_balls.push(b.ball(&format!("rod{k}_plate_ball"), rod_low, plate_socket)?);
         rod_piston_balls.push(b.ball(&format!("rod{k}_piston_ball"), rod_high, piston_wrist)?);
         cylinders.push(b.prismatic(&format!("piston{k}_cylinder"), piston_wrist, cylinder_axis)?);

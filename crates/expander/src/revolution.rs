@@ -4,7 +4,9 @@
 use crate::model::{build_expander, shaft_angle, Expander, ShaftDrive};
 use crate::params::ExpanderParams;
 use crate::ExpanderError;
-use multibody::analysis::{assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions};
+use multibody::analysis::{
+    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,
+};
 use multibody::output::{driver_effort, gear_tooth_force, joint_reaction, relative_motion, Frame};
 use multibody::{State, Vec3, Workspace};
 use std::f64::consts::TAU;
@@ -83,7 +85,13 @@ impl Revolution {
     }
 }
 
-fn record(ex: &Expander, phi: f64, state: &State, ws: &Workspace, newton_iterations: usize) -> StepRecord {
+fn record(
+    ex: &Expander,
+    phi: f64,
+    state: &State,
+    ws: &Workspace,
+    newton_iterations: usize,
+) -> StepRecord {
     let m = &ex.model;
     let g = &ex.geometry;
     let phi_state = shaft_angle(state, ex.shaft);
@@ -91,10 +99,16 @@ fn record(ex: &Expander, phi: f64, state: &State, ws: &Workspace, newton_iterati
     let mut rec = StepRecord {
         phi_rad: phi,
         time_s: state.time,
-        pressure_pa: (0..n).map(|i| ex.steam.cylinder_pressure_pa(phi_state, i)).collect(),
+        pressure_pa: (0..n)
+            .map(|i| ex.steam.cylinder_pressure_pa(phi_state, i))
+            .collect(),
         piston_z_m: ex.pistons.iter().map(|&p| state.position(p).z).collect(),
         piston_vz_mps: ex.pistons.iter().map(|&p| state.velocity(p).z).collect(),
-        piston_az_mps2: ex.pistons.iter().map(|&p| state.acceleration(p).z).collect(),
+        piston_az_mps2: ex
+            .pistons
+            .iter()
+            .map(|&p| state.acceleration(p).z)
+            .collect(),
         lateral_radial_n: Vec::with_capacity(n),
         lateral_tangential_n: Vec::with_capacity(n),
         brake_torque_nm: ex.brake.map_or(0.0, |d| driver_effort(m, ws, d)),
@@ -110,7 +124,8 @@ fn record(ex: &Expander, phi: f64, state: &State, ws: &Workspace, newton_iterati
     for (i, &c) in ex.cylinders.iter().enumerate() {
         let f = joint_reaction(m, state, ws, c, Frame::World).force_on_i;
         rec.lateral_radial_n.push(f.dot(&g.radial_direction(i)));
-        rec.lateral_tangential_n.push(f.dot(&g.tangential_direction(i)));
+        rec.lateral_tangential_n
+            .push(f.dot(&g.tangential_direction(i)));
     }
     let sb = joint_reaction(m, state, ws, ex.shaft_bearing, Frame::World);
     rec.shaft_bearing_force_n = sb.force_on_i;
@@ -136,7 +151,10 @@ fn record(ex: &Expander, phi: f64, state: &State, ws: &Workspace, newton_iterati
 /// speed, a quasi-static sweep of the shaft angle),
 /// `steps_per_revolution` steps from phi = 0. `progress(done, total)` is called
 /// after every step.
-pub fn run_revolution(params: &ExpanderParams, mut progress: impl FnMut(usize, usize)) -> Result<Revolution, ExpanderError> {
+pub fn run_revolution(
+    params: &ExpanderParams,
+    mut progress: impl FnMut(usize, usize),
+) -> Result<Revolution, ExpanderError> {
     let omega = params.omega_rad_s();
     // At zero speed the revolution is a quasi-static sweep (time variable = angle).
     let (drive, time_per_rad) = if omega > 0.0 {

@@ -3,7 +3,7 @@
 
 use crate::error::EquationRef;
 use crate::joint::primitives::{BodyKin, RowEval};
-use crate::kkt::{KktPattern, LdltSolver};
+use crate::kkt::{KktPattern, KktSolver, KktStrategy};
 use crate::math::{Mat3, Rot, Vec3};
 use crate::model::Model;
 use crate::Result;
@@ -23,7 +23,7 @@ pub struct SolverStats {
 #[derive(Debug)]
 pub struct Workspace {
     pub(crate) pattern: KktPattern,
-    pub(crate) solver: LdltSolver,
+    pub(crate) solver: KktSolver,
     pub(crate) kin: Vec<BodyKin>,
     pub(crate) rows: Vec<RowEval>,
     pub(crate) row_scale: Vec<f64>,
@@ -40,10 +40,16 @@ pub struct Workspace {
 }
 
 impl Workspace {
-    /// Pattern, ordering and symbolic factorisation of `model`, and all buffers.
+    /// Pattern, ordering and symbolic factorisation of `model`, and all buffers,
+    /// with the library's default factorisation.
     pub fn new(model: &Model) -> Result<Self> {
+        Self::with_strategy(model, KktStrategy::default())
+    }
+
+    /// As [`Workspace::new`] with a chosen factorisation strategy.
+    pub fn with_strategy(model: &Model, strategy: KktStrategy) -> Result<Self> {
         let pattern = KktPattern::new(model);
-        let solver = LdltSolver::new(&pattern)?;
+        let solver = KktSolver::new(&pattern, strategy)?;
         let nb = model.bodies().len();
         let m = model.equation_count();
         let mut ws = Workspace {
@@ -112,6 +118,21 @@ impl Workspace {
     /// The KKT pattern (for benchmarks and alternative solvers).
     pub fn pattern(&self) -> &KktPattern {
         &self.pattern
+    }
+
+    /// The factorisation strategy in use.
+    pub fn strategy(&self) -> KktStrategy {
+        self.solver.strategy()
+    }
+
+    /// The current KKT lower-triangle values (pattern order).
+    pub fn kkt_values(&self) -> &[f64] {
+        self.pattern.lower.val()
+    }
+
+    /// Overwrites the KKT values (for benchmarks of the bare linear algebra).
+    pub fn set_kkt_values(&mut self, values: &[f64]) {
+        self.pattern.lower.val_mut().copy_from_slice(values);
     }
 
     /// Refactorises the current matrix values (for benchmarks of the bare linear algebra).

@@ -11,7 +11,11 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 #[derive(Parser)]
-#[command(name = "expander", version, about = "Inverse dynamics of the Ranotor axial-piston steam expander over one shaft revolution (SI units).")]
+#[command(
+    name = "expander",
+    version,
+    about = "Inverse dynamics of the Ranotor axial-piston steam expander over one shaft revolution (SI units)."
+)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
@@ -75,7 +79,11 @@ struct Progress {
 
 impl Progress {
     fn new(label: String) -> Self {
-        Progress { start: Instant::now(), label, shown: false }
+        Progress {
+            start: Instant::now(),
+            label,
+            shown: false,
+        }
     }
     fn update(&mut self, done: usize, total: usize) {
         if self.start.elapsed().as_secs_f64() > 1.0 && (done % 10 == 0 || done == total) {
@@ -149,9 +157,16 @@ fn paper(args: &PaperArgs) -> Result<(), ExpanderError> {
     let ns: Vec<&Revolution> = no_steam.iter().collect();
     let fs: Vec<&Revolution> = fills.iter().collect();
     figures::figure8(&args.out.join("figure8_lateral_force_no_steam.svg"), &ns)?;
-    figures::figure9(&args.out.join("figure9_filling_2000rpm.svg"), &fs, Some(&no_steam[0]))?;
+    figures::figure9(
+        &args.out.join("figure9_filling_2000rpm.svg"),
+        &fs,
+        Some(&no_steam[0]),
+    )?;
     figures::brake_torque(&args.out.join("brake_torque.svg"), &fs)?;
-    println!("wrote {} (CSV and JSON per case, SVG figures)", args.out.display());
+    println!(
+        "wrote {} (CSV and JSON per case, SVG figures)",
+        args.out.display()
+    );
     Ok(())
 }
 
@@ -173,7 +188,11 @@ fn run(args: &RunArgs) -> Result<(), ExpanderError> {
     figures::figure8(&args.out.join(format!("{name}_lateral_force.svg")), &[&rev])?;
     figures::brake_torque(&args.out.join(format!("{name}_brake_torque.svg")), &[&rev])?;
     if p.operation.filling_deg.is_some() {
-        figures::figure9(&args.out.join(format!("{name}_pressure_lateral.svg")), &[&rev], None)?;
+        figures::figure9(
+            &args.out.join(format!("{name}_pressure_lateral.svg")),
+            &[&rev],
+            None,
+        )?;
     }
     Ok(())
 }
@@ -181,7 +200,10 @@ fn run(args: &RunArgs) -> Result<(), ExpanderError> {
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
-        None => paper(&PaperArgs { out: PathBuf::from("out"), ..Default::default() }),
+        None => paper(&PaperArgs {
+            out: PathBuf::from("out"),
+            ..Default::default()
+        }),
         Some(Command::Paper(a)) => paper(&a),
         Some(Command::Run(a)) => run(&a),
         Some(Command::Params { out }) => ExpanderParams::default()

@@ -24,10 +24,17 @@ pub fn case_label(rev: &Revolution) -> String {
 fn lateral_locus(rev: &Revolution, piston: usize, label: String) -> Series {
     Series {
         label,
-        points: rev.steps.iter().map(|s| (s.lateral_radial_n[piston], s.lateral_tangential_n[piston])).chain(
-            // close the loop
-            rev.steps.first().map(|s| (s.lateral_radial_n[piston], s.lateral_tangential_n[piston])),
-        ).collect(),
+        points: rev
+            .steps
+            .iter()
+            .map(|s| (s.lateral_radial_n[piston], s.lateral_tangential_n[piston]))
+            .chain(
+                // close the loop
+                rev.steps
+                    .first()
+                    .map(|s| (s.lateral_radial_n[piston], s.lateral_tangential_n[piston])),
+            )
+            .collect(),
     }
 }
 
@@ -37,38 +44,69 @@ pub fn figure8(path: &Path, revs: &[&Revolution]) -> Result<(), ExpanderError> {
         title: "Lateral force ON piston 1 BY its cylinder, no steam".into(),
         x_label: "radial force [N] (outward)".into(),
         y_label: "tangential force [N]".into(),
-        series: revs.iter().map(|r| lateral_locus(r, 0, format!("{} rpm", r.params.operation.speed_rpm))).collect(),
+        series: revs
+            .iter()
+            .map(|r| lateral_locus(r, 0, format!("{} rpm", r.params.operation.speed_rpm)))
+            .collect(),
         markers: Vec::new(),
         equal_aspect: true,
     };
-    write_figure(path, "Figure 8: lateral piston force over one revolution", 1, 1, &[panel], 900, 800).map_err(out)
+    write_figure(
+        path,
+        "Figure 8: lateral piston force over one revolution",
+        1,
+        1,
+        &[panel],
+        900,
+        800,
+    )
+    .map_err(out)
 }
 
 fn phase_markers(rev: &Revolution, steam: &SteamModel) -> Vec<Markers> {
-    let Some(b) = steam.phase_boundaries_shaft_rad(0) else { return Vec::new() };
+    // Cylinder 1's crank angle is the shaft angle; unwrapped, TDC at 360 deg.
+    let Some(b) = steam.phase_boundaries() else {
+        return Vec::new();
+    };
     let at = |phi: f64| {
         let p = steam.cylinder_pressure_pa(phi, 0);
         (phi.to_degrees(), p)
     };
     let _ = rev;
     vec![
-        Markers { label: "end of filling".into(), shape: MarkerShape::Circle, points: vec![at(b.end_of_filling_rad)] },
+        Markers {
+            label: "end of filling".into(),
+            shape: MarkerShape::Circle,
+            points: vec![at(b.end_of_filling_rad)],
+        },
         Markers {
             label: "steam outlet".into(),
             shape: MarkerShape::Rhomb,
-            points: vec![(b.steam_outlet_rad.to_degrees(), steam.cylinder_pressure_pa(b.steam_outlet_rad - 1e-9, 0))],
+            points: vec![(
+                b.steam_outlet_rad.to_degrees(),
+                steam.cylinder_pressure_pa(b.steam_outlet_rad - 1e-9, 0),
+            )],
         },
-        Markers { label: "start of recompression".into(), shape: MarkerShape::Square, points: vec![at(b.start_of_recompression_rad)] },
+        Markers {
+            label: "start of recompression".into(),
+            shape: MarkerShape::Square,
+            points: vec![at(b.start_of_recompression_rad)],
+        },
         Markers {
             label: "end of recompression".into(),
             shape: MarkerShape::Diamond,
-            points: vec![(b.end_of_recompression_rad.to_degrees(), steam.cylinder_pressure_pa(b.end_of_recompression_rad - 1e-9, 0))],
+            points: vec![(
+                b.end_of_recompression_rad.to_degrees(),
+                steam.cylinder_pressure_pa(b.end_of_recompression_rad - 1e-9, 0),
+            )],
         },
     ]
 }
 
 fn lateral_markers(rev: &Revolution, steam: &SteamModel) -> Vec<Markers> {
-    let Some(b) = steam.phase_boundaries_shaft_rad(0) else { return Vec::new() };
+    let Some(b) = steam.phase_boundaries_shaft_rad(0) else {
+        return Vec::new();
+    };
     let steps = rev.steps.len();
     let at = |phi: f64| {
         let k = ((phi / std::f64::consts::TAU * steps as f64).round() as usize) % steps.max(1);
@@ -76,17 +114,37 @@ fn lateral_markers(rev: &Revolution, steam: &SteamModel) -> Vec<Markers> {
         vec![(s.lateral_radial_n[0], s.lateral_tangential_n[0])]
     };
     vec![
-        Markers { label: "end of filling".into(), shape: MarkerShape::Circle, points: at(b.end_of_filling_rad) },
-        Markers { label: "steam outlet".into(), shape: MarkerShape::Rhomb, points: at(b.steam_outlet_rad) },
-        Markers { label: "start of recompression".into(), shape: MarkerShape::Square, points: at(b.start_of_recompression_rad) },
-        Markers { label: "end of recompression".into(), shape: MarkerShape::Diamond, points: at(b.end_of_recompression_rad) },
+        Markers {
+            label: "end of filling".into(),
+            shape: MarkerShape::Circle,
+            points: at(b.end_of_filling_rad),
+        },
+        Markers {
+            label: "steam outlet".into(),
+            shape: MarkerShape::Rhomb,
+            points: at(b.steam_outlet_rad),
+        },
+        Markers {
+            label: "start of recompression".into(),
+            shape: MarkerShape::Square,
+            points: at(b.start_of_recompression_rad),
+        },
+        Markers {
+            label: "end of recompression".into(),
+            shape: MarkerShape::Diamond,
+            points: at(b.end_of_recompression_rad),
+        },
     ]
 }
 
 /// Figure 9: top, the pressure in cylinder 1 against the shaft angle for each
 /// filling case with the phase markers; bottom, the lateral force on piston 1,
 /// with the no-steam loop of the same speed for reference.
-pub fn figure9(path: &Path, fills: &[&Revolution], no_steam: Option<&Revolution>) -> Result<(), ExpanderError> {
+pub fn figure9(
+    path: &Path,
+    fills: &[&Revolution],
+    no_steam: Option<&Revolution>,
+) -> Result<(), ExpanderError> {
     let mut top = Vec::new();
     let mut bottom = Vec::new();
     for rev in fills {
@@ -97,7 +155,11 @@ pub fn figure9(path: &Path, fills: &[&Revolution], no_steam: Option<&Revolution>
             y_label: "pressure p1 [Pa]".into(),
             series: vec![Series {
                 label: "cylinder 1".into(),
-                points: rev.steps.iter().map(|s| (s.phi_rad.to_degrees(), s.pressure_pa[0])).collect(),
+                points: rev
+                    .steps
+                    .iter()
+                    .map(|s| (s.phi_rad.to_degrees(), s.pressure_pa[0]))
+                    .collect(),
             }],
             markers: phase_markers(rev, &steam),
             equal_aspect: false,
@@ -117,8 +179,16 @@ pub fn figure9(path: &Path, fills: &[&Revolution], no_steam: Option<&Revolution>
     }
     let cols = fills.len().max(1);
     top.extend(bottom);
-    write_figure(path, "Figure 9: cylinder pressure (top) and lateral piston force (bottom)", 2, cols, &top, 600 * cols as u32, 1100)
-        .map_err(out)
+    write_figure(
+        path,
+        "Figure 9: cylinder pressure (top) and lateral piston force (bottom)",
+        2,
+        cols,
+        &top,
+        600 * cols as u32,
+        1100,
+    )
+    .map_err(out)
 }
 
 /// The brake torque T_zz over a revolution, one line per case.
@@ -131,11 +201,24 @@ pub fn brake_torque(path: &Path, revs: &[&Revolution]) -> Result<(), ExpanderErr
             .iter()
             .map(|r| Series {
                 label: case_label(r),
-                points: r.steps.iter().map(|s| (s.phi_rad.to_degrees(), s.brake_torque_nm)).collect(),
+                points: r
+                    .steps
+                    .iter()
+                    .map(|s| (s.phi_rad.to_degrees(), s.brake_torque_nm))
+                    .collect(),
             })
             .collect(),
         markers: Vec::new(),
         equal_aspect: false,
     };
-    write_figure(path, "Brake torque over one revolution", 1, 1, &[panel], 1000, 650).map_err(out)
+    write_figure(
+        path,
+        "Brake torque over one revolution",
+        1,
+        1,
+        &[panel],
+        1000,
+        650,
+    )
+    .map_err(out)
 }

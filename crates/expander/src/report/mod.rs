@@ -1,8 +1,8 @@
 //! Output files of a run: the per-step CSV table, the JSON summary and the SVG
 //! figures. Every file is written whole or not at all (temporary file, then rename).
 
-//TMP pub mod figures;
+pub mod figures;
 pub mod files;
-//TMP pub mod plot;
+pub mod plot;
 pub mod summary;
 pub mod table;

@@ -80,29 +80,89 @@ pub fn summarize(rev: &Revolution) -> Summary {
     let n = rev.steps.first().map_or(0, |s| s.pressure_pa.len());
     for i in 0..n {
         let k = i + 1;
-        add(format!("piston{k}_lateral_radial_n"), rev.steps.iter().map(|s| s.lateral_radial_n[i]).collect());
-        add(format!("piston{k}_lateral_tangential_n"), rev.steps.iter().map(|s| s.lateral_tangential_n[i]).collect());
+        add(
+            format!("piston{k}_lateral_radial_n"),
+            rev.steps.iter().map(|s| s.lateral_radial_n[i]).collect(),
+        );
+        add(
+            format!("piston{k}_lateral_tangential_n"),
+            rev.steps
+                .iter()
+                .map(|s| s.lateral_tangential_n[i])
+                .collect(),
+        );
         add(
             format!("piston{k}_lateral_magnitude_n"),
-            rev.steps.iter().map(|s| s.lateral_radial_n[i].hypot(s.lateral_tangential_n[i])).collect(),
+            rev.steps
+                .iter()
+                .map(|s| s.lateral_radial_n[i].hypot(s.lateral_tangential_n[i]))
+                .collect(),
         );
-        add(format!("piston{k}_vz_mps"), rev.steps.iter().map(|s| s.piston_vz_mps[i]).collect());
-        add(format!("p{k}_pa"), rev.steps.iter().map(|s| s.pressure_pa[i]).collect());
+        add(
+            format!("piston{k}_vz_mps"),
+            rev.steps.iter().map(|s| s.piston_vz_mps[i]).collect(),
+        );
+        add(
+            format!("p{k}_pa"),
+            rev.steps.iter().map(|s| s.pressure_pa[i]).collect(),
+        );
     }
-    add("brake_torque_nm".into(), rev.steps.iter().map(|s| s.brake_torque_nm).collect());
-    add("gear_tooth_force_n".into(), rev.steps.iter().map(|s| s.gear_tooth_force_n).collect());
-    add("shaft_bearing_magnitude_n".into(), rev.steps.iter().map(|s| s.shaft_bearing_force_n.norm()).collect());
-    add("shaft_bearing_moment_magnitude_nm".into(), rev.steps.iter().map(|s| s.shaft_bearing_moment_nm.norm()).collect());
-    add("plate_bearing_magnitude_n".into(), rev.steps.iter().map(|s| s.plate_bearing_force_n.norm()).collect());
-    add("plate_bearing_moment_magnitude_nm".into(), rev.steps.iter().map(|s| s.plate_bearing_moment_nm.norm()).collect());
-    let phase_boundaries_deg = steam.as_ref().and_then(|s| s.phase_boundaries_shaft_rad(0)).map(|b| {
-        BTreeMap::from([
-            ("end_of_filling".to_string(), b.end_of_filling_rad.to_degrees()),
-            ("steam_outlet".to_string(), b.steam_outlet_rad.to_degrees()),
-            ("start_of_recompression".to_string(), b.start_of_recompression_rad.to_degrees()),
-            ("end_of_recompression".to_string(), b.end_of_recompression_rad.to_degrees()),
-        ])
-    });
+    add(
+        "brake_torque_nm".into(),
+        rev.steps.iter().map(|s| s.brake_torque_nm).collect(),
+    );
+    add(
+        "gear_tooth_force_n".into(),
+        rev.steps.iter().map(|s| s.gear_tooth_force_n).collect(),
+    );
+    add(
+        "shaft_bearing_magnitude_n".into(),
+        rev.steps
+            .iter()
+            .map(|s| s.shaft_bearing_force_n.norm())
+            .collect(),
+    );
+    add(
+        "shaft_bearing_moment_magnitude_nm".into(),
+        rev.steps
+            .iter()
+            .map(|s| s.shaft_bearing_moment_nm.norm())
+            .collect(),
+    );
+    add(
+        "plate_bearing_magnitude_n".into(),
+        rev.steps
+            .iter()
+            .map(|s| s.plate_bearing_force_n.norm())
+            .collect(),
+    );
+    add(
+        "plate_bearing_moment_magnitude_nm".into(),
+        rev.steps
+            .iter()
+            .map(|s| s.plate_bearing_moment_nm.norm())
+            .collect(),
+    );
+    let phase_boundaries_deg = steam
+        .as_ref()
+        .and_then(|s| s.phase_boundaries_shaft_rad(0))
+        .map(|b| {
+            BTreeMap::from([
+                (
+                    "end_of_filling".to_string(),
+                    b.end_of_filling_rad.to_degrees(),
+                ),
+                ("steam_outlet".to_string(), b.steam_outlet_rad.to_degrees()),
+                (
+                    "start_of_recompression".to_string(),
+                    b.start_of_recompression_rad.to_degrees(),
+                ),
+                (
+                    "end_of_recompression".to_string(),
+                    b.end_of_recompression_rad.to_degrees(),
+                ),
+            ])
+        });
     Summary {
         speed_rpm: rev.params.operation.speed_rpm,
         filling_deg: rev.params.operation.filling_deg,
@@ -120,5 +180,6 @@ pub fn summarize(rev: &Revolution) -> Summary {
 
 /// The summary as pretty JSON.
 pub fn to_json(summary: &Summary) -> Result<Vec<u8>, crate::ExpanderError> {
-    serde_json::to_vec_pretty(summary).map_err(|e| crate::ExpanderError::Output(format!("JSON: {e}")))
+    serde_json::to_vec_pretty(summary)
+        .map_err(|e| crate::ExpanderError::Output(format!("JSON: {e}")))
 }

@@ -63,12 +63,24 @@ pub fn columns(rev: &Revolution) -> (Vec<String>, Vec<Vec<f64>>) {
         .iter()
         .map(|s| {
             let mut r = vec![s.phi_rad.to_degrees(), s.time_s];
-            for v in [&s.pressure_pa, &s.piston_z_m, &s.piston_vz_mps, &s.piston_az_mps2, &s.lateral_radial_n, &s.lateral_tangential_n] {
+            for v in [
+                &s.pressure_pa,
+                &s.piston_z_m,
+                &s.piston_vz_mps,
+                &s.piston_az_mps2,
+                &s.lateral_radial_n,
+                &s.lateral_tangential_n,
+            ] {
                 r.extend_from_slice(v);
             }
             r.push(s.brake_torque_nm);
             r.push(s.gear_tooth_force_n);
-            for v in [s.shaft_bearing_force_n, s.shaft_bearing_moment_nm, s.plate_bearing_force_n, s.plate_bearing_moment_nm] {
+            for v in [
+                s.shaft_bearing_force_n,
+                s.shaft_bearing_moment_nm,
+                s.plate_bearing_force_n,
+                s.plate_bearing_moment_nm,
+            ] {
                 r.extend(v.iter());
             }
             r.push(s.kinetic_energy_j);
@@ -92,7 +104,9 @@ pub fn to_csv(rev: &Revolution) -> Result<Vec<u8>, ExpanderError> {
     let out = |e: csv::Error| ExpanderError::Output(format!("CSV: {e}"));
     w.write_record(&names).map_err(out)?;
     for r in rows {
-        w.write_record(r.iter().map(|v| format!("{v:.10e}"))).map_err(out)?;
+        w.write_record(r.iter().map(|v| format!("{v:.10e}")))
+            .map_err(out)?;
     }
-    w.into_inner().map_err(|e| ExpanderError::Output(format!("CSV: {e}")))
+    w.into_inner()
+        .map_err(|e| ExpanderError::Output(format!("CSV: {e}")))
 }

@@ -10,8 +10,81 @@
 //! per model, the factorisation's symbolic part once, and each step refills
 //! values and refactorises numerically without allocating.
 
+pub mod dense_lu;
 pub mod ldlt;
 pub mod pattern;
 
+pub use dense_lu::DenseLuSolver;
 pub use ldlt::LdltSolver;
 pub use pattern::KktPattern;
+
+use crate::Result;
+
+/// How the KKT system is factorised. The library's choice is
+/// [`KktStrategy::SparseLdltBodyFirst`] for every model size (see
+/// `docs/performance.md`); the others exist to be measured against.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum KktStrategy {
+    /// Sparse LDL^T of the full KKT matrix in body-first order (default).
+    #[default]
+    SparseLdltBodyFirst,
+    /// Dense LU with partial pivoting (baseline; cannot detect dependent equations).
+    DenseLu,
+}
+
+/// The factorisation in use.
+#[derive(Debug)]
+pub enum KktSolver {
+    /// Sparse LDL^T.
+    Ldlt(LdltSolver),
+    /// Dense LU.
+    DenseLu(DenseLuSolver),
+}
+
+impl KktSolver {
+    /// Symbolic set-up for a strategy.
+    pub fn new(pattern: &KktPattern, strategy: KktStrategy) -> Result<Self> {
+        Ok(match strategy {
+            KktStrategy::SparseLdltBodyFirst => KktSolver::Ldlt(LdltSolver::new(pattern)?),
+            KktStrategy::DenseLu => KktSolver::DenseLu(DenseLuSolver::new(pattern)),
+        })
+    }
+    /// Numeric factorisation of the current values.
+    pub fn factorize(&mut self, pattern: &KktPattern) -> Result<()> {
+        match self {
+            KktSolver::Ldlt(s) => s.factorize(pattern),
+            KktSolver::DenseLu(s) => {
+                s.factorize(pattern);
+                Ok(())
+            }
+        }
+    }
+    /// Solves in place with the last factorisation.
+    pub fn solve_in_place(&mut self, rhs: &mut [f64]) {
+        match self {
+            KktSolver::Ldlt(s) => s.solve_in_place(rhs),
+            KktSolver::DenseLu(s) => s.solve_in_place(rhs),
+        }
+    }
+    /// Whether the pivot of an unknown marks a dependent equation (LDL^T only).
+    pub fn is_dependent(&self, original_index: usize) -> bool {
+        match self {
+            KktSolver::Ldlt(s) => s.is_dependent(original_index),
+            KktSolver::DenseLu(_) => false,
+        }
+    }
+    /// The pivot of an unknown (LDL^T only; NaN otherwise).
+    pub fn pivot(&self, original_index: usize) -> f64 {
+        match self {
+            KktSolver::Ldlt(s) => s.pivot(original_index),
+            KktSolver::DenseLu(_) => f64::NAN,
+        }
+    }
+    /// The strategy of this solver.
+    pub fn strategy(&self) -> KktStrategy {
+        match self {
+            KktSolver::Ldlt(_) => KktStrategy::SparseLdltBodyFirst,
+            KktSolver::DenseLu(_) => KktStrategy::DenseLu,
+        }
+    }
+}

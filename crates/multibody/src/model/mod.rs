@@ -149,7 +149,10 @@ impl Model {
     }
     /// The handle of the joint at position `index` of [`Model::joints`].
     pub fn joint_by_index(&self, index: usize) -> JointId {
-        assert!(index < self.joints.len(), "joint index {index} out of range");
+        assert!(
+            index < self.joints.len(),
+            "joint index {index} out of range"
+        );
         JointId(index)
     }
     /// The handle of the body at position `index` of [`Model::bodies`].

@@ -1,0 +1,83 @@
+//! The expander: one inverse-dynamics step, one revolution of 360 steps, and
+//! the bare linear algebra of that step (refill + numeric factorisation +
+//! solve of the same matrix), with the default sparse LDL^T and with a dense LU
+//! of the same KKT matrix.
+
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
+use expander::{build_expander, ExpanderParams, ShaftDrive};
+use multibody::analysis::{assemble, inverse_dynamics_step, AssemblyOptions};
+use multibody::kkt::KktStrategy;
+use multibody::{State, Workspace};
+use std::f64::consts::TAU;
+
+fn setup(strategy: KktStrategy) -> (expander::Expander, State, Workspace, f64) {
+    let mut p = ExpanderParams::default();
+    p.operation.filling_deg = Some(45.0);
+    let omega = p.omega_rad_s();
+    let ex = build_expander(&p, ShaftDrive::ConstantSpeed { omega }).unwrap();
+    let mut state = State::initial(&ex.model);
+    let mut ws = Workspace::with_strategy(&ex.model, strategy).unwrap();
+    assemble(&ex.model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+    let dt = TAU / omega / 360.0;
+    inverse_dynamics_step(
+        &ex.model,
+        &mut state,
+        &mut ws,
+        dt,
+        &AssemblyOptions::default(),
+    )
+    .unwrap();
+    (ex, state, ws, dt)
+}
+
+fn bench(c: &mut Criterion) {
+    let opts = AssemblyOptions::default();
+    for (name, strategy) in [
+        ("sparse_ldlt", KktStrategy::SparseLdltBodyFirst),
+        ("dense_lu", KktStrategy::DenseLu),
+    ] {
+        let mut g = c.benchmark_group(format!("expander/{name}"));
+        let (ex, state0, mut ws, dt) = setup(strategy);
+        let m = &ex.model;
+        // One step: from a consistent state one step back, to the next angle.
+        g.bench_function("inverse_dynamics_step", |b| {
+            b.iter_batched_ref(
+                || state0.clone(),
+                |s| {
+                    let t = s.time + dt;
+                    inverse_dynamics_step(m, s, &mut ws, t, &opts).unwrap()
+                },
+                BatchSize::SmallInput,
+            )
+        });
+        let values = ws.kkt_values().to_vec();
+        let n = ws.kkt_size().0;
+        let mut rhs = vec![1.0; n];
+        g.bench_function("bare_refill_factorize_solve", |b| {
+            b.iter(|| {
+                ws.set_kkt_values(&values);
+                ws.factorize_current().unwrap();
+                rhs.fill(1.0);
+                ws.solve_current(&mut rhs);
+                rhs[0]
+            })
+        });
+        g.sample_size(20);
+        g.bench_function("revolution_360_steps", |b| {
+            b.iter_batched_ref(
+                || state0.clone(),
+                |s| {
+                    let t0 = s.time;
+                    for k in 1..=360 {
+                        inverse_dynamics_step(m, s, &mut ws, t0 + k as f64 * dt, &opts).unwrap();
+                    }
+                },
+                BatchSize::SmallInput,
+            )
+        });
+        g.finish();
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

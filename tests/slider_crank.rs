@@ -1,0 +1,544 @@
+//! A planar slider-crank built in 3-D, driven at constant crank speed, against
+//! closed forms: the slider kinematics x = r cos(th) + sqrt(l^2 - r^2 sin^2(th))
+//! and its derivatives, and every reaction and the driving torque from a
+//! planar Newton-Euler analysis of the three links done by hand (full masses
+//! and inertias, gravity in the plane), plus the power balance.
+//!
+//! Joint set (non-redundant, counted): crank-ground revolute (5), rod-crank
+//! universal (4; cross arms z of the crank and the rod's in-plane normal, so it
+//! blocks the rod's spin about its own axis), rod-slider ball (3), slider-ground
+//! prismatic along x (5): 17 equations on 18 coordinates, one degree of
+//! freedom, taken by the driver (1). With two revolutes and a ball the loop
+//! would have 18 + 1 = 19 rows on 18 coordinates: necessarily redundant. The
+//! default assembly policy must accept this set (full row rank).
+//!
+//! Tolerances: nothing here is discretised (the states at the step times are
+//! assembled to 1e-12 and the velocities and accelerations are exact linear
+//! solves), so the solver must match the closed forms to round-off amplified by
+//! a modest condition number; we allow 1e-9 of the natural scale of each
+//! quantity (e.g. r w^2 for accelerations, (sum m)(r w^2 + g) for forces).
+//! Only the finite-difference energy check has a truncation error, bounded in
+//! its own comment.
+
+use multibody::analysis::{
+    applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
+    AssemblyOptions,
+};
+use multibody::output::{driver_effort, joint_reaction, Frame};
+use multibody::{
+    Body, BodyId, DrivenCoordinate, DriverId, JointId, JointKind, Model, ModelBuilder,
+    MotionProfile, Rot, State, Vec3, Workspace,
+};
+use std::f64::consts::TAU;
+use std::ops::{Add, Mul, Sub};
+
+const R: f64 = 0.08; // crank radius O-A [m]
+const L: f64 = 0.30; // rod length A-B [m]
+const A_CG: f64 = 0.03; // crank centre of mass from O along O-A [m]
+const B_CG: f64 = 0.11; // rod centre of mass from A along A-B [m]
+const D_SLIDER: [f64; 2] = [0.015, 0.02]; // slider centre of mass minus wrist pin B [m]
+const M1: f64 = 1.2;
+const M2: f64 = 0.7;
+const M3: f64 = 0.9;
+const J1: [f64; 3] = [1.0e-3, 2.0e-3, 2.5e-3];
+const J2: [f64; 3] = [1.0e-4, 5.3e-3, 5.3e-3]; // rod body x along the rod
+const J3: [f64; 3] = [4.0e-4, 5.0e-4, 6.0e-4];
+const OMEGA: f64 = 12.0; // crank speed [rad/s]
+const THETA0: f64 = 0.3; // crank angle at t = 0 [rad]
+const G: f64 = 9.81; // gravity along -y (in the plane of motion)
+
+// ---------------------------------------------------------------------------
+// Exact derivatives: second-order jets (value, d/dt, d2/dt2).
+// ---------------------------------------------------------------------------
+
+#[derive(Clone, Copy, Debug)]
+struct Jet {
+    v: f64,
+    d: f64,
+    dd: f64,
+}
+impl Jet {
+    fn cst(v: f64) -> Jet {
+        Jet { v, d: 0.0, dd: 0.0 }
+    }
+    fn sin(self) -> Jet {
+        let (s, c) = self.v.sin_cos();
+        Jet {
+            v: s,
+            d: c * self.d,
+            dd: c * self.dd - s * self.d * self.d,
+        }
+    }
+    fn cos(self) -> Jet {
+        let (s, c) = self.v.sin_cos();
+        Jet {
+            v: c,
+            d: -s * self.d,
+            dd: -s * self.dd - c * self.d * self.d,
+        }
+    }
+    fn sqrt(self) -> Jet {
+        let s = self.v.sqrt();
+        Jet {
+            v: s,
+            d: self.d / (2.0 * s),
+            dd: self.dd / (2.0 * s) - self.d * self.d / (4.0 * s * s * s),
+        }
+    }
+}
+impl Add for Jet {
+    type Output = Jet;
+    fn add(self, o: Jet) -> Jet {
+        Jet {
+            v: self.v + o.v,
+            d: self.d + o.d,
+            dd: self.dd + o.dd,
+        }
+    }
+}
+impl Sub for Jet {
+    type Output = Jet;
+    fn sub(self, o: Jet) -> Jet {
+        Jet {
+            v: self.v - o.v,
+            d: self.d - o.d,
+            dd: self.dd - o.dd,
+        }
+    }
+}
+impl Mul for Jet {
+    type Output = Jet;
+    fn mul(self, o: Jet) -> Jet {
+        Jet {
+            v: self.v * o.v,
+            d: self.d * o.v + self.v * o.d,
+            dd: self.dd * o.v + 2.0 * self.d * o.d + self.v * o.dd,
+        }
+    }
+}
+impl Mul<Jet> for f64 {
+    type Output = Jet;
+    fn mul(self, o: Jet) -> Jet {
+        Jet {
+            v: self * o.v,
+            d: self * o.d,
+            dd: self * o.dd,
+        }
+    }
+}
+
+type V2 = [f64; 2];
+fn cross2(a: V2, b: V2) -> f64 {
+    a[0] * b[1] - a[1] * b[0]
+}
+fn v3(a: V2) -> Vec3 {
+    Vec3::new(a[0], a[1], 0.0)
+}
+
+// ---------------------------------------------------------------------------
+// Closed forms
+// ---------------------------------------------------------------------------
+
+/// Textbook slider position, velocity, acceleration at crank angle `th`
+/// (constant crank speed OMEGA).
+fn slider_closed_form(th: f64) -> [f64; 3] {
+    let (s, c) = th.sin_cos();
+    let q = (L * L - R * R * s * s).sqrt();
+    let x = R * c + q;
+    let xd = -R * OMEGA * s - R * R * OMEGA * s * c / q;
+    let xdd = -R * OMEGA * OMEGA * c
+        - OMEGA * OMEGA * (R * R * (2.0 * th).cos() / q + R.powi(4) * s * s * c * c / q.powi(3));
+    [x, xd, xdd]
+}
+
+/// The planar Newton-Euler solution of the three links (9 equations, 9 unknowns).
+#[derive(Debug)]
+struct Planar {
+    /// pin A (crank-pin centre), B (wrist pin), crank and rod centres of mass
+    a: V2,
+    b: V2,
+    /// rod angle and its derivatives
+    beta: [f64; 3],
+    /// force ON the crank BY the ground at O
+    f_o: V2,
+    /// force ON the rod BY the crank at A
+    f_a: V2,
+    /// force ON the rod BY the slider at B
+    f_b: V2,
+    /// force ON the slider BY the ground, perpendicular to the slide (y)
+    side_force: f64,
+    /// moment about z ON the slider BY the ground, about the wrist pin B
+    /// (the slide's line and its marker pass through B)
+    slide_moment: f64,
+    /// driving torque ON the crank about z
+    torque: f64,
+}
+
+fn planar_newton_euler(th: f64) -> Planar {
+    let t = Jet {
+        v: th,
+        d: OMEGA,
+        dd: 0.0,
+    };
+    let (c, s) = (t.cos(), t.sin());
+    let a = [R * c, R * s];
+    let x = R * c + (Jet::cst(L * L) - (R * R) * (s * s)).sqrt();
+    let b = [x, Jet::cst(0.0)];
+    let u = [(1.0 / L) * (b[0] - a[0]), (1.0 / L) * (b[1] - a[1])];
+    let c1 = [A_CG * c, A_CG * s];
+    let c2 = [a[0] + B_CG * u[0], a[1] + B_CG * u[1]];
+    // u' = beta' u_perp, u'' = beta'' u_perp - beta'^2 u, u_perp = (-u_y, u_x)
+    let beta = u[1].v.atan2(u[0].v);
+    let beta_d = -u[1].v * u[0].d + u[0].v * u[1].d;
+    let beta_dd = -u[1].v * u[0].dd + u[0].v * u[1].dd;
+    let g = [0.0, -G];
+    let a1 = [c1[0].dd, c1[1].dd];
+    let a2 = [c2[0].dd, c2[1].dd];
+    let val = |p: [Jet; 2]| [p[0].v, p[1].v];
+    let (av, bv, c1v, c2v) = (val(a), val(b), val(c1), val(c2));
+    // Slider (translation only, no x force from the slide): m3 x'' = -F_Bx.
+    let f_bx = -M3 * x.dd;
+    // Rod: F_A + F_B + m2 g = m2 a2 and J2 beta'' = (A-c2) x F_A + (B-c2) x F_B,
+    // i.e. (B - A) x F_B = J2 beta'' - (A - c2) x m2 (a2 - g).
+    let m2ag = [M2 * (a2[0] - g[0]), M2 * (a2[1] - g[1])];
+    let rhs = J2[2] * beta_dd - cross2([av[0] - c2v[0], av[1] - c2v[1]], m2ag);
+    let ba = [bv[0] - av[0], bv[1] - av[1]];
+    let f_by = (rhs + ba[1] * f_bx) / ba[0];
+    let f_b = [f_bx, f_by];
+    let f_a = [m2ag[0] - f_b[0], m2ag[1] - f_b[1]];
+    // Slider y: 0 = -F_By + N + m3 g_y; moments about its centre of mass c3
+    // (the slide's force N y and moment M act at B):
+    // 0 = (B - c3) x (-F_B) + (B - c3) x (N y) + M.
+    let side_force = f_by - M3 * g[1];
+    let slide_moment = cross2([-D_SLIDER[0], -D_SLIDER[1]], [f_b[0], f_b[1] - side_force]);
+    // Crank about the fixed O (alpha = 0, c1 x a1 = 0): T + A x (-F_A) + c1 x m1 g = 0.
+    let torque = cross2(av, f_a) - cross2(c1v, [M1 * g[0], M1 * g[1]]);
+    let f_o = [M1 * (a1[0] - g[0]) + f_a[0], M1 * (a1[1] - g[1]) + f_a[1]];
+    Planar {
+        a: av,
+        b: bv,
+        beta: [beta, beta_d, beta_dd],
+        f_o,
+        f_a,
+        f_b,
+        side_force,
+        slide_moment,
+        torque,
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The model
+// ---------------------------------------------------------------------------
+
+struct Mech {
+    model: Model,
+    crank: BodyId,
+    rod: BodyId,
+    slider: BodyId,
+    pivot: JointId,
+    pin: JointId,
+    wrist: JointId,
+    slide: JointId,
+    motor: DriverId,
+}
+
+fn rot_z(a: f64) -> Rot {
+    Rot::from_axis_angle(&Vec3::z_axis(), a)
+}
+
+fn build() -> Mech {
+    let p = planar_newton_euler(THETA0);
+    let mut b = ModelBuilder::new();
+    b.gravity(Vec3::new(0.0, -G, 0.0));
+    let e = |k: f64| Vec3::new(THETA0.cos(), THETA0.sin(), 0.0) * k;
+    let u = Vec3::new(p.beta[0].cos(), p.beta[0].sin(), 0.0);
+    // Slightly rough initial poses (in and out of the plane): assembly pulls them in.
+    let crank = b
+        .add_body(
+            Body::new("crank", M1, J1)
+                .at(e(A_CG) + Vec3::new(1e-3, -2e-3, 1e-3), rot_z(THETA0 + 0.01)),
+        )
+        .unwrap();
+    let rod = b
+        .add_body(Body::new("rod", M2, J2).at(
+            v3(p.a) + B_CG * u + Vec3::new(-2e-3, 1e-3, -1e-3),
+            rot_z(p.beta[0] - 0.01) * Rot::from_axis_angle(&Vec3::x_axis(), 0.01),
+        ))
+        .unwrap();
+    let slider = b
+        .add_body(Body::new("slider", M3, J3).at(
+            v3(p.b) + v3(D_SLIDER) + Vec3::new(3e-3, 0.0, 2e-3),
+            rot_z(0.005),
+        ))
+        .unwrap();
+    let id = Rot::identity();
+    let g_o = b
+        .add_marker("ground_O", b.ground(), Vec3::zeros(), id)
+        .unwrap();
+    let g_slide = b
+        .add_axis_marker("ground_slide", b.ground(), Vec3::zeros(), Vec3::x())
+        .unwrap();
+    let crank_o = b
+        .add_marker("crank_O", crank, Vec3::new(-A_CG, 0.0, 0.0), id)
+        .unwrap();
+    let crank_a = b
+        .add_marker("crank_A", crank, Vec3::new(R - A_CG, 0.0, 0.0), id)
+        .unwrap();
+    // The rod's cross arm: its in-plane normal (body y).
+    let rod_a = b
+        .add_axis_marker("rod_A", rod, Vec3::new(-B_CG, 0.0, 0.0), Vec3::y())
+        .unwrap();
+    let rod_b = b
+        .add_marker("rod_B", rod, Vec3::new(L - B_CG, 0.0, 0.0), id)
+        .unwrap();
+    let slider_b = b
+        .add_marker(
+            "slider_B",
+            slider,
+            -Vec3::new(D_SLIDER[0], D_SLIDER[1], 0.0),
+            id,
+        )
+        .unwrap();
+    let slider_slide = b
+        .add_axis_marker(
+            "slider_slide",
+            slider,
+            -Vec3::new(D_SLIDER[0], D_SLIDER[1], 0.0),
+            Vec3::x(),
+        )
+        .unwrap();
+    let pivot = b.revolute("crank_pivot", crank_o, g_o).unwrap();
+    let pin = b
+        .add_joint("crank_pin", JointKind::Universal, rod_a, crank_a)
+        .unwrap();
+    let wrist = b.ball("wrist_pin", rod_b, slider_b).unwrap();
+    let slide = b.prismatic("slide", slider_slide, g_slide).unwrap();
+    let motor = b
+        .add_driver(
+            "motor",
+            pivot,
+            DrivenCoordinate::Rotation,
+            MotionProfile::ConstantVelocity {
+                initial: THETA0,
+                rate: OMEGA,
+            },
+        )
+        .unwrap();
+    Mech {
+        model: b.build().unwrap(),
+        crank,
+        rod,
+        slider,
+        pivot,
+        pin,
+        wrist,
+        slide,
+        motor,
+    }
+}
+
+fn start(m: &Mech) -> (State, Workspace) {
+    let mut state = State::initial(&m.model);
+    let mut ws = Workspace::new(&m.model).unwrap();
+    // Default policy: an error here would mean the joint set is redundant.
+    let report = assemble(&m.model, &mut state, &mut ws, &AssemblyOptions::default())
+        .expect("the R-U-S-P slider-crank is not redundant");
+    assert!(report.dropped.is_empty());
+    assert!(ws.reactions_unique());
+    project_velocities(&m.model, &mut state, &mut ws).unwrap();
+    inverse_dynamics(&m.model, &mut state, &mut ws).unwrap();
+    (state, ws)
+}
+
+/// d/dt of the kinetic energy from the solved state: sum m v.a + w_b . J w_b'.
+fn kinetic_energy_rate(model: &Model, state: &State) -> f64 {
+    model
+        .bodies()
+        .iter()
+        .enumerate()
+        .map(|(k, b)| {
+            b.mass * state.velocity_w[k].dot(&state.acceleration_w[k])
+                + state.angular_velocity_b[k].dot(&(b.inertia_b * state.angular_acceleration_b[k]))
+        })
+        .sum()
+}
+
+fn close(what: &str, got: f64, want: f64, tol: f64) {
+    assert!(
+        (got - want).abs() <= tol,
+        "{what}: got {got:.15e}, want {want:.15e} (|diff| {:.3e} > {tol:.1e})",
+        (got - want).abs()
+    );
+}
+
+fn close3(what: &str, got: Vec3, want: Vec3, tol: f64) {
+    assert!(
+        (got - want).norm() <= tol,
+        "{what}: got {got:?}, want {want:?} (|diff| {:.3e} > {tol:.1e})",
+        (got - want).norm()
+    );
+}
+
+#[test]
+fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
+    let m = build();
+    let (mut state, mut ws) = start(&m);
+    let steps = 72;
+    let dt = TAU / OMEGA / steps as f64;
+    let opts = AssemblyOptions::default();
+    let tol_x = 1e-9 * R;
+    let tol_v = 1e-9 * R * OMEGA;
+    let tol_a = 1e-9 * R * OMEGA * OMEGA;
+    let f_ref = (M1 + M2 + M3) * (R * OMEGA * OMEGA + G);
+    let tol_f = 1e-9 * f_ref;
+    let tol_t = 1e-9 * f_ref * L;
+    let tol_p = 1e-9 * f_ref * L * OMEGA;
+    let mut max_side: f64 = 0.0;
+    for k in 0..=steps {
+        if k > 0 {
+            inverse_dynamics_step(&m.model, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+        }
+        let th = THETA0 + OMEGA * state.time;
+        let [x, xd, xdd] = slider_closed_form(th);
+        let p = planar_newton_euler(th);
+        // My two closed forms agree (jets vs the textbook derivatives).
+        close("jet x", p.b[0], x, 1e-15);
+
+        // Crank follows the driver.
+        let q = state.orientation[m.crank.index()];
+        close3("crank axis", q * Vec3::z(), Vec3::z(), 1e-12);
+        let crank_angle = (q * Vec3::x()).y.atan2((q * Vec3::x()).x);
+        close(
+            "crank angle",
+            (crank_angle - th).sin(),
+            0.0,
+            1e-11, // assembly tolerance 1e-12 rad
+        );
+        close3(
+            "crank w",
+            state.angular_velocity_w(m.crank),
+            Vec3::new(0.0, 0.0, OMEGA),
+            1e-9 * OMEGA,
+        );
+
+        // Slider: position, velocity, acceleration (centre of mass = B + d).
+        let s = m.slider.index();
+        close("slider x", state.position_w[s].x - D_SLIDER[0], x, tol_x);
+        close("slider y", state.position_w[s].y, D_SLIDER[1], tol_x);
+        close("slider z", state.position_w[s].z, 0.0, tol_x);
+        close3(
+            "slider v",
+            state.velocity_w[s],
+            Vec3::new(xd, 0.0, 0.0),
+            tol_v,
+        );
+        close3(
+            "slider a",
+            state.acceleration_w[s],
+            Vec3::new(xdd, 0.0, 0.0),
+            tol_a,
+        );
+
+        // Rod angle, rate and angular acceleration.
+        let r = m.rod.index();
+        let qr = state.orientation[r];
+        let beta = (qr * Vec3::x()).y.atan2((qr * Vec3::x()).x);
+        close("rod angle", (beta - p.beta[0]).sin(), 0.0, 1e-11);
+        close3(
+            "rod w",
+            state.angular_velocity_w(m.rod),
+            Vec3::new(0.0, 0.0, p.beta[1]),
+            1e-9 * OMEGA,
+        );
+        close3(
+            "rod alpha",
+            qr * state.angular_acceleration_b[r],
+            Vec3::new(0.0, 0.0, p.beta[2]),
+            1e-9 * OMEGA * OMEGA,
+        );
+
+        // Reactions (world components) against the planar Newton-Euler solution.
+        let pivot = joint_reaction(&m.model, &state, &ws, m.pivot, Frame::World);
+        close3("F_O on crank", pivot.force_on_i, v3(p.f_o), tol_f);
+        // A revolute carries no torque about its axis (the driver does) and,
+        // the motion being planar with z principal axes, none about x, y.
+        close3("pivot torque", pivot.torque_on_i, Vec3::zeros(), tol_t);
+        let pin = joint_reaction(&m.model, &state, &ws, m.pin, Frame::World);
+        close3("F_A on rod", pin.force_on_i, v3(p.f_a), tol_f);
+        close3("F_A on crank", pin.force_on_j, -v3(p.f_a), tol_f);
+        close3("pin torque", pin.torque_on_i, Vec3::zeros(), tol_t);
+        let wrist = joint_reaction(&m.model, &state, &ws, m.wrist, Frame::World);
+        close3("F_B on rod", wrist.force_on_i, v3(p.f_b), tol_f);
+        close3("F_B on slider", wrist.force_on_j, -v3(p.f_b), tol_f);
+        close3("ball torque", wrist.torque_on_i, Vec3::zeros(), tol_t);
+        let slide = joint_reaction(&m.model, &state, &ws, m.slide, Frame::World);
+        close3(
+            "piston side force",
+            slide.force_on_i,
+            Vec3::new(0.0, p.side_force, 0.0),
+            tol_f,
+        );
+        close3(
+            "slide moment",
+            slide.torque_on_i,
+            Vec3::new(0.0, 0.0, p.slide_moment),
+            tol_t,
+        );
+        assert!(pivot.unique && pin.unique && wrist.unique && slide.unique);
+        max_side = max_side.max(p.side_force.abs());
+
+        // Driving torque.
+        let torque = driver_effort(&m.model, &ws, m.motor);
+        close("crank torque", torque, p.torque, tol_t);
+
+        // Power balance: T w = dKE/dt - P_applied (P_applied includes gravity,
+        // so this is T w = d/dt (KE + PE)).
+        let p_applied = applied_power(&m.model, &state, &mut ws);
+        let p_gravity: f64 = m
+            .model
+            .bodies()
+            .iter()
+            .enumerate()
+            .map(|(k, b)| b.mass * -G * state.velocity_w[k].y)
+            .sum();
+        close("applied power = gravity power", p_applied, p_gravity, tol_p);
+        close(
+            "power balance",
+            torque * OMEGA,
+            kinetic_energy_rate(&m.model, &state) - p_applied,
+            tol_p,
+        );
+    }
+    // The side force is not trivially small (the check has teeth).
+    assert!(max_side > 0.1 * f_ref, "side force {max_side}");
+}
+
+#[test]
+fn slider_crank_energy_rate_by_finite_differences() {
+    // Central differences of E = KE + PE over fine steps against the driver
+    // power T w. Truncation error h^2/6 |E'''|: with w h = 2 pi / 1440 =
+    // 4.4e-3 rad and harmonics of the power up to about the 4th of w (the rod
+    // ratio l/r = 3.75), the error is about (4.4e-3)^2 / 6 * 16 = 5e-5 of the
+    // power amplitude; we allow 1e-3 of it.
+    let m = build();
+    let (mut state, mut ws) = start(&m);
+    let steps = 1440;
+    let dt = TAU / OMEGA / steps as f64;
+    let opts = AssemblyOptions::default();
+    let mut energy = Vec::with_capacity(steps + 1);
+    let mut power = Vec::with_capacity(steps + 1);
+    for k in 0..=steps {
+        if k > 0 {
+            inverse_dynamics_step(&m.model, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+        }
+        energy.push(state.kinetic_energy(&m.model) + state.gravity_potential_energy(&m.model));
+        power.push(driver_effort(&m.model, &ws, m.motor) * OMEGA);
+    }
+    let p_max = power.iter().fold(0.0_f64, |a, p| a.max(p.abs()));
+    assert!(p_max > 1.0, "power amplitude {p_max}");
+    for k in 1..steps {
+        let rate = (energy[k + 1] - energy[k - 1]) / (2.0 * dt);
+        close("dE/dt", rate, power[k], 1e-3 * p_max);
+    }
+}
