@@ -597,7 +597,8 @@ mod tests {
         for k in 0..3600 {
             let phi = k as f64 * TAU / 3600.0 + 1e-4; // off the phase boundaries
             let p0 = m.cylinder_pressure_pa(phi, 0);
-            assert_eq!(p0, m.pressure_pa(phi));
+            // The crank angle is rounded to 1e-9 deg (1.7e-11 rad).
+            assert!((p0 - m.pressure_pa(phi)).abs() <= 1e-9 * p0);
             for i in 1..5 {
                 let pi = m.cylinder_pressure_pa(phi + step * i as f64, i);
                 assert!((pi - p0).abs() <= 1e-9 * p0, "{i} {phi}: {pi} vs {p0}");
@@ -611,7 +612,7 @@ mod tests {
         assert!(m.crank_angle_rad(step, 1).abs() < 1e-15);
         for i in 0..5 {
             let s = m.shaft_angle_rad(0.3, i);
-            assert!((m.crank_angle_rad(s, i) - 0.3).abs() < 1e-13);
+            assert!((m.crank_angle_rad(s, i) - 0.3).abs() < 2e-11); // 1e-9 deg rounding
             let b = m.phase_boundaries_shaft_rad(i).unwrap();
             let c = m.phase_boundaries().unwrap();
             assert!((m.crank_angle_rad(b.steam_outlet_rad, i) - c.steam_outlet_rad).abs() < 1e-12);
