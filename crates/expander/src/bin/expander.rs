@@ -51,10 +51,10 @@ struct PaperArgs {
 #[derive(Args)]
 struct RunArgs {
     /// Shaft speed [rpm].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     rpm: f64,
     /// Filling angle [deg] (steam admission after top dead centre).
-    #[arg(long, conflicts_with = "no_steam")]
+    #[arg(long, conflicts_with = "no_steam", allow_negative_numbers = true)]
     fill: Option<f64>,
     /// No steam: zero pressure in every cylinder.
     #[arg(long)]
