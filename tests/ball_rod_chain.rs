@@ -45,7 +45,13 @@ const H_S: f64 = 0.025; // piston centre of mass above the wrist pin [m]
 const M1: f64 = 0.8;
 const M2: f64 = 0.3;
 const M3: f64 = 0.4;
-const J1: [f64; 3] = [2.0e-4, 3.0e-4, 4.0e-4];
+/// Crank inertia about its centre of mass, body frame, with products of
+/// inertia: turning about z it needs a bearing moment w^2 z x (J z).
+fn crank_inertia() -> Mat3 {
+    Mat3::new(
+        2.0e-4, 0.0, 3.0e-5, 0.0, 3.0e-4, -2.0e-5, 3.0e-5, -2.0e-5, 4.0e-4,
+    )
+}
 const J2: [f64; 3] = [6.0e-4, 6.0e-4, 2.0e-5]; // axisymmetric, body z along the rod
 const J3: [f64; 3] = [1.0e-4, 1.0e-4, 8.0e-5];
 const OMEGA: f64 = 15.0;
@@ -91,6 +97,7 @@ fn kinematics(th: f64) -> Kin {
 
 struct Mech {
     model: Model,
+    crank: BodyId,
     rod: BodyId,
     piston: BodyId,
     joints: [JointId; 4],
@@ -103,7 +110,7 @@ fn build(spin: f64) -> Mech {
     let mut b = ModelBuilder::new();
     b.gravity(Vec3::new(0.0, 0.0, -G));
     let crank = b
-        .add_body(Body::new("crank", M1, J1).at(
+        .add_body(Body::with_inertia_tensor("crank", M1, crank_inertia()).at(
             A_CG * Vec3::new(THETA0.cos(), THETA0.sin(), 0.0) + Vec3::new(1e-3, 0.0, -1e-3),
             Rot::from_axis_angle(&Vec3::z_axis(), THETA0 - 0.01),
         ))
@@ -173,6 +180,7 @@ fn build(spin: f64) -> Mech {
     .unwrap();
     Mech {
         model: b.build().unwrap(),
+        crank,
         rod,
         piston,
         joints: [pivot, big_end, small_end, cylinder],
@@ -305,7 +313,100 @@ fn run_revolution(spin: f64) {
                 tol_t,
             );
         }
-        let (big_end, small_end, cylinder) = (&r[1], &r[2], &r[3]);
+        let (pivot, big_end, small_end, cylinder) = (&r[0], &r[1], &r[2], &r[3]);
+        // Components in the other frames are the world ones rotated.
+        for (n, &j) in m.joints.iter().enumerate() {
+            let joint = m.model.joint(j);
+            let frames = [
+                (
+                    Frame::BodyI,
+                    state.rotation(m.model.marker(joint.marker_i).body),
+                ),
+                (
+                    Frame::BodyJ,
+                    state.rotation(m.model.marker(joint.marker_j).body),
+                ),
+                (
+                    Frame::MarkerI,
+                    state.marker_kin(&m.model, joint.marker_i).rotation,
+                ),
+                (
+                    Frame::MarkerJ,
+                    state.marker_kin(&m.model, joint.marker_j).rotation,
+                ),
+            ];
+            for (frame, to_world) in frames {
+                let x = joint_reaction(&m.model, &state, &ws, j, frame);
+                assert_eq!(x.frame, frame);
+                close3(
+                    "frame force i",
+                    k,
+                    to_world * x.force_on_i,
+                    r[n].force_on_i,
+                    tol_f,
+                );
+                close3(
+                    "frame force j",
+                    k,
+                    to_world * x.force_on_j,
+                    r[n].force_on_j,
+                    tol_f,
+                );
+                close3(
+                    "frame torque i",
+                    k,
+                    to_world * x.torque_on_i,
+                    r[n].torque_on_i,
+                    tol_t,
+                );
+                close3(
+                    "frame torque j",
+                    k,
+                    to_world * x.torque_on_j,
+                    r[n].torque_on_j,
+                    tol_t,
+                );
+                close3("frame point i", k, x.point_i_w, r[n].point_i_w, 1e-15);
+            }
+        }
+        // Crank about the fixed O (constant speed, centre of mass in the plane
+        // so c x m a_c = 0): bearing moment + T_d z + A x F_A + c1 x m1 g =
+        // w^2 z x (J_w z). Its z part gives the driver torque independently.
+        let torque = driver_effort(&m.model, &ws, m.motor);
+        let c1 = state.position_w[m.crank.index()];
+        close("crank centre of mass height", k, c1.z, 0.0, 1e-12);
+        let rc = state.orientation[m.crank.index()]
+            .to_rotation_matrix()
+            .into_inner();
+        let jz = rc * crank_inertia() * rc.transpose() * Vec3::z();
+        close3(
+            "crank bearing point",
+            k,
+            pivot.point_i_w,
+            Vec3::zeros(),
+            1e-12,
+        );
+        close3(
+            "crank Euler",
+            k,
+            pivot.torque_on_i
+                + torque * Vec3::z()
+                + kin.a[0].cross(&big_end.force_on_j)
+                + c1.cross(&(M1 * Vec3::new(0.0, 0.0, -G))),
+            OMEGA * OMEGA * Vec3::z().cross(&jz),
+            tol_t,
+        );
+        close(
+            "pivot carries no axial torque",
+            k,
+            pivot.torque_on_i.z,
+            0.0,
+            tol_t,
+        );
+        assert!(
+            (OMEGA * OMEGA * Vec3::z().cross(&jz)).norm() > 1e-3,
+            "the products of inertia matter"
+        );
         // Balls transmit no torque about their centres.
         for x in [big_end, small_end] {
             close3("ball torque i", k, x.torque_on_i, Vec3::zeros(), tol_t);

@@ -171,13 +171,16 @@ fn build(all_revolute: bool) -> Mech {
     b.gravity(Vec3::new(0.0, -G, 0.0));
     let mut links = [BodyId::GROUND; 3];
     for k in 0..3 {
-        // Slightly rough in-plane poses; assembly pulls them onto the loop.
-        let com = starts[k] + KAPPA[k] * lengths[k] * e(angles[k]) + Vec3::new(1e-3, -1e-3, 0.0);
+        // Slightly rough poses, in and out of the plane; assembly pulls them
+        // onto the loop (with (b)'s dependent rows still in the Newton steps).
+        let kf = k as f64;
+        let com = starts[k]
+            + KAPPA[k] * lengths[k] * e(angles[k])
+            + Vec3::new(1e-3, -1e-3, 2e-3 * (kf - 0.5));
+        let rot = Rot::from_axis_angle(&Vec3::x_axis(), 0.01 * (kf + 1.0))
+            * Rot::from_axis_angle(&Vec3::z_axis(), angles[k] + 0.004 * (kf - 1.0));
         links[k] = b
-            .add_body(Body::new(names[k], MASS[k], INERTIA[k]).at(
-                com,
-                Rot::from_axis_angle(&Vec3::z_axis(), angles[k] + 0.004 * (k as f64 - 1.0)),
-            ))
+            .add_body(Body::new(names[k], MASS[k], INERTIA[k]).at(com, rot))
             .unwrap();
     }
     let id = Rot::identity();

@@ -24,7 +24,7 @@ use multibody::analysis::{
     applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
     AssemblyOptions,
 };
-use multibody::output::{driver_effort, joint_reaction, Frame};
+use multibody::output::{driver_effort, joint_reaction, relative_motion, Frame};
 use multibody::{
     Body, BodyId, DrivenCoordinate, DriverId, JointId, JointKind, Model, ModelBuilder,
     MotionProfile, Rot, State, Vec3, Workspace,
@@ -439,6 +439,15 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
             Vec3::new(xdd, 0.0, 0.0),
             tol_a,
         );
+
+        // The joint coordinates as relative motion reports them: the slide's
+        // marker passes through B and the ground's is at the origin.
+        let slide_motion = relative_motion(&m.model, &state, m.slide);
+        close("slide displacement", slide_motion.displacement, x, tol_x);
+        close("slide speed", slide_motion.axial_speed, xd, tol_v);
+        let pivot_motion = relative_motion(&m.model, &state, m.pivot);
+        close("pivot angle", (pivot_motion.angle - th).sin(), 0.0, 1e-11);
+        close("pivot rate", pivot_motion.axial_rate, OMEGA, 1e-9 * OMEGA);
 
         // Rod angle, rate and angular acceleration.
         let r = m.rod.index();

@@ -4,9 +4,11 @@ pub mod assemble;
 pub mod dynamics;
 pub mod energy;
 pub(crate) mod evaluate;
+pub mod forward;
 pub mod step;
 
 pub use assemble::{assemble, AssemblyOptions, AssemblyReport, RedundancyPolicy};
 pub use dynamics::{inverse_dynamics, project_velocities};
 pub use energy::{applied_power, constraint_residual_norm};
+pub use forward::{simulate, Energies, ForwardOptions, ForwardReport, Integrator};
 pub use step::{inverse_dynamics_step, predict};

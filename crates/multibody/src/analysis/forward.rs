@@ -1,0 +1,546 @@
+//! Forward dynamics: explicit Runge-Kutta integration of the index-1 equations
+//! (accelerations from the KKT system at every stage) on the Lie group of body
+//! poses, with projection of positions and velocities back onto the
+//! constraints after every step.
+//!
+//! Each body's rotation within a step is a body-frame rotation vector theta,
+//! q = q0 exp(theta), with theta' = J_r(theta)^-1 w (Runge-Kutta-Munthe-Kaas),
+//! so the scheme keeps its order on the group. After a step the positions are
+//! moved onto Phi = 0 by Newton (mass-weighted least-norm corrections) and the
+//! velocities projected (kinetic-energy norm), which removes the drift of the
+//! index-1 formulation without changing the order.
+
+use super::assemble::{assemble, worst_equations, AssemblyOptions};
+use super::dynamics::{inverse_dynamics, project_velocities};
+use super::energy::applied_power;
+use super::evaluate::evaluate_rows;
+use crate::math::{exp_rotation, Vec3};
+use crate::model::Model;
+use crate::output::driver_effort;
+use crate::state::State;
+use crate::workspace::Workspace;
+use crate::{MultibodyError, Result};
+
+/// The integration method.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Integrator {
+    /// Classical 4th-order Runge-Kutta with a fixed step [s].
+    Rk4 {
+        /// Step [s].
+        step: f64,
+    },
+    /// Dormand-Prince 5(4) with error control: a step is accepted when the
+    /// RMS of the error estimate of positions, rotation vectors and velocities,
+    /// each scaled by `atol + rtol |y|`, is at most 1.
+    DormandPrince {
+        /// Relative tolerance.
+        rtol: f64,
+        /// Absolute tolerance (m, rad, m/s, rad/s alike).
+        atol: f64,
+        /// First step tried [s].
+        initial_step: f64,
+        /// Smallest step before giving up [s].
+        min_step: f64,
+    },
+}
+
+/// Options of a simulation.
+#[derive(Debug, Clone, Copy)]
+pub struct ForwardOptions {
+    /// The method.
+    pub integrator: Integrator,
+    /// Largest step [s] (adaptive method).
+    pub max_step: f64,
+    /// Projection after every step (tolerance, iterations).
+    pub projection: AssemblyOptions,
+    /// Call the output callback after every internal step too.
+    pub record_internal_steps: bool,
+}
+
+impl Default for ForwardOptions {
+    fn default() -> Self {
+        ForwardOptions {
+            integrator: Integrator::DormandPrince {
+                rtol: 1e-8,
+                atol: 1e-10,
+                initial_step: 1e-4,
+                min_step: 1e-12,
+            },
+            max_step: f64::INFINITY,
+            projection: AssemblyOptions {
+                tolerance: 1e-11,
+                max_iterations: 20,
+                ..Default::default()
+            },
+            record_internal_steps: false,
+        }
+    }
+}
+
+/// Energies and works since the start of the simulation [J].
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Energies {
+    /// Kinetic energy.
+    pub kinetic: f64,
+    /// Potential energy of gravity (zero at the world origin).
+    pub potential: f64,
+    /// Work done by applied forces other than gravity since the start.
+    pub applied_work: f64,
+    /// Work done by the drivers since the start.
+    pub driver_work: f64,
+}
+
+impl Energies {
+    /// Kinetic + potential - applied work - driver work: constant for an exact solution.
+    pub fn balance(&self) -> f64 {
+        self.kinetic + self.potential - self.applied_work - self.driver_work
+    }
+}
+
+/// Statistics of a simulation.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ForwardReport {
+    /// Accepted steps.
+    pub steps: usize,
+    /// Rejected steps.
+    pub rejected: usize,
+    /// Smallest accepted step [s].
+    pub min_step: f64,
+    /// Largest accepted step [s].
+    pub max_step: f64,
+    /// Final energies.
+    pub energies: Energies,
+}
+
+/// One body's Runge-Kutta variables: position, rotation vector, velocities.
+type BodyVars = [Vec3; 4];
+
+/// Inverse of the right Jacobian of SO(3) applied to `w`: theta' for body rate w.
+fn dexp_inv(theta: &Vec3, w: &Vec3) -> Vec3 {
+    let a = theta.norm();
+    let tw = theta.cross(w);
+    let ttw = theta.cross(&tw);
+    let c = if a < 1e-4 {
+        1.0 / 12.0 + a * a / 720.0
+    } else {
+        1.0 / (a * a) - (1.0 + a.cos()) / (2.0 * a * a.sin())
+    };
+    w + 0.5 * tw + c * ttw
+}
+
+/// Power of non-gravity applied forces and of drivers at the current state (accelerations solved).
+fn powers(model: &Model, state: &State, ws: &mut Workspace) -> (f64, f64) {
+    let g = model.gravity();
+    let gravity_power: f64 = model
+        .bodies()
+        .iter()
+        .enumerate()
+        .map(|(k, b)| b.mass * g.dot(&state.velocity_w[k]))
+        .sum();
+    let applied = applied_power(model, state, ws) - gravity_power;
+    let mut driver = 0.0;
+    for (d, drv) in model.drivers().iter().enumerate() {
+        let rate = drv.profile.eval(state.time)[1];
+        driver += driver_effort(model, ws, crate::model::handles::DriverId(d)) * rate;
+    }
+    (applied, driver)
+}
+
+struct Stepper {
+    base_pos: Vec<Vec3>,
+    base_rot: Vec<crate::math::Rot>,
+    y0: Vec<BodyVars>,
+    stages: Vec<Vec<BodyVars>>,
+    stage_power: Vec<(f64, f64)>,
+    y_new: Vec<BodyVars>,
+    err: Vec<BodyVars>,
+}
+
+// Dormand-Prince 5(4) tableau.
+const DP_C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+const DP_A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+];
+const DP_B: [f64; 7] = [
+    35.0 / 384.0,
+    0.0,
+    500.0 / 1113.0,
+    125.0 / 192.0,
+    -2187.0 / 6784.0,
+    11.0 / 84.0,
+    0.0,
+];
+const DP_E: [f64; 7] = [
+    35.0 / 384.0 - 5179.0 / 57600.0,
+    0.0,
+    500.0 / 1113.0 - 7571.0 / 16695.0,
+    125.0 / 192.0 - 393.0 / 640.0,
+    -2187.0 / 6784.0 + 92097.0 / 339200.0,
+    11.0 / 84.0 - 187.0 / 2100.0,
+    -1.0 / 40.0,
+];
+const RK4_C: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
+const RK4_A: [[f64; 6]; 4] = [
+    [0.0; 6],
+    [0.5, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.5, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+];
+const RK4_B: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
+
+impl Stepper {
+    fn new(nb: usize) -> Self {
+        Stepper {
+            base_pos: vec![Vec3::zeros(); nb],
+            base_rot: vec![crate::math::Rot::identity(); nb],
+            y0: vec![[Vec3::zeros(); 4]; nb],
+            stages: vec![vec![[Vec3::zeros(); 4]; nb]; 7],
+            stage_power: vec![(0.0, 0.0); 7],
+            y_new: vec![[Vec3::zeros(); 4]; nb],
+            err: vec![[Vec3::zeros(); 4]; nb],
+        }
+    }
+
+    /// Writes the variables `y` into the state at time `t`.
+    fn load(&self, y: &[BodyVars], t: f64, state: &mut State) {
+        for (k, v) in y.iter().enumerate() {
+            state.position_w[k] = v[0];
+            state.orientation[k] = self.base_rot[k] * exp_rotation(&v[1]);
+            state.velocity_w[k] = v[2];
+            state.angular_velocity_b[k] = v[3];
+        }
+        state.time = t;
+    }
+
+    /// Derivative of the variables at the loaded state (accelerations solved).
+    fn derivative(&self, y: &[BodyVars], state: &State, out: &mut [BodyVars]) {
+        for (k, v) in y.iter().enumerate() {
+            out[k] = [
+                v[2],
+                dexp_inv(&v[1], &v[3]),
+                state.acceleration_w[k],
+                state.angular_acceleration_b[k],
+            ];
+        }
+    }
+
+    /// One Runge-Kutta step of size h from the consistent `state` (accelerations
+    /// solved). Returns the error norm (0 for RK4) and the works done.
+    #[allow(clippy::too_many_arguments)]
+    fn step(
+        &mut self,
+        model: &Model,
+        state: &mut State,
+        ws: &mut Workspace,
+        h: f64,
+        c: &[f64],
+        a: &[[f64; 6]],
+        b: &[f64],
+        e: Option<(&[f64], f64, f64)>,
+    ) -> Result<(f64, f64, f64)> {
+        let t0 = state.time;
+        let nb = state.position_w.len();
+        for k in 0..nb {
+            self.base_pos[k] = state.position_w[k];
+            self.base_rot[k] = state.orientation[k];
+            self.y0[k] = [
+                state.position_w[k],
+                Vec3::zeros(),
+                state.velocity_w[k],
+                state.angular_velocity_b[k],
+            ];
+        }
+        let y0 = std::mem::take(&mut self.y0);
+        let mut stages = std::mem::take(&mut self.stages);
+        let mut y = std::mem::take(&mut self.y_new);
+        self.derivative(&y0, state, &mut stages[0]);
+        self.stage_power[0] = powers(model, state, ws);
+        let mut result = Ok(());
+        for s in 1..c.len() {
+            for k in 0..nb {
+                for comp in 0..4 {
+                    let mut acc = y0[k][comp];
+                    for (j, aj) in a[s].iter().enumerate().take(s) {
+                        if *aj != 0.0 {
+                            acc += h * aj * stages[j][k][comp];
+                        }
+                    }
+                    y[k][comp] = acc;
+                }
+            }
+            self.load(&y, t0 + c[s] * h, state);
+            if let Err(err) = inverse_dynamics(model, state, ws) {
+                result = Err(err);
+                break;
+            }
+            let (head, tail) = stages.split_at_mut(s);
+            let _ = head;
+            self.derivative(&y, state, &mut tail[0]);
+            self.stage_power[s] = powers(model, state, ws);
+        }
+        let mut err_norm = 0.0;
+        let (mut w_applied, mut w_driver) = (0.0, 0.0);
+        if result.is_ok() {
+            for k in 0..nb {
+                for comp in 0..4 {
+                    let mut acc = y0[k][comp];
+                    for (j, bj) in b.iter().enumerate() {
+                        acc += h * bj * stages[j][k][comp];
+                    }
+                    y[k][comp] = acc;
+                }
+            }
+            for (j, bj) in b.iter().enumerate() {
+                w_applied += h * bj * self.stage_power[j].0;
+                w_driver += h * bj * self.stage_power[j].1;
+            }
+            if let Some((ecoef, rtol, atol)) = e {
+                let mut sum = 0.0;
+                for k in 0..nb {
+                    for comp in 0..4 {
+                        let mut d = Vec3::zeros();
+                        for (j, ej) in ecoef.iter().enumerate() {
+                            d += h * ej * stages[j][k][comp];
+                        }
+                        self.err[k][comp] = d;
+                        for i in 0..3 {
+                            let scale = atol + rtol * y0[k][comp][i].abs().max(y[k][comp][i].abs());
+                            sum += (d[i] / scale).powi(2);
+                        }
+                    }
+                }
+                err_norm = (sum / (12 * nb).max(1) as f64).sqrt();
+            }
+        }
+        self.y0 = y0;
+        self.stages = stages;
+        self.y_new = y;
+        result?;
+        Ok((err_norm, w_applied, w_driver))
+    }
+
+    /// Restores the state at the start of the step (after a rejected step).
+    fn restore(&self, state: &mut State, t0: f64) {
+        for k in 0..state.position_w.len() {
+            state.position_w[k] = self.base_pos[k];
+            state.orientation[k] = self.base_rot[k];
+            state.velocity_w[k] = self.y0[k][2];
+            state.angular_velocity_b[k] = self.y0[k][3];
+        }
+        state.time = t0;
+    }
+}
+
+fn energies(model: &Model, state: &State, applied_work: f64, driver_work: f64) -> Energies {
+    Energies {
+        kinetic: state.kinetic_energy(model),
+        potential: state.gravity_potential_energy(model),
+        applied_work,
+        driver_work,
+    }
+}
+
+fn integration_error(
+    model: &Model,
+    state: &State,
+    ws: &mut Workspace,
+    h: f64,
+    reason: String,
+) -> MultibodyError {
+    evaluate_rows(model, state, ws);
+    MultibodyError::IntegrationFailed {
+        time: state.time,
+        step: h,
+        reason,
+        worst: worst_equations(model, ws, 5),
+    }
+}
+
+/// Integrates from `state.time` through every time of `output_times` (ascending,
+/// not before the start). `on_output(model, state, workspace, energies)` is
+/// called at each output time (and after every internal step if
+/// `record_internal_steps`), with positions and velocities on the constraints
+/// and accelerations, reactions and driver efforts solved.
+pub fn simulate(
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+    options: &ForwardOptions,
+    output_times: &[f64],
+    mut on_output: impl FnMut(&Model, &State, &Workspace, &Energies),
+) -> Result<ForwardReport> {
+    let mut report = ForwardReport {
+        min_step: f64::INFINITY,
+        ..Default::default()
+    };
+    let proj = AssemblyOptions {
+        reuse_factorization: true,
+        ..options.projection
+    };
+    assemble(model, state, ws, &options.projection)?;
+    project_velocities(model, state, ws)?;
+    inverse_dynamics(model, state, ws)?;
+    let mut stepper = Stepper::new(state.position_w.len());
+    let (mut w_applied, mut w_driver) = (0.0, 0.0);
+    let mut h = match options.integrator {
+        Integrator::Rk4 { step } => step,
+        Integrator::DormandPrince { initial_step, .. } => initial_step,
+    };
+    if !(h > 0.0 && h.is_finite()) {
+        return Err(MultibodyError::InvalidParameter {
+            element: "integrator",
+            name: "forward dynamics".into(),
+            parameter: "step",
+            problem: format!("must be positive and finite, got {h}"),
+        });
+    }
+    let mut out_iter = output_times.iter().copied().peekable();
+    while let Some(&t_out) = out_iter.peek() {
+        if t_out < state.time - 1e-12 {
+            return Err(MultibodyError::InvalidParameter {
+                element: "integrator",
+                name: "forward dynamics".into(),
+                parameter: "output times",
+                problem: format!(
+                    "must be ascending and not before the start (got {t_out} s at t = {} s)",
+                    state.time
+                ),
+            });
+        }
+        if (t_out - state.time).abs() <= 1e-12 * t_out.abs().max(1.0) {
+            on_output(
+                model,
+                state,
+                ws,
+                &energies(model, state, w_applied, w_driver),
+            );
+            out_iter.next();
+            continue;
+        }
+        let t0 = state.time;
+        let h_try = h.min(options.max_step).min(t_out - t0);
+        let (c, a, b, e): (&[f64], &[[f64; 6]], &[f64], Option<(&[f64], f64, f64)>) =
+            match options.integrator {
+                Integrator::Rk4 { .. } => (&RK4_C, &RK4_A, &RK4_B, None),
+                Integrator::DormandPrince { rtol, atol, .. } => {
+                    (&DP_C, &DP_A, &DP_B, Some((&DP_E[..], rtol, atol)))
+                }
+            };
+        let outcome = stepper.step(model, state, ws, h_try, c, a, b, e);
+        let min_step = match options.integrator {
+            Integrator::Rk4 { .. } => h_try * 0.5,
+            Integrator::DormandPrince { min_step, .. } => min_step,
+        };
+        let (err, wa, wd) = match outcome {
+            Ok(x) => x,
+            Err(cause) => {
+                stepper.restore(state, t0);
+                ensure_solved(model, state, ws)?;
+                if matches!(options.integrator, Integrator::Rk4 { .. }) || h_try * 0.25 < min_step {
+                    return Err(integration_error(
+                        model,
+                        state,
+                        ws,
+                        h_try,
+                        format!("a stage failed: {cause}"),
+                    ));
+                }
+                h = h_try * 0.25;
+                report.rejected += 1;
+                continue;
+            }
+        };
+        if err > 1.0 {
+            stepper.restore(state, t0);
+            ensure_solved(model, state, ws)?;
+            let factor = (0.9 * err.powf(-0.2)).clamp(0.1, 0.9);
+            h = h_try * factor;
+            report.rejected += 1;
+            if h < min_step {
+                return Err(integration_error(
+                    model,
+                    state,
+                    ws,
+                    h,
+                    format!("error estimate {err:.3e} still above tolerance at the minimum step"),
+                ));
+            }
+            continue;
+        }
+        // Accept: load the new variables, project onto the constraints.
+        let y = std::mem::take(&mut stepper.y_new);
+        stepper.load(&y, t0 + h_try, state);
+        stepper.y_new = y;
+        if let Err(cause) = assemble(model, state, ws, &proj)
+            .and_then(|_| project_velocities(model, state, ws))
+            .and_then(|_| inverse_dynamics(model, state, ws))
+        {
+            return Err(integration_error(
+                model,
+                state,
+                ws,
+                h_try,
+                format!("projection onto the constraints failed: {cause}"),
+            ));
+        }
+        w_applied += wa;
+        w_driver += wd;
+        report.steps += 1;
+        report.min_step = report.min_step.min(h_try);
+        report.max_step = report.max_step.max(h_try);
+        if let Integrator::DormandPrince { .. } = options.integrator {
+            let factor = if err > 0.0 {
+                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+            } else {
+                5.0
+            };
+            // Do not let a step shortened to hit an output time set the next one.
+            h = (h_try * factor).max(if h_try < h { h } else { 0.0 });
+        }
+        if options.record_internal_steps && (state.time - t_out).abs() > 1e-12 {
+            on_output(
+                model,
+                state,
+                ws,
+                &energies(model, state, w_applied, w_driver),
+            );
+        }
+    }
+    report.energies = energies(model, state, w_applied, w_driver);
+    if report.min_step == f64::INFINITY {
+        report.min_step = 0.0;
+    }
+    Ok(report)
+}
+
+/// After a rejected step the state is the accepted one again: re-solve its accelerations.
+fn ensure_solved(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<()> {
+    inverse_dynamics(model, state, ws)
+}

@@ -1,0 +1,337 @@
+//! Forward dynamics against closed forms and conservation laws.
+
+use multibody::analysis::{
+    assemble, inverse_dynamics_step, simulate, AssemblyOptions, ForwardOptions, Integrator,
+};
+use multibody::math::frame_from_z_axis;
+use multibody::output::driver_effort;
+use multibody::{
+    Body, DrivenCoordinate, Model, ModelBuilder, MotionProfile, Rot, State, Vec3, Workspace,
+};
+
+const G: f64 = 9.81;
+
+/// A compound pendulum released at rest at `theta0` from the downward vertical.
+fn pendulum(theta0: f64, m: f64, l: f64, j: f64) -> Model {
+    let mut b = ModelBuilder::new();
+    b.gravity(Vec3::new(0.0, 0.0, -G));
+    let com = Vec3::new(l * theta0.sin(), 0.0, -l * theta0.cos());
+    let body = b
+        .add_body(Body::new("bob", m, [j, j, j]).at(com, Rot::identity()))
+        .unwrap();
+    let axis = frame_from_z_axis(&Vec3::y());
+    let mb = b.add_marker("bob_pivot", body, -com, axis).unwrap();
+    let mg = b
+        .add_marker("ground_pivot", b.ground(), Vec3::zeros(), axis)
+        .unwrap();
+    b.revolute("pin", mb, mg).unwrap();
+    b.build().unwrap()
+}
+
+/// Complete elliptic integral of the first kind K(k) by the arithmetic-geometric mean.
+fn elliptic_k(k: f64) -> f64 {
+    let (mut a, mut g) = (1.0, (1.0 - k * k).sqrt());
+    for _ in 0..40 {
+        let an = 0.5 * (a + g);
+        g = (a * g).sqrt();
+        a = an;
+    }
+    std::f64::consts::PI / (2.0 * a)
+}
+
+#[test]
+fn large_amplitude_pendulum_period_matches_the_elliptic_integral() {
+    let (m, l, j, theta0) = (1.5, 0.6, 0.02, 2.6);
+    let model = pendulum(theta0, m, l, j);
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let period = 4.0 * ((j + m * l * l) / (m * G * l)).sqrt() * elliptic_k((theta0 / 2.0).sin());
+    let dt = 1e-4;
+    let times: Vec<f64> = (0..=((1.1 * period / dt) as usize))
+        .map(|k| k as f64 * dt)
+        .collect();
+    let mut angles = Vec::with_capacity(times.len());
+    let opts = ForwardOptions {
+        integrator: Integrator::DormandPrince {
+            rtol: 1e-11,
+            atol: 1e-12,
+            initial_step: 1e-4,
+            min_step: 1e-12,
+        },
+        ..Default::default()
+    };
+    simulate(&model, &mut state, &mut ws, &opts, &times, |_, s, _, _| {
+        let x = s.position_w[0];
+        angles.push((s.time, x.x.atan2(-x.z)));
+    })
+    .unwrap();
+    // Zero crossings of the angle (linear interpolation: the angle is nearly
+    // linear in time at the bottom, error ~ theta''' dt^3, negligible).
+    let crossings: Vec<f64> = angles
+        .windows(2)
+        .filter(|w| w[0].1.signum() != w[1].1.signum())
+        .map(|w| w[0].0 + (w[1].0 - w[0].0) * w[0].1 / (w[0].1 - w[1].1))
+        .collect();
+    assert!(crossings.len() >= 2, "{crossings:?}");
+    let measured = 2.0 * (crossings[1] - crossings[0]);
+    assert!(
+        (measured - period).abs() < 1e-6 * period,
+        "period {measured} vs {period}"
+    );
+}
+
+/// A planar double pendulum of two rods with revolute joints.
+fn double_pendulum() -> Model {
+    let mut b = ModelBuilder::new();
+    b.gravity(Vec3::new(0.0, 0.0, -G));
+    let axis = frame_from_z_axis(&Vec3::y());
+    let (l1, l2) = (0.5, 0.4);
+    let (a1, a2) = (1.3f64, 2.4f64);
+    let d1 = Vec3::new(a1.sin(), 0.0, -a1.cos());
+    let d2 = Vec3::new(a2.sin(), 0.0, -a2.cos());
+    let c1 = 0.5 * l1 * d1;
+    let c2 = l1 * d1 + 0.5 * l2 * d2;
+    let b1 = b
+        .add_body(Body::new("rod1", 1.0, [0.021, 0.021, 0.001]).at(c1, Rot::identity()))
+        .unwrap();
+    let b2 = b
+        .add_body(Body::new("rod2", 0.7, [0.01, 0.01, 0.0007]).at(c2, Rot::identity()))
+        .unwrap();
+    let g0 = b.add_marker("g0", b.ground(), Vec3::zeros(), axis).unwrap();
+    let m1a = b.add_marker("m1a", b1, -c1, axis).unwrap();
+    let m1b = b.add_marker("m1b", b1, l1 * d1 - c1, axis).unwrap();
+    let m2a = b.add_marker("m2a", b2, l1 * d1 - c2, axis).unwrap();
+    b.revolute("j1", m1a, g0).unwrap();
+    b.revolute("j2", m2a, m1b).unwrap();
+    b.build().unwrap()
+}
+
+fn energy_drift(h: f64, t_end: f64) -> (f64, f64) {
+    let model = double_pendulum();
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let opts = ForwardOptions {
+        integrator: Integrator::Rk4 { step: h },
+        ..Default::default()
+    };
+    let mut e0 = None;
+    let mut worst = 0.0f64;
+    let mut worst_residual = 0.0f64;
+    let times: Vec<f64> = (0..=100).map(|k| k as f64 * t_end / 100.0).collect();
+    let mut ws_check = Workspace::new(&model).unwrap();
+    simulate(&model, &mut state, &mut ws, &opts, &times, |m, s, _, e| {
+        let total = e.kinetic + e.potential;
+        let e0 = *e0.get_or_insert(total);
+        worst = worst.max((total - e0).abs() / e0.abs().max(1.0));
+        worst_residual = worst_residual.max(multibody::analysis::constraint_residual_norm(
+            m,
+            s,
+            &mut ws_check,
+        ));
+    })
+    .unwrap();
+    (worst, worst_residual)
+}
+
+#[test]
+fn double_pendulum_conserves_energy_at_fourth_order() {
+    let (e1, r1) = energy_drift(4e-3, 2.0);
+    let (e2, r2) = energy_drift(2e-3, 2.0);
+    let (e3, _) = energy_drift(1e-3, 2.0);
+    let order1 = (e1 / e2).log2();
+    let order2 = (e2 / e3).log2();
+    println!("energy drift {e1:.3e} {e2:.3e} {e3:.3e}: orders {order1:.2} {order2:.2}");
+    assert!(e1 < 1e-4, "drift {e1}");
+    assert!(order1 > 3.5 && order2 > 3.5, "orders {order1} {order2}");
+    assert!(r1 < 1e-10 && r2 < 1e-10, "constraint residuals {r1} {r2}");
+}
+
+#[test]
+fn constraint_residuals_stay_small_over_ten_seconds() {
+    let model = double_pendulum();
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let mut check = Workspace::new(&model).unwrap();
+    let times: Vec<f64> = (0..=200).map(|k| k as f64 * 0.05).collect();
+    let mut worst = 0.0f64;
+    let mut e0 = None;
+    let mut drift = 0.0f64;
+    let report = simulate(
+        &model,
+        &mut state,
+        &mut ws,
+        &ForwardOptions::default(),
+        &times,
+        |m, s, _, e| {
+            worst = worst.max(multibody::analysis::constraint_residual_norm(
+                m, s, &mut check,
+            ));
+            let total = e.kinetic + e.potential;
+            let e0 = *e0.get_or_insert(total);
+            drift = drift.max((total - e0).abs() / e0.abs());
+        },
+    )
+    .unwrap();
+    assert!(worst < 1e-10, "residual {worst}");
+    assert!(drift < 1e-5, "energy drift {drift}");
+    assert!(report.steps > 10);
+}
+
+/// A symmetric top on a ball joint, spinning fast, tilted: energy and the
+/// vertical angular momentum about the pivot are conserved.
+#[test]
+fn spinning_symmetric_top_conserves_energy_and_vertical_momentum() {
+    let (m, l) = (0.5, 0.05);
+    let (jt, ja) = (2e-4, 3e-4);
+    for h in [2e-4, 1e-4] {
+        let mut b = ModelBuilder::new();
+        b.gravity(Vec3::new(0.0, 0.0, -G));
+        let tilt = 0.4f64;
+        let axis = Vec3::new(tilt.sin(), 0.0, tilt.cos());
+        let rot = frame_from_z_axis(&axis);
+        let spin = 150.0;
+        let top = b
+            .add_body(
+                Body::new("top", m, [jt, jt, ja])
+                    .at(l * axis, rot)
+                    .moving(Vec3::zeros(), Vec3::new(0.0, 0.0, spin)),
+            )
+            .unwrap();
+        let tip = b
+            .add_marker("tip", top, Vec3::new(0.0, 0.0, -l), Rot::identity())
+            .unwrap();
+        let floor = b
+            .add_marker("floor", b.ground(), Vec3::zeros(), Rot::identity())
+            .unwrap();
+        b.ball("pivot", tip, floor).unwrap();
+        let model = b.build().unwrap();
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        let opts = ForwardOptions {
+            integrator: Integrator::Rk4 { step: h },
+            ..Default::default()
+        };
+        let times: Vec<f64> = (0..=50).map(|k| k as f64 * 0.02).collect();
+        let (mut e0, mut lz0) = (None, None);
+        let (mut de, mut dl) = (0.0f64, 0.0f64);
+        simulate(&model, &mut state, &mut ws, &opts, &times, |md, s, _, e| {
+            let total = e.kinetic + e.potential;
+            let e0 = *e0.get_or_insert(total);
+            de = de.max((total - e0).abs() / e0.abs());
+            // Angular momentum about the fixed pivot: m x_c x v_c + R J w.
+            let body = &md.bodies()[0];
+            let hc = s.orientation[0] * (body.inertia_b * s.angular_velocity_b[0]);
+            let lz = (m * s.position_w[0].cross(&s.velocity_w[0]) + hc).z;
+            let lz0 = *lz0.get_or_insert(lz);
+            dl = dl.max((lz - lz0).abs() / lz0.abs());
+        })
+        .unwrap();
+        println!("top h = {h}: energy drift {de:.3e}, vertical momentum drift {dl:.3e}");
+        assert!(de < 1e-7, "energy drift {de}");
+        assert!(dl < 1e-6, "momentum drift {dl}");
+    }
+}
+
+/// A driven slider-crank: the driver effort from forward dynamics equals the
+/// inverse-dynamics effort of the same motion.
+#[test]
+fn driven_slider_crank_effort_matches_inverse_dynamics() {
+    let build = || {
+        let mut b = ModelBuilder::new();
+        b.gravity(Vec3::new(0.0, -G, 0.0));
+        let (r, l) = (0.1, 0.35);
+        // Start away from the dead centre (a singular configuration), at 0.6 rad.
+        let th: f64 = 0.6;
+        let tip = Vec3::new(r * th.cos(), r * th.sin(), 0.0);
+        let x_s = r * th.cos() + (l * l - (r * th.sin()).powi(2)).sqrt();
+        let beta = -(r * th.sin() / l).asin();
+        let crank_rot = Rot::from_scaled_axis(Vec3::new(0.0, 0.0, th));
+        let crank = b
+            .add_body(Body::new("crank", 1.0, [1e-3, 1e-3, 2e-3]).at(0.5 * tip, crank_rot))
+            .unwrap();
+        let rod_rot = Rot::from_scaled_axis(Vec3::new(0.0, 0.0, beta));
+        let rod_com = 0.5 * (tip + Vec3::new(x_s, 0.0, 0.0));
+        let rod = b
+            .add_body(Body::new("rod", 0.8, [1e-4, 8e-3, 8e-3]).at(rod_com, rod_rot))
+            .unwrap();
+        let slider = b
+            .add_body(
+                Body::new("slider", 2.0, [1e-3, 1e-3, 1e-3])
+                    .at(Vec3::new(x_s, 0.0, 0.0), Rot::identity()),
+            )
+            .unwrap();
+        let g0 = b
+            .add_marker("g0", b.ground(), Vec3::zeros(), Rot::identity())
+            .unwrap();
+        let c0 = b
+            .add_marker("c0", crank, Vec3::new(-0.5 * r, 0.0, 0.0), Rot::identity())
+            .unwrap();
+        let c1 = b
+            .add_marker("c1", crank, Vec3::new(0.5 * r, 0.0, 0.0), Rot::identity())
+            .unwrap();
+        let r0 = b
+            .add_marker("r0", rod, Vec3::new(-0.5 * l, 0.0, 0.0), Rot::identity())
+            .unwrap();
+        let r1 = b
+            .add_marker("r1", rod, Vec3::new(0.5 * l, 0.0, 0.0), rod_rot.inverse())
+            .unwrap();
+        let s0 = b
+            .add_marker("s0", slider, Vec3::zeros(), frame_from_z_axis(&Vec3::x()))
+            .unwrap();
+        let gx = b
+            .add_marker(
+                "gx",
+                b.ground(),
+                Vec3::zeros(),
+                frame_from_z_axis(&Vec3::x()),
+            )
+            .unwrap();
+        let crank_pin = b.revolute("crank_pin", c0, g0).unwrap();
+        // Revolute, ball, universal, prismatic: 5 + 3 + 4 + 5 = 17 equations for
+        // 18 coordinates, one freedom, taken by the driver (no redundancy).
+        b.ball("crank_rod", r0, c1).unwrap();
+        b.add_joint("rod_slider", multibody::JointKind::Universal, r1, s0)
+            .unwrap();
+        b.prismatic("slide", s0, gx).unwrap();
+        b.add_driver(
+            "motor",
+            crank_pin,
+            DrivenCoordinate::Rotation,
+            MotionProfile::ConstantVelocity {
+                initial: th,
+                rate: 12.0,
+            },
+        )
+        .unwrap();
+        b.build().unwrap()
+    };
+    let model = build();
+    let motor = model.driver_by_name("motor").unwrap();
+    let times: Vec<f64> = (0..=40).map(|k| k as f64 * 0.01).collect();
+    let mut forward = Vec::new();
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let opts = ForwardOptions {
+        integrator: Integrator::Rk4 { step: 1e-3 },
+        ..Default::default()
+    };
+    simulate(&model, &mut state, &mut ws, &opts, &times, |m, _, w, _| {
+        forward.push(driver_effort(m, w, motor))
+    })
+    .unwrap();
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let ao = AssemblyOptions::default();
+    assemble(&model, &mut state, &mut ws, &ao).unwrap();
+    let mut scale = 0.0f64;
+    for (k, &t) in times.iter().enumerate().skip(1) {
+        inverse_dynamics_step(&model, &mut state, &mut ws, t, &ao).unwrap();
+        let inv = driver_effort(&model, &ws, motor);
+        scale = scale.max(inv.abs());
+        assert!(
+            (forward[k] - inv).abs() < 1e-8 * scale.max(1.0),
+            "t = {t}: {} vs {inv}",
+            forward[k]
+        );
+    }
+}
