@@ -14,7 +14,7 @@
 //! BY its cylinder.
 
 use crate::geometry::ExpanderGeometry;
-use crate::params::ExpanderParams;
+use crate::params::{BrakeLaw, ExpanderParams};
 use crate::steam::SteamModel;
 use crate::ExpanderError;
 use multibody::math::{frame_from_z_axis, twist_angle};
@@ -37,8 +37,14 @@ pub enum ShaftDrive {
     /// variable (phi = t rad) with zero velocity and acceleration, so each step
     /// is a configuration at rest.
     QuasiStatic,
-    /// No driver: the shaft turns freely (loads come from force elements).
-    Free,
+    /// No driver: the shaft turns freely, loaded by a brake law, with a flywheel.
+    Free {
+        /// A thin disc's inertia about the shaft axis [kg m^2] (half of it is
+        /// added about the transverse axes).
+        flywheel_inertia_kgm2: f64,
+        /// The brake torque law.
+        brake: BrakeLaw,
+    },
 }
 
 /// The built mechanism and the handles of everything the outputs need.
@@ -79,6 +85,14 @@ pub fn shaft_angle(state: &State, shaft: BodyId) -> f64 {
     twist_angle(&state.rotation(shaft), &Vec3::z())
 }
 
+/// The torque ON the shaft BY the brake about +z [N m] at shaft speed `omega` [rad/s].
+pub fn brake_torque_nm(brake: &BrakeLaw, omega: f64) -> f64 {
+    match *brake {
+        BrakeLaw::Constant { torque_nm } => -torque_nm,
+        BrakeLaw::Proportional { coefficient_nm_s } => -coefficient_nm_s * omega,
+    }
+}
+
 fn rot(m: nalgebra::Rotation3<f64>) -> Rot {
     UnitQuaternion::from_rotation_matrix(&m)
 }
@@ -99,8 +113,19 @@ pub fn build_expander(
 
     // Shaft: frame Rz(phi), centre of mass on the axis.
     let shaft_com = Vec3::new(0.0, 0.0, g.shaft_com_z_m);
+    let mut shaft_inertia = bp.shaft.inertia_kgm2;
+    if let ShaftDrive::Free {
+        flywheel_inertia_kgm2,
+        ..
+    } = drive
+    {
+        // A thin disc on the axis: J about the axis, J / 2 about a diameter.
+        shaft_inertia[0] += 0.5 * flywheel_inertia_kgm2;
+        shaft_inertia[1] += 0.5 * flywheel_inertia_kgm2;
+        shaft_inertia[2] += flywheel_inertia_kgm2;
+    }
     let shaft = b.add_body(
-        Body::new("shaft", bp.shaft.mass_kg, bp.shaft.inertia_kgm2).at(shaft_com, Rot::identity()),
+        Body::new("shaft", bp.shaft.mass_kg, shaft_inertia).at(shaft_com, Rot::identity()),
     )?;
     let shaft_o = b.add_marker("shaft_at_o", shaft, -shaft_com, Rot::identity())?;
     let ground_o = b.add_marker("ground_at_o", ground, Vec3::zeros(), Rot::identity())?;
@@ -121,7 +146,19 @@ pub fn build_expander(
             DrivenCoordinate::Rotation,
             MotionProfile::Function(Arc::new(|t| [t, 0.0, 0.0])),
         )?),
-        ShaftDrive::Free => None,
+        ShaftDrive::Free { brake, .. } => {
+            b.add_force(
+                "brake",
+                ForceElement::BodyTorque {
+                    body: shaft,
+                    torque_w: Arc::new(move |_t, state: &State| {
+                        let w = state.angular_velocity_w(shaft).z;
+                        Vec3::new(0.0, 0.0, brake_torque_nm(&brake, w))
+                    }),
+                },
+            )?;
+            None
+        }
     };
 
     // Plate: W = Rz(phi) Rx(alpha) Rz(-phi), Rx(alpha) at phi = 0.

@@ -27,6 +27,9 @@ enum Command {
     Paper(PaperArgs),
     /// Run one case.
     Run(RunArgs),
+    /// Run the free-running machine (forward dynamics): shaft loaded by the
+    /// brake law of `[free_running]` with a flywheel; reports mean speed and ripple.
+    Free(FreeArgs),
     /// Write the default parameters (the paper's values) as TOML to stdout or a file.
     Params {
         /// File to write (stdout if absent).
@@ -65,6 +68,25 @@ struct RunArgs {
     /// Steps per revolution (overrides the parameter file).
     #[arg(long)]
     steps: Option<usize>,
+    /// Output directory.
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+}
+
+#[derive(Args)]
+struct FreeArgs {
+    /// Filling angle [deg] (default: the parameter file's, 15 deg).
+    #[arg(long, allow_negative_numbers = true)]
+    fill: Option<f64>,
+    /// Start speed [rpm] (overrides `free_running.start_speed_rpm`).
+    #[arg(long, allow_negative_numbers = true)]
+    start_rpm: Option<f64>,
+    /// Revolutions to run (overrides `free_running.revolutions`).
+    #[arg(long)]
+    revolutions: Option<usize>,
+    /// Parameter file (TOML); missing values take the defaults.
+    #[arg(long)]
+    params: Option<PathBuf>,
     /// Output directory.
     #[arg(long, default_value = "out")]
     out: PathBuf,
@@ -197,6 +219,47 @@ fn run(args: &RunArgs) -> Result<(), ExpanderError> {
     Ok(())
 }
 
+fn free(args: &FreeArgs) -> Result<(), ExpanderError> {
+    let mut p = load_params(args.params.as_deref())?;
+    if let Some(f) = args.fill {
+        p.operation.filling_deg = Some(f);
+    }
+    if let Some(r) = args.start_rpm {
+        p.free_running.start_speed_rpm = r;
+    }
+    if let Some(n) = args.revolutions {
+        p.free_running.revolutions = n;
+    }
+    p.validate()?;
+    files::ensure_dir(&args.out)?;
+    let name = match p.operation.filling_deg {
+        Some(f) => format!("free_fill{f}"),
+        None => "free_no_steam".to_string(),
+    };
+    let mut progress = Progress::new(name.clone());
+    let run = expander::free_running::run_free(&p, |d, t| progress.update(d, t))?;
+    progress.finish();
+    files::write_atomic(
+        &args.out.join(format!("{name}.csv")),
+        &expander::report::free::to_csv(&run)?,
+    )?;
+    files::write_atomic(
+        &args.out.join(format!("{name}.json")),
+        &expander::report::free::to_json(&run)?,
+    )?;
+    expander::report::free::speed_plot(&args.out.join(format!("{name}_speed.svg")), &run)?;
+    if let Some(last) = run.revolutions.last() {
+        println!(
+            "{name}: revolution {}: mean speed {:.2} rpm, ripple {:.3} % ({} steps)",
+            last.revolution,
+            last.mean_speed_rpm,
+            100.0 * last.ripple,
+            run.steps
+        );
+    }
+    Ok(())
+}
+
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -206,6 +269,7 @@ fn main() {
         }),
         Some(Command::Paper(a)) => paper(&a),
         Some(Command::Run(a)) => run(&a),
+        Some(Command::Free(a)) => free(&a),
         Some(Command::Params { out }) => ExpanderParams::default()
             .to_toml_string()
             .map_err(ExpanderError::from)

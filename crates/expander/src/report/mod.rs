@@ -3,6 +3,7 @@
 
 pub mod figures;
 pub mod files;
+pub mod free;
 pub mod plot;
 pub mod summary;
 pub mod table;
