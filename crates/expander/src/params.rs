@@ -1188,7 +1188,7 @@ mod tests {
         let mut all = Vec::new();
         paths(&base, Vec::new(), &mut all);
         all.push(vec!["geometry".into(), "cylinder_radius_m".into()]);
-        assert_eq!(all.len(), 28);
+        assert_eq!(all.len(), 34);
         let mut accepted = 0;
         for path in &all {
             let values: Vec<toml::Value> = floats
