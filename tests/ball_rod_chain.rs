@@ -328,11 +328,11 @@ fn run_revolution(spin: f64) {
                 ),
                 (
                     Frame::MarkerI,
-                    state.marker_kin(&m.model, joint.marker_i).rotation,
+                    state.marker_kin(&m.model, joint.marker_i).rotation(),
                 ),
                 (
                     Frame::MarkerJ,
-                    state.marker_kin(&m.model, joint.marker_j).rotation,
+                    state.marker_kin(&m.model, joint.marker_j).rotation(),
                 ),
             ];
             for (frame, to_world) in frames {

@@ -335,3 +335,116 @@ fn driven_slider_crank_effort_matches_inverse_dynamics() {
         );
     }
 }
+
+/// Mixed driving: the first joint of the double pendulum driven, the second
+/// free. The energy balance KE + PE - W_driver stays constant, and a recorder
+/// keeps the history.
+#[test]
+fn mixed_driving_balances_driver_work() {
+    let model = {
+        let base = double_pendulum();
+        // Rebuild with a driver on j1: reuse the geometry through the builder.
+        let mut b = ModelBuilder::new();
+        b.gravity(base.gravity());
+        let mut ids = Vec::new();
+        for body in base.bodies() {
+            ids.push(b.add_body(body.clone()).unwrap());
+        }
+        for mk in base.markers() {
+            let body = if mk.body.is_ground() {
+                b.ground()
+            } else {
+                ids[mk.body.index()]
+            };
+            b.add_marker(&mk.name, body, mk.position_b, mk.orientation_b)
+                .unwrap();
+        }
+        let mut joints = Vec::new();
+        for j in base.joints() {
+            joints.push(
+                b.add_joint(&j.name, j.kind, j.marker_i, j.marker_j)
+                    .unwrap(),
+            );
+        }
+        let profile = MotionProfile::Function(std::sync::Arc::new(|t: f64| {
+            let w = 3.0;
+            [
+                0.5 * (w * t).sin(),
+                0.5 * w * (w * t).cos(),
+                -0.5 * w * w * (w * t).sin(),
+            ]
+        }));
+        b.add_driver("shoulder", joints[0], DrivenCoordinate::Rotation, profile)
+            .unwrap();
+        b.build().unwrap()
+    };
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let times: Vec<f64> = (0..=60).map(|k| k as f64 * 0.05).collect();
+    let mut history = multibody::output::TimeHistory::new();
+    simulate(
+        &model,
+        &mut state,
+        &mut ws,
+        &ForwardOptions::default(),
+        &times,
+        |m, s, w, e| history.record(m, s, w, e),
+    )
+    .unwrap();
+    assert_eq!(history.samples.len(), times.len());
+    let b0 = history.samples[0].energies.balance();
+    let scale = history
+        .samples
+        .iter()
+        .map(|s| s.energies.driver_work.abs() + s.energies.kinetic)
+        .fold(1.0, f64::max);
+    for s in &history.samples {
+        assert!(
+            (s.energies.balance() - b0).abs() < 1e-6 * scale,
+            "balance drift at t = {}",
+            s.time
+        );
+    }
+    assert!(
+        history
+            .samples
+            .iter()
+            .any(|s| s.energies.driver_work.abs() > 1e-3),
+        "the driver does work"
+    );
+}
+
+/// A step that cannot meet its tolerance fails with the time and the step.
+#[test]
+fn an_unreachable_tolerance_is_a_clear_error() {
+    let model = double_pendulum();
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let opts = ForwardOptions {
+        integrator: Integrator::DormandPrince {
+            rtol: 1e-16,
+            atol: 1e-20,
+            initial_step: 1e-2,
+            min_step: 1e-3,
+        },
+        ..Default::default()
+    };
+    let err = simulate(
+        &model,
+        &mut state,
+        &mut ws,
+        &opts,
+        &[0.0, 1.0],
+        |_, _, _, _| {},
+    )
+    .unwrap_err();
+    let text = err.to_string();
+    assert!(
+        matches!(err, multibody::MultibodyError::IntegrationFailed { .. }),
+        "{text}"
+    );
+    assert!(
+        text.contains("integration failed at t = ") && text.contains("with step"),
+        "{text}"
+    );
+}

@@ -68,7 +68,12 @@ impl State {
     /// Kinematics of a marker frame.
     pub fn marker_kin(&self, model: &Model, marker: MarkerId) -> MarkerKin {
         let m = model.marker(marker);
-        MarkerKin::new(self.body_kin(m.body), &m.position_b, &m.orientation_b)
+        MarkerKin::with_matrix(
+            self.body_kin(m.body),
+            &m.position_b,
+            &m.orientation_b,
+            &m.matrix_b,
+        )
     }
 
     /// Centre-of-mass position of a body (origin for the ground) [m].

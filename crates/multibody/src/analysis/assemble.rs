@@ -192,7 +192,11 @@ pub fn assemble(
         }
     }
     commit_gear_angles(model, state, ws);
-    factorize_at(model, state, ws)?;
+    // The rows were just evaluated at this configuration: fill and factorise.
+    fill_matrix(model, ws);
+    ws.stats.factorizations += 1;
+    ws.solver.factorize(&ws.pattern)?;
+    ws.factored_for = Some(super::evaluate::fingerprint(state));
     let first_check = !ws.redundancy_checked;
     check_rank(model, state, ws, options)?;
     Ok(AssemblyReport {

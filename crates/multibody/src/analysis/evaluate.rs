@@ -21,7 +21,7 @@ fn marker_kin(model: &Model, ws: &Workspace, id: crate::model::handles::MarkerId
         .body
         .moving()
         .map_or(crate::joint::primitives::BodyKin::GROUND, |k| ws.kin[k]);
-    MarkerKin::new(body, &m.position_b, &m.orientation_b)
+    MarkerKin::with_matrix(body, &m.position_b, &m.orientation_b, &m.matrix_b)
 }
 
 fn body_kin(ws: &Workspace, b: crate::model::handles::BodyId) -> crate::joint::primitives::BodyKin {

@@ -68,7 +68,7 @@ pub const EQUATIONS: [&str; 1] = ["driver: joint coordinate equals its prescribe
 
 /// The rotation coordinate of a joint: twist of marker i relative to marker j about z_j.
 pub fn joint_angle(mi: &MarkerKin, mj: &MarkerKin) -> f64 {
-    twist_angle(&(mj.rotation.inverse() * mi.rotation), &Vec3::z())
+    twist_angle(&(mj.rotation().inverse() * mi.rotation()), &Vec3::z())
 }
 
 /// Evaluates the driver equation at time t.

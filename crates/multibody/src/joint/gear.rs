@@ -72,8 +72,8 @@ pub fn pitch_frame(geometry: &GearGeometry, carrier: &BodyKin) -> (Vec3, Vec3) {
 
 /// Raw (wrapped) gear angles theta_1, theta_2 from the four markers.
 pub fn raw_angles(ca1: &MarkerKin, g1: &MarkerKin, ca2: &MarkerKin, g2: &MarkerKin) -> (f64, f64) {
-    let rel1 = ca1.rotation.inverse() * g1.rotation;
-    let rel2 = ca2.rotation.inverse() * g2.rotation;
+    let rel1 = ca1.rotation().inverse() * g1.rotation();
+    let rel2 = ca2.rotation().inverse() * g2.rotation();
     (
         twist_angle(&rel1, &Vec3::z()),
         twist_angle(&rel2, &Vec3::z()),

@@ -49,8 +49,8 @@ pub struct MarkerKin {
     pub arm: Vec3,
     /// Marker origin (world).
     pub point: Vec3,
-    /// Marker orientation, marker -> world.
-    pub rotation: Rot,
+    /// Marker orientation relative to its body (marker -> body).
+    pub orientation_b: Rot,
     /// Marker axes as columns (world).
     pub axes: Mat3,
 }
@@ -58,15 +58,34 @@ pub struct MarkerKin {
 impl MarkerKin {
     /// Builds the marker frame from its body's state and its body-frame placement.
     pub fn new(body: BodyKin, position_b: &Vec3, orientation_b: &Rot) -> Self {
+        Self::with_matrix(
+            body,
+            position_b,
+            orientation_b,
+            &orientation_b.to_rotation_matrix().into_inner(),
+        )
+    }
+
+    /// As [`MarkerKin::new`] with the marker's rotation matrix (marker -> body) given.
+    pub fn with_matrix(
+        body: BodyKin,
+        position_b: &Vec3,
+        orientation_b: &Rot,
+        matrix_b: &Mat3,
+    ) -> Self {
         let arm = body.matrix * position_b;
-        let rotation = body.rotation * orientation_b;
         MarkerKin {
             body,
             arm,
             point: body.position + arm,
-            rotation,
-            axes: rotation.to_rotation_matrix().into_inner(),
+            orientation_b: *orientation_b,
+            axes: body.matrix * matrix_b,
         }
+    }
+
+    /// Marker orientation, marker -> world.
+    pub fn rotation(&self) -> Rot {
+        self.body.rotation * self.orientation_b
     }
     /// The marker's x axis (world).
     pub fn x(&self) -> Vec3 {

@@ -1,7 +1,7 @@
 //! Markers: frames fixed on a body, where joints and forces attach.
 
 use super::handles::BodyId;
-use crate::math::{Rot, Vec3};
+use crate::math::{Mat3, Rot, Vec3};
 
 /// A frame fixed on a body (or the ground).
 #[derive(Debug, Clone)]
@@ -15,4 +15,6 @@ pub struct Marker {
     pub position_b: Vec3,
     /// Orientation of the marker frame relative to the body frame (marker -> body).
     pub orientation_b: Rot,
+    /// `orientation_b` as a matrix (cached: evaluations use it every step).
+    pub matrix_b: Mat3,
 }

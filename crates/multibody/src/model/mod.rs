@@ -299,6 +299,7 @@ impl ModelBuilder {
             body,
             position_b,
             orientation_b,
+            matrix_b: orientation_b.to_rotation_matrix().into_inner(),
         });
         Ok(MarkerId(self.markers.len() - 1))
     }

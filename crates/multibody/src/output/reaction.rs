@@ -55,8 +55,8 @@ fn frame_rotation(model: &Model, state: &State, joint: JointId, frame: Frame) ->
         Frame::World => Rot::identity(),
         Frame::BodyI => state.rotation(model.marker(j.marker_i).body),
         Frame::BodyJ => state.rotation(model.marker(j.marker_j).body),
-        Frame::MarkerI => state.marker_kin(model, j.marker_i).rotation,
-        Frame::MarkerJ => state.marker_kin(model, j.marker_j).rotation,
+        Frame::MarkerI => state.marker_kin(model, j.marker_i).rotation(),
+        Frame::MarkerJ => state.marker_kin(model, j.marker_j).rotation(),
     }
 }
 
