@@ -151,6 +151,6 @@ impl Workspace {
     /// Solves with the last factorisation (for benchmarks of the bare linear algebra).
     pub fn solve_current(&mut self, rhs: &mut [f64]) {
         self.stats.solves += 1;
-        self.solver.solve_in_place(rhs)
+        self.solver.solve_in_place(&self.pattern, rhs)
     }
 }

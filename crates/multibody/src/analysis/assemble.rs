@@ -26,6 +26,7 @@ pub enum RedundancyPolicy {
 #[derive(Debug, Clone, Copy)]
 pub struct AssemblyOptions {
     /// Largest allowed absolute residual (metres, radians, or metres for gears).
+    /// The floor is 16 machine epsilons of the largest centre-of-mass coordinate.
     pub tolerance: f64,
     /// Iteration limit.
     pub max_iterations: usize,
@@ -126,13 +127,22 @@ pub fn assemble(
             time: state.time,
         });
     }
+    // Below the round-off floor of the coordinates no residual can be reached:
+    // 16 machine epsilons of the largest centre-of-mass coordinate (1e-14 m for
+    // a 1 m machine; it matters only for kilometre-long chains).
+    let extent = state
+        .position_w
+        .iter()
+        .map(|p| p.amax())
+        .fold(1.0, f64::max);
+    let tolerance = options.tolerance.max(16.0 * f64::EPSILON * extent);
     let mut iterations = 0;
-    while res > options.tolerance {
+    while res > tolerance {
         if iterations >= options.max_iterations {
             return Err(MultibodyError::AssemblyFailed {
                 iterations,
                 max_residual: res,
-                tolerance: options.tolerance,
+                tolerance,
                 worst: worst_equations(model, ws, 5),
             });
         }
@@ -141,7 +151,7 @@ pub fn assemble(
             // Row scales from the factorised configuration stay in ws.row_scale.
             newton_rhs(ws);
             ws.stats.solves += 1;
-            ws.solver.solve_in_place(&mut ws.rhs);
+            ws.solver.solve_in_place(&ws.pattern, &mut ws.rhs);
             apply_correction(state, ws, 1.0);
             evaluate_rows(model, state, ws);
             let (new_res, _) = max_residual(ws);
@@ -157,7 +167,7 @@ pub fn assemble(
         ws.factored_for = None;
         newton_rhs(ws);
         ws.stats.solves += 1;
-        ws.solver.solve_in_place(&mut ws.rhs);
+        ws.solver.solve_in_place(&ws.pattern, &mut ws.rhs);
         if ws.rhs.iter().any(|x| !x.is_finite()) {
             return Err(MultibodyError::NonFinite {
                 what: "Newton correction",
@@ -214,7 +224,8 @@ pub fn assemble(
 /// Finds equations whose pivots were regularised: dependent rows.
 fn dependent_rows(ws: &Workspace) -> impl Iterator<Item = usize> + '_ {
     let n = ws.pattern.n;
-    (0..ws.pattern.m).filter(move |&r| ws.row_active[r] && ws.solver.is_dependent(n + r))
+    (0..ws.pattern.m)
+        .filter(move |&r| ws.row_active[r] && ws.solver.is_dependent(&ws.pattern, n + r))
 }
 
 fn check_rank(

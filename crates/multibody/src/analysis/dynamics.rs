@@ -25,7 +25,7 @@ pub fn project_velocities(model: &Model, state: &mut State, ws: &mut Workspace) 
         ws.rhs[n + r] = ws.row_scale[r] * ws.rows[r].vel_rhs;
     }
     ws.stats.solves += 1;
-    ws.solver.solve_in_place(&mut ws.rhs);
+    ws.solver.solve_in_place(&ws.pattern, &mut ws.rhs);
     for k in 0..state.velocity_w.len() {
         let d = &ws.rhs[6 * k..6 * k + 6];
         state.velocity_w[k] = Vec3::new(d[0], d[1], d[2]);
@@ -129,7 +129,7 @@ pub fn inverse_dynamics(model: &Model, state: &mut State, ws: &mut Workspace) ->
         rhs[n + r] = ws.row_scale[r] * ws.rows[r].gamma;
     }
     ws.stats.solves += 1;
-    ws.solver.solve_in_place(&mut rhs);
+    ws.solver.solve_in_place(&ws.pattern, &mut rhs);
     ws.rhs = rhs;
     for k in 0..state.velocity_w.len() {
         let d = &ws.rhs[6 * k..6 * k + 6];

@@ -13,10 +13,14 @@
 pub mod dense_lu;
 pub mod ldlt;
 pub mod pattern;
+pub mod schur;
+pub mod sparse_lu;
 
 pub use dense_lu::DenseLuSolver;
 pub use ldlt::LdltSolver;
 pub use pattern::KktPattern;
+pub use schur::SchurSolver;
+pub use sparse_lu::SparseLuSolver;
 
 use crate::Result;
 
@@ -28,6 +32,10 @@ pub enum KktStrategy {
     /// Sparse LDL^T of the full KKT matrix in body-first order (default).
     #[default]
     SparseLdltBodyFirst,
+    /// Schur complement G M^-1 G^T with sparse Cholesky (AMD order).
+    SchurCholesky,
+    /// Sparse LU with partial pivoting of K (cannot detect dependent equations).
+    SparseLu,
     /// Dense LU with partial pivoting (baseline; cannot detect dependent equations).
     DenseLu,
 }
@@ -37,6 +45,10 @@ pub enum KktStrategy {
 pub enum KktSolver {
     /// Sparse LDL^T.
     Ldlt(LdltSolver),
+    /// Schur complement with sparse Cholesky.
+    Schur(SchurSolver),
+    /// Sparse LU.
+    SparseLu(SparseLuSolver),
     /// Dense LU.
     DenseLu(DenseLuSolver),
 }
@@ -46,6 +58,8 @@ impl KktSolver {
     pub fn new(pattern: &KktPattern, strategy: KktStrategy) -> Result<Self> {
         Ok(match strategy {
             KktStrategy::SparseLdltBodyFirst => KktSolver::Ldlt(LdltSolver::new(pattern)?),
+            KktStrategy::SchurCholesky => KktSolver::Schur(SchurSolver::new(pattern)?),
+            KktStrategy::SparseLu => KktSolver::SparseLu(SparseLuSolver::new(pattern)?),
             KktStrategy::DenseLu => KktSolver::DenseLu(DenseLuSolver::new(pattern)),
         })
     }
@@ -53,6 +67,8 @@ impl KktSolver {
     pub fn factorize(&mut self, pattern: &KktPattern) -> Result<()> {
         match self {
             KktSolver::Ldlt(s) => s.factorize(pattern),
+            KktSolver::Schur(s) => s.factorize(pattern),
+            KktSolver::SparseLu(s) => s.factorize(pattern),
             KktSolver::DenseLu(s) => {
                 s.factorize(pattern);
                 Ok(())
@@ -60,30 +76,35 @@ impl KktSolver {
         }
     }
     /// Solves in place with the last factorisation.
-    pub fn solve_in_place(&mut self, rhs: &mut [f64]) {
+    pub fn solve_in_place(&mut self, pattern: &KktPattern, rhs: &mut [f64]) {
         match self {
             KktSolver::Ldlt(s) => s.solve_in_place(rhs),
+            KktSolver::Schur(s) => s.solve_in_place(pattern, rhs),
+            KktSolver::SparseLu(s) => s.solve_in_place(rhs),
             KktSolver::DenseLu(s) => s.solve_in_place(rhs),
         }
     }
-    /// Whether the pivot of an unknown marks a dependent equation (LDL^T only).
-    pub fn is_dependent(&self, original_index: usize) -> bool {
+    /// Whether the pivot of an unknown marks a dependent equation (LDL^T and Schur only).
+    pub fn is_dependent(&self, pattern: &KktPattern, original_index: usize) -> bool {
         match self {
             KktSolver::Ldlt(s) => s.is_dependent(original_index),
-            KktSolver::DenseLu(_) => false,
+            KktSolver::Schur(s) => s.is_dependent(pattern, original_index),
+            KktSolver::SparseLu(_) | KktSolver::DenseLu(_) => false,
         }
     }
     /// The pivot of an unknown (LDL^T only; NaN otherwise).
     pub fn pivot(&self, original_index: usize) -> f64 {
         match self {
             KktSolver::Ldlt(s) => s.pivot(original_index),
-            KktSolver::DenseLu(_) => f64::NAN,
+            _ => f64::NAN,
         }
     }
     /// The strategy of this solver.
     pub fn strategy(&self) -> KktStrategy {
         match self {
             KktSolver::Ldlt(_) => KktStrategy::SparseLdltBodyFirst,
+            KktSolver::Schur(_) => KktStrategy::SchurCholesky,
+            KktSolver::SparseLu(_) => KktStrategy::SparseLu,
             KktSolver::DenseLu(_) => KktStrategy::DenseLu,
         }
     }

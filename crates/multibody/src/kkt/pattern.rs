@@ -24,6 +24,8 @@ pub struct KktPattern {
     pub body_slots: Vec<[usize; 9]>,
     /// Per equation: 6 slots for body i, 6 for body j (NO_SLOT for the ground), then the diagonal.
     pub row_slots: Vec<[usize; 13]>,
+    /// Per equation: the moving-body indices of sides i and j (NO_SLOT for the ground).
+    pub row_bodies: Vec<[usize; 2]>,
     /// Body-first order, `forward[new] = old`.
     pub forward: Vec<usize>,
     /// Its inverse, `inverse[old] = new`.
@@ -83,10 +85,12 @@ impl KktPattern {
             })
             .collect();
         let mut row_slots = vec![[NO_SLOT; 13]; m];
+        let mut row_bodies = vec![[NO_SLOT; 2]; m];
         for block in model.constraint_blocks() {
             for r in block.first_row..block.first_row + block.rows {
                 for (side, b) in [block.body_i, block.body_j].into_iter().enumerate() {
                     if let Some(k) = b.moving() {
+                        row_bodies[r][side] = k;
                         for c in 0..6 {
                             row_slots[r][6 * side + c] = slot(n + r, 6 * k + c);
                         }
@@ -106,6 +110,7 @@ impl KktPattern {
             lower,
             body_slots,
             row_slots,
+            row_bodies,
             forward,
             inverse,
         }
