@@ -25,8 +25,12 @@ pub use sparse_lu::SparseLuSolver;
 use crate::Result;
 
 /// How the KKT system is factorised. The library's choice is
-/// [`KktStrategy::SparseLdltBodyFirst`] for every model size (see
-/// `docs/performance.md`); the others exist to be measured against.
+/// [`KktStrategy::SparseLdltBodyFirst`] for every model size: it factorises
+/// the KKT matrix itself, so its accuracy follows cond(K), while the Schur
+/// complement squares the conditioning of G. [`KktStrategy::SchurCholesky`]
+/// factorises up to 2x faster on long chains and detects dependent rows too;
+/// choose it with [`crate::Workspace::with_strategy`] for large, well-conditioned
+/// mechanisms (see `docs/performance.md`). The LU strategies are baselines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum KktStrategy {
     /// Sparse LDL^T of the full KKT matrix in body-first order (default).
