@@ -5,7 +5,7 @@
 #[path = "support/chain.rs"]
 mod chain;
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
 use multibody::analysis::{inverse_dynamics_step, AssemblyOptions};
 use multibody::Workspace;
 
@@ -25,12 +25,17 @@ fn bench(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::new("factorize", n), &n, |b, _| {
             b.iter(|| ws.factorize_current().unwrap())
         });
-        let mut state = state0.clone();
+        // Each sample steps from the same consistent state (the chain is not
+        // driven, so a long series of steps would be a crude time integration).
         g.bench_with_input(BenchmarkId::new("inverse_dynamics_step", n), &n, |b, _| {
-            b.iter(|| {
-                let t = state.time + dt;
-                inverse_dynamics_step(&model, &mut state, &mut ws, t, &opts).unwrap()
-            })
+            b.iter_batched_ref(
+                || state0.clone(),
+                |state| {
+                    let t = state.time + dt;
+                    inverse_dynamics_step(&model, state, &mut ws, t, &opts).unwrap()
+                },
+                BatchSize::LargeInput,
+            )
         });
     }
     g.finish();

@@ -18,16 +18,16 @@ fn min_time(reps: usize, mut f: impl FnMut()) -> f64 {
 }
 
 fn main() {
-    let sizes: Vec<usize> = std::env::args()
-        .skip(1)
-        .filter_map(|s| s.parse().ok())
-        .collect();
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let svg = args.iter().position(|a| a == "--svg").and_then(|i| args.get(i + 1)).cloned();
+    let sizes: Vec<usize> = args.iter().filter_map(|s| s.parse().ok()).collect();
     let sizes = if sizes.is_empty() {
         vec![10, 100, 1_000, 10_000, 100_000]
     } else {
         sizes
     };
     println!("n,setup_s,factorize_s,solve_s,evaluate_s,step_s");
+    let mut rows = Vec::new();
     for n in sizes {
         let model = chain::chain(n);
         let reps = (200_000 / n).clamp(3, 200);
@@ -40,10 +40,42 @@ fn main() {
             multibody::analysis::constraint_residual_norm(&model, &state, &mut ws);
         });
         let opts = AssemblyOptions::default();
+        let state0 = state.clone();
         let step = min_time(reps, || {
+            state = state0.clone();
             let t = state.time + 1e-3;
             inverse_dynamics_step(&model, &mut state, &mut ws, t, &opts).unwrap();
         });
         println!("{n},{setup:.6e},{fact:.6e},{solve:.6e},{eval:.6e},{step:.6e}");
+        rows.push((n as f64, setup, fact, step));
+    }
+    for w in rows.windows(2) {
+        let e = |a: f64, b: f64| (b / a).ln() / (w[1].0 / w[0].0).ln();
+        println!("exponent {} -> {}: step {:.3}, factorize {:.3}", w[0].0, w[1].0, e(w[0].3, w[1].3), e(w[0].2, w[1].2));
+    }
+    if let Some(path) = svg {
+        use expander::report::plot::{write_figure, Panel, Series};
+        let line = |label: &str, f: &dyn Fn(&(f64, f64, f64, f64)) -> f64| Series {
+            label: label.into(),
+            points: rows.iter().map(|r| (r.0.log10(), f(r).log10())).collect(),
+        };
+        let linear = Series {
+            label: "slope 1 (through the first step)".into(),
+            points: rows.iter().map(|r| (r.0.log10(), (rows[0].3 * r.0 / rows[0].0).log10())).collect(),
+        };
+        let panel = Panel {
+            title: "Spatial ball-joint chain, body-first sparse LDL^T".into(),
+            x_label: "log10 N (bodies)".into(),
+            y_label: "log10 time [s]".into(),
+            series: vec![
+                line("one inverse-dynamics step", &|r| r.3),
+                line("numeric factorisation", &|r| r.2),
+                line("set-up (pattern, order, symbolic)", &|r| r.1),
+                linear,
+            ],
+            markers: Vec::new(),
+            equal_aspect: false,
+        };
+        write_figure(std::path::Path::new(&path), "Scaling with the number of bodies", 1, 1, &[panel], 900, 650).unwrap();
     }
 }
