@@ -19,7 +19,11 @@ fn min_time(reps: usize, mut f: impl FnMut()) -> f64 {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let svg = args.iter().position(|a| a == "--svg").and_then(|i| args.get(i + 1)).cloned();
+    let svg = args
+        .iter()
+        .position(|a| a == "--svg")
+        .and_then(|i| args.get(i + 1))
+        .cloned();
     let sizes: Vec<usize> = args.iter().filter_map(|s| s.parse().ok()).collect();
     let sizes = if sizes.is_empty() {
         vec![10, 100, 1_000, 10_000, 100_000]
@@ -51,7 +55,13 @@ fn main() {
     }
     for w in rows.windows(2) {
         let e = |a: f64, b: f64| (b / a).ln() / (w[1].0 / w[0].0).ln();
-        println!("exponent {} -> {}: step {:.3}, factorize {:.3}", w[0].0, w[1].0, e(w[0].3, w[1].3), e(w[0].2, w[1].2));
+        println!(
+            "exponent {} -> {}: step {:.3}, factorize {:.3}",
+            w[0].0,
+            w[1].0,
+            e(w[0].3, w[1].3),
+            e(w[0].2, w[1].2)
+        );
     }
     if let Some(path) = svg {
         use expander::report::plot::{write_figure, Panel, Series};
@@ -61,7 +71,10 @@ fn main() {
         };
         let linear = Series {
             label: "slope 1 (through the first step)".into(),
-            points: rows.iter().map(|r| (r.0.log10(), (rows[0].3 * r.0 / rows[0].0).log10())).collect(),
+            points: rows
+                .iter()
+                .map(|r| (r.0.log10(), (rows[0].3 * r.0 / rows[0].0).log10()))
+                .collect(),
         };
         let panel = Panel {
             title: "Spatial ball-joint chain, body-first sparse LDL^T".into(),
@@ -76,6 +89,15 @@ fn main() {
             markers: Vec::new(),
             equal_aspect: false,
         };
-        write_figure(std::path::Path::new(&path), "Scaling with the number of bodies", 1, 1, &[panel], 900, 650).unwrap();
+        write_figure(
+            std::path::Path::new(&path),
+            "Scaling with the number of bodies",
+            1,
+            1,
+            &[panel],
+            900,
+            650,
+        )
+        .unwrap();
     }
 }

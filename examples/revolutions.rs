@@ -6,9 +6,19 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(50);
-    let ex = expander::build_expander(&p, expander::ShaftDrive::ConstantSpeed { omega: p.omega_rad_s() }).unwrap();
+    let ex = expander::build_expander(
+        &p,
+        expander::ShaftDrive::ConstantSpeed {
+            omega: p.omega_rad_s(),
+        },
+    )
+    .unwrap();
     let ws = multibody::Workspace::new(&ex.model).unwrap();
-    println!("KKT dimension and stored lower-triangle entries: {:?}; total mass {} kg", ws.kkt_size(), ex.model.total_mass());
+    println!(
+        "KKT dimension and stored lower-triangle entries: {:?}; total mass {} kg",
+        ws.kkt_size(),
+        ex.model.total_mass()
+    );
     let t = std::time::Instant::now();
     for _ in 0..n {
         expander::run_revolution(&p, |_, _| {}).unwrap();

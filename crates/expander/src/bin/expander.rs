@@ -38,6 +38,7 @@ enum Command {
     },
 }
 
+/// Options shared by the revolution subcommands.
 #[derive(Args, Default)]
 struct PaperArgs {
     /// Parameter file (TOML); missing values take the paper's defaults.
@@ -62,15 +63,8 @@ struct RunArgs {
     /// No steam: zero pressure in every cylinder.
     #[arg(long)]
     no_steam: bool,
-    /// Parameter file (TOML); missing values take the paper's defaults.
-    #[arg(long)]
-    params: Option<PathBuf>,
-    /// Steps per revolution (overrides the parameter file).
-    #[arg(long)]
-    steps: Option<usize>,
-    /// Output directory.
-    #[arg(long, default_value = "out")]
-    out: PathBuf,
+    #[command(flatten)]
+    common: PaperArgs,
 }
 
 #[derive(Args)]
@@ -109,7 +103,7 @@ impl Progress {
     }
     fn update(&mut self, done: usize, total: usize) {
         if self.start.elapsed().as_secs_f64() > 1.0 && (done % 10 == 0 || done == total) {
-            eprint!("\r{}: step {done}/{total}", self.label);
+            eprint!("\r{}: {done}/{total}", self.label);
             let _ = std::io::stderr().flush();
             self.shown = true;
         }
@@ -193,25 +187,26 @@ fn paper(args: &PaperArgs) -> Result<(), ExpanderError> {
 }
 
 fn run(args: &RunArgs) -> Result<(), ExpanderError> {
-    let mut p = load_params(args.params.as_deref())?;
+    let c = &args.common;
+    let mut p = load_params(c.params.as_deref())?;
     p.operation.speed_rpm = args.rpm;
     if args.no_steam {
         p.operation.filling_deg = None;
     } else if let Some(f) = args.fill {
         p.operation.filling_deg = Some(f);
     }
-    if let Some(k) = args.steps {
+    if let Some(k) = c.steps {
         p.operation.steps_per_revolution = k;
     }
     p.validate()?;
-    files::ensure_dir(&args.out)?;
-    let rev = run_case(&p, &args.out)?;
+    files::ensure_dir(&c.out)?;
+    let rev = run_case(&p, &c.out)?;
     let name = case_name(&p);
-    figures::figure8(&args.out.join(format!("{name}_lateral_force.svg")), &[&rev])?;
-    figures::brake_torque(&args.out.join(format!("{name}_brake_torque.svg")), &[&rev])?;
+    figures::figure8(&c.out.join(format!("{name}_lateral_force.svg")), &[&rev])?;
+    figures::brake_torque(&c.out.join(format!("{name}_brake_torque.svg")), &[&rev])?;
     if p.operation.filling_deg.is_some() {
         figures::figure9(
-            &args.out.join(format!("{name}_pressure_lateral.svg")),
+            &c.out.join(format!("{name}_pressure_lateral.svg")),
             &[&rev],
             None,
         )?;
@@ -236,7 +231,7 @@ fn free(args: &FreeArgs) -> Result<(), ExpanderError> {
         Some(f) => format!("free_fill{f}"),
         None => "free_no_steam".to_string(),
     };
-    let mut progress = Progress::new(name.clone());
+    let mut progress = Progress::new(format!("{name} (revolutions)"));
     let run = expander::free_running::run_free(&p, |d, t| progress.update(d, t))?;
     progress.finish();
     files::write_atomic(

@@ -32,6 +32,17 @@ pub struct KktPattern {
     pub inverse: Vec<usize>,
 }
 
+/// Position of entry (row, col) in the value array of a sparse matrix whose
+/// pattern holds it (row indices sorted within each column).
+pub fn value_slot(matrix: &SparseColMat<usize, f64>, row: usize, col: usize) -> usize {
+    let s = matrix.symbolic();
+    let start = s.col_ptr()[col];
+    start
+        + s.row_idx()[start..s.col_ptr()[col + 1]]
+            .binary_search(&row)
+            .expect("entry is in the pattern")
+}
+
 /// The (row, col) offsets of J's lower triangle within a body's 6x6 block.
 pub const INERTIA_LOWER: [(usize, usize); 6] = [(3, 3), (4, 3), (5, 3), (4, 4), (5, 4), (5, 5)];
 
@@ -65,12 +76,7 @@ impl KktPattern {
         }
         let lower = SparseColMat::<usize, f64>::try_new_from_triplets(n + m, n + m, &triplets)
             .expect("the KKT pattern has valid indices by construction");
-        let slot = |row: usize, col: usize| -> usize {
-            let s = lower.symbolic();
-            let start = s.col_ptr()[col];
-            let rows = &s.row_idx()[start..s.col_ptr()[col + 1]];
-            start + rows.binary_search(&row).expect("entry is in the pattern")
-        };
+        let slot = |row: usize, col: usize| value_slot(&lower, row, col);
         let body_slots = (0..nb)
             .map(|k| {
                 let o = 6 * k;

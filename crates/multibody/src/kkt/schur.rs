@@ -6,7 +6,7 @@
 //! Dependent rows give a vanishing pivot; it is replaced by a huge one
 //! (DELTA), which sets that multiplier to zero, and marks the row dependent.
 
-use super::pattern::{KktPattern, INERTIA_LOWER, NO_SLOT};
+use super::pattern::{value_slot, KktPattern, INERTIA_LOWER, NO_SLOT};
 use crate::math::{Mat3, Vec3};
 use crate::{MultibodyError, Result};
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
@@ -96,14 +96,7 @@ impl SchurSolver {
         }
         let s = SparseColMat::<usize, f64>::try_new_from_triplets(m, m, &triplets)
             .map_err(|e| MultibodyError::LinearSolver(format!("Schur pattern: {e:?}")))?;
-        let slot = |row: usize, col: usize| -> usize {
-            let sy = s.symbolic();
-            let start = sy.col_ptr()[col];
-            start
-                + sy.row_idx()[start..sy.col_ptr()[col + 1]]
-                    .binary_search(&row)
-                    .expect("entry in pattern")
-        };
+        let slot = |row: usize, col: usize| value_slot(&s, row, col);
         let mut pair_slots = Vec::new();
         let mut pair_start = vec![0];
         for k in 0..nb {

@@ -2,7 +2,7 @@
 //! COLAMD column order, symbolic analysis once. A measured alternative: it
 //! cannot tell dependent equations (a singular K gives non-finite results).
 
-use super::pattern::KktPattern;
+use super::pattern::{value_slot, KktPattern};
 use crate::{MultibodyError, Result};
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, NumericLu, SymbolicLu};
@@ -42,14 +42,7 @@ impl SparseLuSolver {
         }
         let full = SparseColMat::<usize, f64>::try_new_from_triplets(d, d, &triplets)
             .map_err(|e| MultibodyError::LinearSolver(format!("LU pattern: {e:?}")))?;
-        let slot = |row: usize, col: usize| -> usize {
-            let s = full.symbolic();
-            let start = s.col_ptr()[col];
-            start
-                + s.row_idx()[start..s.col_ptr()[col + 1]]
-                    .binary_search(&row)
-                    .expect("entry in pattern")
-        };
+        let slot = |row: usize, col: usize| value_slot(&full, row, col);
         let mut map = Vec::with_capacity(pattern.nnz());
         for col in 0..d {
             for idx in ls.col_ptr()[col]..ls.col_ptr()[col + 1] {

@@ -133,19 +133,12 @@ impl Model {
             ConstraintOwner::Driver(_) => crate::joint::driver::EQUATIONS[0],
         }
     }
-    /// Looks a body up by name.
+    /// Looks a body up by name ("ground" is the ground).
     pub fn body_by_name(&self, name: &str) -> Result<BodyId> {
         if name == "ground" {
             return Ok(BodyId::GROUND);
         }
-        self.bodies
-            .iter()
-            .position(|b| b.name == name)
-            .map(BodyId)
-            .ok_or_else(|| MultibodyError::UnknownName {
-                kind: "body",
-                name: name.into(),
-            })
+        find_by_name(&self.bodies, |b| &b.name, name, "body").map(BodyId)
     }
     /// The handle of the joint at position `index` of [`Model::joints`].
     pub fn joint_by_index(&self, index: usize) -> JointId {
@@ -162,41 +155,36 @@ impl Model {
     }
     /// Looks a joint up by name.
     pub fn joint_by_name(&self, name: &str) -> Result<JointId> {
-        self.joints
-            .iter()
-            .position(|j| j.name == name)
-            .map(JointId)
-            .ok_or_else(|| MultibodyError::UnknownName {
-                kind: "joint",
-                name: name.into(),
-            })
+        find_by_name(&self.joints, |j| &j.name, name, "joint").map(JointId)
     }
     /// Looks a driver up by name.
     pub fn driver_by_name(&self, name: &str) -> Result<DriverId> {
-        self.drivers
-            .iter()
-            .position(|d| d.name == name)
-            .map(DriverId)
-            .ok_or_else(|| MultibodyError::UnknownName {
-                kind: "driver",
-                name: name.into(),
-            })
+        find_by_name(&self.drivers, |d| &d.name, name, "driver").map(DriverId)
     }
     /// Looks a marker up by name.
     pub fn marker_by_name(&self, name: &str) -> Result<MarkerId> {
-        self.markers
-            .iter()
-            .position(|m| m.name == name)
-            .map(MarkerId)
-            .ok_or_else(|| MultibodyError::UnknownName {
-                kind: "marker",
-                name: name.into(),
-            })
+        find_by_name(&self.markers, |m| &m.name, name, "marker").map(MarkerId)
     }
     /// Total mass of the moving bodies [kg].
     pub fn total_mass(&self) -> f64 {
         self.bodies.iter().map(|b| b.mass).sum()
     }
+}
+
+/// The index of the element called `name`, or an error naming the kind.
+fn find_by_name<T>(
+    items: &[T],
+    name_of: impl Fn(&T) -> &String,
+    name: &str,
+    kind: &'static str,
+) -> Result<usize> {
+    items
+        .iter()
+        .position(|x| name_of(x) == name)
+        .ok_or_else(|| MultibodyError::UnknownName {
+            kind,
+            name: name.into(),
+        })
 }
 
 /// Builds a [`Model`] element by element, checking each as it comes.
