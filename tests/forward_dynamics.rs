@@ -178,18 +178,20 @@ fn constraint_residuals_stay_small_over_ten_seconds() {
 }
 
 /// A symmetric top on a ball joint, spinning fast, tilted: energy and the
-/// vertical angular momentum about the pivot are conserved.
+/// vertical angular momentum about the pivot are conserved, and the energy
+/// drift shrinks at fourth order with the step.
 #[test]
 fn spinning_symmetric_top_conserves_energy_and_vertical_momentum() {
     let (m, l) = (0.5, 0.05);
     let (jt, ja) = (2e-4, 3e-4);
-    for h in [2e-4, 1e-4] {
+    let mut drifts = Vec::new();
+    for h in [4e-3, 2e-3, 1e-3] {
         let mut b = ModelBuilder::new();
         b.gravity(Vec3::new(0.0, 0.0, -G));
         let tilt = 0.4f64;
         let axis = Vec3::new(tilt.sin(), 0.0, tilt.cos());
         let rot = frame_from_z_axis(&axis);
-        let spin = 150.0;
+        let spin = 60.0;
         let top = b
             .add_body(
                 Body::new("top", m, [jt, jt, ja])
@@ -211,7 +213,7 @@ fn spinning_symmetric_top_conserves_energy_and_vertical_momentum() {
             integrator: Integrator::Rk4 { step: h },
             ..Default::default()
         };
-        let times: Vec<f64> = (0..=50).map(|k| k as f64 * 0.02).collect();
+        let times: Vec<f64> = (0..=50).map(|k| k as f64 * 0.04).collect();
         let (mut e0, mut lz0) = (None, None);
         let (mut de, mut dl) = (0.0f64, 0.0f64);
         simulate(&model, &mut state, &mut ws, &opts, &times, |md, s, _, e| {
@@ -227,9 +229,13 @@ fn spinning_symmetric_top_conserves_energy_and_vertical_momentum() {
         })
         .unwrap();
         println!("top h = {h}: energy drift {de:.3e}, vertical momentum drift {dl:.3e}");
-        assert!(de < 1e-7, "energy drift {de}");
-        assert!(dl < 1e-6, "momentum drift {dl}");
+        assert!(de < 1e-4, "energy drift {de}");
+        assert!(dl < 1e-4, "momentum drift {dl}");
+        drifts.push(de);
     }
+    let orders: Vec<f64> = drifts.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+    println!("top energy drift orders {orders:?}");
+    assert!(orders.iter().all(|o| *o > 3.5), "orders {orders:?}");
 }
 
 /// A driven slider-crank: the driver effort from forward dynamics equals the

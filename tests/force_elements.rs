@@ -1,0 +1,203 @@
+//! Applied force elements against closed forms, and a singular configuration
+//! reported as an error.
+
+use multibody::analysis::{
+    applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
+    AssemblyOptions,
+};
+use multibody::math::frame_from_z_axis;
+use multibody::{
+    Body, DrivenCoordinate, ForceElement, ModelBuilder, MotionProfile, MultibodyError, Rot, State,
+    Vec3, Workspace,
+};
+use std::sync::Arc;
+
+#[test]
+fn spring_damper_on_a_slider() {
+    let (m, k, c, l0) = (2.0, 300.0, 4.0, 0.25);
+    let (x, v) = (0.4, -1.5);
+    let mut b = ModelBuilder::new();
+    let body = b
+        .add_body(
+            Body::new("mass", m, [0.01, 0.01, 0.01])
+                .at(Vec3::new(0.0, 0.0, x), Rot::identity())
+                .moving(Vec3::new(0.0, 0.0, v), Vec3::zeros()),
+        )
+        .unwrap();
+    let on_body = b
+        .add_marker("on_mass", body, Vec3::zeros(), Rot::identity())
+        .unwrap();
+    let anchor = b
+        .add_marker("anchor", b.ground(), Vec3::zeros(), Rot::identity())
+        .unwrap();
+    b.prismatic("slide", on_body, anchor).unwrap();
+    b.add_force(
+        "spring",
+        ForceElement::SpringDamper {
+            marker_i: on_body,
+            marker_j: anchor,
+            stiffness: k,
+            damping: c,
+            free_length: l0,
+        },
+    )
+    .unwrap();
+    let model = b.build().unwrap();
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+    project_velocities(&model, &mut state, &mut ws).unwrap();
+    inverse_dynamics(&model, &mut state, &mut ws).unwrap();
+    let tension = k * (x - l0) + c * v;
+    let a = -tension / m;
+    assert!(
+        (state.acceleration_w[0].z - a).abs() < 1e-10 * a.abs(),
+        "{} vs {a}",
+        state.acceleration_w[0].z
+    );
+    let p = applied_power(&model, &state, &mut ws);
+    assert!((p - (-tension * v)).abs() < 1e-10 * (tension * v).abs());
+}
+
+#[test]
+fn torque_between_two_coaxial_wheels() {
+    let (j1, j2, t) = (0.02, 0.05, 3.0);
+    let mut b = ModelBuilder::new();
+    let w1 = b
+        .add_body(Body::new("wheel1", 1.0, [0.01, 0.01, j1]))
+        .unwrap();
+    let w2 = b
+        .add_body(
+            Body::new("wheel2", 1.0, [0.03, 0.03, j2])
+                .at(Vec3::new(0.0, 0.0, 0.1), Rot::identity()),
+        )
+        .unwrap();
+    let g1 = b
+        .add_marker("g1", b.ground(), Vec3::zeros(), Rot::identity())
+        .unwrap();
+    let g2 = b
+        .add_marker("g2", b.ground(), Vec3::new(0.0, 0.0, 0.1), Rot::identity())
+        .unwrap();
+    let m1 = b
+        .add_marker("m1", w1, Vec3::zeros(), Rot::identity())
+        .unwrap();
+    let m2 = b
+        .add_marker("m2", w2, Vec3::zeros(), Rot::identity())
+        .unwrap();
+    b.revolute("axle1", m1, g1).unwrap();
+    b.revolute("axle2", m2, g2).unwrap();
+    b.add_force(
+        "motor",
+        ForceElement::TorqueBetween {
+            body_i: w1,
+            body_j: w2,
+            torque_w: Arc::new(move |_, _| Vec3::new(0.0, 0.0, t)),
+        },
+    )
+    .unwrap();
+    let model = b.build().unwrap();
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+    inverse_dynamics(&model, &mut state, &mut ws).unwrap();
+    assert!((state.angular_acceleration_b[0].z - t / j1).abs() < 1e-10 * t / j1);
+    assert!((state.angular_acceleration_b[1].z + t / j2).abs() < 1e-10 * t / j2);
+}
+
+/// A slider-crank driven at the slider, pushed to full extension (x = r + l):
+/// there the crank's rotation is undetermined and the Jacobian loses rank.
+#[test]
+fn full_extension_is_a_singular_configuration() {
+    let (r, l) = (0.1, 0.3);
+    let th: f64 = 0.5;
+    let tip = Vec3::new(r * th.cos(), r * th.sin(), 0.0);
+    let x0 = r * th.cos() + (l * l - (r * th.sin()).powi(2)).sqrt();
+    let beta = -(r * th.sin() / l).asin();
+    let mut b = ModelBuilder::new();
+    let crank_rot = Rot::from_scaled_axis(Vec3::new(0.0, 0.0, th));
+    let crank = b
+        .add_body(Body::new("crank", 1.0, [1e-3, 1e-3, 2e-3]).at(0.5 * tip, crank_rot))
+        .unwrap();
+    let rod_rot = Rot::from_scaled_axis(Vec3::new(0.0, 0.0, beta));
+    let rod = b
+        .add_body(
+            Body::new("rod", 0.8, [1e-4, 8e-3, 8e-3])
+                .at(0.5 * (tip + Vec3::new(x0, 0.0, 0.0)), rod_rot),
+        )
+        .unwrap();
+    let slider = b
+        .add_body(
+            Body::new("slider", 2.0, [1e-3, 1e-3, 1e-3])
+                .at(Vec3::new(x0, 0.0, 0.0), Rot::identity()),
+        )
+        .unwrap();
+    let g0 = b
+        .add_marker("g0", b.ground(), Vec3::zeros(), Rot::identity())
+        .unwrap();
+    let c0 = b
+        .add_marker(
+            "c0",
+            crank,
+            Vec3::new(-0.5 * r, 0.0, 0.0),
+            crank_rot.inverse(),
+        )
+        .unwrap();
+    let c1 = b
+        .add_marker("c1", crank, Vec3::new(0.5 * r, 0.0, 0.0), Rot::identity())
+        .unwrap();
+    let r0 = b
+        .add_marker("r0", rod, Vec3::new(-0.5 * l, 0.0, 0.0), Rot::identity())
+        .unwrap();
+    let r1 = b
+        .add_marker("r1", rod, Vec3::new(0.5 * l, 0.0, 0.0), rod_rot.inverse())
+        .unwrap();
+    let s0 = b
+        .add_marker("s0", slider, Vec3::zeros(), frame_from_z_axis(&Vec3::x()))
+        .unwrap();
+    let gx = b
+        .add_marker(
+            "gx",
+            b.ground(),
+            Vec3::zeros(),
+            frame_from_z_axis(&Vec3::x()),
+        )
+        .unwrap();
+    b.revolute("crank_pin", c0, g0).unwrap();
+    b.ball("crank_rod", r0, c1).unwrap();
+    b.add_joint("rod_slider", multibody::JointKind::Universal, r1, s0)
+        .unwrap();
+    let slide = b.prismatic("slide", s0, gx).unwrap();
+    // x(t) = x0 + (r + l - x0) t: full extension at t = 1.
+    let reach = r + l;
+    b.add_driver(
+        "push",
+        slide,
+        DrivenCoordinate::Translation,
+        MotionProfile::Function(Arc::new(move |t| [x0 + (reach - x0) * t, reach - x0, 0.0])),
+    )
+    .unwrap();
+    let model = b.build().unwrap();
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let opts = AssemblyOptions::default();
+    assemble(&model, &mut state, &mut ws, &opts).unwrap();
+    let mut failure = None;
+    for k in 1..=10 {
+        if let Err(e) = inverse_dynamics_step(&model, &mut state, &mut ws, k as f64 * 0.1, &opts) {
+            failure = Some((k, e));
+            break;
+        }
+    }
+    let (k, e) = failure.expect("the step onto full extension must fail");
+    assert_eq!(k, 10, "only the singular step fails: {e}");
+    let text = e.to_string();
+    match e {
+        MultibodyError::SingularConfiguration { .. } | MultibodyError::AssemblyFailed { .. } => {}
+        other => panic!("unexpected error {other}"),
+    }
+    assert!(
+        text.contains("slide") || text.contains("crank") || text.contains("rod"),
+        "{text}"
+    );
+    println!("{text}");
+}
