@@ -35,10 +35,8 @@ pub struct Workspace {
     pub(crate) backup_position: Vec<Vec3>,
     pub(crate) backup_orientation: Vec<Rot>,
     pub(crate) factored_for: Option<u64>,
-    /// Accelerations of the previous step and their time, for the predictor's jerk.
-    pub(crate) previous_acceleration_w: Vec<Vec3>,
-    pub(crate) previous_angular_acceleration_b: Vec<Vec3>,
-    pub(crate) previous_time: Option<f64>,
+    /// Accelerations of the two previous steps, newest first, for the predictor.
+    pub(crate) history: crate::analysis::step::AccelerationHistory,
     pub(crate) redundancy_checked: bool,
     pub(crate) stats: SolverStats,
 }
@@ -73,9 +71,7 @@ impl Workspace {
             backup_position: vec![Vec3::zeros(); nb],
             backup_orientation: vec![Rot::identity(); nb],
             factored_for: None,
-            previous_acceleration_w: vec![Vec3::zeros(); nb],
-            previous_angular_acceleration_b: vec![Vec3::zeros(); nb],
-            previous_time: None,
+            history: crate::analysis::step::AccelerationHistory::new(nb),
             redundancy_checked: false,
             stats: SolverStats::default(),
             pattern,

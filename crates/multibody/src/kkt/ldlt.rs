@@ -3,16 +3,16 @@
 //! Symbolic analysis once; each step a numeric factorisation into a
 //! preallocated value array, with scratch memory allocated once.
 
-use super::pattern::KktPattern;
+use super::pattern::{value_slot, KktPattern};
 use crate::{MultibodyError, Result};
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
-use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, LdltRef, SymbolicCholesky,
     SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::{SparseColMat, Triplet};
 use faer::{Conj, MatMut, Par, Side};
 
 /// Pivots of magnitude at most this (rows are scaled to unit Schur diagonal) are
@@ -22,12 +22,22 @@ pub const EPSILON: f64 = 1e-10;
 pub const DELTA: f64 = 1e-8;
 
 /// The symbolic and numeric parts of the LDL^T factorisation.
+///
+/// The matrix is kept a second time, already in body-first order and as an
+/// upper triangle (what faer's simplicial kernel works on), so a numeric
+/// factorisation gathers the values once instead of having faer permute and
+/// transpose the matrix on every call.
 pub struct LdltSolver {
     symbolic: SymbolicCholesky<usize>,
+    upper: SparseColMat<usize, f64>,
+    /// For each value of `pattern.lower`, its slot in `upper`.
+    gather: Vec<usize>,
     l_values: Vec<f64>,
     signs: Vec<i8>,
     /// For each original index, where its pivot D sits in `l_values`.
     pivot_slot: Vec<usize>,
+    forward: Vec<usize>,
+    permuted: Vec<f64>,
     buffer: MemBuffer,
 }
 
@@ -41,15 +51,36 @@ impl LdltSolver {
     /// Symbolic analysis of the pattern, with its body-first order.
     pub fn new(pattern: &KktPattern) -> Result<Self> {
         let dim = pattern.n + pattern.m;
-        let perm = PermRef::new_checked(&pattern.forward, &pattern.inverse, dim);
+        let inv = &pattern.inverse;
+        // Each stored entry (row, col) of the lower triangle goes, renumbered
+        // body-first, to the upper triangle of the permuted matrix.
+        let ls = pattern.lower.symbolic();
+        let mut triplets = Vec::with_capacity(pattern.nnz());
+        for col in 0..dim {
+            for idx in ls.col_ptr()[col]..ls.col_ptr()[col + 1] {
+                let row = ls.row_idx()[idx];
+                let (a, b) = (inv[row], inv[col]);
+                triplets.push(Triplet::new(a.min(b), a.max(b), 0.0));
+            }
+        }
+        let upper = SparseColMat::<usize, f64>::try_new_from_triplets(dim, dim, &triplets)
+            .map_err(|e| MultibodyError::LinearSolver(format!("permuted KKT pattern: {e:?}")))?;
+        let mut gather = Vec::with_capacity(pattern.nnz());
+        for col in 0..dim {
+            for idx in ls.col_ptr()[col]..ls.col_ptr()[col + 1] {
+                let row = ls.row_idx()[idx];
+                let (a, b) = (inv[row], inv[col]);
+                gather.push(value_slot(&upper, a.min(b), a.max(b)));
+            }
+        }
         let params = CholeskySymbolicParams {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
             ..Default::default()
         };
         let symbolic = factorize_symbolic_cholesky(
-            pattern.lower.symbolic(),
-            Side::Lower,
-            SymmetricOrdering::Custom(perm),
+            upper.symbolic(),
+            Side::Upper,
+            SymmetricOrdering::Identity,
             params,
         )
         .map_err(|e| {
@@ -63,9 +94,11 @@ impl LdltSolver {
                 ))
             }
         };
-        let pivot_slot = (0..dim).map(|old| col_ptr[pattern.inverse[old]]).collect();
-        let signs = (0..dim)
-            .map(|i| if i < pattern.n { 1 } else { -1 })
+        let pivot_slot = (0..dim).map(|old| col_ptr[inv[old]]).collect();
+        let signs = pattern
+            .forward
+            .iter()
+            .map(|&old| if old < pattern.n { 1 } else { -1 })
             .collect();
         let req = StackReq::any_of(&[
             symbolic.factorize_numeric_ldlt_scratch::<f64>(Par::Seq, Default::default()),
@@ -74,14 +107,22 @@ impl LdltSolver {
         Ok(LdltSolver {
             l_values: vec![0.0; symbolic.len_val()],
             symbolic,
+            upper,
+            gather,
             signs,
             pivot_slot,
+            forward: pattern.forward.clone(),
+            permuted: vec![0.0; dim],
             buffer: MemBuffer::new(req),
         })
     }
 
     /// Numeric factorisation of the current values of `pattern.lower`.
     pub fn factorize(&mut self, pattern: &KktPattern) -> Result<()> {
+        let uv = self.upper.val_mut();
+        for (value, &slot) in pattern.lower.val().iter().zip(&self.gather) {
+            uv[slot] = *value;
+        }
         let reg = LdltRegularization {
             dynamic_regularization_signs: Some(&self.signs),
             dynamic_regularization_delta: DELTA,
@@ -90,8 +131,8 @@ impl LdltSolver {
         self.symbolic
             .factorize_numeric_ldlt(
                 &mut self.l_values,
-                pattern.lower.as_ref(),
-                Side::Lower,
+                self.upper.as_ref(),
+                Side::Upper,
                 reg,
                 Par::Seq,
                 MemStack::new(&mut self.buffer),
@@ -104,13 +145,19 @@ impl LdltSolver {
     /// Solves K x = rhs in place with the last factorisation.
     pub fn solve_in_place(&mut self, rhs: &mut [f64]) {
         let n = rhs.len();
+        for (new, &old) in self.forward.iter().enumerate() {
+            self.permuted[new] = rhs[old];
+        }
         let ldlt = LdltRef::new(&self.symbolic, &self.l_values);
         ldlt.solve_in_place_with_conj(
             Conj::No,
-            MatMut::from_column_major_slice_mut(rhs, n, 1),
+            MatMut::from_column_major_slice_mut(&mut self.permuted, n, 1),
             Par::Seq,
             MemStack::new(&mut self.buffer),
         );
+        for (new, &old) in self.forward.iter().enumerate() {
+            rhs[old] = self.permuted[new];
+        }
     }
 
     /// The pivot D of an unknown (original index) in the last factorisation.
