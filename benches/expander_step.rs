@@ -39,16 +39,15 @@ fn bench(c: &mut Criterion) {
         let mut g = c.benchmark_group(format!("expander/{name}"));
         let (ex, state0, mut ws, dt) = setup(strategy);
         let m = &ex.model;
-        // One step: from a consistent state one step back, to the next angle.
+        // One step of a running revolution: each sample is the next step of
+        // the motion (the expander is driven and periodic), so the predictor
+        // and the chord iterations see what they see in a real run.
+        let mut running = state0.clone();
         g.bench_function("inverse_dynamics_step", |b| {
-            b.iter_batched_ref(
-                || state0.clone(),
-                |s| {
-                    let t = s.time + dt;
-                    inverse_dynamics_step(m, s, &mut ws, t, &opts).unwrap()
-                },
-                BatchSize::SmallInput,
-            )
+            b.iter(|| {
+                let t = running.time + dt;
+                inverse_dynamics_step(m, &mut running, &mut ws, t, &opts).unwrap()
+            })
         });
         let values = ws.kkt_values().to_vec();
         let n = ws.kkt_size().0;

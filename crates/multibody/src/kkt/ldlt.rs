@@ -3,7 +3,7 @@
 //! Symbolic analysis once; each step a numeric factorisation into a
 //! preallocated value array, with scratch memory allocated once.
 
-use super::pattern::{value_slot, KktPattern};
+use super::pattern::{csc_from_entries, KktPattern};
 use crate::{MultibodyError, Result};
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
@@ -12,7 +12,7 @@ use faer::sparse::linalg::cholesky::{
     SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
-use faer::sparse::{SparseColMat, Triplet};
+use faer::sparse::SparseColMat;
 use faer::{Conj, MatMut, Par, Side};
 
 /// Pivots of magnitude at most this (rows are scaled to unit Schur diagonal) are
@@ -55,24 +55,14 @@ impl LdltSolver {
         // Each stored entry (row, col) of the lower triangle goes, renumbered
         // body-first, to the upper triangle of the permuted matrix.
         let ls = pattern.lower.symbolic();
-        let mut triplets = Vec::with_capacity(pattern.nnz());
+        let mut entries = Vec::with_capacity(pattern.nnz());
         for col in 0..dim {
             for idx in ls.col_ptr()[col]..ls.col_ptr()[col + 1] {
-                let row = ls.row_idx()[idx];
-                let (a, b) = (inv[row], inv[col]);
-                triplets.push(Triplet::new(a.min(b), a.max(b), 0.0));
+                let (a, b) = (inv[ls.row_idx()[idx]], inv[col]);
+                entries.push((a.min(b), a.max(b)));
             }
         }
-        let upper = SparseColMat::<usize, f64>::try_new_from_triplets(dim, dim, &triplets)
-            .map_err(|e| MultibodyError::LinearSolver(format!("permuted KKT pattern: {e:?}")))?;
-        let mut gather = Vec::with_capacity(pattern.nnz());
-        for col in 0..dim {
-            for idx in ls.col_ptr()[col]..ls.col_ptr()[col + 1] {
-                let row = ls.row_idx()[idx];
-                let (a, b) = (inv[row], inv[col]);
-                gather.push(value_slot(&upper, a.min(b), a.max(b)));
-            }
-        }
+        let (upper, gather) = csc_from_entries(dim, dim, &entries);
         let params = CholeskySymbolicParams {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
             ..Default::default()

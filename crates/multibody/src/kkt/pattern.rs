@@ -6,7 +6,7 @@
 //! triangle is stored, with an explicit (2,2) diagonal entry per equation.
 
 use crate::model::Model;
-use faer::sparse::{SparseColMat, Triplet};
+use faer::sparse::SparseColMat;
 
 /// Marks an absent slot (a ground side of an equation).
 pub const NO_SLOT: usize = usize::MAX;
@@ -32,15 +32,50 @@ pub struct KktPattern {
     pub inverse: Vec<usize>,
 }
 
-/// Position of entry (row, col) in the value array of a sparse matrix whose
-/// pattern holds it (row indices sorted within each column).
-pub fn value_slot(matrix: &SparseColMat<usize, f64>, row: usize, col: usize) -> usize {
-    let s = matrix.symbolic();
-    let start = s.col_ptr()[col];
-    start
-        + s.row_idx()[start..s.col_ptr()[col + 1]]
-            .binary_search(&row)
-            .expect("entry is in the pattern")
+/// Builds a compressed-column matrix (values zero) holding the given entries,
+/// duplicates merged, rows sorted within each column, and returns for every
+/// input entry its slot in the value array. A counting sort: O(nnz) plus small
+/// per-column sorts, so patterns of millions of entries build quickly.
+pub fn csc_from_entries(
+    nrows: usize,
+    ncols: usize,
+    entries: &[(usize, usize)],
+) -> (SparseColMat<usize, f64>, Vec<usize>) {
+    let mut start = vec![0usize; ncols + 1];
+    for &(_, c) in entries {
+        start[c + 1] += 1;
+    }
+    for c in 0..ncols {
+        start[c + 1] += start[c];
+    }
+    let mut next = start.clone();
+    let mut order = vec![0usize; entries.len()];
+    for (e, &(_, c)) in entries.iter().enumerate() {
+        order[next[c]] = e;
+        next[c] += 1;
+    }
+    let mut slots = vec![0usize; entries.len()];
+    let mut col_ptr = Vec::with_capacity(ncols + 1);
+    let mut row_idx = Vec::with_capacity(entries.len());
+    col_ptr.push(0);
+    for c in 0..ncols {
+        let bucket = &mut order[start[c]..start[c + 1]];
+        bucket.sort_unstable_by_key(|&e| entries[e].0);
+        let mut last = usize::MAX;
+        for &e in bucket.iter() {
+            let r = entries[e].0;
+            if r != last {
+                row_idx.push(r);
+                last = r;
+            }
+            slots[e] = row_idx.len() - 1;
+        }
+        col_ptr.push(row_idx.len());
+    }
+    let nnz = row_idx.len();
+    let symbolic =
+        faer::sparse::SymbolicSparseColMat::new_checked(nrows, ncols, col_ptr, None, row_idx);
+    (SparseColMat::new(symbolic, vec![0.0; nnz]), slots)
 }
 
 /// The (row, col) offsets of J's lower triangle within a body's 6x6 block.
@@ -52,58 +87,49 @@ impl KktPattern {
         let nb = model.bodies().len();
         let n = 6 * nb;
         let m = model.equation_count();
-        let mut triplets = Vec::with_capacity(9 * nb + 13 * m);
+        // Entries in a fixed order, so that their slots can be read back in it.
+        let mut entries = Vec::with_capacity(9 * nb + 13 * m);
         for k in 0..nb {
             let o = 6 * k;
             for a in 0..3 {
-                triplets.push(Triplet::new(o + a, o + a, 0.0));
+                entries.push((o + a, o + a));
             }
             for (r, c) in INERTIA_LOWER {
-                triplets.push(Triplet::new(o + r, o + c, 0.0));
+                entries.push((o + r, o + c));
             }
         }
-        for block in model.constraint_blocks() {
-            for r in block.first_row..block.first_row + block.rows {
-                for b in [block.body_i, block.body_j] {
-                    if let Some(k) = b.moving() {
-                        for c in 0..6 {
-                            triplets.push(Triplet::new(n + r, 6 * k + c, 0.0));
-                        }
-                    }
-                }
-                triplets.push(Triplet::new(n + r, n + r, 0.0));
-            }
-        }
-        let lower = SparseColMat::<usize, f64>::try_new_from_triplets(n + m, n + m, &triplets)
-            .expect("the KKT pattern has valid indices by construction");
-        let slot = |row: usize, col: usize| value_slot(&lower, row, col);
-        let body_slots = (0..nb)
-            .map(|k| {
-                let o = 6 * k;
-                let mut s = [0; 9];
-                for a in 0..3 {
-                    s[a] = slot(o + a, o + a);
-                }
-                for (t, (r, c)) in INERTIA_LOWER.iter().enumerate() {
-                    s[3 + t] = slot(o + r, o + c);
-                }
-                s
-            })
-            .collect();
-        let mut row_slots = vec![[NO_SLOT; 13]; m];
         let mut row_bodies = vec![[NO_SLOT; 2]; m];
+        let mut row_entry_start = vec![0usize; m];
         for block in model.constraint_blocks() {
             for r in block.first_row..block.first_row + block.rows {
+                row_entry_start[r] = entries.len();
                 for (side, b) in [block.body_i, block.body_j].into_iter().enumerate() {
                     if let Some(k) = b.moving() {
                         row_bodies[r][side] = k;
                         for c in 0..6 {
-                            row_slots[r][6 * side + c] = slot(n + r, 6 * k + c);
+                            entries.push((n + r, 6 * k + c));
                         }
                     }
                 }
-                row_slots[r][12] = slot(n + r, n + r);
+                entries.push((n + r, n + r));
             }
+        }
+        let (lower, slots) = csc_from_entries(n + m, n + m, &entries);
+        let body_slots = (0..nb)
+            .map(|k| std::array::from_fn(|t| slots[9 * k + t]))
+            .collect();
+        let mut row_slots = vec![[NO_SLOT; 13]; m];
+        for r in 0..m {
+            let mut e = row_entry_start[r];
+            for side in 0..2 {
+                if row_bodies[r][side] != NO_SLOT {
+                    for c in 0..6 {
+                        row_slots[r][6 * side + c] = slots[e];
+                        e += 1;
+                    }
+                }
+            }
+            row_slots[r][12] = slots[e];
         }
         let forward = body_first_order(model);
         let mut inverse = vec![0; n + m];

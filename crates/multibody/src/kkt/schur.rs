@@ -6,7 +6,7 @@
 //! Dependent rows give a vanishing pivot; it is replaced by a huge one
 //! (DELTA), which sets that multiplier to zero, and marks the row dependent.
 
-use super::pattern::{value_slot, KktPattern, INERTIA_LOWER, NO_SLOT};
+use super::pattern::{csc_from_entries, KktPattern, INERTIA_LOWER, NO_SLOT};
 use crate::math::{Mat3, Vec3};
 use crate::{MultibodyError, Result};
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
@@ -16,7 +16,7 @@ use faer::sparse::linalg::cholesky::{
     SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
-use faer::sparse::{SparseColMat, Triplet};
+use faer::sparse::SparseColMat;
 use faer::{Conj, MatMut, Par, Side};
 
 /// Pivots (rows scaled to a unit Schur diagonal) at most this are dependent.
@@ -81,34 +81,21 @@ impl SchurSolver {
                 }
             }
         }
-        let mut triplets = Vec::new();
-        for r in 0..m {
-            triplets.push(Triplet::new(r, r, 0.0));
-        }
-        for k in 0..nb {
-            let rows = &body_rows[body_start[k]..body_start[k + 1]];
-            for a in 0..rows.len() {
-                for b in a..rows.len() {
-                    let (i, j) = (rows[a].0.max(rows[b].0), rows[a].0.min(rows[b].0));
-                    triplets.push(Triplet::new(i, j, 0.0));
-                }
-            }
-        }
-        let s = SparseColMat::<usize, f64>::try_new_from_triplets(m, m, &triplets)
-            .map_err(|e| MultibodyError::LinearSolver(format!("Schur pattern: {e:?}")))?;
-        let slot = |row: usize, col: usize| value_slot(&s, row, col);
-        let mut pair_slots = Vec::new();
+        // Diagonal entries first, then every pair of rows sharing a body.
+        let mut entries: Vec<(usize, usize)> = (0..m).map(|r| (r, r)).collect();
         let mut pair_start = vec![0];
         for k in 0..nb {
             let rows = &body_rows[body_start[k]..body_start[k + 1]];
             for a in 0..rows.len() {
                 for b in a..rows.len() {
-                    pair_slots.push(slot(rows[a].0.max(rows[b].0), rows[a].0.min(rows[b].0)));
+                    entries.push((rows[a].0.max(rows[b].0), rows[a].0.min(rows[b].0)));
                 }
             }
-            pair_start.push(pair_slots.len());
+            pair_start.push(entries.len() - m);
         }
-        let diag_slots = (0..m).map(|r| slot(r, r)).collect();
+        let (s, slots) = csc_from_entries(m, m, &entries);
+        let diag_slots = slots[..m].to_vec();
+        let pair_slots = slots[m..].to_vec();
         let params = CholeskySymbolicParams {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
             ..Default::default()

@@ -2,11 +2,11 @@
 //! COLAMD column order, symbolic analysis once. A measured alternative: it
 //! cannot tell dependent equations (a singular K gives non-finite results).
 
-use super::pattern::{value_slot, KktPattern};
+use super::pattern::{csc_from_entries, KktPattern};
 use crate::{MultibodyError, Result};
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, NumericLu, SymbolicLu};
-use faer::sparse::{SparseColMat, Triplet};
+use faer::sparse::SparseColMat;
 use faer::{Conj, MatMut, Par};
 
 /// Sparse LU of K.
@@ -30,26 +30,17 @@ impl SparseLuSolver {
     pub fn new(pattern: &KktPattern) -> Result<Self> {
         let d = pattern.n + pattern.m;
         let ls = pattern.lower.symbolic();
-        let mut triplets = Vec::with_capacity(2 * pattern.nnz());
+        // Each lower entry, then its mirror (the diagonal mirrors onto itself).
+        let mut entries = Vec::with_capacity(2 * pattern.nnz());
         for col in 0..d {
             for idx in ls.col_ptr()[col]..ls.col_ptr()[col + 1] {
                 let row = ls.row_idx()[idx];
-                triplets.push(Triplet::new(row, col, 0.0));
-                if row != col {
-                    triplets.push(Triplet::new(col, row, 0.0));
-                }
+                entries.push((row, col));
+                entries.push((col, row));
             }
         }
-        let full = SparseColMat::<usize, f64>::try_new_from_triplets(d, d, &triplets)
-            .map_err(|e| MultibodyError::LinearSolver(format!("LU pattern: {e:?}")))?;
-        let slot = |row: usize, col: usize| value_slot(&full, row, col);
-        let mut map = Vec::with_capacity(pattern.nnz());
-        for col in 0..d {
-            for idx in ls.col_ptr()[col]..ls.col_ptr()[col + 1] {
-                let row = ls.row_idx()[idx];
-                map.push((slot(row, col), slot(col, row)));
-            }
-        }
+        let (full, slots) = csc_from_entries(d, d, &entries);
+        let map = slots.chunks(2).map(|p| (p[0], p[1])).collect();
         let symbolic = factorize_symbolic_lu(full.symbolic(), Default::default())
             .map_err(|e| MultibodyError::LinearSolver(format!("symbolic LU: {e:?}")))?;
         let req = StackReq::any_of(&[
