@@ -152,7 +152,7 @@ pub(crate) fn fill_matrix(model: &Model, ws: &mut Workspace) {
                     } else {
                         (row.lin_j, row.ang_j)
                     };
-                    let ang_b = ws.kin[k.to_owned()].matrix.transpose() * ang;
+                    let ang_b = ws.kin[*k].matrix.transpose() * ang;
                     let b = &model.bodies()[*k];
                     schur += lin.norm_squared() / b.mass + ang_b.dot(&(ws.inv_inertia[*k] * ang_b));
                     coef[side] = [lin.x, lin.y, lin.z, ang_b.x, ang_b.y, ang_b.z];

@@ -300,9 +300,7 @@ impl Stepper {
                 result = Err(err);
                 break;
             }
-            let (head, tail) = stages.split_at_mut(s);
-            let _ = head;
-            self.derivative(&y, state, &mut tail[0]);
+            self.derivative(&y, state, &mut stages[s]);
             self.stage_power[s] = powers(model, state, ws);
         }
         let mut err_norm = 0.0;
