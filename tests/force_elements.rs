@@ -1,11 +1,13 @@
 //! Applied force elements against closed forms, and a singular configuration
 //! reported as an error.
 
+#[path = "support/slider_crank.rs"]
+mod slider_crank;
+
 use multibody::analysis::{
     applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
     AssemblyOptions,
 };
-use multibody::math::frame_from_z_axis;
 use multibody::{
     Body, DrivenCoordinate, ForceElement, ModelBuilder, MotionProfile, MultibodyError, Rot, State,
     Vec3, Workspace,
@@ -110,63 +112,9 @@ fn torque_between_two_coaxial_wheels() {
 fn full_extension_is_a_singular_configuration() {
     let (r, l) = (0.1, 0.3);
     let th: f64 = 0.5;
-    let tip = Vec3::new(r * th.cos(), r * th.sin(), 0.0);
-    let x0 = r * th.cos() + (l * l - (r * th.sin()).powi(2)).sqrt();
-    let beta = -(r * th.sin() / l).asin();
-    let mut b = ModelBuilder::new();
     let crank_rot = Rot::from_scaled_axis(Vec3::new(0.0, 0.0, th));
-    let crank = b
-        .add_body(Body::new("crank", 1.0, [1e-3, 1e-3, 2e-3]).at(0.5 * tip, crank_rot))
-        .unwrap();
-    let rod_rot = Rot::from_scaled_axis(Vec3::new(0.0, 0.0, beta));
-    let rod = b
-        .add_body(
-            Body::new("rod", 0.8, [1e-4, 8e-3, 8e-3])
-                .at(0.5 * (tip + Vec3::new(x0, 0.0, 0.0)), rod_rot),
-        )
-        .unwrap();
-    let slider = b
-        .add_body(
-            Body::new("slider", 2.0, [1e-3, 1e-3, 1e-3])
-                .at(Vec3::new(x0, 0.0, 0.0), Rot::identity()),
-        )
-        .unwrap();
-    let g0 = b
-        .add_marker("g0", b.ground(), Vec3::zeros(), Rot::identity())
-        .unwrap();
-    let c0 = b
-        .add_marker(
-            "c0",
-            crank,
-            Vec3::new(-0.5 * r, 0.0, 0.0),
-            crank_rot.inverse(),
-        )
-        .unwrap();
-    let c1 = b
-        .add_marker("c1", crank, Vec3::new(0.5 * r, 0.0, 0.0), Rot::identity())
-        .unwrap();
-    let r0 = b
-        .add_marker("r0", rod, Vec3::new(-0.5 * l, 0.0, 0.0), Rot::identity())
-        .unwrap();
-    let r1 = b
-        .add_marker("r1", rod, Vec3::new(0.5 * l, 0.0, 0.0), rod_rot.inverse())
-        .unwrap();
-    let s0 = b
-        .add_marker("s0", slider, Vec3::zeros(), frame_from_z_axis(&Vec3::x()))
-        .unwrap();
-    let gx = b
-        .add_marker(
-            "gx",
-            b.ground(),
-            Vec3::zeros(),
-            frame_from_z_axis(&Vec3::x()),
-        )
-        .unwrap();
-    b.revolute("crank_pin", c0, g0).unwrap();
-    b.ball("crank_rod", r0, c1).unwrap();
-    b.add_joint("rod_slider", multibody::JointKind::Universal, r1, s0)
-        .unwrap();
-    let slide = b.prismatic("slide", s0, gx).unwrap();
+    let sc = slider_crank::slider_crank(r, l, th, Vec3::zeros(), crank_rot.inverse());
+    let (mut b, slide, x0) = (sc.builder, sc.slide, sc.x0);
     // x(t) = x0 + (r + l - x0) t: full extension at t = 1.
     let reach = r + l;
     b.add_driver(

@@ -1,5 +1,8 @@
 //! Forward dynamics against closed forms and conservation laws.
 
+#[path = "support/slider_crank.rs"]
+mod slider_crank;
+
 use multibody::analysis::{
     assemble, inverse_dynamics_step, simulate, AssemblyOptions, ForwardOptions, Integrator,
 };
@@ -242,74 +245,22 @@ fn spinning_symmetric_top_conserves_energy_and_vertical_momentum() {
 /// inverse-dynamics effort of the same motion.
 #[test]
 fn driven_slider_crank_effort_matches_inverse_dynamics() {
+    let th: f64 = 0.6;
     let build = || {
-        let mut b = ModelBuilder::new();
-        b.gravity(Vec3::new(0.0, -G, 0.0));
-        let (r, l) = (0.1, 0.35);
-        // Start away from the dead centre (a singular configuration), at 0.6 rad.
-        let th: f64 = 0.6;
-        let tip = Vec3::new(r * th.cos(), r * th.sin(), 0.0);
-        let x_s = r * th.cos() + (l * l - (r * th.sin()).powi(2)).sqrt();
-        let beta = -(r * th.sin() / l).asin();
-        let crank_rot = Rot::from_scaled_axis(Vec3::new(0.0, 0.0, th));
-        let crank = b
-            .add_body(Body::new("crank", 1.0, [1e-3, 1e-3, 2e-3]).at(0.5 * tip, crank_rot))
-            .unwrap();
-        let rod_rot = Rot::from_scaled_axis(Vec3::new(0.0, 0.0, beta));
-        let rod_com = 0.5 * (tip + Vec3::new(x_s, 0.0, 0.0));
-        let rod = b
-            .add_body(Body::new("rod", 0.8, [1e-4, 8e-3, 8e-3]).at(rod_com, rod_rot))
-            .unwrap();
-        let slider = b
-            .add_body(
-                Body::new("slider", 2.0, [1e-3, 1e-3, 1e-3])
-                    .at(Vec3::new(x_s, 0.0, 0.0), Rot::identity()),
+        let mut sc =
+            slider_crank::slider_crank(0.1, 0.35, th, Vec3::new(0.0, -G, 0.0), Rot::identity());
+        sc.builder
+            .add_driver(
+                "motor",
+                sc.crank_pin,
+                DrivenCoordinate::Rotation,
+                MotionProfile::ConstantVelocity {
+                    initial: th,
+                    rate: 12.0,
+                },
             )
             .unwrap();
-        let g0 = b
-            .add_marker("g0", b.ground(), Vec3::zeros(), Rot::identity())
-            .unwrap();
-        let c0 = b
-            .add_marker("c0", crank, Vec3::new(-0.5 * r, 0.0, 0.0), Rot::identity())
-            .unwrap();
-        let c1 = b
-            .add_marker("c1", crank, Vec3::new(0.5 * r, 0.0, 0.0), Rot::identity())
-            .unwrap();
-        let r0 = b
-            .add_marker("r0", rod, Vec3::new(-0.5 * l, 0.0, 0.0), Rot::identity())
-            .unwrap();
-        let r1 = b
-            .add_marker("r1", rod, Vec3::new(0.5 * l, 0.0, 0.0), rod_rot.inverse())
-            .unwrap();
-        let s0 = b
-            .add_marker("s0", slider, Vec3::zeros(), frame_from_z_axis(&Vec3::x()))
-            .unwrap();
-        let gx = b
-            .add_marker(
-                "gx",
-                b.ground(),
-                Vec3::zeros(),
-                frame_from_z_axis(&Vec3::x()),
-            )
-            .unwrap();
-        let crank_pin = b.revolute("crank_pin", c0, g0).unwrap();
-        // Revolute, ball, universal, prismatic: 5 + 3 + 4 + 5 = 17 equations for
-        // 18 coordinates, one freedom, taken by the driver (no redundancy).
-        b.ball("crank_rod", r0, c1).unwrap();
-        b.add_joint("rod_slider", multibody::JointKind::Universal, r1, s0)
-            .unwrap();
-        b.prismatic("slide", s0, gx).unwrap();
-        b.add_driver(
-            "motor",
-            crank_pin,
-            DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity {
-                initial: th,
-                rate: 12.0,
-            },
-        )
-        .unwrap();
-        b.build().unwrap()
+        sc.builder.build().unwrap()
     };
     let model = build();
     let motor = model.driver_by_name("motor").unwrap();

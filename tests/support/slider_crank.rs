@@ -1,0 +1,84 @@
+//! A spatial slider-crank in the xy plane without redundant equations:
+//! crank revolute to ground about z (5), crank-rod ball (3), rod-slider
+//! universal (4), slider prismatic along x (5): 17 equations for 18
+//! coordinates, one freedom left for a driver.
+#![allow(dead_code)]
+
+use multibody::math::frame_from_z_axis;
+use multibody::{Body, JointId, JointKind, ModelBuilder, Rot, Vec3};
+
+/// The builder (no driver yet) and the crank and slide joints.
+pub struct SliderCrank {
+    pub builder: ModelBuilder,
+    pub crank_pin: JointId,
+    pub slide: JointId,
+    /// Slider position at the start [m].
+    pub x0: f64,
+}
+
+/// Crank `r`, rod `l`, crank angle `th` at the start (away from the dead
+/// centres, which are singular). The crank-pin marker on the crank is aligned
+/// with the ground's, so the joint angle starts at 0 (`crank_marker_rot` lets
+/// a caller choose otherwise).
+pub fn slider_crank(r: f64, l: f64, th: f64, gravity: Vec3, crank_marker_rot: Rot) -> SliderCrank {
+    let mut b = ModelBuilder::new();
+    b.gravity(gravity);
+    let tip = Vec3::new(r * th.cos(), r * th.sin(), 0.0);
+    let x0 = r * th.cos() + (l * l - (r * th.sin()).powi(2)).sqrt();
+    let beta = -(r * th.sin() / l).asin();
+    let crank_rot = Rot::from_scaled_axis(Vec3::new(0.0, 0.0, th));
+    let crank = b
+        .add_body(Body::new("crank", 1.0, [1e-3, 1e-3, 2e-3]).at(0.5 * tip, crank_rot))
+        .unwrap();
+    let rod_rot = Rot::from_scaled_axis(Vec3::new(0.0, 0.0, beta));
+    let rod = b
+        .add_body(
+            Body::new("rod", 0.8, [1e-4, 8e-3, 8e-3])
+                .at(0.5 * (tip + Vec3::new(x0, 0.0, 0.0)), rod_rot),
+        )
+        .unwrap();
+    let slider = b
+        .add_body(
+            Body::new("slider", 2.0, [1e-3, 1e-3, 1e-3])
+                .at(Vec3::new(x0, 0.0, 0.0), Rot::identity()),
+        )
+        .unwrap();
+    let g0 = b
+        .add_marker("g0", b.ground(), Vec3::zeros(), Rot::identity())
+        .unwrap();
+    let c0 = b
+        .add_marker("c0", crank, Vec3::new(-0.5 * r, 0.0, 0.0), crank_marker_rot)
+        .unwrap();
+    let c1 = b
+        .add_marker("c1", crank, Vec3::new(0.5 * r, 0.0, 0.0), Rot::identity())
+        .unwrap();
+    let r0 = b
+        .add_marker("r0", rod, Vec3::new(-0.5 * l, 0.0, 0.0), Rot::identity())
+        .unwrap();
+    // The universal's arms: z of the rod marker (world z) and z of the slider marker (world x).
+    let r1 = b
+        .add_marker("r1", rod, Vec3::new(0.5 * l, 0.0, 0.0), rod_rot.inverse())
+        .unwrap();
+    let s0 = b
+        .add_marker("s0", slider, Vec3::zeros(), frame_from_z_axis(&Vec3::x()))
+        .unwrap();
+    let gx = b
+        .add_marker(
+            "gx",
+            b.ground(),
+            Vec3::zeros(),
+            frame_from_z_axis(&Vec3::x()),
+        )
+        .unwrap();
+    let crank_pin = b.revolute("crank_pin", c0, g0).unwrap();
+    b.ball("crank_rod", r0, c1).unwrap();
+    b.add_joint("rod_slider", JointKind::Universal, r1, s0)
+        .unwrap();
+    let slide = b.prismatic("slide", s0, gx).unwrap();
+    SliderCrank {
+        builder: b,
+        crank_pin,
+        slide,
+        x0,
+    }
+}
