@@ -1,7 +1,7 @@
 //! Velocity projection, applied forces and inverse dynamics (accelerations and
 //! multipliers), all with the factorisation of the current configuration.
 
-use super::evaluate::{ensure_factorized, evaluate_rows, update_kinematics};
+use super::evaluate::{ensure_factorized, evaluate_rows};
 use crate::force::ForceElement;
 use crate::math::Vec3;
 use crate::model::Model;
@@ -121,7 +121,6 @@ pub fn inverse_dynamics(model: &Model, state: &mut State, ws: &mut Workspace) ->
     ensure_factorized(model, state, ws)?;
     // Re-evaluate for gamma at the current velocities (the Jacobian is unchanged).
     evaluate_rows(model, state, ws);
-    update_kinematics(state, ws);
     let n = ws.pattern.n;
     let mut rhs = std::mem::take(&mut ws.rhs);
     generalized_forces(model, state, ws, &mut rhs[..n]);

@@ -102,8 +102,8 @@ pub(crate) fn reset_gear_angles(model: &Model, state: &mut State) {
 }
 
 /// Stores the current unwrapped gear angles in the state (after convergence).
-pub(crate) fn commit_gear_angles(model: &Model, state: &mut State, ws: &mut Workspace) {
-    update_kinematics(state, ws);
+/// `ws.kin` must hold the kinematics of `state` (rows were just evaluated there).
+pub(crate) fn commit_gear_angles(model: &Model, state: &mut State, ws: &Workspace) {
     for (k, j) in model.joints().iter().enumerate() {
         if let JointKind::Gear(g) = &j.kind {
             state.gear_angles[k] = gear_angles(model, ws, state, k, g);

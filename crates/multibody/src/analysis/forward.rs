@@ -460,7 +460,7 @@ pub fn simulate(
             Ok(x) => x,
             Err(cause) => {
                 stepper.restore(state, t0);
-                ensure_solved(model, state, ws)?;
+                inverse_dynamics(model, state, ws)?; // the stages overwrote its accelerations
                 if matches!(options.integrator, Integrator::Rk4 { .. }) || h_try * 0.25 < min_step {
                     return Err(integration_error(
                         model,
@@ -477,7 +477,7 @@ pub fn simulate(
         };
         if err > 1.0 {
             stepper.restore(state, t0);
-            ensure_solved(model, state, ws)?;
+            inverse_dynamics(model, state, ws)?; // the stages overwrote its accelerations
             let factor = (0.9 * err.powf(-0.2)).clamp(0.1, 0.9);
             h = h_try * factor;
             report.rejected += 1;
@@ -536,9 +536,4 @@ pub fn simulate(
         report.min_step = 0.0;
     }
     Ok(report)
-}
-
-/// After a rejected step the state is the accepted one again: re-solve its accelerations.
-fn ensure_solved(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<()> {
-    inverse_dynamics(model, state, ws)
 }

@@ -39,11 +39,6 @@ impl AccelerationHistory {
         self.linear[0].copy_from_slice(linear);
         self.angular[0].copy_from_slice(angular);
     }
-
-    /// Forgets everything (the next steps predict at second order again).
-    pub fn clear(&mut self) {
-        self.times = [None, None];
-    }
 }
 
 /// Moves the state to time `t` by a second-order Taylor prediction of poses and

@@ -159,9 +159,4 @@ impl LdltSolver {
     pub fn is_dependent(&self, original_index: usize) -> bool {
         self.pivot(original_index).abs() <= 2.0 * DELTA
     }
-
-    /// Number of stored factor values.
-    pub fn factor_nnz(&self) -> usize {
-        self.l_values.len()
-    }
 }
