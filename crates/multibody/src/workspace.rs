@@ -27,6 +27,8 @@ pub struct Workspace {
     pub(crate) kin: Vec<BodyKin>,
     pub(crate) rows: Vec<RowEval>,
     pub(crate) row_scale: Vec<f64>,
+    /// Unwrapped gear angles of the last full evaluation, per joint.
+    pub(crate) gear_theta: Vec<(f64, f64)>,
     pub(crate) row_active: Vec<bool>,
     pub(crate) dropped: Vec<EquationRef>,
     pub(crate) rhs: Vec<f64>,
@@ -59,6 +61,7 @@ impl Workspace {
             kin: vec![BodyKin::GROUND; nb],
             rows: vec![RowEval::default(); m],
             row_scale: vec![1.0; m],
+            gear_theta: vec![(0.0, 0.0); model.joints().len()],
             row_active: vec![true; m],
             dropped: Vec::new(),
             rhs: vec![0.0; pattern.n + m],
@@ -116,6 +119,11 @@ impl Workspace {
     /// The KKT matrix dimension and its stored lower-triangle entries.
     pub fn kkt_size(&self) -> (usize, usize) {
         (self.pattern.n + self.pattern.m, self.pattern.nnz())
+    }
+
+    /// Stored entries of the sparse factor (LDL^T and Schur strategies).
+    pub fn factor_nnz(&self) -> Option<usize> {
+        self.solver.factor_nnz()
     }
 
     /// The KKT pattern (for benchmarks and alternative solvers).

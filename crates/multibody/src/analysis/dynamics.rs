@@ -1,7 +1,7 @@
 //! Velocity projection, applied forces and inverse dynamics (accelerations and
 //! multipliers), all with the factorisation of the current configuration.
 
-use super::evaluate::{ensure_factorized, evaluate_rows};
+use super::evaluate::{ensure_factorized, evaluate_rates};
 use crate::force::ForceElement;
 use crate::math::Vec3;
 use crate::model::Model;
@@ -119,8 +119,8 @@ pub(crate) fn generalized_forces(model: &Model, state: &State, ws: &Workspace, q
 /// in `state` and the multipliers in the workspace.
 pub fn inverse_dynamics(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<()> {
     ensure_factorized(model, state, ws)?;
-    // Re-evaluate for gamma at the current velocities (the Jacobian is unchanged).
-    evaluate_rows(model, state, ws);
+    // Re-evaluate for gamma at the current velocities (positions are unchanged).
+    evaluate_rates(model, state, ws);
     let n = ws.pattern.n;
     let mut rhs = std::mem::take(&mut ws.rhs);
     generalized_forces(model, state, ws, &mut rhs[..n]);

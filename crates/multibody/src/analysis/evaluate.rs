@@ -50,28 +50,43 @@ fn gear_angles(
 
 /// Evaluates all equations (residuals, Jacobian rows, right-hand sides) at `state`.
 pub(crate) fn evaluate_rows(model: &Model, state: &State, ws: &mut Workspace) {
+    evaluate(model, state, ws, true);
+}
+
+/// Evaluates the Jacobian rows and the velocity and acceleration right-hand
+/// sides, keeping the gear and driver residuals of the last full evaluation:
+/// for the acceleration solve after the velocities changed, where the
+/// positions did not. Skips the gear-angle unwrapping and the driver angles.
+pub(crate) fn evaluate_rates(model: &Model, state: &State, ws: &mut Workspace) {
+    evaluate(model, state, ws, false);
+}
+
+fn evaluate(model: &Model, state: &State, ws: &mut Workspace, residuals: bool) {
     update_kinematics(state, ws);
     ws.stats.evaluations += 1;
     let t = state.time;
     for block in model.constraint_blocks() {
         let range = block.first_row..block.first_row + block.rows;
+        let phi = ws.rows[block.first_row].phi;
         match block.owner {
             ConstraintOwner::Joint(jid) => {
                 let joint = model.joint(jid);
                 if let JointKind::Gear(g) = &joint.kind {
-                    let theta = gear_angles(model, ws, state, jid.index(), g);
-                    let row = gear::row(
+                    if residuals {
+                        ws.gear_theta[jid.index()] = gear_angles(model, ws, state, jid.index(), g);
+                    }
+                    ws.rows[block.first_row] = gear::row(
                         g,
                         &body_kin(ws, g.carrier),
                         &body_kin(ws, block.body_i),
                         &body_kin(ws, block.body_j),
-                        theta,
+                        ws.gear_theta[jid.index()],
                     );
-                    ws.rows[block.first_row] = row;
                 } else {
                     let mi = marker_kin(model, ws, joint.marker_i);
                     let mj = marker_kin(model, ws, joint.marker_j);
                     joint.kind.rows(&mi, &mj, &mut ws.rows[range]);
+                    continue;
                 }
             }
             ConstraintOwner::Driver(did) => {
@@ -79,8 +94,13 @@ pub(crate) fn evaluate_rows(model: &Model, state: &State, ws: &mut Workspace) {
                 let joint = model.joint(d.joint);
                 let mi = marker_kin(model, ws, joint.marker_i);
                 let mj = marker_kin(model, ws, joint.marker_j);
-                ws.rows[block.first_row] = driver::row(d.coordinate, &d.profile, t, &mi, &mj);
+                ws.rows[block.first_row] =
+                    driver::row(d.coordinate, &d.profile, t, &mi, &mj, residuals);
             }
+        }
+        // Gear and driver residuals are not recomputed in a rates evaluation.
+        if !residuals {
+            ws.rows[block.first_row].phi = phi;
         }
     }
 }
@@ -102,11 +122,11 @@ pub(crate) fn reset_gear_angles(model: &Model, state: &mut State) {
 }
 
 /// Stores the current unwrapped gear angles in the state (after convergence).
-/// `ws.kin` must hold the kinematics of `state` (rows were just evaluated there).
+/// The last full evaluation must have been at `state`.
 pub(crate) fn commit_gear_angles(model: &Model, state: &mut State, ws: &Workspace) {
     for (k, j) in model.joints().iter().enumerate() {
-        if let JointKind::Gear(g) = &j.kind {
-            state.gear_angles[k] = gear_angles(model, ws, state, k, g);
+        if let JointKind::Gear(_) = &j.kind {
+            state.gear_angles[k] = ws.gear_theta[k];
         }
     }
 }

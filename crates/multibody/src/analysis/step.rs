@@ -11,33 +11,48 @@ use crate::state::State;
 use crate::workspace::Workspace;
 use crate::Result;
 
+/// How many earlier steps the predictor remembers.
+const HISTORY: usize = 3;
+
 /// Accelerations of earlier steps (newest first), from which the predictor
-/// estimates the jerk and the snap by divided differences.
+/// fits a polynomial to the acceleration of each body.
 #[derive(Debug, Clone)]
 pub struct AccelerationHistory {
-    times: [Option<f64>; 2],
-    linear: [Vec<Vec3>; 2],
-    angular: [Vec<Vec3>; 2],
+    times: [Option<f64>; HISTORY],
+    linear: [Vec<Vec3>; HISTORY],
+    angular: [Vec<Vec3>; HISTORY],
 }
 
 impl AccelerationHistory {
     /// An empty history for `nb` bodies.
     pub fn new(nb: usize) -> Self {
         AccelerationHistory {
-            times: [None, None],
-            linear: [vec![Vec3::zeros(); nb], vec![Vec3::zeros(); nb]],
-            angular: [vec![Vec3::zeros(); nb], vec![Vec3::zeros(); nb]],
+            times: [None; HISTORY],
+            linear: std::array::from_fn(|_| vec![Vec3::zeros(); nb]),
+            angular: std::array::from_fn(|_| vec![Vec3::zeros(); nb]),
         }
     }
 
-    /// Pushes the accelerations at time `t`.
+    /// Pushes the accelerations at time `t` (the oldest entry is dropped).
     fn push(&mut self, t: f64, linear: &[Vec3], angular: &[Vec3]) {
-        self.times.swap(0, 1);
-        self.linear.swap(0, 1);
-        self.angular.swap(0, 1);
+        self.times.rotate_right(1);
+        self.linear.rotate_right(1);
+        self.angular.rotate_right(1);
         self.times[0] = Some(t);
         self.linear[0].copy_from_slice(linear);
         self.angular[0].copy_from_slice(angular);
+    }
+
+    /// The number of entries usable at `t0`: times strictly decreasing below it.
+    fn usable(&self, t0: f64) -> usize {
+        let mut last = t0;
+        for (k, t) in self.times.iter().enumerate() {
+            match t {
+                Some(t) if *t < last => last = *t,
+                _ => return k,
+            }
+        }
+        HISTORY
     }
 }
 
@@ -47,50 +62,117 @@ pub fn predict(state: &mut State, t: f64) {
     predict_from_history(state, t, None);
 }
 
-/// Derivatives of a quantity at `t0` from its value there and at earlier times:
-/// (first, second) derivative by divided differences, zero where unknown.
-fn divided(t0: f64, x0: Vec3, times: &[Option<f64>; 2], xs: [Vec3; 2]) -> (Vec3, Vec3) {
-    match *times {
-        [Some(t1), Some(t2)] if t0 > t1 && t1 > t2 => {
-            let (h1, h2) = (t0 - t1, t1 - t2);
-            let d1 = (x0 - xs[0]) / h1;
-            let d0 = (xs[0] - xs[1]) / h2;
-            let f2 = (d1 - d0) / (h1 + h2);
-            (d1 + f2 * h1, 2.0 * f2)
+/// The acceleration over the step as a polynomial in `sigma = s / dt`,
+/// `a(sigma) = a0 + sum_m c[m] sigma^(m+1)`, through the current acceleration
+/// and the `k` earlier ones (at `sigma_i = (t_i - t0) / dt < 0`).
+/// `weights[m][i]` gives `c[m] = sum_i weights[m][i] (a_i - a0)`.
+fn fit_weights(sigmas: &[f64]) -> [[f64; HISTORY]; HISTORY] {
+    let k = sigmas.len();
+    // Vandermonde rows (sigma_i^1 .. sigma_i^k), inverted by Gauss-Jordan with
+    // partial pivoting; k <= 3 and the nodes are distinct.
+    let mut a = [[0.0; HISTORY]; HISTORY];
+    let mut inv = [[0.0; HISTORY]; HISTORY];
+    for i in 0..k {
+        for m in 0..k {
+            a[i][m] = sigmas[i].powi(m as i32 + 1);
         }
-        [Some(t1), _] if t0 > t1 => ((x0 - xs[0]) / (t0 - t1), Vec3::zeros()),
-        _ => (Vec3::zeros(), Vec3::zeros()),
+        inv[i][i] = 1.0;
     }
+    for col in 0..k {
+        let pivot = (col..k)
+            .max_by(|&x, &y| a[x][col].abs().total_cmp(&a[y][col].abs()))
+            .unwrap_or(col);
+        a.swap(col, pivot);
+        inv.swap(col, pivot);
+        let d = a[col][col];
+        for m in 0..k {
+            a[col][m] /= d;
+            inv[col][m] /= d;
+        }
+        for r in 0..k {
+            if r != col {
+                let f = a[r][col];
+                for m in 0..k {
+                    a[r][m] -= f * a[col][m];
+                    inv[r][m] -= f * inv[col][m];
+                }
+            }
+        }
+    }
+    // a * c = rhs  =>  c = inv * rhs: inv[m][i] is the weight of sample i in c[m].
+    inv
 }
 
-/// The Taylor prediction, to fourth order in the step when the history holds
-/// two earlier steps (jerk and snap from divided differences of the
-/// accelerations), with the Magnus term `w x w' dt^3 / 12` for rotations.
+/// The sixth-order Magnus approximation of the body-frame rotation vector
+/// over a step `dt`, from the body angular velocity at the three Gauss-Legendre
+/// nodes `1/2 - sqrt(15)/10, 1/2, 1/2 + sqrt(15)/10` of the step: the new
+/// orientation is `R0 exp(theta)` to O(dt^7).
+pub fn magnus6(w: [Vec3; 3], dt: f64) -> Vec3 {
+    // The standard formula is for Y' = A Y; R' = R [w]x is that form for R^T
+    // with A = -[w]x, and R(dt) = R0 exp(-Omega).
+    let a = w.map(|x| -dt * x);
+    let r15 = 15f64.sqrt();
+    let alpha1 = a[1];
+    let alpha2 = (r15 / 3.0) * (a[2] - a[0]);
+    let alpha3 = (10.0 / 3.0) * (a[2] - 2.0 * a[1] + a[0]);
+    let c1 = alpha1.cross(&alpha2);
+    let c2 = -(1.0 / 60.0) * alpha1.cross(&(2.0 * alpha3 + c1));
+    let omega = alpha1
+        + alpha3 / 12.0
+        + (1.0 / 240.0) * (-20.0 * alpha1 - alpha3 + c1).cross(&(alpha2 + c2));
+    -omega
+}
+
+/// The prediction of every body's pose and velocity at `t`: the acceleration
+/// (linear and body angular) is the polynomial through the current value and
+/// up to three earlier ones, integrated twice for positions and with the
+/// sixth-order Magnus formula for orientations. With a full history the pose
+/// error is O(dt^6), so one chord correction usually reaches the tolerance.
 fn predict_from_history(state: &mut State, t: f64, history: Option<&AccelerationHistory>) {
     let dt = t - state.time;
-    let (dt2, dt3, dt4) = (dt * dt, dt * dt * dt, dt * dt * dt * dt);
-    for k in 0..state.position_w.len() {
-        let (v, a) = (state.velocity_w[k], state.acceleration_w[k]);
-        let (w, wd) = (state.angular_velocity_b[k], state.angular_acceleration_b[k]);
-        let ((j, s), (wdd, wddd)) = match history {
-            Some(h) => (
-                divided(state.time, a, &h.times, [h.linear[0][k], h.linear[1][k]]),
-                divided(state.time, wd, &h.times, [h.angular[0][k], h.angular[1][k]]),
-            ),
-            None => (
-                (Vec3::zeros(), Vec3::zeros()),
-                (Vec3::zeros(), Vec3::zeros()),
-            ),
+    let k = history.map_or(0, |h| h.usable(state.time));
+    let mut sigmas = [0.0; HISTORY];
+    if let Some(h) = history {
+        for i in 0..k {
+            sigmas[i] = (h.times[i].unwrap_or(state.time) - state.time) / dt;
+        }
+    }
+    let weights = fit_weights(&sigmas[..k]);
+    let r15 = 15f64.sqrt();
+    let nodes = [0.5 - r15 / 10.0, 0.5, 0.5 + r15 / 10.0];
+    for b in 0..state.position_w.len() {
+        let (a0, wd0) = (state.acceleration_w[b], state.angular_acceleration_b[b]);
+        let mut cl = [Vec3::zeros(); HISTORY];
+        let mut ca = [Vec3::zeros(); HISTORY];
+        if let Some(h) = history {
+            for m in 0..k {
+                for i in 0..k {
+                    cl[m] += weights[m][i] * (h.linear[i][b] - a0);
+                    ca[m] += weights[m][i] * (h.angular[i][b] - wd0);
+                }
+            }
+        }
+        // Integrals of a(sigma) over [0, sigma] (times dt), and twice over [0, 1].
+        let first = |a0: &Vec3, c: &[Vec3; HISTORY], sigma: f64| {
+            let mut v = a0 * sigma;
+            let mut p = sigma;
+            for (m, cm) in c.iter().enumerate().take(k) {
+                p *= sigma;
+                v += cm * (p / (m as f64 + 2.0));
+            }
+            v * dt
         };
-        state.position_w[k] += v * dt + 0.5 * a * dt2 + j * (dt3 / 6.0) + s * (dt4 / 24.0);
-        state.velocity_w[k] = v + a * dt + 0.5 * j * dt2 + s * (dt3 / 6.0);
-        let theta = w * dt
-            + 0.5 * wd * dt2
-            + wdd * (dt3 / 6.0)
-            + wddd * (dt4 / 24.0)
-            + w.cross(&wd) * (dt3 / 12.0);
-        state.orientation[k] = state.orientation[k] * exp_rotation(&theta);
-        state.angular_velocity_b[k] = w + wd * dt + 0.5 * wdd * dt2 + wddd * (dt3 / 6.0);
+        let mut second = a0 * 0.5;
+        for (m, cm) in cl.iter().enumerate().take(k) {
+            second += cm / ((m as f64 + 2.0) * (m as f64 + 3.0));
+        }
+        let v0 = state.velocity_w[b];
+        state.position_w[b] += v0 * dt + second * (dt * dt);
+        state.velocity_w[b] = v0 + first(&a0, &cl, 1.0);
+        let w0 = state.angular_velocity_b[b];
+        let w_at = nodes.map(|sigma| w0 + first(&wd0, &ca, sigma));
+        state.orientation[b] = state.orientation[b] * exp_rotation(&magnus6(w_at, dt));
+        state.angular_velocity_b[b] = w0 + first(&wd0, &ca, 1.0);
     }
     state.time = t;
 }
@@ -114,4 +196,88 @@ pub fn inverse_dynamics_step(
     project_velocities(model, state, ws)?;
     inverse_dynamics(model, state, ws)?;
     Ok(report)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Rot;
+    use crate::model::{Body, ModelBuilder};
+
+    /// An analytic motion with non-commuting rotations: position
+    /// (sin t, cos 2t, t^3), orientation Rz(t) Rx(t^2/2), whose body angular
+    /// velocity is (t, sin(t^2/2), cos(t^2/2)).
+    fn motion(t: f64) -> (Vec3, Vec3, Vec3, Rot, Vec3, Vec3) {
+        let x = Vec3::new(t.sin(), (2.0 * t).cos(), t * t * t);
+        let v = Vec3::new(t.cos(), -2.0 * (2.0 * t).sin(), 3.0 * t * t);
+        let a = Vec3::new(-t.sin(), -4.0 * (2.0 * t).cos(), 6.0 * t);
+        let th = 0.5 * t * t;
+        let r = exp_rotation(&Vec3::new(0.0, 0.0, t)) * exp_rotation(&Vec3::new(th, 0.0, 0.0));
+        let w = Vec3::new(t, th.sin(), th.cos());
+        let wd = Vec3::new(1.0, t * th.cos(), -t * th.sin());
+        (x, v, a, r, w, wd)
+    }
+
+    /// Errors (position, rotation angle, velocity, angular velocity) of one
+    /// prediction over `h` from a full history of steps `h`.
+    fn prediction_errors(h: f64) -> [f64; 4] {
+        let mut b = ModelBuilder::new();
+        b.add_body(Body::new("body", 1.0, [1.0, 2.0, 3.0])).unwrap();
+        let model = b.build().unwrap();
+        let mut state = State::initial(&model);
+        let mut history = AccelerationHistory::new(1);
+        let t0 = 0.7;
+        for k in (1..=HISTORY).rev() {
+            let (_, _, a, _, _, wd) = motion(t0 - k as f64 * h);
+            history.push(t0 - k as f64 * h, &[a], &[wd]);
+        }
+        let (x, v, a, r, w, wd) = motion(t0);
+        state.time = t0;
+        state.position_w[0] = x;
+        state.velocity_w[0] = v;
+        state.acceleration_w[0] = a;
+        state.orientation[0] = r;
+        state.angular_velocity_b[0] = w;
+        state.angular_acceleration_b[0] = wd;
+        predict_from_history(&mut state, t0 + h, Some(&history));
+        let (x1, v1, _, r1, w1, _) = motion(t0 + h);
+        [
+            (state.position_w[0] - x1).norm(),
+            (r1.inverse() * state.orientation[0]).angle(),
+            (state.velocity_w[0] - v1).norm(),
+            (state.angular_velocity_b[0] - w1).norm(),
+        ]
+    }
+
+    /// With three earlier accelerations the acceleration polynomial is cubic,
+    /// so one prediction is O(h^6) in poses and O(h^5) in velocities; the
+    /// rotation uses the sixth-order Magnus formula. Halving the step must
+    /// divide the errors by about 64 and 32 (allowing for the next terms).
+    #[test]
+    fn prediction_is_sixth_order_in_poses_and_fifth_in_velocities() {
+        let coarse = prediction_errors(0.02);
+        let fine = prediction_errors(0.01);
+        let order: Vec<f64> = (0..4).map(|i| (coarse[i] / fine[i]).log2()).collect();
+        assert!(order[0] > 5.6 && order[1] > 5.6, "pose orders {order:?}");
+        assert!(
+            order[2] > 4.6 && order[3] > 4.6,
+            "velocity orders {order:?}"
+        );
+        assert!(fine[0] < 1e-9 && fine[1] < 1e-9, "errors {fine:?}");
+    }
+
+    /// The history ignores entries that are not strictly earlier (a state
+    /// stepped twice from the same time uses no history).
+    #[test]
+    fn history_entries_must_be_strictly_earlier() {
+        let mut h = AccelerationHistory::new(1);
+        assert_eq!(h.usable(1.0), 0);
+        h.push(0.6, &[Vec3::zeros()], &[Vec3::zeros()]);
+        h.push(0.5, &[Vec3::zeros()], &[Vec3::zeros()]);
+        // Newest 0.5, then 0.6: only the newest is a consistent history.
+        assert_eq!(h.usable(1.0), 1);
+        h.push(0.8, &[Vec3::zeros()], &[Vec3::zeros()]);
+        assert_eq!(h.usable(0.8), 0);
+        assert_eq!(h.usable(0.9), 2);
+    }
 }

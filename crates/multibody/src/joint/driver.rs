@@ -71,19 +71,23 @@ pub fn joint_angle(mi: &MarkerKin, mj: &MarkerKin) -> f64 {
     twist_angle(&(mj.rotation().inverse() * mi.rotation()), &Vec3::z())
 }
 
-/// Evaluates the driver equation at time t.
+/// Evaluates the driver equation at time t (the residual only if `residual`;
+/// it needs the joint angle, the rest does not).
 pub fn row(
     coordinate: DrivenCoordinate,
     profile: &MotionProfile,
     t: f64,
     mi: &MarkerKin,
     mj: &MarkerKin,
+    residual: bool,
 ) -> RowEval {
     let [q, q_dot, q_ddot] = profile.eval(t);
     let mut r = match coordinate {
         DrivenCoordinate::Rotation => {
             let mut r = relative_rotation(&mj.z(), &mi.body.omega, &mj.body.omega);
-            r.phi = wrap_angle(joint_angle(mi, mj) - q);
+            if residual {
+                r.phi = wrap_angle(joint_angle(mi, mj) - q);
+            }
             r
         }
         DrivenCoordinate::Translation => {

@@ -150,6 +150,11 @@ impl LdltSolver {
         }
     }
 
+    /// Stored entries of the factor L (with D on its diagonal).
+    pub fn factor_nnz(&self) -> usize {
+        self.l_values.len()
+    }
+
     /// The pivot D of an unknown (original index) in the last factorisation.
     pub fn pivot(&self, original_index: usize) -> f64 {
         self.l_values[self.pivot_slot[original_index]]

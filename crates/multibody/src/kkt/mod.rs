@@ -103,6 +103,14 @@ impl KktSolver {
             _ => f64::NAN,
         }
     }
+    /// Stored entries of the sparse factor (LDL^T and Schur only).
+    pub fn factor_nnz(&self) -> Option<usize> {
+        match self {
+            KktSolver::Ldlt(s) => Some(s.factor_nnz()),
+            KktSolver::Schur(s) => Some(s.factor_nnz()),
+            KktSolver::SparseLu(_) | KktSolver::DenseLu(_) => None,
+        }
+    }
     /// The strategy of this solver.
     pub fn strategy(&self) -> KktStrategy {
         match self {

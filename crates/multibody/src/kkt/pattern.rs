@@ -154,32 +154,140 @@ impl KktPattern {
     }
 }
 
-/// Body-first elimination order: each body's 6 coordinates, then the equations
-/// of every block whose bodies have all been placed. With this order every
-/// constraint pivot is minus a Schur complement G M^-1 G^T block, so an
-/// unpivoted LDL^T is exact when G has full row rank.
+/// Body-first elimination order: the bodies in a fill-reducing order
+/// ([`body_elimination_order`]), each body's 6 coordinates followed by the
+/// equations of every block whose bodies have all been placed. With this
+/// order every constraint pivot is minus a Schur complement G M^-1 G^T block,
+/// so an unpivoted LDL^T is exact when G has full row rank.
 pub fn body_first_order(model: &Model) -> Vec<usize> {
     let nb = model.bodies().len();
     let n = 6 * nb;
     let blocks = model.constraint_blocks();
+    let bodies = body_elimination_order(model);
+    let mut position = vec![0usize; nb];
+    for (p, &k) in bodies.iter().enumerate() {
+        position[k] = p;
+    }
     // For each body, the blocks whose last-placed body it is.
     let mut closes: Vec<Vec<usize>> = vec![Vec::new(); nb];
     for (b, block) in blocks.iter().enumerate() {
         let last = [block.body_i, block.body_j]
             .iter()
             .filter_map(|x| x.moving())
-            .max();
+            .max_by_key(|&k| position[k]);
         if let Some(k) = last {
             closes[k].push(b);
         }
     }
     let mut order = Vec::with_capacity(n + model.equation_count());
-    for (k, closing) in closes.iter().enumerate() {
+    for &k in &bodies {
         order.extend(6 * k..6 * k + 6);
-        for &b in closing {
+        for &b in &closes[k] {
             let block = &blocks[b];
             order.extend((block.first_row..block.first_row + block.rows).map(|r| n + r));
         }
     }
     order
+}
+
+/// The order in which bodies are eliminated: approximate minimum degree on
+/// the body graph (two bodies adjacent when an equation joins them), so
+/// that leaves go first. A piston at the end of a rod is eliminated before
+/// the rod and the rod before the plate it hangs from; eliminating the plate
+/// first would couple every rod's equations with every other's.
+pub fn body_elimination_order(model: &Model) -> Vec<usize> {
+    let nb = model.bodies().len();
+    let mut edges: Vec<(usize, usize)> = Vec::new();
+    for block in model.constraint_blocks() {
+        if let (Some(i), Some(j)) = (block.body_i.moving(), block.body_j.moving()) {
+            if i != j {
+                edges.push((i.min(j), i.max(j)));
+            }
+        }
+    }
+    if nb < 2 || edges.is_empty() {
+        return (0..nb).collect();
+    }
+    let (graph, _) = csc_from_entries(nb, nb, &edges);
+    let mut perm = vec![0usize; nb];
+    let mut perm_inv = vec![0usize; nb];
+    let req = faer::sparse::linalg::amd::order_scratch::<usize>(nb, graph.val().len());
+    let mut buffer = faer::dyn_stack::MemBuffer::new(req);
+    let ordered = faer::sparse::linalg::amd::order(
+        &mut perm,
+        &mut perm_inv,
+        graph.symbolic(),
+        Default::default(),
+        faer::dyn_stack::MemStack::new(&mut buffer),
+    );
+    match ordered {
+        Ok(_) => perm,
+        // Index overflow only: fall back to the model order.
+        Err(_) => (0..nb).collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::{Rot, Vec3};
+    use crate::model::{Body, ModelBuilder};
+
+    /// A hub added first with five two-body arms: the hub may only be
+    /// eliminated once at most one arm is left (otherwise every arm's
+    /// equations would couple), and each arm's outer body goes before its
+    /// inner one.
+    #[test]
+    fn leaves_are_eliminated_before_the_hub() {
+        let mut b = ModelBuilder::new();
+        let hub = b.add_body(Body::new("hub", 1.0, [1.0, 1.0, 1.0])).unwrap();
+        let anchor = b
+            .add_marker("anchor", b.ground(), Vec3::zeros(), Rot::identity())
+            .unwrap();
+        let hub_c = b
+            .add_marker("hub_c", hub, Vec3::zeros(), Rot::identity())
+            .unwrap();
+        b.ball("hub_ball", hub_c, anchor).unwrap();
+        let mut arms = Vec::new();
+        for k in 0..5 {
+            let inner = b
+                .add_body(Body::new(format!("inner{k}"), 1.0, [1.0, 1.0, 1.0]))
+                .unwrap();
+            let outer = b
+                .add_body(Body::new(format!("outer{k}"), 1.0, [1.0, 1.0, 1.0]))
+                .unwrap();
+            let h = b
+                .add_marker(&format!("h{k}"), hub, Vec3::zeros(), Rot::identity())
+                .unwrap();
+            let i0 = b
+                .add_marker(&format!("i{k}a"), inner, Vec3::zeros(), Rot::identity())
+                .unwrap();
+            let i1 = b
+                .add_marker(&format!("i{k}b"), inner, Vec3::zeros(), Rot::identity())
+                .unwrap();
+            let o = b
+                .add_marker(&format!("o{k}"), outer, Vec3::zeros(), Rot::identity())
+                .unwrap();
+            b.ball(&format!("hub_inner{k}"), i0, h).unwrap();
+            b.ball(&format!("inner_outer{k}"), o, i1).unwrap();
+            arms.push((inner.moving().unwrap(), outer.moving().unwrap()));
+        }
+        let model = b.build().unwrap();
+        let order = body_elimination_order(&model);
+        let at = |k: usize| order.iter().position(|&x| x == k).unwrap();
+        let hub_at = at(hub.moving().unwrap());
+        let arms_left = arms
+            .iter()
+            .filter(|(inner, outer)| at(*inner) > hub_at || at(*outer) > hub_at)
+            .count();
+        assert!(arms_left <= 1, "order {order:?}");
+        for (inner, outer) in arms {
+            assert!(at(outer) < at(inner), "order {order:?}");
+        }
+        // Every body appears once, and equations follow all their bodies.
+        let full = body_first_order(&model);
+        let mut seen = full.clone();
+        seen.sort_unstable();
+        assert_eq!(seen, (0..full.len()).collect::<Vec<_>>());
+    }
 }

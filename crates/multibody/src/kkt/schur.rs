@@ -258,6 +258,11 @@ impl SchurSolver {
         rhs[n..n + m].copy_from_slice(&self.t);
     }
 
+    /// Stored entries of the Cholesky factor of S.
+    pub fn factor_nnz(&self) -> usize {
+        self.l_values.len()
+    }
+
     /// `true` when the pivot of an equation row was regularised (a dependent row).
     pub fn is_dependent(&self, pattern: &KktPattern, original_index: usize) -> bool {
         original_index >= pattern.n
