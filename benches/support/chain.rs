@@ -2,7 +2,9 @@
 //! under gravity, slightly swung out so that every rod moves.
 #![allow(dead_code)]
 
-use multibody::analysis::{assemble, inverse_dynamics, project_velocities, AssemblyOptions};
+use multibody::analysis::{
+    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,
+};
 use multibody::{Body, Model, ModelBuilder, Rot, State, Vec3, Workspace};
 
 /// Rod length [m], mass [kg] and inertia about its centre [kg m^2].
@@ -58,4 +60,18 @@ pub fn ready(model: &Model) -> (State, Workspace) {
     project_velocities(model, &mut state, &mut ws).unwrap();
     inverse_dynamics(model, &mut state, &mut ws).unwrap();
     (state, ws)
+}
+
+/// The time step of the chain benches [s].
+pub const STEP: f64 = 1e-3;
+
+/// A state `steps` steps into the motion from `state`, carrying the history
+/// its step predictor uses, as a state in the middle of a run would.
+pub fn warmed(model: &Model, state: &State, ws: &mut Workspace, steps: usize) -> State {
+    let mut s = state.clone();
+    for _ in 0..steps {
+        let t = s.time + STEP;
+        inverse_dynamics_step(model, &mut s, ws, t, &AssemblyOptions::default()).unwrap();
+    }
+    s
 }

@@ -28,6 +28,10 @@ pub struct State {
     pub angular_acceleration_b: Vec<Vec3>,
     /// Unwrapped gear angles (theta_1, theta_2) per joint (zero for other kinds).
     pub(crate) gear_angles: Vec<(f64, f64)>,
+    /// Accelerations of the earlier steps of this motion, for the step
+    /// predictor. Part of the state, so that a cloned state carries its own
+    /// past and a workspace can serve several motions.
+    pub(crate) history: crate::analysis::step::AccelerationHistory,
 }
 
 impl State {
@@ -43,6 +47,7 @@ impl State {
             acceleration_w: vec![Vec3::zeros(); b.len()],
             angular_acceleration_b: vec![Vec3::zeros(); b.len()],
             gear_angles: vec![(0.0, 0.0); model.joints().len()],
+            history: crate::analysis::step::AccelerationHistory::new(b.len()),
         };
         crate::analysis::evaluate::reset_gear_angles(model, &mut s);
         s
@@ -54,12 +59,13 @@ impl State {
             None => BodyKin::GROUND,
             Some(k) => {
                 let rotation = self.orientation[k];
+                let matrix = rotation.to_rotation_matrix().into_inner();
                 BodyKin {
                     position: self.position_w[k],
                     rotation,
-                    matrix: rotation.to_rotation_matrix().into_inner(),
+                    matrix,
                     velocity: self.velocity_w[k],
-                    omega: rotation * self.angular_velocity_b[k],
+                    omega: matrix * self.angular_velocity_b[k],
                 }
             }
         }

@@ -37,8 +37,6 @@ pub struct Workspace {
     pub(crate) backup_position: Vec<Vec3>,
     pub(crate) backup_orientation: Vec<Rot>,
     pub(crate) factored_for: Option<u64>,
-    /// Accelerations of the two previous steps, newest first, for the predictor.
-    pub(crate) history: crate::analysis::step::AccelerationHistory,
     pub(crate) redundancy_checked: bool,
     pub(crate) stats: SolverStats,
 }
@@ -74,7 +72,6 @@ impl Workspace {
             backup_position: vec![Vec3::zeros(); nb],
             backup_orientation: vec![Rot::identity(); nb],
             factored_for: None,
-            history: crate::analysis::step::AccelerationHistory::new(nb),
             redundancy_checked: false,
             stats: SolverStats::default(),
             pattern,

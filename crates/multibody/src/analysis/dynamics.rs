@@ -15,6 +15,16 @@ use crate::{MultibodyError, Result};
 /// joints) keep the guess's value.
 pub fn project_velocities(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<()> {
     ensure_factorized(model, state, ws)?;
+    project_velocities_factorized(model, state, ws)
+}
+
+/// [`project_velocities`] when the workspace is known to be factorised at
+/// `state` (inside a step, right after the assembly).
+pub(crate) fn project_velocities_factorized(
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+) -> Result<()> {
     let n = ws.pattern.n;
     for (k, b) in model.bodies().iter().enumerate() {
         let v = b.mass * state.velocity_w[k];
@@ -119,6 +129,15 @@ pub(crate) fn generalized_forces(model: &Model, state: &State, ws: &Workspace, q
 /// in `state` and the multipliers in the workspace.
 pub fn inverse_dynamics(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<()> {
     ensure_factorized(model, state, ws)?;
+    inverse_dynamics_factorized(model, state, ws)
+}
+
+/// [`inverse_dynamics`] when the workspace is known to be factorised at `state`.
+pub(crate) fn inverse_dynamics_factorized(
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+) -> Result<()> {
     // Re-evaluate for gamma at the current velocities (positions are unchanged).
     evaluate_rates(model, state, ws);
     let n = ws.pattern.n;

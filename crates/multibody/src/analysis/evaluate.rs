@@ -24,6 +24,30 @@ fn marker_kin(model: &Model, ws: &Workspace, id: crate::model::handles::MarkerId
     MarkerKin::with_matrix(body, &m.position_b, &m.orientation_b, &m.matrix_b)
 }
 
+/// The marker frames of a two-marker joint, without axes for a ball joint.
+fn joint_markers(
+    model: &Model,
+    ws: &Workspace,
+    joint: &crate::joint::Joint,
+) -> (MarkerKin, MarkerKin) {
+    if matches!(joint.kind, JointKind::Ball) {
+        let origin = |id| {
+            let m = model.marker(id);
+            let body = m
+                .body
+                .moving()
+                .map_or(crate::joint::primitives::BodyKin::GROUND, |k| ws.kin[k]);
+            MarkerKin::origin_only(body, &m.position_b, &m.orientation_b)
+        };
+        (origin(joint.marker_i), origin(joint.marker_j))
+    } else {
+        (
+            marker_kin(model, ws, joint.marker_i),
+            marker_kin(model, ws, joint.marker_j),
+        )
+    }
+}
+
 fn body_kin(ws: &Workspace, b: crate::model::handles::BodyId) -> crate::joint::primitives::BodyKin {
     b.moving()
         .map_or(crate::joint::primitives::BodyKin::GROUND, |k| ws.kin[k])
@@ -83,8 +107,7 @@ fn evaluate(model: &Model, state: &State, ws: &mut Workspace, residuals: bool) {
                         ws.gear_theta[jid.index()],
                     );
                 } else {
-                    let mi = marker_kin(model, ws, joint.marker_i);
-                    let mj = marker_kin(model, ws, joint.marker_j);
+                    let (mi, mj) = joint_markers(model, ws, joint);
                     joint.kind.rows(&mi, &mj, &mut ws.rows[range]);
                     continue;
                 }

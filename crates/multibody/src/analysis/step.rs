@@ -4,7 +4,7 @@
 //! factorisation per step; no allocation after the first step.
 
 use super::assemble::{assemble, AssemblyOptions, AssemblyReport};
-use super::dynamics::{inverse_dynamics, project_velocities};
+use super::dynamics::{inverse_dynamics_factorized, project_velocities_factorized};
 use crate::math::{exp_rotation, Vec3};
 use crate::model::Model;
 use crate::state::State;
@@ -12,11 +12,11 @@ use crate::workspace::Workspace;
 use crate::Result;
 
 /// How many earlier steps the predictor remembers.
-const HISTORY: usize = 3;
+const HISTORY: usize = 4;
 
 /// Accelerations of earlier steps (newest first), from which the predictor
 /// fits a polynomial to the acceleration of each body.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct AccelerationHistory {
     times: [Option<f64>; HISTORY],
     linear: [Vec<Vec3>; HISTORY],
@@ -54,6 +54,20 @@ impl AccelerationHistory {
         }
         HISTORY
     }
+
+    /// The entries used to predict a step `dt` from `t0`: only those within
+    /// `2 HISTORY dt` of `t0`, and none when the step grew more than fourfold
+    /// (a polynomial extrapolated far past its data is worse than none).
+    fn usable_for_step(&self, t0: f64, dt: f64) -> usize {
+        let k = self.usable(t0);
+        if !(dt > 0.0) || k == 0 || t0 - self.times[0].unwrap_or(t0) < 0.25 * dt {
+            return 0;
+        }
+        let span = 2.0 * HISTORY as f64 * dt;
+        (0..k)
+            .take_while(|&i| self.times[i].is_some_and(|ti| t0 - ti <= span))
+            .count()
+    }
 }
 
 /// Moves the state to time `t` by a second-order Taylor prediction of poses and
@@ -69,7 +83,7 @@ pub fn predict(state: &mut State, t: f64) {
 fn fit_weights(sigmas: &[f64]) -> [[f64; HISTORY]; HISTORY] {
     let k = sigmas.len();
     // Vandermonde rows (sigma_i^1 .. sigma_i^k), inverted by Gauss-Jordan with
-    // partial pivoting; k <= 3 and the nodes are distinct.
+    // partial pivoting; k <= HISTORY and the nodes are distinct.
     let mut a = [[0.0; HISTORY]; HISTORY];
     let mut inv = [[0.0; HISTORY]; HISTORY];
     for i in 0..k {
@@ -125,12 +139,13 @@ pub fn magnus6(w: [Vec3; 3], dt: f64) -> Vec3 {
 
 /// The prediction of every body's pose and velocity at `t`: the acceleration
 /// (linear and body angular) is the polynomial through the current value and
-/// up to three earlier ones, integrated twice for positions and with the
+/// up to four earlier ones, integrated twice for positions and with the
 /// sixth-order Magnus formula for orientations. With a full history the pose
-/// error is O(dt^6), so one chord correction usually reaches the tolerance.
+/// error is O(dt^7), so the prediction usually meets the tolerance without
+/// any correction.
 fn predict_from_history(state: &mut State, t: f64, history: Option<&AccelerationHistory>) {
     let dt = t - state.time;
-    let k = history.map_or(0, |h| h.usable(state.time));
+    let k = history.map_or(0, |h| h.usable_for_step(state.time, dt));
     let mut sigmas = [0.0; HISTORY];
     if let Some(h) = history {
         for i in 0..k {
@@ -186,15 +201,18 @@ pub fn inverse_dynamics_step(
     options: &AssemblyOptions,
 ) -> Result<AssemblyReport> {
     let t_now = state.time;
-    predict_from_history(state, t, Some(&ws.history));
+    // Taken out for the prediction and put back (an empty history does not allocate).
+    let mut history = std::mem::take(&mut state.history);
+    predict_from_history(state, t, Some(&history));
     // The accelerations of t_now (still in the state) join the history.
-    ws.history
-        .push(t_now, &state.acceleration_w, &state.angular_acceleration_b);
+    history.push(t_now, &state.acceleration_w, &state.angular_acceleration_b);
+    state.history = history;
     let mut opts = *options;
     opts.reuse_factorization = true;
+    // The assembly leaves the workspace factorised at the assembled state.
     let report = assemble(model, state, ws, &opts)?;
-    project_velocities(model, state, ws)?;
-    inverse_dynamics(model, state, ws)?;
+    project_velocities_factorized(model, state, ws)?;
+    inverse_dynamics_factorized(model, state, ws)?;
     Ok(report)
 }
 
@@ -249,12 +267,13 @@ mod tests {
         ]
     }
 
-    /// With three earlier accelerations the acceleration polynomial is cubic,
-    /// so one prediction is O(h^6) in poses and O(h^5) in velocities; the
-    /// rotation uses the sixth-order Magnus formula. Halving the step must
-    /// divide the errors by about 64 and 32 (allowing for the next terms).
+    /// With four earlier accelerations the acceleration polynomial is
+    /// quartic, so one prediction is O(h^7) in poses and O(h^6) in
+    /// velocities; the rotation uses the sixth-order Magnus formula (local
+    /// error O(h^7)). Halving the step must divide the errors by about 128
+    /// and 64 (allowing for the next terms).
     #[test]
-    fn prediction_is_sixth_order_in_poses_and_fifth_in_velocities() {
+    fn prediction_is_seventh_order_in_poses_and_sixth_in_velocities() {
         let coarse = prediction_errors(0.02);
         let fine = prediction_errors(0.01);
         let order: Vec<f64> = (0..4).map(|i| (coarse[i] / fine[i]).log2()).collect();
@@ -279,5 +298,11 @@ mod tests {
         h.push(0.8, &[Vec3::zeros()], &[Vec3::zeros()]);
         assert_eq!(h.usable(0.8), 0);
         assert_eq!(h.usable(0.9), 2);
+        // A step more than four times the last spacing, or backwards, uses none;
+        // entries further back than 2 HISTORY steps are left out.
+        assert_eq!(h.usable_for_step(0.9, 0.1), 2);
+        assert_eq!(h.usable_for_step(0.9, 0.5), 0);
+        assert_eq!(h.usable_for_step(0.9, -0.1), 0);
+        assert_eq!(h.usable_for_step(0.9, 0.04), 1);
     }
 }

@@ -83,6 +83,20 @@ impl MarkerKin {
         }
     }
 
+    /// As [`MarkerKin::with_matrix`] without the world axes (left NaN, so a
+    /// use shows as a non-finite residual): for joints that constrain the
+    /// origin only, where the 27 multiplications of the axes are wasted.
+    pub fn origin_only(body: BodyKin, position_b: &Vec3, orientation_b: &Rot) -> Self {
+        let arm = body.matrix * position_b;
+        MarkerKin {
+            body,
+            arm,
+            point: body.position + arm,
+            orientation_b: *orientation_b,
+            axes: Mat3::from_element(f64::NAN),
+        }
+    }
+
     /// Marker orientation, marker -> world.
     pub fn rotation(&self) -> Rot {
         self.body.rotation * self.orientation_b

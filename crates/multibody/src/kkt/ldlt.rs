@@ -28,8 +28,8 @@ pub const DELTA: f64 = 1e-8;
 /// factorisation gathers the values once instead of having faer permute and
 /// transpose the matrix on every call.
 pub struct LdltSolver {
-    symbolic: SymbolicCholesky<usize>,
-    upper: SparseColMat<usize, f64>,
+    symbolic: SymbolicCholesky<u32>,
+    upper: SparseColMat<u32, f64>,
     /// For each value of `pattern.lower`, its slot in `upper`.
     gather: Vec<usize>,
     l_values: Vec<f64>,
@@ -63,6 +63,7 @@ impl LdltSolver {
             }
         }
         let (upper, gather) = csc_from_entries(dim, dim, &entries);
+        let upper = narrow_indices(upper)?;
         let params = CholeskySymbolicParams {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
             ..Default::default()
@@ -77,7 +78,9 @@ impl LdltSolver {
             MultibodyError::LinearSolver(format!("symbolic LDL^T analysis failed: {e:?}"))
         })?;
         let col_ptr = match symbolic.raw() {
-            SymbolicCholeskyRaw::Simplicial(s) => s.col_ptr().to_vec(),
+            SymbolicCholeskyRaw::Simplicial(s) => {
+                s.col_ptr().iter().map(|&p| p as usize).collect::<Vec<_>>()
+            }
             SymbolicCholeskyRaw::Supernodal(_) => {
                 return Err(MultibodyError::LinearSolver(
                     "expected a simplicial factorisation".into(),
@@ -164,4 +167,32 @@ impl LdltSolver {
     pub fn is_dependent(&self, original_index: usize) -> bool {
         self.pivot(original_index).abs() <= 2.0 * DELTA
     }
+}
+
+/// The pattern with 32-bit indices: a quarter less memory traffic in the
+/// factorisation and the solves, which are bound by it on large models.
+fn narrow_indices(m: SparseColMat<usize, f64>) -> Result<SparseColMat<u32, f64>> {
+    let too_large = || {
+        MultibodyError::LinearSolver(format!(
+            "the KKT matrix ({} unknowns, {} entries) exceeds 32-bit indices",
+            m.ncols(),
+            m.val().len()
+        ))
+    };
+    let s = m.symbolic();
+    let narrow = |v: &[usize]| -> Result<Vec<u32>> {
+        v.iter()
+            .map(|&x| u32::try_from(x).map_err(|_| too_large()))
+            .collect()
+    };
+    let col_ptr = narrow(s.col_ptr())?;
+    let row_idx = narrow(s.row_idx())?;
+    let symbolic = faer::sparse::SymbolicSparseColMat::new_checked(
+        m.nrows(),
+        m.ncols(),
+        col_ptr,
+        None,
+        row_idx,
+    );
+    Ok(SparseColMat::new(symbolic, m.val().to_vec()))
 }
