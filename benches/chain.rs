@@ -1,6 +1,7 @@
 //! A spatial chain of N bodies with ball joints hanging under gravity:
-//! one inverse-dynamics step, the numeric factorisation alone, and the one-time
-//! set-up (pattern, ordering, symbolic analysis), N = 10 .. 100 000.
+//! one inverse-dynamics step (from a state with its predictor history, and
+//! from a cold state without), the numeric factorisation alone, and the
+//! one-time set-up (pattern, ordering, symbolic analysis), N = 10 .. 100 000.
 
 #[path = "support/chain.rs"]
 mod chain;
@@ -17,26 +18,34 @@ fn bench(c: &mut Criterion) {
             g.sample_size(10);
         }
         let model = chain::chain(n);
-        let (state0, mut ws) = chain::ready(&model);
-        let dt = 1e-3;
+        let (cold, mut ws) = chain::ready(&model);
+        // A state four steps into the motion carries the past the step
+        // predictor fits, as every step of a run but the first few does.
+        let warm = chain::warmed(&model, &cold, &mut ws, 4);
         g.bench_with_input(BenchmarkId::new("setup", n), &n, |b, _| {
             b.iter(|| Workspace::new(&model).unwrap())
         });
         g.bench_with_input(BenchmarkId::new("factorize", n), &n, |b, _| {
             b.iter(|| ws.factorize_current().unwrap())
         });
-        // Each sample steps from the same consistent state (the chain is not
-        // driven, so a long series of steps would be a crude time integration).
-        g.bench_with_input(BenchmarkId::new("inverse_dynamics_step", n), &n, |b, _| {
-            b.iter_batched_ref(
-                || state0.clone(),
-                |state| {
-                    let t = state.time + dt;
-                    inverse_dynamics_step(&model, state, &mut ws, t, &opts).unwrap()
-                },
-                BatchSize::LargeInput,
-            )
-        });
+        // Each sample steps from the same state (the chain is not driven, and
+        // a long series of explicit predictor steps of a hanging chain is not
+        // a stable integration), with and without that past.
+        for (name, state0) in [
+            ("inverse_dynamics_step", &warm),
+            ("inverse_dynamics_step_cold", &cold),
+        ] {
+            g.bench_with_input(BenchmarkId::new(name, n), &n, |b, _| {
+                b.iter_batched_ref(
+                    || state0.clone(),
+                    |state| {
+                        let t = state.time + chain::STEP;
+                        inverse_dynamics_step(&model, state, &mut ws, t, &opts).unwrap()
+                    },
+                    BatchSize::LargeInput,
+                )
+            });
+        }
     }
     g.finish();
 }

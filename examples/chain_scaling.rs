@@ -30,27 +30,32 @@ fn main() {
     } else {
         sizes
     };
-    println!("n,setup_s,factorize_s,solve_s,evaluate_s,step_s");
+    println!("n,setup_s,factorize_s,solve_s,evaluate_s,step_s,cold_step_s");
     let mut rows = Vec::new();
     for n in sizes {
         let model = chain::chain(n);
         let reps = (200_000 / n).clamp(3, 200);
         let setup = min_time(reps.min(20), || drop(Workspace::new(&model).unwrap()));
-        let (mut state, mut ws) = chain::ready(&model);
+        let (cold, mut ws) = chain::ready(&model);
         let fact = min_time(reps, || ws.factorize_current().unwrap());
         let mut rhs = vec![1.0; ws.kkt_size().0];
         let solve = min_time(reps, || ws.solve_current(&mut rhs));
         let eval = min_time(reps, || {
-            multibody::analysis::constraint_residual_norm(&model, &state, &mut ws);
+            multibody::analysis::constraint_residual_norm(&model, &cold, &mut ws);
         });
         let opts = AssemblyOptions::default();
-        let state0 = state.clone();
-        let step = min_time(reps, || {
-            state = state0.clone();
-            let t = state.time + 1e-3;
-            inverse_dynamics_step(&model, &mut state, &mut ws, t, &opts).unwrap();
-        });
-        println!("{n},{setup:.6e},{fact:.6e},{solve:.6e},{eval:.6e},{step:.6e}");
+        let warm = chain::warmed(&model, &cold, &mut ws, 4);
+        let mut step_from = |start: &multibody::State| {
+            let mut state = start.clone();
+            min_time(reps, || {
+                state.clone_from(start);
+                let t = state.time + chain::STEP;
+                inverse_dynamics_step(&model, &mut state, &mut ws, t, &opts).unwrap();
+            })
+        };
+        let step = step_from(&warm);
+        let cold_step = step_from(&cold);
+        println!("{n},{setup:.6e},{fact:.6e},{solve:.6e},{eval:.6e},{step:.6e},{cold_step:.6e}");
         rows.push((n as f64, setup, fact, step));
     }
     for w in rows.windows(2) {

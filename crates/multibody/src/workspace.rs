@@ -50,7 +50,7 @@ impl Workspace {
 
     /// As [`Workspace::new`] with a chosen factorisation strategy.
     pub fn with_strategy(model: &Model, strategy: KktStrategy) -> Result<Self> {
-        let pattern = KktPattern::new(model);
+        let pattern = KktPattern::new(model)?;
         let solver = KktSolver::new(&pattern, strategy)?;
         let nb = model.bodies().len();
         let m = model.equation_count();

@@ -177,11 +177,11 @@ pub(crate) fn fill_matrix(model: &Model, ws: &mut Workspace) {
             let slots = &ws.pattern.row_slots[r];
             if !ws.row_active[r] {
                 for s in slots.iter().take(12) {
-                    if *s != crate::kkt::pattern::NO_SLOT {
-                        vals[*s] = 0.0;
+                    if *s != crate::kkt::pattern::NO_VALUE {
+                        vals[*s as usize] = 0.0;
                     }
                 }
-                vals[slots[12]] = -1.0;
+                vals[slots[12] as usize] = -1.0;
                 ws.row_scale[r] = 0.0;
                 continue;
             }
@@ -210,11 +210,11 @@ pub(crate) fn fill_matrix(model: &Model, ws: &mut Workspace) {
             for side in 0..2 {
                 if sides[side].is_some() {
                     for c in 0..6 {
-                        vals[slots[6 * side + c]] = scale * coef[side][c];
+                        vals[slots[6 * side + c] as usize] = scale * coef[side][c];
                     }
                 }
             }
-            vals[slots[12]] = 0.0;
+            vals[slots[12] as usize] = 0.0;
         }
     }
 }

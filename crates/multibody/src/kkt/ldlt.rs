@@ -31,11 +31,13 @@ pub struct LdltSolver {
     symbolic: SymbolicCholesky<u32>,
     upper: SparseColMat<u32, f64>,
     /// For each value of `pattern.lower`, its slot in `upper`.
-    gather: Vec<usize>,
+    gather: Vec<u32>,
     l_values: Vec<f64>,
     signs: Vec<i8>,
     /// For each original index, where its pivot D sits in `l_values`.
     pivot_slot: Vec<usize>,
+    /// Where each column of L starts (its pivot D first), in elimination order.
+    col_ptr: Vec<usize>,
     forward: Vec<usize>,
     permuted: Vec<f64>,
     buffer: MemBuffer,
@@ -64,6 +66,8 @@ impl LdltSolver {
         }
         let (upper, gather) = csc_from_entries(dim, dim, &entries);
         let upper = narrow_indices(upper)?;
+        // Fits: the upper triangle has as many entries as the pattern.
+        let gather = gather.into_iter().map(|g| g as u32).collect();
         let params = CholeskySymbolicParams {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
             ..Default::default()
@@ -87,7 +91,7 @@ impl LdltSolver {
                 ))
             }
         };
-        let pivot_slot = (0..dim).map(|old| col_ptr[inv[old]]).collect();
+        let pivot_slot: Vec<usize> = (0..dim).map(|old| col_ptr[inv[old]]).collect();
         let signs = pattern
             .forward
             .iter()
@@ -104,6 +108,7 @@ impl LdltSolver {
             gather,
             signs,
             pivot_slot,
+            col_ptr,
             forward: pattern.forward.clone(),
             permuted: vec![0.0; dim],
             buffer: MemBuffer::new(req),
@@ -114,7 +119,7 @@ impl LdltSolver {
     pub fn factorize(&mut self, pattern: &KktPattern) -> Result<()> {
         let uv = self.upper.val_mut();
         for (value, &slot) in pattern.lower.val().iter().zip(&self.gather) {
-            uv[slot] = *value;
+            uv[slot as usize] = *value;
         }
         let reg = LdltRegularization {
             dynamic_regularization_signs: Some(&self.signs),
@@ -161,6 +166,15 @@ impl LdltSolver {
     /// The pivot D of an unknown (original index) in the last factorisation.
     pub fn pivot(&self, original_index: usize) -> f64 {
         self.l_values[self.pivot_slot[original_index]]
+    }
+
+    /// Whether any equation pivot was regularised, in one sequential pass over
+    /// the pivots (inactive rows carry a pivot near -1 and never count).
+    pub fn any_dependent(&self) -> bool {
+        self.col_ptr[..self.signs.len()]
+            .iter()
+            .zip(&self.signs)
+            .any(|(&p, &sign)| sign < 0 && self.l_values[p].abs() <= 2.0 * DELTA)
     }
 
     /// `true` when the pivot of an equation row was regularised (a dependent row).

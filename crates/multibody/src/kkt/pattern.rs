@@ -8,8 +8,11 @@
 use crate::model::Model;
 use faer::sparse::SparseColMat;
 
-/// Marks an absent slot (a ground side of an equation).
+/// Marks an absent body (a ground side of an equation).
 pub const NO_SLOT: usize = usize::MAX;
+
+/// Marks an absent value slot in [`KktPattern::row_slots`].
+pub const NO_VALUE: u32 = u32::MAX;
 
 /// Where each contribution lands in the value array of the lower-triangle matrix.
 #[derive(Debug, Clone)]
@@ -22,8 +25,9 @@ pub struct KktPattern {
     pub lower: SparseColMat<usize, f64>,
     /// Per body: slots of m (x3), then J's lower triangle (00, 10, 20, 11, 21, 22).
     pub body_slots: Vec<[usize; 9]>,
-    /// Per equation: 6 slots for body i, 6 for body j (NO_SLOT for the ground), then the diagonal.
-    pub row_slots: Vec<[usize; 13]>,
+    /// Per equation: 6 slots for body i, 6 for body j (NO_VALUE for the
+    /// ground), then the diagonal; 32-bit, as the refill reads them every step.
+    pub row_slots: Vec<[u32; 13]>,
     /// Per equation: the moving-body indices of sides i and j (NO_SLOT for the ground).
     pub row_bodies: Vec<[usize; 2]>,
     /// Body-first order, `forward[new] = old`.
@@ -83,7 +87,7 @@ pub const INERTIA_LOWER: [(usize, usize); 6] = [(3, 3), (4, 3), (5, 3), (4, 4), 
 
 impl KktPattern {
     /// Builds the pattern of `model`.
-    pub fn new(model: &Model) -> Self {
+    pub fn new(model: &Model) -> crate::Result<Self> {
         let nb = model.bodies().len();
         let n = 6 * nb;
         let m = model.equation_count();
@@ -115,28 +119,35 @@ impl KktPattern {
             }
         }
         let (lower, slots) = csc_from_entries(n + m, n + m, &entries);
+        if u32::try_from(lower.val().len()).is_err() || lower.val().len() == u32::MAX as usize {
+            return Err(crate::MultibodyError::LinearSolver(format!(
+                "the KKT matrix ({} unknowns, {} entries) exceeds 32-bit indices",
+                n + m,
+                lower.val().len()
+            )));
+        }
         let body_slots = (0..nb)
             .map(|k| std::array::from_fn(|t| slots[9 * k + t]))
             .collect();
-        let mut row_slots = vec![[NO_SLOT; 13]; m];
+        let mut row_slots = vec![[NO_VALUE; 13]; m];
         for r in 0..m {
             let mut e = row_entry_start[r];
             for side in 0..2 {
                 if row_bodies[r][side] != NO_SLOT {
                     for c in 0..6 {
-                        row_slots[r][6 * side + c] = slots[e];
+                        row_slots[r][6 * side + c] = slots[e] as u32;
                         e += 1;
                     }
                 }
             }
-            row_slots[r][12] = slots[e];
+            row_slots[r][12] = slots[e] as u32;
         }
         let forward = body_first_order(model);
         let mut inverse = vec![0; n + m];
         for (new, &old) in forward.iter().enumerate() {
             inverse[old] = new;
         }
-        KktPattern {
+        Ok(KktPattern {
             n,
             m,
             lower,
@@ -145,7 +156,7 @@ impl KktPattern {
             row_bodies,
             forward,
             inverse,
-        }
+        })
     }
 
     /// Number of stored entries of the lower triangle.

@@ -150,7 +150,7 @@ impl SchurSolver {
     fn g(pattern: &KktPattern, r: usize, side: usize) -> [f64; 6] {
         let vals = pattern.lower.val();
         let s = &pattern.row_slots[r];
-        std::array::from_fn(|c| vals[s[6 * side + c]])
+        std::array::from_fn(|c| vals[s[6 * side + c] as usize])
     }
 
     fn apply_minv(&self, k: usize, v: &[f64; 6]) -> [f64; 6] {
@@ -194,7 +194,7 @@ impl SchurSolver {
             }
         }
         for r in 0..pattern.m {
-            sv[self.diag_slots[r]] -= vals[pattern.row_slots[r][12]];
+            sv[self.diag_slots[r]] -= vals[pattern.row_slots[r][12] as usize];
         }
         let reg = LltRegularization {
             dynamic_regularization_delta: DELTA,
