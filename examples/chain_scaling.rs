@@ -86,7 +86,10 @@ fn main() {
             x_label: "log10 N (bodies)".into(),
             y_label: "log10 time [s]".into(),
             series: vec![
-                line("one inverse-dynamics step", &|r| r.3),
+                line(
+                    "one inverse-dynamics step (with its predictor history)",
+                    &|r| r.3,
+                ),
                 line("numeric factorisation", &|r| r.2),
                 line("set-up (pattern, order, symbolic)", &|r| r.1),
                 linear,

@@ -27,8 +27,16 @@ pub struct Workspace {
     pub(crate) kin: Vec<BodyKin>,
     pub(crate) rows: Vec<RowEval>,
     pub(crate) row_scale: Vec<f64>,
+    /// Velocity right-hand sides, scaled, at the factorised configuration.
+    pub(crate) vel_rhs_scaled: Vec<f64>,
+    /// Acceleration right-hand sides gamma of the last evaluation (compact copy).
+    pub(crate) gamma: Vec<f64>,
     /// Unwrapped gear angles of the last full evaluation, per joint.
     pub(crate) gear_theta: Vec<(f64, f64)>,
+    /// The indices of the gear joints.
+    pub(crate) gear_joints: Vec<usize>,
+    /// Largest active residual of the last full evaluation, and its row.
+    pub(crate) max_residual: (f64, usize),
     pub(crate) row_active: Vec<bool>,
     pub(crate) dropped: Vec<EquationRef>,
     pub(crate) rhs: Vec<f64>,
@@ -59,7 +67,13 @@ impl Workspace {
             kin: vec![BodyKin::GROUND; nb],
             rows: vec![RowEval::default(); m],
             row_scale: vec![1.0; m],
+            vel_rhs_scaled: vec![0.0; m],
+            gamma: vec![0.0; m],
             gear_theta: vec![(0.0, 0.0); model.joints().len()],
+            gear_joints: (0..model.joints().len())
+                .filter(|&k| matches!(model.joints()[k].kind, crate::joint::JointKind::Gear(_)))
+                .collect(),
+            max_residual: (0.0, 0),
             row_active: vec![true; m],
             dropped: Vec::new(),
             rhs: vec![0.0; pattern.n + m],

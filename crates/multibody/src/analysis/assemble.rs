@@ -201,7 +201,7 @@ pub fn assemble(
             });
         }
     }
-    commit_gear_angles(model, state, ws);
+    commit_gear_angles(state, ws);
     // The rows were just evaluated at this configuration: fill and factorise.
     fill_matrix(model, ws);
     ws.stats.factorizations += 1;

@@ -32,7 +32,7 @@ pub(crate) fn project_velocities_factorized(
         ws.rhs[6 * k..6 * k + 6].copy_from_slice(&[v.x, v.y, v.z, h.x, h.y, h.z]);
     }
     for r in 0..ws.pattern.m {
-        ws.rhs[n + r] = ws.row_scale[r] * ws.rows[r].vel_rhs;
+        ws.rhs[n + r] = ws.vel_rhs_scaled[r];
     }
     ws.stats.solves += 1;
     ws.solver.solve_in_place(&ws.pattern, &mut ws.rhs);
@@ -144,7 +144,7 @@ pub(crate) fn inverse_dynamics_factorized(
     let mut rhs = std::mem::take(&mut ws.rhs);
     generalized_forces(model, state, ws, &mut rhs[..n]);
     for r in 0..ws.pattern.m {
-        rhs[n + r] = ws.row_scale[r] * ws.rows[r].gamma;
+        rhs[n + r] = ws.row_scale[r] * ws.gamma[r];
     }
     ws.stats.solves += 1;
     ws.solver.solve_in_place(&ws.pattern, &mut rhs);

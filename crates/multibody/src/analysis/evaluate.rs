@@ -1,7 +1,7 @@
 //! Evaluation of every constraint equation at a state, and the refill of the
 //! KKT matrix values. No allocation.
 
-use crate::joint::primitives::MarkerKin;
+use crate::joint::primitives::{MarkerKin, RowEval};
 use crate::joint::{driver, gear, JointKind};
 use crate::math::wrap_angle;
 use crate::model::{ConstraintOwner, Model};
@@ -89,10 +89,12 @@ fn evaluate(model: &Model, state: &State, ws: &mut Workspace, residuals: bool) {
     update_kinematics(state, ws);
     ws.stats.evaluations += 1;
     let t = state.time;
+    let mut worst = (0.0, 0);
     for block in model.constraint_blocks() {
         let range = block.first_row..block.first_row + block.rows;
         let phi = ws.rows[block.first_row].phi;
-        match block.owner {
+        // Gear and driver residuals are not recomputed in a rates evaluation.
+        let keeps_residual = match block.owner {
             ConstraintOwner::Joint(jid) => {
                 let joint = model.joint(jid);
                 if let JointKind::Gear(g) = &joint.kind {
@@ -106,10 +108,11 @@ fn evaluate(model: &Model, state: &State, ws: &mut Workspace, residuals: bool) {
                         &body_kin(ws, block.body_j),
                         ws.gear_theta[jid.index()],
                     );
+                    true
                 } else {
                     let (mi, mj) = joint_markers(model, ws, joint);
-                    joint.kind.rows(&mi, &mj, &mut ws.rows[range]);
-                    continue;
+                    joint.kind.rows(&mi, &mj, &mut ws.rows[range.clone()]);
+                    false
                 }
             }
             ConstraintOwner::Driver(did) => {
@@ -119,12 +122,23 @@ fn evaluate(model: &Model, state: &State, ws: &mut Workspace, residuals: bool) {
                 let mj = marker_kin(model, ws, joint.marker_j);
                 ws.rows[block.first_row] =
                     driver::row(d.coordinate, &d.profile, t, &mi, &mj, residuals);
+                true
             }
+        };
+        // While the block's rows are in cache: gamma to its compact copy and
+        // the residuals into the largest one.
+        for r in range.clone() {
+            ws.gamma[r] = ws.rows[r].gamma;
         }
-        // Gear and driver residuals are not recomputed in a rates evaluation.
-        if !residuals {
+        if residuals {
+            let active = &ws.row_active[range.clone()];
+            fold_residuals(&mut worst, block.first_row, &ws.rows[range], active);
+        } else if keeps_residual {
             ws.rows[block.first_row].phi = phi;
         }
+    }
+    if residuals {
+        ws.max_residual = worst;
     }
 }
 
@@ -146,26 +160,26 @@ pub(crate) fn reset_gear_angles(model: &Model, state: &mut State) {
 
 /// Stores the current unwrapped gear angles in the state (after convergence).
 /// The last full evaluation must have been at `state`.
-pub(crate) fn commit_gear_angles(model: &Model, state: &mut State, ws: &Workspace) {
-    for (k, j) in model.joints().iter().enumerate() {
-        if let JointKind::Gear(_) = &j.kind {
-            state.gear_angles[k] = ws.gear_theta[k];
-        }
+pub(crate) fn commit_gear_angles(state: &mut State, ws: &Workspace) {
+    for &k in &ws.gear_joints {
+        state.gear_angles[k] = ws.gear_theta[k];
     }
 }
 
-/// Largest absolute residual over the active equations, and its row.
+/// Largest absolute residual over the active equations, and its row, at the
+/// last full evaluation (found while evaluating, when the rows are in cache).
 pub(crate) fn max_residual(ws: &Workspace) -> (f64, usize) {
-    let mut worst = (0.0, 0);
-    for (r, row) in ws.rows.iter().enumerate() {
-        if ws.row_active[r] {
-            let a = row.phi.abs();
-            if !(a <= worst.0) {
-                worst = (a, r);
-            }
+    ws.max_residual
+}
+
+/// Folds the residuals of `rows` (starting at row `first`) into `worst`; a NaN wins.
+fn fold_residuals(worst: &mut (f64, usize), first: usize, rows: &[RowEval], active: &[bool]) {
+    for (i, (row, &on)) in rows.iter().zip(active).enumerate() {
+        let a = row.phi.abs();
+        if on && !(a <= worst.0) {
+            *worst = (a, first + i);
         }
     }
-    worst
 }
 
 /// Writes the scaled Jacobian rows into the KKT values (body columns in body frame).
@@ -183,6 +197,7 @@ pub(crate) fn fill_matrix(model: &Model, ws: &mut Workspace) {
                 }
                 vals[slots[12] as usize] = -1.0;
                 ws.row_scale[r] = 0.0;
+                ws.vel_rhs_scaled[r] = 0.0;
                 continue;
             }
             let row = &ws.rows[r];
@@ -207,6 +222,7 @@ pub(crate) fn fill_matrix(model: &Model, ws: &mut Workspace) {
                 1.0
             };
             ws.row_scale[r] = scale;
+            ws.vel_rhs_scaled[r] = scale * row.vel_rhs;
             for side in 0..2 {
                 if sides[side].is_some() {
                     for c in 0..6 {
