@@ -1,56 +1,77 @@
+//! Full inverse-dynamics steps with each sparse KKT strategy: the expander
+//! (a running revolution) and the hanging chain (a step from a state with its
+//! predictor history), with the operations each step makes. Prints the best
+//! of several repetitions.
 #[path = "../benches/support/chain.rs"]
 mod chain;
+
 use multibody::analysis::{assemble, inverse_dynamics_step, AssemblyOptions};
 use multibody::kkt::KktStrategy;
+use multibody::{SolverStats, State, Workspace};
 use std::time::Instant;
+
+fn per_step(before: SolverStats, after: SolverStats, steps: usize) -> String {
+    let d = |a: usize, b: usize| (b - a) as f64 / steps as f64;
+    format!(
+        "{:.2} factorisations, {:.2} solves, {:.2} evaluations per step",
+        d(before.factorizations, after.factorizations),
+        d(before.solves, after.solves),
+        d(before.evaluations, after.evaluations)
+    )
+}
+
 fn main() {
     let opts = AssemblyOptions::default();
     for strategy in [KktStrategy::SparseLdltBodyFirst, KktStrategy::SchurCholesky] {
         let mut p = expander::ExpanderParams::default();
         p.operation.filling_deg = Some(45.0);
         let omega = p.omega_rad_s();
-        let ex =
-            expander::build_expander(&p, expander::ShaftDrive::ConstantSpeed { omega }).unwrap();
-        let mut state = multibody::State::initial(&ex.model);
-        let mut ws = multibody::Workspace::with_strategy(&ex.model, strategy).unwrap();
-        assemble(&ex.model, &mut state, &mut ws, &opts).unwrap();
+        let ex = expander::build_expander(&p, expander::ShaftDrive::ConstantSpeed { omega })
+            .expect("the paper's expander builds");
+        let mut state = State::initial(&ex.model);
+        let mut ws = Workspace::with_strategy(&ex.model, strategy).expect("workspace");
+        assemble(&ex.model, &mut state, &mut ws, &opts).expect("assembles");
         let dt = std::f64::consts::TAU / omega / 360.0;
-        let t0 = Instant::now();
+        let before = ws.stats();
+        let start = Instant::now();
         for k in 1..=3600 {
-            inverse_dynamics_step(&ex.model, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+            inverse_dynamics_step(&ex.model, &mut state, &mut ws, k as f64 * dt, &opts)
+                .expect("step");
         }
         println!(
-            "{strategy:?} expander {:.2} us/step",
-            t0.elapsed().as_secs_f64() * 1e6 / 3600.0
+            "{strategy:?}, expander: {:.2} us per step; {}",
+            start.elapsed().as_secs_f64() * 1e6 / 3600.0,
+            per_step(before, ws.stats(), 3600)
         );
-        for n in [1000usize, 10000, 100000] {
+        for n in [1_000usize, 10_000, 100_000] {
             let model = chain::chain(n);
-            let mut state = multibody::State::initial(&model);
-            let mut ws = multibody::Workspace::with_strategy(&model, strategy).unwrap();
-            assemble(&model, &mut state, &mut ws, &opts).unwrap();
-            multibody::analysis::project_velocities(&model, &mut state, &mut ws).unwrap();
-            multibody::analysis::inverse_dynamics(&model, &mut state, &mut ws).unwrap();
-            let warm = chain::warmed(&model, &state, &mut ws, 4);
+            let mut cold = State::initial(&model);
+            let mut ws = Workspace::with_strategy(&model, strategy).expect("workspace");
+            assemble(&model, &mut cold, &mut ws, &opts).expect("assembles");
+            multibody::analysis::project_velocities(&model, &mut cold, &mut ws).expect("projects");
+            multibody::analysis::inverse_dynamics(&model, &mut cold, &mut ws).expect("solves");
+            let warm = chain::warmed(&model, &cold, &mut ws, 4);
             let reps = (100_000 / n).clamp(5, 50);
-            let mut best = f64::MAX;
+            let (mut step, mut factorize) = (f64::MAX, f64::MAX);
             let mut s = warm.clone();
+            let before = ws.stats();
             for _ in 0..reps {
                 s.clone_from(&warm);
                 let t = Instant::now();
                 inverse_dynamics_step(&model, &mut s, &mut ws, warm.time + chain::STEP, &opts)
-                    .unwrap();
-                best = best.min(t.elapsed().as_secs_f64());
+                    .expect("step");
+                step = step.min(t.elapsed().as_secs_f64());
             }
-            let mut bestf = f64::MAX;
+            let counts = per_step(before, ws.stats(), reps);
             for _ in 0..reps {
                 let t = Instant::now();
-                ws.factorize_current().unwrap();
-                bestf = bestf.min(t.elapsed().as_secs_f64());
+                ws.factorize_current().expect("factorises");
+                factorize = factorize.min(t.elapsed().as_secs_f64());
             }
             println!(
-                "{strategy:?} chain {n}: step {:.3} ms, factorize {:.3} ms",
-                best * 1e3,
-                bestf * 1e3
+                "{strategy:?}, chain {n}: step {:.3} ms, factorisation {:.3} ms; {counts}",
+                step * 1e3,
+                factorize * 1e3
             );
         }
     }

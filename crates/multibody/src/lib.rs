@@ -27,4 +27,4 @@ pub use math::{Rot, Vec3};
 pub use model::handles::{BodyId, DriverId, ForceId, JointId, MarkerId};
 pub use model::{Body, Model, ModelBuilder};
 pub use state::State;
-pub use workspace::Workspace;
+pub use workspace::{SolverStats, Workspace};
