@@ -1,7 +1,7 @@
 //! Evaluation of every constraint equation at a state, and the refill of the
 //! KKT matrix values. No allocation.
 
-use crate::joint::primitives::{MarkerKin, RowEval};
+use crate::joint::primitives::{MarkerKin, Need, RowEval};
 use crate::joint::{driver, gear, JointKind};
 use crate::math::wrap_angle;
 use crate::model::{ConstraintOwner, Model};
@@ -72,47 +72,67 @@ fn gear_angles(
     (m1 + wrap_angle(r1 - m1), m2 + wrap_angle(r2 - m2))
 }
 
-/// Evaluates all equations (residuals, Jacobian rows, right-hand sides) at `state`.
+/// Evaluates the position level of every equation at `state`: residuals,
+/// Jacobian rows and velocity right-hand sides (what the assembly and the
+/// factorisation use).
 pub(crate) fn evaluate_rows(model: &Model, state: &State, ws: &mut Workspace) {
-    evaluate(model, state, ws, true);
+    evaluate(model, state, ws, Need::Positions);
 }
 
-/// Evaluates the Jacobian rows and the velocity and acceleration right-hand
-/// sides, keeping the gear and driver residuals of the last full evaluation:
-/// for the acceleration solve after the velocities changed, where the
-/// positions did not. Skips the gear-angle unwrapping and the driver angles.
+/// Evaluates the acceleration right-hand sides gamma only, keeping the rows'
+/// residuals and Jacobians: for the acceleration solve once the velocities
+/// are known, at unchanged positions.
 pub(crate) fn evaluate_rates(model: &Model, state: &State, ws: &mut Workspace) {
-    evaluate(model, state, ws, false);
+    evaluate(model, state, ws, Need::Gamma);
 }
 
-fn evaluate(model: &Model, state: &State, ws: &mut Workspace, residuals: bool) {
+/// Where a block's evaluated rows go: the stored rows for the position
+/// level, a scratch buffer for gamma alone (the stored rows keep the rest).
+fn block_rows<'a>(
+    rows: &'a mut [RowEval],
+    buffer: &'a mut [RowEval; MAX_BLOCK_ROWS],
+    range: std::ops::Range<usize>,
+    need: Need,
+) -> &'a mut [RowEval] {
+    if need.positions() {
+        &mut rows[range]
+    } else {
+        &mut buffer[..range.len()]
+    }
+}
+
+/// The most equations one block has (the fixed joint).
+const MAX_BLOCK_ROWS: usize = 6;
+
+fn evaluate(model: &Model, state: &State, ws: &mut Workspace, need: Need) {
     update_kinematics(state, ws);
     ws.stats.evaluations += 1;
     let t = state.time;
     let mut worst = (0.0, 0);
+    // Gamma alone goes through a small buffer, so that the stored rows keep
+    // their residuals and Jacobians.
+    let mut buffer = [RowEval::default(); MAX_BLOCK_ROWS];
     for block in model.constraint_blocks() {
         let range = block.first_row..block.first_row + block.rows;
-        let phi = ws.rows[block.first_row].phi;
-        // Gear and driver residuals are not recomputed in a rates evaluation.
-        let keeps_residual = match block.owner {
+        match block.owner {
             ConstraintOwner::Joint(jid) => {
                 let joint = model.joint(jid);
                 if let JointKind::Gear(g) = &joint.kind {
-                    if residuals {
+                    if need.positions() {
                         ws.gear_theta[jid.index()] = gear_angles(model, ws, state, jid.index(), g);
                     }
-                    ws.rows[block.first_row] = gear::row(
+                    let row = gear::row(
                         g,
                         &body_kin(ws, g.carrier),
                         &body_kin(ws, block.body_i),
                         &body_kin(ws, block.body_j),
                         ws.gear_theta[jid.index()],
                     );
-                    true
+                    block_rows(&mut ws.rows, &mut buffer, range.clone(), need)[0] = row;
                 } else {
                     let (mi, mj) = joint_markers(model, ws, joint);
-                    joint.kind.rows(&mi, &mj, &mut ws.rows[range.clone()]);
-                    false
+                    let out = block_rows(&mut ws.rows, &mut buffer, range.clone(), need);
+                    joint.kind.rows(&mi, &mj, need, out);
                 }
             }
             ConstraintOwner::Driver(did) => {
@@ -120,24 +140,27 @@ fn evaluate(model: &Model, state: &State, ws: &mut Workspace, residuals: bool) {
                 let joint = model.joint(d.joint);
                 let mi = marker_kin(model, ws, joint.marker_i);
                 let mj = marker_kin(model, ws, joint.marker_j);
-                ws.rows[block.first_row] =
-                    driver::row(d.coordinate, &d.profile, t, &mi, &mj, residuals);
-                true
+                let row = driver::row(d.coordinate, &d.profile, t, &mi, &mj, need);
+                block_rows(&mut ws.rows, &mut buffer, range.clone(), need)[0] = row;
             }
-        };
-        // While the block's rows are in cache: gamma to its compact copy and
-        // the residuals into the largest one.
-        for r in range.clone() {
-            ws.gamma[r] = ws.rows[r].gamma;
         }
-        if residuals {
-            let active = &ws.row_active[range.clone()];
-            fold_residuals(&mut worst, block.first_row, &ws.rows[range], active);
-        } else if keeps_residual {
-            ws.rows[block.first_row].phi = phi;
+        // While the block's rows are in cache: gamma to its compact copy,
+        // the residuals into the largest one.
+        let out: &[RowEval] = if need.positions() {
+            &ws.rows[range.clone()]
+        } else {
+            &buffer[..block.rows]
+        };
+        if need.gamma() {
+            for (r, row) in range.clone().zip(out) {
+                ws.gamma[r] = row.gamma;
+            }
+        }
+        if need.positions() {
+            fold_residuals(&mut worst, block.first_row, out, &ws.row_active[range]);
         }
     }
-    if residuals {
+    if need.positions() {
         ws.max_residual = worst;
     }
 }

@@ -155,39 +155,45 @@ fn predict_from_history(state: &mut State, t: f64, history: Option<&Acceleration
     let weights = fit_weights(&sigmas[..k]);
     let r15 = 15f64.sqrt();
     let nodes = [0.5 - r15 / 10.0, 0.5, 0.5 + r15 / 10.0];
+    // With a(sigma) = a0 + sum_m c_m sigma^(m+1) and c_m = sum_i w[m][i] d_i
+    // (d_i = a_i - a0), the integrals of a over [0, sigma] and twice over
+    // [0, 1] are a0 sigma + sum_i d_i once(sigma)_i and a0 / 2 + sum_i d_i
+    // twice_i: the same coefficients for every body, computed once here.
+    let once = |sigma: f64| -> [f64; HISTORY] {
+        std::array::from_fn(|i| {
+            (0..k)
+                .map(|m| weights[m][i] * sigma.powi(m as i32 + 2) / (m as f64 + 2.0))
+                .sum()
+        })
+    };
+    let once_end = once(1.0);
+    let once_nodes = nodes.map(once);
+    let twice: [f64; HISTORY] = std::array::from_fn(|i| {
+        (0..k)
+            .map(|m| weights[m][i] / ((m as f64 + 2.0) * (m as f64 + 3.0)))
+            .sum()
+    });
     for b in 0..state.position_w.len() {
         let (a0, wd0) = (state.acceleration_w[b], state.angular_acceleration_b[b]);
-        let mut cl = [Vec3::zeros(); HISTORY];
-        let mut ca = [Vec3::zeros(); HISTORY];
+        let mut dl = [Vec3::zeros(); HISTORY];
+        let mut da = [Vec3::zeros(); HISTORY];
         if let Some(h) = history {
-            for m in 0..k {
-                for i in 0..k {
-                    cl[m] += weights[m][i] * (h.linear[i][b] - a0);
-                    ca[m] += weights[m][i] * (h.angular[i][b] - wd0);
-                }
+            for i in 0..k {
+                dl[i] = h.linear[i][b] - a0;
+                da[i] = h.angular[i][b] - wd0;
             }
         }
-        // Integrals of a(sigma) over [0, sigma] (times dt), and twice over [0, 1].
-        let first = |a0: &Vec3, c: &[Vec3; HISTORY], sigma: f64| {
-            let mut v = a0 * sigma;
-            let mut p = sigma;
-            for (m, cm) in c.iter().enumerate().take(k) {
-                p *= sigma;
-                v += cm * (p / (m as f64 + 2.0));
-            }
-            v * dt
+        let combine = |d: &[Vec3; HISTORY], coef: &[f64; HISTORY]| {
+            (0..k).fold(Vec3::zeros(), |acc, i| acc + d[i] * coef[i])
         };
-        let mut second = a0 * 0.5;
-        for (m, cm) in cl.iter().enumerate().take(k) {
-            second += cm / ((m as f64 + 2.0) * (m as f64 + 3.0));
-        }
         let v0 = state.velocity_w[b];
-        state.position_w[b] += v0 * dt + second * (dt * dt);
-        state.velocity_w[b] = v0 + first(&a0, &cl, 1.0);
+        state.position_w[b] += v0 * dt + (a0 * 0.5 + combine(&dl, &twice)) * (dt * dt);
+        state.velocity_w[b] = v0 + (a0 + combine(&dl, &once_end)) * dt;
         let w0 = state.angular_velocity_b[b];
-        let w_at = nodes.map(|sigma| w0 + first(&wd0, &ca, sigma));
+        let w_at: [Vec3; 3] =
+            std::array::from_fn(|j| w0 + (wd0 * nodes[j] + combine(&da, &once_nodes[j])) * dt);
         state.orientation[b] = state.orientation[b] * exp_rotation(&magnus6(w_at, dt));
-        state.angular_velocity_b[b] = w0 + first(&wd0, &ca, 1.0);
+        state.angular_velocity_b[b] = w0 + (wd0 + combine(&da, &once_end)) * dt;
     }
     state.time = t;
 }

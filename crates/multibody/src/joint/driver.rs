@@ -1,7 +1,7 @@
 //! Drivers: one equation prescribing a joint coordinate as a function of time.
 //! The multiplier gives the driver's effort (torque or force on body i).
 
-use super::primitives::{dot2, relative_rotation, MarkerKin, RowEval};
+use super::primitives::{dot2, relative_rotation, MarkerKin, Need, RowEval};
 use crate::math::{twist_angle, wrap_angle, Vec3};
 use crate::model::handles::JointId;
 use std::sync::Arc;
@@ -71,32 +71,37 @@ pub fn joint_angle(mi: &MarkerKin, mj: &MarkerKin) -> f64 {
     twist_angle(&(mj.rotation().inverse() * mi.rotation()), &Vec3::z())
 }
 
-/// Evaluates the driver equation at time t (the residual only if `residual`;
-/// it needs the joint angle, the rest does not).
+/// Evaluates the driver equation at time t (the parts `need` asks for).
 pub fn row(
     coordinate: DrivenCoordinate,
     profile: &MotionProfile,
     t: f64,
     mi: &MarkerKin,
     mj: &MarkerKin,
-    residual: bool,
+    need: Need,
 ) -> RowEval {
     let [q, q_dot, q_ddot] = profile.eval(t);
     let mut r = match coordinate {
         DrivenCoordinate::Rotation => {
-            let mut r = relative_rotation(&mj.z(), &mi.body.omega, &mj.body.omega);
-            if residual {
+            let mut r = relative_rotation(&mj.z(), &mi.body.omega, &mj.body.omega, need);
+            if need.positions() {
                 r.phi = wrap_angle(joint_angle(mi, mj) - q);
             }
             r
         }
         DrivenCoordinate::Translation => {
-            let mut r = dot2(&mj.z(), mi, mj);
-            r.phi -= q;
+            let mut r = dot2(&mj.z(), mi, mj, need);
+            if need.positions() {
+                r.phi -= q;
+            }
             r
         }
     };
-    r.vel_rhs = q_dot;
-    r.gamma += q_ddot;
+    if need.positions() {
+        r.vel_rhs = q_dot;
+    }
+    if need.gamma() {
+        r.gamma += q_ddot;
+    }
     r
 }

@@ -1,6 +1,6 @@
 //! Fixed joint: a ball joint plus all three relative rotations locked.
 
-use super::primitives::{dot1, MarkerKin, RowEval};
+use super::primitives::{dot1, MarkerKin, Need, RowEval};
 
 /// What each equation says.
 pub const EQUATIONS: [&str; 6] = [
@@ -13,7 +13,7 @@ pub const EQUATIONS: [&str; 6] = [
 ];
 
 /// Evaluates the 6 equations.
-pub fn rows(mi: &MarkerKin, mj: &MarkerKin, out: &mut [RowEval]) {
-    super::revolute::rows(mi, mj, &mut out[..5]);
-    out[5] = dot1(&mj.x(), &mj.body.omega, &mi.y(), &mi.body.omega);
+pub fn rows(mi: &MarkerKin, mj: &MarkerKin, need: Need, out: &mut [RowEval]) {
+    super::revolute::rows(mi, mj, need, &mut out[..5]);
+    out[5] = dot1(&mj.x(), &mj.body.omega, &mi.y(), &mi.body.omega, need);
 }

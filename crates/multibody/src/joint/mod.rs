@@ -17,7 +17,7 @@ pub mod universal;
 use crate::model::handles::MarkerId;
 pub use driver::{DrivenCoordinate, Driver, MotionProfile};
 pub use gear::{GearGeometry, GearPair};
-use primitives::{MarkerKin, RowEval};
+use primitives::{MarkerKin, Need, RowEval};
 
 /// The kinds of joint.
 #[derive(Debug, Clone, Copy)]
@@ -81,14 +81,14 @@ impl JointKind {
     }
 
     /// Evaluates the equations of a two-marker joint (not the gear, which needs its carrier).
-    pub(crate) fn rows(&self, mi: &MarkerKin, mj: &MarkerKin, out: &mut [RowEval]) {
+    pub(crate) fn rows(&self, mi: &MarkerKin, mj: &MarkerKin, need: Need, out: &mut [RowEval]) {
         match self {
-            JointKind::Ball => ball::rows(mi, mj, out),
-            JointKind::Revolute => revolute::rows(mi, mj, out),
-            JointKind::Prismatic => prismatic::rows(mi, mj, out),
-            JointKind::Universal => universal::rows(mi, mj, out),
-            JointKind::Cylindrical => cylindrical::rows(mi, mj, out),
-            JointKind::Fixed => fixed::rows(mi, mj, out),
+            JointKind::Ball => ball::rows(mi, mj, need, out),
+            JointKind::Revolute => revolute::rows(mi, mj, need, out),
+            JointKind::Prismatic => prismatic::rows(mi, mj, need, out),
+            JointKind::Universal => universal::rows(mi, mj, need, out),
+            JointKind::Cylindrical => cylindrical::rows(mi, mj, need, out),
+            JointKind::Fixed => fixed::rows(mi, mj, need, out),
             JointKind::Gear(_) => unreachable!("gear rows are evaluated with their carrier"),
         }
     }

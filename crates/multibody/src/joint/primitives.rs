@@ -138,71 +138,101 @@ pub struct RowEval {
     pub gamma: f64,
 }
 
+/// Which parts of an equation an evaluation computes: a step evaluates the
+/// position level (residual, Jacobian row, velocity right-hand side) at the
+/// new poses, and after the velocity projection the acceleration right-hand
+/// side alone. The parts not asked for are left 0.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Need {
+    /// Residual, Jacobian row and velocity right-hand side.
+    Positions,
+    /// The acceleration right-hand side gamma.
+    Gamma,
+}
+
+impl Need {
+    /// Whether the residual and Jacobian row are computed.
+    pub fn positions(self) -> bool {
+        self == Need::Positions
+    }
+    /// Whether gamma is computed.
+    pub fn gamma(self) -> bool {
+        self == Need::Gamma
+    }
+}
+
 /// Coincidence of the two marker origins along a fixed world direction `e`:
 /// `phi = e . (x_i - x_j)`.
-pub fn point_along(e: &Vec3, mi: &MarkerKin, mj: &MarkerKin) -> RowEval {
-    let (wi, wj) = (mi.body.omega, mj.body.omega);
-    let centripetal = wi.cross(&wi.cross(&mi.arm)) - wj.cross(&wj.cross(&mj.arm));
-    RowEval {
-        phi: e.dot(&(mi.point - mj.point)),
-        lin_i: *e,
-        ang_i: mi.arm.cross(e),
-        lin_j: -e,
-        ang_j: -mj.arm.cross(e),
-        vel_rhs: 0.0,
-        gamma: -e.dot(&centripetal),
+pub fn point_along(e: &Vec3, mi: &MarkerKin, mj: &MarkerKin, need: Need) -> RowEval {
+    let mut r = RowEval::default();
+    if need.gamma() {
+        let (wi, wj) = (mi.body.omega, mj.body.omega);
+        let centripetal = wi.cross(&wi.cross(&mi.arm)) - wj.cross(&wj.cross(&mj.arm));
+        r.gamma = -e.dot(&centripetal);
     }
+    if need.positions() {
+        r.phi = e.dot(&(mi.point - mj.point));
+        r.lin_i = *e;
+        r.ang_i = mi.arm.cross(e);
+        r.lin_j = -e;
+        r.ang_j = -mj.arm.cross(e);
+    }
+    r
 }
 
 /// Perpendicularity of a vector `a` fixed on body j and a vector `b` fixed on
 /// body i: `phi = a . b` (Haug's dot-1).
-pub fn dot1(a_j: &Vec3, wj: &Vec3, b_i: &Vec3, wi: &Vec3) -> RowEval {
-    let ad = wj.cross(a_j);
-    let bd = wi.cross(b_i);
-    let add = wj.cross(&ad);
-    let bdd = wi.cross(&bd);
-    RowEval {
-        phi: a_j.dot(b_i),
-        lin_i: Vec3::zeros(),
-        ang_i: b_i.cross(a_j),
-        lin_j: Vec3::zeros(),
-        ang_j: a_j.cross(b_i),
-        vel_rhs: 0.0,
-        gamma: -(add.dot(b_i) + 2.0 * ad.dot(&bd) + a_j.dot(&bdd)),
+pub fn dot1(a_j: &Vec3, wj: &Vec3, b_i: &Vec3, wi: &Vec3, need: Need) -> RowEval {
+    let mut r = RowEval::default();
+    if need.gamma() {
+        let ad = wj.cross(a_j);
+        let bd = wi.cross(b_i);
+        let add = wj.cross(&ad);
+        let bdd = wi.cross(&bd);
+        r.gamma = -(add.dot(b_i) + 2.0 * ad.dot(&bd) + a_j.dot(&bdd));
     }
+    if need.positions() {
+        r.phi = a_j.dot(b_i);
+        r.ang_i = b_i.cross(a_j);
+        r.ang_j = a_j.cross(b_i);
+    }
+    r
 }
 
 /// Distance along a vector `a` fixed on body j between the marker origins:
 /// `phi = a . (x_i - x_j)` (Haug's dot-2).
-pub fn dot2(a_j: &Vec3, mi: &MarkerKin, mj: &MarkerKin) -> RowEval {
-    let (wi, wj) = (mi.body.omega, mj.body.omega);
+pub fn dot2(a_j: &Vec3, mi: &MarkerKin, mj: &MarkerKin, need: Need) -> RowEval {
+    let mut r = RowEval::default();
     let d = mi.point - mj.point;
-    let d_dot = mi.velocity() - mj.velocity();
-    let ad = wj.cross(a_j);
-    let add = wj.cross(&ad);
-    let centripetal = wi.cross(&wi.cross(&mi.arm)) - wj.cross(&wj.cross(&mj.arm));
-    RowEval {
-        phi: a_j.dot(&d),
-        lin_i: *a_j,
-        ang_i: mi.arm.cross(a_j),
-        lin_j: -a_j,
-        ang_j: a_j.cross(&(d + mj.arm)),
-        vel_rhs: 0.0,
-        gamma: -(add.dot(&d) + 2.0 * ad.dot(&d_dot) + a_j.dot(&centripetal)),
+    if need.gamma() {
+        let (wi, wj) = (mi.body.omega, mj.body.omega);
+        let d_dot = mi.velocity() - mj.velocity();
+        let ad = wj.cross(a_j);
+        let add = wj.cross(&ad);
+        let centripetal = wi.cross(&wi.cross(&mi.arm)) - wj.cross(&wj.cross(&mj.arm));
+        r.gamma = -(add.dot(&d) + 2.0 * ad.dot(&d_dot) + a_j.dot(&centripetal));
     }
+    if need.positions() {
+        r.phi = a_j.dot(&d);
+        r.lin_i = *a_j;
+        r.ang_i = mi.arm.cross(a_j);
+        r.lin_j = -a_j;
+        r.ang_j = a_j.cross(&(d + mj.arm));
+    }
+    r
 }
 
 /// Relative rotation rate about an axis `a` fixed on body j:
 /// velocity row `a . (w_i - w_j)`; the residual is set by the caller.
-pub fn relative_rotation(a_j: &Vec3, wi: &Vec3, wj: &Vec3) -> RowEval {
-    let ad = wj.cross(a_j);
-    RowEval {
-        phi: 0.0,
-        lin_i: Vec3::zeros(),
-        ang_i: *a_j,
-        lin_j: Vec3::zeros(),
-        ang_j: -a_j,
-        vel_rhs: 0.0,
-        gamma: -ad.dot(&(wi - wj)),
+pub fn relative_rotation(a_j: &Vec3, wi: &Vec3, wj: &Vec3, need: Need) -> RowEval {
+    let mut r = RowEval::default();
+    if need.gamma() {
+        let ad = wj.cross(a_j);
+        r.gamma = -ad.dot(&(wi - wj));
     }
+    if need.positions() {
+        r.ang_i = *a_j;
+        r.ang_j = -a_j;
+    }
+    r
 }

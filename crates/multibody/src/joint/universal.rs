@@ -1,7 +1,7 @@
 //! Universal (Cardan) joint: a ball joint plus the cross's two arms, the z axis
 //! of marker i and the z axis of marker j, kept perpendicular.
 
-use super::primitives::{dot1, MarkerKin, RowEval};
+use super::primitives::{dot1, MarkerKin, Need, RowEval};
 
 /// What each equation says.
 pub const EQUATIONS: [&str; 4] = [
@@ -12,7 +12,7 @@ pub const EQUATIONS: [&str; 4] = [
 ];
 
 /// Evaluates the 4 equations.
-pub fn rows(mi: &MarkerKin, mj: &MarkerKin, out: &mut [RowEval]) {
-    super::ball::rows(mi, mj, &mut out[..3]);
-    out[3] = dot1(&mj.z(), &mj.body.omega, &mi.z(), &mi.body.omega);
+pub fn rows(mi: &MarkerKin, mj: &MarkerKin, need: Need, out: &mut [RowEval]) {
+    super::ball::rows(mi, mj, need, &mut out[..3]);
+    out[3] = dot1(&mj.z(), &mj.body.omega, &mi.z(), &mi.body.omega, need);
 }
