@@ -30,7 +30,7 @@ fn main() {
     } else {
         sizes
     };
-    println!("n,setup_s,factorize_s,solve_s,evaluate_s,step_s,cold_step_s");
+    println!("n,factor_nnz,setup_s,factorize_s,solve_s,evaluate_s,step_s,cold_step_s");
     let mut rows = Vec::new();
     for n in sizes {
         let model = chain::chain(n);
@@ -55,7 +55,10 @@ fn main() {
         };
         let step = step_from(&warm);
         let cold_step = step_from(&cold);
-        println!("{n},{setup:.6e},{fact:.6e},{solve:.6e},{eval:.6e},{step:.6e},{cold_step:.6e}");
+        let nnz = ws.factor_nnz().unwrap_or(0);
+        println!(
+            "{n},{nnz},{setup:.6e},{fact:.6e},{solve:.6e},{eval:.6e},{step:.6e},{cold_step:.6e}"
+        );
         rows.push((n as f64, setup, fact, step));
     }
     for w in rows.windows(2) {

@@ -32,9 +32,14 @@ fn main() {
         let mut ws = Workspace::with_strategy(&ex.model, strategy).expect("workspace");
         assemble(&ex.model, &mut state, &mut ws, &opts).expect("assembles");
         let dt = std::f64::consts::TAU / omega / 360.0;
+        // One revolution untimed (caches, the predictor's history), then ten.
+        for k in 1..=360 {
+            inverse_dynamics_step(&ex.model, &mut state, &mut ws, k as f64 * dt, &opts)
+                .expect("step");
+        }
         let before = ws.stats();
         let start = Instant::now();
-        for k in 1..=3600 {
+        for k in 361..=3960 {
             inverse_dynamics_step(&ex.model, &mut state, &mut ws, k as f64 * dt, &opts)
                 .expect("step");
         }

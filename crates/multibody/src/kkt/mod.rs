@@ -25,12 +25,14 @@ pub use sparse_lu::SparseLuSolver;
 use crate::Result;
 
 /// How the KKT system is factorised. The library's choice is
-/// [`KktStrategy::SparseLdltBodyFirst`] for every model size: it factorises
-/// the KKT matrix itself, so its accuracy follows cond(K), while the Schur
-/// complement squares the conditioning of G. [`KktStrategy::SchurCholesky`]
-/// factorises up to 2x faster on long chains and detects dependent rows too;
-/// choose it with [`crate::Workspace::with_strategy`] for large, well-conditioned
-/// mechanisms (see `docs/performance.md`). The LU strategies are baselines.
+/// [`KktStrategy::SparseLdltBodyFirst`] for every model size: faer's LDL^T of
+/// the KKT matrix itself, whose pivots are also the test for dependent
+/// equations. In its body-first order the equation pivots are those of
+/// `-G M^-1 G^T`, so it is as accurate as [`KktStrategy::SchurCholesky`],
+/// which forms that matrix explicitly and factorises it by sparse Cholesky:
+/// the Schur strategy takes 5-12 % less time per step on long chains and
+/// about the same on the expander (see `docs/performance.md`); choose it with
+/// [`crate::Workspace::with_strategy`]. The LU strategies are baselines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum KktStrategy {
     /// Sparse LDL^T of the full KKT matrix in body-first order (default).

@@ -1,0 +1,51 @@
+//! What one inverse-dynamics step of the expander costs, in operations (not
+//! time): one numeric factorisation, and with the predictor's history full,
+//! two solves (velocities, accelerations) and two evaluations (position
+//! level, gamma) in nearly every step, the prediction itself meeting the
+//! assembly tolerance. A weaker predictor shows here as chord corrections.
+
+use expander::{build_expander, ExpanderParams, ShaftDrive};
+use multibody::analysis::{assemble, inverse_dynamics_step, AssemblyOptions};
+use multibody::{State, Workspace};
+
+#[test]
+fn expander_step_is_one_factorisation_and_two_solves() {
+    let mut p = ExpanderParams::default();
+    p.operation.filling_deg = Some(45.0);
+    let omega = p.omega_rad_s();
+    let ex = build_expander(&p, ShaftDrive::ConstantSpeed { omega }).unwrap();
+    let m = &ex.model;
+    let mut state = State::initial(m);
+    let mut ws = Workspace::new(m).unwrap();
+    let opts = AssemblyOptions::default();
+    assemble(m, &mut state, &mut ws, &opts).unwrap();
+    let dt = std::f64::consts::TAU / omega / 360.0;
+    // Five steps fill the history; then two revolutions.
+    for k in 1..=5 {
+        inverse_dynamics_step(m, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+    }
+    let before = ws.stats();
+    let steps = 720;
+    let mut corrected = 0;
+    for k in 6..6 + steps {
+        let report = inverse_dynamics_step(m, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+        corrected += usize::from(report.iterations > 0);
+        assert!(
+            report.iterations <= 1,
+            "step {k}: {} corrections",
+            report.iterations
+        );
+    }
+    let after = ws.stats();
+    assert_eq!(after.factorizations - before.factorizations, steps);
+    // Each correction adds one solve and one evaluation.
+    assert_eq!(after.solves - before.solves, 2 * steps + corrected);
+    assert_eq!(
+        after.evaluations - before.evaluations,
+        2 * steps + corrected
+    );
+    assert!(
+        corrected * 20 <= steps,
+        "{corrected} of {steps} steps needed a correction"
+    );
+}
