@@ -3,22 +3,16 @@
 //! solve of the same matrix), with the default sparse LDL^T and with a dense LU
 //! of the same KKT matrix.
 
+#[path = "support/expander_case.rs"]
+mod expander_case;
+
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
-use expander::{build_expander, ExpanderParams, ShaftDrive};
-use multibody::analysis::{assemble, inverse_dynamics_step, AssemblyOptions};
+use multibody::analysis::{inverse_dynamics_step, AssemblyOptions};
 use multibody::kkt::KktStrategy;
 use multibody::{State, Workspace};
-use std::f64::consts::TAU;
 
 fn setup(strategy: KktStrategy) -> (expander::Expander, State, Workspace, f64) {
-    let mut p = ExpanderParams::default();
-    p.operation.filling_deg = Some(45.0);
-    let omega = p.omega_rad_s();
-    let ex = build_expander(&p, ShaftDrive::ConstantSpeed { omega }).unwrap();
-    let mut state = State::initial(&ex.model);
-    let mut ws = Workspace::with_strategy(&ex.model, strategy).unwrap();
-    assemble(&ex.model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    let dt = TAU / omega / 360.0;
+    let (ex, mut state, mut ws, dt) = expander_case::assembled(strategy);
     inverse_dynamics_step(
         &ex.model,
         &mut state,

@@ -1,18 +1,15 @@
 //! Runs the bare inverse-dynamics steps of many constant-speed revolutions of
 //! the expander (no output), for profiling: prints the time per step, the
 //! operation counts and the size of the factor.
-use multibody::analysis::{assemble, inverse_dynamics_step, AssemblyOptions};
+#[path = "../benches/support/expander_case.rs"]
+mod expander_case;
+
+use multibody::analysis::{inverse_dynamics_step, AssemblyOptions};
+use multibody::kkt::KktStrategy;
 
 fn main() {
-    let mut p = expander::ExpanderParams::default();
-    p.operation.filling_deg = Some(45.0);
-    let omega = p.omega_rad_s();
-    let ex = expander::build_expander(&p, expander::ShaftDrive::ConstantSpeed { omega }).unwrap();
-    let mut state = multibody::State::initial(&ex.model);
-    let mut ws = multibody::Workspace::new(&ex.model).unwrap();
+    let (ex, mut state, mut ws, dt) = expander_case::assembled(KktStrategy::default());
     let opts = AssemblyOptions::default();
-    assemble(&ex.model, &mut state, &mut ws, &opts).unwrap();
-    let dt = std::f64::consts::TAU / omega / 360.0;
     let revolutions: usize = std::env::args()
         .nth(1)
         .and_then(|s| s.parse().ok())

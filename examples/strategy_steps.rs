@@ -4,6 +4,8 @@
 //! of several repetitions.
 #[path = "../benches/support/chain.rs"]
 mod chain;
+#[path = "../benches/support/expander_case.rs"]
+mod expander_case;
 
 use multibody::analysis::{assemble, inverse_dynamics_step, AssemblyOptions};
 use multibody::kkt::KktStrategy;
@@ -23,15 +25,7 @@ fn per_step(before: SolverStats, after: SolverStats, steps: usize) -> String {
 fn main() {
     let opts = AssemblyOptions::default();
     for strategy in [KktStrategy::SparseLdltBodyFirst, KktStrategy::SchurCholesky] {
-        let mut p = expander::ExpanderParams::default();
-        p.operation.filling_deg = Some(45.0);
-        let omega = p.omega_rad_s();
-        let ex = expander::build_expander(&p, expander::ShaftDrive::ConstantSpeed { omega })
-            .expect("the paper's expander builds");
-        let mut state = State::initial(&ex.model);
-        let mut ws = Workspace::with_strategy(&ex.model, strategy).expect("workspace");
-        assemble(&ex.model, &mut state, &mut ws, &opts).expect("assembles");
-        let dt = std::f64::consts::TAU / omega / 360.0;
+        let (ex, mut state, mut ws, dt) = expander_case::assembled(strategy);
         // One revolution untimed (caches, the predictor's history), then ten.
         for k in 1..=360 {
             inverse_dynamics_step(&ex.model, &mut state, &mut ws, k as f64 * dt, &opts)

@@ -4,8 +4,9 @@
 
 #[path = "../benches/support/chain.rs"]
 mod chain;
+#[path = "../benches/support/expander_case.rs"]
+mod expander_case;
 
-use expander::{build_expander, ExpanderParams, ShaftDrive};
 use multibody::analysis::{assemble, inverse_dynamics_step, AssemblyOptions};
 use multibody::kkt::KktStrategy;
 use multibody::{Model, State, Workspace};
@@ -73,20 +74,8 @@ fn the_default_strategy_is_body_first_ldlt() {
 
 #[test]
 fn strategies_agree_on_the_expander() {
-    let mut p = ExpanderParams::default();
-    p.operation.filling_deg = Some(45.0);
-    let ex = build_expander(
-        &p,
-        ShaftDrive::ConstantSpeed {
-            omega: p.omega_rad_s(),
-        },
-    )
-    .unwrap();
-    agree(
-        &ex.model,
-        std::f64::consts::TAU / p.omega_rad_s() / 360.0,
-        40,
-    );
+    let (ex, dt) = expander_case::fill45();
+    agree(&ex.model, dt, 40);
 }
 
 #[test]

@@ -3,9 +3,11 @@
 //! stepping thread's allocations count (the test harness's own threads may
 //! allocate at any time).
 
-use expander::{build_expander, ExpanderParams, ShaftDrive};
-use multibody::analysis::{assemble, inverse_dynamics_step, AssemblyOptions};
-use multibody::{State, Workspace};
+#[path = "../benches/support/expander_case.rs"]
+mod expander_case;
+
+use multibody::analysis::{inverse_dynamics_step, AssemblyOptions};
+use multibody::kkt::KktStrategy;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -49,21 +51,9 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn expander_steps_do_not_allocate() {
-    let mut p = ExpanderParams::default();
-    p.operation.filling_deg = Some(45.0);
-    let ex = build_expander(
-        &p,
-        ShaftDrive::ConstantSpeed {
-            omega: p.omega_rad_s(),
-        },
-    )
-    .unwrap();
+    let (ex, mut state, mut ws, dt) = expander_case::assembled(KktStrategy::default());
     let m = &ex.model;
-    let mut state = State::initial(m);
-    let mut ws = Workspace::new(m).unwrap();
     let opts = AssemblyOptions::default();
-    assemble(m, &mut state, &mut ws, &opts).unwrap();
-    let dt = 1.0 / (p.omega_rad_s() / std::f64::consts::TAU) / 360.0;
     inverse_dynamics_step(m, &mut state, &mut ws, dt, &opts).unwrap();
     STEPPING.with(|s| s.set(true));
     COUNTING.store(true, Ordering::SeqCst);

@@ -4,22 +4,17 @@
 //! level, gamma) in nearly every step, the prediction itself meeting the
 //! assembly tolerance. A weaker predictor shows here as chord corrections.
 
-use expander::{build_expander, ExpanderParams, ShaftDrive};
-use multibody::analysis::{assemble, inverse_dynamics_step, AssemblyOptions};
-use multibody::{State, Workspace};
+#[path = "../benches/support/expander_case.rs"]
+mod expander_case;
+
+use multibody::analysis::{inverse_dynamics_step, AssemblyOptions};
+use multibody::kkt::KktStrategy;
 
 #[test]
 fn expander_step_is_one_factorisation_and_two_solves() {
-    let mut p = ExpanderParams::default();
-    p.operation.filling_deg = Some(45.0);
-    let omega = p.omega_rad_s();
-    let ex = build_expander(&p, ShaftDrive::ConstantSpeed { omega }).unwrap();
+    let (ex, mut state, mut ws, dt) = expander_case::assembled(KktStrategy::default());
     let m = &ex.model;
-    let mut state = State::initial(m);
-    let mut ws = Workspace::new(m).unwrap();
     let opts = AssemblyOptions::default();
-    assemble(m, &mut state, &mut ws, &opts).unwrap();
-    let dt = std::f64::consts::TAU / omega / 360.0;
     // Five steps fill the history; then two revolutions.
     for k in 1..=5 {
         inverse_dynamics_step(m, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();

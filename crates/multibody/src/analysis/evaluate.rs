@@ -17,11 +17,12 @@ pub(crate) fn update_kinematics(state: &State, ws: &mut Workspace) {
 
 fn marker_kin(model: &Model, ws: &Workspace, id: crate::model::handles::MarkerId) -> MarkerKin {
     let m = model.marker(id);
-    let body = m
-        .body
-        .moving()
-        .map_or(crate::joint::primitives::BodyKin::GROUND, |k| ws.kin[k]);
-    MarkerKin::with_matrix(body, &m.position_b, &m.orientation_b, &m.matrix_b)
+    MarkerKin::with_matrix(
+        body_kin(ws, m.body),
+        &m.position_b,
+        &m.orientation_b,
+        &m.matrix_b,
+    )
 }
 
 /// The marker frames of a two-marker joint, without axes for a ball joint.
@@ -33,11 +34,7 @@ fn joint_markers(
     if matches!(joint.kind, JointKind::Ball) {
         let origin = |id| {
             let m = model.marker(id);
-            let body = m
-                .body
-                .moving()
-                .map_or(crate::joint::primitives::BodyKin::GROUND, |k| ws.kin[k]);
-            MarkerKin::origin_only(body, &m.position_b, &m.orientation_b)
+            MarkerKin::origin_only(body_kin(ws, m.body), &m.position_b, &m.orientation_b)
         };
         (origin(joint.marker_i), origin(joint.marker_j))
     } else {

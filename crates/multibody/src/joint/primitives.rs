@@ -73,13 +73,9 @@ impl MarkerKin {
         orientation_b: &Rot,
         matrix_b: &Mat3,
     ) -> Self {
-        let arm = body.matrix * position_b;
         MarkerKin {
-            body,
-            arm,
-            point: body.position + arm,
-            orientation_b: *orientation_b,
             axes: body.matrix * matrix_b,
+            ..Self::origin_only(body, position_b, orientation_b)
         }
     }
 
