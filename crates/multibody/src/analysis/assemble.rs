@@ -234,7 +234,7 @@ fn check_rank(
     ws: &mut Workspace,
     options: &AssemblyOptions,
 ) -> Result<()> {
-    if !ws.solver.any_dependent(&ws.pattern, &ws.row_active) {
+    if dependent_rows(ws).next().is_none() {
         ws.redundancy_checked = true;
         return Ok(());
     }

@@ -283,12 +283,12 @@ mod tests {
         let coarse = prediction_errors(0.02);
         let fine = prediction_errors(0.01);
         let order: Vec<f64> = (0..4).map(|i| (coarse[i] / fine[i]).log2()).collect();
-        assert!(order[0] > 5.6 && order[1] > 5.6, "pose orders {order:?}");
+        assert!(order[0] > 6.6 && order[1] > 6.6, "pose orders {order:?}");
         assert!(
-            order[2] > 4.6 && order[3] > 4.6,
+            order[2] > 5.6 && order[3] > 5.6,
             "velocity orders {order:?}"
         );
-        assert!(fine[0] < 1e-9 && fine[1] < 1e-9, "errors {fine:?}");
+        assert!(fine[0] < 1e-12 && fine[1] < 1e-12, "errors {fine:?}");
     }
 
     /// The history ignores entries that are not strictly earlier (a state

@@ -36,8 +36,6 @@ pub struct LdltSolver {
     signs: Vec<i8>,
     /// For each original index, where its pivot D sits in `l_values`.
     pivot_slot: Vec<usize>,
-    /// Where each column of L starts (its pivot D first), in elimination order.
-    col_ptr: Vec<usize>,
     forward: Vec<usize>,
     permuted: Vec<f64>,
     buffer: MemBuffer,
@@ -108,7 +106,6 @@ impl LdltSolver {
             gather,
             signs,
             pivot_slot,
-            col_ptr,
             forward: pattern.forward.clone(),
             permuted: vec![0.0; dim],
             buffer: MemBuffer::new(req),
@@ -166,15 +163,6 @@ impl LdltSolver {
     /// The pivot D of an unknown (original index) in the last factorisation.
     pub fn pivot(&self, original_index: usize) -> f64 {
         self.l_values[self.pivot_slot[original_index]]
-    }
-
-    /// Whether any equation pivot was regularised, in one sequential pass over
-    /// the pivots (inactive rows carry a pivot near -1 and never count).
-    pub fn any_dependent(&self) -> bool {
-        self.col_ptr[..self.signs.len()]
-            .iter()
-            .zip(&self.signs)
-            .any(|(&p, &sign)| sign < 0 && self.l_values[p].abs() <= 2.0 * DELTA)
     }
 
     /// `true` when the pivot of an equation row was regularised (a dependent row).

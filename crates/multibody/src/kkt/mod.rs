@@ -98,19 +98,6 @@ impl KktSolver {
             KktSolver::SparseLu(_) | KktSolver::DenseLu(_) => false,
         }
     }
-    /// Whether any active equation row is dependent (one pass, for the check
-    /// after every factorisation).
-    pub fn any_dependent(&self, pattern: &KktPattern, active: &[bool]) -> bool {
-        match self {
-            KktSolver::Ldlt(s) => {
-                (0..pattern.m).any(|r| active[r] && s.is_dependent(pattern.n + r))
-            }
-            KktSolver::Schur(s) => {
-                (0..pattern.m).any(|r| active[r] && s.is_dependent(pattern, pattern.n + r))
-            }
-            KktSolver::SparseLu(_) | KktSolver::DenseLu(_) => false,
-        }
-    }
     /// The pivot of an unknown (LDL^T only; NaN otherwise).
     pub fn pivot(&self, original_index: usize) -> f64 {
         match self {
