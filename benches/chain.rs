@@ -40,7 +40,9 @@ fn bench(c: &mut Criterion) {
                     || state0.clone(),
                     |state| {
                         let t = state.time + chain::STEP;
-                        inverse_dynamics_step(&model, state, &mut ws, t, &opts).unwrap()
+                        inverse_dynamics_step(&model, state, &mut ws, t, &opts)
+                            .unwrap()
+                            .time()
                     },
                     BatchSize::LargeInput,
                 )

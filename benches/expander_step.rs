@@ -40,7 +40,9 @@ fn bench(c: &mut Criterion) {
         g.bench_function("inverse_dynamics_step", |b| {
             b.iter(|| {
                 let t = running.time + dt;
-                inverse_dynamics_step(m, &mut running, &mut ws, t, &opts).unwrap()
+                inverse_dynamics_step(m, &mut running, &mut ws, t, &opts)
+                    .unwrap()
+                    .time()
             })
         });
         let values = ws.kkt_values().to_vec();

@@ -41,7 +41,7 @@ fn main() {
         let mut rhs = vec![1.0; ws.kkt_size().0];
         let solve = min_time(reps, || ws.solve_current(&mut rhs));
         let eval = min_time(reps, || {
-            multibody::analysis::constraint_residual_norm(&model, &cold, &mut ws);
+            multibody::analysis::constraint_residual_norm(&model, &cold, &mut ws).unwrap();
         });
         let opts = AssemblyOptions::default();
         let warm = chain::warmed(&model, &cold, &mut ws, 4);

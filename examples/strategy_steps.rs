@@ -7,7 +7,9 @@ mod chain;
 #[path = "../benches/support/expander_case.rs"]
 mod expander_case;
 
-use multibody::analysis::{assemble, inverse_dynamics_step, AssemblyOptions};
+use multibody::analysis::{
+    assemble, inverse_dynamics_step, AssemblyOptions, InverseDynamicsOptions,
+};
 use multibody::kkt::KktStrategy;
 use multibody::{SolverStats, State, Workspace};
 use std::time::Instant;
@@ -47,8 +49,20 @@ fn main() {
             let mut cold = State::initial(&model);
             let mut ws = Workspace::with_strategy(&model, strategy).expect("workspace");
             assemble(&model, &mut cold, &mut ws, &opts).expect("assembles");
-            multibody::analysis::project_velocities(&model, &mut cold, &mut ws).expect("projects");
-            multibody::analysis::inverse_dynamics(&model, &mut cold, &mut ws).expect("solves");
+            multibody::analysis::project_velocities(
+                &model,
+                &mut cold,
+                &mut ws,
+                &InverseDynamicsOptions::default(),
+            )
+            .expect("projects");
+            multibody::analysis::inverse_dynamics(
+                &model,
+                &mut cold,
+                &mut ws,
+                &InverseDynamicsOptions::default(),
+            )
+            .expect("solves");
             let warm = chain::warmed(&model, &cold, &mut ws, 4);
             let reps = (100_000 / n).clamp(5, 50);
             let (mut step, mut factorize) = (f64::MAX, f64::MAX);

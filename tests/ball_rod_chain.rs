@@ -24,10 +24,10 @@
 
 use multibody::analysis::{
     applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
-    AssemblyOptions,
+    AssemblyOptions, InverseDynamicsOptions, Solution,
 };
 use multibody::math::Mat3;
-use multibody::output::{driver_effort, joint_reaction, Frame};
+use multibody::output::Frame;
 use multibody::{
     Body, BodyId, DrivenCoordinate, DriverId, ForceElement, JointId, Model, ModelBuilder,
     MotionProfile, Rot, State, Vec3, Workspace,
@@ -193,9 +193,21 @@ fn start(m: &Mech) -> (State, Workspace) {
     let mut ws = Workspace::new(&m.model).unwrap();
     let report = assemble(&m.model, &mut state, &mut ws, &AssemblyOptions::default())
         .expect("a free rod spin is not a redundant constraint");
-    assert!(report.dropped.is_empty() && ws.reactions_unique());
-    project_velocities(&m.model, &mut state, &mut ws).unwrap();
-    inverse_dynamics(&m.model, &mut state, &mut ws).unwrap();
+    assert!(report.dropped.is_empty() && ws.dependent_equations().is_empty());
+    project_velocities(
+        &m.model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
+    inverse_dynamics(
+        &m.model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
     (state, ws)
 }
 
@@ -249,6 +261,7 @@ fn run_revolution(spin: f64) {
             )
             .expect("the free spin must not break the analysis");
         }
+        let sol = Solution::of(&m.model, &state, &ws).unwrap();
         let t = state.time;
         let kin = kinematics(THETA0 + OMEGA * t);
 
@@ -278,9 +291,9 @@ fn run_revolution(spin: f64) {
         // Rod: the spin rate stays at its initial value; the full angular
         // velocity and acceleration are the closed forms.
         let u = kin.u[0];
-        let rot = state.orientation[rod];
+        let rot = state.rot_wb[rod];
         close3("rod axis", k, rot * Vec3::z(), u, 1e-10);
-        let w_rod = state.angular_velocity_w(m.rod);
+        let w_rod = state.angular_velocity_w(m.rod).unwrap();
         close("rod spin", k, w_rod.dot(&u), spin, 1e-9 * w_ref);
         close3(
             "rod w",
@@ -297,10 +310,10 @@ fn run_revolution(spin: f64) {
         let r: Vec<_> = m
             .joints
             .iter()
-            .map(|&j| joint_reaction(&m.model, &state, &ws, j, Frame::World))
+            .map(|&j| sol.joint_reaction(j, Frame::World).unwrap())
             .collect();
         for (n, x) in r.iter().enumerate() {
-            let name = &m.model.joint(m.joints[n]).name;
+            let name = &m.model.joint(m.joints[n]).unwrap().name;
             assert!(x.unique);
             // Newton's third law: opposite forces, and opposite torques once
             // moved to the same point.
@@ -316,27 +329,28 @@ fn run_revolution(spin: f64) {
         let (pivot, big_end, small_end, cylinder) = (&r[0], &r[1], &r[2], &r[3]);
         // Components in the other frames are the world ones rotated.
         for (n, &j) in m.joints.iter().enumerate() {
-            let joint = m.model.joint(j);
+            let joint = m.model.joint(j).unwrap();
+            let (marker_i, marker_j) = (joint.markers()[0], joint.markers()[1]);
+            let rot =
+                |marker| Rot::from_matrix(&state.marker_kin(&m.model, marker).unwrap().rot_wm);
             let frames = [
                 (
                     Frame::BodyI,
-                    state.rotation(m.model.marker(joint.marker_i).body),
+                    state
+                        .rotation(m.model.marker(marker_i).unwrap().body)
+                        .unwrap(),
                 ),
                 (
                     Frame::BodyJ,
-                    state.rotation(m.model.marker(joint.marker_j).body),
+                    state
+                        .rotation(m.model.marker(marker_j).unwrap().body)
+                        .unwrap(),
                 ),
-                (
-                    Frame::MarkerI,
-                    state.marker_kin(&m.model, joint.marker_i).rotation(),
-                ),
-                (
-                    Frame::MarkerJ,
-                    state.marker_kin(&m.model, joint.marker_j).rotation(),
-                ),
+                (Frame::MarkerI, rot(marker_i)),
+                (Frame::MarkerJ, rot(marker_j)),
             ];
             for (frame, to_world) in frames {
-                let x = joint_reaction(&m.model, &state, &ws, j, frame);
+                let x = sol.joint_reaction(j, frame).unwrap();
                 assert_eq!(x.frame, frame);
                 close3(
                     "frame force i",
@@ -372,10 +386,10 @@ fn run_revolution(spin: f64) {
         // Crank about the fixed O (constant speed, centre of mass in the plane
         // so c x m a_c = 0): bearing moment + T_d z + A x F_A + c1 x m1 g =
         // w^2 z x (J_w z). Its z part gives the driver torque independently.
-        let torque = driver_effort(&m.model, &ws, m.motor);
+        let torque = sol.driver_effort(m.motor).unwrap();
         let c1 = state.position_w[m.crank.index()];
         close("crank centre of mass height", k, c1.z, 0.0, 1e-12);
-        let rc = state.orientation[m.crank.index()]
+        let rc = state.rot_wb[m.crank.index()]
             .to_rotation_matrix()
             .into_inner();
         let jz = rc * crank_inertia() * rc.transpose() * Vec3::z();
@@ -449,7 +463,8 @@ fn run_revolution(spin: f64) {
         );
 
         // Power: P_applied computed independently, then T w = dKE/dt - P_applied.
-        let p_applied = applied_power(&m.model, &state, &mut ws);
+        let torque = sol.driver_effort(m.motor).unwrap();
+        let p_applied = applied_power(&m.model, &state, &mut ws).unwrap();
         let p_expected: f64 = m
             .model
             .bodies()
@@ -465,7 +480,6 @@ fn run_revolution(spin: f64) {
             p_expected,
             1e-9 * f_ref * R * OMEGA,
         );
-        let torque = driver_effort(&m.model, &ws, m.motor);
         close(
             "power balance",
             k,
@@ -511,8 +525,11 @@ fn ball_rod_chain_energy_rate_by_finite_differences() {
             .unwrap();
         }
         ke.push(state.kinetic_energy(&m.model));
-        let p = driver_effort(&m.model, &ws, m.motor) * OMEGA
-            + applied_power(&m.model, &state, &mut ws);
+        let torque = Solution::of(&m.model, &state, &ws)
+            .unwrap()
+            .driver_effort(m.motor)
+            .unwrap();
+        let p = torque * OMEGA + applied_power(&m.model, &state, &mut ws).unwrap();
         power.push(p);
     }
     let p_max = power.iter().fold(0.0_f64, |a, p| a.max(p.abs()));

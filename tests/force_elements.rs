@@ -6,7 +6,7 @@ mod slider_crank;
 
 use multibody::analysis::{
     applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
-    AssemblyOptions,
+    AssemblyOptions, InverseDynamicsOptions,
 };
 use multibody::{
     Body, DrivenCoordinate, ForceElement, ModelBuilder, MotionProfile, MultibodyError, Rot, State,
@@ -48,8 +48,20 @@ fn spring_damper_on_a_slider() {
     let mut state = State::initial(&model);
     let mut ws = Workspace::new(&model).unwrap();
     assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    project_velocities(&model, &mut state, &mut ws).unwrap();
-    inverse_dynamics(&model, &mut state, &mut ws).unwrap();
+    project_velocities(
+        &model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
+    inverse_dynamics(
+        &model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
     let tension = k * (x - l0) + c * v;
     let a = -tension / m;
     assert!(
@@ -57,7 +69,7 @@ fn spring_damper_on_a_slider() {
         "{} vs {a}",
         state.acceleration_w[0].z
     );
-    let p = applied_power(&model, &state, &mut ws);
+    let p = applied_power(&model, &state, &mut ws).unwrap();
     assert!((p - (-tension * v)).abs() < 1e-10 * (tension * v).abs());
 }
 
@@ -101,7 +113,14 @@ fn torque_between_two_coaxial_wheels() {
     let mut state = State::initial(&model);
     let mut ws = Workspace::new(&model).unwrap();
     assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    inverse_dynamics(&model, &mut state, &mut ws).unwrap();
+    let sol = inverse_dynamics(
+        &model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
+    let state = sol.state();
     assert!((state.angular_acceleration_b[0].z - t / j1).abs() < 1e-10 * t / j1);
     assert!((state.angular_acceleration_b[1].z + t / j2).abs() < 1e-10 * t / j2);
 }

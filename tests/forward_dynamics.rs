@@ -7,7 +7,6 @@ use multibody::analysis::{
     assemble, inverse_dynamics_step, simulate, AssemblyOptions, ForwardOptions, Integrator,
 };
 use multibody::math::frame_from_z_axis;
-use multibody::output::driver_effort;
 use multibody::{
     Body, DrivenCoordinate, Model, ModelBuilder, MotionProfile, Rot, State, Vec3, Workspace,
 };
@@ -57,13 +56,15 @@ fn large_amplitude_pendulum_period_matches_the_elliptic_integral() {
     let opts = ForwardOptions {
         integrator: Integrator::DormandPrince {
             rtol: 1e-11,
-            atol: 1e-12,
+            atol_length: 1e-12,
+            atol_angle: 1e-12,
             initial_step: 1e-4,
             min_step: 1e-12,
         },
         ..Default::default()
     };
-    simulate(&model, &mut state, &mut ws, &opts, &times, |_, s, _, _| {
+    simulate(&model, &mut state, &mut ws, &opts, &times, |sol, _| {
+        let s = sol.state();
         let x = s.position_w[0];
         angles.push((s.time, x.x.atan2(-x.z)));
     })
@@ -85,6 +86,11 @@ fn large_amplitude_pendulum_period_matches_the_elliptic_integral() {
 
 /// A planar double pendulum of two rods with revolute joints.
 fn double_pendulum() -> Model {
+    double_pendulum_with(None)
+}
+
+/// The double pendulum, with an optional driver on its first joint.
+fn double_pendulum_with(driver: Option<MotionProfile>) -> Model {
     let mut b = ModelBuilder::new();
     b.gravity(Vec3::new(0.0, 0.0, -G));
     let axis = frame_from_z_axis(&Vec3::y());
@@ -104,8 +110,12 @@ fn double_pendulum() -> Model {
     let m1a = b.add_marker("m1a", b1, -c1, axis).unwrap();
     let m1b = b.add_marker("m1b", b1, l1 * d1 - c1, axis).unwrap();
     let m2a = b.add_marker("m2a", b2, l1 * d1 - c2, axis).unwrap();
-    b.revolute("j1", m1a, g0).unwrap();
+    let j1 = b.revolute("j1", m1a, g0).unwrap();
     b.revolute("j2", m2a, m1b).unwrap();
+    if let Some(profile) = driver {
+        b.add_driver("shoulder", j1, DrivenCoordinate::Rotation, profile)
+            .unwrap();
+    }
     b.build().unwrap()
 }
 
@@ -122,15 +132,14 @@ fn energy_drift(h: f64, t_end: f64) -> (f64, f64) {
     let mut worst_residual = 0.0f64;
     let times: Vec<f64> = (0..=100).map(|k| k as f64 * t_end / 100.0).collect();
     let mut ws_check = Workspace::new(&model).unwrap();
-    simulate(&model, &mut state, &mut ws, &opts, &times, |m, s, _, e| {
+    simulate(&model, &mut state, &mut ws, &opts, &times, |sol, e| {
         let total = e.kinetic + e.potential;
         let e0 = *e0.get_or_insert(total);
         worst = worst.max((total - e0).abs() / e0.abs().max(1.0));
-        worst_residual = worst_residual.max(multibody::analysis::constraint_residual_norm(
-            m,
-            s,
-            &mut ws_check,
-        ));
+        worst_residual = worst_residual.max(
+            multibody::analysis::constraint_residual_norm(sol.model(), sol.state(), &mut ws_check)
+                .unwrap(),
+        );
     })
     .unwrap();
     (worst, worst_residual)
@@ -165,10 +174,11 @@ fn constraint_residuals_stay_small_over_ten_seconds() {
         &mut ws,
         &ForwardOptions::default(),
         &times,
-        |m, s, _, e| {
-            worst = worst.max(multibody::analysis::constraint_residual_norm(
-                m, s, &mut check,
-            ));
+        |sol, e| {
+            worst = worst.max(
+                multibody::analysis::constraint_residual_norm(sol.model(), sol.state(), &mut check)
+                    .unwrap(),
+            );
             let total = e.kinetic + e.potential;
             let e0 = *e0.get_or_insert(total);
             drift = drift.max((total - e0).abs() / e0.abs());
@@ -219,13 +229,14 @@ fn spinning_symmetric_top_conserves_energy_and_vertical_momentum() {
         let times: Vec<f64> = (0..=50).map(|k| k as f64 * 0.04).collect();
         let (mut e0, mut lz0) = (None, None);
         let (mut de, mut dl) = (0.0f64, 0.0f64);
-        simulate(&model, &mut state, &mut ws, &opts, &times, |md, s, _, e| {
+        simulate(&model, &mut state, &mut ws, &opts, &times, |sol, e| {
+            let (md, s) = (sol.model(), sol.state());
             let total = e.kinetic + e.potential;
             let e0 = *e0.get_or_insert(total);
             de = de.max((total - e0).abs() / e0.abs());
             // Angular momentum about the fixed pivot: m x_c x v_c + R J w.
             let body = &md.bodies()[0];
-            let hc = s.orientation[0] * (body.inertia_b * s.angular_velocity_b[0]);
+            let hc = s.rot_wb[0] * (body.inertia_b * s.angular_velocity_b[0]);
             let lz = (m * s.position_w[0].cross(&s.velocity_w[0]) + hc).z;
             let lz0 = *lz0.get_or_insert(lz);
             dl = dl.max((lz - lz0).abs() / lz0.abs());
@@ -272,8 +283,8 @@ fn driven_slider_crank_effort_matches_inverse_dynamics() {
         integrator: Integrator::Rk4 { step: 1e-3 },
         ..Default::default()
     };
-    simulate(&model, &mut state, &mut ws, &opts, &times, |m, _, w, _| {
-        forward.push(driver_effort(m, w, motor))
+    simulate(&model, &mut state, &mut ws, &opts, &times, |sol, _| {
+        forward.push(sol.driver_effort(motor).unwrap())
     })
     .unwrap();
     let mut state = State::initial(&model);
@@ -282,8 +293,8 @@ fn driven_slider_crank_effort_matches_inverse_dynamics() {
     assemble(&model, &mut state, &mut ws, &ao).unwrap();
     let mut scale = 0.0f64;
     for (k, &t) in times.iter().enumerate().skip(1) {
-        inverse_dynamics_step(&model, &mut state, &mut ws, t, &ao).unwrap();
-        let inv = driver_effort(&model, &ws, motor);
+        let sol = inverse_dynamics_step(&model, &mut state, &mut ws, t, &ao).unwrap();
+        let inv = sol.driver_effort(motor).unwrap();
         scale = scale.max(inv.abs());
         assert!(
             (forward[k] - inv).abs() < 1e-8 * scale.max(1.0),
@@ -298,43 +309,15 @@ fn driven_slider_crank_effort_matches_inverse_dynamics() {
 /// keeps the history.
 #[test]
 fn mixed_driving_balances_driver_work() {
-    let model = {
-        let base = double_pendulum();
-        // Rebuild with a driver on j1: reuse the geometry through the builder.
-        let mut b = ModelBuilder::new();
-        b.gravity(base.gravity());
-        let mut ids = Vec::new();
-        for body in base.bodies() {
-            ids.push(b.add_body(body.clone()).unwrap());
-        }
-        for mk in base.markers() {
-            let body = if mk.body.is_ground() {
-                b.ground()
-            } else {
-                ids[mk.body.index()]
-            };
-            b.add_marker(&mk.name, body, mk.position_b, mk.orientation_b)
-                .unwrap();
-        }
-        let mut joints = Vec::new();
-        for j in base.joints() {
-            joints.push(
-                b.add_joint(&j.name, j.kind, j.marker_i, j.marker_j)
-                    .unwrap(),
-            );
-        }
-        let profile = MotionProfile::Function(std::sync::Arc::new(|t: f64| {
-            let w = 3.0;
-            [
-                0.5 * (w * t).sin(),
-                0.5 * w * (w * t).cos(),
-                -0.5 * w * w * (w * t).sin(),
-            ]
-        }));
-        b.add_driver("shoulder", joints[0], DrivenCoordinate::Rotation, profile)
-            .unwrap();
-        b.build().unwrap()
-    };
+    let profile = MotionProfile::Function(std::sync::Arc::new(|t: f64| {
+        let w = 3.0;
+        [
+            0.5 * (w * t).sin(),
+            0.5 * w * (w * t).cos(),
+            -0.5 * w * w * (w * t).sin(),
+        ]
+    }));
+    let model = double_pendulum_with(Some(profile));
     let mut state = State::initial(&model);
     let mut ws = Workspace::new(&model).unwrap();
     let times: Vec<f64> = (0..=60).map(|k| k as f64 * 0.05).collect();
@@ -345,7 +328,7 @@ fn mixed_driving_balances_driver_work() {
         &mut ws,
         &ForwardOptions::default(),
         &times,
-        |m, s, w, e| history.record(m, s, w, e),
+        |sol, e| history.record(sol, e),
     )
     .unwrap();
     assert_eq!(history.samples.len(), times.len());
@@ -380,21 +363,14 @@ fn an_unreachable_tolerance_is_a_clear_error() {
     let opts = ForwardOptions {
         integrator: Integrator::DormandPrince {
             rtol: 1e-16,
-            atol: 1e-20,
+            atol_length: 1e-20,
+            atol_angle: 1e-20,
             initial_step: 1e-2,
             min_step: 1e-3,
         },
         ..Default::default()
     };
-    let err = simulate(
-        &model,
-        &mut state,
-        &mut ws,
-        &opts,
-        &[0.0, 1.0],
-        |_, _, _, _| {},
-    )
-    .unwrap_err();
+    let err = simulate(&model, &mut state, &mut ws, &opts, &[0.0, 1.0], |_, _| {}).unwrap_err();
     let text = err.to_string();
     assert!(
         matches!(err, multibody::MultibodyError::IntegrationFailed { .. }),

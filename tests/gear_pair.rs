@@ -25,9 +25,9 @@
 
 use multibody::analysis::{
     applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
-    AssemblyOptions,
+    AssemblyOptions, InverseDynamicsOptions, Solution,
 };
-use multibody::output::{driver_effort, gear_tooth_force, joint_reaction, Frame};
+use multibody::output::Frame;
 use multibody::{
     Body, BodyId, DrivenCoordinate, DriverId, ForceElement, GearPair, JointId, Model, ModelBuilder,
     MotionProfile, Rot, State, Vec3, Workspace,
@@ -82,7 +82,7 @@ fn build(internal: bool, r1: f64, r2: f64, h: f64, load: f64, profile: MotionPro
     let rev1 = b.revolute("bearing_1", m1, ca1).unwrap();
     let rev2 = b.revolute("bearing_2", m2, ca2).unwrap();
     let gear = b
-        .add_gear(
+        .gear(
             "mesh",
             GearPair {
                 carrier_axis_1: ca1,
@@ -101,7 +101,7 @@ fn build(internal: bool, r1: f64, r2: f64, h: f64, load: f64, profile: MotionPro
         ForceElement::BodyTorque {
             body: g2,
             torque_w: Arc::new(move |_t, st: &State| {
-                -load * st.angular_velocity_w(g2).z.signum() * Vec3::z()
+                -load * st.angular_velocity_w(g2).unwrap().z.signum() * Vec3::z()
             }),
         },
     )
@@ -125,8 +125,20 @@ fn start(p: &Pair) -> (State, Workspace) {
     let mut state = State::initial(&p.model);
     let mut ws = Workspace::new(&p.model).unwrap();
     assemble(&p.model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    project_velocities(&p.model, &mut state, &mut ws).unwrap();
-    inverse_dynamics(&p.model, &mut state, &mut ws).unwrap();
+    project_velocities(
+        &p.model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
+    inverse_dynamics(
+        &p.model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
     (state, ws)
 }
 
@@ -157,12 +169,13 @@ fn planar_angle(q: &Rot) -> f64 {
 
 /// All the hand-derived checks at the current state. `load` is the load magnitude.
 fn check_state(p: &Pair, state: &State, ws: &mut Workspace, load: f64) {
+    let sol = Solution::of(&p.model, state, ws).unwrap();
     let ratio = p.r1 / (p.s * p.r2);
-    let w1 = state.angular_velocity_w(p.g1);
-    let w2 = state.angular_velocity_w(p.g2);
+    let w1 = state.angular_velocity_w(p.g1).unwrap();
+    let w2 = state.angular_velocity_w(p.g2).unwrap();
     let (i1, i2) = (p.g1.index(), p.g2.index());
-    let al1 = (state.orientation[i1] * state.angular_acceleration_b[i1]).z;
-    let al2 = (state.orientation[i2] * state.angular_acceleration_b[i2]).z;
+    let al1 = (state.rot_wb[i1] * state.angular_acceleration_b[i1]).z;
+    let al2 = (state.rot_wb[i2] * state.angular_acceleration_b[i2]).z;
     let w_ref = w1.norm().max(1.0);
     close3("w2", w2, ratio * w1, 1e-12 * w_ref);
     close3("w1 axis", w1, Vec3::new(0.0, 0.0, w1.z), 1e-12 * w_ref);
@@ -180,11 +193,11 @@ fn check_state(p: &Pair, state: &State, ws: &mut Workspace, load: f64) {
 
     close(
         "tooth force",
-        gear_tooth_force(&p.model, ws, p.gear),
+        sol.gear_tooth_force(p.gear).unwrap(),
         f_t,
         tol_f,
     );
-    let mesh = joint_reaction(&p.model, state, ws, p.gear, Frame::World);
+    let mesh = sol.joint_reaction(p.gear, Frame::World).unwrap();
     close3("mesh point i", mesh.point_i_w, p.c, 1e-12);
     close3("mesh point j", mesh.point_j_w, p.c, 1e-12);
     close3("tooth force on 1", mesh.force_on_i, f_t * Vec3::y(), tol_f);
@@ -193,8 +206,8 @@ fn check_state(p: &Pair, state: &State, ws: &mut Workspace, load: f64) {
     close3("mesh torque on 2", mesh.torque_on_j, Vec3::zeros(), tol_t);
     assert!(mesh.unique);
 
-    let b1 = joint_reaction(&p.model, state, ws, p.rev1, Frame::World);
-    let b2 = joint_reaction(&p.model, state, ws, p.rev2, Frame::World);
+    let b1 = sol.joint_reaction(p.rev1, Frame::World).unwrap();
+    let b2 = sol.joint_reaction(p.rev2, Frame::World).unwrap();
     close3("bearing 1 force", b1.force_on_i, -mesh.force_on_i, tol_f);
     close3("bearing 2 force", b2.force_on_i, -mesh.force_on_j, tol_f);
     close3(
@@ -222,11 +235,11 @@ fn check_state(p: &Pair, state: &State, ws: &mut Workspace, load: f64) {
         tol_t,
     );
 
-    let torque = driver_effort(&p.model, ws, p.motor);
+    let torque = sol.driver_effort(p.motor).unwrap();
     close("driver torque", torque, t_d, tol_t);
     // Power: T_d w1 + tau_L w2 = d KE / dt.
     let ke_rate = J1[2] * w1.z * al1 + J2[2] * w2.z * al2;
-    let p_app = applied_power(&p.model, state, ws);
+    let p_app = applied_power(&p.model, state, ws).unwrap();
     close("load power", p_app, tau_l * w2.z, tol_t * w_ref);
     close(
         "power balance",
@@ -246,21 +259,22 @@ fn external_pair_ratio_tooth_force_bearings_and_torque() {
     let p = build(false, r1, r2, 0.012, load, constant(w1));
     let (mut state, mut ws) = start(&p);
     check_state(&p, &state, &mut ws, load);
+    let sol = Solution::of(&p.model, &state, &ws).unwrap();
     // At constant speed: tooth force magnitude load / r2 along the tangent,
     // driver torque r1 load / r2, gear 2 opposite to gear 1.
     close(
         "|F_t|",
-        gear_tooth_force(&p.model, &ws, p.gear).abs(),
+        sol.gear_tooth_force(p.gear).unwrap().abs(),
         load / r2,
         1e-9 * load / r2,
     );
     close(
         "T_d",
-        driver_effort(&p.model, &ws, p.motor),
+        sol.driver_effort(p.motor).unwrap(),
         r1 * load / r2,
         1e-9 * load,
     );
-    assert!(state.angular_velocity_w(p.g2).z < 0.0);
+    assert!(state.angular_velocity_w(p.g2).unwrap().z < 0.0);
     for k in 1..=24 {
         inverse_dynamics_step(
             &p.model,
@@ -280,15 +294,16 @@ fn internal_pair_turns_the_same_way() {
     let p = build(true, r1, r2, 0.008, load, constant(w1));
     let (mut state, mut ws) = start(&p);
     check_state(&p, &state, &mut ws, load);
+    let sol = Solution::of(&p.model, &state, &ws).unwrap();
     close(
         "w2",
-        state.angular_velocity_w(p.g2).z,
+        state.angular_velocity_w(p.g2).unwrap().z,
         r1 / r2 * w1,
         1e-12 * w1,
     );
     close(
         "T_d",
-        driver_effort(&p.model, &ws, p.motor),
+        sol.driver_effort(p.motor).unwrap(),
         r1 * load / r2,
         1e-9 * load,
     );
@@ -323,7 +338,7 @@ fn accelerating_pair_needs_the_inertia_torques() {
             &AssemblyOptions::default(),
         )
         .unwrap();
-        let al1 = (state.orientation[p.g1.index()] * state.angular_acceleration_b[p.g1.index()]).z;
+        let al1 = (state.rot_wb[p.g1.index()] * state.angular_acceleration_b[p.g1.index()]).z;
         close("alpha1", al1, a, 1e-9 * a);
         check_state(&p, &state, &mut ws, 1.5);
     }
@@ -339,8 +354,8 @@ fn many_revolutions(internal: bool) {
     let steps_per_rev = 36; // 10 degrees of gear 1 per step: unwrapping is unambiguous
     let revs = 20;
     let dt = TAU / w1 / steps_per_rev as f64;
-    let mut th1 = planar_angle(&state.orientation[p.g1.index()]);
-    let mut th2 = planar_angle(&state.orientation[p.g2.index()]);
+    let mut th1 = planar_angle(&state.rot_wb[p.g1.index()]);
+    let mut th2 = planar_angle(&state.rot_wb[p.g2.index()]);
     close("th1(0)", th1, 0.0, 1e-12);
     close("th2(0)", th2, 0.0, 1e-12);
     for k in 1..=steps_per_rev * revs {
@@ -354,8 +369,8 @@ fn many_revolutions(internal: bool) {
         )
         .unwrap();
         // The test's own unwrapping of the body orientations.
-        let raw1 = planar_angle(&state.orientation[p.g1.index()]);
-        let raw2 = planar_angle(&state.orientation[p.g2.index()]);
+        let raw1 = planar_angle(&state.rot_wb[p.g1.index()]);
+        let raw2 = planar_angle(&state.rot_wb[p.g2.index()]);
         th1 += wrap(raw1 - wrap(th1));
         th2 += wrap(raw2 - wrap(th2));
         // Gear 1 follows its driver; the residual of the gear equation is in
@@ -364,7 +379,7 @@ fn many_revolutions(internal: bool) {
         close("th2", th2, ratio * w1 * t, 1e-9);
         close(
             "w2",
-            state.angular_velocity_w(p.g2).z,
+            state.angular_velocity_w(p.g2).unwrap().z,
             ratio * w1,
             1e-12 * w1,
         );

@@ -31,14 +31,20 @@ fn run(model: &Model, strategy: KktStrategy, dt: f64, steps: usize) -> Vec<(Vec<
     assemble(model, &mut state, &mut ws, &opts).unwrap();
     (1..=steps)
         .map(|k| {
-            inverse_dynamics_step(model, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+            let sol =
+                inverse_dynamics_step(model, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+            let multipliers: Vec<f64> = model
+                .joint_ids()
+                .flat_map(|j| sol.joint_multipliers(j).unwrap().to_vec())
+                .collect();
+            let state = sol.state();
             let acc: Vec<f64> = state
                 .acceleration_w
                 .iter()
                 .chain(&state.angular_acceleration_b)
                 .flat_map(|v| v.iter().copied().collect::<Vec<_>>())
                 .collect();
-            (ws.multipliers().to_vec(), acc)
+            (multipliers, acc)
         })
         .collect()
 }

@@ -195,7 +195,7 @@ fn foreign_handles() {
     );
     assert!(matches!(
         e,
-        MultibodyError::InvalidHandle { kind: "body", .. }
+        MultibodyError::ForeignObject { kind: "body", .. }
     ));
     let g = small
         .add_marker("g", small.ground(), Vec3::zeros(), Rot::identity())
@@ -203,7 +203,7 @@ fn foreign_handles() {
     let e = error_naming(small.ball("j", last_marker.unwrap(), g), &["marker"]);
     assert!(matches!(
         e,
-        MultibodyError::InvalidHandle { kind: "marker", .. }
+        MultibodyError::ForeignObject { kind: "marker", .. }
     ));
 }
 
@@ -230,7 +230,7 @@ fn self_joints() {
     assert!(matches!(e, MultibodyError::SelfJoint { .. }));
     // A gear pair whose two gears are one body.
     let e = error_naming(
-        b.add_gear(
+        b.gear(
             "mesh",
             GearPair {
                 carrier_axis_1: g1,
@@ -367,7 +367,7 @@ fn bad_drivers() {
             &["motor", name, kind],
         );
         assert!(
-            matches!(e, MultibodyError::InvalidDriver { ref driver, ref joint, kind: k, .. }
+            matches!(e, MultibodyError::InvalidCoordinate { element: "driver", name: ref driver, ref joint, kind: k, .. }
                 if driver == "motor" && joint == name && k == kind),
             "{e:?}"
         );
@@ -422,7 +422,7 @@ fn bad_forces_and_gravity() {
     }
     b.gravity(Vec3::new(0.0, 0.0, f64::NAN));
     let e = error_naming(b.build(), &["gravity"]);
-    invalid(&e, "model", "gravity", "gravity");
+    invalid(&e, "model", "model", "gravity");
 }
 
 #[test]
@@ -450,25 +450,25 @@ fn inconsistent_gears() {
     };
     // Off the plane of the two axes: the tangents are not parallel.
     let e = error_naming(
-        b.add_gear("mesh", pair(Vec3::new(0.04, 0.02, 0.0))),
+        b.gear("mesh", pair(Vec3::new(0.04, 0.02, 0.0))),
         &["mesh", "gear geometry", "not parallel"],
     );
     invalid(&e, "joint", "mesh", "gear geometry");
     // On a gear axis: zero pitch radius.
     let e = error_naming(
-        b.add_gear("mesh", pair(Vec3::new(0.0, 0.0, 0.05))),
+        b.gear("mesh", pair(Vec3::new(0.0, 0.0, 0.05))),
         &["mesh", "axis"],
     );
     invalid(&e, "joint", "mesh", "gear geometry");
     let e = error_naming(
-        b.add_gear("mesh", pair(Vec3::new(f64::NAN, 0.0, 0.0))),
+        b.gear("mesh", pair(Vec3::new(f64::NAN, 0.0, 0.0))),
         &["mesh"],
     );
     invalid(&e, "joint", "mesh", "gear geometry");
     // The two axis markers must be on one carrier.
     let mut p = pair(Vec3::new(0.04, 0.0, 0.0));
     p.carrier_axis_2 = c2;
-    let e = error_naming(b.add_gear("mesh", p), &["mesh", "carrier", "ground"]);
+    let e = error_naming(b.gear("mesh", p), &["mesh", "carrier", "ground"]);
     invalid(&e, "joint", "mesh", "gear geometry");
     // A gear cannot be its own carrier.
     let mut p = pair(Vec3::new(0.04, 0.0, 0.0));
@@ -478,10 +478,10 @@ fn inconsistent_gears() {
     p.carrier_axis_2 = b
         .add_marker("c2c", carrier, Vec3::new(0.1, 0.0, 0.0), id)
         .unwrap();
-    let e = error_naming(b.add_gear("mesh", p), &["mesh"]);
+    let e = error_naming(b.gear("mesh", p), &["mesh"]);
     invalid(&e, "joint", "mesh", "gear geometry");
     // The consistent pair is accepted under the name the failures did not take.
-    b.add_gear("mesh", pair(Vec3::new(0.04, 0.0, 0.0))).unwrap();
+    b.gear("mesh", pair(Vec3::new(0.04, 0.0, 0.0))).unwrap();
 }
 
 #[test]

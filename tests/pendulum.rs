@@ -1,9 +1,11 @@
 //! A simple (compound) pendulum against its closed forms: the rod tension
 //! m g cos(theta) + m L w^2 and the full pivot reaction over a swing.
 
-use multibody::analysis::{assemble, inverse_dynamics, project_velocities, AssemblyOptions};
+use multibody::analysis::{
+    assemble, inverse_dynamics, project_velocities, AssemblyOptions, InverseDynamicsOptions,
+};
 use multibody::math::frame_from_z_axis;
-use multibody::output::{joint_reaction, relative_motion, Frame};
+use multibody::output::{relative_motion, Frame};
 use multibody::{Body, ModelBuilder, Rot, State, Vec3, Workspace};
 
 const M: f64 = 2.0;
@@ -43,18 +45,31 @@ fn pendulum_tension_and_reaction_over_a_swing() {
         let mut state = State::initial(&model);
         let mut ws = Workspace::new(&model).unwrap();
         let report = assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-        assert!(report.max_residual < 1e-12);
-        project_velocities(&model, &mut state, &mut ws).unwrap();
-        inverse_dynamics(&model, &mut state, &mut ws).unwrap();
+        assert!(report.max_residual <= 1.0, "converged to its tolerance");
+        project_velocities(
+            &model,
+            &mut state,
+            &mut ws,
+            &InverseDynamicsOptions::default(),
+        )
+        .unwrap();
+        let sol = inverse_dynamics(
+            &model,
+            &mut state,
+            &mut ws,
+            &InverseDynamicsOptions::default(),
+        )
+        .unwrap();
+        let state = sol.state();
 
         let x = state.position_w[0];
         let th = x.x.atan2(-x.z);
         assert!((x.norm() - L).abs() < 1e-12, "on the circle");
-        let rate = relative_motion(&model, &state, pin).axial_rate;
-        let omega = state.angular_velocity_w(body).y;
+        let rate = relative_motion(&model, &state, pin).unwrap().axial_rate;
+        let omega = state.angular_velocity_w(body).unwrap().y;
         assert!((rate - omega).abs() < 1e-12);
         let u = x / L;
-        let r = joint_reaction(&model, &state, &ws, pin, Frame::World);
+        let r = sol.joint_reaction(pin, Frame::World).unwrap();
         let tension = -r.force_on_i.dot(&u);
         let expected = M * G * th.cos() + M * L * omega * omega;
         assert!(
@@ -81,7 +96,7 @@ fn pendulum_tension_and_reaction_over_a_swing() {
                 < 1e-9
         );
         // The angular acceleration the solver found is the closed form.
-        let alpha = state.orientation[0] * state.angular_acceleration_b[0];
+        let alpha = state.rot_wb[0] * state.angular_acceleration_b[0];
         let th_dd_solver = -alpha.y; // theta increases with rotation about -y here
         assert!(
             (th_dd_solver - th_dd).abs() < 1e-9,

@@ -22,9 +22,9 @@
 
 use multibody::analysis::{
     applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
-    AssemblyOptions,
+    AssemblyOptions, InverseDynamicsOptions, Solution,
 };
-use multibody::output::{driver_effort, joint_reaction, relative_motion, Frame};
+use multibody::output::{coordinate, relative_motion, Frame};
 use multibody::{
     Body, BodyId, DrivenCoordinate, DriverId, JointId, JointKind, Model, ModelBuilder,
     MotionProfile, Rot, State, Vec3, Workspace,
@@ -345,9 +345,21 @@ fn start(m: &Mech) -> (State, Workspace) {
     let report = assemble(&m.model, &mut state, &mut ws, &AssemblyOptions::default())
         .expect("the R-U-S-P slider-crank is not redundant");
     assert!(report.dropped.is_empty());
-    assert!(ws.reactions_unique());
-    project_velocities(&m.model, &mut state, &mut ws).unwrap();
-    inverse_dynamics(&m.model, &mut state, &mut ws).unwrap();
+    assert!(ws.dependent_equations().is_empty());
+    project_velocities(
+        &m.model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
+    inverse_dynamics(
+        &m.model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
     (state, ws)
 }
 
@@ -399,6 +411,7 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
         if k > 0 {
             inverse_dynamics_step(&m.model, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
         }
+        let sol = Solution::of(&m.model, &state, &ws).unwrap();
         let th = THETA0 + OMEGA * state.time;
         let [x, xd, xdd] = slider_closed_form(th);
         let p = planar_newton_euler(th);
@@ -406,7 +419,7 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
         close("jet x", p.b[0], x, 1e-15);
 
         // Crank follows the driver.
-        let q = state.orientation[m.crank.index()];
+        let q = state.rot_wb[m.crank.index()];
         close3("crank axis", q * Vec3::z(), Vec3::z(), 1e-12);
         let crank_angle = (q * Vec3::x()).y.atan2((q * Vec3::x()).x);
         close(
@@ -417,7 +430,7 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
         );
         close3(
             "crank w",
-            state.angular_velocity_w(m.crank),
+            state.angular_velocity_w(m.crank).unwrap(),
             Vec3::new(0.0, 0.0, OMEGA),
             1e-9 * OMEGA,
         );
@@ -442,21 +455,24 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
 
         // The joint coordinates as relative motion reports them: the slide's
         // marker passes through B and the ground's is at the origin.
-        let slide_motion = relative_motion(&m.model, &state, m.slide);
-        close("slide displacement", slide_motion.displacement, x, tol_x);
+        let slide_motion = relative_motion(&m.model, &state, m.slide).unwrap();
+        let slide_x = coordinate(&m.model, &state, m.slide, "translation").unwrap();
+        close("slide displacement", slide_x, x, tol_x);
         close("slide speed", slide_motion.axial_speed, xd, tol_v);
-        let pivot_motion = relative_motion(&m.model, &state, m.pivot);
-        close("pivot angle", (pivot_motion.angle - th).sin(), 0.0, 1e-11);
+        let pivot_motion = relative_motion(&m.model, &state, m.pivot).unwrap();
+        // The pivot angle is unwrapped: it follows the driver over the turns.
+        let pivot_angle = coordinate(&m.model, &state, m.pivot, "rotation").unwrap();
+        close("pivot angle", pivot_angle, th, 1e-11);
         close("pivot rate", pivot_motion.axial_rate, OMEGA, 1e-9 * OMEGA);
 
         // Rod angle, rate and angular acceleration.
         let r = m.rod.index();
-        let qr = state.orientation[r];
+        let qr = state.rot_wb[r];
         let beta = (qr * Vec3::x()).y.atan2((qr * Vec3::x()).x);
         close("rod angle", (beta - p.beta[0]).sin(), 0.0, 1e-11);
         close3(
             "rod w",
-            state.angular_velocity_w(m.rod),
+            state.angular_velocity_w(m.rod).unwrap(),
             Vec3::new(0.0, 0.0, p.beta[1]),
             1e-9 * OMEGA,
         );
@@ -468,20 +484,20 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
         );
 
         // Reactions (world components) against the planar Newton-Euler solution.
-        let pivot = joint_reaction(&m.model, &state, &ws, m.pivot, Frame::World);
+        let pivot = sol.joint_reaction(m.pivot, Frame::World).unwrap();
         close3("F_O on crank", pivot.force_on_i, v3(p.f_o), tol_f);
         // A revolute carries no torque about its axis (the driver does) and,
         // the motion being planar with z principal axes, none about x, y.
         close3("pivot torque", pivot.torque_on_i, Vec3::zeros(), tol_t);
-        let pin = joint_reaction(&m.model, &state, &ws, m.pin, Frame::World);
+        let pin = sol.joint_reaction(m.pin, Frame::World).unwrap();
         close3("F_A on rod", pin.force_on_i, v3(p.f_a), tol_f);
         close3("F_A on crank", pin.force_on_j, -v3(p.f_a), tol_f);
         close3("pin torque", pin.torque_on_i, Vec3::zeros(), tol_t);
-        let wrist = joint_reaction(&m.model, &state, &ws, m.wrist, Frame::World);
+        let wrist = sol.joint_reaction(m.wrist, Frame::World).unwrap();
         close3("F_B on rod", wrist.force_on_i, v3(p.f_b), tol_f);
         close3("F_B on slider", wrist.force_on_j, -v3(p.f_b), tol_f);
         close3("ball torque", wrist.torque_on_i, Vec3::zeros(), tol_t);
-        let slide = joint_reaction(&m.model, &state, &ws, m.slide, Frame::World);
+        let slide = sol.joint_reaction(m.slide, Frame::World).unwrap();
         close3(
             "piston side force",
             slide.force_on_i,
@@ -498,12 +514,12 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
         max_side = max_side.max(p.side_force.abs());
 
         // Driving torque.
-        let torque = driver_effort(&m.model, &ws, m.motor);
+        let torque = sol.driver_effort(m.motor).unwrap();
         close("crank torque", torque, p.torque, tol_t);
 
         // Power balance: T w = dKE/dt - P_applied (P_applied includes gravity,
         // so this is T w = d/dt (KE + PE)).
-        let p_applied = applied_power(&m.model, &state, &mut ws);
+        let p_applied = applied_power(&m.model, &state, &mut ws).unwrap();
         let p_gravity: f64 = m
             .model
             .bodies()
@@ -542,7 +558,8 @@ fn slider_crank_energy_rate_by_finite_differences() {
             inverse_dynamics_step(&m.model, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
         }
         energy.push(state.kinetic_energy(&m.model) + state.gravity_potential_energy(&m.model));
-        power.push(driver_effort(&m.model, &ws, m.motor) * OMEGA);
+        let sol = Solution::of(&m.model, &state, &ws).unwrap();
+        power.push(sol.driver_effort(m.motor).unwrap() * OMEGA);
     }
     let p_max = power.iter().fold(0.0_f64, |a, p| a.max(p.abs()));
     assert!(p_max > 1.0, "power amplitude {p_max}");

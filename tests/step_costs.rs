@@ -23,7 +23,8 @@ fn expander_step_is_one_factorisation_and_two_solves() {
     let steps = 720;
     let mut corrected = 0;
     for k in 6..6 + steps {
-        let report = inverse_dynamics_step(m, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+        let sol = inverse_dynamics_step(m, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+        let report = sol.assembly().unwrap();
         corrected += usize::from(report.iterations > 0);
         assert!(
             report.iterations <= 1,

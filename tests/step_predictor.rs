@@ -10,6 +10,7 @@
 
 use multibody::analysis::{
     inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,
+    InverseDynamicsOptions,
 };
 use multibody::{Body, ModelBuilder, Rot, State, Vec3, Workspace};
 
@@ -36,8 +37,8 @@ fn one_workspace_serves_two_motions_in_turn() {
         let mut s = State::initial(&model);
         s.angular_velocity_b[k] = w;
         let mut ws = Workspace::new(&model).unwrap();
-        project_velocities(&model, &mut s, &mut ws).unwrap();
-        inverse_dynamics(&model, &mut s, &mut ws).unwrap();
+        project_velocities(&model, &mut s, &mut ws, &InverseDynamicsOptions::default()).unwrap();
+        inverse_dynamics(&model, &mut s, &mut ws, &InverseDynamicsOptions::default()).unwrap();
         (s, ws)
     };
     let (mut alone_a, mut ws_a) = start(Vec3::new(3.0, 0.2, 1.0));
@@ -56,7 +57,7 @@ fn one_workspace_serves_two_motions_in_turn() {
         inverse_dynamics_step(&model, &mut shared_b, &mut ws, t, &opts).unwrap();
         for (alone, shared) in [(&alone_a, &shared_a), (&alone_b, &shared_b)] {
             let dw = (alone.angular_velocity_b[k] - shared.angular_velocity_b[k]).norm();
-            let dr = (alone.orientation[k].inverse() * shared.orientation[k]).angle();
+            let dr = (alone.rot_wb[k].inverse() * shared.rot_wb[k]).angle();
             assert!(
                 dw <= 1e-13 && dr <= 1e-13,
                 "step {step}: |dw| {dw:.2e}, rotation {dr:.2e}"

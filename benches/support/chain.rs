@@ -4,6 +4,7 @@
 
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,
+    InverseDynamicsOptions,
 };
 use multibody::{Body, Model, ModelBuilder, Rot, State, Vec3, Workspace};
 
@@ -57,8 +58,20 @@ pub fn ready(model: &Model) -> (State, Workspace) {
     let mut state = State::initial(model);
     let mut ws = Workspace::new(model).unwrap();
     assemble(model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    project_velocities(model, &mut state, &mut ws).unwrap();
-    inverse_dynamics(model, &mut state, &mut ws).unwrap();
+    project_velocities(
+        model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
+    inverse_dynamics(
+        model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
     (state, ws)
 }
 

@@ -7,6 +7,7 @@ use crate::params::ExpanderParams;
 use crate::ExpanderError;
 use multibody::analysis::{
     assemble, project_velocities, simulate, AssemblyOptions, ForwardOptions, Integrator,
+    InverseDynamicsOptions,
 };
 use multibody::{State, Workspace};
 use std::f64::consts::TAU;
@@ -71,7 +72,12 @@ pub fn run_free(
         &AssemblyOptions::default(),
     )
     .map_err(ExpanderError::Assembly)?;
-    project_velocities(&driven.model, &mut start, &mut ws)?;
+    project_velocities(
+        &driven.model,
+        &mut start,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )?;
     let ex = build_expander(
         params,
         ShaftDrive::Free {
@@ -80,7 +86,7 @@ pub fn run_free(
         },
     )?;
     let m = &ex.model;
-    let mut state = start;
+    let mut state = start.rebind(m)?;
     state.time = 0.0;
     let mut ws = Workspace::new(m)?;
     let dt = TAU / omega0 / 360.0;
@@ -90,7 +96,8 @@ pub fn run_free(
     let opts = ForwardOptions {
         integrator: Integrator::DormandPrince {
             rtol: fr.rtol,
-            atol: fr.rtol * 1e-3,
+            atol_length: fr.rtol * 1e-3,
+            atol_angle: fr.rtol * 1e-3,
             initial_step: dt / 10.0,
             min_step: 1e-13,
         },
@@ -108,11 +115,13 @@ pub fn run_free(
         // Works restart at each call: the balance is taken from the chunk's start.
         let b0 = state.kinetic_energy(m) + state.gravity_potential_energy(m);
         let times: Vec<f64> = (1..=chunk).map(|k| t + k as f64 * dt).collect();
-        let report = simulate(m, &mut state, &mut ws, &opts, &times, |_, s, _, e| {
+        let report = simulate(m, &mut state, &mut ws, &opts, &times, |sol, e| {
+            let s = sol.state();
             let raw = shaft_angle(s, ex.shaft);
             phi_unwrapped += multibody::math::wrap_angle(raw - last_raw);
             last_raw = raw;
-            let w = s.angular_velocity_w(ex.shaft).z;
+            let k = ex.shaft.index();
+            let w = (s.rot_wb[k] * s.angular_velocity_b[k]).z;
             samples.push(SpeedSample {
                 time_s: s.time,
                 phi_rad: phi_unwrapped,

@@ -82,7 +82,7 @@ pub struct Expander {
 
 /// The shaft angle of a state [rad], in (-pi, pi].
 pub fn shaft_angle(state: &State, shaft: BodyId) -> f64 {
-    twist_angle(&state.rotation(shaft), &Vec3::z())
+    twist_angle(&state.rot_wb[shaft.index()], &Vec3::z())
 }
 
 /// The torque ON the shaft BY the brake about +z [N m] at shaft speed `omega` [rad/s].
@@ -152,7 +152,8 @@ pub fn build_expander(
                 ForceElement::BodyTorque {
                     body: shaft,
                     torque_w: Arc::new(move |_t, state: &State| {
-                        let w = state.angular_velocity_w(shaft).z;
+                        let k = shaft.index();
+                        let w = (state.rot_wb[k] * state.angular_velocity_b[k]).z;
                         Vec3::new(0.0, 0.0, brake_torque_nm(&brake, w))
                     }),
                 },
@@ -184,7 +185,7 @@ pub fn build_expander(
     let plate_bearing = b.revolute("plate_bearing", plate_o, shaft_tilted)?;
 
     // Gear: plate (gear 1) on T z, crank case (gear 2) on N z, carrier = shaft.
-    let gear = b.add_gear(
+    let gear = b.gear(
         "gear",
         GearPair {
             carrier_axis_1: shaft_tilted,

@@ -6,9 +6,10 @@ use crate::params::ExpanderParams;
 use crate::ExpanderError;
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,
+    InverseDynamicsOptions, Solution,
 };
-use multibody::output::{driver_effort, gear_tooth_force, joint_reaction, relative_motion, Frame};
-use multibody::{State, Vec3, Workspace};
+use multibody::output::Frame;
+use multibody::{MultibodyError, State, Vec3, Workspace};
 use std::f64::consts::TAU;
 
 /// One joint's reaction and relative motion at one step (ground frame N).
@@ -88,12 +89,13 @@ impl Revolution {
 fn record(
     ex: &Expander,
     phi: f64,
-    state: &State,
-    ws: &Workspace,
+    sol: &Solution,
     newton_iterations: usize,
-) -> StepRecord {
+) -> Result<StepRecord, MultibodyError> {
     let m = &ex.model;
     let g = &ex.geometry;
+    let state = sol.state();
+    let at = |p: multibody::BodyId| p.index();
     let phi_state = shaft_angle(state, ex.shaft);
     let n = ex.pistons.len();
     let mut rec = StepRecord {
@@ -102,17 +104,28 @@ fn record(
         pressure_pa: (0..n)
             .map(|i| ex.steam.cylinder_pressure_pa(phi_state, i))
             .collect(),
-        piston_z_m: ex.pistons.iter().map(|&p| state.position(p).z).collect(),
-        piston_vz_mps: ex.pistons.iter().map(|&p| state.velocity(p).z).collect(),
+        piston_z_m: ex
+            .pistons
+            .iter()
+            .map(|&p| state.position_w[at(p)].z)
+            .collect(),
+        piston_vz_mps: ex
+            .pistons
+            .iter()
+            .map(|&p| state.velocity_w[at(p)].z)
+            .collect(),
         piston_az_mps2: ex
             .pistons
             .iter()
-            .map(|&p| state.acceleration(p).z)
+            .map(|&p| state.acceleration_w[at(p)].z)
             .collect(),
         lateral_radial_n: Vec::with_capacity(n),
         lateral_tangential_n: Vec::with_capacity(n),
-        brake_torque_nm: ex.brake.map_or(0.0, |d| driver_effort(m, ws, d)),
-        gear_tooth_force_n: gear_tooth_force(m, ws, ex.gear),
+        brake_torque_nm: match ex.brake {
+            Some(d) => sol.driver_effort(d)?,
+            None => 0.0,
+        },
+        gear_tooth_force_n: sol.gear_tooth_force(ex.gear)?,
         shaft_bearing_force_n: Vec3::zeros(),
         shaft_bearing_moment_nm: Vec3::zeros(),
         plate_bearing_force_n: Vec3::zeros(),
@@ -122,21 +135,20 @@ fn record(
         newton_iterations,
     };
     for (i, &c) in ex.cylinders.iter().enumerate() {
-        let f = joint_reaction(m, state, ws, c, Frame::World).force_on_i;
+        let f = sol.joint_reaction(c, Frame::World)?.force_on_i;
         rec.lateral_radial_n.push(f.dot(&g.radial_direction(i)));
         rec.lateral_tangential_n
             .push(f.dot(&g.tangential_direction(i)));
     }
-    let sb = joint_reaction(m, state, ws, ex.shaft_bearing, Frame::World);
+    let sb = sol.joint_reaction(ex.shaft_bearing, Frame::World)?;
     rec.shaft_bearing_force_n = sb.force_on_i;
     rec.shaft_bearing_moment_nm = sb.torque_on_i;
-    let pb = joint_reaction(m, state, ws, ex.plate_bearing, Frame::World);
+    let pb = sol.joint_reaction(ex.plate_bearing, Frame::World)?;
     rec.plate_bearing_force_n = pb.force_on_i;
     rec.plate_bearing_moment_nm = pb.torque_on_i;
-    for k in 0..m.joints().len() {
-        let id = m.joint_by_index(k);
-        let r = joint_reaction(m, state, ws, id, Frame::World);
-        let rel = relative_motion(m, state, id);
+    for id in m.joint_ids() {
+        let r = sol.joint_reaction(id, Frame::World)?;
+        let rel = sol.relative_motion(id)?;
         rec.joints.push(JointSample {
             force_on_i_n: r.force_on_i,
             torque_on_i_nm: r.torque_on_i,
@@ -144,7 +156,7 @@ fn record(
             relative_angular_velocity_rad_s: rel.angular_velocity_w,
         });
     }
-    rec
+    Ok(rec)
 }
 
 /// Runs one revolution at the speed and filling of `params.operation` (at zero
@@ -169,15 +181,17 @@ pub fn run_revolution(
     let mut ws = Workspace::new(m)?;
     let opts = AssemblyOptions::default();
     let rep = assemble(m, &mut state, &mut ws, &opts).map_err(ExpanderError::Assembly)?;
-    project_velocities(m, &mut state, &mut ws)?;
-    inverse_dynamics(m, &mut state, &mut ws)?;
+    let id_opts = InverseDynamicsOptions::default();
+    project_velocities(m, &mut state, &mut ws, &id_opts)?;
+    let sol = inverse_dynamics(m, &mut state, &mut ws, &id_opts)?;
     let mut records = Vec::with_capacity(steps);
-    records.push(record(&ex, 0.0, &state, &ws, rep.iterations));
+    records.push(record(&ex, 0.0, &sol, rep.iterations)?);
     progress(1, steps);
     for k in 1..steps {
         let phi = TAU * k as f64 / steps as f64;
-        let rep = inverse_dynamics_step(m, &mut state, &mut ws, phi * time_per_rad, &opts)?;
-        records.push(record(&ex, phi, &state, &ws, rep.iterations));
+        let sol = inverse_dynamics_step(m, &mut state, &mut ws, phi * time_per_rad, &opts)?;
+        let iterations = sol.assembly().map_or(0, |a| a.iterations);
+        records.push(record(&ex, phi, &sol, iterations)?);
         progress(k + 1, steps);
     }
     let dphi = TAU / steps as f64;

@@ -9,7 +9,7 @@ pub struct EquationRef {
     pub element: String,
     /// Index of the equation within that element (0-based).
     pub row: usize,
-    /// What the equation says, e.g. "ball: x coincidence (world x)".
+    /// What the equation says, e.g. "ball: origins coincide along world x".
     pub description: &'static str,
     /// Magnitude of the residual or pivot that triggered the report.
     pub value: f64,
@@ -32,6 +32,28 @@ fn list(eqs: &[EquationRef]) -> String {
         .join("; ")
 }
 
+/// Which analysis an error comes from, and where its redundancy option is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Analysis {
+    /// [`crate::analysis::assemble`] (and the steps built on it).
+    Assembly,
+    /// [`crate::analysis::inverse_dynamics`].
+    InverseDynamics,
+    /// [`crate::analysis::simulate`].
+    ForwardDynamics,
+}
+
+impl Analysis {
+    /// Where the redundancy policy of this analysis is set.
+    pub fn redundancy_option(self) -> &'static str {
+        match self {
+            Analysis::Assembly => "AssemblyOptions::redundancy",
+            Analysis::InverseDynamics => "InverseDynamicsOptions::redundancy",
+            Analysis::ForwardDynamics => "ForwardOptions::redundancy",
+        }
+    }
+}
+
 /// Errors of model building and of the analyses.
 #[derive(Debug, Error)]
 pub enum MultibodyError {
@@ -41,9 +63,22 @@ pub enum MultibodyError {
     /// A name that no element has.
     #[error("unknown {kind} '{name}'")]
     UnknownName { kind: &'static str, name: String },
-    /// A handle that does not belong to this model.
-    #[error("{kind} handle {index} does not belong to this model")]
-    InvalidHandle { kind: &'static str, index: usize },
+    /// A handle whose index is out of range for its model.
+    #[error("{kind} handle {index} does not exist in model '{model}'")]
+    InvalidHandle {
+        kind: &'static str,
+        index: usize,
+        model: String,
+    },
+    /// A handle, state or workspace made from another model.
+    #[error("{kind} {what} belongs to another model than '{model}'")]
+    ForeignObject {
+        /// "body", "marker", "joint", "driver", "force", "state" or "workspace".
+        kind: &'static str,
+        /// The handle's index, or empty.
+        what: String,
+        model: String,
+    },
     /// A joint whose two markers are on the same body.
     #[error("joint '{joint}' connects body '{body}' to itself")]
     SelfJoint { joint: String, body: String },
@@ -55,16 +90,17 @@ pub enum MultibodyError {
         parameter: &'static str,
         problem: String,
     },
-    /// A driver attached to a joint kind it cannot drive.
-    #[error("driver '{driver}': joint '{joint}' is a {kind} joint; {problem}")]
-    InvalidDriver {
-        driver: String,
+    /// A driver or coupler on a coordinate the joint does not have.
+    #[error("{element} '{name}': joint '{joint}' is a {kind} joint; {problem}")]
+    InvalidCoordinate {
+        element: &'static str,
+        name: String,
         joint: String,
         kind: &'static str,
-        problem: &'static str,
+        problem: String,
     },
     /// Newton's method on the position constraints did not converge.
-    #[error("position assembly did not converge after {iterations} iterations (largest residual {max_residual:.3e}, tolerance {tolerance:.1e}); largest residuals: {}", list(.worst))]
+    #[error("position assembly did not converge after {iterations} iterations (largest scaled residual {max_residual:.3e}, tolerance {tolerance:.1e}); largest residuals: {}", list(.worst))]
     AssemblyFailed {
         iterations: usize,
         max_residual: f64,
@@ -72,27 +108,36 @@ pub enum MultibodyError {
         worst: Vec<EquationRef>,
     },
     /// Constraint equations that depend on others (an over-constrained loop).
-    #[error("redundant constraints: {} equation(s) depend on the others: {}; use RedundancyPolicy::DropDependentRows to solve with these rows removed (their reactions are then not unique)", .equations.len(), list(.equations))]
-    RedundantConstraints { equations: Vec<EquationRef> },
+    #[error("redundant constraints: {} equation(s) depend on the others: {}; set {} = RedundancyPolicy::DropDependentRows to solve with these rows removed (the reactions of the joints involved are then not unique)", .equations.len(), list(.equations), .analysis.redundancy_option())]
+    RedundantConstraints {
+        equations: Vec<EquationRef>,
+        analysis: Analysis,
+    },
     /// The constraint Jacobian lost rank at a configuration (a singular position).
     #[error("singular configuration at t = {time} s: the constraint Jacobian lost rank at {}", list(.equations))]
     SingularConfiguration {
         time: f64,
         equations: Vec<EquationRef>,
     },
-    /// A solve produced non-finite numbers (NaN or infinite input reached the solver).
-    #[error("non-finite value in {what} at t = {time} s")]
-    NonFinite { what: &'static str, time: f64 },
-    /// The sparse factorisation failed for a structural reason.
+    /// A solve produced non-finite numbers; `cause` names where they came from.
+    #[error("non-finite value in {what} at t = {time} s: {cause}")]
+    NonFinite {
+        what: &'static str,
+        time: f64,
+        cause: String,
+    },
+    /// A result read for another state than the one it was solved at.
+    #[error("stale solution: {0}")]
+    StaleSolution(String),
+    /// The linear solver failed; the message names the body or equation.
     #[error("linear solver: {0}")]
     LinearSolver(String),
     /// A time integration step could not converge.
-    #[error("integration failed at t = {time} s with step {step:.3e} s: {reason}; largest residuals: {}", list(.worst))]
+    #[error("integration failed at t = {time} s with step {step:.3e} s: {reason}")]
     IntegrationFailed {
         time: f64,
         step: f64,
         reason: String,
-        worst: Vec<EquationRef>,
     },
 }
 

@@ -5,14 +5,17 @@
 //! [`Workspace`] holds the one sparse KKT system of the model, its symbolic
 //! factorisation and every buffer. Analyses are free functions over the three:
 //! [`analysis::assemble`], [`analysis::project_velocities`],
-//! [`analysis::inverse_dynamics`], [`analysis::inverse_dynamics_step`].
-//! Results are read with [`output::joint_reaction`], [`output::driver_effort`],
-//! [`output::relative_motion`]. SI units throughout.
+//! [`analysis::inverse_dynamics`], [`analysis::inverse_dynamics_step`],
+//! [`analysis::simulate`]. The dynamics return an [`analysis::Solution`],
+//! through which reactions, driver efforts and relative motion are read for
+//! the state they were solved at. Every joint kind implements one trait,
+//! [`Constraint`], which a user crate can implement too. SI units throughout.
 
 pub mod analysis;
 pub mod error;
 pub mod force;
 pub mod joint;
+pub mod kinematics;
 pub mod kkt;
 pub mod math;
 pub mod model;
@@ -20,11 +23,17 @@ pub mod output;
 pub mod state;
 pub mod workspace;
 
+pub use analysis::{Solution, SolutionStamp};
 pub use error::{EquationRef, MultibodyError, Result};
 pub use force::{Force, ForceElement, VectorFn};
-pub use joint::{DrivenCoordinate, GearPair, JointKind, MotionProfile};
-pub use math::{Rot, Vec3};
-pub use model::handles::{BodyId, DriverId, ForceId, JointId, MarkerId};
+pub use joint::{
+    Constraint, ConstraintInput, ConstraintRows, Coordinate, CoordinateRow, CouplerTerm,
+    DrivenCoordinate, Equation, GearPair, Jac, JointKind, MarkerPair, MotionProfile, Need, Row2,
+    Unit,
+};
+pub use kinematics::{BodyKin, MarkerKin};
+pub use math::{Real, Rot, Vec3};
+pub use model::handles::{BodyId, DriverId, ForceId, JointId, MarkerId, ModelTag};
 pub use model::{Body, Model, ModelBuilder};
 pub use state::State;
 pub use workspace::{SolverStats, Workspace};

@@ -1,23 +1,27 @@
-//! The state of a mechanism: plain data, separate from the model and the workspace.
+//! The state of a mechanism: plain data, separate from the model and the
+//! workspace. It carries its model's identity, so that an analysis refuses
+//! a state of another model.
 
-use crate::joint::primitives::{BodyKin, MarkerKin};
+use crate::error::{MultibodyError, Result};
+use crate::kinematics::{BodyKin, MarkerKin};
 use crate::math::{Rot, Vec3};
-use crate::model::handles::{BodyId, MarkerId};
+use crate::model::handles::{BodyId, MarkerId, ModelTag};
 use crate::model::Model;
 
 /// Poses, velocities and accelerations of every moving body at one time.
 ///
 /// Velocities: `velocity_w` is the centre-of-mass velocity in the world,
 /// `angular_velocity_b` the angular velocity in the body frame (so the mass
-/// matrix is constant). Accelerations likewise.
+/// matrix is constant). Accelerations likewise. Orientations `rot_wb` map
+/// body to world.
 #[derive(Debug, Clone)]
 pub struct State {
     /// Time [s].
     pub time: f64,
     /// Centre-of-mass positions [m].
     pub position_w: Vec<Vec3>,
-    /// Orientations, body -> world.
-    pub orientation: Vec<Rot>,
+    /// Orientations, body to world.
+    pub rot_wb: Vec<Rot>,
     /// Centre-of-mass velocities [m/s].
     pub velocity_w: Vec<Vec3>,
     /// Angular velocities in the body frames [rad/s].
@@ -26,12 +30,14 @@ pub struct State {
     pub acceleration_w: Vec<Vec3>,
     /// Angular accelerations in the body frames [rad/s^2].
     pub angular_acceleration_b: Vec<Vec3>,
-    /// Unwrapped gear angles (theta_1, theta_2) per joint (zero for other kinds).
-    pub(crate) gear_angles: Vec<(f64, f64)>,
+    /// Memory of the constraints (unwrapped angles), committed at each
+    /// converged configuration.
+    pub(crate) memory: Vec<f64>,
     /// Accelerations of the earlier steps of this motion, for the step
     /// predictor. Part of the state, so that a cloned state carries its own
     /// past and a workspace can serve several motions.
     pub(crate) history: crate::analysis::step::AccelerationHistory,
+    pub(crate) tag: ModelTag,
 }
 
 impl State {
@@ -41,79 +47,127 @@ impl State {
         let mut s = State {
             time: 0.0,
             position_w: b.iter().map(|b| b.position_w).collect(),
-            orientation: b.iter().map(|b| b.orientation).collect(),
+            rot_wb: b.iter().map(|b| b.rot_wb).collect(),
             velocity_w: b.iter().map(|b| b.velocity_w).collect(),
             angular_velocity_b: b.iter().map(|b| b.angular_velocity_b).collect(),
             acceleration_w: vec![Vec3::zeros(); b.len()],
             angular_acceleration_b: vec![Vec3::zeros(); b.len()],
-            gear_angles: vec![(0.0, 0.0); model.joints().len()],
+            memory: vec![0.0; model.memory_len],
             history: crate::analysis::step::AccelerationHistory::new(b.len()),
+            tag: model.tag(),
         };
-        crate::analysis::evaluate::reset_gear_angles(model, &mut s);
+        crate::analysis::evaluate::init_memory(model, &mut s);
         s
     }
 
-    /// Kinematics of a body (identity and zero for the ground).
-    pub fn body_kin(&self, body: BodyId) -> BodyKin {
-        match body.moving() {
-            None => BodyKin::GROUND,
-            Some(k) => {
-                let rotation = self.orientation[k];
-                let matrix = rotation.to_rotation_matrix().into_inner();
-                BodyKin {
-                    position: self.position_w[k],
-                    rotation,
-                    matrix,
-                    velocity: self.velocity_w[k],
-                    omega: matrix * self.angular_velocity_b[k],
-                }
-            }
+    /// The same poses, velocities, accelerations and time as a state of
+    /// another model with the same bodies (another set of drivers or forces,
+    /// say): the constraints' memory is set from these poses.
+    pub fn rebind(&self, model: &Model) -> Result<State> {
+        if self.position_w.len() != model.bodies().len() {
+            return Err(MultibodyError::ForeignObject {
+                kind: "state",
+                what: format!("of {} bodies", self.position_w.len()),
+                model: model.name().to_string(),
+            });
+        }
+        let mut s = self.clone();
+        s.tag = model.tag();
+        s.memory = vec![0.0; model.memory_len];
+        s.history = crate::analysis::step::AccelerationHistory::new(self.position_w.len());
+        crate::analysis::evaluate::init_memory(model, &mut s);
+        Ok(s)
+    }
+
+    /// An error unless this state belongs to `model`.
+    pub fn check(&self, model: &Model) -> Result<()> {
+        if self.tag == model.tag() && self.position_w.len() == model.bodies().len() {
+            Ok(())
+        } else {
+            Err(MultibodyError::ForeignObject {
+                kind: "state",
+                what: String::new(),
+                model: model.name().to_string(),
+            })
         }
     }
 
+    fn index(&self, body: BodyId) -> Result<Option<usize>> {
+        match body.moving() {
+            None => Ok(None),
+            Some(k) if body.model == self.tag && k < self.position_w.len() => Ok(Some(k)),
+            Some(k) => Err(MultibodyError::ForeignObject {
+                kind: "body",
+                what: format!("handle {k}"),
+                model: "this state's model".into(),
+            }),
+        }
+    }
+
+    /// Kinematics of moving body `k` (an index).
+    pub(crate) fn kin(&self, k: usize) -> BodyKin<f64> {
+        let rot_wb = self.rot_wb[k].to_rotation_matrix().into_inner();
+        BodyKin {
+            position_w: self.position_w[k],
+            rot_wb,
+            velocity_w: self.velocity_w[k],
+            omega_w: rot_wb * self.angular_velocity_b[k],
+        }
+    }
+
+    /// Kinematics of a body (identity and zero for the ground).
+    pub fn body_kin(&self, body: BodyId) -> Result<BodyKin<f64>> {
+        Ok(self.index(body)?.map_or(BodyKin::GROUND, |k| self.kin(k)))
+    }
+
     /// Kinematics of a marker frame.
-    pub fn marker_kin(&self, model: &Model, marker: MarkerId) -> MarkerKin {
-        let m = model.marker(marker);
-        MarkerKin::with_matrix(
-            self.body_kin(m.body),
+    pub fn marker_kin(&self, model: &Model, marker: MarkerId) -> Result<MarkerKin<f64>> {
+        let m = model.marker(marker)?;
+        Ok(MarkerKin::new(
+            self.body_kin(m.body)?,
             &m.position_b,
-            &m.orientation_b,
-            &m.matrix_b,
-        )
+            &m.rot_bm_matrix,
+        ))
     }
 
     /// Centre-of-mass position of a body (origin for the ground) [m].
-    pub fn position(&self, body: BodyId) -> Vec3 {
-        body.moving().map_or(Vec3::zeros(), |k| self.position_w[k])
+    pub fn position(&self, body: BodyId) -> Result<Vec3> {
+        Ok(self
+            .index(body)?
+            .map_or(Vec3::zeros(), |k| self.position_w[k]))
     }
 
-    /// Orientation of a body (identity for the ground).
-    pub fn rotation(&self, body: BodyId) -> Rot {
-        body.moving()
-            .map_or(Rot::identity(), |k| self.orientation[k])
+    /// Orientation of a body, body to world (identity for the ground).
+    pub fn rotation(&self, body: BodyId) -> Result<Rot> {
+        Ok(self
+            .index(body)?
+            .map_or(Rot::identity(), |k| self.rot_wb[k]))
     }
 
     /// Centre-of-mass velocity of a body [m/s].
-    pub fn velocity(&self, body: BodyId) -> Vec3 {
-        body.moving().map_or(Vec3::zeros(), |k| self.velocity_w[k])
+    pub fn velocity(&self, body: BodyId) -> Result<Vec3> {
+        Ok(self
+            .index(body)?
+            .map_or(Vec3::zeros(), |k| self.velocity_w[k]))
     }
 
     /// Angular velocity of a body in the world frame [rad/s].
-    pub fn angular_velocity_w(&self, body: BodyId) -> Vec3 {
-        body.moving().map_or(Vec3::zeros(), |k| {
-            self.orientation[k] * self.angular_velocity_b[k]
-        })
+    pub fn angular_velocity_w(&self, body: BodyId) -> Result<Vec3> {
+        Ok(self.index(body)?.map_or(Vec3::zeros(), |k| {
+            self.rot_wb[k] * self.angular_velocity_b[k]
+        }))
     }
 
     /// Centre-of-mass acceleration of a body [m/s^2].
-    pub fn acceleration(&self, body: BodyId) -> Vec3 {
-        body.moving()
-            .map_or(Vec3::zeros(), |k| self.acceleration_w[k])
+    pub fn acceleration(&self, body: BodyId) -> Result<Vec3> {
+        Ok(self
+            .index(body)?
+            .map_or(Vec3::zeros(), |k| self.acceleration_w[k]))
     }
 
     /// World position of a marker origin [m].
-    pub fn marker_point(&self, model: &Model, marker: MarkerId) -> Vec3 {
-        self.marker_kin(model, marker).point
+    pub fn marker_point(&self, model: &Model, marker: MarkerId) -> Result<Vec3> {
+        Ok(self.marker_kin(model, marker)?.point_w)
     }
 
     /// Kinetic energy of all bodies [J].

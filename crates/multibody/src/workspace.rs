@@ -1,51 +1,78 @@
 //! Everything an analysis needs besides the model and the state, allocated once
 //! per model: the KKT pattern and factorisation, row buffers, right-hand sides.
 
-use crate::error::EquationRef;
-use crate::joint::primitives::{BodyKin, RowEval};
+use crate::analysis::evaluate::{write_body_blocks, Metric};
+use crate::error::{MultibodyError, Result};
+use crate::joint::constraint::{Jac, Unit};
+use crate::kinematics::BodyKin;
 use crate::kkt::{KktPattern, KktSolver, KktStrategy};
 use crate::math::{Mat3, Rot, Vec3};
+use crate::model::handles::ModelTag;
 use crate::model::Model;
-use crate::Result;
 
 /// Counters of the expensive operations, for tests and benchmarks.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct SolverStats {
     /// Numeric factorisations.
     pub factorizations: usize,
-    /// Triangular solves.
+    /// Triangular solves (refinement corrections included).
     pub solves: usize,
     /// Constraint evaluations.
     pub evaluations: usize,
+    /// Mass-independent rank tests (each one factorisation more).
+    pub rank_tests: usize,
 }
 
 /// Preallocated buffers and the factorisation of one model.
 #[derive(Debug)]
 pub struct Workspace {
+    pub(crate) tag: ModelTag,
     pub(crate) pattern: KktPattern,
     pub(crate) solver: KktSolver,
-    pub(crate) kin: Vec<BodyKin>,
-    pub(crate) rows: Vec<RowEval>,
+    pub(crate) kin: Vec<BodyKin<f64>>,
+    /// Residuals, velocity and acceleration right-hand sides, per equation.
+    pub(crate) phi: Vec<f64>,
+    pub(crate) vel_rhs: Vec<f64>,
+    pub(crate) gamma: Vec<f64>,
+    /// Jacobian blocks, block by block (`rows x bodies`, row-major).
+    pub(crate) jac: Vec<Jac<f64>>,
+    /// The constraints' memory at the last position-level evaluation.
+    pub(crate) memory_next: Vec<f64>,
+    /// Whether each equation's residual is a length (else an angle).
+    pub(crate) is_length: Vec<bool>,
+    /// The weights of length and angle residuals: one over their tolerances,
+    /// so that a weighted residual at most 1 has converged.
+    pub(crate) residual_weights: (f64, f64),
     pub(crate) row_scale: Vec<f64>,
     /// Velocity right-hand sides, scaled, at the factorised configuration.
     pub(crate) vel_rhs_scaled: Vec<f64>,
-    /// Acceleration right-hand sides gamma of the last evaluation (compact copy).
-    pub(crate) gamma: Vec<f64>,
-    /// Unwrapped gear angles of the last full evaluation, per joint.
-    pub(crate) gear_theta: Vec<(f64, f64)>,
-    /// The indices of the gear joints.
-    pub(crate) gear_joints: Vec<usize>,
-    /// Largest active residual of the last full evaluation, and its row.
+    /// Largest weighted residual of the last full evaluation, and its row.
     pub(crate) max_residual: (f64, usize),
     pub(crate) row_active: Vec<bool>,
-    pub(crate) dropped: Vec<EquationRef>,
+    /// Equations found dependent by the last rank test (global rows).
+    pub(crate) dependent: Vec<usize>,
+    /// Per dependent equation, the multiplier direction that changes no
+    /// generalised force (m values each), at the last solve.
+    pub(crate) null_vectors: Vec<f64>,
+    /// Whether the rank has been tested (mass-independent) for this workspace.
+    pub(crate) rank_tested: bool,
+    /// Whether solves with the current factorisation are refined.
+    pub(crate) refine: bool,
     pub(crate) rhs: Vec<f64>,
+    pub(crate) refine_b: Vec<f64>,
+    pub(crate) refine_r: Vec<f64>,
+    pub(crate) refine_lo: Vec<f64>,
     pub(crate) lambda: Vec<f64>,
     pub(crate) inv_inertia: Vec<Mat3>,
     pub(crate) backup_position: Vec<Vec3>,
-    pub(crate) backup_orientation: Vec<Rot>,
+    pub(crate) backup_rotation: Vec<Rot>,
     pub(crate) factored_for: Option<u64>,
-    pub(crate) redundancy_checked: bool,
+    /// Incremented whenever rows, multipliers or the factorisation change,
+    /// so that a solution read later can tell it is stale.
+    pub(crate) generation: u64,
+    /// The generation and motion fingerprint of the last inverse-dynamics
+    /// solve.
+    pub(crate) solved: Option<(u64, u64)>,
     pub(crate) stats: SolverStats,
 }
 
@@ -62,21 +89,36 @@ impl Workspace {
         let solver = KktSolver::new(&pattern, strategy)?;
         let nb = model.bodies().len();
         let m = model.equation_count();
+        let dim = pattern.n + m;
+        let mut is_length = vec![false; m];
+        for block in model.constraint_blocks() {
+            for (k, e) in block.constraint.equations().iter().enumerate() {
+                is_length[block.first_row + k] = e.unit == Unit::Length;
+            }
+        }
         let mut ws = Workspace {
+            tag: model.tag(),
             solver,
             kin: vec![BodyKin::GROUND; nb],
-            rows: vec![RowEval::default(); m],
+            phi: vec![0.0; m],
+            vel_rhs: vec![0.0; m],
+            gamma: vec![0.0; m],
+            jac: vec![Jac::default(); model.jac_len],
+            memory_next: vec![0.0; model.memory_len],
+            is_length,
+            residual_weights: (1.0 / model.length_scale(), 1.0),
             row_scale: vec![1.0; m],
             vel_rhs_scaled: vec![0.0; m],
-            gamma: vec![0.0; m],
-            gear_theta: vec![(0.0, 0.0); model.joints().len()],
-            gear_joints: (0..model.joints().len())
-                .filter(|&k| matches!(model.joints()[k].kind, crate::joint::JointKind::Gear(_)))
-                .collect(),
             max_residual: (0.0, 0),
             row_active: vec![true; m],
-            dropped: Vec::new(),
-            rhs: vec![0.0; pattern.n + m],
+            dependent: Vec::new(),
+            null_vectors: Vec::new(),
+            rank_tested: false,
+            refine: false,
+            rhs: vec![0.0; dim],
+            refine_b: vec![0.0; dim],
+            refine_r: vec![0.0; dim],
+            refine_lo: vec![0.0; dim],
             lambda: vec![0.0; m],
             inv_inertia: model
                 .bodies()
@@ -84,42 +126,34 @@ impl Workspace {
                 .map(|b| b.inertia_b.try_inverse().unwrap_or_else(Mat3::zeros))
                 .collect(),
             backup_position: vec![Vec3::zeros(); nb],
-            backup_orientation: vec![Rot::identity(); nb],
+            backup_rotation: vec![Rot::identity(); nb],
             factored_for: None,
-            redundancy_checked: false,
+            generation: 0,
+            solved: None,
             stats: SolverStats::default(),
             pattern,
         };
-        ws.write_mass_blocks(model);
+        write_body_blocks(model, &mut ws, Metric::Mass);
         Ok(ws)
     }
 
-    fn write_mass_blocks(&mut self, model: &Model) {
-        let vals = self.pattern.lower.val_mut();
-        for (k, b) in model.bodies().iter().enumerate() {
-            let s = self.pattern.body_slots[k];
-            for slot in s.iter().take(3) {
-                vals[*slot] = b.mass;
-            }
-            for (t, (r, c)) in crate::kkt::pattern::INERTIA_LOWER.iter().enumerate() {
-                vals[s[3 + t]] = b.inertia_b[(r - 3, c - 3)];
-            }
+    /// An error unless this workspace belongs to `model`.
+    pub fn check(&self, model: &Model) -> Result<()> {
+        if self.tag == model.tag() && self.lambda.len() == model.equation_count() {
+            Ok(())
+        } else {
+            Err(MultibodyError::ForeignObject {
+                kind: "workspace",
+                what: String::new(),
+                model: model.name().to_string(),
+            })
         }
     }
 
-    /// The constraint multipliers of the last acceleration solve (unscaled, one per equation).
-    pub fn multipliers(&self) -> &[f64] {
-        &self.lambda
-    }
-
-    /// Equations dropped as dependent (empty unless opted in).
-    pub fn dropped_equations(&self) -> &[EquationRef] {
-        &self.dropped
-    }
-
-    /// `true` when reactions are unique (no dependent equation was dropped).
-    pub fn reactions_unique(&self) -> bool {
-        self.dropped.is_empty()
+    /// Equations found dependent on the others (empty for a mechanism
+    /// without redundant constraints).
+    pub fn dependent_equations(&self) -> &[usize] {
+        &self.dependent
     }
 
     /// Operation counters since creation.
@@ -147,6 +181,24 @@ impl Workspace {
         self.solver.strategy()
     }
 
+    /// Whether the LDL^T strategy fell back to the plain body-first order
+    /// (an equation joining a hub had a small pivot with the hub held still).
+    pub fn uses_plain_order(&self) -> bool {
+        matches!(&self.solver, KktSolver::Ldlt(s) if s.uses_plain_order())
+    }
+
+    /// The pivot of equation `row` in the last factorisation (LDL^T only; NaN otherwise).
+    pub fn equation_pivot(&self, row: usize) -> f64 {
+        self.solver.pivot(self.pattern.n + row)
+    }
+
+    /// Whether solves are refined in extended precision (the pivots of the
+    /// current factorisation revealed ill-conditioning, as with bodies whose
+    /// masses differ by many orders of magnitude).
+    pub fn refines(&self) -> bool {
+        self.refine
+    }
+
     /// The current KKT lower-triangle values (pattern order).
     pub fn kkt_values(&self) -> &[f64] {
         self.pattern.lower.val()
@@ -154,18 +206,57 @@ impl Workspace {
 
     /// Overwrites the KKT values (for benchmarks of the bare linear algebra).
     pub fn set_kkt_values(&mut self, values: &[f64]) {
+        self.generation += 1;
+        self.factored_for = None;
         self.pattern.lower.val_mut().copy_from_slice(values);
     }
 
     /// Refactorises the current matrix values (for benchmarks of the bare linear algebra).
     pub fn factorize_current(&mut self) -> Result<()> {
         self.stats.factorizations += 1;
-        self.solver.factorize(&self.pattern)
+        self.generation += 1;
+        self.solver
+            .factorize(&self.pattern, true)
+            .map_err(|e| MultibodyError::LinearSolver(e.problem.to_string()))
     }
 
     /// Solves with the last factorisation (for benchmarks of the bare linear algebra).
     pub fn solve_current(&mut self, rhs: &mut [f64]) {
         self.stats.solves += 1;
         self.solver.solve_in_place(&self.pattern, rhs)
+    }
+
+    /// Solves `ws.rhs` in place with the current factorisation, refined in
+    /// extended precision when [`Workspace::refines`].
+    pub(crate) fn solve_rhs(&mut self) {
+        self.stats.solves += 1;
+        if !self.refine {
+            self.solver.solve_in_place(&self.pattern, &mut self.rhs);
+            return;
+        }
+        self.refine_b.copy_from_slice(&self.rhs);
+        self.solver.solve_in_place(&self.pattern, &mut self.rhs);
+        for _ in 0..crate::kkt::refine::MAX_STEPS {
+            crate::kkt::refine::residual(
+                &self.pattern.lower,
+                &self.rhs,
+                &self.refine_b,
+                &mut self.refine_r,
+                &mut self.refine_lo,
+            );
+            self.stats.solves += 1;
+            self.solver
+                .solve_in_place(&self.pattern, &mut self.refine_r);
+            let mut change: f64 = 0.0;
+            let mut size: f64 = 0.0;
+            for (x, d) in self.rhs.iter_mut().zip(&self.refine_r) {
+                *x += d;
+                change = change.max(d.abs());
+                size = size.max(x.abs());
+            }
+            if !(change > 4.0 * f64::EPSILON * size) {
+                break;
+            }
+        }
     }
 }

@@ -2,32 +2,39 @@
 //! body poses, each correction the mass-weighted least-norm solution of
 //! G dq = -Phi from the KKT system. Detects dependent equations.
 
-use super::evaluate::{commit_gear_angles, evaluate_rows, factorize_at, fill_matrix, max_residual};
-use crate::error::EquationRef;
+use super::evaluate::{commit_memory, evaluate_rows, fill_matrix, max_residual, Metric};
+use super::rank::{factorize, factorize_checked};
+use crate::error::{Analysis, EquationRef, MultibodyError, Result};
 use crate::math::exp_rotation;
 use crate::model::Model;
 use crate::state::State;
 use crate::workspace::Workspace;
-use crate::{MultibodyError, Result};
 
-/// What to do with dependent (redundant) constraint equations.
+/// What to do with dependent (redundant) constraint equations. Every
+/// analysis takes it as an explicit option ([`AssemblyOptions::redundancy`],
+/// [`super::InverseDynamicsOptions::redundancy`], [`super::ForwardOptions::redundancy`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum RedundancyPolicy {
     /// Return [`MultibodyError::RedundantConstraints`] naming them (default).
     #[default]
     Error,
     /// Remove the dependent equations (their multipliers are set to zero). The
-    /// motion is still exact; the reactions in the loop are one solution of
-    /// many, and results say so ([`Workspace::reactions_unique`]).
+    /// motion is still exact; the reactions of the joints whose equations
+    /// take part in a dependency are one solution of many, and the solution
+    /// says which ([`crate::analysis::Solution::joint_reaction`]).
     DropDependentRows,
 }
 
 /// Options of the position analysis.
 #[derive(Debug, Clone, Copy)]
 pub struct AssemblyOptions {
-    /// Largest allowed absolute residual (metres, radians, or metres for gears).
-    /// The floor is 16 machine epsilons of the largest centre-of-mass coordinate.
-    pub tolerance: f64,
+    /// Largest allowed residual of a length equation, relative to the model's
+    /// length scale L ([`Model::length_scale`]); 1e-11 is 1e-12 m for a
+    /// 0.1 m mechanism. Relative, so that results do not depend on the unit
+    /// of length.
+    pub length_tolerance: f64,
+    /// Largest allowed residual of an angle equation [rad].
+    pub angle_tolerance: f64,
     /// Iteration limit.
     pub max_iterations: usize,
     /// Dependent equations.
@@ -41,7 +48,8 @@ pub struct AssemblyOptions {
 impl Default for AssemblyOptions {
     fn default() -> Self {
         AssemblyOptions {
-            tolerance: 1e-12,
+            length_tolerance: 1e-11,
+            angle_tolerance: 1e-12,
             max_iterations: 60,
             redundancy: RedundancyPolicy::Error,
             reuse_factorization: false,
@@ -56,34 +64,22 @@ pub struct AssemblyReport {
     pub iterations: usize,
     /// Numeric factorisations used.
     pub factorizations: usize,
-    /// Largest residual at the end.
+    /// Largest residual at the end, in units of its tolerance.
     pub max_residual: f64,
     /// Equations dropped as dependent (only with `DropDependentRows`).
     pub dropped: Vec<EquationRef>,
 }
 
-fn equation_ref(model: &Model, row: usize, value: f64) -> EquationRef {
-    let block = model
-        .constraint_blocks()
-        .iter()
-        .find(|b| row >= b.first_row && row < b.first_row + b.rows)
-        .expect("every row belongs to a block");
-    EquationRef {
-        element: model.owner_name(block.owner).to_string(),
-        row: row - block.first_row,
-        description: model.equation_description(block.owner, row - block.first_row),
-        value,
-    }
-}
-
 /// The largest residuals, worst first (allocates: error path only).
 pub(crate) fn worst_equations(model: &Model, ws: &Workspace, count: usize) -> Vec<EquationRef> {
-    let mut idx: Vec<usize> = (0..ws.rows.len()).filter(|&r| ws.row_active[r]).collect();
-    idx.sort_by(|&a, &b| ws.rows[b].phi.abs().total_cmp(&ws.rows[a].phi.abs()));
+    let (wl, wa) = ws.residual_weights;
+    let weight = |r: usize| if ws.is_length[r] { wl } else { wa };
+    let mut idx: Vec<usize> = (0..ws.phi.len()).filter(|&r| ws.row_active[r]).collect();
+    idx.sort_by(|&a, &b| (ws.phi[b].abs() * weight(b)).total_cmp(&(ws.phi[a].abs() * weight(a))));
     idx.into_iter()
         .take(count)
-        .filter(|&r| ws.rows[r].phi.abs() > 0.0 || ws.rows[r].phi.is_nan())
-        .map(|r| equation_ref(model, r, ws.rows[r].phi))
+        .filter(|&r| ws.phi[r].abs() > 0.0 || ws.phi[r].is_nan())
+        .map(|r| model.equation_ref(r, ws.phi[r]))
         .collect()
 }
 
@@ -93,19 +89,33 @@ fn apply_correction(state: &mut State, ws: &Workspace, step: f64) {
         let d = &ws.rhs[6 * k..6 * k + 6];
         state.position_w[k] += step * nalgebra::Vector3::new(d[0], d[1], d[2]);
         let rot = exp_rotation(&(step * nalgebra::Vector3::new(d[3], d[4], d[5])));
-        state.orientation[k] = state.orientation[k] * rot;
+        state.rot_wb[k] *= rot;
     }
 }
 
 fn newton_rhs(ws: &mut Workspace) {
     let n = ws.pattern.n;
     ws.rhs[..n].fill(0.0);
-    for (r, row) in ws.rows.iter().enumerate() {
+    for r in 0..ws.pattern.m {
         ws.rhs[n + r] = if ws.row_active[r] {
-            -row.phi * ws.row_scale[r]
+            -ws.phi[r] * ws.row_scale[r]
         } else {
             0.0
         };
+    }
+}
+
+/// An error unless `state` and `ws` belong to `model`.
+pub(crate) fn check_objects(model: &Model, state: &State, ws: &Workspace) -> Result<()> {
+    state.check(model)?;
+    ws.check(model)
+}
+
+fn non_finite(model: &Model, state: &State, ws: &Workspace, what: &'static str) -> MultibodyError {
+    MultibodyError::NonFinite {
+        what,
+        time: state.time,
+        cause: super::diagnose::non_finite_cause(model, state, ws),
     }
 }
 
@@ -117,25 +127,28 @@ pub fn assemble(
     ws: &mut Workspace,
     options: &AssemblyOptions,
 ) -> Result<AssemblyReport> {
+    check_objects(model, state, ws)?;
     let f0 = ws.stats.factorizations;
     let mut chord = options.reuse_factorization && ws.factored_for.is_some();
+    ws.residual_weights = (
+        1.0 / (options.length_tolerance * model.length_scale()),
+        1.0 / options.angle_tolerance,
+    );
     evaluate_rows(model, state, ws);
     let (mut res, _) = max_residual(ws);
     if !res.is_finite() {
-        return Err(MultibodyError::NonFinite {
-            what: "constraint residuals",
-            time: state.time,
-        });
+        return Err(non_finite(model, state, ws, "constraint residuals"));
     }
     // Below the round-off floor of the coordinates no residual can be reached:
-    // 16 machine epsilons of the largest centre-of-mass coordinate (1e-14 m for
-    // a 1 m machine; it matters only for kilometre-long chains).
+    // 16 machine epsilons of the largest centre-of-mass coordinate (it matters
+    // only for mechanisms far from the origin for their size).
     let extent = state
         .position_w
         .iter()
         .map(|p| p.amax())
-        .fold(1.0, f64::max);
-    let tolerance = options.tolerance.max(16.0 * f64::EPSILON * extent);
+        .fold(model.length_scale(), f64::max);
+    let floor = 16.0 * f64::EPSILON * (extent * ws.residual_weights.0).max(ws.residual_weights.1);
+    let tolerance = 1.0_f64.max(floor);
     let mut iterations = 0;
     while res > tolerance {
         if iterations >= options.max_iterations {
@@ -161,22 +174,18 @@ pub fn assemble(
             res = new_res;
             continue;
         }
-        fill_matrix(model, ws);
-        ws.stats.factorizations += 1;
-        ws.solver.factorize(&ws.pattern)?;
+        fill_matrix(model, ws, Metric::Mass);
+        factorize(model, ws, true)?;
         ws.factored_for = None;
         newton_rhs(ws);
         ws.stats.solves += 1;
         ws.solver.solve_in_place(&ws.pattern, &mut ws.rhs);
         if ws.rhs.iter().any(|x| !x.is_finite()) {
-            return Err(MultibodyError::NonFinite {
-                what: "Newton correction",
-                time: state.time,
-            });
+            return Err(non_finite(model, state, ws, "Newton correction"));
         }
         for k in 0..state.position_w.len() {
             ws.backup_position[k] = state.position_w[k];
-            ws.backup_orientation[k] = state.orientation[k];
+            ws.backup_rotation[k] = state.rot_wb[k];
         }
         // Backtracking on the largest residual keeps rough starts from diverging.
         let mut step = 1.0;
@@ -191,84 +200,29 @@ pub fn assemble(
             step *= 0.5;
             for k in 0..state.position_w.len() {
                 state.position_w[k] = ws.backup_position[k];
-                state.orientation[k] = ws.backup_orientation[k];
+                state.rot_wb[k] = ws.backup_rotation[k];
             }
         }
         if !res.is_finite() {
-            return Err(MultibodyError::NonFinite {
-                what: "constraint residuals",
-                time: state.time,
-            });
+            return Err(non_finite(model, state, ws, "constraint residuals"));
         }
     }
-    commit_gear_angles(state, ws);
+    commit_memory(model, state, ws);
     // The rows were just evaluated at this configuration: fill and factorise.
-    fill_matrix(model, ws);
-    ws.stats.factorizations += 1;
-    ws.solver.factorize(&ws.pattern)?;
-    ws.factored_for = Some(super::evaluate::fingerprint(state));
-    let first_check = !ws.redundancy_checked;
-    check_rank(model, state, ws, options)?;
+    let dropped_before = ws.row_active.iter().filter(|a| !**a).count();
+    factorize_checked(model, state, ws, options.redundancy, Analysis::Assembly)?;
+    let dropped_now = ws.row_active.iter().filter(|a| !**a).count();
     Ok(AssemblyReport {
         iterations,
         factorizations: ws.stats.factorizations - f0,
         max_residual: res,
-        dropped: if first_check {
-            ws.dropped.clone()
+        dropped: if dropped_now > dropped_before {
+            ws.dependent
+                .iter()
+                .map(|&r| model.equation_ref(r, 0.0))
+                .collect()
         } else {
             Vec::new()
         },
     })
-}
-
-/// Finds equations whose pivots were regularised: dependent rows.
-fn dependent_rows(ws: &Workspace) -> impl Iterator<Item = usize> + '_ {
-    let n = ws.pattern.n;
-    (0..ws.pattern.m)
-        .filter(move |&r| ws.row_active[r] && ws.solver.is_dependent(&ws.pattern, n + r))
-}
-
-fn check_rank(
-    model: &Model,
-    state: &State,
-    ws: &mut Workspace,
-    options: &AssemblyOptions,
-) -> Result<()> {
-    if dependent_rows(ws).next().is_none() {
-        ws.redundancy_checked = true;
-        return Ok(());
-    }
-    let n = ws.pattern.n;
-    let rows: Vec<usize> = dependent_rows(ws).collect();
-    let eqs: Vec<EquationRef> = rows
-        .iter()
-        .map(|&r| equation_ref(model, r, ws.solver.pivot(n + r).abs()))
-        .collect();
-    if ws.redundancy_checked {
-        return Err(MultibodyError::SingularConfiguration {
-            time: state.time,
-            equations: eqs,
-        });
-    }
-    match options.redundancy {
-        RedundancyPolicy::Error => Err(MultibodyError::RedundantConstraints { equations: eqs }),
-        RedundancyPolicy::DropDependentRows => {
-            for &r in &rows {
-                ws.row_active[r] = false;
-            }
-            ws.dropped = eqs;
-            ws.redundancy_checked = true;
-            factorize_at(model, state, ws)?;
-            if dependent_rows(ws).next().is_some() {
-                let eqs = dependent_rows(ws)
-                    .map(|r| equation_ref(model, r, ws.solver.pivot(n + r).abs()))
-                    .collect();
-                return Err(MultibodyError::SingularConfiguration {
-                    time: state.time,
-                    equations: eqs,
-                });
-            }
-            Ok(())
-        }
-    }
 }

@@ -1,20 +1,62 @@
 //! Velocity projection, applied forces and inverse dynamics (accelerations and
 //! multipliers), all with the factorisation of the current configuration.
 
-use super::evaluate::{ensure_factorized, evaluate_rates};
+use super::assemble::{check_objects, RedundancyPolicy};
+use super::evaluate::{evaluate_rates, evaluate_rows, fingerprint, motion_fingerprint};
+use super::rank::factorize_checked;
+use super::solution::Solution;
+use crate::error::{Analysis, MultibodyError, Result};
 use crate::force::ForceElement;
+use crate::kinematics::{BodyKin, MarkerKin};
 use crate::math::Vec3;
 use crate::model::Model;
 use crate::state::State;
 use crate::workspace::Workspace;
-use crate::{MultibodyError, Result};
+
+/// Options of inverse dynamics (and of the velocity projection).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct InverseDynamicsOptions {
+    /// Dependent equations.
+    pub redundancy: RedundancyPolicy,
+}
+
+/// Makes sure the factorisation belongs to `state` and to the policy
+/// (refactorises if not).
+pub(crate) fn ensure_factorized(
+    model: &Model,
+    state: &State,
+    ws: &mut Workspace,
+    redundancy: RedundancyPolicy,
+    analysis: Analysis,
+) -> Result<()> {
+    let dropped = ws.row_active.iter().any(|a| !a);
+    let policy_holds =
+        ws.dependent.is_empty() || (redundancy == RedundancyPolicy::DropDependentRows && dropped);
+    if ws.factored_for != Some(fingerprint(state)) || !policy_holds {
+        evaluate_rows(model, state, ws);
+        factorize_checked(model, state, ws, redundancy, analysis)?;
+    }
+    Ok(())
+}
 
 /// Replaces the velocities of `state` by the consistent velocities closest to
 /// them in the kinetic-energy norm: solves [M G^T; G 0][nu; mu] = [M nu_guess; b].
 /// Free motions the constraints do not fix (a rod spinning between two ball
 /// joints) keep the guess's value.
-pub fn project_velocities(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<()> {
-    ensure_factorized(model, state, ws)?;
+pub fn project_velocities(
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+    options: &InverseDynamicsOptions,
+) -> Result<()> {
+    check_objects(model, state, ws)?;
+    ensure_factorized(
+        model,
+        state,
+        ws,
+        options.redundancy,
+        Analysis::InverseDynamics,
+    )?;
     project_velocities_factorized(model, state, ws)
 }
 
@@ -34,8 +76,8 @@ pub(crate) fn project_velocities_factorized(
     for r in 0..ws.pattern.m {
         ws.rhs[n + r] = ws.vel_rhs_scaled[r];
     }
-    ws.stats.solves += 1;
-    ws.solver.solve_in_place(&ws.pattern, &mut ws.rhs);
+    ws.solve_rhs();
+    ws.generation += 1;
     for k in 0..state.velocity_w.len() {
         let d = &ws.rhs[6 * k..6 * k + 6];
         state.velocity_w[k] = Vec3::new(d[0], d[1], d[2]);
@@ -45,6 +87,7 @@ pub(crate) fn project_velocities_factorized(
         return Err(MultibodyError::NonFinite {
             what: "velocities",
             time: state.time,
+            cause: super::diagnose::non_finite_cause(model, state, ws),
         });
     }
     Ok(())
@@ -52,11 +95,16 @@ pub(crate) fn project_velocities_factorized(
 
 /// Accumulates the applied generalised forces into `q` (6 per body: world force
 /// at the centre of mass, body-frame torque) including gravity and the
-/// gyroscopic term -w x J w. Uses `ws.kin` (must be current).
-pub(crate) fn generalized_forces(model: &Model, state: &State, ws: &Workspace, q: &mut [f64]) {
+/// gyroscopic term -w x J w. `kin` must be the bodies' kinematics at `state`.
+pub(crate) fn generalized_forces(
+    model: &Model,
+    state: &State,
+    kin: &[BodyKin<f64>],
+    q: &mut [f64],
+) {
     let g = model.gravity();
-    let force_w = |q: &mut [f64], k: usize, f: Vec3, torque_w: Vec3| {
-        let tb = ws.kin[k].matrix.transpose() * torque_w;
+    let apply = |q: &mut [f64], k: usize, f: Vec3, torque_w: Vec3| {
+        let tb = kin[k].rot_wb.transpose() * torque_w;
         for a in 0..3 {
             q[6 * k + a] += f[a];
             q[6 * k + 3 + a] += tb[a];
@@ -69,19 +117,25 @@ pub(crate) fn generalized_forces(model: &Model, state: &State, ws: &Workspace, q
         q[6 * k..6 * k + 6].copy_from_slice(&[f.x, f.y, f.z, gyro.x, gyro.y, gyro.z]);
     }
     let t = state.time;
+    let marker = |id: crate::model::handles::MarkerId| {
+        let m = &model.markers[id.index()];
+        let body = m.body.moving().map_or(BodyKin::GROUND, |k| kin[k]);
+        (m.body.moving(), MarkerKin::origin_only(body, &m.position_b))
+    };
     for force in model.forces() {
         match &force.element {
-            ForceElement::PointForce { marker, force_w: f } => {
-                let m = model.marker(*marker);
-                if let Some(k) = m.body.moving() {
-                    let arm = ws.kin[k].matrix * m.position_b;
-                    let fv = f(t, state);
-                    force_w(q, k, fv, arm.cross(&fv));
+            ForceElement::PointForce {
+                marker: id,
+                force_w,
+            } => {
+                if let (Some(k), mk) = marker(*id) {
+                    let fv = force_w(t, state);
+                    apply(q, k, fv, mk.arm_w.cross(&fv));
                 }
             }
             ForceElement::BodyTorque { body, torque_w } => {
                 if let Some(k) = body.moving() {
-                    force_w(q, k, Vec3::zeros(), torque_w(t, state));
+                    apply(q, k, Vec3::zeros(), torque_w(t, state));
                 }
             }
             ForceElement::TorqueBetween {
@@ -91,10 +145,10 @@ pub(crate) fn generalized_forces(model: &Model, state: &State, ws: &Workspace, q
             } => {
                 let tq = torque_w(t, state);
                 if let Some(k) = body_i.moving() {
-                    force_w(q, k, Vec3::zeros(), tq);
+                    apply(q, k, Vec3::zeros(), tq);
                 }
                 if let Some(k) = body_j.moving() {
-                    force_w(q, k, Vec3::zeros(), -tq);
+                    apply(q, k, Vec3::zeros(), -tq);
                 }
             }
             ForceElement::SpringDamper {
@@ -104,19 +158,19 @@ pub(crate) fn generalized_forces(model: &Model, state: &State, ws: &Workspace, q
                 damping,
                 free_length,
             } => {
-                let mi = state.marker_kin(model, *marker_i);
-                let mj = state.marker_kin(model, *marker_j);
-                let d = mi.point - mj.point;
+                let (bi, mi) = marker(*marker_i);
+                let (bj, mj) = marker(*marker_j);
+                let d = mi.point_w - mj.point_w;
                 let len = d.norm();
                 if len > 0.0 {
                     let u = d / len;
-                    let rate = u.dot(&(mi.velocity() - mj.velocity()));
-                    let tension = stiffness * (len - free_length) + damping * rate;
-                    if let Some(k) = model.marker(*marker_i).body.moving() {
-                        force_w(q, k, -tension * u, mi.arm.cross(&(-tension * u)));
+                    let rate = u.dot(&(mi.velocity_w() - mj.velocity_w()));
+                    let f = u * (stiffness * (len - free_length) + damping * rate);
+                    if let Some(k) = bi {
+                        apply(q, k, -f, mi.arm_w.cross(&(-f)));
                     }
-                    if let Some(k) = model.marker(*marker_j).body.moving() {
-                        force_w(q, k, tension * u, mj.arm.cross(&(tension * u)));
+                    if let Some(k) = bj {
+                        apply(q, k, f, mj.arm_w.cross(&f));
                     }
                 }
             }
@@ -124,12 +178,26 @@ pub(crate) fn generalized_forces(model: &Model, state: &State, ws: &Workspace, q
     }
 }
 
-/// Inverse dynamics at the current state (positions and velocities consistent):
-/// solves [M G^T; G 0][nu_dot; lambda] = [Q; gamma], stores the accelerations
-/// in `state` and the multipliers in the workspace.
-pub fn inverse_dynamics(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<()> {
-    ensure_factorized(model, state, ws)?;
-    inverse_dynamics_factorized(model, state, ws)
+/// Inverse dynamics at the current state (positions and velocities
+/// consistent): solves [M G^T; G 0][nu_dot; lambda] = [Q; gamma], stores the
+/// accelerations in `state`, and returns the solution, from which
+/// reactions, efforts and relative motion are read.
+pub fn inverse_dynamics<'a>(
+    model: &'a Model,
+    state: &'a mut State,
+    ws: &'a mut Workspace,
+    options: &InverseDynamicsOptions,
+) -> Result<Solution<'a>> {
+    check_objects(model, state, ws)?;
+    ensure_factorized(
+        model,
+        state,
+        ws,
+        options.redundancy,
+        Analysis::InverseDynamics,
+    )?;
+    inverse_dynamics_factorized(model, state, ws)?;
+    Ok(Solution::new(model, state, ws, None))
 }
 
 /// [`inverse_dynamics`] when the workspace is known to be factorised at `state`.
@@ -142,13 +210,12 @@ pub(crate) fn inverse_dynamics_factorized(
     evaluate_rates(model, state, ws);
     let n = ws.pattern.n;
     let mut rhs = std::mem::take(&mut ws.rhs);
-    generalized_forces(model, state, ws, &mut rhs[..n]);
+    generalized_forces(model, state, &ws.kin, &mut rhs[..n]);
     for r in 0..ws.pattern.m {
         rhs[n + r] = ws.row_scale[r] * ws.gamma[r];
     }
-    ws.stats.solves += 1;
-    ws.solver.solve_in_place(&ws.pattern, &mut rhs);
     ws.rhs = rhs;
+    ws.solve_rhs();
     for k in 0..state.velocity_w.len() {
         let d = &ws.rhs[6 * k..6 * k + 6];
         state.acceleration_w[k] = Vec3::new(d[0], d[1], d[2]);
@@ -158,10 +225,16 @@ pub(crate) fn inverse_dynamics_factorized(
         ws.lambda[r] = ws.row_scale[r] * ws.rhs[n + r];
     }
     if ws.rhs.iter().any(|x| !x.is_finite()) {
+        ws.solved = None;
         return Err(MultibodyError::NonFinite {
             what: "accelerations and multipliers",
             time: state.time,
+            cause: super::diagnose::non_finite_cause(model, state, ws),
         });
     }
+    if !ws.dependent.is_empty() {
+        super::solution::compute_null_vectors(model, ws);
+    }
+    ws.solved = Some((ws.generation, motion_fingerprint(state)));
     Ok(())
 }

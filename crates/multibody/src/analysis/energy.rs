@@ -1,19 +1,27 @@
-//! Energy bookkeeping: the power of applied forces, for balance checks.
+//! Energy bookkeeping: the power of applied forces, for balance checks, and
+//! the size of the constraint residuals.
 
+use super::assemble::check_objects;
 use super::dynamics::generalized_forces;
-use super::evaluate::{evaluate_rows, max_residual, update_kinematics};
+use super::evaluate::{evaluate_rows, update_kinematics};
+use crate::error::Result;
 use crate::model::Model;
 use crate::state::State;
 use crate::workspace::Workspace;
 
 /// Power [W] of all applied forces and torques, gravity included (the gyroscopic
 /// term does no work). Uses the workspace's buffers.
-pub fn applied_power(model: &Model, state: &State, ws: &mut Workspace) -> f64 {
+pub fn applied_power(model: &Model, state: &State, ws: &mut Workspace) -> Result<f64> {
+    check_objects(model, state, ws)?;
+    Ok(applied_power_unchecked(model, state, ws))
+}
+
+pub(crate) fn applied_power_unchecked(model: &Model, state: &State, ws: &mut Workspace) -> f64 {
     update_kinematics(state, ws);
     let n = ws.pattern.n;
     let mut q = std::mem::take(&mut ws.rhs);
     q[..n].fill(0.0);
-    generalized_forces(model, state, ws, &mut q[..n]);
+    generalized_forces(model, state, &ws.kin, &mut q[..n]);
     let mut p = 0.0;
     for (k, b) in model.bodies().iter().enumerate() {
         let w = state.angular_velocity_b[k];
@@ -26,8 +34,15 @@ pub fn applied_power(model: &Model, state: &State, ws: &mut Workspace) -> f64 {
     p
 }
 
-/// Largest absolute constraint residual at `state`.
-pub fn constraint_residual_norm(model: &Model, state: &State, ws: &mut Workspace) -> f64 {
+/// Largest absolute constraint residual at `state` over the active
+/// equations [m or rad].
+pub fn constraint_residual_norm(model: &Model, state: &State, ws: &mut Workspace) -> Result<f64> {
+    check_objects(model, state, ws)?;
     evaluate_rows(model, state, ws);
-    max_residual(ws).0
+    Ok(ws
+        .phi
+        .iter()
+        .zip(&ws.row_active)
+        .filter(|(_, on)| **on)
+        .fold(0.0, |m: f64, (p, _)| m.max(p.abs())))
 }

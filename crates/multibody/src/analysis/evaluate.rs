@@ -1,72 +1,69 @@
-//! Evaluation of every constraint equation at a state, and the refill of the
-//! KKT matrix values. No allocation.
+//! Evaluation of every constraint equation at a state, the refill of the
+//! KKT matrix values, and the constraints' memory (unwrapped angles). No
+//! allocation.
 
-use crate::joint::primitives::{MarkerKin, Need, RowEval};
-use crate::joint::{driver, gear, JointKind};
-use crate::math::wrap_angle;
-use crate::model::{ConstraintOwner, Model};
+use crate::joint::constraint::{ConstraintInput, ConstraintRows, Need, Unit};
+use crate::kinematics::{BodyKin, MarkerKin};
+use crate::kkt::pattern::INERTIA_LOWER;
+use crate::math::{unwrap_from, Vec3};
+use crate::model::{ConstraintBlock, Model, MAX_CONSTRAINT_BODIES, MAX_CONSTRAINT_MARKERS};
 use crate::state::State;
 use crate::workspace::Workspace;
 
 /// Computes the world kinematics of every body into the workspace.
 pub(crate) fn update_kinematics(state: &State, ws: &mut Workspace) {
     for (k, kin) in ws.kin.iter_mut().enumerate() {
-        *kin = state.body_kin(crate::model::handles::BodyId(k));
+        *kin = state.kin(k);
     }
 }
 
-fn marker_kin(model: &Model, ws: &Workspace, id: crate::model::handles::MarkerId) -> MarkerKin {
-    let m = model.marker(id);
-    MarkerKin::with_matrix(
-        body_kin(ws, m.body),
-        &m.position_b,
-        &m.orientation_b,
-        &m.matrix_b,
-    )
-}
-
-/// The marker frames of a two-marker joint, without axes for a ball joint.
-fn joint_markers(
+/// The frames of a block's markers from the bodies' kinematics `kin`.
+#[inline(always)]
+fn block_frames(
     model: &Model,
-    ws: &Workspace,
-    joint: &crate::joint::Joint,
-) -> (MarkerKin, MarkerKin) {
-    if matches!(joint.kind, JointKind::Ball) {
-        let origin = |id| {
-            let m = model.marker(id);
-            MarkerKin::origin_only(body_kin(ws, m.body), &m.position_b, &m.orientation_b)
+    kin: &[BodyKin<f64>],
+    block: &ConstraintBlock,
+    out: &mut [MarkerKin<f64>; MAX_CONSTRAINT_MARKERS],
+) -> usize {
+    let ids = model.block_markers(block);
+    for (slot, id) in out.iter_mut().zip(ids) {
+        let m = &model.markers[id.index()];
+        let body = m.body.moving().map_or(BodyKin::GROUND, |k| kin[k]);
+        *slot = if block.axes {
+            MarkerKin::new(body, &m.position_b, &m.rot_bm_matrix)
+        } else {
+            MarkerKin::origin_only(body, &m.position_b)
         };
-        (origin(joint.marker_i), origin(joint.marker_j))
-    } else {
-        (
-            marker_kin(model, ws, joint.marker_i),
-            marker_kin(model, ws, joint.marker_j),
-        )
     }
+    ids.len()
 }
 
-fn body_kin(ws: &Workspace, b: crate::model::handles::BodyId) -> crate::joint::primitives::BodyKin {
-    b.moving()
-        .map_or(crate::joint::primitives::BodyKin::GROUND, |k| ws.kin[k])
-}
-
-/// The unwrapped gear angles of joint `k` for the current kinematics.
-fn gear_angles(
+/// The frames of a block's markers at `state` (outputs; computes the
+/// kinematics of the bodies involved from the state).
+pub(crate) fn frames_at(
     model: &Model,
-    ws: &Workspace,
     state: &State,
-    k: usize,
-    g: &gear::GearGeometry,
-) -> (f64, f64) {
-    let p = &g.pair;
-    let (r1, r2) = gear::raw_angles(
-        &marker_kin(model, ws, p.carrier_axis_1),
-        &marker_kin(model, ws, p.gear_1),
-        &marker_kin(model, ws, p.carrier_axis_2),
-        &marker_kin(model, ws, p.gear_2),
-    );
-    let (m1, m2) = state.gear_angles[k];
-    (m1 + wrap_angle(r1 - m1), m2 + wrap_angle(r2 - m2))
+    block: &ConstraintBlock,
+    out: &mut [MarkerKin<f64>; MAX_CONSTRAINT_MARKERS],
+) -> usize {
+    let ids = model.block_markers(block);
+    for (slot, id) in out.iter_mut().zip(ids) {
+        let m = &model.markers[id.index()];
+        let body = m.body.moving().map_or(BodyKin::GROUND, |k| state.kin(k));
+        *slot = MarkerKin::new(body, &m.position_b, &m.rot_bm_matrix);
+    }
+    ids.len()
+}
+
+/// A frame buffer (contents are overwritten before use).
+#[inline(always)]
+pub(crate) fn frame_buffer() -> [MarkerKin<f64>; MAX_CONSTRAINT_MARKERS] {
+    [MarkerKin {
+        body: BodyKin::GROUND,
+        arm_w: Vec3::zeros(),
+        point_w: Vec3::zeros(),
+        rot_wm: crate::math::Mat3::identity(),
+    }; MAX_CONSTRAINT_MARKERS]
 }
 
 /// Evaluates the position level of every equation at `state`: residuals,
@@ -83,158 +80,202 @@ pub(crate) fn evaluate_rates(model: &Model, state: &State, ws: &mut Workspace) {
     evaluate(model, state, ws, Need::Gamma);
 }
 
-/// Where a block's evaluated rows go: the stored rows for the position
-/// level, a scratch buffer for gamma alone (the stored rows keep the rest).
-fn block_rows<'a>(
-    rows: &'a mut [RowEval],
-    buffer: &'a mut [RowEval; MAX_BLOCK_ROWS],
-    range: std::ops::Range<usize>,
-    need: Need,
-) -> &'a mut [RowEval] {
-    if need.positions() {
-        &mut rows[range]
-    } else {
-        &mut buffer[..range.len()]
-    }
-}
-
-/// The most equations one block has (the fixed joint).
-const MAX_BLOCK_ROWS: usize = 6;
-
 fn evaluate(model: &Model, state: &State, ws: &mut Workspace, need: Need) {
     update_kinematics(state, ws);
     ws.stats.evaluations += 1;
-    let t = state.time;
-    let mut worst = (0.0, 0);
-    // Gamma alone goes through a small buffer, so that the stored rows keep
-    // their residuals and Jacobians.
-    let mut buffer = [RowEval::default(); MAX_BLOCK_ROWS];
+    ws.generation += 1;
+    let mut frames = frame_buffer();
+    let time = state.time;
     for block in model.constraint_blocks() {
-        let range = block.first_row..block.first_row + block.rows;
-        match block.owner {
-            ConstraintOwner::Joint(jid) => {
-                let joint = model.joint(jid);
-                if let JointKind::Gear(g) = &joint.kind {
-                    if need.positions() {
-                        ws.gear_theta[jid.index()] = gear_angles(model, ws, state, jid.index(), g);
-                    }
-                    let row = gear::row(
-                        g,
-                        &body_kin(ws, g.carrier),
-                        &body_kin(ws, block.body_i),
-                        &body_kin(ws, block.body_j),
-                        ws.gear_theta[jid.index()],
-                    );
-                    block_rows(&mut ws.rows, &mut buffer, range.clone(), need)[0] = row;
-                } else {
-                    let (mi, mj) = joint_markers(model, ws, joint);
-                    let out = block_rows(&mut ws.rows, &mut buffer, range.clone(), need);
-                    joint.kind.rows(&mi, &mj, need, out);
-                }
-            }
-            ConstraintOwner::Driver(did) => {
-                let d = model.driver(did);
-                let joint = model.joint(d.joint);
-                let mi = marker_kin(model, ws, joint.marker_i);
-                let mj = marker_kin(model, ws, joint.marker_j);
-                let row = driver::row(d.coordinate, &d.profile, t, &mi, &mj, need);
-                block_rows(&mut ws.rows, &mut buffer, range.clone(), need)[0] = row;
-            }
-        }
-        // While the block's rows are in cache: gamma to its compact copy,
-        // the residuals into the largest one.
-        let out: &[RowEval] = if need.positions() {
-            &ws.rows[range.clone()]
-        } else {
-            &buffer[..block.rows]
+        let n = block_frames(model, &ws.kin, block, &mut frames);
+        let input = ConstraintInput {
+            markers: &frames[..n],
+            time,
+            params: &model.parameter_values[block.params.clone()],
+            memory: &state.memory[block.memory.clone()],
+            need,
         };
-        if need.gamma() {
-            for (r, row) in range.clone().zip(out) {
-                ws.gamma[r] = row.gamma;
-            }
-        }
-        if need.positions() {
-            fold_residuals(&mut worst, block.first_row, out, &ws.row_active[range]);
-        }
+        let rows = block.first_row..block.first_row + block.rows;
+        let nb = block.bodies.len();
+        let mut out = ConstraintRows::new(
+            need,
+            &mut ws.phi[rows.clone()],
+            &mut ws.vel_rhs[rows.clone()],
+            &mut ws.gamma[rows],
+            &mut ws.jac[block.jac_offset..block.jac_offset + block.rows * nb],
+            nb,
+            &mut ws.memory_next[block.memory.clone()],
+        );
+        block.constraint.evaluate_f64(&input, &mut out);
     }
     if need.positions() {
-        ws.max_residual = worst;
+        ws.max_residual = largest_residual(ws);
     }
 }
 
-/// Sets the stored gear angles to the raw angles of the state (at model start).
-pub(crate) fn reset_gear_angles(model: &Model, state: &mut State) {
-    for (k, j) in model.joints().iter().enumerate() {
-        if let JointKind::Gear(g) = &j.kind {
-            let p = &g.pair;
-            let (r1, r2) = gear::raw_angles(
-                &state.marker_kin(model, p.carrier_axis_1),
-                &state.marker_kin(model, p.gear_1),
-                &state.marker_kin(model, p.carrier_axis_2),
-                &state.marker_kin(model, p.gear_2),
-            );
-            state.gear_angles[k] = (r1, r2);
+/// The largest residual over the active equations, each weighted by one
+/// over its tolerance (`ws.residual_weights`), and its row. A NaN wins.
+fn largest_residual(ws: &Workspace) -> (f64, usize) {
+    let mut worst = (0.0, 0);
+    let (wl, wa) = ws.residual_weights;
+    for (r, ((&phi, &on), &len)) in ws
+        .phi
+        .iter()
+        .zip(&ws.row_active)
+        .zip(&ws.is_length)
+        .enumerate()
+    {
+        let a = phi.abs() * if len { wl } else { wa };
+        if on && !(a <= worst.0) {
+            worst = (a, r);
+        }
+    }
+    worst
+}
+
+/// Sets the constraints' memory of `state` from its configuration (at model start).
+pub(crate) fn init_memory(model: &Model, state: &mut State) {
+    let kin: Vec<BodyKin<f64>> = (0..state.position_w.len()).map(|k| state.kin(k)).collect();
+    let mut frames = frame_buffer();
+    for block in model.constraint_blocks() {
+        let n = block_frames(model, &kin, block, &mut frames);
+        let c = &block.constraint;
+        let mut own = vec![0.0; block.memory.len()];
+        let coords: Vec<f64> = {
+            let input = ConstraintInput {
+                markers: &frames[..n],
+                time: state.time,
+                params: &model.parameter_values[block.params.clone()],
+                memory: &state.memory[block.memory.clone()],
+                need: Need::All,
+            };
+            c.init_memory(&input, &mut own);
+            (0..c.coordinates().len())
+                .map(|k| c.coordinate_f64(&input, k).value)
+                .collect()
+        };
+        state.memory[block.memory.clone()].copy_from_slice(&own);
+        state.memory[block.coordinate_memory.clone()].copy_from_slice(&coords);
+    }
+}
+
+/// Commits the constraints' memory at `state`, the configuration of the
+/// last position-level evaluation (the converged one): each constraint's
+/// own memory as it wrote it there, and the unwrapped angle coordinates.
+pub(crate) fn commit_memory(model: &Model, state: &mut State, ws: &Workspace) {
+    let mut frames = frame_buffer();
+    for block in model.constraint_blocks() {
+        if !block.memory.is_empty() {
+            state.memory[block.memory.clone()]
+                .copy_from_slice(&ws.memory_next[block.memory.clone()]);
+        }
+        let c = &block.constraint;
+        let coords = c.coordinates();
+        if !coords.iter().any(|x| x.unit == Unit::Angle) {
+            continue;
+        }
+        let n = block_frames(model, &ws.kin, block, &mut frames);
+        let input = ConstraintInput {
+            markers: &frames[..n],
+            time: state.time,
+            params: &model.parameter_values[block.params.clone()],
+            memory: &ws.memory_next[block.memory.clone()],
+            need: Need::All,
+        };
+        for (k, x) in coords.iter().enumerate() {
+            if x.unit == Unit::Angle {
+                let raw = c.coordinate_f64(&input, k).value;
+                let slot = block.coordinate_memory.start + k;
+                state.memory[slot] = unwrap_from(state.memory[slot], raw);
+            }
         }
     }
 }
 
-/// Stores the current unwrapped gear angles in the state (after convergence).
-/// The last full evaluation must have been at `state`.
-pub(crate) fn commit_gear_angles(state: &mut State, ws: &Workspace) {
-    for &k in &ws.gear_joints {
-        state.gear_angles[k] = ws.gear_theta[k];
+/// The value of coordinate `k` of `block` at `state` (angles unwrapped from
+/// the state's memory).
+pub(crate) fn coordinate_value(
+    model: &Model,
+    state: &State,
+    block: &ConstraintBlock,
+    k: usize,
+) -> f64 {
+    let mut frames = frame_buffer();
+    let n = frames_at(model, state, block, &mut frames);
+    let input = ConstraintInput {
+        markers: &frames[..n],
+        time: state.time,
+        params: &model.parameter_values[block.params.clone()],
+        memory: &state.memory[block.memory.clone()],
+        need: Need::All,
+    };
+    let c = &block.constraint;
+    let raw = c.coordinate_f64(&input, k).value;
+    match c.coordinates()[k].unit {
+        Unit::Angle => unwrap_from(state.memory[block.coordinate_memory.start + k], raw),
+        Unit::Length => raw,
     }
 }
 
-/// Largest absolute residual over the active equations, and its row, at the
-/// last full evaluation (found while evaluating, when the rows are in cache).
+/// Largest relative residual over the active equations, and its row, at the
+/// last full evaluation (found while evaluating).
 pub(crate) fn max_residual(ws: &Workspace) -> (f64, usize) {
     ws.max_residual
 }
 
-/// Folds the residuals of `rows` (starting at row `first`) into `worst`; a NaN wins.
-fn fold_residuals(worst: &mut (f64, usize), first: usize, rows: &[RowEval], active: &[bool]) {
-    for (i, (row, &on)) in rows.iter().zip(active).enumerate() {
-        let a = row.phi.abs();
-        if on && !(a <= worst.0) {
-            *worst = (a, first + i);
-        }
+/// Which inverse mass the refill scales rows with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Metric {
+    /// The bodies' masses and inertias (the dynamics).
+    Mass,
+    /// Unit mass and inertia `L^2` for every body, L the model's length
+    /// scale: the rank test, which must not depend on the masses.
+    Unit,
+}
+
+/// Writes the scaled Jacobian rows into the KKT values (body columns in body
+/// frame), each row scaled to a unit diagonal of G W^-1 G^T for the metric W.
+pub(crate) fn fill_matrix(model: &Model, ws: &mut Workspace, metric: Metric) {
+    match metric {
+        Metric::Mass => fill_rows::<true>(model, ws),
+        Metric::Unit => fill_rows::<false>(model, ws),
     }
 }
 
-/// Writes the scaled Jacobian rows into the KKT values (body columns in body frame).
-pub(crate) fn fill_matrix(model: &Model, ws: &mut Workspace) {
+/// [`fill_matrix`] for one metric (`MASS`: the bodies' inverse masses).
+fn fill_rows<const MASS: bool>(model: &Model, ws: &mut Workspace) {
     let vals = ws.pattern.lower.val_mut();
+    let map = &ws.pattern.rows;
+    let inv_l2 = 1.0 / (model.length_scale * model.length_scale);
+    let mut coef = [[0.0; 6]; MAX_CONSTRAINT_BODIES];
     for block in model.constraint_blocks() {
-        let sides = [block.body_i.moving(), block.body_j.moving()];
+        let nb = block.bodies.len();
         for r in block.first_row..block.first_row + block.rows {
-            let slots = &ws.pattern.row_slots[r];
+            let slots = map.slots(r);
+            let diag = slots[slots.len() - 1] as usize;
             if !ws.row_active[r] {
-                for s in slots.iter().take(12) {
-                    if *s != crate::kkt::pattern::NO_VALUE {
-                        vals[*s as usize] = 0.0;
-                    }
+                for s in &slots[..slots.len() - 1] {
+                    vals[*s as usize] = 0.0;
                 }
-                vals[slots[12] as usize] = -1.0;
+                vals[diag] = -1.0;
                 ws.row_scale[r] = 0.0;
                 ws.vel_rhs_scaled[r] = 0.0;
                 continue;
             }
-            let row = &ws.rows[r];
-            let mut coef = [[0.0; 6]; 2];
+            let base = block.jac_offset + (r - block.first_row) * nb;
+            let moving = map.bodies(r);
             let mut schur = 0.0;
-            for (side, body) in sides.iter().enumerate() {
-                if let Some(k) = body {
-                    let (lin, ang) = if side == 0 {
-                        (row.lin_i, row.ang_i)
-                    } else {
-                        (row.lin_j, row.ang_j)
-                    };
-                    let ang_b = ws.kin[*k].matrix.transpose() * ang;
-                    let b = &model.bodies()[*k];
-                    schur += lin.norm_squared() / b.mass + ang_b.dot(&(ws.inv_inertia[*k] * ang_b));
-                    coef[side] = [lin.x, lin.y, lin.z, ang_b.x, ang_b.y, ang_b.z];
-                }
+            for (t, &(k, local)) in moving.iter().enumerate() {
+                let (k, jac) = (k as usize, &ws.jac[base + local as usize]);
+                let ang_b = ws.kin[k].rot_wb.tr_mul(&jac.ang_w);
+                let lin = jac.lin_w;
+                schur += if MASS {
+                    lin.norm_squared() / model.bodies[k].mass
+                        + ang_b.dot(&(ws.inv_inertia[k] * ang_b))
+                } else {
+                    lin.norm_squared() + ang_b.norm_squared() * inv_l2
+                };
+                coef[t] = [lin.x, lin.y, lin.z, ang_b.x, ang_b.y, ang_b.z];
             }
             let scale = if schur > 0.0 && schur.is_finite() {
                 1.0 / schur.sqrt()
@@ -242,15 +283,41 @@ pub(crate) fn fill_matrix(model: &Model, ws: &mut Workspace) {
                 1.0
             };
             ws.row_scale[r] = scale;
-            ws.vel_rhs_scaled[r] = scale * row.vel_rhs;
-            for side in 0..2 {
-                if sides[side].is_some() {
-                    for c in 0..6 {
-                        vals[slots[6 * side + c] as usize] = scale * coef[side][c];
-                    }
+            ws.vel_rhs_scaled[r] = scale * ws.vel_rhs[r];
+            for (t, c) in coef.iter().enumerate().take(moving.len()) {
+                let s6 = &slots[6 * t..6 * t + 6];
+                for a in 0..6 {
+                    vals[s6[a] as usize] = scale * c[a];
                 }
             }
-            vals[slots[12] as usize] = 0.0;
+            vals[diag] = 0.0;
+        }
+    }
+}
+
+/// Writes the body blocks of the metric into the KKT values.
+pub(crate) fn write_body_blocks(model: &Model, ws: &mut Workspace, metric: Metric) {
+    let vals = ws.pattern.lower.val_mut();
+    let l2 = model.length_scale * model.length_scale;
+    for (k, b) in model.bodies().iter().enumerate() {
+        let s = ws.pattern.body_slots[k];
+        for slot in s.iter().take(3) {
+            vals[*slot] = match metric {
+                Metric::Mass => b.mass,
+                Metric::Unit => 1.0,
+            };
+        }
+        for (t, (r, c)) in INERTIA_LOWER.iter().enumerate() {
+            vals[s[3 + t]] = match metric {
+                Metric::Mass => b.inertia_b[(r - 3, c - 3)],
+                Metric::Unit => {
+                    if r == c {
+                        l2
+                    } else {
+                        0.0
+                    }
+                }
+            };
         }
     }
 }
@@ -259,7 +326,7 @@ pub(crate) fn fill_matrix(model: &Model, ws: &mut Workspace) {
 /// current factorisation belongs to `state`.
 pub(crate) fn fingerprint(state: &State) -> u64 {
     let mut h: u64 = state.time.to_bits();
-    for (p, q) in state.position_w.iter().zip(&state.orientation) {
+    for (p, q) in state.position_w.iter().zip(&state.rot_wb) {
         for x in p.iter().chain(q.coords.iter()) {
             h = h.rotate_left(7) ^ x.to_bits().wrapping_mul(0x9E37_79B9_7F4A_7C15);
         }
@@ -267,24 +334,14 @@ pub(crate) fn fingerprint(state: &State) -> u64 {
     h
 }
 
-/// Evaluates, fills and factorises at `state`, remembering the fingerprint.
-pub(crate) fn factorize_at(model: &Model, state: &State, ws: &mut Workspace) -> crate::Result<()> {
-    evaluate_rows(model, state, ws);
-    fill_matrix(model, ws);
-    ws.stats.factorizations += 1;
-    ws.solver.factorize(&ws.pattern)?;
-    ws.factored_for = Some(fingerprint(state));
-    Ok(())
-}
-
-/// Makes sure the factorisation belongs to `state` (refactorises if not).
-pub(crate) fn ensure_factorized(
-    model: &Model,
-    state: &State,
-    ws: &mut Workspace,
-) -> crate::Result<()> {
-    if ws.factored_for != Some(fingerprint(state)) {
-        factorize_at(model, state, ws)?;
+/// A fingerprint of the configuration, the velocities and the time: what
+/// reactions depend on.
+pub(crate) fn motion_fingerprint(state: &State) -> u64 {
+    let mut h = fingerprint(state);
+    for (v, w) in state.velocity_w.iter().zip(&state.angular_velocity_b) {
+        for x in v.iter().chain(w.iter()) {
+            h = h.rotate_left(7) ^ x.to_bits().wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        }
     }
-    Ok(())
+    h
 }

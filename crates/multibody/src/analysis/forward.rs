@@ -10,16 +10,17 @@
 //! velocities projected (kinetic-energy norm), which removes the drift of the
 //! index-1 formulation without changing the order.
 
-use super::assemble::{assemble, worst_equations, AssemblyOptions};
-use super::dynamics::{inverse_dynamics, project_velocities};
-use super::energy::applied_power;
-use super::evaluate::evaluate_rows;
+use super::assemble::{assemble, check_objects, AssemblyOptions, RedundancyPolicy};
+use super::dynamics::{
+    ensure_factorized, inverse_dynamics_factorized, project_velocities_factorized,
+};
+use super::energy::applied_power_unchecked;
+use super::solution::Solution;
+use crate::error::{Analysis, MultibodyError, Result};
 use crate::math::{exp_rotation, Vec3};
 use crate::model::Model;
-use crate::output::driver_effort;
 use crate::state::State;
 use crate::workspace::Workspace;
-use crate::{MultibodyError, Result};
 
 /// The integration method.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,13 +31,21 @@ pub enum Integrator {
         step: f64,
     },
     /// Dormand-Prince 5(4) with error control: a step is accepted when the
-    /// RMS of the error estimate of positions, rotation vectors and velocities,
-    /// each scaled by `atol + rtol |y|`, is at most 1.
+    /// error norm is at most 1. The norm is the largest, over the bodies, of
+    /// the root mean square of a body's 12 scaled error components, so that
+    /// a tolerance means the same error whatever the number of bodies:
+    /// positions over `atol_length L + rtol |x|` (L the model's length
+    /// scale), rotation vectors over `atol_angle + rtol |theta|`, and
+    /// velocities (linear and angular) times the step over the same scales
+    /// (`|v| h` for `|x|`), so that neither the unit of length nor that of
+    /// time changes the steps taken.
     DormandPrince {
         /// Relative tolerance.
         rtol: f64,
-        /// Absolute tolerance (m, rad, m/s, rad/s alike).
-        atol: f64,
+        /// Absolute tolerance of positions, relative to the length scale.
+        atol_length: f64,
+        /// Absolute tolerance of rotations [rad].
+        atol_angle: f64,
         /// First step tried [s].
         initial_step: f64,
         /// Smallest step before giving up [s].
@@ -51,8 +60,11 @@ pub struct ForwardOptions {
     pub integrator: Integrator,
     /// Largest step [s] (adaptive method).
     pub max_step: f64,
-    /// Projection after every step (tolerance, iterations).
+    /// Projection after every step (tolerances relative to the mechanism's
+    /// size, iterations); its `redundancy` is overridden by `redundancy`.
     pub projection: AssemblyOptions,
+    /// Dependent equations.
+    pub redundancy: RedundancyPolicy,
     /// Call the output callback after every internal step too.
     pub record_internal_steps: bool,
 }
@@ -62,16 +74,19 @@ impl Default for ForwardOptions {
         ForwardOptions {
             integrator: Integrator::DormandPrince {
                 rtol: 1e-8,
-                atol: 1e-10,
+                atol_length: 1e-10,
+                atol_angle: 1e-10,
                 initial_step: 1e-4,
                 min_step: 1e-12,
             },
             max_step: f64::INFINITY,
             projection: AssemblyOptions {
-                tolerance: 1e-11,
+                length_tolerance: 1e-10,
+                angle_tolerance: 1e-11,
                 max_iterations: 20,
                 ..Default::default()
             },
+            redundancy: RedundancyPolicy::Error,
             record_internal_steps: false,
         }
     }
@@ -104,6 +119,12 @@ pub struct ForwardReport {
     pub steps: usize,
     /// Rejected steps.
     pub rejected: usize,
+    /// Constraint evaluations.
+    pub evaluations: usize,
+    /// Numeric factorisations.
+    pub factorizations: usize,
+    /// Linear solves.
+    pub solves: usize,
     /// Smallest accepted step [s].
     pub min_step: f64,
     /// Largest accepted step [s].
@@ -137,12 +158,13 @@ fn powers(model: &Model, state: &State, ws: &mut Workspace) -> (f64, f64) {
         .enumerate()
         .map(|(k, b)| b.mass * g.dot(&state.velocity_w[k]))
         .sum();
-    let applied = applied_power(model, state, ws) - gravity_power;
     let mut driver = 0.0;
     for (d, drv) in model.drivers().iter().enumerate() {
         let rate = drv.profile.eval(state.time)[1];
-        driver += driver_effort(model, ws, crate::model::handles::DriverId(d)) * rate;
+        let row = model.constraint_blocks()[model.joints().len() + d].first_row;
+        driver += -ws.lambda[row] * rate;
     }
+    let applied = applied_power_unchecked(model, state, ws) - gravity_power;
     (applied, driver)
 }
 
@@ -232,7 +254,7 @@ impl Stepper {
     fn load(&self, y: &[BodyVars], t: f64, state: &mut State) {
         for (k, v) in y.iter().enumerate() {
             state.position_w[k] = v[0];
-            state.orientation[k] = self.base_rot[k] * exp_rotation(&v[1]);
+            state.rot_wb[k] = self.base_rot[k] * exp_rotation(&v[1]);
             state.velocity_w[k] = v[2];
             state.angular_velocity_b[k] = v[3];
         }
@@ -263,13 +285,13 @@ impl Stepper {
         c: &[f64],
         a: &[[f64; 6]],
         b: &[f64],
-        e: Option<(&[f64], f64, f64)>,
+        e: Option<(&[f64], ErrorScales)>,
     ) -> Result<(f64, f64, f64)> {
         let t0 = state.time;
         let nb = state.position_w.len();
         for k in 0..nb {
             self.base_pos[k] = state.position_w[k];
-            self.base_rot[k] = state.orientation[k];
+            self.base_rot[k] = state.rot_wb[k];
             self.y0[k] = [
                 state.position_w[k],
                 Vec3::zeros(),
@@ -296,7 +318,7 @@ impl Stepper {
                 }
             }
             self.load(&y, t0 + c[s] * h, state);
-            if let Err(err) = inverse_dynamics(model, state, ws) {
+            if let Err(err) = stage_dynamics(model, state, ws) {
                 result = Err(err);
                 break;
             }
@@ -319,22 +341,29 @@ impl Stepper {
                 w_applied += h * bj * self.stage_power[j].0;
                 w_driver += h * bj * self.stage_power[j].1;
             }
-            if let Some((ecoef, rtol, atol)) = e {
-                let mut sum = 0.0;
+            if let Some((ecoef, scales)) = e {
                 for k in 0..nb {
+                    let mut sum = 0.0;
                     for comp in 0..4 {
                         let mut d = Vec3::zeros();
                         for (j, ej) in ecoef.iter().enumerate() {
                             d += h * ej * stages[j][k][comp];
                         }
                         self.err[k][comp] = d;
+                        // Rates count through the position error they make in one step.
+                        let (atol, weight) = match comp {
+                            0 => (scales.length, 1.0),
+                            1 => (scales.angle, 1.0),
+                            2 => (scales.length, h),
+                            _ => (scales.angle, h),
+                        };
                         for i in 0..3 {
-                            let scale = atol + rtol * y0[k][comp][i].abs().max(y[k][comp][i].abs());
-                            sum += (d[i] / scale).powi(2);
+                            let size = y0[k][comp][i].abs().max(y[k][comp][i].abs()) * weight;
+                            sum += (d[i] * weight / (atol + scales.rtol * size)).powi(2);
                         }
                     }
+                    err_norm = f64::max(err_norm, (sum / 12.0).sqrt());
                 }
-                err_norm = (sum / (12 * nb).max(1) as f64).sqrt();
             }
         }
         self.y0 = y0;
@@ -348,7 +377,7 @@ impl Stepper {
     fn restore(&self, state: &mut State, t0: f64) {
         for k in 0..state.position_w.len() {
             state.position_w[k] = self.base_pos[k];
-            state.orientation[k] = self.base_rot[k];
+            state.rot_wb[k] = self.base_rot[k];
             state.velocity_w[k] = self.y0[k][2];
             state.angular_velocity_b[k] = self.y0[k][3];
         }
@@ -365,46 +394,76 @@ fn energies(model: &Model, state: &State, applied_work: f64, driver_work: f64) -
     }
 }
 
-fn integration_error(
+/// The scales of the error norm (see [`Integrator::DormandPrince`]).
+#[derive(Debug, Clone, Copy)]
+struct ErrorScales {
+    rtol: f64,
+    length: f64,
+    angle: f64,
+}
+
+/// Accelerations at a stage's state (positions and velocities as the stage
+/// made them): factorise there and solve.
+fn stage_dynamics(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<()> {
+    ensure_factorized(
+        model,
+        state,
+        ws,
+        RedundancyPolicy::DropDependentRows,
+        Analysis::ForwardDynamics,
+    )?;
+    inverse_dynamics_factorized(model, state, ws)
+}
+
+/// Accelerations at a consistent state, under the policy of the run.
+fn solve_at(
     model: &Model,
-    state: &State,
+    state: &mut State,
     ws: &mut Workspace,
-    h: f64,
-    reason: String,
-) -> MultibodyError {
-    evaluate_rows(model, state, ws);
+    policy: RedundancyPolicy,
+) -> Result<()> {
+    ensure_factorized(model, state, ws, policy, Analysis::ForwardDynamics)?;
+    inverse_dynamics_factorized(model, state, ws)
+}
+
+fn integration_error(state: &State, h: f64, reason: String) -> MultibodyError {
     MultibodyError::IntegrationFailed {
         time: state.time,
         step: h,
         reason,
-        worst: worst_equations(model, ws, 5),
     }
 }
 
 /// Integrates from `state.time` through every time of `output_times` (ascending,
-/// not before the start). `on_output(model, state, workspace, energies)` is
-/// called at each output time (and after every internal step if
-/// `record_internal_steps`), with positions and velocities on the constraints
-/// and accelerations, reactions and driver efforts solved.
+/// not before the start). `on_output(solution, energies)` is called at each
+/// output time (and after every internal step if `record_internal_steps`),
+/// with positions and velocities on the constraints and accelerations,
+/// reactions and driver efforts solved.
 pub fn simulate(
     model: &Model,
     state: &mut State,
     ws: &mut Workspace,
     options: &ForwardOptions,
     output_times: &[f64],
-    mut on_output: impl FnMut(&Model, &State, &Workspace, &Energies),
+    mut on_output: impl FnMut(&Solution, &Energies),
 ) -> Result<ForwardReport> {
+    check_objects(model, state, ws)?;
+    let stats0 = ws.stats;
     let mut report = ForwardReport {
         min_step: f64::INFINITY,
         ..Default::default()
     };
-    let proj = AssemblyOptions {
-        reuse_factorization: true,
+    let start = AssemblyOptions {
+        redundancy: options.redundancy,
         ..options.projection
     };
-    assemble(model, state, ws, &options.projection)?;
-    project_velocities(model, state, ws)?;
-    inverse_dynamics(model, state, ws)?;
+    let proj = AssemblyOptions {
+        reuse_factorization: true,
+        ..start
+    };
+    assemble(model, state, ws, &start)?;
+    project_velocities_factorized(model, state, ws)?;
+    solve_at(model, state, ws, options.redundancy)?;
     let mut stepper = Stepper::new(state.position_w.len());
     let (mut w_applied, mut w_driver) = (0.0, 0.0);
     let mut h = match options.integrator {
@@ -434,9 +493,7 @@ pub fn simulate(
         }
         if (t_out - state.time).abs() <= 1e-12 * t_out.abs().max(1.0) {
             on_output(
-                model,
-                state,
-                ws,
+                &Solution::new(model, state, ws, None),
                 &energies(model, state, w_applied, w_driver),
             );
             out_iter.next();
@@ -444,12 +501,27 @@ pub fn simulate(
         }
         let t0 = state.time;
         let h_try = h.min(options.max_step).min(t_out - t0);
-        let (c, a, b, e): (&[f64], &[[f64; 6]], &[f64], Option<(&[f64], f64, f64)>) =
+        let (c, a, b, e): (&[f64], &[[f64; 6]], &[f64], Option<(&[f64], ErrorScales)>) =
             match options.integrator {
                 Integrator::Rk4 { .. } => (&RK4_C, &RK4_A, &RK4_B, None),
-                Integrator::DormandPrince { rtol, atol, .. } => {
-                    (&DP_C, &DP_A, &DP_B, Some((&DP_E[..], rtol, atol)))
-                }
+                Integrator::DormandPrince {
+                    rtol,
+                    atol_length,
+                    atol_angle,
+                    ..
+                } => (
+                    &DP_C,
+                    &DP_A,
+                    &DP_B,
+                    Some((
+                        &DP_E[..],
+                        ErrorScales {
+                            rtol,
+                            length: atol_length * model.length_scale(),
+                            angle: atol_angle,
+                        },
+                    )),
+                ),
             };
         let outcome = stepper.step(model, state, ws, h_try, c, a, b, e);
         let min_step = match options.integrator {
@@ -460,12 +532,10 @@ pub fn simulate(
             Ok(x) => x,
             Err(cause) => {
                 stepper.restore(state, t0);
-                inverse_dynamics(model, state, ws)?; // the stages overwrote its accelerations
+                solve_at(model, state, ws, options.redundancy)?; // the stages overwrote its accelerations
                 if matches!(options.integrator, Integrator::Rk4 { .. }) || h_try * 0.25 < min_step {
                     return Err(integration_error(
-                        model,
                         state,
-                        ws,
                         h_try,
                         format!("a stage failed: {cause}"),
                     ));
@@ -477,15 +547,13 @@ pub fn simulate(
         };
         if err > 1.0 {
             stepper.restore(state, t0);
-            inverse_dynamics(model, state, ws)?; // the stages overwrote its accelerations
+            solve_at(model, state, ws, options.redundancy)?; // the stages overwrote its accelerations
             let factor = (0.9 * err.powf(-0.2)).clamp(0.1, 0.9);
             h = h_try * factor;
             report.rejected += 1;
             if h < min_step {
                 return Err(integration_error(
-                    model,
                     state,
-                    ws,
                     h,
                     format!("error estimate {err:.3e} still above tolerance at the minimum step"),
                 ));
@@ -497,13 +565,11 @@ pub fn simulate(
         stepper.load(&y, t0 + h_try, state);
         stepper.y_new = y;
         if let Err(cause) = assemble(model, state, ws, &proj)
-            .and_then(|_| project_velocities(model, state, ws))
-            .and_then(|_| inverse_dynamics(model, state, ws))
+            .and_then(|_| project_velocities_factorized(model, state, ws))
+            .and_then(|_| inverse_dynamics_factorized(model, state, ws))
         {
             return Err(integration_error(
-                model,
                 state,
-                ws,
                 h_try,
                 format!("projection onto the constraints failed: {cause}"),
             ));
@@ -524,14 +590,15 @@ pub fn simulate(
         }
         if options.record_internal_steps && (state.time - t_out).abs() > 1e-12 {
             on_output(
-                model,
-                state,
-                ws,
+                &Solution::new(model, state, ws, None),
                 &energies(model, state, w_applied, w_driver),
             );
         }
     }
     report.energies = energies(model, state, w_applied, w_driver);
+    report.evaluations = ws.stats.evaluations - stats0.evaluations;
+    report.factorizations = ws.stats.factorizations - stats0.factorizations;
+    report.solves = ws.stats.solves - stats0.solves;
     if report.min_step == f64::INFINITY {
         report.min_step = 0.0;
     }

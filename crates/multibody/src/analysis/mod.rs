@@ -1,14 +1,18 @@
 //! Analyses as free functions over (model, state, workspace).
 
 pub mod assemble;
+pub(crate) mod diagnose;
 pub mod dynamics;
 pub mod energy;
 pub(crate) mod evaluate;
 pub mod forward;
+pub(crate) mod rank;
+pub mod solution;
 pub mod step;
 
 pub use assemble::{assemble, AssemblyOptions, AssemblyReport, RedundancyPolicy};
-pub use dynamics::{inverse_dynamics, project_velocities};
+pub use dynamics::{inverse_dynamics, project_velocities, InverseDynamicsOptions};
 pub use energy::{applied_power, constraint_residual_norm};
 pub use forward::{simulate, Energies, ForwardOptions, ForwardReport, Integrator};
+pub use solution::{Solution, SolutionStamp};
 pub use step::{inverse_dynamics_step, predict};

@@ -3,13 +3,14 @@
 //! velocities, solve accelerations and reactions. About one numeric
 //! factorisation per step; no allocation after the first step.
 
-use super::assemble::{assemble, AssemblyOptions, AssemblyReport};
+use super::assemble::{assemble, AssemblyOptions};
 use super::dynamics::{inverse_dynamics_factorized, project_velocities_factorized};
+use super::solution::Solution;
+use crate::error::Result;
 use crate::math::{exp_rotation, Vec3};
 use crate::model::Model;
 use crate::state::State;
 use crate::workspace::Workspace;
-use crate::Result;
 
 /// How many earlier steps the predictor remembers.
 const HISTORY: usize = 4;
@@ -192,20 +193,22 @@ fn predict_from_history(state: &mut State, t: f64, history: Option<&Acceleration
         let w0 = state.angular_velocity_b[b];
         let w_at: [Vec3; 3] =
             std::array::from_fn(|j| w0 + (wd0 * nodes[j] + combine(&da, &once_nodes[j])) * dt);
-        state.orientation[b] = state.orientation[b] * exp_rotation(&magnus6(w_at, dt));
+        state.rot_wb[b] *= exp_rotation(&magnus6(w_at, dt));
         state.angular_velocity_b[b] = w0 + (wd0 + combine(&da, &once_end)) * dt;
     }
     state.time = t;
 }
 
-/// Predicts, assembles, projects velocities and solves inverse dynamics at time `t`.
-pub fn inverse_dynamics_step(
-    model: &Model,
-    state: &mut State,
-    ws: &mut Workspace,
+/// Predicts, assembles, projects velocities and solves inverse dynamics at
+/// time `t`; returns the solution (the assembly's report in
+/// [`Solution::assembly`]).
+pub fn inverse_dynamics_step<'a>(
+    model: &'a Model,
+    state: &'a mut State,
+    ws: &'a mut Workspace,
     t: f64,
     options: &AssemblyOptions,
-) -> Result<AssemblyReport> {
+) -> Result<Solution<'a>> {
     let t_now = state.time;
     // Taken out for the prediction and put back (an empty history does not allocate).
     let mut history = std::mem::take(&mut state.history);
@@ -219,7 +222,7 @@ pub fn inverse_dynamics_step(
     let report = assemble(model, state, ws, &opts)?;
     project_velocities_factorized(model, state, ws)?;
     inverse_dynamics_factorized(model, state, ws)?;
-    Ok(report)
+    Ok(Solution::new(model, state, ws, Some(report)))
 }
 
 #[cfg(test)]
@@ -260,14 +263,14 @@ mod tests {
         state.position_w[0] = x;
         state.velocity_w[0] = v;
         state.acceleration_w[0] = a;
-        state.orientation[0] = r;
+        state.rot_wb[0] = r;
         state.angular_velocity_b[0] = w;
         state.angular_acceleration_b[0] = wd;
         predict_from_history(&mut state, t0 + h, Some(&history));
         let (x1, v1, _, r1, w1, _) = motion(t0 + h);
         [
             (state.position_w[0] - x1).norm(),
-            (r1.inverse() * state.orientation[0]).angle(),
+            (r1.inverse() * state.rot_wb[0]).angle(),
             (state.velocity_w[0] - v1).norm(),
             (state.angular_velocity_b[0] - w1).norm(),
         ]

@@ -1,21 +1,81 @@
 //! Cylindrical joint: marker i's origin stays on marker j's z axis and the z
-//! axes stay parallel; sliding along and turning about z_j are free.
+//! axes stay parallel; sliding along and turning about z_j are free (its two
+//! coordinates).
 
-use super::primitives::{dot1, dot2, MarkerKin, Need, RowEval};
+use super::constraint::{
+    Constraint, ConstraintInput, ConstraintRows, Coordinate, CoordinateRow, Equation, Unit,
+};
+use super::primitives::*;
+use super::MarkerPair;
+use crate::math::Real;
+use crate::model::handles::{BodyId, MarkerId};
 
 /// What each equation says.
-pub const EQUATIONS: [&str; 4] = [
-    "cylindrical: origin i on axis z_j (along x_j)",
-    "cylindrical: origin i on axis z_j (along y_j)",
-    "cylindrical: z_i perpendicular to x_j",
-    "cylindrical: z_i perpendicular to y_j",
+pub const EQUATIONS: [Equation; 4] = [
+    Equation::length("cylindrical: origin i on axis z_j (along x_j)"),
+    Equation::length("cylindrical: origin i on axis z_j (along y_j)"),
+    Equation::angle("cylindrical: z_i perpendicular to x_j"),
+    Equation::angle("cylindrical: z_i perpendicular to y_j"),
 ];
 
-/// Evaluates the 4 equations.
-pub fn rows(mi: &MarkerKin, mj: &MarkerKin, need: Need, out: &mut [RowEval]) {
-    let (wi, wj) = (mi.body.omega, mj.body.omega);
-    out[0] = dot2(&mj.x(), mi, mj, need);
-    out[1] = dot2(&mj.y(), mi, mj, need);
-    out[2] = dot1(&mj.x(), &wj, &mi.z(), &wi, need);
-    out[3] = dot1(&mj.y(), &wj, &mi.z(), &wi, need);
+/// Its coordinates.
+pub const COORDINATES: [Coordinate; 2] = [
+    Coordinate {
+        name: "rotation",
+        unit: Unit::Angle,
+    },
+    Coordinate {
+        name: "translation",
+        unit: Unit::Length,
+    },
+];
+
+/// A cylindrical joint between marker i (markers[0]) and marker j (markers[1]).
+#[derive(Debug, Clone, Copy)]
+pub struct Cylindrical {
+    pair: MarkerPair,
+}
+
+impl Cylindrical {
+    /// The joint between the two markers of `pair`.
+    pub fn new(pair: MarkerPair) -> Self {
+        Cylindrical { pair }
+    }
+}
+
+impl Constraint for Cylindrical {
+    fn kind(&self) -> &'static str {
+        "cylindrical"
+    }
+    fn markers(&self) -> &[MarkerId] {
+        &self.pair.markers
+    }
+    fn bodies(&self) -> &[BodyId] {
+        &self.pair.bodies
+    }
+    fn equations(&self) -> &[Equation] {
+        &EQUATIONS
+    }
+    fn evaluate<S: Real>(&self, input: &ConstraintInput<S>, rows: &mut ConstraintRows<S>) {
+        let (mi, mj, need) = (&input.markers[0], &input.markers[1], input.need);
+        let (wi, wj) = (mi.body.omega_w, mj.body.omega_w);
+        rows.put(0, &dot2(&mj.x_w(), mi, mj, need));
+        rows.put(1, &dot2(&mj.y_w(), mi, mj, need));
+        rows.put(2, &dot1(&mj.x_w(), &wj, &mi.z_w(), &wi, need));
+        rows.put(3, &dot1(&mj.y_w(), &wj, &mi.z_w(), &wi, need));
+    }
+    fn coordinates(&self) -> &[Coordinate] {
+        &COORDINATES
+    }
+    fn coordinate<S: Real>(&self, input: &ConstraintInput<S>, index: usize) -> CoordinateRow<S> {
+        match index {
+            0 => twist_coordinate(&input.markers[0], &input.markers[1]),
+            1 => displacement_coordinate(
+                &input.markers[1].z_w(),
+                &input.markers[0],
+                &input.markers[1],
+            ),
+            _ => unreachable!("cylindrical joints have 2 coordinate(s)"),
+        }
+    }
 }

@@ -1,9 +1,14 @@
-//! Drivers: one equation prescribing a joint coordinate as a function of time.
-//! The multiplier gives the driver's effort (torque or force on body i).
+//! Drivers: one equation prescribing a joint coordinate as a function of
+//! time, `q(x) - q_p(t) = 0`, with the coordinate unwrapped over any number
+//! of turns. The multiplier gives the driver's effort: `-lambda` is the
+//! torque (or force) along the coordinate that the driver applies ON body 0
+//! of the joint.
 
-use super::primitives::{dot2, relative_rotation, MarkerKin, Need, RowEval};
-use crate::math::{twist_angle, wrap_angle, Vec3};
-use crate::model::handles::JointId;
+use super::constraint::{
+    Constraint, ConstraintInput, ConstraintRows, DynConstraint, Equation, Unit,
+};
+use crate::math::{unwrap_from, Real};
+use crate::model::handles::{BodyId, JointId, MarkerId};
 use std::sync::Arc;
 
 /// A prescribed coordinate: value, first and second time derivatives.
@@ -32,76 +37,181 @@ impl std::fmt::Debug for MotionProfile {
 }
 
 impl MotionProfile {
-    /// `[q, q', q'']` at time `t`.
+    /// `[q, q', q'']` at time `t` (f64).
     pub fn eval(&self, t: f64) -> [f64; 3] {
+        self.eval_generic(t, &self.parameter_values())
+    }
+
+    /// The profile's parameters (`initial`, `rate` for a constant velocity).
+    pub fn parameters(&self) -> Vec<(&'static str, f64)> {
         match self {
-            MotionProfile::ConstantVelocity { initial, rate } => [initial + rate * t, *rate, 0.0],
-            MotionProfile::Function(f) => f(t),
+            MotionProfile::ConstantVelocity { initial, rate } => {
+                vec![("initial", *initial), ("rate", *rate)]
+            }
+            MotionProfile::Function(_) => Vec::new(),
+        }
+    }
+
+    fn parameter_values(&self) -> Vec<f64> {
+        self.parameters().into_iter().map(|(_, v)| v).collect()
+    }
+
+    /// `[q, q', q'']` at time `t` with the parameter values `params`. A
+    /// function profile carries the time derivatives through its own
+    /// `q'` and `q''` (the derivative of `q''` with respect to time is not
+    /// available and taken as zero).
+    pub fn eval_generic<S: Real>(&self, t: S, params: &[S]) -> [S; 3] {
+        match self {
+            MotionProfile::ConstantVelocity { .. } => {
+                let (initial, rate) = (params[0], params[1]);
+                [initial + rate * t, rate, S::zero()]
+            }
+            MotionProfile::Function(f) => {
+                let [q, qd, qdd] = f(t.re());
+                [t.lift(q, qd), t.lift(qd, qdd), S::cst(qdd)]
+            }
         }
     }
 }
 
-/// Which coordinate of the joint is driven.
+/// Which coordinate of a joint a driver prescribes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum DrivenCoordinate {
-    /// Rotation of marker i relative to marker j about z_j (revolute, cylindrical).
+    /// The joint's coordinate named "rotation" (revolute, cylindrical, planar, parallel axes).
     Rotation,
-    /// Translation z_j . (x_i - x_j) (prismatic, cylindrical).
+    /// The joint's coordinate named "translation" (prismatic, cylindrical, in-line).
     Translation,
+    /// The joint's coordinate of this name (e.g. "x" of a planar joint).
+    Named(&'static str),
 }
 
-/// A driver on a joint.
+impl DrivenCoordinate {
+    /// The coordinate's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            DrivenCoordinate::Rotation => "rotation",
+            DrivenCoordinate::Translation => "translation",
+            DrivenCoordinate::Named(n) => n,
+        }
+    }
+}
+
+/// The equations of a rotation driver and of a translation driver.
+const EQUATIONS: [[Equation; 1]; 2] = [
+    [Equation::angle(
+        "driver: joint coordinate equals its prescribed value",
+    )],
+    [Equation::length(
+        "driver: joint coordinate equals its prescribed value",
+    )],
+];
+
+/// A driver: the constraint `q(x) = q_p(t)` on coordinate `coordinate` of a joint.
 #[derive(Debug, Clone)]
 pub struct Driver {
-    /// Unique name.
-    pub name: String,
     /// The driven joint.
     pub joint: JointId,
-    /// The coordinate driven.
-    pub coordinate: DrivenCoordinate,
+    /// The index of the driven coordinate among the joint's coordinates.
+    pub coordinate: usize,
     /// The prescribed motion.
     pub profile: MotionProfile,
+    target: Arc<dyn DynConstraint>,
+    /// Number of the profile's parameters (the joint's follow).
+    profile_params: usize,
+    unit: Unit,
 }
 
-/// What the equation says.
-pub const EQUATIONS: [&str; 1] = ["driver: joint coordinate equals its prescribed value"];
+impl Driver {
+    /// A driver of coordinate `coordinate` of `target` (the joint `joint`).
+    pub(crate) fn new(
+        joint: JointId,
+        target: Arc<dyn DynConstraint>,
+        coordinate: usize,
+        profile: MotionProfile,
+    ) -> Self {
+        let unit = target.coordinates()[coordinate].unit;
+        Driver {
+            joint,
+            coordinate,
+            profile_params: profile.parameters().len(),
+            profile,
+            target,
+            unit,
+        }
+    }
 
-/// The rotation coordinate of a joint: twist of marker i relative to marker j about z_j.
-pub fn joint_angle(mi: &MarkerKin, mj: &MarkerKin) -> f64 {
-    twist_angle(&(mj.rotation().inverse() * mi.rotation()), &Vec3::z())
+    fn sub_input<'a, S: Real>(&self, input: &ConstraintInput<'a, S>) -> ConstraintInput<'a, S> {
+        ConstraintInput {
+            markers: input.markers,
+            time: input.time,
+            params: &input.params[self.profile_params..],
+            memory: &[],
+            need: input.need,
+        }
+    }
+
+    /// The coordinate value continued from `previous` (unwrapped for angles).
+    fn continued(&self, previous: f64, raw: f64) -> f64 {
+        match self.unit {
+            Unit::Angle => unwrap_from(previous, raw),
+            Unit::Length => raw,
+        }
+    }
 }
 
-/// Evaluates the driver equation at time t (the parts `need` asks for).
-pub fn row(
-    coordinate: DrivenCoordinate,
-    profile: &MotionProfile,
-    t: f64,
-    mi: &MarkerKin,
-    mj: &MarkerKin,
-    need: Need,
-) -> RowEval {
-    let [q, q_dot, q_ddot] = profile.eval(t);
-    let mut r = match coordinate {
-        DrivenCoordinate::Rotation => {
-            let mut r = relative_rotation(&mj.z(), &mi.body.omega, &mj.body.omega, need);
-            if need.positions() {
-                r.phi = wrap_angle(joint_angle(mi, mj) - q);
-            }
-            r
-        }
-        DrivenCoordinate::Translation => {
-            let mut r = dot2(&mj.z(), mi, mj, need);
-            if need.positions() {
-                r.phi -= q;
-            }
-            r
-        }
-    };
-    if need.positions() {
-        r.vel_rhs = q_dot;
+impl Constraint for Driver {
+    fn kind(&self) -> &'static str {
+        "driver"
     }
-    if need.gamma() {
-        r.gamma += q_ddot;
+    fn markers(&self) -> &[MarkerId] {
+        self.target.markers()
     }
-    r
+    fn bodies(&self) -> &[BodyId] {
+        self.target.bodies()
+    }
+    fn equations(&self) -> &[Equation] {
+        match self.unit {
+            Unit::Angle => &EQUATIONS[0],
+            Unit::Length => &EQUATIONS[1],
+        }
+    }
+    fn needs_marker_axes(&self) -> bool {
+        self.target.needs_marker_axes()
+    }
+    fn parameters(&self) -> Vec<(&'static str, f64)> {
+        let mut p = self.profile.parameters();
+        p.extend(self.target.parameters());
+        p
+    }
+    fn evaluate<S: Real>(&self, input: &ConstraintInput<S>, rows: &mut ConstraintRows<S>) {
+        let c = S::coordinate_dyn(&*self.target, &self.sub_input(input), self.coordinate);
+        let [q, q_dot, q_ddot] = self
+            .profile
+            .eval_generic(input.time, &input.params[..self.profile_params]);
+        if input.need.positions() {
+            let value = c
+                .value
+                .with_re(self.continued(input.memory[0], c.value.re()));
+            rows.put_memory(0, value.re());
+            rows.put_phi(0, value - q);
+            rows.put_vel_rhs(0, q_dot);
+            rows.put_jac(0, 0, c.i);
+            rows.put_jac(0, 1, c.j);
+        }
+        rows.put_gamma(0, c.gamma + q_ddot);
+    }
+    fn memory_len(&self) -> usize {
+        1
+    }
+    fn init_memory(&self, input: &ConstraintInput<f64>, memory: &mut [f64]) {
+        // The turn closest to the prescribed value at the start.
+        let raw = self
+            .target
+            .coordinate_f64(&self.sub_input(input), self.coordinate)
+            .value;
+        let q0 = self
+            .profile
+            .eval_generic(input.time, &input.params[..self.profile_params])[0];
+        memory[0] = self.continued(q0, raw);
+    }
 }

@@ -4,12 +4,12 @@
 //! Gear k (k = 1, 2) turns about an axis fixed on the carrier, given by a
 //! carrier marker (origin O_k on the axis, z = a_k); a reference marker on the
 //! gear gives its angle theta_k, the twist of the gear marker relative to the
-//! carrier marker about a_k. The pitch point C is fixed in the carrier frame.
+//! carrier marker about a_k. The pitch point C is a marker on the carrier.
 //! With c_k = C - O_k, the pitch radii are r_k = |a_k x c_k| and the tangents
 //! t_k = a_k x c_k / r_k; a valid pair has t_2 = s t_1, s = +1 or -1 (spur or
 //! bevel, internal or external: the sign follows from the geometry).
 //!
-//! Equation (holonomic): r_1 theta_1 - s r_2 theta_2 = 0.
+//! Equation (holonomic): r_1 theta_1 - s r_2 theta_2 = 0, angles unwrapped.
 //! Velocity row: e_t . (V_1(C) - V_2(C)) = 0 with e_t = t_1, V_k(C) the velocity
 //! of gear k's material point at C: no slip at the pitch point along the common
 //! tangent. On the constraint manifold (gears on their axes) its derivative is
@@ -17,8 +17,9 @@
 //! reaction is a force `-lambda e_t` on gear 1 at C and `+lambda e_t` on gear 2,
 //! so that the bearings of the gears carry what real bearings carry.
 
-use super::primitives::{BodyKin, MarkerKin, RowEval};
-use crate::math::{twist_angle, Vec3};
+use super::constraint::{Constraint, ConstraintInput, ConstraintRows, Equation, Jac};
+use crate::kinematics::MarkerKin;
+use crate::math::{norm3, twist_about_z, unwrap_from, Real, Vec3, V3};
 use crate::model::handles::{BodyId, MarkerId};
 
 /// What the user gives to define a gear pair.
@@ -32,80 +33,127 @@ pub struct GearPair {
     pub carrier_axis_2: MarkerId,
     /// Reference marker on gear 2.
     pub gear_2: MarkerId,
-    /// The pitch point, in the carrier's body frame (from its centre of mass; world for the ground) [m].
+    /// The pitch point, in the carrier's body frame (from its centre of mass;
+    /// world for the ground) [m].
     pub pitch_point_b: Vec3,
 }
 
-/// The gear geometry resolved in the carrier frame when the model is built.
-#[derive(Debug, Clone, Copy)]
-pub struct GearGeometry {
-    /// The pair as given.
-    pub pair: GearPair,
-    /// The carrier body (ground allowed).
-    pub carrier: BodyId,
-    /// Common tangent at C in the carrier frame (t_1).
-    pub tangent_b: Vec3,
-    /// Pitch radius of gear 1 [m].
-    pub radius_1: f64,
-    /// Pitch radius of gear 2 [m].
-    pub radius_2: f64,
-    /// +1 when the tangents agree, -1 when opposite.
-    pub sign: f64,
-}
-
-impl GearGeometry {
-    /// Transmission ratio theta_2 / theta_1 (= r_1 / (s r_2)).
-    pub fn ratio(&self) -> f64 {
-        self.radius_1 / (self.sign * self.radius_2)
-    }
-}
-
 /// What the equation says.
-pub const EQUATIONS: [&str; 1] = ["gear: no slip at the pitch point along the common tangent"];
+pub const EQUATIONS: [Equation; 1] = [Equation::length(
+    "gear: no slip at the pitch point along the common tangent",
+)];
 
-/// The world pitch point and tangent for a carrier state.
-pub fn pitch_frame(geometry: &GearGeometry, carrier: &BodyKin) -> (Vec3, Vec3) {
-    let c_w = carrier.position + carrier.matrix * geometry.pair.pitch_point_b;
-    let t_w = carrier.matrix * geometry.tangent_b;
-    (c_w, t_w)
+/// The built gear constraint. Markers: carrier axis 1, gear 1, carrier axis
+/// 2, gear 2, pitch point (on the carrier). Bodies: gear 1, gear 2.
+#[derive(Debug, Clone)]
+pub struct Gear {
+    markers: [MarkerId; 5],
+    bodies: [BodyId; 2],
+    /// +1 when the two tangents agree, -1 when opposite.
+    sign: f64,
 }
 
-/// Raw (wrapped) gear angles theta_1, theta_2 from the four markers.
-pub fn raw_angles(ca1: &MarkerKin, g1: &MarkerKin, ca2: &MarkerKin, g2: &MarkerKin) -> (f64, f64) {
-    let rel1 = ca1.rotation().inverse() * g1.rotation();
-    let rel2 = ca2.rotation().inverse() * g2.rotation();
+/// Pitch radii and the common tangent e_t = t_1 at the pitch point (world).
+fn pitch_geometry<S: Real>(ca1: &MarkerKin<S>, ca2: &MarkerKin<S>, c_w: &V3<S>) -> (S, S, V3<S>) {
+    let t1 = ca1.z_w().cross(&(c_w - ca1.point_w));
+    let t2 = ca2.z_w().cross(&(c_w - ca2.point_w));
+    let (r1, r2) = (norm3(&t1), norm3(&t2));
+    (r1, r2, t1 / r1)
+}
+
+/// The raw (wrapped) angles theta_1, theta_2.
+fn raw_angles<S: Real>(m: &[MarkerKin<S>]) -> (S, S) {
     (
-        twist_angle(&rel1, &Vec3::z()),
-        twist_angle(&rel2, &Vec3::z()),
+        twist_about_z(&(m[0].rot_wm.transpose() * m[1].rot_wm)),
+        twist_about_z(&(m[2].rot_wm.transpose() * m[3].rot_wm)),
     )
 }
 
-/// Evaluates the equation. `theta` are the unwrapped angles (theta_1, theta_2).
-pub fn row(
-    geometry: &GearGeometry,
-    carrier: &BodyKin,
-    g1: &BodyKin,
-    g2: &BodyKin,
-    theta: (f64, f64),
-) -> RowEval {
-    let (c_w, e_t) = pitch_frame(geometry, carrier);
-    let c1 = c_w - g1.position;
-    let c2 = c_w - g2.position;
-    let v1 = g1.point_velocity(&c1);
-    let v2 = g2.point_velocity(&c2);
-    let c_dot = carrier.point_velocity(&(c_w - carrier.position));
-    let e_dot = carrier.omega.cross(&e_t);
-    let gamma = -(e_dot.dot(&(v1 - v2))
-        + e_t.dot(
-            &(g1.omega.cross(&(c_dot - g1.velocity)) - g2.omega.cross(&(c_dot - g2.velocity))),
-        ));
-    RowEval {
-        phi: geometry.radius_1 * theta.0 - geometry.sign * geometry.radius_2 * theta.1,
-        lin_i: e_t,
-        ang_i: c1.cross(&e_t),
-        lin_j: -e_t,
-        ang_j: -c2.cross(&e_t),
-        vel_rhs: 0.0,
-        gamma,
+impl Gear {
+    /// A gear on the given markers, with the sign of the pair.
+    pub(crate) fn new(markers: [MarkerId; 5], bodies: [BodyId; 2], sign: f64) -> Self {
+        Gear {
+            markers,
+            bodies,
+            sign,
+        }
+    }
+
+    /// The transmission ratio theta_2 / theta_1 = r_1 / (s r_2) at the given frames.
+    pub fn ratio(&self, markers: &[MarkerKin<f64>]) -> f64 {
+        let (r1, r2, _) = pitch_geometry(&markers[0], &markers[2], &markers[4].point_w);
+        r1 / (self.sign * r2)
+    }
+}
+
+impl Constraint for Gear {
+    fn kind(&self) -> &'static str {
+        "gear"
+    }
+    fn markers(&self) -> &[MarkerId] {
+        &self.markers
+    }
+    fn bodies(&self) -> &[BodyId] {
+        &self.bodies
+    }
+    fn equations(&self) -> &[Equation] {
+        &EQUATIONS
+    }
+    fn evaluate<S: Real>(&self, input: &ConstraintInput<S>, rows: &mut ConstraintRows<S>) {
+        let m = input.markers;
+        let (ca1, g1, ca2, g2, pitch) = (&m[0], &m[1], &m[2], &m[3], &m[4]);
+        let c_w = pitch.point_w;
+        let (r1, r2, e_t) = pitch_geometry(ca1, ca2, &c_w);
+        let c1 = c_w - g1.body.position_w;
+        let c2 = c_w - g2.body.position_w;
+        if input.need.positions() {
+            let (raw1, raw2) = raw_angles(m);
+            let theta1 = raw1.with_re(unwrap_from(input.memory[0], raw1.re()));
+            let theta2 = raw2.with_re(unwrap_from(input.memory[1], raw2.re()));
+            rows.put_memory(0, theta1.re());
+            rows.put_memory(1, theta2.re());
+            rows.put_phi(0, r1 * theta1 - (r2 * theta2).scale(self.sign));
+            rows.put_vel_rhs(0, S::zero());
+            rows.put_jac(
+                0,
+                0,
+                Jac {
+                    lin_w: e_t,
+                    ang_w: c1.cross(&e_t),
+                },
+            );
+            rows.put_jac(
+                0,
+                1,
+                Jac {
+                    lin_w: -e_t,
+                    ang_w: -c2.cross(&e_t),
+                },
+            );
+        }
+        if input.need.gamma() {
+            let (b1, b2, bc) = (&g1.body, &g2.body, &pitch.body);
+            let v1 = b1.point_velocity_w(&c1);
+            let v2 = b2.point_velocity_w(&c2);
+            let c_dot = bc.point_velocity_w(&(c_w - bc.position_w));
+            let e_dot = bc.omega_w.cross(&e_t);
+            let gamma = -(e_dot.dot(&(v1 - v2))
+                + e_t.dot(
+                    &(b1.omega_w.cross(&(c_dot - b1.velocity_w))
+                        - b2.omega_w.cross(&(c_dot - b2.velocity_w))),
+                ));
+            rows.put_gamma(0, gamma);
+        }
+    }
+    fn memory_len(&self) -> usize {
+        2
+    }
+    fn init_memory(&self, input: &ConstraintInput<f64>, memory: &mut [f64]) {
+        let (raw1, raw2) = raw_angles(input.markers);
+        memory[0] = raw1;
+        memory[1] = raw2;
+    }
+    fn reaction_point(&self, input: &ConstraintInput<f64>, _body: usize) -> Option<Vec3> {
+        Some(input.markers[4].point_w)
     }
 }

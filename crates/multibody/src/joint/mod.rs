@@ -1,26 +1,51 @@
-//! Joints: one file per kind, each giving its equations over the primitives.
+//! Constraints: the [`Constraint`] trait, one file per built-in kind over
+//! shared primitives, gears, couplers and drivers.
 //!
-//! Every joint connects marker i (on the moving body i) to marker j (on the
-//! reference body j). Its reaction is reported as the action ON body i BY body j
-//! (and the opposite on j).
+//! A two-marker joint connects marker i (on body i, the first) to marker j
+//! (on body j, the reference). Its reaction is reported as the action ON
+//! body i BY body j (and the opposite on j).
 
 pub mod ball;
+pub mod constraint;
+pub mod coupler;
 pub mod cylindrical;
 pub mod driver;
 pub mod fixed;
 pub mod gear;
+pub mod in_line;
+pub mod in_plane;
+pub mod orientation;
+pub mod parallel_axes;
+pub mod perpendicular;
+pub mod planar;
 pub mod primitives;
 pub mod prismatic;
 pub mod revolute;
 pub mod universal;
 
-use crate::model::handles::MarkerId;
-pub use driver::{DrivenCoordinate, Driver, MotionProfile};
-pub use gear::{GearGeometry, GearPair};
-use primitives::{MarkerKin, Need, RowEval};
+use crate::model::handles::{BodyId, MarkerId};
+pub use constraint::{
+    Constraint, ConstraintInput, ConstraintRows, Coordinate, CoordinateRow, DynConstraint,
+    Equation, Jac, Need, Row2, Unit,
+};
+pub use coupler::CouplerTerm;
+pub use driver::{DrivenCoordinate, MotionProfile};
+pub use gear::GearPair;
+use std::sync::Arc;
 
-/// The kinds of joint.
-#[derive(Debug, Clone, Copy)]
+/// The two markers of a two-marker joint and the bodies they are on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MarkerPair {
+    /// Marker i, then marker j.
+    pub markers: [MarkerId; 2],
+    /// Their bodies.
+    pub bodies: [BodyId; 2],
+}
+
+/// The built-in two-marker joint kinds (other constraints are added with
+/// [`crate::ModelBuilder::add_constraint`], gears with
+/// [`crate::ModelBuilder::gear`], couplers with [`crate::ModelBuilder::coupler`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum JointKind {
     /// Spherical joint (3 equations).
     Ball,
@@ -34,31 +59,62 @@ pub enum JointKind {
     Cylindrical,
     /// Fixed joint (6 equations).
     Fixed,
-    /// Gear pair with a carrier (1 equation).
-    Gear(GearGeometry),
+    /// Planar joint: the markers' xy planes coincide (3 equations).
+    Planar,
+    /// Origin i on the z axis of j (2 equations).
+    InLine,
+    /// Origin i in the xy plane of j (1 equation).
+    InPlane,
+    /// Same orientation of both markers (3 equations).
+    Orientation,
+    /// z_i parallel to z_j (2 equations).
+    ParallelAxes,
+    /// z_i perpendicular to z_j (1 equation).
+    Perpendicular,
 }
 
 impl JointKind {
-    /// Number of scalar equations.
-    pub fn equation_count(&self) -> usize {
-        self.equations().len()
-    }
+    /// Every built-in two-marker kind.
+    pub const ALL: [JointKind; 12] = [
+        JointKind::Ball,
+        JointKind::Revolute,
+        JointKind::Prismatic,
+        JointKind::Universal,
+        JointKind::Cylindrical,
+        JointKind::Fixed,
+        JointKind::Planar,
+        JointKind::InLine,
+        JointKind::InPlane,
+        JointKind::Orientation,
+        JointKind::ParallelAxes,
+        JointKind::Perpendicular,
+    ];
 
-    /// A human name of the kind.
-    pub fn label(&self) -> &'static str {
+    /// The constraint of this kind between the markers of `pair`.
+    pub fn constraint(self, pair: MarkerPair) -> Arc<dyn DynConstraint> {
         match self {
-            JointKind::Ball => "ball",
-            JointKind::Revolute => "revolute",
-            JointKind::Prismatic => "prismatic",
-            JointKind::Universal => "universal",
-            JointKind::Cylindrical => "cylindrical",
-            JointKind::Fixed => "fixed",
-            JointKind::Gear(_) => "gear",
+            JointKind::Ball => Arc::new(ball::Ball::new(pair)),
+            JointKind::Revolute => Arc::new(revolute::Revolute::new(pair)),
+            JointKind::Prismatic => Arc::new(prismatic::Prismatic::new(pair)),
+            JointKind::Universal => Arc::new(universal::Universal::new(pair)),
+            JointKind::Cylindrical => Arc::new(cylindrical::Cylindrical::new(pair)),
+            JointKind::Fixed => Arc::new(fixed::Fixed::new(pair)),
+            JointKind::Planar => Arc::new(planar::Planar::new(pair)),
+            JointKind::InLine => Arc::new(in_line::InLine::new(pair)),
+            JointKind::InPlane => Arc::new(in_plane::InPlane::new(pair)),
+            JointKind::Orientation => Arc::new(orientation::Orientation::new(pair)),
+            JointKind::ParallelAxes => Arc::new(parallel_axes::ParallelAxes::new(pair)),
+            JointKind::Perpendicular => Arc::new(perpendicular::Perpendicular::new(pair)),
         }
     }
 
+    /// The number of equations.
+    pub fn equation_count(self) -> usize {
+        self.equations().len()
+    }
+
     /// What each equation says.
-    pub fn equations(&self) -> &'static [&'static str] {
+    pub fn equations(self) -> &'static [Equation] {
         match self {
             JointKind::Ball => &ball::EQUATIONS,
             JointKind::Revolute => &revolute::EQUATIONS,
@@ -66,43 +122,12 @@ impl JointKind {
             JointKind::Universal => &universal::EQUATIONS,
             JointKind::Cylindrical => &cylindrical::EQUATIONS,
             JointKind::Fixed => &fixed::EQUATIONS,
-            JointKind::Gear(_) => &gear::EQUATIONS,
+            JointKind::Planar => &planar::EQUATIONS,
+            JointKind::InLine => &in_line::EQUATIONS,
+            JointKind::InPlane => &in_plane::EQUATIONS,
+            JointKind::Orientation => &orientation::EQUATIONS,
+            JointKind::ParallelAxes => &parallel_axes::EQUATIONS,
+            JointKind::Perpendicular => &perpendicular::EQUATIONS,
         }
     }
-
-    /// Whether a driver may prescribe this coordinate of the kind.
-    pub fn drivable(&self, c: DrivenCoordinate) -> bool {
-        matches!(
-            (self, c),
-            (JointKind::Revolute, DrivenCoordinate::Rotation)
-                | (JointKind::Cylindrical, _)
-                | (JointKind::Prismatic, DrivenCoordinate::Translation)
-        )
-    }
-
-    /// Evaluates the equations of a two-marker joint (not the gear, which needs its carrier).
-    pub(crate) fn rows(&self, mi: &MarkerKin, mj: &MarkerKin, need: Need, out: &mut [RowEval]) {
-        match self {
-            JointKind::Ball => ball::rows(mi, mj, need, out),
-            JointKind::Revolute => revolute::rows(mi, mj, need, out),
-            JointKind::Prismatic => prismatic::rows(mi, mj, need, out),
-            JointKind::Universal => universal::rows(mi, mj, need, out),
-            JointKind::Cylindrical => cylindrical::rows(mi, mj, need, out),
-            JointKind::Fixed => fixed::rows(mi, mj, need, out),
-            JointKind::Gear(_) => unreachable!("gear rows are evaluated with their carrier"),
-        }
-    }
-}
-
-/// A joint of the model.
-#[derive(Debug, Clone)]
-pub struct Joint {
-    /// Unique name.
-    pub name: String,
-    /// Its kind (and the gear geometry).
-    pub kind: JointKind,
-    /// Marker on the moving body i (gear 1 for a gear pair).
-    pub marker_i: MarkerId,
-    /// Marker on the reference body j (gear 2 for a gear pair).
-    pub marker_j: MarkerId,
 }

@@ -4,7 +4,8 @@
 //! preallocated value array, with scratch memory allocated once.
 
 use super::pattern::{csc_from_entries, KktPattern};
-use crate::{MultibodyError, Result};
+use super::FactorError;
+use crate::error::{MultibodyError, Result};
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
 use faer::sparse::linalg::cholesky::{
@@ -48,10 +49,16 @@ impl std::fmt::Debug for LdltSolver {
 }
 
 impl LdltSolver {
-    /// Symbolic analysis of the pattern, with its body-first order.
-    pub fn new(pattern: &KktPattern) -> Result<Self> {
+    /// Symbolic analysis of the pattern in the elimination order `forward`
+    /// (`forward[new] = old`; body coordinates before the equations that
+    /// need them).
+    pub fn new(pattern: &KktPattern, forward: &[usize]) -> Result<Self> {
         let dim = pattern.n + pattern.m;
-        let inv = &pattern.inverse;
+        let mut inverse = vec![0; dim];
+        for (new, &old) in forward.iter().enumerate() {
+            inverse[old] = new;
+        }
+        let inv = &inverse;
         // Each stored entry (row, col) of the lower triangle goes, renumbered
         // body-first, to the upper triangle of the permuted matrix.
         let ls = pattern.lower.symbolic();
@@ -90,8 +97,7 @@ impl LdltSolver {
             }
         };
         let pivot_slot: Vec<usize> = (0..dim).map(|old| col_ptr[inv[old]]).collect();
-        let signs = pattern
-            .forward
+        let signs = forward
             .iter()
             .map(|&old| if old < pattern.n { 1 } else { -1 })
             .collect();
@@ -106,14 +112,20 @@ impl LdltSolver {
             gather,
             signs,
             pivot_slot,
-            forward: pattern.forward.clone(),
+            forward: forward.to_vec(),
             permuted: vec![0.0; dim],
             buffer: MemBuffer::new(req),
         })
     }
 
-    /// Numeric factorisation of the current values of `pattern.lower`.
-    pub fn factorize(&mut self, pattern: &KktPattern) -> Result<()> {
+    /// Numeric factorisation of the current values of `pattern.lower`. With
+    /// `regularize`, pivots of magnitude at most [`EPSILON`] (or of the wrong
+    /// sign) are replaced by `+-DELTA`: dependent rows get a multiplier of zero.
+    pub fn factorize(
+        &mut self,
+        pattern: &KktPattern,
+        regularize: bool,
+    ) -> std::result::Result<(), FactorError> {
         let uv = self.upper.val_mut();
         for (value, &slot) in pattern.lower.val().iter().zip(&self.gather) {
             uv[slot as usize] = *value;
@@ -121,7 +133,7 @@ impl LdltSolver {
         let reg = LdltRegularization {
             dynamic_regularization_signs: Some(&self.signs),
             dynamic_regularization_delta: DELTA,
-            dynamic_regularization_epsilon: EPSILON,
+            dynamic_regularization_epsilon: if regularize { EPSILON } else { 0.0 },
         };
         self.symbolic
             .factorize_numeric_ldlt(
@@ -133,8 +145,8 @@ impl LdltSolver {
                 MemStack::new(&mut self.buffer),
                 Default::default(),
             )
-            .map_err(|e| MultibodyError::LinearSolver(format!("numeric LDL^T failed: {e:?}")))?;
-        Ok(())
+            .map(|_| ())
+            .map_err(|e| describe(&self.forward, e))
     }
 
     /// Solves K x = rhs in place with the last factorisation.
@@ -165,9 +177,32 @@ impl LdltSolver {
         self.l_values[self.pivot_slot[original_index]]
     }
 
+    /// Over the equations `n..` marked active: whether any pivot was
+    /// regularised, and the smallest pivot magnitude.
+    pub fn row_pivot_summary(&self, n: usize, active: &[bool]) -> (bool, f64) {
+        let mut smallest = f64::INFINITY;
+        for (slot, &on) in self.pivot_slot[n..].iter().zip(active) {
+            if on {
+                smallest = smallest.min(self.l_values[*slot].abs());
+            }
+        }
+        (smallest <= 2.0 * DELTA, smallest)
+    }
+
     /// `true` when the pivot of an equation row was regularised (a dependent row).
     pub fn is_dependent(&self, original_index: usize) -> bool {
         self.pivot(original_index).abs() <= 2.0 * DELTA
+    }
+}
+
+/// A faer error, with the permuted index of a failed pivot turned into the
+/// original unknown (named by the caller through `Model::unknown_name`).
+fn describe(forward: &[usize], e: faer::linalg::cholesky::ldlt::factor::LdltError) -> FactorError {
+    match e {
+        faer::linalg::cholesky::ldlt::factor::LdltError::ZeroPivot { index } => FactorError {
+            unknown: forward.get(index).copied(),
+            problem: "a zero pivot in the LDL^T factorisation",
+        },
     }
 }
 

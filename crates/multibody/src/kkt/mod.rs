@@ -13,6 +13,7 @@
 pub mod dense_lu;
 pub mod ldlt;
 pub mod pattern;
+pub mod refine;
 pub mod schur;
 pub mod sparse_lu;
 
@@ -22,7 +23,18 @@ pub use pattern::KktPattern;
 pub use schur::SchurSolver;
 pub use sparse_lu::SparseLuSolver;
 
-use crate::Result;
+use crate::error::Result;
+
+/// A failed numeric factorisation: which unknown (original index: body
+/// coordinates, then equations) and what happened. The analyses name the
+/// unknown with `Model::unknown_name`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FactorError {
+    /// The unknown whose pivot failed, when known.
+    pub unknown: Option<usize>,
+    /// What happened.
+    pub problem: &'static str,
+}
 
 /// How the KKT system is factorised. The library's choice is
 /// [`KktStrategy::SparseLdltBodyFirst`] for every model size: faer's LDL^T of
@@ -31,7 +43,8 @@ use crate::Result;
 /// `-G M^-1 G^T`, so it is as accurate as [`KktStrategy::SchurCholesky`],
 /// which forms that matrix explicitly and factorises it by sparse Cholesky:
 /// the Schur strategy takes 5-12 % less time per step on long chains and
-/// about the same on the expander (see `docs/performance.md`); choose it with
+/// about the same on the expander (see `docs/performance.md`), but forms a
+/// dense block for the equations of a hub body; choose it with
 /// [`crate::Workspace::with_strategy`]. The LU strategies are baselines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum KktStrategy {
@@ -46,11 +59,87 @@ pub enum KktStrategy {
     DenseLu,
 }
 
+/// The smallest magnitude an early equation's pivot (one joining a hub,
+/// eliminated before the hub) may have before the factorisation falls back
+/// to the plain body-first order. Rows are scaled to a unit Schur diagonal,
+/// so a pivot this small means the mechanism with the hub held still is
+/// nearly singular at this configuration; below it the early elimination
+/// could lose more than four digits.
+pub const EARLY_PIVOT_MIN: f64 = 1e-4;
+
+/// The LDL^T strategy: the hub-aware order, and the plain body-first order
+/// built when an early pivot is too small (then used from there on).
+#[derive(Debug)]
+pub struct LdltOrders {
+    fast: LdltSolver,
+    plain: Option<Box<LdltSolver>>,
+    use_plain: bool,
+    /// Original indices of the early equations (empty without hubs).
+    early: Vec<usize>,
+}
+
+impl LdltOrders {
+    fn new(pattern: &KktPattern) -> Result<Self> {
+        let early: Vec<usize> = (0..pattern.m)
+            .filter(|&r| pattern.early[r])
+            .map(|r| pattern.n + r)
+            .collect();
+        Ok(LdltOrders {
+            fast: LdltSolver::new(pattern, &pattern.forward)?,
+            plain: None,
+            use_plain: false,
+            early,
+        })
+    }
+
+    fn active(&self) -> &LdltSolver {
+        match (&self.plain, self.use_plain) {
+            (Some(p), true) => p,
+            _ => &self.fast,
+        }
+    }
+
+    fn factorize(
+        &mut self,
+        pattern: &KktPattern,
+        regularize: bool,
+    ) -> std::result::Result<(), FactorError> {
+        if !self.use_plain {
+            self.fast.factorize(pattern, regularize)?;
+            let safe = self
+                .early
+                .iter()
+                .all(|&u| self.fast.pivot(u).abs() >= EARLY_PIVOT_MIN);
+            if safe {
+                return Ok(());
+            }
+            // Rare: allocates the plain order's symbolic factorisation once.
+            if self.plain.is_none() {
+                let plain = LdltSolver::new(pattern, &pattern.plain).map_err(|_| FactorError {
+                    unknown: None,
+                    problem: "the symbolic analysis of the plain body-first order failed",
+                })?;
+                self.plain = Some(Box::new(plain));
+            }
+            self.use_plain = true;
+        }
+        match &mut self.plain {
+            Some(p) => p.factorize(pattern, regularize),
+            None => unreachable!("the plain order exists once in use"),
+        }
+    }
+
+    /// Whether the plain order is in use (an early pivot was too small).
+    pub fn uses_plain_order(&self) -> bool {
+        self.use_plain
+    }
+}
+
 /// The factorisation in use.
 #[derive(Debug)]
 pub enum KktSolver {
     /// Sparse LDL^T.
-    Ldlt(LdltSolver),
+    Ldlt(LdltOrders),
     /// Schur complement with sparse Cholesky.
     Schur(SchurSolver),
     /// Sparse LU.
@@ -63,16 +152,21 @@ impl KktSolver {
     /// Symbolic set-up for a strategy.
     pub fn new(pattern: &KktPattern, strategy: KktStrategy) -> Result<Self> {
         Ok(match strategy {
-            KktStrategy::SparseLdltBodyFirst => KktSolver::Ldlt(LdltSolver::new(pattern)?),
+            KktStrategy::SparseLdltBodyFirst => KktSolver::Ldlt(LdltOrders::new(pattern)?),
             KktStrategy::SchurCholesky => KktSolver::Schur(SchurSolver::new(pattern)?),
             KktStrategy::SparseLu => KktSolver::SparseLu(SparseLuSolver::new(pattern)?),
             KktStrategy::DenseLu => KktSolver::DenseLu(DenseLuSolver::new(pattern)),
         })
     }
-    /// Numeric factorisation of the current values.
-    pub fn factorize(&mut self, pattern: &KktPattern) -> Result<()> {
+    /// Numeric factorisation of the current values; `regularize` replaces
+    /// vanishing pivots (dependent rows) where the strategy can.
+    pub fn factorize(
+        &mut self,
+        pattern: &KktPattern,
+        regularize: bool,
+    ) -> std::result::Result<(), FactorError> {
         match self {
-            KktSolver::Ldlt(s) => s.factorize(pattern),
+            KktSolver::Ldlt(s) => s.factorize(pattern, regularize),
             KktSolver::Schur(s) => s.factorize(pattern),
             KktSolver::SparseLu(s) => s.factorize(pattern),
             KktSolver::DenseLu(s) => {
@@ -84,7 +178,14 @@ impl KktSolver {
     /// Solves in place with the last factorisation.
     pub fn solve_in_place(&mut self, pattern: &KktPattern, rhs: &mut [f64]) {
         match self {
-            KktSolver::Ldlt(s) => s.solve_in_place(rhs),
+            KktSolver::Ldlt(s) => {
+                if s.use_plain {
+                    if let Some(p) = &mut s.plain {
+                        return p.solve_in_place(rhs);
+                    }
+                }
+                s.fast.solve_in_place(rhs)
+            }
             KktSolver::Schur(s) => s.solve_in_place(pattern, rhs),
             KktSolver::SparseLu(s) => s.solve_in_place(rhs),
             KktSolver::DenseLu(s) => s.solve_in_place(rhs),
@@ -93,22 +194,39 @@ impl KktSolver {
     /// Whether the pivot of an unknown marks a dependent equation (LDL^T and Schur only).
     pub fn is_dependent(&self, pattern: &KktPattern, original_index: usize) -> bool {
         match self {
-            KktSolver::Ldlt(s) => s.is_dependent(original_index),
+            KktSolver::Ldlt(s) => s.active().is_dependent(original_index),
             KktSolver::Schur(s) => s.is_dependent(pattern, original_index),
             KktSolver::SparseLu(_) | KktSolver::DenseLu(_) => false,
         }
     }
+    /// In one pass over the active equations: whether any pivot was
+    /// regularised (a dependent row, or one made so by its masses), and the
+    /// smallest pivot magnitude (LDL^T only; infinite for the others).
+    pub fn row_pivot_summary(&self, pattern: &KktPattern, active: &[bool]) -> (bool, f64) {
+        match self {
+            KktSolver::Ldlt(s) => s.active().row_pivot_summary(pattern.n, active),
+            KktSolver::Schur(s) => (
+                (0..pattern.m).any(|r| active[r] && s.is_dependent(pattern, pattern.n + r)),
+                f64::INFINITY,
+            ),
+            KktSolver::SparseLu(_) | KktSolver::DenseLu(_) => (false, f64::INFINITY),
+        }
+    }
+    /// Whether the strategy can tell dependent rows (LDL^T and Schur).
+    pub fn detects_dependency(&self) -> bool {
+        matches!(self, KktSolver::Ldlt(_) | KktSolver::Schur(_))
+    }
     /// The pivot of an unknown (LDL^T only; NaN otherwise).
     pub fn pivot(&self, original_index: usize) -> f64 {
         match self {
-            KktSolver::Ldlt(s) => s.pivot(original_index),
+            KktSolver::Ldlt(s) => s.active().pivot(original_index),
             _ => f64::NAN,
         }
     }
     /// Stored entries of the sparse factor (LDL^T and Schur only).
     pub fn factor_nnz(&self) -> Option<usize> {
         match self {
-            KktSolver::Ldlt(s) => Some(s.factor_nnz()),
+            KktSolver::Ldlt(s) => Some(s.active().factor_nnz()),
             KktSolver::Schur(s) => Some(s.factor_nnz()),
             KktSolver::SparseLu(_) | KktSolver::DenseLu(_) => None,
         }

@@ -1,18 +1,22 @@
 //! The fixed sparsity pattern of the KKT matrix, its slot map and the
-//! body-first elimination order. Built once per model.
+//! elimination orders. Built once per model.
 //!
 //! Unknowns, in the original order: the 6 velocity coordinates of each moving
 //! body (v_w, w_b), then one multiplier per constraint equation. Only the lower
 //! triangle is stored, with an explicit (2,2) diagonal entry per equation.
+//! An equation may involve any number of bodies (a coupler of three joints).
 
 use crate::model::Model;
 use faer::sparse::SparseColMat;
 
-/// Marks an absent body (a ground side of an equation).
-pub const NO_SLOT: usize = usize::MAX;
-
-/// Marks an absent value slot in [`KktPattern::row_slots`].
+/// Marks an absent value slot.
 pub const NO_VALUE: u32 = u32::MAX;
+
+/// A body with at least this many neighbours in the body graph is a hub:
+/// the equations joining it to a neighbour are eliminated with that
+/// neighbour, before the hub, so that a hub with N arms costs O(N) and not
+/// O(N^3) (see [`body_first_order`]).
+pub const HUB_DEGREE: usize = 6;
 
 /// Where each contribution lands in the value array of the lower-triangle matrix.
 #[derive(Debug, Clone)]
@@ -25,15 +29,46 @@ pub struct KktPattern {
     pub lower: SparseColMat<usize, f64>,
     /// Per body: slots of m (x3), then J's lower triangle (00, 10, 20, 11, 21, 22).
     pub body_slots: Vec<[usize; 9]>,
-    /// Per equation: 6 slots for body i, 6 for body j (NO_VALUE for the
-    /// ground), then the diagonal; 32-bit, as the refill reads them every step.
-    pub row_slots: Vec<[u32; 13]>,
-    /// Per equation: the moving-body indices of sides i and j (NO_SLOT for the ground).
-    pub row_bodies: Vec<[usize; 2]>,
-    /// Body-first order, `forward[new] = old`.
+    /// Each equation's moving bodies and value slots.
+    pub rows: RowMap,
+    /// The default elimination order (hubs last), `forward[new] = old`.
     pub forward: Vec<usize>,
-    /// Its inverse, `inverse[old] = new`.
-    pub inverse: Vec<usize>,
+    /// The equations that this order eliminates before one of their bodies
+    /// (those joining a hub to a neighbour).
+    pub early: Vec<bool>,
+    /// The plain body-first order (every equation after all its bodies),
+    /// the fallback when an early pivot is small; empty when there are no
+    /// early equations.
+    pub plain: Vec<usize>,
+}
+
+/// Per equation: its moving bodies and where its values go.
+#[derive(Debug, Clone)]
+pub struct RowMap {
+    /// Per equation, where its moving bodies are in `bodies` (m + 1 entries).
+    body_start: Vec<u32>,
+    /// The moving bodies of each equation, and their positions among the
+    /// block's bodies (where the Jacobian blocks are).
+    bodies: Vec<(u32, u32)>,
+    /// Per equation, where its value slots are in `slots` (m + 1 entries).
+    slot_start: Vec<u32>,
+    /// 6 slots per moving body of the equation, then the diagonal; 32-bit,
+    /// as the refill reads them every step.
+    slots: Vec<u32>,
+}
+
+impl RowMap {
+    /// The moving bodies of equation `r` and their positions among its block's bodies.
+    #[inline(always)]
+    pub fn bodies(&self, r: usize) -> &[(u32, u32)] {
+        &self.bodies[self.body_start[r] as usize..self.body_start[r + 1] as usize]
+    }
+
+    /// The value slots of equation `r`: 6 per moving body, then the diagonal.
+    #[inline(always)]
+    pub fn slots(&self, r: usize) -> &[u32] {
+        &self.slots[self.slot_start[r] as usize..self.slot_start[r + 1] as usize]
+    }
 }
 
 /// Builds a compressed-column matrix (values zero) holding the given entries,
@@ -85,9 +120,15 @@ pub fn csc_from_entries(
 /// The (row, col) offsets of J's lower triangle within a body's 6x6 block.
 pub const INERTIA_LOWER: [(usize, usize); 6] = [(3, 3), (4, 3), (5, 3), (4, 4), (5, 4), (5, 5)];
 
+fn too_large(what: &str, n: usize) -> crate::error::MultibodyError {
+    crate::error::MultibodyError::LinearSolver(format!(
+        "the KKT matrix's {what} ({n}) exceeds 32-bit indices"
+    ))
+}
+
 impl KktPattern {
     /// Builds the pattern of `model`.
-    pub fn new(model: &Model) -> crate::Result<Self> {
+    pub fn new(model: &Model) -> crate::error::Result<Self> {
         let nb = model.bodies().len();
         let n = 6 * nb;
         let m = model.equation_count();
@@ -102,14 +143,17 @@ impl KktPattern {
                 entries.push((o + r, o + c));
             }
         }
-        let mut row_bodies = vec![[NO_SLOT; 2]; m];
-        let mut row_entry_start = vec![0usize; m];
+        let mut row_body_start = Vec::with_capacity(m + 1);
+        let mut row_bodies = Vec::new();
+        let mut row_entry_start = Vec::with_capacity(m);
         for block in model.constraint_blocks() {
+            let bodies = model.block_bodies(block);
             for r in block.first_row..block.first_row + block.rows {
-                row_entry_start[r] = entries.len();
-                for (side, b) in [block.body_i, block.body_j].into_iter().enumerate() {
+                row_body_start.push(row_bodies.len() as u32);
+                row_entry_start.push(entries.len());
+                for (local, b) in bodies.iter().enumerate() {
                     if let Some(k) = b.moving() {
-                        row_bodies[r][side] = k;
+                        row_bodies.push((k as u32, local as u32));
                         for c in 0..6 {
                             entries.push((n + r, 6 * k + c));
                         }
@@ -118,44 +162,46 @@ impl KktPattern {
                 entries.push((n + r, n + r));
             }
         }
+        row_body_start.push(row_bodies.len() as u32);
         let (lower, slots) = csc_from_entries(n + m, n + m, &entries);
         if u32::try_from(lower.val().len()).is_err() || lower.val().len() == u32::MAX as usize {
-            return Err(crate::MultibodyError::LinearSolver(format!(
-                "the KKT matrix ({} unknowns, {} entries) exceeds 32-bit indices",
-                n + m,
-                lower.val().len()
-            )));
+            return Err(too_large("entries", lower.val().len()));
+        }
+        if u32::try_from(n + m).is_err() {
+            return Err(too_large("unknowns", n + m));
         }
         let body_slots = (0..nb)
             .map(|k| std::array::from_fn(|t| slots[9 * k + t]))
             .collect();
-        let mut row_slots = vec![[NO_VALUE; 13]; m];
+        let mut row_slot_start = Vec::with_capacity(m + 1);
+        let mut row_slots = Vec::with_capacity(entries.len() - 9 * nb);
         for r in 0..m {
-            let mut e = row_entry_start[r];
-            for side in 0..2 {
-                if row_bodies[r][side] != NO_SLOT {
-                    for c in 0..6 {
-                        row_slots[r][6 * side + c] = slots[e] as u32;
-                        e += 1;
-                    }
-                }
-            }
-            row_slots[r][12] = slots[e] as u32;
+            row_slot_start.push(row_slots.len() as u32);
+            let count = 6 * (row_body_start[r + 1] - row_body_start[r]) as usize + 1;
+            let e = row_entry_start[r];
+            row_slots.extend((e..e + count).map(|x| slots[x] as u32));
         }
-        let forward = body_first_order(model);
-        let mut inverse = vec![0; n + m];
-        for (new, &old) in forward.iter().enumerate() {
-            inverse[old] = new;
-        }
+        row_slot_start.push(row_slots.len() as u32);
+        let (forward, early) = body_first_order(model, true);
+        let plain = if early.iter().any(|&e| e) {
+            body_first_order(model, false).0
+        } else {
+            Vec::new()
+        };
         Ok(KktPattern {
             n,
             m,
             lower,
             body_slots,
-            row_slots,
-            row_bodies,
+            rows: RowMap {
+                body_start: row_body_start,
+                bodies: row_bodies,
+                slot_start: row_slot_start,
+                slots: row_slots,
+            },
             forward,
-            inverse,
+            early,
+            plain,
         })
     }
 
@@ -163,79 +209,172 @@ impl KktPattern {
     pub fn nnz(&self) -> usize {
         self.lower.val().len()
     }
+
+    /// The moving bodies of equation `r` and their positions among its block's bodies.
+    #[inline(always)]
+    pub fn row_bodies(&self, r: usize) -> &[(u32, u32)] {
+        self.rows.bodies(r)
+    }
+
+    /// The value slots of equation `r`: 6 per moving body, then the diagonal.
+    #[inline(always)]
+    pub fn row_slots(&self, r: usize) -> &[u32] {
+        self.rows.slots(r)
+    }
+
+    /// Whether any equation is eliminated early (the model has a hub).
+    pub fn has_early_rows(&self) -> bool {
+        self.early.iter().any(|&e| e)
+    }
 }
 
 /// Body-first elimination order: the bodies in a fill-reducing order
 /// ([`body_elimination_order`]), each body's 6 coordinates followed by the
 /// equations of every block whose bodies have all been placed. With this
-/// order every constraint pivot is minus a Schur complement G M^-1 G^T block,
-/// so an unpivoted LDL^T is exact when G has full row rank.
-pub fn body_first_order(model: &Model) -> Vec<usize> {
+/// order every constraint pivot is minus a Schur complement G M^-1 G^T
+/// block, so an unpivoted LDL^T is exact when G has full row rank.
+///
+/// With `hubs`, a block joining a hub (a body with at least [`HUB_DEGREE`]
+/// neighbours) to other bodies may be placed after the last of those other
+/// bodies, before the hub: eliminating the hub's coordinates before its
+/// equations would couple every equation of every arm with every other
+/// (a dense block, cubic cost). Such an early equation's pivot is a Schur
+/// complement of the mechanism with the hub held still, so it is placed
+/// early only if the bodies eliminated so far keep at least as many degrees
+/// of freedom as it has equations (a count over the elimination tree: 6 per
+/// body minus the equations placed, passed on to the next body joined); a
+/// shaft already held by its bearing and driver keeps its plate bearing for
+/// the hub. The factorisation still checks every early pivot and falls
+/// back to the plain order if one is small. Returns the order
+/// (`forward[new] = old`) and which equations are early.
+pub fn body_first_order(model: &Model, hubs: bool) -> (Vec<usize>, Vec<bool>) {
     let nb = model.bodies().len();
     let n = 6 * nb;
     let blocks = model.constraint_blocks();
-    let bodies = body_elimination_order(model);
+    let (bodies, degree) = body_elimination_order(model);
     let mut position = vec![0usize; nb];
     for (p, &k) in bodies.iter().enumerate() {
         position[k] = p;
     }
-    // For each body, the blocks whose last-placed body it is.
+    let is_hub = |k: usize| hubs && degree[k] >= HUB_DEGREE;
+    // Each block's moving bodies in elimination order.
+    let moving: Vec<Vec<usize>> = blocks
+        .iter()
+        .map(|block| {
+            let mut v: Vec<usize> = model
+                .block_bodies(block)
+                .iter()
+                .filter_map(|x| x.moving())
+                .collect();
+            v.sort_by_key(|&k| position[k]);
+            v.dedup();
+            v
+        })
+        .collect();
+    // Blocks closing at each body, and candidates to close early at it.
     let mut closes: Vec<Vec<usize>> = vec![Vec::new(); nb];
-    for (b, block) in blocks.iter().enumerate() {
-        let last = [block.body_i, block.body_j]
-            .iter()
-            .filter_map(|x| x.moving())
-            .max_by_key(|&k| position[k]);
-        if let Some(k) = last {
-            closes[k].push(b);
+    let mut candidates: Vec<Vec<usize>> = vec![Vec::new(); nb];
+    for (b, v) in moving.iter().enumerate() {
+        match v.as_slice() {
+            [] => {}
+            [.., before, last] if is_hub(*last) && !is_hub(*before) => candidates[*before].push(b),
+            [.., last] => closes[*last].push(b),
         }
     }
+    let mut early = vec![false; model.equation_count()];
+    let mut free = vec![0i64; nb];
+    let mut absorbed = vec![false; nb];
     let mut order = Vec::with_capacity(n + model.equation_count());
     for &k in &bodies {
         order.extend(6 * k..6 * k + 6);
+        free[k] = 6;
+        let place =
+            |b: usize, free: &mut Vec<i64>, absorbed: &mut Vec<bool>, order: &mut Vec<usize>| {
+                for &c in &moving[b] {
+                    if c != k && position[c] < position[k] && !absorbed[c] {
+                        absorbed[c] = true;
+                        free[k] += free[c];
+                    }
+                }
+                let block = &blocks[b];
+                free[k] -= block.rows as i64;
+                order.extend((block.first_row..block.first_row + block.rows).map(|r| n + r));
+            };
         for &b in &closes[k] {
-            let block = &blocks[b];
-            order.extend((block.first_row..block.first_row + block.rows).map(|r| n + r));
+            place(b, &mut free, &mut absorbed, &mut order);
         }
-    }
-    order
-}
-
-/// The order in which bodies are eliminated: approximate minimum degree on
-/// the body graph (two bodies adjacent when an equation joins them), so
-/// that leaves go first. A piston at the end of a rod is eliminated before
-/// the rod and the rod before the plate it hangs from; eliminating the plate
-/// first would couple every rod's equations with every other's.
-pub fn body_elimination_order(model: &Model) -> Vec<usize> {
-    let nb = model.bodies().len();
-    let mut edges: Vec<(usize, usize)> = Vec::new();
-    for block in model.constraint_blocks() {
-        if let (Some(i), Some(j)) = (block.body_i.moving(), block.body_j.moving()) {
-            if i != j {
-                edges.push((i.min(j), i.max(j)));
+        for &b in &candidates[k] {
+            let others: i64 = moving[b]
+                .iter()
+                .filter(|&&c| c != k && position[c] < position[k] && !absorbed[c])
+                .map(|&c| free[c])
+                .sum();
+            let block = &blocks[b];
+            if free[k] + others >= block.rows as i64 {
+                early[block.first_row..block.first_row + block.rows].fill(true);
+                place(b, &mut free, &mut absorbed, &mut order);
+            } else {
+                let hub = *moving[b].last().expect("a candidate has a hub");
+                closes[hub].push(b);
             }
         }
     }
-    if nb < 2 || edges.is_empty() {
-        return (0..nb).collect();
+    (order, early)
+}
+
+/// The order in which bodies are eliminated, and each body's degree in the
+/// body graph (two bodies adjacent when an equation joins them).
+///
+/// Approximate minimum degree on the body graph, so that leaves go first: a
+/// piston at the end of a rod is eliminated before the rod and the rod before
+/// the plate it hangs from. Hubs (at least [`HUB_DEGREE`] neighbours) are
+/// moved to the end, so that the equations joining them close at their
+/// neighbours.
+pub fn body_elimination_order(model: &Model) -> (Vec<usize>, Vec<usize>) {
+    let nb = model.bodies().len();
+    let mut edges: Vec<(usize, usize)> = Vec::new();
+    for block in model.constraint_blocks() {
+        let moving: Vec<usize> = model
+            .block_bodies(block)
+            .iter()
+            .filter_map(|x| x.moving())
+            .collect();
+        for (a, &i) in moving.iter().enumerate() {
+            for &j in &moving[a + 1..] {
+                if i != j {
+                    edges.push((i.min(j), i.max(j)));
+                }
+            }
+        }
     }
-    let (graph, _) = csc_from_entries(nb, nb, &edges);
-    let mut perm = vec![0usize; nb];
-    let mut perm_inv = vec![0usize; nb];
-    let req = faer::sparse::linalg::amd::order_scratch::<usize>(nb, graph.val().len());
-    let mut buffer = faer::dyn_stack::MemBuffer::new(req);
-    let ordered = faer::sparse::linalg::amd::order(
-        &mut perm,
-        &mut perm_inv,
-        graph.symbolic(),
-        Default::default(),
-        faer::dyn_stack::MemStack::new(&mut buffer),
-    );
-    match ordered {
-        Ok(_) => perm,
-        // Index overflow only: fall back to the model order.
-        Err(_) => (0..nb).collect(),
+    edges.sort_unstable();
+    edges.dedup();
+    let mut degree = vec![0usize; nb];
+    for &(i, j) in &edges {
+        degree[i] += 1;
+        degree[j] += 1;
     }
+    let mut perm: Vec<usize> = (0..nb).collect();
+    if nb >= 2 && !edges.is_empty() {
+        let (graph, _) = csc_from_entries(nb, nb, &edges);
+        let mut perm_inv = vec![0usize; nb];
+        let req = faer::sparse::linalg::amd::order_scratch::<usize>(nb, graph.val().len());
+        let mut buffer = faer::dyn_stack::MemBuffer::new(req);
+        let ordered = faer::sparse::linalg::amd::order(
+            &mut perm,
+            &mut perm_inv,
+            graph.symbolic(),
+            Default::default(),
+            faer::dyn_stack::MemStack::new(&mut buffer),
+        );
+        if ordered.is_err() {
+            // Index overflow only: fall back to the model order.
+            perm = (0..nb).collect();
+        }
+    }
+    // Hubs last (stable: the others keep their minimum-degree order).
+    perm.sort_by_key(|&k| degree[k] >= HUB_DEGREE);
+    (perm, degree)
 }
 
 #[cfg(test)]
@@ -284,7 +423,7 @@ mod tests {
             arms.push((inner.moving().unwrap(), outer.moving().unwrap()));
         }
         let model = b.build().unwrap();
-        let order = body_elimination_order(&model);
+        let (order, _) = body_elimination_order(&model);
         let at = |k: usize| order.iter().position(|&x| x == k).unwrap();
         let hub_at = at(hub.moving().unwrap());
         let arms_left = arms
@@ -295,10 +434,14 @@ mod tests {
         for (inner, outer) in arms {
             assert!(at(outer) < at(inner), "order {order:?}");
         }
-        // Every body appears once, and equations follow all their bodies.
-        let full = body_first_order(&model);
-        let mut seen = full.clone();
-        seen.sort_unstable();
-        assert_eq!(seen, (0..full.len()).collect::<Vec<_>>());
+        // Every unknown appears once, and equations follow all their bodies
+        // or, joining the hub, all but the hub.
+        for hubs in [false, true] {
+            let (full, early) = body_first_order(&model, hubs);
+            let mut seen = full.clone();
+            seen.sort_unstable();
+            assert_eq!(seen, (0..full.len()).collect::<Vec<_>>());
+            assert_eq!(early.iter().any(|&e| e), false, "5 arms: no hub");
+        }
     }
 }

@@ -6,9 +6,10 @@
 //! Dependent rows give a vanishing pivot; it is replaced by a huge one
 //! (DELTA), which sets that multiplier to zero, and marks the row dependent.
 
-use super::pattern::{csc_from_entries, KktPattern, INERTIA_LOWER, NO_SLOT};
+use super::pattern::{csc_from_entries, KktPattern, INERTIA_LOWER};
+use super::FactorError;
+use crate::error::{MultibodyError, Result};
 use crate::math::{Mat3, Vec3};
-use crate::{MultibodyError, Result};
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::cholesky::{
@@ -62,9 +63,9 @@ impl SchurSolver {
         let (n, m) = (pattern.n, pattern.m);
         let nb = n / 6;
         let mut count = vec![0usize; nb + 1];
-        for rb in &pattern.row_bodies {
-            for &k in rb.iter().filter(|k| **k != NO_SLOT) {
-                count[k + 1] += 1;
+        for r in 0..m {
+            for &(k, _) in pattern.row_bodies(r) {
+                count[k as usize + 1] += 1;
             }
         }
         for k in 0..nb {
@@ -73,12 +74,11 @@ impl SchurSolver {
         let body_start = count.clone();
         let mut fill = count;
         let mut body_rows = vec![(0, 0); body_start[nb]];
-        for (r, rb) in pattern.row_bodies.iter().enumerate() {
-            for (side, &k) in rb.iter().enumerate() {
-                if k != NO_SLOT {
-                    body_rows[fill[k]] = (r, side);
-                    fill[k] += 1;
-                }
+        for r in 0..m {
+            for (side, &(k, _)) in pattern.row_bodies(r).iter().enumerate() {
+                let k = k as usize;
+                body_rows[fill[k]] = (r, side);
+                fill[k] += 1;
             }
         }
         // Diagonal entries first, then every pair of rows sharing a body.
@@ -149,7 +149,7 @@ impl SchurSolver {
 
     fn g(pattern: &KktPattern, r: usize, side: usize) -> [f64; 6] {
         let vals = pattern.lower.val();
-        let s = &pattern.row_slots[r];
+        let s = pattern.row_slots(r);
         std::array::from_fn(|c| vals[s[6 * side + c] as usize])
     }
 
@@ -160,7 +160,7 @@ impl SchurSolver {
     }
 
     /// Assembles S from the KKT values and factorises it.
-    pub fn factorize(&mut self, pattern: &KktPattern) -> Result<()> {
+    pub fn factorize(&mut self, pattern: &KktPattern) -> std::result::Result<(), FactorError> {
         let vals = pattern.lower.val();
         let nb = self.inv_mass.len();
         for k in 0..nb {
@@ -194,7 +194,8 @@ impl SchurSolver {
             }
         }
         for r in 0..pattern.m {
-            sv[self.diag_slots[r]] -= vals[pattern.row_slots[r][12] as usize];
+            let slots = pattern.row_slots(r);
+            sv[self.diag_slots[r]] -= vals[slots[slots.len() - 1] as usize];
         }
         let reg = LltRegularization {
             dynamic_regularization_delta: DELTA,
@@ -210,7 +211,16 @@ impl SchurSolver {
                 MemStack::new(&mut self.buffer),
                 Default::default(),
             )
-            .map_err(|e| MultibodyError::LinearSolver(format!("Cholesky of S failed: {e:?}")))?;
+            .map_err(|e| match e {
+                faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index } => {
+                    FactorError {
+                        unknown: self.symbolic.perm().map_or(Some(pattern.n + index), |p| {
+                            p.arrays().0.get(index).map(|&r| pattern.n + r)
+                        }),
+                        problem: "a non-positive pivot in the Cholesky factorisation of G M^-1 G^T",
+                    }
+                }
+            })?;
         Ok(())
     }
 
@@ -225,12 +235,10 @@ impl SchurSolver {
         }
         for r in 0..m {
             let mut acc = -rhs[n + r];
-            for side in 0..2 {
-                let k = pattern.row_bodies[r][side];
-                if k != NO_SLOT {
-                    let g = Self::g(pattern, r, side);
-                    acc += (0..6).map(|c| g[c] * self.x0[6 * k + c]).sum::<f64>();
-                }
+            for (side, &(k, _)) in pattern.row_bodies(r).iter().enumerate() {
+                let k = k as usize;
+                let g = Self::g(pattern, r, side);
+                acc += (0..6).map(|c| g[c] * self.x0[6 * k + c]).sum::<f64>();
             }
             self.t[r] = acc;
         }

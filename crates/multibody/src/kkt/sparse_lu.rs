@@ -3,7 +3,8 @@
 //! cannot tell dependent equations (a singular K gives non-finite results).
 
 use super::pattern::{csc_from_entries, KktPattern};
-use crate::{MultibodyError, Result};
+use super::FactorError;
+use crate::error::{MultibodyError, Result};
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, NumericLu, SymbolicLu};
 use faer::sparse::SparseColMat;
@@ -57,7 +58,7 @@ impl SparseLuSolver {
     }
 
     /// Copies the values into the full matrix and factorises it.
-    pub fn factorize(&mut self, pattern: &KktPattern) -> Result<()> {
+    pub fn factorize(&mut self, pattern: &KktPattern) -> std::result::Result<(), FactorError> {
         let lv = pattern.lower.val();
         let fv = self.full.val_mut();
         for (l, &(a, b)) in self.map.iter().enumerate() {
@@ -72,7 +73,10 @@ impl SparseLuSolver {
                 MemStack::new(&mut self.buffer),
                 Default::default(),
             )
-            .map_err(|e| MultibodyError::LinearSolver(format!("numeric LU failed: {e:?}")))?;
+            .map_err(|_| FactorError {
+                unknown: None,
+                problem: "a singular matrix in the sparse LU factorisation",
+            })?;
         Ok(())
     }
 

@@ -1,7 +1,7 @@
 //! Rigid bodies: mass properties and initial state.
 
+use crate::error::{MultibodyError, Result};
 use crate::math::{finite3, finite33, Mat3, Rot, Vec3};
-use crate::{MultibodyError, Result};
 
 /// A rigid body. Its frame's origin is its centre of mass; the inertia tensor is
 /// about the centre of mass, expressed in the body frame.
@@ -15,8 +15,8 @@ pub struct Body {
     pub inertia_b: Mat3,
     /// Initial (or guessed) centre-of-mass position in the world [m].
     pub position_w: Vec3,
-    /// Initial (or guessed) orientation, body -> world.
-    pub orientation: Rot,
+    /// Initial (or guessed) orientation, body to world.
+    pub rot_wb: Rot,
     /// Initial centre-of-mass velocity in the world [m/s].
     pub velocity_w: Vec3,
     /// Initial angular velocity in the body frame [rad/s].
@@ -40,16 +40,16 @@ impl Body {
             mass,
             inertia_b,
             position_w: Vec3::zeros(),
-            orientation: Rot::identity(),
+            rot_wb: Rot::identity(),
             velocity_w: Vec3::zeros(),
             angular_velocity_b: Vec3::zeros(),
         }
     }
 
-    /// Sets the initial pose.
-    pub fn at(mut self, position_w: Vec3, orientation: Rot) -> Self {
+    /// Sets the initial pose: centre of mass `position_w`, orientation `rot_wb`.
+    pub fn at(mut self, position_w: Vec3, rot_wb: Rot) -> Self {
         self.position_w = position_w;
-        self.orientation = orientation;
+        self.rot_wb = rot_wb;
         self
     }
 
@@ -113,7 +113,7 @@ impl Body {
             return Err(bad("initial state", "has a non-finite component".into()));
         }
         if !self
-            .orientation
+            .rot_wb
             .quaternion()
             .coords
             .iter()

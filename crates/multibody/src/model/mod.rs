@@ -2,19 +2,21 @@
 //! A [`Model`] is built once with a [`ModelBuilder`] and is immutable after.
 
 pub mod body;
+mod builder;
 pub mod handles;
 pub mod marker;
 
-use crate::force::{Force, ForceElement};
-use crate::joint::{
-    DrivenCoordinate, Driver, GearGeometry, GearPair, Joint, JointKind, MotionProfile,
-};
-use crate::math::{finite3, Rot, Vec3};
-use crate::{MultibodyError, Result};
+use crate::error::{MultibodyError, Result};
+use crate::force::Force;
+use crate::joint::constraint::{Coordinate, DynConstraint, Equation};
+use crate::joint::MotionProfile;
+use crate::math::Vec3;
 pub use body::Body;
-use handles::{BodyId, DriverId, ForceId, JointId, MarkerId};
+pub use builder::ModelBuilder;
+use handles::{BodyId, DriverId, ForceId, JointId, MarkerId, ModelTag};
 pub use marker::Marker;
-use std::collections::HashMap;
+use std::ops::Range;
+use std::sync::Arc;
 
 /// Which element owns a block of constraint equations.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -25,35 +27,118 @@ pub enum ConstraintOwner {
     Driver(DriverId),
 }
 
-/// A block of consecutive constraint equations of one joint or driver.
-#[derive(Debug, Clone, Copy)]
+/// The most markers one constraint may read.
+pub const MAX_CONSTRAINT_MARKERS: usize = 8;
+/// The most bodies one constraint's equations may involve.
+pub const MAX_CONSTRAINT_BODIES: usize = 6;
+
+/// A block of consecutive constraint equations of one joint or driver, and
+/// where its data sit in the model's and the solver's flat arrays.
+#[derive(Debug, Clone)]
 pub struct ConstraintBlock {
     /// The owner.
     pub owner: ConstraintOwner,
+    /// The constraint.
+    pub constraint: Arc<dyn DynConstraint>,
     /// Index of its first equation in the global list.
     pub first_row: usize,
     /// Number of equations.
     pub rows: usize,
-    /// Body i (moving) of the equations.
-    pub body_i: BodyId,
-    /// Body j (reference) of the equations.
-    pub body_j: BodyId,
+    /// Its bodies, in [`Model::block_bodies`].
+    pub bodies: Range<usize>,
+    /// Its markers, in [`Model::block_markers`].
+    pub markers: Range<usize>,
+    /// Whether its markers need their axes.
+    pub axes: bool,
+    /// Its first Jacobian block (`rows x bodies` blocks, row-major).
+    pub jac_offset: usize,
+    /// Its parameters, in [`Model::parameter_values`].
+    pub params: Range<usize>,
+    /// The constraint's own memory, in the state's memory.
+    pub memory: Range<usize>,
+    /// One value per coordinate: its unwrapped value, in the state's memory.
+    pub coordinate_memory: Range<usize>,
+}
+
+/// A joint of the model.
+#[derive(Debug, Clone)]
+pub struct Joint {
+    /// Unique name.
+    pub name: String,
+    /// The constraint.
+    pub constraint: Arc<dyn DynConstraint>,
+}
+
+impl Joint {
+    /// The kind's name ("revolute", "gear", ...).
+    pub fn kind(&self) -> &'static str {
+        self.constraint.kind()
+    }
+    /// The markers it reads.
+    pub fn markers(&self) -> &[MarkerId] {
+        self.constraint.markers()
+    }
+    /// Its bodies; the reaction of a two-body joint is ON body 0 BY body 1.
+    pub fn bodies(&self) -> &[BodyId] {
+        self.constraint.bodies()
+    }
+    /// Its coordinates.
+    pub fn coordinates(&self) -> &[Coordinate] {
+        self.constraint.coordinates()
+    }
+    /// Its equations.
+    pub fn equations(&self) -> &[Equation] {
+        self.constraint.equations()
+    }
+    /// The index of the coordinate called `name`.
+    pub fn coordinate_index(&self, name: &str) -> Option<usize> {
+        self.coordinates().iter().position(|c| c.name == name)
+    }
+}
+
+/// A driver of the model.
+#[derive(Debug, Clone)]
+pub struct DriverInfo {
+    /// Unique name.
+    pub name: String,
+    /// The driven joint.
+    pub joint: JointId,
+    /// The index of the driven coordinate among the joint's.
+    pub coordinate: usize,
+    /// The prescribed motion.
+    pub profile: MotionProfile,
 }
 
 /// An immutable mechanism description.
 #[derive(Debug, Clone)]
 pub struct Model {
-    bodies: Vec<Body>,
-    markers: Vec<Marker>,
-    joints: Vec<Joint>,
-    drivers: Vec<Driver>,
-    forces: Vec<Force>,
-    gravity_w: Vec3,
-    blocks: Vec<ConstraintBlock>,
-    row_count: usize,
+    pub(crate) tag: ModelTag,
+    pub(crate) name: String,
+    pub(crate) bodies: Vec<Body>,
+    pub(crate) markers: Vec<Marker>,
+    pub(crate) joints: Vec<Joint>,
+    pub(crate) drivers: Vec<DriverInfo>,
+    pub(crate) forces: Vec<Force>,
+    pub(crate) gravity_w: Vec3,
+    pub(crate) blocks: Vec<ConstraintBlock>,
+    pub(crate) block_bodies: Vec<BodyId>,
+    pub(crate) block_markers: Vec<MarkerId>,
+    pub(crate) parameter_values: Vec<f64>,
+    pub(crate) memory_len: usize,
+    pub(crate) row_count: usize,
+    pub(crate) jac_len: usize,
+    pub(crate) length_scale: f64,
 }
 
 impl Model {
+    /// The model's name (used in error messages).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The model's identity, shared by its handles, states and workspaces.
+    pub fn tag(&self) -> ModelTag {
+        self.tag
+    }
     /// The moving bodies.
     pub fn bodies(&self) -> &[Body] {
         &self.bodies
@@ -67,7 +152,7 @@ impl Model {
         &self.joints
     }
     /// The drivers.
-    pub fn drivers(&self) -> &[Driver] {
+    pub fn drivers(&self) -> &[DriverInfo] {
         &self.drivers
     }
     /// The applied force elements.
@@ -78,25 +163,91 @@ impl Model {
     pub fn gravity(&self) -> Vec3 {
         self.gravity_w
     }
-    /// A body (panics on the ground or a foreign handle; handles come from this model).
-    pub fn body(&self, id: BodyId) -> &Body {
-        &self.bodies[id.0]
+    /// The mechanism's characteristic length [m]: the largest distance of a
+    /// marker from its body's centre of mass (or of a body from the others'
+    /// centroid, or 1 m if all are zero). Length tolerances are relative to it,
+    /// so that results do not depend on the unit of length.
+    pub fn length_scale(&self) -> f64 {
+        self.length_scale
+    }
+
+    fn foreign(&self, kind: &'static str, index: usize) -> MultibodyError {
+        MultibodyError::ForeignObject {
+            kind,
+            what: format!("handle {index}"),
+            model: self.name.clone(),
+        }
+    }
+
+    fn check(&self, kind: &'static str, tag: ModelTag, index: usize, len: usize) -> Result<usize> {
+        if tag != self.tag {
+            Err(self.foreign(kind, index))
+        } else if index >= len {
+            Err(MultibodyError::InvalidHandle {
+                kind,
+                index,
+                model: self.name.clone(),
+            })
+        } else {
+            Ok(index)
+        }
+    }
+
+    /// The index of a moving body, `None` for the ground; an error for a foreign handle.
+    pub fn body_index(&self, id: BodyId) -> Result<Option<usize>> {
+        if id.is_ground() {
+            return Ok(None);
+        }
+        self.check(BodyId::KIND, id.model, id.index(), self.bodies.len())
+            .map(Some)
+    }
+    /// A moving body (an error for the ground or a foreign handle).
+    pub fn body(&self, id: BodyId) -> Result<&Body> {
+        match self.body_index(id)? {
+            Some(k) => Ok(&self.bodies[k]),
+            None => Err(MultibodyError::InvalidParameter {
+                element: "body",
+                name: "ground".into(),
+                parameter: "handle",
+                problem: "is the ground, which has no mass properties".into(),
+            }),
+        }
     }
     /// A marker.
-    pub fn marker(&self, id: MarkerId) -> &Marker {
-        &self.markers[id.0]
+    pub fn marker(&self, id: MarkerId) -> Result<&Marker> {
+        let k = self.check(MarkerId::KIND, id.model, id.index(), self.markers.len())?;
+        Ok(&self.markers[k])
     }
     /// A joint.
-    pub fn joint(&self, id: JointId) -> &Joint {
-        &self.joints[id.0]
+    pub fn joint(&self, id: JointId) -> Result<&Joint> {
+        let k = self.check(JointId::KIND, id.model, id.index(), self.joints.len())?;
+        Ok(&self.joints[k])
     }
     /// A driver.
-    pub fn driver(&self, id: DriverId) -> &Driver {
-        &self.drivers[id.0]
+    pub fn driver(&self, id: DriverId) -> Result<&DriverInfo> {
+        let k = self.check(DriverId::KIND, id.model, id.index(), self.drivers.len())?;
+        Ok(&self.drivers[k])
+    }
+    /// A force element.
+    pub fn force(&self, id: ForceId) -> Result<&Force> {
+        let k = self.check(ForceId::KIND, id.model, id.index(), self.forces.len())?;
+        Ok(&self.forces[k])
     }
     /// The blocks of constraint equations, joints first then drivers.
     pub fn constraint_blocks(&self) -> &[ConstraintBlock] {
         &self.blocks
+    }
+    /// The bodies of a block.
+    pub fn block_bodies(&self, block: &ConstraintBlock) -> &[BodyId] {
+        &self.block_bodies[block.bodies.clone()]
+    }
+    /// The markers of a block.
+    pub fn block_markers(&self, block: &ConstraintBlock) -> &[MarkerId] {
+        &self.block_markers[block.markers.clone()]
+    }
+    /// The values of every constraint's parameters, block by block.
+    pub fn parameter_values(&self) -> &[f64] {
+        &self.parameter_values
     }
     /// Total number of scalar constraint equations.
     pub fn equation_count(&self) -> usize {
@@ -107,30 +258,33 @@ impl Model {
         6 * self.bodies.len()
     }
     /// The block of a joint.
-    pub fn joint_block(&self, id: JointId) -> &ConstraintBlock {
-        &self.blocks[id.0]
+    pub fn joint_block(&self, id: JointId) -> Result<&ConstraintBlock> {
+        let k = self.check(JointId::KIND, id.model, id.index(), self.joints.len())?;
+        Ok(&self.blocks[k])
     }
     /// The block of a driver.
-    pub fn driver_block(&self, id: DriverId) -> &ConstraintBlock {
-        &self.blocks[self.joints.len() + id.0]
+    pub fn driver_block(&self, id: DriverId) -> Result<&ConstraintBlock> {
+        let k = self.check(DriverId::KIND, id.model, id.index(), self.drivers.len())?;
+        Ok(&self.blocks[self.joints.len() + k])
     }
-    /// Name of a body or "ground".
+    /// The block that owns equation `row` (binary search; error paths and outputs).
+    pub fn block_of_row(&self, row: usize) -> &ConstraintBlock {
+        let k = self.blocks.partition_point(|b| b.first_row + b.rows <= row);
+        &self.blocks[k]
+    }
+    /// Name of a body or "ground" (or "unknown body" for a foreign handle).
     pub fn body_name(&self, id: BodyId) -> &str {
-        id.moving()
-            .map_or("ground", |k| self.bodies[k].name.as_str())
+        match self.body_index(id) {
+            Ok(Some(k)) => &self.bodies[k].name,
+            Ok(None) => "ground",
+            Err(_) => "unknown body",
+        }
     }
     /// Name of the owner of a block.
     pub fn owner_name(&self, owner: ConstraintOwner) -> &str {
         match owner {
-            ConstraintOwner::Joint(j) => &self.joints[j.0].name,
-            ConstraintOwner::Driver(d) => &self.drivers[d.0].name,
-        }
-    }
-    /// Description of equation `row` of a block.
-    pub fn equation_description(&self, owner: ConstraintOwner, row: usize) -> &'static str {
-        match owner {
-            ConstraintOwner::Joint(j) => self.joints[j.0].kind.equations()[row],
-            ConstraintOwner::Driver(_) => crate::joint::driver::EQUATIONS[0],
+            ConstraintOwner::Joint(j) => &self.joints[j.index()].name,
+            ConstraintOwner::Driver(d) => &self.drivers[d.index()].name,
         }
     }
     /// Looks a body up by name ("ground" is the ground).
@@ -138,41 +292,84 @@ impl Model {
         if name == "ground" {
             return Ok(BodyId::GROUND);
         }
-        find_by_name(&self.bodies, |b| &b.name, name, "body").map(BodyId)
+        find_by_name(&self.bodies, |b| &b.name, name, "body").map(|k| BodyId::new(self.tag, k))
     }
     /// The handle of the joint at position `index` of [`Model::joints`].
-    pub fn joint_by_index(&self, index: usize) -> JointId {
-        assert!(
-            index < self.joints.len(),
-            "joint index {index} out of range"
-        );
-        JointId(index)
+    pub fn joint_by_index(&self, index: usize) -> Result<JointId> {
+        self.check(JointId::KIND, self.tag, index, self.joints.len())
+            .map(|k| JointId::new(self.tag, k))
     }
     /// The handle of the body at position `index` of [`Model::bodies`].
-    pub fn body_by_index(&self, index: usize) -> BodyId {
-        assert!(index < self.bodies.len(), "body index {index} out of range");
-        BodyId(index)
+    pub fn body_by_index(&self, index: usize) -> Result<BodyId> {
+        self.check(BodyId::KIND, self.tag, index, self.bodies.len())
+            .map(|k| BodyId::new(self.tag, k))
+    }
+    /// The handle of the driver at position `index` of [`Model::drivers`].
+    pub fn driver_by_index(&self, index: usize) -> Result<DriverId> {
+        self.check(DriverId::KIND, self.tag, index, self.drivers.len())
+            .map(|k| DriverId::new(self.tag, k))
+    }
+    /// Every joint handle, in model order.
+    pub fn joint_ids(&self) -> impl Iterator<Item = JointId> + '_ {
+        (0..self.joints.len()).map(|k| JointId::new(self.tag, k))
+    }
+    /// Every body handle, in model order.
+    pub fn body_ids(&self) -> impl Iterator<Item = BodyId> + '_ {
+        (0..self.bodies.len()).map(|k| BodyId::new(self.tag, k))
+    }
+    /// Every driver handle, in model order.
+    pub fn driver_ids(&self) -> impl Iterator<Item = DriverId> + '_ {
+        (0..self.drivers.len()).map(|k| DriverId::new(self.tag, k))
     }
     /// Looks a joint up by name.
     pub fn joint_by_name(&self, name: &str) -> Result<JointId> {
-        find_by_name(&self.joints, |j| &j.name, name, "joint").map(JointId)
+        find_by_name(&self.joints, |j| &j.name, name, "joint").map(|k| JointId::new(self.tag, k))
     }
     /// Looks a driver up by name.
     pub fn driver_by_name(&self, name: &str) -> Result<DriverId> {
-        find_by_name(&self.drivers, |d| &d.name, name, "driver").map(DriverId)
+        find_by_name(&self.drivers, |d| &d.name, name, "driver").map(|k| DriverId::new(self.tag, k))
     }
     /// Looks a marker up by name.
     pub fn marker_by_name(&self, name: &str) -> Result<MarkerId> {
-        find_by_name(&self.markers, |m| &m.name, name, "marker").map(MarkerId)
+        find_by_name(&self.markers, |m| &m.name, name, "marker").map(|k| MarkerId::new(self.tag, k))
     }
     /// Total mass of the moving bodies [kg].
     pub fn total_mass(&self) -> f64 {
         self.bodies.iter().map(|b| b.mass).sum()
     }
+    /// The equation `row` (global index) as a reference for messages.
+    pub fn equation_ref(&self, row: usize, value: f64) -> crate::error::EquationRef {
+        let block = self.block_of_row(row);
+        let local = row - block.first_row;
+        crate::error::EquationRef {
+            element: self.owner_name(block.owner).to_string(),
+            row: local,
+            description: block.constraint.equations()[local].description,
+            value,
+        }
+    }
+    /// What unknown `index` of the KKT system is: a body coordinate or an
+    /// equation, named (for solver messages).
+    pub fn unknown_name(&self, index: usize) -> String {
+        let n = self.coordinate_count();
+        if index < n {
+            const PARTS: [&str; 6] = ["vx", "vy", "vz", "wx", "wy", "wz"];
+            format!(
+                "coordinate {} of body '{}'",
+                PARTS[index % 6],
+                self.bodies[index / 6].name
+            )
+        } else if index - n < self.row_count {
+            let e = self.equation_ref(index - n, 0.0);
+            format!("equation {}[{}] ({})", e.element, e.row, e.description)
+        } else {
+            format!("unknown {index}")
+        }
+    }
 }
 
 /// The index of the element called `name`, or an error naming the kind.
-fn find_by_name<T>(
+pub(crate) fn find_by_name<T>(
     items: &[T],
     name_of: impl Fn(&T) -> &String,
     name: &str,
@@ -185,404 +382,4 @@ fn find_by_name<T>(
             kind,
             name: name.into(),
         })
-}
-
-/// Builds a [`Model`] element by element, checking each as it comes.
-#[derive(Debug, Default)]
-pub struct ModelBuilder {
-    bodies: Vec<Body>,
-    markers: Vec<Marker>,
-    joints: Vec<Joint>,
-    drivers: Vec<Driver>,
-    forces: Vec<Force>,
-    gravity_w: Vec3,
-    names: HashMap<(&'static str, String), usize>,
-}
-
-impl ModelBuilder {
-    /// An empty model without gravity.
-    pub fn new() -> Self {
-        Self::default()
-    }
-
-    fn claim(&mut self, kind: &'static str, name: &str, index: usize) -> Result<()> {
-        if name.trim().is_empty() {
-            return Err(MultibodyError::InvalidParameter {
-                element: kind,
-                name: name.into(),
-                parameter: "name",
-                problem: "is empty".into(),
-            });
-        }
-        if (kind == "body" && name == "ground")
-            || self.names.contains_key(&(kind, name.to_string()))
-        {
-            return Err(MultibodyError::DuplicateName {
-                kind,
-                name: name.into(),
-            });
-        }
-        self.names.insert((kind, name.to_string()), index);
-        Ok(())
-    }
-
-    fn check_body(&self, id: BodyId) -> Result<()> {
-        if id.is_ground() || id.0 < self.bodies.len() {
-            Ok(())
-        } else {
-            Err(MultibodyError::InvalidHandle {
-                kind: "body",
-                index: id.0,
-            })
-        }
-    }
-
-    fn check_marker(&self, id: MarkerId) -> Result<&Marker> {
-        self.markers.get(id.0).ok_or(MultibodyError::InvalidHandle {
-            kind: "marker",
-            index: id.0,
-        })
-    }
-
-    /// Sets gravity [m/s^2] (world).
-    pub fn gravity(&mut self, gravity_w: Vec3) -> &mut Self {
-        self.gravity_w = gravity_w;
-        self
-    }
-
-    /// The ground body.
-    pub fn ground(&self) -> BodyId {
-        BodyId::GROUND
-    }
-
-    /// Adds a rigid body.
-    pub fn add_body(&mut self, body: Body) -> Result<BodyId> {
-        body.validate()?;
-        self.claim("body", &body.name.clone(), self.bodies.len())?;
-        self.bodies.push(body);
-        Ok(BodyId(self.bodies.len() - 1))
-    }
-
-    /// Adds a marker on `body` at `position_b` (from the centre of mass, body
-    /// frame; world for the ground) with orientation `orientation_b` (marker -> body).
-    pub fn add_marker(
-        &mut self,
-        name: &str,
-        body: BodyId,
-        position_b: Vec3,
-        orientation_b: Rot,
-    ) -> Result<MarkerId> {
-        self.check_body(body)?;
-        if !finite3(&position_b) || !orientation_b.coords.iter().all(|x| x.is_finite()) {
-            return Err(MultibodyError::InvalidParameter {
-                element: "marker",
-                name: name.into(),
-                parameter: "placement",
-                problem: "has a non-finite component".into(),
-            });
-        }
-        self.claim("marker", name, self.markers.len())?;
-        self.markers.push(Marker {
-            name: name.into(),
-            body,
-            position_b,
-            orientation_b,
-            matrix_b: orientation_b.to_rotation_matrix().into_inner(),
-        });
-        Ok(MarkerId(self.markers.len() - 1))
-    }
-
-    /// Adds a marker whose z axis is `axis_b` (body frame; normalised here).
-    pub fn add_axis_marker(
-        &mut self,
-        name: &str,
-        body: BodyId,
-        position_b: Vec3,
-        axis_b: Vec3,
-    ) -> Result<MarkerId> {
-        let n = axis_b.norm();
-        if !(n.is_finite() && n > 1e-12) {
-            return Err(MultibodyError::InvalidParameter {
-                element: "marker",
-                name: name.into(),
-                parameter: "axis",
-                problem: format!("must be a finite non-zero vector, got {axis_b:?}"),
-            });
-        }
-        self.add_marker(
-            name,
-            body,
-            position_b,
-            crate::math::frame_from_z_axis(&(axis_b / n)),
-        )
-    }
-
-    /// Adds a joint of a two-marker kind between marker i (moving) and marker j (reference).
-    pub fn add_joint(
-        &mut self,
-        name: &str,
-        kind: JointKind,
-        marker_i: MarkerId,
-        marker_j: MarkerId,
-    ) -> Result<JointId> {
-        if matches!(kind, JointKind::Gear(_)) {
-            return Err(MultibodyError::InvalidParameter {
-                element: "joint",
-                name: name.into(),
-                parameter: "kind",
-                problem: "a gear pair is added with add_gear".into(),
-            });
-        }
-        let bi = self.check_marker(marker_i)?.body;
-        let bj = self.check_marker(marker_j)?.body;
-        if bi == bj {
-            return Err(MultibodyError::SelfJoint {
-                joint: name.into(),
-                body: self.name_of(bi),
-            });
-        }
-        self.claim("joint", name, self.joints.len())?;
-        self.joints.push(Joint {
-            name: name.into(),
-            kind,
-            marker_i,
-            marker_j,
-        });
-        Ok(JointId(self.joints.len() - 1))
-    }
-
-    fn name_of(&self, b: BodyId) -> String {
-        b.moving()
-            .map_or("ground".into(), |k| self.bodies[k].name.clone())
-    }
-
-    /// Ball joint.
-    pub fn ball(&mut self, name: &str, marker_i: MarkerId, marker_j: MarkerId) -> Result<JointId> {
-        self.add_joint(name, JointKind::Ball, marker_i, marker_j)
-    }
-    /// Revolute joint about the markers' z axes.
-    pub fn revolute(
-        &mut self,
-        name: &str,
-        marker_i: MarkerId,
-        marker_j: MarkerId,
-    ) -> Result<JointId> {
-        self.add_joint(name, JointKind::Revolute, marker_i, marker_j)
-    }
-    /// Prismatic joint along the markers' z axes.
-    pub fn prismatic(
-        &mut self,
-        name: &str,
-        marker_i: MarkerId,
-        marker_j: MarkerId,
-    ) -> Result<JointId> {
-        self.add_joint(name, JointKind::Prismatic, marker_i, marker_j)
-    }
-
-    /// Adds a gear pair. Gear 1 is body i of the joint (its reaction is ON gear 1 BY gear 2).
-    pub fn add_gear(&mut self, name: &str, pair: GearPair) -> Result<JointId> {
-        let bad = |problem: String| MultibodyError::InvalidParameter {
-            element: "joint",
-            name: name.into(),
-            parameter: "gear geometry",
-            problem,
-        };
-        let ca1 = self.check_marker(pair.carrier_axis_1)?.clone();
-        let ca2 = self.check_marker(pair.carrier_axis_2)?.clone();
-        let g1 = self.check_marker(pair.gear_1)?.clone();
-        let g2 = self.check_marker(pair.gear_2)?.clone();
-        if ca1.body != ca2.body {
-            return Err(bad(format!(
-                "both carrier axis markers must be on one body (got '{}' and '{}')",
-                self.name_of(ca1.body),
-                self.name_of(ca2.body)
-            )));
-        }
-        if g1.body == g2.body {
-            return Err(MultibodyError::SelfJoint {
-                joint: name.into(),
-                body: self.name_of(g1.body),
-            });
-        }
-        if g1.body == ca1.body || g2.body == ca1.body {
-            return Err(bad("a gear cannot be its own carrier".into()));
-        }
-        if !finite3(&pair.pitch_point_b) {
-            return Err(bad("pitch point is not finite".into()));
-        }
-        let c = pair.pitch_point_b;
-        let a1 = ca1.orientation_b * Vec3::z();
-        let a2 = ca2.orientation_b * Vec3::z();
-        let t1 = a1.cross(&(c - ca1.position_b));
-        let t2 = a2.cross(&(c - ca2.position_b));
-        let (r1, r2) = (t1.norm(), t2.norm());
-        if !(r1 > 1e-12 && r2 > 1e-12) {
-            return Err(bad(format!(
-                "the pitch point lies on a gear axis (pitch radii {r1:.3e} m, {r2:.3e} m)"
-            )));
-        }
-        let (t1, t2) = (t1 / r1, t2 / r2);
-        let s = t1.dot(&t2);
-        if (s.abs() - 1.0).abs() > 1e-9 {
-            return Err(bad(format!(
-                "the two gears' tangents at the pitch point are not parallel (cosine {s:.6}): the pitch point must lie in the plane of both axes"
-            )));
-        }
-        let geometry = GearGeometry {
-            pair,
-            carrier: ca1.body,
-            tangent_b: t1,
-            radius_1: r1,
-            radius_2: r2,
-            sign: s.signum(),
-        };
-        self.claim("joint", name, self.joints.len())?;
-        self.joints.push(Joint {
-            name: name.into(),
-            kind: JointKind::Gear(geometry),
-            marker_i: pair.gear_1,
-            marker_j: pair.gear_2,
-        });
-        Ok(JointId(self.joints.len() - 1))
-    }
-
-    /// Adds a driver prescribing a joint coordinate.
-    pub fn add_driver(
-        &mut self,
-        name: &str,
-        joint: JointId,
-        coordinate: DrivenCoordinate,
-        profile: MotionProfile,
-    ) -> Result<DriverId> {
-        let j = self
-            .joints
-            .get(joint.0)
-            .ok_or(MultibodyError::InvalidHandle {
-                kind: "joint",
-                index: joint.0,
-            })?;
-        if !j.kind.drivable(coordinate) {
-            return Err(MultibodyError::InvalidDriver {
-                driver: name.into(),
-                joint: j.name.clone(),
-                kind: j.kind.label(),
-                problem: match coordinate {
-                    DrivenCoordinate::Rotation => {
-                        "only revolute and cylindrical joints have a rotation coordinate"
-                    }
-                    DrivenCoordinate::Translation => {
-                        "only prismatic and cylindrical joints have a translation coordinate"
-                    }
-                },
-            });
-        }
-        if let MotionProfile::ConstantVelocity { initial, rate } = profile {
-            if !(initial.is_finite() && rate.is_finite()) {
-                return Err(MultibodyError::InvalidParameter {
-                    element: "driver",
-                    name: name.into(),
-                    parameter: "motion",
-                    problem: "is not finite".into(),
-                });
-            }
-        }
-        self.claim("driver", name, self.drivers.len())?;
-        self.drivers.push(Driver {
-            name: name.into(),
-            joint,
-            coordinate,
-            profile,
-        });
-        Ok(DriverId(self.drivers.len() - 1))
-    }
-
-    /// Adds an applied force element.
-    pub fn add_force(&mut self, name: &str, element: ForceElement) -> Result<ForceId> {
-        match &element {
-            ForceElement::PointForce { marker, .. } => {
-                self.check_marker(*marker)?;
-            }
-            ForceElement::BodyTorque { body, .. } => self.check_body(*body)?,
-            ForceElement::TorqueBetween { body_i, body_j, .. } => {
-                self.check_body(*body_i)?;
-                self.check_body(*body_j)?;
-            }
-            ForceElement::SpringDamper {
-                marker_i,
-                marker_j,
-                stiffness,
-                damping,
-                free_length,
-            } => {
-                self.check_marker(*marker_i)?;
-                self.check_marker(*marker_j)?;
-                for (p, v) in [
-                    ("stiffness", stiffness),
-                    ("damping", damping),
-                    ("free length", free_length),
-                ] {
-                    if !v.is_finite() || *v < 0.0 {
-                        return Err(MultibodyError::InvalidParameter {
-                            element: "force",
-                            name: name.into(),
-                            parameter: p,
-                            problem: format!("must be finite and non-negative, got {v}"),
-                        });
-                    }
-                }
-            }
-        }
-        self.claim("force", name, self.forces.len())?;
-        self.forces.push(Force {
-            name: name.into(),
-            element,
-        });
-        Ok(ForceId(self.forces.len() - 1))
-    }
-
-    /// Finishes the model: lays out the constraint equations.
-    pub fn build(self) -> Result<Model> {
-        if !finite3(&self.gravity_w) {
-            return Err(MultibodyError::InvalidParameter {
-                element: "model",
-                name: "gravity".into(),
-                parameter: "gravity",
-                problem: "is not finite".into(),
-            });
-        }
-        let mut blocks = Vec::with_capacity(self.joints.len() + self.drivers.len());
-        let mut row = 0;
-        for (k, j) in self.joints.iter().enumerate() {
-            let n = j.kind.equation_count();
-            blocks.push(ConstraintBlock {
-                owner: ConstraintOwner::Joint(JointId(k)),
-                first_row: row,
-                rows: n,
-                body_i: self.markers[j.marker_i.0].body,
-                body_j: self.markers[j.marker_j.0].body,
-            });
-            row += n;
-        }
-        for (k, d) in self.drivers.iter().enumerate() {
-            let j = &self.joints[d.joint.0];
-            blocks.push(ConstraintBlock {
-                owner: ConstraintOwner::Driver(DriverId(k)),
-                first_row: row,
-                rows: 1,
-                body_i: self.markers[j.marker_i.0].body,
-                body_j: self.markers[j.marker_j.0].body,
-            });
-            row += 1;
-        }
-        Ok(Model {
-            bodies: self.bodies,
-            markers: self.markers,
-            joints: self.joints,
-            drivers: self.drivers,
-            forces: self.forces,
-            gravity_w: self.gravity_w,
-            blocks,
-            row_count: row,
-        })
-    }
 }

@@ -2,12 +2,9 @@
 //! [`crate::analysis::simulate`] sees at each output time.
 
 use crate::analysis::forward::Energies;
+use crate::analysis::Solution;
 use crate::math::{Rot, Vec3};
-use crate::model::handles::{DriverId, JointId};
-use crate::model::Model;
-use crate::output::reaction::{driver_effort, joint_reaction, Frame};
-use crate::state::State;
-use crate::workspace::Workspace;
+use crate::output::reaction::Frame;
 
 /// One recorded output time.
 #[derive(Debug, Clone)]
@@ -16,8 +13,8 @@ pub struct Sample {
     pub time: f64,
     /// Centre-of-mass positions [m].
     pub position_w: Vec<Vec3>,
-    /// Orientations (body -> world).
-    pub orientation: Vec<Rot>,
+    /// Orientations, body to world.
+    pub rot_wb: Vec<Rot>,
     /// Centre-of-mass velocities [m/s].
     pub velocity_w: Vec<Vec3>,
     /// Angular velocities, body frames [rad/s].
@@ -30,7 +27,8 @@ pub struct Sample {
     pub energies: Energies,
 }
 
-/// Collects samples; pass `|m, s, w, e| history.record(m, s, w, e)` as the callback.
+/// Collects samples; pass `|solution, energies| history.record(solution, energies)`
+/// as the callback of [`crate::analysis::simulate`].
 #[derive(Debug, Clone, Default)]
 pub struct TimeHistory {
     /// The samples, in time order.
@@ -43,23 +41,31 @@ impl TimeHistory {
         Self::default()
     }
 
-    /// Records the current output.
-    pub fn record(&mut self, model: &Model, state: &State, ws: &Workspace, energies: &Energies) {
-        let reactions = (0..model.joints().len())
-            .map(|k| {
-                let r = joint_reaction(model, state, ws, JointId(k), Frame::World);
-                (r.force_on_i, r.torque_on_i)
+    /// Records the current output. Joints on more than two bodies are
+    /// recorded as zero (read them with `Solution::constraint_wrenches`).
+    pub fn record(&mut self, solution: &Solution, energies: &Energies) {
+        let model = solution.model();
+        let state = solution.state();
+        let reactions = model
+            .joint_ids()
+            .map(|j| {
+                solution
+                    .joint_reaction(j, Frame::World)
+                    .map_or((Vec3::zeros(), Vec3::zeros()), |r| {
+                        (r.force_on_i, r.torque_on_i)
+                    })
             })
             .collect();
         self.samples.push(Sample {
             time: state.time,
             position_w: state.position_w.clone(),
-            orientation: state.orientation.clone(),
+            rot_wb: state.rot_wb.clone(),
             velocity_w: state.velocity_w.clone(),
             angular_velocity_b: state.angular_velocity_b.clone(),
             reactions,
-            driver_efforts: (0..model.drivers().len())
-                .map(|d| driver_effort(model, ws, DriverId(d)))
+            driver_efforts: model
+                .driver_ids()
+                .map(|d| solution.driver_effort(d).unwrap_or(f64::NAN))
                 .collect(),
             energies: *energies,
         });

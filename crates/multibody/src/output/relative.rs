@@ -1,9 +1,10 @@
 //! Relative motion at a joint: what a bearing designer pairs with the reaction.
 
-use crate::joint::driver::joint_angle;
-use crate::joint::{gear, JointKind};
+use crate::analysis::evaluate::{frame_buffer, frames_at};
+use crate::error::Result;
+use crate::joint::constraint::{ConstraintInput, Need};
 use crate::math::Vec3;
-use crate::model::handles::JointId;
+use crate::model::handles::{BodyId, JointId};
 use crate::model::Model;
 use crate::state::State;
 
@@ -15,35 +16,48 @@ pub struct RelativeMotion {
     pub velocity_w: Vec3,
     /// Angular velocity of body i minus body j [rad/s].
     pub angular_velocity_w: Vec3,
-    /// Sliding speed along z_j [m/s] (the prismatic / cylindrical coordinate rate).
+    /// Sliding speed along z of marker j [m/s] (the prismatic / cylindrical coordinate rate).
     pub axial_speed: f64,
-    /// Relative rotation rate about z_j [rad/s] (the revolute coordinate rate).
+    /// Relative rotation rate about z of marker j [rad/s] (the revolute coordinate rate).
     pub axial_rate: f64,
-    /// Rotation of marker i relative to marker j about z_j [rad].
-    pub angle: f64,
-    /// Translation z_j . (x_i - x_j) [m].
-    pub displacement: f64,
 }
 
-/// The relative motion at `joint` for the current state.
-pub fn relative_motion(model: &Model, state: &State, joint: JointId) -> RelativeMotion {
-    let j = model.joint(joint);
-    let mi = state.marker_kin(model, j.marker_i);
-    let mj = state.marker_kin(model, j.marker_j);
-    let point = match &j.kind {
-        JointKind::Gear(g) => gear::pitch_frame(g, &state.body_kin(g.carrier)).0,
-        _ => mi.point,
+/// The relative motion at `joint` for the current state: body 0 of the
+/// joint against body 1, at the point where its reaction on body 0 is reported.
+pub fn relative_motion(model: &Model, state: &State, joint: JointId) -> Result<RelativeMotion> {
+    state.check(model)?;
+    let block = model.joint_block(joint)?;
+    let bodies = model.block_bodies(block);
+    let mut frames = frame_buffer();
+    let n = frames_at(model, state, block, &mut frames);
+    let input = ConstraintInput {
+        markers: &frames[..n],
+        time: state.time,
+        params: &model.parameter_values()[block.params.clone()],
+        memory: &[],
+        need: Need::All,
     };
-    let vi = mi.body.point_velocity(&(point - mi.body.position));
-    let vj = mj.body.point_velocity(&(point - mj.body.position));
-    let w = mi.body.omega - mj.body.omega;
-    let z = mj.z();
-    RelativeMotion {
+    let on = |body: BodyId| {
+        model
+            .block_markers(block)
+            .iter()
+            .position(|m| model.markers()[m.index()].body == body)
+    };
+    let point = block
+        .constraint
+        .reaction_point(&input, 0)
+        .or_else(|| on(bodies[0]).map(|k| frames[k].point_w))
+        .unwrap_or(state.position(bodies[0])?);
+    let other = bodies.get(1).copied().unwrap_or(BodyId::GROUND);
+    let (ki, kj) = (state.body_kin(bodies[0])?, state.body_kin(other)?);
+    let vi = ki.point_velocity_w(&(point - ki.position_w));
+    let vj = kj.point_velocity_w(&(point - kj.position_w));
+    let w = ki.omega_w - kj.omega_w;
+    let z = on(other).map_or(Vec3::z(), |k| frames[k].z_w());
+    Ok(RelativeMotion {
         velocity_w: vi - vj,
         angular_velocity_w: w,
         axial_speed: z.dot(&(vi - vj)),
         axial_rate: z.dot(&w),
-        angle: joint_angle(&mi, &mj),
-        displacement: z.dot(&(mi.point - mj.point)),
-    }
+    })
 }

@@ -1,9 +1,14 @@
-//! Small geometric helpers shared by joints, forces and analyses.
+//! Small geometric helpers shared by joints, forces and analyses, and the
+//! scalar type of evaluations ([`real`]).
 //!
-//! Conventions: `Vec3` columns, rotations as unit quaternions that map body (or
-//! marker) coordinates to world coordinates.
+//! Conventions: `Vec3` columns; a rotation named `rot_ab` maps frame-b
+//! components to frame-a components (`rot_wb`: body to world), as a unit
+//! quaternion ([`Rot`]) or a matrix.
+
+pub mod real;
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+pub use real::{cst3, cst33, lane3, mul3, norm3, re3, scale3, Dual, Real, LANES, M3, V3};
 
 /// A 3-vector of `f64`.
 pub type Vec3 = Vector3<f64>;
@@ -49,6 +54,26 @@ pub fn finite33(m: &Mat3) -> bool {
     m.iter().all(|x| x.is_finite())
 }
 
+/// The twist angle about z of a rotation matrix `rot`, in (-pi, pi]: the
+/// angle of the twist part of its swing-twist decomposition about z, the
+/// rotation angle for a rotation about z. Generic, so that the exact
+/// derivative is available.
+pub fn twist_about_z<S: Real>(rot: &M3<S>) -> S {
+    (rot[(1, 0)] - rot[(0, 1)]).atan2(rot[(0, 0)] + rot[(1, 1)])
+}
+
+/// The value of an angle that continues `previous` (an unwrapped angle)
+/// with the wrapped reading `raw`: `previous + wrap(raw - previous)`.
+pub fn unwrap_from(previous: f64, raw: f64) -> f64 {
+    previous + wrap_angle(raw - previous)
+}
+
+/// The skew-symmetric matrix of `v`: `skew(v) x = v x x`.
+pub fn skew<S: Real>(v: &V3<S>) -> M3<S> {
+    let z = S::zero();
+    M3::new(z, -v.z, v.y, v.z, z, -v.x, -v.y, v.x, z)
+}
+
 /// A unit vector orthogonal to `a` (which must be unit length).
 pub fn any_orthogonal(a: &Vec3) -> Vec3 {
     let trial = if a.x.abs() < 0.9 {
@@ -92,6 +117,19 @@ mod tests {
         for angle in [-3.0, -1.0, 0.0, 0.5, 3.1] {
             let q = UnitQuaternion::from_scaled_axis(axis * angle);
             assert!((twist_angle(&q, &axis) - angle).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn matrix_twist_equals_quaternion_twist() {
+        for (axis, angle) in [
+            (Vec3::new(0.3, -0.2, 0.9), 2.0),
+            (Vec3::new(1.0, 0.0, 0.0), 0.4),
+            (Vec3::new(0.1, 0.8, -0.5), -2.9),
+        ] {
+            let q = UnitQuaternion::from_scaled_axis(axis.normalize() * angle);
+            let m = q.to_rotation_matrix().into_inner();
+            assert!((twist_angle(&q, &Vec3::z()) - twist_about_z(&m)).abs() < 1e-14);
         }
     }
 

@@ -1,0 +1,247 @@
+//! The result of an inverse-dynamics solve: a view of the model, the state
+//! it was solved at and the workspace holding its multipliers. Reactions,
+//! efforts and relative motion are read through it, so they can only be
+//! read for the state they were solved at: while a `Solution` lives, its
+//! state and workspace cannot change; after, [`Solution::resume`] checks
+//! that nothing has.
+
+use super::evaluate::{coordinate_value, motion_fingerprint};
+use super::AssemblyReport;
+use crate::error::{MultibodyError, Result};
+use crate::model::handles::{DriverId, JointId, ModelTag};
+use crate::model::Model;
+use crate::output::reaction::{self, Frame, JointReaction, Wrench};
+use crate::output::relative::{self, RelativeMotion};
+use crate::state::State;
+use crate::workspace::Workspace;
+
+/// What identifies a solution after its view is gone.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SolutionStamp {
+    model: ModelTag,
+    generation: u64,
+    motion: u64,
+}
+
+/// A solved state: accelerations in the state, multipliers in the workspace.
+#[derive(Debug, Clone)]
+pub struct Solution<'a> {
+    model: &'a Model,
+    state: &'a State,
+    ws: &'a Workspace,
+    assembly: Option<AssemblyReport>,
+}
+
+impl<'a> Solution<'a> {
+    pub(crate) fn new(
+        model: &'a Model,
+        state: &'a State,
+        ws: &'a Workspace,
+        assembly: Option<AssemblyReport>,
+    ) -> Self {
+        Solution {
+            model,
+            state,
+            ws,
+            assembly,
+        }
+    }
+
+    /// The model.
+    pub fn model(&self) -> &'a Model {
+        self.model
+    }
+    /// The state solved at (accelerations included).
+    pub fn state(&self) -> &'a State {
+        self.state
+    }
+    /// Time [s].
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+    /// What the position analysis of this step did (steps only).
+    pub fn assembly(&self) -> Option<&AssemblyReport> {
+        self.assembly.as_ref()
+    }
+    /// Operation counters of the workspace.
+    pub fn stats(&self) -> crate::workspace::SolverStats {
+        self.ws.stats
+    }
+
+    /// A stamp to read this solution again later with [`Solution::resume`].
+    pub fn stamp(&self) -> SolutionStamp {
+        let (generation, motion) = self.ws.solved.unwrap_or((u64::MAX, 0));
+        SolutionStamp {
+            model: self.model.tag(),
+            generation,
+            motion,
+        }
+    }
+
+    /// The solution the workspace holds for `state`: an error if the
+    /// workspace's last inverse-dynamics solve was at another state (poses,
+    /// velocities or time), or it has evaluated or solved anything since.
+    pub fn of(model: &'a Model, state: &'a State, ws: &'a Workspace) -> Result<Self> {
+        state.check(model)?;
+        ws.check(model)?;
+        match ws.solved {
+            None => Err(MultibodyError::StaleSolution(
+                "the workspace holds no inverse-dynamics solution".into(),
+            )),
+            Some((g, _)) if g != ws.generation => Err(MultibodyError::StaleSolution(
+                "the workspace has been used by another analysis since its last solution".into(),
+            )),
+            Some((_, motion)) if motion != motion_fingerprint(state) => {
+                Err(MultibodyError::StaleSolution(
+                    "the workspace's solution is for another state (poses, velocities or time)"
+                        .into(),
+                ))
+            }
+            Some(_) => Ok(Solution::new(model, state, ws, None)),
+        }
+    }
+
+    /// The solution of `stamp`, if `state` and `ws` still hold it: an error
+    /// if the workspace has solved, evaluated or factorised anything since,
+    /// or the state has moved (poses, velocities, time).
+    pub fn resume(
+        model: &'a Model,
+        state: &'a State,
+        ws: &'a Workspace,
+        stamp: SolutionStamp,
+    ) -> Result<Self> {
+        state.check(model)?;
+        ws.check(model)?;
+        if stamp.model != model.tag() {
+            return Err(MultibodyError::ForeignObject {
+                kind: "solution",
+                what: "stamp".into(),
+                model: model.name().into(),
+            });
+        }
+        match ws.solved {
+            Some((g, _)) if g != stamp.generation => Err(MultibodyError::StaleSolution(
+                "the workspace has been used by another analysis since this solution".into(),
+            )),
+            None => Err(MultibodyError::StaleSolution(
+                "the workspace holds no solution".into(),
+            )),
+            Some(_) if motion_fingerprint(state) != stamp.motion => {
+                Err(MultibodyError::StaleSolution(
+                    "the state has changed since this solution (poses, velocities or time)".into(),
+                ))
+            }
+            Some(_) => Ok(Solution::new(model, state, ws, None)),
+        }
+    }
+
+    /// The reaction of `joint`: ON body 0 BY body 1 and the opposite, at the
+    /// joint's points, components in `frame`.
+    pub fn joint_reaction(&self, joint: JointId, frame: Frame) -> Result<JointReaction> {
+        reaction::joint_reaction(self.model, self.state, self.ws, joint, frame)
+    }
+
+    /// The wrench that `joint` applies on each of its bodies (world), at its
+    /// report points: for constraints on more than two bodies.
+    pub fn constraint_wrenches(&self, joint: JointId) -> Result<Vec<Wrench>> {
+        reaction::constraint_wrenches(self.model, self.state, self.ws, joint)
+    }
+
+    /// The multipliers of a joint's equations (one per equation, unscaled).
+    pub fn joint_multipliers(&self, joint: JointId) -> Result<&'a [f64]> {
+        let b = self.model.joint_block(joint)?;
+        Ok(&self.ws.lambda[b.first_row..b.first_row + b.rows])
+    }
+
+    /// The effort of a driver: the torque [N m] or force [N] along its
+    /// coordinate that the driver applies ON body 0 of its joint.
+    pub fn driver_effort(&self, driver: DriverId) -> Result<f64> {
+        Ok(-self.ws.lambda[self.model.driver_block(driver)?.first_row])
+    }
+
+    /// The tooth force of a gear pair [N]: the component along the common
+    /// tangent of the force ON gear 1 BY gear 2 at the pitch point.
+    pub fn gear_tooth_force(&self, joint: JointId) -> Result<f64> {
+        let j = self.model.joint(joint)?;
+        if j.kind() != "gear" {
+            return Err(MultibodyError::InvalidParameter {
+                element: "joint",
+                name: j.name.clone(),
+                parameter: "kind",
+                problem: format!("is a {} joint, not a gear", j.kind()),
+            });
+        }
+        Ok(-self.ws.lambda[self.model.joint_block(joint)?.first_row])
+    }
+
+    /// The motion of body 0 relative to body 1 at the joint.
+    pub fn relative_motion(&self, joint: JointId) -> Result<RelativeMotion> {
+        relative::relative_motion(self.model, self.state, joint)
+    }
+
+    /// The value of a joint's coordinate (angles unwrapped over the motion).
+    pub fn coordinate(&self, joint: JointId, name: &str) -> Result<f64> {
+        coordinate(self.model, self.state, joint, name)
+    }
+}
+
+/// The value of coordinate `name` of `joint` at `state` [m or rad], angles
+/// unwrapped over the motion (continued from the last converged configuration).
+pub fn coordinate(model: &Model, state: &State, joint: JointId, name: &str) -> Result<f64> {
+    state.check(model)?;
+    let j = model.joint(joint)?;
+    let k = j
+        .coordinate_index(name)
+        .ok_or_else(|| MultibodyError::InvalidCoordinate {
+            element: "output",
+            name: "coordinate".into(),
+            joint: j.name.clone(),
+            kind: j.kind(),
+            problem: format!(
+                "it has no coordinate '{name}' (it has: {})",
+                j.coordinates()
+                    .iter()
+                    .map(|c| c.name)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        })?;
+    Ok(coordinate_value(model, state, model.joint_block(joint)?, k))
+}
+
+/// For each dependent (dropped) equation d, the multiplier direction that
+/// leaves every generalised force unchanged: `v_d = 1` and `v_s = -a_s` with
+/// `G_d = sum_s a_s G_s` over the active equations (one KKT solve each, with
+/// the dependent rows removed). Stored in the workspace, one row of m
+/// values per dependent equation.
+pub(crate) fn compute_null_vectors(model: &Model, ws: &mut Workspace) {
+    let (n, m) = (ws.pattern.n, ws.pattern.m);
+    ws.null_vectors.clear();
+    for i in 0..ws.dependent.len() {
+        let d = ws.dependent[i];
+        ws.rhs.fill(0.0);
+        let block = model.block_of_row(d);
+        let nb = block.bodies.len();
+        let base = block.jac_offset + (d - block.first_row) * nb;
+        for &(k, local) in ws.pattern.row_bodies(d) {
+            let (k, jac) = (k as usize, &ws.jac[base + local as usize]);
+            let ang_b = ws.kin[k].rot_wb.transpose() * jac.ang_w;
+            for a in 0..3 {
+                ws.rhs[6 * k + a] = jac.lin_w[a];
+                ws.rhs[6 * k + 3 + a] = ang_b[a];
+            }
+        }
+        ws.solve_rhs();
+        let start = ws.null_vectors.len();
+        ws.null_vectors.resize(start + m, 0.0);
+        for r in 0..m {
+            ws.null_vectors[start + r] = if r == d {
+                1.0
+            } else if ws.row_active[r] {
+                -ws.row_scale[r] * ws.rhs[n + r]
+            } else {
+                0.0
+            };
+        }
+    }
+}

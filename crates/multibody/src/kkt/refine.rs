@@ -1,0 +1,102 @@
+//! Iterative refinement with residuals accumulated in double-double
+//! arithmetic, for KKT systems whose pivots reveal ill-conditioning (bodies
+//! whose masses differ by many orders of magnitude).
+//!
+//! The scaled KKT matrix of a mechanism with a mass ratio of 1e12 has a
+//! condition number of about that size: its factorisation alone gives the
+//! multipliers that the light bodies transmit with a relative error of
+//! about 1e-4. Each refinement step computes the residual `b - K x` of the
+//! stored matrix without rounding error (products and sums carried in two
+//! doubles) and corrects `x` with the same factorisation, gaining about
+//! `-log10(cond * eps)` digits, until the correction is at round-off.
+
+use faer::sparse::SparseColMat;
+
+/// The most refinement steps per solve (each gains about
+/// `-log10(cond * eps)` digits; 1e12 mass ratios need two or three).
+pub const MAX_STEPS: usize = 6;
+
+/// Refinement is switched on when an active equation's pivot (rows scaled
+/// to a unit Schur diagonal) is smaller than this: the factorisation alone
+/// would lose about `-log10(pivot)` digits.
+pub const REFINE_BELOW: f64 = 1e-7;
+
+/// `a + b` as a double-double (value, error).
+#[inline(always)]
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// `a * b` as a double-double (value, error), with a fused multiply-add.
+#[inline(always)]
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    (p, a.mul_add(b, -p))
+}
+
+/// Adds `-(v * x)` to the double-double accumulator `(hi, lo)`.
+#[inline(always)]
+fn sub_product(hi: &mut f64, lo: &mut f64, v: f64, x: f64) {
+    let (p, pe) = two_prod(v, x);
+    let (s, se) = two_sum(*hi, -p);
+    let e = se + *lo - pe;
+    let t = s + e;
+    *lo = e - (t - s);
+    *hi = t;
+}
+
+/// `r = b - K x` for the symmetric matrix whose lower triangle is `lower`,
+/// accumulated in double-double and rounded once. `lo` is scratch of the
+/// same length.
+pub fn residual(
+    lower: &SparseColMat<usize, f64>,
+    x: &[f64],
+    b: &[f64],
+    r: &mut [f64],
+    lo: &mut [f64],
+) {
+    r.copy_from_slice(b);
+    lo.fill(0.0);
+    let s = lower.symbolic();
+    let (cp, ri, vals) = (s.col_ptr(), s.row_idx(), lower.val());
+    for c in 0..s.ncols() {
+        for idx in cp[c]..cp[c + 1] {
+            let (row, v) = (ri[idx], vals[idx]);
+            sub_product(&mut r[row], &mut lo[row], v, x[c]);
+            if row != c {
+                sub_product(&mut r[c], &mut lo[c], v, x[row]);
+            }
+        }
+    }
+    for (a, e) in r.iter_mut().zip(lo.iter()) {
+        *a += *e;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kkt::pattern::csc_from_entries;
+
+    /// The residual of an exact solution of a matrix with entries spanning 24
+    /// orders of magnitude is zero, where plain summation leaves round-off.
+    #[test]
+    fn residual_is_exact_for_an_exact_solution() {
+        // [1e12 1; 1 1e-12] x = b with x = (1, 3): b = (1e12 + 3, 1 + 3e-12)
+        let (mut m, slots) = csc_from_entries(2, 2, &[(0, 0), (1, 0), (1, 1)]);
+        let v = m.val_mut();
+        v[slots[0]] = 1e12;
+        v[slots[1]] = 1.0;
+        v[slots[2]] = 1e-12;
+        let x = [1.0, 3.0];
+        // b computed exactly in double-double and rounded:
+        let b = [1e12 + 3.0, 1.0 + 3e-12];
+        let (mut r, mut lo) = ([0.0; 2], [0.0; 2]);
+        residual(&m, &x, &b, &mut r, &mut lo);
+        // The residual is the rounding error of b only.
+        assert!(r[0].abs() <= 1e12 * f64::EPSILON);
+        assert!(r[1].abs() <= 1e-15, "{r:?}");
+    }
+}
