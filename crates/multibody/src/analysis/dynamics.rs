@@ -6,10 +6,11 @@ use super::evaluate::{evaluate_rates, evaluate_rows, fingerprint, motion_fingerp
 use super::rank::factorize_checked;
 use super::solution::Solution;
 use crate::error::{Analysis, MultibodyError, Result};
-use crate::force::ForceElement;
+use crate::force::{ForceAt, ForceElement, ForceInput};
 use crate::kinematics::{BodyKin, MarkerKin};
 use crate::math::Vec3;
 use crate::model::Model;
+use crate::model::MAX_CONSTRAINT_MARKERS;
 use crate::state::State;
 use crate::workspace::Workspace;
 
@@ -124,6 +125,33 @@ pub(crate) fn generalized_forces(
     };
     for force in model.forces() {
         match &force.element {
+            ForceElement::Law(law) => {
+                let ids = law.markers();
+                let mut frames = [MarkerKin {
+                    body: BodyKin::GROUND,
+                    arm_w: Vec3::zeros(),
+                    point_w: Vec3::zeros(),
+                    rot_wm: crate::math::Mat3::identity(),
+                }; MAX_CONSTRAINT_MARKERS];
+                let mut out = [ForceAt::<f64>::default(); MAX_CONSTRAINT_MARKERS];
+                for (slot, id) in frames.iter_mut().zip(ids) {
+                    let m = &model.markers[id.index()];
+                    let body = m.body.moving().map_or(BodyKin::GROUND, |k| kin[k]);
+                    *slot = MarkerKin::new(body, &m.position_b, &m.rot_bm_matrix);
+                }
+                let params: &[f64] = &model.force_params[force.params.clone()];
+                let input = ForceInput {
+                    markers: &frames[..ids.len()],
+                    time: t,
+                    params,
+                };
+                law.evaluate_f64(&input, &mut out[..ids.len()]);
+                for (id, (frame, w)) in ids.iter().zip(frames.iter().zip(&out)) {
+                    if let Some(k) = model.markers[id.index()].body.moving() {
+                        apply(q, k, w.force_w, w.torque_w + frame.arm_w.cross(&w.force_w));
+                    }
+                }
+            }
             ForceElement::PointForce {
                 marker: id,
                 force_w,

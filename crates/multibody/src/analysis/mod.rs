@@ -1,6 +1,7 @@
 //! Analyses as free functions over (model, state, workspace).
 
 pub mod assemble;
+pub mod derivatives;
 pub(crate) mod diagnose;
 pub mod dynamics;
 pub mod energy;

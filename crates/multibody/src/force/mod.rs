@@ -1,5 +1,10 @@
 //! Applied forces: gravity (a model setting), point forces and torques given by
-//! user functions of time and state, spring-dampers, torques between bodies.
+//! user functions of time and state, spring-dampers, torques between bodies,
+//! and force laws written over [`crate::Real`] ([`law`]).
+
+pub mod law;
+
+pub use law::{DynForceLaw, ForceAt, ForceInput, ForceLaw};
 
 use crate::math::Vec3;
 use crate::model::handles::{BodyId, MarkerId};
@@ -49,6 +54,8 @@ pub enum ForceElement {
         /// Free length [m].
         free_length: f64,
     },
+    /// A force law acting at the origins of its markers.
+    Law(Arc<dyn DynForceLaw>),
 }
 
 impl std::fmt::Debug for ForceElement {
@@ -57,6 +64,7 @@ impl std::fmt::Debug for ForceElement {
             ForceElement::PointForce { marker, .. } => write!(f, "PointForce({marker:?})"),
             ForceElement::BodyTorque { body, .. } => write!(f, "BodyTorque({body:?})"),
             ForceElement::TorqueBetween { body_i, body_j, .. } => write!(f, "TorqueBetween({body_i:?}, {body_j:?})"),
+            ForceElement::Law(l) => write!(f, "Law({})", l.kind()),
             ForceElement::SpringDamper { marker_i, marker_j, stiffness, damping, free_length } => write!(
                 f,
                 "SpringDamper({marker_i:?}, {marker_j:?}, k={stiffness}, c={damping}, L0={free_length})"
@@ -72,6 +80,8 @@ pub struct Force {
     pub name: String,
     /// What it does.
     pub element: ForceElement,
+    /// A law's parameters, in `Model::force_parameter_values`.
+    pub params: std::ops::Range<usize>,
 }
 
 /// A force and torque about a body's centre of mass, both in the world frame.

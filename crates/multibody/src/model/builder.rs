@@ -27,6 +27,7 @@ pub struct ModelBuilder {
     joints: Vec<Joint>,
     drivers: Vec<(DriverInfo, Arc<dyn DynConstraint>)>,
     forces: Vec<Force>,
+    force_params: Vec<f64>,
     gravity_w: Vec3,
     names: HashMap<(&'static str, String), usize>,
 }
@@ -53,6 +54,7 @@ impl ModelBuilder {
             joints: Vec::new(),
             drivers: Vec::new(),
             forces: Vec::new(),
+            force_params: Vec::new(),
             gravity_w: Vec3::zeros(),
             names: HashMap::new(),
         }
@@ -621,11 +623,41 @@ impl ModelBuilder {
         Ok(DriverId::new(self.tag, self.drivers.len() - 1))
     }
 
+    /// Adds a force law (see [`crate::force::ForceLaw`]).
+    pub fn add_force_law(
+        &mut self,
+        name: &str,
+        law: impl crate::force::ForceLaw,
+    ) -> Result<ForceId> {
+        self.add_force(name, ForceElement::Law(Arc::new(law)))
+    }
+
     /// Adds an applied force element.
     pub fn add_force(&mut self, name: &str, element: ForceElement) -> Result<ForceId> {
         match &element {
             ForceElement::PointForce { marker, .. } => {
                 self.check_marker(*marker)?;
+            }
+            ForceElement::Law(law) => {
+                for &m in law.markers() {
+                    self.check_marker(m)?;
+                }
+                if law.markers().len() > MAX_CONSTRAINT_MARKERS {
+                    return Err(MultibodyError::InvalidParameter {
+                        element: "force",
+                        name: name.into(),
+                        parameter: "markers",
+                        problem: format!("at most {MAX_CONSTRAINT_MARKERS} are allowed"),
+                    });
+                }
+                if law.parameters().iter().any(|(_, v)| !v.is_finite()) {
+                    return Err(MultibodyError::InvalidParameter {
+                        element: "force",
+                        name: name.into(),
+                        parameter: "parameters",
+                        problem: "has a non-finite value".into(),
+                    });
+                }
             }
             ForceElement::BodyTorque { body, .. } => self.check_body(*body)?,
             ForceElement::TorqueBetween { body_i, body_j, .. } => {
@@ -658,9 +690,15 @@ impl ModelBuilder {
             }
         }
         self.claim("force", name, self.forces.len())?;
+        let start = self.force_params.len();
+        if let ForceElement::Law(law) = &element {
+            self.force_params
+                .extend(law.parameters().into_iter().map(|(_, v)| v));
+        }
         self.forces.push(Force {
             name: name.into(),
             element,
+            params: start..self.force_params.len(),
         });
         Ok(ForceId::new(self.tag, self.forces.len() - 1))
     }
@@ -758,6 +796,7 @@ impl ModelBuilder {
             joints: self.joints,
             drivers: self.drivers.into_iter().map(|d| d.0).collect(),
             forces: self.forces,
+            force_params: self.force_params,
             gravity_w: self.gravity_w,
             blocks,
             block_bodies,

@@ -119,6 +119,7 @@ pub struct Model {
     pub(crate) joints: Vec<Joint>,
     pub(crate) drivers: Vec<DriverInfo>,
     pub(crate) forces: Vec<Force>,
+    pub(crate) force_params: Vec<f64>,
     pub(crate) gravity_w: Vec3,
     pub(crate) blocks: Vec<ConstraintBlock>,
     pub(crate) block_bodies: Vec<BodyId>,
@@ -244,6 +245,10 @@ impl Model {
     /// The markers of a block.
     pub fn block_markers(&self, block: &ConstraintBlock) -> &[MarkerId] {
         &self.block_markers[block.markers.clone()]
+    }
+    /// The values of every force law's parameters, force by force.
+    pub fn force_parameter_values(&self) -> &[f64] {
+        &self.force_params
     }
     /// The values of every constraint's parameters, block by block.
     pub fn parameter_values(&self) -> &[f64] {

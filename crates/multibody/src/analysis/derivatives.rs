@@ -1,0 +1,188 @@
+//! Exact directional derivatives of the constraint equations, by evaluating
+//! them in dual numbers: along up to [`LANES`] directions at once, of the
+//! body poses and velocities, of the time, of the markers' placements and
+//! of the constraints' parameters.
+//!
+//! A direction moves body k by `dx_w` (world), turns it by the world rotation
+//! vector `dtheta_w` (`R -> (1 + [dtheta_w]x) R`), and changes its velocities
+//! by `dv_w` (world) and `domega_b` (body frame, the velocity coordinate).
+//! The dual parts of the evaluated residuals are then `G dq + Phi_p`, those of
+//! the Jacobian blocks the derivatives of the rows, and those of gamma its
+//! derivative; sensitivities and tangent matrices are built on them.
+
+use crate::joint::constraint::{ConstraintInput, ConstraintRows, Jac, Need};
+use crate::kinematics::{BodyKin, MarkerKin};
+use crate::math::{skew, Dual, Real, Vec3, LANES, M3, V3};
+use crate::model::{ConstraintBlock, Model, MAX_CONSTRAINT_MARKERS};
+use crate::state::State;
+
+/// Derivatives of one body's pose and velocities along each lane.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct BodySeed {
+    /// Centre-of-mass displacement, world [m per unit of the lane].
+    pub dx_w: [Vec3; LANES],
+    /// Rotation vector, world.
+    pub dtheta_w: [Vec3; LANES],
+    /// Centre-of-mass velocity change, world.
+    pub dv_w: [Vec3; LANES],
+    /// Angular velocity change, body frame.
+    pub domega_b: [Vec3; LANES],
+}
+
+/// Derivatives of a marker's placement on its body along each lane.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct MarkerSeed {
+    /// Origin change, body frame.
+    pub dposition_b: [Vec3; LANES],
+    /// Orientation change as a body-frame rotation vector (`rot_bm -> (1 + [d]x) rot_bm`).
+    pub drot_b: [Vec3; LANES],
+}
+
+/// A dual vector from a value and its lane derivatives.
+pub fn dual3(v: &Vec3, d: &[Vec3; LANES]) -> V3<Dual> {
+    V3::new(
+        Dual::new(v.x, std::array::from_fn(|l| d[l].x)),
+        Dual::new(v.y, std::array::from_fn(|l| d[l].y)),
+        Dual::new(v.z, std::array::from_fn(|l| d[l].z)),
+    )
+}
+
+/// A dual matrix `R + sum_l eps_l [d_l]x R` (a rotation turned by world
+/// rotation vectors).
+fn turned(rot: &M3<f64>, d: &[Vec3; LANES]) -> M3<Dual> {
+    let mut out = rot.map(Dual::cst);
+    for (l, dl) in d.iter().enumerate() {
+        if dl.x == 0.0 && dl.y == 0.0 && dl.z == 0.0 {
+            continue;
+        }
+        let dm = skew(dl) * rot;
+        for (o, x) in out.iter_mut().zip(dm.iter()) {
+            o.du[l] = *x;
+        }
+    }
+    out
+}
+
+/// The dual kinematics of a body at `kin` (its angular velocity in the body
+/// frame `omega_b`) along `seed`.
+pub fn dual_body(kin: &BodyKin<f64>, omega_b: &Vec3, seed: &BodySeed) -> BodyKin<Dual> {
+    let rot_wb = turned(&kin.rot_wb, &seed.dtheta_w);
+    let omega_w = rot_wb * crate::math::cst3::<Dual>(omega_b)
+        + dual3(
+            &Vec3::zeros(),
+            &std::array::from_fn(|l| kin.rot_wb * seed.domega_b[l]),
+        );
+    BodyKin {
+        position_w: dual3(&kin.position_w, &seed.dx_w),
+        rot_wb,
+        velocity_w: dual3(&kin.velocity_w, &seed.dv_w),
+        omega_w,
+    }
+}
+
+/// The dual frame of a marker on a body of dual kinematics `body`, with the
+/// placement's own derivatives `seed`.
+pub fn dual_marker(
+    body: BodyKin<Dual>,
+    position_b: &Vec3,
+    rot_bm: &M3<f64>,
+    seed: Option<&MarkerSeed>,
+    axes: bool,
+) -> MarkerKin<Dual> {
+    let zero = [Vec3::zeros(); LANES];
+    let (dp, dr) = seed.map_or((&zero, &zero), |s| (&s.dposition_b, &s.drot_b));
+    let p = dual3(position_b, dp);
+    if axes {
+        MarkerKin::new(body, &p, &turned(rot_bm, dr))
+    } else {
+        MarkerKin::origin_only(body, &p)
+    }
+}
+
+/// Dual buffers for one block's equations.
+#[derive(Debug, Clone, Default)]
+pub struct DualRows {
+    /// Residuals.
+    pub phi: Vec<Dual>,
+    /// Velocity right-hand sides.
+    pub vel_rhs: Vec<Dual>,
+    /// Acceleration right-hand sides.
+    pub gamma: Vec<Dual>,
+    /// Jacobian blocks, `rows x bodies` row-major, world components.
+    pub jac: Vec<Jac<Dual>>,
+}
+
+impl DualRows {
+    /// Buffers sized for `block`.
+    pub fn for_block(block: &ConstraintBlock) -> Self {
+        let (m, nb) = (block.rows, block.bodies.len());
+        DualRows {
+            phi: vec![Dual::default(); m],
+            vel_rhs: vec![Dual::default(); m],
+            gamma: vec![Dual::default(); m],
+            jac: vec![Jac::default(); m * nb],
+        }
+    }
+}
+
+/// Evaluates `block` in dual numbers at `state`: body `k` (moving index)
+/// moves along `seeds(k)`, marker `id` along `markers(id)`, the time along
+/// `time_du`, and the block's parameters along `params_du(j)` (derivative
+/// lanes of parameter j).
+#[allow(clippy::too_many_arguments)]
+pub fn evaluate_block_dual(
+    model: &Model,
+    state: &State,
+    block: &ConstraintBlock,
+    seeds: &dyn Fn(usize) -> BodySeed,
+    markers: &dyn Fn(usize) -> Option<MarkerSeed>,
+    time_du: [f64; LANES],
+    params_du: &dyn Fn(usize) -> [f64; LANES],
+    need: Need,
+    out: &mut DualRows,
+) {
+    let ids = model.block_markers(block);
+    let ground = BodyKin::<Dual>::ground();
+    let mut frames = [MarkerKin {
+        body: ground,
+        arm_w: V3::zeros(),
+        point_w: V3::zeros(),
+        rot_wm: M3::identity(),
+    }; MAX_CONSTRAINT_MARKERS];
+    for (slot, id) in frames.iter_mut().zip(ids) {
+        let m = &model.markers()[id.index()];
+        let body = match m.body.moving() {
+            None => ground,
+            Some(k) => dual_body(&state.kin(k), &state.angular_velocity_b[k], &seeds(k)),
+        };
+        *slot = dual_marker(
+            body,
+            &m.position_b,
+            &m.rot_bm_matrix,
+            markers(id.index()).as_ref(),
+            block.axes,
+        );
+    }
+    let params: Vec<Dual> = model.parameter_values()[block.params.clone()]
+        .iter()
+        .enumerate()
+        .map(|(j, &v)| Dual::new(v, params_du(j)))
+        .collect();
+    let input = ConstraintInput {
+        markers: &frames[..ids.len()],
+        time: Dual::new(state.time, time_du),
+        params: &params,
+        memory: &state.memory[block.memory.clone()],
+        need,
+    };
+    let mut rows = ConstraintRows::new(
+        need,
+        &mut out.phi,
+        &mut out.vel_rhs,
+        &mut out.gamma,
+        &mut out.jac,
+        block.bodies.len(),
+        &mut [],
+    );
+    Dual::evaluate_dyn(&*block.constraint, &input, &mut rows);
+}
