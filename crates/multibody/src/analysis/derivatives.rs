@@ -125,6 +125,59 @@ impl DualRows {
     }
 }
 
+/// Evaluates `block` in dual numbers with the bodies' dual kinematics
+/// `bodies` (moving index; the ground is fixed), marker placements moving
+/// along `markers(index)`, the dual time and the block's dual parameters.
+#[allow(clippy::too_many_arguments)]
+pub fn evaluate_block_on(
+    model: &Model,
+    state: &State,
+    block: &ConstraintBlock,
+    bodies: &[BodyKin<Dual>],
+    markers: &dyn Fn(usize) -> Option<MarkerSeed>,
+    time: Dual,
+    params: &[Dual],
+    need: Need,
+    out: &mut DualRows,
+) {
+    let ids = model.block_markers(block);
+    let ground = BodyKin::<Dual>::ground();
+    let mut frames = [MarkerKin {
+        body: ground,
+        arm_w: V3::zeros(),
+        point_w: V3::zeros(),
+        rot_wm: M3::identity(),
+    }; MAX_CONSTRAINT_MARKERS];
+    for (slot, id) in frames.iter_mut().zip(ids) {
+        let m = &model.markers()[id.index()];
+        let body = m.body.moving().map_or(ground, |k| bodies[k]);
+        *slot = dual_marker(
+            body,
+            &m.position_b,
+            &m.rot_bm_matrix,
+            markers(id.index()).as_ref(),
+            block.axes,
+        );
+    }
+    let input = ConstraintInput {
+        markers: &frames[..ids.len()],
+        time,
+        params,
+        memory: &state.memory[block.memory.clone()],
+        need,
+    };
+    let mut rows = ConstraintRows::new(
+        need,
+        &mut out.phi,
+        &mut out.vel_rhs,
+        &mut out.gamma,
+        &mut out.jac,
+        block.bodies.len(),
+        &mut [],
+    );
+    Dual::evaluate_dyn(&*block.constraint, &input, &mut rows);
+}
+
 /// Evaluates `block` in dual numbers at `state`: body `k` (moving index)
 /// moves along `seeds(k)`, marker `id` along `markers(id)`, the time along
 /// `time_du`, and the block's parameters along `params_du(j)` (derivative

@@ -8,6 +8,7 @@ pub mod energy;
 pub(crate) mod evaluate;
 pub mod forward;
 pub(crate) mod rank;
+pub mod sensitivity;
 pub mod solution;
 pub mod step;
 
@@ -15,5 +16,6 @@ pub use assemble::{assemble, AssemblyOptions, AssemblyReport, RedundancyPolicy};
 pub use dynamics::{inverse_dynamics, project_velocities, InverseDynamicsOptions};
 pub use energy::{applied_power, constraint_residual_norm};
 pub use forward::{simulate, Energies, ForwardOptions, ForwardReport, Integrator};
+pub use sensitivity::{sensitivity_step, Parameter, ReactionDerivative, Seed, Sensitivity};
 pub use solution::{Solution, SolutionStamp};
 pub use step::{inverse_dynamics_step, predict};

@@ -15,7 +15,7 @@
 //! with the operations of `Real` and nalgebra's vector algebra.
 
 use crate::kinematics::MarkerKin;
-use crate::math::{Dual, Real, Vec3, V3};
+use crate::math::{Dual, Real, V3};
 use crate::model::handles::{BodyId, MarkerId};
 use std::fmt::Debug;
 
@@ -320,10 +320,11 @@ pub trait Constraint: Send + Sync + Debug + 'static {
         let _ = input;
         memory.fill(0.0);
     }
-    /// Where the reaction on body `body` is reported (world), when not at the
-    /// origin of the first marker on that body (the default).
-    fn reaction_point(&self, input: &ConstraintInput<f64>, body: usize) -> Option<Vec3> {
-        let _ = (input, body);
+    /// The marker (an index into [`Constraint::markers`]) at whose origin
+    /// the reaction on body `body` is reported, when not the first marker on
+    /// that body (the default; the body's centre of mass if it has none).
+    fn reaction_marker(&self, body: usize) -> Option<usize> {
+        let _ = body;
         None
     }
 }
@@ -356,8 +357,8 @@ pub trait DynConstraint: Send + Sync + Debug {
     fn memory_len(&self) -> usize;
     /// See [`Constraint::init_memory`].
     fn init_memory(&self, input: &ConstraintInput<f64>, memory: &mut [f64]);
-    /// See [`Constraint::reaction_point`].
-    fn reaction_point(&self, input: &ConstraintInput<f64>, body: usize) -> Option<Vec3>;
+    /// See [`Constraint::reaction_marker`].
+    fn reaction_marker(&self, body: usize) -> Option<usize>;
 }
 
 impl<C: Constraint> DynConstraint for C {
@@ -400,7 +401,7 @@ impl<C: Constraint> DynConstraint for C {
     fn init_memory(&self, input: &ConstraintInput<f64>, memory: &mut [f64]) {
         Constraint::init_memory(self, input, memory)
     }
-    fn reaction_point(&self, input: &ConstraintInput<f64>, body: usize) -> Option<Vec3> {
-        Constraint::reaction_point(self, input, body)
+    fn reaction_marker(&self, body: usize) -> Option<usize> {
+        Constraint::reaction_marker(self, body)
     }
 }

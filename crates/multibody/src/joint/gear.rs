@@ -153,7 +153,7 @@ impl Constraint for Gear {
         memory[0] = raw1;
         memory[1] = raw2;
     }
-    fn reaction_point(&self, input: &ConstraintInput<f64>, _body: usize) -> Option<Vec3> {
-        Some(input.markers[4].point_w)
+    fn reaction_marker(&self, _body: usize) -> Option<usize> {
+        Some(4)
     }
 }

@@ -40,6 +40,8 @@ pub struct LdltSolver {
     forward: Vec<usize>,
     permuted: Vec<f64>,
     buffer: MemBuffer,
+    permuted_many: Vec<f64>,
+    buffer_many: MemBuffer,
 }
 
 impl std::fmt::Debug for LdltSolver {
@@ -115,6 +117,8 @@ impl LdltSolver {
             forward: forward.to_vec(),
             permuted: vec![0.0; dim],
             buffer: MemBuffer::new(req),
+            permuted_many: Vec::new(),
+            buffer_many: MemBuffer::new(StackReq::EMPTY),
         })
     }
 
@@ -164,6 +168,44 @@ impl LdltSolver {
         );
         for (new, &old) in self.forward.iter().enumerate() {
             rhs[old] = self.permuted[new];
+        }
+    }
+
+    /// Solves K X = B in place for `k` right-hand sides stored column after
+    /// column in `rhs` (each of the system's dimension). Scratch is
+    /// allocated on the first call with a given `k` only.
+    pub fn solve_many(&mut self, rhs: &mut [f64], k: usize) {
+        let n = self.forward.len();
+        debug_assert_eq!(rhs.len(), n * k);
+        if self.permuted_many.len() != n * k {
+            self.permuted_many = vec![0.0; n * k];
+            let req = self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq);
+            self.buffer_many = MemBuffer::new(req);
+        }
+        for c in 0..k {
+            let (src, dst) = (
+                &rhs[c * n..(c + 1) * n],
+                &mut self.permuted_many[c * n..(c + 1) * n],
+            );
+            for (new, &old) in self.forward.iter().enumerate() {
+                dst[new] = src[old];
+            }
+        }
+        let ldlt = LdltRef::new(&self.symbolic, &self.l_values);
+        ldlt.solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(&mut self.permuted_many, n, k),
+            Par::Seq,
+            MemStack::new(&mut self.buffer_many),
+        );
+        for c in 0..k {
+            let (src, dst) = (
+                &self.permuted_many[c * n..(c + 1) * n],
+                &mut rhs[c * n..(c + 1) * n],
+            );
+            for (new, &old) in self.forward.iter().enumerate() {
+                dst[old] = src[new];
+            }
         }
     }
 

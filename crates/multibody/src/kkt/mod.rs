@@ -191,6 +191,21 @@ impl KktSolver {
             KktSolver::DenseLu(s) => s.solve_in_place(rhs),
         }
     }
+    /// Solves for `k` right-hand sides stored column after column in `rhs`.
+    pub fn solve_many(&mut self, pattern: &KktPattern, rhs: &mut [f64], k: usize) {
+        if let KktSolver::Ldlt(s) = self {
+            if s.use_plain {
+                if let Some(p) = &mut s.plain {
+                    return p.solve_many(rhs, k);
+                }
+            }
+            return s.fast.solve_many(rhs, k);
+        }
+        let n = pattern.n + pattern.m;
+        for c in 0..k {
+            self.solve_in_place(pattern, &mut rhs[c * n..(c + 1) * n]);
+        }
+    }
     /// Whether the pivot of an unknown marks a dependent equation (LDL^T and Schur only).
     pub fn is_dependent(&self, pattern: &KktPattern, original_index: usize) -> bool {
         match self {

@@ -246,6 +246,17 @@ impl Model {
     pub fn block_markers(&self, block: &ConstraintBlock) -> &[MarkerId] {
         &self.block_markers[block.markers.clone()]
     }
+    /// The marker (index among the block's markers) at whose origin the
+    /// reaction on the block's body `t` is reported, if any (else the
+    /// body's centre of mass).
+    pub fn report_marker(&self, block: &ConstraintBlock, t: usize) -> Option<usize> {
+        block.constraint.reaction_marker(t).or_else(|| {
+            let body = self.block_bodies(block)[t];
+            self.block_markers(block)
+                .iter()
+                .position(|m| self.markers[m.index()].body == body)
+        })
+    }
     /// The values of every force law's parameters, force by force.
     pub fn force_parameter_values(&self) -> &[f64] {
         &self.force_params

@@ -10,7 +10,6 @@
 
 use crate::analysis::evaluate::{frame_buffer, frames_at};
 use crate::error::{MultibodyError, Result};
-use crate::joint::constraint::{ConstraintInput, Need};
 use crate::kinematics::MarkerKin;
 use crate::math::{Mat3, Vec3};
 use crate::model::handles::{BodyId, JointId};
@@ -77,29 +76,13 @@ pub struct JointReaction {
 /// point and frame.
 struct BlockGeometry {
     frames: [MarkerKin<f64>; crate::model::MAX_CONSTRAINT_MARKERS],
-    count: usize,
 }
 
 impl BlockGeometry {
     fn new(model: &Model, state: &State, block: &ConstraintBlock) -> Self {
         let mut frames = frame_buffer();
-        let count = frames_at(model, state, block, &mut frames);
-        BlockGeometry { frames, count }
-    }
-
-    fn input<'a>(
-        &'a self,
-        model: &'a Model,
-        state: &'a State,
-        block: &ConstraintBlock,
-    ) -> ConstraintInput<'a, f64> {
-        ConstraintInput {
-            markers: &self.frames[..self.count],
-            time: state.time,
-            params: &model.parameter_values()[block.params.clone()],
-            memory: &[],
-            need: Need::All,
-        }
+        frames_at(model, state, block, &mut frames);
+        BlockGeometry { frames }
     }
 
     /// The first marker on `body` among the block's.
@@ -112,14 +95,11 @@ impl BlockGeometry {
 
     /// Where the reaction on local body `t` is reported.
     fn point(&self, model: &Model, state: &State, block: &ConstraintBlock, t: usize) -> Vec3 {
-        let body = model.block_bodies(block)[t];
-        let input = self.input(model, state, block);
-        if let Some(p) = block.constraint.reaction_point(&input, t) {
-            return p;
-        }
-        match self.marker_on(model, block, body) {
+        match model.report_marker(block, t) {
             Some(k) => self.frames[k].point_w,
-            None => state.position(body).unwrap_or_default(),
+            None => state
+                .position(model.block_bodies(block)[t])
+                .unwrap_or_default(),
         }
     }
 }

@@ -2,7 +2,6 @@
 
 use crate::analysis::evaluate::{frame_buffer, frames_at};
 use crate::error::Result;
-use crate::joint::constraint::{ConstraintInput, Need};
 use crate::math::Vec3;
 use crate::model::handles::{BodyId, JointId};
 use crate::model::Model;
@@ -29,25 +28,17 @@ pub fn relative_motion(model: &Model, state: &State, joint: JointId) -> Result<R
     let block = model.joint_block(joint)?;
     let bodies = model.block_bodies(block);
     let mut frames = frame_buffer();
-    let n = frames_at(model, state, block, &mut frames);
-    let input = ConstraintInput {
-        markers: &frames[..n],
-        time: state.time,
-        params: &model.parameter_values()[block.params.clone()],
-        memory: &[],
-        need: Need::All,
-    };
+    frames_at(model, state, block, &mut frames);
     let on = |body: BodyId| {
         model
             .block_markers(block)
             .iter()
             .position(|m| model.markers()[m.index()].body == body)
     };
-    let point = block
-        .constraint
-        .reaction_point(&input, 0)
-        .or_else(|| on(bodies[0]).map(|k| frames[k].point_w))
-        .unwrap_or(state.position(bodies[0])?);
+    let point = match model.report_marker(block, 0) {
+        Some(k) => frames[k].point_w,
+        None => state.position(bodies[0])?,
+    };
     let other = bodies.get(1).copied().unwrap_or(BodyId::GROUND);
     let (ki, kj) = (state.body_kin(bodies[0])?, state.body_kin(other)?);
     let vi = ki.point_velocity_w(&(point - ki.position_w));

@@ -1,0 +1,987 @@
+//! Exact sensitivities of a kinematically driven motion with respect to
+//! model parameters, by direct differentiation of the position, velocity
+//! and acceleration equations, reusing each step's factorisation.
+//!
+//! A parameter p moves the model's data (marker placements, masses,
+//! inertias, the constraints' and force laws' parameters, gravity, and the
+//! time of the step when outputs are taken at fixed angles of a driver):
+//! its [`Seed`]s say by how much per unit of p. At a solved state (after an
+//! inverse-dynamics step) the derivatives follow from three solves with the
+//! step's KKT matrix, for up to [`LANES`] parameters at once:
+//!
+//! ```text
+//! position:      G dq = -(Phi_p + Phi_t dt)
+//! velocity:      G dnu = d(vel_rhs) - d(G) nu                 (nu held)
+//! acceleration:  M dnu' + G^T dlambda = dQ - dM nu' - d(G)^T lambda
+//!                G dnu' = d(gamma) - d(G) nu'
+//! ```
+//!
+//! where `d(.)` is the total derivative along (dq, dnu, p, t), taken exactly
+//! by evaluating the constraints and forces in dual numbers
+//! ([`super::derivatives`]). The velocity and acceleration solves are the
+//! KKT system's own, so the free motions the constraints leave open (a rod
+//! spinning between two ball joints) get the mass-weighted least-norm
+//! derivative: zero for a motion that no parameter excites.
+
+use super::derivatives::{dual3, dual_body, evaluate_block_on, BodySeed, DualRows, MarkerSeed};
+use super::evaluate::motion_fingerprint;
+use crate::error::{MultibodyError, Result};
+use crate::force::{ForceAt, ForceElement, ForceInput};
+use crate::joint::constraint::Need;
+use crate::kinematics::{BodyKin, MarkerKin};
+use crate::math::{cst3, mul3, Dual, Mat3, Real, Vec3, LANES, M3, V3};
+use crate::model::handles::{BodyId, DriverId, ForceId, JointId, MarkerId};
+use crate::model::{Model, MAX_CONSTRAINT_MARKERS};
+use crate::state::State;
+use crate::workspace::Workspace;
+use num_traits::Zero;
+
+/// What a parameter changes in the model, per unit of the parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Seed {
+    /// A marker's origin moves by `d_b` (body frame).
+    MarkerPosition {
+        /// The marker.
+        marker: MarkerId,
+        /// Derivative of its position on the body [m per unit].
+        d_b: Vec3,
+    },
+    /// A marker turns by the body-frame rotation vector `d_b` (`rot_bm -> (1 + [d_b]x) rot_bm`).
+    MarkerRotation {
+        /// The marker.
+        marker: MarkerId,
+        /// Rotation vector [rad per unit].
+        d_b: Vec3,
+    },
+    /// A body's mass changes.
+    BodyMass {
+        /// The body.
+        body: BodyId,
+        /// [kg per unit].
+        d: f64,
+    },
+    /// A body's inertia tensor (body frame) changes.
+    BodyInertia {
+        /// The body.
+        body: BodyId,
+        /// [kg m^2 per unit].
+        d_b: Mat3,
+    },
+    /// Parameter `index` of a joint's constraint changes.
+    JointParameter {
+        /// The joint.
+        joint: JointId,
+        /// Its position in the constraint's `parameters()`.
+        index: usize,
+        /// Derivative.
+        d: f64,
+    },
+    /// Parameter `index` of a driver changes (its profile's first).
+    DriverParameter {
+        /// The driver.
+        driver: DriverId,
+        /// Its position in the driver's parameters.
+        index: usize,
+        /// Derivative.
+        d: f64,
+    },
+    /// Parameter `index` of a force law changes.
+    ForceParameter {
+        /// The force.
+        force: ForceId,
+        /// Its position in the law's `parameters()`.
+        index: usize,
+        /// Derivative.
+        d: f64,
+    },
+    /// Gravity changes [m/s^2 per unit], world.
+    Gravity {
+        /// Derivative.
+        d_w: Vec3,
+    },
+    /// The time of the step moves by `rate * t`: outputs at fixed angles of a
+    /// driver whose speed is the parameter (`rate = -(dw/dp) / w`).
+    TimeScale {
+        /// Relative rate.
+        rate: f64,
+    },
+}
+
+/// A named parameter and what it changes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameter {
+    /// Its name (for outputs).
+    pub name: String,
+    /// What it changes.
+    pub seeds: Vec<Seed>,
+}
+
+impl Parameter {
+    /// The seeds of a parameter whose model is built by a function of it:
+    /// fourth-order central differences of every datum between the models
+    /// built at `p - 2h, p - h, p + h, p + 2h` (`around`, in that order),
+    /// which must have the same structure as `base` (built at p). For data
+    /// that are smooth functions of p (closed-form geometry), with h about
+    /// 1e-3 of p's size, the seeds are exact to about 1e-12; the propagation
+    /// through the motion is then exact.
+    pub fn from_models(name: &str, base: &Model, around: [&Model; 4], h: f64) -> Result<Parameter> {
+        let mismatch = |what: &str| MultibodyError::InvalidParameter {
+            element: "parameter",
+            name: name.into(),
+            parameter: "models",
+            problem: format!("the models built around the parameter differ in their {what}"),
+        };
+        for m in around {
+            if m.bodies().len() != base.bodies().len() {
+                return Err(mismatch("bodies"));
+            }
+            if m.markers().len() != base.markers().len() {
+                return Err(mismatch("markers"));
+            }
+            if m.parameter_values().len() != base.parameter_values().len()
+                || m.constraint_blocks().len() != base.constraint_blocks().len()
+            {
+                return Err(mismatch("constraints"));
+            }
+            if m.force_parameter_values().len() != base.force_parameter_values().len() {
+                return Err(mismatch("force laws"));
+            }
+        }
+        let diff = |f: &dyn Fn(&Model) -> f64| -> f64 {
+            let v: Vec<f64> = around.iter().map(|m| f(m)).collect();
+            (v[0] - 8.0 * v[1] + 8.0 * v[2] - v[3]) / (12.0 * h)
+        };
+        let diff3 = |f: &dyn Fn(&Model) -> Vec3| -> Vec3 {
+            Vec3::new(diff(&|m| f(m).x), diff(&|m| f(m).y), diff(&|m| f(m).z))
+        };
+        let mut seeds = Vec::new();
+        let tag = base.tag();
+        for (k, mk) in base.markers().iter().enumerate() {
+            let id = MarkerId::new(tag, k);
+            let d_b = diff3(&|m| m.markers()[k].position_b);
+            if d_b != Vec3::zeros() {
+                seeds.push(Seed::MarkerPosition { marker: id, d_b });
+            }
+            let r0 = mk.rot_bm_matrix;
+            let dr = Mat3::from_fn(|i, j| diff(&|m| m.markers()[k].rot_bm_matrix[(i, j)]));
+            let w = dr * r0.transpose();
+            let d_b = 0.5
+                * Vec3::new(
+                    w[(2, 1)] - w[(1, 2)],
+                    w[(0, 2)] - w[(2, 0)],
+                    w[(1, 0)] - w[(0, 1)],
+                );
+            if d_b != Vec3::zeros() {
+                seeds.push(Seed::MarkerRotation { marker: id, d_b });
+            }
+        }
+        for k in 0..base.bodies().len() {
+            let body = BodyId::new(tag, k);
+            let d = diff(&|m| m.bodies()[k].mass);
+            if d != 0.0 {
+                seeds.push(Seed::BodyMass { body, d });
+            }
+            let d_b = Mat3::from_fn(|i, j| diff(&|m| m.bodies()[k].inertia_b[(i, j)]));
+            if d_b != Mat3::zeros() {
+                seeds.push(Seed::BodyInertia { body, d_b });
+            }
+        }
+        for (b, block) in base.constraint_blocks().iter().enumerate() {
+            for (j, _) in block.params.clone().enumerate() {
+                let d = diff(&|m| m.parameter_values()[m.constraint_blocks()[b].params.start + j]);
+                if d == 0.0 {
+                    continue;
+                }
+                seeds.push(match block.owner {
+                    crate::model::ConstraintOwner::Joint(joint) => {
+                        Seed::JointParameter { joint, index: j, d }
+                    }
+                    crate::model::ConstraintOwner::Driver(driver) => Seed::DriverParameter {
+                        driver,
+                        index: j,
+                        d,
+                    },
+                });
+            }
+        }
+        for (f, force) in base.forces().iter().enumerate() {
+            for (j, _) in force.params.clone().enumerate() {
+                let d = diff(&|m| m.force_parameter_values()[m.forces()[f].params.start + j]);
+                if d != 0.0 {
+                    seeds.push(Seed::ForceParameter {
+                        force: ForceId::new(tag, f),
+                        index: j,
+                        d,
+                    });
+                }
+            }
+        }
+        let d_w = diff3(&|m| m.gravity());
+        if d_w != Vec3::zeros() {
+            seeds.push(Seed::Gravity { d_w });
+        }
+        Ok(Parameter {
+            name: name.into(),
+            seeds,
+        })
+    }
+}
+
+/// The seeds of one group of up to [`LANES`] parameters, laid out for the
+/// dual evaluations.
+#[derive(Debug, Clone)]
+struct Lanes {
+    count: usize,
+    markers: Vec<Option<MarkerSeed>>,
+    mass: Vec<[f64; LANES]>,
+    inertia: Vec<[Mat3; LANES]>,
+    /// Per entry of `Model::parameter_values`.
+    params: Vec<[f64; LANES]>,
+    /// Per entry of `Model::force_parameter_values`.
+    force_params: Vec<[f64; LANES]>,
+    gravity: [Vec3; LANES],
+    time_rate: [f64; LANES],
+}
+
+/// Sensitivities of one step, per parameter, and the buffers to compute them.
+#[derive(Debug, Clone)]
+pub struct Sensitivity {
+    names: Vec<String>,
+    groups: Vec<Lanes>,
+    nb: usize,
+    m: usize,
+    /// Per parameter and body: position (world) and rotation (world rotation vector) derivatives.
+    dq: Vec<[Vec3; 2]>,
+    /// Per parameter and body: derivatives of the velocity (world) and of the angular velocity (body frame).
+    dnu: Vec<[Vec3; 2]>,
+    /// Per parameter and body: derivatives of the acceleration (world) and of the angular acceleration (body frame).
+    dnu_dot: Vec<[Vec3; 2]>,
+    /// Per parameter and equation: derivative of the multiplier.
+    dlambda: Vec<f64>,
+    /// Per parameter: derivative of the time of the step.
+    dtime: Vec<f64>,
+    rhs: Vec<f64>,
+    rows: Vec<DualRows>,
+    bodies: Vec<BodyKin<Dual>>,
+    stamp: Option<u64>,
+}
+
+fn foreign(name: &str, what: &str) -> MultibodyError {
+    MultibodyError::InvalidParameter {
+        element: "parameter",
+        name: name.into(),
+        parameter: "seed",
+        problem: format!("names a {what} that is not in this model"),
+    }
+}
+
+impl Sensitivity {
+    /// The buffers for `params` of `model`; an error names a seed whose
+    /// handle is not in the model, or a force that cannot be differentiated.
+    pub fn new(model: &Model, params: &[Parameter]) -> Result<Self> {
+        for f in model.forces() {
+            match &f.element {
+                ForceElement::Law(_) | ForceElement::SpringDamper { .. } => {}
+                _ => {
+                    return Err(MultibodyError::InvalidParameter {
+                        element: "force",
+                        name: f.name.clone(),
+                        parameter: "kind",
+                        problem: "is given by a closure, which has no derivatives; write it as a force::ForceLaw for sensitivities".into(),
+                    })
+                }
+            }
+        }
+        let nb = model.bodies().len();
+        let mut groups = Vec::new();
+        for chunk in params.chunks(LANES) {
+            let mut g = Lanes {
+                count: chunk.len(),
+                markers: vec![None; model.markers().len()],
+                mass: vec![[0.0; LANES]; nb],
+                inertia: vec![[Mat3::zeros(); LANES]; nb],
+                params: vec![[0.0; LANES]; model.parameter_values().len()],
+                force_params: vec![[0.0; LANES]; model.force_parameter_values().len()],
+                gravity: [Vec3::zeros(); LANES],
+                time_rate: [0.0; LANES],
+            };
+            for (l, p) in chunk.iter().enumerate() {
+                for seed in &p.seeds {
+                    match seed {
+                        Seed::MarkerPosition { marker, d_b }
+                        | Seed::MarkerRotation { marker, d_b } => {
+                            model
+                                .marker(*marker)
+                                .map_err(|_| foreign(&p.name, "marker"))?;
+                            let s =
+                                g.markers[marker.index()].get_or_insert_with(MarkerSeed::default);
+                            if matches!(seed, Seed::MarkerPosition { .. }) {
+                                s.dposition_b[l] += d_b;
+                            } else {
+                                s.drot_b[l] += d_b;
+                            }
+                        }
+                        Seed::BodyMass { body, d } => {
+                            let k = model
+                                .body_index(*body)
+                                .ok()
+                                .flatten()
+                                .ok_or_else(|| foreign(&p.name, "body"))?;
+                            g.mass[k][l] += d;
+                        }
+                        Seed::BodyInertia { body, d_b } => {
+                            let k = model
+                                .body_index(*body)
+                                .ok()
+                                .flatten()
+                                .ok_or_else(|| foreign(&p.name, "body"))?;
+                            g.inertia[k][l] += d_b;
+                        }
+                        Seed::JointParameter { joint, index, d } => {
+                            let b = model
+                                .joint_block(*joint)
+                                .map_err(|_| foreign(&p.name, "joint"))?;
+                            if *index >= b.params.len() {
+                                return Err(foreign(&p.name, "joint parameter"));
+                            }
+                            g.params[b.params.start + index][l] += d;
+                        }
+                        Seed::DriverParameter { driver, index, d } => {
+                            let b = model
+                                .driver_block(*driver)
+                                .map_err(|_| foreign(&p.name, "driver"))?;
+                            if *index >= b.params.len() {
+                                return Err(foreign(&p.name, "driver parameter"));
+                            }
+                            g.params[b.params.start + index][l] += d;
+                        }
+                        Seed::ForceParameter { force, index, d } => {
+                            let f = model.force(*force).map_err(|_| foreign(&p.name, "force"))?;
+                            if *index >= f.params.len() {
+                                return Err(foreign(&p.name, "force parameter"));
+                            }
+                            g.force_params[f.params.start + index][l] += d;
+                        }
+                        Seed::Gravity { d_w } => g.gravity[l] += d_w,
+                        Seed::TimeScale { rate } => g.time_rate[l] += rate,
+                    }
+                }
+            }
+            groups.push(g);
+        }
+        let np = params.len();
+        let m = model.equation_count();
+        Ok(Sensitivity {
+            names: params.iter().map(|p| p.name.clone()).collect(),
+            groups,
+            nb,
+            m,
+            dq: vec![[Vec3::zeros(); 2]; np * nb],
+            dnu: vec![[Vec3::zeros(); 2]; np * nb],
+            dnu_dot: vec![[Vec3::zeros(); 2]; np * nb],
+            dlambda: vec![0.0; np * m],
+            dtime: vec![0.0; np],
+            rhs: vec![0.0; (6 * nb + m) * LANES],
+            rows: model
+                .constraint_blocks()
+                .iter()
+                .map(DualRows::for_block)
+                .collect(),
+            bodies: vec![BodyKin::ground(); nb],
+            stamp: None,
+        })
+    }
+
+    /// The parameters' names.
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// Derivatives of body `body`'s centre-of-mass position (world) and
+    /// orientation (world rotation vector) with respect to parameter `p`.
+    pub fn pose(&self, p: usize, body: usize) -> (Vec3, Vec3) {
+        let x = self.dq[p * self.nb + body];
+        (x[0], x[1])
+    }
+    /// Derivatives of the velocity (world) and angular velocity (body frame).
+    pub fn velocity(&self, p: usize, body: usize) -> (Vec3, Vec3) {
+        let x = self.dnu[p * self.nb + body];
+        (x[0], x[1])
+    }
+    /// Derivatives of the acceleration (world) and angular acceleration (body frame).
+    pub fn acceleration(&self, p: usize, body: usize) -> (Vec3, Vec3) {
+        let x = self.dnu_dot[p * self.nb + body];
+        (x[0], x[1])
+    }
+    /// Derivatives of the multipliers (one per equation).
+    pub fn multipliers(&self, p: usize) -> &[f64] {
+        &self.dlambda[p * self.m..(p + 1) * self.m]
+    }
+    /// Derivative of the step's time.
+    pub fn time(&self, p: usize) -> f64 {
+        self.dtime[p]
+    }
+
+    /// An error unless the sensitivities are those of `state`.
+    fn check(&self, state: &State) -> Result<()> {
+        if self.stamp == Some(motion_fingerprint(state)) {
+            Ok(())
+        } else {
+            Err(MultibodyError::StaleSolution(
+                "the sensitivities are not those of this state (call sensitivity_step after its solve)".into(),
+            ))
+        }
+    }
+
+    /// The dual kinematics of every body for parameter group `g` (lanes
+    /// of its parameters): poses moved by the computed `dq` (and velocities by
+    /// `dnu` when `velocities`).
+    fn dual_kinematics(
+        &mut self,
+        state: &State,
+        g: usize,
+        first: usize,
+        positions: bool,
+        velocities: bool,
+    ) {
+        let count = self.groups[g].count;
+        for k in 0..self.nb {
+            let mut seed = BodySeed::default();
+            for l in 0..count {
+                let p = first + l;
+                if positions {
+                    seed.dx_w[l] = self.dq[p * self.nb + k][0];
+                    seed.dtheta_w[l] = self.dq[p * self.nb + k][1];
+                }
+                if velocities {
+                    seed.dv_w[l] = self.dnu[p * self.nb + k][0];
+                    seed.domega_b[l] = self.dnu[p * self.nb + k][1];
+                }
+            }
+            self.bodies[k] = dual_body(&state.kin(k), &state.angular_velocity_b[k], &seed);
+        }
+    }
+
+    /// Evaluates every block in dual numbers with the current dual bodies.
+    fn evaluate(&mut self, model: &Model, state: &State, g: usize, dt: [f64; LANES], need: Need) {
+        let group = &self.groups[g];
+        let time = Dual::new(state.time, dt);
+        for (b, block) in model.constraint_blocks().iter().enumerate() {
+            let params: Vec<Dual> = block
+                .params
+                .clone()
+                .map(|i| Dual::new(model.parameter_values()[i], group.params[i]))
+                .collect();
+            let seeds = &group.markers;
+            evaluate_block_on(
+                model,
+                state,
+                block,
+                &self.bodies,
+                &|i| seeds[i],
+                time,
+                &params,
+                need,
+                &mut self.rows[b],
+            );
+        }
+    }
+}
+
+/// The body-frame column of a dual Jacobian block: (lin, R^T ang).
+#[inline]
+fn body_column(jac: &crate::joint::constraint::Jac<Dual>, body: &BodyKin<Dual>) -> [Dual; 6] {
+    let ang_b = body.rot_wb.transpose() * jac.ang_w;
+    [
+        jac.lin_w.x,
+        jac.lin_w.y,
+        jac.lin_w.z,
+        ang_b.x,
+        ang_b.y,
+        ang_b.z,
+    ]
+}
+
+/// The generalised forces (6 per body: world force, body-frame torque) in
+/// dual numbers: gravity, gyroscopic terms and the force laws.
+fn generalized_forces_dual(
+    model: &Model,
+    state: &State,
+    group: &Lanes,
+    bodies: &[BodyKin<Dual>],
+    omega_b: &[V3<Dual>],
+) -> Vec<[Dual; 6]> {
+    let g = dual3(&model.gravity(), &group.gravity);
+    let mut q = Vec::with_capacity(bodies.len());
+    for (k, b) in model.bodies().iter().enumerate() {
+        let m = Dual::new(b.mass, group.mass[k]);
+        let j: M3<Dual> = M3::from_fn(|r, c| {
+            Dual::new(
+                b.inertia_b[(r, c)],
+                std::array::from_fn(|l| group.inertia[k][l][(r, c)]),
+            )
+        });
+        let w = omega_b[k];
+        let gyro = -w.cross(&(j * w));
+        let f = mul3(&g, m);
+        q.push([f.x, f.y, f.z, gyro.x, gyro.y, gyro.z]);
+    }
+    let time = Dual::new(
+        state.time,
+        std::array::from_fn(|l| group.time_rate[l] * state.time),
+    );
+    let apply = |q: &mut Vec<[Dual; 6]>, k: usize, f: V3<Dual>, torque_w: V3<Dual>| {
+        let tb = bodies[k].rot_wb.transpose() * torque_w;
+        for a in 0..3 {
+            q[k][a] += f[a];
+            q[k][3 + a] += tb[a];
+        }
+    };
+    let frame = |id: MarkerId, axes: bool| {
+        let m = &model.markers()[id.index()];
+        let body = m.body.moving().map_or(BodyKin::ground(), |k| bodies[k]);
+        let seed = group.markers[id.index()];
+        (
+            m.body.moving(),
+            super::derivatives::dual_marker(
+                body,
+                &m.position_b,
+                &m.rot_bm_matrix,
+                seed.as_ref(),
+                axes,
+            ),
+        )
+    };
+    for force in model.forces() {
+        match &force.element {
+            ForceElement::Law(law) => {
+                let ids = law.markers();
+                let mut frames = [MarkerKin {
+                    body: BodyKin::ground(),
+                    arm_w: V3::zeros(),
+                    point_w: V3::zeros(),
+                    rot_wm: M3::identity(),
+                }; MAX_CONSTRAINT_MARKERS];
+                let mut owners = [None; MAX_CONSTRAINT_MARKERS];
+                for (t, id) in ids.iter().enumerate() {
+                    let (owner, f) = frame(*id, true);
+                    frames[t] = f;
+                    owners[t] = owner;
+                }
+                let params: Vec<Dual> = force
+                    .params
+                    .clone()
+                    .map(|i| Dual::new(model.force_parameter_values()[i], group.force_params[i]))
+                    .collect();
+                let mut out = [ForceAt::<Dual>::default(); MAX_CONSTRAINT_MARKERS];
+                let input = ForceInput {
+                    markers: &frames[..ids.len()],
+                    time,
+                    params: &params,
+                };
+                law.evaluate_dual(&input, &mut out[..ids.len()]);
+                for t in 0..ids.len() {
+                    if let Some(k) = owners[t] {
+                        let w = out[t];
+                        apply(
+                            &mut q,
+                            k,
+                            w.force_w,
+                            w.torque_w + frames[t].arm_w.cross(&w.force_w),
+                        );
+                    }
+                }
+            }
+            ForceElement::SpringDamper {
+                marker_i,
+                marker_j,
+                stiffness,
+                damping,
+                free_length,
+            } => {
+                let (bi, mi) = frame(*marker_i, false);
+                let (bj, mj) = frame(*marker_j, false);
+                let d = mi.point_w - mj.point_w;
+                let len = d.dot(&d).sqrt();
+                if len.re() > 0.0 {
+                    let u = d / len;
+                    let rate = u.dot(&(mi.velocity_w() - mj.velocity_w()));
+                    let tension =
+                        (len - Dual::cst(*free_length)).scale(*stiffness) + rate.scale(*damping);
+                    let f = mul3(&u, tension);
+                    if let Some(k) = bi {
+                        apply(&mut q, k, -f, mi.arm_w.cross(&(-f)));
+                    }
+                    if let Some(k) = bj {
+                        apply(&mut q, k, f, mj.arm_w.cross(&f));
+                    }
+                }
+            }
+            _ => unreachable!("closure forces are refused by Sensitivity::new"),
+        }
+    }
+    q
+}
+
+/// Computes the sensitivities at `state`, just solved by inverse dynamics
+/// with `ws` (an error otherwise): for every parameter, the derivatives of
+/// the poses, velocities, accelerations and multipliers.
+pub fn sensitivity_step(
+    model: &Model,
+    state: &State,
+    ws: &mut Workspace,
+    sens: &mut Sensitivity,
+) -> Result<()> {
+    crate::analysis::solution::Solution::of(model, state, ws)?;
+    let (n, m, nb) = (
+        6 * model.bodies().len(),
+        model.equation_count(),
+        model.bodies().len(),
+    );
+    let dim = n + m;
+    let mut first = 0;
+    for g in 0..sens.groups.len() {
+        let count = sens.groups[g].count;
+        let dt: [f64; LANES] = std::array::from_fn(|l| sens.groups[g].time_rate[l] * state.time);
+        // Position level: G dq = -(Phi_p + Phi_t dt).
+        for k in 0..nb {
+            sens.bodies[k] = dual_body(
+                &state.kin(k),
+                &state.angular_velocity_b[k],
+                &BodySeed::default(),
+            );
+        }
+        sens.evaluate(model, state, g, dt, Need::Positions);
+        sens.rhs.fill(0.0);
+        for (block, rows) in model.constraint_blocks().iter().zip(&sens.rows) {
+            for (i, phi) in rows.phi.iter().enumerate() {
+                let r = block.first_row + i;
+                if ws.row_active[r] {
+                    for l in 0..count {
+                        sens.rhs[l * dim + n + r] = -ws.row_scale[r] * phi.du[l];
+                    }
+                }
+            }
+        }
+        ws.stats.solves += count;
+        ws.solver
+            .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
+        for l in 0..count {
+            let p = first + l;
+            sens.dtime[p] = dt[l];
+            for k in 0..nb {
+                let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
+                let rot = ws.kin[k].rot_wb;
+                sens.dq[p * nb + k] = [
+                    Vec3::new(x[0], x[1], x[2]),
+                    rot * Vec3::new(x[3], x[4], x[5]),
+                ];
+            }
+        }
+        // Velocity level: G dnu = d(vel_rhs) - d(G) nu, nu held.
+        sens.dual_kinematics(state, g, first, true, false);
+        sens.evaluate(model, state, g, dt, Need::Positions);
+        sens.rhs.fill(0.0);
+        for (block, rows) in model.constraint_blocks().iter().zip(&sens.rows) {
+            let bodies = model.block_bodies(block);
+            let nbb = bodies.len();
+            for i in 0..block.rows {
+                let r = block.first_row + i;
+                if !ws.row_active[r] {
+                    continue;
+                }
+                let mut g_nu = Dual::zero();
+                for (t, b) in bodies.iter().enumerate() {
+                    if let Some(k) = b.moving() {
+                        let jac = &rows.jac[i * nbb + t];
+                        let body = &sens.bodies[k];
+                        g_nu += jac.lin_w.dot(&cst3(&state.velocity_w[k]))
+                            + jac.ang_w.dot(&body.omega_w);
+                    }
+                }
+                for l in 0..count {
+                    sens.rhs[l * dim + n + r] =
+                        ws.row_scale[r] * (rows.vel_rhs[i].du[l] - g_nu.du[l]);
+                }
+            }
+        }
+        ws.stats.solves += count;
+        ws.solver
+            .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
+        for l in 0..count {
+            let p = first + l;
+            for k in 0..nb {
+                let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
+                sens.dnu[p * nb + k] = [Vec3::new(x[0], x[1], x[2]), Vec3::new(x[3], x[4], x[5])];
+            }
+        }
+        // The Jacobian's derivative (body-frame columns) at dq, kept for the
+        // acceleration level.
+        let columns: Vec<Vec<[Dual; 6]>> = model
+            .constraint_blocks()
+            .iter()
+            .zip(&sens.rows)
+            .map(|(block, rows)| {
+                let bodies = model.block_bodies(block);
+                rows.jac
+                    .iter()
+                    .enumerate()
+                    .map(|(e, jac)| match bodies[e % bodies.len()].moving() {
+                        Some(k) => body_column(jac, &sens.bodies[k]),
+                        None => [Dual::zero(); 6],
+                    })
+                    .collect()
+            })
+            .collect();
+        // Acceleration level.
+        sens.dual_kinematics(state, g, first, true, true);
+        sens.evaluate(model, state, g, dt, Need::Gamma);
+        let omega_b: Vec<V3<Dual>> = (0..nb)
+            .map(|k| {
+                let mut d = [Vec3::zeros(); LANES];
+                for (l, dl) in d.iter_mut().enumerate().take(count) {
+                    *dl = sens.dnu[(first + l) * nb + k][1];
+                }
+                dual3(&state.angular_velocity_b[k], &d)
+            })
+            .collect();
+        let q = generalized_forces_dual(model, state, &sens.groups[g], &sens.bodies, &omega_b);
+        sens.rhs.fill(0.0);
+        let accel = |k: usize| -> [f64; 6] {
+            let (a, w) = (state.acceleration_w[k], state.angular_acceleration_b[k]);
+            [a.x, a.y, a.z, w.x, w.y, w.z]
+        };
+        for (k, qk) in q.iter().enumerate() {
+            let a = accel(k);
+            let group = &sens.groups[g];
+            let wd = state.angular_acceleration_b[k];
+            for l in 0..count {
+                let dm = group.mass[k][l];
+                let dj = group.inertia[k][l] * wd;
+                for c in 0..6 {
+                    let dm_a = if c < 3 { dm * a[c] } else { dj[c - 3] };
+                    sens.rhs[l * dim + 6 * k + c] = qk[c].du[l] - dm_a;
+                }
+            }
+        }
+        for ((block, rows), cols) in model
+            .constraint_blocks()
+            .iter()
+            .zip(&sens.rows)
+            .zip(&columns)
+        {
+            let bodies = model.block_bodies(block);
+            let nbb = bodies.len();
+            for i in 0..block.rows {
+                let r = block.first_row + i;
+                let lambda = ws.lambda[r];
+                let mut g_a = [0.0; LANES];
+                for (t, b) in bodies.iter().enumerate() {
+                    if let Some(k) = b.moving() {
+                        let col = &cols[i * nbb + t];
+                        let a = accel(k);
+                        for l in 0..count {
+                            for c in 0..6 {
+                                sens.rhs[l * dim + 6 * k + c] -= lambda * col[c].du[l];
+                                g_a[l] += col[c].du[l] * a[c];
+                            }
+                        }
+                    }
+                }
+                if ws.row_active[r] {
+                    for l in 0..count {
+                        sens.rhs[l * dim + n + r] =
+                            ws.row_scale[r] * (rows.gamma[i].du[l] - g_a[l]);
+                    }
+                }
+            }
+        }
+        ws.stats.solves += count;
+        ws.solver
+            .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
+        for l in 0..count {
+            let p = first + l;
+            for k in 0..nb {
+                let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
+                sens.dnu_dot[p * nb + k] =
+                    [Vec3::new(x[0], x[1], x[2]), Vec3::new(x[3], x[4], x[5])];
+            }
+            for r in 0..m {
+                sens.dlambda[p * m + r] = ws.row_scale[r] * sens.rhs[l * dim + n + r];
+            }
+        }
+        first += count;
+    }
+    sens.stamp = Some(motion_fingerprint(state));
+    Ok(())
+}
+
+/// The derivative of a joint's reaction with respect to each parameter, world components.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ReactionDerivative {
+    /// Force on body i [N per unit].
+    pub force_on_i_w: Vec3,
+    /// Torque on body i about its point.
+    pub torque_on_i_w: Vec3,
+    /// Force on body j.
+    pub force_on_j_w: Vec3,
+    /// Torque on body j about its point.
+    pub torque_on_j_w: Vec3,
+    /// The point of body i.
+    pub point_i_w: Vec3,
+    /// The point of body j.
+    pub point_j_w: Vec3,
+}
+
+impl Sensitivity {
+    /// The derivatives of `joint`'s reaction (as `Solution::joint_reaction`
+    /// in the world frame) with respect to every parameter, at the state of
+    /// the last [`sensitivity_step`].
+    pub fn joint_reaction(
+        &mut self,
+        model: &Model,
+        state: &State,
+        ws: &Workspace,
+        joint: JointId,
+    ) -> Result<Vec<ReactionDerivative>> {
+        self.check(state)?;
+        let block = model.joint_block(joint)?;
+        let bodies = model.block_bodies(block);
+        if bodies.len() > 2 {
+            return Err(MultibodyError::InvalidParameter {
+                element: "joint",
+                name: model.joint(joint)?.name.clone(),
+                parameter: "reaction",
+                problem: "involves more than two bodies".into(),
+            });
+        }
+        // Joints come first among the blocks.
+        let b_index = joint.index();
+        let mut out = vec![ReactionDerivative::default(); self.names.len()];
+        let mut first = 0;
+        for g in 0..self.groups.len() {
+            let count = self.groups[g].count;
+            let dt: [f64; LANES] =
+                std::array::from_fn(|l| self.groups[g].time_rate[l] * state.time);
+            self.dual_kinematics(state, g, first, true, true);
+            let group = &self.groups[g];
+            let params: Vec<Dual> = block
+                .params
+                .clone()
+                .map(|i| Dual::new(model.parameter_values()[i], group.params[i]))
+                .collect();
+            let seeds = &group.markers;
+            let rows = &mut self.rows[b_index];
+            evaluate_block_on(
+                model,
+                state,
+                block,
+                &self.bodies,
+                &|i| seeds[i],
+                Dual::new(state.time, dt),
+                &params,
+                Need::Positions,
+                rows,
+            );
+            let lambda: Vec<Dual> = (0..block.rows)
+                .map(|i| {
+                    let r = block.first_row + i;
+                    Dual::new(
+                        ws.lambda[r],
+                        std::array::from_fn(|l| {
+                            if l < count {
+                                self.dlambda[(first + l) * self.m + r]
+                            } else {
+                                0.0
+                            }
+                        }),
+                    )
+                })
+                .collect();
+            let ids = model.block_markers(block);
+            let point = |t: usize, this: &Self| -> V3<Dual> {
+                let body = bodies[t];
+                let bk = body.moving().map_or(BodyKin::ground(), |k| this.bodies[k]);
+                match model.report_marker(block, t) {
+                    Some(mk) => {
+                        let m = &model.markers()[ids[mk].index()];
+                        let mb = m
+                            .body
+                            .moving()
+                            .map_or(BodyKin::ground(), |k| this.bodies[k]);
+                        super::derivatives::dual_marker(
+                            mb,
+                            &m.position_b,
+                            &m.rot_bm_matrix,
+                            seeds[ids[mk].index()].as_ref(),
+                            false,
+                        )
+                        .point_w
+                    }
+                    None => bk.position_w,
+                }
+            };
+            let nbb = bodies.len();
+            let side = |t: usize, this: &Self| -> (V3<Dual>, V3<Dual>, V3<Dual>) {
+                let (mut f, mut tq) = (V3::<Dual>::zeros(), V3::<Dual>::zeros());
+                for (i, l) in lambda.iter().enumerate() {
+                    let jac = &this.rows[b_index].jac[i * nbb + t];
+                    f -= mul3(&jac.lin_w, *l);
+                    tq -= mul3(&jac.ang_w, *l);
+                }
+                let p = point(t, this);
+                let x = bodies[t]
+                    .moving()
+                    .map_or(V3::zeros(), |k| this.bodies[k].position_w);
+                (f, tq - (p - x).cross(&f), p)
+            };
+            let (fi, ti, pi) = side(0, self);
+            let (fj, tj, pj) = if nbb > 1 {
+                side(1, self)
+            } else {
+                (V3::zeros(), V3::zeros(), pi)
+            };
+            for l in 0..count {
+                let lane = |v: &V3<Dual>| crate::math::lane3(v, l);
+                out[first + l] = ReactionDerivative {
+                    force_on_i_w: lane(&fi),
+                    torque_on_i_w: lane(&ti),
+                    force_on_j_w: lane(&fj),
+                    torque_on_j_w: lane(&tj),
+                    point_i_w: lane(&pi),
+                    point_j_w: lane(&pj),
+                };
+            }
+            first += count;
+        }
+        Ok(out)
+    }
+
+    /// The derivatives of a driver's effort (as `Solution::driver_effort`).
+    pub fn driver_effort(
+        &self,
+        model: &Model,
+        state: &State,
+        driver: DriverId,
+    ) -> Result<Vec<f64>> {
+        self.check(state)?;
+        let r = model.driver_block(driver)?.first_row;
+        Ok((0..self.names.len())
+            .map(|p| -self.dlambda[p * self.m + r])
+            .collect())
+    }
+
+    /// The derivatives of a gear's tooth force (as `Solution::gear_tooth_force`).
+    pub fn gear_tooth_force(
+        &self,
+        model: &Model,
+        state: &State,
+        joint: JointId,
+    ) -> Result<Vec<f64>> {
+        self.check(state)?;
+        let r = model.joint_block(joint)?.first_row;
+        Ok((0..self.names.len())
+            .map(|p| -self.dlambda[p * self.m + r])
+            .collect())
+    }
+}

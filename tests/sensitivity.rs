@@ -1,0 +1,312 @@
+//! Exact sensitivities of a driven slider-crank against Richardson-
+//! extrapolated central differences of independent solves.
+//!
+//! The mechanism: crank (revolute to ground, driven at constant speed
+//! omega from theta0), rod (ball to the crank, universal to the slider),
+//! slider (prismatic along x), gravity along -y, and a spring force law on
+//! the slider, F = -k (x - x_ref). The parameters: crank radius r and rod
+//! length l (marker placements), rod mass and inertia, gravity, the
+//! driver's speed (at a fixed time, and at a fixed crank angle through a
+//! time scale), and the spring rate k (a force-law parameter).
+//!
+//! Reference: for each parameter, the same instant solved from scratch
+//! (assembly from a rough start, velocity projection, inverse dynamics) in
+//! models built at p +- h and p +- h/2, differenced centrally and combined
+//! by Richardson, (4 D(h/2) - D(h)) / 3: truncation O(h^4) and round-off
+//! about 1e-11 / h of each quantity's size (the assembly tolerance), so a
+//! relative agreement of 1e-6 is a strict test of every term of the
+//! differentiated equations.
+
+use multibody::analysis::{
+    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, sensitivity_step,
+    AssemblyOptions, InverseDynamicsOptions, Parameter, Seed, Sensitivity,
+};
+use multibody::force::{ForceAt, ForceInput, ForceLaw};
+use multibody::math::frame_from_z_axis;
+use multibody::output::Frame;
+use multibody::{
+    Body, DrivenCoordinate, DriverId, JointId, JointKind, MarkerId, Model, ModelBuilder,
+    MotionProfile, Real, Rot, State, Vec3, Workspace,
+};
+
+/// A spring on the slider along x: F = -k (x - x_ref), a force law with parameter k.
+#[derive(Debug)]
+struct SliderSpring {
+    markers: [MarkerId; 1],
+    k: f64,
+    x_ref: f64,
+}
+
+impl ForceLaw for SliderSpring {
+    fn kind(&self) -> &'static str {
+        "slider spring"
+    }
+    fn markers(&self) -> &[MarkerId] {
+        &self.markers
+    }
+    fn parameters(&self) -> Vec<(&'static str, f64)> {
+        vec![("stiffness", self.k)]
+    }
+    fn evaluate<S: Real>(&self, input: &ForceInput<S>, out: &mut [ForceAt<S>]) {
+        let x = input.markers[0].point_w.x;
+        let f = -(input.params[0] * (x - S::cst(self.x_ref)));
+        out[0].force_w = multibody::math::V3::new(f, S::zero(), S::zero());
+    }
+}
+
+const TH0: f64 = 0.7;
+/// r, l, rod mass, rod inertia about z, gravity, omega, spring rate.
+const P0: [f64; 7] = [0.05, 0.18, 0.8, 8e-3, 9.81, 40.0, 300.0];
+const NAMES: [&str; 7] = ["r", "l", "m_rod", "j_rod", "g", "omega", "k"];
+
+struct Mech {
+    model: Model,
+    motor: DriverId,
+    joints: Vec<JointId>,
+}
+
+fn build(p: &[f64; 7]) -> Mech {
+    let [r, l, m_rod, j_rod, g, omega, k] = *p;
+    let th = TH0;
+    let mut b = ModelBuilder::new();
+    b.gravity(Vec3::new(0.0, -g, 0.0));
+    let tip = Vec3::new(r * th.cos(), r * th.sin(), 0.0);
+    let x0 = r * th.cos() + (l * l - (r * th.sin()).powi(2)).sqrt();
+    let beta = -(r * th.sin() / l).asin();
+    let crank = b
+        .add_body(
+            Body::new("crank", 1.0, [1e-3, 1e-3, 2e-3])
+                .at(0.5 * tip, Rot::from_scaled_axis(Vec3::new(0.0, 0.0, th))),
+        )
+        .unwrap();
+    let rod_rot = Rot::from_scaled_axis(Vec3::new(0.0, 0.0, beta));
+    let rod = b
+        .add_body(
+            Body::new("rod", m_rod, [1e-4, j_rod, j_rod])
+                .at(0.5 * (tip + Vec3::new(x0, 0.0, 0.0)), rod_rot),
+        )
+        .unwrap();
+    let slider = b
+        .add_body(
+            Body::new("slider", 2.0, [1e-3, 1e-3, 1e-3])
+                .at(Vec3::new(x0, 0.0, 0.0), Rot::identity()),
+        )
+        .unwrap();
+    let g0 = b
+        .add_marker("g0", b.ground(), Vec3::zeros(), Rot::identity())
+        .unwrap();
+    let c0 = b
+        .add_marker("c0", crank, Vec3::new(-0.5 * r, 0.0, 0.0), Rot::identity())
+        .unwrap();
+    let c1 = b
+        .add_marker("c1", crank, Vec3::new(0.5 * r, 0.0, 0.0), Rot::identity())
+        .unwrap();
+    let r0 = b
+        .add_marker("r0", rod, Vec3::new(-0.5 * l, 0.0, 0.0), Rot::identity())
+        .unwrap();
+    let r1 = b
+        .add_marker("r1", rod, Vec3::new(0.5 * l, 0.0, 0.0), rod_rot.inverse())
+        .unwrap();
+    let s0 = b
+        .add_marker("s0", slider, Vec3::zeros(), frame_from_z_axis(&Vec3::x()))
+        .unwrap();
+    let gx = b
+        .add_marker(
+            "gx",
+            b.ground(),
+            Vec3::zeros(),
+            frame_from_z_axis(&Vec3::x()),
+        )
+        .unwrap();
+    let pin = b.revolute("crank_pin", c0, g0).unwrap();
+    let ball = b.ball("crank_rod", r0, c1).unwrap();
+    let cross = b
+        .add_joint("rod_slider", JointKind::Universal, r1, s0)
+        .unwrap();
+    let slide = b.prismatic("slide", s0, gx).unwrap();
+    let motor = b
+        .add_driver(
+            "motor",
+            pin,
+            DrivenCoordinate::Rotation,
+            MotionProfile::ConstantVelocity {
+                initial: TH0,
+                rate: omega,
+            },
+        )
+        .unwrap();
+    b.add_force_law(
+        "spring",
+        SliderSpring {
+            markers: [s0],
+            k,
+            x_ref: 0.2,
+        },
+    )
+    .unwrap();
+    Mech {
+        model: b.build().unwrap(),
+        motor,
+        joints: vec![pin, ball, cross, slide],
+    }
+}
+
+/// Everything compared at one instant, flattened.
+fn outputs(m: &Mech, t: f64) -> Vec<f64> {
+    let mut state = State::initial(&m.model);
+    state.time = t;
+    let mut ws = Workspace::new(&m.model).unwrap();
+    let opts = AssemblyOptions {
+        length_tolerance: 1e-14,
+        angle_tolerance: 1e-14,
+        ..Default::default()
+    };
+    assemble(&m.model, &mut state, &mut ws, &opts).unwrap();
+    let io = InverseDynamicsOptions::default();
+    project_velocities(&m.model, &mut state, &mut ws, &io).unwrap();
+    let sol = inverse_dynamics(&m.model, &mut state, &mut ws, &io).unwrap();
+    collect(m, &sol)
+}
+
+fn collect(m: &Mech, sol: &multibody::Solution) -> Vec<f64> {
+    let s = sol.state();
+    let mut v = Vec::new();
+    for k in 0..3 {
+        v.extend(s.position_w[k].iter());
+        v.extend(s.velocity_w[k].iter());
+        v.extend(s.acceleration_w[k].iter());
+        v.extend(s.angular_velocity_b[k].iter());
+        v.extend(s.angular_acceleration_b[k].iter());
+    }
+    v.push(sol.driver_effort(m.motor).unwrap());
+    for &j in &m.joints {
+        let r = sol.joint_reaction(j, Frame::World).unwrap();
+        v.extend(r.force_on_i.iter());
+        v.extend(r.torque_on_i.iter());
+        v.extend(r.force_on_j.iter());
+        v.extend(r.torque_on_j.iter());
+    }
+    v
+}
+
+/// The same quantities' derivatives from the sensitivity analysis, parameter `p`.
+fn derivatives(
+    m: &Mech,
+    state: &State,
+    ws: &Workspace,
+    sens: &mut Sensitivity,
+    p: usize,
+) -> Vec<f64> {
+    let mut v = Vec::new();
+    for k in 0..3 {
+        let (dx, _) = sens.pose(p, k);
+        let (dv, dw) = sens.velocity(p, k);
+        let (da, dal) = sens.acceleration(p, k);
+        v.extend(dx.iter());
+        v.extend(dv.iter());
+        v.extend(da.iter());
+        v.extend(dw.iter());
+        v.extend(dal.iter());
+    }
+    v.push(sens.driver_effort(&m.model, state, m.motor).unwrap()[p]);
+    for &j in &m.joints {
+        let r = sens.joint_reaction(&m.model, state, ws, j).unwrap()[p];
+        v.extend(r.force_on_i_w.iter());
+        v.extend(r.torque_on_i_w.iter());
+        v.extend(r.force_on_j_w.iter());
+        v.extend(r.torque_on_j_w.iter());
+    }
+    v
+}
+
+fn with(p: usize, delta: f64) -> [f64; 7] {
+    let mut q = P0;
+    q[p] += delta;
+    q
+}
+
+/// Richardson-extrapolated central difference of the outputs at time
+/// `time(p)` with respect to parameter `p`.
+fn reference(p: usize, time: &dyn Fn(&[f64; 7]) -> f64) -> Vec<f64> {
+    let h = 1e-3 * P0[p];
+    let d = |h: f64| -> Vec<f64> {
+        let (a, b) = (with(p, h), with(p, -h));
+        let (fa, fb) = (outputs(&build(&a), time(&a)), outputs(&build(&b), time(&b)));
+        fa.iter()
+            .zip(&fb)
+            .map(|(x, y)| (x - y) / (2.0 * h))
+            .collect()
+    };
+    let (d1, d2) = (d(h), d(0.5 * h));
+    d1.iter()
+        .zip(&d2)
+        .map(|(a, b)| (4.0 * b - a) / 3.0)
+        .collect()
+}
+
+fn parameters(base: &Model, fixed_angle: bool) -> Vec<Parameter> {
+    (0..7)
+        .map(|p| {
+            let h = 1e-3 * P0[p];
+            let around = [-2.0 * h, -h, h, 2.0 * h].map(|d| build(&with(p, d)).model);
+            let mut param = Parameter::from_models(
+                NAMES[p],
+                base,
+                [&around[0], &around[1], &around[2], &around[3]],
+                h,
+            )
+            .unwrap();
+            if fixed_angle && NAMES[p] == "omega" {
+                param.seeds.push(Seed::TimeScale { rate: -1.0 / P0[5] });
+            }
+            param
+        })
+        .collect()
+}
+
+fn check(fixed_angle: bool) {
+    let m = build(&P0);
+    let params = parameters(&m.model, fixed_angle);
+    let mut sens = Sensitivity::new(&m.model, &params).unwrap();
+    let mut state = State::initial(&m.model);
+    let mut ws = Workspace::new(&m.model).unwrap();
+    let opts = AssemblyOptions::default();
+    assemble(&m.model, &mut state, &mut ws, &opts).unwrap();
+    let io = InverseDynamicsOptions::default();
+    project_velocities(&m.model, &mut state, &mut ws, &io).unwrap();
+    inverse_dynamics(&m.model, &mut state, &mut ws, &io).unwrap();
+    let dt = 2e-3;
+    for step in 1..=6 {
+        let t = step as f64 * dt;
+        inverse_dynamics_step(&m.model, &mut state, &mut ws, t, &opts).unwrap();
+        if step % 3 != 0 {
+            continue;
+        }
+        sensitivity_step(&m.model, &state, &mut ws, &mut sens).unwrap();
+        for p in 0..7 {
+            let got = derivatives(&m, &state, &ws, &mut sens, p);
+            let time = |q: &[f64; 7]| if fixed_angle { t * P0[5] / q[5] } else { t };
+            let want = reference(p, &time);
+            // Per quantity group: positions, velocities, ... reactions; the
+            // scale of a group is the largest derivative in it.
+            let scale = want.iter().fold(0.0f64, |a, x| a.max(x.abs())).max(1e-12);
+            for (i, (g, w)) in got.iter().zip(&want).enumerate() {
+                assert!(
+                    (g - w).abs() <= 1e-6 * scale,
+                    "t = {t}, d/d{} (fixed angle: {fixed_angle}) of output {i}: exact {g:.12e}, differences {w:.12e} (scale {scale:.3e})",
+                    NAMES[p]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn sensitivities_at_fixed_time_match_richardson_differences() {
+    check(false);
+}
+
+#[test]
+fn sensitivities_at_fixed_crank_angle_match_richardson_differences() {
+    check(true);
+}
