@@ -132,6 +132,14 @@ pub enum MultibodyError {
     /// The linear solver failed; the message names the body or equation.
     #[error("linear solver: {0}")]
     LinearSolver(String),
+    /// The fixed point of friction forces and reactions did not converge.
+    #[error("friction did not converge at t = {time} s after {iterations} iterations (last change of a multiplier {change:.3e}); the most loaded friction element is '{friction}': its coefficient or geometry may make the joint self-locking")]
+    FrictionNotConverged {
+        friction: String,
+        iterations: usize,
+        change: f64,
+        time: f64,
+    },
     /// A time integration step could not converge.
     #[error("integration failed at t = {time} s with step {step:.3e} s: {reason}")]
     IntegrationFailed {

@@ -14,6 +14,7 @@
 pub mod analysis;
 pub mod error;
 pub mod force;
+pub mod friction;
 pub mod joint;
 pub mod kinematics;
 pub mod kkt;
@@ -26,6 +27,7 @@ pub mod workspace;
 pub use analysis::{Solution, SolutionStamp};
 pub use error::{EquationRef, MultibodyError, Result};
 pub use force::{Force, ForceElement, VectorFn};
+pub use friction::{FrictionGeometry, FrictionState, JointFriction};
 pub use joint::{
     Constraint, ConstraintInput, ConstraintRows, Coordinate, CoordinateRow, CouplerTerm,
     DrivenCoordinate, Equation, GearPair, Jac, JointKind, MarkerPair, MotionProfile, Need, Row2,
@@ -33,7 +35,7 @@ pub use joint::{
 };
 pub use kinematics::{BodyKin, MarkerKin};
 pub use math::{Real, Rot, Vec3};
-pub use model::handles::{BodyId, DriverId, ForceId, JointId, MarkerId, ModelTag};
+pub use model::handles::{BodyId, DriverId, ForceId, FrictionId, JointId, MarkerId, ModelTag};
 pub use model::{Body, Model, ModelBuilder};
 pub use state::State;
 pub use workspace::{SolverStats, Workspace};

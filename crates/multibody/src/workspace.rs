@@ -74,6 +74,11 @@ pub struct Workspace {
     /// solve.
     pub(crate) solved: Option<(u64, u64)>,
     pub(crate) stats: SolverStats,
+    /// Applied forces without friction, and with it, for the friction fixed point.
+    pub(crate) q_base: Vec<f64>,
+    pub(crate) q_friction: Vec<f64>,
+    /// Each friction element at the last solve.
+    pub(crate) friction_state: Vec<crate::friction::FrictionState>,
 }
 
 impl Workspace {
@@ -131,6 +136,9 @@ impl Workspace {
             generation: 0,
             solved: None,
             stats: SolverStats::default(),
+            q_base: vec![0.0; 6 * nb],
+            q_friction: vec![0.0; 6 * nb],
+            friction_state: vec![Default::default(); model.frictions().len()],
             pattern,
         };
         write_body_blocks(model, &mut ws, Metric::Mass);

@@ -242,15 +242,22 @@ pub(crate) fn inverse_dynamics_factorized(
     for r in 0..ws.pattern.m {
         rhs[n + r] = ws.row_scale[r] * ws.gamma[r];
     }
+    let friction = !model.frictions().is_empty();
+    if friction {
+        ws.q_base.copy_from_slice(&rhs[..n]);
+    }
     ws.rhs = rhs;
     ws.solve_rhs();
+    for r in 0..ws.pattern.m {
+        ws.lambda[r] = ws.row_scale[r] * ws.rhs[n + r];
+    }
+    if friction {
+        super::friction::iterate(model, state, ws)?;
+    }
     for k in 0..state.velocity_w.len() {
         let d = &ws.rhs[6 * k..6 * k + 6];
         state.acceleration_w[k] = Vec3::new(d[0], d[1], d[2]);
         state.angular_acceleration_b[k] = Vec3::new(d[3], d[4], d[5]);
-    }
-    for r in 0..ws.pattern.m {
-        ws.lambda[r] = ws.row_scale[r] * ws.rhs[n + r];
     }
     if ws.rhs.iter().any(|x| !x.is_finite()) {
         ws.solved = None;

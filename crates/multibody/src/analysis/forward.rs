@@ -103,12 +103,15 @@ pub struct Energies {
     pub applied_work: f64,
     /// Work done by the drivers since the start.
     pub driver_work: f64,
+    /// Energy dissipated by joint friction since the start (never negative).
+    pub dissipated: f64,
 }
 
 impl Energies {
-    /// Kinetic + potential - applied work - driver work: constant for an exact solution.
+    /// Kinetic + potential - applied work - driver work + dissipated energy:
+    /// constant for an exact solution.
     pub fn balance(&self) -> f64 {
-        self.kinetic + self.potential - self.applied_work - self.driver_work
+        self.kinetic + self.potential - self.applied_work - self.driver_work + self.dissipated
     }
 }
 
@@ -150,7 +153,9 @@ fn dexp_inv(theta: &Vec3, w: &Vec3) -> Vec3 {
 }
 
 /// Power of non-gravity applied forces and of drivers at the current state (accelerations solved).
-fn powers(model: &Model, state: &State, ws: &mut Workspace) -> (f64, f64) {
+/// Powers of the applied forces (gravity aside), of the drivers and of
+/// friction (dissipated) at a solved state.
+fn powers(model: &Model, state: &State, ws: &mut Workspace) -> [f64; 3] {
     let g = model.gravity();
     let gravity_power: f64 = model
         .bodies()
@@ -165,7 +170,8 @@ fn powers(model: &Model, state: &State, ws: &mut Workspace) -> (f64, f64) {
         driver += -ws.lambda[row] * rate;
     }
     let applied = applied_power_unchecked(model, state, ws) - gravity_power;
-    (applied, driver)
+    let dissipated = ws.friction_state.iter().map(|f| f.power).sum();
+    [applied, driver, dissipated]
 }
 
 struct Stepper {
@@ -173,7 +179,7 @@ struct Stepper {
     base_rot: Vec<crate::math::Rot>,
     y0: Vec<BodyVars>,
     stages: Vec<Vec<BodyVars>>,
-    stage_power: Vec<(f64, f64)>,
+    stage_power: Vec<[f64; 3]>,
     y_new: Vec<BodyVars>,
     err: Vec<BodyVars>,
 }
@@ -244,7 +250,7 @@ impl Stepper {
             base_rot: vec![crate::math::Rot::identity(); nb],
             y0: vec![[Vec3::zeros(); 4]; nb],
             stages: vec![vec![[Vec3::zeros(); 4]; nb]; 7],
-            stage_power: vec![(0.0, 0.0); 7],
+            stage_power: vec![[0.0; 3]; 7],
             y_new: vec![[Vec3::zeros(); 4]; nb],
             err: vec![[Vec3::zeros(); 4]; nb],
         }
@@ -286,7 +292,7 @@ impl Stepper {
         a: &[[f64; 6]],
         b: &[f64],
         e: Option<(&[f64], ErrorScales)>,
-    ) -> Result<(f64, f64, f64)> {
+    ) -> Result<(f64, [f64; 3])> {
         let t0 = state.time;
         let nb = state.position_w.len();
         for k in 0..nb {
@@ -326,7 +332,7 @@ impl Stepper {
             self.stage_power[s] = powers(model, state, ws);
         }
         let mut err_norm = 0.0;
-        let (mut w_applied, mut w_driver) = (0.0, 0.0);
+        let mut works = [0.0; 3];
         if result.is_ok() {
             for k in 0..nb {
                 for comp in 0..4 {
@@ -338,8 +344,9 @@ impl Stepper {
                 }
             }
             for (j, bj) in b.iter().enumerate() {
-                w_applied += h * bj * self.stage_power[j].0;
-                w_driver += h * bj * self.stage_power[j].1;
+                for (w, p) in works.iter_mut().zip(self.stage_power[j]) {
+                    *w += h * bj * p;
+                }
             }
             if let Some((ecoef, scales)) = e {
                 for k in 0..nb {
@@ -370,7 +377,7 @@ impl Stepper {
         self.stages = stages;
         self.y_new = y;
         result?;
-        Ok((err_norm, w_applied, w_driver))
+        Ok((err_norm, works))
     }
 
     /// Restores the state at the start of the step (after a rejected step).
@@ -385,12 +392,13 @@ impl Stepper {
     }
 }
 
-fn energies(model: &Model, state: &State, applied_work: f64, driver_work: f64) -> Energies {
+fn energies(model: &Model, state: &State, works: [f64; 3]) -> Energies {
     Energies {
         kinetic: state.kinetic_energy(model),
         potential: state.gravity_potential_energy(model),
-        applied_work,
-        driver_work,
+        applied_work: works[0],
+        driver_work: works[1],
+        dissipated: works[2],
     }
 }
 
@@ -465,7 +473,7 @@ pub fn simulate(
     project_velocities_factorized(model, state, ws)?;
     solve_at(model, state, ws, options.redundancy)?;
     let mut stepper = Stepper::new(state.position_w.len());
-    let (mut w_applied, mut w_driver) = (0.0, 0.0);
+    let mut works = [0.0; 3];
     let mut h = match options.integrator {
         Integrator::Rk4 { step } => step,
         Integrator::DormandPrince { initial_step, .. } => initial_step,
@@ -494,7 +502,7 @@ pub fn simulate(
         if (t_out - state.time).abs() <= 1e-12 * t_out.abs().max(1.0) {
             on_output(
                 &Solution::new(model, state, ws, None),
-                &energies(model, state, w_applied, w_driver),
+                &energies(model, state, works),
             );
             out_iter.next();
             continue;
@@ -528,7 +536,7 @@ pub fn simulate(
             Integrator::Rk4 { .. } => h_try * 0.5,
             Integrator::DormandPrince { min_step, .. } => min_step,
         };
-        let (err, wa, wd) = match outcome {
+        let (err, step_works) = match outcome {
             Ok(x) => x,
             Err(cause) => {
                 stepper.restore(state, t0);
@@ -574,8 +582,9 @@ pub fn simulate(
                 format!("projection onto the constraints failed: {cause}"),
             ));
         }
-        w_applied += wa;
-        w_driver += wd;
+        for (w, d) in works.iter_mut().zip(step_works) {
+            *w += d;
+        }
         report.steps += 1;
         report.min_step = report.min_step.min(h_try);
         report.max_step = report.max_step.max(h_try);
@@ -591,11 +600,11 @@ pub fn simulate(
         if options.record_internal_steps && (state.time - t_out).abs() > 1e-12 {
             on_output(
                 &Solution::new(model, state, ws, None),
-                &energies(model, state, w_applied, w_driver),
+                &energies(model, state, works),
             );
         }
     }
-    report.energies = energies(model, state, w_applied, w_driver);
+    report.energies = energies(model, state, works);
     report.evaluations = ws.stats.evaluations - stats0.evaluations;
     report.factorizations = ws.stats.factorizations - stats0.factorizations;
     report.solves = ws.stats.solves - stats0.solves;

@@ -7,6 +7,7 @@ pub mod dynamics;
 pub mod energy;
 pub(crate) mod evaluate;
 pub mod forward;
+pub mod friction;
 pub(crate) mod rank;
 pub mod sensitivity;
 pub mod solution;

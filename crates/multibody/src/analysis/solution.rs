@@ -174,6 +174,28 @@ impl<'a> Solution<'a> {
         Ok(-self.ws.lambda[self.model.joint_block(joint)?.first_row])
     }
 
+    /// The friction of a joint that has a friction element (see
+    /// [`crate::friction`]): normal load, sliding speed, the friction force
+    /// and torque ON body 0 BY body 1, the dissipated power.
+    pub fn joint_friction(&self, joint: JointId) -> Result<crate::friction::FrictionState> {
+        let j = self.model.joint(joint)?;
+        let f = self
+            .model
+            .friction_of(joint)
+            .ok_or_else(|| MultibodyError::InvalidParameter {
+                element: "joint",
+                name: j.name.clone(),
+                parameter: "friction",
+                problem: "has no friction element".into(),
+            })?;
+        Ok(self.ws.friction_state[f.index()])
+    }
+
+    /// The power dissipated by every friction element [W].
+    pub fn friction_power(&self) -> f64 {
+        self.ws.friction_state.iter().map(|f| f.power).sum()
+    }
+
     /// The motion of body 0 relative to body 1 at the joint.
     pub fn relative_motion(&self, joint: JointId) -> Result<RelativeMotion> {
         relative::relative_motion(self.model, self.state, joint)

@@ -1,9 +1,9 @@
 //! The model builder: adds and checks elements one by one, then lays out
 //! the constraint equations.
 
-use super::handles::{BodyId, DriverId, ForceId, JointId, MarkerId, ModelTag};
+use super::handles::{BodyId, DriverId, ForceId, FrictionId, JointId, MarkerId, ModelTag};
 use super::{
-    Body, ConstraintBlock, ConstraintOwner, DriverInfo, Joint, Marker, Model,
+    Body, ConstraintBlock, ConstraintOwner, DriverInfo, FrictionInfo, Joint, Marker, Model,
     MAX_CONSTRAINT_BODIES, MAX_CONSTRAINT_MARKERS,
 };
 use crate::error::{MultibodyError, Result};
@@ -28,6 +28,7 @@ pub struct ModelBuilder {
     drivers: Vec<(DriverInfo, Arc<dyn DynConstraint>)>,
     forces: Vec<Force>,
     force_params: Vec<f64>,
+    frictions: Vec<FrictionInfo>,
     gravity_w: Vec3,
     names: HashMap<(&'static str, String), usize>,
 }
@@ -55,6 +56,7 @@ impl ModelBuilder {
             drivers: Vec::new(),
             forces: Vec::new(),
             force_params: Vec::new(),
+            frictions: Vec::new(),
             gravity_w: Vec3::zeros(),
             names: HashMap::new(),
         }
@@ -623,6 +625,48 @@ impl ModelBuilder {
         Ok(DriverId::new(self.tag, self.drivers.len() - 1))
     }
 
+    /// Adds a friction element on a joint: its reaction, through the
+    /// geometry, is the normal load (see [`crate::friction`]). One per joint;
+    /// the geometry must fit the joint's kind (pin: revolute or cylindrical,
+    /// ball: ball, slider: prismatic).
+    pub fn add_friction(
+        &mut self,
+        name: &str,
+        joint: JointId,
+        friction: crate::friction::JointFriction,
+    ) -> Result<FrictionId> {
+        let j = self.check_joint(joint)?;
+        let kind = j.constraint.kind();
+        let joint_name = j.name.clone();
+        friction.validate(name)?;
+        if !friction.fits(kind) {
+            return Err(MultibodyError::InvalidParameter {
+                element: "friction",
+                name: name.into(),
+                parameter: "geometry",
+                problem: format!(
+                    "{:?} does not fit joint '{joint_name}', a {kind} joint (pin: revolute or cylindrical; ball: ball; slider: prismatic)",
+                    friction.geometry
+                ),
+            });
+        }
+        if self.frictions.iter().any(|f| f.joint == joint) {
+            return Err(MultibodyError::InvalidParameter {
+                element: "friction",
+                name: name.into(),
+                parameter: "joint",
+                problem: format!("joint '{joint_name}' already has a friction element"),
+            });
+        }
+        self.claim("friction", name, self.frictions.len())?;
+        self.frictions.push(FrictionInfo {
+            name: name.into(),
+            joint,
+            friction,
+        });
+        Ok(FrictionId::new(self.tag, self.frictions.len() - 1))
+    }
+
     /// Adds a force law (see [`crate::force::ForceLaw`]).
     pub fn add_force_law(
         &mut self,
@@ -797,6 +841,7 @@ impl ModelBuilder {
             drivers: self.drivers.into_iter().map(|d| d.0).collect(),
             forces: self.forces,
             force_params: self.force_params,
+            frictions: self.frictions,
             gravity_w: self.gravity_w,
             blocks,
             block_bodies,

@@ -79,6 +79,11 @@ handle!(
     ForceId,
     "force"
 );
+handle!(
+    /// A friction element on a joint.
+    FrictionId,
+    "friction"
+);
 
 impl BodyId {
     /// The ground: fixed, infinitely massive, pose identity; valid in every model.

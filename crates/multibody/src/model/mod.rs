@@ -13,7 +13,7 @@ use crate::joint::MotionProfile;
 use crate::math::Vec3;
 pub use body::Body;
 pub use builder::ModelBuilder;
-use handles::{BodyId, DriverId, ForceId, JointId, MarkerId, ModelTag};
+use handles::{BodyId, DriverId, ForceId, FrictionId, JointId, MarkerId, ModelTag};
 pub use marker::Marker;
 use std::ops::Range;
 use std::sync::Arc;
@@ -109,6 +109,17 @@ pub struct DriverInfo {
     pub profile: MotionProfile,
 }
 
+/// A friction element of the model.
+#[derive(Debug, Clone)]
+pub struct FrictionInfo {
+    /// Unique name.
+    pub name: String,
+    /// The joint whose reaction loads it.
+    pub joint: JointId,
+    /// Its law and geometry.
+    pub friction: crate::friction::JointFriction,
+}
+
 /// An immutable mechanism description.
 #[derive(Debug, Clone)]
 pub struct Model {
@@ -120,6 +131,7 @@ pub struct Model {
     pub(crate) drivers: Vec<DriverInfo>,
     pub(crate) forces: Vec<Force>,
     pub(crate) force_params: Vec<f64>,
+    pub(crate) frictions: Vec<FrictionInfo>,
     pub(crate) gravity_w: Vec3,
     pub(crate) blocks: Vec<ConstraintBlock>,
     pub(crate) block_bodies: Vec<BodyId>,
@@ -159,6 +171,22 @@ impl Model {
     /// The applied force elements.
     pub fn forces(&self) -> &[Force] {
         &self.forces
+    }
+    /// The friction elements.
+    pub fn frictions(&self) -> &[FrictionInfo] {
+        &self.frictions
+    }
+    /// The friction element on `joint`, if any.
+    pub fn friction_of(&self, joint: JointId) -> Option<FrictionId> {
+        self.frictions
+            .iter()
+            .position(|f| f.joint == joint)
+            .map(|k| FrictionId::new(self.tag, k))
+    }
+    /// A friction element.
+    pub fn friction(&self, id: FrictionId) -> Result<&FrictionInfo> {
+        let k = self.check(FrictionId::KIND, id.model, id.index(), self.frictions.len())?;
+        Ok(&self.frictions[k])
     }
     /// Gravity acceleration in the world [m/s^2].
     pub fn gravity(&self) -> Vec3 {

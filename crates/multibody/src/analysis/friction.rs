@@ -1,0 +1,127 @@
+//! Inverse dynamics with joint friction: the friction forces depend on the
+//! reactions they change, so the multipliers are iterated to a fixed point,
+//! each iteration one solve with the step's factorisation (friction enters
+//! as an applied force of the current reactions).
+
+use crate::error::{MultibodyError, Result};
+use crate::math::Vec3;
+use crate::model::Model;
+use crate::output::reaction::{joint_reaction, Frame};
+use crate::output::relative::relative_motion;
+use crate::state::State;
+use crate::workspace::Workspace;
+
+/// The most fixed-point iterations.
+pub const MAX_ITERATIONS: usize = 200;
+/// Convergence: the largest change of a multiplier, relative to the largest multiplier.
+pub const TOLERANCE: f64 = 1e-13;
+
+/// Adds the generalised force of a wrench (force at `point_w`, torque about
+/// it, world) on moving body `k` into `q`.
+fn add_wrench(
+    q: &mut [f64],
+    ws: &Workspace,
+    state: &State,
+    k: usize,
+    force_w: &Vec3,
+    torque_w: &Vec3,
+    point_w: &Vec3,
+) {
+    let arm = point_w - state.position_w[k];
+    let tb = ws.kin[k].rot_wb.transpose() * (torque_w + arm.cross(force_w));
+    for a in 0..3 {
+        q[6 * k + a] += force_w[a];
+        q[6 * k + 3 + a] += tb[a];
+    }
+}
+
+/// Evaluates every friction element at the current multipliers into
+/// `ws.friction_state`, and adds their generalised forces to `q`.
+fn friction_forces(model: &Model, state: &State, ws: &mut Workspace, q: &mut [f64]) -> Result<()> {
+    for (f, info) in model.frictions().iter().enumerate() {
+        let block = model.joint_block(info.joint)?;
+        let bodies = model.block_bodies(block);
+        let r = joint_reaction(model, state, ws, info.joint, Frame::World)?;
+        let rel = relative_motion(model, state, info.joint)?;
+        let axis = state
+            .marker_kin(model, model.block_markers(block)[1])?
+            .z_w();
+        let st = info.friction.evaluate(
+            &r.force_on_i,
+            &r.torque_on_i,
+            &rel.velocity_w,
+            &rel.angular_velocity_w,
+            &axis,
+        );
+        if let Some(k) = bodies[0].moving() {
+            add_wrench(
+                q,
+                ws,
+                state,
+                k,
+                &st.force_on_i_w,
+                &st.torque_on_i_w,
+                &r.point_i_w,
+            );
+        }
+        if let Some(k) = bodies.get(1).and_then(|b| b.moving()) {
+            add_wrench(
+                q,
+                ws,
+                state,
+                k,
+                &-st.force_on_i_w,
+                &-st.torque_on_i_w,
+                &r.point_i_w,
+            );
+        }
+        ws.friction_state[f] = st;
+    }
+    Ok(())
+}
+
+/// After the frictionless solve of inverse dynamics (`ws.q_base` the
+/// applied forces, `ws.lambda` its multipliers): iterates the friction
+/// forces and the multipliers to a fixed point, leaving the accelerations in
+/// `ws.rhs[..n]` and the multipliers in `ws.lambda`. An error names the
+/// friction element that changed most if it does not converge.
+pub(crate) fn iterate(model: &Model, state: &State, ws: &mut Workspace) -> Result<()> {
+    let n = ws.pattern.n;
+    let m = ws.pattern.m;
+    let mut change = f64::INFINITY;
+    for _ in 0..MAX_ITERATIONS {
+        let mut q = std::mem::take(&mut ws.q_friction);
+        q.copy_from_slice(&ws.q_base);
+        friction_forces(model, state, ws, &mut q)?;
+        ws.rhs[..n].copy_from_slice(&q);
+        ws.q_friction = q;
+        for r in 0..m {
+            ws.rhs[n + r] = ws.row_scale[r] * ws.gamma[r];
+        }
+        ws.solve_rhs();
+        let mut size: f64 = 0.0;
+        change = 0.0;
+        for r in 0..m {
+            let new = ws.row_scale[r] * ws.rhs[n + r];
+            change = change.max((new - ws.lambda[r]).abs());
+            size = size.max(new.abs());
+            ws.lambda[r] = new;
+        }
+        if !(change > TOLERANCE * size) {
+            return Ok(());
+        }
+    }
+    let worst = model
+        .frictions()
+        .iter()
+        .zip(&ws.friction_state)
+        .max_by(|a, b| a.1.normal_load.total_cmp(&b.1.normal_load))
+        .map(|(f, _)| f.name.clone())
+        .unwrap_or_default();
+    Err(MultibodyError::FrictionNotConverged {
+        friction: worst,
+        iterations: MAX_ITERATIONS,
+        change,
+        time: state.time,
+    })
+}
