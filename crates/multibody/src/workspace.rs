@@ -66,6 +66,7 @@ pub struct Workspace {
     pub(crate) inv_inertia: Vec<Mat3>,
     pub(crate) backup_position: Vec<Vec3>,
     pub(crate) backup_rotation: Vec<Rot>,
+    pub(crate) backup_velocity: Vec<[Vec3; 2]>,
     pub(crate) factored_for: Option<u64>,
     /// Incremented whenever rows, multipliers or the factorisation change,
     /// so that a solution read later can tell it is stale.
@@ -132,6 +133,7 @@ impl Workspace {
                 .collect(),
             backup_position: vec![Vec3::zeros(); nb],
             backup_rotation: vec![Rot::identity(); nb],
+            backup_velocity: vec![[Vec3::zeros(); 2]; nb],
             factored_for: None,
             generation: 0,
             solved: None,

@@ -199,6 +199,19 @@ fn predict_from_history(state: &mut State, t: f64, history: Option<&Acceleration
     state.time = t;
 }
 
+/// Whether every predicted pose and velocity is finite (a NaN or an
+/// infinity anywhere makes the sum so).
+fn predicted_finite(state: &State) -> bool {
+    let mut sum = 0.0;
+    for k in 0..state.position_w.len() {
+        sum += state.position_w[k].sum()
+            + state.rot_wb[k].coords.sum()
+            + state.velocity_w[k].sum()
+            + state.angular_velocity_b[k].sum();
+    }
+    sum.is_finite()
+}
+
 /// Predicts, assembles, projects velocities and solves inverse dynamics at
 /// time `t`; returns the solution (the assembly's report in
 /// [`Solution::assembly`]).
@@ -210,9 +223,23 @@ pub fn inverse_dynamics_step<'a>(
     options: &AssemblyOptions,
 ) -> Result<Solution<'a>> {
     let t_now = state.time;
+    for k in 0..state.position_w.len() {
+        ws.backup_position[k] = state.position_w[k];
+        ws.backup_rotation[k] = state.rot_wb[k];
+        ws.backup_velocity[k] = [state.velocity_w[k], state.angular_velocity_b[k]];
+    }
     // Taken out for the prediction and put back (an empty history does not allocate).
     let mut history = std::mem::take(&mut state.history);
     predict_from_history(state, t, Some(&history));
+    if !predicted_finite(state) {
+        // A step so long that the extrapolation overflows (a shaft at 1e-300
+        // rpm): start the assembly from the last configuration instead.
+        for k in 0..state.position_w.len() {
+            state.position_w[k] = ws.backup_position[k];
+            state.rot_wb[k] = ws.backup_rotation[k];
+            [state.velocity_w[k], state.angular_velocity_b[k]] = ws.backup_velocity[k];
+        }
+    }
     // The accelerations of t_now (still in the state) join the history.
     history.push(t_now, &state.acceleration_w, &state.angular_acceleration_b);
     state.history = history;

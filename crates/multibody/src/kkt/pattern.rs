@@ -360,11 +360,17 @@ pub fn body_elimination_order(model: &Model) -> (Vec<usize>, Vec<usize>) {
         let mut perm_inv = vec![0usize; nb];
         let req = faer::sparse::linalg::amd::order_scratch::<usize>(nb, graph.val().len());
         let mut buffer = faer::dyn_stack::MemBuffer::new(req);
+        // No "dense" rows: a hub must keep its edges, so that the bodies
+        // joined to it count them and go after the leaves beyond them.
+        let control = faer::sparse::linalg::amd::Control {
+            dense: f64::INFINITY,
+            ..Default::default()
+        };
         let ordered = faer::sparse::linalg::amd::order(
             &mut perm,
             &mut perm_inv,
             graph.symbolic(),
-            Default::default(),
+            control,
             faer::dyn_stack::MemStack::new(&mut buffer),
         );
         if ordered.is_err() {

@@ -1,0 +1,64 @@
+//! A hub with N arms factorises in storage linear in N: the equations that
+//! join an arm to the hub are eliminated with the arm, before the hub's
+//! coordinates (otherwise every arm's equations would couple with every
+//! other's: N^2 storage, N^3 work). Counted on the factor, which does not
+//! depend on the machine's speed; the times are in the `hub` bench.
+
+#[path = "../benches/support/hub.rs"]
+mod hub;
+
+use expander::{build_expander, ExpanderParams, ShaftDrive};
+use multibody::analysis::{assemble, inverse_dynamics_step, AssemblyOptions};
+use multibody::{State, Workspace};
+
+/// Factor entries per arm at N = 100 and N = 1 000 arms, after steps of the motion.
+#[test]
+fn a_hub_with_many_arms_stores_a_factor_linear_in_the_arms() {
+    let opts = AssemblyOptions::default();
+    let per_arm: Vec<f64> = [100usize, 1000]
+        .iter()
+        .map(|&n| {
+            let model = hub::hub(n);
+            let (mut state, mut ws) = hub::ready(&model);
+            for k in 1..=3 {
+                inverse_dynamics_step(&model, &mut state, &mut ws, k as f64 * hub::STEP, &opts)
+                    .unwrap();
+            }
+            assert!(!ws.uses_plain_order(), "N = {n}: the hub order fell back");
+            ws.factor_nnz().unwrap() as f64 / n as f64
+        })
+        .collect();
+    assert!(
+        (per_arm[1] / per_arm[0] - 1.0).abs() < 0.02,
+        "factor entries per arm {per_arm:?}"
+    );
+}
+
+/// The expander with 1 000 pistons stores a factor of at most twice the
+/// entries per body of the 5-piston one.
+#[test]
+fn the_expander_with_1000_pistons_stores_a_factor_linear_in_the_pistons() {
+    let per_body: Vec<f64> = [5usize, 1000]
+        .iter()
+        .map(|&n| {
+            let mut p = ExpanderParams::default();
+            p.geometry.piston_count = n;
+            let ex = build_expander(
+                &p,
+                ShaftDrive::ConstantSpeed {
+                    omega: p.omega_rad_s(),
+                },
+            )
+            .unwrap();
+            let mut state = State::initial(&ex.model);
+            let mut ws = Workspace::new(&ex.model).unwrap();
+            assemble(&ex.model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+            assert!(!ws.uses_plain_order());
+            ws.factor_nnz().unwrap() as f64 / ex.model.bodies().len() as f64
+        })
+        .collect();
+    assert!(
+        per_body[1] < 2.0 * per_body[0],
+        "factor entries per body {per_body:?}"
+    );
+}
