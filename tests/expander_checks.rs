@@ -22,7 +22,7 @@ fn check1_work_balance_converges_first_order() {
     let mut errors = Vec::new();
     for steps in [90, 180, 360, 720] {
         let (p, rev) = case(2000.0, Some(45.0), steps);
-        let steam = SteamModel::from_params(&p).unwrap();
+        let steam = SteamModel::from_params(&p);
         let scale = rev
             .steps
             .iter()
@@ -117,7 +117,7 @@ fn check3_at_rest_the_shaft_bearing_carries_the_weight() {
 fn check4_external_forces_balance() {
     for (rpm, fill) in [(6000.0, None), (2000.0, Some(90.0))] {
         let (p, rev) = case(rpm, fill, 120);
-        let steam = SteamModel::from_params(&p).unwrap();
+        let steam = SteamModel::from_params(&p);
         let g = ExpanderGeometry::from_params(&p);
         let names = &rev.joint_names;
         let gear = names.iter().position(|n| n == "gear").unwrap();

@@ -1,14 +1,23 @@
 //! The free-running expander: the shaft is not held at constant speed but
 //! loaded by a brake law, with a flywheel, and driven by the steam. Forward
 //! dynamics from a start speed over a number of revolutions.
+//!
+//! The shaft angle is followed through every integration step (each turns
+//! the shaft by about a degree at most), so it never runs backwards whatever
+//! the speed does; samples are taken by shaft angle, at the first step on or
+//! after each whole degree. A revolution's mean speed is 2 pi over its
+//! duration (crossing times interpolated between steps), its ripple
+//! (max - min) / mean of the speed over every step of the revolution.
 
-use crate::model::{brake_torque_nm, build_expander, shaft_angle, ShaftDrive};
+use crate::error::{num, ExpanderError};
+use crate::model::{build_expander, shaft_angle, ShaftDrive};
 use crate::params::ExpanderParams;
-use crate::ExpanderError;
 use multibody::analysis::{
     assemble, project_velocities, simulate, AssemblyOptions, ForwardOptions, Integrator,
 };
+use multibody::math::wrap_angle;
 use multibody::{State, Workspace};
+use std::collections::VecDeque;
 use std::f64::consts::TAU;
 
 /// One output sample.
@@ -31,7 +40,7 @@ pub struct RevolutionSpeed {
     pub revolution: usize,
     /// 2 pi over the revolution's duration, in rpm.
     pub mean_speed_rpm: f64,
-    /// (max - min) / mean of the speed over the revolution.
+    /// (max - min) / mean of the speed over every integration step of the revolution.
     pub ripple: f64,
 }
 
@@ -40,21 +49,97 @@ pub struct RevolutionSpeed {
 pub struct FreeRun {
     /// The parameters used.
     pub params: ExpanderParams,
-    /// Samples at 1 deg of the start speed (about one per degree).
-    pub samples: Vec<SpeedSample>,
+    /// The samples (one per degree of shaft angle) of the last revolutions
+    /// completed, at most [`KEPT_REVOLUTIONS`] (every sample went to `on_sample`).
+    pub last_samples: Vec<SpeedSample>,
     /// Per completed revolution.
     pub revolutions: Vec<RevolutionSpeed>,
     /// Accepted integration steps.
     pub steps: usize,
     /// Energy balance error: max |KE + PE - W_applied - (KE + PE)_start| over
-    /// each chunk of 360 outputs [J] (integration error only).
+    /// the run [J] (integration error only).
     pub energy_balance_error_j: f64,
 }
 
+/// How many revolutions' samples [`FreeRun::last_samples`] keeps.
+pub const KEPT_REVOLUTIONS: usize = 8;
+
+/// The shaft is taken as stalled once its speed is at most this fraction of
+/// the highest speed of the run (or not positive).
+pub const STALL_FRACTION: f64 = 1e-3;
+
+/// Running per-revolution statistics.
+struct Tracker {
+    total: usize,
+    phi: f64,
+    last_raw: f64,
+    last: SpeedSample,
+    next_sample_deg: f64,
+    rev_start_t: f64,
+    lo: f64,
+    hi: f64,
+    highest: f64,
+    revolutions: Vec<RevolutionSpeed>,
+    kept: VecDeque<Vec<SpeedSample>>,
+    pending: Vec<SpeedSample>,
+    stalled: Option<SpeedSample>,
+}
+
+impl Tracker {
+    /// Takes one state: follows the angle, samples, closes revolutions.
+    fn step(&mut self, s: SpeedSample, raw: f64) {
+        let s = SpeedSample {
+            phi_rad: self.phi + wrap_angle(raw - self.last_raw),
+            ..s
+        };
+        self.last_raw = raw;
+        self.phi = s.phi_rad;
+        self.highest = self.highest.max(s.omega_rad_s);
+        if self.stalled.is_none() && !(s.omega_rad_s > STALL_FRACTION * self.highest) {
+            self.stalled = Some(s);
+        }
+        if self.revolutions.len() == self.total {
+            return; // past the end of the run
+        }
+        let target = TAU * (self.revolutions.len() + 1) as f64;
+        if s.phi_rad >= target {
+            let a = self.last;
+            let t_end =
+                a.time_s + (s.time_s - a.time_s) * (target - a.phi_rad) / (s.phi_rad - a.phi_rad);
+            let mean = TAU / (t_end - self.rev_start_t);
+            self.revolutions.push(RevolutionSpeed {
+                revolution: self.revolutions.len() + 1,
+                mean_speed_rpm: mean * 60.0 / TAU,
+                ripple: (self.hi - self.lo) / mean,
+            });
+            self.rev_start_t = t_end;
+            (self.lo, self.hi) = (f64::MAX, f64::MIN);
+            self.kept.push_back(Vec::new());
+            if self.kept.len() > KEPT_REVOLUTIONS + 1 {
+                self.kept.pop_front();
+            }
+        }
+        self.lo = self.lo.min(s.omega_rad_s);
+        self.hi = self.hi.max(s.omega_rad_s);
+        if s.phi_rad.to_degrees() >= self.next_sample_deg && self.revolutions.len() < self.total {
+            self.pending.push(s);
+            if let Some(k) = self.kept.back_mut() {
+                k.push(s);
+            }
+            self.next_sample_deg = s.phi_rad.to_degrees().floor() + 1.0;
+        }
+        self.last = s;
+    }
+}
+
 /// Runs the free-running machine with `params.operation.filling_deg` and
-/// `params.free_running`. `progress(done, total)` reports revolutions.
+/// `params.free_running`. Every sample goes to `on_sample` as it is taken;
+/// `progress(done, total)` reports whole degrees turned, after every few
+/// degrees. A stall (the speed falls to [`STALL_FRACTION`] of its highest or
+/// below) is an error.
 pub fn run_free(
     params: &ExpanderParams,
+    mut on_sample: impl FnMut(&SpeedSample) -> Result<(), ExpanderError>,
     mut progress: impl FnMut(usize, usize),
 ) -> Result<FreeRun, ExpanderError> {
     params.validate()?;
@@ -62,16 +147,16 @@ pub fn run_free(
     let omega0 = fr.start_speed_rpm * TAU / 60.0;
     // Consistent start velocities from the constant-speed model (same bodies and joints).
     let driven = build_expander(params, ShaftDrive::ConstantSpeed { omega: omega0 })?;
-    let mut start = State::initial(&driven.model);
+    let mut state = State::initial(&driven.model);
     let mut ws = Workspace::new(&driven.model)?;
     assemble(
         &driven.model,
-        &mut start,
+        &mut state,
         &mut ws,
         &AssemblyOptions::default(),
     )
     .map_err(ExpanderError::Assembly)?;
-    project_velocities(&driven.model, &mut start, &mut ws)?;
+    project_velocities(&driven.model, &mut state, &mut ws)?;
     let ex = build_expander(
         params,
         ShaftDrive::Free {
@@ -80,96 +165,102 @@ pub fn run_free(
         },
     )?;
     let m = &ex.model;
-    let mut state = start;
     state.time = 0.0;
     let mut ws = Workspace::new(m)?;
-    let dt = TAU / omega0 / 360.0;
-    // Output times: one per degree at the start speed, over a generous duration;
-    // the run stops once the revolutions are complete.
-    let total = fr.revolutions;
-    let opts = ForwardOptions {
-        integrator: Integrator::DormandPrince {
-            rtol: fr.rtol,
-            atol: fr.rtol * 1e-3,
-            initial_step: dt / 10.0,
-            min_step: 1e-13,
-        },
-        max_step: dt,
-        ..Default::default()
+    let sample = |s: &State| {
+        let w = s.angular_velocity_w(ex.shaft).z;
+        SpeedSample {
+            time_s: s.time,
+            phi_rad: 0.0,
+            omega_rad_s: w,
+            brake_torque_nm: fr.brake.torque_nm(w),
+        }
     };
-    let mut samples = Vec::new();
-    let mut phi_unwrapped = 0.0;
-    let mut last_raw = shaft_angle(&state, ex.shaft);
-    let mut worst = 0.0f64;
-    let mut t = 0.0;
-    let mut steps = 0;
-    let chunk = 360;
-    while phi_unwrapped < TAU * total as f64 {
-        // Works restart at each call: the balance is taken from the chunk's start.
+    let total = fr.revolutions;
+    let first = sample(&state);
+    let mut tr = Tracker {
+        total,
+        phi: 0.0,
+        last_raw: shaft_angle(&state, ex.shaft),
+        last: first,
+        next_sample_deg: 0.0,
+        rev_start_t: 0.0,
+        lo: f64::MAX,
+        hi: f64::MIN,
+        highest: omega0,
+        revolutions: Vec::new(),
+        kept: VecDeque::from([Vec::new()]),
+        pending: Vec::new(),
+        stalled: None,
+    };
+    tr.step(first, tr.last_raw);
+    tr.pending.drain(..).try_for_each(|s| on_sample(&s))?;
+    let (mut steps, mut drift, mut worst) = (0, 0.0f64, 0.0f64);
+    let alpha = |s: &State| {
+        ex.shaft
+            .moving()
+            .map_or(0.0, |k| s.angular_acceleration_b[k].z)
+    };
+    // The first tenth of a degree finds the acceleration.
+    let mut accel = 0.0f64;
+    let mut span = 0.1f64.to_radians();
+    while tr.revolutions.len() < total {
+        // Ten degrees ahead at the present speed and acceleration (a bound of
+        // the time if it slows down), steps of at most half a degree.
+        let w = tr.last.omega_rad_s.max(0.0);
+        let a = accel.abs();
+        let dt = if a * span > 1e-12 * w * w {
+            (2.0 * span) / (w + (w * w + 2.0 * a * span).sqrt())
+        } else {
+            span / w
+        };
+        let opts = ForwardOptions {
+            integrator: Integrator::DormandPrince {
+                rtol: fr.rtol,
+                atol: fr.rtol * 1e-3,
+                initial_step: dt / 20.0,
+                min_step: 1e-13,
+            },
+            max_step: dt / 20.0,
+            record_internal_steps: true,
+            ..Default::default()
+        };
         let b0 = state.kinetic_energy(m) + state.gravity_potential_energy(m);
-        let times: Vec<f64> = (1..=chunk).map(|k| t + k as f64 * dt).collect();
-        let report = simulate(m, &mut state, &mut ws, &opts, &times, |_, s, _, e| {
-            let raw = shaft_angle(s, ex.shaft);
-            phi_unwrapped += multibody::math::wrap_angle(raw - last_raw);
-            last_raw = raw;
-            let w = s.angular_velocity_w(ex.shaft).z;
-            samples.push(SpeedSample {
-                time_s: s.time,
-                phi_rad: phi_unwrapped,
-                omega_rad_s: w,
-                brake_torque_nm: brake_torque_nm(&fr.brake, w),
-            });
-            worst = worst.max((e.balance() - b0).abs());
+        let mut chunk_drift = 0.0;
+        let t_end = state.time + dt;
+        let report = simulate(m, &mut state, &mut ws, &opts, &[t_end], |_, s, _, e| {
+            tr.step(sample(s), shaft_angle(s, ex.shaft));
+            chunk_drift = e.balance() - b0;
+            worst = worst.max((drift + chunk_drift).abs());
         })?;
+        drift += chunk_drift;
         steps += report.steps;
-        t = state.time;
-        progress(((phi_unwrapped / TAU) as usize).min(total), total);
-        if t > 1e3 {
-            break;
+        accel = alpha(&state);
+        span = 10f64.to_radians();
+        tr.pending.drain(..).try_for_each(|s| on_sample(&s))?;
+        if let Some(s) = tr.stalled {
+            return Err(ExpanderError::Output(format!(
+                "free_running: the shaft stalled at t = {} s, after {} of {total} revolutions \
+                 (speed {} rpm, at most {STALL_FRACTION} of its highest, {} rpm): the brake \
+                 ({:?}) is stronger than the steam",
+                num(s.time_s),
+                tr.revolutions.len(),
+                num(s.omega_rad_s * 60.0 / TAU),
+                num(tr.highest * 60.0 / TAU),
+                fr.brake
+            )));
         }
-        if samples.last().is_some_and(|s| s.omega_rad_s <= 0.0) {
-            return Err(ExpanderError::Output(
-                "the shaft stopped: the brake is stronger than the steam".into(),
-            ));
-        }
+        progress(
+            ((tr.phi.to_degrees()) as usize).min(360 * total),
+            360 * total,
+        );
     }
-    let revolutions = per_revolution(&samples, total);
+    let done = tr.kept.len().saturating_sub(1);
     Ok(FreeRun {
         params: params.clone(),
-        samples,
-        revolutions,
+        last_samples: tr.kept.into_iter().take(done).flatten().collect(),
+        revolutions: tr.revolutions,
         steps,
         energy_balance_error_j: worst,
     })
-}
-
-/// Mean speed (2 pi over the duration) and ripple of each completed revolution,
-/// with crossing times interpolated linearly between samples.
-pub fn per_revolution(samples: &[SpeedSample], count: usize) -> Vec<RevolutionSpeed> {
-    let mut out = Vec::new();
-    let mut start_t = 0.0;
-    let mut k0 = 0;
-    for rev in 1..=count {
-        let target = TAU * rev as f64;
-        let Some(k) = samples.iter().position(|s| s.phi_rad >= target) else {
-            break;
-        };
-        let t_end = if k == 0 {
-            samples[0].time_s
-        } else {
-            let (a, b) = (&samples[k - 1], &samples[k]);
-            a.time_s + (b.time_s - a.time_s) * (target - a.phi_rad) / (b.phi_rad - a.phi_rad)
-        };
-        let w = samples[k0..=k].iter().map(|s| s.omega_rad_s);
-        let (lo, hi) = w.fold((f64::MAX, f64::MIN), |(lo, hi), x| (lo.min(x), hi.max(x)));
-        let mean = TAU / (t_end - start_t);
-        out.push(RevolutionSpeed {
-            revolution: rev,
-            mean_speed_rpm: mean * 60.0 / TAU,
-            ripple: (hi - lo) / mean,
-        });
-        start_t = t_end;
-        k0 = k;
-    }
-    out
 }

@@ -33,7 +33,15 @@
 
 use nalgebra::{Rotation3, Vector3};
 
-use crate::params::{piston_theta_rad, BodyParams, ExpanderParams, GeometryParams};
+use crate::params::{ExpanderParams, GeometryParams};
+use std::f64::consts::PI;
+
+/// theta_i = 90 deg + (360 deg / N) i \[rad\], 0-based index i, N = `piston_count`
+/// (piston 0 is the spec's piston 1, at top dead centre at phi = 0).
+pub fn piston_theta_rad(piston_index: usize, piston_count: usize) -> f64 {
+    let n = piston_count.max(1) as f64;
+    0.5 * PI + 2.0 * PI * (piston_index as f64) / n
+}
 
 /// The resolved geometry of the mechanism.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,14 +68,19 @@ pub struct ExpanderGeometry {
 
 impl ExpanderGeometry {
     /// The geometry of a parameter set (not validated here: invalid values
-    /// give NaN or meaningless results, never a panic).
+    /// give NaN or meaningless results, never a panic). An absent
+    /// `cylinder_radius_m` is the paper's eq. 2 value R (1 + cos alpha) / 2
+    /// (0.0567360 m for the defaults).
     pub fn new(g: &GeometryParams) -> Self {
+        let tilt_rad = g.tilt_rad();
         Self {
             plate_radius_m: g.plate_radius_m,
-            tilt_rad: g.tilt_rad(),
+            tilt_rad,
             rod_length_m: g.rod_length_m,
-            cylinder_radius_m: g.cylinder_radius_m(),
-            pitch_radius_m: g.pitch_radius_m(),
+            cylinder_radius_m: g
+                .cylinder_radius_m
+                .unwrap_or_else(|| 0.5 * g.plate_radius_m * (1.0 + tilt_rad.cos())),
+            pitch_radius_m: g.pitch_radius_factor * g.plate_radius_m,
             piston_count: g.piston_count,
             rod_com_fraction: g.rod_com_fraction,
             shaft_com_z_m: g.shaft_com_z_m,
@@ -93,6 +106,12 @@ impl ExpanderGeometry {
     /// e0 = y_cyl - R (1 + cos alpha) / 2 \[m\] (0 for the eq. 2 radius).
     pub fn cylinder_radius_error_m(&self) -> f64 {
         self.cylinder_radius_m - 0.5 * self.plate_radius_m * (1.0 + self.tilt_rad.cos())
+    }
+
+    /// The largest lateral rod offset over a revolution, |e0| + d \[m\]
+    /// (= d for the eq. 2 cylinder radius). The rod must be longer than this.
+    pub fn max_rod_offset_m(&self) -> f64 {
+        self.cylinder_radius_error_m().abs() + self.rod_offset_m()
     }
 
     /// h = sqrt(l^2 - d^2) \[m\] (the piston height offset for e0 = 0).
@@ -134,12 +153,6 @@ impl ExpanderGeometry {
         self.tilted_frame(phi) * Vector3::z()
     }
 
-    /// The plate's angular velocity in N, omega (e_z - n) [rad/s]. (The
-    /// plate-shaft relative rate is -omega about n.)
-    pub fn plate_angular_velocity(&self, phi: f64, omega: f64) -> Vector3<f64> {
-        (Vector3::z() - self.plate_normal(phi)) * omega
-    }
-
     // ---- points ----
 
     /// Plate ball i in the plate frame W: R (cos theta_i, sin theta_i, 0).
@@ -170,15 +183,11 @@ impl ExpanderGeometry {
         self.radial_direction(piston_index) * self.cylinder_radius_m
     }
 
-    /// rho^2(phi) and its first two phi-derivatives (see the module docs).
-    fn offset_sq(&self, phi: f64, piston_index: usize) -> (f64, f64, f64) {
+    /// rho^2(phi), the squared lateral rod offset (see the module docs).
+    fn offset_sq(&self, phi: f64, piston_index: usize) -> f64 {
         let (e0, d) = (self.cylinder_radius_error_m(), self.rod_offset_m());
         let a = 2.0 * (phi - self.theta_rad(piston_index));
-        (
-            e0 * e0 + d * d - 2.0 * e0 * d * a.cos(),
-            4.0 * e0 * d * a.sin(),
-            8.0 * e0 * d * a.cos(),
-        )
+        e0 * e0 + d * d - 2.0 * e0 * d * a.cos()
     }
 
     /// sqrt(l^2 - q), without overflow for huge l.
@@ -191,27 +200,8 @@ impl ExpanderGeometry {
     /// z of piston ball i \[m\]: R sin(alpha) sin(theta_i - phi) + sqrt(l^2 - rho^2)
     /// (= ... + h for the eq. 2 radius; R sin(alpha) cos(phi) + h for piston 0).
     pub fn piston_z(&self, phi: f64, piston_index: usize) -> f64 {
-        let (q, _, _) = self.offset_sq(phi, piston_index);
+        let q = self.offset_sq(phi, piston_index);
         self.half_stroke_m() * (self.theta_rad(piston_index) - phi).sin() + self.rise(q)
-    }
-
-    /// dz_i/dt [m/s] at constant shaft speed omega (analytic; for piston 0 and
-    /// e0 = 0 the paper's eq. 7, -R sin(alpha) omega sin(phi)).
-    pub fn piston_z_velocity(&self, phi: f64, omega: f64, piston_index: usize) -> f64 {
-        let (q, dq, _) = self.offset_sq(phi, piston_index);
-        let s = self.rise(q);
-        let dz =
-            -self.half_stroke_m() * (self.theta_rad(piston_index) - phi).cos() - dq / (2.0 * s);
-        omega * dz
-    }
-
-    /// d^2 z_i/dt^2 [m/s^2] at constant shaft speed omega (analytic).
-    pub fn piston_z_acceleration(&self, phi: f64, omega: f64, piston_index: usize) -> f64 {
-        let (q, dq, ddq) = self.offset_sq(phi, piston_index);
-        let s = self.rise(q);
-        let dds = -ddq / (2.0 * s) - dq * dq / (4.0 * s * s * s);
-        let ddz = -self.half_stroke_m() * (self.theta_rad(piston_index) - phi).sin() + dds;
-        omega * omega * ddz
     }
 
     /// Piston ball centre i (= the piston's centre of mass):
@@ -225,60 +215,6 @@ impl ExpanderGeometry {
     /// Rod vector i: piston ball minus plate ball (length l).
     pub fn rod_vector(&self, phi: f64, piston_index: usize) -> Vector3<f64> {
         self.piston_ball(phi, piston_index) - self.plate_ball(phi, piston_index)
-    }
-
-    /// The rod's lateral offset: [`Self::rod_vector`] projected on N's xy plane.
-    pub fn rod_lateral_offset(&self, phi: f64, piston_index: usize) -> Vector3<f64> {
-        let mut v = self.rod_vector(phi, piston_index);
-        v.z = 0.0;
-        v
-    }
-
-    /// The same offset in closed form, e0 e(theta_i) - d e(2 phi - theta_i).
-    pub fn rod_lateral_offset_closed_form(&self, phi: f64, piston_index: usize) -> Vector3<f64> {
-        let t = self.theta_rad(piston_index);
-        let b = 2.0 * phi - t;
-        self.radial_direction(piston_index) * self.cylinder_radius_error_m()
-            - Vector3::new(b.cos(), b.sin(), 0.0) * self.rod_offset_m()
-    }
-
-    /// The rod's deflection from the cylinder axis at phi \[rad\]:
-    /// asin(|lateral offset| / l) (constant asin(d / l) for e0 = 0).
-    pub fn rod_deflection_at_rad(&self, phi: f64, piston_index: usize) -> f64 {
-        let (q, _, _) = self.offset_sq(phi, piston_index);
-        (q.max(0.0).sqrt() / self.rod_length_m).asin()
-    }
-
-    /// Centre of mass of rod i.
-    pub fn rod_com(&self, phi: f64, piston_index: usize) -> Vector3<f64> {
-        self.plate_ball(phi, piston_index)
-            + self.rod_vector(phi, piston_index) * self.rod_com_fraction
-    }
-
-    /// Centre of mass of the shaft, (0, 0, shaft_com_z).
-    pub fn shaft_com(&self) -> Vector3<f64> {
-        Vector3::new(0.0, 0.0, self.shaft_com_z_m)
-    }
-
-    /// Centre of mass of the plate, plate_com_z n.
-    pub fn plate_com(&self, phi: f64) -> Vector3<f64> {
-        self.plate_normal(phi) * self.plate_com_z_m
-    }
-
-    /// Centre of mass of the whole machine (2 + 2N bodies) at phi. Constant
-    /// in phi when the shaft and plate centres are at O and e0 = 0 (N >= 2).
-    pub fn machine_com(&self, phi: f64, bodies: &BodyParams) -> Vector3<f64> {
-        let n = self.piston_count;
-        let mut moment =
-            self.shaft_com() * bodies.shaft.mass_kg + self.plate_com(phi) * bodies.plate.mass_kg;
-        for i in 0..n {
-            moment += self.piston_ball(phi, i) * bodies.piston.mass_kg
-                + self.rod_com(phi, i) * bodies.rod.mass_kg;
-        }
-        let mass = bodies.shaft.mass_kg
-            + bodies.plate.mass_kg
-            + n as f64 * (bodies.piston.mass_kg + bodies.rod.mass_kg);
-        moment / mass
     }
 
     // ---- gear ----
@@ -325,7 +261,7 @@ mod tests {
     /// The same mechanism with cylinders 3 mm outside the eq. 2 radius.
     fn displaced_geometry() -> ExpanderGeometry {
         let mut p = ExpanderParams::default();
-        p.geometry.cylinder_radius_m = Some(p.cylinder_radius_m() + 3e-3);
+        p.geometry.cylinder_radius_m = Some(default_geometry().cylinder_radius_m + 3e-3);
         p.validate().unwrap();
         ExpanderGeometry::from_params(&p)
     }
@@ -361,6 +297,12 @@ mod tests {
         assert!((2.0 * g.half_stroke_m() - 0.040016).abs() < 5e-7);
         assert!(g.cylinder_radius_error_m().abs() < 1e-17);
         assert!((g.pitch_radius_m - 1.5 * 0.0585).abs() < 1e-15);
+        assert_eq!(g.max_rod_offset_m(), g.rod_offset_m());
+        let h = (0.2f64.powi(2) - g.rod_offset_m().powi(2)).sqrt();
+        assert!((g.piston_height_offset_m() - h).abs() < 1e-16);
+        assert!((g.theta_rad(0) - PI / 2.0).abs() < 1e-15);
+        assert!((g.theta_rad(1).to_degrees() - 162.0).abs() < 1e-12);
+        assert!((g.theta_rad(4).to_degrees() - 378.0).abs() < 1e-12);
     }
 
     #[test]
@@ -384,7 +326,7 @@ mod tests {
                 / (2.0 * h);
             let skew = dw * w.matrix().transpose();
             let omega = Vector3::new(skew[(2, 1)], skew[(0, 2)], skew[(1, 0)]);
-            assert!((omega - g.plate_angular_velocity(phi, om)).norm() < 1e-8);
+            assert!((omega - ((Vector3::z() - g.plate_normal(phi)) * om)).norm() < 1e-8);
         }
     }
 
@@ -418,100 +360,6 @@ mod tests {
     }
 
     #[test]
-    fn piston_velocity_and_acceleration() {
-        let om = 2000.0 * TAU / 60.0;
-        for g in [default_geometry(), displaced_geometry()] {
-            for phi in angles(61) {
-                for i in 0..5 {
-                    let dt = 1e-6 / om;
-                    let z = |p: f64| g.piston_z(p, i);
-                    let fd_v = (z(phi + om * dt) - z(phi - om * dt)) / (2.0 * dt);
-                    let v = g.piston_z_velocity(phi, om, i);
-                    assert!((v - fd_v).abs() < 1e-6 * (1.0 + v.abs()), "{v} {fd_v}");
-                    let vel = |p: f64| g.piston_z_velocity(p, om, i);
-                    let fd_a = (vel(phi + om * dt) - vel(phi - om * dt)) / (2.0 * dt);
-                    let acc = g.piston_z_acceleration(phi, om, i);
-                    assert!(
-                        (acc - fd_a).abs() < 1e-6 * (1.0 + acc.abs()),
-                        "{acc} {fd_a}"
-                    );
-                }
-            }
-        }
-        // eq. 7 and the harmonic acceleration for the eq. 2 radius
-        let g = default_geometry();
-        let a = g.half_stroke_m();
-        for phi in angles(61) {
-            let v = g.piston_z_velocity(phi, om, 0);
-            assert!((v - (-a * om * phi.sin())).abs() < 1e-13);
-            let acc = g.piston_z_acceleration(phi, om, 0);
-            assert!((acc - (-a * om * om * phi.cos())).abs() < 1e-10);
-        }
-    }
-
-    #[test]
-    fn five_pistons_cancel() {
-        let g = default_geometry();
-        let om = 600.0;
-        let h = g.piston_height_offset_m();
-        for phi in angles(101) {
-            let z: f64 = (0..5).map(|i| g.piston_z(phi, i)).sum();
-            let v: f64 = (0..5).map(|i| g.piston_z_velocity(phi, om, i)).sum();
-            let acc: f64 = (0..5).map(|i| g.piston_z_acceleration(phi, om, i)).sum();
-            assert!((z - 5.0 * h).abs() < 1e-14);
-            assert!(v.abs() < 1e-12 && acc.abs() < 1e-8);
-        }
-    }
-
-    #[test]
-    fn rod_lateral_offset_has_length_d_and_turns_twice() {
-        let g = default_geometry();
-        let d = g.rod_offset_m();
-        for i in 0..5 {
-            let angle = |phi: f64| {
-                let v = g.rod_lateral_offset(phi, i);
-                v.y.atan2(v.x)
-            };
-            for phi in angles(97) {
-                let v = g.rod_lateral_offset(phi, i);
-                assert!((v.norm() - d).abs() < 1e-15);
-                assert!((v - g.rod_lateral_offset_closed_form(phi, i)).norm() < 1e-15);
-                // direction angle 2 phi - theta_i + pi
-                let expect = 2.0 * phi - g.theta_rad(i) + PI;
-                let diff = (angle(phi) - expect).rem_euclid(TAU);
-                assert!(diff.min(TAU - diff) < 1e-10);
-                // turning rate: twice the shaft's
-                let dphi = 1e-4;
-                let turn = (angle(phi + dphi) - angle(phi)).rem_euclid(TAU);
-                assert!((turn / dphi - 2.0).abs() < 1e-6);
-                // constant deflection asin(d / l)
-                let rod = g.rod_vector(phi, i);
-                let defl = (rod.z / rod.norm()).acos();
-                assert!((defl - g.rod_deflection_rad()).abs() < 1e-12);
-                assert!((g.rod_deflection_at_rad(phi, i) - g.rod_deflection_rad()).abs() < 1e-15);
-            }
-        }
-        // with displaced cylinders the length varies between |e0 - d| and e0 + d
-        let g = displaced_geometry();
-        let (e0, d) = (g.cylinder_radius_error_m(), g.rod_offset_m());
-        let lengths: Vec<f64> = angles(7200)
-            .map(|p| g.rod_lateral_offset(p, 1).norm())
-            .collect();
-        let max = lengths.iter().cloned().fold(f64::MIN, f64::max);
-        let min = lengths.iter().cloned().fold(f64::MAX, f64::min);
-        assert!(
-            (max - (e0 + d)).abs() < 1e-7 && (min - (e0 - d).abs()).abs() < 1e-7,
-            "{min} {max} {e0} {d}"
-        );
-        for phi in angles(97) {
-            let v = g.rod_lateral_offset(phi, 3);
-            assert!((v - g.rod_lateral_offset_closed_form(phi, 3)).norm() < 1e-15);
-            let defl = g.rod_deflection_at_rad(phi, 3);
-            assert!((defl - (v.norm() / g.rod_length_m).asin()).abs() < 1e-13);
-        }
-    }
-
-    #[test]
     fn plate_balls() {
         let g = default_geometry();
         for phi in angles(41) {
@@ -526,22 +374,6 @@ mod tests {
             let sum: Vector3<f64> = (0..5).map(|i| g.plate_ball(phi, i)).sum();
             assert!(sum.norm() < 1e-15);
         }
-    }
-
-    #[test]
-    fn machine_centre_of_mass_is_fixed() {
-        let p = ExpanderParams::default();
-        let g = default_geometry();
-        let c0 = g.machine_com(0.0, &p.bodies);
-        assert!(c0.x.abs() < 1e-15 && c0.y.abs() < 1e-15);
-        for phi in angles(53) {
-            assert!((g.machine_com(phi, &p.bodies) - c0).norm() < 1e-15);
-        }
-        // with the plate centre off O it is not
-        let mut q = p.clone();
-        q.geometry.plate_com_z_m = 0.01;
-        let g = ExpanderGeometry::from_params(&q);
-        assert!((g.machine_com(0.0, &q.bodies) - g.machine_com(1.0, &q.bodies)).norm() > 1e-4);
     }
 
     #[test]
@@ -577,7 +409,7 @@ mod tests {
             assert!(t.dot(&u).abs() < 1e-15 && (t.norm() - 1.0).abs() < 1e-15);
             // no slip: the plate's material point at C is at rest
             let om = 200.0;
-            let v = g.plate_angular_velocity(phi, om).cross(&c);
+            let v = ((Vector3::z() - g.plate_normal(phi)) * om).cross(&c);
             assert!(v.norm() < 1e-12);
             let c_local = g.plate_rotation(phi).inverse() * c;
             let dt = 1e-7;

@@ -13,10 +13,10 @@
 //! crank-case gear, ON rod k BY the plate, ON rod k BY piston k, ON piston k
 //! BY its cylinder.
 
+use crate::error::ExpanderError;
 use crate::geometry::ExpanderGeometry;
 use crate::params::{BrakeLaw, ExpanderParams};
 use crate::steam::SteamModel;
-use crate::ExpanderError;
 use multibody::math::{frame_from_z_axis, twist_angle};
 use multibody::{
     Body, BodyId, DrivenCoordinate, DriverId, ForceElement, GearPair, JointId, Model, ModelBuilder,
@@ -85,14 +85,6 @@ pub fn shaft_angle(state: &State, shaft: BodyId) -> f64 {
     twist_angle(&state.rotation(shaft), &Vec3::z())
 }
 
-/// The torque ON the shaft BY the brake about +z [N m] at shaft speed `omega` [rad/s].
-pub fn brake_torque_nm(brake: &BrakeLaw, omega: f64) -> f64 {
-    match *brake {
-        BrakeLaw::Constant { torque_nm } => -torque_nm,
-        BrakeLaw::Proportional { coefficient_nm_s } => -coefficient_nm_s * omega,
-    }
-}
-
 fn rot(m: nalgebra::Rotation3<f64>) -> Rot {
     UnitQuaternion::from_rotation_matrix(&m)
 }
@@ -104,7 +96,7 @@ pub fn build_expander(
 ) -> Result<Expander, ExpanderError> {
     params.validate()?;
     let g = ExpanderGeometry::from_params(params);
-    let steam = Arc::new(SteamModel::from_params(params)?);
+    let steam = Arc::new(SteamModel::from_params(params));
     let n = g.piston_count;
     let mut b = ModelBuilder::new();
     b.gravity(Vec3::new(0.0, 0.0, -params.operation.gravity_mps2));
@@ -153,7 +145,7 @@ pub fn build_expander(
                     body: shaft,
                     torque_w: Arc::new(move |_t, state: &State| {
                         let w = state.angular_velocity_w(shaft).z;
-                        Vec3::new(0.0, 0.0, brake_torque_nm(&brake, w))
+                        Vec3::new(0.0, 0.0, brake.torque_nm(w))
                     }),
                 },
             )?;

@@ -1,9 +1,9 @@
 //! One shaft revolution at constant speed: inverse dynamics at every step, and
 //! the quantities the paper asks for, in the spec's sign conventions.
 
+use crate::error::ExpanderError;
 use crate::model::{build_expander, shaft_angle, Expander, ShaftDrive};
 use crate::params::ExpanderParams;
-use crate::ExpanderError;
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,
 };
@@ -63,7 +63,28 @@ pub struct StepRecord {
     pub newton_iterations: usize,
 }
 
-/// The result of one revolution.
+/// What a run of one revolution gives besides its step records.
+#[derive(Debug, Clone)]
+pub struct RevolutionInfo {
+    /// The parameters used.
+    pub params: ExpanderParams,
+    /// Joint names, model order (matches `StepRecord::joints`).
+    pub joint_names: Vec<String>,
+    /// Steam work on all pistons over the revolution, closed form [J].
+    pub steam_work_j: f64,
+    /// Work of the brake torque over the revolution, sum of T_zz dphi [J].
+    pub brake_work_j: f64,
+}
+
+impl RevolutionInfo {
+    /// Relative work balance error |W_steam + W_brake| / max(|W_steam|, 1 J).
+    pub fn work_balance_error(&self) -> f64 {
+        (self.steam_work_j + self.brake_work_j).abs() / self.steam_work_j.abs().max(1.0)
+    }
+}
+
+/// One revolution held in memory (for tests and small runs; the command
+/// streams its records with [`run_revolution_with`]).
 #[derive(Debug, Clone)]
 pub struct Revolution {
     /// The parameters used.
@@ -78,16 +99,10 @@ pub struct Revolution {
     pub brake_work_j: f64,
 }
 
-impl Revolution {
-    /// Relative work balance error |W_steam + W_brake| / max(|W_steam|, 1 J).
-    pub fn work_balance_error(&self) -> f64 {
-        (self.steam_work_j + self.brake_work_j).abs() / self.steam_work_j.abs().max(1.0)
-    }
-}
-
 fn record(
     ex: &Expander,
     phi: f64,
+    time_s: f64,
     state: &State,
     ws: &Workspace,
     newton_iterations: usize,
@@ -98,7 +113,7 @@ fn record(
     let n = ex.pistons.len();
     let mut rec = StepRecord {
         phi_rad: phi,
-        time_s: state.time,
+        time_s,
         pressure_pa: (0..n)
             .map(|i| ex.steam.cylinder_pressure_pa(phi_state, i))
             .collect(),
@@ -148,13 +163,16 @@ fn record(
 }
 
 /// Runs one revolution at the speed and filling of `params.operation` (at zero
-/// speed, a quasi-static sweep of the shaft angle),
-/// `steps_per_revolution` steps from phi = 0. `progress(done, total)` is called
-/// after every step.
-pub fn run_revolution(
+/// speed, a quasi-static sweep of the shaft angle, whose records have
+/// `time_s` = 0: no time passes), `steps_per_revolution` steps from phi = 0,
+/// handing each step's record to `on_step(joint_names, record)` as it is
+/// computed (nothing is kept; the joint names are in model order, as
+/// `record.joints`). `progress(done, total)` is called after every step.
+pub fn run_revolution_with(
     params: &ExpanderParams,
+    mut on_step: impl FnMut(&[String], &StepRecord) -> Result<(), ExpanderError>,
     mut progress: impl FnMut(usize, usize),
-) -> Result<Revolution, ExpanderError> {
+) -> Result<RevolutionInfo, ExpanderError> {
     let omega = params.omega_rad_s();
     // At zero speed the revolution is a quasi-static sweep (time variable = angle).
     let (drive, time_per_rad) = if omega > 0.0 {
@@ -162,31 +180,58 @@ pub fn run_revolution(
     } else {
         (ShaftDrive::QuasiStatic, 1.0)
     };
+    let time_s = |state: &State| if omega > 0.0 { state.time } else { 0.0 };
     let ex = build_expander(params, drive)?;
     let m = &ex.model;
     let steps = params.operation.steps_per_revolution;
+    let dphi = TAU / steps as f64;
     let mut state = State::initial(m);
     let mut ws = Workspace::new(m)?;
     let opts = AssemblyOptions::default();
     let rep = assemble(m, &mut state, &mut ws, &opts).map_err(ExpanderError::Assembly)?;
     project_velocities(m, &mut state, &mut ws)?;
     inverse_dynamics(m, &mut state, &mut ws)?;
-    let mut records = Vec::with_capacity(steps);
-    records.push(record(&ex, 0.0, &state, &ws, rep.iterations));
+    let joint_names: Vec<String> = m.joints().iter().map(|j| j.name.clone()).collect();
+    let first = record(&ex, 0.0, time_s(&state), &state, &ws, rep.iterations);
+    // The same order of additions as a sum over the records (from -0).
+    let mut brake_work_j = -0.0 + first.brake_torque_nm * dphi;
+    on_step(&joint_names, &first)?;
     progress(1, steps);
     for k in 1..steps {
         let phi = TAU * k as f64 / steps as f64;
         let rep = inverse_dynamics_step(m, &mut state, &mut ws, phi * time_per_rad, &opts)?;
-        records.push(record(&ex, phi, &state, &ws, rep.iterations));
+        let rec = record(&ex, phi, time_s(&state), &state, &ws, rep.iterations);
+        brake_work_j += rec.brake_torque_nm * dphi;
+        on_step(&joint_names, &rec)?;
         progress(k + 1, steps);
     }
-    let dphi = TAU / steps as f64;
-    let brake_work_j = records.iter().map(|r| r.brake_torque_nm * dphi).sum();
-    Ok(Revolution {
+    Ok(RevolutionInfo {
         params: params.clone(),
-        joint_names: m.joints().iter().map(|j| j.name.clone()).collect(),
-        steps: records,
+        joint_names,
         steam_work_j: ex.steam.total_work_per_revolution_j(),
         brake_work_j,
+    })
+}
+
+/// [`run_revolution_with`] keeping every record in memory.
+pub fn run_revolution(
+    params: &ExpanderParams,
+    progress: impl FnMut(usize, usize),
+) -> Result<Revolution, ExpanderError> {
+    let mut steps = Vec::with_capacity(params.operation.steps_per_revolution);
+    let info = run_revolution_with(
+        params,
+        |_, r| {
+            steps.push(r.clone());
+            Ok(())
+        },
+        progress,
+    )?;
+    Ok(Revolution {
+        params: info.params,
+        joint_names: info.joint_names,
+        steps,
+        steam_work_j: info.steam_work_j,
+        brake_work_j: info.brake_work_j,
     })
 }

@@ -25,20 +25,7 @@
 
 use std::f64::consts::{PI, TAU};
 
-use crate::params::{positive, validate_filling_deg, ExpanderParams, ParamError, SteamParams};
-
-/// The phase of the steam cycle in one cylinder.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum SteamPhase {
-    /// Inlet open: p = p_adm.
-    Admission,
-    /// Isentropic expansion from V(fill).
-    Expansion,
-    /// Outlet open: p = p_cond.
-    Condenser,
-    /// Isentropic recompression from V(pi + cond/2), clipped at p_adm.
-    Recompression,
-}
+use crate::params::{ExpanderParams, SteamParams};
 
 /// The marked angles of the cycle (the paper's Fig. 9 markers) \[rad\].
 /// From [`SteamModel::phase_boundaries`] they are crank angles of the
@@ -112,59 +99,18 @@ pub struct SteamModel {
 }
 
 impl SteamModel {
-    /// A model from steam data, the stroke geometry (plate radius R \[m\], tilt
-    /// alpha \[rad\]), the piston count N and the filling angle \[rad\]
-    /// (`None` = no steam: p = 0 and no gas force in every cylinder, whatever
-    /// `back_pressure_pa`).
-    ///
-    /// Checks the same limits as [`ExpanderParams::validate`] for these values
-    /// (errors name the TOML parameters; a filling angle is reported in degrees).
-    pub fn new(
-        steam: &SteamParams,
-        plate_radius_m: f64,
-        tilt_rad: f64,
-        piston_count: usize,
-        filling_rad: Option<f64>,
-    ) -> Result<Self, ParamError> {
-        steam.validate()?;
-        positive("geometry.plate_radius_m", plate_radius_m)?;
-        let tilt_deg = tilt_rad.to_degrees();
-        if !(tilt_deg > 0.0 && tilt_deg < 90.0) {
-            return Err(ParamError::invalid(
-                "geometry.tilt_deg",
-                tilt_deg,
-                "in (0, 90) deg",
-            ));
-        }
-        if piston_count < 1 {
-            return Err(ParamError::invalid(
-                "geometry.piston_count",
-                piston_count as f64,
-                "at least 1",
-            ));
-        }
-        if let Some(fill) = filling_rad {
-            validate_filling_deg(fill.to_degrees(), steam.condenser_angle_deg)?;
-        }
-        Ok(Self::build(
-            steam,
-            plate_radius_m,
-            tilt_rad,
-            piston_count,
-            filling_rad,
-        ))
-    }
-
-    /// The model of a whole (validated) parameter set.
-    pub fn from_params(params: &ExpanderParams) -> Result<Self, ParamError> {
-        params.validate()?;
-        Ok(Self::build(
+    /// The model of a parameter set (not validated here: invalid values give
+    /// NaN or meaningless results, never a panic; [`crate::model::build_expander`]
+    /// validates). Without steam (`operation.filling_deg` absent) p = 0 and no
+    /// gas force in every cylinder, whatever `back_pressure_pa`.
+    pub fn from_params(params: &ExpanderParams) -> Self {
+        Self::build(
             &params.steam,
             params.geometry.plate_radius_m,
-            params.tilt_rad(),
+            params.geometry.tilt_rad(),
             params.geometry.piston_count,
             params.filling_rad(),
-        ))
+        )
     }
 
     fn build(
@@ -281,30 +227,10 @@ impl SteamModel {
         }
     }
 
-    /// Shaft angle, in [0, 2 pi), at which cylinder i is at crank angle phi_i.
-    pub fn shaft_angle_rad(&self, crank_angle_rad: f64, piston_index: usize) -> f64 {
-        wrap(crank_angle_rad + self.piston_offset_rad(piston_index))
-    }
-
     /// theta_i - 90 deg = 2 pi i / N: the shaft angle of cylinder i's TDC.
     fn piston_offset_rad(&self, piston_index: usize) -> f64 {
         let n = self.piston_count.max(1);
         TAU * ((piston_index % n) as f64) / (n as f64)
-    }
-
-    /// The phase at a crank angle (any real; reduced mod 2 pi), `None` for no steam.
-    pub fn phase(&self, crank_angle_rad: f64) -> Option<SteamPhase> {
-        let c = self.cycle.as_ref()?;
-        let phi = wrap(crank_angle_rad);
-        Some(if phi < c.fill_rad {
-            SteamPhase::Admission
-        } else if phi < c.outlet_rad {
-            SteamPhase::Expansion
-        } else if phi < c.recompression_rad {
-            SteamPhase::Condenser
-        } else {
-            SteamPhase::Recompression
-        })
     }
 
     /// The cycle's marked angles as crank angles \[rad\], `None` for no steam.
@@ -427,7 +353,7 @@ mod tests {
     fn model(fill_deg: Option<f64>) -> SteamModel {
         let mut p = ExpanderParams::default();
         p.operation.filling_deg = fill_deg;
-        SteamModel::from_params(&p).unwrap()
+        SteamModel::from_params(&p)
     }
 
     fn rel(a: f64, b: f64) -> f64 {
@@ -458,8 +384,7 @@ mod tests {
     #[test]
     fn volume_and_geometry() {
         let m = model(Some(15.0));
-        let p = ExpanderParams::default();
-        assert!(rel(m.stroke_m(), p.stroke_m()) < 1e-15);
+        assert!(rel(m.stroke_m(), 2.0 * 0.0585 * 20f64.to_radians().sin()) < 1e-15);
         assert!(rel(m.piston_area_m2(), PI * 0.02 * 0.02) < 1e-15);
         assert!(rel(m.volume_m3(0.0), m.piston_area_m2() * 0.02 * m.stroke_m()) < 1e-15);
         assert!(rel(m.volume_m3(PI), m.piston_area_m2() * 1.02 * m.stroke_m()) < 1e-14);
@@ -486,18 +411,6 @@ mod tests {
             assert_eq!(m.pressure_pa(b.end_of_filling_rad), 250e5);
             assert_eq!(m.pressure_pa(b.steam_outlet_rad), 1e5);
             assert_eq!(m.pressure_pa(b.start_of_recompression_rad), 1e5);
-            assert_eq!(m.phase(0.0), Some(SteamPhase::Admission));
-            assert_eq!(m.phase(b.end_of_filling_rad), Some(SteamPhase::Expansion));
-            assert_eq!(m.phase(b.steam_outlet_rad), Some(SteamPhase::Condenser));
-            assert_eq!(m.phase(PI), Some(SteamPhase::Condenser));
-            assert_eq!(
-                m.phase(b.start_of_recompression_rad),
-                Some(SteamPhase::Recompression)
-            );
-            assert_eq!(m.phase(TAU - 1e-9), Some(SteamPhase::Recompression));
-            assert_eq!(m.phase(TAU), Some(SteamPhase::Admission));
-            assert_eq!(m.phase(-1e-300), Some(SteamPhase::Admission));
-            assert_eq!(m.phase(-0.01), Some(SteamPhase::Recompression));
             // expansion value from the formula
             let phi = 0.5 * (b.end_of_filling_rad + b.steam_outlet_rad);
             let expected = 250e5 * (m.volume_m3(b.end_of_filling_rad) / m.volume_m3(phi)).powf(1.3);
@@ -539,7 +452,7 @@ mod tests {
         let mut p = ExpanderParams::default();
         p.steam.condenser_pressure_pa = 3e5;
         p.operation.filling_deg = Some(30.0);
-        let m = SteamModel::from_params(&p).unwrap();
+        let m = SteamModel::from_params(&p);
         let b = m.phase_boundaries().unwrap();
         let e = b.end_of_recompression_rad;
         assert!(e > b.start_of_recompression_rad && e < TAU, "{e}");
@@ -554,7 +467,7 @@ mod tests {
         assert_eq!(m.pressure_pa(TAU - 1e-12), m.pressure_pa(0.0));
         // p_cond = p_adm: clipped from the start, constant pressure
         p.steam.condenser_pressure_pa = 250e5;
-        let m = SteamModel::from_params(&p).unwrap();
+        let m = SteamModel::from_params(&p);
         let b = m.phase_boundaries().unwrap();
         assert_eq!(b.end_of_recompression_rad, b.start_of_recompression_rad);
         for k in 0..1000 {
@@ -573,9 +486,8 @@ mod tests {
         let mut p = ExpanderParams::default();
         p.operation.filling_deg = None;
         p.steam.back_pressure_pa = 1e5;
-        let m = SteamModel::from_params(&p).unwrap();
+        let m = SteamModel::from_params(&p);
         assert!(!m.has_steam());
-        assert_eq!(m.phase(1.0), None);
         assert_eq!(m.phase_boundaries(), None);
         assert_eq!(m.phase_boundaries_shaft_rad(2), None);
         assert_eq!(m.work_per_revolution_j(), 0.0);
@@ -611,7 +523,7 @@ mod tests {
         // piston 1's TDC is at shaft angle 72 deg; crank and shaft angles invert
         assert!(m.crank_angle_rad(step, 1).abs() < 1e-15);
         for i in 0..5 {
-            let s = m.shaft_angle_rad(0.3, i);
+            let s = 0.3 + step * i as f64;
             assert!((m.crank_angle_rad(s, i) - 0.3).abs() < 2e-11); // 1e-9 deg rounding
             let b = m.phase_boundaries_shaft_rad(i).unwrap();
             let c = m.phase_boundaries().unwrap();
@@ -641,7 +553,7 @@ mod tests {
             p.steam.condenser_pressure_pa = pc;
             p.steam.condenser_angle_deg = cond;
             p.steam.clearance_ratio = c;
-            let m = SteamModel::from_params(&p).unwrap();
+            let m = SteamModel::from_params(&p);
             let exact = m.work_per_revolution_j();
             assert!(exact != 0.0);
             // cells of equal width, blind to the phases: first order at the
@@ -673,6 +585,24 @@ mod tests {
     }
 
     #[test]
+    fn work_is_finite_up_to_the_kappa_limit_and_nan_far_above() {
+        // The closed form p0 V^kappa V^(1 - kappa) over- and underflows from
+        // kappa of about 50 (V ~ 1e-6 m^3): the limit 5/3 is far below.
+        let mut p = ExpanderParams::default();
+        p.operation.filling_deg = Some(90.0);
+        let mut last = f64::INFINITY;
+        for kappa in [1.0001, 1.3, crate::params::MAX_KAPPA, 5.0, 20.0] {
+            p.steam.kappa = kappa;
+            let w = SteamModel::from_params(&p).work_per_revolution_j();
+            // finite, and smaller for a steeper expansion and recompression
+            assert!(w.is_finite() && w < last, "{kappa}: {w} vs {last}");
+            last = w;
+        }
+        p.steam.kappa = 100.0;
+        assert!(SteamModel::from_params(&p).work_per_revolution_j().is_nan());
+    }
+
+    #[test]
     fn work_for_default_has_the_expected_size() {
         // admission work alone, p_adm (V(fill) - V(0)), bounds it below, and
         // p_adm times the whole swept volume bounds it above
@@ -682,36 +612,5 @@ mod tests {
         assert!(w > 0.0 && w < 250e5 * swept);
         let pure_admission = 250e5 * (m.volume_m3(15f64.to_radians()) - m.clearance_volume_m3());
         assert!(w > 0.5 * pure_admission);
-    }
-
-    #[test]
-    fn constructor_validates() {
-        let s = SteamParams::default();
-        let a = 20f64.to_radians();
-        assert!(SteamModel::new(&s, 0.0585, a, 5, Some(0.5)).is_ok());
-        assert!(SteamModel::new(&s, 0.0585, a, 5, None).is_ok());
-        let e = SteamModel::new(&s, 0.0585, a, 5, Some(3.0)).unwrap_err();
-        assert!(e.to_string().contains("operation.filling_deg"), "{e}");
-        assert!(SteamModel::new(&s, 0.0585, a, 5, Some(f64::NAN)).is_err());
-        assert!(SteamModel::new(&s, -1.0, a, 5, Some(0.5)).is_err());
-        assert!(SteamModel::new(&s, 0.0585, 2.0, 5, Some(0.5)).is_err());
-        assert!(SteamModel::new(&s, 0.0585, a, 0, Some(0.5)).is_err());
-        let bad = SteamParams {
-            kappa: 1.0,
-            ..SteamParams::default()
-        };
-        assert!(SteamModel::new(&bad, 0.0585, a, 5, Some(0.5))
-            .unwrap_err()
-            .to_string()
-            .contains("steam.kappa"));
-        let m = SteamModel::new(&s, 0.0585, a, 5, Some(0.5)).unwrap();
-        let mut p = ExpanderParams::default();
-        p.operation.filling_deg = Some(0.5f64.to_degrees());
-        let q = SteamModel::from_params(&p).unwrap();
-        for k in 0..100 {
-            let phi = 0.0611 * k as f64 + 1e-3;
-            assert!(rel(m.pressure_pa(phi), q.pressure_pa(phi)) < 1e-12);
-        }
-        assert!(rel(m.work_per_revolution_j(), q.work_per_revolution_j()) < 1e-12);
     }
 }

@@ -1,7 +1,9 @@
-//! The `expander` command: files, columns, errors, help.
+//! The `expander` command: files, columns, errors, closed and full standard
+//! output, concurrent runs, memory.
 
+use std::collections::HashSet;
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Output, Stdio};
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_expander"))
@@ -25,38 +27,71 @@ fn files_in(dir: &Path) -> Vec<String> {
     v
 }
 
+fn expander(args: &[&str], out: &Path) -> Output {
+    bin().args(args).arg("--out").arg(out).output().unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The header and the rows of a CSV file.
+fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+/// Every CSV in `dir` has unique column names and full rows; no temporary file is left.
+fn check_dir(dir: &Path) {
+    for f in files_in(dir) {
+        assert!(!f.starts_with('.'), "a temporary file was left: {f}");
+        if f.ends_with(".csv") {
+            let (header, rows) = read_csv(&dir.join(&f));
+            let unique: HashSet<&String> = header.iter().collect();
+            assert_eq!(unique.len(), header.len(), "{f}: repeated column names");
+            assert!(rows.iter().all(|r| r.len() == header.len()), "{f}");
+        }
+        if f.ends_with(".svg") {
+            let s = std::fs::read_to_string(dir.join(&f)).unwrap();
+            assert!(
+                s.starts_with("<svg") && s.trim_end().ends_with("</svg>"),
+                "{f}"
+            );
+        }
+    }
+}
+
 #[test]
 fn run_writes_csv_json_and_svg_with_the_required_columns() {
     let out = temp_dir("run");
-    let status = bin()
-        .args([
-            "run", "--rpm", "2000", "--fill", "45", "--steps", "36", "--out",
-        ])
-        .arg(&out)
-        .status()
-        .unwrap();
-    assert!(status.success());
-    let csv = std::fs::read_to_string(out.join("n2000_fill45.csv")).unwrap();
-    let mut lines = csv.lines();
-    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let mut required: Vec<String> = vec!["phi_deg".into()];
+    let o = expander(
+        &["run", "--rpm", "2000", "--fill", "45", "--steps", "36"],
+        &out,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (header, rows) = read_csv(&out.join("n2000_fill45.csv"));
+    let mut required: Vec<String> = vec!["phi_deg".into(), "time_s".into()];
     for k in 1..=5 {
-        required.push(format!("p{k}_pa"));
-        required.push(format!("piston{k}_z_m"));
-        required.push(format!("piston{k}_vz_mps"));
+        for c in ["p{}_pa", "piston{}_z_m", "piston{}_vz_mps"] {
+            required.push(c.replace("{}", &k.to_string()));
+        }
         required.push(format!("piston{k}_lateral_radial_n"));
         required.push(format!("piston{k}_lateral_tangential_n"));
     }
-    for c in ["brake_torque_nm", "gear_tooth_force_n"] {
-        required.push(c.into());
-    }
+    required.extend(["brake_torque_nm".into(), "gear_tooth_force_n".into()]);
     for b in ["shaft", "plate"] {
         for c in ["x", "y", "z"] {
             required.push(format!("{b}_bearing_f{c}_n"));
+            required.push(format!("{b}_bearing_t{c}_nm"));
         }
     }
     for r in &required {
-        assert!(header.contains(&r.as_str()), "missing column {r}");
+        assert!(header.contains(r), "missing column {r}");
     }
     let units = [
         "_deg", "_s", "_pa", "_m", "_mps", "_mps2", "_n", "_nm", "_rad_s", "_j",
@@ -64,67 +99,288 @@ fn run_writes_csv_json_and_svg_with_the_required_columns() {
     for h in &header {
         assert!(
             units.iter().any(|u| h.ends_with(u)),
-            "column {h} has no unit suffix"
+            "column {h} has no unit"
         );
     }
-    let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 36);
-    let first: Vec<f64> = rows[0].split(',').map(|x| x.parse().unwrap()).collect();
-    assert_eq!(first[0], 0.0, "the first row is phi = 0");
-    assert_eq!(first.len(), header.len());
+    assert_eq!(rows[0][0], 0.0, "the first row is phi = 0");
+    // time = phi / omega
+    let omega = 2000.0 * std::f64::consts::PI / 30.0;
+    assert!((rows[9][1] - 90f64.to_radians() / omega).abs() < 1e-12);
     let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("n2000_fill45.json")).unwrap())
-            .unwrap();
+        serde_json::from_slice(&std::fs::read(out.join("n2000_fill45.json")).unwrap()).unwrap();
     assert!(json["work_balance"]["steam_work_j"].as_f64().unwrap() > 0.0);
-    assert!(json["quantities"]["brake_torque_nm"]["min_at_phi_deg"].is_number());
-    for f in files_in(&out) {
-        assert!(!f.starts_with('.'), "a temporary file was left: {f}");
-        if f.ends_with(".svg") {
-            let s = std::fs::read_to_string(out.join(&f)).unwrap();
-            assert!(s.starts_with("<svg") || s.starts_with("<?xml"), "{f}");
+    assert_eq!(json["steps"], 36);
+    check_dir(&out);
+    assert_eq!(files_in(&out).len(), 5);
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn every_csv_the_command_writes_has_unique_columns() {
+    let out = temp_dir("all");
+    for args in [
+        vec!["paper", "--steps", "8"],
+        vec!["run", "--rpm", "0", "--fill", "30", "--steps", "8"],
+        vec!["free", "--revolutions", "1"],
+    ] {
+        let o = expander(&args, &out);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    }
+    let csvs: Vec<String> = files_in(&out)
+        .into_iter()
+        .filter(|f| f.ends_with(".csv"))
+        .collect();
+    assert_eq!(csvs.len(), 8, "{csvs:?}");
+    check_dir(&out);
+    // A quasi-static sweep takes no time: time_s is 0 in every row.
+    let (header, rows) = read_csv(&out.join("n0_fill30.csv"));
+    let t = header.iter().position(|h| h == "time_s").unwrap();
+    assert!(rows.iter().all(|r| r[t] == 0.0));
+    assert_eq!(rows[2][0], 90.0);
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn bad_input_names_the_parameter_and_the_limit_and_writes_nothing() {
+    let out = temp_dir("bad");
+    let params = out.with_extension("toml");
+    for (toml, name, limit) in [
+        (
+            "[steam]\nbore_m = 1e10",
+            "steam.bore_m",
+            "less than twice the cylinder radius",
+        ),
+        (
+            "[steam]\nadmission_pressure_pa = 1e100",
+            "steam.admission_pressure_pa",
+            "1e9] Pa",
+        ),
+        ("[steam]\nkappa = 100", "steam.kappa", "at most 5/3"),
+        (
+            "[operation]\ngravity_mps2 = 1e100",
+            "operation.gravity_mps2",
+            "at most 1e4",
+        ),
+        (
+            "[geometry]\nshaft_com_z_m = 1e3",
+            "geometry.shaft_com_z_m",
+            "at most",
+        ),
+        (
+            "[geometry]\nplate_com_z_m = -1e300",
+            "geometry.plate_com_z_m",
+            "= -1e300: must be at most",
+        ),
+        (
+            "[geometry]\nrod_length_m = 0.001",
+            "geometry.rod_length_m",
+            "greater than",
+        ),
+        (
+            "[bodies.rod]\ninertia_kgm2 = [1e-3, 1e-3, 1e-4, 1e-3]",
+            "bodies.rod.inertia_kgm2",
+            "must have 3",
+        ),
+    ] {
+        std::fs::write(&params, toml).unwrap();
+        let o = bin()
+            .args(["run", "--rpm", "2000", "--fill", "45", "--params"])
+            .arg(&params)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap();
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{toml}: {e}");
+        assert!(e.contains(name) && e.contains(limit), "{toml}: {e}");
+        assert!(files_in(&out).is_empty(), "files written on error");
+    }
+    for (rpm, limit) in [
+        ("-5", "0 (a quasi-static sweep) or in [0.001, 100000] rpm"),
+        ("1e-6", "use 0"),
+        ("5e-324", "= 5e-324: must be 0"),
+    ] {
+        let o = expander(&["run", "--rpm", rpm, "--no-steam"], &out);
+        let e = stderr(&o);
+        assert!(
+            e.contains("operation.speed_rpm") && e.contains(limit),
+            "{rpm}: {e}"
+        );
+        assert!(!o.status.success() && files_in(&out).is_empty());
+    }
+    let o = expander(&["run", "--rpm", "2000", "--fill", "200"], &out);
+    assert!(stderr(&o).contains("operation.filling_deg"));
+    // An output path that is a file.
+    std::fs::write(&out, "x").unwrap();
+    let o = expander(&["run", "--rpm", "2000", "--steps", "8"], &out);
+    assert!(stderr(&o).contains("not a directory"), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "x");
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&params);
+}
+
+#[test]
+fn file_names_have_few_digits_and_no_negative_zero() {
+    let out = temp_dir("names");
+    for args in [
+        ["run", "--rpm", "-0", "--no-steam"],
+        ["run", "--rpm", "2000", "--fill=1e-300"],
+        ["run", "--rpm", "1234.56789", "--fill=22.5"],
+    ] {
+        let o = expander(&[&args[..], &["--steps", "8"]].concat(), &out);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    }
+    let csvs: Vec<String> = files_in(&out)
+        .into_iter()
+        .filter(|f| f.ends_with(".csv"))
+        .collect();
+    assert_eq!(
+        csvs,
+        [
+            "n0_no_steam.csv",
+            "n1234.57_fill22.5.csv",
+            "n2000_fill1e-300.csv"
+        ]
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn a_closed_stdout_ends_quietly_and_a_full_one_is_one_line_of_error() {
+    let out = temp_dir("pipe");
+    let cases: [&[&str]; 5] = [
+        &["params"],
+        &["--help"],
+        &["run", "--rpm", "2000", "--steps", "8", "--out"],
+        &["paper", "--steps", "8", "--out"],
+        &["free", "--revolutions", "1", "--out"],
+    ];
+    for args in cases {
+        let mut cmd = bin();
+        cmd.args(args);
+        if args.last() == Some(&"--out") {
+            cmd.arg(&out);
+        }
+        // Closed: the reading end is gone before the command writes.
+        let mut child = cmd
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let o = child.wait_with_output().unwrap();
+        let code = o.status.code();
+        assert!(code == Some(0) || code == Some(141), "{args:?}: {code:?}");
+        assert!(o.stderr.is_empty(), "{args:?}: {}", stderr(&o));
+        if args[0] != "--help" {
+            // Full: one line of error, exit 1.
+            let full = std::fs::OpenOptions::new()
+                .write(true)
+                .open("/dev/full")
+                .unwrap();
+            let o = cmd.stdout(full).output().unwrap();
+            let e = stderr(&o);
+            assert_eq!(o.status.code(), Some(1), "{args:?}: {e}");
+            assert_eq!(e.lines().count(), 1, "{args:?}: {e}");
+            assert!(
+                e.starts_with("error: cannot write to standard output"),
+                "{e}"
+            );
         }
     }
     let _ = std::fs::remove_dir_all(&out);
 }
 
 #[test]
-fn bad_input_names_the_parameter_and_writes_nothing() {
-    let out = temp_dir("bad");
-    let o = bin()
-        .args(["run", "--rpm", "2000", "--fill", "200", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(!o.status.success());
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("operation.filling_deg"), "{err}");
-    assert!(files_in(&out).is_empty(), "files written on error");
+fn two_concurrent_runs_into_one_directory_leave_one_consistent_set() {
+    let out = temp_dir("concurrent");
+    for _ in 0..3 {
+        let children: Vec<_> = ["36", "72"]
+            .iter()
+            .map(|steps| {
+                bin()
+                    .args([
+                        "run", "--rpm", "2000", "--fill", "45", "--steps", steps, "--out",
+                    ])
+                    .arg(&out)
+                    .stderr(Stdio::piped())
+                    .stdout(Stdio::null())
+                    .spawn()
+                    .unwrap()
+            })
+            .collect();
+        for c in children {
+            let o = c.wait_with_output().unwrap();
+            assert!(o.status.success(), "{}", stderr(&o));
+        }
+        let (_, rows) = read_csv(&out.join("n2000_fill45.csv"));
+        let json: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(out.join("n2000_fill45.json")).unwrap()).unwrap();
+        assert_eq!(
+            json["steps"].as_u64(),
+            Some(rows.len() as u64),
+            "CSV and JSON of different runs"
+        );
+        let svg = std::fs::read_to_string(out.join("n2000_fill45_brake_torque.svg")).unwrap();
+        let polyline_points = svg
+            .split("<polyline")
+            .skip(1)
+            .map(|l| l.split('>').next().unwrap_or("").matches(',').count())
+            .max();
+        assert_eq!(polyline_points, Some(rows.len()), "SVG of another run");
+        check_dir(&out);
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
 
-    let params = std::env::temp_dir().join(format!(
-        "expander-cli-{}-short-rod.toml",
-        std::process::id()
-    ));
-    std::fs::write(&params, "[geometry]\nrod_length_m = 0.001\n").unwrap();
-    let o = bin()
-        .args(["run", "--rpm", "2000", "--no-steam", "--params"])
-        .arg(&params)
+/// The largest resident set of a running child, from /proc [kB].
+fn peak_rss_kb(args: &[&str], out: &Path) -> u64 {
+    let mut child = bin()
+        .args(args)
         .arg("--out")
-        .arg(&out)
-        .output()
+        .arg(out)
+        .stdout(Stdio::null())
+        .spawn()
         .unwrap();
-    assert!(!o.status.success());
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("geometry.rod_length_m"), "{err}");
-    assert!(files_in(&out).is_empty());
+    let status = format!("/proc/{}/status", child.id());
+    let mut peak = 0;
+    loop {
+        if let Ok(text) = std::fs::read_to_string(&status) {
+            let hwm = text.lines().find_map(|l| {
+                l.strip_prefix("VmHWM:")
+                    .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok())
+            });
+            peak = peak.max(hwm.unwrap_or(0));
+        }
+        if child.try_wait().unwrap().is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    assert!(child.wait().unwrap().success());
+    peak
+}
 
-    let o = bin()
-        .args(["run", "--rpm", "-5", "--no-steam", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(!o.status.success());
-    assert!(String::from_utf8_lossy(&o.stderr).contains("operation.speed_rpm"));
-    let _ = std::fs::remove_file(&params);
+#[test]
+fn memory_stays_flat_in_the_step_count() {
+    let out = temp_dir("memory");
+    let small = peak_rss_kb(
+        &["run", "--rpm", "2000", "--fill", "45", "--steps", "10000"],
+        &out,
+    );
+    let large = peak_rss_kb(
+        &["run", "--rpm", "2000", "--fill", "45", "--steps", "100000"],
+        &out,
+    );
+    let csv = std::fs::File::open(out.join("n2000_fill45.csv")).unwrap();
+    use std::io::BufRead;
+    assert_eq!(std::io::BufReader::new(csv).lines().count(), 100_001);
+    assert!(
+        small > 0 && (large as f64) < 1.2 * small as f64,
+        "{small} kB vs {large} kB"
+    );
+    let _ = std::fs::remove_dir_all(&out);
 }
 
 #[test]
@@ -133,6 +389,7 @@ fn every_subcommand_has_help() {
         vec!["--help"],
         vec!["run", "--help"],
         vec!["paper", "--help"],
+        vec!["free", "--help"],
         vec!["params", "--help"],
     ] {
         let o = bin().args(&args).output().unwrap();
@@ -148,7 +405,6 @@ fn every_subcommand_has_help() {
 fn default_params_round_trip_through_the_command() {
     let o = bin().args(["params"]).output().unwrap();
     assert!(o.status.success());
-    let text = String::from_utf8(o.stdout).unwrap();
-    let p = expander::ExpanderParams::from_toml_str(&text).unwrap();
+    let p = expander::ExpanderParams::from_toml_str(&String::from_utf8(o.stdout).unwrap()).unwrap();
     assert_eq!(p, expander::ExpanderParams::default());
 }

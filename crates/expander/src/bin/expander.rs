@@ -2,13 +2,23 @@
 //!
 //! With no arguments it runs the paper's cases (no steam at 2000, 4000 and
 //! 6000 rpm; filling 15, 45 and 90 deg at 2000 rpm) into `./out/`.
+//!
+//! A run's files appear together when it is done (or not at all); the lines
+//! on standard output come after them, so a closed pipe (`| head -1`) ends
+//! the command quietly with its files written.
 
 use clap::{Args, Parser, Subcommand};
-use expander::report::{figures, files, summary, table};
-use expander::{run_revolution, ExpanderError, ExpanderParams, Revolution};
+use expander::error::{short_number, ExpanderError};
+use expander::free_running::run_free;
+use expander::report::figures::{self, Trace};
+use expander::report::files::{write_atomic, OutputSet};
+use expander::report::summary::{to_json, SummaryBuilder};
+use expander::report::{free, table::RevolutionTable};
+use expander::revolution::run_revolution_with;
+use expander::ExpanderParams;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 #[derive(Parser)]
 #[command(
@@ -86,33 +96,24 @@ struct FreeArgs {
     out: PathBuf,
 }
 
-/// Prints progress on stderr once a run has taken more than a second.
-struct Progress {
-    start: Instant,
-    label: String,
-    shown: bool,
+/// A progress bar on standard error (drawn only on a terminal; a closed
+/// standard error is ignored).
+fn progress_bar(label: String, total: usize) -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr());
+    if let Ok(style) = ProgressStyle::with_template("{msg} {wide_bar} {pos}/{len} ({elapsed})") {
+        bar.set_style(style);
+    }
+    bar.set_message(label);
+    bar
 }
 
-impl Progress {
-    fn new(label: String) -> Self {
-        Progress {
-            start: Instant::now(),
-            label,
-            shown: false,
-        }
-    }
-    fn update(&mut self, done: usize, total: usize) {
-        if self.start.elapsed().as_secs_f64() > 1.0 && (done % 10 == 0 || done == total) {
-            eprint!("\r{}: {done}/{total}", self.label);
-            let _ = std::io::stderr().flush();
-            self.shown = true;
-        }
-    }
-    fn finish(self) {
-        if self.shown {
-            eprintln!();
-        }
-    }
+/// Writes to standard output; a closed pipe or a full disk is an error the
+/// caller can tell apart ([`ExpanderError::Stdout`]).
+fn say(text: &str) -> Result<(), ExpanderError> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())
+        .and_then(|()| out.flush())
+        .map_err(ExpanderError::Stdout)
 }
 
 fn load_params(path: Option<&Path>) -> Result<ExpanderParams, ExpanderError> {
@@ -122,31 +123,61 @@ fn load_params(path: Option<&Path>) -> Result<ExpanderParams, ExpanderError> {
     }
 }
 
+/// `n2000_fill45`, `n0_no_steam`: six significant digits at most.
 fn case_name(p: &ExpanderParams) -> String {
-    let rpm = p.operation.speed_rpm;
+    let rpm = short_number(p.operation.speed_rpm, 6);
     match p.operation.filling_deg {
-        Some(f) => format!("n{rpm}_fill{f}"),
+        Some(f) => format!("n{rpm}_fill{}", short_number(f, 6)),
         None => format!("n{rpm}_no_steam"),
     }
 }
 
-fn run_case(params: &ExpanderParams, out: &Path) -> Result<Revolution, ExpanderError> {
-    params.validate()?;
+/// Runs one case into `set` (CSV streamed, JSON); returns its line for
+/// standard output and its trace for the figures.
+fn run_case(
+    params: &ExpanderParams,
+    set: &mut OutputSet,
+) -> Result<(String, Trace), ExpanderError> {
     let name = case_name(params);
-    let mut progress = Progress::new(name.clone());
-    let rev = run_revolution(params, |d, t| progress.update(d, t))?;
-    progress.finish();
-    files::write_atomic(&out.join(format!("{name}.csv")), &table::to_csv(&rev)?)?;
-    let s = summary::summarize(&rev);
-    files::write_atomic(&out.join(format!("{name}.json")), &summary::to_json(&s)?)?;
-    println!(
-        "{name}: brake torque {:.3} .. {:.3} N m, peak lateral force on piston 1 {:.1} N, work balance error {:.2e}",
+    let csv_name = format!("{name}.csv");
+    let file = set.file(&csv_name)?;
+    let path = set.final_path(&csv_name);
+    let pistons = params.geometry.piston_count;
+    let mut table = None;
+    let mut summary = SummaryBuilder::new(pistons);
+    let mut trace = Trace::new(params);
+    let bar = progress_bar(name.clone(), params.operation.steps_per_revolution);
+    let mut file = Some(file);
+    let info = run_revolution_with(
+        params,
+        |joints, rec| {
+            if let Some(f) = file.take() {
+                table = Some(RevolutionTable::new(f, path.clone(), pistons, joints)?);
+            }
+            if let Some(t) = table.as_mut() {
+                t.write(rec)?;
+            }
+            summary.add(rec);
+            trace.add(rec);
+            Ok(())
+        },
+        |done, _| bar.set_position(done as u64),
+    );
+    bar.finish_and_clear();
+    let info = info?;
+    if let Some(t) = table {
+        set.close(&csv_name, t.finish()?)?;
+    }
+    let s = summary.finish(&info)?;
+    set.write(&format!("{name}.json"), &to_json(&s)?)?;
+    let line = format!(
+        "{name}: brake torque {:.3} .. {:.3} N m, peak lateral force on piston 1 {:.1} N, work balance error {:.2e}\n",
         s.quantities["brake_torque_nm"].min,
         s.quantities["brake_torque_nm"].max,
         s.quantities["piston1_lateral_magnitude_n"].max,
         s.work_balance.relative_error
     );
-    Ok(rev)
+    Ok((line, trace))
 }
 
 fn paper(args: &PaperArgs) -> Result<(), ExpanderError> {
@@ -155,35 +186,41 @@ fn paper(args: &PaperArgs) -> Result<(), ExpanderError> {
         base.operation.steps_per_revolution = k;
     }
     base.validate()?;
-    files::ensure_dir(&args.out)?;
-    let mut no_steam = Vec::new();
-    for rpm in [2000.0, 4000.0, 6000.0] {
+    let mut set = OutputSet::create(&args.out)?;
+    let mut lines = String::new();
+    let mut case = |rpm: f64, fill: Option<f64>, set: &mut OutputSet| {
         let mut p = base.clone();
         p.operation.speed_rpm = rpm;
-        p.operation.filling_deg = None;
-        no_steam.push(run_case(&p, &args.out)?);
+        p.operation.filling_deg = fill;
+        run_case(&p, set).map(|(line, trace)| {
+            lines.push_str(&line);
+            trace
+        })
+    };
+    let mut no_steam = Vec::new();
+    for rpm in [2000.0, 4000.0, 6000.0] {
+        no_steam.push(case(rpm, None, &mut set)?);
     }
     let mut fills = Vec::new();
     for fill in [15.0, 45.0, 90.0] {
-        let mut p = base.clone();
-        p.operation.speed_rpm = 2000.0;
-        p.operation.filling_deg = Some(fill);
-        fills.push(run_case(&p, &args.out)?);
+        fills.push(case(2000.0, Some(fill), &mut set)?);
     }
-    let ns: Vec<&Revolution> = no_steam.iter().collect();
-    let fs: Vec<&Revolution> = fills.iter().collect();
-    figures::figure8(&args.out.join("figure8_lateral_force_no_steam.svg"), &ns)?;
-    figures::figure9(
-        &args.out.join("figure9_filling_2000rpm.svg"),
-        &fs,
-        Some(&no_steam[0]),
+    let ns: Vec<&Trace> = no_steam.iter().collect();
+    let fs: Vec<&Trace> = fills.iter().collect();
+    set.write(
+        "figure8_lateral_force_no_steam.svg",
+        &figures::figure8(&ns)?,
     )?;
-    figures::brake_torque(&args.out.join("brake_torque.svg"), &fs)?;
-    println!(
-        "wrote {} (CSV and JSON per case, SVG figures)",
+    set.write(
+        "figure9_filling_2000rpm.svg",
+        &figures::figure9(&fs, Some(&no_steam[0]))?,
+    )?;
+    set.write("brake_torque.svg", &figures::brake_torque(&fs)?)?;
+    set.commit()?;
+    say(&format!(
+        "{lines}wrote {} (CSV and JSON per case, SVG figures)\n",
         args.out.display()
-    );
-    Ok(())
+    ))
 }
 
 fn run(args: &RunArgs) -> Result<(), ExpanderError> {
@@ -199,22 +236,28 @@ fn run(args: &RunArgs) -> Result<(), ExpanderError> {
         p.operation.steps_per_revolution = k;
     }
     p.validate()?;
-    files::ensure_dir(&c.out)?;
-    let rev = run_case(&p, &c.out)?;
+    let mut set = OutputSet::create(&c.out)?;
+    let (line, trace) = run_case(&p, &mut set)?;
     let name = case_name(&p);
-    figures::figure8(&c.out.join(format!("{name}_lateral_force.svg")), &[&rev])?;
-    figures::brake_torque(&c.out.join(format!("{name}_brake_torque.svg")), &[&rev])?;
+    set.write(
+        &format!("{name}_lateral_force.svg"),
+        &figures::figure8(&[&trace])?,
+    )?;
+    set.write(
+        &format!("{name}_brake_torque.svg"),
+        &figures::brake_torque(&[&trace])?,
+    )?;
     if p.operation.filling_deg.is_some() {
-        figures::figure9(
-            &c.out.join(format!("{name}_pressure_lateral.svg")),
-            &[&rev],
-            None,
+        set.write(
+            &format!("{name}_pressure_lateral.svg"),
+            &figures::figure9(&[&trace], None)?,
         )?;
     }
-    Ok(())
+    set.commit()?;
+    say(&line)
 }
 
-fn free(args: &FreeArgs) -> Result<(), ExpanderError> {
+fn free_run(args: &FreeArgs) -> Result<(), ExpanderError> {
     let mut p = load_params(args.params.as_deref())?;
     if let Some(f) = args.fill {
         p.operation.filling_deg = Some(f);
@@ -226,37 +269,57 @@ fn free(args: &FreeArgs) -> Result<(), ExpanderError> {
         p.free_running.revolutions = n;
     }
     p.validate()?;
-    files::ensure_dir(&args.out)?;
+    let mut set = OutputSet::create(&args.out)?;
     let name = match p.operation.filling_deg {
-        Some(f) => format!("free_fill{f}"),
+        Some(f) => format!("free_fill{}", short_number(f, 6)),
         None => "free_no_steam".to_string(),
     };
-    let mut progress = Progress::new(format!("{name} (revolutions)"));
-    let run = expander::free_running::run_free(&p, |d, t| progress.update(d, t))?;
-    progress.finish();
-    files::write_atomic(
-        &args.out.join(format!("{name}.csv")),
-        &expander::report::free::to_csv(&run)?,
-    )?;
-    files::write_atomic(
-        &args.out.join(format!("{name}.json")),
-        &expander::report::free::to_json(&run)?,
-    )?;
-    expander::report::free::speed_plot(&args.out.join(format!("{name}_speed.svg")), &run)?;
-    if let Some(last) = run.revolutions.last() {
-        println!(
-            "{name}: revolution {}: mean speed {:.2} rpm, ripple {:.3} % ({} steps)",
+    let csv_name = format!("{name}.csv");
+    let mut csv = free::csv(set.file(&csv_name)?, set.final_path(&csv_name))?;
+    let bar = progress_bar(
+        format!("{name} (degrees)"),
+        360 * p.free_running.revolutions,
+    );
+    let run = run_free(
+        &p,
+        |s| free::write_sample(&mut csv, s),
+        |done, _| bar.set_position(done as u64),
+    );
+    bar.finish_and_clear();
+    let run = run?;
+    set.close(&csv_name, csv.finish()?)?;
+    set.write(&format!("{name}.json"), &free::to_json(&run)?)?;
+    set.write(&format!("{name}_speed.svg"), &free::speed_plot(&run)?)?;
+    set.commit()?;
+    match run.revolutions.last() {
+        Some(last) => say(&format!(
+            "{name}: revolution {}: mean speed {:.2} rpm, ripple {:.3} % ({} steps)\n",
             last.revolution,
             last.mean_speed_rpm,
             100.0 * last.ripple,
             run.steps
-        );
+        )),
+        None => Ok(()),
     }
-    Ok(())
+}
+
+fn params(out: Option<&Path>) -> Result<(), ExpanderError> {
+    let text = ExpanderParams::default().to_toml_string()?;
+    match out {
+        Some(p) => write_atomic(p, text.as_bytes()),
+        None => say(&text),
+    }
 }
 
 fn main() {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // Help and version go to standard output; a closed pipe is ignored.
+            let _ = e.print();
+            std::process::exit(e.exit_code());
+        }
+    };
     let result = match cli.command {
         None => paper(&PaperArgs {
             out: PathBuf::from("out"),
@@ -264,20 +327,15 @@ fn main() {
         }),
         Some(Command::Paper(a)) => paper(&a),
         Some(Command::Run(a)) => run(&a),
-        Some(Command::Free(a)) => free(&a),
-        Some(Command::Params { out }) => ExpanderParams::default()
-            .to_toml_string()
-            .map_err(ExpanderError::from)
-            .and_then(|t| match out {
-                Some(p) => files::write_atomic(&p, t.as_bytes()),
-                None => {
-                    print!("{t}");
-                    Ok(())
-                }
-            }),
+        Some(Command::Free(a)) => free_run(&a),
+        Some(Command::Params { out }) => params(out.as_deref()),
     };
-    if let Err(e) = result {
-        eprintln!("error: {e}");
-        std::process::exit(1);
+    match result {
+        Ok(()) => {}
+        Err(ExpanderError::Stdout(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => {}
+        Err(e) => {
+            let _ = writeln!(std::io::stderr(), "error: {e}");
+            std::process::exit(1);
+        }
     }
 }

@@ -1,58 +1,146 @@
-//! The paper's figures from revolutions: Figure 8 (lateral piston force loci
-//! without steam), Figure 9 (pressure with phase markers over lateral force
-//! loci for three filling angles) and the brake torque over a revolution.
+//! The paper's figures: Figure 8 (lateral piston force loci without steam),
+//! Figure 9 (pressure with phase markers over lateral force loci for three
+//! filling angles) and the brake torque over a revolution. Each case's
+//! [`Trace`] keeps what they plot as the records stream by: at most
+//! [`MAX_TRACE_POINTS`] points per revolution (every step up to that many).
+//! Pressures are plotted in MPa (the CSV keeps Pa).
 
-use super::plot::{write_figure, MarkerShape, Markers, Panel, Series};
-use crate::revolution::Revolution;
+use super::plot::{render, MarkerShape, Markers, Panel, Series};
+use crate::error::{short_number, ExpanderError};
+use crate::params::ExpanderParams;
+use crate::revolution::StepRecord;
 use crate::steam::SteamModel;
-use crate::ExpanderError;
-use std::path::Path;
+use std::f64::consts::TAU;
 
-fn out(e: String) -> ExpanderError {
-    ExpanderError::Output(e)
+/// The most points a trace keeps per revolution.
+pub const MAX_TRACE_POINTS: usize = 3600;
+
+const MARKS: [(&str, MarkerShape); 4] = [
+    ("end of filling", MarkerShape::Circle),
+    ("steam outlet", MarkerShape::Rhomb),
+    ("start of recompression", MarkerShape::Square),
+    ("end of recompression", MarkerShape::Diamond),
+];
+
+/// What the figures plot of one case.
+#[derive(Debug, Clone)]
+pub struct Trace {
+    params: ExpanderParams,
+    stride: usize,
+    step: usize,
+    /// (phi [deg], p1 [MPa], lateral radial 1 [N], lateral tangential 1 [N], T_zz [N m]).
+    points: Vec<[f64; 5]>,
+    /// The step indices nearest to cylinder 1's phase boundaries, and the
+    /// lateral force there once reached.
+    marks: Vec<(usize, Option<(f64, f64)>)>,
 }
 
-/// A short label of a case, e.g. "2000 rpm, fill 45 deg".
-pub fn case_label(rev: &Revolution) -> String {
-    let o = &rev.params.operation;
-    match o.filling_deg {
-        Some(f) => format!("{} rpm, fill {} deg", o.speed_rpm, f),
-        None => format!("{} rpm, no steam", o.speed_rpm),
+impl Trace {
+    /// An empty trace of the case `params`.
+    pub fn new(params: &ExpanderParams) -> Self {
+        let steps = params.operation.steps_per_revolution.max(1);
+        let marks = SteamModel::from_params(params)
+            .phase_boundaries_shaft_rad(0)
+            .map(|b| {
+                [
+                    b.end_of_filling_rad,
+                    b.steam_outlet_rad,
+                    b.start_of_recompression_rad,
+                    b.end_of_recompression_rad,
+                ]
+                .map(|phi| (((phi / TAU * steps as f64).round() as usize) % steps, None))
+                .to_vec()
+            })
+            .unwrap_or_default();
+        Trace {
+            params: params.clone(),
+            stride: steps.div_ceil(MAX_TRACE_POINTS),
+            step: 0,
+            points: Vec::new(),
+            marks,
+        }
+    }
+
+    /// Adds the next step's record.
+    pub fn add(&mut self, s: &StepRecord) {
+        let lateral = (s.lateral_radial_n[0], s.lateral_tangential_n[0]);
+        for m in &mut self.marks {
+            if m.0 == self.step {
+                m.1 = Some(lateral);
+            }
+        }
+        if self.step % self.stride == 0 {
+            self.points.push([
+                s.phi_rad.to_degrees(),
+                s.pressure_pa[0] * 1e-6,
+                lateral.0,
+                lateral.1,
+                s.brake_torque_nm,
+            ]);
+        }
+        self.step += 1;
+    }
+
+    /// A short label of the case, e.g. "2000 rpm, fill 45 deg".
+    pub fn label(&self) -> String {
+        let o = &self.params.operation;
+        let rpm = short_number(o.speed_rpm, 6);
+        match o.filling_deg {
+            Some(f) => format!("{rpm} rpm, fill {} deg", short_number(f, 6)),
+            None => format!("{rpm} rpm, no steam"),
+        }
+    }
+
+    fn series(&self, label: String, x: usize, y: usize, close: bool) -> Series {
+        let first = self.points.first().filter(|_| close);
+        Series {
+            label,
+            points: self
+                .points
+                .iter()
+                .chain(first)
+                .map(|p| (p[x], p[y]))
+                .collect(),
+        }
+    }
+
+    fn lateral_locus(&self, label: String) -> Series {
+        self.series(label, 2, 3, true)
     }
 }
 
-fn lateral_locus(rev: &Revolution, piston: usize, label: String) -> Series {
-    Series {
-        label,
-        points: rev
-            .steps
-            .iter()
-            .map(|s| (s.lateral_radial_n[piston], s.lateral_tangential_n[piston]))
-            .chain(
-                // close the loop
-                rev.steps
-                    .first()
-                    .map(|s| (s.lateral_radial_n[piston], s.lateral_tangential_n[piston])),
-            )
-            .collect(),
-    }
+fn svg(
+    title: &str,
+    rows: usize,
+    cols: usize,
+    panels: &[Panel],
+    w: u32,
+    h: u32,
+) -> Result<Vec<u8>, ExpanderError> {
+    render(title, rows, cols, panels, w, h)
+        .map(String::into_bytes)
+        .map_err(|e| ExpanderError::Output(format!("figure \"{title}\": {e}")))
 }
 
 /// Figure 8: lateral force on piston 1, radial against tangential, one loop per case.
-pub fn figure8(path: &Path, revs: &[&Revolution]) -> Result<(), ExpanderError> {
+pub fn figure8(cases: &[&Trace]) -> Result<Vec<u8>, ExpanderError> {
     let panel = Panel {
         title: "Lateral force ON piston 1 BY its cylinder, no steam".into(),
         x_label: "radial force [N] (outward)".into(),
         y_label: "tangential force [N]".into(),
-        series: revs
+        series: cases
             .iter()
-            .map(|r| lateral_locus(r, 0, format!("{} rpm", r.params.operation.speed_rpm)))
+            .map(|c| {
+                c.lateral_locus(format!(
+                    "{} rpm",
+                    short_number(c.params.operation.speed_rpm, 6)
+                ))
+            })
             .collect(),
         markers: Vec::new(),
         equal_aspect: true,
     };
-    write_figure(
-        path,
+    svg(
         "Figure 8: lateral piston force over one revolution",
         1,
         1,
@@ -60,127 +148,71 @@ pub fn figure8(path: &Path, revs: &[&Revolution]) -> Result<(), ExpanderError> {
         900,
         800,
     )
-    .map_err(out)
-}
-
-fn phase_markers(rev: &Revolution, steam: &SteamModel) -> Vec<Markers> {
-    // Cylinder 1's crank angle is the shaft angle; unwrapped, TDC at 360 deg.
-    let Some(b) = steam.phase_boundaries() else {
-        return Vec::new();
-    };
-    let at = |phi: f64| {
-        let p = steam.cylinder_pressure_pa(phi, 0);
-        (phi.to_degrees(), p)
-    };
-    let _ = rev;
-    vec![
-        Markers {
-            label: "end of filling".into(),
-            shape: MarkerShape::Circle,
-            points: vec![at(b.end_of_filling_rad)],
-        },
-        Markers {
-            label: "steam outlet".into(),
-            shape: MarkerShape::Rhomb,
-            points: vec![(
-                b.steam_outlet_rad.to_degrees(),
-                steam.cylinder_pressure_pa(b.steam_outlet_rad - 1e-9, 0),
-            )],
-        },
-        Markers {
-            label: "start of recompression".into(),
-            shape: MarkerShape::Square,
-            points: vec![at(b.start_of_recompression_rad)],
-        },
-        Markers {
-            label: "end of recompression".into(),
-            shape: MarkerShape::Diamond,
-            points: vec![(
-                b.end_of_recompression_rad.to_degrees(),
-                steam.cylinder_pressure_pa(b.end_of_recompression_rad - 1e-9, 0),
-            )],
-        },
-    ]
-}
-
-fn lateral_markers(rev: &Revolution, steam: &SteamModel) -> Vec<Markers> {
-    let Some(b) = steam.phase_boundaries_shaft_rad(0) else {
-        return Vec::new();
-    };
-    let steps = rev.steps.len();
-    let at = |phi: f64| {
-        let k = ((phi / std::f64::consts::TAU * steps as f64).round() as usize) % steps.max(1);
-        let s = &rev.steps[k];
-        vec![(s.lateral_radial_n[0], s.lateral_tangential_n[0])]
-    };
-    vec![
-        Markers {
-            label: "end of filling".into(),
-            shape: MarkerShape::Circle,
-            points: at(b.end_of_filling_rad),
-        },
-        Markers {
-            label: "steam outlet".into(),
-            shape: MarkerShape::Rhomb,
-            points: at(b.steam_outlet_rad),
-        },
-        Markers {
-            label: "start of recompression".into(),
-            shape: MarkerShape::Square,
-            points: at(b.start_of_recompression_rad),
-        },
-        Markers {
-            label: "end of recompression".into(),
-            shape: MarkerShape::Diamond,
-            points: at(b.end_of_recompression_rad),
-        },
-    ]
 }
 
 /// Figure 9: top, the pressure in cylinder 1 against the shaft angle for each
 /// filling case with the phase markers; bottom, the lateral force on piston 1,
 /// with the no-steam loop of the same speed for reference.
-pub fn figure9(
-    path: &Path,
-    fills: &[&Revolution],
-    no_steam: Option<&Revolution>,
-) -> Result<(), ExpanderError> {
+pub fn figure9(fills: &[&Trace], no_steam: Option<&Trace>) -> Result<Vec<u8>, ExpanderError> {
     let mut top = Vec::new();
     let mut bottom = Vec::new();
-    for rev in fills {
-        let steam = SteamModel::from_params(&rev.params)?;
+    for c in fills {
+        let steam = SteamModel::from_params(&c.params);
+        let pressure_marks = steam.phase_boundaries().map_or(Vec::new(), |b| {
+            // Cylinder 1's crank angle is the shaft angle; the outlet and the
+            // end of recompression show the pressure just before the jump.
+            let at = |phi: f64, before: f64| {
+                vec![(
+                    phi.to_degrees(),
+                    steam.cylinder_pressure_pa(phi - before, 0) * 1e-6,
+                )]
+            };
+            [
+                at(b.end_of_filling_rad, 0.0),
+                at(b.steam_outlet_rad, 1e-9),
+                at(b.start_of_recompression_rad, 0.0),
+                at(b.end_of_recompression_rad, 1e-9),
+            ]
+            .into_iter()
+            .zip(MARKS)
+            .map(|(points, (label, shape))| Markers {
+                label: label.into(),
+                shape,
+                points,
+            })
+            .collect()
+        });
         top.push(Panel {
-            title: case_label(rev),
+            title: c.label(),
             x_label: "shaft angle [deg]".into(),
-            y_label: "pressure p1 [Pa]".into(),
-            series: vec![Series {
-                label: "cylinder 1".into(),
-                points: rev
-                    .steps
-                    .iter()
-                    .map(|s| (s.phi_rad.to_degrees(), s.pressure_pa[0]))
-                    .collect(),
-            }],
-            markers: phase_markers(rev, &steam),
+            y_label: "pressure p1 [MPa]".into(),
+            series: vec![c.series("cylinder 1".into(), 0, 1, false)],
+            markers: pressure_marks,
             equal_aspect: false,
         });
-        let mut series = vec![lateral_locus(rev, 0, "with steam".into())];
-        if let Some(ns) = no_steam {
-            series.push(lateral_locus(ns, 0, "no steam".into()));
-        }
+        let mut series = vec![c.lateral_locus("with steam".into())];
+        series.extend(no_steam.map(|n| n.lateral_locus("no steam".into())));
         bottom.push(Panel {
-            title: format!("lateral force, {}", case_label(rev)),
+            title: format!("lateral force, {}", c.label()),
             x_label: "radial force [N]".into(),
             y_label: "tangential force [N]".into(),
             series,
-            markers: lateral_markers(rev, &steam),
+            markers: c
+                .marks
+                .iter()
+                .zip(MARKS)
+                .map(|(m, (label, shape))| Markers {
+                    label: label.into(),
+                    shape,
+                    points: m.1.into_iter().collect(),
+                })
+                .collect(),
             equal_aspect: true,
         });
     }
     let cols = fills.len().max(1);
     top.extend(bottom);
-    write_figure(
-        path,
+    svg(
         "Figure 9: cylinder pressure (top) and lateral piston force (bottom)",
         2,
         cols,
@@ -188,31 +220,22 @@ pub fn figure9(
         600 * cols as u32,
         1100,
     )
-    .map_err(out)
 }
 
 /// The brake torque T_zz over a revolution, one line per case.
-pub fn brake_torque(path: &Path, revs: &[&Revolution]) -> Result<(), ExpanderError> {
+pub fn brake_torque(cases: &[&Trace]) -> Result<Vec<u8>, ExpanderError> {
     let panel = Panel {
         title: "Torque ON the shaft BY the brake about +z".into(),
         x_label: "shaft angle [deg]".into(),
         y_label: "brake torque T_zz [N m]".into(),
-        series: revs
+        series: cases
             .iter()
-            .map(|r| Series {
-                label: case_label(r),
-                points: r
-                    .steps
-                    .iter()
-                    .map(|s| (s.phi_rad.to_degrees(), s.brake_torque_nm))
-                    .collect(),
-            })
+            .map(|c| c.series(c.label(), 0, 4, false))
             .collect(),
         markers: Vec::new(),
         equal_aspect: false,
     };
-    write_figure(
-        path,
+    svg(
         "Brake torque over one revolution",
         1,
         1,
@@ -220,5 +243,4 @@ pub fn brake_torque(path: &Path, revs: &[&Revolution]) -> Result<(), ExpanderErr
         1000,
         650,
     )
-    .map_err(out)
 }

@@ -1,41 +1,137 @@
-//! Whole-or-nothing file writing.
+//! Whole-or-nothing output: a run writes its files into a temporary directory
+//! of its own inside the output directory, and [`OutputSet::commit`] renames
+//! them into place together (under a lock, so that two runs into one directory
+//! leave one run's complete set). A run that fails, panics or is dropped
+//! before the commit leaves nothing behind.
 
-use crate::ExpanderError;
-use std::io::Write;
-use std::path::Path;
+use crate::error::ExpanderError;
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant, SystemTime};
 
-/// Writes `bytes` to `path` through a temporary file in the same directory and
-/// a rename, so that readers never see a partial file.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ExpanderError> {
-    let io = |source| ExpanderError::Io {
-        path: path.display().to_string(),
-        source,
-    };
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.partial"));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.map_err(io)
+/// The lock taken by a commit, in the output directory.
+const LOCK: &str = ".expander-commit.lock";
+/// A lock older than this is left over from a run that died while renaming.
+const STALE_LOCK: Duration = Duration::from_secs(30);
+
+/// The files of one run, written in a temporary directory until committed.
+#[derive(Debug)]
+pub struct OutputSet {
+    dir: PathBuf,
+    tmp: PathBuf,
+    names: Vec<String>,
 }
 
-/// Creates the output directory (and parents).
-pub fn ensure_dir(dir: &Path) -> Result<(), ExpanderError> {
-    std::fs::create_dir_all(dir).map_err(|source| ExpanderError::Io {
-        path: dir.display().to_string(),
-        source,
-    })
+fn unique_suffix() -> String {
+    static COUNTER: AtomicUsize = AtomicUsize::new(0);
+    format!(
+        "{}-{}",
+        std::process::id(),
+        COUNTER.fetch_add(1, Ordering::Relaxed)
+    )
+}
+
+impl OutputSet {
+    /// Creates `dir` (and its parents) if needed and a temporary directory in
+    /// it: this checks up front that `dir` is a writable directory.
+    pub fn create(dir: &Path) -> Result<Self, ExpanderError> {
+        if dir.exists() && !dir.is_dir() {
+            return Err(ExpanderError::io(
+                dir,
+                std::io::Error::other("not a directory"),
+            ));
+        }
+        std::fs::create_dir_all(dir).map_err(|e| ExpanderError::io(dir, e))?;
+        let tmp = dir.join(format!(".expander-{}.partial", unique_suffix()));
+        std::fs::create_dir(&tmp).map_err(|e| ExpanderError::io(dir, e))?;
+        Ok(OutputSet {
+            dir: dir.to_path_buf(),
+            tmp,
+            names: Vec::new(),
+        })
+    }
+
+    /// The final path of file `name`.
+    pub fn final_path(&self, name: &str) -> PathBuf {
+        self.dir.join(name)
+    }
+
+    /// A new file `name` of the set, buffered; errors name its final path.
+    pub fn file(&mut self, name: &str) -> Result<BufWriter<File>, ExpanderError> {
+        let f = File::create(self.tmp.join(name))
+            .map_err(|e| ExpanderError::io(self.final_path(name), e))?;
+        self.names.push(name.to_string());
+        Ok(BufWriter::with_capacity(1 << 16, f))
+    }
+
+    /// Flushes and syncs a file made by [`OutputSet::file`].
+    pub fn close(&self, name: &str, f: BufWriter<File>) -> Result<(), ExpanderError> {
+        let io = |e| ExpanderError::io(self.final_path(name), e);
+        f.into_inner()
+            .map_err(|e| io(e.into_error()))?
+            .sync_all()
+            .map_err(io)
+    }
+
+    /// Writes file `name` of the set whole.
+    pub fn write(&mut self, name: &str, bytes: &[u8]) -> Result<(), ExpanderError> {
+        let mut f = self.file(name)?;
+        f.write_all(bytes)
+            .map_err(|e| ExpanderError::io(self.final_path(name), e))?;
+        self.close(name, f)
+    }
+
+    /// Renames every file into the output directory, then removes the
+    /// temporary directory.
+    pub fn commit(self) -> Result<(), ExpanderError> {
+        let lock = self.dir.join(LOCK);
+        let start = Instant::now();
+        loop {
+            match std::fs::create_dir(&lock) {
+                Ok(()) => break,
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                    let age = std::fs::metadata(&lock)
+                        .and_then(|m| m.modified())
+                        .map(|t| SystemTime::now().duration_since(t).unwrap_or_default());
+                    if age.is_ok_and(|a| a > STALE_LOCK) || start.elapsed() > 2 * STALE_LOCK {
+                        let _ = std::fs::remove_dir(&lock);
+                    }
+                    std::thread::sleep(Duration::from_millis(5));
+                }
+                Err(e) => return Err(ExpanderError::io(lock, e)),
+            }
+        }
+        let renamed = self.names.iter().try_for_each(|n| {
+            std::fs::rename(self.tmp.join(n), self.final_path(n))
+                .map_err(|e| ExpanderError::io(self.final_path(n), e))
+        });
+        let _ = std::fs::remove_dir(&lock);
+        renamed
+        // Drop removes the (now empty) temporary directory.
+    }
+}
+
+impl Drop for OutputSet {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.tmp);
+    }
+}
+
+/// Writes `bytes` to `path` whole or not at all (a one-file [`OutputSet`]
+/// in the file's directory).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ExpanderError> {
+    let name = path
+        .file_name()
+        .ok_or_else(|| ExpanderError::io(path, std::io::Error::other("not a file name")))?
+        .to_string_lossy()
+        .into_owned();
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    let mut set = OutputSet::create(dir)?;
+    set.write(&name, bytes)?;
+    set.commit()
 }

@@ -1,32 +1,29 @@
-//! Files of a free run: speed samples (CSV), per-revolution mean speed and
-//! ripple (JSON), and the speed against the shaft angle (SVG).
+//! Files of a free run: speed samples (CSV, streamed), per-revolution mean
+//! speed and ripple (JSON), and the speed against the shaft angle (SVG).
 
-use super::plot::{write_figure, Panel, Series};
-use crate::free_running::FreeRun;
-use crate::ExpanderError;
+use super::plot::{render, Panel, Series};
+use super::table::CsvWriter;
+use crate::error::{num, ExpanderError};
+use crate::free_running::{FreeRun, SpeedSample};
 use std::f64::consts::TAU;
-use std::path::Path;
+use std::io::Write;
+use std::path::PathBuf;
 
-/// CSV: `time_s, phi_deg, speed_rpm, brake_torque_nm`.
-pub fn to_csv(run: &FreeRun) -> Result<Vec<u8>, ExpanderError> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    let e = |e: csv::Error| ExpanderError::Output(format!("CSV: {e}"));
-    w.write_record(["time_s", "phi_deg", "speed_rpm", "brake_torque_nm"])
-        .map_err(e)?;
-    for s in &run.samples {
-        w.write_record(
-            [
-                s.time_s,
-                s.phi_rad.to_degrees(),
-                s.omega_rad_s * 60.0 / TAU,
-                s.brake_torque_nm,
-            ]
-            .map(|v| format!("{v:.10e}")),
-        )
-        .map_err(e)?;
-    }
-    w.into_inner()
-        .map_err(|e| ExpanderError::Output(format!("CSV: {e}")))
+/// The CSV columns: `time_s, phi_deg, speed_rpm, brake_torque_nm`.
+pub fn csv<W: Write>(out: W, path: PathBuf) -> Result<CsvWriter<W>, ExpanderError> {
+    let names = ["time_s", "phi_deg", "speed_rpm", "brake_torque_nm"];
+    CsvWriter::new(out, path, names.map(String::from).to_vec())
+}
+
+/// One CSV row.
+pub fn write_sample<W: Write>(w: &mut CsvWriter<W>, s: &SpeedSample) -> Result<(), ExpanderError> {
+    let row = [
+        s.time_s,
+        s.phi_rad.to_degrees(),
+        s.omega_rad_s * 60.0 / TAU,
+        s.brake_torque_nm,
+    ];
+    w.row(row, || format!("t = {} s", num(s.time_s)))
 }
 
 #[derive(serde::Serialize)]
@@ -40,9 +37,22 @@ struct FreeSummary<'a> {
     revolutions: &'a [crate::free_running::RevolutionSpeed],
 }
 
-/// JSON: per-revolution mean speed and ripple.
+/// JSON: per-revolution mean speed and ripple; a non-finite number is an error.
 pub fn to_json(run: &FreeRun) -> Result<Vec<u8>, ExpanderError> {
     let fr = &run.params.free_running;
+    let bad = std::iter::once(run.energy_balance_error_j)
+        .chain(
+            run.revolutions
+                .iter()
+                .flat_map(|r| [r.mean_speed_rpm, r.ripple]),
+        )
+        .find(|v| !v.is_finite());
+    if let Some(v) = bad {
+        return Err(ExpanderError::Output(format!(
+            "non-finite value {} in the free run's summary",
+            num(v)
+        )));
+    }
     let s = FreeSummary {
         filling_deg: run.params.operation.filling_deg,
         start_speed_rpm: fr.start_speed_rpm,
@@ -55,27 +65,26 @@ pub fn to_json(run: &FreeRun) -> Result<Vec<u8>, ExpanderError> {
     serde_json::to_vec_pretty(&s).map_err(|e| ExpanderError::Output(format!("JSON: {e}")))
 }
 
-/// The speed against the shaft angle within the revolution, one line per revolution.
-pub fn speed_plot(path: &Path, run: &FreeRun) -> Result<(), ExpanderError> {
-    let n = run.revolutions.len().max(1);
-    let mut series: Vec<Series> = (0..n)
-        .map(|k| Series {
-            label: format!("revolution {}", k + 1),
-            points: Vec::new(),
-        })
-        .collect();
-    for s in &run.samples {
-        let k = (s.phi_rad / TAU).floor() as usize;
-        if k < n {
-            series[k].points.push((
-                (s.phi_rad - TAU * k as f64).to_degrees(),
+/// The speed against the shaft angle within the revolution, one line for each
+/// of the last revolutions (at most 8).
+pub fn speed_plot(run: &FreeRun) -> Result<Vec<u8>, ExpanderError> {
+    let mut series: Vec<Series> = Vec::new();
+    for s in &run.last_samples {
+        let k = (s.phi_rad / TAU).floor();
+        let label = format!("revolution {}", k as usize + 1);
+        if series.last().is_none_or(|l| l.label != label) {
+            series.push(Series {
+                label,
+                points: Vec::new(),
+            });
+        }
+        if let Some(l) = series.last_mut() {
+            l.points.push((
+                (s.phi_rad - TAU * k).to_degrees(),
                 s.omega_rad_s * 60.0 / TAU,
             ));
         }
     }
-    // Keep the legend readable: at most 8 revolutions, the last ones.
-    let skip = series.len().saturating_sub(8);
-    let series = series.into_iter().skip(skip).collect();
     let panel = Panel {
         title: "Free-running shaft speed".into(),
         x_label: "shaft angle within the revolution [deg]".into(),
@@ -84,8 +93,7 @@ pub fn speed_plot(path: &Path, run: &FreeRun) -> Result<(), ExpanderError> {
         markers: Vec::new(),
         equal_aspect: false,
     };
-    write_figure(
-        path,
+    render(
         "Speed ripple of the free-running expander",
         1,
         1,
@@ -93,5 +101,6 @@ pub fn speed_plot(path: &Path, run: &FreeRun) -> Result<(), ExpanderError> {
         1000,
         650,
     )
-    .map_err(ExpanderError::Output)
+    .map(String::into_bytes)
+    .map_err(|e| ExpanderError::Output(format!("speed figure: {e}")))
 }

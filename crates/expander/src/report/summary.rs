@@ -1,7 +1,9 @@
 //! The JSON summary of a run: peaks with the angle where they occur, means over
 //! the revolution, the work balance (the paper's check 1) and the steam phases.
 
-use crate::revolution::Revolution;
+use crate::error::{num, ExpanderError};
+use crate::revolution::{RevolutionInfo, StepRecord};
+use crate::steam::SteamModel;
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -20,22 +22,48 @@ pub struct Extremes {
     pub mean: f64,
 }
 
-fn extremes(phi_deg: &[f64], v: &[f64]) -> Extremes {
-    let (mut imax, mut imin) = (0, 0);
-    for (i, x) in v.iter().enumerate() {
-        if *x > v[imax] {
-            imax = i;
-        }
-        if *x < v[imin] {
-            imin = i;
+/// Running extremes and sum of one quantity (the first of equal extremes wins).
+#[derive(Debug, Clone)]
+struct Running {
+    max: f64,
+    max_at: f64,
+    min: f64,
+    min_at: f64,
+    sum: f64,
+    count: usize,
+}
+
+impl Running {
+    fn new() -> Self {
+        Running {
+            max: f64::NAN,
+            max_at: f64::NAN,
+            min: f64::NAN,
+            min_at: f64::NAN,
+            sum: -0.0,
+            count: 0,
         }
     }
-    Extremes {
-        max: v[imax],
-        max_at_phi_deg: phi_deg[imax],
-        min: v[imin],
-        min_at_phi_deg: phi_deg[imin],
-        mean: v.iter().sum::<f64>() / v.len().max(1) as f64,
+
+    fn add(&mut self, phi_deg: f64, x: f64) {
+        if self.count == 0 || x > self.max {
+            (self.max, self.max_at) = (x, phi_deg);
+        }
+        if self.count == 0 || x < self.min {
+            (self.min, self.min_at) = (x, phi_deg);
+        }
+        self.sum += x;
+        self.count += 1;
+    }
+
+    fn extremes(&self) -> Extremes {
+        Extremes {
+            max: self.max,
+            max_at_phi_deg: self.max_at,
+            min: self.min,
+            min_at_phi_deg: self.min_at,
+            mean: self.sum / self.count.max(1) as f64,
+        }
     }
 }
 
@@ -69,84 +97,82 @@ pub struct Summary {
     pub conventions: &'static str,
 }
 
-/// Builds the summary of a revolution.
-pub fn summarize(rev: &Revolution) -> Summary {
-    let steam = crate::steam::SteamModel::from_params(&rev.params).ok();
-    let phi: Vec<f64> = rev.steps.iter().map(|s| s.phi_rad.to_degrees()).collect();
-    let mut q = BTreeMap::new();
-    let mut add = |name: String, v: Vec<f64>| {
-        q.insert(name, extremes(&phi, &v));
-    };
-    let n = rev.steps.first().map_or(0, |s| s.pressure_pa.len());
-    for i in 0..n {
-        let k = i + 1;
-        add(
-            format!("piston{k}_lateral_radial_n"),
-            rev.steps.iter().map(|s| s.lateral_radial_n[i]).collect(),
-        );
-        add(
-            format!("piston{k}_lateral_tangential_n"),
-            rev.steps
-                .iter()
-                .map(|s| s.lateral_tangential_n[i])
-                .collect(),
-        );
-        add(
-            format!("piston{k}_lateral_magnitude_n"),
-            rev.steps
-                .iter()
-                .map(|s| s.lateral_radial_n[i].hypot(s.lateral_tangential_n[i]))
-                .collect(),
-        );
-        add(
-            format!("piston{k}_vz_mps"),
-            rev.steps.iter().map(|s| s.piston_vz_mps[i]).collect(),
-        );
-        add(
-            format!("p{k}_pa"),
-            rev.steps.iter().map(|s| s.pressure_pa[i]).collect(),
-        );
+type Quantity = Box<dyn Fn(&StepRecord) -> f64>;
+
+/// Builds the summary of a revolution from its records, one at a time
+/// (memory independent of the step count).
+pub struct SummaryBuilder {
+    quantities: Vec<(String, Quantity, Running)>,
+}
+
+impl SummaryBuilder {
+    /// For a machine of `pistons` pistons.
+    pub fn new(pistons: usize) -> Self {
+        let mut q: Vec<(String, Quantity)> = Vec::new();
+        for i in 0..pistons {
+            let k = i + 1;
+            q.push((
+                format!("piston{k}_lateral_radial_n"),
+                Box::new(move |s| s.lateral_radial_n[i]),
+            ));
+            q.push((
+                format!("piston{k}_lateral_tangential_n"),
+                Box::new(move |s| s.lateral_tangential_n[i]),
+            ));
+            q.push((
+                format!("piston{k}_lateral_magnitude_n"),
+                Box::new(move |s| s.lateral_radial_n[i].hypot(s.lateral_tangential_n[i])),
+            ));
+            q.push((
+                format!("piston{k}_vz_mps"),
+                Box::new(move |s| s.piston_vz_mps[i]),
+            ));
+            q.push((format!("p{k}_pa"), Box::new(move |s| s.pressure_pa[i])));
+        }
+        let whole: [(&str, Quantity); 6] = [
+            ("brake_torque_nm", Box::new(|s| s.brake_torque_nm)),
+            ("gear_tooth_force_n", Box::new(|s| s.gear_tooth_force_n)),
+            (
+                "shaft_bearing_magnitude_n",
+                Box::new(|s| s.shaft_bearing_force_n.norm()),
+            ),
+            (
+                "shaft_bearing_moment_magnitude_nm",
+                Box::new(|s| s.shaft_bearing_moment_nm.norm()),
+            ),
+            (
+                "plate_bearing_magnitude_n",
+                Box::new(|s| s.plate_bearing_force_n.norm()),
+            ),
+            (
+                "plate_bearing_moment_magnitude_nm",
+                Box::new(|s| s.plate_bearing_moment_nm.norm()),
+            ),
+        ];
+        q.extend(whole.map(|(n, f)| (n.to_string(), f)));
+        SummaryBuilder {
+            quantities: q.into_iter().map(|(n, f)| (n, f, Running::new())).collect(),
+        }
     }
-    add(
-        "brake_torque_nm".into(),
-        rev.steps.iter().map(|s| s.brake_torque_nm).collect(),
-    );
-    add(
-        "gear_tooth_force_n".into(),
-        rev.steps.iter().map(|s| s.gear_tooth_force_n).collect(),
-    );
-    add(
-        "shaft_bearing_magnitude_n".into(),
-        rev.steps
-            .iter()
-            .map(|s| s.shaft_bearing_force_n.norm())
-            .collect(),
-    );
-    add(
-        "shaft_bearing_moment_magnitude_nm".into(),
-        rev.steps
-            .iter()
-            .map(|s| s.shaft_bearing_moment_nm.norm())
-            .collect(),
-    );
-    add(
-        "plate_bearing_magnitude_n".into(),
-        rev.steps
-            .iter()
-            .map(|s| s.plate_bearing_force_n.norm())
-            .collect(),
-    );
-    add(
-        "plate_bearing_moment_magnitude_nm".into(),
-        rev.steps
-            .iter()
-            .map(|s| s.plate_bearing_moment_nm.norm())
-            .collect(),
-    );
-    let phase_boundaries_deg = steam
-        .as_ref()
-        .and_then(|s| s.phase_boundaries_shaft_rad(0))
-        .map(|b| {
+
+    /// Adds one step.
+    pub fn add(&mut self, s: &StepRecord) {
+        let phi = s.phi_rad.to_degrees();
+        for (_, f, r) in &mut self.quantities {
+            r.add(phi, f(s));
+        }
+    }
+
+    /// The summary; a non-finite number in it is an error naming the quantity.
+    pub fn finish(self, rev: &RevolutionInfo) -> Result<Summary, ExpanderError> {
+        let steps = self.quantities.first().map_or(0, |q| q.2.count);
+        let q: BTreeMap<String, Extremes> = self
+            .quantities
+            .into_iter()
+            .map(|(n, _, r)| (n, r.extremes()))
+            .collect();
+        let steam = SteamModel::from_params(&rev.params);
+        let phase_boundaries_deg = steam.phase_boundaries_shaft_rad(0).map(|b| {
             BTreeMap::from([
                 (
                     "end_of_filling".to_string(),
@@ -163,23 +189,44 @@ pub fn summarize(rev: &Revolution) -> Summary {
                 ),
             ])
         });
-    Summary {
-        speed_rpm: rev.params.operation.speed_rpm,
-        filling_deg: rev.params.operation.filling_deg,
-        steps: rev.steps.len(),
-        quantities: q,
-        work_balance: WorkBalance {
+        let work_balance = WorkBalance {
             steam_work_j: rev.steam_work_j,
             brake_work_j: rev.brake_work_j,
             relative_error: rev.work_balance_error(),
-        },
-        phase_boundaries_deg,
-        conventions: "SI units, ground frame N (z along the shaft toward the cylinder head). Lateral force: ON the piston BY the cylinder, radial outward, tangential toward increasing theta. brake_torque_nm: ON the shaft BY the brake about +z. gear_tooth_force_n: ON the plate BY the crank-case gear at the pitch point along Rz(phi) e_x. Bearing forces: ON the shaft BY the ground and ON the plate BY the shaft, at O. Joint columns {joint}_f*: ON the joint's first body BY its second.",
+        };
+        let mut numbers = vec![
+            ("work_balance.steam_work_j", work_balance.steam_work_j),
+            ("work_balance.brake_work_j", work_balance.brake_work_j),
+            ("work_balance.relative_error", work_balance.relative_error),
+        ];
+        for (name, e) in &q {
+            numbers.extend([
+                (name.as_str(), e.max),
+                (name.as_str(), e.min),
+                (name.as_str(), e.mean),
+            ]);
+        }
+        if let Some((name, v)) = numbers.iter().find(|(_, v)| !v.is_finite()) {
+            return Err(ExpanderError::Output(format!(
+                "non-finite value {} of `{name}` in the summary",
+                num(*v)
+            )));
+        }
+        Ok(Summary {
+            speed_rpm: rev.params.operation.speed_rpm,
+            filling_deg: rev.params.operation.filling_deg,
+            steps,
+            quantities: q,
+            work_balance,
+            phase_boundaries_deg,
+            conventions: CONVENTIONS,
+        })
     }
 }
 
+const CONVENTIONS: &str = "SI units, ground frame N (z along the shaft toward the cylinder head). Lateral force: ON the piston BY the cylinder, radial outward, tangential toward increasing theta. brake_torque_nm: ON the shaft BY the brake about +z. gear_tooth_force_n: ON the plate BY the crank-case gear at the pitch point along Rz(phi) e_x. Bearing forces: ON the shaft BY the ground and ON the plate BY the shaft, at O. Joint columns {joint}_f*: ON the joint's first body BY its second.";
+
 /// The summary as pretty JSON.
-pub fn to_json(summary: &Summary) -> Result<Vec<u8>, crate::ExpanderError> {
-    serde_json::to_vec_pretty(summary)
-        .map_err(|e| crate::ExpanderError::Output(format!("JSON: {e}")))
+pub fn to_json(summary: &Summary) -> Result<Vec<u8>, ExpanderError> {
+    serde_json::to_vec_pretty(summary).map_err(|e| ExpanderError::Output(format!("JSON: {e}")))
 }

@@ -1,112 +1,202 @@
-//! The per-step CSV table: one row per step from phi = 0, a header of column
-//! names each ending in its unit (`_deg`, `_s`, `_pa`, `_m`, `_mps`, `_mps2`,
-//! `_n`, `_nm`, `_rad_s`, `_j`). Forces are in the ground frame N unless the
-//! name says radial/tangential (the cylinder frame of the spec).
+//! The per-step CSV table: one row per step from phi = 0, a header of unique
+//! column names each ending in its unit (`_deg`, `_s`, `_pa`, `_m`, `_mps`,
+//! `_mps2`, `_n`, `_nm`, `_rad_s`, `_j`). Forces are in the ground frame N
+//! unless the name says radial/tangential (the cylinder frame of the spec).
+//!
+//! Each column's name and value come from one entry of [`columns`], so the
+//! two cannot drift apart. Rows are written as they are computed.
 
-use crate::revolution::Revolution;
-use crate::ExpanderError;
+use crate::error::{num, ExpanderError};
+use crate::revolution::StepRecord;
+use std::io::Write;
+use std::path::PathBuf;
 
-/// Column names and values of a revolution.
-pub fn columns(rev: &Revolution) -> (Vec<String>, Vec<Vec<f64>>) {
-    let n = rev.steps.first().map_or(0, |s| s.pressure_pa.len());
-    let mut names: Vec<String> = vec!["phi_deg".into(), "time_s".into()];
-    let per_piston = [
-        ("p{}_pa", 0),
-        ("piston{}_z_m", 1),
-        ("piston{}_vz_mps", 2),
-        ("piston{}_az_mps2", 3),
-        ("piston{}_lateral_radial_n", 4),
-        ("piston{}_lateral_tangential_n", 5),
-    ];
-    for (pattern, _) in per_piston {
-        for k in 1..=n {
-            names.push(pattern.replace("{}", &k.to_string()));
-        }
-    }
-    names.extend(
-        [
-            "brake_torque_nm",
-            "gear_tooth_force_n",
-            "shaft_bearing_fx_n",
-            "shaft_bearing_fy_n",
-            "shaft_bearing_fz_n",
-            "shaft_bearing_mx_nm",
-            "shaft_bearing_my_nm",
-            "shaft_bearing_mz_nm",
-            "plate_bearing_fx_n",
-            "plate_bearing_fy_n",
-            "plate_bearing_fz_n",
-            "plate_bearing_mx_nm",
-            "plate_bearing_my_nm",
-            "plate_bearing_mz_nm",
-            "kinetic_energy_j",
-        ]
-        .map(String::from),
-    );
-    for j in &rev.joint_names {
-        for c in ["x", "y", "z"] {
-            names.push(format!("{j}_f{c}_n"));
-        }
-        for c in ["x", "y", "z"] {
-            names.push(format!("{j}_t{c}_nm"));
-        }
-        for c in ["x", "y", "z"] {
-            names.push(format!("{j}_slip_v{c}_mps"));
-        }
-        names.push(format!("{j}_slip_speed_mps"));
-        for c in ["x", "y", "z"] {
-            names.push(format!("{j}_rel_w{c}_rad_s"));
-        }
-    }
-    let rows = rev
-        .steps
-        .iter()
-        .map(|s| {
-            let mut r = vec![s.phi_rad.to_degrees(), s.time_s];
-            for v in [
-                &s.pressure_pa,
-                &s.piston_z_m,
-                &s.piston_vz_mps,
-                &s.piston_az_mps2,
-                &s.lateral_radial_n,
-                &s.lateral_tangential_n,
-            ] {
-                r.extend_from_slice(v);
-            }
-            r.push(s.brake_torque_nm);
-            r.push(s.gear_tooth_force_n);
-            for v in [
-                s.shaft_bearing_force_n,
-                s.shaft_bearing_moment_nm,
-                s.plate_bearing_force_n,
-                s.plate_bearing_moment_nm,
-            ] {
-                r.extend(v.iter());
-            }
-            r.push(s.kinetic_energy_j);
-            for j in &s.joints {
-                r.extend(j.force_on_i_n.iter());
-                r.extend(j.torque_on_i_nm.iter());
-                r.extend(j.slip_velocity_mps.iter());
-                r.push(j.slip_velocity_mps.norm());
-                r.extend(j.relative_angular_velocity_rad_s.iter());
-            }
-            r
-        })
-        .collect();
-    (names, rows)
+/// Where a column's value is in a [`StepRecord`].
+#[derive(Debug, Clone, Copy)]
+enum Value {
+    PhiDeg,
+    Time,
+    Pressure(usize),
+    PistonZ(usize),
+    PistonVz(usize),
+    PistonAz(usize),
+    Radial(usize),
+    Tangential(usize),
+    Brake,
+    Gear,
+    Kinetic,
+    Force(usize, usize),
+    Torque(usize, usize),
+    Slip(usize, usize),
+    SlipSpeed(usize),
+    RelW(usize, usize),
 }
 
-/// The CSV text of a revolution.
-pub fn to_csv(rev: &Revolution) -> Result<Vec<u8>, ExpanderError> {
-    let (names, rows) = columns(rev);
-    let mut w = csv::Writer::from_writer(Vec::new());
-    let out = |e: csv::Error| ExpanderError::Output(format!("CSV: {e}"));
-    w.write_record(&names).map_err(out)?;
-    for r in rows {
-        w.write_record(r.iter().map(|v| format!("{v:.10e}")))
-            .map_err(out)?;
+/// One CSV column: its name and where its value is.
+#[derive(Debug, Clone)]
+pub struct Column {
+    /// The header name, ending in the unit.
+    pub name: String,
+    value: Value,
+}
+
+impl Column {
+    /// The column's value in a record.
+    pub fn value(&self, s: &StepRecord) -> f64 {
+        match self.value {
+            Value::PhiDeg => s.phi_rad.to_degrees(),
+            Value::Time => s.time_s,
+            Value::Pressure(i) => s.pressure_pa[i],
+            Value::PistonZ(i) => s.piston_z_m[i],
+            Value::PistonVz(i) => s.piston_vz_mps[i],
+            Value::PistonAz(i) => s.piston_az_mps2[i],
+            Value::Radial(i) => s.lateral_radial_n[i],
+            Value::Tangential(i) => s.lateral_tangential_n[i],
+            Value::Brake => s.brake_torque_nm,
+            Value::Gear => s.gear_tooth_force_n,
+            Value::Kinetic => s.kinetic_energy_j,
+            Value::Force(j, c) => s.joints[j].force_on_i_n[c],
+            Value::Torque(j, c) => s.joints[j].torque_on_i_nm[c],
+            Value::Slip(j, c) => s.joints[j].slip_velocity_mps[c],
+            Value::SlipSpeed(j) => s.joints[j].slip_velocity_mps.norm(),
+            Value::RelW(j, c) => s.joints[j].relative_angular_velocity_rad_s[c],
+        }
     }
-    w.into_inner()
-        .map_err(|e| ExpanderError::Output(format!("CSV: {e}")))
+}
+
+/// The columns of a revolution of `pistons` pistons whose joints are
+/// `joint_names` (model order). The bearing loads are the joint columns of
+/// `shaft_bearing` and `plate_bearing`.
+pub fn columns(pistons: usize, joint_names: &[String]) -> Vec<Column> {
+    let col = |name: String, value| Column { name, value };
+    let mut out = vec![
+        col("phi_deg".into(), Value::PhiDeg),
+        col("time_s".into(), Value::Time),
+    ];
+    type PerPiston = fn(usize) -> Value;
+    let per_piston: [(&str, PerPiston); 6] = [
+        ("p{}_pa", Value::Pressure),
+        ("piston{}_z_m", Value::PistonZ),
+        ("piston{}_vz_mps", Value::PistonVz),
+        ("piston{}_az_mps2", Value::PistonAz),
+        ("piston{}_lateral_radial_n", Value::Radial),
+        ("piston{}_lateral_tangential_n", Value::Tangential),
+    ];
+    for (pattern, value) in per_piston {
+        for i in 0..pistons {
+            out.push(col(pattern.replace("{}", &(i + 1).to_string()), value(i)));
+        }
+    }
+    out.push(col("brake_torque_nm".into(), Value::Brake));
+    out.push(col("gear_tooth_force_n".into(), Value::Gear));
+    out.push(col("kinetic_energy_j".into(), Value::Kinetic));
+    for (j, name) in joint_names.iter().enumerate() {
+        for (c, x) in ["x", "y", "z"].iter().enumerate() {
+            out.push(col(format!("{name}_f{x}_n"), Value::Force(j, c)));
+        }
+        for (c, x) in ["x", "y", "z"].iter().enumerate() {
+            out.push(col(format!("{name}_t{x}_nm"), Value::Torque(j, c)));
+        }
+        for (c, x) in ["x", "y", "z"].iter().enumerate() {
+            out.push(col(format!("{name}_slip_v{x}_mps"), Value::Slip(j, c)));
+        }
+        out.push(col(format!("{name}_slip_speed_mps"), Value::SlipSpeed(j)));
+        for (c, x) in ["x", "y", "z"].iter().enumerate() {
+            out.push(col(format!("{name}_rel_w{x}_rad_s"), Value::RelW(j, c)));
+        }
+    }
+    out
+}
+
+/// A CSV file written row by row: names once, then one line of `%.10e`
+/// values per row. Refuses non-finite values (naming the column and the row).
+pub struct CsvWriter<W: Write> {
+    out: W,
+    path: PathBuf,
+    names: Vec<String>,
+    line: String,
+}
+
+impl<W: Write> CsvWriter<W> {
+    /// Writes the header line; `path` names the file in errors.
+    pub fn new(mut out: W, path: PathBuf, names: Vec<String>) -> Result<Self, ExpanderError> {
+        writeln!(out, "{}", names.join(",")).map_err(|e| ExpanderError::io(&path, e))?;
+        Ok(CsvWriter {
+            out,
+            path,
+            names,
+            line: String::new(),
+        })
+    }
+
+    /// Writes one row (as many values as names); `row` is the row's label in errors.
+    pub fn row(
+        &mut self,
+        values: impl IntoIterator<Item = f64>,
+        row: impl Fn() -> String,
+    ) -> Result<(), ExpanderError> {
+        use std::fmt::Write as _;
+        self.line.clear();
+        for (k, v) in values.into_iter().enumerate() {
+            if !v.is_finite() {
+                return Err(ExpanderError::Output(format!(
+                    "{}: non-finite value {} in column `{}` at {}",
+                    self.path.display(),
+                    num(v),
+                    self.names[k],
+                    row()
+                )));
+            }
+            let sep = if k == 0 { "" } else { "," };
+            let _ = write!(self.line, "{sep}{v:.10e}");
+        }
+        self.line.push('\n');
+        self.out
+            .write_all(self.line.as_bytes())
+            .map_err(|e| ExpanderError::io(&self.path, e))
+    }
+
+    /// The underlying writer, flushed.
+    pub fn finish(mut self) -> Result<W, ExpanderError> {
+        self.out
+            .flush()
+            .map_err(|e| ExpanderError::io(&self.path, e))?;
+        Ok(self.out)
+    }
+}
+
+/// Writes a revolution's records as CSV rows.
+pub struct RevolutionTable<W: Write> {
+    columns: Vec<Column>,
+    csv: CsvWriter<W>,
+}
+
+impl<W: Write> RevolutionTable<W> {
+    /// The header of `columns(pistons, joint_names)`.
+    pub fn new(
+        out: W,
+        path: PathBuf,
+        pistons: usize,
+        joint_names: &[String],
+    ) -> Result<Self, ExpanderError> {
+        let columns = columns(pistons, joint_names);
+        let names = columns.iter().map(|c| c.name.clone()).collect();
+        Ok(RevolutionTable {
+            csv: CsvWriter::new(out, path, names)?,
+            columns,
+        })
+    }
+
+    /// One row.
+    pub fn write(&mut self, s: &StepRecord) -> Result<(), ExpanderError> {
+        let cols = &self.columns;
+        self.csv.row(cols.iter().map(|c| c.value(s)), || {
+            format!("phi = {} deg", num(s.phi_rad.to_degrees()))
+        })
+    }
+
+    /// The underlying writer, flushed.
+    pub fn finish(self) -> Result<W, ExpanderError> {
+        self.csv.finish()
+    }
 }

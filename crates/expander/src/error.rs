@@ -1,0 +1,125 @@
+//! The crate's error types: [`ParamError`] for parameter sets, [`ExpanderError`]
+//! for everything else. Every message names the parameter, file or quantity at fault.
+
+use std::path::PathBuf;
+
+/// An invalid, unreadable or unparsable parameter set.
+#[derive(Debug, thiserror::Error)]
+pub enum ParamError {
+    /// A value breaks a limit. `parameter` is its TOML path
+    /// (e.g. `geometry.rod_length_m`), `limit` says what it must satisfy.
+    #[error("invalid parameter `{parameter}` = {}: must be {limit}", num(*.value))]
+    Invalid {
+        parameter: String,
+        value: f64,
+        limit: String,
+    },
+    /// The TOML text could not be parsed into parameters (syntax error,
+    /// unknown key, wrong type or length).
+    #[error("cannot parse parameters: {0}")]
+    Parse(String),
+    /// The parameters could not be written as TOML.
+    #[error("cannot write parameters as TOML: {0}")]
+    Serialize(String),
+    /// A parameter file could not be read.
+    #[error("cannot read parameter file {}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+impl ParamError {
+    pub(crate) fn invalid(
+        parameter: impl Into<String>,
+        value: f64,
+        limit: impl Into<String>,
+    ) -> Self {
+        ParamError::Invalid {
+            parameter: parameter.into(),
+            value,
+            limit: limit.into(),
+        }
+    }
+}
+
+/// Errors of the expander crate.
+#[derive(Debug, thiserror::Error)]
+pub enum ExpanderError {
+    /// A parameter is out of its range.
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    /// The mechanism could not be assembled at phi = 0 (the geometry does not close).
+    #[error("the mechanism does not close for these parameters: {0}")]
+    Assembly(multibody::MultibodyError),
+    /// A solver error during the run.
+    #[error(transparent)]
+    Solver(#[from] multibody::MultibodyError),
+    /// A file or directory could not be written or read.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file or directory.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// Standard output could not be written (a closed pipe ends the command quietly).
+    #[error("cannot write to standard output: {0}")]
+    Stdout(std::io::Error),
+    /// A result that cannot be right (a non-finite output, a stalled shaft).
+    #[error("{0}")]
+    Output(String),
+}
+
+impl ExpanderError {
+    /// An I/O error on `path`.
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        ExpanderError::Io {
+            path: path.into(),
+            source,
+        }
+    }
+}
+
+/// A number in at most `digits` significant digits, shortest form, no `-0`:
+/// `2000`, `22.5`, `0.333333`, `1e-300`.
+pub fn short_number(v: f64, digits: usize) -> String {
+    let d = digits.clamp(1, 17) - 1;
+    let r: f64 = format!("{v:.d$e}").parse().unwrap_or(v);
+    num(if r == 0.0 { 0.0 } else { r })
+}
+
+/// A number in its shortest exact form, with an exponent when it is very
+/// large or small (`-1`, `0.0585`, `1e-300`, `2.5e20`).
+pub fn num(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || (1e-4..1e15).contains(&a) || !a.is_finite() {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_short() {
+        assert_eq!(short_number(2000.0, 6), "2000");
+        assert_eq!(short_number(22.5, 6), "22.5");
+        assert_eq!(short_number(1.0 / 3.0, 6), "0.333333");
+        assert_eq!(short_number(1e-300, 6), "1e-300");
+        assert_eq!(short_number(5e-324, 6), "5e-324");
+        assert_eq!(short_number(-0.0, 6), "0");
+        assert_eq!(short_number(123456789.0, 6), "123457000");
+        assert_eq!(num(-1.0), "-1");
+        assert_eq!(num(1e300), "1e300");
+        assert_eq!(num(f64::NAN), "NaN");
+        for v in [1e-300, -3.7e-12, 0.1, 7e22, f64::MAX, f64::MIN_POSITIVE] {
+            assert!(short_number(v, 6).len() <= 12, "{v}");
+            assert_eq!(num(v).parse::<f64>().unwrap(), v);
+        }
+    }
+}

@@ -1,0 +1,144 @@
+//! `[bodies.*]`: mass and principal inertia of the four kinds of body.
+
+use super::positive;
+use crate::error::ParamError;
+use serde::{Deserialize, Serialize};
+
+/// Mass and principal inertia of one rigid body.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RigidBodyParams {
+    /// Mass \[kg\].
+    pub mass_kg: f64,
+    /// Principal moments of inertia (Jxx, Jyy, Jzz) [kg m^2] about the centre
+    /// of mass, in the body frame (z = the body's axis of symmetry).
+    pub inertia_kgm2: [f64; 3],
+}
+
+impl RigidBodyParams {
+    /// A body of mass `mass_kg` and principal inertia `inertia_kgm2`.
+    pub const fn new(mass_kg: f64, inertia_kgm2: [f64; 3]) -> Self {
+        Self {
+            mass_kg,
+            inertia_kgm2,
+        }
+    }
+
+    /// Checks the mass and the inertia (positive, triangle inequality);
+    /// `name` is the body's TOML table under `bodies`.
+    pub fn validate(&self, name: &str) -> Result<(), ParamError> {
+        positive(&format!("bodies.{name}.mass_kg"), self.mass_kg)?;
+        let j = self.inertia_kgm2;
+        for (k, &jk) in j.iter().enumerate() {
+            positive(&format!("bodies.{name}.inertia_kgm2[{k}]"), jk)?;
+        }
+        for k in 0..3 {
+            let others = j[(k + 1) % 3] + j[(k + 2) % 3];
+            // A small relative tolerance admits thin rods and flat discs
+            // whose moments satisfy the inequality with equality.
+            if j[k] > others * (1.0 + 1e-12) {
+                return Err(ParamError::invalid(
+                    format!("bodies.{name}.inertia_kgm2[{k}]"),
+                    j[k],
+                    format!(
+                        "at most the sum of the other two principal moments ({others}) \
+                         (triangle inequality)"
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The four kinds of body (the paper's section 4.1, density 7900 kg/m^3).
+///
+/// In TOML each body is a table (`[bodies.shaft]`, ...); a table may give only
+/// `mass_kg` or only `inertia_kgm2` (exactly three values), the other keeps its default.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "BodyParamsToml")]
+pub struct BodyParams {
+    /// Engine shaft Z: 1.565 kg, (21e-3, 21e-3, 1e-3) kg m^2.
+    pub shaft: RigidBodyParams,
+    /// Wobble plate W: 1.639 kg, (3e-3, 3e-3, 6e-3) kg m^2.
+    pub plate: RigidBodyParams,
+    /// Each piston P_i: 0.408 kg, (0.437e-3, 0.437e-3, 0.093e-3) kg m^2.
+    pub piston: RigidBodyParams,
+    /// Each piston rod Pr_i: 0.465 kg, (0.754e-3, 0.754e-3, 0.034e-3) kg m^2.
+    pub rod: RigidBodyParams,
+}
+
+impl Default for BodyParams {
+    fn default() -> Self {
+        Self {
+            shaft: RigidBodyParams::new(1.565, [21e-3, 21e-3, 1e-3]),
+            plate: RigidBodyParams::new(1.639, [3e-3, 3e-3, 6e-3]),
+            piston: RigidBodyParams::new(0.408, [0.437e-3, 0.437e-3, 0.093e-3]),
+            rod: RigidBodyParams::new(0.465, [0.754e-3, 0.754e-3, 0.034e-3]),
+        }
+    }
+}
+
+impl BodyParams {
+    /// The bodies with their TOML table names.
+    pub fn named(&self) -> [(&'static str, &RigidBodyParams); 4] {
+        [
+            ("shaft", &self.shaft),
+            ("plate", &self.plate),
+            ("piston", &self.piston),
+            ("rod", &self.rod),
+        ]
+    }
+}
+
+/// TOML form of [`BodyParams`]: every table and key optional.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BodyParamsToml {
+    shaft: Option<RigidBodyToml>,
+    plate: Option<RigidBodyToml>,
+    piston: Option<RigidBodyToml>,
+    rod: Option<RigidBodyToml>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RigidBodyToml {
+    mass_kg: Option<f64>,
+    inertia_kgm2: Option<Vec<f64>>,
+}
+
+fn merge_body(
+    name: &str,
+    given: Option<RigidBodyToml>,
+    default: RigidBodyParams,
+) -> Result<RigidBodyParams, String> {
+    let Some(b) = given else {
+        return Ok(default);
+    };
+    let inertia_kgm2 = match b.inertia_kgm2 {
+        None => default.inertia_kgm2,
+        Some(v) => v.as_slice().try_into().map_err(|_| {
+            format!(
+                "`bodies.{name}.inertia_kgm2` has {} values: it must have 3 (Jxx, Jyy, Jzz) [kg m^2]",
+                v.len()
+            )
+        })?,
+    };
+    Ok(RigidBodyParams {
+        mass_kg: b.mass_kg.unwrap_or(default.mass_kg),
+        inertia_kgm2,
+    })
+}
+
+impl TryFrom<BodyParamsToml> for BodyParams {
+    type Error = String;
+    fn try_from(t: BodyParamsToml) -> Result<Self, String> {
+        let d = BodyParams::default();
+        Ok(Self {
+            shaft: merge_body("shaft", t.shaft, d.shaft)?,
+            plate: merge_body("plate", t.plate, d.plate)?,
+            piston: merge_body("piston", t.piston, d.piston)?,
+            rod: merge_body("rod", t.rod, d.rod)?,
+        })
+    }
+}

@@ -1,0 +1,592 @@
+//! Parameters of the Ranotor expander model, read from and written to TOML,
+//! one module per TOML table.
+//!
+//! Every value of the reference definition (`shared/spec/expander.md`) is a
+//! field here, with the spec's value as its default. SI units throughout;
+//! angles are given in degrees (fields named `*_deg`). Values that the paper
+//! does not give and the spec fixes by assumption are marked **assumed** in
+//! their docs. Derived geometry is in [`crate::geometry::ExpanderGeometry`].
+//!
+//! A TOML file only needs the values it changes: every missing table or key
+//! takes its default, unknown keys are rejected, and [`ExpanderParams::validate`]
+//! runs on everything read. Example:
+//!
+//! ```toml
+//! \[geometry\]
+//! tilt_deg = 18.0
+//!
+//! [bodies.plate]
+//! mass_kg = 1.7          # the plate keeps its default inertia
+//!
+//! \[operation\]
+//! speed_rpm = 4000
+//! filling_deg = "none"   # no steam: p = 0 in every cylinder
+//! ```
+
+mod bodies;
+mod free_running;
+mod geometry;
+mod operation;
+mod steam;
+
+pub use bodies::{BodyParams, RigidBodyParams};
+pub use free_running::{BrakeLaw, FreeRunningParams};
+pub use geometry::{GeometryParams, MAX_PISTON_COUNT};
+pub use operation::{
+    OperationParams, MAX_GRAVITY_MPS2, MAX_SPEED_RPM, MAX_STEPS_PER_REVOLUTION, MIN_SPEED_RPM,
+};
+pub use steam::{SteamParams, MAX_KAPPA, MAX_PRESSURE_PA};
+
+pub use crate::error::ParamError;
+use crate::geometry::ExpanderGeometry;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The whole parameter set of the expander model. `Default` gives the
+/// paper's and spec's values.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct ExpanderParams {
+    pub bodies: BodyParams,
+    pub geometry: GeometryParams,
+    pub steam: SteamParams,
+    pub operation: OperationParams,
+    /// The free-running machine (forward dynamics); not used by constant-speed runs.
+    pub free_running: FreeRunningParams,
+}
+
+impl ExpanderParams {
+    /// Parse TOML text (missing values take their defaults) and validate it.
+    pub fn from_toml_str(text: &str) -> Result<Self, ParamError> {
+        let p: Self = toml::from_str(text).map_err(|e| ParamError::Parse(e.to_string()))?;
+        p.validate()?;
+        Ok(p)
+    }
+
+    /// Read, parse and validate a TOML parameter file.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Self, ParamError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|source| ParamError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::from_toml_str(&text).map_err(|e| match e {
+            ParamError::Parse(m) => ParamError::Parse(format!("{}: {m}", path.display())),
+            other => other,
+        })
+    }
+
+    /// The full parameter set as TOML (every value written out).
+    pub fn to_toml_string(&self) -> Result<String, ParamError> {
+        toml::to_string(self).map_err(|e| ParamError::Serialize(e.to_string()))
+    }
+
+    /// Check every limit; the error names the first value that breaks one.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for (name, body) in self.bodies.named() {
+            body.validate(name)?;
+        }
+        self.geometry.validate()?;
+        self.steam.validate()?;
+        let max_bore = 2.0 * ExpanderGeometry::new(&self.geometry).cylinder_radius_m;
+        if self.steam.bore_m >= max_bore {
+            return Err(ParamError::invalid(
+                "steam.bore_m",
+                self.steam.bore_m,
+                format!(
+                    "less than twice the cylinder radius y_cyl, {max_bore} m \
+                     (a cylinder cannot reach across the shaft axis)"
+                ),
+            ));
+        }
+        self.operation.validate(self.steam.condenser_angle_deg)?;
+        self.free_running.validate()
+    }
+
+    /// phi_fill \[rad\], `None` for no steam.
+    pub fn filling_rad(&self) -> Option<f64> {
+        self.operation.filling_rad()
+    }
+    /// omega [rad/s].
+    pub fn omega_rad_s(&self) -> f64 {
+        self.operation.omega_rad_s()
+    }
+    /// Mass of the 2 + 2N bodies: shaft + plate + N (piston + rod) \[kg\]
+    /// (6.569 kg for the defaults).
+    pub fn total_mass_kg(&self) -> f64 {
+        let b = &self.bodies;
+        b.shaft.mass_kg
+            + b.plate.mass_kg
+            + self.geometry.piston_count as f64 * (b.piston.mass_kg + b.rod.mass_kg)
+    }
+}
+
+pub(crate) fn finite(name: &str, v: f64) -> Result<(), ParamError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(ParamError::invalid(name, v, "a finite number"))
+    }
+}
+
+pub(crate) fn positive(name: &str, v: f64) -> Result<(), ParamError> {
+    finite(name, v)?;
+    if v > 0.0 {
+        Ok(())
+    } else {
+        Err(ParamError::invalid(name, v, "greater than 0"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::report::summary::{to_json, SummaryBuilder};
+
+    /// No null (a NaN or infinity in serde_json) but the two optional entries.
+    fn finite_json(v: &serde_json::Value, key: &str) -> bool {
+        match v {
+            serde_json::Value::Null => key == "filling_deg" || key == "phase_boundaries_deg",
+            serde_json::Value::Object(m) => m.iter().all(|(k, x)| finite_json(x, k)),
+            serde_json::Value::Array(a) => a.iter().all(|x| finite_json(x, key)),
+            _ => true,
+        }
+    }
+
+    fn err_of(p: &ExpanderParams) -> String {
+        match p.validate() {
+            Ok(()) => panic!("expected a validation error for {p:?}"),
+            Err(e) => e.to_string(),
+        }
+    }
+
+    fn assert_rejects(name: &str, change: impl Fn(&mut ExpanderParams)) {
+        let mut p = ExpanderParams::default();
+        change(&mut p);
+        let msg = err_of(&p);
+        assert!(msg.contains(name), "message {msg:?} does not name {name}");
+    }
+
+    #[test]
+    fn defaults_are_the_spec_values_and_valid() {
+        let p = ExpanderParams::default();
+        p.validate().unwrap();
+        assert_eq!(p.geometry.piston_count, 5);
+        assert!((p.total_mass_kg() - (1.565 + 1.639 + 5.0 * (0.408 + 0.465))).abs() < 1e-12);
+        assert!((p.omega_rad_s() - 2000.0 * std::f64::consts::TAU / 60.0).abs() < 1e-12);
+        assert_eq!(p.filling_rad(), Some(15f64.to_radians()));
+    }
+
+    #[test]
+    fn default_round_trips_through_toml() {
+        let p = ExpanderParams::default();
+        let text = p.to_toml_string().unwrap();
+        let q = ExpanderParams::from_toml_str(&text).unwrap();
+        assert_eq!(p, q);
+        // an empty file is the defaults
+        assert_eq!(ExpanderParams::from_toml_str("").unwrap(), p);
+    }
+
+    #[test]
+    fn non_default_values_round_trip() {
+        let mut p = ExpanderParams::default();
+        p.geometry.cylinder_radius_m = Some(0.058);
+        p.operation.filling_deg = None;
+        p.steam.back_pressure_pa = 1234.5;
+        p.bodies.rod.inertia_kgm2 = [1e-3, 1.1e-3, 0.2e-3];
+        let text = p.to_toml_string().unwrap();
+        assert!(text.contains("filling_deg = \"none\""), "{text}");
+        let q = ExpanderParams::from_toml_str(&text).unwrap();
+        assert_eq!(p, q);
+    }
+
+    #[test]
+    fn partial_toml_fills_defaults() {
+        let text = r#"
+            [geometry]
+            tilt_deg = 18
+
+            [bodies.plate]
+            mass_kg = 1.7
+
+            [bodies.rod]
+            inertia_kgm2 = [1e-3, 1e-3, 1e-4]
+
+            [operation]
+            speed_rpm = 4000
+            filling_deg = 45
+        "#;
+        let p = ExpanderParams::from_toml_str(text).unwrap();
+        let d = ExpanderParams::default();
+        assert_eq!(p.geometry.tilt_deg, 18.0);
+        assert_eq!(p.geometry.rod_length_m, d.geometry.rod_length_m);
+        assert_eq!(p.bodies.plate.mass_kg, 1.7);
+        assert_eq!(p.bodies.plate.inertia_kgm2, d.bodies.plate.inertia_kgm2);
+        assert_eq!(p.bodies.rod.mass_kg, d.bodies.rod.mass_kg);
+        assert_eq!(p.bodies.rod.inertia_kgm2, [1e-3, 1e-3, 1e-4]);
+        assert_eq!(p.bodies.shaft, d.bodies.shaft);
+        assert_eq!(p.steam, d.steam);
+        assert_eq!(p.operation.speed_rpm, 4000.0);
+        assert_eq!(p.operation.filling_deg, Some(45.0));
+        assert_eq!(p.operation.steps_per_revolution, 360);
+
+        let none = ExpanderParams::from_toml_str("[operation]\nfilling_deg = \"none\"\n").unwrap();
+        assert_eq!(none.operation.filling_deg, None);
+        assert!(ExpanderParams::from_toml_str("[operation]\nfilling_deg = \"lots\"\n").is_err());
+    }
+
+    #[test]
+    fn unknown_keys_are_rejected() {
+        for text in [
+            "speed_rpm = 3000\n",
+            "[geometry]\nrod_lenght_m = 0.2\n",
+            "[steam]\nkapa = 1.3\n",
+            "[operation]\nrpm = 3000\n",
+            "[bodies]\nflywheel = { mass_kg = 1.0, inertia_kgm2 = [1.0, 1.0, 1.0] }\n",
+            "[bodies.shaft]\nmass = 1.0\n",
+            "[extra]\nx = 1\n",
+        ] {
+            match ExpanderParams::from_toml_str(text) {
+                Err(ParamError::Parse(m)) => assert!(m.contains("unknown"), "{text}: {m}"),
+                other => panic!("{text}: expected a parse error, got {other:?}"),
+            }
+        }
+        // wrong types and shapes are parse errors too; a wrong length names
+        // the key and the expected length
+        for (body, values) in [
+            ("shaft", "[1.0, 1.0]"),
+            ("rod", "[1e-3, 1e-3, 1e-4, 1e-3]"),
+            ("plate", "[1e-3, 1e-3, 1e-3, 1e-3, nan]"),
+            ("piston", "[]"),
+        ] {
+            let text = format!("[bodies.{body}]\ninertia_kgm2 = {values}\n");
+            match ExpanderParams::from_toml_str(&text) {
+                Err(ParamError::Parse(m)) => assert!(
+                    m.contains(&format!("`bodies.{body}.inertia_kgm2` has"))
+                        && m.contains("it must have 3"),
+                    "{m}"
+                ),
+                other => panic!("{text}: {other:?}"),
+            }
+        }
+        assert!(matches!(
+            ExpanderParams::from_toml_str("[geometry]\npiston_count = -1\n"),
+            Err(ParamError::Parse(_))
+        ));
+        assert!(matches!(
+            ExpanderParams::from_toml_str("not toml at all ["),
+            Err(ParamError::Parse(_))
+        ));
+    }
+
+    #[test]
+    fn from_file_reads_and_reports_io_errors() {
+        let dir = std::env::temp_dir().join(format!("expander-params-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let f = dir.join("p.toml");
+        std::fs::write(&f, "[steam]\nkappa = 1.4\n").unwrap();
+        assert_eq!(ExpanderParams::from_file(&f).unwrap().steam.kappa, 1.4);
+        std::fs::write(&f, "[steam]\nkappa = 0.9\n").unwrap();
+        assert!(ExpanderParams::from_file(&f)
+            .unwrap_err()
+            .to_string()
+            .contains("steam.kappa"));
+        let missing = dir.join("missing.toml");
+        match ExpanderParams::from_file(&missing) {
+            Err(ParamError::Io { path, .. }) => assert_eq!(path, missing),
+            other => panic!("expected Io, got {other:?}"),
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn validation_rejects_bad_bodies() {
+        for body in ["shaft", "plate", "piston", "rod"] {
+            fn pick<'a>(p: &'a mut ExpanderParams, body: &str) -> &'a mut RigidBodyParams {
+                match body {
+                    "shaft" => &mut p.bodies.shaft,
+                    "plate" => &mut p.bodies.plate,
+                    "piston" => &mut p.bodies.piston,
+                    _ => &mut p.bodies.rod,
+                }
+            }
+            let mass = format!("bodies.{body}.mass_kg");
+            for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+                assert_rejects(&mass, |p| pick(p, body).mass_kg = bad);
+            }
+            for k in 0..3 {
+                let name = format!("bodies.{body}.inertia_kgm2[{k}]");
+                for bad in [0.0, -1e-3, f64::NAN] {
+                    assert_rejects(&name, |p| pick(p, body).inertia_kgm2[k] = bad);
+                }
+                // triangle inequality
+                assert_rejects(&name, |p| {
+                    pick(p, body).inertia_kgm2 = [1e-3, 1e-3, 1e-3];
+                    pick(p, body).inertia_kgm2[k] = 2.5e-3;
+                });
+            }
+        }
+        // equality in the triangle inequality (thin disc) is accepted
+        let mut p = ExpanderParams::default();
+        p.bodies.plate.inertia_kgm2 = [3e-3, 3e-3, 6e-3];
+        p.validate().unwrap();
+    }
+
+    #[test]
+    fn validation_rejects_bad_geometry() {
+        let g = "geometry.";
+        for bad in [0.0, -0.2, f64::NAN, 1e-3] {
+            assert_rejects(&format!("{g}rod_length_m"), |p| {
+                p.geometry.rod_length_m = bad
+            });
+        }
+        // longer than d but shorter than the offset of a displaced cylinder
+        assert_rejects(&format!("{g}rod_length_m"), |p| {
+            p.geometry.cylinder_radius_m = Some(0.5);
+        });
+        for bad in [0.0, -5.0, 90.0, 120.0, f64::NAN] {
+            assert_rejects(&format!("{g}tilt_deg"), |p| p.geometry.tilt_deg = bad);
+        }
+        for bad in [0.0, -0.05, f64::INFINITY] {
+            assert_rejects(&format!("{g}plate_radius_m"), |p| {
+                p.geometry.plate_radius_m = bad
+            });
+        }
+        for bad in [0.0, -1.5, f64::NAN] {
+            assert_rejects(&format!("{g}pitch_radius_factor"), |p| {
+                p.geometry.pitch_radius_factor = bad
+            });
+        }
+        for bad in [0.0, -0.05, f64::NAN] {
+            assert_rejects(&format!("{g}cylinder_radius_m"), |p| {
+                p.geometry.cylinder_radius_m = Some(bad)
+            });
+        }
+        // centres of mass inside the machine (l_pr + R) and inside the plate (R)
+        for bad in [f64::NAN, f64::NEG_INFINITY, 0.26, -0.26, 1e3] {
+            assert_rejects(&format!("{g}shaft_com_z_m"), |p| {
+                p.geometry.shaft_com_z_m = bad
+            });
+        }
+        for bad in [f64::NAN, 0.059, -0.06, 1e3] {
+            assert_rejects(&format!("{g}plate_com_z_m"), |p| {
+                p.geometry.plate_com_z_m = bad
+            });
+        }
+        for bad in [-0.1, 1.1, f64::NAN] {
+            assert_rejects(&format!("{g}rod_com_fraction"), |p| {
+                p.geometry.rod_com_fraction = bad
+            });
+        }
+        assert_rejects(&format!("{g}piston_count"), |p| p.geometry.piston_count = 0);
+        assert_rejects(&format!("{g}piston_count"), |p| {
+            p.geometry.piston_count = 1001
+        });
+        // limits themselves
+        let mut p = ExpanderParams::default();
+        p.geometry.rod_com_fraction = 1.0;
+        p.geometry.piston_count = 1;
+        p.geometry.cylinder_radius_m = Some(0.06);
+        p.geometry.shaft_com_z_m = -0.2585;
+        p.geometry.plate_com_z_m = 0.0585;
+        p.validate().unwrap();
+    }
+
+    #[test]
+    fn validation_rejects_bad_steam() {
+        let s = "steam.";
+        for name in [
+            "admission_pressure_pa",
+            "condenser_pressure_pa",
+            "back_pressure_pa",
+        ] {
+            let set = |p: &mut ExpanderParams, v: f64| match name {
+                "admission_pressure_pa" => p.steam.admission_pressure_pa = v,
+                "condenser_pressure_pa" => p.steam.condenser_pressure_pa = v,
+                _ => p.steam.back_pressure_pa = v,
+            };
+            for bad in [-1.0, f64::NAN, f64::INFINITY, 1.0001e9, 1e100] {
+                assert_rejects(&format!("{s}{name}"), |p| set(p, bad));
+            }
+        }
+        assert_rejects("steam.condenser_pressure_pa", |p| {
+            p.steam.condenser_pressure_pa = 300e5
+        });
+        for bad in [1.0, 0.5, f64::NAN, 1.67, 100.0] {
+            assert_rejects("steam.kappa", |p| p.steam.kappa = bad);
+        }
+        // the bore stays off the shaft axis: D < 2 y_cyl = 0.113472 m
+        for bad in [0.1135, 1.0, 1e10] {
+            assert_rejects("steam.bore_m", |p| p.steam.bore_m = bad);
+        }
+        for bad in [-1.0, 180.0, 200.0, f64::NAN] {
+            assert_rejects("steam.condenser_angle_deg", |p| {
+                p.steam.condenser_angle_deg = bad
+            });
+        }
+        for bad in [0.0, -0.04, f64::NAN] {
+            assert_rejects("steam.bore_m", |p| p.steam.bore_m = bad);
+            assert_rejects("steam.clearance_ratio", |p| p.steam.clearance_ratio = bad);
+        }
+        // zero pressures and a zero condenser angle are allowed
+        let mut p = ExpanderParams::default();
+        p.steam.condenser_pressure_pa = 0.0;
+        p.steam.condenser_angle_deg = 0.0;
+        p.steam.kappa = MAX_KAPPA;
+        p.steam.bore_m = 0.1134;
+        p.validate().unwrap();
+        p.steam.admission_pressure_pa = MAX_PRESSURE_PA;
+        p.validate().unwrap();
+        p.steam.admission_pressure_pa = 0.0;
+        p.validate().unwrap();
+    }
+
+    #[test]
+    fn validation_rejects_bad_operation() {
+        for bad in [-1.0, 100_001.0, f64::NAN, 1e-6, 5e-324, 9.9e-4] {
+            assert_rejects("operation.speed_rpm", |p| p.operation.speed_rpm = bad);
+        }
+        // default condenser angle 18: filling must be in (0, 171)
+        for bad in [0.0, -10.0, 171.0, 175.0, 180.0, f64::NAN] {
+            assert_rejects("operation.filling_deg", |p| {
+                p.operation.filling_deg = Some(bad)
+            });
+        }
+        // the limit moves with the condenser angle
+        assert_rejects("operation.filling_deg", |p| {
+            p.steam.condenser_angle_deg = 60.0;
+            p.operation.filling_deg = Some(155.0);
+        });
+        for bad in [0, 3, 1_000_001] {
+            assert_rejects("operation.steps_per_revolution", |p| {
+                p.operation.steps_per_revolution = bad
+            });
+        }
+        for bad in [f64::NAN, f64::INFINITY, 1.0001e4, -1e12] {
+            assert_rejects("operation.gravity_mps2", |p| p.operation.gravity_mps2 = bad);
+        }
+        let mut p = ExpanderParams::default();
+        for fill in [1e-3, 15.0, 45.0, 90.0, 170.9] {
+            p.operation.filling_deg = Some(fill);
+            p.validate().unwrap();
+        }
+        p.operation.filling_deg = None;
+        p.operation.speed_rpm = 0.0;
+        p.operation.steps_per_revolution = 4;
+        p.operation.gravity_mps2 = 0.0;
+        p.validate().unwrap();
+        p.operation.speed_rpm = MIN_SPEED_RPM;
+        p.operation.gravity_mps2 = -MAX_GRAVITY_MPS2;
+        p.validate().unwrap();
+    }
+
+    #[test]
+    fn error_message_names_parameter_and_limit() {
+        let mut p = ExpanderParams::default();
+        p.geometry.rod_length_m = -1.0;
+        let e = p.validate().unwrap_err();
+        match &e {
+            ParamError::Invalid {
+                parameter, value, ..
+            } => {
+                assert_eq!(parameter, "geometry.rod_length_m");
+                assert_eq!(*value, -1.0);
+            }
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(
+            e.to_string(),
+            "invalid parameter `geometry.rod_length_m` = -1: must be greater than 0"
+        );
+        // the TOML path reaches the user through from_toml_str
+        let e = ExpanderParams::from_toml_str("[geometry]\ntilt_deg = 95\n").unwrap_err();
+        assert!(e.to_string().contains("geometry.tilt_deg"), "{e}");
+        // very small and very large values are written short
+        p.geometry.rod_length_m = -1e-300;
+        assert!(p
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("= -1e-300: must"));
+    }
+
+    #[test]
+    fn extreme_values_never_panic() {
+        let base: toml::Table =
+            toml::from_str(&ExpanderParams::default().to_toml_string().unwrap()).unwrap();
+        let floats = [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            0.0,
+            -0.0,
+            -1.0,
+            1e308,
+            -1e308,
+            5e-324,
+            1e-300,
+        ];
+        let ints = [0i64, 1, 2, 3, -1, i64::MAX, 1_000_000, 1_000_001];
+        fn paths(t: &toml::Table, prefix: Vec<String>, out: &mut Vec<Vec<String>>) {
+            for (k, v) in t {
+                let mut p = prefix.clone();
+                p.push(k.clone());
+                match v {
+                    toml::Value::Table(sub) => paths(sub, p, out),
+                    _ => out.push(p),
+                }
+            }
+        }
+        let mut all = Vec::new();
+        paths(&base, Vec::new(), &mut all);
+        all.push(vec!["geometry".into(), "cylinder_radius_m".into()]);
+        assert_eq!(all.len(), 34);
+        let (mut accepted, mut ran) = (0, 0);
+        for path in &all {
+            let values: Vec<toml::Value> = floats
+                .iter()
+                .map(|&f| toml::Value::Float(f))
+                .chain(ints.iter().map(|&i| toml::Value::Integer(i)))
+                .chain([toml::Value::Array(vec![toml::Value::Float(f64::NAN); 3])])
+                .collect();
+            for v in values {
+                let mut t = base.clone();
+                let mut cur = &mut t;
+                for k in &path[..path.len() - 1] {
+                    cur = cur.get_mut(k).unwrap().as_table_mut().unwrap();
+                }
+                cur.insert(path[path.len() - 1].clone(), v);
+                let text = toml::to_string(&t).unwrap();
+                if let Ok(mut p) = ExpanderParams::from_toml_str(&text) {
+                    accepted += 1;
+                    let g = crate::geometry::ExpanderGeometry::from_params(&p);
+                    assert!(g.piston_z(0.7, 0).is_finite(), "{text}");
+                    // A short revolution either fails with an error or gives
+                    // a summary of finite numbers only.
+                    p.operation.steps_per_revolution = 4;
+                    let mut summary = SummaryBuilder::new(p.geometry.piston_count);
+                    let run = crate::revolution::run_revolution_with(
+                        &p,
+                        |_, r| {
+                            summary.add(r);
+                            Ok(())
+                        },
+                        |_, _| {},
+                    );
+                    if let Ok(json) = run
+                        .and_then(|info| summary.finish(&info))
+                        .and_then(|s| to_json(&s))
+                    {
+                        let v: serde_json::Value = serde_json::from_slice(&json).unwrap();
+                        assert!(finite_json(&v, ""), "{text}: {v}");
+                        ran += 1;
+                    }
+                }
+            }
+        }
+        assert!(
+            accepted > 100 && ran > 100,
+            "{accepted} accepted, {ran} ran"
+        );
+    }
+}
