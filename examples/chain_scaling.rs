@@ -73,7 +73,8 @@ fn main() {
     }
     if let Some(path) = svg {
         use expander::report::plot::{write_figure, Panel, Series};
-        let line = |label: &str, f: &dyn Fn(&(f64, f64, f64, f64)) -> f64| Series {
+        type Row = (f64, f64, f64, f64);
+        let line = |label: &str, f: &dyn Fn(&Row) -> f64| Series {
             label: label.into(),
             points: rows.iter().map(|r| (r.0.log10(), f(r).log10())).collect(),
         };

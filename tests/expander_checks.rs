@@ -95,9 +95,9 @@ fn check3_at_rest_the_shaft_bearing_carries_the_weight() {
     let names = &rev.joint_names;
     for s in &rev.steps {
         assert!(
-            (s.shaft_bearing_force_n.z - weight).abs() < 1e-10 * weight,
+            (s.shaft_bearing().force_on_i_n.z - weight).abs() < 1e-10 * weight,
             "{} vs {weight}",
-            s.shaft_bearing_force_n.z
+            s.shaft_bearing().force_on_i_n.z
         );
         for (k, n) in names.iter().enumerate() {
             if n.ends_with("_cylinder") {
@@ -123,8 +123,8 @@ fn check4_external_forces_balance() {
         let gear = names.iter().position(|n| n == "gear").unwrap();
         let weight = p.total_mass_kg() * p.operation.gravity_mps2;
         for s in &rev.steps {
-            let mut f = s.shaft_bearing_force_n + s.joints[gear].force_on_i_n;
-            let mut scale = weight + s.shaft_bearing_force_n.norm();
+            let mut f = s.shaft_bearing().force_on_i_n + s.joints[gear].force_on_i_n;
+            let mut scale = weight + s.shaft_bearing().force_on_i_n.norm();
             for (k, n) in names.iter().enumerate() {
                 if n.ends_with("_cylinder") {
                     f += s.joints[k].force_on_i_n;

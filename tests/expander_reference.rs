@@ -4,6 +4,7 @@
 
 #[path = "support/newton_euler.rs"]
 mod newton_euler;
+mod support;
 
 use expander::{run_revolution, ExpanderParams};
 use multibody::Vec3;
@@ -17,11 +18,8 @@ fn v3(a: [f64; 3]) -> Vec3 {
 /// 67 x 67 reaction system (singular values 3.6e-2 .. 2.8) and the 1e-12
 /// assembly tolerance: 1e-7 of the largest force of the case is a safe bound.
 fn close(a: f64, b: f64, scale: f64, what: &str, phi: f64) {
-    assert!(
-        (a - b).abs() <= 1e-7 * scale,
-        "{what} at phi = {:.1} deg: solver {a}, reference {b}",
-        phi.to_degrees()
-    );
+    let at = format!("{what} at phi = {:.1} deg", phi.to_degrees());
+    support::close(at, a, b, 1e-7 * scale);
 }
 
 fn compare(fill: Option<f64>, rpm: f64, steps: usize) {
@@ -38,7 +36,8 @@ fn compare(fill: Option<f64>, rpm: f64, steps: usize) {
         .steps
         .iter()
         .map(|s| {
-            s.shaft_bearing_force_n
+            s.shaft_bearing()
+                .force_on_i_n
                 .norm()
                 .max(s.gear_tooth_force_n.abs())
         })
@@ -103,25 +102,25 @@ fn compare(fill: Option<f64>, rpm: f64, steps: usize) {
             phi,
         );
         assert!(
-            (s.shaft_bearing_force_n - v3(r.shaft_bearing_force_n)).norm() <= 1e-7 * scale,
+            (s.shaft_bearing().force_on_i_n - v3(r.shaft_bearing_force_n)).norm() <= 1e-7 * scale,
             "shaft bearing force"
         );
         assert!(
-            (s.plate_bearing_force_n - v3(r.plate_bearing_force_n)).norm() <= 1e-7 * scale,
+            (s.plate_bearing().force_on_i_n - v3(r.plate_bearing_force_n)).norm() <= 1e-7 * scale,
             "plate bearing force"
         );
         assert!(
-            (s.shaft_bearing_moment_nm - v3(r.shaft_bearing_moment_nm)).norm()
+            (s.shaft_bearing().torque_on_i_nm - v3(r.shaft_bearing_moment_nm)).norm()
                 <= 1e-7 * scale * 0.1,
             "shaft bearing moment {:?} vs {:?}",
-            s.shaft_bearing_moment_nm,
+            s.shaft_bearing().torque_on_i_nm,
             r.shaft_bearing_moment_nm
         );
         assert!(
-            (s.plate_bearing_moment_nm - v3(r.plate_bearing_moment_nm)).norm()
+            (s.plate_bearing().torque_on_i_nm - v3(r.plate_bearing_moment_nm)).norm()
                 <= 1e-7 * scale * 0.1,
             "plate bearing moment {:?} vs {:?}",
-            s.plate_bearing_moment_nm,
+            s.plate_bearing().torque_on_i_nm,
             r.plate_bearing_moment_nm
         );
     }

@@ -2,7 +2,6 @@
 //! crank revolute to ground about z (5), crank-rod ball (3), rod-slider
 //! universal (4), slider prismatic along x (5): 17 equations for 18
 //! coordinates, one freedom left for a driver.
-#![allow(dead_code)]
 
 use multibody::math::frame_from_z_axis;
 use multibody::{Body, JointId, JointKind, ModelBuilder, Rot, Vec3};

@@ -95,7 +95,10 @@ impl Tracker {
         self.last_raw = raw;
         self.phi = s.phi_rad;
         self.highest = self.highest.max(s.omega_rad_s);
-        if self.stalled.is_none() && !(s.omega_rad_s > STALL_FRACTION * self.highest) {
+        // Negated so that a NaN speed counts as a stall.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        let slow = !(s.omega_rad_s > STALL_FRACTION * self.highest);
+        if self.stalled.is_none() && slow {
             self.stalled = Some(s);
         }
         if self.revolutions.len() == self.total {

@@ -260,6 +260,8 @@ pub fn build_expander(
         rods.push(rod);
         pistons.push(piston);
     }
+    // The records name the bearings by position (`StepRecord::shaft_bearing`).
+    debug_assert!(shaft_bearing.index() == 0 && plate_bearing.index() == 1);
     Ok(Expander {
         model: b.build()?,
         geometry: g,

@@ -47,20 +47,24 @@ pub struct StepRecord {
     pub brake_torque_nm: f64,
     /// Tooth force ON the plate BY the crank-case gear at the pitch point [N].
     pub gear_tooth_force_n: f64,
-    /// Force ON the shaft BY the ground at O [N].
-    pub shaft_bearing_force_n: Vec3,
-    /// Moment ON the shaft BY the ground bearing about O (brake excluded) [N m].
-    pub shaft_bearing_moment_nm: Vec3,
-    /// Force ON the plate BY the shaft at O [N].
-    pub plate_bearing_force_n: Vec3,
-    /// Moment ON the plate BY the shaft about O [N m].
-    pub plate_bearing_moment_nm: Vec3,
     /// Every joint, in model order.
     pub joints: Vec<JointSample>,
     /// Kinetic energy [J].
     pub kinetic_energy_j: f64,
     /// Newton corrections used at this step.
     pub newton_iterations: usize,
+}
+
+impl StepRecord {
+    /// The shaft bearing (the first joint): ON the shaft BY the ground at O,
+    /// the moment without the brake's z torque.
+    pub fn shaft_bearing(&self) -> &JointSample {
+        &self.joints[0]
+    }
+    /// The plate bearing (the second joint): ON the plate BY the shaft at O.
+    pub fn plate_bearing(&self) -> &JointSample {
+        &self.joints[1]
+    }
 }
 
 /// What a run of one revolution gives besides its step records.
@@ -128,10 +132,6 @@ fn record(
         lateral_tangential_n: Vec::with_capacity(n),
         brake_torque_nm: ex.brake.map_or(0.0, |d| driver_effort(m, ws, d)),
         gear_tooth_force_n: gear_tooth_force(m, ws, ex.gear),
-        shaft_bearing_force_n: Vec3::zeros(),
-        shaft_bearing_moment_nm: Vec3::zeros(),
-        plate_bearing_force_n: Vec3::zeros(),
-        plate_bearing_moment_nm: Vec3::zeros(),
         joints: Vec::with_capacity(m.joints().len()),
         kinetic_energy_j: state.kinetic_energy(m),
         newton_iterations,
@@ -142,12 +142,6 @@ fn record(
         rec.lateral_tangential_n
             .push(f.dot(&g.tangential_direction(i)));
     }
-    let sb = joint_reaction(m, state, ws, ex.shaft_bearing, Frame::World);
-    rec.shaft_bearing_force_n = sb.force_on_i;
-    rec.shaft_bearing_moment_nm = sb.torque_on_i;
-    let pb = joint_reaction(m, state, ws, ex.plate_bearing, Frame::World);
-    rec.plate_bearing_force_n = pb.force_on_i;
-    rec.plate_bearing_moment_nm = pb.torque_on_i;
     for k in 0..m.joints().len() {
         let id = m.joint_by_index(k);
         let r = joint_reaction(m, state, ws, id, Frame::World);

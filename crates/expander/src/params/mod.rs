@@ -153,20 +153,6 @@ mod tests {
         }
     }
 
-    fn err_of(p: &ExpanderParams) -> String {
-        match p.validate() {
-            Ok(()) => panic!("expected a validation error for {p:?}"),
-            Err(e) => e.to_string(),
-        }
-    }
-
-    fn assert_rejects(name: &str, change: impl Fn(&mut ExpanderParams)) {
-        let mut p = ExpanderParams::default();
-        change(&mut p);
-        let msg = err_of(&p);
-        assert!(msg.contains(name), "message {msg:?} does not name {name}");
-    }
-
     #[test]
     fn defaults_are_the_spec_values_and_valid() {
         let p = ExpanderParams::default();
@@ -299,185 +285,171 @@ mod tests {
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
+    /// Each TOML snippet is rejected with an error naming the parameter.
     #[test]
-    fn validation_rejects_bad_bodies() {
-        for body in ["shaft", "plate", "piston", "rod"] {
-            fn pick<'a>(p: &'a mut ExpanderParams, body: &str) -> &'a mut RigidBodyParams {
-                match body {
-                    "shaft" => &mut p.bodies.shaft,
-                    "plate" => &mut p.bodies.plate,
-                    "piston" => &mut p.bodies.piston,
-                    _ => &mut p.bodies.rod,
-                }
+    fn validation_names_the_parameter_at_fault() {
+        let mut cases: Vec<(String, String)> = Vec::new();
+        let mut add = |table: &str, key: &str, values: &str, name: &str| {
+            for v in values.split(", ") {
+                cases.push((format!("[{table}]\n{key} = {v}\n"), name.to_string()));
             }
-            let mass = format!("bodies.{body}.mass_kg");
-            for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
-                assert_rejects(&mass, |p| pick(p, body).mass_kg = bad);
-            }
+        };
+        for b in ["shaft", "plate", "piston", "rod"] {
+            let t = format!("bodies.{b}");
+            add(
+                &t,
+                "mass_kg",
+                "0.0, -1.0, nan, inf",
+                &format!("{t}.mass_kg"),
+            );
             for k in 0..3 {
-                let name = format!("bodies.{body}.inertia_kgm2[{k}]");
-                for bad in [0.0, -1e-3, f64::NAN] {
-                    assert_rejects(&name, |p| pick(p, body).inertia_kgm2[k] = bad);
+                // non-positive, NaN, and against the triangle inequality
+                for bad in ["0.0", "-1e-3", "nan", "2.5e-3"] {
+                    let mut j = ["1e-3"; 3];
+                    j[k] = bad;
+                    let values = format!("[{}]", j.join(","));
+                    add(
+                        &t,
+                        "inertia_kgm2",
+                        &values,
+                        &format!("{t}.inertia_kgm2[{k}]"),
+                    );
                 }
-                // triangle inequality
-                assert_rejects(&name, |p| {
-                    pick(p, body).inertia_kgm2 = [1e-3, 1e-3, 1e-3];
-                    pick(p, body).inertia_kgm2[k] = 2.5e-3;
-                });
             }
         }
-        // equality in the triangle inequality (thin disc) is accepted
-        let mut p = ExpanderParams::default();
-        p.bodies.plate.inertia_kgm2 = [3e-3, 3e-3, 6e-3];
-        p.validate().unwrap();
-    }
-
-    #[test]
-    fn validation_rejects_bad_geometry() {
-        let g = "geometry.";
-        for bad in [0.0, -0.2, f64::NAN, 1e-3] {
-            assert_rejects(&format!("{g}rod_length_m"), |p| {
-                p.geometry.rod_length_m = bad
-            });
-        }
+        let g = "geometry";
+        add(
+            g,
+            "rod_length_m",
+            "0.0, -0.2, nan, 1e-3",
+            "geometry.rod_length_m",
+        );
         // longer than d but shorter than the offset of a displaced cylinder
-        assert_rejects(&format!("{g}rod_length_m"), |p| {
-            p.geometry.cylinder_radius_m = Some(0.5);
-        });
-        for bad in [0.0, -5.0, 90.0, 120.0, f64::NAN] {
-            assert_rejects(&format!("{g}tilt_deg"), |p| p.geometry.tilt_deg = bad);
-        }
-        for bad in [0.0, -0.05, f64::INFINITY] {
-            assert_rejects(&format!("{g}plate_radius_m"), |p| {
-                p.geometry.plate_radius_m = bad
-            });
-        }
-        for bad in [0.0, -1.5, f64::NAN] {
-            assert_rejects(&format!("{g}pitch_radius_factor"), |p| {
-                p.geometry.pitch_radius_factor = bad
-            });
-        }
-        for bad in [0.0, -0.05, f64::NAN] {
-            assert_rejects(&format!("{g}cylinder_radius_m"), |p| {
-                p.geometry.cylinder_radius_m = Some(bad)
-            });
-        }
+        add(g, "cylinder_radius_m", "0.5", "geometry.rod_length_m");
+        add(
+            g,
+            "cylinder_radius_m",
+            "0.0, -0.05, nan",
+            "geometry.cylinder_radius_m",
+        );
+        add(
+            g,
+            "tilt_deg",
+            "0.0, -5.0, 90.0, 120.0, nan",
+            "geometry.tilt_deg",
+        );
+        add(
+            g,
+            "plate_radius_m",
+            "0.0, -0.05, inf",
+            "geometry.plate_radius_m",
+        );
+        add(
+            g,
+            "pitch_radius_factor",
+            "0.0, -1.5, nan",
+            "geometry.pitch_radius_factor",
+        );
         // centres of mass inside the machine (l_pr + R) and inside the plate (R)
-        for bad in [f64::NAN, f64::NEG_INFINITY, 0.26, -0.26, 1e3] {
-            assert_rejects(&format!("{g}shaft_com_z_m"), |p| {
-                p.geometry.shaft_com_z_m = bad
-            });
+        add(
+            g,
+            "shaft_com_z_m",
+            "nan, -inf, 0.26, -0.26, 1e3",
+            "geometry.shaft_com_z_m",
+        );
+        add(
+            g,
+            "plate_com_z_m",
+            "nan, 0.059, -0.06, 1e3",
+            "geometry.plate_com_z_m",
+        );
+        add(
+            g,
+            "rod_com_fraction",
+            "-0.1, 1.1, nan",
+            "geometry.rod_com_fraction",
+        );
+        add(g, "piston_count", "0, 1001", "geometry.piston_count");
+        for p in ["admission", "condenser", "back"] {
+            let name = format!("{p}_pressure_pa");
+            let values = "-1.0, nan, inf, 1.0001e9, 1e100";
+            add("steam", &name, values, &format!("steam.{name}"));
         }
-        for bad in [f64::NAN, 0.059, -0.06, 1e3] {
-            assert_rejects(&format!("{g}plate_com_z_m"), |p| {
-                p.geometry.plate_com_z_m = bad
-            });
-        }
-        for bad in [-0.1, 1.1, f64::NAN] {
-            assert_rejects(&format!("{g}rod_com_fraction"), |p| {
-                p.geometry.rod_com_fraction = bad
-            });
-        }
-        assert_rejects(&format!("{g}piston_count"), |p| p.geometry.piston_count = 0);
-        assert_rejects(&format!("{g}piston_count"), |p| {
-            p.geometry.piston_count = 1001
-        });
-        // limits themselves
-        let mut p = ExpanderParams::default();
-        p.geometry.rod_com_fraction = 1.0;
-        p.geometry.piston_count = 1;
-        p.geometry.cylinder_radius_m = Some(0.06);
-        p.geometry.shaft_com_z_m = -0.2585;
-        p.geometry.plate_com_z_m = 0.0585;
-        p.validate().unwrap();
-    }
-
-    #[test]
-    fn validation_rejects_bad_steam() {
-        let s = "steam.";
-        for name in [
-            "admission_pressure_pa",
+        add(
+            "steam",
             "condenser_pressure_pa",
-            "back_pressure_pa",
-        ] {
-            let set = |p: &mut ExpanderParams, v: f64| match name {
-                "admission_pressure_pa" => p.steam.admission_pressure_pa = v,
-                "condenser_pressure_pa" => p.steam.condenser_pressure_pa = v,
-                _ => p.steam.back_pressure_pa = v,
-            };
-            for bad in [-1.0, f64::NAN, f64::INFINITY, 1.0001e9, 1e100] {
-                assert_rejects(&format!("{s}{name}"), |p| set(p, bad));
+            "300e5",
+            "steam.condenser_pressure_pa",
+        );
+        add(
+            "steam",
+            "kappa",
+            "1.0, 0.5, nan, 1.67, 100.0",
+            "steam.kappa",
+        );
+        // the bore stays off the shaft axis: D < 2 y_cyl = 0.113472 m
+        add(
+            "steam",
+            "bore_m",
+            "0.0, -0.04, nan, 0.1135, 1.0, 1e10",
+            "steam.bore_m",
+        );
+        let cond = "steam.condenser_angle_deg";
+        add(
+            "steam",
+            "condenser_angle_deg",
+            "-1.0, 180.0, 200.0, nan",
+            cond,
+        );
+        add(
+            "steam",
+            "clearance_ratio",
+            "0.0, -0.04, nan",
+            "steam.clearance_ratio",
+        );
+        let o = "operation";
+        let rpm = "-1.0, 100001.0, nan, 1e-6, 5e-324, 9.9e-4";
+        add(o, "speed_rpm", rpm, "operation.speed_rpm");
+        // default condenser angle 18: filling must be in (0, 171)
+        let fill = "0.0, -10.0, 171.0, 175.0, 180.0, nan";
+        add(o, "filling_deg", fill, "operation.filling_deg");
+        let steps = "operation.steps_per_revolution";
+        add(o, "steps_per_revolution", "0, 3, 1000001", steps);
+        add(
+            o,
+            "gravity_mps2",
+            "nan, inf, 1.0001e4, -1e12",
+            "operation.gravity_mps2",
+        );
+        // the filling limit moves with the condenser angle
+        cases.push((
+            "[steam]\ncondenser_angle_deg = 60.0\n[operation]\nfilling_deg = 155.0\n".into(),
+            "operation.filling_deg".into(),
+        ));
+        for (text, name) in &cases {
+            match ExpanderParams::from_toml_str(text) {
+                Err(e @ ParamError::Invalid { .. }) => {
+                    assert!(e.to_string().contains(name.as_str()), "{text}: {e}")
+                }
+                other => panic!("{text}: expected an error naming {name}, got {other:?}"),
             }
         }
-        assert_rejects("steam.condenser_pressure_pa", |p| {
-            p.steam.condenser_pressure_pa = 300e5
-        });
-        for bad in [1.0, 0.5, f64::NAN, 1.67, 100.0] {
-            assert_rejects("steam.kappa", |p| p.steam.kappa = bad);
+        // the limits themselves, and equality in the triangle inequality (thin disc)
+        for text in [
+            "[bodies.plate]\ninertia_kgm2 = [3e-3, 3e-3, 6e-3]",
+            "[geometry]\nrod_com_fraction = 1.0\npiston_count = 1\ncylinder_radius_m = 0.06\n\
+             shaft_com_z_m = -0.2585\nplate_com_z_m = 0.0585",
+            "[steam]\ncondenser_pressure_pa = 0.0\ncondenser_angle_deg = 0.0\n\
+             kappa = 1.6666666666666667\nbore_m = 0.1134\nadmission_pressure_pa = 1e9",
+            "[steam]\nadmission_pressure_pa = 0.0\ncondenser_pressure_pa = 0.0",
+            "[operation]\nfilling_deg = 1e-3",
+            "[operation]\nfilling_deg = 170.9",
+            "[operation]\nfilling_deg = \"none\"\nspeed_rpm = 0.0\nsteps_per_revolution = 4\n\
+             gravity_mps2 = 0.0",
+            "[operation]\nspeed_rpm = 1e-3\ngravity_mps2 = -1e4",
+        ] {
+            ExpanderParams::from_toml_str(text).unwrap();
         }
-        // the bore stays off the shaft axis: D < 2 y_cyl = 0.113472 m
-        for bad in [0.1135, 1.0, 1e10] {
-            assert_rejects("steam.bore_m", |p| p.steam.bore_m = bad);
-        }
-        for bad in [-1.0, 180.0, 200.0, f64::NAN] {
-            assert_rejects("steam.condenser_angle_deg", |p| {
-                p.steam.condenser_angle_deg = bad
-            });
-        }
-        for bad in [0.0, -0.04, f64::NAN] {
-            assert_rejects("steam.bore_m", |p| p.steam.bore_m = bad);
-            assert_rejects("steam.clearance_ratio", |p| p.steam.clearance_ratio = bad);
-        }
-        // zero pressures and a zero condenser angle are allowed
-        let mut p = ExpanderParams::default();
-        p.steam.condenser_pressure_pa = 0.0;
-        p.steam.condenser_angle_deg = 0.0;
-        p.steam.kappa = MAX_KAPPA;
-        p.steam.bore_m = 0.1134;
-        p.validate().unwrap();
-        p.steam.admission_pressure_pa = MAX_PRESSURE_PA;
-        p.validate().unwrap();
-        p.steam.admission_pressure_pa = 0.0;
-        p.validate().unwrap();
-    }
-
-    #[test]
-    fn validation_rejects_bad_operation() {
-        for bad in [-1.0, 100_001.0, f64::NAN, 1e-6, 5e-324, 9.9e-4] {
-            assert_rejects("operation.speed_rpm", |p| p.operation.speed_rpm = bad);
-        }
-        // default condenser angle 18: filling must be in (0, 171)
-        for bad in [0.0, -10.0, 171.0, 175.0, 180.0, f64::NAN] {
-            assert_rejects("operation.filling_deg", |p| {
-                p.operation.filling_deg = Some(bad)
-            });
-        }
-        // the limit moves with the condenser angle
-        assert_rejects("operation.filling_deg", |p| {
-            p.steam.condenser_angle_deg = 60.0;
-            p.operation.filling_deg = Some(155.0);
-        });
-        for bad in [0, 3, 1_000_001] {
-            assert_rejects("operation.steps_per_revolution", |p| {
-                p.operation.steps_per_revolution = bad
-            });
-        }
-        for bad in [f64::NAN, f64::INFINITY, 1.0001e4, -1e12] {
-            assert_rejects("operation.gravity_mps2", |p| p.operation.gravity_mps2 = bad);
-        }
-        let mut p = ExpanderParams::default();
-        for fill in [1e-3, 15.0, 45.0, 90.0, 170.9] {
-            p.operation.filling_deg = Some(fill);
-            p.validate().unwrap();
-        }
-        p.operation.filling_deg = None;
-        p.operation.speed_rpm = 0.0;
-        p.operation.steps_per_revolution = 4;
-        p.operation.gravity_mps2 = 0.0;
-        p.validate().unwrap();
-        p.operation.speed_rpm = MIN_SPEED_RPM;
-        p.operation.gravity_mps2 = -MAX_GRAVITY_MPS2;
-        p.validate().unwrap();
     }
 
     #[test]

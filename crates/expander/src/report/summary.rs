@@ -97,79 +97,76 @@ pub struct Summary {
     pub conventions: &'static str,
 }
 
-type Quantity = Box<dyn Fn(&StepRecord) -> f64>;
+/// A quantity of a record, of piston `i` (the machine's ignore `i`).
+type Quantity = fn(&StepRecord, usize) -> f64;
+
+/// The quantities of every piston ({} = the piston's number).
+const PER_PISTON: [(&str, Quantity); 5] = [
+    ("piston{}_lateral_radial_n", |s, i| s.lateral_radial_n[i]),
+    ("piston{}_lateral_tangential_n", |s, i| {
+        s.lateral_tangential_n[i]
+    }),
+    ("piston{}_lateral_magnitude_n", |s, i| {
+        s.lateral_radial_n[i].hypot(s.lateral_tangential_n[i])
+    }),
+    ("piston{}_vz_mps", |s, i| s.piston_vz_mps[i]),
+    ("p{}_pa", |s, i| s.pressure_pa[i]),
+];
+
+/// The quantities of the whole machine.
+const WHOLE: [(&str, Quantity); 6] = [
+    ("brake_torque_nm", |s, _| s.brake_torque_nm),
+    ("gear_tooth_force_n", |s, _| s.gear_tooth_force_n),
+    ("shaft_bearing_magnitude_n", |s, _| {
+        s.shaft_bearing().force_on_i_n.norm()
+    }),
+    ("shaft_bearing_moment_magnitude_nm", |s, _| {
+        s.shaft_bearing().torque_on_i_nm.norm()
+    }),
+    ("plate_bearing_magnitude_n", |s, _| {
+        s.plate_bearing().force_on_i_n.norm()
+    }),
+    ("plate_bearing_moment_magnitude_nm", |s, _| {
+        s.plate_bearing().torque_on_i_nm.norm()
+    }),
+];
 
 /// Builds the summary of a revolution from its records, one at a time
 /// (memory independent of the step count).
 pub struct SummaryBuilder {
-    quantities: Vec<(String, Quantity, Running)>,
+    quantities: Vec<(String, Quantity, usize, Running)>,
 }
 
 impl SummaryBuilder {
     /// For a machine of `pistons` pistons.
     pub fn new(pistons: usize) -> Self {
-        let mut q: Vec<(String, Quantity)> = Vec::new();
-        for i in 0..pistons {
-            let k = i + 1;
-            q.push((
-                format!("piston{k}_lateral_radial_n"),
-                Box::new(move |s| s.lateral_radial_n[i]),
-            ));
-            q.push((
-                format!("piston{k}_lateral_tangential_n"),
-                Box::new(move |s| s.lateral_tangential_n[i]),
-            ));
-            q.push((
-                format!("piston{k}_lateral_magnitude_n"),
-                Box::new(move |s| s.lateral_radial_n[i].hypot(s.lateral_tangential_n[i])),
-            ));
-            q.push((
-                format!("piston{k}_vz_mps"),
-                Box::new(move |s| s.piston_vz_mps[i]),
-            ));
-            q.push((format!("p{k}_pa"), Box::new(move |s| s.pressure_pa[i])));
-        }
-        let whole: [(&str, Quantity); 6] = [
-            ("brake_torque_nm", Box::new(|s| s.brake_torque_nm)),
-            ("gear_tooth_force_n", Box::new(|s| s.gear_tooth_force_n)),
-            (
-                "shaft_bearing_magnitude_n",
-                Box::new(|s| s.shaft_bearing_force_n.norm()),
-            ),
-            (
-                "shaft_bearing_moment_magnitude_nm",
-                Box::new(|s| s.shaft_bearing_moment_nm.norm()),
-            ),
-            (
-                "plate_bearing_magnitude_n",
-                Box::new(|s| s.plate_bearing_force_n.norm()),
-            ),
-            (
-                "plate_bearing_moment_magnitude_nm",
-                Box::new(|s| s.plate_bearing_moment_nm.norm()),
-            ),
-        ];
-        q.extend(whole.map(|(n, f)| (n.to_string(), f)));
+        let per_piston = (0..pistons).flat_map(|i| {
+            PER_PISTON.map(|(name, f)| (name.replace("{}", &(i + 1).to_string()), f, i))
+        });
+        let whole = WHOLE.map(|(name, f)| (name.to_string(), f, 0));
         SummaryBuilder {
-            quantities: q.into_iter().map(|(n, f)| (n, f, Running::new())).collect(),
+            quantities: per_piston
+                .chain(whole)
+                .map(|(n, f, i)| (n, f, i, Running::new()))
+                .collect(),
         }
     }
 
     /// Adds one step.
     pub fn add(&mut self, s: &StepRecord) {
         let phi = s.phi_rad.to_degrees();
-        for (_, f, r) in &mut self.quantities {
-            r.add(phi, f(s));
+        for (_, f, i, r) in &mut self.quantities {
+            r.add(phi, f(s, *i));
         }
     }
 
     /// The summary; a non-finite number in it is an error naming the quantity.
     pub fn finish(self, rev: &RevolutionInfo) -> Result<Summary, ExpanderError> {
-        let steps = self.quantities.first().map_or(0, |q| q.2.count);
+        let steps = self.quantities.first().map_or(0, |q| q.3.count);
         let q: BTreeMap<String, Extremes> = self
             .quantities
             .into_iter()
-            .map(|(n, _, r)| (n, r.extremes()))
+            .map(|(n, _, _, r)| (n, r.extremes()))
             .collect();
         let steam = SteamModel::from_params(&rev.params);
         let phase_boundaries_deg = steam.phase_boundaries_shaft_rad(0).map(|b| {

@@ -1,0 +1,121 @@
+//! What the cross-crate tests share: exact derivatives (jets), closeness
+//! checks, a pendulum, the start of a driven motion and its step loop, the
+//! spatial slider-crank. (The independent Newton-Euler computation of the
+//! expander, `newton_euler.rs`, has tests of its own and is included only by
+//! the test that uses it.)
+#![allow(dead_code)]
+
+pub mod jet;
+pub mod slider_crank;
+
+use multibody::analysis::{
+    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,
+};
+use multibody::math::frame_from_z_axis;
+use multibody::{
+    Body, BodyId, DrivenCoordinate, DriverId, JointId, Model, ModelBuilder, MotionProfile, Rot,
+    State, Vec3, Workspace,
+};
+use std::fmt::Display;
+
+/// Asserts |got - want| <= tol, naming `what`.
+pub fn close(what: impl Display, got: f64, want: f64, tol: f64) {
+    assert!(
+        (got - want).abs() <= tol,
+        "{what}: got {got:.15e}, want {want:.15e} (|diff| {:.3e} > {tol:.1e})",
+        (got - want).abs()
+    );
+}
+
+/// Asserts |got - want| <= tol for vectors, naming `what`.
+pub fn close3(what: impl Display, got: Vec3, want: Vec3, tol: f64) {
+    assert!(
+        (got - want).norm() <= tol,
+        "{what}: got {got:?}, want {want:?} (|diff| {:.3e} > {tol:.1e})",
+        (got - want).norm()
+    );
+}
+
+/// "step k: what", for the checks of a step loop.
+pub fn at(k: usize, what: &str) -> String {
+    format!("step {k}: {what}")
+}
+
+/// The model assembled at its initial state by the default policy (an error
+/// would mean a redundant joint set: no equation is dropped, the reactions
+/// are unique), with velocities and accelerations solved.
+pub fn start(model: &Model) -> (State, Workspace) {
+    let mut state = State::initial(model);
+    let mut ws = Workspace::new(model).unwrap();
+    let report = assemble(model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+    assert!(report.dropped.is_empty() && ws.reactions_unique());
+    project_velocities(model, &mut state, &mut ws).unwrap();
+    inverse_dynamics(model, &mut state, &mut ws).unwrap();
+    (state, ws)
+}
+
+/// Calls `check(k, state, ws)` at the start (k = 0) and after each of
+/// `steps` inverse-dynamics steps of `dt`.
+pub fn step_loop(
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+    steps: usize,
+    dt: f64,
+    mut check: impl FnMut(usize, &State, &mut Workspace),
+) {
+    for k in 0..=steps {
+        if k > 0 {
+            let t = k as f64 * dt;
+            inverse_dynamics_step(model, state, ws, t, &AssemblyOptions::default()).unwrap();
+        }
+        check(k, state, ws);
+    }
+}
+
+/// A compound pendulum in the xz plane: a bob of mass `m` and inertia `j`
+/// (every axis) whose centre of mass is `l` from a pin about world y at the
+/// origin, at `theta` from the downward vertical, under gravity `g` along -z.
+/// `place` may move the bob off that pose or set it moving (the pin markers
+/// are those of the pose). Returns the model, the bob and the pin.
+pub fn pendulum(
+    theta: f64,
+    (m, l, j, g): (f64, f64, f64, f64),
+    place: impl FnOnce(Body) -> Body,
+) -> (Model, BodyId, JointId) {
+    let mut b = ModelBuilder::new();
+    b.gravity(Vec3::new(0.0, 0.0, -g));
+    let com = Vec3::new(l * theta.sin(), 0.0, -l * theta.cos());
+    let body = b
+        .add_body(place(
+            Body::new("bob", m, [j, j, j]).at(com, Rot::identity()),
+        ))
+        .unwrap();
+    let axis = frame_from_z_axis(&Vec3::y());
+    let mb = b.add_marker("bob_pivot", body, -com, axis).unwrap();
+    let mg = b
+        .add_marker("ground_pivot", b.ground(), Vec3::zeros(), axis)
+        .unwrap();
+    let pin = b.revolute("pin", mb, mg).unwrap();
+    (b.build().unwrap(), body, pin)
+}
+
+/// d/dt of the kinetic energy from a solved state: sum m v.a + w_b . J w_b'.
+pub fn kinetic_energy_rate(model: &Model, state: &State) -> f64 {
+    model
+        .bodies()
+        .iter()
+        .enumerate()
+        .map(|(k, b)| {
+            b.mass * state.velocity_w[k].dot(&state.acceleration_w[k])
+                + state.angular_velocity_b[k].dot(&(b.inertia_b * state.angular_acceleration_b[k]))
+        })
+        .sum()
+}
+
+/// A driver named "motor" turning `joint` at `rate` [rad/s] from `initial` [rad].
+pub fn motor(b: &mut ModelBuilder, joint: JointId, initial: f64, rate: f64) -> DriverId {
+    let profile = MotionProfile::ConstantVelocity { initial, rate };
+    b.add_driver("motor", joint, DrivenCoordinate::Rotation, profile)
+        .unwrap()
+}
