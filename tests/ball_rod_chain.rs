@@ -22,18 +22,15 @@
 //! each quantity's natural scale; the finite-difference check has its own
 //! truncation bound, given there.
 
-use multibody::analysis::{
-    applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
-    AssemblyOptions,
-};
+use multibody::analysis::applied_power;
 use multibody::math::Mat3;
 use multibody::output::{driver_effort, joint_reaction, Frame};
-use multibody::{
-    Body, BodyId, DrivenCoordinate, DriverId, ForceElement, JointId, Model, ModelBuilder,
-    MotionProfile, Rot, State, Vec3, Workspace,
-};
+use multibody::{Body, BodyId, DriverId, ForceElement, JointId, Model, ModelBuilder, Rot, Vec3};
 use std::f64::consts::TAU;
 use std::sync::Arc;
+
+mod support;
+use support::{at, close, close3};
 
 const R: f64 = 0.04; // crank radius [m]
 const A_CG: f64 = 0.012; // crank centre of mass from O along O-A [m]
@@ -159,17 +156,7 @@ fn build(spin: f64) -> Mech {
     let big_end = b.ball("big_end", rod_a, crank_a).unwrap();
     let small_end = b.ball("small_end", rod_b, piston_b).unwrap();
     let cylinder = b.prismatic("cylinder", piston_c, g_line).unwrap();
-    let motor = b
-        .add_driver(
-            "motor",
-            pivot,
-            DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity {
-                initial: THETA0,
-                rate: OMEGA,
-            },
-        )
-        .unwrap();
+    let motor = support::motor(&mut b, pivot, THETA0, OMEGA);
     b.add_force(
         "gas",
         ForceElement::PointForce {
@@ -188,48 +175,9 @@ fn build(spin: f64) -> Mech {
     }
 }
 
-fn start(m: &Mech) -> (State, Workspace) {
-    let mut state = State::initial(&m.model);
-    let mut ws = Workspace::new(&m.model).unwrap();
-    let report = assemble(&m.model, &mut state, &mut ws, &AssemblyOptions::default())
-        .expect("a free rod spin is not a redundant constraint");
-    assert!(report.dropped.is_empty() && ws.reactions_unique());
-    project_velocities(&m.model, &mut state, &mut ws).unwrap();
-    inverse_dynamics(&m.model, &mut state, &mut ws).unwrap();
-    (state, ws)
-}
-
-fn close3(what: &str, k: usize, got: Vec3, want: Vec3, tol: f64) {
-    assert!(
-        (got - want).norm() <= tol,
-        "step {k}: {what}: got {got:?}, want {want:?} (|diff| {:.3e} > {tol:.1e})",
-        (got - want).norm()
-    );
-}
-
-fn close(what: &str, k: usize, got: f64, want: f64, tol: f64) {
-    assert!(
-        (got - want).abs() <= tol,
-        "step {k}: {what}: got {got:.15e}, want {want:.15e} (|diff| {:.3e} > {tol:.1e})",
-        (got - want).abs()
-    );
-}
-
-fn kinetic_energy_rate(model: &Model, state: &State) -> f64 {
-    model
-        .bodies()
-        .iter()
-        .enumerate()
-        .map(|(k, b)| {
-            b.mass * state.velocity_w[k].dot(&state.acceleration_w[k])
-                + state.angular_velocity_b[k].dot(&(b.inertia_b * state.angular_acceleration_b[k]))
-        })
-        .sum()
-}
-
 fn run_revolution(spin: f64) {
     let m = build(spin);
-    let (mut state, mut ws) = start(&m);
+    let (mut state, mut ws) = support::start(&m.model);
     let steps = 72;
     let dt = TAU / OMEGA / steps as f64;
     let w_ref = OMEGA + spin.abs();
@@ -238,38 +186,25 @@ fn run_revolution(spin: f64) {
     let tol_t = 1e-9 * f_ref * L;
     let (rod, piston) = (m.rod.index(), m.piston.index());
     let j_rod = Mat3::from_diagonal(&Vec3::from(J2));
-    for k in 0..=steps {
-        if k > 0 {
-            inverse_dynamics_step(
-                &m.model,
-                &mut state,
-                &mut ws,
-                k as f64 * dt,
-                &AssemblyOptions::default(),
-            )
-            .expect("the free spin must not break the analysis");
-        }
+    support::step_loop(&m.model, &mut state, &mut ws, steps, dt, |k, state, ws| {
         let t = state.time;
         let kin = kinematics(THETA0 + OMEGA * t);
 
         // Piston kinematics.
         close3(
-            "piston position",
-            k,
+            at(k, "piston position"),
             state.position_w[piston],
             kin.b[0] + Vec3::new(0.0, 0.0, H_S),
             1e-9 * R,
         );
         close3(
-            "piston velocity",
-            k,
+            at(k, "piston velocity"),
             state.velocity_w[piston],
             kin.b[1],
             1e-9 * R * OMEGA,
         );
         close3(
-            "piston acceleration",
-            k,
+            at(k, "piston acceleration"),
             state.acceleration_w[piston],
             kin.b[2],
             1e-9 * R * OMEGA * OMEGA,
@@ -279,19 +214,23 @@ fn run_revolution(spin: f64) {
         // velocity and acceleration are the closed forms.
         let u = kin.u[0];
         let rot = state.orientation[rod];
-        close3("rod axis", k, rot * Vec3::z(), u, 1e-10);
+        close3(at(k, "rod axis"), rot * Vec3::z(), u, 1e-10);
         let w_rod = state.angular_velocity_w(m.rod);
-        close("rod spin", k, w_rod.dot(&u), spin, 1e-9 * w_ref);
+        close(at(k, "rod spin"), w_rod.dot(&u), spin, 1e-9 * w_ref);
         close3(
-            "rod w",
-            k,
+            at(k, "rod w"),
             w_rod,
             spin * u + u.cross(&kin.u[1]),
             1e-9 * w_ref,
         );
         let alpha_rod = rot * state.angular_acceleration_b[rod];
         let alpha_cf = spin * kin.u[1] + u.cross(&kin.u[2]);
-        close3("rod alpha", k, alpha_rod, alpha_cf, 1e-9 * w_ref * w_ref);
+        close3(
+            at(k, "rod alpha"),
+            alpha_rod,
+            alpha_cf,
+            1e-9 * w_ref * w_ref,
+        );
 
         // Reactions.
         let r: Vec<_> = m
@@ -304,10 +243,14 @@ fn run_revolution(spin: f64) {
             assert!(x.unique);
             // Newton's third law: opposite forces, and opposite torques once
             // moved to the same point.
-            close3(name, k, x.force_on_i + x.force_on_j, Vec3::zeros(), tol_f);
             close3(
-                name,
-                k,
+                at(k, name),
+                x.force_on_i + x.force_on_j,
+                Vec3::zeros(),
+                tol_f,
+            );
+            close3(
+                at(k, name),
                 x.torque_on_i + x.torque_on_j + (x.point_i_w - x.point_j_w).cross(&x.force_on_i),
                 Vec3::zeros(),
                 tol_t,
@@ -339,34 +282,30 @@ fn run_revolution(spin: f64) {
                 let x = joint_reaction(&m.model, &state, &ws, j, frame);
                 assert_eq!(x.frame, frame);
                 close3(
-                    "frame force i",
-                    k,
+                    at(k, "frame force i"),
                     to_world * x.force_on_i,
                     r[n].force_on_i,
                     tol_f,
                 );
                 close3(
-                    "frame force j",
-                    k,
+                    at(k, "frame force j"),
                     to_world * x.force_on_j,
                     r[n].force_on_j,
                     tol_f,
                 );
                 close3(
-                    "frame torque i",
-                    k,
+                    at(k, "frame torque i"),
                     to_world * x.torque_on_i,
                     r[n].torque_on_i,
                     tol_t,
                 );
                 close3(
-                    "frame torque j",
-                    k,
+                    at(k, "frame torque j"),
                     to_world * x.torque_on_j,
                     r[n].torque_on_j,
                     tol_t,
                 );
-                close3("frame point i", k, x.point_i_w, r[n].point_i_w, 1e-15);
+                close3(at(k, "frame point i"), x.point_i_w, r[n].point_i_w, 1e-15);
             }
         }
         // Crank about the fixed O (constant speed, centre of mass in the plane
@@ -374,21 +313,19 @@ fn run_revolution(spin: f64) {
         // w^2 z x (J_w z). Its z part gives the driver torque independently.
         let torque = driver_effort(&m.model, &ws, m.motor);
         let c1 = state.position_w[m.crank.index()];
-        close("crank centre of mass height", k, c1.z, 0.0, 1e-12);
+        close(at(k, "crank centre of mass height"), c1.z, 0.0, 1e-12);
         let rc = state.orientation[m.crank.index()]
             .to_rotation_matrix()
             .into_inner();
         let jz = rc * crank_inertia() * rc.transpose() * Vec3::z();
         close3(
-            "crank bearing point",
-            k,
+            at(k, "crank bearing point"),
             pivot.point_i_w,
             Vec3::zeros(),
             1e-12,
         );
         close3(
-            "crank Euler",
-            k,
+            at(k, "crank Euler"),
             pivot.torque_on_i
                 + torque * Vec3::z()
                 + kin.a[0].cross(&big_end.force_on_j)
@@ -397,8 +334,7 @@ fn run_revolution(spin: f64) {
             tol_t,
         );
         close(
-            "pivot carries no axial torque",
-            k,
+            at(k, "pivot carries no axial torque"),
             pivot.torque_on_i.z,
             0.0,
             tol_t,
@@ -409,17 +345,21 @@ fn run_revolution(spin: f64) {
         );
         // Balls transmit no torque about their centres.
         for x in [big_end, small_end] {
-            close3("ball torque i", k, x.torque_on_i, Vec3::zeros(), tol_t);
-            close3("ball torque j", k, x.torque_on_j, Vec3::zeros(), tol_t);
+            close3(at(k, "ball torque i"), x.torque_on_i, Vec3::zeros(), tol_t);
+            close3(at(k, "ball torque j"), x.torque_on_j, Vec3::zeros(), tol_t);
         }
-        close3("big end point", k, big_end.point_i_w, kin.a[0], 1e-10);
-        close3("small end point", k, small_end.point_i_w, kin.b[0], 1e-10);
+        close3(at(k, "big end point"), big_end.point_i_w, kin.a[0], 1e-10);
+        close3(
+            at(k, "small end point"),
+            small_end.point_i_w,
+            kin.b[0],
+            1e-10,
+        );
         // Rod, Newton: F_A + F_B + m2 g = m2 a_c, a_c on the line A-B.
         let g = Vec3::new(0.0, 0.0, -G);
         let a_rod = (1.0 - KAPPA) * kin.a[2] + KAPPA * kin.b[2];
         close3(
-            "rod Newton",
-            k,
+            at(k, "rod Newton"),
             big_end.force_on_i + small_end.force_on_i + M2 * g,
             M2 * a_rod,
             tol_f,
@@ -432,24 +372,27 @@ fn run_revolution(spin: f64) {
         let rm = rot.to_rotation_matrix().into_inner();
         let j_w = rm * j_rod * rm.transpose();
         close3(
-            "rod Euler",
-            k,
+            at(k, "rod Euler"),
             moment,
             j_w * alpha_cf + w_cf.cross(&(j_w * w_cf)),
             tol_t,
         );
         // Piston, Newton: the cylinder carries no force along its axis.
-        close("cylinder axial force", k, cylinder.force_on_i.z, 0.0, tol_f);
+        close(
+            at(k, "cylinder axial force"),
+            cylinder.force_on_i.z,
+            0.0,
+            tol_f,
+        );
         close3(
-            "piston Newton",
-            k,
+            at(k, "piston Newton"),
             small_end.force_on_j + cylinder.force_on_i + gas_force(t) + M3 * g,
             M3 * kin.b[2],
             tol_f,
         );
 
         // Power: P_applied computed independently, then T w = dKE/dt - P_applied.
-        let p_applied = applied_power(&m.model, &state, &mut ws);
+        let p_applied = applied_power(&m.model, state, ws);
         let p_expected: f64 = m
             .model
             .bodies()
@@ -459,21 +402,19 @@ fn run_revolution(spin: f64) {
             .sum::<f64>()
             + gas_force(t).dot(&state.velocity_w[piston]);
         close(
-            "applied power",
-            k,
+            at(k, "applied power"),
             p_applied,
             p_expected,
             1e-9 * f_ref * R * OMEGA,
         );
         let torque = driver_effort(&m.model, &ws, m.motor);
         close(
-            "power balance",
-            k,
+            at(k, "power balance"),
             torque * OMEGA,
-            kinetic_energy_rate(&m.model, &state) - p_applied,
+            support::kinetic_energy_rate(&m.model, &state) - p_applied,
             1e-9 * f_ref * R * OMEGA,
         );
-    }
+    });
 }
 
 #[test]
@@ -494,32 +435,21 @@ fn ball_rod_chain_energy_rate_by_finite_differences() {
     // harmonics up to about the 4th the error is about (4.4e-3)^2 / 6 * 16 =
     // 5e-5 of the power amplitude; we allow 1e-3 of it.
     let m = build(2.0);
-    let (mut state, mut ws) = start(&m);
+    let (mut state, mut ws) = support::start(&m.model);
     let steps = 1440;
     let dt = TAU / OMEGA / steps as f64;
     let mut ke = Vec::with_capacity(steps + 1);
     let mut power = Vec::with_capacity(steps + 1);
-    for k in 0..=steps {
-        if k > 0 {
-            inverse_dynamics_step(
-                &m.model,
-                &mut state,
-                &mut ws,
-                k as f64 * dt,
-                &AssemblyOptions::default(),
-            )
-            .unwrap();
-        }
+    support::step_loop(&m.model, &mut state, &mut ws, steps, dt, |_k, state, ws| {
         ke.push(state.kinetic_energy(&m.model));
-        let p = driver_effort(&m.model, &ws, m.motor) * OMEGA
-            + applied_power(&m.model, &state, &mut ws);
+        let p = driver_effort(&m.model, &ws, m.motor) * OMEGA + applied_power(&m.model, state, ws);
         power.push(p);
-    }
+    });
     let p_max = power.iter().fold(0.0_f64, |a, p| a.max(p.abs()));
     // Not a vanishing quantity: M (R w)^2 w is about 0.3 W here.
     assert!(p_max > 0.1, "power amplitude {p_max}");
     for k in 1..steps {
         let rate = (ke[k + 1] - ke[k - 1]) / (2.0 * dt);
-        close("dKE/dt", k, rate, power[k], 1e-3 * p_max);
+        close(at(k, "dKE/dt"), rate, power[k], 1e-3 * p_max);
     }
 }

@@ -1,8 +1,8 @@
 //! Applied force elements against closed forms, and a singular configuration
 //! reported as an error.
 
-#[path = "support/slider_crank.rs"]
-mod slider_crank;
+mod support;
+use support::slider_crank;
 
 use multibody::analysis::{
     applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,

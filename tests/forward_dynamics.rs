@@ -1,7 +1,7 @@
 //! Forward dynamics against closed forms and conservation laws.
 
-#[path = "support/slider_crank.rs"]
-mod slider_crank;
+mod support;
+use support::slider_crank;
 
 use multibody::analysis::{
     assemble, inverse_dynamics_step, simulate, AssemblyOptions, ForwardOptions, Integrator,
@@ -13,23 +13,6 @@ use multibody::{
 };
 
 const G: f64 = 9.81;
-
-/// A compound pendulum released at rest at `theta0` from the downward vertical.
-fn pendulum(theta0: f64, m: f64, l: f64, j: f64) -> Model {
-    let mut b = ModelBuilder::new();
-    b.gravity(Vec3::new(0.0, 0.0, -G));
-    let com = Vec3::new(l * theta0.sin(), 0.0, -l * theta0.cos());
-    let body = b
-        .add_body(Body::new("bob", m, [j, j, j]).at(com, Rot::identity()))
-        .unwrap();
-    let axis = frame_from_z_axis(&Vec3::y());
-    let mb = b.add_marker("bob_pivot", body, -com, axis).unwrap();
-    let mg = b
-        .add_marker("ground_pivot", b.ground(), Vec3::zeros(), axis)
-        .unwrap();
-    b.revolute("pin", mb, mg).unwrap();
-    b.build().unwrap()
-}
 
 /// Complete elliptic integral of the first kind K(k) by the arithmetic-geometric mean.
 fn elliptic_k(k: f64) -> f64 {
@@ -45,7 +28,7 @@ fn elliptic_k(k: f64) -> f64 {
 #[test]
 fn large_amplitude_pendulum_period_matches_the_elliptic_integral() {
     let (m, l, j, theta0) = (1.5, 0.6, 0.02, 2.6);
-    let model = pendulum(theta0, m, l, j);
+    let (model, _, _) = support::pendulum(theta0, (m, l, j, G), |b| b);
     let mut state = State::initial(&model);
     let mut ws = Workspace::new(&model).unwrap();
     let period = 4.0 * ((j + m * l * l) / (m * G * l)).sqrt() * elliptic_k((theta0 / 2.0).sin());

@@ -29,10 +29,13 @@ use multibody::analysis::{
 };
 use multibody::output::{driver_effort, joint_reaction, Frame};
 use multibody::{
-    Body, BodyId, DrivenCoordinate, DriverId, JointId, JointKind, Model, ModelBuilder,
-    MotionProfile, MultibodyError, Rot, State, Vec3, Workspace,
+    Body, BodyId, DriverId, JointId, JointKind, Model, ModelBuilder, MultibodyError, Rot, State,
+    Vec3, Workspace,
 };
 use std::f64::consts::{PI, TAU};
+
+mod support;
+use support::{at, close};
 
 const A: f64 = 0.10; // crank O2-A
 const B: f64 = 0.35; // coupler A-B
@@ -225,17 +228,7 @@ fn build(all_revolute: bool) -> Mech {
             b.ball(JOINT_NAMES[3], coupler_b, rocker_b).unwrap(),
         )
     };
-    let motor = b
-        .add_driver(
-            "motor",
-            j0,
-            DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity {
-                initial: THETA0,
-                rate: OMEGA,
-            },
-        )
-        .unwrap();
+    let motor = support::motor(&mut b, j0, THETA0, OMEGA);
     Mech {
         model: b.build().unwrap(),
         links,
@@ -254,14 +247,6 @@ fn drop_opts() -> AssemblyOptions {
     }
 }
 
-fn close(what: &str, k: usize, got: f64, want: f64, tol: f64) {
-    assert!(
-        (got - want).abs() <= tol,
-        "step {k}: {what}: got {got:.15e}, want {want:.15e} (|diff| {:.3e} > {tol:.1e})",
-        (got - want).abs()
-    );
-}
-
 /// Checks the solver's motion at step `k` against the closed form; returns the driver torque.
 fn check_motion(m: &Mech, state: &State, ws: &Workspace, k: usize, sig: f64) -> f64 {
     let th2 = THETA0 + OMEGA * state.time;
@@ -269,15 +254,15 @@ fn check_motion(m: &Mech, state: &State, ws: &Workspace, k: usize, sig: f64) -> 
     // My closed form closes the loop (|B - A| = b).
     let pa = A * e(th2);
     let pb = Vec3::new(D, 0.0, 0.0) + C * e(f.th4);
-    close("closed form loop", k, (pb - pa).norm(), B, 1e-14);
+    close(at(k, "closed form loop"), (pb - pa).norm(), B, 1e-14);
 
     let ca = state.marker_point(&m.model, m.coupler_a);
     let cb = state.marker_point(&m.model, m.coupler_b);
     let rb = state.marker_point(&m.model, m.rocker_b);
     let th3 = (cb.y - ca.y).atan2(cb.x - ca.x);
     let th4 = rb.y.atan2(rb.x - D);
-    close("coupler angle", k, wrap(th3 - f.th3), 0.0, 1e-10);
-    close("rocker angle", k, wrap(th4 - f.th4), 0.0, 1e-10);
+    close(at(k, "coupler angle"), wrap(th3 - f.th3), 0.0, 1e-10);
+    close(at(k, "rocker angle"), wrap(th4 - f.th4), 0.0, 1e-10);
     // The motion stays planar: all axes along z, all centres of mass at z = 0.
     for (n, &body) in m.links.iter().enumerate() {
         let q = state.orientation[body.index()];
@@ -296,16 +281,20 @@ fn check_motion(m: &Mech, state: &State, ws: &Workspace, k: usize, sig: f64) -> 
         let body = m.links[n];
         let wv = state.angular_velocity_w(body);
         let av = state.orientation[body.index()] * state.angular_acceleration_b[body.index()];
-        close("w_z", k, wv.z, w[n], 1e-9 * OMEGA);
-        close("|w_xy|", k, wv.xy().norm(), 0.0, 1e-9 * OMEGA);
-        close("alpha_z", k, av.z, al[n], 1e-9 * OMEGA * OMEGA);
-        close("|alpha_xy|", k, av.xy().norm(), 0.0, 1e-9 * OMEGA * OMEGA);
+        close(at(k, "w_z"), wv.z, w[n], 1e-9 * OMEGA);
+        close(at(k, "|w_xy|"), wv.xy().norm(), 0.0, 1e-9 * OMEGA);
+        close(at(k, "alpha_z"), av.z, al[n], 1e-9 * OMEGA * OMEGA);
+        close(
+            at(k, "|alpha_xy|"),
+            av.xy().norm(),
+            0.0,
+            1e-9 * OMEGA * OMEGA,
+        );
     }
     let torque = driver_effort(&m.model, ws, m.motor);
     let t_ref = MASS.iter().sum::<f64>() * (A * OMEGA * OMEGA + G) * B;
     close(
-        "driver torque",
-        k,
+        at(k, "driver torque"),
         torque,
         closed_form_torque(th2, &f),
         1e-9 * t_ref,
@@ -317,34 +306,19 @@ fn check_motion(m: &Mech, state: &State, ws: &Workspace, k: usize, sig: f64) -> 
 fn non_redundant_four_bar_follows_freudenstein() {
     let sig = sigma();
     let m = build(false);
-    let mut state = State::initial(&m.model);
-    let mut ws = Workspace::new(&m.model).unwrap();
-    let report = assemble(&m.model, &mut state, &mut ws, &AssemblyOptions::default())
-        .expect("the R-R-U-S four-bar is not redundant");
-    assert!(report.dropped.is_empty() && ws.reactions_unique());
-    project_velocities(&m.model, &mut state, &mut ws).unwrap();
-    inverse_dynamics(&m.model, &mut state, &mut ws).unwrap();
+    // The R-R-U-S four-bar is not redundant.
+    let (mut state, mut ws) = support::start(&m.model);
     let steps = 72;
     let dt = TAU / OMEGA / steps as f64;
     let mut rocker_range = (f64::MAX, f64::MIN);
-    for k in 0..=steps {
-        if k > 0 {
-            inverse_dynamics_step(
-                &m.model,
-                &mut state,
-                &mut ws,
-                k as f64 * dt,
-                &AssemblyOptions::default(),
-            )
-            .unwrap();
-        }
+    support::step_loop(&m.model, &mut state, &mut ws, steps, dt, |k, state, ws| {
         check_motion(&m, &state, &ws, k, sig);
         let th4 = freudenstein(THETA0 + OMEGA * state.time, sig).th4;
         rocker_range = (rocker_range.0.min(wrap(th4)), rocker_range.1.max(wrap(th4)));
         for j in m.joints {
             assert!(joint_reaction(&m.model, &state, &ws, j, Frame::World).unique);
         }
-    }
+    });
     // The rocker really rocks: the swing between the folded and extended
     // positions is acos(0.6) to acos(-1/3), 56 degrees (non-trivial motion).
     assert!(rocker_range.1 - rocker_range.0 > 0.9, "{rocker_range:?}");
@@ -421,18 +395,13 @@ fn four_revolute_four_bar_with_dropped_rows_moves_exactly() {
             let t = k as f64 * dt;
             let r = inverse_dynamics_step(&m.model, &mut state, &mut ws, t, &drop_opts()).unwrap();
             assert!(r.max_residual <= 1e-12);
-            inverse_dynamics_step(
-                &reference.model,
-                &mut ref_state,
-                &mut ref_ws,
-                t,
-                &AssemblyOptions::default(),
-            )
-            .unwrap();
+            let default = AssemblyOptions::default();
+            inverse_dynamics_step(&reference.model, &mut ref_state, &mut ref_ws, t, &default)
+                .unwrap();
         }
         let torque = check_motion(&m, &state, &ws, k, sig);
         let ref_torque = driver_effort(&reference.model, &ref_ws, reference.motor);
-        close("torque vs (a)", k, torque, ref_torque, 1e-9 * f_ref * B);
+        close(at(k, "torque vs (a)"), torque, ref_torque, 1e-9 * f_ref * B);
         assert_eq!(ws.dropped_equations().len(), 3);
         for (j, rj) in m.joints.iter().zip(reference.joints) {
             let r = joint_reaction(&m.model, &state, &ws, *j, Frame::World);

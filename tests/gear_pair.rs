@@ -23,10 +23,7 @@
 //! Tolerances: no discretisation (states assembled to 1e-12, exact linear
 //! solves), so 1e-9 of the natural scale of each quantity.
 
-use multibody::analysis::{
-    applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
-    AssemblyOptions,
-};
+use multibody::analysis::{applied_power, inverse_dynamics_step, AssemblyOptions};
 use multibody::output::{driver_effort, gear_tooth_force, joint_reaction, Frame};
 use multibody::{
     Body, BodyId, DrivenCoordinate, DriverId, ForceElement, GearPair, JointId, Model, ModelBuilder,
@@ -34,6 +31,9 @@ use multibody::{
 };
 use std::f64::consts::{PI, TAU};
 use std::sync::Arc;
+
+mod support;
+use support::{close, close3};
 
 const J1: [f64; 3] = [2.0e-4, 2.0e-4, 3.5e-4];
 const J2: [f64; 3] = [3.0e-3, 3.0e-3, 5.6e-3];
@@ -119,31 +119,6 @@ fn build(internal: bool, r1: f64, r2: f64, h: f64, load: f64, profile: MotionPro
         r2,
         c,
     }
-}
-
-fn start(p: &Pair) -> (State, Workspace) {
-    let mut state = State::initial(&p.model);
-    let mut ws = Workspace::new(&p.model).unwrap();
-    assemble(&p.model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    project_velocities(&p.model, &mut state, &mut ws).unwrap();
-    inverse_dynamics(&p.model, &mut state, &mut ws).unwrap();
-    (state, ws)
-}
-
-fn close(what: &str, got: f64, want: f64, tol: f64) {
-    assert!(
-        (got - want).abs() <= tol,
-        "{what}: got {got:.15e}, want {want:.15e} (|diff| {:.3e} > {tol:.1e})",
-        (got - want).abs()
-    );
-}
-
-fn close3(what: &str, got: Vec3, want: Vec3, tol: f64) {
-    assert!(
-        (got - want).norm() <= tol,
-        "{what}: got {got:?}, want {want:?} (|diff| {:.3e} > {tol:.1e})",
-        (got - want).norm()
-    );
 }
 
 fn wrap(a: f64) -> f64 {
@@ -244,7 +219,7 @@ fn constant(rate: f64) -> MotionProfile {
 fn external_pair_ratio_tooth_force_bearings_and_torque() {
     let (r1, r2, load, w1) = (0.03, 0.075, 3.0, 20.0);
     let p = build(false, r1, r2, 0.012, load, constant(w1));
-    let (mut state, mut ws) = start(&p);
+    let (mut state, mut ws) = support::start(&p.model);
     check_state(&p, &state, &mut ws, load);
     // At constant speed: tooth force magnitude load / r2 along the tangent,
     // driver torque r1 load / r2, gear 2 opposite to gear 1.
@@ -261,24 +236,16 @@ fn external_pair_ratio_tooth_force_bearings_and_torque() {
         1e-9 * load,
     );
     assert!(state.angular_velocity_w(p.g2).z < 0.0);
-    for k in 1..=24 {
-        inverse_dynamics_step(
-            &p.model,
-            &mut state,
-            &mut ws,
-            k as f64 * 0.01,
-            &AssemblyOptions::default(),
-        )
-        .unwrap();
-        check_state(&p, &state, &mut ws, load);
-    }
+    support::step_loop(&p.model, &mut state, &mut ws, 24, 0.01, |_, state, ws| {
+        check_state(&p, state, ws, load)
+    });
 }
 
 #[test]
 fn internal_pair_turns_the_same_way() {
     let (r1, r2, load, w1) = (0.03, 0.09, 2.0, 15.0);
     let p = build(true, r1, r2, 0.008, load, constant(w1));
-    let (mut state, mut ws) = start(&p);
+    let (mut state, mut ws) = support::start(&p.model);
     check_state(&p, &state, &mut ws, load);
     close(
         "w2",
@@ -292,17 +259,9 @@ fn internal_pair_turns_the_same_way() {
         r1 * load / r2,
         1e-9 * load,
     );
-    for k in 1..=24 {
-        inverse_dynamics_step(
-            &p.model,
-            &mut state,
-            &mut ws,
-            k as f64 * 0.01,
-            &AssemblyOptions::default(),
-        )
-        .unwrap();
-        check_state(&p, &state, &mut ws, load);
-    }
+    support::step_loop(&p.model, &mut state, &mut ws, 24, 0.01, |_, state, ws| {
+        check_state(&p, state, ws, load)
+    });
 }
 
 #[test]
@@ -312,7 +271,7 @@ fn accelerating_pair_needs_the_inertia_torques() {
     let profile =
         MotionProfile::Function(Arc::new(move |t| [w0 * t + 0.5 * a * t * t, w0 + a * t, a]));
     let p = build(false, 0.037, 0.0913, 0.01, 1.5, profile);
-    let (mut state, mut ws) = start(&p);
+    let (mut state, mut ws) = support::start(&p.model);
     check_state(&p, &state, &mut ws, 1.5);
     for k in 1..=50 {
         inverse_dynamics_step(
@@ -335,7 +294,7 @@ fn many_revolutions(internal: bool) {
     let (r1, r2, w1) = (0.037, 0.0913, 30.0);
     let p = build(internal, r1, r2, 0.0, 0.5, constant(w1));
     let ratio = r1 / (p.s * r2);
-    let (mut state, mut ws) = start(&p);
+    let (mut state, mut ws) = support::start(&p.model);
     let steps_per_rev = 36; // 10 degrees of gear 1 per step: unwrapping is unambiguous
     let revs = 20;
     let dt = TAU / w1 / steps_per_rev as f64;

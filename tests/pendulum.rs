@@ -2,9 +2,10 @@
 //! m g cos(theta) + m L w^2 and the full pivot reaction over a swing.
 
 use multibody::analysis::{assemble, inverse_dynamics, project_velocities, AssemblyOptions};
-use multibody::math::frame_from_z_axis;
 use multibody::output::{joint_reaction, relative_motion, Frame};
-use multibody::{Body, ModelBuilder, Rot, State, Vec3, Workspace};
+use multibody::{Rot, State, Vec3, Workspace};
+
+mod support;
 
 const M: f64 = 2.0;
 const L: f64 = 0.8;
@@ -22,24 +23,12 @@ fn pendulum_tension_and_reaction_over_a_swing() {
             .sqrt();
         let com = Vec3::new(L * theta.sin(), 0.0, -L * theta.cos());
         let tangent = Vec3::new(theta.cos(), 0.0, theta.sin()); // d com / d theta / L
-        let mut b = ModelBuilder::new();
-        b.gravity(Vec3::new(0.0, 0.0, -G));
-        // A rough start: the solver must pull it onto the circle.
+                                                                // A rough start: the solver must pull it onto the circle.
         let rough = com * 1.03 + Vec3::new(0.01, 0.02, 0.0);
-        let body = b
-            .add_body(
-                Body::new("bob", M, [J, J, J])
-                    .at(rough, Rot::from_scaled_axis(Vec3::new(0.0, 0.0, 0.05)))
-                    .moving(-w * L * tangent, Vec3::new(0.0, 0.0, 0.0)),
-            )
-            .unwrap();
-        let axis = frame_from_z_axis(&Vec3::y());
-        let mb = b.add_marker("bob_pivot", body, -com, axis).unwrap();
-        let mg = b
-            .add_marker("ground_pivot", b.ground(), Vec3::zeros(), axis)
-            .unwrap();
-        let pin = b.revolute("pin", mb, mg).unwrap();
-        let model = b.build().unwrap();
+        let (model, body, pin) = support::pendulum(theta, (M, L, J, G), |b| {
+            b.at(rough, Rot::from_scaled_axis(Vec3::new(0.0, 0.0, 0.05)))
+                .moving(-w * L * tangent, Vec3::zeros())
+        });
         let mut state = State::initial(&model);
         let mut ws = Workspace::new(&model).unwrap();
         let report = assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();

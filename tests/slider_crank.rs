@@ -20,17 +20,14 @@
 //! Only the finite-difference energy check has a truncation error, bounded in
 //! its own comment.
 
-use multibody::analysis::{
-    applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
-    AssemblyOptions,
-};
+use multibody::analysis::applied_power;
 use multibody::output::{driver_effort, joint_reaction, relative_motion, Frame};
-use multibody::{
-    Body, BodyId, DrivenCoordinate, DriverId, JointId, JointKind, Model, ModelBuilder,
-    MotionProfile, Rot, State, Vec3, Workspace,
-};
+use multibody::{Body, BodyId, DriverId, JointId, JointKind, Model, ModelBuilder, Rot, Vec3};
 use std::f64::consts::TAU;
-use std::ops::{Add, Mul, Sub};
+
+mod support;
+use support::jet::Jet;
+use support::{close, close3};
 
 const R: f64 = 0.08; // crank radius O-A [m]
 const L: f64 = 0.30; // rod length A-B [m]
@@ -46,86 +43,6 @@ const J3: [f64; 3] = [4.0e-4, 5.0e-4, 6.0e-4];
 const OMEGA: f64 = 12.0; // crank speed [rad/s]
 const THETA0: f64 = 0.3; // crank angle at t = 0 [rad]
 const G: f64 = 9.81; // gravity along -y (in the plane of motion)
-
-// ---------------------------------------------------------------------------
-// Exact derivatives: second-order jets (value, d/dt, d2/dt2).
-// ---------------------------------------------------------------------------
-
-#[derive(Clone, Copy, Debug)]
-struct Jet {
-    v: f64,
-    d: f64,
-    dd: f64,
-}
-impl Jet {
-    fn cst(v: f64) -> Jet {
-        Jet { v, d: 0.0, dd: 0.0 }
-    }
-    fn sin(self) -> Jet {
-        let (s, c) = self.v.sin_cos();
-        Jet {
-            v: s,
-            d: c * self.d,
-            dd: c * self.dd - s * self.d * self.d,
-        }
-    }
-    fn cos(self) -> Jet {
-        let (s, c) = self.v.sin_cos();
-        Jet {
-            v: c,
-            d: -s * self.d,
-            dd: -s * self.dd - c * self.d * self.d,
-        }
-    }
-    fn sqrt(self) -> Jet {
-        let s = self.v.sqrt();
-        Jet {
-            v: s,
-            d: self.d / (2.0 * s),
-            dd: self.dd / (2.0 * s) - self.d * self.d / (4.0 * s * s * s),
-        }
-    }
-}
-impl Add for Jet {
-    type Output = Jet;
-    fn add(self, o: Jet) -> Jet {
-        Jet {
-            v: self.v + o.v,
-            d: self.d + o.d,
-            dd: self.dd + o.dd,
-        }
-    }
-}
-impl Sub for Jet {
-    type Output = Jet;
-    fn sub(self, o: Jet) -> Jet {
-        Jet {
-            v: self.v - o.v,
-            d: self.d - o.d,
-            dd: self.dd - o.dd,
-        }
-    }
-}
-impl Mul for Jet {
-    type Output = Jet;
-    fn mul(self, o: Jet) -> Jet {
-        Jet {
-            v: self.v * o.v,
-            d: self.d * o.v + self.v * o.d,
-            dd: self.dd * o.v + 2.0 * self.d * o.d + self.v * o.dd,
-        }
-    }
-}
-impl Mul<Jet> for f64 {
-    type Output = Jet;
-    fn mul(self, o: Jet) -> Jet {
-        Jet {
-            v: self * o.v,
-            d: self * o.d,
-            dd: self * o.dd,
-        }
-    }
-}
 
 type V2 = [f64; 2];
 fn cross2(a: V2, b: V2) -> f64 {
@@ -314,17 +231,7 @@ fn build() -> Mech {
         .unwrap();
     let wrist = b.ball("wrist_pin", rod_b, slider_b).unwrap();
     let slide = b.prismatic("slide", slider_slide, g_slide).unwrap();
-    let motor = b
-        .add_driver(
-            "motor",
-            pivot,
-            DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity {
-                initial: THETA0,
-                rate: OMEGA,
-            },
-        )
-        .unwrap();
+    let motor = support::motor(&mut b, pivot, THETA0, OMEGA);
     Mech {
         model: b.build().unwrap(),
         crank,
@@ -338,55 +245,12 @@ fn build() -> Mech {
     }
 }
 
-fn start(m: &Mech) -> (State, Workspace) {
-    let mut state = State::initial(&m.model);
-    let mut ws = Workspace::new(&m.model).unwrap();
-    // Default policy: an error here would mean the joint set is redundant.
-    let report = assemble(&m.model, &mut state, &mut ws, &AssemblyOptions::default())
-        .expect("the R-U-S-P slider-crank is not redundant");
-    assert!(report.dropped.is_empty());
-    assert!(ws.reactions_unique());
-    project_velocities(&m.model, &mut state, &mut ws).unwrap();
-    inverse_dynamics(&m.model, &mut state, &mut ws).unwrap();
-    (state, ws)
-}
-
-/// d/dt of the kinetic energy from the solved state: sum m v.a + w_b . J w_b'.
-fn kinetic_energy_rate(model: &Model, state: &State) -> f64 {
-    model
-        .bodies()
-        .iter()
-        .enumerate()
-        .map(|(k, b)| {
-            b.mass * state.velocity_w[k].dot(&state.acceleration_w[k])
-                + state.angular_velocity_b[k].dot(&(b.inertia_b * state.angular_acceleration_b[k]))
-        })
-        .sum()
-}
-
-fn close(what: &str, got: f64, want: f64, tol: f64) {
-    assert!(
-        (got - want).abs() <= tol,
-        "{what}: got {got:.15e}, want {want:.15e} (|diff| {:.3e} > {tol:.1e})",
-        (got - want).abs()
-    );
-}
-
-fn close3(what: &str, got: Vec3, want: Vec3, tol: f64) {
-    assert!(
-        (got - want).norm() <= tol,
-        "{what}: got {got:?}, want {want:?} (|diff| {:.3e} > {tol:.1e})",
-        (got - want).norm()
-    );
-}
-
 #[test]
 fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
     let m = build();
-    let (mut state, mut ws) = start(&m);
+    let (mut state, mut ws) = support::start(&m.model);
     let steps = 72;
     let dt = TAU / OMEGA / steps as f64;
-    let opts = AssemblyOptions::default();
     let tol_x = 1e-9 * R;
     let tol_v = 1e-9 * R * OMEGA;
     let tol_a = 1e-9 * R * OMEGA * OMEGA;
@@ -395,10 +259,7 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
     let tol_t = 1e-9 * f_ref * L;
     let tol_p = 1e-9 * f_ref * L * OMEGA;
     let mut max_side: f64 = 0.0;
-    for k in 0..=steps {
-        if k > 0 {
-            inverse_dynamics_step(&m.model, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
-        }
+    support::step_loop(&m.model, &mut state, &mut ws, steps, dt, |_, state, ws| {
         let th = THETA0 + OMEGA * state.time;
         let [x, xd, xdd] = slider_closed_form(th);
         let p = planar_newton_euler(th);
@@ -503,7 +364,7 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
 
         // Power balance: T w = dKE/dt - P_applied (P_applied includes gravity,
         // so this is T w = d/dt (KE + PE)).
-        let p_applied = applied_power(&m.model, &state, &mut ws);
+        let p_applied = applied_power(&m.model, state, ws);
         let p_gravity: f64 = m
             .model
             .bodies()
@@ -515,10 +376,10 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
         close(
             "power balance",
             torque * OMEGA,
-            kinetic_energy_rate(&m.model, &state) - p_applied,
+            support::kinetic_energy_rate(&m.model, &state) - p_applied,
             tol_p,
         );
-    }
+    });
     // The side force is not trivially small (the check has teeth).
     assert!(max_side > 0.1 * f_ref, "side force {max_side}");
 }
@@ -531,19 +392,15 @@ fn slider_crank_energy_rate_by_finite_differences() {
     // ratio l/r = 3.75), the error is about (4.4e-3)^2 / 6 * 16 = 5e-5 of the
     // power amplitude; we allow 1e-3 of it.
     let m = build();
-    let (mut state, mut ws) = start(&m);
+    let (mut state, mut ws) = support::start(&m.model);
     let steps = 1440;
     let dt = TAU / OMEGA / steps as f64;
-    let opts = AssemblyOptions::default();
     let mut energy = Vec::with_capacity(steps + 1);
     let mut power = Vec::with_capacity(steps + 1);
-    for k in 0..=steps {
-        if k > 0 {
-            inverse_dynamics_step(&m.model, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
-        }
+    support::step_loop(&m.model, &mut state, &mut ws, steps, dt, |_, state, ws| {
         energy.push(state.kinetic_energy(&m.model) + state.gravity_potential_energy(&m.model));
         power.push(driver_effort(&m.model, &ws, m.motor) * OMEGA);
-    }
+    });
     let p_max = power.iter().fold(0.0_f64, |a, p| a.max(p.abs()));
     assert!(p_max > 1.0, "power amplitude {p_max}");
     for k in 1..steps {
