@@ -72,7 +72,7 @@ fn main() {
         );
     }
     if let Some(path) = svg {
-        use expander::report::plot::{write_figure, Panel, Series};
+        use expander::report::plot::{render, Panel, Series};
         type Row = (f64, f64, f64, f64);
         let line = |label: &str, f: &dyn Fn(&Row) -> f64| Series {
             label: label.into(),
@@ -101,8 +101,7 @@ fn main() {
             markers: Vec::new(),
             equal_aspect: false,
         };
-        write_figure(
-            std::path::Path::new(&path),
+        let svg = render(
             "Scaling with the number of bodies",
             1,
             1,
@@ -111,5 +110,6 @@ fn main() {
             650,
         )
         .unwrap();
+        expander::report::files::write_atomic(std::path::Path::new(&path), svg.as_bytes()).unwrap();
     }
 }

@@ -58,22 +58,12 @@ pub struct Expander {
     pub steam: Arc<SteamModel>,
     /// Engine shaft.
     pub shaft: BodyId,
-    /// Wobble plate.
-    pub plate: BodyId,
     /// Piston rods, piston order.
     pub rods: Vec<BodyId>,
     /// Pistons.
     pub pistons: Vec<BodyId>,
-    /// Shaft-ground revolute.
-    pub shaft_bearing: JointId,
-    /// Plate-shaft revolute.
-    pub plate_bearing: JointId,
     /// Plate / crank-case gear.
     pub gear: JointId,
-    /// Rod-plate ball joints.
-    pub rod_plate_balls: Vec<JointId>,
-    /// Rod-piston ball joints.
-    pub rod_piston_balls: Vec<JointId>,
     /// Piston-cylinder prismatic joints.
     pub cylinders: Vec<JointId>,
     /// The brake driver (constant-speed runs only).
@@ -189,8 +179,6 @@ pub fn build_expander(
 
     let mut rods = Vec::with_capacity(n);
     let mut pistons = Vec::with_capacity(n);
-    let mut rod_plate_balls = Vec::with_capacity(n);
-    let mut rod_piston_balls = Vec::with_capacity(n);
     let mut cylinders = Vec::with_capacity(n);
     for i in 0..n {
         let k = i + 1;
@@ -241,8 +229,8 @@ pub fn build_expander(
             g.cylinder_axis_point(i),
             Rot::identity(),
         )?;
-        rod_plate_balls.push(b.ball(&format!("rod{k}_plate_ball"), rod_low, plate_socket)?);
-        rod_piston_balls.push(b.ball(&format!("rod{k}_piston_ball"), rod_high, piston_wrist)?);
+        b.ball(&format!("rod{k}_plate_ball"), rod_low, plate_socket)?;
+        b.ball(&format!("rod{k}_piston_ball"), rod_high, piston_wrist)?;
         cylinders.push(b.prismatic(&format!("piston{k}_cylinder"), piston_wrist, cylinder_axis)?);
         if steam.has_steam() {
             let s = Arc::clone(&steam);
@@ -267,14 +255,9 @@ pub fn build_expander(
         geometry: g,
         steam,
         shaft,
-        plate,
         rods,
         pistons,
-        shaft_bearing,
-        plate_bearing,
         gear,
-        rod_plate_balls,
-        rod_piston_balls,
         cylinders,
         brake,
     })

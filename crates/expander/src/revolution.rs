@@ -88,19 +88,21 @@ impl RevolutionInfo {
 }
 
 /// One revolution held in memory (for tests and small runs; the command
-/// streams its records with [`run_revolution_with`]).
+/// streams its records with [`run_revolution_with`]). The fields of its
+/// [`RevolutionInfo`] are reached through it (`rev.joint_names`).
 #[derive(Debug, Clone)]
 pub struct Revolution {
-    /// The parameters used.
-    pub params: ExpanderParams,
-    /// Joint names, model order (matches `StepRecord::joints`).
-    pub joint_names: Vec<String>,
+    /// What the run gives besides its records.
+    pub info: RevolutionInfo,
     /// One record per step, phi = 0 first; `steps_per_revolution` records.
     pub steps: Vec<StepRecord>,
-    /// Steam work on all pistons over the revolution, closed form [J].
-    pub steam_work_j: f64,
-    /// Work of the brake torque over the revolution, sum of T_zz dphi [J].
-    pub brake_work_j: f64,
+}
+
+impl std::ops::Deref for Revolution {
+    type Target = RevolutionInfo;
+    fn deref(&self) -> &RevolutionInfo {
+        &self.info
+    }
 }
 
 fn record(
@@ -221,11 +223,5 @@ pub fn run_revolution(
         },
         progress,
     )?;
-    Ok(Revolution {
-        params: info.params,
-        joint_names: info.joint_names,
-        steps,
-        steam_work_j: info.steam_work_j,
-        brake_work_j: info.brake_work_j,
-    })
+    Ok(Revolution { info, steps })
 }

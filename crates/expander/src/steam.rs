@@ -85,15 +85,10 @@ struct Cycle {
 /// function of the crank angle, shifted by 2 pi / N from one to the next).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SteamModel {
-    admission_pressure_pa: f64,
-    condenser_pressure_pa: f64,
-    back_pressure_pa: f64,
-    kappa: f64,
-    condenser_angle_rad: f64,
+    steam: SteamParams,
     area_m2: f64,
     /// R sin(alpha) = S / 2.
     half_stroke_m: f64,
-    clearance_ratio: f64,
     piston_count: usize,
     cycle: Option<Cycle>,
 }
@@ -104,46 +99,24 @@ impl SteamModel {
     /// validates). Without steam (`operation.filling_deg` absent) p = 0 and no
     /// gas force in every cylinder, whatever `back_pressure_pa`.
     pub fn from_params(params: &ExpanderParams) -> Self {
-        Self::build(
-            &params.steam,
-            params.geometry.plate_radius_m,
-            params.geometry.tilt_rad(),
-            params.geometry.piston_count,
-            params.filling_rad(),
-        )
-    }
-
-    fn build(
-        steam: &SteamParams,
-        plate_radius_m: f64,
-        tilt_rad: f64,
-        piston_count: usize,
-        filling_rad: Option<f64>,
-    ) -> Self {
+        let g = &params.geometry;
         let mut m = Self {
-            admission_pressure_pa: steam.admission_pressure_pa,
-            condenser_pressure_pa: steam.condenser_pressure_pa,
-            back_pressure_pa: steam.back_pressure_pa,
-            kappa: steam.kappa,
-            condenser_angle_rad: steam.condenser_angle_rad(),
-            area_m2: steam.piston_area_m2(),
-            half_stroke_m: plate_radius_m * tilt_rad.sin(),
-            clearance_ratio: steam.clearance_ratio,
-            piston_count,
+            steam: params.steam.clone(),
+            area_m2: params.steam.piston_area_m2(),
+            half_stroke_m: g.plate_radius_m * g.tilt_rad().sin(),
+            piston_count: g.piston_count,
             cycle: None,
         };
-        if let Some(fill) = filling_rad {
-            let outlet = PI - 0.5 * m.condenser_angle_rad;
-            let recompression = PI + 0.5 * m.condenser_angle_rad;
-            let v_fill = m.volume_m3(fill);
+        if let Some(fill) = params.filling_rad() {
+            let cond = m.steam.condenser_angle_rad();
+            let recompression = PI + 0.5 * cond;
             let v_recompression = m.volume_m3(recompression);
-            let end = m.recompression_end(recompression, v_recompression);
             m.cycle = Some(Cycle {
                 fill_rad: fill,
-                outlet_rad: outlet,
+                outlet_rad: PI - 0.5 * cond,
                 recompression_rad: recompression,
-                end_of_recompression_rad: end,
-                v_fill,
+                end_of_recompression_rad: m.recompression_end(recompression, v_recompression),
+                v_fill: m.volume_m3(fill),
                 v_recompression,
             });
         }
@@ -152,19 +125,22 @@ impl SteamModel {
 
     /// Crank angle in [start, 2 pi] where p_cond (V_rc / V)^kappa = p_adm.
     fn recompression_end(&self, start: f64, v_rc: f64) -> f64 {
-        let (pa, pc) = (self.admission_pressure_pa, self.condenser_pressure_pa);
+        let (pa, pc) = (
+            self.steam.admission_pressure_pa,
+            self.steam.condenser_pressure_pa,
+        );
         if pc <= 0.0 || pa <= 0.0 {
             return TAU;
         }
         if pc >= pa {
             return start;
         }
-        let v_clip = v_rc * (pc / pa).powf(1.0 / self.kappa);
+        let v_clip = v_rc * (pc / pa).powf(1.0 / self.steam.kappa);
         if v_clip <= self.clearance_volume_m3() {
             return TAU; // the curve stays below p_adm up to TDC
         }
         // V = A (c S + a (1 - cos phi)), phi in (pi, 2 pi)
-        let x = (v_clip / self.area_m2 - 2.0 * self.clearance_ratio * self.half_stroke_m)
+        let x = (v_clip / self.area_m2 - 2.0 * self.steam.clearance_ratio * self.half_stroke_m)
             / self.half_stroke_m;
         let phi = TAU - (1.0 - x).clamp(-1.0, 1.0).acos();
         phi.clamp(start, TAU)
@@ -173,16 +149,6 @@ impl SteamModel {
     /// Whether there is steam (a filling angle was given).
     pub fn has_steam(&self) -> bool {
         self.cycle.is_some()
-    }
-
-    /// The filling angle \[rad\], `None` for no steam.
-    pub fn filling_rad(&self) -> Option<f64> {
-        self.cycle.as_ref().map(|c| c.fill_rad)
-    }
-
-    /// N, the number of cylinders.
-    pub fn piston_count(&self) -> usize {
-        self.piston_count
     }
 
     /// A = pi D^2 / 4 [m^2].
@@ -197,13 +163,13 @@ impl SteamModel {
 
     /// Clearance volume V(0) = A c S [m^3].
     pub fn clearance_volume_m3(&self) -> f64 {
-        self.area_m2 * self.clearance_ratio * self.stroke_m()
+        self.area_m2 * self.steam.clearance_ratio * self.stroke_m()
     }
 
     /// V(phi_i) = A (c S + R sin(alpha) (1 - cos phi_i)) [m^3].
     pub fn volume_m3(&self, crank_angle_rad: f64) -> f64 {
         self.area_m2
-            * (self.clearance_ratio * self.stroke_m()
+            * (self.steam.clearance_ratio * self.stroke_m()
                 + self.half_stroke_m * (1.0 - crank_angle_rad.cos()))
     }
 
@@ -258,9 +224,9 @@ impl SteamModel {
         };
         let phi = wrap(crank_angle_rad);
         let (pa, pc, k) = (
-            self.admission_pressure_pa,
-            self.condenser_pressure_pa,
-            self.kappa,
+            self.steam.admission_pressure_pa,
+            self.steam.condenser_pressure_pa,
+            self.steam.kappa,
         );
         if phi < c.fill_rad {
             pa
@@ -284,7 +250,7 @@ impl SteamModel {
         if !self.has_steam() {
             return 0.0;
         }
-        (self.cylinder_pressure_pa(shaft_angle_rad, piston_index) - self.back_pressure_pa)
+        (self.cylinder_pressure_pa(shaft_angle_rad, piston_index) - self.steam.back_pressure_pa)
             * self.area_m2
     }
 
@@ -300,7 +266,7 @@ impl SteamModel {
         -(0..self.piston_count)
             .map(|i| {
                 let phi_i = self.crank_angle_rad(shaft_angle_rad, i);
-                (self.pressure_pa(phi_i) - self.back_pressure_pa)
+                (self.pressure_pa(phi_i) - self.steam.back_pressure_pa)
                     * self.volume_derivative_m3_per_rad(phi_i)
             })
             .sum::<f64>()
@@ -314,7 +280,10 @@ impl SteamModel {
         let Some(c) = self.cycle.as_ref() else {
             return 0.0;
         };
-        let (pa, pc) = (self.admission_pressure_pa, self.condenser_pressure_pa);
+        let (pa, pc) = (
+            self.steam.admission_pressure_pa,
+            self.steam.condenser_pressure_pa,
+        );
         let v0 = self.clearance_volume_m3();
         let v_out = self.volume_m3(c.outlet_rad);
         let admission = pa * (c.v_fill - v0);
@@ -341,8 +310,8 @@ impl SteamModel {
         if p0 == 0.0 {
             return 0.0;
         }
-        let e = 1.0 - self.kappa;
-        p0 * v_ref.powf(self.kappa) * (vb.powf(e) - va.powf(e)) / e
+        let e = 1.0 - self.steam.kappa;
+        p0 * v_ref.powf(self.steam.kappa) * (vb.powf(e) - va.powf(e)) / e
     }
 }
 

@@ -119,19 +119,30 @@ fn run_writes_csv_json_and_svg_with_the_required_columns() {
 #[test]
 fn every_csv_the_command_writes_has_unique_columns() {
     let out = temp_dir("all");
+    // File names: six significant digits at most, no negative zero.
     for args in [
-        vec!["paper", "--steps", "8"],
-        vec!["run", "--rpm", "0", "--fill", "30", "--steps", "8"],
-        vec!["free", "--revolutions", "1"],
+        "paper --steps 8",
+        "run --rpm 0 --fill 30 --steps 8",
+        "run --rpm -0 --no-steam --steps 8",
+        "run --rpm 2000 --fill=1e-300 --steps 8",
+        "run --rpm 1234.56789 --fill=22.5 --steps 8",
+        "free --revolutions 1",
     ] {
-        let o = expander(&args, &out);
-        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        let o = expander(&args.split(' ').collect::<Vec<_>>(), &out);
+        assert!(o.status.success(), "{args}: {}", stderr(&o));
     }
     let csvs: Vec<String> = files_in(&out)
         .into_iter()
         .filter(|f| f.ends_with(".csv"))
         .collect();
-    assert_eq!(csvs.len(), 8, "{csvs:?}");
+    for name in [
+        "n0_no_steam.csv",
+        "n1234.57_fill22.5.csv",
+        "n2000_fill1e-300.csv",
+    ] {
+        assert!(csvs.iter().any(|c| c == name), "{name} not in {csvs:?}");
+    }
+    assert_eq!(csvs.len(), 11, "{csvs:?}");
     check_dir(&out);
     // A quasi-static sweep takes no time: time_s is 0 in every row.
     let (header, rows) = read_csv(&out.join("n0_fill30.csv"));
@@ -145,45 +156,19 @@ fn every_csv_the_command_writes_has_unique_columns() {
 fn bad_input_names_the_parameter_and_the_limit_and_writes_nothing() {
     let out = temp_dir("bad");
     let params = out.with_extension("toml");
-    for (toml, name, limit) in [
-        (
-            "[steam]\nbore_m = 1e10",
-            "steam.bore_m",
-            "less than twice the cylinder radius",
-        ),
-        (
-            "[steam]\nadmission_pressure_pa = 1e100",
-            "steam.admission_pressure_pa",
-            "1e9] Pa",
-        ),
-        ("[steam]\nkappa = 100", "steam.kappa", "at most 5/3"),
-        (
-            "[operation]\ngravity_mps2 = 1e100",
-            "operation.gravity_mps2",
-            "at most 1e4",
-        ),
-        (
-            "[geometry]\nshaft_com_z_m = 1e3",
-            "geometry.shaft_com_z_m",
-            "at most",
-        ),
-        (
-            "[geometry]\nplate_com_z_m = -1e300",
-            "geometry.plate_com_z_m",
-            "= -1e300: must be at most",
-        ),
-        (
-            "[geometry]\nrod_length_m = 0.001",
-            "geometry.rod_length_m",
-            "greater than",
-        ),
-        (
-            "[bodies.rod]\ninertia_kgm2 = [1e-3, 1e-3, 1e-4, 1e-3]",
-            "bodies.rod.inertia_kgm2",
-            "must have 3",
-        ),
-    ] {
-        std::fs::write(&params, toml).unwrap();
+    // The parameter file (TOML, \n for new lines) | the parameter | the limit.
+    let table = r"[steam]\nbore_m = 1e10 | steam.bore_m | less than twice the cylinder radius
+        [steam]\nadmission_pressure_pa = 1e100 | steam.admission_pressure_pa | 1e9] Pa
+        [steam]\nkappa = 100 | steam.kappa | at most 5/3
+        [operation]\ngravity_mps2 = 1e100 | operation.gravity_mps2 | at most 1e4
+        [geometry]\nshaft_com_z_m = 1e3 | geometry.shaft_com_z_m | at most
+        [geometry]\nplate_com_z_m = -1e300 | geometry.plate_com_z_m | = -1e300: must be at most
+        [geometry]\nrod_length_m = 0.001 | geometry.rod_length_m | greater than
+        [bodies.rod]\ninertia_kgm2 = [1e-3, 1e-3, 1e-4, 1e-3] | bodies.rod.inertia_kgm2 | must have 3";
+    for line in table.lines() {
+        let [toml, name, limit] = [0, 1, 2].map(|k| line.split(" | ").nth(k).unwrap().trim());
+        let toml = toml.replace("\\n", "\n");
+        std::fs::write(&params, &toml).unwrap();
         let o = bin()
             .args(["run", "--rpm", "2000", "--fill", "45", "--params"])
             .arg(&params)
@@ -218,32 +203,6 @@ fn bad_input_names_the_parameter_and_the_limit_and_writes_nothing() {
     assert_eq!(std::fs::read_to_string(&out).unwrap(), "x");
     let _ = std::fs::remove_file(&out);
     let _ = std::fs::remove_file(&params);
-}
-
-#[test]
-fn file_names_have_few_digits_and_no_negative_zero() {
-    let out = temp_dir("names");
-    for args in [
-        ["run", "--rpm", "-0", "--no-steam"],
-        ["run", "--rpm", "2000", "--fill=1e-300"],
-        ["run", "--rpm", "1234.56789", "--fill=22.5"],
-    ] {
-        let o = expander(&[&args[..], &["--steps", "8"]].concat(), &out);
-        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
-    }
-    let csvs: Vec<String> = files_in(&out)
-        .into_iter()
-        .filter(|f| f.ends_with(".csv"))
-        .collect();
-    assert_eq!(
-        csvs,
-        [
-            "n0_no_steam.csv",
-            "n1234.57_fill22.5.csv",
-            "n2000_fill1e-300.csv"
-        ]
-    );
-    let _ = std::fs::remove_dir_all(&out);
 }
 
 #[test]

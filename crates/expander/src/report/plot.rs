@@ -143,21 +143,6 @@ pub fn render(
     Ok(svg)
 }
 
-/// [`render`] into the file `path`, whole or not at all; errors name the file.
-pub fn write_figure(
-    path: &std::path::Path,
-    title: &str,
-    rows: usize,
-    cols: usize,
-    panels: &[Panel],
-    width: u32,
-    height: u32,
-) -> Result<(), String> {
-    let svg = render(title, rows, cols, panels, width, height)
-        .map_err(|e| format!("{}: {e}", path.display()))?;
-    super::files::write_atomic(path, svg.as_bytes()).map_err(err)
-}
-
 /// The finite runs of a line (a non-finite point ends a run).
 fn runs(points: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
     points

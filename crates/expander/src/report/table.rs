@@ -7,102 +7,68 @@
 //! two cannot drift apart. Rows are written as they are computed.
 
 use crate::error::{num, ExpanderError};
-use crate::revolution::StepRecord;
+use crate::revolution::{JointSample, StepRecord};
+use multibody::Vec3;
 use std::io::Write;
 use std::path::PathBuf;
 
-/// Where a column's value is in a [`StepRecord`].
-#[derive(Debug, Clone, Copy)]
-enum Value {
-    PhiDeg,
-    Time,
-    Pressure(usize),
-    PistonZ(usize),
-    PistonVz(usize),
-    PistonAz(usize),
-    Radial(usize),
-    Tangential(usize),
-    Brake,
-    Gear,
-    Kinetic,
-    Force(usize, usize),
-    Torque(usize, usize),
-    Slip(usize, usize),
-    SlipSpeed(usize),
-    RelW(usize, usize),
-}
-
-/// One CSV column: its name and where its value is.
-#[derive(Debug, Clone)]
+/// One CSV column: its name and its value in a record.
 pub struct Column {
     /// The header name, ending in the unit.
     pub name: String,
-    value: Value,
-}
-
-impl Column {
-    /// The column's value in a record.
-    pub fn value(&self, s: &StepRecord) -> f64 {
-        match self.value {
-            Value::PhiDeg => s.phi_rad.to_degrees(),
-            Value::Time => s.time_s,
-            Value::Pressure(i) => s.pressure_pa[i],
-            Value::PistonZ(i) => s.piston_z_m[i],
-            Value::PistonVz(i) => s.piston_vz_mps[i],
-            Value::PistonAz(i) => s.piston_az_mps2[i],
-            Value::Radial(i) => s.lateral_radial_n[i],
-            Value::Tangential(i) => s.lateral_tangential_n[i],
-            Value::Brake => s.brake_torque_nm,
-            Value::Gear => s.gear_tooth_force_n,
-            Value::Kinetic => s.kinetic_energy_j,
-            Value::Force(j, c) => s.joints[j].force_on_i_n[c],
-            Value::Torque(j, c) => s.joints[j].torque_on_i_nm[c],
-            Value::Slip(j, c) => s.joints[j].slip_velocity_mps[c],
-            Value::SlipSpeed(j) => s.joints[j].slip_velocity_mps.norm(),
-            Value::RelW(j, c) => s.joints[j].relative_angular_velocity_rad_s[c],
-        }
-    }
+    /// The value in a record.
+    pub value: Box<dyn Fn(&StepRecord) -> f64>,
 }
 
 /// The columns of a revolution of `pistons` pistons whose joints are
 /// `joint_names` (model order). The bearing loads are the joint columns of
 /// `shaft_bearing` and `plate_bearing`.
 pub fn columns(pistons: usize, joint_names: &[String]) -> Vec<Column> {
-    let col = |name: String, value| Column { name, value };
-    let mut out = vec![
-        col("phi_deg".into(), Value::PhiDeg),
-        col("time_s".into(), Value::Time),
-    ];
-    type PerPiston = fn(usize) -> Value;
+    let mut out: Vec<Column> = Vec::new();
+    let mut col =
+        |name: String, value: Box<dyn Fn(&StepRecord) -> f64>| out.push(Column { name, value });
+    col("phi_deg".into(), Box::new(|s| s.phi_rad.to_degrees()));
+    col("time_s".into(), Box::new(|s| s.time_s));
+    type PerPiston = fn(&StepRecord, usize) -> f64;
     let per_piston: [(&str, PerPiston); 6] = [
-        ("p{}_pa", Value::Pressure),
-        ("piston{}_z_m", Value::PistonZ),
-        ("piston{}_vz_mps", Value::PistonVz),
-        ("piston{}_az_mps2", Value::PistonAz),
-        ("piston{}_lateral_radial_n", Value::Radial),
-        ("piston{}_lateral_tangential_n", Value::Tangential),
+        ("p{}_pa", |s, i| s.pressure_pa[i]),
+        ("piston{}_z_m", |s, i| s.piston_z_m[i]),
+        ("piston{}_vz_mps", |s, i| s.piston_vz_mps[i]),
+        ("piston{}_az_mps2", |s, i| s.piston_az_mps2[i]),
+        ("piston{}_lateral_radial_n", |s, i| s.lateral_radial_n[i]),
+        ("piston{}_lateral_tangential_n", |s, i| {
+            s.lateral_tangential_n[i]
+        }),
     ];
-    for (pattern, value) in per_piston {
+    for (pattern, f) in per_piston {
         for i in 0..pistons {
-            out.push(col(pattern.replace("{}", &(i + 1).to_string()), value(i)));
+            let name = pattern.replace("{}", &(i + 1).to_string());
+            col(name, Box::new(move |s| f(s, i)));
         }
     }
-    out.push(col("brake_torque_nm".into(), Value::Brake));
-    out.push(col("gear_tooth_force_n".into(), Value::Gear));
-    out.push(col("kinetic_energy_j".into(), Value::Kinetic));
+    col("brake_torque_nm".into(), Box::new(|s| s.brake_torque_nm));
+    col(
+        "gear_tooth_force_n".into(),
+        Box::new(|s| s.gear_tooth_force_n),
+    );
+    col("kinetic_energy_j".into(), Box::new(|s| s.kinetic_energy_j));
     for (j, name) in joint_names.iter().enumerate() {
-        for (c, x) in ["x", "y", "z"].iter().enumerate() {
-            out.push(col(format!("{name}_f{x}_n"), Value::Force(j, c)));
-        }
-        for (c, x) in ["x", "y", "z"].iter().enumerate() {
-            out.push(col(format!("{name}_t{x}_nm"), Value::Torque(j, c)));
-        }
-        for (c, x) in ["x", "y", "z"].iter().enumerate() {
-            out.push(col(format!("{name}_slip_v{x}_mps"), Value::Slip(j, c)));
-        }
-        out.push(col(format!("{name}_slip_speed_mps"), Value::SlipSpeed(j)));
-        for (c, x) in ["x", "y", "z"].iter().enumerate() {
-            out.push(col(format!("{name}_rel_w{x}_rad_s"), Value::RelW(j, c)));
+        type Part = fn(&JointSample) -> Vec3;
+        let parts: [(&str, &str, Part); 4] = [
+            ("f", "n", |x| x.force_on_i_n),
+            ("t", "nm", |x| x.torque_on_i_nm),
+            ("slip_v", "mps", |x| x.slip_velocity_mps),
+            ("rel_w", "rad_s", |x| x.relative_angular_velocity_rad_s),
+        ];
+        for (k, (quantity, unit, part)) in parts.into_iter().enumerate() {
+            for (c, x) in ["x", "y", "z"].iter().enumerate() {
+                let value = move |s: &StepRecord| part(&s.joints[j])[c];
+                col(format!("{name}_{quantity}{x}_{unit}"), Box::new(value));
+            }
+            if k == 2 {
+                let speed = move |s: &StepRecord| s.joints[j].slip_velocity_mps.norm();
+                col(format!("{name}_slip_speed_mps"), Box::new(speed));
+            }
         }
     }
     out
@@ -190,7 +156,7 @@ impl<W: Write> RevolutionTable<W> {
     /// One row.
     pub fn write(&mut self, s: &StepRecord) -> Result<(), ExpanderError> {
         let cols = &self.columns;
-        self.csv.row(cols.iter().map(|c| c.value(s)), || {
+        self.csv.row(cols.iter().map(|c| (c.value)(s)), || {
             format!("phi = {} deg", num(s.phi_rad.to_degrees()))
         })
     }
