@@ -236,7 +236,7 @@ fn run_revolution(spin: f64) {
         let r: Vec<_> = m
             .joints
             .iter()
-            .map(|&j| joint_reaction(&m.model, &state, &ws, j, Frame::World))
+            .map(|&j| joint_reaction(&m.model, state, ws, j, Frame::World))
             .collect();
         for (n, x) in r.iter().enumerate() {
             let name = &m.model.joint(m.joints[n]).name;
@@ -279,7 +279,7 @@ fn run_revolution(spin: f64) {
                 ),
             ];
             for (frame, to_world) in frames {
-                let x = joint_reaction(&m.model, &state, &ws, j, frame);
+                let x = joint_reaction(&m.model, state, ws, j, frame);
                 assert_eq!(x.frame, frame);
                 close3(
                     at(k, "frame force i"),
@@ -311,7 +311,7 @@ fn run_revolution(spin: f64) {
         // Crank about the fixed O (constant speed, centre of mass in the plane
         // so c x m a_c = 0): bearing moment + T_d z + A x F_A + c1 x m1 g =
         // w^2 z x (J_w z). Its z part gives the driver torque independently.
-        let torque = driver_effort(&m.model, &ws, m.motor);
+        let torque = driver_effort(&m.model, ws, m.motor);
         let c1 = state.position_w[m.crank.index()];
         close(at(k, "crank centre of mass height"), c1.z, 0.0, 1e-12);
         let rc = state.orientation[m.crank.index()]
@@ -407,11 +407,11 @@ fn run_revolution(spin: f64) {
             p_expected,
             1e-9 * f_ref * R * OMEGA,
         );
-        let torque = driver_effort(&m.model, &ws, m.motor);
+        let torque = driver_effort(&m.model, ws, m.motor);
         close(
             at(k, "power balance"),
             torque * OMEGA,
-            support::kinetic_energy_rate(&m.model, &state) - p_applied,
+            support::kinetic_energy_rate(&m.model, state) - p_applied,
             1e-9 * f_ref * R * OMEGA,
         );
     });
@@ -442,7 +442,7 @@ fn ball_rod_chain_energy_rate_by_finite_differences() {
     let mut power = Vec::with_capacity(steps + 1);
     support::step_loop(&m.model, &mut state, &mut ws, steps, dt, |_k, state, ws| {
         ke.push(state.kinetic_energy(&m.model));
-        let p = driver_effort(&m.model, &ws, m.motor) * OMEGA + applied_power(&m.model, state, ws);
+        let p = driver_effort(&m.model, ws, m.motor) * OMEGA + applied_power(&m.model, state, ws);
         power.push(p);
     });
     let p_max = power.iter().fold(0.0_f64, |a, p| a.max(p.abs()));

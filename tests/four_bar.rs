@@ -312,11 +312,11 @@ fn non_redundant_four_bar_follows_freudenstein() {
     let dt = TAU / OMEGA / steps as f64;
     let mut rocker_range = (f64::MAX, f64::MIN);
     support::step_loop(&m.model, &mut state, &mut ws, steps, dt, |k, state, ws| {
-        check_motion(&m, &state, &ws, k, sig);
+        check_motion(&m, state, ws, k, sig);
         let th4 = freudenstein(THETA0 + OMEGA * state.time, sig).th4;
         rocker_range = (rocker_range.0.min(wrap(th4)), rocker_range.1.max(wrap(th4)));
         for j in m.joints {
-            assert!(joint_reaction(&m.model, &state, &ws, j, Frame::World).unique);
+            assert!(joint_reaction(&m.model, state, ws, j, Frame::World).unique);
         }
     });
     // The rocker really rocks: the swing between the folded and extended

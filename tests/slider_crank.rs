@@ -303,10 +303,10 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
 
         // The joint coordinates as relative motion reports them: the slide's
         // marker passes through B and the ground's is at the origin.
-        let slide_motion = relative_motion(&m.model, &state, m.slide);
+        let slide_motion = relative_motion(&m.model, state, m.slide);
         close("slide displacement", slide_motion.displacement, x, tol_x);
         close("slide speed", slide_motion.axial_speed, xd, tol_v);
-        let pivot_motion = relative_motion(&m.model, &state, m.pivot);
+        let pivot_motion = relative_motion(&m.model, state, m.pivot);
         close("pivot angle", (pivot_motion.angle - th).sin(), 0.0, 1e-11);
         close("pivot rate", pivot_motion.axial_rate, OMEGA, 1e-9 * OMEGA);
 
@@ -329,20 +329,20 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
         );
 
         // Reactions (world components) against the planar Newton-Euler solution.
-        let pivot = joint_reaction(&m.model, &state, &ws, m.pivot, Frame::World);
+        let pivot = joint_reaction(&m.model, state, ws, m.pivot, Frame::World);
         close3("F_O on crank", pivot.force_on_i, v3(p.f_o), tol_f);
         // A revolute carries no torque about its axis (the driver does) and,
         // the motion being planar with z principal axes, none about x, y.
         close3("pivot torque", pivot.torque_on_i, Vec3::zeros(), tol_t);
-        let pin = joint_reaction(&m.model, &state, &ws, m.pin, Frame::World);
+        let pin = joint_reaction(&m.model, state, ws, m.pin, Frame::World);
         close3("F_A on rod", pin.force_on_i, v3(p.f_a), tol_f);
         close3("F_A on crank", pin.force_on_j, -v3(p.f_a), tol_f);
         close3("pin torque", pin.torque_on_i, Vec3::zeros(), tol_t);
-        let wrist = joint_reaction(&m.model, &state, &ws, m.wrist, Frame::World);
+        let wrist = joint_reaction(&m.model, state, ws, m.wrist, Frame::World);
         close3("F_B on rod", wrist.force_on_i, v3(p.f_b), tol_f);
         close3("F_B on slider", wrist.force_on_j, -v3(p.f_b), tol_f);
         close3("ball torque", wrist.torque_on_i, Vec3::zeros(), tol_t);
-        let slide = joint_reaction(&m.model, &state, &ws, m.slide, Frame::World);
+        let slide = joint_reaction(&m.model, state, ws, m.slide, Frame::World);
         close3(
             "piston side force",
             slide.force_on_i,
@@ -359,7 +359,7 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
         max_side = max_side.max(p.side_force.abs());
 
         // Driving torque.
-        let torque = driver_effort(&m.model, &ws, m.motor);
+        let torque = driver_effort(&m.model, ws, m.motor);
         close("crank torque", torque, p.torque, tol_t);
 
         // Power balance: T w = dKE/dt - P_applied (P_applied includes gravity,
@@ -376,7 +376,7 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
         close(
             "power balance",
             torque * OMEGA,
-            support::kinetic_energy_rate(&m.model, &state) - p_applied,
+            support::kinetic_energy_rate(&m.model, state) - p_applied,
             tol_p,
         );
     });
@@ -399,7 +399,7 @@ fn slider_crank_energy_rate_by_finite_differences() {
     let mut power = Vec::with_capacity(steps + 1);
     support::step_loop(&m.model, &mut state, &mut ws, steps, dt, |_, state, ws| {
         energy.push(state.kinetic_energy(&m.model) + state.gravity_potential_energy(&m.model));
-        power.push(driver_effort(&m.model, &ws, m.motor) * OMEGA);
+        power.push(driver_effort(&m.model, ws, m.motor) * OMEGA);
     });
     let p_max = power.iter().fold(0.0_f64, |a, p| a.max(p.abs()));
     assert!(p_max > 1.0, "power amplitude {p_max}");

@@ -17,7 +17,6 @@ use multibody::analysis::{
 };
 use multibody::math::wrap_angle;
 use multibody::{State, Workspace};
-use std::collections::VecDeque;
 use std::f64::consts::TAU;
 
 /// One output sample.
@@ -49,8 +48,8 @@ pub struct RevolutionSpeed {
 pub struct FreeRun {
     /// The parameters used.
     pub params: ExpanderParams,
-    /// The samples (one per degree of shaft angle) of the last revolutions
-    /// completed, at most [`KEPT_REVOLUTIONS`] (every sample went to `on_sample`).
+    /// The samples (one per degree of shaft angle) of the last
+    /// [`KEPT_REVOLUTIONS`] revolutions (every sample went to `on_sample`).
     pub last_samples: Vec<SpeedSample>,
     /// Per completed revolution.
     pub revolutions: Vec<RevolutionSpeed>,
@@ -80,7 +79,7 @@ struct Tracker {
     hi: f64,
     highest: f64,
     revolutions: Vec<RevolutionSpeed>,
-    kept: VecDeque<Vec<SpeedSample>>,
+    kept: Vec<SpeedSample>,
     pending: Vec<SpeedSample>,
     stalled: Option<SpeedSample>,
 }
@@ -117,17 +116,13 @@ impl Tracker {
             });
             self.rev_start_t = t_end;
             (self.lo, self.hi) = (f64::MAX, f64::MIN);
-            self.kept.push_back(Vec::new());
-            if self.kept.len() > KEPT_REVOLUTIONS + 1 {
-                self.kept.pop_front();
-            }
         }
         self.lo = self.lo.min(s.omega_rad_s);
         self.hi = self.hi.max(s.omega_rad_s);
         if s.phi_rad.to_degrees() >= self.next_sample_deg && self.revolutions.len() < self.total {
             self.pending.push(s);
-            if let Some(k) = self.kept.back_mut() {
-                k.push(s);
+            if self.revolutions.len() + KEPT_REVOLUTIONS >= self.total {
+                self.kept.push(s);
             }
             self.next_sample_deg = s.phi_rad.to_degrees().floor() + 1.0;
         }
@@ -152,13 +147,8 @@ pub fn run_free(
     let driven = build_expander(params, ShaftDrive::ConstantSpeed { omega: omega0 })?;
     let mut state = State::initial(&driven.model);
     let mut ws = Workspace::new(&driven.model)?;
-    assemble(
-        &driven.model,
-        &mut state,
-        &mut ws,
-        &AssemblyOptions::default(),
-    )
-    .map_err(ExpanderError::Assembly)?;
+    let opts = AssemblyOptions::default();
+    assemble(&driven.model, &mut state, &mut ws, &opts).map_err(ExpanderError::Assembly)?;
     project_velocities(&driven.model, &mut state, &mut ws)?;
     let ex = build_expander(
         params,
@@ -192,18 +182,13 @@ pub fn run_free(
         hi: f64::MIN,
         highest: omega0,
         revolutions: Vec::new(),
-        kept: VecDeque::from([Vec::new()]),
+        kept: Vec::new(),
         pending: Vec::new(),
         stalled: None,
     };
     tr.step(first, tr.last_raw);
     tr.pending.drain(..).try_for_each(|s| on_sample(&s))?;
     let (mut steps, mut drift, mut worst) = (0, 0.0f64, 0.0f64);
-    let alpha = |s: &State| {
-        ex.shaft
-            .moving()
-            .map_or(0.0, |k| s.angular_acceleration_b[k].z)
-    };
     // The first tenth of a degree finds the acceleration.
     let mut accel = 0.0f64;
     let mut span = 0.1f64.to_radians();
@@ -238,7 +223,10 @@ pub fn run_free(
         })?;
         drift += chunk_drift;
         steps += report.steps;
-        accel = alpha(&state);
+        accel = ex
+            .shaft
+            .moving()
+            .map_or(0.0, |k| state.angular_acceleration_b[k].z);
         span = 10f64.to_radians();
         tr.pending.drain(..).try_for_each(|s| on_sample(&s))?;
         if let Some(s) = tr.stalled {
@@ -258,10 +246,9 @@ pub fn run_free(
             360 * total,
         );
     }
-    let done = tr.kept.len().saturating_sub(1);
     Ok(FreeRun {
         params: params.clone(),
-        last_samples: tr.kept.into_iter().take(done).flatten().collect(),
+        last_samples: tr.kept,
         revolutions: tr.revolutions,
         steps,
         energy_balance_error_j: worst,

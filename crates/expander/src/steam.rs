@@ -46,6 +46,24 @@ pub struct PhaseBoundaries {
 }
 
 impl PhaseBoundaries {
+    /// The angles' names, in the order of [`PhaseBoundaries::angles`].
+    pub const NAMES: [&'static str; 4] = [
+        "end_of_filling",
+        "steam_outlet",
+        "start_of_recompression",
+        "end_of_recompression",
+    ];
+
+    /// The four angles in the order of [`PhaseBoundaries::NAMES`].
+    pub fn angles(&self) -> [f64; 4] {
+        [
+            self.end_of_filling_rad,
+            self.steam_outlet_rad,
+            self.start_of_recompression_rad,
+            self.end_of_recompression_rad,
+        ]
+    }
+
     /// Every angle shifted by `offset_rad` and reduced to [0, 2 pi).
     pub fn shifted(&self, offset_rad: f64) -> Self {
         Self {

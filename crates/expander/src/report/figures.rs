@@ -9,18 +9,31 @@ use super::plot::{render, MarkerShape, Markers, Panel, Series};
 use crate::error::{short_number, ExpanderError};
 use crate::params::ExpanderParams;
 use crate::revolution::StepRecord;
-use crate::steam::SteamModel;
+use crate::steam::{PhaseBoundaries, SteamModel};
 use std::f64::consts::TAU;
 
 /// The most points a trace keeps per revolution.
 pub const MAX_TRACE_POINTS: usize = 3600;
 
-const MARKS: [(&str, MarkerShape); 4] = [
-    ("end of filling", MarkerShape::Circle),
-    ("steam outlet", MarkerShape::Rhomb),
-    ("start of recompression", MarkerShape::Square),
-    ("end of recompression", MarkerShape::Diamond),
+/// The markers of the phase boundaries, in the order of [`PhaseBoundaries::NAMES`].
+const SHAPES: [MarkerShape; 4] = [
+    MarkerShape::Circle,
+    MarkerShape::Rhomb,
+    MarkerShape::Square,
+    MarkerShape::Diamond,
 ];
+
+/// Markers at the phase boundaries, one point (or none) each.
+fn phase_markers(points: impl IntoIterator<Item = Option<(f64, f64)>>) -> Vec<Markers> {
+    let names = PhaseBoundaries::NAMES.map(|n| n.replace('_', " "));
+    (names.into_iter().zip(SHAPES).zip(points))
+        .map(|((label, shape), p)| Markers {
+            label,
+            shape,
+            points: p.into_iter().collect(),
+        })
+        .collect()
+}
 
 /// What the figures plot of one case.
 #[derive(Debug, Clone)]
@@ -42,14 +55,9 @@ impl Trace {
         let marks = SteamModel::from_params(params)
             .phase_boundaries_shaft_rad(0)
             .map(|b| {
-                [
-                    b.end_of_filling_rad,
-                    b.steam_outlet_rad,
-                    b.start_of_recompression_rad,
-                    b.end_of_recompression_rad,
-                ]
-                .map(|phi| (((phi / TAU * steps as f64).round() as usize) % steps, None))
-                .to_vec()
+                b.angles()
+                    .map(|phi| (((phi / TAU * steps as f64).round() as usize) % steps, None))
+                    .to_vec()
             })
             .unwrap_or_default();
         Trace {
@@ -158,29 +166,16 @@ pub fn figure9(fills: &[&Trace], no_steam: Option<&Trace>) -> Result<Vec<u8>, Ex
     let mut bottom = Vec::new();
     for c in fills {
         let steam = SteamModel::from_params(&c.params);
+        // Cylinder 1's crank angle is the shaft angle; the outlet and the end
+        // of recompression show the pressure just before the jump.
         let pressure_marks = steam.phase_boundaries().map_or(Vec::new(), |b| {
-            // Cylinder 1's crank angle is the shaft angle; the outlet and the
-            // end of recompression show the pressure just before the jump.
-            let at = |phi: f64, before: f64| {
-                vec![(
+            let at = |(phi, before): (f64, f64)| {
+                Some((
                     phi.to_degrees(),
                     steam.cylinder_pressure_pa(phi - before, 0) * 1e-6,
-                )]
+                ))
             };
-            [
-                at(b.end_of_filling_rad, 0.0),
-                at(b.steam_outlet_rad, 1e-9),
-                at(b.start_of_recompression_rad, 0.0),
-                at(b.end_of_recompression_rad, 1e-9),
-            ]
-            .into_iter()
-            .zip(MARKS)
-            .map(|(points, (label, shape))| Markers {
-                label: label.into(),
-                shape,
-                points,
-            })
-            .collect()
+            phase_markers(b.angles().into_iter().zip([0.0, 1e-9, 0.0, 1e-9]).map(at))
         });
         top.push(Panel {
             title: c.label(),
@@ -197,16 +192,7 @@ pub fn figure9(fills: &[&Trace], no_steam: Option<&Trace>) -> Result<Vec<u8>, Ex
             x_label: "radial force [N]".into(),
             y_label: "tangential force [N]".into(),
             series,
-            markers: c
-                .marks
-                .iter()
-                .zip(MARKS)
-                .map(|(m, (label, shape))| Markers {
-                    label: label.into(),
-                    shape,
-                    points: m.1.into_iter().collect(),
-                })
-                .collect(),
+            markers: phase_markers(c.marks.iter().map(|m| m.1)),
             equal_aspect: true,
         });
     }

@@ -3,7 +3,7 @@
 
 use crate::error::{num, ExpanderError};
 use crate::revolution::{RevolutionInfo, StepRecord};
-use crate::steam::SteamModel;
+use crate::steam::{PhaseBoundaries, SteamModel};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -170,21 +170,12 @@ impl SummaryBuilder {
             .collect();
         let steam = SteamModel::from_params(&rev.params);
         let phase_boundaries_deg = steam.phase_boundaries_shaft_rad(0).map(|b| {
-            BTreeMap::from([
-                (
-                    "end_of_filling".to_string(),
-                    b.end_of_filling_rad.to_degrees(),
-                ),
-                ("steam_outlet".to_string(), b.steam_outlet_rad.to_degrees()),
-                (
-                    "start_of_recompression".to_string(),
-                    b.start_of_recompression_rad.to_degrees(),
-                ),
-                (
-                    "end_of_recompression".to_string(),
-                    b.end_of_recompression_rad.to_degrees(),
-                ),
-            ])
+            let degrees = b.angles().map(f64::to_degrees);
+            PhaseBoundaries::NAMES
+                .map(String::from)
+                .into_iter()
+                .zip(degrees)
+                .collect()
         });
         let work_balance = WorkBalance {
             steam_work_j: rev.steam_work_j,
