@@ -14,13 +14,15 @@ pub const MAX_PISTON_COUNT: usize = 1000;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct GeometryParams {
-    /// l_pr, distance between a rod's two ball centres \[m\]. Default 0.2.
+    /// l_pr, distance between a rod's two ball centres \[m\], at most 1000 R. Default 0.2.
     pub rod_length_m: f64,
-    /// alpha, tilt of the plate bearing axis against the shaft \[deg\]. Default 20.
+    /// alpha, tilt of the plate bearing axis against the shaft, in [1e-6, 90)
+    /// \[deg\]. Default 20.
     pub tilt_deg: f64,
     /// R, radius of the plate ball circle \[m\]. Default 0.0585.
     pub plate_radius_m: f64,
-    /// R_c / R, the gear's pitch radius over the plate radius. Default 1.5.
+    /// R_c / R, the gear's pitch radius over the plate radius, in [0.01, 100].
+    /// Default 1.5.
     /// **Assumed** meaning of the paper's R_c: the pitch radius of the bevel pair.
     pub pitch_radius_factor: f64,
     /// y_cyl, distance of the cylinder axes from the shaft axis \[m\].
@@ -83,16 +85,33 @@ impl GeometryParams {
         if let Some(y) = g.cylinder_radius_m {
             positive("geometry.cylinder_radius_m", y)?;
         }
-        if !(g.tilt_deg > 0.0 && g.tilt_deg < 90.0) {
+        if !(g.tilt_deg >= 1e-6 && g.tilt_deg < 90.0) {
             return Err(ParamError::invalid(
                 "geometry.tilt_deg",
                 g.tilt_deg,
-                "in (0, 90) deg",
+                "in [1e-6, 90) deg (at 0 the plate has no stroke and the pitch point is undefined)",
             ));
         }
         positive("geometry.plate_radius_m", g.plate_radius_m)?;
-        positive("geometry.pitch_radius_factor", g.pitch_radius_factor)?;
+        if !(0.01..=100.0).contains(&g.pitch_radius_factor) {
+            return Err(ParamError::invalid(
+                "geometry.pitch_radius_factor",
+                g.pitch_radius_factor,
+                "in [0.01, 100] (a pitch point nearer a gear axis or farther out does not \
+                 make a gear pair of this plate)",
+            ));
+        }
         positive("geometry.rod_length_m", g.rod_length_m)?;
+        if g.rod_length_m > 1000.0 * g.plate_radius_m {
+            return Err(ParamError::invalid(
+                "geometry.rod_length_m",
+                g.rod_length_m,
+                format!(
+                    "at most 1000 geometry.plate_radius_m = {} m",
+                    1000.0 * g.plate_radius_m
+                ),
+            ));
+        }
         let max_offset = ExpanderGeometry::new(g).max_rod_offset_m();
         if g.rod_length_m <= max_offset {
             return Err(ParamError::invalid(

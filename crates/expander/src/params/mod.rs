@@ -288,139 +288,53 @@ mod tests {
     /// Each TOML snippet is rejected with an error naming the parameter.
     #[test]
     fn validation_names_the_parameter_at_fault() {
+        // table.key | bad values | the parameter named (if not the key)
+        let table = "
+            geometry.rod_length_m | 0.0; -0.2; nan; 1e-3; 58.6; 1e6
+            geometry.cylinder_radius_m | 0.5 | geometry.rod_length_m
+            geometry.cylinder_radius_m | 0.0; -0.05; nan
+            geometry.tilt_deg | 0.0; -5.0; 9e-7; 90.0; 120.0; nan
+            geometry.plate_radius_m | 0.0; -0.05; inf
+            geometry.pitch_radius_factor | 0.0; -1.5; nan; 9e-3; 101.0
+            geometry.shaft_com_z_m | nan; -inf; 0.26; -0.26; 1e3
+            geometry.plate_com_z_m | nan; 0.059; -0.06; 1e3
+            geometry.rod_com_fraction | -0.1; 1.1; nan
+            geometry.piston_count | 0; 1001
+            steam.admission_pressure_pa | -1.0; nan; inf; 1.0001e9; 1e100
+            steam.condenser_pressure_pa | -1.0; nan; inf; 1.0001e9; 1e100; 300e5
+            steam.back_pressure_pa | -1.0; nan; inf; 1.0001e9; 1e100
+            steam.kappa | 1.0; 0.5; nan; 1.67; 100.0
+            steam.bore_m | 0.0; -0.04; nan; 9e-7; 1e-300; 0.1135; 1.0; 1e10
+            steam.condenser_angle_deg | -1.0; 180.0; 200.0; nan
+            steam.clearance_ratio | 0.0; -0.04; nan
+            operation.speed_rpm | -1.0; 100001.0; nan; 1e-6; 5e-324; 9.9e-4
+            operation.filling_deg | 0.0; -10.0; 171.0; 175.0; 180.0; nan
+            operation.steps_per_revolution | 0; 3; 1000001
+            operation.gravity_mps2 | nan; inf; 1.0001e4; -1e12";
         let mut cases: Vec<(String, String)> = Vec::new();
-        let mut add = |table: &str, key: &str, values: &str, name: &str| {
-            for v in values.split(", ") {
-                cases.push((format!("[{table}]\n{key} = {v}\n"), name.to_string()));
+        for line in table.trim().lines() {
+            let cols: Vec<&str> = line.split(" | ").map(str::trim).collect();
+            let (t, key) = cols[0].rsplit_once('.').unwrap();
+            for v in cols[1].split("; ") {
+                let name = cols.get(2).unwrap_or(&cols[0]);
+                cases.push((format!("[{t}]\n{key} = {v}\n"), name.to_string()));
             }
-        };
+        }
         for b in ["shaft", "plate", "piston", "rod"] {
             let t = format!("bodies.{b}");
-            add(
-                &t,
-                "mass_kg",
-                "0.0, -1.0, nan, inf",
-                &format!("{t}.mass_kg"),
-            );
+            for v in ["0.0", "-1.0", "nan", "inf"] {
+                cases.push((format!("[{t}]\nmass_kg = {v}\n"), format!("{t}.mass_kg")));
+            }
             for k in 0..3 {
                 // non-positive, NaN, and against the triangle inequality
                 for bad in ["0.0", "-1e-3", "nan", "2.5e-3"] {
                     let mut j = ["1e-3"; 3];
                     j[k] = bad;
-                    let values = format!("[{}]", j.join(","));
-                    add(
-                        &t,
-                        "inertia_kgm2",
-                        &values,
-                        &format!("{t}.inertia_kgm2[{k}]"),
-                    );
+                    let text = format!("[{t}]\ninertia_kgm2 = [{}]\n", j.join(", "));
+                    cases.push((text, format!("{t}.inertia_kgm2[{k}]")));
                 }
             }
         }
-        let g = "geometry";
-        add(
-            g,
-            "rod_length_m",
-            "0.0, -0.2, nan, 1e-3",
-            "geometry.rod_length_m",
-        );
-        // longer than d but shorter than the offset of a displaced cylinder
-        add(g, "cylinder_radius_m", "0.5", "geometry.rod_length_m");
-        add(
-            g,
-            "cylinder_radius_m",
-            "0.0, -0.05, nan",
-            "geometry.cylinder_radius_m",
-        );
-        add(
-            g,
-            "tilt_deg",
-            "0.0, -5.0, 90.0, 120.0, nan",
-            "geometry.tilt_deg",
-        );
-        add(
-            g,
-            "plate_radius_m",
-            "0.0, -0.05, inf",
-            "geometry.plate_radius_m",
-        );
-        add(
-            g,
-            "pitch_radius_factor",
-            "0.0, -1.5, nan",
-            "geometry.pitch_radius_factor",
-        );
-        // centres of mass inside the machine (l_pr + R) and inside the plate (R)
-        add(
-            g,
-            "shaft_com_z_m",
-            "nan, -inf, 0.26, -0.26, 1e3",
-            "geometry.shaft_com_z_m",
-        );
-        add(
-            g,
-            "plate_com_z_m",
-            "nan, 0.059, -0.06, 1e3",
-            "geometry.plate_com_z_m",
-        );
-        add(
-            g,
-            "rod_com_fraction",
-            "-0.1, 1.1, nan",
-            "geometry.rod_com_fraction",
-        );
-        add(g, "piston_count", "0, 1001", "geometry.piston_count");
-        for p in ["admission", "condenser", "back"] {
-            let name = format!("{p}_pressure_pa");
-            let values = "-1.0, nan, inf, 1.0001e9, 1e100";
-            add("steam", &name, values, &format!("steam.{name}"));
-        }
-        add(
-            "steam",
-            "condenser_pressure_pa",
-            "300e5",
-            "steam.condenser_pressure_pa",
-        );
-        add(
-            "steam",
-            "kappa",
-            "1.0, 0.5, nan, 1.67, 100.0",
-            "steam.kappa",
-        );
-        // the bore stays off the shaft axis: D < 2 y_cyl = 0.113472 m
-        add(
-            "steam",
-            "bore_m",
-            "0.0, -0.04, nan, 0.1135, 1.0, 1e10",
-            "steam.bore_m",
-        );
-        let cond = "steam.condenser_angle_deg";
-        add(
-            "steam",
-            "condenser_angle_deg",
-            "-1.0, 180.0, 200.0, nan",
-            cond,
-        );
-        add(
-            "steam",
-            "clearance_ratio",
-            "0.0, -0.04, nan",
-            "steam.clearance_ratio",
-        );
-        let o = "operation";
-        let rpm = "-1.0, 100001.0, nan, 1e-6, 5e-324, 9.9e-4";
-        add(o, "speed_rpm", rpm, "operation.speed_rpm");
-        // default condenser angle 18: filling must be in (0, 171)
-        let fill = "0.0, -10.0, 171.0, 175.0, 180.0, nan";
-        add(o, "filling_deg", fill, "operation.filling_deg");
-        let steps = "operation.steps_per_revolution";
-        add(o, "steps_per_revolution", "0, 3, 1000001", steps);
-        add(
-            o,
-            "gravity_mps2",
-            "nan, inf, 1.0001e4, -1e12",
-            "operation.gravity_mps2",
-        );
         // the filling limit moves with the condenser angle
         cases.push((
             "[steam]\ncondenser_angle_deg = 60.0\n[operation]\nfilling_deg = 155.0\n".into(),
@@ -437,6 +351,8 @@ mod tests {
         // the limits themselves, and equality in the triangle inequality (thin disc)
         for text in [
             "[bodies.plate]\ninertia_kgm2 = [3e-3, 3e-3, 6e-3]",
+            "[geometry]\ntilt_deg = 1e-6\npitch_radius_factor = 0.01\nrod_length_m = 58.5",
+            "[geometry]\npitch_radius_factor = 100.0\n[steam]\nbore_m = 1e-6",
             "[geometry]\nrod_com_fraction = 1.0\npiston_count = 1\ncylinder_radius_m = 0.06\n\
              shaft_com_z_m = -0.2585\nplate_com_z_m = 0.0585",
             "[steam]\ncondenser_pressure_pa = 0.0\ncondenser_angle_deg = 0.0\n\

@@ -25,8 +25,8 @@ pub struct SteamParams {
     /// dead centre \[deg\]. Default 18 (**assumed** reading of the paper's
     /// "symmetrically extended round BDC by 18 deg": 9 deg either side).
     pub condenser_angle_deg: f64,
-    /// D, cylinder bore \[m\], less than 2 y_cyl (a cylinder does not reach
-    /// the shaft axis). Default 0.040 (**assumed**).
+    /// D, cylinder bore \[m\], at least 1e-6 and less than 2 y_cyl (a
+    /// cylinder does not reach the shaft axis). Default 0.040 (**assumed**).
     pub bore_m: f64,
     /// c, clearance volume over swept volume (clearance height / stroke).
     /// Default 0.02 (**assumed**).
@@ -105,7 +105,13 @@ impl SteamParams {
                 "in [0, 180) deg",
             ));
         }
-        positive("steam.bore_m", s.bore_m)?;
+        if !(s.bore_m >= 1e-6) {
+            return Err(ParamError::invalid(
+                "steam.bore_m",
+                s.bore_m,
+                "at least 1e-6 m (the swept volume of a smaller bore underflows)",
+            ));
+        }
         positive("steam.clearance_ratio", s.clearance_ratio)
     }
 }
