@@ -77,6 +77,7 @@ fn main() {
         let line = |label: &str, f: &dyn Fn(&Row) -> f64| Series {
             label: label.into(),
             points: rows.iter().map(|r| (r.0.log10(), f(r).log10())).collect(),
+            shape: None,
         };
         let linear = Series {
             label: "slope 1 (through the first step)".into(),
@@ -84,6 +85,7 @@ fn main() {
                 .iter()
                 .map(|r| (r.0.log10(), (rows[0].3 * r.0 / rows[0].0).log10()))
                 .collect(),
+            shape: None,
         };
         let panel = Panel {
             title: "Spatial ball-joint chain, body-first sparse LDL^T".into(),
@@ -98,7 +100,6 @@ fn main() {
                 line("set-up (pattern, order, symbolic)", &|r| r.1),
                 linear,
             ],
-            markers: Vec::new(),
             equal_aspect: false,
         };
         let svg = render(

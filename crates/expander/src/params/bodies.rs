@@ -1,6 +1,6 @@
 //! `[bodies.*]`: mass and principal inertia of the four kinds of body.
 
-use super::positive;
+use super::{ensure, positive};
 use crate::error::ParamError;
 use serde::{Deserialize, Serialize};
 
@@ -35,16 +35,12 @@ impl RigidBodyParams {
             let others = j[(k + 1) % 3] + j[(k + 2) % 3];
             // A small relative tolerance admits thin rods and flat discs
             // whose moments satisfy the inequality with equality.
-            if j[k] > others * (1.0 + 1e-12) {
-                return Err(ParamError::invalid(
-                    format!("bodies.{name}.inertia_kgm2[{k}]"),
-                    j[k],
-                    format!(
-                        "at most the sum of the other two principal moments ({others}) \
-                         (triangle inequality)"
-                    ),
-                ));
-            }
+            let limit = format!(
+                "at most the sum of the other two principal moments ({others}) \
+                 (triangle inequality)"
+            );
+            let ok = j[k] <= others * (1.0 + 1e-12);
+            ensure(ok, &format!("bodies.{name}.inertia_kgm2[{k}]"), j[k], limit)?;
         }
         Ok(())
     }

@@ -1,6 +1,7 @@
 //! `[free_running]`: the shaft not driven but loaded by a brake law, with a
 //! flywheel (all **assumed** values: the paper runs at constant speed only).
 
+use super::ensure;
 use super::operation::MAX_SPEED_RPM;
 use crate::error::ParamError;
 use serde::{Deserialize, Serialize};
@@ -72,41 +73,21 @@ impl FreeRunningParams {
                 ("free_running.brake.coefficient_nm_s", coefficient_nm_s)
             }
         };
-        for (name, v) in [
-            (
-                "free_running.flywheel_inertia_kgm2",
-                self.flywheel_inertia_kgm2,
-            ),
-            (brake_name, brake_value),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(ParamError::invalid(name, v, "finite and at least 0"));
-            }
+        let flywheel = (
+            "free_running.flywheel_inertia_kgm2",
+            self.flywheel_inertia_kgm2,
+        );
+        for (name, v) in [flywheel, (brake_name, brake_value)] {
+            ensure(v.is_finite() && v >= 0.0, name, v, "finite and at least 0")?;
         }
-        if !(self.start_speed_rpm.is_finite()
-            && self.start_speed_rpm > 0.0
-            && self.start_speed_rpm <= MAX_SPEED_RPM)
-        {
-            return Err(ParamError::invalid(
-                "free_running.start_speed_rpm",
-                self.start_speed_rpm,
-                format!("in (0, {MAX_SPEED_RPM}]"),
-            ));
-        }
-        if !(1..=10_000).contains(&self.revolutions) {
-            return Err(ParamError::invalid(
-                "free_running.revolutions",
-                self.revolutions as f64,
-                "in 1..=10000",
-            ));
-        }
-        if !(self.rtol.is_finite() && self.rtol >= 1e-13 && self.rtol <= 1e-2) {
-            return Err(ParamError::invalid(
-                "free_running.rtol",
-                self.rtol,
-                "in [1e-13, 1e-2]",
-            ));
-        }
-        Ok(())
+        let n = self.start_speed_rpm;
+        let ok = n.is_finite() && n > 0.0 && n <= MAX_SPEED_RPM;
+        let limit = format!("in (0, {MAX_SPEED_RPM}]");
+        ensure(ok, "free_running.start_speed_rpm", n, limit)?;
+        let revs = self.revolutions;
+        let ok = (1..=10_000).contains(&revs);
+        ensure(ok, "free_running.revolutions", revs as f64, "in 1..=10000")?;
+        let ok = self.rtol.is_finite() && self.rtol >= 1e-13 && self.rtol <= 1e-2;
+        ensure(ok, "free_running.rtol", self.rtol, "in [1e-13, 1e-2]")
     }
 }

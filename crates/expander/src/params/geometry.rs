@@ -2,7 +2,7 @@
 //! The derived quantities (y_cyl resolved, rod offset, stroke, ...) are in
 //! [`crate::geometry::ExpanderGeometry`].
 
-use super::{finite, positive};
+use super::{ensure, finite, positive};
 use crate::error::ParamError;
 use crate::geometry::ExpanderGeometry;
 use serde::{Deserialize, Serialize};
@@ -85,79 +85,59 @@ impl GeometryParams {
         if let Some(y) = g.cylinder_radius_m {
             positive("geometry.cylinder_radius_m", y)?;
         }
-        if !(g.tilt_deg >= 1e-6 && g.tilt_deg < 90.0) {
-            return Err(ParamError::invalid(
-                "geometry.tilt_deg",
-                g.tilt_deg,
-                "in [1e-6, 90) deg (at 0 the plate has no stroke and the pitch point is undefined)",
-            ));
-        }
+        let tilt =
+            "in [1e-6, 90) deg (at 0 the plate has no stroke and the pitch point is undefined)";
+        ensure(
+            g.tilt_deg >= 1e-6 && g.tilt_deg < 90.0,
+            "geometry.tilt_deg",
+            g.tilt_deg,
+            tilt,
+        )?;
         positive("geometry.plate_radius_m", g.plate_radius_m)?;
-        if !(0.01..=100.0).contains(&g.pitch_radius_factor) {
-            return Err(ParamError::invalid(
-                "geometry.pitch_radius_factor",
-                g.pitch_radius_factor,
-                "in [0.01, 100] (a pitch point nearer a gear axis or farther out does not \
-                 make a gear pair of this plate)",
-            ));
-        }
-        positive("geometry.rod_length_m", g.rod_length_m)?;
-        if g.rod_length_m > 1000.0 * g.plate_radius_m {
-            return Err(ParamError::invalid(
-                "geometry.rod_length_m",
-                g.rod_length_m,
-                format!(
-                    "at most 1000 geometry.plate_radius_m = {} m",
-                    1000.0 * g.plate_radius_m
-                ),
-            ));
-        }
-        let max_offset = ExpanderGeometry::new(g).max_rod_offset_m();
-        if g.rod_length_m <= max_offset {
-            return Err(ParamError::invalid(
-                "geometry.rod_length_m",
-                g.rod_length_m,
-                format!(
-                    "greater than the rod's largest lateral offset {max_offset} m \
-                     (d = R (1 - cos alpha) / 2 plus |y_cyl - R (1 + cos alpha) / 2|)"
-                ),
-            ));
-        }
-        let reach = g.rod_length_m + g.plate_radius_m;
-        if g.shaft_com_z_m.abs() > reach {
-            return Err(ParamError::invalid(
-                "geometry.shaft_com_z_m",
-                g.shaft_com_z_m,
-                format!(
-                    "at most geometry.rod_length_m + geometry.plate_radius_m = {reach} m \
-                     from O in magnitude (inside the machine)"
-                ),
-            ));
-        }
-        if g.plate_com_z_m.abs() > g.plate_radius_m {
-            return Err(ParamError::invalid(
-                "geometry.plate_com_z_m",
-                g.plate_com_z_m,
-                format!(
-                    "at most geometry.plate_radius_m = {} m from O in magnitude (inside the plate)",
-                    g.plate_radius_m
-                ),
-            ));
-        }
-        if !(0.0..=1.0).contains(&g.rod_com_fraction) {
-            return Err(ParamError::invalid(
-                "geometry.rod_com_fraction",
-                g.rod_com_fraction,
-                "in [0, 1]",
-            ));
-        }
-        if !(1..=MAX_PISTON_COUNT).contains(&g.piston_count) {
-            return Err(ParamError::invalid(
-                "geometry.piston_count",
-                g.piston_count as f64,
-                format!("in [1, {MAX_PISTON_COUNT}]"),
-            ));
-        }
-        Ok(())
+        let (factor, r) = (g.pitch_radius_factor, g.plate_radius_m);
+        let limit = "in [0.01, 100] (a pitch point nearer a gear axis or farther out makes \
+                     no gear pair of this plate)";
+        ensure(
+            (0.01..=100.0).contains(&factor),
+            "geometry.pitch_radius_factor",
+            factor,
+            limit,
+        )?;
+        let (l, longest) = (g.rod_length_m, 1000.0 * r);
+        positive("geometry.rod_length_m", l)?;
+        let limit = format!("at most 1000 geometry.plate_radius_m = {longest} m");
+        ensure(l <= longest, "geometry.rod_length_m", l, limit)?;
+        let offset = ExpanderGeometry::new(g).max_rod_offset_m();
+        let limit = format!(
+            "greater than the rod's largest lateral offset {offset} m \
+             (d = R (1 - cos alpha) / 2 plus |y_cyl - R (1 + cos alpha) / 2|)"
+        );
+        ensure(l > offset, "geometry.rod_length_m", l, limit)?;
+        let (z, reach) = (g.shaft_com_z_m, l + r);
+        let limit = format!(
+            "at most geometry.rod_length_m + geometry.plate_radius_m = {reach} m \
+             from O in magnitude (inside the machine)"
+        );
+        ensure(z.abs() <= reach, "geometry.shaft_com_z_m", z, limit)?;
+        let z = g.plate_com_z_m;
+        let limit = format!(
+            "at most geometry.plate_radius_m = {r} m from O in magnitude (inside the plate)"
+        );
+        ensure(z.abs() <= r, "geometry.plate_com_z_m", z, limit)?;
+        let f = g.rod_com_fraction;
+        ensure(
+            (0.0..=1.0).contains(&f),
+            "geometry.rod_com_fraction",
+            f,
+            "in [0, 1]",
+        )?;
+        let n = g.piston_count;
+        let limit = format!("in [1, {MAX_PISTON_COUNT}]");
+        ensure(
+            (1..=MAX_PISTON_COUNT).contains(&n),
+            "geometry.piston_count",
+            n as f64,
+            limit,
+        )
     }
 }

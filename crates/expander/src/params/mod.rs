@@ -88,17 +88,15 @@ impl ExpanderParams {
         }
         self.geometry.validate()?;
         self.steam.validate()?;
-        let max_bore = 2.0 * ExpanderGeometry::new(&self.geometry).cylinder_radius_m;
-        if self.steam.bore_m >= max_bore {
-            return Err(ParamError::invalid(
-                "steam.bore_m",
-                self.steam.bore_m,
-                format!(
-                    "less than twice the cylinder radius y_cyl, {max_bore} m \
-                     (a cylinder cannot reach across the shaft axis)"
-                ),
-            ));
-        }
+        let (bore, max_bore) = (
+            self.steam.bore_m,
+            2.0 * ExpanderGeometry::new(&self.geometry).cylinder_radius_m,
+        );
+        let limit = format!(
+            "less than twice the cylinder radius y_cyl, {max_bore} m \
+             (a cylinder cannot reach across the shaft axis)"
+        );
+        ensure(bore < max_bore, "steam.bore_m", bore, limit)?;
         self.operation.validate(self.steam.condenser_angle_deg)?;
         self.free_running.validate()
     }
@@ -121,21 +119,27 @@ impl ExpanderParams {
     }
 }
 
-pub(crate) fn finite(name: &str, v: f64) -> Result<(), ParamError> {
-    if v.is_finite() {
+/// `Ok` if `ok`, else the error that `parameter` = `value` must be `limit`.
+pub(crate) fn ensure(
+    ok: bool,
+    parameter: &str,
+    value: f64,
+    limit: impl Into<String>,
+) -> Result<(), ParamError> {
+    if ok {
         Ok(())
     } else {
-        Err(ParamError::invalid(name, v, "a finite number"))
+        Err(ParamError::invalid(parameter, value, limit))
     }
+}
+
+pub(crate) fn finite(name: &str, v: f64) -> Result<(), ParamError> {
+    ensure(v.is_finite(), name, v, "a finite number")
 }
 
 pub(crate) fn positive(name: &str, v: f64) -> Result<(), ParamError> {
     finite(name, v)?;
-    if v > 0.0 {
-        Ok(())
-    } else {
-        Err(ParamError::invalid(name, v, "greater than 0"))
-    }
+    ensure(v > 0.0, name, v, "greater than 0")
 }
 
 #[cfg(test)]

@@ -1,6 +1,6 @@
 //! `[operation]`: operating point and time stepping (the paper's sections 4.3, 4.4).
 
-use super::finite;
+use super::{ensure, finite};
 use crate::error::ParamError;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::f64::consts::PI;
@@ -65,48 +65,43 @@ impl OperationParams {
     /// Checks the limits; the filling angle's depends on `condenser_angle_deg`.
     pub fn validate(&self, condenser_angle_deg: f64) -> Result<(), ParamError> {
         let o = self;
-        finite("operation.speed_rpm", o.speed_rpm)?;
-        if !(o.speed_rpm == 0.0 || (MIN_SPEED_RPM..=MAX_SPEED_RPM).contains(&o.speed_rpm)) {
-            return Err(ParamError::invalid(
-                "operation.speed_rpm",
-                o.speed_rpm,
-                format!(
-                    "0 (a quasi-static sweep) or in [{MIN_SPEED_RPM}, {MAX_SPEED_RPM}] rpm \
-                     (below {MIN_SPEED_RPM} rpm the inertial forces are under 1e-10 of the \
-                     weight: use 0)"
-                ),
-            ));
-        }
+        let n = o.speed_rpm;
+        finite("operation.speed_rpm", n)?;
+        let limit = format!(
+            "0 (a quasi-static sweep) or in [{MIN_SPEED_RPM}, {MAX_SPEED_RPM}] rpm \
+             (below {MIN_SPEED_RPM} rpm the inertial forces are under 1e-10 of the weight: use 0)"
+        );
+        let ok = n == 0.0 || (MIN_SPEED_RPM..=MAX_SPEED_RPM).contains(&n);
+        ensure(ok, "operation.speed_rpm", n, limit)?;
         if let Some(fill) = o.filling_deg {
             finite("operation.filling_deg", fill)?;
             let outlet = 180.0 - 0.5 * condenser_angle_deg;
-            if !(fill > 0.0 && fill < outlet) {
-                return Err(ParamError::invalid(
-                    "operation.filling_deg",
-                    fill,
-                    format!(
-                        "in (0, 180 - steam.condenser_angle_deg / 2) = (0, {outlet}) deg: \
-                         filling must end before the steam outlet"
-                    ),
-                ));
-            }
+            let limit = format!(
+                "in (0, 180 - steam.condenser_angle_deg / 2) = (0, {outlet}) deg: \
+                 filling must end before the steam outlet"
+            );
+            ensure(
+                fill > 0.0 && fill < outlet,
+                "operation.filling_deg",
+                fill,
+                limit,
+            )?;
         }
-        if !(4..=MAX_STEPS_PER_REVOLUTION).contains(&o.steps_per_revolution) {
-            return Err(ParamError::invalid(
-                "operation.steps_per_revolution",
-                o.steps_per_revolution as f64,
-                format!("in [4, {MAX_STEPS_PER_REVOLUTION}]"),
-            ));
-        }
-        finite("operation.gravity_mps2", o.gravity_mps2)?;
-        if o.gravity_mps2.abs() > MAX_GRAVITY_MPS2 {
-            return Err(ParamError::invalid(
-                "operation.gravity_mps2",
-                o.gravity_mps2,
-                format!("at most {MAX_GRAVITY_MPS2:e} m/s^2 in magnitude (about 1000 g)"),
-            ));
-        }
-        Ok(())
+        let k = o.steps_per_revolution;
+        let (ok, limit) = (
+            (4..=MAX_STEPS_PER_REVOLUTION).contains(&k),
+            format!("in [4, {MAX_STEPS_PER_REVOLUTION}]"),
+        );
+        ensure(ok, "operation.steps_per_revolution", k as f64, limit)?;
+        let g = o.gravity_mps2;
+        finite("operation.gravity_mps2", g)?;
+        let limit = format!("at most {MAX_GRAVITY_MPS2:e} m/s^2 in magnitude (about 1000 g)");
+        ensure(
+            g.abs() <= MAX_GRAVITY_MPS2,
+            "operation.gravity_mps2",
+            g,
+            limit,
+        )
     }
 }
 

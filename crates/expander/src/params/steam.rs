@@ -1,6 +1,6 @@
 //! `[steam]`: steam and cylinder data (the paper's section 4.3).
 
-use super::{finite, positive};
+use super::{ensure, finite, positive};
 use crate::error::ParamError;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -65,53 +65,32 @@ impl SteamParams {
     /// depends on the geometry, is checked by [`super::ExpanderParams::validate`]).
     pub fn validate(&self) -> Result<(), ParamError> {
         let s = self;
+        let (pa, pc) = (s.admission_pressure_pa, s.condenser_pressure_pa);
         for (name, v) in [
-            ("steam.admission_pressure_pa", s.admission_pressure_pa),
-            ("steam.condenser_pressure_pa", s.condenser_pressure_pa),
+            ("steam.admission_pressure_pa", pa),
+            ("steam.condenser_pressure_pa", pc),
             ("steam.back_pressure_pa", s.back_pressure_pa),
         ] {
             finite(name, v)?;
-            if !(0.0..=MAX_PRESSURE_PA).contains(&v) {
-                return Err(ParamError::invalid(
-                    name,
-                    v,
-                    format!("in [0, {MAX_PRESSURE_PA:e}] Pa"),
-                ));
-            }
+            let limit = format!("in [0, {MAX_PRESSURE_PA:e}] Pa");
+            ensure((0.0..=MAX_PRESSURE_PA).contains(&v), name, v, limit)?;
         }
-        if s.condenser_pressure_pa > s.admission_pressure_pa {
-            return Err(ParamError::invalid(
-                "steam.condenser_pressure_pa",
-                s.condenser_pressure_pa,
-                format!(
-                    "at most steam.admission_pressure_pa ({} Pa)",
-                    s.admission_pressure_pa
-                ),
-            ));
-        }
-        finite("steam.kappa", s.kappa)?;
-        if !(s.kappa > 1.0 && s.kappa <= MAX_KAPPA) {
-            return Err(ParamError::invalid(
-                "steam.kappa",
-                s.kappa,
-                "greater than 1 and at most 5/3 (a monatomic ideal gas)",
-            ));
-        }
-        finite("steam.condenser_angle_deg", s.condenser_angle_deg)?;
-        if !(s.condenser_angle_deg >= 0.0 && s.condenser_angle_deg < 180.0) {
-            return Err(ParamError::invalid(
-                "steam.condenser_angle_deg",
-                s.condenser_angle_deg,
-                "in [0, 180) deg",
-            ));
-        }
-        if !(s.bore_m >= 1e-6) {
-            return Err(ParamError::invalid(
-                "steam.bore_m",
-                s.bore_m,
-                "at least 1e-6 m (the swept volume of a smaller bore underflows)",
-            ));
-        }
+        let limit = format!("at most steam.admission_pressure_pa ({pa} Pa)");
+        ensure(pc <= pa, "steam.condenser_pressure_pa", pc, limit)?;
+        let (k, cond) = (s.kappa, s.condenser_angle_deg);
+        finite("steam.kappa", k)?;
+        let limit = "greater than 1 and at most 5/3 (a monatomic ideal gas)";
+        ensure(k > 1.0 && k <= MAX_KAPPA, "steam.kappa", k, limit)?;
+        finite("steam.condenser_angle_deg", cond)?;
+        let in_range = (0.0..180.0).contains(&cond);
+        ensure(
+            in_range,
+            "steam.condenser_angle_deg",
+            cond,
+            "in [0, 180) deg",
+        )?;
+        let limit = "at least 1e-6 m (the swept volume of a smaller bore underflows)";
+        ensure(s.bore_m >= 1e-6, "steam.bore_m", s.bore_m, limit)?;
         positive("steam.clearance_ratio", s.clearance_ratio)
     }
 }

@@ -5,7 +5,7 @@
 //! [`MAX_TRACE_POINTS`] points per revolution (every step up to that many).
 //! Pressures are plotted in MPa (the CSV keeps Pa).
 
-use super::plot::{render, MarkerShape, Markers, Panel, Series};
+use super::plot::{render, MarkerShape, Panel, Series};
 use crate::error::{short_number, ExpanderError};
 use crate::params::ExpanderParams;
 use crate::revolution::StepRecord;
@@ -24,13 +24,13 @@ const SHAPES: [MarkerShape; 4] = [
 ];
 
 /// Markers at the phase boundaries, one point (or none) each.
-fn phase_markers(points: impl IntoIterator<Item = Option<(f64, f64)>>) -> Vec<Markers> {
+fn phase_markers(points: impl IntoIterator<Item = Option<(f64, f64)>>) -> Vec<Series> {
     let names = PhaseBoundaries::NAMES.map(|n| n.replace('_', " "));
     (names.into_iter().zip(SHAPES).zip(points))
-        .map(|((label, shape), p)| Markers {
+        .map(|((label, shape), p)| Series {
             label,
-            shape,
             points: p.into_iter().collect(),
+            shape: Some(shape),
         })
         .collect()
 }
@@ -109,6 +109,7 @@ impl Trace {
                 .chain(first)
                 .map(|p| (p[x], p[y]))
                 .collect(),
+            shape: None,
         }
     }
 
@@ -145,7 +146,6 @@ pub fn figure8(cases: &[&Trace]) -> Result<Vec<u8>, ExpanderError> {
                 ))
             })
             .collect(),
-        markers: Vec::new(),
         equal_aspect: true,
     };
     svg(
@@ -181,18 +181,21 @@ pub fn figure9(fills: &[&Trace], no_steam: Option<&Trace>) -> Result<Vec<u8>, Ex
             title: c.label(),
             x_label: "shaft angle [deg]".into(),
             y_label: "pressure p1 [MPa]".into(),
-            series: vec![c.series("cylinder 1".into(), 0, 1, false)],
-            markers: pressure_marks,
+            series: [
+                vec![c.series("cylinder 1".into(), 0, 1, false)],
+                pressure_marks,
+            ]
+            .concat(),
             equal_aspect: false,
         });
         let mut series = vec![c.lateral_locus("with steam".into())];
         series.extend(no_steam.map(|n| n.lateral_locus("no steam".into())));
+        series.extend(phase_markers(c.marks.iter().map(|m| m.1)));
         bottom.push(Panel {
             title: format!("lateral force, {}", c.label()),
             x_label: "radial force [N]".into(),
             y_label: "tangential force [N]".into(),
             series,
-            markers: phase_markers(c.marks.iter().map(|m| m.1)),
             equal_aspect: true,
         });
     }
@@ -218,7 +221,6 @@ pub fn brake_torque(cases: &[&Trace]) -> Result<Vec<u8>, ExpanderError> {
             .iter()
             .map(|c| c.series(c.label(), 0, 4, false))
             .collect(),
-        markers: Vec::new(),
         equal_aspect: false,
     };
     svg(

@@ -75,7 +75,7 @@ pub fn speed_plot(run: &FreeRun) -> Result<Vec<u8>, ExpanderError> {
         if series.last().is_none_or(|l| l.label != label) {
             series.push(Series {
                 label,
-                points: Vec::new(),
+                ..Default::default()
             });
         }
         if let Some(l) = series.last_mut() {
@@ -90,7 +90,6 @@ pub fn speed_plot(run: &FreeRun) -> Result<Vec<u8>, ExpanderError> {
         x_label: "shaft angle within the revolution [deg]".into(),
         y_label: "shaft speed [rpm]".into(),
         series,
-        markers: Vec::new(),
         equal_aspect: false,
     };
     render(

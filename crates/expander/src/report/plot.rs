@@ -30,19 +30,13 @@ pub enum MarkerShape {
     Diamond,
 }
 
-/// A labelled line.
-#[derive(Debug, Clone)]
+/// A labelled line, or with a `shape`, a labelled set of points drawn as
+/// markers. Lines take the first colours, marker sets the next.
+#[derive(Debug, Clone, Default)]
 pub struct Series {
     pub label: String,
     pub points: Vec<(f64, f64)>,
-}
-
-/// A labelled set of special points drawn as markers (no line).
-#[derive(Debug, Clone)]
-pub struct Markers {
-    pub label: String,
-    pub shape: MarkerShape,
-    pub points: Vec<(f64, f64)>,
+    pub shape: Option<MarkerShape>,
 }
 
 /// One panel of a figure; an empty title draws no caption, an empty label
@@ -53,7 +47,6 @@ pub struct Panel {
     pub x_label: String,
     pub y_label: String,
     pub series: Vec<Series>,
-    pub markers: Vec<Markers>,
     pub equal_aspect: bool,
 }
 
@@ -232,7 +225,9 @@ fn samples(panel: &Panel, r: Range2, pw: f64, ph: f64) -> Vec<(f64, f64)> {
     let ((x0, x1), (y0, y1)) = r;
     let map = |p: &(f64, f64)| ((p.0 - x0) / (x1 - x0) * pw, (y1 - p.1) / (y1 - y0) * ph);
     let mut out = Vec::new();
-    for run in panel.series.iter().flat_map(|s| runs(&s.points)) {
+    let (lines, marks): (Vec<&Series>, Vec<&Series>) =
+        panel.series.iter().partition(|s| s.shape.is_none());
+    for run in lines.iter().flat_map(|s| runs(&s.points)) {
         out.push(map(&run[0]));
         for w in run.windows(2) {
             let (a, b) = (map(&w[0]), map(&w[1]));
@@ -245,7 +240,7 @@ fn samples(panel: &Panel, r: Range2, pw: f64, ph: f64) -> Vec<(f64, f64)> {
             }));
         }
     }
-    out.extend(panel.markers.iter().flat_map(|m| m.points.iter().map(map)));
+    out.extend(marks.iter().flat_map(|m| m.points.iter().map(map)));
     out
 }
 
@@ -308,7 +303,6 @@ fn draw_panel<DB: DrawingBackend>(cell: &DrawingArea<DB, Shift>, p: &Panel) -> R
         .series
         .iter()
         .flat_map(|s| &s.points)
-        .chain(p.markers.iter().flat_map(|m| &m.points))
         .copied()
         .filter(|q| q.0.is_finite() && q.1.is_finite())
         .collect();
@@ -316,7 +310,6 @@ fn draw_panel<DB: DrawingBackend>(cell: &DrawingArea<DB, Shift>, p: &Panel) -> R
         .series
         .iter()
         .map(|s| s.label.as_str())
-        .chain(p.markers.iter().map(|m| m.label.as_str()))
         .filter(|l| !l.is_empty())
         .collect();
     let legend = legend_size(&labels);
@@ -375,7 +368,9 @@ fn draw_panel<DB: DrawingBackend>(cell: &DrawingArea<DB, Shift>, p: &Panel) -> R
             ])
             .map_err(err)?;
     }
-    for (i, s) in p.series.iter().enumerate() {
+    let (lines, marks): (Vec<&Series>, Vec<&Series>) =
+        p.series.iter().partition(|s| s.shape.is_none());
+    for (i, s) in lines.iter().enumerate() {
         let c = colour(i);
         for (k, run) in runs(&s.points).into_iter().enumerate() {
             let drawn = chart
@@ -388,8 +383,11 @@ fn draw_panel<DB: DrawingBackend>(cell: &DrawingArea<DB, Shift>, p: &Panel) -> R
             }
         }
     }
-    for (j, m) in p.markers.iter().enumerate() {
-        let (c, sh) = (colour(p.series.len() + j), m.shape);
+    for (j, m) in marks.iter().enumerate() {
+        let (c, sh) = (
+            colour(lines.len() + j),
+            m.shape.unwrap_or(MarkerShape::Circle),
+        );
         let pts = m
             .points
             .iter()
@@ -443,15 +441,18 @@ mod tests {
             title: "p".into(),
             x_label: "shaft angle [deg]".into(),
             y_label: "pressure [MPa]".into(),
-            series: vec![Series {
-                label: "cylinder 1".into(),
-                points: high,
-            }],
-            markers: vec![Markers {
-                label: "end of filling".into(),
-                shape: MarkerShape::Rhomb,
-                points: vec![(90.0, 25.0), (f64::NAN, 1.0)],
-            }],
+            series: vec![
+                Series {
+                    label: "cylinder 1".into(),
+                    points: high,
+                    shape: None,
+                },
+                Series {
+                    label: "end of filling".into(),
+                    points: vec![(90.0, 25.0), (f64::NAN, 1.0)],
+                    shape: Some(MarkerShape::Rhomb),
+                },
+            ],
             equal_aspect: false,
         };
         let (pw, ph) = (500.0, 400.0);
@@ -477,6 +478,7 @@ mod tests {
                     series: vec![Series {
                         label: "l".into(),
                         points: locus(10.0),
+                        shape: None,
                     }],
                     ..panel
                 },
