@@ -19,8 +19,8 @@ use crate::params::{BrakeLaw, ExpanderParams};
 use crate::steam::SteamModel;
 use multibody::math::{frame_from_z_axis, twist_angle};
 use multibody::{
-    Body, BodyId, DrivenCoordinate, DriverId, ForceElement, GearPair, JointId, Model, ModelBuilder,
-    MotionProfile, Rot, State, Vec3,
+    Body, BodyId, DrivenCoordinate, DriverId, ForceElement, GearPair, JointId, MarkerId, Model,
+    ModelBuilder, MotionProfile, MultibodyError, Rot, State, Vec3,
 };
 use nalgebra::UnitQuaternion;
 use std::sync::Arc;
@@ -75,6 +75,16 @@ pub fn shaft_angle(state: &State, shaft: BodyId) -> f64 {
     twist_angle(&state.rotation(shaft), &Vec3::z())
 }
 
+/// A marker of `body` at `at` (body frame, from the centre of mass), aligned with the body.
+fn point(
+    b: &mut ModelBuilder,
+    name: &str,
+    body: BodyId,
+    at: Vec3,
+) -> Result<MarkerId, MultibodyError> {
+    b.add_marker(name, body, at, Rot::identity())
+}
+
 fn rot(m: nalgebra::Rotation3<f64>) -> Rot {
     UnitQuaternion::from_rotation_matrix(&m)
 }
@@ -109,8 +119,8 @@ pub fn build_expander(
     let shaft = b.add_body(
         Body::new("shaft", bp.shaft.mass_kg, shaft_inertia).at(shaft_com, Rot::identity()),
     )?;
-    let shaft_o = b.add_marker("shaft_at_o", shaft, -shaft_com, Rot::identity())?;
-    let ground_o = b.add_marker("ground_at_o", ground, Vec3::zeros(), Rot::identity())?;
+    let shaft_o = point(&mut b, "shaft_at_o", shaft, -shaft_com)?;
+    let ground_o = point(&mut b, "ground_at_o", ground, Vec3::zeros())?;
     let shaft_bearing = b.revolute("shaft_bearing", shaft_o, ground_o)?;
     let brake = match drive {
         ShaftDrive::ConstantSpeed { omega } => Some(b.add_driver(
@@ -148,11 +158,11 @@ pub fn build_expander(
     let plate_com = w0 * Vec3::new(0.0, 0.0, g.plate_com_z_m);
     let plate =
         b.add_body(Body::new("plate", bp.plate.mass_kg, bp.plate.inertia_kgm2).at(plate_com, w0))?;
-    let plate_o = b.add_marker(
+    let plate_o = point(
+        &mut b,
         "plate_at_o",
         plate,
         Vec3::new(0.0, 0.0, -g.plate_com_z_m),
-        Rot::identity(),
     )?;
     let shaft_tilted = b.add_marker(
         "shaft_tilted_at_o",
@@ -190,45 +200,26 @@ pub fn build_expander(
         let rod = b.add_body(
             Body::new(format!("rod{k}"), bp.rod.mass_kg, bp.rod.inertia_kgm2).at(rod_com, rod_rot),
         )?;
-        let piston = b.add_body(
-            Body::new(
-                format!("piston{k}"),
-                bp.piston.mass_kg,
-                bp.piston.inertia_kgm2,
-            )
-            .at(piston_ball, Rot::identity()),
-        )?;
-        let l = g.rod_length_m;
-        let rod_low = b.add_marker(
-            &format!("rod{k}_plate_end"),
-            rod,
-            Vec3::new(0.0, 0.0, -g.rod_com_fraction * l),
-            Rot::identity(),
-        )?;
-        let rod_high = b.add_marker(
+        let piston = Body::new(
+            format!("piston{k}"),
+            bp.piston.mass_kg,
+            bp.piston.inertia_kgm2,
+        );
+        let piston = b.add_body(piston.at(piston_ball, Rot::identity()))?;
+        let (f, l) = (g.rod_com_fraction, g.rod_length_m);
+        let on_axis = |z: f64| Vec3::new(0.0, 0.0, z);
+        let rod_low = point(&mut b, &format!("rod{k}_plate_end"), rod, on_axis(-f * l))?;
+        let rod_high = point(
+            &mut b,
             &format!("rod{k}_piston_end"),
             rod,
-            Vec3::new(0.0, 0.0, (1.0 - g.rod_com_fraction) * l),
-            Rot::identity(),
+            on_axis((1.0 - f) * l),
         )?;
-        let plate_socket = b.add_marker(
-            &format!("plate_socket{k}"),
-            plate,
-            g.plate_ball_local(i) - Vec3::new(0.0, 0.0, g.plate_com_z_m),
-            Rot::identity(),
-        )?;
-        let piston_wrist = b.add_marker(
-            &format!("piston{k}_wrist"),
-            piston,
-            Vec3::zeros(),
-            Rot::identity(),
-        )?;
-        let cylinder_axis = b.add_marker(
-            &format!("cylinder{k}_axis"),
-            ground,
-            g.cylinder_axis_point(i),
-            Rot::identity(),
-        )?;
+        let socket_at = g.plate_ball_local(i) - on_axis(g.plate_com_z_m);
+        let plate_socket = point(&mut b, &format!("plate_socket{k}"), plate, socket_at)?;
+        let piston_wrist = point(&mut b, &format!("piston{k}_wrist"), piston, Vec3::zeros())?;
+        let axis_at = g.cylinder_axis_point(i);
+        let cylinder_axis = point(&mut b, &format!("cylinder{k}_axis"), ground, axis_at)?;
         b.ball(&format!("rod{k}_plate_ball"), rod_low, plate_socket)?;
         b.ball(&format!("rod{k}_piston_ball"), rod_high, piston_wrist)?;
         cylinders.push(b.prismatic(&format!("piston{k}_cylinder"), piston_wrist, cylinder_axis)?);
