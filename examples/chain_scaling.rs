@@ -72,10 +72,12 @@ fn main() {
         );
     }
     if let Some(path) = svg {
-        use expander::report::plot::{write_figure, Panel, Series};
-        let line = |label: &str, f: &dyn Fn(&(f64, f64, f64, f64)) -> f64| Series {
+        use expander::report::plot::{render, Panel, Series};
+        type Row = (f64, f64, f64, f64);
+        let line = |label: &str, f: &dyn Fn(&Row) -> f64| Series {
             label: label.into(),
             points: rows.iter().map(|r| (r.0.log10(), f(r).log10())).collect(),
+            shape: None,
         };
         let linear = Series {
             label: "slope 1 (through the first step)".into(),
@@ -83,6 +85,7 @@ fn main() {
                 .iter()
                 .map(|r| (r.0.log10(), (rows[0].3 * r.0 / rows[0].0).log10()))
                 .collect(),
+            shape: None,
         };
         let panel = Panel {
             title: "Spatial ball-joint chain, body-first sparse LDL^T".into(),
@@ -97,11 +100,9 @@ fn main() {
                 line("set-up (pattern, order, symbolic)", &|r| r.1),
                 linear,
             ],
-            markers: Vec::new(),
             equal_aspect: false,
         };
-        write_figure(
-            std::path::Path::new(&path),
+        let svg = render(
             "Scaling with the number of bodies",
             1,
             1,
@@ -110,5 +111,6 @@ fn main() {
             650,
         )
         .unwrap();
+        expander::report::files::write_atomic(std::path::Path::new(&path), svg.as_bytes()).unwrap();
     }
 }

@@ -22,7 +22,7 @@ fn check1_work_balance_converges_first_order() {
     let mut errors = Vec::new();
     for steps in [90, 180, 360, 720] {
         let (p, rev) = case(2000.0, Some(45.0), steps);
-        let steam = SteamModel::from_params(&p).unwrap();
+        let steam = SteamModel::from_params(&p);
         let scale = rev
             .steps
             .iter()
@@ -95,9 +95,9 @@ fn check3_at_rest_the_shaft_bearing_carries_the_weight() {
     let names = &rev.joint_names;
     for s in &rev.steps {
         assert!(
-            (s.shaft_bearing_force_n.z - weight).abs() < 1e-10 * weight,
+            (s.shaft_bearing().force_on_i_n.z - weight).abs() < 1e-10 * weight,
             "{} vs {weight}",
-            s.shaft_bearing_force_n.z
+            s.shaft_bearing().force_on_i_n.z
         );
         for (k, n) in names.iter().enumerate() {
             if n.ends_with("_cylinder") {
@@ -117,14 +117,14 @@ fn check3_at_rest_the_shaft_bearing_carries_the_weight() {
 fn check4_external_forces_balance() {
     for (rpm, fill) in [(6000.0, None), (2000.0, Some(90.0))] {
         let (p, rev) = case(rpm, fill, 120);
-        let steam = SteamModel::from_params(&p).unwrap();
+        let steam = SteamModel::from_params(&p);
         let g = ExpanderGeometry::from_params(&p);
         let names = &rev.joint_names;
         let gear = names.iter().position(|n| n == "gear").unwrap();
         let weight = p.total_mass_kg() * p.operation.gravity_mps2;
         for s in &rev.steps {
-            let mut f = s.shaft_bearing_force_n + s.joints[gear].force_on_i_n;
-            let mut scale = weight + s.shaft_bearing_force_n.norm();
+            let mut f = s.shaft_bearing().force_on_i_n + s.joints[gear].force_on_i_n;
+            let mut scale = weight + s.shaft_bearing().force_on_i_n.norm();
             for (k, n) in names.iter().enumerate() {
                 if n.ends_with("_cylinder") {
                     f += s.joints[k].force_on_i_n;

@@ -13,14 +13,14 @@
 //! crank-case gear, ON rod k BY the plate, ON rod k BY piston k, ON piston k
 //! BY its cylinder.
 
+use crate::error::ExpanderError;
 use crate::geometry::ExpanderGeometry;
 use crate::params::{BrakeLaw, ExpanderParams};
 use crate::steam::SteamModel;
-use crate::ExpanderError;
 use multibody::math::{frame_from_z_axis, twist_angle};
 use multibody::{
-    Body, BodyId, DrivenCoordinate, DriverId, ForceElement, GearPair, JointId, Model, ModelBuilder,
-    MotionProfile, Rot, State, Vec3,
+    Body, BodyId, DrivenCoordinate, DriverId, ForceElement, GearPair, JointId, MarkerId, Model,
+    ModelBuilder, MotionProfile, MultibodyError, Rot, State, Vec3,
 };
 use nalgebra::UnitQuaternion;
 use std::sync::Arc;
@@ -58,22 +58,12 @@ pub struct Expander {
     pub steam: Arc<SteamModel>,
     /// Engine shaft.
     pub shaft: BodyId,
-    /// Wobble plate.
-    pub plate: BodyId,
     /// Piston rods, piston order.
     pub rods: Vec<BodyId>,
     /// Pistons.
     pub pistons: Vec<BodyId>,
-    /// Shaft-ground revolute.
-    pub shaft_bearing: JointId,
-    /// Plate-shaft revolute.
-    pub plate_bearing: JointId,
     /// Plate / crank-case gear.
     pub gear: JointId,
-    /// Rod-plate ball joints.
-    pub rod_plate_balls: Vec<JointId>,
-    /// Rod-piston ball joints.
-    pub rod_piston_balls: Vec<JointId>,
     /// Piston-cylinder prismatic joints.
     pub cylinders: Vec<JointId>,
     /// The brake driver (constant-speed runs only).
@@ -85,12 +75,14 @@ pub fn shaft_angle(state: &State, shaft: BodyId) -> f64 {
     twist_angle(&state.rot_wb[shaft.index()], &Vec3::z())
 }
 
-/// The torque ON the shaft BY the brake about +z [N m] at shaft speed `omega` [rad/s].
-pub fn brake_torque_nm(brake: &BrakeLaw, omega: f64) -> f64 {
-    match *brake {
-        BrakeLaw::Constant { torque_nm } => -torque_nm,
-        BrakeLaw::Proportional { coefficient_nm_s } => -coefficient_nm_s * omega,
-    }
+/// A marker of `body` at `at` (body frame, from the centre of mass), aligned with the body.
+fn point(
+    b: &mut ModelBuilder,
+    name: &str,
+    body: BodyId,
+    at: Vec3,
+) -> Result<MarkerId, MultibodyError> {
+    b.add_marker(name, body, at, Rot::identity())
 }
 
 fn rot(m: nalgebra::Rotation3<f64>) -> Rot {
@@ -104,7 +96,7 @@ pub fn build_expander(
 ) -> Result<Expander, ExpanderError> {
     params.validate()?;
     let g = ExpanderGeometry::from_params(params);
-    let steam = Arc::new(SteamModel::from_params(params)?);
+    let steam = Arc::new(SteamModel::from_params(params));
     let n = g.piston_count;
     let mut b = ModelBuilder::new();
     b.gravity(Vec3::new(0.0, 0.0, -params.operation.gravity_mps2));
@@ -127,8 +119,8 @@ pub fn build_expander(
     let shaft = b.add_body(
         Body::new("shaft", bp.shaft.mass_kg, shaft_inertia).at(shaft_com, Rot::identity()),
     )?;
-    let shaft_o = b.add_marker("shaft_at_o", shaft, -shaft_com, Rot::identity())?;
-    let ground_o = b.add_marker("ground_at_o", ground, Vec3::zeros(), Rot::identity())?;
+    let shaft_o = point(&mut b, "shaft_at_o", shaft, -shaft_com)?;
+    let ground_o = point(&mut b, "ground_at_o", ground, Vec3::zeros())?;
     let shaft_bearing = b.revolute("shaft_bearing", shaft_o, ground_o)?;
     let brake = match drive {
         ShaftDrive::ConstantSpeed { omega } => Some(b.add_driver(
@@ -154,7 +146,7 @@ pub fn build_expander(
                     torque_w: Arc::new(move |_t, state: &State| {
                         let k = shaft.index();
                         let w = (state.rot_wb[k] * state.angular_velocity_b[k]).z;
-                        Vec3::new(0.0, 0.0, brake_torque_nm(&brake, w))
+                        Vec3::new(0.0, 0.0, brake.torque_nm(w))
                     }),
                 },
             )?;
@@ -167,11 +159,11 @@ pub fn build_expander(
     let plate_com = w0 * Vec3::new(0.0, 0.0, g.plate_com_z_m);
     let plate =
         b.add_body(Body::new("plate", bp.plate.mass_kg, bp.plate.inertia_kgm2).at(plate_com, w0))?;
-    let plate_o = b.add_marker(
+    let plate_o = point(
+        &mut b,
         "plate_at_o",
         plate,
         Vec3::new(0.0, 0.0, -g.plate_com_z_m),
-        Rot::identity(),
     )?;
     let shaft_tilted = b.add_marker(
         "shaft_tilted_at_o",
@@ -198,8 +190,6 @@ pub fn build_expander(
 
     let mut rods = Vec::with_capacity(n);
     let mut pistons = Vec::with_capacity(n);
-    let mut rod_plate_balls = Vec::with_capacity(n);
-    let mut rod_piston_balls = Vec::with_capacity(n);
     let mut cylinders = Vec::with_capacity(n);
     for i in 0..n {
         let k = i + 1;
@@ -211,47 +201,28 @@ pub fn build_expander(
         let rod = b.add_body(
             Body::new(format!("rod{k}"), bp.rod.mass_kg, bp.rod.inertia_kgm2).at(rod_com, rod_rot),
         )?;
-        let piston = b.add_body(
-            Body::new(
-                format!("piston{k}"),
-                bp.piston.mass_kg,
-                bp.piston.inertia_kgm2,
-            )
-            .at(piston_ball, Rot::identity()),
-        )?;
-        let l = g.rod_length_m;
-        let rod_low = b.add_marker(
-            &format!("rod{k}_plate_end"),
-            rod,
-            Vec3::new(0.0, 0.0, -g.rod_com_fraction * l),
-            Rot::identity(),
-        )?;
-        let rod_high = b.add_marker(
+        let piston = Body::new(
+            format!("piston{k}"),
+            bp.piston.mass_kg,
+            bp.piston.inertia_kgm2,
+        );
+        let piston = b.add_body(piston.at(piston_ball, Rot::identity()))?;
+        let (f, l) = (g.rod_com_fraction, g.rod_length_m);
+        let on_axis = |z: f64| Vec3::new(0.0, 0.0, z);
+        let rod_low = point(&mut b, &format!("rod{k}_plate_end"), rod, on_axis(-f * l))?;
+        let rod_high = point(
+            &mut b,
             &format!("rod{k}_piston_end"),
             rod,
-            Vec3::new(0.0, 0.0, (1.0 - g.rod_com_fraction) * l),
-            Rot::identity(),
+            on_axis((1.0 - f) * l),
         )?;
-        let plate_socket = b.add_marker(
-            &format!("plate_socket{k}"),
-            plate,
-            g.plate_ball_local(i) - Vec3::new(0.0, 0.0, g.plate_com_z_m),
-            Rot::identity(),
-        )?;
-        let piston_wrist = b.add_marker(
-            &format!("piston{k}_wrist"),
-            piston,
-            Vec3::zeros(),
-            Rot::identity(),
-        )?;
-        let cylinder_axis = b.add_marker(
-            &format!("cylinder{k}_axis"),
-            ground,
-            g.cylinder_axis_point(i),
-            Rot::identity(),
-        )?;
-        rod_plate_balls.push(b.ball(&format!("rod{k}_plate_ball"), rod_low, plate_socket)?);
-        rod_piston_balls.push(b.ball(&format!("rod{k}_piston_ball"), rod_high, piston_wrist)?);
+        let socket_at = g.plate_ball_local(i) - on_axis(g.plate_com_z_m);
+        let plate_socket = point(&mut b, &format!("plate_socket{k}"), plate, socket_at)?;
+        let piston_wrist = point(&mut b, &format!("piston{k}_wrist"), piston, Vec3::zeros())?;
+        let axis_at = g.cylinder_axis_point(i);
+        let cylinder_axis = point(&mut b, &format!("cylinder{k}_axis"), ground, axis_at)?;
+        b.ball(&format!("rod{k}_plate_ball"), rod_low, plate_socket)?;
+        b.ball(&format!("rod{k}_piston_ball"), rod_high, piston_wrist)?;
         cylinders.push(b.prismatic(&format!("piston{k}_cylinder"), piston_wrist, cylinder_axis)?);
         if steam.has_steam() {
             let s = Arc::clone(&steam);
@@ -269,19 +240,16 @@ pub fn build_expander(
         rods.push(rod);
         pistons.push(piston);
     }
+    // The records name the bearings by position (`StepRecord::shaft_bearing`).
+    debug_assert!(shaft_bearing.index() == 0 && plate_bearing.index() == 1);
     Ok(Expander {
         model: b.build()?,
         geometry: g,
         steam,
         shaft,
-        plate,
         rods,
         pistons,
-        shaft_bearing,
-        plate_bearing,
         gear,
-        rod_plate_balls,
-        rod_piston_balls,
         cylinders,
         brake,
     })

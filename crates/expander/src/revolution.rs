@@ -1,15 +1,16 @@
 //! One shaft revolution at constant speed: inverse dynamics at every step, and
 //! the quantities the paper asks for, in the spec's sign conventions.
 
+use crate::error::ExpanderError;
 use crate::model::{build_expander, shaft_angle, Expander, ShaftDrive};
 use crate::params::ExpanderParams;
-use crate::ExpanderError;
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,
     InverseDynamicsOptions, Solution,
 };
+use multibody::error::MultibodyError;
 use multibody::output::Frame;
-use multibody::{MultibodyError, State, Vec3, Workspace};
+use multibody::{State, Vec3, Workspace};
 use std::f64::consts::TAU;
 
 /// One joint's reaction and relative motion at one step (ground frame N).
@@ -48,14 +49,6 @@ pub struct StepRecord {
     pub brake_torque_nm: f64,
     /// Tooth force ON the plate BY the crank-case gear at the pitch point [N].
     pub gear_tooth_force_n: f64,
-    /// Force ON the shaft BY the ground at O [N].
-    pub shaft_bearing_force_n: Vec3,
-    /// Moment ON the shaft BY the ground bearing about O (brake excluded) [N m].
-    pub shaft_bearing_moment_nm: Vec3,
-    /// Force ON the plate BY the shaft at O [N].
-    pub plate_bearing_force_n: Vec3,
-    /// Moment ON the plate BY the shaft about O [N m].
-    pub plate_bearing_moment_nm: Vec3,
     /// Every joint, in model order.
     pub joints: Vec<JointSample>,
     /// Kinetic energy [J].
@@ -64,31 +57,60 @@ pub struct StepRecord {
     pub newton_iterations: usize,
 }
 
-/// The result of one revolution.
+impl StepRecord {
+    /// The shaft bearing (the first joint): ON the shaft BY the ground at O,
+    /// the moment without the brake's z torque.
+    pub fn shaft_bearing(&self) -> &JointSample {
+        &self.joints[0]
+    }
+    /// The plate bearing (the second joint): ON the plate BY the shaft at O.
+    pub fn plate_bearing(&self) -> &JointSample {
+        &self.joints[1]
+    }
+}
+
+/// What a run of one revolution gives besides its step records.
 #[derive(Debug, Clone)]
-pub struct Revolution {
+pub struct RevolutionInfo {
     /// The parameters used.
     pub params: ExpanderParams,
     /// Joint names, model order (matches `StepRecord::joints`).
     pub joint_names: Vec<String>,
-    /// One record per step, phi = 0 first; `steps_per_revolution` records.
-    pub steps: Vec<StepRecord>,
     /// Steam work on all pistons over the revolution, closed form [J].
     pub steam_work_j: f64,
     /// Work of the brake torque over the revolution, sum of T_zz dphi [J].
     pub brake_work_j: f64,
 }
 
-impl Revolution {
+impl RevolutionInfo {
     /// Relative work balance error |W_steam + W_brake| / max(|W_steam|, 1 J).
     pub fn work_balance_error(&self) -> f64 {
         (self.steam_work_j + self.brake_work_j).abs() / self.steam_work_j.abs().max(1.0)
     }
 }
 
+/// One revolution held in memory (for tests and small runs; the command
+/// streams its records with [`run_revolution_with`]). The fields of its
+/// [`RevolutionInfo`] are reached through it (`rev.joint_names`).
+#[derive(Debug, Clone)]
+pub struct Revolution {
+    /// What the run gives besides its records.
+    pub info: RevolutionInfo,
+    /// One record per step, phi = 0 first; `steps_per_revolution` records.
+    pub steps: Vec<StepRecord>,
+}
+
+impl std::ops::Deref for Revolution {
+    type Target = RevolutionInfo;
+    fn deref(&self) -> &RevolutionInfo {
+        &self.info
+    }
+}
+
 fn record(
     ex: &Expander,
     phi: f64,
+    time_s: f64,
     sol: &Solution,
     newton_iterations: usize,
 ) -> Result<StepRecord, MultibodyError> {
@@ -100,7 +122,7 @@ fn record(
     let n = ex.pistons.len();
     let mut rec = StepRecord {
         phi_rad: phi,
-        time_s: state.time,
+        time_s,
         pressure_pa: (0..n)
             .map(|i| ex.steam.cylinder_pressure_pa(phi_state, i))
             .collect(),
@@ -126,10 +148,6 @@ fn record(
             None => 0.0,
         },
         gear_tooth_force_n: sol.gear_tooth_force(ex.gear)?,
-        shaft_bearing_force_n: Vec3::zeros(),
-        shaft_bearing_moment_nm: Vec3::zeros(),
-        plate_bearing_force_n: Vec3::zeros(),
-        plate_bearing_moment_nm: Vec3::zeros(),
         joints: Vec::with_capacity(m.joints().len()),
         kinetic_energy_j: state.kinetic_energy(m),
         newton_iterations,
@@ -140,12 +158,6 @@ fn record(
         rec.lateral_tangential_n
             .push(f.dot(&g.tangential_direction(i)));
     }
-    let sb = sol.joint_reaction(ex.shaft_bearing, Frame::World)?;
-    rec.shaft_bearing_force_n = sb.force_on_i;
-    rec.shaft_bearing_moment_nm = sb.torque_on_i;
-    let pb = sol.joint_reaction(ex.plate_bearing, Frame::World)?;
-    rec.plate_bearing_force_n = pb.force_on_i;
-    rec.plate_bearing_moment_nm = pb.torque_on_i;
     for id in m.joint_ids() {
         let r = sol.joint_reaction(id, Frame::World)?;
         let rel = sol.relative_motion(id)?;
@@ -160,13 +172,16 @@ fn record(
 }
 
 /// Runs one revolution at the speed and filling of `params.operation` (at zero
-/// speed, a quasi-static sweep of the shaft angle),
-/// `steps_per_revolution` steps from phi = 0. `progress(done, total)` is called
-/// after every step.
-pub fn run_revolution(
+/// speed, a quasi-static sweep of the shaft angle, whose records have
+/// `time_s` = 0: no time passes), `steps_per_revolution` steps from phi = 0,
+/// handing each step's record to `on_step(joint_names, record)` as it is
+/// computed (nothing is kept; the joint names are in model order, as
+/// `record.joints`). `progress(done, total)` is called after every step.
+pub fn run_revolution_with(
     params: &ExpanderParams,
+    mut on_step: impl FnMut(&[String], &StepRecord) -> Result<(), ExpanderError>,
     mut progress: impl FnMut(usize, usize),
-) -> Result<Revolution, ExpanderError> {
+) -> Result<RevolutionInfo, ExpanderError> {
     let omega = params.omega_rad_s();
     // At zero speed the revolution is a quasi-static sweep (time variable = angle).
     let (drive, time_per_rad) = if omega > 0.0 {
@@ -174,33 +189,54 @@ pub fn run_revolution(
     } else {
         (ShaftDrive::QuasiStatic, 1.0)
     };
+    let time_s = |state: &State| if omega > 0.0 { state.time } else { 0.0 };
     let ex = build_expander(params, drive)?;
     let m = &ex.model;
     let steps = params.operation.steps_per_revolution;
+    let dphi = TAU / steps as f64;
     let mut state = State::initial(m);
     let mut ws = Workspace::new(m)?;
     let opts = AssemblyOptions::default();
     let rep = assemble(m, &mut state, &mut ws, &opts).map_err(ExpanderError::Assembly)?;
-    let id_opts = InverseDynamicsOptions::default();
-    project_velocities(m, &mut state, &mut ws, &id_opts)?;
-    let sol = inverse_dynamics(m, &mut state, &mut ws, &id_opts)?;
-    let mut records = Vec::with_capacity(steps);
-    records.push(record(&ex, 0.0, &sol, rep.iterations)?);
+    let io = InverseDynamicsOptions::default();
+    project_velocities(m, &mut state, &mut ws, &io)?;
+    let sol = inverse_dynamics(m, &mut state, &mut ws, &io)?;
+    let joint_names: Vec<String> = m.joints().iter().map(|j| j.name.clone()).collect();
+    let first = record(&ex, 0.0, time_s(sol.state()), &sol, rep.iterations)?;
+    // The same order of additions as a sum over the records (from -0).
+    let mut brake_work_j = -0.0 + first.brake_torque_nm * dphi;
+    on_step(&joint_names, &first)?;
     progress(1, steps);
     for k in 1..steps {
         let phi = TAU * k as f64 / steps as f64;
         let sol = inverse_dynamics_step(m, &mut state, &mut ws, phi * time_per_rad, &opts)?;
         let iterations = sol.assembly().map_or(0, |a| a.iterations);
-        records.push(record(&ex, phi, &sol, iterations)?);
+        let rec = record(&ex, phi, time_s(sol.state()), &sol, iterations)?;
+        brake_work_j += rec.brake_torque_nm * dphi;
+        on_step(&joint_names, &rec)?;
         progress(k + 1, steps);
     }
-    let dphi = TAU / steps as f64;
-    let brake_work_j = records.iter().map(|r| r.brake_torque_nm * dphi).sum();
-    Ok(Revolution {
+    Ok(RevolutionInfo {
         params: params.clone(),
-        joint_names: m.joints().iter().map(|j| j.name.clone()).collect(),
-        steps: records,
+        joint_names,
         steam_work_j: ex.steam.total_work_per_revolution_j(),
         brake_work_j,
     })
+}
+
+/// [`run_revolution_with`] keeping every record in memory.
+pub fn run_revolution(
+    params: &ExpanderParams,
+    progress: impl FnMut(usize, usize),
+) -> Result<Revolution, ExpanderError> {
+    let mut steps = Vec::with_capacity(params.operation.steps_per_revolution);
+    let info = run_revolution_with(
+        params,
+        |_, r| {
+            steps.push(r.clone());
+            Ok(())
+        },
+        progress,
+    )?;
+    Ok(Revolution { info, steps })
 }

@@ -25,20 +25,7 @@
 
 use std::f64::consts::{PI, TAU};
 
-use crate::params::{positive, validate_filling_deg, ExpanderParams, ParamError, SteamParams};
-
-/// The phase of the steam cycle in one cylinder.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum SteamPhase {
-    /// Inlet open: p = p_adm.
-    Admission,
-    /// Isentropic expansion from V(fill).
-    Expansion,
-    /// Outlet open: p = p_cond.
-    Condenser,
-    /// Isentropic recompression from V(pi + cond/2), clipped at p_adm.
-    Recompression,
-}
+use crate::params::{ExpanderParams, SteamParams};
 
 /// The marked angles of the cycle (the paper's Fig. 9 markers) \[rad\].
 /// From [`SteamModel::phase_boundaries`] they are crank angles of the
@@ -59,6 +46,24 @@ pub struct PhaseBoundaries {
 }
 
 impl PhaseBoundaries {
+    /// The angles' names, in the order of [`PhaseBoundaries::angles`].
+    pub const NAMES: [&'static str; 4] = [
+        "end_of_filling",
+        "steam_outlet",
+        "start_of_recompression",
+        "end_of_recompression",
+    ];
+
+    /// The four angles in the order of [`PhaseBoundaries::NAMES`].
+    pub fn angles(&self) -> [f64; 4] {
+        [
+            self.end_of_filling_rad,
+            self.steam_outlet_rad,
+            self.start_of_recompression_rad,
+            self.end_of_recompression_rad,
+        ]
+    }
+
     /// Every angle shifted by `offset_rad` and reduced to [0, 2 pi).
     pub fn shifted(&self, offset_rad: f64) -> Self {
         Self {
@@ -98,106 +103,38 @@ struct Cycle {
 /// function of the crank angle, shifted by 2 pi / N from one to the next).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SteamModel {
-    admission_pressure_pa: f64,
-    condenser_pressure_pa: f64,
-    back_pressure_pa: f64,
-    kappa: f64,
-    condenser_angle_rad: f64,
+    steam: SteamParams,
     area_m2: f64,
     /// R sin(alpha) = S / 2.
     half_stroke_m: f64,
-    clearance_ratio: f64,
     piston_count: usize,
     cycle: Option<Cycle>,
 }
 
 impl SteamModel {
-    /// A model from steam data, the stroke geometry (plate radius R \[m\], tilt
-    /// alpha \[rad\]), the piston count N and the filling angle \[rad\]
-    /// (`None` = no steam: p = 0 and no gas force in every cylinder, whatever
-    /// `back_pressure_pa`).
-    ///
-    /// Checks the same limits as [`ExpanderParams::validate`] for these values
-    /// (errors name the TOML parameters; a filling angle is reported in degrees).
-    pub fn new(
-        steam: &SteamParams,
-        plate_radius_m: f64,
-        tilt_rad: f64,
-        piston_count: usize,
-        filling_rad: Option<f64>,
-    ) -> Result<Self, ParamError> {
-        steam.validate()?;
-        positive("geometry.plate_radius_m", plate_radius_m)?;
-        let tilt_deg = tilt_rad.to_degrees();
-        if !(tilt_deg > 0.0 && tilt_deg < 90.0) {
-            return Err(ParamError::invalid(
-                "geometry.tilt_deg",
-                tilt_deg,
-                "in (0, 90) deg",
-            ));
-        }
-        if piston_count < 1 {
-            return Err(ParamError::invalid(
-                "geometry.piston_count",
-                piston_count as f64,
-                "at least 1",
-            ));
-        }
-        if let Some(fill) = filling_rad {
-            validate_filling_deg(fill.to_degrees(), steam.condenser_angle_deg)?;
-        }
-        Ok(Self::build(
-            steam,
-            plate_radius_m,
-            tilt_rad,
-            piston_count,
-            filling_rad,
-        ))
-    }
-
-    /// The model of a whole (validated) parameter set.
-    pub fn from_params(params: &ExpanderParams) -> Result<Self, ParamError> {
-        params.validate()?;
-        Ok(Self::build(
-            &params.steam,
-            params.geometry.plate_radius_m,
-            params.tilt_rad(),
-            params.geometry.piston_count,
-            params.filling_rad(),
-        ))
-    }
-
-    fn build(
-        steam: &SteamParams,
-        plate_radius_m: f64,
-        tilt_rad: f64,
-        piston_count: usize,
-        filling_rad: Option<f64>,
-    ) -> Self {
+    /// The model of a parameter set (not validated here: invalid values give
+    /// NaN or meaningless results, never a panic; [`crate::model::build_expander`]
+    /// validates). Without steam (`operation.filling_deg` absent) p = 0 and no
+    /// gas force in every cylinder, whatever `back_pressure_pa`.
+    pub fn from_params(params: &ExpanderParams) -> Self {
+        let g = &params.geometry;
         let mut m = Self {
-            admission_pressure_pa: steam.admission_pressure_pa,
-            condenser_pressure_pa: steam.condenser_pressure_pa,
-            back_pressure_pa: steam.back_pressure_pa,
-            kappa: steam.kappa,
-            condenser_angle_rad: steam.condenser_angle_rad(),
-            area_m2: steam.piston_area_m2(),
-            half_stroke_m: plate_radius_m * tilt_rad.sin(),
-            clearance_ratio: steam.clearance_ratio,
-            piston_count,
+            steam: params.steam.clone(),
+            area_m2: params.steam.piston_area_m2(),
+            half_stroke_m: g.plate_radius_m * g.tilt_rad().sin(),
+            piston_count: g.piston_count,
             cycle: None,
         };
-        if let Some(fill) = filling_rad {
-            let outlet = PI - 0.5 * m.condenser_angle_rad;
-            let recompression = PI + 0.5 * m.condenser_angle_rad;
-            let v_fill = m.volume_m3(fill);
+        if let Some(fill) = params.filling_rad() {
+            let cond = m.steam.condenser_angle_rad();
+            let recompression = PI + 0.5 * cond;
             let v_recompression = m.volume_m3(recompression);
-            let end = m.recompression_end(recompression, v_recompression);
             m.cycle = Some(Cycle {
                 fill_rad: fill,
-                outlet_rad: outlet,
+                outlet_rad: PI - 0.5 * cond,
                 recompression_rad: recompression,
-                end_of_recompression_rad: end,
-                v_fill,
+                end_of_recompression_rad: m.recompression_end(recompression, v_recompression),
+                v_fill: m.volume_m3(fill),
                 v_recompression,
             });
         }
@@ -206,19 +143,22 @@ impl SteamModel {
 
     /// Crank angle in [start, 2 pi] where p_cond (V_rc / V)^kappa = p_adm.
     fn recompression_end(&self, start: f64, v_rc: f64) -> f64 {
-        let (pa, pc) = (self.admission_pressure_pa, self.condenser_pressure_pa);
+        let (pa, pc) = (
+            self.steam.admission_pressure_pa,
+            self.steam.condenser_pressure_pa,
+        );
         if pc <= 0.0 || pa <= 0.0 {
             return TAU;
         }
         if pc >= pa {
             return start;
         }
-        let v_clip = v_rc * (pc / pa).powf(1.0 / self.kappa);
+        let v_clip = v_rc * (pc / pa).powf(1.0 / self.steam.kappa);
         if v_clip <= self.clearance_volume_m3() {
             return TAU; // the curve stays below p_adm up to TDC
         }
         // V = A (c S + a (1 - cos phi)), phi in (pi, 2 pi)
-        let x = (v_clip / self.area_m2 - 2.0 * self.clearance_ratio * self.half_stroke_m)
+        let x = (v_clip / self.area_m2 - 2.0 * self.steam.clearance_ratio * self.half_stroke_m)
             / self.half_stroke_m;
         let phi = TAU - (1.0 - x).clamp(-1.0, 1.0).acos();
         phi.clamp(start, TAU)
@@ -227,16 +167,6 @@ impl SteamModel {
     /// Whether there is steam (a filling angle was given).
     pub fn has_steam(&self) -> bool {
         self.cycle.is_some()
-    }
-
-    /// The filling angle \[rad\], `None` for no steam.
-    pub fn filling_rad(&self) -> Option<f64> {
-        self.cycle.as_ref().map(|c| c.fill_rad)
-    }
-
-    /// N, the number of cylinders.
-    pub fn piston_count(&self) -> usize {
-        self.piston_count
     }
 
     /// A = pi D^2 / 4 [m^2].
@@ -251,13 +181,13 @@ impl SteamModel {
 
     /// Clearance volume V(0) = A c S [m^3].
     pub fn clearance_volume_m3(&self) -> f64 {
-        self.area_m2 * self.clearance_ratio * self.stroke_m()
+        self.area_m2 * self.steam.clearance_ratio * self.stroke_m()
     }
 
     /// V(phi_i) = A (c S + R sin(alpha) (1 - cos phi_i)) [m^3].
     pub fn volume_m3(&self, crank_angle_rad: f64) -> f64 {
         self.area_m2
-            * (self.clearance_ratio * self.stroke_m()
+            * (self.steam.clearance_ratio * self.stroke_m()
                 + self.half_stroke_m * (1.0 - crank_angle_rad.cos()))
     }
 
@@ -281,30 +211,10 @@ impl SteamModel {
         }
     }
 
-    /// Shaft angle, in [0, 2 pi), at which cylinder i is at crank angle phi_i.
-    pub fn shaft_angle_rad(&self, crank_angle_rad: f64, piston_index: usize) -> f64 {
-        wrap(crank_angle_rad + self.piston_offset_rad(piston_index))
-    }
-
     /// theta_i - 90 deg = 2 pi i / N: the shaft angle of cylinder i's TDC.
     fn piston_offset_rad(&self, piston_index: usize) -> f64 {
         let n = self.piston_count.max(1);
         TAU * ((piston_index % n) as f64) / (n as f64)
-    }
-
-    /// The phase at a crank angle (any real; reduced mod 2 pi), `None` for no steam.
-    pub fn phase(&self, crank_angle_rad: f64) -> Option<SteamPhase> {
-        let c = self.cycle.as_ref()?;
-        let phi = wrap(crank_angle_rad);
-        Some(if phi < c.fill_rad {
-            SteamPhase::Admission
-        } else if phi < c.outlet_rad {
-            SteamPhase::Expansion
-        } else if phi < c.recompression_rad {
-            SteamPhase::Condenser
-        } else {
-            SteamPhase::Recompression
-        })
     }
 
     /// The cycle's marked angles as crank angles \[rad\], `None` for no steam.
@@ -332,9 +242,9 @@ impl SteamModel {
         };
         let phi = wrap(crank_angle_rad);
         let (pa, pc, k) = (
-            self.admission_pressure_pa,
-            self.condenser_pressure_pa,
-            self.kappa,
+            self.steam.admission_pressure_pa,
+            self.steam.condenser_pressure_pa,
+            self.steam.kappa,
         );
         if phi < c.fill_rad {
             pa
@@ -358,7 +268,7 @@ impl SteamModel {
         if !self.has_steam() {
             return 0.0;
         }
-        (self.cylinder_pressure_pa(shaft_angle_rad, piston_index) - self.back_pressure_pa)
+        (self.cylinder_pressure_pa(shaft_angle_rad, piston_index) - self.steam.back_pressure_pa)
             * self.area_m2
     }
 
@@ -374,7 +284,7 @@ impl SteamModel {
         -(0..self.piston_count)
             .map(|i| {
                 let phi_i = self.crank_angle_rad(shaft_angle_rad, i);
-                (self.pressure_pa(phi_i) - self.back_pressure_pa)
+                (self.pressure_pa(phi_i) - self.steam.back_pressure_pa)
                     * self.volume_derivative_m3_per_rad(phi_i)
             })
             .sum::<f64>()
@@ -388,7 +298,10 @@ impl SteamModel {
         let Some(c) = self.cycle.as_ref() else {
             return 0.0;
         };
-        let (pa, pc) = (self.admission_pressure_pa, self.condenser_pressure_pa);
+        let (pa, pc) = (
+            self.steam.admission_pressure_pa,
+            self.steam.condenser_pressure_pa,
+        );
         let v0 = self.clearance_volume_m3();
         let v_out = self.volume_m3(c.outlet_rad);
         let admission = pa * (c.v_fill - v0);
@@ -415,8 +328,8 @@ impl SteamModel {
         if p0 == 0.0 {
             return 0.0;
         }
-        let e = 1.0 - self.kappa;
-        p0 * v_ref.powf(self.kappa) * (vb.powf(e) - va.powf(e)) / e
+        let e = 1.0 - self.steam.kappa;
+        p0 * v_ref.powf(self.steam.kappa) * (vb.powf(e) - va.powf(e)) / e
     }
 }
 
@@ -427,7 +340,7 @@ mod tests {
     fn model(fill_deg: Option<f64>) -> SteamModel {
         let mut p = ExpanderParams::default();
         p.operation.filling_deg = fill_deg;
-        SteamModel::from_params(&p).unwrap()
+        SteamModel::from_params(&p)
     }
 
     fn rel(a: f64, b: f64) -> f64 {
@@ -458,8 +371,7 @@ mod tests {
     #[test]
     fn volume_and_geometry() {
         let m = model(Some(15.0));
-        let p = ExpanderParams::default();
-        assert!(rel(m.stroke_m(), p.stroke_m()) < 1e-15);
+        assert!(rel(m.stroke_m(), 2.0 * 0.0585 * 20f64.to_radians().sin()) < 1e-15);
         assert!(rel(m.piston_area_m2(), PI * 0.02 * 0.02) < 1e-15);
         assert!(rel(m.volume_m3(0.0), m.piston_area_m2() * 0.02 * m.stroke_m()) < 1e-15);
         assert!(rel(m.volume_m3(PI), m.piston_area_m2() * 1.02 * m.stroke_m()) < 1e-14);
@@ -486,18 +398,6 @@ mod tests {
             assert_eq!(m.pressure_pa(b.end_of_filling_rad), 250e5);
             assert_eq!(m.pressure_pa(b.steam_outlet_rad), 1e5);
             assert_eq!(m.pressure_pa(b.start_of_recompression_rad), 1e5);
-            assert_eq!(m.phase(0.0), Some(SteamPhase::Admission));
-            assert_eq!(m.phase(b.end_of_filling_rad), Some(SteamPhase::Expansion));
-            assert_eq!(m.phase(b.steam_outlet_rad), Some(SteamPhase::Condenser));
-            assert_eq!(m.phase(PI), Some(SteamPhase::Condenser));
-            assert_eq!(
-                m.phase(b.start_of_recompression_rad),
-                Some(SteamPhase::Recompression)
-            );
-            assert_eq!(m.phase(TAU - 1e-9), Some(SteamPhase::Recompression));
-            assert_eq!(m.phase(TAU), Some(SteamPhase::Admission));
-            assert_eq!(m.phase(-1e-300), Some(SteamPhase::Admission));
-            assert_eq!(m.phase(-0.01), Some(SteamPhase::Recompression));
             // expansion value from the formula
             let phi = 0.5 * (b.end_of_filling_rad + b.steam_outlet_rad);
             let expected = 250e5 * (m.volume_m3(b.end_of_filling_rad) / m.volume_m3(phi)).powf(1.3);
@@ -539,7 +439,7 @@ mod tests {
         let mut p = ExpanderParams::default();
         p.steam.condenser_pressure_pa = 3e5;
         p.operation.filling_deg = Some(30.0);
-        let m = SteamModel::from_params(&p).unwrap();
+        let m = SteamModel::from_params(&p);
         let b = m.phase_boundaries().unwrap();
         let e = b.end_of_recompression_rad;
         assert!(e > b.start_of_recompression_rad && e < TAU, "{e}");
@@ -554,7 +454,7 @@ mod tests {
         assert_eq!(m.pressure_pa(TAU - 1e-12), m.pressure_pa(0.0));
         // p_cond = p_adm: clipped from the start, constant pressure
         p.steam.condenser_pressure_pa = 250e5;
-        let m = SteamModel::from_params(&p).unwrap();
+        let m = SteamModel::from_params(&p);
         let b = m.phase_boundaries().unwrap();
         assert_eq!(b.end_of_recompression_rad, b.start_of_recompression_rad);
         for k in 0..1000 {
@@ -573,9 +473,8 @@ mod tests {
         let mut p = ExpanderParams::default();
         p.operation.filling_deg = None;
         p.steam.back_pressure_pa = 1e5;
-        let m = SteamModel::from_params(&p).unwrap();
+        let m = SteamModel::from_params(&p);
         assert!(!m.has_steam());
-        assert_eq!(m.phase(1.0), None);
         assert_eq!(m.phase_boundaries(), None);
         assert_eq!(m.phase_boundaries_shaft_rad(2), None);
         assert_eq!(m.work_per_revolution_j(), 0.0);
@@ -611,7 +510,7 @@ mod tests {
         // piston 1's TDC is at shaft angle 72 deg; crank and shaft angles invert
         assert!(m.crank_angle_rad(step, 1).abs() < 1e-15);
         for i in 0..5 {
-            let s = m.shaft_angle_rad(0.3, i);
+            let s = 0.3 + step * i as f64;
             assert!((m.crank_angle_rad(s, i) - 0.3).abs() < 2e-11); // 1e-9 deg rounding
             let b = m.phase_boundaries_shaft_rad(i).unwrap();
             let c = m.phase_boundaries().unwrap();
@@ -641,7 +540,7 @@ mod tests {
             p.steam.condenser_pressure_pa = pc;
             p.steam.condenser_angle_deg = cond;
             p.steam.clearance_ratio = c;
-            let m = SteamModel::from_params(&p).unwrap();
+            let m = SteamModel::from_params(&p);
             let exact = m.work_per_revolution_j();
             assert!(exact != 0.0);
             // cells of equal width, blind to the phases: first order at the
@@ -673,6 +572,24 @@ mod tests {
     }
 
     #[test]
+    fn work_is_finite_up_to_the_kappa_limit_and_nan_far_above() {
+        // The closed form p0 V^kappa V^(1 - kappa) over- and underflows from
+        // kappa of about 50 (V ~ 1e-6 m^3): the limit 5/3 is far below.
+        let mut p = ExpanderParams::default();
+        p.operation.filling_deg = Some(90.0);
+        let mut last = f64::INFINITY;
+        for kappa in [1.0001, 1.3, crate::params::MAX_KAPPA, 5.0, 20.0] {
+            p.steam.kappa = kappa;
+            let w = SteamModel::from_params(&p).work_per_revolution_j();
+            // finite, and smaller for a steeper expansion and recompression
+            assert!(w.is_finite() && w < last, "{kappa}: {w} vs {last}");
+            last = w;
+        }
+        p.steam.kappa = 100.0;
+        assert!(SteamModel::from_params(&p).work_per_revolution_j().is_nan());
+    }
+
+    #[test]
     fn work_for_default_has_the_expected_size() {
         // admission work alone, p_adm (V(fill) - V(0)), bounds it below, and
         // p_adm times the whole swept volume bounds it above
@@ -682,36 +599,5 @@ mod tests {
         assert!(w > 0.0 && w < 250e5 * swept);
         let pure_admission = 250e5 * (m.volume_m3(15f64.to_radians()) - m.clearance_volume_m3());
         assert!(w > 0.5 * pure_admission);
-    }
-
-    #[test]
-    fn constructor_validates() {
-        let s = SteamParams::default();
-        let a = 20f64.to_radians();
-        assert!(SteamModel::new(&s, 0.0585, a, 5, Some(0.5)).is_ok());
-        assert!(SteamModel::new(&s, 0.0585, a, 5, None).is_ok());
-        let e = SteamModel::new(&s, 0.0585, a, 5, Some(3.0)).unwrap_err();
-        assert!(e.to_string().contains("operation.filling_deg"), "{e}");
-        assert!(SteamModel::new(&s, 0.0585, a, 5, Some(f64::NAN)).is_err());
-        assert!(SteamModel::new(&s, -1.0, a, 5, Some(0.5)).is_err());
-        assert!(SteamModel::new(&s, 0.0585, 2.0, 5, Some(0.5)).is_err());
-        assert!(SteamModel::new(&s, 0.0585, a, 0, Some(0.5)).is_err());
-        let bad = SteamParams {
-            kappa: 1.0,
-            ..SteamParams::default()
-        };
-        assert!(SteamModel::new(&bad, 0.0585, a, 5, Some(0.5))
-            .unwrap_err()
-            .to_string()
-            .contains("steam.kappa"));
-        let m = SteamModel::new(&s, 0.0585, a, 5, Some(0.5)).unwrap();
-        let mut p = ExpanderParams::default();
-        p.operation.filling_deg = Some(0.5f64.to_degrees());
-        let q = SteamModel::from_params(&p).unwrap();
-        for k in 0..100 {
-            let phi = 0.0611 * k as f64 + 1e-3;
-            assert!(rel(m.pressure_pa(phi), q.pressure_pa(phi)) < 1e-12);
-        }
-        assert!(rel(m.work_per_revolution_j(), q.work_per_revolution_j()) < 1e-12);
     }
 }

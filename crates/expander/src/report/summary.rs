@@ -1,7 +1,9 @@
 //! The JSON summary of a run: peaks with the angle where they occur, means over
 //! the revolution, the work balance (the paper's check 1) and the steam phases.
 
-use crate::revolution::Revolution;
+use crate::error::{num, ExpanderError};
+use crate::revolution::{RevolutionInfo, StepRecord};
+use crate::steam::{PhaseBoundaries, SteamModel};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -20,22 +22,48 @@ pub struct Extremes {
     pub mean: f64,
 }
 
-fn extremes(phi_deg: &[f64], v: &[f64]) -> Extremes {
-    let (mut imax, mut imin) = (0, 0);
-    for (i, x) in v.iter().enumerate() {
-        if *x > v[imax] {
-            imax = i;
-        }
-        if *x < v[imin] {
-            imin = i;
+/// Running extremes and sum of one quantity (the first of equal extremes wins).
+#[derive(Debug, Clone)]
+struct Running {
+    max: f64,
+    max_at: f64,
+    min: f64,
+    min_at: f64,
+    sum: f64,
+    count: usize,
+}
+
+impl Running {
+    fn new() -> Self {
+        Running {
+            max: f64::NAN,
+            max_at: f64::NAN,
+            min: f64::NAN,
+            min_at: f64::NAN,
+            sum: -0.0,
+            count: 0,
         }
     }
-    Extremes {
-        max: v[imax],
-        max_at_phi_deg: phi_deg[imax],
-        min: v[imin],
-        min_at_phi_deg: phi_deg[imin],
-        mean: v.iter().sum::<f64>() / v.len().max(1) as f64,
+
+    fn add(&mut self, phi_deg: f64, x: f64) {
+        if self.count == 0 || x > self.max {
+            (self.max, self.max_at) = (x, phi_deg);
+        }
+        if self.count == 0 || x < self.min {
+            (self.min, self.min_at) = (x, phi_deg);
+        }
+        self.sum += x;
+        self.count += 1;
+    }
+
+    fn extremes(&self) -> Extremes {
+        Extremes {
+            max: self.max,
+            max_at_phi_deg: self.max_at,
+            min: self.min,
+            min_at_phi_deg: self.min_at,
+            mean: self.sum / self.count.max(1) as f64,
+        }
     }
 }
 
@@ -69,117 +97,124 @@ pub struct Summary {
     pub conventions: &'static str,
 }
 
-/// Builds the summary of a revolution.
-pub fn summarize(rev: &Revolution) -> Summary {
-    let steam = crate::steam::SteamModel::from_params(&rev.params).ok();
-    let phi: Vec<f64> = rev.steps.iter().map(|s| s.phi_rad.to_degrees()).collect();
-    let mut q = BTreeMap::new();
-    let mut add = |name: String, v: Vec<f64>| {
-        q.insert(name, extremes(&phi, &v));
-    };
-    let n = rev.steps.first().map_or(0, |s| s.pressure_pa.len());
-    for i in 0..n {
-        let k = i + 1;
-        add(
-            format!("piston{k}_lateral_radial_n"),
-            rev.steps.iter().map(|s| s.lateral_radial_n[i]).collect(),
-        );
-        add(
-            format!("piston{k}_lateral_tangential_n"),
-            rev.steps
-                .iter()
-                .map(|s| s.lateral_tangential_n[i])
-                .collect(),
-        );
-        add(
-            format!("piston{k}_lateral_magnitude_n"),
-            rev.steps
-                .iter()
-                .map(|s| s.lateral_radial_n[i].hypot(s.lateral_tangential_n[i]))
-                .collect(),
-        );
-        add(
-            format!("piston{k}_vz_mps"),
-            rev.steps.iter().map(|s| s.piston_vz_mps[i]).collect(),
-        );
-        add(
-            format!("p{k}_pa"),
-            rev.steps.iter().map(|s| s.pressure_pa[i]).collect(),
-        );
-    }
-    add(
-        "brake_torque_nm".into(),
-        rev.steps.iter().map(|s| s.brake_torque_nm).collect(),
-    );
-    add(
-        "gear_tooth_force_n".into(),
-        rev.steps.iter().map(|s| s.gear_tooth_force_n).collect(),
-    );
-    add(
-        "shaft_bearing_magnitude_n".into(),
-        rev.steps
-            .iter()
-            .map(|s| s.shaft_bearing_force_n.norm())
-            .collect(),
-    );
-    add(
-        "shaft_bearing_moment_magnitude_nm".into(),
-        rev.steps
-            .iter()
-            .map(|s| s.shaft_bearing_moment_nm.norm())
-            .collect(),
-    );
-    add(
-        "plate_bearing_magnitude_n".into(),
-        rev.steps
-            .iter()
-            .map(|s| s.plate_bearing_force_n.norm())
-            .collect(),
-    );
-    add(
-        "plate_bearing_moment_magnitude_nm".into(),
-        rev.steps
-            .iter()
-            .map(|s| s.plate_bearing_moment_nm.norm())
-            .collect(),
-    );
-    let phase_boundaries_deg = steam
-        .as_ref()
-        .and_then(|s| s.phase_boundaries_shaft_rad(0))
-        .map(|b| {
-            BTreeMap::from([
-                (
-                    "end_of_filling".to_string(),
-                    b.end_of_filling_rad.to_degrees(),
-                ),
-                ("steam_outlet".to_string(), b.steam_outlet_rad.to_degrees()),
-                (
-                    "start_of_recompression".to_string(),
-                    b.start_of_recompression_rad.to_degrees(),
-                ),
-                (
-                    "end_of_recompression".to_string(),
-                    b.end_of_recompression_rad.to_degrees(),
-                ),
-            ])
+/// A quantity of a record, of piston `i` (the machine's ignore `i`).
+type Quantity = fn(&StepRecord, usize) -> f64;
+
+/// The quantities of every piston ({} = the piston's number).
+const PER_PISTON: [(&str, Quantity); 5] = [
+    ("piston{}_lateral_radial_n", |s, i| s.lateral_radial_n[i]),
+    ("piston{}_lateral_tangential_n", |s, i| {
+        s.lateral_tangential_n[i]
+    }),
+    ("piston{}_lateral_magnitude_n", |s, i| {
+        s.lateral_radial_n[i].hypot(s.lateral_tangential_n[i])
+    }),
+    ("piston{}_vz_mps", |s, i| s.piston_vz_mps[i]),
+    ("p{}_pa", |s, i| s.pressure_pa[i]),
+];
+
+/// The quantities of the whole machine.
+const WHOLE: [(&str, Quantity); 6] = [
+    ("brake_torque_nm", |s, _| s.brake_torque_nm),
+    ("gear_tooth_force_n", |s, _| s.gear_tooth_force_n),
+    ("shaft_bearing_magnitude_n", |s, _| {
+        s.shaft_bearing().force_on_i_n.norm()
+    }),
+    ("shaft_bearing_moment_magnitude_nm", |s, _| {
+        s.shaft_bearing().torque_on_i_nm.norm()
+    }),
+    ("plate_bearing_magnitude_n", |s, _| {
+        s.plate_bearing().force_on_i_n.norm()
+    }),
+    ("plate_bearing_moment_magnitude_nm", |s, _| {
+        s.plate_bearing().torque_on_i_nm.norm()
+    }),
+];
+
+/// Builds the summary of a revolution from its records, one at a time
+/// (memory independent of the step count).
+pub struct SummaryBuilder {
+    quantities: Vec<(String, Quantity, usize, Running)>,
+}
+
+impl SummaryBuilder {
+    /// For a machine of `pistons` pistons.
+    pub fn new(pistons: usize) -> Self {
+        let per_piston = (0..pistons).flat_map(|i| {
+            PER_PISTON.map(|(name, f)| (name.replace("{}", &(i + 1).to_string()), f, i))
         });
-    Summary {
-        speed_rpm: rev.params.operation.speed_rpm,
-        filling_deg: rev.params.operation.filling_deg,
-        steps: rev.steps.len(),
-        quantities: q,
-        work_balance: WorkBalance {
+        let whole = WHOLE.map(|(name, f)| (name.to_string(), f, 0));
+        SummaryBuilder {
+            quantities: per_piston
+                .chain(whole)
+                .map(|(n, f, i)| (n, f, i, Running::new()))
+                .collect(),
+        }
+    }
+
+    /// Adds one step.
+    pub fn add(&mut self, s: &StepRecord) {
+        let phi = s.phi_rad.to_degrees();
+        for (_, f, i, r) in &mut self.quantities {
+            r.add(phi, f(s, *i));
+        }
+    }
+
+    /// The summary; a non-finite number in it is an error naming the quantity.
+    pub fn finish(self, rev: &RevolutionInfo) -> Result<Summary, ExpanderError> {
+        let steps = self.quantities.first().map_or(0, |q| q.3.count);
+        let q: BTreeMap<String, Extremes> = self
+            .quantities
+            .into_iter()
+            .map(|(n, _, _, r)| (n, r.extremes()))
+            .collect();
+        let steam = SteamModel::from_params(&rev.params);
+        let phase_boundaries_deg = steam.phase_boundaries_shaft_rad(0).map(|b| {
+            let degrees = b.angles().map(f64::to_degrees);
+            PhaseBoundaries::NAMES
+                .map(String::from)
+                .into_iter()
+                .zip(degrees)
+                .collect()
+        });
+        let work_balance = WorkBalance {
             steam_work_j: rev.steam_work_j,
             brake_work_j: rev.brake_work_j,
             relative_error: rev.work_balance_error(),
-        },
-        phase_boundaries_deg,
-        conventions: "SI units, ground frame N (z along the shaft toward the cylinder head). Lateral force: ON the piston BY the cylinder, radial outward, tangential toward increasing theta. brake_torque_nm: ON the shaft BY the brake about +z. gear_tooth_force_n: ON the plate BY the crank-case gear at the pitch point along Rz(phi) e_x. Bearing forces: ON the shaft BY the ground and ON the plate BY the shaft, at O. Joint columns {joint}_f*: ON the joint's first body BY its second.",
+        };
+        let mut numbers = vec![
+            ("work_balance.steam_work_j", work_balance.steam_work_j),
+            ("work_balance.brake_work_j", work_balance.brake_work_j),
+            ("work_balance.relative_error", work_balance.relative_error),
+        ];
+        for (name, e) in &q {
+            numbers.extend([
+                (name.as_str(), e.max),
+                (name.as_str(), e.min),
+                (name.as_str(), e.mean),
+            ]);
+        }
+        if let Some((name, v)) = numbers.iter().find(|(_, v)| !v.is_finite()) {
+            return Err(ExpanderError::Output(format!(
+                "non-finite value {} of `{name}` in the summary",
+                num(*v)
+            )));
+        }
+        Ok(Summary {
+            speed_rpm: rev.params.operation.speed_rpm,
+            filling_deg: rev.params.operation.filling_deg,
+            steps,
+            quantities: q,
+            work_balance,
+            phase_boundaries_deg,
+            conventions: CONVENTIONS,
+        })
     }
 }
 
+const CONVENTIONS: &str = "SI units, ground frame N (z along the shaft toward the cylinder head). Lateral force: ON the piston BY the cylinder, radial outward, tangential toward increasing theta. brake_torque_nm: ON the shaft BY the brake about +z. gear_tooth_force_n: ON the plate BY the crank-case gear at the pitch point along Rz(phi) e_x. Bearing forces: ON the shaft BY the ground and ON the plate BY the shaft, at O. Joint columns {joint}_f*: ON the joint's first body BY its second.";
+
 /// The summary as pretty JSON.
-pub fn to_json(summary: &Summary) -> Result<Vec<u8>, crate::ExpanderError> {
-    serde_json::to_vec_pretty(summary)
-        .map_err(|e| crate::ExpanderError::Output(format!("JSON: {e}")))
+pub fn to_json(summary: &Summary) -> Result<Vec<u8>, ExpanderError> {
+    serde_json::to_vec_pretty(summary).map_err(|e| ExpanderError::Output(format!("JSON: {e}")))
 }
