@@ -54,7 +54,7 @@ fn pendulum_tension_and_reaction_over_a_swing() {
         let x = state.position_w[0];
         let th = x.x.atan2(-x.z);
         assert!((x.norm() - L).abs() < 1e-12, "on the circle");
-        let rate = relative_motion(&model, &state, pin).unwrap().axial_rate;
+        let rate = relative_motion(&model, state, pin).unwrap().axial_rate;
         let omega = state.angular_velocity_w(body).unwrap().y;
         assert!((rate - omega).abs() < 1e-12);
         let u = x / L;

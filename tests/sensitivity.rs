@@ -283,7 +283,7 @@ fn check(fixed_angle: bool) {
             continue;
         }
         sensitivity_step(&m.model, &state, &mut ws, &mut sens).unwrap();
-        for p in 0..7 {
+        for (p, name) in NAMES.iter().enumerate() {
             let got = derivatives(&m, &state, &ws, &mut sens, p);
             let time = |q: &[f64; 7]| if fixed_angle { t * P0[5] / q[5] } else { t };
             let want = reference(p, &time);
@@ -294,7 +294,7 @@ fn check(fixed_angle: bool) {
                 assert!(
                     (g - w).abs() <= 1e-6 * scale,
                     "t = {t}, d/d{} (fixed angle: {fixed_angle}) of output {i}: exact {g:.12e}, differences {w:.12e} (scale {scale:.3e})",
-                    NAMES[p]
+                    name
                 );
             }
         }

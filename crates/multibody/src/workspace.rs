@@ -264,7 +264,7 @@ impl Workspace {
                 change = change.max(d.abs());
                 size = size.max(x.abs());
             }
-            if !(change > 4.0 * f64::EPSILON * size) {
+            if change <= 4.0 * f64::EPSILON * size || !change.is_finite() {
                 break;
             }
         }

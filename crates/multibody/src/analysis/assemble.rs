@@ -168,6 +168,7 @@ pub fn assemble(
             apply_correction(state, ws, 1.0);
             evaluate_rows(model, state, ws);
             let (new_res, _) = max_residual(ws);
+            #[allow(clippy::neg_cmp_op_on_partial_ord)] // a NaN residual is not contracting
             if !(new_res <= 0.25 * res) {
                 chord = false; // not contracting fast: full Newton from here
             }

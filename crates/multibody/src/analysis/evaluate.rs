@@ -126,6 +126,7 @@ fn largest_residual(ws: &Workspace) -> (f64, usize) {
         .enumerate()
     {
         let a = phi.abs() * if len { wl } else { wa };
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // a NaN residual must win
         if on && !(a <= worst.0) {
             worst = (a, r);
         }

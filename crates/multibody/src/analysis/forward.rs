@@ -402,6 +402,15 @@ fn energies(model: &Model, state: &State, works: [f64; 3]) -> Energies {
     }
 }
 
+/// A Runge-Kutta tableau (nodes, stages, weights) and, for an embedded
+/// pair, its error weights and the error scales.
+type Tableau<'a> = (
+    &'a [f64],
+    &'a [[f64; 6]],
+    &'a [f64],
+    Option<(&'a [f64], ErrorScales)>,
+);
+
 /// The scales of the error norm (see [`Integrator::DormandPrince`]).
 #[derive(Debug, Clone, Copy)]
 struct ErrorScales {
@@ -509,28 +518,27 @@ pub fn simulate(
         }
         let t0 = state.time;
         let h_try = h.min(options.max_step).min(t_out - t0);
-        let (c, a, b, e): (&[f64], &[[f64; 6]], &[f64], Option<(&[f64], ErrorScales)>) =
-            match options.integrator {
-                Integrator::Rk4 { .. } => (&RK4_C, &RK4_A, &RK4_B, None),
-                Integrator::DormandPrince {
-                    rtol,
-                    atol_length,
-                    atol_angle,
-                    ..
-                } => (
-                    &DP_C,
-                    &DP_A,
-                    &DP_B,
-                    Some((
-                        &DP_E[..],
-                        ErrorScales {
-                            rtol,
-                            length: atol_length * model.length_scale(),
-                            angle: atol_angle,
-                        },
-                    )),
-                ),
-            };
+        let (c, a, b, e): Tableau = match options.integrator {
+            Integrator::Rk4 { .. } => (&RK4_C, &RK4_A, &RK4_B, None),
+            Integrator::DormandPrince {
+                rtol,
+                atol_length,
+                atol_angle,
+                ..
+            } => (
+                &DP_C,
+                &DP_A,
+                &DP_B,
+                Some((
+                    &DP_E[..],
+                    ErrorScales {
+                        rtol,
+                        length: atol_length * model.length_scale(),
+                        angle: atol_angle,
+                    },
+                )),
+            ),
+        };
         let outcome = stepper.step(model, state, ws, h_try, c, a, b, e);
         let min_step = match options.integrator {
             Integrator::Rk4 { .. } => h_try * 0.5,

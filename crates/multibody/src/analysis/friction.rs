@@ -107,7 +107,7 @@ pub(crate) fn iterate(model: &Model, state: &State, ws: &mut Workspace) -> Resul
             size = size.max(new.abs());
             ws.lambda[r] = new;
         }
-        if !(change > TOLERANCE * size) {
+        if change <= TOLERANCE * size {
             return Ok(());
         }
     }

@@ -666,9 +666,9 @@ pub fn sensitivity_step(
         ws.stats.solves += count;
         ws.solver
             .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
-        for l in 0..count {
+        for (l, dt_l) in dt.iter().enumerate().take(count) {
             let p = first + l;
-            sens.dtime[p] = dt[l];
+            sens.dtime[p] = *dt_l;
             for k in 0..nb {
                 let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
                 let rot = ws.kin[k].rot_wb;
@@ -780,18 +780,17 @@ pub fn sensitivity_step(
                     if let Some(k) = b.moving() {
                         let col = &cols[i * nbb + t];
                         let a = accel(k);
-                        for l in 0..count {
+                        for (l, g_al) in g_a.iter_mut().enumerate().take(count) {
                             for c in 0..6 {
                                 sens.rhs[l * dim + 6 * k + c] -= lambda * col[c].du[l];
-                                g_a[l] += col[c].du[l] * a[c];
+                                *g_al += col[c].du[l] * a[c];
                             }
                         }
                     }
                 }
                 if ws.row_active[r] {
-                    for l in 0..count {
-                        sens.rhs[l * dim + n + r] =
-                            ws.row_scale[r] * (rows.gamma[i].du[l] - g_a[l]);
+                    for (l, g_al) in g_a.iter().enumerate().take(count) {
+                        sens.rhs[l * dim + n + r] = ws.row_scale[r] * (rows.gamma[i].du[l] - g_al);
                     }
                 }
             }

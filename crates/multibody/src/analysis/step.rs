@@ -61,6 +61,7 @@ impl AccelerationHistory {
     /// (a polynomial extrapolated far past its data is worse than none).
     fn usable_for_step(&self, t0: f64, dt: f64) -> usize {
         let k = self.usable(t0);
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // a NaN step uses no history
         if !(dt > 0.0) || k == 0 || t0 - self.times[0].unwrap_or(t0) < 0.25 * dt {
             return 0;
         }
@@ -87,9 +88,9 @@ fn fit_weights(sigmas: &[f64]) -> [[f64; HISTORY]; HISTORY] {
     // partial pivoting; k <= HISTORY and the nodes are distinct.
     let mut a = [[0.0; HISTORY]; HISTORY];
     let mut inv = [[0.0; HISTORY]; HISTORY];
-    for i in 0..k {
-        for m in 0..k {
-            a[i][m] = sigmas[i].powi(m as i32 + 1);
+    for (i, (row, sigma)) in a.iter_mut().zip(sigmas).enumerate() {
+        for (m, x) in row.iter_mut().enumerate().take(k) {
+            *x = sigma.powi(m as i32 + 1);
         }
         inv[i][i] = 1.0;
     }
@@ -149,8 +150,8 @@ fn predict_from_history(state: &mut State, t: f64, history: Option<&Acceleration
     let k = history.map_or(0, |h| h.usable_for_step(state.time, dt));
     let mut sigmas = [0.0; HISTORY];
     if let Some(h) = history {
-        for i in 0..k {
-            sigmas[i] = (h.times[i].unwrap_or(state.time) - state.time) / dt;
+        for (sigma, t) in sigmas.iter_mut().zip(&h.times).take(k) {
+            *sigma = (t.unwrap_or(state.time) - state.time) / dt;
         }
     }
     let weights = fit_weights(&sigmas[..k]);

@@ -35,10 +35,10 @@ impl DenseLuSolver {
         let s = pattern.lower.symbolic();
         let vals = pattern.lower.val();
         for col in 0..s.ncols() {
-            for idx in s.col_ptr()[col]..s.col_ptr()[col + 1] {
-                let row = s.row_idx()[idx];
-                self.dense[(row, col)] = vals[idx];
-                self.dense[(col, row)] = vals[idx];
+            let range = s.col_ptr()[col]..s.col_ptr()[col + 1];
+            for (&row, &v) in s.row_idx()[range.clone()].iter().zip(&vals[range]) {
+                self.dense[(row, col)] = v;
+                self.dense[(col, row)] = v;
             }
         }
         self.lu = Some(self.dense.partial_piv_lu());

@@ -447,7 +447,7 @@ mod tests {
             let mut seen = full.clone();
             seen.sort_unstable();
             assert_eq!(seen, (0..full.len()).collect::<Vec<_>>());
-            assert_eq!(early.iter().any(|&e| e), false, "5 arms: no hub");
+            assert!(!early.iter().any(|&e| e), "5 arms: no hub");
         }
     }
 }

@@ -185,8 +185,8 @@ impl SchurSolver {
             }
             let mut p = self.pair_start[k];
             for a in 0..rows.len() {
-                for b in a..rows.len() {
-                    let gb = Self::g(pattern, rows[b].0, rows[b].1);
+                for &(rb, side) in &rows[a..] {
+                    let gb = Self::g(pattern, rb, side);
                     let ua = &self.u[a];
                     sv[self.pair_slots[p]] += (0..6).map(|c| ua[c] * gb[c]).sum::<f64>();
                     p += 1;

@@ -236,8 +236,8 @@ impl Mul for Dual {
     #[inline(always)]
     fn mul(self, o: Dual) -> Dual {
         let mut du = [0.0; LANES];
-        for k in 0..LANES {
-            du[k] = self.du[k] * o.re + self.re * o.du[k];
+        for ((d, a), b) in du.iter_mut().zip(self.du).zip(o.du) {
+            *d = a * o.re + self.re * b;
         }
         Dual {
             re: self.re * o.re,
@@ -253,8 +253,8 @@ impl Div for Dual {
         let inv = 1.0 / o.re;
         let q = self.re * inv;
         let mut du = [0.0; LANES];
-        for k in 0..LANES {
-            du[k] = (self.du[k] - q * o.du[k]) * inv;
+        for ((d, a), b) in du.iter_mut().zip(self.du).zip(o.du) {
+            *d = (a - q * b) * inv;
         }
         Dual { re: q, du }
     }
@@ -320,8 +320,8 @@ impl Real for Dual {
         let (y, xr) = (self.re, x.re);
         let r2 = xr * xr + y * y;
         let mut du = [0.0; LANES];
-        for k in 0..LANES {
-            du[k] = (xr * self.du[k] - y * x.du[k]) / r2;
+        for ((d, a), b) in du.iter_mut().zip(self.du).zip(x.du) {
+            *d = (xr * a - y * b) / r2;
         }
         Dual {
             re: y.atan2(xr),
@@ -341,8 +341,8 @@ impl Real for Dual {
             v * self.re.ln()
         };
         let mut du = [0.0; LANES];
-        for k in 0..LANES {
-            du[k] = d_base * self.du[k] + d_exp * e.du[k];
+        for ((d, a), b) in du.iter_mut().zip(self.du).zip(e.du) {
+            *d = d_base * a + d_exp * b;
         }
         Dual { re: v, du }
     }
