@@ -21,6 +21,15 @@ pub enum ParamError {
     /// The parameters could not be written as TOML.
     #[error("cannot write parameters as TOML: {0}")]
     Serialize(String),
+    /// A parameter path that does not exist, with the nearest one that does.
+    #[error("unknown parameter `{path}`{}", nearest.as_ref().map(|n| format!("; did you mean `{n}`?")).unwrap_or_default())]
+    UnknownPath {
+        path: String,
+        nearest: Option<String>,
+    },
+    /// A parameter whose name has no unit suffix (`_m`, `_kg`, `_deg`, ...).
+    #[error("parameter `{0}` has no unit suffix in its name")]
+    UnknownUnit(String),
     /// A parameter file could not be read.
     #[error("cannot read parameter file {}: {source}", path.display())]
     Io {

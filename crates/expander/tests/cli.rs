@@ -367,3 +367,27 @@ fn default_params_round_trip_through_the_command() {
     let p = expander::ExpanderParams::from_toml_str(&String::from_utf8(o.stdout).unwrap()).unwrap();
     assert_eq!(p, expander::ExpanderParams::default());
 }
+
+/// `params --list`: one line per path of the library's listing, with the
+/// unit and the default of the parameter file.
+#[test]
+fn params_list_names_every_path_with_unit_and_default() {
+    let o = bin().args(["params", "--list"]).output().unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let paths = expander::params::parameter_paths().unwrap();
+    let lines: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
+    assert_eq!(lines.len(), paths.len());
+    for (line, p) in lines.iter().zip(&paths) {
+        let cols: Vec<&str> = line.split_whitespace().collect();
+        assert_eq!(cols[0], p.path);
+        assert!(line.contains(p.unit), "{line}");
+    }
+    let mass = lines
+        .iter()
+        .find(|l| l.starts_with("bodies.piston.mass_kg "))
+        .unwrap();
+    let cols: Vec<&str> = mass.split_whitespace().collect();
+    assert_eq!((cols[1], cols[2]), ("kg", "0.408"));
+    assert!(mass.contains("greater than 0"), "{mass}");
+}

@@ -1,7 +1,7 @@
 //! `[bodies.*]`: mass and principal inertia of the four kinds of body.
 
 use super::{ensure, positive};
-use crate::error::ParamError;
+use crate::error::{short_number, ParamError};
 use serde::{Deserialize, Serialize};
 
 /// Mass and principal inertia of one rigid body.
@@ -36,8 +36,9 @@ impl RigidBodyParams {
             // A small relative tolerance admits thin rods and flat discs
             // whose moments satisfy the inequality with equality.
             let limit = format!(
-                "at most the sum of the other two principal moments ({others}) \
-                 (triangle inequality)"
+                "at most the sum of the other two principal moments ({}) \
+                 (triangle inequality)",
+                short_number(others, 12)
             );
             let ok = j[k] <= others * (1.0 + 1e-12);
             ensure(ok, &format!("bodies.{name}.inertia_kgm2[{k}]"), j[k], limit)?;

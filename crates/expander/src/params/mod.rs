@@ -27,6 +27,7 @@ mod bodies;
 mod free_running;
 mod geometry;
 mod operation;
+mod paths;
 mod steam;
 
 pub use bodies::{BodyParams, RigidBodyParams};
@@ -35,6 +36,7 @@ pub use geometry::{GeometryParams, MAX_PISTON_COUNT};
 pub use operation::{
     OperationParams, MAX_GRAVITY_MPS2, MAX_SPEED_RPM, MAX_STEPS_PER_REVOLUTION, MIN_SPEED_RPM,
 };
+pub use paths::{parameter_paths, unit_of, ParameterPath, ValueKind};
 pub use steam::{SteamParams, MAX_KAPPA, MAX_PRESSURE_PA};
 
 pub use crate::error::ParamError;

@@ -1,0 +1,156 @@
+//! `expander`: runs the Ranotor expander model and writes tables and plots.
+//!
+//! With no arguments it runs the paper's cases (no steam at 2000, 4000 and
+//! 6000 rpm; filling 15, 45 and 90 deg at 2000 rpm) into `./out/`.
+//!
+//! A run's files appear together when it is done (or not at all); the lines
+//! on standard output come after them, so a closed pipe (`| head -1`) ends
+//! the command quietly with its files written.
+
+mod free;
+mod params;
+mod revolution;
+
+use clap::{Args, Parser, Subcommand};
+use expander::error::ExpanderError;
+use expander::ExpanderParams;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+#[derive(Parser)]
+#[command(
+    name = "expander",
+    version,
+    about = "Inverse dynamics of the Ranotor axial-piston steam expander over one shaft revolution (SI units)."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run the paper's six cases (the default when no subcommand is given).
+    Paper(PaperArgs),
+    /// Run one case.
+    Run(RunArgs),
+    /// Run the free-running machine (forward dynamics): shaft loaded by the
+    /// brake law of `[free_running]` with a flywheel; reports mean speed and ripple.
+    Free(FreeArgs),
+    /// Write the default parameters (the paper's values) as TOML to stdout or
+    /// a file, or list every parameter path with its unit, default and limits.
+    Params {
+        /// File to write (stdout if absent).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// List the parameter paths (`bodies.piston.mass_kg`, ...) that
+        /// `sweep`, `sensitivity` and `optimize` take, instead of the TOML.
+        #[arg(long)]
+        list: bool,
+    },
+}
+
+/// Options shared by the revolution subcommands.
+#[derive(Args, Default)]
+pub(crate) struct PaperArgs {
+    /// Parameter file (TOML); missing values take the paper's defaults.
+    #[arg(long)]
+    params: Option<PathBuf>,
+    /// Steps per revolution (overrides the parameter file).
+    #[arg(long)]
+    steps: Option<usize>,
+    /// Output directory.
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+}
+
+#[derive(Args)]
+pub(crate) struct RunArgs {
+    /// Shaft speed [rpm].
+    #[arg(long, allow_negative_numbers = true)]
+    rpm: f64,
+    /// Filling angle [deg] (steam admission after top dead centre).
+    #[arg(long, conflicts_with = "no_steam", allow_negative_numbers = true)]
+    fill: Option<f64>,
+    /// No steam: zero pressure in every cylinder.
+    #[arg(long)]
+    no_steam: bool,
+    #[command(flatten)]
+    common: PaperArgs,
+}
+
+#[derive(Args)]
+pub(crate) struct FreeArgs {
+    /// Filling angle [deg] (default: the parameter file's, 15 deg).
+    #[arg(long, allow_negative_numbers = true)]
+    fill: Option<f64>,
+    /// Start speed [rpm] (overrides `free_running.start_speed_rpm`).
+    #[arg(long, allow_negative_numbers = true)]
+    start_rpm: Option<f64>,
+    /// Revolutions to run (overrides `free_running.revolutions`).
+    #[arg(long)]
+    revolutions: Option<usize>,
+    /// Parameter file (TOML); missing values take the defaults.
+    #[arg(long)]
+    params: Option<PathBuf>,
+    /// Output directory.
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+}
+
+/// A progress bar on standard error (drawn only on a terminal; a closed
+/// standard error is ignored).
+pub(crate) fn progress_bar(label: String, total: usize) -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr());
+    if let Ok(style) = ProgressStyle::with_template("{msg} {wide_bar} {pos}/{len} ({elapsed})") {
+        bar.set_style(style);
+    }
+    bar.set_message(label);
+    bar
+}
+
+/// Writes to standard output; a closed pipe or a full disk is an error the
+/// caller can tell apart ([`ExpanderError::Stdout`]).
+pub(crate) fn say(text: &str) -> Result<(), ExpanderError> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())
+        .and_then(|()| out.flush())
+        .map_err(ExpanderError::Stdout)
+}
+
+pub(crate) fn load_params(path: Option<&Path>) -> Result<ExpanderParams, ExpanderError> {
+    match path {
+        Some(p) => Ok(ExpanderParams::from_file(p)?),
+        None => Ok(ExpanderParams::default()),
+    }
+}
+
+fn main() {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // Help and version go to standard output; a closed pipe is ignored.
+            let _ = e.print();
+            std::process::exit(e.exit_code());
+        }
+    };
+    let result = match cli.command {
+        None => revolution::paper(&PaperArgs {
+            out: PathBuf::from("out"),
+            ..Default::default()
+        }),
+        Some(Command::Paper(a)) => revolution::paper(&a),
+        Some(Command::Run(a)) => revolution::run(&a),
+        Some(Command::Free(a)) => free::free_run(&a),
+        Some(Command::Params { out, list }) => params::params(out.as_deref(), list),
+    };
+    match result {
+        Ok(()) => {}
+        Err(ExpanderError::Stdout(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => {}
+        Err(e) => {
+            let _ = writeln!(std::io::stderr(), "error: {e}");
+            std::process::exit(1);
+        }
+    }
+}

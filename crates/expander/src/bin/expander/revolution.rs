@@ -1,0 +1,144 @@
+//! `expander paper` and `expander run`: constant-speed revolutions.
+
+use crate::{load_params, progress_bar, say, PaperArgs, RunArgs};
+use expander::error::{short_number, ExpanderError};
+use expander::report::figures::{self, Trace};
+use expander::report::files::OutputSet;
+use expander::report::summary::{to_json, SummaryBuilder};
+use expander::report::table::RevolutionTable;
+use expander::revolution::run_revolution_with;
+use expander::ExpanderParams;
+
+/// `n2000_fill45`, `n0_no_steam`: six significant digits at most.
+fn case_name(p: &ExpanderParams) -> String {
+    let rpm = short_number(p.operation.speed_rpm, 6);
+    match p.operation.filling_deg {
+        Some(f) => format!("n{rpm}_fill{}", short_number(f, 6)),
+        None => format!("n{rpm}_no_steam"),
+    }
+}
+
+/// Runs one case into `set` (CSV streamed, JSON); returns its line for
+/// standard output and its trace for the figures.
+fn run_case(
+    params: &ExpanderParams,
+    set: &mut OutputSet,
+) -> Result<(String, Trace), ExpanderError> {
+    let name = case_name(params);
+    let csv_name = format!("{name}.csv");
+    let file = set.file(&csv_name)?;
+    let path = set.final_path(&csv_name);
+    let pistons = params.geometry.piston_count;
+    let mut table = None;
+    let mut summary = SummaryBuilder::new(pistons);
+    let mut trace = Trace::new(params);
+    let bar = progress_bar(name.clone(), params.operation.steps_per_revolution);
+    let mut file = Some(file);
+    let info = run_revolution_with(
+        params,
+        |joints, rec| {
+            if let Some(f) = file.take() {
+                table = Some(RevolutionTable::new(f, path.clone(), pistons, joints)?);
+            }
+            if let Some(t) = table.as_mut() {
+                t.write(rec)?;
+            }
+            summary.add(rec);
+            trace.add(rec);
+            Ok(())
+        },
+        |done, _| bar.set_position(done as u64),
+    );
+    bar.finish_and_clear();
+    let info = info?;
+    if let Some(t) = table {
+        set.close(&csv_name, t.finish()?)?;
+    }
+    let s = summary.finish(&info)?;
+    set.write(&format!("{name}.json"), &to_json(&s)?)?;
+    let line = format!(
+        "{name}: brake torque {:.3} .. {:.3} N m, peak lateral force on piston 1 {:.1} N, work balance error {:.2e}\n",
+        s.quantities["brake_torque_nm"].min,
+        s.quantities["brake_torque_nm"].max,
+        s.quantities["piston1_lateral_magnitude_n"].max,
+        s.work_balance.relative_error
+    );
+    Ok((line, trace))
+}
+
+pub(crate) fn paper(args: &PaperArgs) -> Result<(), ExpanderError> {
+    let mut base = load_params(args.params.as_deref())?;
+    if let Some(k) = args.steps {
+        base.operation.steps_per_revolution = k;
+    }
+    base.validate()?;
+    let mut set = OutputSet::create(&args.out)?;
+    let mut lines = String::new();
+    let mut case = |rpm: f64, fill: Option<f64>, set: &mut OutputSet| {
+        let mut p = base.clone();
+        p.operation.speed_rpm = rpm;
+        p.operation.filling_deg = fill;
+        run_case(&p, set).map(|(line, trace)| {
+            lines.push_str(&line);
+            trace
+        })
+    };
+    let mut no_steam = Vec::new();
+    for rpm in [2000.0, 4000.0, 6000.0] {
+        no_steam.push(case(rpm, None, &mut set)?);
+    }
+    let mut fills = Vec::new();
+    for fill in [15.0, 45.0, 90.0] {
+        fills.push(case(2000.0, Some(fill), &mut set)?);
+    }
+    let ns: Vec<&Trace> = no_steam.iter().collect();
+    let fs: Vec<&Trace> = fills.iter().collect();
+    set.write(
+        "figure8_lateral_force_no_steam.svg",
+        &figures::figure8(&ns)?,
+    )?;
+    set.write(
+        "figure9_filling_2000rpm.svg",
+        &figures::figure9(&fs, Some(&no_steam[0]))?,
+    )?;
+    set.write("brake_torque.svg", &figures::brake_torque(&fs)?)?;
+    set.commit()?;
+    say(&format!(
+        "{lines}wrote {} (CSV and JSON per case, SVG figures)\n",
+        args.out.display()
+    ))
+}
+
+pub(crate) fn run(args: &RunArgs) -> Result<(), ExpanderError> {
+    let c = &args.common;
+    let mut p = load_params(c.params.as_deref())?;
+    p.operation.speed_rpm = args.rpm;
+    if args.no_steam {
+        p.operation.filling_deg = None;
+    } else if let Some(f) = args.fill {
+        p.operation.filling_deg = Some(f);
+    }
+    if let Some(k) = c.steps {
+        p.operation.steps_per_revolution = k;
+    }
+    p.validate()?;
+    let mut set = OutputSet::create(&c.out)?;
+    let (line, trace) = run_case(&p, &mut set)?;
+    let name = case_name(&p);
+    set.write(
+        &format!("{name}_lateral_force.svg"),
+        &figures::figure8(&[&trace])?,
+    )?;
+    set.write(
+        &format!("{name}_brake_torque.svg"),
+        &figures::brake_torque(&[&trace])?,
+    )?;
+    if p.operation.filling_deg.is_some() {
+        set.write(
+            &format!("{name}_pressure_lateral.svg"),
+            &figures::figure9(&[&trace], None)?,
+        )?;
+    }
+    set.commit()?;
+    say(&line)
+}

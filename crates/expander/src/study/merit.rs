@@ -1,0 +1,396 @@
+//! Figures of merit of one revolution: the numbers a design study compares
+//! between cases (peak joint loads with their shaft angle, brake torque,
+//! steam work, mass).
+//!
+//! Each peak is a signal of the step records taken at one step, so that the
+//! derivative of a peak with respect to a parameter is the derivative of its
+//! signal at that step ([`Signal::derivative`]): the peak's angle moves, but
+//! to first order the value at the moved peak changes as the value at the
+//! old one (the signal's slope is zero at a smooth interior maximum).
+
+use crate::revolution::{RevolutionInfo, StepRecord};
+use multibody::Vec3;
+
+/// A scalar of one step record.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Signal {
+    /// |force ON the joint's first body BY its second| of joint `j` (model order) [N].
+    JointForce(usize),
+    /// |torque ON the joint's first body BY its second| of joint `j` [N m].
+    JointMoment(usize),
+    /// |lateral force ON piston `i` BY its cylinder| [N].
+    LateralForce(usize),
+    /// |tooth force ON the plate BY the crank-case gear| [N].
+    GearToothForce,
+    /// Torque ON the shaft BY the brake about +z [N m].
+    BrakeTorque,
+}
+
+/// Euclidean norm and its derivative along `dv`: |v|' = v . dv / |v| (0 at v = 0,
+/// the one-sided value of a norm's kink is not a derivative).
+fn norm_and_rate(v: Vec3, dv: Vec3) -> (f64, f64) {
+    let n = v.norm();
+    let rate = if n > 0.0 { v.dot(&dv) / n } else { 0.0 };
+    (n, rate)
+}
+
+impl Signal {
+    /// Value of the signal in `rec`.
+    pub fn value(&self, rec: &StepRecord) -> f64 {
+        self.value_and_rate(rec, None).0
+    }
+
+    /// Derivative of the signal, `rec` the record and `rate` the record of
+    /// the derivatives of its fields (same layout, every field d/dp).
+    pub fn derivative(&self, rec: &StepRecord, rate: &StepRecord) -> f64 {
+        self.value_and_rate(rec, Some(rate)).1
+    }
+
+    fn value_and_rate(&self, rec: &StepRecord, rate: Option<&StepRecord>) -> (f64, f64) {
+        let zero = Vec3::zeros();
+        match *self {
+            Signal::JointForce(j) => norm_and_rate(
+                rec.joints[j].force_on_i_n,
+                rate.map_or(zero, |r| r.joints[j].force_on_i_n),
+            ),
+            Signal::JointMoment(j) => norm_and_rate(
+                rec.joints[j].torque_on_i_nm,
+                rate.map_or(zero, |r| r.joints[j].torque_on_i_nm),
+            ),
+            Signal::LateralForce(i) => {
+                let lateral = |r: &StepRecord| {
+                    Vec3::new(r.lateral_radial_n[i], r.lateral_tangential_n[i], 0.0)
+                };
+                norm_and_rate(lateral(rec), rate.map_or(zero, lateral))
+            }
+            Signal::GearToothForce => {
+                let f = rec.gear_tooth_force_n;
+                let df = rate.map_or(0.0, |r| r.gear_tooth_force_n);
+                (f.abs(), if f < 0.0 { -df } else { df })
+            }
+            Signal::BrakeTorque => (rec.brake_torque_nm, rate.map_or(0.0, |r| r.brake_torque_nm)),
+        }
+    }
+}
+
+/// How a figure reduces its signals over the revolution.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reduction {
+    /// Largest value over the steps (and over the figure's signals).
+    Max,
+    /// Smallest value.
+    Min,
+    /// Mean over the steps (one signal).
+    Mean,
+}
+
+/// One figure of merit as computed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    /// Unique name with its unit (`rod1_plate_ball_force_peak_n`).
+    pub name: String,
+    /// Value [unit of the name].
+    pub value: f64,
+    /// The signal and the step (index from phi = 0) of a peak; `None` for means
+    /// and for figures that are not reductions of a signal.
+    pub at: Option<(Signal, usize)>,
+    /// Shaft angle of the peak [deg].
+    pub at_phi_deg: Option<f64>,
+}
+
+/// A figure being reduced over the steps.
+struct Tracker {
+    name: String,
+    signals: Vec<Signal>,
+    reduction: Reduction,
+    /// Best value so far, its signal and step; the first of equal extremes wins.
+    best: Option<(f64, Signal, usize, f64)>,
+    sum: f64,
+    count: usize,
+}
+
+impl Tracker {
+    fn new(name: String, signals: Vec<Signal>, reduction: Reduction) -> Self {
+        Tracker {
+            name,
+            signals,
+            reduction,
+            best: None,
+            sum: -0.0,
+            count: 0,
+        }
+    }
+
+    fn add(&mut self, step: usize, rec: &StepRecord) {
+        for &s in &self.signals {
+            let x = s.value(rec);
+            let better = match (self.best, self.reduction) {
+                (None, _) => true,
+                (Some((b, ..)), Reduction::Max) => x > b,
+                (Some((b, ..)), Reduction::Min) => x < b,
+                (Some(_), Reduction::Mean) => false,
+            };
+            if better {
+                self.best = Some((x, s, step, rec.phi_rad.to_degrees()));
+            }
+            self.sum += x;
+        }
+        self.count += 1;
+    }
+
+    fn finish(self, out: &mut Vec<Figure>) {
+        match (self.reduction, self.best) {
+            (Reduction::Mean, _) => out.push(Figure {
+                name: self.name,
+                value: self.sum / self.count.max(1) as f64,
+                at: None,
+                at_phi_deg: None,
+            }),
+            (_, Some((value, signal, step, phi_deg))) => {
+                let stem = self.name.rsplit_once('_').map_or("", |s| s.0).to_string();
+                out.push(Figure {
+                    name: self.name,
+                    value,
+                    at: Some((signal, step)),
+                    at_phi_deg: Some(phi_deg),
+                });
+                out.push(Figure {
+                    name: format!("{stem}_phi_deg"),
+                    value: phi_deg,
+                    at: None,
+                    at_phi_deg: None,
+                });
+            }
+            (_, None) => {}
+        }
+    }
+}
+
+/// The figures of merit of a revolution, reduced one record at a time
+/// (memory independent of the step count).
+pub struct MeritBuilder {
+    trackers: Vec<Tracker>,
+    step: usize,
+}
+
+impl MeritBuilder {
+    /// For a machine whose joints are `joint_names` (model order) and which
+    /// has `pistons` pistons.
+    pub fn new(joint_names: &[String], pistons: usize) -> Self {
+        let mut t = Vec::new();
+        for (j, name) in joint_names.iter().enumerate() {
+            let force = vec![Signal::JointForce(j)];
+            let moment = vec![Signal::JointMoment(j)];
+            t.push(Tracker::new(
+                format!("{name}_force_peak_n"),
+                force,
+                Reduction::Max,
+            ));
+            t.push(Tracker::new(
+                format!("{name}_moment_peak_nm"),
+                moment,
+                Reduction::Max,
+            ));
+        }
+        let lateral = (0..pistons).map(Signal::LateralForce).collect();
+        t.push(Tracker::new(
+            "piston_lateral_force_peak_n".into(),
+            lateral,
+            Reduction::Max,
+        ));
+        let gear = vec![Signal::GearToothForce];
+        t.push(Tracker::new(
+            "gear_tooth_force_peak_n".into(),
+            gear,
+            Reduction::Max,
+        ));
+        let brake = || vec![Signal::BrakeTorque];
+        t.push(Tracker::new(
+            "brake_torque_max_nm".into(),
+            brake(),
+            Reduction::Max,
+        ));
+        t.push(Tracker::new(
+            "brake_torque_min_nm".into(),
+            brake(),
+            Reduction::Min,
+        ));
+        t.push(Tracker::new(
+            "brake_torque_mean_nm".into(),
+            brake(),
+            Reduction::Mean,
+        ));
+        MeritBuilder {
+            trackers: t,
+            step: 0,
+        }
+    }
+
+    /// Adds the next step.
+    pub fn add(&mut self, rec: &StepRecord) {
+        for t in &mut self.trackers {
+            t.add(self.step, rec);
+        }
+        self.step += 1;
+    }
+
+    /// The figures: the reductions in the order of [`MeritBuilder::new`], each
+    /// peak followed by its angle, then the steam work per revolution and the
+    /// total mass.
+    pub fn finish(self, info: &RevolutionInfo) -> Vec<Figure> {
+        let mut out = Vec::new();
+        for t in self.trackers {
+            t.finish(&mut out);
+        }
+        for (name, value) in [
+            ("steam_work_j", info.steam_work_j),
+            ("total_mass_kg", info.params.total_mass_kg()),
+        ] {
+            out.push(Figure {
+                name: name.into(),
+                value,
+                at: None,
+                at_phi_deg: None,
+            });
+        }
+        out
+    }
+}
+
+/// The figures of merit of `params`' revolution (run here, nothing kept but the figures).
+pub fn figures_of_merit(
+    params: &crate::ExpanderParams,
+    progress: impl FnMut(usize, usize),
+) -> Result<Vec<Figure>, crate::ExpanderError> {
+    let mut builder: Option<MeritBuilder> = None;
+    let info = crate::revolution::run_revolution_with(
+        params,
+        |joints, rec| {
+            builder
+                .get_or_insert_with(|| MeritBuilder::new(joints, params.geometry.piston_count))
+                .add(rec);
+            Ok(())
+        },
+        progress,
+    )?;
+    let builder = builder
+        .unwrap_or_else(|| MeritBuilder::new(&info.joint_names, params.geometry.piston_count));
+    Ok(builder.finish(&info))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::revolution::run_revolution;
+    use crate::ExpanderParams;
+
+    /// Every figure recomputed by brute force over the records held in memory.
+    #[test]
+    fn figures_are_the_extremes_of_the_records() {
+        let mut p = ExpanderParams::default();
+        p.operation.steps_per_revolution = 72;
+        let rev = run_revolution(&p, |_, _| {}).unwrap();
+        let figures = figures_of_merit(&p, |_, _| {}).unwrap();
+        let get = |n: &str| {
+            figures
+                .iter()
+                .find(|f| f.name == n)
+                .unwrap_or_else(|| panic!("{n}"))
+        };
+        let mut names: Vec<&str> = figures.iter().map(|f| f.name.as_str()).collect();
+        names.sort();
+        let before = names.len();
+        names.dedup();
+        assert_eq!(names.len(), before, "figure names are unique");
+        for (j, name) in rev.joint_names.iter().enumerate() {
+            let (k, peak) = rev
+                .steps
+                .iter()
+                .map(|s| s.joints[j].force_on_i_n.norm())
+                .enumerate()
+                .fold(
+                    (0, f64::NEG_INFINITY),
+                    |a, (k, x)| if x > a.1 { (k, x) } else { a },
+                );
+            let f = get(&format!("{name}_force_peak_n"));
+            assert_eq!(f.value, peak, "{name}");
+            assert_eq!(f.at, Some((Signal::JointForce(j), k)));
+            let phi = get(&format!("{name}_force_peak_phi_deg")).value;
+            assert_eq!(phi, rev.steps[k].phi_rad.to_degrees());
+        }
+        let lateral = rev
+            .steps
+            .iter()
+            .flat_map(|s| (0..5).map(|i| s.lateral_radial_n[i].hypot(s.lateral_tangential_n[i])))
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!((get("piston_lateral_force_peak_n").value - lateral).abs() <= 1e-12 * lateral);
+        let torques: Vec<f64> = rev.steps.iter().map(|s| s.brake_torque_nm).collect();
+        let mean = torques.iter().sum::<f64>() / torques.len() as f64;
+        assert!((get("brake_torque_mean_nm").value - mean).abs() <= 1e-12 * mean.abs());
+        // The mean brake torque is the steam work per revolution over 2 pi
+        // (the work balance, first order in the step).
+        let w = get("steam_work_j").value;
+        assert!(
+            (mean + w / std::f64::consts::TAU).abs() < 0.05 * w.abs() / 6.3,
+            "{mean} {w}"
+        );
+        assert_eq!(get("total_mass_kg").value, p.total_mass_kg());
+    }
+
+    /// The derivative of a norm signal against a difference quotient of records.
+    #[test]
+    fn signal_derivatives_follow_the_chain_rule() {
+        let p = ExpanderParams {
+            operation: crate::params::OperationParams {
+                steps_per_revolution: 8,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let rev = run_revolution(&p, |_, _| {}).unwrap();
+        let (a, b) = (&rev.steps[1], &rev.steps[2]);
+        // rate = b - a: the signal of a + t (b - a) has slope s'(a; b - a) at t = 0
+        let mut rate = a.clone();
+        let sub = |x: Vec3, y: Vec3| y - x;
+        for (j, r) in rate.joints.iter_mut().enumerate() {
+            r.force_on_i_n = sub(a.joints[j].force_on_i_n, b.joints[j].force_on_i_n);
+            r.torque_on_i_nm = sub(a.joints[j].torque_on_i_nm, b.joints[j].torque_on_i_nm);
+        }
+        for i in 0..5 {
+            rate.lateral_radial_n[i] = b.lateral_radial_n[i] - a.lateral_radial_n[i];
+            rate.lateral_tangential_n[i] = b.lateral_tangential_n[i] - a.lateral_tangential_n[i];
+        }
+        rate.gear_tooth_force_n = b.gear_tooth_force_n - a.gear_tooth_force_n;
+        rate.brake_torque_nm = b.brake_torque_nm - a.brake_torque_nm;
+        let blend = |t: f64| {
+            let mut r = a.clone();
+            for (j, s) in r.joints.iter_mut().enumerate() {
+                s.force_on_i_n += t * rate.joints[j].force_on_i_n;
+                s.torque_on_i_nm += t * rate.joints[j].torque_on_i_nm;
+            }
+            for i in 0..5 {
+                r.lateral_radial_n[i] += t * rate.lateral_radial_n[i];
+                r.lateral_tangential_n[i] += t * rate.lateral_tangential_n[i];
+            }
+            r.gear_tooth_force_n += t * rate.gear_tooth_force_n;
+            r.brake_torque_nm += t * rate.brake_torque_nm;
+            r
+        };
+        let h = 1e-6;
+        let signals = [
+            Signal::JointForce(3),
+            Signal::JointMoment(1),
+            Signal::LateralForce(2),
+            Signal::GearToothForce,
+            Signal::BrakeTorque,
+        ];
+        for s in signals {
+            let fd = (s.value(&blend(h)) - s.value(&blend(-h))) / (2.0 * h);
+            let exact = s.derivative(a, &rate);
+            assert!(
+                (fd - exact).abs() <= 1e-7 * (1.0 + exact.abs()),
+                "{s:?}: {exact} against {fd}"
+            );
+        }
+    }
+}
