@@ -80,12 +80,24 @@ pub struct RevolutionInfo {
     pub steam_work_j: f64,
     /// Work of the brake torque over the revolution, sum of T_zz dphi [J].
     pub brake_work_j: f64,
+    /// Largest kinetic energy over the revolution [J]: the scale of the work
+    /// balance when there is no steam.
+    pub max_kinetic_energy_j: f64,
 }
 
 impl RevolutionInfo {
-    /// Relative work balance error |W_steam + W_brake| / max(|W_steam|, 1 J).
+    /// Relative work balance error |W_steam + W_brake| / max(|W_steam|,
+    /// max KE): relative to the steam work, or without steam to the
+    /// machine's kinetic energy (a ratio of energies, whatever the units);
+    /// the bare error when both are 0 (a machine at rest without steam).
     pub fn work_balance_error(&self) -> f64 {
-        (self.steam_work_j + self.brake_work_j).abs() / self.steam_work_j.abs().max(1.0)
+        let scale = self.steam_work_j.abs().max(self.max_kinetic_energy_j);
+        let error = (self.steam_work_j + self.brake_work_j).abs();
+        if scale > 0.0 {
+            error / scale
+        } else {
+            error
+        }
     }
 }
 
@@ -205,6 +217,7 @@ pub fn run_revolution_with(
     let first = record(&ex, 0.0, time_s(sol.state()), &sol, rep.iterations)?;
     // The same order of additions as a sum over the records (from -0).
     let mut brake_work_j = -0.0 + first.brake_torque_nm * dphi;
+    let mut max_kinetic_energy_j = first.kinetic_energy_j;
     on_step(&joint_names, &first)?;
     progress(1, steps);
     for k in 1..steps {
@@ -213,6 +226,7 @@ pub fn run_revolution_with(
         let iterations = sol.assembly().map_or(0, |a| a.iterations);
         let rec = record(&ex, phi, time_s(sol.state()), &sol, iterations)?;
         brake_work_j += rec.brake_torque_nm * dphi;
+        max_kinetic_energy_j = max_kinetic_energy_j.max(rec.kinetic_energy_j);
         on_step(&joint_names, &rec)?;
         progress(k + 1, steps);
     }
@@ -221,6 +235,7 @@ pub fn run_revolution_with(
         joint_names,
         steam_work_j: ex.steam.total_work_per_revolution_j(),
         brake_work_j,
+        max_kinetic_energy_j,
     })
 }
 

@@ -74,7 +74,7 @@ pub struct WorkBalance {
     pub steam_work_j: f64,
     /// Work of the brake torque, sum of T_zz dphi over the steps [J].
     pub brake_work_j: f64,
-    /// |steam + brake| / max(|steam|, 1 J); converges to 0 (first order) with the step count.
+    /// |steam + brake| / max(|steam|, largest kinetic energy); converges to 0 (first order) with the step count.
     pub relative_error: f64,
 }
 
