@@ -2,9 +2,19 @@
 //! user functions of time and state, spring-dampers, torques between bodies,
 //! and force laws written over [`crate::Real`] ([`law`]).
 
+pub mod constant_load;
+pub mod coordinate_table_load;
+pub mod harmonic_load;
 pub mod law;
+pub mod load_frame;
+pub mod time_table_load;
 
+pub use constant_load::ConstantLoad;
+pub use coordinate_table_load::{CoordinateLoadAction, CoordinateTableLoad};
+pub use harmonic_load::HarmonicLoad;
 pub use law::{DynForceLaw, ForceAt, ForceInput, ForceLaw};
+pub use load_frame::LoadFrame;
+pub use time_table_load::TimeTableLoad;
 
 use crate::math::Vec3;
 use crate::model::handles::{BodyId, MarkerId};

@@ -7,7 +7,7 @@
 use super::constraint::{
     Constraint, ConstraintInput, ConstraintRows, DynConstraint, Equation, Unit,
 };
-use crate::math::{unwrap_from, Real};
+use crate::math::{unwrap_from, Real, Table};
 use crate::model::handles::{BodyId, JointId, MarkerId};
 use std::sync::Arc;
 
@@ -21,6 +21,25 @@ pub enum MotionProfile {
         /// Rate [rad/s or m/s].
         rate: f64,
     },
+    /// `q(t) = sum_k coefficients[k] t^k`.
+    Polynomial {
+        /// Coefficients from the constant term up [rad or m, per s^k].
+        coefficients: Vec<f64>,
+    },
+    /// `q(t) = mean + amplitude sin(omega t + phase)`.
+    Harmonic {
+        /// Mean value [rad or m].
+        mean: f64,
+        /// Amplitude [rad or m].
+        amplitude: f64,
+        /// Angular frequency [rad/s].
+        omega: f64,
+        /// Phase at t = 0 [rad].
+        phase: f64,
+    },
+    /// A table of the coordinate against time [s], interpolated by its
+    /// spline (a natural cubic spline gives continuous accelerations).
+    Table(Arc<Table>),
     /// Any function returning `[q, q', q'']` at time t.
     Function(Arc<dyn Fn(f64) -> [f64; 3] + Send + Sync>),
 }
@@ -31,6 +50,19 @@ impl std::fmt::Debug for MotionProfile {
             MotionProfile::ConstantVelocity { initial, rate } => {
                 write!(f, "ConstantVelocity {{ initial: {initial}, rate: {rate} }}")
             }
+            MotionProfile::Polynomial { coefficients } => {
+                write!(f, "Polynomial {{ coefficients: {coefficients:?} }}")
+            }
+            MotionProfile::Harmonic {
+                mean,
+                amplitude,
+                omega,
+                phase,
+            } => write!(
+                f,
+                "Harmonic {{ mean: {mean}, amplitude: {amplitude}, omega: {omega}, phase: {phase} }}"
+            ),
+            MotionProfile::Table(t) => write!(f, "Table({} points)", t.x().len()),
             MotionProfile::Function(_) => write!(f, "Function(..)"),
         }
     }
@@ -42,13 +74,33 @@ impl MotionProfile {
         self.eval_generic(t, &self.parameter_values())
     }
 
-    /// The profile's parameters (`initial`, `rate` for a constant velocity).
+    /// The profile's parameters, so that sensitivities can be taken with
+    /// respect to them: `initial`, `rate` of a constant velocity; the
+    /// coefficients of a polynomial (`c0`, `c1`, ...); `mean`, `amplitude`,
+    /// `omega`, `phase` of a harmonic. Tables and functions have none.
     pub fn parameters(&self) -> Vec<(&'static str, f64)> {
+        const NAMES: [&str; 10] = ["c0", "c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9"];
         match self {
             MotionProfile::ConstantVelocity { initial, rate } => {
                 vec![("initial", *initial), ("rate", *rate)]
             }
-            MotionProfile::Function(_) => Vec::new(),
+            MotionProfile::Polynomial { coefficients } => coefficients
+                .iter()
+                .enumerate()
+                .map(|(k, c)| (NAMES.get(k).copied().unwrap_or("c"), *c))
+                .collect(),
+            MotionProfile::Harmonic {
+                mean,
+                amplitude,
+                omega,
+                phase,
+            } => vec![
+                ("mean", *mean),
+                ("amplitude", *amplitude),
+                ("omega", *omega),
+                ("phase", *phase),
+            ],
+            MotionProfile::Table(_) | MotionProfile::Function(_) => Vec::new(),
         }
     }
 
@@ -65,6 +117,30 @@ impl MotionProfile {
             MotionProfile::ConstantVelocity { .. } => {
                 let (initial, rate) = (params[0], params[1]);
                 [initial + rate * t, rate, S::zero()]
+            }
+            MotionProfile::Polynomial { .. } => {
+                // Horner's scheme for q, q' and q'' together.
+                let (mut q, mut qd, mut qdd) = (S::zero(), S::zero(), S::zero());
+                for &c in params.iter().rev() {
+                    qdd = qdd * t + qd.scale(2.0);
+                    qd = qd * t + q;
+                    q = q * t + c;
+                }
+                [q, qd, qdd]
+            }
+            MotionProfile::Harmonic { .. } => {
+                let (mean, amplitude, omega, phase) = (params[0], params[1], params[2], params[3]);
+                let arg = omega * t + phase;
+                let (s, c) = (arg.sin(), arg.cos());
+                [
+                    mean + amplitude * s,
+                    amplitude * omega * c,
+                    -(amplitude * omega * omega * s),
+                ]
+            }
+            MotionProfile::Table(table) => {
+                let [q, qd, qdd, qddd] = table.eval(t.re());
+                [t.lift(q, qd), t.lift(qd, qdd), t.lift(qdd, qddd)]
             }
             MotionProfile::Function(f) => {
                 let [q, qd, qdd] = f(t.re());
@@ -213,5 +289,66 @@ impl Constraint for Driver {
             .profile
             .eval_generic(input.time, &input.params[..self.profile_params])[0];
         memory[0] = self.continued(q0, raw);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::{Dual, Interpolation};
+
+    /// Every profile's rate and acceleration are the time derivatives of its
+    /// value and rate (central differences with h = 1e-5: error O(h^2 q''')
+    /// below 1e-8 for these profiles), and the dual-number evaluation carries
+    /// the rate as the derivative of the value.
+    #[test]
+    fn profile_rates_are_derivatives_of_values() {
+        let table = Table::new(
+            vec![0.0, 0.4, 1.0, 1.5, 2.5],
+            vec![0.0, 0.3, -0.2, 0.8, 1.0],
+            Interpolation::CubicSpline,
+            false,
+        )
+        .unwrap();
+        let profiles = [
+            MotionProfile::ConstantVelocity {
+                initial: 0.2,
+                rate: 3.0,
+            },
+            MotionProfile::Polynomial {
+                coefficients: vec![0.1, -2.0, 0.5, 0.25],
+            },
+            MotionProfile::Harmonic {
+                mean: 0.3,
+                amplitude: 0.7,
+                omega: 5.0,
+                phase: 0.4,
+            },
+            MotionProfile::Table(Arc::new(table)),
+        ];
+        let h = 1e-5;
+        for p in &profiles {
+            for t in [0.13, 0.9, 1.7, 3.0] {
+                let [q, qd, qdd] = p.eval(t);
+                let (a, b) = (p.eval(t - h), p.eval(t + h));
+                assert!(
+                    ((b[0] - a[0]) / (2.0 * h) - qd).abs() < 1e-8,
+                    "{p:?} at {t}"
+                );
+                assert!(
+                    ((b[1] - a[1]) / (2.0 * h) - qdd).abs() < 1e-7,
+                    "{p:?} at {t}"
+                );
+                let params: Vec<Dual> = p.parameters().iter().map(|(_, v)| Dual::cst(*v)).collect();
+                let d = p.eval_generic(Dual::variable(t, 0), &params);
+                assert!((d[0].re - q).abs() < 1e-15 && (d[0].du[0] - qd).abs() < 1e-12);
+                assert!((d[1].du[0] - qdd).abs() < 1e-9);
+            }
+        }
+        // The polynomial's value in closed form.
+        let [q, qd, qdd] = profiles[1].eval(2.0);
+        assert!((q - (0.1 - 4.0 + 2.0 + 2.0)).abs() < 1e-14);
+        assert!((qd - (-2.0 + 2.0 + 3.0)).abs() < 1e-14);
+        assert!((qdd - (1.0 + 3.0)).abs() < 1e-14);
     }
 }

@@ -481,6 +481,12 @@ impl ModelBuilder {
         }
     }
 
+    /// The constraint of a joint added so far (for force laws that read a
+    /// joint's coordinate, as [`crate::force::CoordinateTableLoad`]).
+    pub fn joint_constraint(&self, joint: JointId) -> Result<Arc<dyn DynConstraint>> {
+        Ok(Arc::clone(&self.check_joint(joint)?.constraint))
+    }
+
     /// Adds a coupler `sum_k c_k q_k = offset` of two or three joint coordinates.
     pub fn coupler(&mut self, name: &str, terms: &[CouplerTerm], offset: f64) -> Result<JointId> {
         let bad = |problem: String| MultibodyError::InvalidParameter {
