@@ -1,0 +1,162 @@
+//! `mbs`: check, run and convert multibody model files (TOML or JSON).
+
+use clap::{Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+use mbs::{check::check, file, output, run, Format, MbsError};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+#[derive(Parser)]
+#[command(
+    name = "mbs",
+    version,
+    about = "Rigid multibody mechanisms from model files (TOML or JSON, SI units): check them, run their analyses, convert them."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Read a model file and report its bodies, joints, equations, degrees
+    /// of freedom (by rank and by the mobility formula), redundant equations
+    /// and whether each joint's reactions are unique.
+    Check {
+        /// The model file (.toml or .json).
+        file: PathBuf,
+    },
+    /// Run the file's analyses: one CSV table per analysis, summary.json and
+    /// the SVG plots the file asks for, written whole or not at all.
+    Run {
+        /// The model file (.toml or .json).
+        file: PathBuf,
+        /// Output directory.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+    /// Convert a model file between TOML and JSON (formats from the names).
+    Convert {
+        /// The file to read.
+        input: PathBuf,
+        /// The file to write.
+        output: PathBuf,
+    },
+    /// Print the JSON Schema of model files.
+    Schema {
+        /// File to write (stdout if absent).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+}
+
+/// A progress bar on stderr, shown once a run has taken more than a second.
+struct Progress {
+    start: Instant,
+    bar: Option<ProgressBar>,
+}
+
+impl Progress {
+    fn update(&mut self, analysis: &str, done: usize, total: usize) {
+        if self.bar.is_none() && self.start.elapsed() > Duration::from_secs(1) && done < total {
+            let bar = ProgressBar::new(total as u64);
+            if let Ok(style) = ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} {eta}") {
+                bar.set_style(style.progress_chars("=> "));
+            }
+            self.bar = Some(bar);
+        }
+        if let Some(bar) = &self.bar {
+            bar.set_message(analysis.to_string());
+            bar.set_length(total as u64);
+            bar.set_position(done as u64);
+            if done == total {
+                bar.finish_and_clear();
+                self.bar = None;
+                self.start = Instant::now();
+            }
+        }
+    }
+}
+
+fn write_text(path: &Path, text: &str) -> Result<(), MbsError> {
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = dir.join(format!(".{name}.partial"));
+    let io = |source| MbsError::Io {
+        path: path.display().to_string(),
+        source,
+    };
+    std::fs::write(&tmp, text)
+        .and_then(|_| std::fs::rename(&tmp, path))
+        .map_err(|e| {
+            let _ = std::fs::remove_file(&tmp);
+            io(e)
+        })
+}
+
+fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
+    let at = |p: &Path| {
+        let p = p.to_path_buf();
+        move |e| (Some(p), e)
+    };
+    match cli.command {
+        Command::Check { file: path } => {
+            let model = file::read(&path).map_err(at(&path))?;
+            let report = check(&model).map_err(at(&path))?;
+            print!("{report}");
+        }
+        Command::Run { file: path, out } => {
+            let model = file::read(&path).map_err(at(&path))?;
+            let mut progress = Progress {
+                start: Instant::now(),
+                bar: None,
+            };
+            let results =
+                run::run_all(&model, &mut |a, d, t| progress.update(a, d, t)).map_err(at(&path))?;
+            let files = output::run_files(&model, &results);
+            output::write_all(&out, &files).map_err(|e| (None, e))?;
+            for r in &results {
+                println!(
+                    "{}: {} rows x {} columns -> {}",
+                    r.name,
+                    r.rows(),
+                    r.columns.len(),
+                    out.join(format!("{}.csv", r.name)).display()
+                );
+            }
+            println!("wrote {} files into {}", files.len(), out.display());
+        }
+        Command::Convert { input, output } => {
+            let model = file::read(&input).map_err(at(&input))?;
+            let format = Format::of_path(&output).map_err(|e| (None, e))?;
+            let text = file::to_text(&model, format).map_err(|e| (None, e))?;
+            write_text(&output, &text).map_err(|e| (None, e))?;
+        }
+        Command::Schema { out } => {
+            let schema = schemars::schema_for!(mbs::ModelFile);
+            let text = serde_json::to_string_pretty(&schema).unwrap_or_default() + "\n";
+            match out {
+                Some(p) => write_text(&p, &text).map_err(|e| (None, e))?,
+                None => print!("{text}"),
+            }
+        }
+    }
+    Ok(())
+}
+
+fn main() {
+    let cli = Cli::parse();
+    if let Err((path, e)) = run_command(cli) {
+        match path {
+            Some(p) => eprintln!("error: {}: {e}", p.display()),
+            None => eprintln!("error: {e}"),
+        }
+        std::process::exit(1);
+    }
+}

@@ -1,0 +1,824 @@
+//! From a model file to a [`multibody::Model`]: every name resolved, every
+//! value checked, and each fault reported at its field path
+//! (`joints[3].marker_i: no marker named "crank_pin"; markers are: ...`).
+
+use crate::error::{invalid, MbsError, Result};
+use crate::schema::*;
+use multibody::force::{
+    ConstantLoad, CoordinateLoadAction, CoordinateTableLoad, HarmonicLoad, LoadFrame, TimeTableLoad,
+};
+use multibody::math::{frame_from_z_axis, Interpolation, Mat3, Table};
+use multibody::{
+    Body, BodyId, CouplerTerm, DrivenCoordinate, DriverId, ForceElement, GearPair, JointId,
+    JointKind, MarkerId, Model, ModelBuilder, MotionProfile, MultibodyError, Rot, Vec3,
+};
+use nalgebra::{Quaternion, Rotation3, UnitQuaternion};
+use std::collections::HashMap;
+use std::sync::Arc;
+
+/// The most polynomial coefficients a driver takes.
+pub const MAX_POLYNOMIAL_COEFFICIENTS: usize = 10;
+
+/// A built model and the handles of its named elements.
+#[derive(Debug)]
+pub struct Built {
+    /// The model.
+    pub model: Model,
+    /// Bodies by name ("ground" included).
+    pub bodies: HashMap<String, BodyId>,
+    /// Joints by name.
+    pub joints: HashMap<String, JointId>,
+    /// Drivers by name (empty when built without drivers).
+    pub drivers: HashMap<String, DriverId>,
+    /// The file's index of each joint of the model, in model order.
+    pub joint_order: Vec<usize>,
+}
+
+fn v3(a: &[f64; 3]) -> Vec3 {
+    Vec3::new(a[0], a[1], a[2])
+}
+
+fn finite(path: &str, values: &[f64]) -> Result<()> {
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(k) if values.len() == 1 => {
+            Err(invalid(path, format!("must be finite, got {}", values[k])))
+        }
+        Some(k) => Err(invalid(
+            path,
+            format!("must be finite, component {k} is {}", values[k]),
+        )),
+        None => Ok(()),
+    }
+}
+
+fn unit_vector(path: &str, v: &[f64; 3]) -> Result<Vec3> {
+    finite(path, v)?;
+    let v = v3(v);
+    let n = v.norm();
+    if n > 1e-12 {
+        Ok(v / n)
+    } else {
+        Err(invalid(path, "must be a non-zero vector"))
+    }
+}
+
+/// The rotation an orientation describes.
+pub fn rotation(path: &str, o: &Orientation) -> Result<Rot> {
+    match o {
+        Orientation::Quaternion(q) => {
+            let p = format!("{path}.quaternion");
+            finite(&p, q)?;
+            let q = Quaternion::new(q[0], q[1], q[2], q[3]);
+            if q.norm() < 1e-12 {
+                return Err(invalid(p, "must be a non-zero quaternion [w, x, y, z]"));
+            }
+            if (q.norm() - 1.0).abs() < 1e-15 {
+                Ok(UnitQuaternion::new_unchecked(q))
+            } else {
+                Ok(UnitQuaternion::from_quaternion(q))
+            }
+        }
+        Orientation::AxisAngle { axis, angle } => {
+            let axis = unit_vector(&format!("{path}.axis_angle.axis"), axis)?;
+            finite(&format!("{path}.axis_angle.angle"), &[*angle])?;
+            Ok(UnitQuaternion::from_scaled_axis(axis * *angle))
+        }
+        Orientation::ZAxis(z) => Ok(frame_from_z_axis(&unit_vector(
+            &format!("{path}.z_axis"),
+            z,
+        )?)),
+        Orientation::Axes { z, x } => {
+            let z = unit_vector(&format!("{path}.axes.z"), z)?;
+            let x = unit_vector(&format!("{path}.axes.x"), x)?;
+            let x = x - z * z.dot(&x);
+            if x.norm() < 1e-9 {
+                return Err(invalid(
+                    format!("{path}.axes.x"),
+                    "is parallel to z: it must give a direction across z",
+                ));
+            }
+            let x = x.normalize();
+            let m = Mat3::from_columns(&[x, z.cross(&x), z]);
+            Ok(UnitQuaternion::from_rotation_matrix(
+                &Rotation3::from_matrix_unchecked(m),
+            ))
+        }
+    }
+}
+
+/// "a, b, c" or "none".
+fn listing<'a>(names: impl Iterator<Item = &'a str>) -> String {
+    let v: Vec<&str> = names.collect();
+    if v.is_empty() {
+        "none".into()
+    } else {
+        v.join(", ")
+    }
+}
+
+struct Names<'f> {
+    file: &'f ModelFile,
+    markers: HashMap<&'f str, (usize, MarkerId)>,
+    marker_body: Vec<String>,
+}
+
+impl<'f> Names<'f> {
+    fn marker(&self, path: String, name: &str) -> Result<MarkerId> {
+        self.markers.get(name).map(|m| m.1).ok_or_else(|| {
+            invalid(
+                path,
+                format!(
+                    "no marker named \"{name}\"; markers are: {}",
+                    listing(self.file.markers.iter().map(|m| m.name.as_str()))
+                ),
+            )
+        })
+    }
+    fn marker_body(&self, name: &str) -> &str {
+        &self.marker_body[self.markers[name].0]
+    }
+}
+
+/// A claimed name, or an error at `path` naming the first holder.
+fn claim<'f>(
+    seen: &mut HashMap<&'f str, usize>,
+    list: &str,
+    index: usize,
+    name: &'f str,
+) -> Result<()> {
+    let path = format!("{list}[{index}].name");
+    if name.trim().is_empty() {
+        return Err(invalid(path, "is empty"));
+    }
+    if let Some(first) = seen.insert(name, index) {
+        return Err(invalid(
+            path,
+            format!("\"{name}\" is already the name of {list}[{first}]"),
+        ));
+    }
+    Ok(())
+}
+
+/// Maps a model-building error of one element to its field path.
+fn element_error(path: &str, e: MultibodyError) -> MbsError {
+    match e {
+        MultibodyError::InvalidParameter {
+            parameter, problem, ..
+        } => {
+            let field = match parameter {
+                "mass" | "stiffness" | "damping" => format!("{path}.{parameter}"),
+                "free length" => format!("{path}.free_length"),
+                _ => path.to_string(),
+            };
+            let message = match parameter {
+                "mass" | "stiffness" | "damping" | "free length" => problem,
+                other => format!("{other} {problem}"),
+            };
+            invalid(field, message)
+        }
+        other => invalid(path, other.to_string()),
+    }
+}
+
+fn table(path: &str, t: &TableSpec) -> Result<Arc<Table>> {
+    let interpolation = match t.interpolation {
+        InterpolationSpec::CubicSpline => Interpolation::CubicSpline,
+        InterpolationSpec::Linear => Interpolation::Linear,
+    };
+    Table::new(t.x.clone(), t.y.clone(), interpolation, t.periodic)
+        .map(Arc::new)
+        .map_err(|e| invalid(path, format!("the table {e}")))
+}
+
+fn profile(path: &str, m: &MotionSpec) -> Result<MotionProfile> {
+    Ok(match m {
+        MotionSpec::ConstantSpeed { initial, rate } => {
+            finite(&format!("{path}.initial"), &[*initial])?;
+            finite(&format!("{path}.rate"), &[*rate])?;
+            MotionProfile::ConstantVelocity {
+                initial: *initial,
+                rate: *rate,
+            }
+        }
+        MotionSpec::Polynomial { coefficients } => {
+            let p = format!("{path}.coefficients");
+            if coefficients.is_empty() || coefficients.len() > MAX_POLYNOMIAL_COEFFICIENTS {
+                return Err(invalid(
+                    p,
+                    format!(
+                        "takes 1 to {MAX_POLYNOMIAL_COEFFICIENTS} coefficients, got {}",
+                        coefficients.len()
+                    ),
+                ));
+            }
+            finite(&p, coefficients)?;
+            MotionProfile::Polynomial {
+                coefficients: coefficients.clone(),
+            }
+        }
+        MotionSpec::Harmonic {
+            mean,
+            amplitude,
+            omega,
+            phase,
+        } => {
+            for (field, v) in [
+                ("mean", mean),
+                ("amplitude", amplitude),
+                ("omega", omega),
+                ("phase", phase),
+            ] {
+                finite(&format!("{path}.{field}"), &[*v])?;
+            }
+            MotionProfile::Harmonic {
+                mean: *mean,
+                amplitude: *amplitude,
+                omega: *omega,
+                phase: *phase,
+            }
+        }
+        MotionSpec::Table { time, value } => {
+            let spec = TableSpec {
+                x: time.clone(),
+                y: value.clone(),
+                interpolation: InterpolationSpec::CubicSpline,
+                periodic: false,
+            };
+            MotionProfile::Table(table(path, &spec)?)
+        }
+    })
+}
+
+fn load_frame(f: LoadFrameSpec) -> LoadFrame {
+    match f {
+        LoadFrameSpec::World => LoadFrame::World,
+        LoadFrameSpec::Marker => LoadFrame::Marker,
+    }
+}
+
+fn pair_kind(j: &JointSpec) -> Option<(JointKind, &PairJoint)> {
+    Some(match j {
+        JointSpec::Ball(p) => (JointKind::Ball, p),
+        JointSpec::Revolute(p) => (JointKind::Revolute, p),
+        JointSpec::Prismatic(p) => (JointKind::Prismatic, p),
+        JointSpec::Universal(p) => (JointKind::Universal, p),
+        JointSpec::Cylindrical(p) => (JointKind::Cylindrical, p),
+        JointSpec::Fixed(p) => (JointKind::Fixed, p),
+        JointSpec::Planar(p) => (JointKind::Planar, p),
+        JointSpec::InLine(p) => (JointKind::InLine, p),
+        JointSpec::InPlane(p) => (JointKind::InPlane, p),
+        JointSpec::Orientation(p) => (JointKind::Orientation, p),
+        JointSpec::ParallelAxes(p) => (JointKind::ParallelAxes, p),
+        JointSpec::Perpendicular(p) => (JointKind::Perpendicular, p),
+        _ => return None,
+    })
+}
+
+/// Builds the model of `file`; without its drivers when `with_drivers` is
+/// false (for the mobility of the joints alone).
+pub fn build(file: &ModelFile, with_drivers: bool) -> Result<Built> {
+    finite("gravity", &file.gravity)?;
+    let name = if file.name.trim().is_empty() {
+        return Err(invalid("name", "is empty"));
+    } else {
+        &file.name
+    };
+    let mut b = ModelBuilder::named(name);
+    b.gravity(v3(&file.gravity));
+
+    // Bodies.
+    let mut bodies: HashMap<String, BodyId> = HashMap::new();
+    bodies.insert("ground".into(), b.ground());
+    let mut seen = HashMap::new();
+    let mut rot_wb = Vec::new();
+    for (k, s) in file.bodies.iter().enumerate() {
+        let path = format!("bodies[{k}]");
+        claim(&mut seen, "bodies", k, &s.name)?;
+        if s.name == "ground" {
+            return Err(invalid(
+                format!("{path}.name"),
+                "\"ground\" is the fixed body's name; choose another",
+            ));
+        }
+        if !(s.mass.is_finite() && s.mass > 0.0) {
+            return Err(invalid(
+                format!("{path}.mass"),
+                format!("must be positive and finite, got {} kg", s.mass),
+            ));
+        }
+        let (inertia_b, field) = match (&s.inertia, &s.inertia_tensor) {
+            (Some(p), None) => {
+                finite(&format!("{path}.inertia"), p)?;
+                let axes = match &s.inertia_axes {
+                    Some(o) => rotation(&format!("{path}.inertia_axes"), o)?,
+                    None => Rot::identity(),
+                };
+                let r = axes.to_rotation_matrix().into_inner();
+                (r * Mat3::from_diagonal(&v3(p)) * r.transpose(), "inertia")
+            }
+            (None, Some(t)) => {
+                if s.inertia_axes.is_some() {
+                    return Err(invalid(
+                        format!("{path}.inertia_axes"),
+                        "goes with inertia (principal moments), not with inertia_tensor",
+                    ));
+                }
+                let flat: Vec<f64> = t.iter().flatten().copied().collect();
+                finite(&format!("{path}.inertia_tensor"), &flat)?;
+                (Mat3::from_row_slice(&flat), "inertia_tensor")
+            }
+            (Some(_), Some(_)) => {
+                return Err(invalid(
+                    path,
+                    "give either inertia (principal moments) or inertia_tensor, not both",
+                ))
+            }
+            (None, None) => {
+                return Err(invalid(
+                    path,
+                    "has no inertia: give inertia (principal moments) or inertia_tensor",
+                ))
+            }
+        };
+        finite(&format!("{path}.position"), &s.position)?;
+        finite(&format!("{path}.velocity"), &s.velocity)?;
+        finite(&format!("{path}.angular_velocity"), &s.angular_velocity)?;
+        let rot = match &s.orientation {
+            Some(o) => rotation(&format!("{path}.orientation"), o)?,
+            None => Rot::identity(),
+        };
+        rot_wb.push(rot);
+        let body = Body::with_inertia_tensor(s.name.clone(), s.mass, inertia_b)
+            .at(v3(&s.position), rot)
+            .moving(v3(&s.velocity), v3(&s.angular_velocity));
+        let id = b.add_body(body).map_err(|e| match e {
+            MultibodyError::InvalidParameter {
+                parameter: "inertia",
+                problem,
+                ..
+            } => invalid(format!("{path}.{field}"), problem),
+            e => element_error(&path, e),
+        })?;
+        bodies.insert(s.name.clone(), id);
+    }
+
+    // Markers.
+    let mut names = Names {
+        file,
+        markers: HashMap::new(),
+        marker_body: Vec::new(),
+    };
+    let mut rot_bm = Vec::new();
+    let mut seen = HashMap::new();
+    for (k, s) in file.markers.iter().enumerate() {
+        let path = format!("markers[{k}]");
+        claim(&mut seen, "markers", k, &s.name)?;
+        let body = *bodies.get(&s.body).ok_or_else(|| {
+            invalid(
+                format!("{path}.body"),
+                format!(
+                    "no body named \"{}\"; bodies are: {}",
+                    s.body,
+                    listing(
+                        std::iter::once("ground")
+                            .chain(file.bodies.iter().map(|b| b.name.as_str()))
+                    )
+                ),
+            )
+        })?;
+        finite(&format!("{path}.position"), &s.position)?;
+        let rot = match &s.orientation {
+            Some(o) => rotation(&format!("{path}.orientation"), o)?,
+            None => Rot::identity(),
+        };
+        rot_bm.push(rot);
+        let id = b
+            .add_marker(&s.name, body, v3(&s.position), rot)
+            .map_err(|e| element_error(&path, e))?;
+        names.markers.insert(&s.name, (k, id));
+        names.marker_body.push(s.body.clone());
+    }
+    // The world z axis of a marker at the initial poses.
+    let z_w = |name: &str| {
+        let (k, _) = names.markers[name];
+        let body_rot = file
+            .bodies
+            .iter()
+            .position(|b| b.name == file.markers[k].body)
+            .map_or(Rot::identity(), |i| rot_wb[i]);
+        body_rot * rot_bm[k] * Vec3::z()
+    };
+
+    // Joints: two-marker kinds and gears first, then couplers, which refer to them.
+    let mut joints: HashMap<String, JointId> = HashMap::new();
+    let mut joint_order = Vec::new();
+    let mut seen = HashMap::new();
+    for (k, s) in file.joints.iter().enumerate() {
+        claim(&mut seen, "joints", k, s.name())?;
+    }
+    let is_coupling = |s: &JointSpec| {
+        matches!(
+            s,
+            JointSpec::Coupler(_)
+                | JointSpec::RackAndPinion(_)
+                | JointSpec::Screw(_)
+                | JointSpec::Differential(_)
+        )
+    };
+    for pass in 0..2 {
+        for (k, s) in file.joints.iter().enumerate() {
+            if is_coupling(s) != (pass == 1) {
+                continue;
+            }
+            let path = format!("joints[{k}]");
+            let id = add_joint(&mut b, &names, &joints, &path, s, &z_w)?;
+            joints.insert(s.name().to_string(), id);
+            joint_order.push(k);
+        }
+    }
+
+    // Drivers.
+    let mut drivers = HashMap::new();
+    let mut seen = HashMap::new();
+    for (k, s) in file.drivers.iter().enumerate() {
+        let path = format!("drivers[{k}]");
+        claim(&mut seen, "drivers", k, &s.name)?;
+        let joint = find_joint(file, &joints, &format!("{path}.joint"), &s.joint)?;
+        let coordinate = coordinate_of(
+            &b,
+            joint,
+            &s.joint,
+            &format!("{path}.coordinate"),
+            &format!("{path}.joint"),
+            s.coordinate.as_deref(),
+            "drive",
+        )?;
+        let motion = profile(&format!("{path}.motion"), &s.motion)?;
+        if with_drivers {
+            let id = b
+                .add_driver(&s.name, joint, DrivenCoordinate::Named(coordinate), motion)
+                .map_err(|e| element_error(&path, e))?;
+            drivers.insert(s.name.clone(), id);
+        }
+    }
+
+    // Forces.
+    let mut seen = HashMap::new();
+    for (k, s) in file.forces.iter().enumerate() {
+        let path = format!("forces[{k}]");
+        claim(&mut seen, "forces", k, s.name())?;
+        add_force(&mut b, &names, file, &joints, &path, s)?;
+    }
+
+    let model = b.build().map_err(|e| invalid("model", e.to_string()))?;
+    Ok(Built {
+        model,
+        bodies,
+        joints,
+        drivers,
+        joint_order,
+    })
+}
+
+fn find_joint(
+    file: &ModelFile,
+    joints: &HashMap<String, JointId>,
+    path: &str,
+    name: &str,
+) -> Result<JointId> {
+    joints.get(name).copied().ok_or_else(|| {
+        invalid(
+            path,
+            format!(
+                "no joint named \"{name}\"; joints are: {}",
+                listing(file.joints.iter().map(|j| j.name()))
+            ),
+        )
+    })
+}
+
+/// The `&'static` name of a joint's coordinate, from the file's choice.
+fn coordinate_of(
+    b: &ModelBuilder,
+    joint: JointId,
+    joint_name: &str,
+    coordinate_path: &str,
+    joint_path: &str,
+    wanted: Option<&str>,
+    verb: &str,
+) -> Result<&'static str> {
+    let c = b
+        .joint_constraint(joint)
+        .map_err(|e| invalid(joint_path, e.to_string()))?;
+    let names: Vec<&'static str> = c.coordinates().iter().map(|c| c.name).collect();
+    let kind = c.kind();
+    match wanted {
+        _ if names.is_empty() => Err(invalid(
+            joint_path,
+            format!("joint \"{joint_name}\" ({kind}) has no coordinate to {verb}"),
+        )),
+        None if names.len() == 1 => Ok(names[0]),
+        None => Err(invalid(
+            coordinate_path,
+            format!(
+                "joint \"{joint_name}\" ({kind}) has several coordinates ({}); name one",
+                names.join(", ")
+            ),
+        )),
+        Some(w) => names.iter().copied().find(|n| *n == w).ok_or_else(|| {
+            invalid(
+                coordinate_path,
+                format!(
+                    "joint \"{joint_name}\" ({kind}) has no coordinate \"{w}\"; it has: {}",
+                    names.join(", ")
+                ),
+            )
+        }),
+    }
+}
+
+fn add_joint(
+    b: &mut ModelBuilder,
+    names: &Names,
+    joints: &HashMap<String, JointId>,
+    path: &str,
+    s: &JointSpec,
+    z_w: &dyn Fn(&str) -> Vec3,
+) -> Result<JointId> {
+    let file = names.file;
+    if let Some((kind, p)) = pair_kind(s) {
+        let mi = names.marker(format!("{path}.marker_i"), &p.marker_i)?;
+        let mj = names.marker(format!("{path}.marker_j"), &p.marker_j)?;
+        let (bi, bj) = (
+            names.marker_body(&p.marker_i),
+            names.marker_body(&p.marker_j),
+        );
+        if bi == bj {
+            return Err(invalid(
+                path,
+                format!(
+                    "marker_i \"{}\" and marker_j \"{}\" are both on body \"{bi}\"; a joint connects two bodies",
+                    p.marker_i, p.marker_j
+                ),
+            ));
+        }
+        if kind == JointKind::Universal && z_w(&p.marker_i).cross(&z_w(&p.marker_j)).norm() < 1e-6 {
+            return Err(invalid(
+                path,
+                format!(
+                    "the z axes of marker_i \"{}\" and marker_j \"{}\" are parallel at the initial poses; a universal joint needs two crossing axes (its arms)",
+                    p.marker_i, p.marker_j
+                ),
+            ));
+        }
+        return b
+            .add_joint(&p.name, kind, mi, mj)
+            .map_err(|e| element_error(path, e));
+    }
+    let joint =
+        |field: &str, name: &str| find_joint(file, joints, &format!("{path}.{field}"), name);
+    let coupled = |field: &str, name: &str, coordinate: &'static str| -> Result<JointId> {
+        let id = joint(field, name)?;
+        coordinate_of(
+            b,
+            id,
+            name,
+            &format!("{path}.{field}"),
+            &format!("{path}.{field}"),
+            Some(coordinate),
+            "couple",
+        )?;
+        Ok(id)
+    };
+    let result = match s {
+        JointSpec::Gear(g) => {
+            finite(&format!("{path}.pitch_point"), &g.pitch_point)?;
+            let pair = GearPair {
+                carrier_axis_1: names
+                    .marker(format!("{path}.carrier_axis_1"), &g.carrier_axis_1)?,
+                gear_1: names.marker(format!("{path}.gear_1"), &g.gear_1)?,
+                carrier_axis_2: names
+                    .marker(format!("{path}.carrier_axis_2"), &g.carrier_axis_2)?,
+                gear_2: names.marker(format!("{path}.gear_2"), &g.gear_2)?,
+                pitch_point_b: v3(&g.pitch_point),
+            };
+            b.gear(&g.name, pair)
+        }
+        JointSpec::Coupler(c) => {
+            let mut terms = Vec::with_capacity(c.terms.len());
+            for (t, term) in c.terms.iter().enumerate() {
+                let tp = format!("{path}.terms[{t}]");
+                let id = find_joint(file, joints, &format!("{tp}.joint"), &term.joint)?;
+                let coordinate = coordinate_of(
+                    b,
+                    id,
+                    &term.joint,
+                    &format!("{tp}.coordinate"),
+                    &format!("{tp}.joint"),
+                    term.coordinate.as_deref(),
+                    "couple",
+                )?;
+                if !(term.coefficient.is_finite() && term.coefficient != 0.0) {
+                    return Err(invalid(
+                        format!("{tp}.coefficient"),
+                        format!("must be finite and non-zero, got {}", term.coefficient),
+                    ));
+                }
+                terms.push(CouplerTerm {
+                    joint: id,
+                    coordinate,
+                    coefficient: term.coefficient,
+                });
+            }
+            if !(2..=3).contains(&terms.len()) {
+                return Err(invalid(
+                    format!("{path}.terms"),
+                    format!("a coupler takes 2 or 3 terms, got {}", terms.len()),
+                ));
+            }
+            finite(&format!("{path}.offset"), &[c.offset])?;
+            b.coupler(&c.name, &terms, c.offset)
+        }
+        JointSpec::RackAndPinion(r) => {
+            let rack = coupled("rack", &r.rack, "translation")?;
+            let pinion = coupled("pinion", &r.pinion, "rotation")?;
+            if !(r.pitch_radius.is_finite() && r.pitch_radius > 0.0) {
+                return Err(invalid(
+                    format!("{path}.pitch_radius"),
+                    format!("must be positive and finite, got {} m", r.pitch_radius),
+                ));
+            }
+            b.rack_and_pinion(&r.name, rack, pinion, r.pitch_radius)
+        }
+        JointSpec::Screw(s) => {
+            let j = coupled("joint", &s.joint, "translation")?;
+            coupled("joint", &s.joint, "rotation")?;
+            if !(s.lead.is_finite() && s.lead != 0.0) {
+                return Err(invalid(
+                    format!("{path}.lead"),
+                    format!("must be finite and non-zero, got {} m", s.lead),
+                ));
+            }
+            b.screw(&s.name, j, s.lead)
+        }
+        JointSpec::Differential(d) => {
+            let a = coupled("output_a", &d.output_a, "rotation")?;
+            let o = coupled("output_b", &d.output_b, "rotation")?;
+            let c = coupled("carrier", &d.carrier, "rotation")?;
+            b.differential(&d.name, a, o, c)
+        }
+        _ => unreachable!("two-marker kinds are handled above"),
+    };
+    result.map_err(|e| element_error(path, e))
+}
+
+fn add_force(
+    b: &mut ModelBuilder,
+    names: &Names,
+    file: &ModelFile,
+    joints: &HashMap<String, JointId>,
+    path: &str,
+    s: &ForceSpec,
+) -> Result<()> {
+    let marker = |name: &str| names.marker(format!("{path}.marker"), name);
+    let vector = |field: &str, v: &[f64; 3]| -> Result<Vec3> {
+        finite(&format!("{path}.{field}"), v)?;
+        Ok(v3(v))
+    };
+    let result = match s {
+        ForceSpec::SpringDamper {
+            name,
+            marker_i,
+            marker_j,
+            stiffness,
+            damping,
+            free_length,
+        } => {
+            let element = ForceElement::SpringDamper {
+                marker_i: names.marker(format!("{path}.marker_i"), marker_i)?,
+                marker_j: names.marker(format!("{path}.marker_j"), marker_j)?,
+                stiffness: *stiffness,
+                damping: *damping,
+                free_length: *free_length,
+            };
+            b.add_force(name, element)
+        }
+        ForceSpec::Constant {
+            name,
+            marker: m,
+            frame,
+            force,
+            torque,
+        } => {
+            let law = ConstantLoad::new(
+                marker(m)?,
+                load_frame(*frame),
+                vector("force", force)?,
+                vector("torque", torque)?,
+            );
+            b.add_force_law(name, law)
+        }
+        ForceSpec::Harmonic {
+            name,
+            marker: m,
+            frame,
+            mean_force,
+            mean_torque,
+            amplitude_force,
+            amplitude_torque,
+            omega,
+            phase,
+        } => {
+            finite(&format!("{path}.omega"), &[*omega])?;
+            finite(&format!("{path}.phase"), &[*phase])?;
+            let law = HarmonicLoad::new(
+                marker(m)?,
+                load_frame(*frame),
+                (
+                    vector("mean_force", mean_force)?,
+                    vector("mean_torque", mean_torque)?,
+                ),
+                (
+                    vector("amplitude_force", amplitude_force)?,
+                    vector("amplitude_torque", amplitude_torque)?,
+                ),
+                *omega,
+                *phase,
+            );
+            b.add_force_law(name, law)
+        }
+        ForceSpec::TimeTable {
+            name,
+            marker: m,
+            frame,
+            force,
+            torque,
+            table: t,
+        } => {
+            let law = TimeTableLoad::new(
+                marker(m)?,
+                load_frame(*frame),
+                vector("force", force)?,
+                vector("torque", torque)?,
+                table(&format!("{path}.table"), t)?,
+            );
+            b.add_force_law(name, law)
+        }
+        ForceSpec::CoordinateTable {
+            name,
+            joint,
+            coordinate,
+            marker: m,
+            frame,
+            force,
+            torque,
+            table: t,
+        } => {
+            let id = find_joint(file, joints, &format!("{path}.joint"), joint)?;
+            let c = coordinate_of(
+                b,
+                id,
+                joint,
+                &format!("{path}.coordinate"),
+                &format!("{path}.joint"),
+                coordinate.as_deref(),
+                "load",
+            )?;
+            let action = match m {
+                Some(m) => CoordinateLoadAction::AtMarker {
+                    marker: marker(m)?,
+                    frame: load_frame(*frame),
+                    force: vector("force", &force.unwrap_or_default())?,
+                    torque: vector("torque", &torque.unwrap_or_default())?,
+                },
+                None => {
+                    if force.is_some() || torque.is_some() {
+                        let field = if force.is_some() { "force" } else { "torque" };
+                        return Err(invalid(
+                            format!("{path}.{field}"),
+                            "a load along the coordinate takes no vector; give marker to apply a force or torque at a marker",
+                        ));
+                    }
+                    CoordinateLoadAction::AlongCoordinate
+                }
+            };
+            let target = b
+                .joint_constraint(id)
+                .map_err(|e| invalid(format!("{path}.joint"), e.to_string()))?;
+            let index = target
+                .coordinates()
+                .iter()
+                .position(|x| x.name == c)
+                .unwrap_or(0);
+            let law = CoordinateTableLoad::new(
+                target,
+                index,
+                action,
+                table(&format!("{path}.table"), t)?,
+            )
+            .map_err(|e| element_error(&format!("{path}.joint"), e))?;
+            b.add_force_law(name, law)
+        }
+    };
+    result.map(|_| ()).map_err(|e| element_error(path, e))
+}

@@ -1,0 +1,80 @@
+//! The crate's error type: every variant says where the fault is (a line
+//! and column of the file, a field path, an element's name, a path on disk).
+
+use thiserror::Error;
+
+/// Errors of reading, checking, running and writing a model file.
+#[derive(Debug, Error)]
+pub enum MbsError {
+    /// The text is not valid TOML or JSON, or does not fit the schema.
+    #[error("line {line}, column {column}: {}{message}", path_prefix(.path))]
+    Parse {
+        /// 1-based line.
+        line: usize,
+        /// 1-based column (characters).
+        column: usize,
+        /// The field path where it was found (empty at the top).
+        path: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A value that parses but cannot be right, at a field path.
+    #[error("{path}: {message}")]
+    Invalid {
+        /// The field path, e.g. `joints[3].marker_i`.
+        path: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// An analysis failed.
+    #[error("analyses[{index}] ('{name}'): {source}")]
+    Analysis {
+        /// Its position in `analyses`.
+        index: usize,
+        /// Its name.
+        name: String,
+        /// The solver's error, which names the element.
+        source: multibody::MultibodyError,
+    },
+    /// A file could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file or directory.
+        path: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The file's name says neither TOML nor JSON.
+    #[error("{path}: unknown format (the name must end in .toml or .json)")]
+    UnknownFormat {
+        /// The file.
+        path: String,
+    },
+    /// Writing a file's text or a plot failed.
+    #[error("{what}: {message}")]
+    Output {
+        /// What was being written.
+        what: String,
+        /// The cause.
+        message: String,
+    },
+}
+
+fn path_prefix(path: &str) -> String {
+    if path.is_empty() || path == "." {
+        String::new()
+    } else {
+        format!("{path}: ")
+    }
+}
+
+/// An [`MbsError::Invalid`] at `path`.
+pub(crate) fn invalid(path: impl Into<String>, message: impl Into<String>) -> MbsError {
+    MbsError::Invalid {
+        path: path.into(),
+        message: message.into(),
+    }
+}
+
+/// Result alias of this crate.
+pub type Result<T> = std::result::Result<T, MbsError>;

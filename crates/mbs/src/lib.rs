@@ -1,0 +1,17 @@
+//! Model files for the `multibody` crate: a mechanism, its analyses and its
+//! outputs described in TOML or JSON (one schema, [`schema`]), checked into
+//! a [`multibody::Model`] with errors located by field path ([`build`]),
+//! run ([`run`]) and written as tables, a summary and plots ([`output`]).
+//! The `mbs` command is the front end.
+
+pub mod build;
+pub mod check;
+pub mod error;
+pub mod file;
+pub mod output;
+pub mod run;
+pub mod schema;
+
+pub use error::{MbsError, Result};
+pub use file::{parse, read, to_text, Format};
+pub use schema::ModelFile;

@@ -1,0 +1,667 @@
+//! Running a file's analyses: each from the model's initial state, one row
+//! of the requested outputs per output time.
+
+use crate::build::{build, Built};
+use crate::error::{invalid, MbsError, Result};
+use crate::schema::*;
+use multibody::analysis::{
+    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate,
+    AssemblyOptions, Energies, ForwardOptions, Integrator, InverseDynamicsOptions,
+    RedundancyPolicy, Solution,
+};
+use multibody::output::Frame;
+use multibody::{BodyId, DriverId, JointId, Model, State, Unit, Workspace};
+use std::collections::HashSet;
+
+/// The most rows one analysis may ask for.
+pub const MAX_ROWS: usize = 10_000_000;
+
+/// One group of columns, read together from a solution.
+#[derive(Debug, Clone)]
+enum Request {
+    Reaction {
+        joint: JointId,
+        frame: Frame,
+        gear: bool,
+    },
+    Relative {
+        joint: JointId,
+    },
+    Coordinates {
+        joint: JointId,
+        names: Vec<&'static str>,
+    },
+    Effort {
+        driver: DriverId,
+    },
+    Pose {
+        body: BodyId,
+    },
+    Velocity {
+        body: BodyId,
+    },
+    Energies {
+        works: bool,
+    },
+}
+
+const XYZ: [&str; 3] = ["x", "y", "z"];
+
+fn frame_name(f: ReactionFrameSpec) -> &'static str {
+    match f {
+        ReactionFrameSpec::World => "world",
+        ReactionFrameSpec::BodyI => "body_i",
+        ReactionFrameSpec::BodyJ => "body_j",
+        ReactionFrameSpec::MarkerI => "marker_i",
+        ReactionFrameSpec::MarkerJ => "marker_j",
+    }
+}
+
+fn frame_of(f: ReactionFrameSpec) -> Frame {
+    match f {
+        ReactionFrameSpec::World => Frame::World,
+        ReactionFrameSpec::BodyI => Frame::BodyI,
+        ReactionFrameSpec::BodyJ => Frame::BodyJ,
+        ReactionFrameSpec::MarkerI => Frame::MarkerI,
+        ReactionFrameSpec::MarkerJ => Frame::MarkerJ,
+    }
+}
+
+/// What an analysis writes: its column names (time first, each ending in
+/// its unit) and how to read them.
+#[derive(Debug, Clone)]
+pub struct Recorder {
+    columns: Vec<String>,
+    requests: Vec<Request>,
+}
+
+impl Recorder {
+    /// The columns of `analysis` for the outputs of `file` on `built`
+    /// (kinematic analyses write no reactions or efforts; forward dynamics
+    /// adds the works to the energies). Names must come out unique.
+    pub fn new(file: &ModelFile, built: &Built, analysis: &AnalysisSpec) -> Result<Recorder> {
+        let dynamic = matches!(
+            analysis,
+            AnalysisSpec::InverseDynamics { .. } | AnalysisSpec::ForwardDynamics { .. }
+        );
+        let forward = matches!(analysis, AnalysisSpec::ForwardDynamics { .. });
+        let o = &file.outputs;
+        let m = &built.model;
+        let mut columns = vec!["time_s".to_string()];
+        let mut requests = Vec::new();
+        let joint = |path: String, name: &str| -> Result<JointId> {
+            built.joints.get(name).copied().ok_or_else(|| {
+                invalid(
+                    path,
+                    format!(
+                        "no joint named \"{name}\"; joints are: {}",
+                        file.joints
+                            .iter()
+                            .map(|j| j.name())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                )
+            })
+        };
+        let body = |path: String, name: &str| -> Result<BodyId> {
+            match built.bodies.get(name) {
+                Some(b) if !b.is_ground() => Ok(*b),
+                _ => Err(invalid(
+                    path,
+                    format!(
+                        "no moving body named \"{name}\"; bodies are: {}",
+                        file.bodies
+                            .iter()
+                            .map(|b| b.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                )),
+            }
+        };
+        if dynamic {
+            for (k, r) in o.reactions.iter().enumerate() {
+                let id = joint(format!("outputs.reactions[{k}].joint"), &r.joint)?;
+                let f = frame_name(r.frame);
+                for part in [("force", "n"), ("torque", "nm")] {
+                    for a in XYZ {
+                        columns.push(format!("{}.{}_{f}_{a}_{}", r.joint, part.0, part.1));
+                    }
+                }
+                let gear = m.joint(id).map(|j| j.kind() == "gear").unwrap_or(false);
+                if gear {
+                    columns.push(format!("{}.tooth_force_n", r.joint));
+                }
+                requests.push(Request::Reaction {
+                    joint: id,
+                    frame: frame_of(r.frame),
+                    gear,
+                });
+            }
+        }
+        for (k, name) in o.relative_motion.iter().enumerate() {
+            let id = joint(format!("outputs.relative_motion[{k}]"), name)?;
+            for a in XYZ {
+                columns.push(format!("{name}.slip_velocity_{a}_mps"));
+            }
+            for a in XYZ {
+                columns.push(format!("{name}.relative_angular_velocity_{a}_rad_s"));
+            }
+            columns.push(format!("{name}.axial_speed_mps"));
+            columns.push(format!("{name}.axial_rate_rad_s"));
+            requests.push(Request::Relative { joint: id });
+        }
+        for (k, name) in o.coordinates.iter().enumerate() {
+            let path = format!("outputs.coordinates[{k}]");
+            let id = joint(path.clone(), name)?;
+            let j = m
+                .joint(id)
+                .map_err(|e| invalid(path.clone(), e.to_string()))?;
+            if j.coordinates().is_empty() {
+                return Err(invalid(
+                    path,
+                    format!("joint \"{name}\" ({}) has no coordinates", j.kind()),
+                ));
+            }
+            for c in j.coordinates() {
+                let unit = match c.unit {
+                    Unit::Angle => "rad",
+                    Unit::Length => "m",
+                };
+                columns.push(format!("{name}.{}_{unit}", c.name));
+            }
+            requests.push(Request::Coordinates {
+                joint: id,
+                names: j.coordinates().iter().map(|c| c.name).collect(),
+            });
+        }
+        if dynamic {
+            for (k, name) in o.driver_efforts.iter().enumerate() {
+                let path = format!("outputs.driver_efforts[{k}]");
+                let id = built.drivers.get(name).copied().ok_or_else(|| {
+                    invalid(
+                        path.clone(),
+                        format!(
+                            "no driver named \"{name}\"; drivers are: {}",
+                            file.drivers
+                                .iter()
+                                .map(|d| d.name.as_str())
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        ),
+                    )
+                })?;
+                let d = m
+                    .driver(id)
+                    .map_err(|e| invalid(path.clone(), e.to_string()))?;
+                let j = m.joint(d.joint).map_err(|e| invalid(path, e.to_string()))?;
+                let unit = match j.coordinates()[d.coordinate].unit {
+                    Unit::Angle => "nm",
+                    Unit::Length => "n",
+                };
+                columns.push(format!("{name}.effort_{unit}"));
+                requests.push(Request::Effort { driver: id });
+            }
+        }
+        for (k, name) in o.body_poses.iter().enumerate() {
+            let id = body(format!("outputs.body_poses[{k}]"), name)?;
+            for a in XYZ {
+                columns.push(format!("{name}.{a}_m"));
+            }
+            for a in XYZ {
+                columns.push(format!("{name}.rotation_vector_{a}_rad"));
+            }
+            requests.push(Request::Pose { body: id });
+        }
+        for (k, name) in o.body_velocities.iter().enumerate() {
+            let id = body(format!("outputs.body_velocities[{k}]"), name)?;
+            for a in XYZ {
+                columns.push(format!("{name}.velocity_{a}_mps"));
+            }
+            for a in XYZ {
+                columns.push(format!("{name}.angular_velocity_{a}_rad_s"));
+            }
+            requests.push(Request::Velocity { body: id });
+        }
+        if o.energies {
+            columns.push("kinetic_energy_j".into());
+            columns.push("potential_energy_j".into());
+            if forward {
+                columns.push("applied_work_j".into());
+                columns.push("driver_work_j".into());
+                columns.push("energy_balance_j".into());
+            }
+            requests.push(Request::Energies { works: forward });
+        }
+        let mut seen = HashSet::new();
+        if let Some(dup) = columns.iter().find(|c| !seen.insert(c.as_str())) {
+            return Err(invalid(
+                "outputs",
+                format!(
+                    "the column \"{dup}\" would appear twice (a name shared by elements of different kinds, or an output asked for twice)"
+                ),
+            ));
+        }
+        Ok(Recorder { columns, requests })
+    }
+
+    /// The column names.
+    pub fn columns(&self) -> &[String] {
+        &self.columns
+    }
+
+    /// Appends one row read from `sol`.
+    fn record(
+        &self,
+        sol: &Solution,
+        energies: Option<&Energies>,
+        row: &mut Vec<f64>,
+    ) -> multibody::Result<()> {
+        let state = sol.state();
+        let model = sol.model();
+        row.push(sol.time());
+        for r in &self.requests {
+            match r {
+                Request::Reaction { joint, frame, gear } => {
+                    let x = sol.joint_reaction(*joint, *frame)?;
+                    row.extend(x.force_on_i.iter());
+                    row.extend(x.torque_on_i.iter());
+                    if *gear {
+                        row.push(sol.gear_tooth_force(*joint)?);
+                    }
+                }
+                Request::Relative { joint } => {
+                    let x = sol.relative_motion(*joint)?;
+                    row.extend(x.velocity_w.iter());
+                    row.extend(x.angular_velocity_w.iter());
+                    row.push(x.axial_speed);
+                    row.push(x.axial_rate);
+                }
+                Request::Coordinates { joint, names } => {
+                    for n in names {
+                        row.push(sol.coordinate(*joint, n)?);
+                    }
+                }
+                Request::Effort { driver } => row.push(sol.driver_effort(*driver)?),
+                Request::Pose { body } => {
+                    row.extend(state.position(*body)?.iter());
+                    row.extend(state.rotation(*body)?.scaled_axis().iter());
+                }
+                Request::Velocity { body } => {
+                    row.extend(state.velocity(*body)?.iter());
+                    row.extend(state.angular_velocity_w(*body)?.iter());
+                }
+                Request::Energies { works } => {
+                    row.push(state.kinetic_energy(model));
+                    row.push(state.gravity_potential_energy(model));
+                    if *works {
+                        let e = energies.copied().unwrap_or_default();
+                        row.push(e.applied_work);
+                        row.push(e.driver_work);
+                        row.push(e.balance());
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What one analysis produced.
+#[derive(Debug, Clone)]
+pub struct AnalysisResult {
+    /// Its name.
+    pub name: String,
+    /// Its type, as in the file.
+    pub kind: &'static str,
+    /// Column names.
+    pub columns: Vec<String>,
+    /// Rows, flattened (`columns.len()` values each).
+    pub values: Vec<f64>,
+    /// Facts for the summary (iterations, steps, dropped equations).
+    pub facts: Vec<(String, serde_json::Value)>,
+}
+
+impl AnalysisResult {
+    /// The number of rows.
+    pub fn rows(&self) -> usize {
+        self.values.len() / self.columns.len().max(1)
+    }
+    /// The values of column `name`, or `None` if there is none.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let k = self.columns.iter().position(|c| c == name)?;
+        let n = self.columns.len();
+        Some(self.values.chunks(n).map(|r| r[k]).collect())
+    }
+}
+
+/// The times of a grid, checked.
+pub fn grid_times(path: &str, g: &TimeGrid) -> Result<Vec<f64>> {
+    if !(g.start.is_finite() && g.end.is_finite()) {
+        return Err(invalid(path, "start and end must be finite"));
+    }
+    if g.end <= g.start {
+        return Err(invalid(
+            format!("{path}.end"),
+            format!("must be after start ({} s), got {} s", g.start, g.end),
+        ));
+    }
+    if g.steps == 0 || g.steps >= MAX_ROWS {
+        return Err(invalid(
+            format!("{path}.steps"),
+            format!("must be 1 to {}, got {}", MAX_ROWS - 1, g.steps),
+        ));
+    }
+    let n = g.steps as f64;
+    Ok((0..=g.steps)
+        .map(|k| g.start + (g.end - g.start) * (k as f64 / n))
+        .collect())
+}
+
+fn policy(r: RedundancySpec) -> RedundancyPolicy {
+    match r {
+        RedundancySpec::Error => RedundancyPolicy::Error,
+        RedundancySpec::DropDependentRows => RedundancyPolicy::DropDependentRows,
+    }
+}
+
+/// Checks what can be checked before running: names of analyses and plots,
+/// grids, integrator settings, columns. Returns each analysis's recorder.
+pub fn prepare(file: &ModelFile, built: &Built) -> Result<Vec<Recorder>> {
+    let mut seen = std::collections::HashMap::new();
+    let mut recorders = Vec::new();
+    for (k, a) in file.analyses.iter().enumerate() {
+        let path = format!("analyses[{k}]");
+        if a.name().trim().is_empty() || a.name().contains(['/', '\\']) || a.name().starts_with('.')
+        {
+            return Err(invalid(
+                format!("{path}.name"),
+                "must be a plain file name (not empty, no '/', not starting with '.')",
+            ));
+        }
+        if let Some(first) = seen.insert(a.name(), k) {
+            return Err(invalid(
+                format!("{path}.name"),
+                format!("\"{}\" is already the name of analyses[{first}]", a.name()),
+            ));
+        }
+        match a {
+            AnalysisSpec::Assemble { time, .. } => {
+                if !time.is_finite() {
+                    return Err(invalid(format!("{path}.time"), "must be finite"));
+                }
+            }
+            AnalysisSpec::Kinematics { time, .. } | AnalysisSpec::InverseDynamics { time, .. } => {
+                grid_times(&format!("{path}.time"), time)?;
+            }
+            AnalysisSpec::ForwardDynamics {
+                time,
+                integrator,
+                max_step,
+                ..
+            } => {
+                grid_times(&format!("{path}.time"), time)?;
+                forward_options(&path, integrator, *max_step, RedundancySpec::Error)?;
+            }
+        }
+        recorders.push(Recorder::new(file, built, a)?);
+    }
+    for (k, p) in file.plots.iter().enumerate() {
+        let path = format!("plots[{k}]");
+        if !p.file.ends_with(".svg") || p.file.contains(['/', '\\']) || p.file.starts_with('.') {
+            return Err(invalid(
+                format!("{path}.file"),
+                format!(
+                    "must be a plain file name ending in .svg, got \"{}\"",
+                    p.file
+                ),
+            ));
+        }
+        let Some(a) = file.analyses.iter().position(|a| a.name() == p.analysis) else {
+            return Err(invalid(
+                format!("{path}.analysis"),
+                format!(
+                    "no analysis named \"{}\"; analyses are: {}",
+                    p.analysis,
+                    file.analyses
+                        .iter()
+                        .map(|a| a.name())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            ));
+        };
+        let columns = recorders[a].columns();
+        let check = |field: String, c: &str| {
+            if columns.iter().any(|x| x == c) {
+                Ok(())
+            } else {
+                Err(invalid(
+                    field,
+                    format!(
+                        "analysis \"{}\" has no column \"{c}\"; its columns are: {}",
+                        p.analysis,
+                        columns.join(", ")
+                    ),
+                ))
+            }
+        };
+        check(format!("{path}.x"), &p.x)?;
+        if p.y.is_empty() {
+            return Err(invalid(format!("{path}.y"), "names no column"));
+        }
+        for (i, c) in p.y.iter().enumerate() {
+            check(format!("{path}.y[{i}]"), c)?;
+        }
+    }
+    Ok(recorders)
+}
+
+fn forward_options(
+    path: &str,
+    integrator: &IntegratorSpec,
+    max_step: Option<f64>,
+    redundancy: RedundancySpec,
+) -> Result<ForwardOptions> {
+    let positive = |field: &str, v: f64| {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(invalid(
+                format!("{path}.{field}"),
+                format!("must be positive and finite, got {v}"),
+            ))
+        }
+    };
+    let integrator = match *integrator {
+        IntegratorSpec::Rk4 { step } => Integrator::Rk4 {
+            step: positive("integrator.step", step)?,
+        },
+        IntegratorSpec::DormandPrince {
+            rtol,
+            atol_length,
+            atol_angle,
+            initial_step,
+            min_step,
+        } => Integrator::DormandPrince {
+            rtol: positive("integrator.rtol", rtol)?,
+            atol_length: positive("integrator.atol_length", atol_length)?,
+            atol_angle: positive("integrator.atol_angle", atol_angle)?,
+            initial_step: positive("integrator.initial_step", initial_step)?,
+            min_step: positive("integrator.min_step", min_step)?,
+        },
+    };
+    Ok(ForwardOptions {
+        integrator,
+        max_step: match max_step {
+            Some(h) => positive("max_step", h)?,
+            None => f64::INFINITY,
+        },
+        redundancy: policy(redundancy),
+        ..ForwardOptions::default()
+    })
+}
+
+/// The initial state at time `t` (drivers' turns set there).
+fn initial_state(model: &Model, t: f64) -> multibody::Result<State> {
+    let mut s = State::initial(model);
+    s.time = t;
+    s.rebind(model)
+}
+
+/// Runs analysis `index` of `file`; `progress(done, total)` after each row.
+pub fn run_analysis(
+    file: &ModelFile,
+    built: &Built,
+    recorder: &Recorder,
+    index: usize,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<AnalysisResult> {
+    let a = &file.analyses[index];
+    let path = format!("analyses[{index}]");
+    let model = &built.model;
+    let failed = |source: multibody::MultibodyError| MbsError::Analysis {
+        index,
+        name: a.name().to_string(),
+        source,
+    };
+    let mut values = Vec::new();
+    let mut facts: Vec<(String, serde_json::Value)> = Vec::new();
+    let mut ws = Workspace::new(model).map_err(failed)?;
+    let kind = match a {
+        AnalysisSpec::Assemble {
+            time, redundancy, ..
+        } => {
+            let mut state = initial_state(model, *time).map_err(failed)?;
+            let opts = AssemblyOptions {
+                redundancy: policy(*redundancy),
+                ..Default::default()
+            };
+            let report = assemble(model, &mut state, &mut ws, &opts).map_err(failed)?;
+            let id = InverseDynamicsOptions {
+                redundancy: policy(*redundancy),
+            };
+            project_velocities(model, &mut state, &mut ws, &id).map_err(failed)?;
+            let sol = inverse_dynamics(model, &mut state, &mut ws, &id).map_err(failed)?;
+            recorder.record(&sol, None, &mut values).map_err(failed)?;
+            facts.push(("iterations".into(), report.iterations.into()));
+            facts.push((
+                "dropped_equations".into(),
+                report
+                    .dropped
+                    .iter()
+                    .map(|e| format!("{}[{}] ({})", e.element, e.row, e.description))
+                    .collect::<Vec<_>>()
+                    .into(),
+            ));
+            progress(1, 1);
+            "assemble"
+        }
+        AnalysisSpec::Kinematics {
+            time, redundancy, ..
+        }
+        | AnalysisSpec::InverseDynamics {
+            time, redundancy, ..
+        } => {
+            let times = grid_times(&format!("{path}.time"), time)?;
+            let kinematic = matches!(a, AnalysisSpec::Kinematics { .. });
+            let mut state = initial_state(model, times[0]).map_err(failed)?;
+            let opts = AssemblyOptions {
+                redundancy: policy(*redundancy),
+                ..Default::default()
+            };
+            let report = assemble(model, &mut state, &mut ws, &opts).map_err(failed)?;
+            if kinematic {
+                let rank = model.equation_count() - report.dropped.len();
+                let free = model.coordinate_count() as i64 - rank as i64;
+                if free != 0 {
+                    return Err(invalid(
+                        format!("{path}.type"),
+                        format!(
+                            "a kinematic analysis needs a mechanism its drivers leave no freedom; this one has {free} degree(s) of freedom left (use inverse_dynamics or forward_dynamics)"
+                        ),
+                    ));
+                }
+            }
+            let id = InverseDynamicsOptions {
+                redundancy: policy(*redundancy),
+            };
+            project_velocities(model, &mut state, &mut ws, &id).map_err(failed)?;
+            let sol = inverse_dynamics(model, &mut state, &mut ws, &id).map_err(failed)?;
+            recorder.record(&sol, None, &mut values).map_err(failed)?;
+            let mut iterations = report.iterations;
+            progress(1, times.len());
+            for (k, &t) in times.iter().enumerate().skip(1) {
+                let sol =
+                    inverse_dynamics_step(model, &mut state, &mut ws, t, &opts).map_err(failed)?;
+                iterations += sol.assembly().map_or(0, |r| r.iterations);
+                recorder.record(&sol, None, &mut values).map_err(failed)?;
+                progress(k + 1, times.len());
+            }
+            facts.push(("newton_iterations".into(), iterations.into()));
+            facts.push(("dropped_equations".into(), report.dropped.len().into()));
+            if kinematic {
+                "kinematics"
+            } else {
+                "inverse_dynamics"
+            }
+        }
+        AnalysisSpec::ForwardDynamics {
+            time,
+            integrator,
+            max_step,
+            redundancy,
+            ..
+        } => {
+            let times = grid_times(&format!("{path}.time"), time)?;
+            let opts = forward_options(&path, integrator, *max_step, *redundancy)?;
+            let mut state = initial_state(model, times[0]).map_err(failed)?;
+            let mut error = None;
+            let mut done = 0;
+            let report = simulate(model, &mut state, &mut ws, &opts, &times, |sol, e| {
+                if error.is_none() {
+                    if let Err(x) = recorder.record(sol, Some(e), &mut values) {
+                        error = Some(x);
+                    }
+                }
+                done += 1;
+                progress(done, times.len());
+            })
+            .map_err(failed)?;
+            if let Some(e) = error {
+                return Err(failed(e));
+            }
+            facts.push(("steps".into(), report.steps.into()));
+            facts.push(("rejected_steps".into(), report.rejected.into()));
+            facts.push(("min_step_s".into(), report.min_step.into()));
+            facts.push(("max_step_s".into(), report.max_step.into()));
+            facts.push(("energy_balance_j".into(), report.energies.balance().into()));
+            "forward_dynamics"
+        }
+    };
+    Ok(AnalysisResult {
+        name: a.name().to_string(),
+        kind,
+        columns: recorder.columns().to_vec(),
+        values,
+        facts,
+    })
+}
+
+/// Builds `file` and runs every analysis in order.
+pub fn run_all(
+    file: &ModelFile,
+    progress: &mut dyn FnMut(&str, usize, usize),
+) -> Result<Vec<AnalysisResult>> {
+    let built = build(file, true)?;
+    let recorders = prepare(file, &built)?;
+    let mut results = Vec::with_capacity(recorders.len());
+    for (k, r) in recorders.iter().enumerate() {
+        let name = file.analyses[k].name().to_string();
+        results.push(run_analysis(file, &built, r, k, &mut |d, t| {
+            progress(&name, d, t)
+        })?);
+    }
+    Ok(results)
+}

@@ -1,0 +1,756 @@
+//! The model file: one serde schema read from TOML or JSON (and exported as
+//! JSON Schema by `mbs schema`). Field names are those of the file; every
+//! struct rejects unknown keys. SI units throughout: metres, kilograms,
+//! seconds, radians, newtons.
+//!
+//! Conventions: a body's frame has its origin at its centre of mass;
+//! `position` of a body is that centre in world coordinates. A marker's
+//! `position` is measured from its body's centre of mass in the body frame
+//! (on the ground: the world position). Orientations map the frame's
+//! components to its parent's (a body's to the world, a marker's to its
+//! body). A joint's reaction is the action ON the body of marker_i BY the
+//! body of marker_j.
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+fn is_false(b: &bool) -> bool {
+    !*b
+}
+
+fn is_zero3(v: &[f64; 3]) -> bool {
+    *v == [0.0; 3]
+}
+
+/// A mechanism, its analyses and the outputs to write.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ModelFile {
+    /// The model's name (in messages and the summary).
+    pub name: String,
+    /// The unit system: only "SI" (m, kg, s, rad, N).
+    #[serde(default)]
+    pub units: Units,
+    /// Gravity acceleration in world components [m/s^2].
+    #[serde(default, skip_serializing_if = "is_zero3")]
+    pub gravity: [f64; 3],
+    /// The moving bodies (the ground is the body named "ground").
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub bodies: Vec<BodySpec>,
+    /// Frames fixed on bodies, where joints and forces attach.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub markers: Vec<MarkerSpec>,
+    /// Joints, gears and couplers.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub joints: Vec<JointSpec>,
+    /// Prescribed motions of joint coordinates.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub drivers: Vec<DriverSpec>,
+    /// Applied forces (gravity is set by `gravity`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub forces: Vec<ForceSpec>,
+    /// The analyses to run, in order; each starts from the initial state.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub analyses: Vec<AnalysisSpec>,
+    /// What each analysis writes in its table.
+    #[serde(default, skip_serializing_if = "Outputs::is_empty")]
+    pub outputs: Outputs,
+    /// SVG plots of table columns.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub plots: Vec<PlotSpec>,
+}
+
+/// The unit system.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+pub enum Units {
+    /// Metres, kilograms, seconds, radians, newtons.
+    #[default]
+    #[serde(rename = "SI")]
+    Si,
+}
+
+/// An orientation: a rotation from a frame's components to its parent's.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Orientation {
+    /// A unit quaternion [w, x, y, z] (normalised when read).
+    Quaternion([f64; 4]),
+    /// A rotation by `angle` [rad] about `axis` (normalised when read).
+    AxisAngle {
+        /// The axis, parent components.
+        axis: [f64; 3],
+        /// The angle [rad], right-handed about the axis.
+        angle: f64,
+    },
+    /// The frame's z axis in parent components; x is chosen orthogonal to it.
+    ZAxis([f64; 3]),
+    /// The frame's z axis and a direction in its xz plane toward +x (made
+    /// orthogonal to z), parent components.
+    Axes {
+        /// The z axis.
+        z: [f64; 3],
+        /// A direction toward +x, not parallel to z.
+        x: [f64; 3],
+    },
+}
+
+/// A rigid body.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct BodySpec {
+    /// Unique name ("ground" is taken).
+    pub name: String,
+    /// Mass [kg], positive.
+    pub mass: f64,
+    /// Principal moments of inertia about the centre of mass [kg m^2],
+    /// about the axes `inertia_axes` (the body axes if absent). Give this or
+    /// `inertia_tensor`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia: Option<[f64; 3]>,
+    /// The principal axes of `inertia` in the body frame.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia_axes: Option<Orientation>,
+    /// The full inertia tensor about the centre of mass, body frame, rows
+    /// [kg m^2]: symmetric positive definite.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia_tensor: Option<[[f64; 3]; 3]>,
+    /// Initial (or guessed: the analyses assemble it) centre of mass, world [m].
+    #[serde(default)]
+    pub position: [f64; 3],
+    /// Initial orientation, body to world (identity if absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub orientation: Option<Orientation>,
+    /// Initial centre-of-mass velocity, world [m/s].
+    #[serde(default, skip_serializing_if = "is_zero3")]
+    pub velocity: [f64; 3],
+    /// Initial angular velocity, body frame [rad/s].
+    #[serde(default, skip_serializing_if = "is_zero3")]
+    pub angular_velocity: [f64; 3],
+}
+
+/// A frame fixed on a body.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct MarkerSpec {
+    /// Unique name.
+    pub name: String,
+    /// The body it is fixed on, or "ground".
+    pub body: String,
+    /// Origin from the body's centre of mass, body frame [m] (world on the ground).
+    #[serde(default)]
+    pub position: [f64; 3],
+    /// Orientation, marker to body (identity if absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub orientation: Option<Orientation>,
+}
+
+/// A joint between two markers: marker_i on body i, marker_j on body j.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PairJoint {
+    /// Unique name among joints.
+    pub name: String,
+    /// Marker on body i (the reaction is ON body i BY body j).
+    pub marker_i: String,
+    /// Marker on body j (the reference).
+    pub marker_j: String,
+}
+
+/// A gear pair on a carrier.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct GearJoint {
+    /// Unique name among joints.
+    pub name: String,
+    /// A marker on the carrier whose z axis is gear 1's axis.
+    pub carrier_axis_1: String,
+    /// A marker on gear 1 (body i of the joint).
+    pub gear_1: String,
+    /// A marker on the carrier whose z axis is gear 2's axis.
+    pub carrier_axis_2: String,
+    /// A marker on gear 2.
+    pub gear_2: String,
+    /// The pitch point in the carrier's frame, from its centre of mass [m]
+    /// (world on the ground). Its distances from the two axes are the pitch
+    /// radii; on the same side of both axes for an internal gear.
+    pub pitch_point: [f64; 3],
+}
+
+/// One joint coordinate in a coupler.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CouplerTermSpec {
+    /// The joint.
+    pub joint: String,
+    /// Its coordinate ("rotation", "translation", ...; the only one if absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coordinate: Option<String>,
+    /// The coefficient [1, m/rad or rad/m], non-zero.
+    pub coefficient: f64,
+}
+
+/// A linear relation of two or three joint coordinates.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CouplerJoint {
+    /// Unique name among joints.
+    pub name: String,
+    /// `sum coefficient q = offset`.
+    pub terms: Vec<CouplerTermSpec>,
+    /// The right-hand side [m or rad].
+    #[serde(default)]
+    pub offset: f64,
+}
+
+/// A rack (prismatic) driven by a pinion (revolute): x = r theta.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RackAndPinionJoint {
+    /// Unique name among joints.
+    pub name: String,
+    /// The rack's joint (its "translation").
+    pub rack: String,
+    /// The pinion's joint (its "rotation").
+    pub pinion: String,
+    /// Pitch radius [m].
+    pub pitch_radius: f64,
+}
+
+/// A screw on a cylindrical joint: x = lead theta / (2 pi).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ScrewJoint {
+    /// Unique name among joints.
+    pub name: String,
+    /// The cylindrical joint.
+    pub joint: String,
+    /// Advance per turn [m].
+    pub lead: f64,
+}
+
+/// A differential: theta_a + theta_b = 2 theta_carrier.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DifferentialJoint {
+    /// Unique name among joints.
+    pub name: String,
+    /// First output's joint.
+    pub output_a: String,
+    /// Second output's joint.
+    pub output_b: String,
+    /// The carrier's joint.
+    pub carrier: String,
+}
+
+/// A joint of any built-in kind, tagged by `type`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "type", rename_all = "snake_case")]
+pub enum JointSpec {
+    /// Spherical joint: origins coincide (3 equations).
+    Ball(PairJoint),
+    /// Origins coincide, z axes aligned; free rotation about z_j (5).
+    Revolute(PairJoint),
+    /// Free translation along z_j, no rotation (5).
+    Prismatic(PairJoint),
+    /// Origins coincide, z_i perpendicular to z_j (4).
+    Universal(PairJoint),
+    /// Free rotation about and translation along z_j (4).
+    Cylindrical(PairJoint),
+    /// No relative motion (6).
+    Fixed(PairJoint),
+    /// The xy planes coincide: coordinates x, y, rotation (3).
+    Planar(PairJoint),
+    /// Origin i on the z axis of j (2).
+    InLine(PairJoint),
+    /// Origin i in the xy plane of j (1).
+    InPlane(PairJoint),
+    /// Same orientation (3).
+    Orientation(PairJoint),
+    /// z_i parallel to z_j (2).
+    ParallelAxes(PairJoint),
+    /// z_i perpendicular to z_j (1).
+    Perpendicular(PairJoint),
+    /// A gear pair on a carrier (1).
+    Gear(GearJoint),
+    /// A linear relation of joint coordinates (1).
+    Coupler(CouplerJoint),
+    /// Rack and pinion (1).
+    RackAndPinion(RackAndPinionJoint),
+    /// Screw (1).
+    Screw(ScrewJoint),
+    /// Differential (1).
+    Differential(DifferentialJoint),
+}
+
+impl JointSpec {
+    /// The joint's name.
+    pub fn name(&self) -> &str {
+        match self {
+            JointSpec::Ball(p)
+            | JointSpec::Revolute(p)
+            | JointSpec::Prismatic(p)
+            | JointSpec::Universal(p)
+            | JointSpec::Cylindrical(p)
+            | JointSpec::Fixed(p)
+            | JointSpec::Planar(p)
+            | JointSpec::InLine(p)
+            | JointSpec::InPlane(p)
+            | JointSpec::Orientation(p)
+            | JointSpec::ParallelAxes(p)
+            | JointSpec::Perpendicular(p) => &p.name,
+            JointSpec::Gear(g) => &g.name,
+            JointSpec::Coupler(c) => &c.name,
+            JointSpec::RackAndPinion(r) => &r.name,
+            JointSpec::Screw(s) => &s.name,
+            JointSpec::Differential(d) => &d.name,
+        }
+    }
+}
+
+/// A prescribed motion of one joint coordinate.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DriverSpec {
+    /// Unique name among drivers.
+    pub name: String,
+    /// The driven joint.
+    pub joint: String,
+    /// Its coordinate ("rotation", "translation", "x", ...; the only one if absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coordinate: Option<String>,
+    /// The motion q(t) [rad or m].
+    pub motion: MotionSpec,
+}
+
+/// A motion q(t), tagged by `type`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum MotionSpec {
+    /// q = initial + rate t.
+    ConstantSpeed {
+        /// q at t = 0 [rad or m].
+        #[serde(default)]
+        initial: f64,
+        /// [rad/s or m/s].
+        rate: f64,
+    },
+    /// q = sum coefficients[k] t^k (at most 10 coefficients).
+    Polynomial {
+        /// From the constant term up.
+        coefficients: Vec<f64>,
+    },
+    /// q = mean + amplitude sin(omega t + phase).
+    Harmonic {
+        /// [rad or m].
+        #[serde(default)]
+        mean: f64,
+        /// [rad or m].
+        amplitude: f64,
+        /// [rad/s].
+        omega: f64,
+        /// [rad].
+        #[serde(default)]
+        phase: f64,
+    },
+    /// A natural cubic spline through (time, value) points; beyond the ends
+    /// it continues along its end tangent.
+    Table {
+        /// Times [s], strictly increasing.
+        time: Vec<f64>,
+        /// Values [rad or m].
+        value: Vec<f64>,
+    },
+}
+
+/// The frame of a load's vectors.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum LoadFrameSpec {
+    /// World components.
+    #[default]
+    World,
+    /// Components in the marker's frame (the load turns with its body).
+    Marker,
+}
+
+/// How a table interpolates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum InterpolationSpec {
+    /// Natural cubic spline.
+    #[default]
+    CubicSpline,
+    /// Straight lines between points.
+    Linear,
+}
+
+/// A tabulated function y(x).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TableSpec {
+    /// Abscissae, strictly increasing: time [s] or a coordinate [rad or m].
+    pub x: Vec<f64>,
+    /// Values (dimensionless factors of the load's vectors).
+    pub y: Vec<f64>,
+    /// Interpolation between the points.
+    #[serde(default)]
+    pub interpolation: InterpolationSpec,
+    /// The table repeats with period x[last] - x[0] (then y[last] = y[0]).
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub periodic: bool,
+}
+
+/// An applied force, tagged by `type`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ForceSpec {
+    /// Tension k (L - L0) + c dL/dt between two marker origins.
+    SpringDamper {
+        /// Unique name among forces.
+        name: String,
+        /// First end.
+        marker_i: String,
+        /// Second end.
+        marker_j: String,
+        /// Stiffness [N/m].
+        stiffness: f64,
+        /// Damping [N s/m].
+        #[serde(default)]
+        damping: f64,
+        /// Free length L0 [m].
+        free_length: f64,
+    },
+    /// A constant force and torque at a marker's origin.
+    Constant {
+        /// Unique name among forces.
+        name: String,
+        /// Where it acts.
+        marker: String,
+        /// Components in the world or the marker frame.
+        #[serde(default)]
+        frame: LoadFrameSpec,
+        /// Force [N].
+        #[serde(default)]
+        force: [f64; 3],
+        /// Torque [N m].
+        #[serde(default)]
+        torque: [f64; 3],
+    },
+    /// mean + amplitude sin(omega t + phase), componentwise, at a marker's origin.
+    Harmonic {
+        /// Unique name among forces.
+        name: String,
+        /// Where it acts.
+        marker: String,
+        /// Components in the world or the marker frame.
+        #[serde(default)]
+        frame: LoadFrameSpec,
+        /// Mean force [N].
+        #[serde(default)]
+        mean_force: [f64; 3],
+        /// Mean torque [N m].
+        #[serde(default)]
+        mean_torque: [f64; 3],
+        /// Force amplitude [N].
+        #[serde(default)]
+        amplitude_force: [f64; 3],
+        /// Torque amplitude [N m].
+        #[serde(default)]
+        amplitude_torque: [f64; 3],
+        /// Angular frequency [rad/s].
+        omega: f64,
+        /// Phase at t = 0 [rad].
+        #[serde(default)]
+        phase: f64,
+    },
+    /// table(t) force and table(t) torque at a marker's origin.
+    TimeTable {
+        /// Unique name among forces.
+        name: String,
+        /// Where it acts.
+        marker: String,
+        /// Components in the world or the marker frame.
+        #[serde(default)]
+        frame: LoadFrameSpec,
+        /// Force per unit table value [N].
+        #[serde(default)]
+        force: [f64; 3],
+        /// Torque per unit table value [N m].
+        #[serde(default)]
+        torque: [f64; 3],
+        /// The factor against time [s].
+        table: TableSpec,
+    },
+    /// A load tabulated against a joint coordinate (its angle read in
+    /// (-pi, pi]: make an angle table periodic over 2 pi). With `marker`,
+    /// table(q) force and table(q) torque act at that marker; without, the
+    /// value acts along the coordinate (a torque about a revolute's axis, a
+    /// force along a prismatic's) on body i, with the reaction on body j.
+    CoordinateTable {
+        /// Unique name among forces.
+        name: String,
+        /// The joint whose coordinate is read.
+        joint: String,
+        /// Its coordinate (the only one if absent).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        coordinate: Option<String>,
+        /// Where a force and torque act (along the coordinate if absent).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        marker: Option<String>,
+        /// Components of force and torque in the world or the marker frame.
+        #[serde(default)]
+        frame: LoadFrameSpec,
+        /// Force per unit table value [N] (with `marker`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        force: Option<[f64; 3]>,
+        /// Torque per unit table value [N m] (with `marker`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        torque: Option<[f64; 3]>,
+        /// The value against the coordinate [rad or m]: N or N m along the
+        /// coordinate, a factor with `marker`.
+        table: TableSpec,
+    },
+}
+
+impl ForceSpec {
+    /// The force's name.
+    pub fn name(&self) -> &str {
+        match self {
+            ForceSpec::SpringDamper { name, .. }
+            | ForceSpec::Constant { name, .. }
+            | ForceSpec::Harmonic { name, .. }
+            | ForceSpec::TimeTable { name, .. }
+            | ForceSpec::CoordinateTable { name, .. } => name,
+        }
+    }
+}
+
+/// What to do with dependent constraint equations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum RedundancySpec {
+    /// Stop with an error naming them.
+    #[default]
+    Error,
+    /// Remove them: the motion is exact, some reaction components are not unique.
+    DropDependentRows,
+}
+
+/// Times start, start + (end - start)/steps, ..., end.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TimeGrid {
+    /// First time [s].
+    #[serde(default)]
+    pub start: f64,
+    /// Last time [s], after start.
+    pub end: f64,
+    /// Number of intervals (steps + 1 rows).
+    pub steps: usize,
+}
+
+/// The time integrator of forward dynamics, tagged by `method`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "method", rename_all = "snake_case", deny_unknown_fields)]
+pub enum IntegratorSpec {
+    /// Classical Runge-Kutta of order 4 with a fixed step.
+    Rk4 {
+        /// Step [s].
+        step: f64,
+    },
+    /// Dormand-Prince 5(4) with error control.
+    DormandPrince {
+        /// Relative tolerance.
+        #[serde(default = "default_rtol")]
+        rtol: f64,
+        /// Absolute position tolerance, relative to the mechanism's size.
+        #[serde(default = "default_atol")]
+        atol_length: f64,
+        /// Absolute rotation tolerance [rad].
+        #[serde(default = "default_atol")]
+        atol_angle: f64,
+        /// First step [s].
+        #[serde(default = "default_initial_step")]
+        initial_step: f64,
+        /// Smallest step [s].
+        #[serde(default = "default_min_step")]
+        min_step: f64,
+    },
+}
+
+fn default_rtol() -> f64 {
+    1e-8
+}
+fn default_atol() -> f64 {
+    1e-10
+}
+fn default_initial_step() -> f64 {
+    1e-4
+}
+fn default_min_step() -> f64 {
+    1e-12
+}
+
+impl Default for IntegratorSpec {
+    fn default() -> Self {
+        IntegratorSpec::DormandPrince {
+            rtol: default_rtol(),
+            atol_length: default_atol(),
+            atol_angle: default_atol(),
+            initial_step: default_initial_step(),
+            min_step: default_min_step(),
+        }
+    }
+}
+
+/// An analysis, tagged by `type`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum AnalysisSpec {
+    /// Assemble the mechanism at one time: one row.
+    Assemble {
+        /// Unique name among analyses (the table is NAME.csv).
+        name: String,
+        /// The time [s].
+        #[serde(default)]
+        time: f64,
+        /// Dependent equations.
+        #[serde(default)]
+        redundancy: RedundancySpec,
+    },
+    /// Positions and velocities over a time grid of a mechanism whose
+    /// drivers leave no degree of freedom.
+    Kinematics {
+        /// Unique name among analyses.
+        name: String,
+        /// The time grid.
+        time: TimeGrid,
+        /// Dependent equations.
+        #[serde(default)]
+        redundancy: RedundancySpec,
+    },
+    /// Inverse dynamics over a time grid: reactions and driver efforts.
+    InverseDynamics {
+        /// Unique name among analyses.
+        name: String,
+        /// The time grid.
+        time: TimeGrid,
+        /// Dependent equations.
+        #[serde(default)]
+        redundancy: RedundancySpec,
+    },
+    /// Forward dynamics, rows at the grid's times.
+    ForwardDynamics {
+        /// Unique name among analyses.
+        name: String,
+        /// The output times.
+        time: TimeGrid,
+        /// The integrator (Dormand-Prince with its defaults if absent).
+        #[serde(default)]
+        integrator: IntegratorSpec,
+        /// Largest step [s].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        max_step: Option<f64>,
+        /// Dependent equations.
+        #[serde(default)]
+        redundancy: RedundancySpec,
+    },
+}
+
+impl AnalysisSpec {
+    /// The analysis's name.
+    pub fn name(&self) -> &str {
+        match self {
+            AnalysisSpec::Assemble { name, .. }
+            | AnalysisSpec::Kinematics { name, .. }
+            | AnalysisSpec::InverseDynamics { name, .. }
+            | AnalysisSpec::ForwardDynamics { name, .. } => name,
+        }
+    }
+}
+
+/// The frame of a reaction's components.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ReactionFrameSpec {
+    /// World.
+    #[default]
+    World,
+    /// Body i's frame.
+    BodyI,
+    /// Body j's frame.
+    BodyJ,
+    /// Marker i's frame.
+    MarkerI,
+    /// Marker j's frame.
+    MarkerJ,
+}
+
+/// One joint's reaction in one frame.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ReactionOutput {
+    /// The joint.
+    pub joint: String,
+    /// The frame of the components.
+    #[serde(default)]
+    pub frame: ReactionFrameSpec,
+}
+
+/// What the tables hold (time is always the first column).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Outputs {
+    /// Joint reactions: force and torque ON body i BY body j at marker i's
+    /// origin (a gear's at its pitch point, with the tooth force).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub reactions: Vec<ReactionOutput>,
+    /// Joints whose relative motion to write (slip velocity and relative
+    /// angular velocity, world; axial speed and rate).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub relative_motion: Vec<String>,
+    /// Joints whose coordinates to write (every coordinate of each).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub coordinates: Vec<String>,
+    /// Drivers whose effort to write (torque or force ON body i).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub driver_efforts: Vec<String>,
+    /// Bodies whose pose to write (centre of mass, world; rotation vector).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub body_poses: Vec<String>,
+    /// Bodies whose velocities to write (world).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub body_velocities: Vec<String>,
+    /// Kinetic and gravity potential energy (forward dynamics: also the works and the balance).
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub energies: bool,
+}
+
+impl Outputs {
+    /// Nothing requested.
+    pub fn is_empty(&self) -> bool {
+        *self == Outputs::default()
+    }
+}
+
+/// An SVG plot of table columns against another.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PlotSpec {
+    /// The file name in the output directory, ending in .svg.
+    pub file: String,
+    /// The analysis whose table to plot.
+    pub analysis: String,
+    /// The title (the file name if absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub title: Option<String>,
+    /// The abscissa's column.
+    #[serde(default = "time_column")]
+    pub x: String,
+    /// The ordinates' columns.
+    pub y: Vec<String>,
+}
+
+fn time_column() -> String {
+    "time_s".into()
+}
