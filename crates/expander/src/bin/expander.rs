@@ -30,6 +30,9 @@ enum Command {
     /// Run the free-running machine (forward dynamics): shaft loaded by the
     /// brake law of `[free_running]` with a flywheel; reports mean speed and ripple.
     Free(FreeArgs),
+    /// Write the model file (for `mbs run`) of one case: the 12 bodies, the
+    /// brake driver, the steam forces tabulated against the shaft angle.
+    Export(ExportArgs),
     /// Write the default parameters (the paper's values) as TOML to stdout or a file.
     Params {
         /// File to write (stdout if absent).
@@ -65,6 +68,44 @@ struct RunArgs {
     no_steam: bool,
     #[command(flatten)]
     common: PaperArgs,
+}
+
+/// The options of `run`, with `--out` naming the model file.
+#[derive(Args)]
+struct ExportArgs {
+    /// Shaft speed [rpm] (positive).
+    #[arg(long, allow_negative_numbers = true)]
+    rpm: f64,
+    /// Filling angle [deg] (steam admission after top dead centre).
+    #[arg(long, conflicts_with = "no_steam", allow_negative_numbers = true)]
+    fill: Option<f64>,
+    /// No steam: zero pressure in every cylinder.
+    #[arg(long)]
+    no_steam: bool,
+    /// Parameter file (TOML); missing values take the paper's defaults.
+    #[arg(long)]
+    params: Option<PathBuf>,
+    /// Steps per revolution (overrides the parameter file).
+    #[arg(long)]
+    steps: Option<usize>,
+    /// The model file to write (.toml or .json).
+    #[arg(long, default_value = "expander.toml")]
+    out: PathBuf,
+}
+
+impl ExportArgs {
+    fn as_run(&self) -> RunArgs {
+        RunArgs {
+            rpm: self.rpm,
+            fill: self.fill,
+            no_steam: self.no_steam,
+            common: PaperArgs {
+                params: self.params.clone(),
+                steps: self.steps,
+                out: PathBuf::new(),
+            },
+        }
+    }
 }
 
 #[derive(Args)]
@@ -186,7 +227,7 @@ fn paper(args: &PaperArgs) -> Result<(), ExpanderError> {
     Ok(())
 }
 
-fn run(args: &RunArgs) -> Result<(), ExpanderError> {
+fn case_params(args: &RunArgs) -> Result<ExpanderParams, ExpanderError> {
     let c = &args.common;
     let mut p = load_params(c.params.as_deref())?;
     p.operation.speed_rpm = args.rpm;
@@ -199,6 +240,12 @@ fn run(args: &RunArgs) -> Result<(), ExpanderError> {
         p.operation.steps_per_revolution = k;
     }
     p.validate()?;
+    Ok(p)
+}
+
+fn run(args: &RunArgs) -> Result<(), ExpanderError> {
+    let c = &args.common;
+    let p = case_params(args)?;
     files::ensure_dir(&c.out)?;
     let rev = run_case(&p, &c.out)?;
     let name = case_name(&p);
@@ -265,6 +312,9 @@ fn main() {
         Some(Command::Paper(a)) => paper(&a),
         Some(Command::Run(a)) => run(&a),
         Some(Command::Free(a)) => free(&a),
+        Some(Command::Export(a)) => {
+            case_params(&a.as_run()).and_then(|p| expander::export::write_model_file(&p, &a.out))
+        }
         Some(Command::Params { out }) => ExpanderParams::default()
             .to_toml_string()
             .map_err(ExpanderError::from)

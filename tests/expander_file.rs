@@ -1,0 +1,98 @@
+//! The expander as a model file: `expander export` writes the 12-body model
+//! of a case, and running that file with `mbs` reproduces `expander run`.
+
+use expander::export::model_file;
+use expander::{run_revolution, ExpanderParams};
+
+/// The reactions of every joint (force and torque ON body i BY body j,
+/// world) and the brake torque of the file's run agree with the
+/// expander's own run at every step to 1e-9 of each signal's peak over the
+/// revolution. Both solve the same equations at the same angles; the file
+/// differs by its steam forces, a table of the gas force against the shaft
+/// angle sampled at the step angles (exact there up to the rounding of the
+/// angle, about 1e-15 rad), and by its times, t = phi / omega computed in
+/// another order (relative differences of 1e-16). Differences beyond
+/// rounding would show a different model. The file is read back from its
+/// TOML text, so the test covers writing and reading too. Cases: steam
+/// with a filling of 45 deg (jumps of the pressure at the outlet), and no
+/// steam at 6000 rpm (mass forces alone).
+#[test]
+fn mbs_run_of_the_exported_file_reproduces_expander_run() {
+    for (rpm, fill) in [(2000.0, Some(45.0)), (6000.0, None)] {
+        let mut p = ExpanderParams::default();
+        p.operation.speed_rpm = rpm;
+        p.operation.filling_deg = fill;
+        let rev = run_revolution(&p, |_, _| {}).unwrap();
+        let text = mbs::to_text(&model_file(&p).unwrap(), mbs::Format::Toml).unwrap();
+        let file = mbs::parse(&text, mbs::Format::Toml).unwrap();
+        let results = mbs::run::run_all(&file, &mut |_, _, _| {}).unwrap();
+        assert_eq!(results.len(), 1);
+        let r = &results[0];
+        assert_eq!(r.rows(), rev.steps.len());
+        let peak_of = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let kind_peak = |torque: bool| {
+            rev.steps
+                .iter()
+                .flat_map(|s| s.joints.iter())
+                .map(|j| {
+                    if torque {
+                        j.torque_on_i_nm.norm()
+                    } else {
+                        j.force_on_i_n.norm()
+                    }
+                })
+                .fold(0.0f64, f64::max)
+        };
+        let (force_peak, torque_peak) = (kind_peak(false), kind_peak(true));
+        let mut compared = 0;
+        let mut worst = 0.0f64;
+        let mut check = |name: String, expected: Vec<f64>| {
+            let got = r
+                .column(&name)
+                .unwrap_or_else(|| panic!("no column {name}"));
+            // A signal that is zero in exact arithmetic (the shaft bearing's
+            // moment about its axis, carried by the brake) is rounding noise
+            // of the other signals of its kind: its scale is floored at 1e-4
+            // of the largest force or torque, so that it is held to 1e-13 of it.
+            let floor = 1e-4
+                * if name.contains(".torque_") {
+                    torque_peak
+                } else {
+                    force_peak
+                };
+            let peak = peak_of(&expected).max(floor);
+            for (k, (a, b)) in got.iter().zip(&expected).enumerate() {
+                worst = worst.max((a - b).abs() / peak);
+                assert!(
+                    (a - b).abs() <= 1e-9 * peak,
+                    "{rpm} rpm, {name} at step {k}: file {a}, expander {b} (peak {peak})"
+                );
+            }
+            compared += 1;
+        };
+        for (j, joint) in rev.joint_names.iter().enumerate() {
+            for (a, axis) in ["x", "y", "z"].iter().enumerate() {
+                check(
+                    format!("{joint}.force_world_{axis}_n"),
+                    rev.steps
+                        .iter()
+                        .map(|s| s.joints[j].force_on_i_n[a])
+                        .collect(),
+                );
+                check(
+                    format!("{joint}.torque_world_{axis}_nm"),
+                    rev.steps
+                        .iter()
+                        .map(|s| s.joints[j].torque_on_i_nm[a])
+                        .collect(),
+                );
+            }
+        }
+        check(
+            "brake.effort_nm".into(),
+            rev.steps.iter().map(|s| s.brake_torque_nm).collect(),
+        );
+        assert_eq!(compared, 6 * rev.joint_names.len() + 1);
+        println!("{rpm} rpm: largest difference {worst:.2e} of the signal's peak");
+    }
+}
