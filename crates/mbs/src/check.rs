@@ -8,7 +8,7 @@
 //! joints are assessed alone (without drivers) and with the drivers.
 
 use crate::build::{build, Built};
-use crate::error::{MbsError, Result};
+use crate::error::{analysis_error, Result};
 use crate::run::prepare;
 use crate::schema::{AnalysisSpec, ModelFile};
 use multibody::analysis::{
@@ -28,6 +28,8 @@ pub struct JointReport {
     pub kind: &'static str,
     /// Its number of equations.
     pub equations: usize,
+    /// The bodies it acts on (reactions are assessed for two).
+    pub bodies: usize,
     /// Which force components (in world) are unique.
     pub force_unique: [bool; 3],
     /// Which torque components are unique.
@@ -98,13 +100,21 @@ fn assess(built: &Built, t: f64) -> multibody::Result<(Vec<EquationRef>, Vec<Joi
     let sol = inverse_dynamics(model, &mut state, &mut ws, &id)?;
     let mut joints = Vec::new();
     for (id, j) in model.joint_ids().zip(model.joints()) {
-        let r = sol.joint_reaction(id, Frame::World)?;
+        let (force_unique, torque_unique) = if j.bodies().len() == 2 {
+            let r = sol.joint_reaction(id, Frame::World)?;
+            (r.force_unique, r.torque_unique)
+        } else {
+            // A coupler's single multiplier is unique unless its equation was dropped.
+            let dropped = report.dropped.iter().any(|e| e.element == j.name);
+            ([!dropped; 3], [!dropped; 3])
+        };
         joints.push(JointReport {
             name: j.name.clone(),
             kind: j.kind(),
             equations: j.equations().len(),
-            force_unique: r.force_unique,
-            torque_unique: r.torque_unique,
+            bodies: j.bodies().len(),
+            force_unique,
+            torque_unique,
         });
     }
     Ok((report.dropped, joints))
@@ -117,11 +127,7 @@ pub fn check(file: &ModelFile) -> Result<CheckReport> {
     prepare(file, &with)?;
     let without = build(file, false)?;
     let t = start_time(file);
-    let failed = |source| MbsError::Analysis {
-        index: 0,
-        name: "check (assembly at the start time)".into(),
-        source,
-    };
+    let failed = |source| analysis_error(0, "check: assembly at the start time", source);
     let (redundant, _) = assess(&without, t).map_err(failed)?;
     let (all_dropped, joints) = assess(&with, t).map_err(failed)?;
     let m = &with.model;
@@ -155,6 +161,11 @@ pub fn check(file: &ModelFile) -> Result<CheckReport> {
     })
 }
 
+/// "1 body", "3 bodies".
+fn count(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
+}
+
 fn components(unique: &[bool; 3], name: &str) -> String {
     let axes = ["x", "y", "z"];
     let not: Vec<&str> = (0..3).filter(|&k| !unique[k]).map(|k| axes[k]).collect();
@@ -169,13 +180,13 @@ impl fmt::Display for CheckReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
             f,
-            "model '{}': {} bodies, {} markers, {} joints, {} drivers, {} forces",
+            "model '{}': {}, {}, {}, {}, {}",
             self.model,
-            self.bodies,
-            self.markers,
-            self.joints.len(),
-            self.drivers,
-            self.forces
+            count(self.bodies, "body", "bodies"),
+            count(self.markers, "marker", "markers"),
+            count(self.joints.len(), "joint", "joints"),
+            count(self.drivers, "driver", "drivers"),
+            count(self.forces, "force", "forces")
         )?;
         writeln!(
             f,
@@ -221,7 +232,13 @@ impl fmt::Display for CheckReport {
         for j in &self.joints {
             let not_force = components(&j.force_unique, "force");
             let not_torque = components(&j.torque_unique, "torque");
-            let verdict = if not_force.is_empty() && not_torque.is_empty() {
+            let verdict = if j.bodies != 2 {
+                if j.force_unique[0] {
+                    format!("acts on {} bodies; its multiplier is unique", j.bodies)
+                } else {
+                    format!("acts on {} bodies; its multiplier is not unique", j.bodies)
+                }
+            } else if not_force.is_empty() && not_torque.is_empty() {
                 "reactions unique".to_string()
             } else {
                 let parts: Vec<String> = [not_force, not_torque]

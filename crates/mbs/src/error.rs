@@ -27,7 +27,7 @@ pub enum MbsError {
         message: String,
     },
     /// An analysis failed.
-    #[error("analyses[{index}] ('{name}'): {source}")]
+    #[error("analyses[{index}] ('{name}'): {source}{hint}")]
     Analysis {
         /// Its position in `analyses`.
         index: usize,
@@ -35,6 +35,8 @@ pub enum MbsError {
         name: String,
         /// The solver's error, which names the element.
         source: multibody::MultibodyError,
+        /// What to change in the file, if the error says (else empty).
+        hint: &'static str,
     },
     /// A file could not be read or written.
     #[error("{path}: {source}")]
@@ -73,6 +75,26 @@ pub(crate) fn invalid(path: impl Into<String>, message: impl Into<String>) -> Mb
     MbsError::Invalid {
         path: path.into(),
         message: message.into(),
+    }
+}
+
+/// An [`MbsError::Analysis`], with the file's way out of redundant constraints.
+pub(crate) fn analysis_error(
+    index: usize,
+    name: &str,
+    source: multibody::MultibodyError,
+) -> MbsError {
+    let hint = match source {
+        multibody::MultibodyError::RedundantConstraints { .. } => {
+            " (in the file: redundancy = \"drop_dependent_rows\" in this analysis)"
+        }
+        _ => "",
+    };
+    MbsError::Analysis {
+        index,
+        name: name.to_string(),
+        source,
+        hint,
     }
 }
 

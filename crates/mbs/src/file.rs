@@ -47,6 +47,18 @@ pub fn parse(text: &str, format: Format) -> Result<ModelFile> {
     }
 }
 
+/// The field path of a parse error, without serde_path_to_error's `?` for
+/// a position it could not name.
+fn field_path(path: &serde_path_to_error::Path) -> String {
+    let p = path.to_string();
+    let p = p.trim_end_matches(".?").trim_end_matches('?');
+    if p == "." {
+        String::new()
+    } else {
+        p.to_string()
+    }
+}
+
 fn parse_toml(text: &str) -> Result<ModelFile> {
     let located = |e: &toml::de::Error, path: String| {
         let (line, column) = e.span().map_or((1, 1), |s| line_column(text, s.start));
@@ -59,7 +71,7 @@ fn parse_toml(text: &str) -> Result<ModelFile> {
     };
     let de = toml::de::Deserializer::parse(text).map_err(|e| located(&e, String::new()))?;
     serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
+        let path = field_path(e.path());
         located(e.inner(), path)
     })
 }
@@ -67,7 +79,7 @@ fn parse_toml(text: &str) -> Result<ModelFile> {
 fn parse_json(text: &str) -> Result<ModelFile> {
     let mut de = serde_json::Deserializer::from_str(text);
     let model: ModelFile = serde_path_to_error::deserialize(&mut de).map_err(|e| {
-        let path = e.path().to_string();
+        let path = field_path(e.path());
         json_error(e.inner(), path)
     })?;
     de.end().map_err(|e| json_error(&e, String::new()))?;

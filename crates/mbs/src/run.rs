@@ -2,7 +2,7 @@
 //! of the requested outputs per output time.
 
 use crate::build::{build, Built};
-use crate::error::{invalid, MbsError, Result};
+use crate::error::{analysis_error, invalid, Result};
 use crate::schema::*;
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate,
@@ -129,7 +129,21 @@ impl Recorder {
                         columns.push(format!("{}.{}_{f}_{a}_{}", r.joint, part.0, part.1));
                     }
                 }
-                let gear = m.joint(id).map(|j| j.kind() == "gear").unwrap_or(false);
+                let j = m
+                    .joint(id)
+                    .map_err(|e| invalid(format!("outputs.reactions[{k}].joint"), e.to_string()))?;
+                if j.bodies().len() != 2 {
+                    return Err(invalid(
+                        format!("outputs.reactions[{k}].joint"),
+                        format!(
+                            "joint \"{}\" ({}) acts on {} bodies, not on a body i and a body j; its effect shows in the reactions of the joints it couples",
+                            r.joint,
+                            j.kind(),
+                            j.bodies().len()
+                        ),
+                    ));
+                }
+                let gear = j.kind() == "gear";
                 if gear {
                     columns.push(format!("{}.tooth_force_n", r.joint));
                 }
@@ -521,11 +535,7 @@ pub fn run_analysis(
     let a = &file.analyses[index];
     let path = format!("analyses[{index}]");
     let model = &built.model;
-    let failed = |source: multibody::MultibodyError| MbsError::Analysis {
-        index,
-        name: a.name().to_string(),
-        source,
-    };
+    let failed = |source: multibody::MultibodyError| analysis_error(index, a.name(), source);
     let mut values = Vec::new();
     let mut facts: Vec<(String, serde_json::Value)> = Vec::new();
     let mut ws = Workspace::new(model).map_err(failed)?;

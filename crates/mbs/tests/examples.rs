@@ -1,0 +1,457 @@
+//! The example models of `examples/models/`, each run from its file and
+//! compared with a closed form or an independent computation.
+
+use mbs::run::{run_all, AnalysisResult};
+use mbs::ModelFile;
+use std::f64::consts::PI;
+use std::path::PathBuf;
+
+fn path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/models")
+        .join(name)
+}
+
+fn load(name: &str) -> ModelFile {
+    mbs::read(&path(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+fn run(file: &ModelFile) -> Vec<AnalysisResult> {
+    run_all(file, &mut |_, _, _| {}).unwrap_or_else(|e| panic!("{}: {e}", file.name))
+}
+
+fn col(r: &AnalysisResult, name: &str) -> Vec<f64> {
+    r.column(name)
+        .unwrap_or_else(|| panic!("no column {name}; columns: {:?}", r.columns))
+}
+
+/// Times where `v` crosses `level` (linear interpolation between rows).
+fn crossings(t: &[f64], v: &[f64], level: f64) -> Vec<f64> {
+    (1..v.len())
+        .filter(|&k| (v[k - 1] - level) * (v[k] - level) < 0.0)
+        .map(|k| t[k - 1] + (level - v[k - 1]) / (v[k] - v[k - 1]) * (t[k] - t[k - 1]))
+        .collect()
+}
+
+/// The complete elliptic integral of the first kind K(k) by the
+/// arithmetic-geometric mean: K = pi / (2 AGM(1, sqrt(1 - k^2))).
+fn elliptic_k(k: f64) -> f64 {
+    let (mut a, mut b) = (1.0f64, (1.0 - k * k).sqrt());
+    for _ in 0..30 {
+        let (an, bn) = (0.5 * (a + b), (a * b).sqrt());
+        a = an;
+        b = bn;
+    }
+    PI / (2.0 * a)
+}
+
+/// Compound pendulum released from rest horizontal (amplitude 90 deg from
+/// the bottom): its period is T = 4 sqrt(I_O / (m g d)) K(sin 45 deg) with
+/// I_O = J + m d^2 = 0.02 + 0.25 kg m^2, m = 1 kg, d = 0.5 m. It passes
+/// the bottom (angle -pi/2 from the start) at T/4 and 3T/4; there the
+/// angular acceleration vanishes, so linear interpolation between the 1 ms
+/// rows locates the crossings to O(dt^3 theta''') < 1e-8 s. Energy is
+/// conserved to the integrator's tolerance (rtol 1e-10): 1e-8 of m g d.
+#[test]
+fn pendulum_period_is_the_elliptic_closed_form() {
+    let r = &run(&load("pendulum.toml"))[0];
+    let (m, g, d, j): (f64, f64, f64, f64) = (1.0, 9.81, 0.5, 0.02);
+    let period = 4.0 * ((j + m * d * d) / (m * g * d)).sqrt() * elliptic_k((PI / 4.0).sin());
+    let t = col(r, "time_s");
+    let bottom = crossings(&t, &col(r, "pivot.rotation_rad"), -PI / 2.0);
+    assert_eq!(bottom.len(), 2, "{bottom:?}");
+    assert!(
+        (bottom[0] - period / 4.0).abs() < 1e-6,
+        "{} vs {}",
+        bottom[0],
+        period / 4.0
+    );
+    assert!((bottom[1] - 0.75 * period).abs() < 1e-6);
+    let e: Vec<f64> = col(r, "kinetic_energy_j")
+        .iter()
+        .zip(col(r, "potential_energy_j"))
+        .map(|(k, p)| k + p)
+        .collect();
+    for v in &e {
+        assert!(
+            (v - e[0]).abs() < 1e-8 * m * g * d,
+            "energy {v} vs {}",
+            e[0]
+        );
+    }
+}
+
+/// The double pendulum against an independent integration of its Lagrange
+/// equations (absolute angles theta1, theta2 from world x, links of mass
+/// m_k, centre of mass at c_k from their hinge, inertia J_k about it, l1
+/// between the hinges):
+/// [J1 + m1 c1^2 + m2 l1^2, k cos(t1 - t2); k cos(t1 - t2), J2 + m2 c2^2] theta''
+///   + [k sin(t1 - t2) t2'^2; -k sin(t1 - t2) t1'^2]
+///   + g [(m1 c1 + m2 l1) cos t1; m2 c2 cos t2] = 0, k = m2 l1 c2,
+/// integrated here with classical Runge-Kutta at 1e-5 s (error ~1e-12
+/// rad). The shoulder's coordinate is theta1 and the elbow's theta2 -
+/// theta1. Over 1 s of this non-chaotic stretch, the file's result (rtol
+/// 1e-11) agrees to 1e-7 rad; its energy is conserved to 1e-9 J.
+#[test]
+fn double_pendulum_matches_its_lagrange_equations() {
+    let r = &run(&load("double_pendulum.toml"))[0];
+    let (m1, c1, j1, l1) = (1.0, 0.15, 0.0075, 0.3);
+    let (m2, c2, j2) = (0.6, 0.12, 0.0032);
+    let g = 9.81;
+    let k = m2 * l1 * c2;
+    let accel = |y: [f64; 4]| -> [f64; 4] {
+        let [t1, t2, w1, w2] = y;
+        let (s, c) = ((t1 - t2).sin(), (t1 - t2).cos());
+        let (a11, a12, a22) = (j1 + m1 * c1 * c1 + m2 * l1 * l1, k * c, j2 + m2 * c2 * c2);
+        let b1 = -(k * s * w2 * w2 + g * (m1 * c1 + m2 * l1) * t1.cos());
+        let b2 = -(-k * s * w1 * w1 + g * m2 * c2 * t2.cos());
+        let det = a11 * a22 - a12 * a12;
+        [
+            w1,
+            w2,
+            (b1 * a22 - a12 * b2) / det,
+            (a11 * b2 - a12 * b1) / det,
+        ]
+    };
+    let mut y = [0.0, -PI / 4.0, 0.0, 0.0];
+    let h: f64 = 1e-5;
+    let t = col(r, "time_s");
+    let (q1, q2) = (
+        col(r, "shoulder.rotation_rad"),
+        col(r, "elbow.rotation_rad"),
+    );
+    let mut now = 0.0;
+    for (row, &tr) in t.iter().enumerate() {
+        while now < tr - 1e-12 {
+            let step = h.min(tr - now);
+            let f = |y: [f64; 4], k: &[f64; 4], s: f64| -> [f64; 4] {
+                std::array::from_fn(|i| y[i] + s * k[i])
+            };
+            let k1 = accel(y);
+            let k2 = accel(f(y, &k1, step / 2.0));
+            let k3 = accel(f(y, &k2, step / 2.0));
+            let k4 = accel(f(y, &k3, step));
+            y = std::array::from_fn(|i| {
+                y[i] + step / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+            });
+            now += step;
+        }
+        assert!(
+            (q1[row] - y[0]).abs() < 1e-7,
+            "t {tr}: {} vs {}",
+            q1[row],
+            y[0]
+        );
+        assert!((q2[row] - (y[1] - y[0])).abs() < 1e-7, "t {tr}");
+    }
+    let e: Vec<f64> = col(r, "kinetic_energy_j")
+        .iter()
+        .zip(col(r, "potential_energy_j"))
+        .map(|(k, p)| k + p)
+        .collect();
+    assert!(e.iter().all(|v| (v - e[0]).abs() < 1e-9), "{e:?}");
+}
+
+/// The slider-crank of planar joints (crank r = 0.05 m, rod l = 0.2 m):
+/// the slider's position is x = r cos(theta) + sqrt(l^2 - r^2 sin^2 theta);
+/// and, the crank turning at the constant omega = 100 rad/s, the crank
+/// torque is the derivative of the total energy along the crank angle,
+/// T = dE/dtheta (power balance T omega = dE/dt; the joints do no work),
+/// E(theta) = sum 1/2 m v^2 + 1/2 J_zz w^2 + m g y from the closed-form
+/// positions, velocities exact (dual numbers: v = omega dx/dtheta), and
+/// dE/dtheta by a central difference of step 1e-4 rad (truncation
+/// h^2 E^(3) / 6 below 1e-7 N m; the torque's scale is 10 N m).
+#[test]
+fn slider_crank_torque_is_the_energy_derivative() {
+    use multibody::math::Dual;
+    use multibody::Real;
+    let r_out = &run(&load("slider_crank.toml"))[0];
+    let (r, l, omega, g) = (0.05, 0.2, 100.0, 9.81);
+    let (m, j) = ([1.0, 0.5, 0.3], [1e-3, 1e-4, 1e-4]);
+    // Centres of mass (x, y) and angles of crank, rod, slider at crank angle th.
+    fn pose<S: Real>(th: S, r: f64, l: f64) -> [(S, S, S); 3] {
+        let (ax, ay) = (th.cos().scale(r), th.sin().scale(r));
+        let xb = ax + (S::cst(l * l) - ay * ay).sqrt();
+        let half = |v: S| v.scale(0.5);
+        [
+            (half(ax), half(ay), th),
+            (half(ax + xb), half(ay), (-ay).atan2(xb - ax)),
+            (xb, S::zero(), S::zero()),
+        ]
+    }
+    let energy = |th: f64| {
+        let p = pose(Dual::variable(th, 0), r, l);
+        let mut e = 0.0;
+        for k in 0..3 {
+            let (vx, vy, w) = (
+                p[k].0.du[0] * omega,
+                p[k].1.du[0] * omega,
+                p[k].2.du[0] * omega,
+            );
+            e += 0.5 * m[k] * (vx * vx + vy * vy) + 0.5 * j[k] * w * w + m[k] * g * p[k].1.re;
+        }
+        e
+    };
+    let th = col(r_out, "crank_in_plane.rotation_rad");
+    let x = col(r_out, "slider.x_m");
+    let torque = col(r_out, "motor.effort_nm");
+    let scale = torque.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    assert!(scale > 1.0);
+    for k in 0..th.len() {
+        assert!(
+            (x[k] - pose(th[k], r, l)[2].0).abs() < 1e-10,
+            "x at {}",
+            th[k]
+        );
+        let h = 1e-4;
+        let de = (energy(th[k] + h) - energy(th[k] - h)) / (2.0 * h);
+        assert!(
+            (torque[k] - de).abs() < 1e-7 * scale,
+            "theta {}: {} vs {de}",
+            th[k],
+            torque[k]
+        );
+    }
+}
+
+/// The four-bar's rocker angle psi from its crank angle theta by loop
+/// closure: B = D + c (cos psi, sin psi) at distance b from A = a (cos
+/// theta, sin theta), i.e. P cos psi + Q sin psi = R with P = 2 c (d - Ax),
+/// Q = -2 c Ay, R = b^2 - c^2 - |D - A|^2; of the two roots, the one that
+/// continues the assembled branch. The rocker's coordinate (its marker
+/// frames are the body's and the world's) is psi itself.
+fn rocker_angle(theta: f64, near: f64) -> f64 {
+    let (a, b, c, d) = (0.1, 0.35, 0.3, 0.4);
+    let (ax, ay) = (a * theta.cos(), a * theta.sin());
+    let (p, q) = (2.0 * c * (d - ax), -2.0 * c * ay);
+    let rr = b * b - c * c - ((d - ax).powi(2) + ay * ay);
+    let base = q.atan2(p);
+    let delta = (rr / p.hypot(q)).acos();
+    let unwrap = |x: f64| near + multibody::math::wrap_angle(x - near);
+    let (r1, r2) = (unwrap(base + delta), unwrap(base - delta));
+    if (r1 - near).abs() < (r2 - near).abs() {
+        r1
+    } else {
+        r2
+    }
+}
+
+/// The initial rocker angle atan2(By, Bx - d) of the assembled four-bar.
+const PSI0: f64 = 1.8959394827657876;
+
+/// Planar four-bar (kinematics, crank angle from a cubic-spline table of
+/// times): the rocker follows the loop-closure closed form to 1e-9 rad,
+/// and the crank passes through the table's values at its times.
+#[test]
+fn four_bar_rocker_follows_loop_closure() {
+    let r = &run(&load("four_bar.toml"))[0];
+    let t = col(r, "time_s");
+    let theta = col(r, "crank_in_plane.rotation_rad");
+    let psi = col(r, "rocker_in_plane.rotation_rad");
+    let mut near = PSI0;
+    for k in 0..t.len() {
+        near = rocker_angle(theta[k], near);
+        assert!(
+            (psi[k] - near).abs() < 1e-9,
+            "t {}: {} vs {near}",
+            t[k],
+            psi[k]
+        );
+    }
+    for (tk, qk) in [(0.5, 1.0), (1.0, 2.5), (1.5, 4.5), (2.0, 6.0)] {
+        let row = t.iter().position(|x| (x - tk).abs() < 1e-12).unwrap();
+        assert!(
+            (theta[row] - qk).abs() < 1e-10,
+            "crank at {tk}: {}",
+            theta[row]
+        );
+    }
+}
+
+/// The four-bar of revolutes: `mbs check` finds 3 dependent equations
+/// (mobility formula 6 x 3 - 20 = -2, rank 1 degree of freedom), the
+/// in-plane reactions unique and the out-of-plane ones not; run with
+/// the dependent rows dropped, the rocker follows the same closed form as
+/// the planar four-bar; without the option the run stops naming it.
+#[test]
+fn overconstrained_four_bar_needs_the_redundancy_option() {
+    let mut file = load("four_bar_revolutes.toml");
+    let report = mbs::check::check(&file).unwrap();
+    assert_eq!(report.mobility_formula_dof, -2);
+    assert_eq!(report.rank_dof, 1);
+    assert_eq!(report.free_dof_with_drivers, 0);
+    assert_eq!(report.redundant.len(), 3);
+    for j in &report.joints {
+        assert_eq!(j.force_unique, [true, true, false], "{}", j.name);
+        assert_eq!(j.torque_unique, [false, false, true], "{}", j.name);
+    }
+    let r = &run(&file)[0];
+    let theta = col(r, "pivot_o.rotation_rad");
+    let psi = col(r, "pivot_d.rotation_rad");
+    let mut near = PSI0;
+    for k in 0..theta.len() {
+        near = rocker_angle(theta[k], near);
+        assert!((psi[k] - near).abs() < 1e-9, "{} vs {near}", psi[k]);
+    }
+    if let mbs::schema::AnalysisSpec::InverseDynamics { redundancy, .. } = &mut file.analyses[0] {
+        *redundancy = mbs::schema::RedundancySpec::Error;
+    }
+    let e = run_all(&file, &mut |_, _, _| {}).unwrap_err().to_string();
+    assert!(
+        e.starts_with(
+            "analyses[0] ('sweep'): redundant constraints: 3 equation(s) depend on the others"
+        ) && e.ends_with("(in the file: redundancy = \"drop_dependent_rows\" in this analysis)"),
+        "{e}"
+    );
+}
+
+/// The spatial RSSR: the rocker's pin B (its centre of mass) lies on the
+/// circle of radius 0.08 m about the world x axis through C, at the
+/// distance L = 0.15 m of the coupler from the crank pin A = 0.05 (cos
+/// theta, sin theta, 0): b (cos phi, sin phi) . (C - A)_yz-terms give
+/// P cos phi + Q sin phi = R, P = 2 b (Cy - Ay), Q = 2 b (Cz - Az),
+/// R = L^2 - b^2 - |C - A|^2, on the assembled branch. The crank follows
+/// its polynomial 2 t + 0.5 t^2.
+#[test]
+fn rssr_rocker_follows_its_closed_form() {
+    let r = &run(&load("rssr.toml"))[0];
+    let (a, b, l) = (0.05, 0.08, 0.15);
+    let c = [0.02, 0.16, 0.06];
+    let t = col(r, "time_s");
+    let theta = col(r, "crank_bearing.rotation_rad");
+    let (bx, by, bz) = (
+        col(r, "rocker.x_m"),
+        col(r, "rocker.y_m"),
+        col(r, "rocker.z_m"),
+    );
+    let mut near: f64 = 2.4671425565414373;
+    for k in 0..t.len() {
+        assert!((theta[k] - (2.0 * t[k] + 0.5 * t[k] * t[k])).abs() < 1e-10);
+        let (ax, ay) = (a * theta[k].cos(), a * theta[k].sin());
+        let (dx, dy, dz) = (c[0] - ax, c[1] - ay, c[2]);
+        let (p, q) = (2.0 * b * dy, 2.0 * b * dz);
+        let rr = l * l - b * b - (dx * dx + dy * dy + dz * dz);
+        let (base, delta) = (q.atan2(p), (rr / p.hypot(q)).acos());
+        let unwrap = |x: f64| near + multibody::math::wrap_angle(x - near);
+        let (r1, r2) = (unwrap(base + delta), unwrap(base - delta));
+        near = if (r1 - near).abs() < (r2 - near).abs() {
+            r1
+        } else {
+            r2
+        };
+        let expect = [c[0], c[1] + b * near.cos(), c[2] + b * near.sin()];
+        let got = [bx[k], by[k], bz[k]];
+        for i in 0..3 {
+            assert!(
+                (got[i] - expect[i]).abs() < 1e-10,
+                "t {}: {got:?} vs {expect:?}",
+                t[k]
+            );
+        }
+    }
+}
+
+/// The gear train at constant speed (no acceleration, axes through the
+/// centres of mass): theta_B = -theta_A r_A / r_B, theta_C = theta_B r_B /
+/// r_C (internal: same sense), and by the power balance T omega_A +
+/// tau_C omega_C = 0 the motor's torque is T = (2/7) tau_C with tau_C =
+/// -2 N m; the tooth forces are tau_C / r_C in size at both meshes.
+#[test]
+fn gear_train_ratios_and_torque() {
+    let r = &run(&load("gear_train.toml"))[0];
+    let (ra, rb, rc, tau) = (0.02, 0.04, 0.07, -2.0);
+    let (qa, qb, qc) = (
+        col(r, "bearing_a.rotation_rad"),
+        col(r, "bearing_b.rotation_rad"),
+        col(r, "bearing_c.rotation_rad"),
+    );
+    let effort = col(r, "motor.effort_nm");
+    let (fab, fbc) = (
+        col(r, "mesh_ab.tooth_force_n"),
+        col(r, "mesh_bc.tooth_force_n"),
+    );
+    for k in 0..qa.len() {
+        assert!((qb[k] + qa[k] * ra / rb).abs() < 1e-10);
+        assert!((qc[k] - qb[k] * rb / rc).abs() < 1e-10);
+        assert!((effort[k] - tau * ra / rc).abs() < 1e-10, "{}", effort[k]);
+        assert!((fab[k].abs() - tau.abs() / rc).abs() < 1e-9, "{}", fab[k]);
+        assert!((fbc[k].abs() - tau.abs() / rc).abs() < 1e-9, "{}", fbc[k]);
+    }
+}
+
+/// Rack and pinion: x = r theta, and the motor's torque balances the
+/// rack's load at constant speed, T = -F r = 50 N x 0.05 m.
+#[test]
+fn rack_and_pinion_travel_and_torque() {
+    let r = &run(&load("rack_and_pinion.toml"))[0];
+    let theta = col(r, "pinion_bearing.rotation_rad");
+    let x = col(r, "rack_guide.translation_m");
+    let effort = col(r, "motor.effort_nm");
+    for k in 0..x.len() {
+        assert!((x[k] - 0.05 * theta[k]).abs() < 1e-12);
+        assert!((effort[k] - 2.5).abs() < 1e-10, "{}", effort[k]);
+    }
+}
+
+/// The flyball governor started on its steady cone stays on it (cos theta
+/// = g / (omega^2 L) = 0.5: the hinge angles stay 0 and the arms at 0.5 -
+/// L/2 m height, 1e-9); kicked off it by an upward velocity of 0.01 m/s
+/// of arm 1, that arm oscillates about the cone with the linearised
+/// frequency Omega^2 = m L^2 omega^2 sin^2(theta) / (m L^2 + J) (isotropic
+/// inertia J: no gyroscopic coupling). The restoring moment is not odd in
+/// the angle, which shifts single zero crossings at first order in the
+/// amplitude (~5e-3 rad), but not a full period (second order, ~1e-5
+/// relative); the crossings between 10 ms rows are interpolated to
+/// ~(Omega dt)^2 dt / 6 ~ 1e-5 s. So each period between every other
+/// crossing is 2 pi / Omega to 1e-4 relative.
+#[test]
+fn flyball_governor_keeps_and_oscillates_about_its_cone() {
+    let mut file = load("flyball_governor.toml");
+    let r = &run(&file)[0];
+    for name in ["hinge_1.rotation_rad", "hinge_2.rotation_rad"] {
+        assert!(col(r, name).iter().all(|v| v.abs() < 1e-9), "{name}");
+    }
+    for name in ["arm_1.z_m", "arm_2.z_m"] {
+        assert!(col(r, name)
+            .iter()
+            .all(|z| (z - (0.5 - 0.0981)).abs() < 1e-9));
+    }
+    file.bodies[1].velocity[2] += 0.01;
+    let r = &run(&file)[0];
+    let (m, l, j, omega): (f64, f64, f64, f64) = (1.0, 0.1962, 1e-4, 10.0);
+    let sin2 = 1.0 - 0.25;
+    let period = 2.0 * PI / (m * l * l * omega * omega * sin2 / (m * l * l + j)).sqrt();
+    let t = col(r, "time_s");
+    let zeros = crossings(&t, &col(r, "hinge_1.rotation_rad"), 0.0);
+    assert!(zeros.len() >= 4, "{zeros:?}");
+    for k in 0..zeros.len() - 2 {
+        let p = zeros[k + 2] - zeros[k];
+        assert!(
+            (p - period).abs() < 1e-4 * period,
+            "period {k}: {p} vs {period}"
+        );
+    }
+}
+
+/// The shaker: x = 0.3 + 0.05 sin(8 t), so Newton along x gives the
+/// driver's force F = m x'' + k (x - L0) + c x' - (1 + 4 sin(5 t + 0.2)) -
+/// f(t), f linear through (0, 0), (1, 10), (2, -5) N.
+#[test]
+fn shaker_force_balances_spring_damper_and_loads() {
+    let r = &run(&load("shaker.toml"))[0];
+    let (m, k, c, l0) = (2.0, 400.0, 3.0, 0.25);
+    let t = col(r, "time_s");
+    let f = col(r, "shaker.effort_n");
+    for (i, &ti) in t.iter().enumerate() {
+        let x = 0.3 + 0.05 * (8.0 * ti).sin();
+        let v = 0.4 * (8.0 * ti).cos();
+        let a = -3.2 * (8.0 * ti).sin();
+        let table = if ti <= 1.0 {
+            10.0 * ti
+        } else {
+            10.0 - 15.0 * (ti - 1.0)
+        };
+        let expect = m * a + k * (x - l0) + c * v - (1.0 + 4.0 * (5.0 * ti + 0.2).sin()) - table;
+        assert!((f[i] - expect).abs() < 1e-9, "t {ti}: {} vs {expect}", f[i]);
+    }
+}
