@@ -171,7 +171,9 @@ fn element_error(path: &str, e: MultibodyError) -> MbsError {
                 _ => path.to_string(),
             };
             let message = match parameter {
-                "mass" | "stiffness" | "damping" | "free length" => problem,
+                "mass" | "stiffness" | "damping" | "free length" | "gear geometry" | "terms" => {
+                    problem
+                }
                 other => format!("{other} {problem}"),
             };
             invalid(field, message)

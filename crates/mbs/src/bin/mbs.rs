@@ -78,6 +78,12 @@ impl Progress {
     }
 }
 
+/// Writes to stdout; a closed pipe (`mbs check f | head`) is not an error.
+fn say(text: &str) {
+    use std::io::Write;
+    let _ = std::io::stdout().lock().write_all(text.as_bytes());
+}
+
 fn write_text(path: &Path, text: &str) -> Result<(), MbsError> {
     let dir = path
         .parent()
@@ -109,7 +115,7 @@ fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
         Command::Check { file: path } => {
             let model = file::read(&path).map_err(at(&path))?;
             let report = check(&model).map_err(at(&path))?;
-            print!("{report}");
+            say(&report.to_string());
         }
         Command::Run { file: path, out } => {
             let model = file::read(&path).map_err(at(&path))?;
@@ -122,15 +128,19 @@ fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
             let files = output::run_files(&model, &results);
             output::write_all(&out, &files).map_err(|e| (None, e))?;
             for r in &results {
-                println!(
-                    "{}: {} rows x {} columns -> {}",
+                say(&format!(
+                    "{}: {} rows x {} columns -> {}\n",
                     r.name,
                     r.rows(),
                     r.columns.len(),
                     out.join(format!("{}.csv", r.name)).display()
-                );
+                ));
             }
-            println!("wrote {} files into {}", files.len(), out.display());
+            say(&format!(
+                "wrote {} files into {}\n",
+                files.len(),
+                out.display()
+            ));
         }
         Command::Convert { input, output } => {
             let model = file::read(&input).map_err(at(&input))?;
@@ -143,7 +153,7 @@ fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
             let text = serde_json::to_string_pretty(&schema).unwrap_or_default() + "\n";
             match out {
                 Some(p) => write_text(&p, &text).map_err(|e| (None, e))?,
-                None => print!("{text}"),
+                None => say(&text),
             }
         }
     }
@@ -153,10 +163,12 @@ fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
 fn main() {
     let cli = Cli::parse();
     if let Err((path, e)) = run_command(cli) {
-        match path {
-            Some(p) => eprintln!("error: {}: {e}", p.display()),
-            None => eprintln!("error: {e}"),
-        }
+        use std::io::Write;
+        let text = match path {
+            Some(p) => format!("error: {}: {e}\n", p.display()),
+            None => format!("error: {e}\n"),
+        };
+        let _ = std::io::stderr().lock().write_all(text.as_bytes());
         std::process::exit(1);
     }
 }

@@ -1,0 +1,82 @@
+//! Broken model files: each gives one message that says where the file is
+//! wrong (line and column for the parser's findings, the field path for
+//! the checks), compared here word for word.
+
+use mbs::Format;
+
+/// A valid two-link model (crank and rod on revolutes, a driver, an analysis).
+const BASE: &str = include_str!("data/links.toml");
+
+/// The message of the first error found in `text`: parsing, then building
+/// and checking the analyses and outputs.
+fn error_of(text: &str, format: Format) -> String {
+    let file = match mbs::parse(text, format) {
+        Ok(f) => f,
+        Err(e) => return e.to_string(),
+    };
+    match mbs::build::build(&file, true).and_then(|b| mbs::run::prepare(&file, &b)) {
+        Ok(_) => "no error".into(),
+        Err(e) => e.to_string(),
+    }
+}
+
+/// BASE with `from` replaced by `to` (which must occur once).
+fn edit(from: &str, to: &str) -> String {
+    assert_eq!(BASE.matches(from).count(), 1, "{from:?} must occur once");
+    BASE.replacen(from, to, 1)
+}
+
+/// BASE with `extra` appended.
+fn append(extra: &str) -> String {
+    format!("{BASE}\n{extra}")
+}
+
+#[test]
+fn the_base_model_is_valid() {
+    assert_eq!(error_of(BASE, Format::Toml), "no error");
+}
+
+#[test]
+fn broken_files_give_located_messages() {
+    let cases: Vec<(&str, String, Format, &str)> = vec![
+        ("toml syntax", edit("[[markers]]\nname = \"o\"", "[[markers]\nname = \"o\""), Format::Toml, "line 16, column 11: unclosed array table, expected `]`"),
+        ("json syntax", "{ \"name\": \"x\", \"bodies\": [ { \"name\": \"a\", \"mass\": 1.0, } ] }".into(), Format::Json, "line 1, column 56: bodies[0]: trailing comma"),
+        ("unknown key", edit("position = [0.3, 0.0, 0.0]", "position = [0.3, 0.0, 0.0]\ncolour = \"red\""), Format::Toml, "line 15, column 1: bodies[1].colour: unknown field `colour`, expected one of `name`, `mass`, `inertia`, `inertia_axes`, `inertia_tensor`, `position`, `orientation`, `velocity`, `angular_velocity`"),
+        ("unknown key in a joint (json)", "{\"name\": \"x\",\n \"joints\": [{\"type\": \"ball\", \"name\": \"j\", \"marker_i\": \"a\", \"marker_j\": \"b\", \"marker_k\": \"c\"}]}".into(), Format::Json, "line 2, column 93: joints[0]: unknown field `marker_k`, expected one of `name`, `marker_i`, `marker_j`"),
+        ("wrong type", edit("mass = 0.5", "mass = \"heavy\""), Format::Toml, "line 12, column 8: bodies[1].mass: invalid type: string \"heavy\", expected f64"),
+        ("unknown joint type", edit("type = \"revolute\"\nname = \"pin\"", "type = \"hinge\"\nname = \"pin\""), Format::Toml, "line 42, column 8: joints[1].type: unknown variant `hinge`, expected one of `ball`, `revolute`, `prismatic`, `universal`, `cylindrical`, `fixed`, `planar`, `in_line`, `in_plane`, `orientation`, `parallel_axes`, `perpendicular`, `gear`, `coupler`, `rack_and_pinion`, `screw`, `differential`"),
+        ("unknown units", edit("name = \"links\"", "name = \"links\"\nunits = \"imperial\""), Format::Toml, "line 2, column 9: units: unknown variant `imperial`, expected `SI`"),
+        ("unknown marker", edit("marker_i = \"rod_a\"", "marker_i = \"crank_pin\""), Format::Toml, "joints[1].marker_i: no marker named \"crank_pin\"; markers are: o, crank_o, crank_a, rod_a"),
+        ("unknown body", edit("body = \"rod\"", "body = \"conrod\""), Format::Toml, "markers[3].body: no body named \"conrod\"; bodies are: ground, crank, rod"),
+        ("self joint", edit("marker_i = \"rod_a\"", "marker_i = \"crank_o\""), Format::Toml, "joints[1]: marker_i \"crank_o\" and marker_j \"crank_a\" are both on body \"crank\"; a joint connects two bodies"),
+        ("zero mass", edit("mass = 0.5", "mass = 0.0"), Format::Toml, "bodies[1].mass: must be positive and finite, got 0 kg"),
+        ("negative moment", edit("mass = 0.5\ninertia = [0.01, 0.01, 0.01]", "mass = 0.5\ninertia = [0.01, -0.01, 0.01]"), Format::Toml, "bodies[1].inertia: is not positive definite (principal moments -1.000e-2, 1.000e-2, 1.000e-2 kg m^2)"),
+        ("triangle inequality", edit("mass = 0.5\ninertia = [0.01, 0.01, 0.01]", "mass = 0.5\ninertia = [0.01, 0.01, 0.05]"), Format::Toml, "bodies[1].inertia: violates the triangle inequality: 5.000e-2 > 1.000e-2 + 1.000e-2 kg m^2"),
+        ("unsymmetric tensor", edit("mass = 0.5\ninertia = [0.01, 0.01, 0.01]", "mass = 0.5\ninertia_tensor = [[0.01, 0.001, 0.0], [0.0, 0.01, 0.0], [0.0, 0.0, 0.01]]"), Format::Toml, "bodies[1].inertia_tensor: is not symmetric"),
+        ("two inertias", edit("mass = 0.5\ninertia = [0.01, 0.01, 0.01]", "mass = 0.5\ninertia = [0.01, 0.01, 0.01]\ninertia_tensor = [[0.01, 0.0, 0.0], [0.0, 0.01, 0.0], [0.0, 0.0, 0.01]]"), Format::Toml, "bodies[1]: give either inertia (principal moments) or inertia_tensor, not both"),
+        ("no inertia", edit("mass = 0.5\ninertia = [0.01, 0.01, 0.01]\n", "mass = 0.5\n"), Format::Toml, "bodies[1]: has no inertia: give inertia (principal moments) or inertia_tensor"),
+        ("duplicate body", edit("name = \"rod\"\nmass", "name = \"crank\"\nmass"), Format::Toml, "bodies[1].name: \"crank\" is already the name of bodies[0]"),
+        ("ground as a body", edit("name = \"rod\"\nmass", "name = \"ground\"\nmass"), Format::Toml, "bodies[1].name: \"ground\" is the fixed body's name; choose another"),
+        ("parallel axes of a universal joint", edit("type = \"revolute\"\nname = \"pin\"", "type = \"universal\"\nname = \"pin\""), Format::Toml, "joints[1]: the z axes of marker_i \"rod_a\" and marker_j \"crank_a\" are parallel at the initial poses; a universal joint needs two crossing axes (its arms)"),
+        ("zero axis", edit("position = [-0.1, 0.0, 0.0]\n\n[[markers]]\nname = \"crank_a\"", "position = [-0.1, 0.0, 0.0]\norientation = { z_axis = [0.0, 0.0, 0.0] }\n\n[[markers]]\nname = \"crank_a\""), Format::Toml, "markers[1].orientation.z_axis: must be a non-zero vector"),
+        ("empty driver table", edit("motion = { type = \"constant_speed\", rate = 1.0 }", "motion = { type = \"table\", time = [], value = [] }"), Format::Toml, "drivers[0].motion: the table is empty"),
+        ("decreasing table", edit("motion = { type = \"constant_speed\", rate = 1.0 }", "motion = { type = \"table\", time = [0.0, 2.0, 1.0], value = [0.0, 1.0, 2.0] }"), Format::Toml, "drivers[0].motion: the table abscissae must increase strictly: x[2] = 1 does not exceed x[1] = 2"),
+        ("driver coordinate the joint lacks", edit("joint = \"pivot\"\nmotion", "joint = \"pivot\"\ncoordinate = \"translation\"\nmotion"), Format::Toml, "drivers[0].coordinate: joint \"pivot\" (revolute) has no coordinate \"translation\"; it has: rotation"),
+        ("driver on a ball joint", append("[[joints]]\ntype = \"ball\"\nname = \"socket\"\nmarker_i = \"rod_a\"\nmarker_j = \"o\"\n\n[[drivers]]\nname = \"push\"\njoint = \"socket\"\nmotion = { type = \"constant_speed\", rate = 1.0 }"), Format::Toml, "drivers[1].joint: joint \"socket\" (ball) has no coordinate to drive"),
+        ("driver on an unknown joint", edit("joint = \"pivot\"\nmotion", "joint = \"hinge\"\nmotion"), Format::Toml, "drivers[0].joint: no joint named \"hinge\"; joints are: pivot, pin"),
+        ("polynomial of eleven terms", edit("motion = { type = \"constant_speed\", rate = 1.0 }", "motion = { type = \"polynomial\", coefficients = [0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0.0] }"), Format::Toml, "drivers[0].motion.coefficients: takes 1 to 10 coefficients, got 11"),
+        ("negative stiffness", append("[[forces]]\ntype = \"spring_damper\"\nname = \"spring\"\nmarker_i = \"crank_a\"\nmarker_j = \"o\"\nstiffness = -5.0\nfree_length = 0.1"), Format::Toml, "forces[0].stiffness: must be finite and non-negative, got -5"),
+        ("periodic table with unequal ends", append("[[forces]]\ntype = \"coordinate_table\"\nname = \"cam\"\njoint = \"pivot\"\ntable = { x = [0.0, 3.0, 6.283185307179586], y = [1.0, 2.0, 3.0], periodic = true }"), Format::Toml, "forces[0].table: the table is periodic but its last value 3 differs from its first 1"),
+        ("vector on a load along the coordinate", append("[[forces]]\ntype = \"coordinate_table\"\nname = \"cam\"\njoint = \"pivot\"\nforce = [1.0, 0.0, 0.0]\ntable = { x = [0.0, 1.0], y = [1.0, 2.0] }"), Format::Toml, "forces[0].force: a load along the coordinate takes no vector; give marker to apply a force or torque at a marker"),
+        ("coupler of one term", append("[[joints]]\ntype = \"coupler\"\nname = \"link\"\nterms = [{ joint = \"pivot\", coefficient = 1.0 }]"), Format::Toml, "joints[2].terms: a coupler takes 2 or 3 terms, got 1"),
+        ("analysis ending before it starts", edit("time = { start = 0.0, end = 1.0, steps = 10 }", "time = { start = 1.0, end = 0.5, steps = 10 }"), Format::Toml, "analyses[0].time.end: must be after start (1 s), got 0.5 s"),
+        ("non-positive integrator step", edit("type = \"inverse_dynamics\"\nname = \"sweep\"\ntime = { start = 0.0, end = 1.0, steps = 10 }", "type = \"forward_dynamics\"\nname = \"sweep\"\ntime = { start = 0.0, end = 1.0, steps = 10 }\nintegrator = { method = \"rk4\", step = 0.0 }"), Format::Toml, "analyses[0].integrator.step: must be positive and finite, got 0"),
+        ("output of an unknown joint", edit("coordinates = [\"pivot\"]", "coordinates = [\"pivot\"]\nreactions = [{ joint = \"elbow\" }]"), Format::Toml, "outputs.reactions[0].joint: no joint named \"elbow\"; joints are: pivot, pin"),
+        ("plot of an unknown column", append("[[plots]]\nfile = \"p.svg\"\nanalysis = \"sweep\"\ny = [\"pivot.angle_deg\"]"), Format::Toml, "plots[0].y[0]: analysis \"sweep\" has no column \"pivot.angle_deg\"; its columns are: time_s, pivot.rotation_rad"),
+        ("column named twice", edit("coordinates = [\"pivot\"]", "coordinates = [\"pivot\", \"pivot\"]"), Format::Toml, "outputs: the column \"pivot.rotation_rad\" would appear twice (a name shared by elements of different kinds, or an output asked for twice)"),
+    ];
+    assert!(cases.len() >= 20);
+    for (what, text, format, expected) in &cases {
+        assert_eq!(&error_of(text, *format), expected, "{what}");
+    }
+}
