@@ -1,0 +1,50 @@
+//! `expander export`: the model file of a case, for `mbs`.
+
+use std::process::Command;
+
+/// The file holds the 12 bodies, 18 joints of the spec, the brake driver,
+/// one steam force per piston tabulated at the step angles, and one
+/// analysis of `steps` rows; without steam it has no forces.
+#[test]
+fn export_writes_the_model_file_of_a_case() {
+    let dir = std::env::temp_dir().join(format!("expander-export-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("expander.toml");
+    let status = Command::new(env!("CARGO_BIN_EXE_expander"))
+        .args([
+            "export", "--rpm", "3000", "--fill", "30", "--steps", "72", "--out",
+        ])
+        .arg(&path)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let file = mbs::read(&path).unwrap();
+    assert_eq!(file.bodies.len(), 12);
+    assert_eq!(file.joints.len(), 18);
+    assert_eq!(file.drivers.len(), 1);
+    assert_eq!(file.forces.len(), 5);
+    match &file.forces[0] {
+        mbs::schema::ForceSpec::CoordinateTable { table, joint, .. } => {
+            assert_eq!(joint, "shaft_bearing");
+            assert_eq!(table.x.len(), 73);
+            assert!(table.periodic);
+        }
+        other => panic!("{other:?}"),
+    }
+    let status = Command::new(env!("CARGO_BIN_EXE_expander"))
+        .args(["export", "--rpm", "3000", "--no-steam", "--out"])
+        .arg(dir.join("dry.json"))
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let dry = mbs::read(&dir.join("dry.json")).unwrap();
+    assert!(dry.forces.is_empty());
+    let status = Command::new(env!("CARGO_BIN_EXE_expander"))
+        .args(["export", "--rpm", "0", "--out"])
+        .arg(dir.join("zero.toml"))
+        .output()
+        .unwrap();
+    assert!(!status.status.success());
+    assert!(String::from_utf8_lossy(&status.stderr).contains("needs a positive shaft speed"));
+}

@@ -1,0 +1,189 @@
+//! The `mbs` command: check, run, convert, schema, help, and errors.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn mbs(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mbs"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn example(name: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/models")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("mbs-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn text(o: &[u8]) -> String {
+    String::from_utf8_lossy(o).into_owned()
+}
+
+fn files_in(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn every_subcommand_has_help() {
+    for args in [
+        vec!["--help"],
+        vec!["check", "--help"],
+        vec!["run", "--help"],
+        vec!["convert", "--help"],
+        vec!["schema", "--help"],
+    ] {
+        let o = mbs(&args);
+        assert!(o.status.success(), "{args:?}");
+        assert!(text(&o.stdout).contains("Usage: mbs"), "{args:?}");
+    }
+}
+
+/// The four-bar of revolutes: 3 redundant equations named, degrees of
+/// freedom by rank and by the mobility formula.
+#[test]
+fn check_reports_dof_and_redundant_equations() {
+    let o = mbs(&["check", &example("four_bar_revolutes.toml")]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(out.contains("degrees of freedom of the joints: 1 by rank (6 x 3 - 17 independent equations), -2 by the mobility formula (6 x 3 - 20 equations)"), "{out}");
+    assert!(
+        out.contains("redundant equations (3; run with redundancy = \"drop_dependent_rows\"):"),
+        "{out}"
+    );
+    assert!(
+        out.contains("  pin_b[3]: revolute: z_i perpendicular to x_j"),
+        "{out}"
+    );
+    assert!(
+        out.contains("  pivot_o (revolute, 5 equations): not unique: force z, torque xy (world)"),
+        "{out}"
+    );
+}
+
+/// `run` writes the table (unique headers with units), the summary and the
+/// plot; a second run into the same directory replaces them.
+#[test]
+fn run_writes_table_summary_and_plot() {
+    let out = temp_dir("run");
+    let dir = out.join("slider");
+    for _ in 0..2 {
+        let o = mbs(&[
+            "run",
+            &example("slider_crank.toml"),
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+    }
+    assert_eq!(
+        files_in(&dir),
+        ["crank_torque.svg", "summary.json", "turn.csv"]
+    );
+    assert_eq!(files_in(&out), ["slider"], "no temporary directory is left");
+    let csv = std::fs::read_to_string(dir.join("turn.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let unique: std::collections::HashSet<&&str> = header.iter().collect();
+    assert_eq!(unique.len(), header.len());
+    assert_eq!(header[0], "time_s");
+    assert!(header.contains(&"motor.effort_nm") && header.contains(&"slide.force_world_y_n"));
+    assert_eq!(csv.lines().count(), 1 + 73);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["analyses"][0]["rows"], 73);
+    assert_eq!(summary["units"], "SI");
+    let svg = std::fs::read_to_string(dir.join("crank_torque.svg")).unwrap();
+    assert!(
+        svg.starts_with("<svg") && svg.contains("<polyline") && svg.trim_end().ends_with("</svg>")
+    );
+}
+
+/// A run that fails writes nothing: neither the directory nor a temporary one.
+#[test]
+fn a_failing_run_writes_nothing() {
+    let out = temp_dir("fail");
+    let model = out.join("bad.toml");
+    let text_in = std::fs::read_to_string(example("four_bar_revolutes.toml"))
+        .unwrap()
+        .replace("redundancy = \"drop_dependent_rows\"\n", "");
+    std::fs::write(&model, text_in).unwrap();
+    let dir = out.join("results");
+    let o = mbs(&[
+        "run",
+        model.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    let err = text(&o.stderr);
+    assert!(
+        err.starts_with(&format!(
+            "error: {}: analyses[0] ('sweep'): redundant constraints",
+            model.display()
+        )),
+        "{err}"
+    );
+    assert_eq!(files_in(&out), ["bad.toml"]);
+}
+
+/// TOML -> JSON -> TOML gives the same model; the schema is JSON naming the fields.
+#[test]
+fn convert_and_schema() {
+    let out = temp_dir("convert");
+    let (json, toml) = (out.join("m.json"), out.join("m.toml"));
+    let o = mbs(&[
+        "convert",
+        &example("gear_train.toml"),
+        json.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let o = mbs(&["convert", json.to_str().unwrap(), toml.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let a = mbs::read(Path::new(&example("gear_train.toml"))).unwrap();
+    assert_eq!(mbs::read(&toml).unwrap(), a);
+    assert_eq!(mbs::read(&json).unwrap(), a);
+    let o = mbs(&["schema"]);
+    assert!(o.status.success());
+    let schema: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let s = schema.to_string();
+    for field in [
+        "marker_i",
+        "inertia_tensor",
+        "pitch_point",
+        "drop_dependent_rows",
+        "coordinate_table",
+    ] {
+        assert!(s.contains(field), "{field}");
+    }
+}
+
+/// Errors name the file and the place: a parse error its line and column.
+#[test]
+fn errors_are_located_and_exit_non_zero() {
+    let out = temp_dir("errors");
+    let model = out.join("broken.toml");
+    std::fs::write(&model, "name = \"x\"\n[[bodies]]\nname = \"a\"\nmass = 1.0\ninertia = [1.0, 1.0, 1.0]\ncolor = 2\n").unwrap();
+    let o = mbs(&["check", model.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert_eq!(
+        text(&o.stderr),
+        format!("error: {}: line 6, column 1: bodies[0].color: unknown field `color`, expected one of `name`, `mass`, `inertia`, `inertia_axes`, `inertia_tensor`, `position`, `orientation`, `velocity`, `angular_velocity`\n", model.display())
+    );
+    let o = mbs(&["check", "no_such_file.yaml"]);
+    assert!(!o.status.success());
+    assert_eq!(text(&o.stderr), "error: no_such_file.yaml: no_such_file.yaml: unknown format (the name must end in .toml or .json)\n");
+}
