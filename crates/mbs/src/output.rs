@@ -33,7 +33,9 @@ pub fn csv_text(result: &AnalysisResult) -> String {
             if k > 0 {
                 s.push(',');
             }
-            let _ = if *v == 0.0 || (1e-5..1e16).contains(&v.abs()) || !v.is_finite() {
+            let _ = if *v == 0.0 {
+                write!(s, "0")
+            } else if (1e-5..1e16).contains(&v.abs()) || !v.is_finite() {
                 write!(s, "{v}")
             } else {
                 write!(s, "{v:e}")

@@ -589,7 +589,7 @@ pub fn run_analysis(
                     return Err(invalid(
                         format!("{path}.type"),
                         format!(
-                            "a kinematic analysis needs a mechanism its drivers leave no freedom; this one has {free} degree(s) of freedom left (use inverse_dynamics or forward_dynamics)"
+                            "a kinematic analysis needs drivers that leave the mechanism no freedom; these leave {free} degree(s) of freedom (use inverse_dynamics or forward_dynamics)"
                         ),
                     ));
                 }
