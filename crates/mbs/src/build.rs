@@ -824,3 +824,59 @@ fn add_force(
     };
     result.map(|_| ()).map_err(|e| element_error(path, e))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each form of orientation gives the rotation it describes: the images
+    /// of the frame's axes in the parent, by their definitions.
+    #[test]
+    fn orientations_map_frame_axes_as_defined() {
+        let close = |a: Vec3, b: Vec3| (a - b).norm() < 1e-14;
+        let r = rotation(
+            "o",
+            &Orientation::AxisAngle {
+                axis: [0.0, 0.0, 2.0],
+                angle: std::f64::consts::FRAC_PI_2,
+            },
+        )
+        .unwrap();
+        assert!(close(r * Vec3::x(), Vec3::y()));
+        let r = rotation(
+            "o",
+            &Orientation::Axes {
+                z: [1.0, 0.0, 0.0],
+                x: [0.3, 0.0, 1.0],
+            },
+        )
+        .unwrap();
+        assert!(close(r * Vec3::z(), Vec3::x()) && close(r * Vec3::x(), Vec3::z()));
+        assert!(close(r * Vec3::y(), -Vec3::y()));
+        let r = rotation("o", &Orientation::ZAxis([0.0, 3.0, 0.0])).unwrap();
+        assert!(close(r * Vec3::z(), Vec3::y()));
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let r = rotation("o", &Orientation::Quaternion([h, 0.0, h, 0.0])).unwrap();
+        assert!(close(r * Vec3::z(), Vec3::x()));
+        let r = rotation("o", &Orientation::Quaternion([2.0, 0.0, 0.0, 0.0])).unwrap();
+        assert!(close(r * Vec3::x(), Vec3::x()));
+        assert_eq!(
+            rotation(
+                "o",
+                &Orientation::Axes {
+                    z: [0.0, 0.0, 1.0],
+                    x: [0.0, 0.0, -2.0]
+                }
+            )
+            .unwrap_err()
+            .to_string(),
+            "o.axes.x: is parallel to z: it must give a direction across z"
+        );
+        assert_eq!(
+            rotation("o", &Orientation::Quaternion([0.0; 4]))
+                .unwrap_err()
+                .to_string(),
+            "o.quaternion: must be a non-zero quaternion [w, x, y, z]"
+        );
+    }
+}

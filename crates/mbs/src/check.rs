@@ -8,7 +8,7 @@
 //! joints are assessed alone (without drivers) and with the drivers.
 
 use crate::build::{build, Built};
-use crate::error::{analysis_error, Result};
+use crate::error::{MbsError, Result};
 use crate::run::prepare;
 use crate::schema::{AnalysisSpec, ModelFile};
 use multibody::analysis::{
@@ -127,9 +127,15 @@ pub fn check(file: &ModelFile) -> Result<CheckReport> {
     prepare(file, &with)?;
     let without = build(file, false)?;
     let t = start_time(file);
-    let failed = |source| analysis_error(0, "check: assembly at the start time", source);
-    let (redundant, _) = assess(&without, t).map_err(failed)?;
-    let (all_dropped, joints) = assess(&with, t).map_err(failed)?;
+    let failed = |what| {
+        move |source| MbsError::Check {
+            time: t,
+            what,
+            source,
+        }
+    };
+    let (redundant, _) = assess(&without, t).map_err(failed(" without its drivers"))?;
+    let (all_dropped, joints) = assess(&with, t).map_err(failed(""))?;
     let m = &with.model;
     let n6 = 6 * m.bodies().len() as i64;
     let joint_equations: usize = m.joints().iter().map(|j| j.equations().len()).sum();

@@ -38,6 +38,16 @@ pub enum MbsError {
         /// What to change in the file, if the error says (else empty).
         hint: &'static str,
     },
+    /// `mbs check` could not assemble the mechanism.
+    #[error("the mechanism does not assemble at t = {time} s{what}: {source}")]
+    Check {
+        /// The time of the assembly [s].
+        time: f64,
+        /// " without its drivers" when the joints alone were assembled.
+        what: &'static str,
+        /// The solver's error, which names the equations.
+        source: multibody::MultibodyError,
+    },
     /// A file could not be read or written.
     #[error("{path}: {source}")]
     Io {

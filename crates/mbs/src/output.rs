@@ -251,6 +251,29 @@ pub fn svg_plot(plot: &PlotSpec, result: &AnalysisResult) -> String {
     s
 }
 
+/// Writes one file whole or not at all: into a temporary file beside it,
+/// then renamed into place.
+pub fn write_file(path: &Path, text: &str) -> Result<()> {
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = dir.join(format!(".{name}.partial-{}", std::process::id()));
+    std::fs::write(&tmp, text)
+        .and_then(|_| std::fs::rename(&tmp, path))
+        .map_err(|source| {
+            let _ = std::fs::remove_file(&tmp);
+            MbsError::Io {
+                path: path.display().to_string(),
+                source,
+            }
+        })
+}
+
 /// Every file of a run: the tables, the summary and the plots.
 pub fn run_files(file: &ModelFile, results: &[AnalysisResult]) -> Vec<(String, Vec<u8>)> {
     let mut files: Vec<(String, Vec<u8>)> = results

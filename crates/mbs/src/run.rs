@@ -155,7 +155,21 @@ impl Recorder {
             }
         }
         for (k, name) in o.relative_motion.iter().enumerate() {
-            let id = joint(format!("outputs.relative_motion[{k}]"), name)?;
+            let path = format!("outputs.relative_motion[{k}]");
+            let id = joint(path.clone(), name)?;
+            let j = m
+                .joint(id)
+                .map_err(|e| invalid(path.clone(), e.to_string()))?;
+            if j.bodies().len() != 2 {
+                return Err(invalid(
+                    path,
+                    format!(
+                        "joint \"{name}\" ({}) acts on {} bodies; relative motion is that of two",
+                        j.kind(),
+                        j.bodies().len()
+                    ),
+                ));
+            }
             for a in XYZ {
                 columns.push(format!("{name}.slip_velocity_{a}_mps"));
             }

@@ -84,28 +84,6 @@ fn say(text: &str) {
     let _ = std::io::stdout().lock().write_all(text.as_bytes());
 }
 
-fn write_text(path: &Path, text: &str) -> Result<(), MbsError> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.partial"));
-    let io = |source| MbsError::Io {
-        path: path.display().to_string(),
-        source,
-    };
-    std::fs::write(&tmp, text)
-        .and_then(|_| std::fs::rename(&tmp, path))
-        .map_err(|e| {
-            let _ = std::fs::remove_file(&tmp);
-            io(e)
-        })
-}
-
 fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
     let at = |p: &Path| {
         let p = p.to_path_buf();
@@ -146,13 +124,13 @@ fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
             let model = file::read(&input).map_err(at(&input))?;
             let format = Format::of_path(&output).map_err(|e| (None, e))?;
             let text = file::to_text(&model, format).map_err(|e| (None, e))?;
-            write_text(&output, &text).map_err(|e| (None, e))?;
+            output::write_file(&output, &text).map_err(|e| (None, e))?;
         }
         Command::Schema { out } => {
             let schema = schemars::schema_for!(mbs::ModelFile);
             let text = serde_json::to_string_pretty(&schema).unwrap_or_default() + "\n";
             match out {
-                Some(p) => write_text(&p, &text).map_err(|e| (None, e))?,
+                Some(p) => output::write_file(&p, &text).map_err(|e| (None, e))?,
                 None => say(&text),
             }
         }
