@@ -564,12 +564,15 @@ fn add_joint(
                 ),
             ));
         }
-        if kind == JointKind::Universal && z_w(&p.marker_i).cross(&z_w(&p.marker_j)).norm() < 1e-6 {
+        let crossing = matches!(kind, JointKind::Universal | JointKind::Perpendicular);
+        if crossing && z_w(&p.marker_i).cross(&z_w(&p.marker_j)).norm() < 1e-6 {
             return Err(invalid(
                 path,
                 format!(
-                    "the z axes of marker_i \"{}\" and marker_j \"{}\" are parallel at the initial poses; a universal joint needs two crossing axes (its arms)",
-                    p.marker_i, p.marker_j
+                    "the z axes of marker_i \"{}\" and marker_j \"{}\" are parallel at the initial poses; a {} joint needs two crossing axes (its equation z_i . z_j = 0 has no gradient where they are parallel)",
+                    p.marker_i,
+                    p.marker_j,
+                    s.kind_name()
                 ),
             ));
         }

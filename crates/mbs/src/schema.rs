@@ -283,6 +283,29 @@ pub enum JointSpec {
 }
 
 impl JointSpec {
+    /// The kind's name, as `type` in the file.
+    pub fn kind_name(&self) -> &'static str {
+        match self {
+            JointSpec::Ball(_) => "ball",
+            JointSpec::Revolute(_) => "revolute",
+            JointSpec::Prismatic(_) => "prismatic",
+            JointSpec::Universal(_) => "universal",
+            JointSpec::Cylindrical(_) => "cylindrical",
+            JointSpec::Fixed(_) => "fixed",
+            JointSpec::Planar(_) => "planar",
+            JointSpec::InLine(_) => "in_line",
+            JointSpec::InPlane(_) => "in_plane",
+            JointSpec::Orientation(_) => "orientation",
+            JointSpec::ParallelAxes(_) => "parallel_axes",
+            JointSpec::Perpendicular(_) => "perpendicular",
+            JointSpec::Gear(_) => "gear",
+            JointSpec::Coupler(_) => "coupler",
+            JointSpec::RackAndPinion(_) => "rack_and_pinion",
+            JointSpec::Screw(_) => "screw",
+            JointSpec::Differential(_) => "differential",
+        }
+    }
+
     /// The joint's name.
     pub fn name(&self) -> &str {
         match self {
