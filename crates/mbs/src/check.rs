@@ -131,7 +131,7 @@ pub fn check(file: &ModelFile) -> Result<CheckReport> {
         move |source| MbsError::Check {
             time: t,
             what,
-            source,
+            source: Box::new(source),
         }
     };
     let (redundant, _) = assess(&without, t).map_err(failed(" without its drivers"))?;

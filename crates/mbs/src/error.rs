@@ -34,7 +34,7 @@ pub enum MbsError {
         /// Its name.
         name: String,
         /// The solver's error, which names the element.
-        source: multibody::MultibodyError,
+        source: Box<multibody::MultibodyError>,
         /// What to change in the file, if the error says (else empty).
         hint: &'static str,
     },
@@ -46,7 +46,7 @@ pub enum MbsError {
         /// " without its drivers" when the joints alone were assembled.
         what: &'static str,
         /// The solver's error, which names the equations.
-        source: multibody::MultibodyError,
+        source: Box<multibody::MultibodyError>,
     },
     /// A file could not be read or written.
     #[error("{path}: {source}")]
@@ -103,7 +103,7 @@ pub(crate) fn analysis_error(
     MbsError::Analysis {
         index,
         name: name.to_string(),
-        source,
+        source: Box::new(source),
         hint,
     }
 }

@@ -85,9 +85,13 @@ fn pendulum_period_is_the_elliptic_closed_form() {
 /// equations (absolute angles theta1, theta2 from world x, links of mass
 /// m_k, centre of mass at c_k from their hinge, inertia J_k about it, l1
 /// between the hinges):
+///
+/// ```text
 /// [J1 + m1 c1^2 + m2 l1^2, k cos(t1 - t2); k cos(t1 - t2), J2 + m2 c2^2] theta''
 ///   + [k sin(t1 - t2) t2'^2; -k sin(t1 - t2) t1'^2]
-///   + g [(m1 c1 + m2 l1) cos t1; m2 c2 cos t2] = 0, k = m2 l1 c2,
+///   + g [(m1 c1 + m2 l1) cos t1; m2 c2 cos t2] = 0,   k = m2 l1 c2,
+/// ```
+///
 /// integrated here with classical Runge-Kutta at 1e-5 s (error ~1e-12
 /// rad). The shoulder's coordinate is theta1 and the elbow's theta2 -
 /// theta1. Over 1 s of this non-chaotic stretch, the file's result (rtol
