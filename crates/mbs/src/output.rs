@@ -329,12 +329,12 @@ pub fn write_all(out: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
         }
         std::fs::create_dir_all(out).map_err(io(out))?;
     }
-    for (name, _) in files {
+    let moved = files.iter().try_for_each(|(name, _)| {
         let (from, to) = (tmp.join(name), out.join(name));
-        std::fs::rename(&from, &to).map_err(io(&to))?;
-    }
+        std::fs::rename(&from, &to).map_err(io(&to))
+    });
     let _ = std::fs::remove_dir_all(&tmp);
-    Ok(())
+    moved
 }
 
 #[cfg(test)]

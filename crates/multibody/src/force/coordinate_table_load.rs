@@ -140,3 +140,79 @@ impl ForceLaw for CoordinateTableLoad {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::force::law::DynForceLaw;
+    use crate::joint::revolute::Revolute;
+    use crate::joint::MarkerPair;
+    use crate::kinematics::{BodyKin, MarkerKin};
+    use crate::math::{Dual, Interpolation, M3, V3};
+    use crate::model::handles::{BodyId, ModelTag};
+
+    /// Marker i on a body turned by theta about z, marker j on the ground:
+    /// the revolute's coordinate is theta, so the load at marker i is
+    /// f(theta) (0, 0, 2) with f linear through (0, 1) and (1, 4): its
+    /// value 1 + 3 theta and, in dual numbers along theta, its derivative
+    /// 3 x 2 = 6; along the coordinate the torque on body i is f(theta)
+    /// about z and on body j its opposite.
+    #[test]
+    fn value_and_derivative_along_the_coordinate() {
+        let tag = ModelTag::fresh();
+        let pair = MarkerPair {
+            markers: [MarkerId::new(tag, 0), MarkerId::new(tag, 1)],
+            bodies: [BodyId::new(tag, 0), BodyId::GROUND],
+        };
+        let table = Arc::new(
+            Table::new(vec![0.0, 1.0], vec![1.0, 4.0], Interpolation::Linear, false).unwrap(),
+        );
+        let theta = 0.4;
+        let t = Dual::variable(theta, 0);
+        let (c, s) = (t.cos(), t.sin());
+        let (z, o) = (Dual::cst(0.0), Dual::cst(1.0));
+        let body = BodyKin {
+            position_w: V3::new(z, z, z),
+            rot_wb: M3::new(c, -s, z, s, c, z, z, z, o),
+            velocity_w: V3::zeros(),
+            omega_w: V3::zeros(),
+        };
+        let mi = MarkerKin::new(body, &V3::zeros(), &M3::identity());
+        let mj = MarkerKin::new(BodyKin::ground(), &V3::zeros(), &M3::identity());
+        let at_marker = CoordinateTableLoad::new(
+            Arc::new(Revolute::new(pair)),
+            0,
+            CoordinateLoadAction::AtMarker {
+                marker: pair.markers[0],
+                frame: LoadFrame::World,
+                force: Vec3::new(0.0, 0.0, 2.0),
+                torque: Vec3::zeros(),
+            },
+            Arc::clone(&table),
+        )
+        .unwrap();
+        let frames = [mi, mj, mi];
+        let input = ForceInput {
+            markers: &frames,
+            time: Dual::cst(0.0),
+            params: &[],
+        };
+        let mut out = [ForceAt::<Dual>::default(); 3];
+        at_marker.evaluate_dual(&input, &mut out);
+        let fz = out[2].force_w.z;
+        assert!((fz.re - 2.0 * (1.0 + 3.0 * theta)).abs() < 1e-14);
+        assert!((fz.du[0] - 6.0).abs() < 1e-12, "{}", fz.du[0]);
+        let along = CoordinateTableLoad::new(
+            Arc::new(Revolute::new(pair)),
+            0,
+            CoordinateLoadAction::AlongCoordinate,
+            table,
+        )
+        .unwrap();
+        let mut out = [ForceAt::<Dual>::default(); 2];
+        along.evaluate_dual(&input, &mut out[..]);
+        assert!((out[0].torque_w.z.re - (1.0 + 3.0 * theta)).abs() < 1e-14);
+        assert!((out[1].torque_w.z.re + (1.0 + 3.0 * theta)).abs() < 1e-14);
+        assert!(crate::math::re3(&out[0].force_w).norm() < 1e-14);
+    }
+}
