@@ -38,6 +38,9 @@ enum Command {
     /// Run the free-running machine (forward dynamics): shaft loaded by the
     /// brake law of `[free_running]` with a flywheel; reports mean speed and ripple.
     Free(FreeArgs),
+    /// Write the model file (for `mbs run`) of one case: the 12 bodies, the
+    /// brake driver, the steam forces tabulated against the shaft angle.
+    Export(ExportArgs),
     /// Write the default parameters (the paper's values) as TOML to stdout or
     /// a file, or list every parameter path with its unit, default and limits.
     Params {
@@ -78,6 +81,44 @@ pub(crate) struct RunArgs {
     no_steam: bool,
     #[command(flatten)]
     common: PaperArgs,
+}
+
+/// The options of `run`, with `--out` naming the model file.
+#[derive(Args)]
+pub(crate) struct ExportArgs {
+    /// Shaft speed [rpm] (positive).
+    #[arg(long, allow_negative_numbers = true)]
+    rpm: f64,
+    /// Filling angle [deg] (steam admission after top dead centre).
+    #[arg(long, conflicts_with = "no_steam", allow_negative_numbers = true)]
+    fill: Option<f64>,
+    /// No steam: zero pressure in every cylinder.
+    #[arg(long)]
+    no_steam: bool,
+    /// Parameter file (TOML); missing values take the paper's defaults.
+    #[arg(long)]
+    params: Option<PathBuf>,
+    /// Steps per revolution (overrides the parameter file).
+    #[arg(long)]
+    steps: Option<usize>,
+    /// The model file to write (.toml or .json).
+    #[arg(long, default_value = "expander.toml")]
+    out: PathBuf,
+}
+
+impl ExportArgs {
+    fn as_run(&self) -> RunArgs {
+        RunArgs {
+            rpm: self.rpm,
+            fill: self.fill,
+            no_steam: self.no_steam,
+            common: PaperArgs {
+                params: self.params.clone(),
+                steps: self.steps,
+                out: PathBuf::new(),
+            },
+        }
+    }
 }
 
 #[derive(Args)]
@@ -143,6 +184,8 @@ fn main() {
         Some(Command::Paper(a)) => revolution::paper(&a),
         Some(Command::Run(a)) => revolution::run(&a),
         Some(Command::Free(a)) => free::free_run(&a),
+        Some(Command::Export(a)) => revolution::case_params(&a.as_run())
+            .and_then(|p| expander::export::write_model_file(&p, &a.out)),
         Some(Command::Params { out, list }) => params::params(out.as_deref(), list),
     };
     match result {
