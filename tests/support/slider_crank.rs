@@ -5,7 +5,22 @@
 #![allow(dead_code)]
 
 use multibody::math::frame_from_z_axis;
-use multibody::{Body, JointId, JointKind, ModelBuilder, Rot, Vec3};
+use multibody::{Body, BodyId, JointId, JointKind, MarkerId, ModelBuilder, Rot, Vec3};
+
+/// Adds a two-marker joint called `name` between `markers` (on `bodies`).
+pub type MakeJoint = fn(&mut ModelBuilder, &str, [MarkerId; 2], [BodyId; 2]) -> JointId;
+
+/// How the crank pin (a revolute) and the crank-rod joint (a ball) are made.
+pub struct PinJoints {
+    pub revolute: MakeJoint,
+    pub ball: MakeJoint,
+}
+
+/// The built-in shortcuts.
+pub const BUILT_IN: PinJoints = PinJoints {
+    revolute: |b, name, m, _| b.revolute(name, m[0], m[1]).unwrap(),
+    ball: |b, name, m, _| b.ball(name, m[0], m[1]).unwrap(),
+};
 
 /// The builder (no driver yet) and the crank and slide joints.
 pub struct SliderCrank {
@@ -21,6 +36,18 @@ pub struct SliderCrank {
 /// with the ground's, so the joint angle starts at 0 (`crank_marker_rot` lets
 /// a caller choose otherwise).
 pub fn slider_crank(r: f64, l: f64, th: f64, gravity: Vec3, crank_marker_rot: Rot) -> SliderCrank {
+    slider_crank_with(r, l, th, gravity, crank_marker_rot, &BUILT_IN)
+}
+
+/// As [`slider_crank`], with the crank pin and the crank-rod joint made by `pins`.
+pub fn slider_crank_with(
+    r: f64,
+    l: f64,
+    th: f64,
+    gravity: Vec3,
+    crank_marker_rot: Rot,
+    pins: &PinJoints,
+) -> SliderCrank {
     let mut b = ModelBuilder::new();
     b.gravity(gravity);
     let tip = Vec3::new(r * th.cos(), r * th.sin(), 0.0);
@@ -70,8 +97,8 @@ pub fn slider_crank(r: f64, l: f64, th: f64, gravity: Vec3, crank_marker_rot: Ro
             frame_from_z_axis(&Vec3::x()),
         )
         .unwrap();
-    let crank_pin = b.revolute("crank_pin", c0, g0).unwrap();
-    b.ball("crank_rod", r0, c1).unwrap();
+    let crank_pin = (pins.revolute)(&mut b, "crank_pin", [c0, g0], [crank, BodyId::GROUND]);
+    (pins.ball)(&mut b, "crank_rod", [r0, c1], [rod, crank]);
     b.add_joint("rod_slider", JointKind::Universal, r1, s0)
         .unwrap();
     let slide = b.prismatic("slide", s0, gx).unwrap();
