@@ -29,14 +29,20 @@
 //!   angular momentum `H = Jt W x + Ja s n` changes at `H' = Ja s n' =
 //!   -Ja s W y_j`: that torque, about the centre of mass, is the planar
 //!   joint's, besides the normal force `N n`. Coordinate "rotation" = s t.
-//! * Parallel axes, the same puck with its axis held parallel to the
-//!   paddle's normal and its translation free: free fall along x, the same
-//!   torque `-Ja s W y_j`, no force, "rotation" = s t.
+//! * Parallel axes, the puck with its axis held parallel to a reference
+//!   axis `n = R_x(W t) n0` oblique to the turning axis (`cos beta = x . n0`,
+//!   generic marker frames, so that every gamma term of the primitive is
+//!   non-zero) and its translation free: free fall along x. Its angular
+//!   velocity `W x + s n` has the constant axial part `W cos beta + s` and
+//!   the transverse part `W (x - cos beta n)`, so the torque is
+//!   `H' = (Ja (W cos beta + s) - Jt W cos beta) W x x n`; no force;
+//!   "rotation" = s t.
 //! * Orientation, a body of full inertia tensor J_b (products of inertia)
 //!   locked in orientation to the paddle: `w = W x` constant, so the torque
 //!   on it is `H' = w x H = W^2 x x (R J_b R^T x)`, `R = R_x(W t)`; with
 //!   `J_b x = (a, d, e)` that is `W^2 (0, -(d sin W t + e cos W t),
-//!   d cos W t - e sin W t)`. No force; free fall.
+//!   d cos W t - e sin W t)`, whatever the markers' (equal, generic)
+//!   frames. No force; free fall.
 //! * Perpendicular (reference: the ground), body axis z_i = body x kept
 //!   perpendicular to the world z, principal inertias (J1, J2, J3) along the
 //!   world axes at the instant, `w = (wx, 0, wz)` and an applied torque T.
