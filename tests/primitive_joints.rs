@@ -57,6 +57,9 @@
 //! solves, compared to 1e-11 of their scale; along a motion the numbers come
 //! from the integrator (Dormand-Prince at 1e-12): 1e-8 of the scale.
 
+#[path = "support/close.rs"]
+mod close;
+use close::{close, close3};
 use multibody::analysis::{
     assemble, inverse_dynamics, project_velocities, simulate, AssemblyOptions, ForwardOptions,
     Integrator, InverseDynamicsOptions, Solution,
@@ -143,22 +146,6 @@ fn start(rig: &Rig) -> (State, Workspace) {
     }
     inverse_dynamics(&rig.model, &mut state, &mut ws, &opts).unwrap();
     (state, ws)
-}
-
-fn close3(what: &str, got: Vec3, want: Vec3, tol: f64) {
-    assert!(
-        (got - want).norm() <= tol,
-        "{what}: got {got:?}, want {want:?} (|diff| {:.3e} > {tol:.1e})",
-        (got - want).norm()
-    );
-}
-
-fn close(what: &str, got: f64, want: f64, tol: f64) {
-    assert!(
-        (got - want).abs() <= tol,
-        "{what}: got {got:.15e}, want {want:.15e} (|diff| {:.3e} > {tol:.1e})",
-        (got - want).abs()
-    );
 }
 
 /// Force and torque (about marker i) on the test body, world; checks
