@@ -2,10 +2,10 @@
 //! KKT matrix values, and the constraints' memory (unwrapped angles). No
 //! allocation.
 
-use crate::joint::constraint::{ConstraintInput, ConstraintRows, Need, Unit};
+use crate::joint::constraint::{ConstraintInput, ConstraintRows, CoordinateRow, Need, Unit};
 use crate::kinematics::{BodyKin, MarkerKin};
 use crate::kkt::pattern::INERTIA_LOWER;
-use crate::math::{unwrap_from, Vec3};
+use crate::math::{AngleTrack, Vec3};
 use crate::model::{ConstraintBlock, Model, MAX_CONSTRAINT_BODIES, MAX_CONSTRAINT_MARKERS};
 use crate::state::State;
 use crate::workspace::Workspace;
@@ -133,6 +133,30 @@ fn largest_residual(ws: &Workspace) -> (f64, usize) {
     worst
 }
 
+/// The rate of a two-body coordinate of row `c` at the bodies' kinematics `kin`.
+fn coordinate_rate(
+    model: &Model,
+    kin: &[BodyKin<f64>],
+    block: &ConstraintBlock,
+    c: &CoordinateRow<f64>,
+) -> f64 {
+    let bodies = model.block_bodies(block);
+    [c.i, c.j]
+        .iter()
+        .zip(bodies)
+        .map(|(jac, b)| {
+            let k = b.moving().map_or(BodyKin::GROUND, |k| kin[k]);
+            jac.lin_w.dot(&k.velocity_w) + jac.ang_w.dot(&k.omega_w)
+        })
+        .sum()
+}
+
+/// The memory slots of coordinate `k`'s track.
+fn track_slots(block: &ConstraintBlock, k: usize) -> std::ops::Range<usize> {
+    let start = block.coordinate_memory.start + k * AngleTrack::LEN;
+    start..start + AngleTrack::LEN
+}
+
 /// Sets the constraints' memory of `state` from its configuration (at model start).
 pub(crate) fn init_memory(model: &Model, state: &mut State) {
     let kin: Vec<BodyKin<f64>> = (0..state.position_w.len()).map(|k| state.kin(k)).collect();
@@ -141,7 +165,7 @@ pub(crate) fn init_memory(model: &Model, state: &mut State) {
         let n = block_frames(model, &kin, block, &mut frames);
         let c = &block.constraint;
         let mut own = vec![0.0; block.memory.len()];
-        let coords: Vec<f64> = {
+        let tracks: Vec<AngleTrack> = {
             let input = ConstraintInput {
                 markers: &frames[..n],
                 time: state.time,
@@ -151,17 +175,28 @@ pub(crate) fn init_memory(model: &Model, state: &mut State) {
             };
             c.init_memory(&input, &mut own);
             (0..c.coordinates().len())
-                .map(|k| c.coordinate_f64(&input, k).value)
+                .map(|k| {
+                    let row = c.coordinate_f64(&input, k);
+                    AngleTrack {
+                        value: row.value,
+                        rate: coordinate_rate(model, &kin, block, &row),
+                        time: state.time,
+                    }
+                })
                 .collect()
         };
         state.memory[block.memory.clone()].copy_from_slice(&own);
-        state.memory[block.coordinate_memory.clone()].copy_from_slice(&coords);
+        for (k, track) in tracks.iter().enumerate() {
+            state.memory[track_slots(block, k)].copy_from_slice(&track.values());
+        }
     }
 }
 
 /// Commits the constraints' memory at `state`, the configuration of the
 /// last position-level evaluation (the converged one): each constraint's
-/// own memory as it wrote it there, and the unwrapped angle coordinates.
+/// own memory as it wrote it there, and the unwrapped angle coordinates
+/// (continued from their last values with their rates, so that a step may
+/// turn a joint by more than half a turn).
 pub(crate) fn commit_memory(model: &Model, state: &mut State, ws: &Workspace) {
     let mut frames = frame_buffer();
     for block in model.constraint_blocks() {
@@ -184,9 +219,15 @@ pub(crate) fn commit_memory(model: &Model, state: &mut State, ws: &Workspace) {
         };
         for (k, x) in coords.iter().enumerate() {
             if x.unit == Unit::Angle {
-                let raw = c.coordinate_f64(&input, k).value;
-                let slot = block.coordinate_memory.start + k;
-                state.memory[slot] = unwrap_from(state.memory[slot], raw);
+                let row = c.coordinate_f64(&input, k);
+                let slots = track_slots(block, k);
+                let track = AngleTrack {
+                    value: AngleTrack::read(&state.memory[slots.clone()])
+                        .continued(row.value, state.time),
+                    rate: coordinate_rate(model, &ws.kin, block, &row),
+                    time: state.time,
+                };
+                state.memory[slots].copy_from_slice(&track.values());
             }
         }
     }
@@ -212,7 +253,9 @@ pub(crate) fn coordinate_value(
     let c = &block.constraint;
     let raw = c.coordinate_f64(&input, k).value;
     match c.coordinates()[k].unit {
-        Unit::Angle => unwrap_from(state.memory[block.coordinate_memory.start + k], raw),
+        Unit::Angle => {
+            AngleTrack::read(&state.memory[track_slots(block, k)]).continued(raw, state.time)
+        }
         Unit::Length => raw,
     }
 }

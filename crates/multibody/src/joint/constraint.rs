@@ -312,6 +312,8 @@ pub trait Constraint: Send + Sync + Debug + 'static {
     /// it reads them in [`ConstraintInput::memory`] and writes their values
     /// at the evaluated configuration with [`ConstraintRows::put_memory`];
     /// the solver commits those of the converged configuration.
+    /// [`crate::math::AngleTrack`] follows an angle over any number of turns
+    /// and long steps (value, rate and time: three values).
     fn memory_len(&self) -> usize {
         0
     }

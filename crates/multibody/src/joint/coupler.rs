@@ -1,5 +1,7 @@
 //! Coupler: a linear relation between two or three joint coordinates,
-//! `sum_k c_k q_k = offset` (angles unwrapped over any number of turns).
+//! `sum_k c_k q_k = offset` (angles unwrapped over any number of turns,
+//! each followed with its rate, [`AngleTrack`], so that a step may turn a
+//! joint by more than half a turn).
 //!
 //! Rack and pinion: `x - r theta = offset` (a prismatic and a revolute);
 //! screw: `x - (pitch / 2 pi) theta = offset` (a cylindrical joint's two
@@ -14,7 +16,7 @@ use super::constraint::{
     Constraint, ConstraintInput, ConstraintRows, DynConstraint, Equation, Jac, Unit,
 };
 use crate::kinematics::MarkerKin;
-use crate::math::{unwrap_from, Real};
+use crate::math::{AngleTrack, Real};
 use crate::model::handles::{BodyId, JointId, MarkerId};
 use std::sync::Arc;
 
@@ -43,6 +45,9 @@ struct Term {
     marker_map: Vec<usize>,
     /// For the target's bodies 0 and 1, their indices among the coupler's.
     body_map: [usize; 2],
+    /// For the target's bodies 0 and 1, one of the target's markers on
+    /// each (none on the ground), whose kinematics give the body's velocity.
+    body_markers: [Option<usize>; 2],
     /// Where the target's parameters start in the coupler's.
     params: std::ops::Range<usize>,
 }
@@ -53,6 +58,37 @@ const EQUATIONS: [[Equation; 1]; 2] = [
     )],
     [Equation::angle("coupler: sum of c_k q_k equals its offset")],
 ];
+
+/// One coupled coordinate, as the builder resolved it.
+#[derive(Debug, Clone)]
+pub(crate) struct CoupledCoordinate {
+    /// The joint's constraint.
+    pub target: Arc<dyn DynConstraint>,
+    /// The index of the coordinate among the joint's.
+    pub coordinate: usize,
+    /// Its coefficient c_k.
+    pub coefficient: f64,
+    /// For the joint's bodies 0 and 1, one of the joint's markers on each
+    /// (an index among its markers; none for the ground).
+    pub body_markers: [Option<usize>; 2],
+}
+
+/// The rate of a coordinate of row `c` with the bodies' velocities taken
+/// from the frames of markers `body_markers` (a body without one is at rest).
+fn coordinate_rate<S: Real>(
+    c: &super::constraint::CoordinateRow<S>,
+    markers: &[MarkerKin<S>],
+    body_markers: [Option<usize>; 2],
+) -> f64 {
+    let mut rate = 0.0;
+    for (block, m) in [c.i, c.j].iter().zip(body_markers) {
+        if let Some(m) = m {
+            let body = &markers[m].body;
+            rate += (block.lin_w.dot(&body.velocity_w) + block.ang_w.dot(&body.omega_w)).re();
+        }
+    }
+    rate
+}
 
 /// The built coupler.
 #[derive(Debug, Clone)]
@@ -69,7 +105,7 @@ impl Coupler {
     /// A coupler of `terms` (each with its target constraint and the index of
     /// its coordinate) and `offset`. The unit of the equation is metres when
     /// any coordinate is a length.
-    pub(crate) fn new(terms: &[(Arc<dyn DynConstraint>, usize, f64)], offset: f64) -> Self {
+    pub(crate) fn new(terms: &[CoupledCoordinate], offset: f64) -> Self {
         let mut markers: Vec<MarkerId> = Vec::new();
         let mut bodies: Vec<BodyId> = Vec::new();
         let mut built = Vec::with_capacity(terms.len());
@@ -80,7 +116,13 @@ impl Coupler {
                 list.len() - 1
             })
         }
-        for (target, coordinate, _) in terms {
+        for CoupledCoordinate {
+            target,
+            coordinate,
+            body_markers,
+            ..
+        } in terms
+        {
             let marker_map = target
                 .markers()
                 .iter()
@@ -95,6 +137,7 @@ impl Coupler {
                 coordinate: *coordinate,
                 marker_map,
                 body_map,
+                body_markers: *body_markers,
                 params: param_start..param_start + n,
             });
             param_start += n;
@@ -105,7 +148,7 @@ impl Coupler {
             Unit::Angle
         };
         Coupler {
-            coefficients: terms.iter().map(|t| t.2).collect(),
+            coefficients: terms.iter().map(|t| t.coefficient).collect(),
             terms: built,
             offset,
             markers,
@@ -128,8 +171,8 @@ impl Coupler {
         map.len()
     }
 
-    /// The raw value of term `k`'s coordinate.
-    fn raw(&self, input: &ConstraintInput<f64>, k: usize) -> f64 {
+    /// The raw value of term `k`'s coordinate and its rate.
+    fn raw(&self, input: &ConstraintInput<f64>, k: usize) -> (f64, f64) {
         let mut buf = [input.markers[0]; MAX_MARKERS];
         let n = self.term_markers(k, input.markers, &mut buf);
         let t = &self.terms[k];
@@ -140,12 +183,14 @@ impl Coupler {
             memory: &[],
             need: input.need,
         };
-        t.target.coordinate_f64(&sub, t.coordinate).value
+        let c = t.target.coordinate_f64(&sub, t.coordinate);
+        (c.value, coordinate_rate(&c, &buf[..n], t.body_markers))
     }
 
-    fn continued(&self, k: usize, previous: f64, raw: f64) -> f64 {
+    /// Term `k`'s value at `time` from its raw reading (unwrapped for angles).
+    fn continued(&self, k: usize, memory: &[f64], raw: f64, time: f64) -> f64 {
         match self.terms[k].unit {
-            Unit::Angle => unwrap_from(previous, raw),
+            Unit::Angle => AngleTrack::read(&memory[k * AngleTrack::LEN..]).continued(raw, time),
             Unit::Length => raw,
         }
     }
@@ -198,10 +243,20 @@ impl Constraint for Coupler {
             };
             let c = S::coordinate_dyn(&*t.target, &sub, t.coordinate);
             let coef = input.params[k];
+            let time = input.time.re();
             let value = c
                 .value
-                .with_re(self.continued(k, input.memory[k], c.value.re()));
-            rows.put_memory(k, value.re());
+                .with_re(self.continued(k, input.memory, c.value.re(), time));
+            if input.need.positions() {
+                let track = AngleTrack {
+                    value: value.re(),
+                    rate: coordinate_rate(&c, &buf[..n], t.body_markers),
+                    time,
+                };
+                for (slot, v) in track.values().into_iter().enumerate() {
+                    rows.put_memory(k * AngleTrack::LEN + slot, v);
+                }
+            }
             phi += coef * value;
             gamma += coef * c.gamma;
             for (side, block) in [c.i, c.j].into_iter().enumerate() {
@@ -218,11 +273,19 @@ impl Constraint for Coupler {
         rows.put_gamma(0, gamma);
     }
     fn memory_len(&self) -> usize {
-        self.terms.len()
+        self.terms.len() * AngleTrack::LEN
     }
     fn init_memory(&self, input: &ConstraintInput<f64>, memory: &mut [f64]) {
-        for (k, m) in memory.iter_mut().enumerate() {
-            *m = self.raw(input, k);
+        for (k, track) in memory.chunks_mut(AngleTrack::LEN).enumerate() {
+            let (value, rate) = self.raw(input, k);
+            track.copy_from_slice(
+                &AngleTrack {
+                    value,
+                    rate,
+                    time: input.time,
+                }
+                .values(),
+            );
         }
     }
 }

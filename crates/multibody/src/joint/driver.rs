@@ -1,8 +1,10 @@
 //! Drivers: one equation prescribing a joint coordinate as a function of
-//! time, `q(x) - q_p(t) = 0`, with the coordinate unwrapped over any number
-//! of turns. The multiplier gives the driver's effort: `-lambda` is the
-//! torque (or force) along the coordinate that the driver applies ON body 0
-//! of the joint.
+//! time, `q(x) - q_p(t) = 0`. An angle is read on the turn closest to the
+//! prescribed value, which the converged configuration meets, so that a
+//! step may turn the joint by any amount (a steadily spinning rotor under
+//! an integrator taking long steps). The multiplier gives the driver's
+//! effort: `-lambda` is the torque (or force) along the coordinate that the
+//! driver applies ON body 0 of the joint.
 
 use super::constraint::{
     Constraint, ConstraintInput, ConstraintRows, DynConstraint, Equation, Unit,
@@ -150,10 +152,10 @@ impl Driver {
         }
     }
 
-    /// The coordinate value continued from `previous` (unwrapped for angles).
-    fn continued(&self, previous: f64, raw: f64) -> f64 {
+    /// The coordinate value on the turn closest to `prescribed` (angles).
+    fn continued(&self, prescribed: f64, raw: f64) -> f64 {
         match self.unit {
-            Unit::Angle => unwrap_from(previous, raw),
+            Unit::Angle => unwrap_from(prescribed, raw),
             Unit::Length => raw,
         }
     }
@@ -189,29 +191,12 @@ impl Constraint for Driver {
             .profile
             .eval_generic(input.time, &input.params[..self.profile_params]);
         if input.need.positions() {
-            let value = c
-                .value
-                .with_re(self.continued(input.memory[0], c.value.re()));
-            rows.put_memory(0, value.re());
+            let value = c.value.with_re(self.continued(q.re(), c.value.re()));
             rows.put_phi(0, value - q);
             rows.put_vel_rhs(0, q_dot);
             rows.put_jac(0, 0, c.i);
             rows.put_jac(0, 1, c.j);
         }
         rows.put_gamma(0, c.gamma + q_ddot);
-    }
-    fn memory_len(&self) -> usize {
-        1
-    }
-    fn init_memory(&self, input: &ConstraintInput<f64>, memory: &mut [f64]) {
-        // The turn closest to the prescribed value at the start.
-        let raw = self
-            .target
-            .coordinate_f64(&self.sub_input(input), self.coordinate)
-            .value;
-        let q0 = self
-            .profile
-            .eval_generic(input.time, &input.params[..self.profile_params])[0];
-        memory[0] = self.continued(q0, raw);
     }
 }

@@ -9,7 +9,9 @@
 //! t_k = a_k x c_k / r_k; a valid pair has t_2 = s t_1, s = +1 or -1 (spur or
 //! bevel, internal or external: the sign follows from the geometry).
 //!
-//! Equation (holonomic): r_1 theta_1 - s r_2 theta_2 = 0, angles unwrapped.
+//! Equation (holonomic): r_1 theta_1 - s r_2 theta_2 = 0, angles unwrapped
+//! (each followed with its rate, [`AngleTrack`], so that a step may turn the
+//! gears by more than half a turn).
 //! Velocity row: e_t . (V_1(C) - V_2(C)) = 0 with e_t = t_1, V_k(C) the velocity
 //! of gear k's material point at C: no slip at the pitch point along the common
 //! tangent. On the constraint manifold (gears on their axes) its derivative is
@@ -19,7 +21,7 @@
 
 use super::constraint::{Constraint, ConstraintInput, ConstraintRows, Equation, Jac};
 use crate::kinematics::MarkerKin;
-use crate::math::{norm3, twist_about_z, unwrap_from, Real, Vec3, V3};
+use crate::math::{norm3, twist_about_z, AngleTrack, Real, Vec3, V3};
 use crate::model::handles::{BodyId, MarkerId};
 
 /// What the user gives to define a gear pair.
@@ -69,6 +71,17 @@ fn raw_angles<S: Real>(m: &[MarkerKin<S>]) -> (S, S) {
     )
 }
 
+/// The rates of theta_1 and theta_2: each gear's angular velocity against
+/// the carrier's about its axis.
+fn angle_rates<S: Real>(m: &[MarkerKin<S>]) -> (f64, f64) {
+    let rate = |axis: &MarkerKin<S>, gear: &MarkerKin<S>| {
+        axis.z_w()
+            .dot(&(gear.body.omega_w - axis.body.omega_w))
+            .re()
+    };
+    (rate(&m[0], &m[1]), rate(&m[2], &m[3]))
+}
+
 impl Gear {
     /// A gear on the given markers, with the sign of the pair.
     pub(crate) fn new(markers: [MarkerId; 5], bodies: [BodyId; 2], sign: f64) -> Self {
@@ -108,10 +121,22 @@ impl Constraint for Gear {
         let c2 = c_w - g2.body.position_w;
         if input.need.positions() {
             let (raw1, raw2) = raw_angles(m);
-            let theta1 = raw1.with_re(unwrap_from(input.memory[0], raw1.re()));
-            let theta2 = raw2.with_re(unwrap_from(input.memory[1], raw2.re()));
-            rows.put_memory(0, theta1.re());
-            rows.put_memory(1, theta2.re());
+            let (rate1, rate2) = angle_rates(m);
+            let time = input.time.re();
+            let n = AngleTrack::LEN;
+            let track1 = AngleTrack::read(&input.memory[..n]);
+            let track2 = AngleTrack::read(&input.memory[n..]);
+            let theta1 = raw1.with_re(track1.continued(raw1.re(), time));
+            let theta2 = raw2.with_re(track2.continued(raw2.re(), time));
+            for (k, (value, rate)) in [(theta1.re(), rate1), (theta2.re(), rate2)]
+                .into_iter()
+                .enumerate()
+            {
+                let track = AngleTrack { value, rate, time };
+                for (slot, v) in track.values().into_iter().enumerate() {
+                    rows.put_memory(k * n + slot, v);
+                }
+            }
             rows.put_phi(0, r1 * theta1 - (r2 * theta2).scale(self.sign));
             rows.put_vel_rhs(0, S::zero());
             rows.put_jac(
@@ -146,12 +171,19 @@ impl Constraint for Gear {
         }
     }
     fn memory_len(&self) -> usize {
-        2
+        2 * AngleTrack::LEN
     }
     fn init_memory(&self, input: &ConstraintInput<f64>, memory: &mut [f64]) {
         let (raw1, raw2) = raw_angles(input.markers);
-        memory[0] = raw1;
-        memory[1] = raw2;
+        let (rate1, rate2) = angle_rates(input.markers);
+        for (k, (value, rate)) in [(raw1, rate1), (raw2, rate2)].into_iter().enumerate() {
+            let track = AngleTrack {
+                value,
+                rate,
+                time: input.time,
+            };
+            memory[k * AngleTrack::LEN..(k + 1) * AngleTrack::LEN].copy_from_slice(&track.values());
+        }
     }
     fn reaction_point(&self, input: &ConstraintInput<f64>, _body: usize) -> Option<Vec3> {
         Some(input.markers[4].point_w)

@@ -68,6 +68,47 @@ pub fn unwrap_from(previous: f64, raw: f64) -> f64 {
     previous + wrap_angle(raw - previous)
 }
 
+/// An angle followed over any number of turns: its unwrapped value [rad],
+/// its rate [rad/s] and the time [s] of the last converged configuration,
+/// kept as [`AngleTrack::LEN`] memory values. A new (wrapped) reading is put
+/// on the turn closest to the value extrapolated with the rate, so that one
+/// step may turn the angle by more than half a turn (a rotor spinning
+/// steadily lets an integrator take long steps) as long as the
+/// extrapolation is off by less than half a turn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AngleTrack {
+    /// Unwrapped value [rad].
+    pub value: f64,
+    /// Rate [rad/s].
+    pub rate: f64,
+    /// Time [s].
+    pub time: f64,
+}
+
+impl AngleTrack {
+    /// The number of memory values of a track.
+    pub const LEN: usize = 3;
+
+    /// The track stored in `memory[..LEN]`.
+    pub fn read(memory: &[f64]) -> Self {
+        AngleTrack {
+            value: memory[0],
+            rate: memory[1],
+            time: memory[2],
+        }
+    }
+
+    /// The memory values of the track.
+    pub fn values(&self) -> [f64; Self::LEN] {
+        [self.value, self.rate, self.time]
+    }
+
+    /// The unwrapped value at `time` of the wrapped reading `raw`.
+    pub fn continued(&self, raw: f64, time: f64) -> f64 {
+        unwrap_from(self.value + self.rate * (time - self.time), raw)
+    }
+}
+
 /// The skew-symmetric matrix of `v`: `skew(v) x = v x x`.
 pub fn skew<S: Real>(v: &V3<S>) -> M3<S> {
     let z = S::zero();
@@ -131,6 +172,22 @@ mod tests {
             let m = q.to_rotation_matrix().into_inner();
             assert!((twist_angle(&q, &Vec3::z()) - twist_about_z(&m)).abs() < 1e-14);
         }
+    }
+
+    /// A reading more than half a turn from the last value is put on the
+    /// turn its rate predicts.
+    #[test]
+    fn angle_track_follows_long_steps() {
+        let track = AngleTrack {
+            value: 10.0,
+            rate: 30.0,
+            time: 1.0,
+        };
+        // 0.2 s later the angle is 16 rad, read wrapped as 16 - 2 (2 pi).
+        let raw = wrap_angle(16.0);
+        assert!((track.continued(raw, 1.2) - 16.0).abs() < 1e-12);
+        // Without the rate the nearest turn would be taken.
+        assert!((unwrap_from(10.0, raw) - (16.0 - std::f64::consts::TAU)).abs() < 1e-12);
     }
 
     #[test]

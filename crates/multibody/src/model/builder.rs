@@ -9,11 +9,11 @@ use super::{
 use crate::error::{MultibodyError, Result};
 use crate::force::{Force, ForceElement};
 use crate::joint::constraint::{Constraint, DynConstraint};
-use crate::joint::coupler::{Coupler, CouplerTerm, MAX_TERMS};
+use crate::joint::coupler::{CoupledCoordinate, Coupler, CouplerTerm, MAX_TERMS};
 use crate::joint::driver::{DrivenCoordinate, Driver, MotionProfile};
 use crate::joint::gear::{Gear, GearPair};
 use crate::joint::{JointKind, MarkerPair};
-use crate::math::{finite3, Rot, Vec3};
+use crate::math::{finite3, AngleTrack, Rot, Vec3};
 use std::collections::HashMap;
 use std::sync::Arc;
 
@@ -504,8 +504,21 @@ impl ModelBuilder {
                     t.coefficient
                 )));
             }
-            let (c, k) = self.coordinate_of("coupler", name, t.joint, t.coordinate)?;
-            resolved.push((c, k, t.coefficient));
+            let (target, coordinate) =
+                self.coordinate_of("coupler", name, t.joint, t.coordinate)?;
+            let body_markers = std::array::from_fn(|side| {
+                let body = target.bodies()[side];
+                target
+                    .markers()
+                    .iter()
+                    .position(|m| !body.is_ground() && self.markers[m.index()].body == body)
+            });
+            resolved.push(CoupledCoordinate {
+                target,
+                coordinate,
+                coefficient: t.coefficient,
+                body_markers,
+            });
         }
         if !offset.is_finite() {
             return Err(bad(format!("the offset must be finite, got {offset}")));
@@ -782,11 +795,11 @@ impl ModelBuilder {
                 jac_offset: jac,
                 params: p0..parameter_values.len(),
                 memory: memory..memory + own,
-                coordinate_memory: memory + own..memory + own + coords,
+                coordinate_memory: memory + own..memory + own + AngleTrack::LEN * coords,
             });
             row += rows;
             jac += rows * nb;
-            memory += own + coords;
+            memory += own + AngleTrack::LEN * coords;
         }
         Ok(Model {
             tag: self.tag,

@@ -56,7 +56,8 @@ pub struct ConstraintBlock {
     pub params: Range<usize>,
     /// The constraint's own memory, in the state's memory.
     pub memory: Range<usize>,
-    /// One value per coordinate: its unwrapped value, in the state's memory.
+    /// One [`crate::math::AngleTrack`] per coordinate (its unwrapped value,
+    /// rate and time), in the state's memory.
     pub coordinate_memory: Range<usize>,
 }
 
