@@ -321,7 +321,8 @@ fn mismatches(
         &|_| [0.0; LANES],
         Need::All,
         &mut out,
-    );
+    )
+    .unwrap();
     let bodies = model.block_bodies(block);
     let n = bodies.len();
     let re = |v: &multibody::math::V3<Dual>| Vec3::new(v.x.re, v.y.re, v.z.re);

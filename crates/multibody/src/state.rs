@@ -95,12 +95,17 @@ impl State {
     fn index(&self, body: BodyId) -> Result<Option<usize>> {
         match body.moving() {
             None => Ok(None),
-            Some(k) if body.model == self.tag && k < self.position_w.len() => Ok(Some(k)),
-            Some(k) => Err(MultibodyError::ForeignObject {
+            Some(k) if body.model != self.tag => Err(MultibodyError::ForeignObject {
                 kind: "body",
                 what: format!("handle {k}"),
                 model: "this state's model".into(),
             }),
+            Some(k) if k >= self.position_w.len() => Err(MultibodyError::InvalidHandle {
+                kind: "body",
+                index: k,
+                model: "this state's model".into(),
+            }),
+            Some(k) => Ok(Some(k)),
         }
     }
 

@@ -10,6 +10,7 @@
 //! the Jacobian blocks the derivatives of the rows, and those of gamma its
 //! derivative; sensitivities and tangent matrices are built on them.
 
+use crate::error::{MultibodyError, Result};
 use crate::joint::constraint::{ConstraintInput, ConstraintRows, Jac, Need};
 use crate::kinematics::{BodyKin, MarkerKin};
 use crate::math::{skew, Dual, Real, Vec3, LANES, M3, V3};
@@ -128,7 +129,7 @@ impl DualRows {
 /// Evaluates `block` in dual numbers at `state`: body `k` (moving index)
 /// moves along `seeds(k)`, marker `id` along `markers(id)`, the time along
 /// `time_du`, and the block's parameters along `params_du(j)` (derivative
-/// lanes of parameter j).
+/// lanes of parameter j). An error if `state` or `block` is not `model`'s.
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate_block_dual(
     model: &Model,
@@ -140,7 +141,19 @@ pub fn evaluate_block_dual(
     params_du: &dyn Fn(usize) -> [f64; LANES],
     need: Need,
     out: &mut DualRows,
-) {
+) -> Result<()> {
+    state.check(model)?;
+    if !model
+        .constraint_blocks()
+        .as_ptr_range()
+        .contains(&(block as *const ConstraintBlock))
+    {
+        return Err(MultibodyError::ForeignObject {
+            kind: "constraint block",
+            what: String::new(),
+            model: model.name().to_string(),
+        });
+    }
     let ids = model.block_markers(block);
     let ground = BodyKin::<Dual>::ground();
     let mut frames = [MarkerKin {
@@ -185,4 +198,5 @@ pub fn evaluate_block_dual(
         &mut [],
     );
     Dual::evaluate_dyn(&*block.constraint, &input, &mut rows);
+    Ok(())
 }

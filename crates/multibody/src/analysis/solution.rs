@@ -120,12 +120,21 @@ impl<'a> Solution<'a> {
             });
         }
         match ws.solved {
-            Some((g, _)) if g != stamp.generation => Err(MultibodyError::StaleSolution(
-                "the workspace has been used by another analysis since this solution".into(),
-            )),
             None => Err(MultibodyError::StaleSolution(
                 "the workspace holds no solution".into(),
             )),
+            // The workspace must still hold this very solve: nothing
+            // evaluated, factorised or solved since, and solved at the
+            // stamp's state (another workspace may have done as much work
+            // at another state).
+            Some((g, motion))
+                if g != stamp.generation || ws.generation != g || motion != stamp.motion =>
+            {
+                Err(MultibodyError::StaleSolution(
+                    "the workspace has been used by another analysis since this solution, or holds another"
+                        .into(),
+                ))
+            }
             Some(_) if motion_fingerprint(state) != stamp.motion => {
                 Err(MultibodyError::StaleSolution(
                     "the state has changed since this solution (poses, velocities or time)".into(),

@@ -209,6 +209,8 @@ pub fn inverse_dynamics_step<'a>(
     t: f64,
     options: &AssemblyOptions,
 ) -> Result<Solution<'a>> {
+    // Before the prediction moves the state.
+    super::assemble::check_objects(model, state, ws)?;
     let t_now = state.time;
     // Taken out for the prediction and put back (an empty history does not allocate).
     let mut history = std::mem::take(&mut state.history);

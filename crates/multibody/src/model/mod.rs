@@ -286,11 +286,12 @@ impl Model {
             Err(_) => "unknown body",
         }
     }
-    /// Name of the owner of a block.
+    /// Name of the owner of a block ("unknown joint" or "unknown driver"
+    /// for a handle of another model or out of range).
     pub fn owner_name(&self, owner: ConstraintOwner) -> &str {
         match owner {
-            ConstraintOwner::Joint(j) => &self.joints[j.index()].name,
-            ConstraintOwner::Driver(d) => &self.drivers[d.index()].name,
+            ConstraintOwner::Joint(j) => self.joint(j).map_or("unknown joint", |j| &j.name),
+            ConstraintOwner::Driver(d) => self.driver(d).map_or("unknown driver", |d| &d.name),
         }
     }
     /// Looks a body up by name ("ground" is the ground).
