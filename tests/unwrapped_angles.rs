@@ -256,10 +256,14 @@ fn cylindrical_rotation_over_several_turns() {
             tol * Z_AMP,
         );
     };
-    steps(&model, 0.01, 2.0, |sol| check(sol, 1e-10));
+    let mut last = 0.0;
+    steps(&model, 0.01, 2.0, |sol| {
+        check(sol, 1e-10);
+        last = sol.coordinate(joint, "rotation").unwrap();
+    });
     simulated(&model, &output_times(0.2, 10), |sol| check(sol, 1e-9));
     // 2 s at 12 rad/s: nearly four turns.
-    assert!(W * 2.0 > 3.5 * 2.0 * PI);
+    assert!(last > 3.5 * 2.0 * PI, "{last}");
 }
 
 #[test]
