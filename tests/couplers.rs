@@ -40,17 +40,17 @@
 
 #[path = "support/close.rs"]
 mod close;
+#[path = "support/solve.rs"]
+mod solve;
 
 use close::{close, close3};
-use multibody::analysis::{
-    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate,
-    AssemblyOptions, ForwardOptions, Integrator, InverseDynamicsOptions, Solution,
-};
+use multibody::analysis::{inverse_dynamics_step, simulate, AssemblyOptions, Solution};
 use multibody::output::{coordinate, Frame};
 use multibody::{
     Body, BodyId, CouplerTerm, DrivenCoordinate, DriverId, ForceElement, JointId, Model,
     ModelBuilder, MotionProfile, MultibodyError, Rot, State, Vec3, Workspace,
 };
+use solve::{solved_start, tight_forward_options};
 use std::f64::consts::{FRAC_PI_2, TAU};
 use std::sync::Arc;
 
@@ -59,16 +59,6 @@ fn accelerating(theta0: f64, w0: f64, alpha: f64) -> MotionProfile {
     MotionProfile::Function(Arc::new(move |t: f64| {
         [theta0 + w0 * t + 0.5 * alpha * t * t, w0 + alpha * t, alpha]
     }))
-}
-
-fn start(model: &Model) -> (State, Workspace) {
-    let mut state = State::initial(model);
-    let mut ws = Workspace::new(model).unwrap();
-    assemble(model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    let opts = InverseDynamicsOptions::default();
-    project_velocities(model, &mut state, &mut ws, &opts).unwrap();
-    inverse_dynamics(model, &mut state, &mut ws, &opts).unwrap();
-    (state, ws)
 }
 
 /// The wrench the coupler puts on `body` (world, about its report point).
@@ -168,7 +158,7 @@ fn rack_and_pinion() -> RackAndPinion {
 #[test]
 fn rack_and_pinion_kinematics_and_efforts() {
     let m = rack_and_pinion();
-    let (mut state, mut ws) = start(&m.model);
+    let (mut state, mut ws) = solved_start(&m.model);
     let f_scale = PUSH.abs() + RACK_M * PITCH_R * ALPHA;
     let mut last_theta = 0.0;
     for k in 0..=60 {
@@ -287,7 +277,7 @@ fn screw_advances_one_lead_per_turn_and_converts_torque_to_thrust() {
         )
         .unwrap();
     let model = b.build().unwrap();
-    let (mut state, mut ws) = start(&model);
+    let (mut state, mut ws) = solved_start(&model);
     let force = NUT_M * LEAD * alpha / TAU + NUT_M * G;
     let torque = -LEAD / TAU * force;
     assert!((force.abs() - torque.abs() * TAU / LEAD).abs() < 1e-12 * force.abs());
@@ -486,7 +476,7 @@ fn differential_splits_the_effort_in_inverse_dynamics_steps() {
     // The coupler's row touches the two outputs, the carrier and the ground.
     let block = d.model.joint_block(d.coupler).unwrap();
     assert_eq!(d.model.block_bodies(block).len(), 4);
-    let (mut state, mut ws) = start(&d.model);
+    let (mut state, mut ws) = solved_start(&d.model);
     check_differential(&d, &Solution::of(&d.model, &state, &ws).unwrap(), 1e-10);
     // The outputs' free motion is integrated by the step's predictor, exact
     // for constant accelerations.
@@ -510,16 +500,7 @@ fn differential_in_forward_dynamics() {
     let d = differential();
     let mut state = State::initial(&d.model);
     let mut ws = Workspace::new(&d.model).unwrap();
-    let opts = ForwardOptions {
-        integrator: Integrator::DormandPrince {
-            rtol: 1e-12,
-            atol_length: 1e-12,
-            atol_angle: 1e-12,
-            initial_step: 1e-4,
-            min_step: 1e-12,
-        },
-        ..Default::default()
-    };
+    let opts = tight_forward_options();
     let times: Vec<f64> = (0..=10).map(|k| 0.2 * k as f64).collect();
     let mut count = 0;
     simulate(&d.model, &mut state, &mut ws, &opts, &times, |sol, _| {

@@ -36,48 +36,33 @@
 mod four_bar;
 #[path = "support/planar_slider_crank.rs"]
 mod planar_slider_crank;
+#[path = "support/solve.rs"]
+mod solve;
 
 #[path = "support/close.rs"]
 mod close;
 use close::{close, close3};
 use four_bar::{build, check_motion, check_pin_forces, freudenstein, sigma, Joints, Mech};
-use multibody::analysis::{
-    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,
-    InverseDynamicsOptions, RedundancyPolicy, Solution,
-};
+use multibody::analysis::{inverse_dynamics_step, AssemblyOptions, RedundancyPolicy, Solution};
 use multibody::output::{Frame, JointReaction};
 use multibody::{
     Body, BodyId, DrivenCoordinate, DriverId, JointId, Model, ModelBuilder, MotionProfile, Rot,
     State, Vec3, Workspace,
 };
 use planar_slider_crank as sc;
+use solve::solved_start_with;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 fn wrap(a: f64) -> f64 {
     (a + PI).rem_euclid(TAU) - PI
 }
 
-/// Assembles under `policy`, projects the velocities, solves.
+/// The start solved under `policy`; under the default one, nothing dropped.
 fn start(model: &Model, policy: RedundancyPolicy) -> (State, Workspace) {
-    let mut state = State::initial(model);
-    let mut ws = Workspace::new(model).unwrap();
-    let report = assemble(
-        model,
-        &mut state,
-        &mut ws,
-        &AssemblyOptions {
-            redundancy: policy,
-            ..Default::default()
-        },
-    )
-    .unwrap();
+    let (state, ws) = solved_start_with(model, policy);
     if policy == RedundancyPolicy::Error {
-        assert!(report.dropped.is_empty());
         assert!(ws.dependent_equations().is_empty());
     }
-    let opts = InverseDynamicsOptions { redundancy: policy };
-    project_velocities(model, &mut state, &mut ws, &opts).unwrap();
-    inverse_dynamics(model, &mut state, &mut ws, &opts).unwrap();
     (state, ws)
 }
 

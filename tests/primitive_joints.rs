@@ -59,10 +59,12 @@
 
 #[path = "support/close.rs"]
 mod close;
+#[path = "support/solve.rs"]
+mod solve;
 use close::{close, close3};
 use multibody::analysis::{
-    assemble, inverse_dynamics, project_velocities, simulate, AssemblyOptions, ForwardOptions,
-    Integrator, InverseDynamicsOptions, Solution,
+    assemble, inverse_dynamics, project_velocities, simulate, AssemblyOptions,
+    InverseDynamicsOptions, Solution,
 };
 use multibody::math::{frame_from_z_axis, Mat3};
 use multibody::output::Frame;
@@ -70,6 +72,7 @@ use multibody::{
     Body, BodyId, DrivenCoordinate, ForceElement, JointId, JointKind, Model, ModelBuilder,
     MotionProfile, Rot, State, Vec3, Workspace,
 };
+use solve::tight_forward_options;
 use std::f64::consts::FRAC_PI_2;
 use std::sync::Arc;
 
@@ -170,19 +173,6 @@ fn reaction(sol: &Solution, joint: JointId) -> (Vec3, Vec3) {
     (r.force_on_i, r.torque_on_i)
 }
 
-fn forward_options() -> ForwardOptions {
-    ForwardOptions {
-        integrator: Integrator::DormandPrince {
-            rtol: 1e-12,
-            atol_length: 1e-12,
-            atol_angle: 1e-12,
-            initial_step: 1e-4,
-            min_step: 1e-12,
-        },
-        ..Default::default()
-    }
-}
-
 /// Runs `simulate` over 1 s and calls `check` at 10 output times.
 fn along_motion(rig: &Rig, mut check: impl FnMut(&Solution)) {
     let mut state = State::initial(&rig.model);
@@ -193,7 +183,7 @@ fn along_motion(rig: &Rig, mut check: impl FnMut(&Solution)) {
         &rig.model,
         &mut state,
         &mut ws,
-        &forward_options(),
+        &tight_forward_options(),
         &times,
         |sol, _| {
             check(sol);

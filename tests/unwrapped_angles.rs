@@ -30,11 +30,12 @@
 
 #[path = "support/close.rs"]
 mod close;
+#[path = "support/solve.rs"]
+mod solve;
 
 use close::close;
 use multibody::analysis::{
-    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate,
-    AssemblyOptions, ForwardOptions, InverseDynamicsOptions, Solution,
+    inverse_dynamics_step, simulate, AssemblyOptions, ForwardOptions, Solution,
 };
 use multibody::math::Mat3;
 use multibody::{
@@ -42,22 +43,13 @@ use multibody::{
     State, Vec3, Workspace,
 };
 use nalgebra::Rotation3;
+use solve::solved_start;
 use std::f64::consts::PI;
 use std::sync::Arc;
 
-fn start(model: &Model) -> (State, Workspace) {
-    let mut state = State::initial(model);
-    let mut ws = Workspace::new(model).unwrap();
-    assemble(model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    let opts = InverseDynamicsOptions::default();
-    project_velocities(model, &mut state, &mut ws, &opts).unwrap();
-    inverse_dynamics(model, &mut state, &mut ws, &opts).unwrap();
-    (state, ws)
-}
-
 /// Steps of `dt` up to `t_end`, calling `check` at each solved state.
 fn steps(model: &Model, dt: f64, t_end: f64, mut check: impl FnMut(&Solution)) {
-    let (mut state, mut ws) = start(model);
+    let (mut state, mut ws) = solved_start(model);
     check(&Solution::of(model, &state, &ws).unwrap());
     let n = (t_end / dt).round() as usize;
     for k in 1..=n {

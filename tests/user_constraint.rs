@@ -44,6 +44,8 @@
 
 #[path = "support/slider_crank.rs"]
 mod slider_crank;
+#[path = "support/solve.rs"]
+mod solve;
 
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate,
@@ -58,6 +60,7 @@ use multibody::{
     Real, Rot, State, Unit, Vec3, Workspace,
 };
 use slider_crank::{slider_crank_with, PinJoints, BUILT_IN};
+use solve::solved_start;
 use std::f64::consts::{FRAC_PI_2, TAU};
 use std::sync::Arc;
 
@@ -234,16 +237,6 @@ fn driven(pins: &PinJoints, drive: bool) -> Driven {
     }
 }
 
-fn start(m: &Model) -> (State, Workspace) {
-    let mut state = State::initial(m);
-    let mut ws = Workspace::new(m).unwrap();
-    assemble(m, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    let opts = InverseDynamicsOptions::default();
-    project_velocities(m, &mut state, &mut ws, &opts).unwrap();
-    inverse_dynamics(m, &mut state, &mut ws, &opts).unwrap();
-    (state, ws)
-}
-
 /// Every number a user reads from a solved state, in a fixed order.
 fn readings(sol: &Solution, crank_pin: multibody::JointId, motor: multibody::DriverId) -> Vec<f64> {
     let model = sol.model();
@@ -288,7 +281,7 @@ fn assert_bit_identical(what: &str, got: &[f64], want: &[f64]) {
 /// The readings of a driven motion over 2.5 crank turns, at each step.
 fn driven_run(pins: &PinJoints) -> Vec<Vec<f64>> {
     let m = driven(pins, true);
-    let (mut state, mut ws) = start(&m.model);
+    let (mut state, mut ws) = solved_start(&m.model);
     let steps = 150;
     let dt = 2.5 * TAU / OMEGA / steps as f64;
     let mut out = Vec::new();
@@ -334,7 +327,7 @@ fn user_revolute_and_ball_reproduce_the_built_ins_over_a_driven_motion() {
 fn a_wrong_gamma_sign_in_a_user_hinge_is_caught() {
     let built_in = driven_run(&BUILT_IN);
     let m = driven(&BUGGY_PINS, true);
-    let (state, ws) = start(&m.model);
+    let (state, ws) = solved_start(&m.model);
     let sol = Solution::of(&m.model, &state, &ws).unwrap();
     let buggy = readings(&sol, m.crank_pin, m.motor);
     let differs = buggy
