@@ -104,3 +104,50 @@ fn pendulum_tension_and_reaction_over_a_swing() {
         );
     }
 }
+
+/// A watch-sized pendulum: 2 mg on 0.8 mm, inertia 5e-14 kg m^2 about its
+/// centre of mass (the pendulum above in units of 1e-6 kg and 1e-3 m), at
+/// 0.7 rad and 1.3 rad/s. The pivot force is the closed form
+/// F = m a - m g with a from theta'' = -m g L sin(theta) / (J + m L^2) and
+/// the centripetal L w^2, to round-off (1e-12 of |F|): body pivots are
+/// masses and inertias in SI units, so no absolute threshold may touch them.
+#[test]
+fn a_milligram_pendulum_has_the_closed_form_reaction() {
+    let (m, l, j, g) = (M * 1e-6, L * 1e-3, J * 1e-12, G * 1e-3);
+    let (theta, w): (f64, f64) = (0.7, 1.3);
+    let com = Vec3::new(l * theta.sin(), 0.0, -l * theta.cos());
+    let tangent = Vec3::new(theta.cos(), 0.0, theta.sin());
+    let mut b = ModelBuilder::new();
+    b.gravity(Vec3::new(0.0, 0.0, -g));
+    let body = b
+        .add_body(
+            Body::new("bob", m, [j, j, j])
+                .at(com, Rot::identity())
+                .moving(-w * l * tangent, Vec3::zeros()),
+        )
+        .unwrap();
+    let axis = frame_from_z_axis(&Vec3::y());
+    let mb = b.add_marker("bob_pivot", body, -com, axis).unwrap();
+    let mg = b
+        .add_marker("ground_pivot", b.ground(), Vec3::zeros(), axis)
+        .unwrap();
+    let pin = b.revolute("pin", mb, mg).unwrap();
+    let model = b.build().unwrap();
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let io = InverseDynamicsOptions::default();
+    assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+    project_velocities(&model, &mut state, &mut ws, &io).unwrap();
+    let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+    let omega = sol.state().angular_velocity_w(body).unwrap().y;
+    let th_dd = -m * g * l * theta.sin() / (j + m * l * l);
+    let a = -l * omega * omega * (com / l) + l * th_dd * tangent;
+    let f_expected = m * a - m * Vec3::new(0.0, 0.0, -g);
+    let r = sol.joint_reaction(pin, Frame::World).unwrap();
+    assert!(
+        (r.force_on_i - f_expected).norm() < 1e-12 * f_expected.norm(),
+        "{:?} vs {:?}",
+        r.force_on_i,
+        f_expected
+    );
+}

@@ -16,8 +16,8 @@ use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::SparseColMat;
 use faer::{Conj, MatMut, Par, Side};
 
-/// Pivots of magnitude at most this (rows are scaled to unit Schur diagonal) are
-/// treated as dependent and replaced by `-DELTA`.
+/// Equation pivots of magnitude at most this (rows are scaled to unit Schur
+/// diagonal) are treated as dependent and replaced by `-DELTA`.
 pub const EPSILON: f64 = 1e-10;
 /// The value a dependent pivot is replaced with.
 pub const DELTA: f64 = 1e-8;
@@ -99,9 +99,14 @@ impl LdltSolver {
             }
         };
         let pivot_slot: Vec<usize> = (0..dim).map(|old| col_ptr[inv[old]]).collect();
+        // Only the equations' pivots are regularised (sign -1). A body
+        // coordinate's pivot is its mass or inertia plus positive updates,
+        // in kg or kg m^2: an absolute threshold would replace the inertia
+        // of a small body (a 2 mg, 1 mm link has 5e-14 kg m^2) by DELTA,
+        // so its sign is 0 (never regularised).
         let signs = forward
             .iter()
-            .map(|&old| if old < pattern.n { 1 } else { -1 })
+            .map(|&old| if old < pattern.n { 0 } else { -1 })
             .collect();
         let req = StackReq::any_of(&[
             symbolic.factorize_numeric_ldlt_scratch::<f64>(Par::Seq, Default::default()),
@@ -123,8 +128,9 @@ impl LdltSolver {
     }
 
     /// Numeric factorisation of the current values of `pattern.lower`. With
-    /// `regularize`, pivots of magnitude at most [`EPSILON`] (or of the wrong
-    /// sign) are replaced by `+-DELTA`: dependent rows get a multiplier of zero.
+    /// `regularize`, equation pivots of magnitude at most [`EPSILON`] (or
+    /// positive) are replaced by `-DELTA`: dependent rows get a multiplier
+    /// of zero. Body pivots (masses and inertias) are never changed.
     pub fn factorize(
         &mut self,
         pattern: &KktPattern,
