@@ -62,3 +62,56 @@ fn the_expander_with_1000_pistons_stores_a_factor_linear_in_the_pistons() {
         "factor entries per body {per_body:?}"
     );
 }
+
+/// A tree of 13 bodies joined by ball joints at their centres of mass, all
+/// at one point: body 4 has six neighbours (a hub), body 2 hangs from body 1
+/// (held by the ground) and holds the hub. A tree has no loops, so no
+/// equation depends on the others (the Schur strategy agrees); with the hub
+/// held still, as the hub order eliminates it, body 2's two ball joints act
+/// on its three translations alone and the second one's pivots vanish. The
+/// factorisation must notice and use the plain order, not call them dependent.
+#[test]
+fn ball_joints_at_the_centres_of_mass_of_a_hub_tree_are_independent() {
+    use multibody::kkt::KktStrategy;
+    use multibody::{Body, BodyId, ModelBuilder, Rot, Vec3};
+    let parents = [
+        None,
+        None,
+        Some(1),
+        Some(1),
+        Some(2),
+        Some(4),
+        Some(4),
+        None,
+        Some(4),
+        Some(4),
+        None,
+        None,
+        Some(4),
+    ];
+    let mut b = ModelBuilder::new();
+    let ids: Vec<BodyId> = (0..parents.len())
+        .map(|k| {
+            b.add_body(Body::new(format!("body{k}"), 1.0, [0.1, 0.1, 0.1]))
+                .unwrap()
+        })
+        .collect();
+    for (k, parent) in parents.iter().enumerate() {
+        let p = parent.map_or(BodyId::GROUND, |q| ids[q]);
+        let mi = b
+            .add_marker(&format!("parent{k}"), p, Vec3::zeros(), Rot::identity())
+            .unwrap();
+        let mj = b
+            .add_marker(&format!("child{k}"), ids[k], Vec3::zeros(), Rot::identity())
+            .unwrap();
+        b.ball(&format!("joint{k}"), mi, mj).unwrap();
+    }
+    let model = b.build().unwrap();
+    for strategy in [KktStrategy::SparseLdltBodyFirst, KktStrategy::SchurCholesky] {
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::with_strategy(&model, strategy).unwrap();
+        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default())
+            .unwrap_or_else(|e| panic!("{strategy:?}: {e}"));
+        assert!(ws.dependent_equations().is_empty(), "{strategy:?}");
+    }
+}

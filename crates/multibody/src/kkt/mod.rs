@@ -68,7 +68,8 @@ pub enum KktStrategy {
 pub const EARLY_PIVOT_MIN: f64 = 1e-4;
 
 /// The LDL^T strategy: the hub-aware order, and the plain body-first order
-/// built when an early pivot is too small (then used from there on).
+/// built when an early pivot is too small, or another pivot eliminated
+/// before a hub was regularised (then used from there on).
 #[derive(Debug)]
 pub struct LdltOrders {
     fast: LdltSolver,
@@ -76,6 +77,12 @@ pub struct LdltOrders {
     use_plain: bool,
     /// Original indices of the early equations (empty without hubs).
     early: Vec<usize>,
+    /// Original indices of the other equations eliminated before the last
+    /// hub. With the hubs held still, their pivots can vanish where the
+    /// plain order's do not (a body pinned to a hub by an early ball joint
+    /// at its centre of mass and to the ground by another); a regularised
+    /// one sends the factorisation to the plain order too.
+    held: Vec<usize>,
 }
 
 impl LdltOrders {
@@ -84,11 +91,32 @@ impl LdltOrders {
             .filter(|&r| pattern.early[r])
             .map(|r| pattern.n + r)
             .collect();
+        let mut position = vec![0; pattern.forward.len()];
+        for (p, &old) in pattern.forward.iter().enumerate() {
+            position[old] = p;
+        }
+        // The hub of an early equation is its body eliminated last.
+        let last_hub = early
+            .iter()
+            .filter_map(|&u| {
+                pattern
+                    .row_bodies(u - pattern.n)
+                    .iter()
+                    .map(|&(k, _)| position[6 * k as usize])
+                    .max()
+            })
+            .max()
+            .unwrap_or(0);
+        let held = (0..pattern.m)
+            .filter(|&r| !pattern.early[r] && position[pattern.n + r] < last_hub)
+            .map(|r| pattern.n + r)
+            .collect();
         Ok(LdltOrders {
             fast: LdltSolver::new(pattern, &pattern.forward)?,
             plain: None,
             use_plain: false,
             early,
+            held,
         })
     }
 
@@ -109,7 +137,8 @@ impl LdltOrders {
             let safe = self
                 .early
                 .iter()
-                .all(|&u| self.fast.pivot(u).abs() >= EARLY_PIVOT_MIN);
+                .all(|&u| self.fast.pivot(u).abs() >= EARLY_PIVOT_MIN)
+                && !self.held.iter().any(|&u| self.fast.is_dependent(u));
             if safe {
                 return Ok(());
             }

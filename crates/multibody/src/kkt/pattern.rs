@@ -245,7 +245,8 @@ impl KktPattern {
 /// body minus the equations placed, passed on to the next body joined); a
 /// shaft already held by its bearing and driver keeps its plate bearing for
 /// the hub. The factorisation still checks every early pivot and falls
-/// back to the plain order if one is small. Returns the order
+/// back to the plain order if one is small (or if any equation eliminated
+/// before a hub has a regularised pivot). Returns the order
 /// (`forward[new] = old`) and which equations are early.
 pub fn body_first_order(model: &Model, hubs: bool) -> (Vec<usize>, Vec<bool>) {
     let nb = model.bodies().len();
