@@ -47,18 +47,15 @@
 //!
 //! Tolerances. Property 2's third law and `applied_power` involve no
 //! solve: they hold to round-off of the terms, 1e-12 of the sum of their
-//! magnitudes. The rest compares results of KKT solves, which hold to the
-//! solve's accuracy: 1e-10 (a few thousand machine epsilons) while the
-//! masses span at most three decades, and beyond that 1e-10 times the mass
-//! ratio over 1e3, because the unpivoted LDL^T loses about log10(ratio)
-//! digits where no pivot is small enough to switch on the refinement (see
-//! `solve_tolerance`). Each is relative to the sum of the magnitudes of the
+//! magnitudes. The rest compares results of KKT solves: 1e-11 (see
+//! `SOLVE_TOLERANCE`), and 1e-10 for the Newton-Euler residuals, which sum
+//! many reactions. Each is relative to the sum of the magnitudes of the
 //! balance's terms, or, for a body's acceleration or a reaction, to the
 //! body's largest force (inertial, gravity, applied, reaction, effort) and
 //! torque (at least that force times the body's radius of gyration, and at
 //! least its mass and size times the largest acceleration of any body:
-//! the solve couples them all). Compared through forces: |m (a - a')| and
-//! |J (w' - w'')|.
+//! the solve couples them all). Accelerations are compared through forces:
+//! |m (a - a')| and |J (w' - w'')|.
 //!
 //! Cases: 64 per property by default (`PROPTEST_CASES` raises it), from a
 //! fixed seed (`PROPTEST_RNG_SEED` changes it), so failures reproduce; a
@@ -947,22 +944,12 @@ fn kinetic_energy_rate(model: &Model, state: &State) -> (f64, f64) {
     (rate, scale)
 }
 
-/// The relative accuracy expected of a solve: 1e-10, times the mass ratio
-/// over 1e3 beyond that. The unpivoted LDL^T loses digits with the ratio of
-/// the masses of bodies it couples; solves are refined in extended
-/// precision only when a pivot shows it (below 1e-3), and a light body
-/// between heavy ones can lose `log10(ratio)` digits with pivots above
-/// that (a 0.018 kg body between 846 kg and 42 kg ones: 4e-10 of the
-/// power balance at a smallest pivot of 1.2e-3).
-fn solve_tolerance(model: &Model) -> f64 {
-    let (lo, hi) = model
-        .bodies()
-        .iter()
-        .fold((f64::INFINITY, 0.0_f64), |(lo, hi), b| {
-            (lo.min(b.mass), hi.max(b.mass))
-        });
-    1e-10 * (hi / lo / 1e3).max(1.0)
-}
+/// The relative accuracy expected of a solve: 1e-11, a few ten thousand
+/// machine epsilons. The unpivoted LDL^T loses about log10(ratio) digits
+/// to the ratio of the masses it couples; the solver refines in extended
+/// precision when a pivot or the spread of the masses shows it, and then
+/// the results hold to round-off (1e-12 held over 2000 cases).
+const SOLVE_TOLERANCE: f64 = 1e-11;
 
 // ---------------------------------------------------------------------------
 // Running the properties
@@ -1243,7 +1230,7 @@ fn power_balance(spec: &MechanismSpec) -> Result<(), TestCaseError> {
                 .map_err(fail)?
         };
         let (mut driver_power, mut driver_scale) = (0.0, 0.0);
-        let tol = solve_tolerance(model);
+        let tol = SOLVE_TOLERANCE;
         // The velocities' scale: the fastest body (points at L from its centre).
         let speed = (0..built.bodies.len())
             .map(|k| {
@@ -1377,7 +1364,7 @@ fn inverse_then_forward_dynamics_agree() {
             .collect::<Result<_, _>>()
             .map_err(fail)?;
         let scales = body_scales(&built, &state, &sol)?;
-        let tol = solve_tolerance(model);
+        let tol = SOLVE_TOLERANCE;
         let free = build(spec, Variant::Undriven { efforts: &efforts });
         let mut free_state = state.rebind(&free.model).map_err(fail)?;
         let mut free_ws = Workspace::new(&free.model).map_err(fail)?;

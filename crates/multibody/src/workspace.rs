@@ -58,6 +58,8 @@ pub struct Workspace {
     pub(crate) rank_tested: bool,
     /// Whether solves with the current factorisation are refined.
     pub(crate) refine: bool,
+    /// [`crate::kkt::refine::mass_spread`] of the model.
+    pub(crate) mass_spread: f64,
     pub(crate) rhs: Vec<f64>,
     pub(crate) refine_b: Vec<f64>,
     pub(crate) refine_r: Vec<f64>,
@@ -121,6 +123,7 @@ impl Workspace {
             null_vectors: Vec::new(),
             rank_tested: false,
             refine: false,
+            mass_spread: crate::kkt::refine::mass_spread(model),
             rhs: vec![0.0; dim],
             refine_b: vec![0.0; dim],
             refine_r: vec![0.0; dim],

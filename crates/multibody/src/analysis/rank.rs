@@ -17,7 +17,7 @@
 use super::evaluate::{fill_matrix, fingerprint, write_body_blocks, Metric};
 use crate::analysis::assemble::RedundancyPolicy;
 use crate::error::{Analysis, EquationRef, MultibodyError, Result};
-use crate::kkt::refine::REFINE_BELOW;
+use crate::kkt::refine::{REFINE_BELOW, SPREAD_REFINE_ABOVE};
 use crate::kkt::FactorError;
 use crate::model::Model;
 use crate::state::State;
@@ -119,7 +119,7 @@ pub(crate) fn factorize_checked(
         ws.factored_for = Some(fingerprint(state));
         smallest = ws.solver.row_pivot_summary(&ws.pattern, &ws.row_active).1;
     }
-    ws.refine = smallest < REFINE_BELOW;
+    ws.refine = smallest < REFINE_BELOW || ws.mass_spread > SPREAD_REFINE_ABOVE;
     Ok(())
 }
 

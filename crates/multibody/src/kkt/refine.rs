@@ -26,6 +26,34 @@ pub const MAX_STEPS: usize = 6;
 /// long chains (0.08) and the hub bench's steps stay above it.
 pub const REFINE_BELOW: f64 = 1e-3;
 
+/// Refinement is also switched on when the bodies' masses and inertias
+/// (over the length scale squared, the dependency test's unit metric)
+/// spread over more than this ratio, whatever the pivots: a light body
+/// coupled to heavy ones loses about `log10(spread)` digits while every
+/// pivot stays above [`REFINE_BELOW`] (a 1.3 g crank driving a 16 t slider
+/// through a 0.7 kg rod: pivots above 1.7e-3, reactions off by 4.5e-10 of
+/// the forces). The expander's spread is 620.
+pub const SPREAD_REFINE_ABOVE: f64 = 1e4;
+
+/// The ratio of the largest to the smallest of the bodies' masses and
+/// principal inertias over `length_scale^2` (1 for a model without bodies).
+pub fn mass_spread(model: &crate::model::Model) -> f64 {
+    let l2 = model.length_scale() * model.length_scale();
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
+    for b in model.bodies() {
+        let e = b.inertia_b.symmetric_eigenvalues();
+        for v in [b.mass, e[0] / l2, e[1] / l2, e[2] / l2] {
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+    }
+    if hi > 0.0 && lo > 0.0 {
+        hi / lo
+    } else {
+        1.0
+    }
+}
+
 /// `a + b` as a double-double (value, error).
 #[inline(always)]
 fn two_sum(a: f64, b: f64) -> (f64, f64) {
