@@ -146,6 +146,14 @@ impl Scale {
         length: 1.0,
         ratios: [1.0; 3],
     };
+    /// Three links' bodies from their base (mass [kg], principal inertia [kg m^2]).
+    fn bodies(&self, base: [(f64, [f64; 3]); 3]) -> [LinkBody; 3] {
+        let mut k = 0;
+        base.map(|(mass, inertia)| {
+            k += 1;
+            self.body(k - 1, LinkBody { mass, inertia })
+        })
+    }
     fn body(&self, k: usize, b: LinkBody) -> LinkBody {
         let m = self.mass * self.ratios[k];
         LinkBody {
@@ -164,6 +172,35 @@ struct Reactions {
     effort: f64,
     force_scale: f64,
     size: f64,
+}
+
+/// Drives the crank (`joints[0]`) at W from `theta`, solves, and returns the
+/// reactions beside the closed form's `reference`.
+fn driven(
+    mut b: ModelBuilder,
+    joints: &[JointId],
+    theta: f64,
+    reference: Reactions,
+) -> (Reactions, Reactions) {
+    let motor = b
+        .add_driver(
+            "motor",
+            joints[0],
+            DrivenCoordinate::Rotation,
+            MotionProfile::ConstantVelocity {
+                initial: theta,
+                rate: W,
+            },
+        )
+        .unwrap();
+    let (forces, torques, effort) = solve(b, joints, motor);
+    let got = Reactions {
+        forces,
+        torques,
+        effort,
+        ..reference.clone()
+    };
+    (got, reference)
 }
 
 /// Sets the bodies at the closed-form motion (centre of mass, angle, rates),
@@ -311,29 +348,11 @@ fn slider_crank(theta: f64, scale: Scale) -> (Reactions, Reactions) {
     let (r, l, a_cg, b_cg) = (0.08 * s, 0.30 * s, 0.03 * s, 0.11 * s);
     let d_slider = mul(s, [0.015, 0.02]);
     let g = [0.0, -G * s];
-    let bodies = [
-        scale.body(
-            0,
-            LinkBody {
-                mass: 1.2,
-                inertia: [1.0e-3, 2.0e-3, 2.5e-3],
-            },
-        ),
-        scale.body(
-            1,
-            LinkBody {
-                mass: 0.7,
-                inertia: [1.0e-4, 5.3e-3, 5.3e-3],
-            },
-        ),
-        scale.body(
-            2,
-            LinkBody {
-                mass: 0.9,
-                inertia: [4.0e-4, 5.0e-4, 6.0e-4],
-            },
-        ),
-    ];
+    let bodies = scale.bodies([
+        (1.2, [1.0e-3, 2.0e-3, 2.5e-3]),
+        (0.7, [1.0e-4, 5.3e-3, 5.3e-3]),
+        (0.9, [4.0e-4, 5.0e-4, 6.0e-4]),
+    ]);
     // Kinematics.
     let crank = Link {
         phi: [theta, W, 0.0],
@@ -411,37 +430,23 @@ fn slider_crank(theta: f64, scale: Scale) -> (Reactions, Reactions) {
         b.ball("wrist_pin", rod_b, slider_b).unwrap(),
         b.prismatic("slide", slider_slide, g_slide).unwrap(),
     ];
-    let motor = b
-        .add_driver(
-            "motor",
-            joints[0],
-            DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity {
-                initial: theta,
-                rate: W,
-            },
-        )
-        .unwrap();
-    let (forces, torques, effort) = solve(b, &joints, motor);
-    let reference = Reactions {
-        forces: vec![v3(f_o), v3(f_a), v3(f_b), v3([0.0, side])],
-        torques: vec![
-            Vec3::zeros(),
-            Vec3::zeros(),
-            Vec3::zeros(),
-            Vec3::new(0.0, 0.0, moment),
-        ],
-        effort: torque,
-        force_scale: force_scale(G * s, &[(bodies[0], c1), (bodies[1], c2), (bodies[2], c3)]),
-        size: l,
-    };
-    let got = Reactions {
-        forces,
-        torques,
-        effort,
-        ..reference.clone()
-    };
-    (got, reference)
+    driven(
+        b,
+        &joints,
+        theta,
+        Reactions {
+            forces: vec![v3(f_o), v3(f_a), v3(f_b), v3([0.0, side])],
+            torques: vec![
+                Vec3::zeros(),
+                Vec3::zeros(),
+                Vec3::zeros(),
+                Vec3::new(0.0, 0.0, moment),
+            ],
+            effort: torque,
+            force_scale: force_scale(G * s, &[(bodies[0], c1), (bodies[1], c2), (bodies[2], c3)]),
+            size: l,
+        },
+    )
 }
 
 // ---------------------------------------------------------------------------
@@ -471,29 +476,11 @@ fn four_bar(theta: f64, scale: Scale) -> (Reactions, Reactions) {
     let (la, lb, lc, ld) = (0.10 * s, 0.35 * s, 0.25 * s, 0.30 * s);
     let kappa = [0.3, 0.4, 0.6];
     let g = [0.0, -G * s];
-    let bodies = [
-        scale.body(
-            0,
-            LinkBody {
-                mass: 0.5,
-                inertia: [1.0e-4, 6.0e-4, 6.5e-4],
-            },
-        ),
-        scale.body(
-            1,
-            LinkBody {
-                mass: 0.8,
-                inertia: [2.0e-4, 8.0e-3, 8.1e-3],
-            },
-        ),
-        scale.body(
-            2,
-            LinkBody {
-                mass: 0.6,
-                inertia: [1.5e-4, 3.0e-3, 3.1e-3],
-            },
-        ),
-    ];
+    let bodies = scale.bodies([
+        (0.5, [1.0e-4, 6.0e-4, 6.5e-4]),
+        (0.8, [2.0e-4, 8.0e-3, 8.1e-3]),
+        (0.6, [1.5e-4, 3.0e-3, 3.1e-3]),
+    ]);
     let o4 = Point::at([ld, 0.0]);
     let crank = Link {
         phi: [theta, W, 0.0],
@@ -590,32 +577,18 @@ fn four_bar(theta: f64, scale: Scale) -> (Reactions, Reactions) {
             .unwrap(),
         b.ball("coupler_B", coupler_b, rocker_b).unwrap(),
     ];
-    let motor = b
-        .add_driver(
-            "motor",
-            joints[0],
-            DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity {
-                initial: theta,
-                rate: W,
-            },
-        )
-        .unwrap();
-    let (forces, torques, effort) = solve(b, &joints, motor);
-    let reference = Reactions {
-        forces: vec![v3(f_o2), v3(f_o4), v3(f_a), v3(f_b)],
-        torques: vec![Vec3::zeros(); 4],
-        effort: torque,
-        force_scale: force_scale(G * s, &[(bodies[0], c2), (bodies[1], c3), (bodies[2], c4)]),
-        size: lb,
-    };
-    let got = Reactions {
-        forces,
-        torques,
-        effort,
-        ..reference.clone()
-    };
-    (got, reference)
+    driven(
+        b,
+        &joints,
+        theta,
+        Reactions {
+            forces: vec![v3(f_o2), v3(f_o4), v3(f_a), v3(f_b)],
+            torques: vec![Vec3::zeros(); 4],
+            effort: torque,
+            force_scale: force_scale(G * s, &[(bodies[0], c2), (bodies[1], c3), (bodies[2], c4)]),
+            size: lb,
+        },
+    )
 }
 
 // ---------------------------------------------------------------------------
