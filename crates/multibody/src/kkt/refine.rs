@@ -17,9 +17,42 @@ use faer::sparse::SparseColMat;
 pub const MAX_STEPS: usize = 6;
 
 /// Refinement is switched on when an active equation's pivot (rows scaled
-/// to a unit Schur diagonal) is smaller than this: the factorisation alone
-/// would lose about `-log10(pivot)` digits.
-pub const REFINE_BELOW: f64 = 1e-7;
+/// to a unit Schur diagonal) is smaller than this. A small pivot from a
+/// mass ratio costs the unrefined solve more digits than `-log10(pivot)`:
+/// over 1500 random trees with masses across six decades
+/// (`tests/random_mechanisms.rs`), the unrefined velocities' relative error
+/// was up to 7e-14 for pivots from 1e-2 to 1e-1, 8e-12 from 1e-3 to 1e-2,
+/// 5e-10 from 1e-4 to 1e-3 and 2e-9 from 1e-5 to 1e-4. The expander (0.13),
+/// long chains (0.08) and the hub bench's steps stay above it.
+pub const REFINE_BELOW: f64 = 1e-3;
+
+/// Refinement is also switched on when the bodies' masses and inertias
+/// (over the length scale squared, the dependency test's unit metric)
+/// spread over more than this ratio, whatever the pivots: a light body
+/// coupled to heavy ones loses about `log10(spread)` digits while every
+/// pivot stays above [`REFINE_BELOW`] (a 1.3 g crank driving a 16 t slider
+/// through a 0.7 kg rod: pivots above 1.7e-3, reactions off by 4.5e-10 of
+/// the forces). The expander's spread is 620.
+pub const SPREAD_REFINE_ABOVE: f64 = 1e4;
+
+/// The ratio of the largest to the smallest of the bodies' masses and
+/// principal inertias over `length_scale^2` (1 for a model without bodies).
+pub fn mass_spread(model: &crate::model::Model) -> f64 {
+    let l2 = model.length_scale() * model.length_scale();
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
+    for b in model.bodies() {
+        let e = b.inertia_b.symmetric_eigenvalues();
+        for v in [b.mass, e[0] / l2, e[1] / l2, e[2] / l2] {
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+    }
+    if hi > 0.0 && lo > 0.0 {
+        hi / lo
+    } else {
+        1.0
+    }
+}
 
 /// `a + b` as a double-double (value, error).
 #[inline(always)]
