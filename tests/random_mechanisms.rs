@@ -1288,7 +1288,7 @@ fn body_scales(
     sol: &multibody::Solution,
 ) -> Result<Vec<(f64, f64)>, TestCaseError> {
     let model = &built.model;
-    let (mut loads, _) = applied(&built, state);
+    let (mut loads, _) = applied(built, state);
     for j in &built.joints {
         let r = sol.joint_reaction(j.id, Frame::World).map_err(fail)?;
         for (side, force, point, torque) in [

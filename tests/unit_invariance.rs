@@ -27,8 +27,8 @@
 //! loop closure: position by circle intersection (four-bar) or the slider
 //! formula, velocities and accelerations from the derivatives of the loop
 //! equation, two linear equations each. Points of a link move rigidly:
-//! r = P + R(phi) d, v = v_P + phi' k x (r - P), a = a_P + phi'' k x (r - P)
-//! - phi'^2 (r - P). The reactions follow from each link's Newton-Euler
+//! r = P + R(phi) d, v = v_P + phi' k x (r - P),
+//! a = a_P + phi'' k x (r - P) - phi'^2 (r - P). The reactions follow from each link's Newton-Euler
 //! equations, solved link by link (derivations at each mechanism). The
 //! links' inertias are diagonal with z principal, so the out-of-plane
 //! reactions vanish.
