@@ -6,7 +6,7 @@ use super::evaluate::{evaluate_rates, evaluate_rows, fingerprint, motion_fingerp
 use super::rank::factorize_checked;
 use super::solution::Solution;
 use crate::error::{Analysis, MultibodyError, Result};
-use crate::force::{ForceAt, ForceElement, ForceInput};
+use crate::force::{DynForceLaw, ForceAt, ForceElement, ForceInput, SpringDamper};
 use crate::kinematics::{BodyKin, MarkerKin};
 use crate::math::Vec3;
 use crate::model::Model;
@@ -123,34 +123,36 @@ pub(crate) fn generalized_forces(
         let body = m.body.moving().map_or(BodyKin::GROUND, |k| kin[k]);
         (m.body.moving(), MarkerKin::origin_only(body, &m.position_b))
     };
+    let apply_law = |q: &mut [f64], law: &dyn DynForceLaw, params: &[f64]| {
+        let ids = law.markers();
+        let mut frames = [MarkerKin {
+            body: BodyKin::GROUND,
+            arm_w: Vec3::zeros(),
+            point_w: Vec3::zeros(),
+            rot_wm: crate::math::Mat3::identity(),
+        }; MAX_CONSTRAINT_MARKERS];
+        let mut out = [ForceAt::<f64>::default(); MAX_CONSTRAINT_MARKERS];
+        for (slot, id) in frames.iter_mut().zip(ids) {
+            let m = &model.markers[id.index()];
+            let body = m.body.moving().map_or(BodyKin::GROUND, |k| kin[k]);
+            *slot = MarkerKin::new(body, &m.position_b, &m.rot_bm_matrix);
+        }
+        let input = ForceInput {
+            markers: &frames[..ids.len()],
+            time: t,
+            params,
+        };
+        law.evaluate_f64(&input, &mut out[..ids.len()]);
+        for (id, (frame, w)) in ids.iter().zip(frames.iter().zip(&out)) {
+            if let Some(k) = model.markers[id.index()].body.moving() {
+                apply(q, k, w.force_w, w.torque_w + frame.arm_w.cross(&w.force_w));
+            }
+        }
+    };
     for force in model.forces() {
         match &force.element {
             ForceElement::Law(law) => {
-                let ids = law.markers();
-                let mut frames = [MarkerKin {
-                    body: BodyKin::GROUND,
-                    arm_w: Vec3::zeros(),
-                    point_w: Vec3::zeros(),
-                    rot_wm: crate::math::Mat3::identity(),
-                }; MAX_CONSTRAINT_MARKERS];
-                let mut out = [ForceAt::<f64>::default(); MAX_CONSTRAINT_MARKERS];
-                for (slot, id) in frames.iter_mut().zip(ids) {
-                    let m = &model.markers[id.index()];
-                    let body = m.body.moving().map_or(BodyKin::GROUND, |k| kin[k]);
-                    *slot = MarkerKin::new(body, &m.position_b, &m.rot_bm_matrix);
-                }
-                let params: &[f64] = &model.force_params[force.params.clone()];
-                let input = ForceInput {
-                    markers: &frames[..ids.len()],
-                    time: t,
-                    params,
-                };
-                law.evaluate_f64(&input, &mut out[..ids.len()]);
-                for (id, (frame, w)) in ids.iter().zip(frames.iter().zip(&out)) {
-                    if let Some(k) = model.markers[id.index()].body.moving() {
-                        apply(q, k, w.force_w, w.torque_w + frame.arm_w.cross(&w.force_w));
-                    }
-                }
+                apply_law(q, &**law, &model.force_params[force.params.clone()]);
             }
             ForceElement::PointForce {
                 marker: id,
@@ -179,27 +181,9 @@ pub(crate) fn generalized_forces(
                     apply(q, k, Vec3::zeros(), -tq);
                 }
             }
-            ForceElement::SpringDamper {
-                marker_i,
-                marker_j,
-                stiffness,
-                damping,
-                free_length,
-            } => {
-                let (bi, mi) = marker(*marker_i);
-                let (bj, mj) = marker(*marker_j);
-                let d = mi.point_w - mj.point_w;
-                let len = d.norm();
-                if len > 0.0 {
-                    let u = d / len;
-                    let rate = u.dot(&(mi.velocity_w() - mj.velocity_w()));
-                    let f = u * (stiffness * (len - free_length) + damping * rate);
-                    if let Some(k) = bi {
-                        apply(q, k, -f, mi.arm_w.cross(&(-f)));
-                    }
-                    if let Some(k) = bj {
-                        apply(q, k, f, mj.arm_w.cross(&f));
-                    }
+            ForceElement::SpringDamper { .. } => {
+                if let Some(law) = SpringDamper::of_element(&force.element) {
+                    apply_law(q, &law, &law.parameter_values());
                 }
             }
         }

@@ -3,8 +3,10 @@
 //! and force laws written over [`crate::Real`] ([`law`]).
 
 pub mod law;
+pub mod spring_damper;
 
 pub use law::{DynForceLaw, ForceAt, ForceInput, ForceLaw};
+pub use spring_damper::SpringDamper;
 
 use crate::math::Vec3;
 use crate::model::handles::{BodyId, MarkerId};
