@@ -35,6 +35,11 @@ pub struct LdltSolver {
     gather: Vec<u32>,
     l_values: Vec<f64>,
     signs: Vec<i8>,
+    /// Whether a pivot of the wrong sign (a negative body pivot, a positive
+    /// equation pivot) is regularised too, as for the KKT matrix of the
+    /// masses, which is quasi-definite; matrices with an indefinite (1,1)
+    /// block only regularise vanishing pivots.
+    sign_aware: bool,
     /// For each original index, where its pivot D sits in `l_values`.
     pivot_slot: Vec<usize>,
     forward: Vec<usize>,
@@ -53,7 +58,21 @@ impl LdltSolver {
     /// (`forward[new] = old`; body coordinates before the equations that
     /// need them).
     pub fn new(pattern: &KktPattern, forward: &[usize]) -> Result<Self> {
-        let dim = pattern.n + pattern.m;
+        Self::from_lower(&pattern.lower, pattern.n, forward, true)
+    }
+
+    /// Symbolic analysis of any symmetric matrix stored as its lower
+    /// triangle `lower`, whose first `n` unknowns are body coordinates and
+    /// the others equations, in the elimination order `forward`. With
+    /// `sign_aware`, pivots of the wrong sign for a quasi-definite matrix
+    /// are regularised like vanishing ones.
+    pub fn from_lower(
+        lower: &SparseColMat<usize, f64>,
+        n: usize,
+        forward: &[usize],
+        sign_aware: bool,
+    ) -> Result<Self> {
+        let dim = lower.ncols();
         let mut inverse = vec![0; dim];
         for (new, &old) in forward.iter().enumerate() {
             inverse[old] = new;
@@ -61,8 +80,8 @@ impl LdltSolver {
         let inv = &inverse;
         // Each stored entry (row, col) of the lower triangle goes, renumbered
         // body-first, to the upper triangle of the permuted matrix.
-        let ls = pattern.lower.symbolic();
-        let mut entries = Vec::with_capacity(pattern.nnz());
+        let ls = lower.symbolic();
+        let mut entries = Vec::with_capacity(lower.val().len());
         for col in 0..dim {
             for idx in ls.col_ptr()[col]..ls.col_ptr()[col + 1] {
                 let (a, b) = (inv[ls.row_idx()[idx]], inv[col]);
@@ -99,7 +118,7 @@ impl LdltSolver {
         let pivot_slot: Vec<usize> = (0..dim).map(|old| col_ptr[inv[old]]).collect();
         let signs = forward
             .iter()
-            .map(|&old| if old < pattern.n { 1 } else { -1 })
+            .map(|&old| if old < n { 1 } else { -1 })
             .collect();
         let req = StackReq::any_of(&[
             symbolic.factorize_numeric_ldlt_scratch::<f64>(Par::Seq, Default::default()),
@@ -111,6 +130,7 @@ impl LdltSolver {
             upper,
             gather,
             signs,
+            sign_aware,
             pivot_slot,
             forward: forward.to_vec(),
             permuted: vec![0.0; dim],
@@ -126,12 +146,22 @@ impl LdltSolver {
         pattern: &KktPattern,
         regularize: bool,
     ) -> std::result::Result<(), FactorError> {
+        self.factorize_values(pattern.lower.val(), regularize)
+    }
+
+    /// Numeric factorisation of the lower-triangle values `values` (in the
+    /// storage order of the matrix given to [`LdltSolver::from_lower`]).
+    pub fn factorize_values(
+        &mut self,
+        values: &[f64],
+        regularize: bool,
+    ) -> std::result::Result<(), FactorError> {
         let uv = self.upper.val_mut();
-        for (value, &slot) in pattern.lower.val().iter().zip(&self.gather) {
+        for (value, &slot) in values.iter().zip(&self.gather) {
             uv[slot as usize] = *value;
         }
         let reg = LdltRegularization {
-            dynamic_regularization_signs: Some(&self.signs),
+            dynamic_regularization_signs: self.sign_aware.then_some(&self.signs[..]),
             dynamic_regularization_delta: DELTA,
             dynamic_regularization_epsilon: if regularize { EPSILON } else { 0.0 },
         };

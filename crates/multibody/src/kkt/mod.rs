@@ -11,6 +11,7 @@
 //! values and refactorises numerically without allocating.
 
 pub mod dense_lu;
+pub mod iteration;
 pub mod ldlt;
 pub mod pattern;
 pub mod refine;
@@ -18,6 +19,7 @@ pub mod schur;
 pub mod sparse_lu;
 
 pub use dense_lu::DenseLuSolver;
+pub use iteration::{IterationPattern, IterationSolver};
 pub use ldlt::LdltSolver;
 pub use pattern::KktPattern;
 pub use schur::SchurSolver;

@@ -332,6 +332,21 @@ pub fn body_first_order(model: &Model, hubs: bool) -> (Vec<usize>, Vec<bool>) {
 /// neighbours.
 pub fn body_elimination_order(model: &Model) -> (Vec<usize>, Vec<usize>) {
     let nb = model.bodies().len();
+    let edges = constraint_edges(model);
+    let mut degree = vec![0usize; nb];
+    for &(i, j) in &edges {
+        degree[i] += 1;
+        degree[j] += 1;
+    }
+    let mut perm = minimum_degree_order(nb, &edges);
+    // Hubs last (stable: the others keep their minimum-degree order).
+    perm.sort_by_key(|&k| degree[k] >= HUB_DEGREE);
+    (perm, degree)
+}
+
+/// The edges of the body graph (two moving bodies adjacent when an equation
+/// joins them), each once as `(smaller, larger)`, sorted.
+pub fn constraint_edges(model: &Model) -> Vec<(usize, usize)> {
     let mut edges: Vec<(usize, usize)> = Vec::new();
     for block in model.constraint_blocks() {
         let moving: Vec<usize> = model
@@ -349,14 +364,16 @@ pub fn body_elimination_order(model: &Model) -> (Vec<usize>, Vec<usize>) {
     }
     edges.sort_unstable();
     edges.dedup();
-    let mut degree = vec![0usize; nb];
-    for &(i, j) in &edges {
-        degree[i] += 1;
-        degree[j] += 1;
-    }
+    edges
+}
+
+/// Approximate minimum-degree order (faer's AMD) of a graph of `nb`
+/// vertices given by its `edges` (each once, `(smaller, larger)`):
+/// `order[position] = vertex`. The identity when there is nothing to order.
+pub fn minimum_degree_order(nb: usize, edges: &[(usize, usize)]) -> Vec<usize> {
     let mut perm: Vec<usize> = (0..nb).collect();
     if nb >= 2 && !edges.is_empty() {
-        let (graph, _) = csc_from_entries(nb, nb, &edges);
+        let (graph, _) = csc_from_entries(nb, nb, edges);
         let mut perm_inv = vec![0usize; nb];
         let req = faer::sparse::linalg::amd::order_scratch::<usize>(nb, graph.val().len());
         let mut buffer = faer::dyn_stack::MemBuffer::new(req);
@@ -368,13 +385,11 @@ pub fn body_elimination_order(model: &Model) -> (Vec<usize>, Vec<usize>) {
             faer::dyn_stack::MemStack::new(&mut buffer),
         );
         if ordered.is_err() {
-            // Index overflow only: fall back to the model order.
+            // Index overflow only: fall back to the given order.
             perm = (0..nb).collect();
         }
     }
-    // Hubs last (stable: the others keep their minimum-degree order).
-    perm.sort_by_key(|&k| degree[k] >= HUB_DEGREE);
-    (perm, degree)
+    perm
 }
 
 #[cfg(test)]
