@@ -1,5 +1,9 @@
 //! Forward dynamics against closed forms and conservation laws.
 
+#[path = "support/double_pendulum.rs"]
+mod double_pendulum;
+#[path = "support/hanging_chain.rs"]
+mod hanging_chain;
 #[path = "support/slider_crank.rs"]
 mod slider_crank;
 
@@ -84,40 +88,7 @@ fn large_amplitude_pendulum_period_matches_the_elliptic_integral() {
     );
 }
 
-/// A planar double pendulum of two rods with revolute joints.
-fn double_pendulum() -> Model {
-    double_pendulum_with(None)
-}
-
-/// The double pendulum, with an optional driver on its first joint.
-fn double_pendulum_with(driver: Option<MotionProfile>) -> Model {
-    let mut b = ModelBuilder::new();
-    b.gravity(Vec3::new(0.0, 0.0, -G));
-    let axis = frame_from_z_axis(&Vec3::y());
-    let (l1, l2) = (0.5, 0.4);
-    let (a1, a2) = (1.3f64, 2.4f64);
-    let d1 = Vec3::new(a1.sin(), 0.0, -a1.cos());
-    let d2 = Vec3::new(a2.sin(), 0.0, -a2.cos());
-    let c1 = 0.5 * l1 * d1;
-    let c2 = l1 * d1 + 0.5 * l2 * d2;
-    let b1 = b
-        .add_body(Body::new("rod1", 1.0, [0.021, 0.021, 0.001]).at(c1, Rot::identity()))
-        .unwrap();
-    let b2 = b
-        .add_body(Body::new("rod2", 0.7, [0.01, 0.01, 0.0007]).at(c2, Rot::identity()))
-        .unwrap();
-    let g0 = b.add_marker("g0", b.ground(), Vec3::zeros(), axis).unwrap();
-    let m1a = b.add_marker("m1a", b1, -c1, axis).unwrap();
-    let m1b = b.add_marker("m1b", b1, l1 * d1 - c1, axis).unwrap();
-    let m2a = b.add_marker("m2a", b2, l1 * d1 - c2, axis).unwrap();
-    let j1 = b.revolute("j1", m1a, g0).unwrap();
-    b.revolute("j2", m2a, m1b).unwrap();
-    if let Some(profile) = driver {
-        b.add_driver("shoulder", j1, DrivenCoordinate::Rotation, profile)
-            .unwrap();
-    }
-    b.build().unwrap()
-}
+use double_pendulum::{double_pendulum, double_pendulum_with};
 
 fn energy_drift(h: f64, t_end: f64) -> (f64, f64) {
     let model = double_pendulum();
@@ -380,4 +351,41 @@ fn an_unreachable_tolerance_is_a_clear_error() {
         text.contains("integration failed at t = ") && text.contains("with step"),
         "{text}"
     );
+}
+
+/// A projection that fails (RK4 at 1.2 times the stability limit of a
+/// 100-rod hanging chain) names the largest residuals once: the message
+/// has one list, and each equation in it appears once in the message.
+#[test]
+fn a_failed_projection_lists_the_largest_residuals_once() {
+    let model = hanging_chain::hanging_chain(100);
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let opts = ForwardOptions {
+        integrator: Integrator::Rk4 {
+            step: 1.2 * hanging_chain::explicit_limit(100),
+        },
+        ..Default::default()
+    };
+    let err = simulate(&model, &mut state, &mut ws, &opts, &[0.0, 0.5], |_, _| {}).unwrap_err();
+    let text = err.to_string();
+    println!("{text}");
+    assert!(
+        text.contains("projection onto the constraints failed"),
+        "{text}"
+    );
+    assert_eq!(text.matches("largest residuals").count(), 1, "{text}");
+    let list = text.split("largest residuals: ").nth(1).unwrap();
+    let names: Vec<&str> = list
+        .split("; ")
+        .map(|e| e.split(' ').next().unwrap())
+        .collect();
+    assert!(!names.is_empty(), "{text}");
+    for name in names {
+        assert_eq!(
+            text.matches(&format!("{name} (")).count(),
+            1,
+            "{name} in {text}"
+        );
+    }
 }

@@ -16,6 +16,9 @@ use crate::math::{skew, Dual, Real, Vec3, LANES, M3, V3};
 use crate::model::{ConstraintBlock, Model, MAX_CONSTRAINT_MARKERS};
 use crate::state::State;
 
+/// Up to this many parameters of a constraint are seeded without allocating.
+const FEW_PARAMETERS: usize = 16;
+
 /// Derivatives of one body's pose and velocities along each lane.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct BodySeed {
@@ -163,15 +166,28 @@ pub fn evaluate_block_dual(
             block.axes,
         );
     }
-    let params: Vec<Dual> = model.parameter_values()[block.params.clone()]
-        .iter()
-        .enumerate()
-        .map(|(j, &v)| Dual::new(v, params_du(j)))
-        .collect();
+    // Parameters on the stack when there are few (no allocation in the
+    // tangent matrices of implicit integration), on the heap otherwise.
+    let values = &model.parameter_values()[block.params.clone()];
+    let dual_param = |(j, &v): (usize, &f64)| Dual::new(v, params_du(j));
+    let mut few = [Dual::default(); FEW_PARAMETERS];
+    let many: Vec<Dual>;
+    let params: &[Dual] = if values.len() <= FEW_PARAMETERS {
+        for (slot, p) in few
+            .iter_mut()
+            .zip(values.iter().enumerate().map(dual_param))
+        {
+            *slot = p;
+        }
+        &few[..values.len()]
+    } else {
+        many = values.iter().enumerate().map(dual_param).collect();
+        &many
+    };
     let input = ConstraintInput {
         markers: &frames[..ids.len()],
         time: Dual::new(state.time, time_du),
-        params: &params,
+        params,
         memory: &state.memory[block.memory.clone()],
         need,
     };

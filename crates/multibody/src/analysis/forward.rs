@@ -1,7 +1,8 @@
 //! Forward dynamics: explicit Runge-Kutta integration of the index-1 equations
 //! (accelerations from the KKT system at every stage) on the Lie group of body
 //! poses, with projection of positions and velocities back onto the
-//! constraints after every step.
+//! constraints after every step; or, for stiff mechanisms, the implicit
+//! generalized-alpha method of [`super::implicit`].
 //!
 //! Each body's rotation within a step is a body-frame rotation vector theta,
 //! q = q0 exp(theta), with theta' = J_r(theta)^-1 w (Runge-Kutta-Munthe-Kaas),
@@ -51,6 +52,81 @@ pub enum Integrator {
         /// Smallest step before giving up [s].
         min_step: f64,
     },
+    /// Generalized-alpha (Chung and Hulbert, in the form of Arnold and
+    /// Bruls) on the index-3 equations, on the Lie group of body poses,
+    /// with Newton iterations on the position increments and the
+    /// multipliers: second order, for stiff mechanisms (stiff springs and
+    /// bushings, long chains in tension), whose fastest modes it damps
+    /// instead of resolving. See `docs/dynamics.md`.
+    GeneralizedAlpha {
+        /// Spectral radius at an infinite step, in [0, 1]: the factor by
+        /// which a mode far beyond the step's resolution shrinks per step.
+        /// 1 keeps every amplitude (no numerical damping), 0 removes such
+        /// modes in one step; 0.8 is a common choice.
+        spectral_radius: f64,
+        /// The step [s], or with error control the first step tried.
+        step: f64,
+        /// Error control with step adaptation, or `None` for fixed steps.
+        error_control: Option<ErrorControl>,
+        /// When the iteration matrix is formed and factorised.
+        newton: NewtonMethod,
+    },
+}
+
+impl Integrator {
+    /// Generalized-alpha at the fixed step `step` [s], spectral radius 0.8,
+    /// modified Newton.
+    pub fn generalized_alpha(step: f64) -> Self {
+        Integrator::GeneralizedAlpha {
+            spectral_radius: 0.8,
+            step,
+            error_control: None,
+            newton: NewtonMethod::Modified,
+        }
+    }
+
+    /// Generalized-alpha with error control at relative tolerance `rtol`
+    /// (absolute tolerances `1e-3 rtol`, first step `initial_step` [s]),
+    /// spectral radius 0.8, modified Newton.
+    pub fn generalized_alpha_adaptive(rtol: f64, initial_step: f64) -> Self {
+        Integrator::GeneralizedAlpha {
+            spectral_radius: 0.8,
+            step: initial_step,
+            error_control: Some(ErrorControl {
+                rtol,
+                atol_length: 1e-3 * rtol,
+                atol_angle: 1e-3 * rtol,
+                min_step: 1e-12,
+            }),
+            newton: NewtonMethod::Modified,
+        }
+    }
+}
+
+/// Error control of the implicit method: a step is accepted when the error
+/// norm is at most 1, with the norm of [`Integrator::DormandPrince`] (the
+/// largest over the bodies of a body's root mean square scaled error)
+/// over the estimated position and rotation errors.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ErrorControl {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance of positions, relative to the length scale.
+    pub atol_length: f64,
+    /// Absolute tolerance of rotations [rad].
+    pub atol_angle: f64,
+    /// Smallest step before giving up [s].
+    pub min_step: f64,
+}
+
+/// When the implicit method forms and factorises its iteration matrix.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NewtonMethod {
+    /// At every iteration (quadratic convergence, one factorisation each).
+    Full,
+    /// Only when the iterations converge slowly or the step has changed by
+    /// more than a fifth: the factorisation serves many iterations and steps.
+    Modified,
 }
 
 /// Options of a simulation.
@@ -125,6 +201,8 @@ pub struct ForwardReport {
     pub factorizations: usize,
     /// Linear solves.
     pub solves: usize,
+    /// Newton iterations (implicit method).
+    pub newton_iterations: usize,
     /// Smallest accepted step [s].
     pub min_step: f64,
     /// Largest accepted step [s].
@@ -149,8 +227,14 @@ fn dexp_inv(theta: &Vec3, w: &Vec3) -> Vec3 {
     w + 0.5 * tw + c * ttw
 }
 
-/// Power of non-gravity applied forces and of drivers at the current state (accelerations solved).
-fn powers(model: &Model, state: &State, ws: &mut Workspace) -> (f64, f64) {
+/// Power of non-gravity applied forces and of drivers at the current state,
+/// the drivers' multipliers in `lambda`.
+pub(crate) fn powers(
+    model: &Model,
+    state: &State,
+    ws: &mut Workspace,
+    lambda: &[f64],
+) -> (f64, f64) {
     let g = model.gravity();
     let gravity_power: f64 = model
         .bodies()
@@ -162,10 +246,18 @@ fn powers(model: &Model, state: &State, ws: &mut Workspace) -> (f64, f64) {
     for (d, drv) in model.drivers().iter().enumerate() {
         let rate = drv.profile.eval(state.time)[1];
         let row = model.constraint_blocks()[model.joints().len() + d].first_row;
-        driver += -ws.lambda[row] * rate;
+        driver += -lambda[row] * rate;
     }
     let applied = applied_power_unchecked(model, state, ws) - gravity_power;
     (applied, driver)
+}
+
+/// [`powers`] with the multipliers of the workspace's last solve.
+fn stage_powers(model: &Model, state: &State, ws: &mut Workspace) -> (f64, f64) {
+    let lambda = std::mem::take(&mut ws.lambda);
+    let p = powers(model, state, ws, &lambda);
+    ws.lambda = lambda;
+    p
 }
 
 struct Stepper {
@@ -303,7 +395,7 @@ impl Stepper {
         let mut stages = std::mem::take(&mut self.stages);
         let mut y = std::mem::take(&mut self.y_new);
         self.derivative(&y0, state, &mut stages[0]);
-        self.stage_power[0] = powers(model, state, ws);
+        self.stage_power[0] = stage_powers(model, state, ws);
         let mut result = Ok(());
         for s in 1..c.len() {
             for k in 0..nb {
@@ -323,7 +415,7 @@ impl Stepper {
                 break;
             }
             self.derivative(&y, state, &mut stages[s]);
-            self.stage_power[s] = powers(model, state, ws);
+            self.stage_power[s] = stage_powers(model, state, ws);
         }
         let mut err_norm = 0.0;
         let (mut w_applied, mut w_driver) = (0.0, 0.0);
@@ -385,7 +477,12 @@ impl Stepper {
     }
 }
 
-fn energies(model: &Model, state: &State, applied_work: f64, driver_work: f64) -> Energies {
+pub(crate) fn energies(
+    model: &Model,
+    state: &State,
+    applied_work: f64,
+    driver_work: f64,
+) -> Energies {
     Energies {
         kinetic: state.kinetic_energy(model),
         potential: state.gravity_potential_energy(model),
@@ -396,10 +493,10 @@ fn energies(model: &Model, state: &State, applied_work: f64, driver_work: f64) -
 
 /// The scales of the error norm (see [`Integrator::DormandPrince`]).
 #[derive(Debug, Clone, Copy)]
-struct ErrorScales {
-    rtol: f64,
-    length: f64,
-    angle: f64,
+pub(crate) struct ErrorScales {
+    pub(crate) rtol: f64,
+    pub(crate) length: f64,
+    pub(crate) angle: f64,
 }
 
 /// Accelerations at a stage's state (positions and velocities as the stage
@@ -416,7 +513,7 @@ fn stage_dynamics(model: &Model, state: &mut State, ws: &mut Workspace) -> Resul
 }
 
 /// Accelerations at a consistent state, under the policy of the run.
-fn solve_at(
+pub(crate) fn solve_at(
     model: &Model,
     state: &mut State,
     ws: &mut Workspace,
@@ -426,12 +523,46 @@ fn solve_at(
     inverse_dynamics_factorized(model, state, ws)
 }
 
-fn integration_error(state: &State, h: f64, reason: String) -> MultibodyError {
+pub(crate) fn integration_error(state: &State, h: f64, reason: String) -> MultibodyError {
     MultibodyError::IntegrationFailed {
         time: state.time,
         step: h,
         reason,
     }
+}
+
+/// An error unless `h` is a usable step.
+pub(crate) fn check_step(h: f64) -> Result<()> {
+    if h > 0.0 && h.is_finite() {
+        Ok(())
+    } else {
+        Err(MultibodyError::InvalidParameter {
+            element: "integrator",
+            name: "forward dynamics".into(),
+            parameter: "step",
+            problem: format!("must be positive and finite, got {h}"),
+        })
+    }
+}
+
+/// An error if the output time `t_out` lies before the time `t` reached.
+pub(crate) fn check_output_time(t_out: f64, t: f64) -> Result<()> {
+    if t_out < t - 1e-12 {
+        return Err(MultibodyError::InvalidParameter {
+            element: "integrator",
+            name: "forward dynamics".into(),
+            parameter: "output times",
+            problem: format!(
+                "must be ascending and not before the start (got {t_out} s at t = {t} s)"
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// Whether the time `t` reached is the output time `t_out`.
+pub(crate) fn at_output(t_out: f64, t: f64) -> bool {
+    (t_out - t).abs() <= 1e-12 * t_out.abs().max(1.0)
 }
 
 /// Integrates from `state.time` through every time of `output_times` (ascending,
@@ -448,6 +579,16 @@ pub fn simulate(
     mut on_output: impl FnMut(&Solution, &Energies),
 ) -> Result<ForwardReport> {
     check_objects(model, state, ws)?;
+    if let Integrator::GeneralizedAlpha { .. } = options.integrator {
+        return super::implicit::simulate_implicit(
+            model,
+            state,
+            ws,
+            options,
+            output_times,
+            on_output,
+        );
+    }
     let stats0 = ws.stats;
     let mut report = ForwardReport {
         min_step: f64::INFINITY,
@@ -469,29 +610,13 @@ pub fn simulate(
     let mut h = match options.integrator {
         Integrator::Rk4 { step } => step,
         Integrator::DormandPrince { initial_step, .. } => initial_step,
+        Integrator::GeneralizedAlpha { step, .. } => step,
     };
-    if !(h > 0.0 && h.is_finite()) {
-        return Err(MultibodyError::InvalidParameter {
-            element: "integrator",
-            name: "forward dynamics".into(),
-            parameter: "step",
-            problem: format!("must be positive and finite, got {h}"),
-        });
-    }
+    check_step(h)?;
     let mut out_iter = output_times.iter().copied().peekable();
     while let Some(&t_out) = out_iter.peek() {
-        if t_out < state.time - 1e-12 {
-            return Err(MultibodyError::InvalidParameter {
-                element: "integrator",
-                name: "forward dynamics".into(),
-                parameter: "output times",
-                problem: format!(
-                    "must be ascending and not before the start (got {t_out} s at t = {} s)",
-                    state.time
-                ),
-            });
-        }
-        if (t_out - state.time).abs() <= 1e-12 * t_out.abs().max(1.0) {
+        check_output_time(t_out, state.time)?;
+        if at_output(t_out, state.time) {
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, w_applied, w_driver),
@@ -503,7 +628,9 @@ pub fn simulate(
         let h_try = h.min(options.max_step).min(t_out - t0);
         let (c, a, b, e): (&[f64], &[[f64; 6]], &[f64], Option<(&[f64], ErrorScales)>) =
             match options.integrator {
-                Integrator::Rk4 { .. } => (&RK4_C, &RK4_A, &RK4_B, None),
+                Integrator::Rk4 { .. } | Integrator::GeneralizedAlpha { .. } => {
+                    (&RK4_C, &RK4_A, &RK4_B, None)
+                }
                 Integrator::DormandPrince {
                     rtol,
                     atol_length,
@@ -525,7 +652,7 @@ pub fn simulate(
             };
         let outcome = stepper.step(model, state, ws, h_try, c, a, b, e);
         let min_step = match options.integrator {
-            Integrator::Rk4 { .. } => h_try * 0.5,
+            Integrator::Rk4 { .. } | Integrator::GeneralizedAlpha { .. } => h_try * 0.5,
             Integrator::DormandPrince { min_step, .. } => min_step,
         };
         let (err, wa, wd) = match outcome {

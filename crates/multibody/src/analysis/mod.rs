@@ -7,13 +7,18 @@ pub mod dynamics;
 pub mod energy;
 pub(crate) mod evaluate;
 pub mod forward;
+pub mod implicit;
 pub(crate) mod rank;
 pub mod solution;
 pub mod step;
+pub(crate) mod tangent;
 
 pub use assemble::{assemble, AssemblyOptions, AssemblyReport, RedundancyPolicy};
 pub use dynamics::{inverse_dynamics, project_velocities, InverseDynamicsOptions};
 pub use energy::{applied_power, constraint_residual_norm};
-pub use forward::{simulate, Energies, ForwardOptions, ForwardReport, Integrator};
+pub use forward::{
+    simulate, Energies, ErrorControl, ForwardOptions, ForwardReport, Integrator, NewtonMethod,
+};
+pub use implicit::AlphaCoefficients;
 pub use solution::{Solution, SolutionStamp};
 pub use step::{inverse_dynamics_step, predict};

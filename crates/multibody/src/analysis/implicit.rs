@@ -1,0 +1,842 @@
+//! Implicit forward dynamics: the generalized-alpha method (Chung and
+//! Hulbert 1993, in the form of Arnold and Bruls 2007) on the index-3
+//! equations of motion, on the Lie group of body poses (Bruls and Cardona
+//! 2010), with Newton iterations on the position increments and the
+//! multipliers (see `docs/dynamics.md` for the choice).
+//!
+//! A step from t_n to t_n+1 = t_n + h solves, for the accelerations nu'
+//! (true, world linear and body angular), the pseudo-accelerations a and
+//! the multipliers lambda at t_n+1,
+//!
+//! ```text
+//! M nu' - Q(q, nu, t) + G(q)^T lambda = 0,   Phi(q, t) = 0,
+//! (1 - alpha_m) a_n+1 + alpha_m a_n = (1 - alpha_f) nu'_n+1 + alpha_f nu'_n,
+//! d = h nu_n + h^2 ((1/2 - beta) a_n + beta a_n+1),
+//! x_n+1 = x_n + d_lin,   R_n+1 = R_n exp(d_ang),
+//! nu_n+1 = nu_n + h ((1 - gamma) a_n + gamma a_n+1).
+//! ```
+//!
+//! The unknowns of the iterations are the increments `dq` of `d` (body by
+//! body, world displacement and body rotation vector) and scaled
+//! multipliers: a change `dq` changes `a` by `dq / (beta h^2)`, the
+//! velocities by `gamma / (beta h) dq` and the accelerations by
+//! `beta' dq`, `beta' = (1 - alpha_m) / ((1 - alpha_f) beta h^2)`. Dividing
+//! the equations of motion by `beta'` and taking `lambda / beta'` as the
+//! unknown (the scaling of Bottasso, Bauchau and Cardona) gives the
+//! iteration matrix `[M + c_v C + c_q K, G^T; G, 0]` with
+//! `c_q = 1 / beta'` and `c_v = gamma / (beta h beta')`, which tends to the
+//! KKT matrix of the masses as h -> 0 instead of growing like h^-4; its
+//! rows are scaled as that matrix's ([`crate::kkt`]).
+//!
+//! `a_n` approximates the acceleration at `t_n + (alpha_m - alpha_f) h`.
+//! The start takes the consistent accelerations (an O(h) error in `a_0`,
+//! which costs positions and velocities O(h^3) and O(h^2) over the run,
+//! the method's own order, and the iterate's multipliers a transient that
+//! the outputs do not see: they are solved at each output state; a start
+//! extrapolated to `t_0 + (alpha_m - alpha_f) h` would be exact to O(h^2)
+//! but excites stiff modes the step does not resolve). When the step
+//! changes from `h` to `h'`, `a_n` moves by `(alpha_m - alpha_f)(h' - h)`
+//! times its rate over the last step, so that the method stays second
+//! order across step changes and exact for constant accelerations (free
+//! fall).
+
+use super::assemble::{assemble, worst_equations, AssemblyOptions};
+use super::dynamics::{
+    ensure_factorized, generalized_forces, inverse_dynamics_factorized,
+    project_velocities_factorized,
+};
+use super::evaluate::{commit_memory, evaluate_rows, max_residual};
+use super::forward::{
+    at_output, check_output_time, check_step, energies, integration_error, powers, solve_at,
+    Energies, ErrorControl, ErrorScales, ForwardOptions, ForwardReport, Integrator, NewtonMethod,
+};
+use super::solution::Solution;
+use super::tangent::Tangents;
+use crate::error::{Analysis, MultibodyError, Result};
+use crate::kkt::iteration::{IterationPattern, IterationSolver};
+use crate::math::{exp_rotation, skew, Rot, Vec3};
+use crate::model::Model;
+use crate::state::State;
+use crate::workspace::Workspace;
+
+/// The coefficients of generalized-alpha for a spectral radius at infinity
+/// (Chung and Hulbert's optimal choice: second order, the high-frequency
+/// damping set by the radius, the least low-frequency damping for it).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AlphaCoefficients {
+    /// Weight of the old pseudo-acceleration.
+    pub alpha_m: f64,
+    /// Weight of the old acceleration.
+    pub alpha_f: f64,
+    /// Newmark's beta.
+    pub beta: f64,
+    /// Newmark's gamma.
+    pub gamma: f64,
+}
+
+impl AlphaCoefficients {
+    /// The coefficients for the spectral radius `rho` (in [0, 1]).
+    pub fn new(rho: f64) -> Self {
+        let alpha_m = (2.0 * rho - 1.0) / (rho + 1.0);
+        let alpha_f = rho / (rho + 1.0);
+        let gamma = 0.5 + alpha_f - alpha_m;
+        AlphaCoefficients {
+            alpha_m,
+            alpha_f,
+            beta: 0.25 * (gamma + 0.5) * (gamma + 0.5),
+            gamma,
+        }
+    }
+
+    /// The pseudo-acceleration `a_n` approximates the acceleration at
+    /// `t_n + shift h`.
+    pub fn shift(&self) -> f64 {
+        self.alpha_m - self.alpha_f
+    }
+
+    /// The local position error of a step is this times
+    /// `h^2 (a_n+1 - a_n)` to leading order: with `a_n = x''(t_n + shift h)`,
+    /// the update `h^2 ((1/2 - beta) a_n + beta a_n+1)` differs from the
+    /// Taylor term `h^2 x''/2 + h^3 x'''/6` by `h^3 x''' (beta + shift/2 - 1/6)`,
+    /// and `shift = 1/2 - gamma`.
+    pub fn error_coefficient(&self) -> f64 {
+        self.beta - 0.5 * self.gamma + 1.0 / 12.0
+    }
+}
+
+/// A linear and an angular 3-vector of one body (world linear, body angular).
+type Twist = [Vec3; 2];
+
+/// Why a step attempt did not converge (the step is then shortened).
+struct NotConverged(String);
+
+/// Tolerances of the iterations: the length [m] and angle [rad] of a
+/// converged correction, and the largest constraint residual in units of
+/// its tolerance (raised to the round-off floor of far-out mechanisms).
+#[derive(Debug, Clone, Copy)]
+struct Convergence {
+    length: f64,
+    angle: f64,
+    residual: f64,
+}
+
+/// The most iterations of one step attempt.
+const MAX_ITERATIONS: usize = 12;
+/// The most iterations with one factorisation before it is renewed
+/// (modified Newton), and the contraction rate beyond which it is.
+const ITERATIONS_PER_MATRIX: usize = 6;
+const SLOW_RATE: f64 = 0.5;
+/// A factorisation serves steps within this ratio of the one it was made for.
+const STEP_RATIO_KEPT: f64 = 1.2;
+
+/// The implicit integrator's state and buffers, allocated once per run.
+struct GeneralizedAlpha {
+    c: AlphaCoefficients,
+    newton: NewtonMethod,
+    /// At the start of the step: time, poses, velocities, accelerations,
+    /// the pseudo-acceleration as the last step made it (for its step
+    /// `h0`) and its rate over that step, and the multipliers.
+    t0: f64,
+    x0: Vec<Vec3>,
+    rot0: Vec<Rot>,
+    nu0: Vec<Twist>,
+    acc0: Vec<Twist>,
+    a0: Vec<Twist>,
+    a_rate: Vec<Twist>,
+    h0: f64,
+    lambda0: Vec<f64>,
+    /// Whether the first step has been tried (`h0` is its step).
+    started: bool,
+    /// The iterate: poses, velocities and accelerations in `work`, the
+    /// step's increment `d` (displacement, rotation vector), the
+    /// pseudo-accelerations at both ends, and the multipliers.
+    work: State,
+    d: Vec<Twist>,
+    a_start: Vec<Twist>,
+    a1: Vec<Twist>,
+    nu1: Vec<Twist>,
+    acc1: Vec<Twist>,
+    lambda: Vec<f64>,
+    residual: Vec<f64>,
+    forces: Vec<f64>,
+    rhs: Vec<f64>,
+    row_scale: Vec<f64>,
+    pattern: IterationPattern,
+    /// The iteration matrix's lower-triangle values.
+    values: Vec<f64>,
+    solver: IterationSolver,
+    tangents: Tangents,
+    /// The step the current factorisation was made for.
+    factored_step: Option<f64>,
+    iterations: usize,
+    factorizations: usize,
+    solves: usize,
+    evaluations: usize,
+}
+
+impl GeneralizedAlpha {
+    fn new(
+        model: &Model,
+        state: &State,
+        ws: &Workspace,
+        rho: f64,
+        newton: NewtonMethod,
+    ) -> Result<Self> {
+        let nb = model.bodies().len();
+        let m = model.equation_count();
+        let (mut tangents, pairs) = Tangents::probe(model, state);
+        let pattern = IterationPattern::new(model, &pairs)?;
+        let solver = IterationSolver::new(&pattern)?;
+        tangents.bind(&pattern);
+        let twist = |a: &[Vec3], b: &[Vec3]| -> Vec<Twist> {
+            a.iter().zip(b).map(|(x, y)| [*x, *y]).collect()
+        };
+        let zero = vec![[Vec3::zeros(); 2]; nb];
+        Ok(GeneralizedAlpha {
+            c: AlphaCoefficients::new(rho),
+            newton,
+            t0: state.time,
+            x0: state.position_w.clone(),
+            rot0: state.rot_wb.clone(),
+            nu0: twist(&state.velocity_w, &state.angular_velocity_b),
+            acc0: twist(&state.acceleration_w, &state.angular_acceleration_b),
+            a0: twist(&state.acceleration_w, &state.angular_acceleration_b),
+            a_rate: zero.clone(),
+            h0: 0.0,
+            lambda0: ws.lambda.clone(),
+            started: false,
+            work: state.clone(),
+            d: zero.clone(),
+            a_start: zero.clone(),
+            a1: zero.clone(),
+            nu1: zero.clone(),
+            acc1: zero,
+            lambda: vec![0.0; m],
+            residual: vec![0.0; 6 * nb],
+            forces: vec![0.0; 6 * nb],
+            rhs: vec![0.0; 6 * nb + m],
+            row_scale: vec![0.0; m],
+            values: vec![0.0; pattern.nnz()],
+            pattern,
+            solver,
+            tangents,
+            factored_step: None,
+            iterations: 0,
+            factorizations: 0,
+            solves: 0,
+            evaluations: 0,
+        })
+    }
+
+    /// Loads the predictor of a step `h` to `t1`: accelerations held, the
+    /// pseudo-accelerations from the recurrence, increments and velocities
+    /// from them, the multipliers of the last step.
+    fn predict(&mut self, h: f64, t1: f64) {
+        let c = self.c;
+        let moved = c.shift() * (h - self.h0);
+        for k in 0..self.x0.len() {
+            for i in 0..2 {
+                let a_n = self.a0[k][i] + moved * self.a_rate[k][i];
+                let acc = self.acc0[k][i];
+                let a1 = (acc - c.alpha_m * a_n) / (1.0 - c.alpha_m);
+                self.a_start[k][i] = a_n;
+                self.a1[k][i] = a1;
+                self.acc1[k][i] = acc;
+                self.d[k][i] = h * self.nu0[k][i] + h * h * ((0.5 - c.beta) * a_n + c.beta * a1);
+                self.nu1[k][i] = self.nu0[k][i] + h * ((1.0 - c.gamma) * a_n + c.gamma * a1);
+            }
+        }
+        self.lambda.copy_from_slice(&self.lambda0);
+        self.work.time = t1;
+        self.load();
+    }
+
+    /// Writes the iterate into the work state.
+    fn load(&mut self) {
+        let w = &mut self.work;
+        for k in 0..self.x0.len() {
+            w.position_w[k] = self.x0[k] + self.d[k][0];
+            w.rot_wb[k] = self.rot0[k] * exp_rotation(&self.d[k][1]);
+            w.velocity_w[k] = self.nu1[k][0];
+            w.angular_velocity_b[k] = self.nu1[k][1];
+            w.acceleration_w[k] = self.acc1[k][0];
+            w.angular_acceleration_b[k] = self.acc1[k][1];
+        }
+    }
+
+    /// The residual of the equations of motion at the evaluated iterate
+    /// (`ws` holds its rows): `M nu' - Q + G^T lambda`, 6 per body.
+    fn equations_of_motion(&mut self, model: &Model, ws: &Workspace) {
+        generalized_forces(model, &self.work, &ws.kin, &mut self.forces);
+        for (k, b) in model.bodies().iter().enumerate() {
+            let (a, al) = (self.acc1[k][0], self.acc1[k][1]);
+            let h = b.inertia_b * al;
+            let r = &mut self.residual[6 * k..6 * k + 6];
+            let q = &self.forces[6 * k..6 * k + 6];
+            for i in 0..3 {
+                r[i] = b.mass * a[i] - q[i];
+                r[3 + i] = h[i] - q[3 + i];
+            }
+        }
+        for block in model.constraint_blocks() {
+            let nb = block.bodies.len();
+            for r in block.first_row..block.first_row + block.rows {
+                let l = self.lambda[r];
+                if l == 0.0 || !ws.row_active[r] {
+                    continue;
+                }
+                let base = block.jac_offset + (r - block.first_row) * nb;
+                for &(k, local) in self.pattern.row_bodies(r) {
+                    let (k, jac) = (k as usize, &ws.jac[base + local as usize]);
+                    let ang_b = ws.kin[k].rot_wb.tr_mul(&jac.ang_w);
+                    for i in 0..3 {
+                        self.residual[6 * k + i] += l * jac.lin_w[i];
+                        self.residual[6 * k + 3 + i] += l * ang_b[i];
+                    }
+                }
+            }
+        }
+    }
+
+    /// Forms and factorises the iteration matrix at the evaluated iterate
+    /// for the coefficients `c_q` (stiffness) and `c_v` (damping).
+    fn factorize(
+        &mut self,
+        model: &Model,
+        ws: &Workspace,
+        c_q: f64,
+        c_v: f64,
+    ) -> std::result::Result<(), NotConverged> {
+        self.factorizations += 1;
+        let pattern = &self.pattern;
+        let vals = &mut self.values;
+        vals.fill(0.0);
+        for (k, b) in model.bodies().iter().enumerate() {
+            let slots = &pattern.body_blocks[k];
+            // The gyroscopic damping d(w x J w)/dw = [w]x J - [J w]x, symmetric part.
+            let w = self.work.angular_velocity_b[k];
+            let gyro = skew(&w) * b.inertia_b - skew(&(b.inertia_b * w));
+            let gyro_sym = 0.5 * (gyro + gyro.transpose());
+            for i in 0..3 {
+                vals[slots[7 * i] as usize] += b.mass;
+                for j in 0..=i {
+                    vals[slots[6 * (3 + i) + 3 + j] as usize] +=
+                        b.inertia_b[(i, j)] + c_v * gyro_sym[(i, j)];
+                }
+            }
+        }
+        self.tangents
+            .add_to(model, &self.work, &self.lambda, c_q, c_v, pattern, vals);
+        let mut coef = [[0.0; 6]; crate::model::MAX_CONSTRAINT_BODIES];
+        for block in model.constraint_blocks() {
+            let nb = block.bodies.len();
+            for r in block.first_row..block.first_row + block.rows {
+                let slots = pattern.row_slots(r);
+                let diag = slots[slots.len() - 1] as usize;
+                if !ws.row_active[r] {
+                    for s in &slots[..slots.len() - 1] {
+                        vals[*s as usize] = 0.0;
+                    }
+                    vals[diag] = -1.0;
+                    self.row_scale[r] = 0.0;
+                    continue;
+                }
+                let base = block.jac_offset + (r - block.first_row) * nb;
+                let moving = pattern.row_bodies(r);
+                let mut schur = 0.0;
+                for (t, &(k, local)) in moving.iter().enumerate() {
+                    let (k, jac) = (k as usize, &ws.jac[base + local as usize]);
+                    let ang_b = ws.kin[k].rot_wb.tr_mul(&jac.ang_w);
+                    let lin = jac.lin_w;
+                    schur += lin.norm_squared() / model.bodies()[k].mass
+                        + ang_b.dot(&(ws.inv_inertia[k] * ang_b));
+                    coef[t] = [lin.x, lin.y, lin.z, ang_b.x, ang_b.y, ang_b.z];
+                }
+                let scale = if schur > 0.0 && schur.is_finite() {
+                    1.0 / schur.sqrt()
+                } else {
+                    1.0
+                };
+                self.row_scale[r] = scale;
+                for s in &slots[..slots.len() - 1] {
+                    vals[*s as usize] = 0.0;
+                }
+                for (t, c) in coef.iter().enumerate().take(moving.len()) {
+                    for a in 0..6 {
+                        vals[slots[6 * t + a] as usize] += scale * c[a];
+                    }
+                }
+                vals[diag] = 0.0;
+            }
+        }
+        self.solver.factorize(&self.values).map_err(|e| {
+            NotConverged(format!(
+                "the iteration matrix could not be factorised ({} at {})",
+                e.problem,
+                e.unknown
+                    .map_or_else(|| "an unknown".to_string(), |u| model.unknown_name(u))
+            ))
+        })
+    }
+
+    /// Newton iterations of one step `h` to `t1` from the predictor. On
+    /// success the iterate has converged and `ws` holds its rows.
+    fn solve_step(
+        &mut self,
+        model: &Model,
+        ws: &mut Workspace,
+        h: f64,
+        t1: f64,
+        tol: &Convergence,
+    ) -> std::result::Result<(), NotConverged> {
+        let c = self.c;
+        self.predict(h, t1);
+        let beta_prime = (1.0 - c.alpha_m) / ((1.0 - c.alpha_f) * c.beta * h * h);
+        let gamma_prime = c.gamma / (c.beta * h);
+        let (c_q, c_v) = (1.0 / beta_prime, gamma_prime / beta_prime);
+        let n = 6 * self.x0.len();
+        if self.newton == NewtonMethod::Modified {
+            if let Some(h_f) = self.factored_step {
+                if !(h / h_f <= STEP_RATIO_KEPT && h_f / h <= STEP_RATIO_KEPT) {
+                    self.factored_step = None;
+                }
+            }
+        }
+        let mut last_norm: Option<f64> = None;
+        // The error left after the last correction, in units of the tolerance:
+        // the correction times theta / (1 - theta) for a contraction rate
+        // theta measured on the last two (Hairer and Wanner's stopping rule),
+        // the correction itself until a rate is known.
+        let mut left = f64::INFINITY;
+        let mut with_this_matrix = 0;
+        for iteration in 0..=MAX_ITERATIONS {
+            evaluate_rows(model, &self.work, ws);
+            self.evaluations += 1;
+            let (res, _) = max_residual(ws);
+            if !res.is_finite() {
+                return Err(NotConverged(format!(
+                    "non-finite constraint residuals at iteration {iteration}"
+                )));
+            }
+            if left <= 1.0 && res <= tol.residual {
+                return Ok(());
+            }
+            if iteration == MAX_ITERATIONS {
+                break;
+            }
+            self.equations_of_motion(model, ws);
+            let refresh = match self.newton {
+                NewtonMethod::Full => true,
+                NewtonMethod::Modified => {
+                    self.factored_step.is_none() || with_this_matrix >= ITERATIONS_PER_MATRIX
+                }
+            };
+            if refresh {
+                self.factorize(model, ws, c_q, c_v)?;
+                self.factored_step = Some(h);
+                with_this_matrix = 0;
+            }
+            with_this_matrix += 1;
+            for i in 0..n {
+                self.rhs[i] = -self.residual[i] * c_q;
+            }
+            for r in 0..ws.phi.len() {
+                self.rhs[n + r] = -self.row_scale[r] * ws.phi[r];
+            }
+            self.solver.solve_in_place(&mut self.rhs);
+            self.solves += 1;
+            self.iterations += 1;
+            let mut norm: f64 = 0.0;
+            for k in 0..self.x0.len() {
+                let dx = Vec3::new(self.rhs[6 * k], self.rhs[6 * k + 1], self.rhs[6 * k + 2]);
+                let dth = Vec3::new(
+                    self.rhs[6 * k + 3],
+                    self.rhs[6 * k + 4],
+                    self.rhs[6 * k + 5],
+                );
+                norm = norm.max(dx.amax() / tol.length).max(dth.amax() / tol.angle);
+                for (i, dq) in [dx, dth].into_iter().enumerate() {
+                    self.d[k][i] += dq;
+                    self.a1[k][i] += dq / (c.beta * h * h);
+                    self.nu1[k][i] += gamma_prime * dq;
+                    self.acc1[k][i] += beta_prime * dq;
+                }
+            }
+            for r in 0..ws.phi.len() {
+                self.lambda[r] += beta_prime * self.row_scale[r] * self.rhs[n + r];
+            }
+            if !norm.is_finite() {
+                return Err(NotConverged(format!(
+                    "a non-finite Newton correction at iteration {}",
+                    iteration + 1
+                )));
+            }
+            self.load();
+            left = norm;
+            if let Some(prev) = last_norm {
+                let rate = norm / prev;
+                if rate < 1.0 {
+                    left = norm.min(norm * rate / (1.0 - rate));
+                }
+                if rate > SLOW_RATE && norm > 1.0 {
+                    match self.newton {
+                        // Diverging with the exact (symmetrised) matrix: shorten the step.
+                        NewtonMethod::Full if rate > 1.0 && iteration >= 2 => {
+                            return Err(NotConverged(format!(
+                                "the Newton corrections grow (iteration {}, rate {rate:.2})",
+                                iteration + 1
+                            )));
+                        }
+                        NewtonMethod::Full => {}
+                        // A stale matrix: renew it at the next iteration.
+                        NewtonMethod::Modified => with_this_matrix = ITERATIONS_PER_MATRIX,
+                    }
+                }
+            }
+            last_norm = Some(norm);
+        }
+        Err(NotConverged(format!(
+            "the Newton iterations did not converge in {MAX_ITERATIONS} iterations (last correction {:.3e} of its tolerance)",
+            last_norm.unwrap_or(f64::NAN)
+        )))
+    }
+
+    /// The error norm of the converged step (see [`ErrorControl`]): the
+    /// local position error `h^2 c_e (a_n+1 - a_n)` less its part across
+    /// the constraints. The positions meet the constraints at every step,
+    /// so they make no error across them; there the pseudo-accelerations
+    /// only carry the index-3 method's transient of velocities and
+    /// multipliers (damped by the spectral radius per step, alternating in
+    /// sign), which a step change starts anew and which would otherwise
+    /// make the estimate jump from step to step. The part is removed by one
+    /// solve with the last factorisation: `[H, G^T; G, 0] [z; y] = [0; -G e]`
+    /// and `e + z` (so that `G (e + z) = 0`); `ws` holds the rows of the
+    /// converged iterate.
+    fn error_norm(&mut self, model: &Model, ws: &Workspace, h: f64, scales: &ErrorScales) -> f64 {
+        let coef = h * h * self.c.error_coefficient();
+        let n = 6 * self.x0.len();
+        for k in 0..self.x0.len() {
+            for i in 0..2 {
+                let e = coef * (self.a1[k][i] - self.a_start[k][i]);
+                self.residual[6 * k + 3 * i..6 * k + 3 * i + 3].copy_from_slice(e.as_slice());
+            }
+        }
+        self.rhs[..n].fill(0.0);
+        for block in model.constraint_blocks() {
+            let nb = block.bodies.len();
+            for r in block.first_row..block.first_row + block.rows {
+                let mut across = 0.0;
+                if ws.row_active[r] {
+                    let base = block.jac_offset + (r - block.first_row) * nb;
+                    for &(k, local) in self.pattern.row_bodies(r) {
+                        let (k, jac) = (k as usize, &ws.jac[base + local as usize]);
+                        let ang_b = ws.kin[k].rot_wb.tr_mul(&jac.ang_w);
+                        let e = &self.residual[6 * k..6 * k + 6];
+                        across += jac.lin_w.dot(&Vec3::new(e[0], e[1], e[2]))
+                            + ang_b.dot(&Vec3::new(e[3], e[4], e[5]));
+                    }
+                }
+                self.rhs[n + r] = -self.row_scale[r] * across;
+            }
+        }
+        if self.pattern.m > 0 {
+            self.solver.solve_in_place(&mut self.rhs);
+            self.solves += 1;
+        }
+        let mut worst: f64 = 0.0;
+        for k in 0..self.x0.len() {
+            let mut sum = 0.0;
+            for i in 0..2 {
+                for j in 0..3 {
+                    let at = 6 * k + 3 * i + j;
+                    let e = self.residual[at]
+                        + if self.pattern.m > 0 {
+                            self.rhs[at]
+                        } else {
+                            0.0
+                        };
+                    let (atol, size) = if i == 0 {
+                        let x1 = self.x0[k][j] + self.d[k][0][j];
+                        (scales.length, self.x0[k][j].abs().max(x1.abs()))
+                    } else {
+                        (scales.angle, self.d[k][1][j].abs())
+                    };
+                    sum += (e / (atol + scales.rtol * size)).powi(2);
+                }
+            }
+            worst = worst.max((sum / 6.0).sqrt());
+        }
+        worst
+    }
+
+    /// Makes the converged iterate the start of the next step.
+    fn accept(&mut self, model: &Model, ws: &Workspace, h: f64) {
+        commit_memory(model, &mut self.work, ws);
+        for k in 0..self.x0.len() {
+            for i in 0..2 {
+                self.a_rate[k][i] = (self.a1[k][i] - self.a_start[k][i]) / h;
+            }
+            self.x0[k] = self.work.position_w[k];
+            self.rot0[k] = self.work.rot_wb[k];
+        }
+        self.a0.copy_from_slice(&self.a1);
+        self.nu0.copy_from_slice(&self.nu1);
+        self.acc0.copy_from_slice(&self.acc1);
+        self.lambda0.copy_from_slice(&self.lambda);
+        self.h0 = h;
+        self.t0 = self.work.time;
+    }
+
+    /// Puts the work state back to the start of the step (after a failed attempt).
+    fn restore(&mut self) {
+        self.work.time = self.t0;
+        for k in 0..self.x0.len() {
+            self.work.position_w[k] = self.x0[k];
+            self.work.rot_wb[k] = self.rot0[k];
+            self.work.velocity_w[k] = self.nu0[k][0];
+            self.work.angular_velocity_b[k] = self.nu0[k][1];
+            self.work.acceleration_w[k] = self.acc0[k][0];
+            self.work.angular_acceleration_b[k] = self.acc0[k][1];
+        }
+    }
+}
+
+/// Copies the integrator's state into `state` and solves there what an
+/// output reports: the velocities projected onto the velocity constraints
+/// (the index-3 iterate satisfies them only to O(h^2)), the accelerations
+/// and multipliers of that state. The integration itself goes on from its
+/// own variables.
+fn output_state(
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+    work: &State,
+    options: &ForwardOptions,
+) -> Result<()> {
+    state.time = work.time;
+    state.position_w.copy_from_slice(&work.position_w);
+    state.rot_wb.copy_from_slice(&work.rot_wb);
+    state.velocity_w.copy_from_slice(&work.velocity_w);
+    state
+        .angular_velocity_b
+        .copy_from_slice(&work.angular_velocity_b);
+    state.memory.copy_from_slice(&work.memory);
+    ensure_factorized(
+        model,
+        state,
+        ws,
+        options.redundancy,
+        Analysis::ForwardDynamics,
+    )?;
+    project_velocities_factorized(model, state, ws)?;
+    inverse_dynamics_factorized(model, state, ws)
+}
+
+/// [`super::simulate`] with [`Integrator::GeneralizedAlpha`].
+pub(crate) fn simulate_implicit(
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+    options: &ForwardOptions,
+    output_times: &[f64],
+    mut on_output: impl FnMut(&Solution, &Energies),
+) -> Result<ForwardReport> {
+    let Integrator::GeneralizedAlpha {
+        spectral_radius,
+        step,
+        error_control,
+        newton,
+    } = options.integrator
+    else {
+        unreachable!("called for the implicit method only")
+    };
+    check_step(step)?;
+    if !(0.0..=1.0).contains(&spectral_radius) {
+        return Err(MultibodyError::InvalidParameter {
+            element: "integrator",
+            name: "generalized-alpha".into(),
+            parameter: "spectral radius",
+            problem: format!("must be in [0, 1], got {spectral_radius}"),
+        });
+    }
+    if let Some(ec) = &error_control {
+        check_error_control(ec)?;
+    }
+    let stats0 = ws.stats;
+    let mut report = ForwardReport {
+        min_step: f64::INFINITY,
+        ..Default::default()
+    };
+    let start = AssemblyOptions {
+        redundancy: options.redundancy,
+        ..options.projection
+    };
+    assemble(model, state, ws, &start)?;
+    project_velocities_factorized(model, state, ws)?;
+    solve_at(model, state, ws, options.redundancy)?;
+    let mut ga = GeneralizedAlpha::new(model, state, ws, spectral_radius, newton)?;
+    let length_scale = model.length_scale();
+    let scales = error_control.map(|ec| ErrorScales {
+        rtol: ec.rtol,
+        length: ec.atol_length * length_scale,
+        angle: ec.atol_angle,
+    });
+    let min_step = error_control.map_or(step / 1024.0, |ec| ec.min_step);
+    let (mut w_applied, mut w_driver) = (0.0, 0.0);
+    let mut power0 = powers(model, &ga.work, ws, &ga.lambda0);
+    let mut h = step;
+    let mut out_iter = output_times.iter().copied().peekable();
+    while let Some(&t_out) = out_iter.peek() {
+        check_output_time(t_out, ga.t0)?;
+        if at_output(t_out, ga.t0) {
+            output_state(model, state, ws, &ga.work, options)?;
+            on_output(
+                &Solution::new(model, state, ws, None),
+                &energies(model, state, w_applied, w_driver),
+            );
+            out_iter.next();
+            continue;
+        }
+        let left = t_out - ga.t0;
+        let h_try = h.min(options.max_step);
+        let (h_try, t1) = if left <= h_try * (1.0 + 1e-9) {
+            (left, t_out)
+        } else {
+            (h_try, ga.t0 + h_try)
+        };
+        if !ga.started {
+            // The start's pseudo-accelerations are its accelerations, for the first step.
+            ga.started = true;
+            ga.h0 = h_try;
+        }
+        // Converge to the constraint tolerance of the projection, or the
+        // round-off floor of the coordinates.
+        let extent = ga.x0.iter().map(|p| p.amax()).fold(length_scale, f64::max);
+        let floor = 16.0 * f64::EPSILON * extent;
+        let tol = Convergence {
+            length: (options.projection.length_tolerance * length_scale).max(floor),
+            angle: options.projection.angle_tolerance,
+            residual: 1.0_f64
+                .max(floor * ws.residual_weights.0)
+                .max(16.0 * f64::EPSILON * ws.residual_weights.1),
+        };
+        let outcome = ga.solve_step(model, ws, h_try, t1, &tol);
+        let err = match (&outcome, &scales) {
+            (Ok(()), Some(sc)) => ga.error_norm(model, ws, h_try, sc),
+            _ => 0.0,
+        };
+        if let Err(NotConverged(why)) = &outcome {
+            if matches!(newton, NewtonMethod::Modified) && ga.factored_step.is_some() {
+                // A failure with a matrix of another step: retry once with a fresh one.
+                if ga.factored_step != Some(h_try) {
+                    ga.factored_step = None;
+                    ga.restore();
+                    report.rejected += 1;
+                    continue;
+                }
+            }
+            ga.restore();
+            report.rejected += 1;
+            h = h_try * 0.25;
+            if h < min_step {
+                let worst = worst_equations(model, ws, 5);
+                let listed = if worst.is_empty() {
+                    String::new()
+                } else {
+                    format!(
+                        "; largest residuals: {}",
+                        worst
+                            .iter()
+                            .map(|e| e.to_string())
+                            .collect::<Vec<_>>()
+                            .join("; ")
+                    )
+                };
+                return Err(integration_error(
+                    &ga.work,
+                    h_try,
+                    format!("{why} down to the smallest step{listed}"),
+                ));
+            }
+            // The shorter step starts with a fresh matrix.
+            ga.factored_step = None;
+            continue;
+        }
+        if err > 1.0 {
+            ga.restore();
+            report.rejected += 1;
+            h = h_try * (0.9 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.9);
+            if h < min_step {
+                return Err(integration_error(
+                    &ga.work,
+                    h,
+                    format!("error estimate {err:.3e} still above tolerance at the minimum step"),
+                ));
+            }
+            continue;
+        }
+        ga.accept(model, ws, h_try);
+        let power1 = powers(model, &ga.work, ws, &ga.lambda0);
+        w_applied += 0.5 * h_try * (power0.0 + power1.0);
+        w_driver += 0.5 * h_try * (power0.1 + power1.1);
+        power0 = power1;
+        report.steps += 1;
+        report.min_step = report.min_step.min(h_try);
+        report.max_step = report.max_step.max(h_try);
+        if scales.is_some() {
+            let factor = if err > 0.0 {
+                (0.9 * err.powf(-1.0 / 3.0)).clamp(0.2, 2.0)
+            } else {
+                2.0
+            };
+            // Do not let a step shortened to hit an output time set the next one.
+            h = (h_try * factor).max(if h_try < h { h } else { 0.0 });
+        } else {
+            h = step;
+        }
+        if options.record_internal_steps && !at_output(t_out, ga.t0) {
+            output_state(model, state, ws, &ga.work, options)?;
+            on_output(
+                &Solution::new(model, state, ws, None),
+                &energies(model, state, w_applied, w_driver),
+            );
+        }
+    }
+    report.energies = energies(model, state, w_applied, w_driver);
+    report.evaluations = ws.stats.evaluations - stats0.evaluations;
+    report.factorizations = ws.stats.factorizations - stats0.factorizations + ga.factorizations;
+    report.solves = ws.stats.solves - stats0.solves + ga.solves;
+    report.newton_iterations = ga.iterations;
+    if report.min_step == f64::INFINITY {
+        report.min_step = 0.0;
+    }
+    Ok(report)
+}
+
+/// An error unless the tolerances of `ec` are usable.
+fn check_error_control(ec: &ErrorControl) -> Result<()> {
+    for (name, v) in [
+        ("relative tolerance", ec.rtol),
+        ("length tolerance", ec.atol_length),
+        ("angle tolerance", ec.atol_angle),
+        ("minimum step", ec.min_step),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(MultibodyError::InvalidParameter {
+                element: "integrator",
+                name: "generalized-alpha".into(),
+                parameter: name,
+                problem: format!("must be finite and non-negative, got {v}"),
+            });
+        }
+    }
+    if ec.rtol == 0.0 && (ec.atol_length == 0.0 || ec.atol_angle == 0.0) {
+        return Err(MultibodyError::InvalidParameter {
+            element: "integrator",
+            name: "generalized-alpha".into(),
+            parameter: "tolerances",
+            problem: "a zero relative tolerance needs positive absolute tolerances".into(),
+        });
+    }
+    Ok(())
+}
