@@ -1,16 +1,25 @@
 //! The hot step allocates nothing: a counting global allocator around
-//! inverse-dynamics steps of the expander (after the first step). Only the
-//! stepping thread's allocations count (the test harness's own threads may
-//! allocate at any time).
+//! inverse-dynamics steps of the expander (after the first step), and
+//! around implicit forward-dynamics steps. Only the stepping thread's
+//! allocations count (the test harness's own threads may allocate at any
+//! time); the tests take turns.
 
+#[path = "support/double_pendulum.rs"]
+mod double_pendulum;
 #[path = "../benches/support/expander_case.rs"]
 mod expander_case;
 
-use multibody::analysis::{inverse_dynamics_step, AssemblyOptions};
+use multibody::analysis::{
+    inverse_dynamics_step, simulate, AssemblyOptions, ForwardOptions, Integrator, NewtonMethod,
+};
 use multibody::kkt::KktStrategy;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+/// One counting test at a time (they share the counter).
+static TURN: Mutex<()> = Mutex::new(());
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
@@ -51,6 +60,8 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn expander_steps_do_not_allocate() {
+    let _turn = TURN.lock().unwrap();
+    ALLOCATIONS.store(0, Ordering::SeqCst);
     let (ex, mut state, mut ws, dt) = expander_case::assembled(KktStrategy::default());
     let m = &ex.model;
     let opts = AssemblyOptions::default();
@@ -61,10 +72,15 @@ fn expander_steps_do_not_allocate() {
         inverse_dynamics_step(m, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
     }
     COUNTING.store(false, Ordering::SeqCst);
+    // This thread's later allocations (the harness reporting the test's end,
+    // while another test counts) are not this test's.
+    STEPPING.with(|s| s.set(false));
     let n = ALLOCATIONS.load(Ordering::SeqCst);
     // The counter is able to count: a Vec allocates.
     COUNTING.store(true, Ordering::SeqCst);
+    STEPPING.with(|s| s.set(true));
     let v: Vec<u64> = Vec::with_capacity(16);
+    STEPPING.with(|s| s.set(false));
     COUNTING.store(false, Ordering::SeqCst);
     drop(v);
     assert!(
@@ -82,4 +98,47 @@ fn expander_steps_do_not_allocate() {
         "stats after 362 steps: {s:?}; allocations on other threads meanwhile: {}",
         OTHER_THREADS.load(Ordering::SeqCst)
     );
+}
+
+/// The allocations of one implicit simulation of the double pendulum
+/// (with a spring-damper, so that force-law tangents are formed) over
+/// `steps` fixed steps, outputs at the start and the end.
+fn implicit_run_allocations(steps: usize, newton: NewtonMethod) -> usize {
+    let model = double_pendulum::double_pendulum_with_spring();
+    let mut state = multibody::State::initial(&model);
+    let mut ws = multibody::Workspace::new(&model).unwrap();
+    let h = 1e-3;
+    let opts = ForwardOptions {
+        integrator: Integrator::GeneralizedAlpha {
+            spectral_radius: 0.8,
+            step: h,
+            error_control: None,
+            newton,
+        },
+        ..Default::default()
+    };
+    let times = [0.0, steps as f64 * h];
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    STEPPING.with(|s| s.set(true));
+    COUNTING.store(true, Ordering::SeqCst);
+    let report = simulate(&model, &mut state, &mut ws, &opts, &times, |_, _| {}).unwrap();
+    COUNTING.store(false, Ordering::SeqCst);
+    STEPPING.with(|s| s.set(false));
+    assert_eq!(report.steps, steps);
+    ALLOCATIONS.load(Ordering::SeqCst) - before
+}
+
+/// A run of 200 implicit steps allocates exactly what a run of 20 does:
+/// the set-up (pattern, symbolic factorisation, buffers) allocates, the
+/// steps (iterations, tangent matrices, factorisations) do not.
+#[test]
+fn implicit_steps_do_not_allocate() {
+    let _turn = TURN.lock().unwrap();
+    for newton in [NewtonMethod::Full, NewtonMethod::Modified] {
+        let short = implicit_run_allocations(20, newton);
+        let long = implicit_run_allocations(200, newton);
+        println!("{newton:?}: {short} allocations in 20 steps, {long} in 200");
+        assert!(short > 0, "the set-up allocates");
+        assert_eq!(long, short, "{newton:?}: the steps allocate");
+    }
 }

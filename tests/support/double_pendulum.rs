@@ -4,7 +4,9 @@
 #![allow(dead_code)]
 
 use multibody::math::frame_from_z_axis;
-use multibody::{Body, DrivenCoordinate, Model, ModelBuilder, MotionProfile, Rot, Vec3};
+use multibody::{
+    Body, DrivenCoordinate, ForceElement, Model, ModelBuilder, MotionProfile, Rot, Vec3,
+};
 
 /// Gravity [m/s^2], along -z.
 pub const G: f64 = 9.81;
@@ -16,6 +18,40 @@ pub fn double_pendulum() -> Model {
 
 /// The double pendulum, with an optional driver on its first joint.
 pub fn double_pendulum_with(driver: Option<MotionProfile>) -> Model {
+    builder(driver).0.build().unwrap()
+}
+
+/// The double pendulum with a spring-damper (200 N/m, 2 N s/m, free length
+/// 0.3 m) from the second rod's far end to a ground point beside the pivot.
+pub fn double_pendulum_with_spring() -> Model {
+    let (mut b, rod2) = builder(None);
+    let end = b
+        .add_marker("rod2_end", rod2, Vec3::new(0.2, 0.0, 0.0), Rot::identity())
+        .unwrap();
+    let post = b
+        .add_marker(
+            "post",
+            b.ground(),
+            Vec3::new(0.4, 0.0, 0.0),
+            Rot::identity(),
+        )
+        .unwrap();
+    b.add_force(
+        "spring",
+        ForceElement::SpringDamper {
+            marker_i: end,
+            marker_j: post,
+            stiffness: 200.0,
+            damping: 2.0,
+            free_length: 0.3,
+        },
+    )
+    .unwrap();
+    b.build().unwrap()
+}
+
+/// The builder of the double pendulum and its second rod.
+fn builder(driver: Option<MotionProfile>) -> (ModelBuilder, multibody::BodyId) {
     let mut b = ModelBuilder::new();
     b.gravity(Vec3::new(0.0, 0.0, -G));
     let axis = frame_from_z_axis(&Vec3::y());
@@ -41,5 +77,5 @@ pub fn double_pendulum_with(driver: Option<MotionProfile>) -> Model {
         b.add_driver("shoulder", j1, DrivenCoordinate::Rotation, profile)
             .unwrap();
     }
-    b.build().unwrap()
+    (b, b2)
 }

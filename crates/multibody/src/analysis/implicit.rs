@@ -107,8 +107,47 @@ impl AlphaCoefficients {
 /// A linear and an angular 3-vector of one body (world linear, body angular).
 type Twist = [Vec3; 2];
 
-/// Why a step attempt did not converge (the step is then shortened).
-struct NotConverged(String);
+/// Why a step attempt did not converge (the step is then shortened):
+/// plain data, so that a retried step allocates nothing; described only
+/// when the integration fails.
+#[derive(Debug, Clone, Copy)]
+enum NotConverged {
+    /// The constraint residuals at an iterate were not finite.
+    NonFiniteResidual { iteration: usize },
+    /// A correction was not finite.
+    NonFiniteCorrection { iteration: usize },
+    /// The corrections grew with a fresh matrix at every iteration.
+    Growing { iteration: usize, rate: f64 },
+    /// No convergence within the iterations allowed.
+    Exhausted { last: f64 },
+    /// The iteration matrix could not be factorised.
+    Singular(crate::kkt::FactorError),
+}
+
+impl NotConverged {
+    fn describe(&self, model: &Model) -> String {
+        match *self {
+            NotConverged::NonFiniteResidual { iteration } => {
+                format!("non-finite constraint residuals at Newton iteration {iteration}")
+            }
+            NotConverged::NonFiniteCorrection { iteration } => {
+                format!("a non-finite Newton correction at iteration {iteration}")
+            }
+            NotConverged::Growing { iteration, rate } => format!(
+                "the Newton corrections grow (iteration {iteration}, by {rate:.2} per iteration)"
+            ),
+            NotConverged::Exhausted { last } => format!(
+                "the Newton iterations did not converge in {MAX_ITERATIONS} iterations (last correction {last:.3e} of its tolerance)"
+            ),
+            NotConverged::Singular(e) => format!(
+                "the iteration matrix could not be factorised ({} at {})",
+                e.problem,
+                e.unknown
+                    .map_or_else(|| "an unknown".to_string(), |u| model.unknown_name(u))
+            ),
+        }
+    }
+}
 
 /// Tolerances of the iterations: the length [m] and angle [rad] of a
 /// converged correction, and the largest constraint residual in units of
@@ -369,14 +408,9 @@ impl GeneralizedAlpha {
                 vals[diag] = 0.0;
             }
         }
-        self.solver.factorize(&self.values).map_err(|e| {
-            NotConverged(format!(
-                "the iteration matrix could not be factorised ({} at {})",
-                e.problem,
-                e.unknown
-                    .map_or_else(|| "an unknown".to_string(), |u| model.unknown_name(u))
-            ))
-        })
+        self.solver
+            .factorize(&self.values)
+            .map_err(NotConverged::Singular)
     }
 
     /// Newton iterations of one step `h` to `t1` from the predictor. On
@@ -414,9 +448,7 @@ impl GeneralizedAlpha {
             self.evaluations += 1;
             let (res, _) = max_residual(ws);
             if !res.is_finite() {
-                return Err(NotConverged(format!(
-                    "non-finite constraint residuals at iteration {iteration}"
-                )));
+                return Err(NotConverged::NonFiniteResidual { iteration });
             }
             if left <= 1.0 && res <= tol.residual {
                 return Ok(());
@@ -466,10 +498,9 @@ impl GeneralizedAlpha {
                 self.lambda[r] += beta_prime * self.row_scale[r] * self.rhs[n + r];
             }
             if !norm.is_finite() {
-                return Err(NotConverged(format!(
-                    "a non-finite Newton correction at iteration {}",
-                    iteration + 1
-                )));
+                return Err(NotConverged::NonFiniteCorrection {
+                    iteration: iteration + 1,
+                });
             }
             self.load();
             left = norm;
@@ -482,10 +513,10 @@ impl GeneralizedAlpha {
                     match self.newton {
                         // Diverging with the exact (symmetrised) matrix: shorten the step.
                         NewtonMethod::Full if rate > 1.0 && iteration >= 2 => {
-                            return Err(NotConverged(format!(
-                                "the Newton corrections grow (iteration {}, rate {rate:.2})",
-                                iteration + 1
-                            )));
+                            return Err(NotConverged::Growing {
+                                iteration: iteration + 1,
+                                rate,
+                            });
                         }
                         NewtonMethod::Full => {}
                         // A stale matrix: renew it at the next iteration.
@@ -495,10 +526,9 @@ impl GeneralizedAlpha {
             }
             last_norm = Some(norm);
         }
-        Err(NotConverged(format!(
-            "the Newton iterations did not converge in {MAX_ITERATIONS} iterations (last correction {:.3e} of its tolerance)",
-            last_norm.unwrap_or(f64::NAN)
-        )))
+        Err(NotConverged::Exhausted {
+            last: last_norm.unwrap_or(f64::NAN),
+        })
     }
 
     /// The error norm of the converged step (see [`ErrorControl`]): the
@@ -725,7 +755,7 @@ pub(crate) fn simulate_implicit(
             (Ok(()), Some(sc)) => ga.error_norm(model, ws, h_try, sc),
             _ => 0.0,
         };
-        if let Err(NotConverged(why)) = &outcome {
+        if let Err(why) = &outcome {
             if matches!(newton, NewtonMethod::Modified) && ga.factored_step.is_some() {
                 // A failure with a matrix of another step: retry once with a fresh one.
                 if ga.factored_step != Some(h_try) {
@@ -755,7 +785,7 @@ pub(crate) fn simulate_implicit(
                 return Err(integration_error(
                     &ga.work,
                     h_try,
-                    format!("{why} down to the smallest step{listed}"),
+                    format!("{} down to the smallest step{listed}", why.describe(model)),
                 ));
             }
             // The shorter step starts with a fresh matrix.
