@@ -148,7 +148,16 @@ impl Tangents {
                 }
             };
             shape.push(at);
-            let bodies = unique_moving(model.block_bodies(block).iter().map(|b| b.moving()));
+            // The bodies of its Jacobian blocks (the rows), and those of every
+            // marker it reads (a gear's carrier), which its rows may depend on.
+            let bodies = unique_moving(
+                model.block_bodies(block).iter().map(|b| b.moving()).chain(
+                    model
+                        .block_markers(block)
+                        .iter()
+                        .map(|id| model.markers[id.index()].body.moving()),
+                ),
+            );
             widest = widest.max(bodies.len());
             constraints.push(Element::all_directions(bodies, POSE));
         }
