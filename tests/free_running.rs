@@ -72,3 +72,31 @@ fn starting_slow_the_speed_rises_toward_equilibrium() {
     let ratio = gaps[5] / gaps[4];
     assert!(ratio > 0.5 && ratio < 0.99, "ratio {ratio}");
 }
+
+/// The implicit integrator, chosen in the parameter file, runs the same
+/// machine to the same speeds: each revolution's mean speed within 0.1 rpm
+/// (5e-5) of Dormand-Prince's, both at rtol 1e-7 (their errors against
+/// Dormand-Prince at rtol 1e-10 are 0.016 and 0.029 rpm over ten
+/// revolutions; `examples/free_running_integrators.rs`).
+#[test]
+fn the_implicit_integrator_runs_the_machine_to_the_same_speeds() {
+    let (mut p, _) = params(2000.0, 3);
+    let explicit = run_free(&p, |_, _| {}).unwrap();
+    let toml = p.to_toml_string().unwrap().replace(
+        "integrator = \"dormand_prince\"",
+        "integrator = \"generalized_alpha\"",
+    );
+    p = ExpanderParams::from_toml_str(&toml).unwrap();
+    assert_eq!(
+        p.free_running.integrator,
+        expander::params::FreeRunningIntegrator::GeneralizedAlpha
+    );
+    let implicit = run_free(&p, |_, _| {}).unwrap();
+    assert_eq!(implicit.revolutions.len(), 3);
+    for (a, b) in explicit.revolutions.iter().zip(&implicit.revolutions) {
+        assert!(
+            (a.mean_speed_rpm - b.mean_speed_rpm).abs() < 0.1,
+            "{a:?} vs {b:?}"
+        );
+    }
+}

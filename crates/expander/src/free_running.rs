@@ -3,11 +3,11 @@
 //! dynamics from a start speed over a number of revolutions.
 
 use crate::model::{brake_torque_nm, build_expander, shaft_angle, ShaftDrive};
-use crate::params::ExpanderParams;
+use crate::params::{ExpanderParams, FreeRunningIntegrator};
 use crate::ExpanderError;
 use multibody::analysis::{
-    assemble, project_velocities, simulate, AssemblyOptions, ForwardOptions, Integrator,
-    InverseDynamicsOptions,
+    assemble, project_velocities, simulate, AssemblyOptions, ErrorControl, ForwardOptions,
+    Integrator, InverseDynamicsOptions, NewtonMethod,
 };
 use multibody::{State, Workspace};
 use std::f64::consts::TAU;
@@ -93,14 +93,28 @@ pub fn run_free(
     // Output times: one per degree at the start speed, over a generous duration;
     // the run stops once the revolutions are complete.
     let total = fr.revolutions;
-    let opts = ForwardOptions {
-        integrator: Integrator::DormandPrince {
+    let integrator = match fr.integrator {
+        FreeRunningIntegrator::DormandPrince => Integrator::DormandPrince {
             rtol: fr.rtol,
             atol_length: fr.rtol * 1e-3,
             atol_angle: fr.rtol * 1e-3,
             initial_step: dt / 10.0,
             min_step: 1e-13,
         },
+        FreeRunningIntegrator::GeneralizedAlpha => Integrator::GeneralizedAlpha {
+            spectral_radius: 0.8,
+            step: dt / 10.0,
+            error_control: Some(ErrorControl {
+                rtol: fr.rtol,
+                atol_length: fr.rtol * 1e-3,
+                atol_angle: fr.rtol * 1e-3,
+                min_step: 1e-13,
+            }),
+            newton: NewtonMethod::Modified,
+        },
+    };
+    let opts = ForwardOptions {
+        integrator,
         max_step: dt,
         ..Default::default()
     };

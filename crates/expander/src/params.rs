@@ -501,6 +501,21 @@ pub struct FreeRunningParams {
     pub revolutions: usize,
     /// Relative tolerance of the adaptive integrator. Default 1e-7.
     pub rtol: f64,
+    /// The integrator (both with error control at `rtol`). Default
+    /// `dormand_prince`, the faster at this model's accuracy (the machine
+    /// is not stiff; `docs/dynamics.md` has the measurement).
+    pub integrator: FreeRunningIntegrator,
+}
+
+/// The integrator of the free-running machine.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FreeRunningIntegrator {
+    /// Explicit Dormand-Prince 5(4).
+    #[default]
+    DormandPrince,
+    /// Implicit generalized-alpha (spectral radius 0.8), for stiff additions.
+    GeneralizedAlpha,
 }
 
 impl Default for FreeRunningParams {
@@ -513,6 +528,7 @@ impl Default for FreeRunningParams {
             start_speed_rpm: 2000.0,
             revolutions: 10,
             rtol: 1e-7,
+            integrator: FreeRunningIntegrator::default(),
         }
     }
 }
@@ -1188,7 +1204,7 @@ mod tests {
         let mut all = Vec::new();
         paths(&base, Vec::new(), &mut all);
         all.push(vec!["geometry".into(), "cylinder_radius_m".into()]);
-        assert_eq!(all.len(), 34);
+        assert_eq!(all.len(), 35);
         let mut accepted = 0;
         for path in &all {
             let values: Vec<toml::Value> = floats
