@@ -607,3 +607,177 @@ fn perturbed(model: &Model, state: &State) -> State {
     }
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::dynamics::generalized_forces;
+    use crate::analysis::evaluate::evaluate_rows;
+    use crate::math::{frame_from_z_axis, Rot};
+    use crate::model::{Body, ModelBuilder};
+    use crate::workspace::Workspace;
+
+    /// A spatial two-rod mechanism with equations that couple the bodies'
+    /// rotations (a revolute's perpendicularity rows, a universal's) and a
+    /// spring-damper between the two moving rods, away from any alignment.
+    fn mechanism() -> (Model, State) {
+        let mut b = ModelBuilder::new();
+        b.gravity(Vec3::new(0.0, 0.0, -9.81));
+        let r1 = Rot::from_scaled_axis(Vec3::new(0.3, -0.2, 0.1));
+        let r2 = Rot::from_scaled_axis(Vec3::new(-0.1, 0.4, 0.25));
+        let rod1 = b
+            .add_body(
+                Body::new("rod1", 1.2, [0.02, 0.025, 0.009])
+                    .at(Vec3::new(0.1, 0.05, -0.2), r1)
+                    .moving(Vec3::new(0.3, -0.1, 0.2), Vec3::new(1.0, -2.0, 0.5)),
+            )
+            .unwrap();
+        let rod2 = b
+            .add_body(
+                Body::new("rod2", 0.8, [0.01, 0.012, 0.004])
+                    .at(Vec3::new(0.25, -0.1, -0.45), r2)
+                    .moving(Vec3::new(-0.2, 0.3, 0.1), Vec3::new(-1.5, 0.7, 2.0)),
+            )
+            .unwrap();
+        let axis = frame_from_z_axis(&Vec3::new(0.2, 1.0, 0.1));
+        let top = b
+            .add_marker("top", rod1, Vec3::new(0.0, 0.0, 0.2), axis)
+            .unwrap();
+        let pin = b
+            .add_marker("pin", b.ground(), Vec3::zeros(), axis)
+            .unwrap();
+        let low = b
+            .add_marker("low", rod1, Vec3::new(0.02, 0.0, -0.2), Rot::identity())
+            .unwrap();
+        let up = b
+            .add_marker("up", rod2, Vec3::new(0.0, 0.03, 0.2), Rot::identity())
+            .unwrap();
+        let end = b
+            .add_marker("end", rod2, Vec3::new(0.05, 0.0, -0.2), Rot::identity())
+            .unwrap();
+        let mid = b
+            .add_marker("mid", rod1, Vec3::new(0.04, 0.01, 0.0), Rot::identity())
+            .unwrap();
+        b.revolute("pin", top, pin).unwrap();
+        b.universal("cross", up, low).unwrap();
+        b.add_force(
+            "spring",
+            crate::ForceElement::SpringDamper {
+                marker_i: end,
+                marker_j: mid,
+                stiffness: 500.0,
+                damping: 7.0,
+                free_length: 0.1,
+            },
+        )
+        .unwrap();
+        let model = b.build().unwrap();
+        let state = State::initial(&model);
+        (model, state)
+    }
+
+    /// `G^T lambda - Q` (6 per body, world force and body torque) at
+    /// `state`, without the gyroscopic term (the integrator adds its own).
+    fn residual(model: &Model, state: &State, ws: &mut Workspace, lambda: &[f64]) -> Vec<f64> {
+        evaluate_rows(model, state, ws);
+        let n = 6 * model.bodies().len();
+        let mut q = vec![0.0; n];
+        generalized_forces(model, state, &ws.kin, &mut q);
+        let mut r: Vec<f64> = q.iter().map(|x| -x).collect();
+        for (k, b) in model.bodies().iter().enumerate() {
+            let w = state.angular_velocity_b[k];
+            let gyro = w.cross(&(b.inertia_b * w));
+            for i in 0..3 {
+                r[6 * k + 3 + i] -= gyro[i];
+            }
+        }
+        for block in model.constraint_blocks() {
+            let nb = block.bodies.len();
+            for (local, body) in model.block_bodies(block).iter().enumerate() {
+                let Some(k) = body.moving() else { continue };
+                for row in 0..block.rows {
+                    let jac = &ws.jac[block.jac_offset + row * nb + local];
+                    let l = lambda[block.first_row + row];
+                    let ang_b = ws.kin[k].rot_wb.tr_mul(&jac.ang_w);
+                    for i in 0..3 {
+                        r[6 * k + i] += l * jac.lin_w[i];
+                        r[6 * k + 3 + i] += l * ang_b[i];
+                    }
+                }
+            }
+        }
+        r
+    }
+
+    /// The state moved along coordinate `c` of body `k` by `e`: a world
+    /// displacement, a body rotation vector (`R exp(e)`), a velocity or an
+    /// angular velocity (body).
+    fn moved(state: &State, k: usize, c: usize, e: f64) -> State {
+        let mut s = state.clone();
+        let mut d = Vec3::zeros();
+        d[c % 3] = e;
+        match c / 3 {
+            0 => s.position_w[k] += d,
+            1 => s.rot_wb[k] *= exp_rotation(&d),
+            2 => s.velocity_w[k] += d,
+            _ => s.angular_velocity_b[k] += d,
+        }
+        s
+    }
+
+    /// The symmetric parts of the stiffness `K = d(G^T lambda - Q)/dq` and
+    /// the damping `C = d(-Q)/dnu` written by the dual evaluations agree
+    /// with central differences of the residual (step 1e-6: truncation
+    /// 1e-12 of the second derivatives, round-off 1e-10 of the residual's
+    /// size) to 1e-6 of the largest entry, for multipliers of both signs.
+    #[test]
+    fn stiffness_and_damping_match_finite_differences() {
+        let (model, state) = mechanism();
+        let mut ws = Workspace::new(&model).unwrap();
+        let lambda: Vec<f64> = (0..model.equation_count())
+            .map(|r| 3.0 * ((r as f64) * 1.7).sin() + 0.5)
+            .collect();
+        let (mut tangents, pairs) = Tangents::probe(&model, &state);
+        let pattern = IterationPattern::new(&model, &pairs).unwrap();
+        tangents.bind(&pattern);
+        let n = 6 * model.bodies().len();
+        let entry = |vals: &[f64], a: usize, b: usize| -> f64 {
+            let (ka, kb, i, j) = (a / 6, b / 6, a % 6, b % 6);
+            if ka == kb {
+                vals[pattern.body_blocks[ka][6 * i + j] as usize]
+            } else {
+                let p = pattern.pair(ka, kb).expect("coupled pair stored");
+                if ka > kb {
+                    vals[pattern.pair_blocks[p][6 * i + j] as usize]
+                } else {
+                    vals[pattern.pair_blocks[p][6 * j + i] as usize]
+                }
+            }
+        };
+        for (pose, velocity) in [(1.0, 0.0), (0.0, 1.0)] {
+            let mut vals = vec![0.0; pattern.nnz()];
+            tangents.add_to(&model, &state, &lambda, pose, velocity, &pattern, &mut vals);
+            let h = 1e-6;
+            let mut exact = vec![vec![0.0; n]; n];
+            for col in 0..n {
+                let (k, c) = (col / 6, col % 6 + if velocity > 0.0 { 6 } else { 0 });
+                let plus = residual(&model, &moved(&state, k, c, h), &mut ws, &lambda);
+                let minus = residual(&model, &moved(&state, k, c, -h), &mut ws, &lambda);
+                for row in 0..n {
+                    exact[row][col] = (plus[row] - minus[row]) / (2.0 * h);
+                }
+            }
+            let largest = exact.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+            for a in 0..n {
+                for b in 0..n {
+                    let sym = 0.5 * (exact[a][b] + exact[b][a]);
+                    let got = entry(&vals, a, b);
+                    assert!(
+                        (got - sym).abs() < 1e-6 * largest,
+                        "({a}, {b}) pose {pose}: {got} vs {sym} (largest {largest})"
+                    );
+                }
+            }
+        }
+    }
+}
