@@ -267,6 +267,8 @@ fn table() {
         ));
     }
     println!();
+    long_chain();
+    println!();
     println!("| model | RK4, largest stable step | Dormand-Prince, largest step at rtol 1e-3 | generalized-alpha, largest stable step | generalized-alpha, largest step at rtol 1e-2 |");
     println!("|---|---|---|---|---|");
     let show = |h: Option<f64>| h.map_or("none".to_string(), |h| format!("{:.3} ms", 1e3 * h));
@@ -280,6 +282,60 @@ fn table() {
         );
     }
     println!();
+}
+
+/// The tensioned chain of 10 000 rods over 0.05 s: RK4 at its largest
+/// stable step (found by bisection, to 2 %) against generalized-alpha at
+/// ten times that step, processor time of one run and the final joint gap
+/// (no reference solution at this size: Dormand-Prince at rtol 1e-12 would
+/// take hours).
+fn long_chain() {
+    let case = Case {
+        name: "tensioned chain, 10 000 rods, 0.05 s",
+        model: hanging_chain::hanging_chain(10_000),
+        duration: 0.05,
+        explicit_steps: Vec::new(),
+        implicit_steps: Vec::new(),
+    };
+    let kinetic = {
+        let (_, _, k, _) = run_through(&case, Integrator::generalized_alpha(0.05), &[0.0]).unwrap();
+        k
+    };
+    let rk4 = |h| Integrator::Rk4 { step: h };
+    let mut low = 0.5 * hanging_chain::explicit_limit(10_000);
+    let mut high = 2.0 * hanging_chain::explicit_limit(10_000);
+    while high / low > 1.02 {
+        let mid = (low * high).sqrt();
+        if stable(&case, rk4(mid), kinetic) {
+            low = mid;
+        } else {
+            high = mid;
+        }
+    }
+    println!("| {} | setting | processor time [s] | steps | final joint gap [m] |", case.name);
+    println!("|---|---|---|---|---|");
+    for (name, integrator) in [
+        (format!("RK4, h = {:.3} ms (largest stable)", 1e3 * low), rk4(low)),
+        (
+            format!("generalized-alpha, h = {:.2} ms", 1e4 * low),
+            Integrator::generalized_alpha(10.0 * low),
+        ),
+    ] {
+        let (started, cpu) = (Instant::now(), thread_time());
+        let result = run_through(&case, integrator, &[0.0, case.duration]);
+        let time = match (cpu, thread_time()) {
+            (Some(a), Some(b)) => b - a,
+            _ => started.elapsed().as_secs_f64(),
+        };
+        match result {
+            Ok((state, _, _, r)) => println!(
+                "| | {name} | {time:.2} | {} | {:.1e} |",
+                r.steps,
+                hanging_chain::joint_gap(&case.model, &state)
+            ),
+            Err(e) => println!("| | {name} | fails: {e} | | |"),
+        }
+    }
 }
 
 fn bench(c: &mut Criterion) {

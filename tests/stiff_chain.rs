@@ -118,15 +118,16 @@ fn tensioned_chains_take_ten_times_the_explicit_step() {
 }
 
 /// The acceptance case: the tensioned 10 000-rod chain (fastest mode
-/// 3431 rad/s, explicit limit 0.82 ms) runs 0.05 s in seven implicit steps
-/// of 7.14 ms, ten times the largest RK4 step that runs, with every joint
-/// closed to 1e-9 m at the end. About 1.5 s in release mode on the build
-/// machine (Dormand-Prince would take about 60 steps of seven stages).
+/// 3431 rad/s: explicit limit 0.82 ms by the formula, 0.85 ms measured for
+/// RK4 by `benches/integrators.rs`) runs 0.05 s in five implicit steps of
+/// 10 ms, more than ten times the largest RK4 step that runs, with every
+/// joint closed to 1e-9 m at the end. About 1 s of processor time in
+/// release mode on the build machine (RK4 at its limit: 59 steps, 4.4 s).
 #[test]
-fn the_tensioned_10000_rod_chain_runs_at_seven_milliseconds() {
+fn the_tensioned_10000_rod_chain_runs_at_ten_milliseconds() {
     let n = 10_000;
     let model = hanging_chain(n);
-    let h = 0.05 / 7.0;
+    let h = 0.01;
     let started = std::time::Instant::now();
     let r = run(&model, Integrator::generalized_alpha(h), &[0.0, 0.05]).unwrap();
     let gap = joint_gap(&model, &r.state);
@@ -140,6 +141,7 @@ fn the_tensioned_10000_rod_chain_runs_at_seven_milliseconds() {
         started.elapsed().as_secs_f64()
     );
     assert!(r.report.min_step >= 7e-3, "{:?}", r.report);
-    assert_eq!(r.report.steps, 7);
+    assert!(r.report.min_step >= 10.0 * explicit_limit(n), "{:?}", r.report);
+    assert_eq!(r.report.steps, 5);
     assert!(gap < 1e-9, "joint gap {gap} m");
 }
