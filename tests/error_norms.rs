@@ -1,57 +1,28 @@
 //! The error control means the same at every model size: a local motion
 //! embedded in a large model reaches the same error at the same tolerance.
 
+#[path = "support/spring_block.rs"]
+mod spring_block;
+
 use multibody::analysis::{simulate, ForwardOptions, ForwardReport, Integrator};
-use multibody::{Body, ForceElement, ModelBuilder, Rot, State, Vec3, Workspace};
+use multibody::{Body, Rot, State, Vec3, Workspace};
+use spring_block::spring_block;
 use std::f64::consts::TAU;
 
 /// Oscillator frequency [rad/s] and amplitude [m].
 const OMEGA: f64 = TAU;
 const AMPLITUDE: f64 = 0.1;
 
-/// A block on a prismatic joint along world z, on a spring of stiffness
-/// `m omega^2` to a ground point 1 m below its rest position (no gravity,
-/// no damping): `u = A cos(omega t)`. With it, `still` bodies at rest at
-/// other places, on which nothing acts. A marker 0.5 m from the block's
-/// centre sets the model's length scale (the largest marker arm), and with
-/// it the absolute tolerances, whatever the number of bodies.
+/// The spring-loaded block (`support/spring_block.rs`, no damping, rest at
+/// the origin, anchored 1 m below, no gravity): `u = A cos(omega t)`. With
+/// it, `still` bodies at rest at other places, on which nothing acts. A
+/// marker 0.5 m from the block's centre sets the model's length scale (the
+/// largest marker arm), and with it the absolute tolerances, whatever the
+/// number of bodies.
 fn embedded_oscillator(still: usize) -> multibody::Model {
-    let m = 1.0;
-    let mut b = ModelBuilder::named("embedded oscillator");
-    let block = b
-        .add_body(
-            Body::new("block", m, [0.01, 0.01, 0.01])
-                .at(Vec3::new(0.0, 0.0, AMPLITUDE), Rot::identity()),
-        )
-        .unwrap();
-    let on_block = b
-        .add_marker("on_block", block, Vec3::zeros(), Rot::identity())
-        .unwrap();
-    let rail = b
-        .add_marker("rail", b.ground(), Vec3::zeros(), Rot::identity())
-        .unwrap();
-    let anchor = b
-        .add_marker(
-            "anchor",
-            b.ground(),
-            Vec3::new(0.0, 0.0, -1.0),
-            Rot::identity(),
-        )
-        .unwrap();
-    b.prismatic("slide", on_block, rail).unwrap();
+    let (mut b, block) = spring_block(OMEGA, 0.0, 0.0, AMPLITUDE, 1.0);
     b.add_marker("reach", block, Vec3::new(0.5, 0.0, 0.0), Rot::identity())
         .unwrap();
-    b.add_force(
-        "spring",
-        ForceElement::SpringDamper {
-            marker_i: on_block,
-            marker_j: anchor,
-            stiffness: m * OMEGA * OMEGA,
-            damping: 0.0,
-            free_length: 1.0,
-        },
-    )
-    .unwrap();
     for k in 0..still {
         let at = Vec3::new(1.0 + (k % 100) as f64, (k / 100) as f64, 0.0);
         b.add_body(Body::new(format!("still{k}"), 1.0, [0.01, 0.01, 0.01]).at(at, Rot::identity()))

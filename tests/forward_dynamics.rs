@@ -4,6 +4,8 @@
 mod double_pendulum;
 #[path = "support/hanging_chain.rs"]
 mod hanging_chain;
+#[path = "support/pendulum_period.rs"]
+mod pendulum_period;
 #[path = "support/slider_crank.rs"]
 mod slider_crank;
 
@@ -34,16 +36,7 @@ fn pendulum(theta0: f64, m: f64, l: f64, j: f64) -> Model {
     b.build().unwrap()
 }
 
-/// Complete elliptic integral of the first kind K(k) by the arithmetic-geometric mean.
-fn elliptic_k(k: f64) -> f64 {
-    let (mut a, mut g) = (1.0, (1.0 - k * k).sqrt());
-    for _ in 0..40 {
-        let an = 0.5 * (a + g);
-        g = (a * g).sqrt();
-        a = an;
-    }
-    std::f64::consts::PI / (2.0 * a)
-}
+use pendulum_period::{elliptic_k, period_from_zero_crossings};
 
 #[test]
 fn large_amplitude_pendulum_period_matches_the_elliptic_integral() {
@@ -73,15 +66,7 @@ fn large_amplitude_pendulum_period_matches_the_elliptic_integral() {
         angles.push((s.time, x.x.atan2(-x.z)));
     })
     .unwrap();
-    // Zero crossings of the angle (linear interpolation: the angle is nearly
-    // linear in time at the bottom, error ~ theta''' dt^3, negligible).
-    let crossings: Vec<f64> = angles
-        .windows(2)
-        .filter(|w| w[0].1.signum() != w[1].1.signum())
-        .map(|w| w[0].0 + (w[1].0 - w[0].0) * w[0].1 / (w[0].1 - w[1].1))
-        .collect();
-    assert!(crossings.len() >= 2, "{crossings:?}");
-    let measured = 2.0 * (crossings[1] - crossings[0]);
+    let measured = period_from_zero_crossings(&angles).expect("two zero crossings");
     assert!(
         (measured - period).abs() < 1e-6 * period,
         "period {measured} vs {period}"

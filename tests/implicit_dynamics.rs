@@ -4,6 +4,13 @@
 
 #[path = "support/double_pendulum.rs"]
 mod double_pendulum;
+#[path = "support/pendulum_period.rs"]
+mod pendulum_period;
+#[path = "support/spring_block.rs"]
+mod spring_block;
+
+use pendulum_period::{elliptic_k, period_from_zero_crossings};
+use spring_block::spring_block;
 
 use multibody::analysis::{
     simulate, AlphaCoefficients, ErrorControl, ForwardOptions, ForwardReport, Integrator,
@@ -207,49 +214,15 @@ fn generalized_alpha_is_second_order() {
     }
 }
 
-/// A block of mass `m` on a prismatic joint along world z, held by a
-/// spring-damper of stiffness `m omega^2` and damping `2 zeta m omega` to
-/// a ground point 1000 m below, at its rest length when the block is at
-/// z = 0.5 m, released from `amplitude` above: `u'' = -omega^2 u - 2 zeta
-/// omega u'`, exactly linear (the spring stays along the joint) for any
-/// |u| < 1000 m, which covers the first guesses of the iterations at the
-/// stiffest steps tried here.
+/// The spring-loaded block (`support/spring_block.rs`) at rest height
+/// 0.5 m, the spring anchored 1000 m below: linear for |u| < 1000 m, which
+/// covers the first guesses of the iterations at the stiffest steps tried
+/// here.
 fn oscillator(omega: f64, zeta: f64, amplitude: f64) -> Model {
-    let (m, reach) = (1.0, 1000.0);
-    let mut b = ModelBuilder::new();
-    let block = b
-        .add_body(
-            Body::new("block", m, [0.01, 0.01, 0.01])
-                .at(Vec3::new(0.0, 0.0, 0.5 + amplitude), Rot::identity()),
-        )
-        .unwrap();
-    let on_block = b
-        .add_marker("on_block", block, Vec3::zeros(), Rot::identity())
-        .unwrap();
-    let rail = b
-        .add_marker("rail", b.ground(), Vec3::zeros(), Rot::identity())
-        .unwrap();
-    let anchor = b
-        .add_marker(
-            "anchor",
-            b.ground(),
-            Vec3::new(0.0, 0.0, -reach),
-            Rot::identity(),
-        )
-        .unwrap();
-    b.prismatic("slide", on_block, rail).unwrap();
-    b.add_force(
-        "spring",
-        ForceElement::SpringDamper {
-            marker_i: on_block,
-            marker_j: anchor,
-            stiffness: m * omega * omega,
-            damping: 2.0 * zeta * m * omega,
-            free_length: reach + 0.5,
-        },
-    )
-    .unwrap();
-    b.build().unwrap()
+    spring_block(omega, zeta, 0.5, amplitude, 1000.0)
+        .0
+        .build()
+        .unwrap()
 }
 
 /// Options for the oscillator: iterations converged to 1e-13 m (the
@@ -440,17 +413,6 @@ fn energy_decays_as_the_spectral_radius_says() {
     }
 }
 
-/// Complete elliptic integral of the first kind K(k) by the arithmetic-geometric mean.
-fn elliptic_k(k: f64) -> f64 {
-    let (mut a, mut g) = (1.0, (1.0 - k * k).sqrt());
-    for _ in 0..40 {
-        let an = 0.5 * (a + g);
-        g = (a * g).sqrt();
-        a = an;
-    }
-    std::f64::consts::PI / (2.0 * a)
-}
-
 /// The slow mechanism with a stiff spring-damper: a rod (1 kg, 0.5 m)
 /// swinging about a pin at its top, released from 1 rad, with a bob of
 /// 1 kg sliding on a prismatic joint along the rod's axis, 0.05 m beyond
@@ -548,13 +510,7 @@ fn a_stiff_spring_damper_in_a_slow_pendulum_takes_the_pendulums_steps() {
         drift = drift.max((e.balance() - b).abs());
     })
     .unwrap();
-    let crossings: Vec<f64> = angles
-        .windows(2)
-        .filter(|w| w[0].1.signum() != w[1].1.signum())
-        .map(|w| w[0].0 + (w[1].0 - w[0].0) * w[0].1 / (w[0].1 - w[1].1))
-        .collect();
-    assert!(crossings.len() >= 2, "{crossings:?}");
-    let measured = 2.0 * (crossings[1] - crossings[0]);
+    let measured = period_from_zero_crossings(&angles).expect("two zero crossings");
     let mean_step = times[times.len() - 1] / report.steps as f64;
     let explicit_limit = 2.8 / (2.0 * std::f64::consts::PI / 1e-4);
     let swing = (1.0 * 0.25 + 1.0 * 0.55) * G * (1.0 - theta0.cos());

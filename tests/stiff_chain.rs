@@ -141,7 +141,11 @@ fn the_tensioned_10000_rod_chain_runs_at_ten_milliseconds() {
         started.elapsed().as_secs_f64()
     );
     assert!(r.report.min_step >= 7e-3, "{:?}", r.report);
-    assert!(r.report.min_step >= 10.0 * explicit_limit(n), "{:?}", r.report);
+    assert!(
+        r.report.min_step >= 10.0 * explicit_limit(n),
+        "{:?}",
+        r.report
+    );
     assert_eq!(r.report.steps, 5);
     assert!(gap < 1e-9, "joint gap {gap} m");
 }

@@ -246,7 +246,6 @@ pub(crate) fn fill_matrix(model: &Model, ws: &mut Workspace, metric: Metric) {
 fn fill_rows<const MASS: bool>(model: &Model, ws: &mut Workspace) {
     let vals = ws.pattern.lower.val_mut();
     let map = &ws.pattern.rows;
-    let inv_l2 = 1.0 / (model.length_scale * model.length_scale);
     let mut coef = [[0.0; 6]; MAX_CONSTRAINT_BODIES];
     for block in model.constraint_blocks() {
         let nb = block.bodies.len();
@@ -264,24 +263,14 @@ fn fill_rows<const MASS: bool>(model: &Model, ws: &mut Workspace) {
             }
             let base = block.jac_offset + (r - block.first_row) * nb;
             let moving = map.bodies(r);
-            let mut schur = 0.0;
-            for (t, &(k, local)) in moving.iter().enumerate() {
-                let (k, jac) = (k as usize, &ws.jac[base + local as usize]);
-                let ang_b = ws.kin[k].rot_wb.tr_mul(&jac.ang_w);
-                let lin = jac.lin_w;
-                schur += if MASS {
-                    lin.norm_squared() / model.bodies[k].mass
-                        + ang_b.dot(&(ws.inv_inertia[k] * ang_b))
-                } else {
-                    lin.norm_squared() + ang_b.norm_squared() * inv_l2
-                };
-                coef[t] = [lin.x, lin.y, lin.z, ang_b.x, ang_b.y, ang_b.z];
-            }
-            let scale = if schur > 0.0 && schur.is_finite() {
-                1.0 / schur.sqrt()
-            } else {
-                1.0
-            };
+            let scale = scaled_row::<MASS>(
+                model,
+                &ws.kin,
+                &ws.jac[base..],
+                &ws.inv_inertia,
+                moving,
+                &mut coef,
+            );
             ws.row_scale[r] = scale;
             ws.vel_rhs_scaled[r] = scale * ws.vel_rhs[r];
             for (t, c) in coef.iter().enumerate().take(moving.len()) {
@@ -292,6 +281,40 @@ fn fill_rows<const MASS: bool>(model: &Model, ws: &mut Workspace) {
             }
             vals[diag] = 0.0;
         }
+    }
+}
+
+/// The body columns of one equation's Jacobian row (its blocks `jac`,
+/// at the positions `moving` gives: world linear part, body angular part)
+/// into `coef`, one per moving body, and the scale that makes the row's
+/// diagonal of G W^-1 G^T one (`MASS`: W the bodies' masses; otherwise the
+/// unit metric of the rank test).
+#[inline(always)]
+pub(crate) fn scaled_row<const MASS: bool>(
+    model: &Model,
+    kin: &[BodyKin<f64>],
+    jac: &[crate::joint::constraint::Jac<f64>],
+    inv_inertia: &[crate::math::Mat3],
+    moving: &[(u32, u32)],
+    coef: &mut [[f64; 6]; MAX_CONSTRAINT_BODIES],
+) -> f64 {
+    let mut schur = 0.0;
+    for (t, &(k, local)) in moving.iter().enumerate() {
+        let (k, jac) = (k as usize, &jac[local as usize]);
+        let ang_b = kin[k].rot_wb.tr_mul(&jac.ang_w);
+        let lin = jac.lin_w;
+        schur += if MASS {
+            lin.norm_squared() / model.bodies[k].mass + ang_b.dot(&(inv_inertia[k] * ang_b))
+        } else {
+            let inv_l2 = 1.0 / (model.length_scale * model.length_scale);
+            lin.norm_squared() + ang_b.norm_squared() * inv_l2
+        };
+        coef[t] = [lin.x, lin.y, lin.z, ang_b.x, ang_b.y, ang_b.z];
+    }
+    if schur > 0.0 && schur.is_finite() {
+        1.0 / schur.sqrt()
+    } else {
+        1.0
     }
 }
 

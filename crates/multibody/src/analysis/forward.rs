@@ -590,21 +590,12 @@ pub fn simulate(
         );
     }
     let stats0 = ws.stats;
-    let mut report = ForwardReport {
-        min_step: f64::INFINITY,
-        ..Default::default()
-    };
-    let start = AssemblyOptions {
-        redundancy: options.redundancy,
-        ..options.projection
-    };
+    let mut report = ForwardReport::starting();
+    let start = consistent_start(model, state, ws, options)?;
     let proj = AssemblyOptions {
         reuse_factorization: true,
         ..start
     };
-    assemble(model, state, ws, &start)?;
-    project_velocities_factorized(model, state, ws)?;
-    solve_at(model, state, ws, options.redundancy)?;
     let mut stepper = Stepper::new(state.position_w.len());
     let (mut w_applied, mut w_driver) = (0.0, 0.0);
     let mut h = match options.integrator {
@@ -722,12 +713,54 @@ pub fn simulate(
             );
         }
     }
-    report.energies = energies(model, state, w_applied, w_driver);
-    report.evaluations = ws.stats.evaluations - stats0.evaluations;
-    report.factorizations = ws.stats.factorizations - stats0.factorizations;
-    report.solves = ws.stats.solves - stats0.solves;
-    if report.min_step == f64::INFINITY {
-        report.min_step = 0.0;
-    }
+    report.finish(model, state, ws, stats0, (w_applied, w_driver));
     Ok(report)
+}
+
+/// The start of every integration: `state` assembled at its time with the
+/// run's projection options (and its redundancy policy), its velocities
+/// projected and its accelerations solved. Returns those options.
+pub(crate) fn consistent_start(
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+    options: &ForwardOptions,
+) -> Result<AssemblyOptions> {
+    let start = AssemblyOptions {
+        redundancy: options.redundancy,
+        ..options.projection
+    };
+    assemble(model, state, ws, &start)?;
+    project_velocities_factorized(model, state, ws)?;
+    solve_at(model, state, ws, options.redundancy)?;
+    Ok(start)
+}
+
+impl ForwardReport {
+    /// An empty report, its smallest step to be lowered.
+    pub(crate) fn starting() -> Self {
+        ForwardReport {
+            min_step: f64::INFINITY,
+            ..Default::default()
+        }
+    }
+
+    /// Fills in the final energies (with the works done) and the workspace's
+    /// counts since `stats0`.
+    pub(crate) fn finish(
+        &mut self,
+        model: &Model,
+        state: &State,
+        ws: &Workspace,
+        stats0: crate::workspace::SolverStats,
+        works: (f64, f64),
+    ) {
+        self.energies = energies(model, state, works.0, works.1);
+        self.evaluations = ws.stats.evaluations - stats0.evaluations;
+        self.factorizations = ws.stats.factorizations - stats0.factorizations;
+        self.solves = ws.stats.solves - stats0.solves;
+        if self.min_step == f64::INFINITY {
+            self.min_step = 0.0;
+        }
+    }
 }

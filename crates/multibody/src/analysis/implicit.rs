@@ -40,15 +40,16 @@
 //! order across step changes and exact for constant accelerations (free
 //! fall).
 
-use super::assemble::{assemble, worst_equations, AssemblyOptions};
+use super::assemble::worst_equations;
 use super::dynamics::{
     ensure_factorized, generalized_forces, inverse_dynamics_factorized,
     project_velocities_factorized,
 };
-use super::evaluate::{commit_memory, evaluate_rows, max_residual};
+use super::evaluate::{commit_memory, evaluate_rows, max_residual, scaled_row};
 use super::forward::{
-    at_output, check_output_time, check_step, energies, integration_error, powers, solve_at,
-    Energies, ErrorControl, ErrorScales, ForwardOptions, ForwardReport, Integrator, NewtonMethod,
+    at_output, check_output_time, check_step, consistent_start, energies, integration_error,
+    powers, Energies, ErrorControl, ErrorScales, ForwardOptions, ForwardReport, Integrator,
+    NewtonMethod,
 };
 use super::solution::Solution;
 use super::tangent::Tangents;
@@ -210,7 +211,6 @@ struct GeneralizedAlpha {
     iterations: usize,
     factorizations: usize,
     solves: usize,
-    evaluations: usize,
 }
 
 impl GeneralizedAlpha {
@@ -263,7 +263,6 @@ impl GeneralizedAlpha {
             iterations: 0,
             factorizations: 0,
             solves: 0,
-            evaluations: 0,
         })
     }
 
@@ -382,20 +381,14 @@ impl GeneralizedAlpha {
                 }
                 let base = block.jac_offset + (r - block.first_row) * nb;
                 let moving = pattern.row_bodies(r);
-                let mut schur = 0.0;
-                for (t, &(k, local)) in moving.iter().enumerate() {
-                    let (k, jac) = (k as usize, &ws.jac[base + local as usize]);
-                    let ang_b = ws.kin[k].rot_wb.tr_mul(&jac.ang_w);
-                    let lin = jac.lin_w;
-                    schur += lin.norm_squared() / model.bodies()[k].mass
-                        + ang_b.dot(&(ws.inv_inertia[k] * ang_b));
-                    coef[t] = [lin.x, lin.y, lin.z, ang_b.x, ang_b.y, ang_b.z];
-                }
-                let scale = if schur > 0.0 && schur.is_finite() {
-                    1.0 / schur.sqrt()
-                } else {
-                    1.0
-                };
+                let scale = scaled_row::<true>(
+                    model,
+                    &ws.kin,
+                    &ws.jac[base..],
+                    &ws.inv_inertia,
+                    moving,
+                    &mut coef,
+                );
                 self.row_scale[r] = scale;
                 for s in &slots[..slots.len() - 1] {
                     vals[*s as usize] = 0.0;
@@ -445,7 +438,6 @@ impl GeneralizedAlpha {
         let mut with_this_matrix = 0;
         for iteration in 0..=MAX_ITERATIONS {
             evaluate_rows(model, &self.work, ws);
-            self.evaluations += 1;
             let (res, _) = max_residual(ws);
             if !res.is_finite() {
                 return Err(NotConverged::NonFiniteResidual { iteration });
@@ -693,17 +685,8 @@ pub(crate) fn simulate_implicit(
         check_error_control(ec)?;
     }
     let stats0 = ws.stats;
-    let mut report = ForwardReport {
-        min_step: f64::INFINITY,
-        ..Default::default()
-    };
-    let start = AssemblyOptions {
-        redundancy: options.redundancy,
-        ..options.projection
-    };
-    assemble(model, state, ws, &start)?;
-    project_velocities_factorized(model, state, ws)?;
-    solve_at(model, state, ws, options.redundancy)?;
+    let mut report = ForwardReport::starting();
+    consistent_start(model, state, ws, options)?;
     let mut ga = GeneralizedAlpha::new(model, state, ws, spectral_radius, newton)?;
     let length_scale = model.length_scale();
     let scales = error_control.map(|ec| ErrorScales {
@@ -832,14 +815,10 @@ pub(crate) fn simulate_implicit(
             );
         }
     }
-    report.energies = energies(model, state, w_applied, w_driver);
-    report.evaluations = ws.stats.evaluations - stats0.evaluations;
-    report.factorizations = ws.stats.factorizations - stats0.factorizations + ga.factorizations;
-    report.solves = ws.stats.solves - stats0.solves + ga.solves;
+    report.finish(model, state, ws, stats0, (w_applied, w_driver));
+    report.factorizations += ga.factorizations;
+    report.solves += ga.solves;
     report.newton_iterations = ga.iterations;
-    if report.min_step == f64::INFINITY {
-        report.min_step = 0.0;
-    }
     Ok(report)
 }
 
