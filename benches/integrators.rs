@@ -312,10 +312,16 @@ fn long_chain() {
             high = mid;
         }
     }
-    println!("| {} | setting | processor time [s] | steps | final joint gap [m] |", case.name);
+    println!(
+        "| {} | setting | processor time [s] | steps | final joint gap [m] |",
+        case.name
+    );
     println!("|---|---|---|---|---|");
     for (name, integrator) in [
-        (format!("RK4, h = {:.3} ms (largest stable)", 1e3 * low), rk4(low)),
+        (
+            format!("RK4, h = {:.3} ms (largest stable)", 1e3 * low),
+            rk4(low),
+        ),
         (
             format!("generalized-alpha, h = {:.2} ms", 1e4 * low),
             Integrator::generalized_alpha(10.0 * low),
