@@ -24,8 +24,9 @@
 //! natural torque/force scale.
 
 use multibody::analysis::{
-    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,
-    InverseDynamicsOptions, RedundancyPolicy, Solution,
+    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate,
+    AssemblyOptions, ForwardOptions, Integrator, InverseDynamicsOptions, RedundancyPolicy,
+    Solution,
 };
 use multibody::output::Frame;
 use multibody::{
@@ -264,7 +265,12 @@ fn close(what: &str, k: usize, got: f64, want: f64, tol: f64) {
 
 /// Checks the solver's motion at step `k` against the closed form; returns the driver torque.
 fn check_motion(m: &Mech, state: &State, ws: &Workspace, k: usize, sig: f64) -> f64 {
-    let sol = Solution::of(&m.model, state, ws).unwrap();
+    check_solution(m, &Solution::of(&m.model, state, ws).unwrap(), k, sig)
+}
+
+/// [`check_motion`] of a solution.
+fn check_solution(m: &Mech, sol: &Solution, k: usize, sig: f64) -> f64 {
+    let state = sol.state();
     let th2 = THETA0 + OMEGA * state.time;
     let f = freudenstein(th2, sig);
     // My closed form closes the loop (|B - A| = b).
@@ -487,4 +493,38 @@ fn four_revolute_four_bar_with_dropped_rows_moves_exactly() {
             );
         }
     }
+}
+
+/// The redundant four-bar (four revolutes, three dependent equations
+/// dropped) driven through implicit forward dynamics: at every output of a
+/// half turn, at steps of 5 degrees of the crank, the positions, angular
+/// velocities and accelerations follow Freudenstein's closed form and the
+/// driver torque the power balance, to the tolerances of the
+/// inverse-dynamics tests (the motion is prescribed, so the integrator's
+/// dynamics must not show: positions meet the constraints to the
+/// iterations' tolerance, and the outputs' velocities and accelerations
+/// are solved at them).
+#[test]
+fn redundant_four_bar_driven_through_implicit_forward_dynamics() {
+    let sig = sigma();
+    let m = build(true);
+    let mut state = State::initial(&m.model);
+    let mut ws = Workspace::new(&m.model).unwrap();
+    let steps = 36;
+    let dt = PI / OMEGA / steps as f64;
+    let times: Vec<f64> = (0..=steps).map(|k| k as f64 * dt).collect();
+    let opts = ForwardOptions {
+        integrator: Integrator::generalized_alpha(dt),
+        redundancy: RedundancyPolicy::DropDependentRows,
+        ..Default::default()
+    };
+    let mut k = 0;
+    let report = simulate(&m.model, &mut state, &mut ws, &opts, &times, |sol, _| {
+        check_solution(&m, sol, k, sig);
+        k += 1;
+    })
+    .unwrap();
+    assert_eq!(k, times.len());
+    assert_eq!(ws.dependent_equations().len(), 3);
+    println!("{report:?}");
 }
