@@ -5,10 +5,14 @@
 //! the test that uses it.)
 #![allow(dead_code)]
 
+pub mod double_pendulum;
 pub mod four_bar;
+pub mod hanging_chain;
 pub mod jet;
+pub mod pendulum_period;
 pub mod planar_slider_crank;
 pub mod slider_crank;
+pub mod spring_block;
 
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,

@@ -11,10 +11,10 @@
 
 use crate::error::{num, ExpanderError};
 use crate::model::{build_expander, shaft_angle, ShaftDrive};
-use crate::params::ExpanderParams;
+use crate::params::{ExpanderParams, FreeRunningIntegrator};
 use multibody::analysis::{
-    assemble, project_velocities, simulate, AssemblyOptions, ForwardOptions, Integrator,
-    InverseDynamicsOptions,
+    assemble, project_velocities, simulate, AssemblyOptions, ErrorControl, ForwardOptions,
+    Integrator, InverseDynamicsOptions, NewtonMethod,
 };
 use multibody::math::wrap_angle;
 use multibody::{State, Workspace};
@@ -210,14 +210,28 @@ pub fn run_free(
         } else {
             span / w
         };
-        let opts = ForwardOptions {
-            integrator: Integrator::DormandPrince {
+        let integrator = match fr.integrator {
+            FreeRunningIntegrator::DormandPrince => Integrator::DormandPrince {
                 rtol: fr.rtol,
                 atol_length: fr.rtol * 1e-3,
                 atol_angle: fr.rtol * 1e-3,
                 initial_step: dt / 20.0,
                 min_step: 1e-13,
             },
+            FreeRunningIntegrator::GeneralizedAlpha => Integrator::GeneralizedAlpha {
+                spectral_radius: 0.8,
+                step: dt / 20.0,
+                error_control: Some(ErrorControl {
+                    rtol: fr.rtol,
+                    atol_length: fr.rtol * 1e-3,
+                    atol_angle: fr.rtol * 1e-3,
+                    min_step: 1e-13,
+                }),
+                newton: NewtonMethod::Modified,
+            },
+        };
+        let opts = ForwardOptions {
+            integrator,
             max_step: dt / 20.0,
             record_internal_steps: true,
             ..Default::default()

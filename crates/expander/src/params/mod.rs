@@ -31,7 +31,7 @@ mod paths;
 mod steam;
 
 pub use bodies::{BodyParams, RigidBodyParams};
-pub use free_running::{BrakeLaw, FreeRunningParams};
+pub use free_running::{BrakeLaw, FreeRunningIntegrator, FreeRunningParams};
 pub use geometry::{GeometryParams, MAX_PISTON_COUNT};
 pub use operation::{
     OperationParams, MAX_GRAVITY_MPS2, MAX_SPEED_RPM, MAX_STEPS_PER_REVOLUTION, MIN_SPEED_RPM,
@@ -434,7 +434,7 @@ mod tests {
         let mut all = Vec::new();
         paths(&base, Vec::new(), &mut all);
         all.push(vec!["geometry".into(), "cylinder_radius_m".into()]);
-        assert_eq!(all.len(), 34);
+        assert_eq!(all.len(), 35);
         let (mut accepted, mut ran) = (0, 0);
         for path in &all {
             let values: Vec<toml::Value> = floats
