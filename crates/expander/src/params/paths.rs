@@ -52,12 +52,13 @@ const OPTIONAL: [(&str, &str); 2] = [
 /// Unit of a field from its name's suffix (longest suffix first), `None`
 /// for a name without one.
 pub fn unit_of(field: &str) -> Option<&'static str> {
-    const SUFFIXES: [(&str, &str); 14] = [
+    const SUFFIXES: [(&str, &str); 15] = [
         ("_kgm2", "kg m^2"),
         ("_nm_s", "N m s"),
         ("_mps2", "m/s^2"),
         ("_mps", "m/s"),
         ("_kg", "kg"),
+        ("_j", "J"),
         ("_nm", "N m"),
         ("_pa", "Pa"),
         ("_rpm", "rpm"),
@@ -186,6 +187,17 @@ impl ExpanderParams {
             Some(Value::Float(x)) => Ok(Some(*x)),
             Some(Value::Integer(i)) => Ok(Some(*i as f64)),
             _ => Ok(None),
+        }
+    }
+
+    /// Whether the value at `path` is a real number or a count (the error
+    /// for an unknown path suggests the nearest one).
+    pub fn kind_of(&self, path: &str) -> Result<ValueKind, ParamError> {
+        self.check_path(path)?;
+        let mut table = to_table(self)?;
+        match slot(&mut table, path) {
+            Some(Value::Integer(_)) => Ok(ValueKind::Integer),
+            _ => Ok(ValueKind::Real),
         }
     }
 
@@ -392,6 +404,10 @@ mod tests {
         assert_eq!(by("operation.speed_rpm").unit, "rpm");
         assert_eq!(by("bodies.shaft.inertia_kgm2[0]").unit, "kg m^2");
         assert_eq!(by("geometry.piston_count").kind, ValueKind::Integer);
+        let base = ExpanderParams::default();
+        for p in &all {
+            assert_eq!(base.kind_of(&p.path).unwrap(), p.kind, "{}", p.path);
+        }
         // every path that can break a limit says which
         for p in &all {
             assert!(!p.limits.is_empty(), "{} lists no limit", p.path);

@@ -98,6 +98,10 @@ pub struct Figure {
     pub at_phi_deg: Option<f64>,
 }
 
+/// The figures that are not reductions over the steps, in the order
+/// [`MeritBuilder::finish`] appends them.
+const OTHER_FIGURES: [&str; 2] = ["steam_work_j", "total_mass_kg"];
+
 /// A figure being reduced over the steps.
 struct Tracker {
     name: String,
@@ -138,6 +142,20 @@ impl Tracker {
         self.count += 1;
     }
 
+    /// The name of a peak's angle: the figure's name with `_phi_deg` for its unit.
+    fn angle_name(&self) -> String {
+        let stem = self.name.rsplit_once('_').map_or("", |s| s.0);
+        format!("{stem}_phi_deg")
+    }
+
+    /// The names [`Tracker::finish`] gives (a peak and its angle, or a mean).
+    fn names(&self) -> Vec<String> {
+        match self.reduction {
+            Reduction::Mean => vec![self.name.clone()],
+            Reduction::Max | Reduction::Min => vec![self.name.clone(), self.angle_name()],
+        }
+    }
+
     fn finish(self, out: &mut Vec<Figure>) {
         match (self.reduction, self.best) {
             (Reduction::Mean, _) => out.push(Figure {
@@ -147,7 +165,7 @@ impl Tracker {
                 at_phi_deg: None,
             }),
             (_, Some((value, signal, step, phi_deg))) => {
-                let stem = self.name.rsplit_once('_').map_or("", |s| s.0).to_string();
+                let angle = self.angle_name();
                 out.push(Figure {
                     name: self.name,
                     value,
@@ -155,7 +173,7 @@ impl Tracker {
                     at_phi_deg: Some(phi_deg),
                 });
                 out.push(Figure {
-                    name: format!("{stem}_phi_deg"),
+                    name: angle,
                     value: phi_deg,
                     at: None,
                     at_phi_deg: None,
@@ -234,6 +252,14 @@ impl MeritBuilder {
         self.step += 1;
     }
 
+    /// The names of the figures [`MeritBuilder::finish`] gives, in its order
+    /// (known before the first step).
+    pub fn names(&self) -> Vec<String> {
+        let mut out: Vec<String> = self.trackers.iter().flat_map(Tracker::names).collect();
+        out.extend(OTHER_FIGURES.map(String::from));
+        out
+    }
+
     /// The figures: the reductions in the order of [`MeritBuilder::new`], each
     /// peak followed by its angle, then the steam work per revolution and the
     /// total mass.
@@ -242,10 +268,8 @@ impl MeritBuilder {
         for t in self.trackers {
             t.finish(&mut out);
         }
-        for (name, value) in [
-            ("steam_work_j", info.steam_work_j),
-            ("total_mass_kg", info.params.total_mass_kg()),
-        ] {
+        let values = [info.steam_work_j, info.params.total_mass_kg()];
+        for (name, value) in OTHER_FIGURES.into_iter().zip(values) {
             out.push(Figure {
                 name: name.into(),
                 value,
@@ -302,6 +326,9 @@ mod tests {
         let before = names.len();
         names.dedup();
         assert_eq!(names.len(), before, "figure names are unique");
+        let known = MeritBuilder::new(&rev.joint_names, 5).names();
+        let given: Vec<&str> = figures.iter().map(|f| f.name.as_str()).collect();
+        assert_eq!(known, given, "names known before the run");
         for (j, name) in rev.joint_names.iter().enumerate() {
             let (k, peak) = rev
                 .steps
