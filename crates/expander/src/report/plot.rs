@@ -12,6 +12,8 @@
 //!   symmetric around 0 (for loci such as radial against tangential force).
 //!
 //! Non-finite points are skipped and break their line.
+//!
+//! [`render_heat_map`] draws a grid of values as coloured cells with a colour bar.
 
 use crate::error::short_number;
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
@@ -19,6 +21,7 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::element::MultiLineText;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// A marker shape: circle, hollow rhomb (square on its corner), square,
 /// diamond (a tall rhomb).
@@ -175,7 +178,8 @@ fn ticks(lo: f64, hi: f64, px: f64, degrees: bool) -> Vec<f64> {
         .into_iter()
         .find(|s| (hi - lo) / s <= n);
     match step {
-        Some(s) if degrees => {
+        // Multiples of 15 deg and more only when at least two steps fit.
+        Some(s) if degrees && (hi - lo) / s >= 2.0 => {
             let first = (lo / s).ceil() as i64;
             let last = (hi / s).floor() as i64;
             (first..=last).map(|k| k as f64 * s).collect()
@@ -418,6 +422,204 @@ fn draw_panel<DB: DrawingBackend>(cell: &DrawingArea<DB, Shift>, p: &Panel) -> R
     Ok(())
 }
 
+/// A heat map: one cell per (x, y) pair of a grid, coloured by its value
+/// (viridis, with a colour bar); a non-finite value is a grey cell. Cells
+/// are equal in size whatever the spacing of the values, and each axis is
+/// labelled with its values (every k-th when there are many).
+#[derive(Debug, Clone)]
+pub struct HeatMap {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    /// The colour bar's label.
+    pub value_label: String,
+    /// Values of the columns, left to right.
+    pub x_values: Vec<f64>,
+    /// Values of the rows, bottom to top.
+    pub y_values: Vec<f64>,
+    /// `values[ix][iy]`, the value at (`x_values[ix]`, `y_values[iy]`).
+    pub values: Vec<Vec<f64>>,
+}
+
+/// Viridis at 9 evenly spaced points (matplotlib's table).
+const VIRIDIS: [(u8, u8, u8); 9] = [
+    (68, 1, 84),
+    (71, 44, 122),
+    (59, 81, 139),
+    (44, 113, 142),
+    (33, 144, 141),
+    (39, 173, 129),
+    (92, 200, 99),
+    (170, 220, 50),
+    (253, 231, 37),
+];
+
+/// Viridis at `t` in [0, 1], linear between the table's points.
+fn viridis(t: f64) -> RGBColor {
+    let x = t.clamp(0.0, 1.0) * (VIRIDIS.len() - 1) as f64;
+    let k = (x.floor() as usize).min(VIRIDIS.len() - 2);
+    let f = x - k as f64;
+    let (a, b) = (VIRIDIS[k], VIRIDIS[k + 1]);
+    let mix = |p: u8, q: u8| (f64::from(p) + f * (f64::from(q) - f64::from(p))).round() as u8;
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// Positions (cell centres k + 1/2) of at most about `most` labelled cells.
+fn cell_ticks(n: usize, most: usize) -> Vec<f64> {
+    let every = n.div_ceil(most.max(1)).max(1);
+    (0..n).step_by(every).map(|k| k as f64 + 0.5).collect()
+}
+
+/// The heat map as SVG text, `width` x `height` pixels.
+pub fn render_heat_map(map: &HeatMap, width: u32, height: u32) -> Result<String, String> {
+    let (nx, ny) = (map.x_values.len(), map.y_values.len());
+    if nx == 0 || ny == 0 || map.values.len() != nx || map.values.iter().any(|c| c.len() != ny) {
+        return Err(format!(
+            "a heat map of {nx} x {ny} cells needs {nx} columns of {ny} values"
+        ));
+    }
+    const BAR: u32 = 150;
+    if width < BAR + 2 * (MARGIN + Y_AREA) || height < 2 * (MARGIN + X_AREA) + 40 {
+        return Err(format!(
+            "{width} x {height} pixels is too small for a heat map"
+        ));
+    }
+    let finite: Vec<f64> = map
+        .values
+        .iter()
+        .flatten()
+        .copied()
+        .filter(|v| v.is_finite())
+        .collect();
+    let lo = finite.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = finite.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let (lo, hi) = if finite.is_empty() {
+        (0.0, 1.0)
+    } else if hi > lo {
+        (lo, hi)
+    } else {
+        padded(lo, hi, 0.0)
+    };
+    let t_of = |v: f64| (v - lo) / (hi - lo);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let body = if map.title.is_empty() {
+            root.clone()
+        } else {
+            root.titled(&map.title, (FONT, 22).into_font().style(FontStyle::Bold))
+                .map_err(err)?
+        };
+        let (bw, _) = body.dim_in_pixel();
+        let (cells, bar) = body.split_horizontally(bw - BAR);
+        let (cw, ch) = cells.dim_in_pixel();
+        let pw = f64::from(cw) - f64::from(2 * MARGIN + Y_AREA);
+        let ph = f64::from(ch) - f64::from(2 * MARGIN + X_AREA);
+        let label = |values: &[f64]| {
+            let values = values.to_vec();
+            move |v: &f64| {
+                let k = v.floor().max(0.0) as usize;
+                values.get(k).map_or(String::new(), |x| short_number(*x, 4))
+            }
+        };
+        let (x_fmt, y_fmt) = (label(&map.x_values), label(&map.y_values));
+        let mut chart = ChartBuilder::on(&cells)
+            .margin(MARGIN)
+            .x_label_area_size(X_AREA)
+            .y_label_area_size(Y_AREA)
+            .build_cartesian_2d(
+                Axis {
+                    linear: (0.0..nx as f64).into(),
+                    ticks: cell_ticks(nx, (pw / 60.0) as usize),
+                },
+                Axis {
+                    linear: (0.0..ny as f64).into(),
+                    ticks: cell_ticks(ny, (ph / 30.0) as usize),
+                },
+            )
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc(map.x_label.as_str())
+            .y_desc(map.y_label.as_str())
+            .x_label_formatter(&x_fmt)
+            .y_label_formatter(&y_fmt)
+            .label_style((FONT, 14))
+            .axis_desc_style((FONT, 16))
+            .draw()
+            .map_err(err)?;
+        let grey = RGBColor(200, 200, 200);
+        let mut rects = Vec::new();
+        let mut texts = Vec::new();
+        // Values are written in the cells when each cell has room for them.
+        let room = pw / nx as f64 >= 44.0 && ph / ny as f64 >= 18.0;
+        for (i, column) in map.values.iter().enumerate() {
+            for (j, &v) in column.iter().enumerate() {
+                let (x, y) = (i as f64, j as f64);
+                let fill = if v.is_finite() {
+                    viridis(t_of(v))
+                } else {
+                    grey
+                };
+                rects.push(Rectangle::new([(x, y), (x + 1.0, y + 1.0)], fill.filled()));
+                if room {
+                    let (text, ink): (String, &'static RGBColor) = if v.is_finite() {
+                        let ink = if t_of(v) < 0.6 { &WHITE } else { &BLACK };
+                        (short_number(v, 3), ink)
+                    } else {
+                        ("failed".to_string(), &BLACK)
+                    };
+                    let style = TextStyle::from((FONT, 12).into_font())
+                        .color(ink)
+                        .pos(Pos::new(HPos::Center, VPos::Center));
+
+                    texts.push(Text::new(text, (x + 0.5, y + 0.5), style));
+                }
+            }
+        }
+        chart.draw_series(rects).map_err(err)?;
+        chart.draw_series(texts).map_err(err)?;
+        // The colour bar: 100 bands from lo to hi, labelled like a y axis.
+        let (_, bh) = bar.dim_in_pixel();
+        let bar_ph = f64::from(bh) - f64::from(2 * MARGIN + X_AREA);
+        let mut scale = ChartBuilder::on(&bar)
+            .margin(MARGIN)
+            .x_label_area_size(X_AREA)
+            .y_label_area_size(BAR - 2 * MARGIN - 36)
+            .build_cartesian_2d(
+                Axis {
+                    linear: (0.0..1.0).into(),
+                    ticks: Vec::new(),
+                },
+                Axis {
+                    linear: (lo..hi).into(),
+                    ticks: ticks(lo, hi, bar_ph * 70.0 / 45.0, false),
+                },
+            )
+            .map_err(err)?;
+        let fmt = |v: &f64| short_number(*v, 6);
+        scale
+            .configure_mesh()
+            .disable_mesh()
+            .y_desc(map.value_label.as_str())
+            .y_label_formatter(&fmt)
+            .label_style((FONT, 14))
+            .axis_desc_style((FONT, 16))
+            .draw()
+            .map_err(err)?;
+        let bands = (0..100).map(|k| {
+            let (a, b) = (f64::from(k) / 100.0, f64::from(k + 1) / 100.0);
+            let (za, zb) = (lo + a * (hi - lo), lo + b * (hi - lo));
+            Rectangle::new([(0.0, za), (1.0, zb)], viridis(0.5 * (a + b)).filled())
+        });
+        scale.draw_series(bands).map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -493,5 +695,44 @@ mod tests {
         let multiples = |s: f64, n: i32| (0..=n).map(|k| s * f64::from(k)).collect::<Vec<_>>();
         assert_eq!(ticks(-7.0, 366.0, 500.0, true), multiples(60.0, 6));
         assert_eq!(ticks(-7.0, 366.0, 700.0, true), multiples(45.0, 8));
+        // A range of 15 deg is not left with one tick at 15.
+        assert!(ticks(9.7, 25.3, 500.0, true).len() >= 3);
+    }
+
+    /// The colour of a cell is the colour map at its value's place between
+    /// the smallest and largest value: the smallest gets viridis' first
+    /// colour, the largest its last; a failed cell is grey.
+    #[test]
+    fn heat_map_cells_take_the_colour_of_their_value() {
+        let map = HeatMap {
+            title: "m".into(),
+            x_label: "operation.speed_rpm [rpm]".into(),
+            y_label: "operation.filling_deg [deg]".into(),
+            value_label: "v [N]".into(),
+            x_values: vec![1000.0, 2000.0, 3000.0],
+            y_values: vec![15.0, 45.0],
+            values: vec![vec![1.0, 2.0], vec![3.0, f64::NAN], vec![5.0, 9.0]],
+        };
+        let svg = render_heat_map(&map, 900, 600).unwrap();
+        let fill = |c: RGBColor| format!("fill=\"#{:02X}{:02X}{:02X}\"", c.0, c.1, c.2);
+        assert!(svg.contains(&fill(RGBColor(68, 1, 84))), "lowest");
+        assert!(svg.contains(&fill(RGBColor(253, 231, 37))), "highest");
+        assert!(svg.contains(&fill(viridis(0.5))), "the middle value 5");
+        assert!(svg.contains(&fill(RGBColor(200, 200, 200))), "failed");
+        assert!(
+            svg.contains(">\n2000\n<") && svg.contains(">\n45\n<"),
+            "axis labels"
+        );
+        assert!(svg.contains(">\nfailed\n<"));
+        assert_eq!(viridis(0.125), RGBColor(71, 44, 122));
+        assert_eq!(
+            cell_ticks(100, 10),
+            (0..10).map(|k| 10.0 * k as f64 + 0.5).collect::<Vec<_>>()
+        );
+        let bad = HeatMap {
+            values: vec![vec![1.0]],
+            ..map
+        };
+        assert!(render_heat_map(&bad, 900, 600).is_err());
     }
 }
