@@ -76,6 +76,9 @@ pub enum ExpanderError {
     /// Standard output could not be written (a closed pipe ends the command quietly).
     #[error("cannot write to standard output: {0}")]
     Stdout(std::io::Error),
+    /// A sweep that cannot be set up, read or merged.
+    #[error(transparent)]
+    Sweep(#[from] crate::study::sweep::SweepError),
     /// A result that cannot be right (a non-finite output, a stalled shaft).
     #[error("{0}")]
     Output(String),
