@@ -10,6 +10,7 @@
 mod free;
 mod params;
 mod revolution;
+mod sweep;
 
 use clap::{Args, Parser, Subcommand};
 use expander::error::ExpanderError;
@@ -49,6 +50,11 @@ enum Command {
         #[arg(long)]
         list: bool,
     },
+    /// Run many cases: vary parameters over a grid (`--vary PATH=START:STOP:N`,
+    /// `--vary PATH=v1,v2,...`) or a Latin hypercube (`--samples N`), in
+    /// parallel, into one table of figures of merit per case (`sweep.csv`),
+    /// `sweep.json` and figures; `sweep merge` joins the shards of a split sweep.
+    Sweep(sweep::SweepCli),
 }
 
 /// Options shared by the revolution subcommands.
@@ -144,6 +150,7 @@ fn main() {
         Some(Command::Run(a)) => revolution::run(&a),
         Some(Command::Free(a)) => free::free_run(&a),
         Some(Command::Params { out, list }) => params::params(out.as_deref(), list),
+        Some(Command::Sweep(a)) => sweep::sweep(&a),
     };
     match result {
         Ok(()) => {}
