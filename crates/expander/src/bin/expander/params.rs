@@ -28,10 +28,11 @@ fn path_listing() -> Result<String, ExpanderError> {
         "path", "unit", "default"
     );
     for p in &all {
-        let default = match (p.default, p.absent_means) {
-            (Some(d), _) => short_number(d, 12),
-            (None, Some(means)) => format!("absent ({means})"),
-            (None, None) => "absent".to_string(),
+        // An absent default says what absence means after the limits.
+        let (default, absent) = match (p.default, p.absent_means) {
+            (Some(d), _) => (short_number(d, 12), String::new()),
+            (None, Some(means)) => ("absent".to_string(), format!("; absent: {means}")),
+            (None, None) => ("absent".to_string(), String::new()),
         };
         let integer = if p.kind == ValueKind::Integer {
             "whole number; "
@@ -39,7 +40,7 @@ fn path_listing() -> Result<String, ExpanderError> {
             ""
         };
         text.push_str(&format!(
-            "{:<width$}    {:<7}  {:<12}  {integer}{}\n",
+            "{:<width$}    {:<7}  {:<12}  {integer}{}{absent}\n",
             p.path,
             p.unit,
             default,
