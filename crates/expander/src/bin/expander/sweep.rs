@@ -6,7 +6,7 @@ use expander::error::ExpanderError;
 use expander::report::files::OutputSet;
 use expander::study::sweep::case::{figure_columns, run_cases};
 use expander::study::sweep::merge::{merge, shard_stem};
-use expander::study::sweep::plots::{plot_figures, plots, PlotData};
+use expander::study::sweep::plots::{draws, plot_figures, plots, PlotData};
 use expander::study::sweep::table::{columns, header_line, row_line};
 use expander::study::sweep::{Axis, Design, Sampling, Shard, SweepError, SweepRecord};
 use indicatif::ProgressStyle;
@@ -157,7 +157,7 @@ fn run_sweep(args: &SweepArgs) -> Result<(), ExpanderError> {
                 failures += 1;
                 first_failure.get_or_insert_with(|| (o.case, m.clone()));
             }
-            if shard.is_whole() {
+            if shard.is_whole() && draws(&design) {
                 data.add(&o);
             }
             Ok(())
@@ -214,9 +214,9 @@ fn merge_shards(args: &MergeArgs) -> Result<(), ExpanderError> {
         .cloned()
         .collect();
     let plotted = plot_figures(args.plot.as_deref(), &figures)?;
-    let data = PlotData::from_table(&merged.table, design.axes.len(), plotted)?;
     let r = &merged.record;
-    let svgs = if r.failures < r.cases {
+    let svgs = if r.failures < r.cases && draws(&design) {
+        let data = PlotData::from_table(&merged.table, design.axes.len(), plotted)?;
         plots(&design, &data)?
     } else {
         Vec::new()

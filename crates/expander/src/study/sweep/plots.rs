@@ -6,7 +6,8 @@
 //!   other (`sweep_<figure>.svg`, when the other has at most 10 values);
 //! * a Latin hypercube: the figure against each varied parameter, one panel
 //!   each (`sweep_<figure>.svg`);
-//! * a grid of three or more: none (the table has it all).
+//! * a grid of three or more, or more than [`MAX_PLOTTED_CASES`] cases:
+//!   none (the table has it all).
 //!
 //! Pressures are drawn in MPa; failed cases leave gaps.
 
@@ -17,6 +18,19 @@ use super::SweepError;
 use crate::error::{short_number, ExpanderError};
 use crate::params::unit_of;
 use crate::report::plot::{render, render_heat_map, HeatMap, MarkerShape, Panel, Series};
+
+/// The most cases a sweep draws figures of (beyond, an SVG of every point
+/// is too large to be read, and the table is the better view).
+pub const MAX_PLOTTED_CASES: usize = 20_000;
+
+/// Whether [`plots`] draws anything for `design`.
+pub fn draws(design: &Design) -> bool {
+    let shape = match design.sampling {
+        Sampling::Grid => design.axes.len() <= 2,
+        Sampling::LatinHypercube { .. } => true,
+    };
+    shape && design.case_count() <= MAX_PLOTTED_CASES
+}
 
 /// The figures drawn when none are chosen (those the table has).
 pub const DEFAULT_PLOTS: [&str; 8] = [
@@ -152,6 +166,9 @@ fn svg(name: &str, text: Result<String, String>) -> Result<Vec<u8>, ExpanderErro
 pub fn plots(design: &Design, data: &PlotData) -> Result<Vec<(String, Vec<u8>)>, ExpanderError> {
     let paths = design.paths();
     let mut out = Vec::new();
+    if !draws(design) {
+        return Ok(out);
+    }
     for (f, figure) in data.figures.iter().enumerate() {
         let (y_label, y_scale) = label(figure, false);
         let point = |c: &(Vec<f64>, Vec<f64>), axis: usize, x_scale: f64| {
@@ -306,6 +323,37 @@ mod tests {
             ("steam.admission_pressure_pa [MPa]".into(), 1e-6)
         );
         assert_eq!(label("steam_work_j", false).0, "steam work [J]");
+    }
+
+    #[test]
+    fn figures_are_drawn_for_one_or_two_paths_and_hypercubes_of_readable_size() {
+        use crate::study::sweep::design::Axis;
+        let base = crate::ExpanderParams::default();
+        let axis = |a: &str| Axis::parse(a, &base).unwrap();
+        let grid = |args: &[&str]| {
+            Design::new(args.iter().map(|a| axis(a)).collect(), Sampling::Grid).unwrap()
+        };
+        assert!(draws(&grid(&["operation.speed_rpm=1,2"])));
+        assert!(draws(&grid(&[
+            "operation.speed_rpm=1,2",
+            "geometry.tilt_deg=10,20"
+        ])));
+        let three = [
+            "operation.speed_rpm=1,2",
+            "geometry.tilt_deg=10,20",
+            "steam.kappa=1.3,1.4",
+        ];
+        assert!(!draws(&grid(&three)));
+        assert!(!draws(&grid(&["operation.speed_rpm=1:2:20001"])));
+        let lhs = |samples| {
+            let axes = vec![
+                axis("operation.speed_rpm=1:2"),
+                axis("geometry.tilt_deg=10:20"),
+            ];
+            Design::new(axes, Sampling::LatinHypercube { samples, seed: 0 }).unwrap()
+        };
+        assert!(draws(&lhs(MAX_PLOTTED_CASES)));
+        assert!(!draws(&lhs(MAX_PLOTTED_CASES + 1)));
     }
 
     #[test]
