@@ -624,13 +624,9 @@ fn a_sweep_row_agrees_with_a_direct_run_of_its_case() {
 
 #[test]
 fn the_sweep_commands_have_help() {
-    for args in [["sweep", "--help"], ["sweep", "merge"]] {
-        let mut a = args.to_vec();
-        if a[1] == "merge" {
-            a.push("--help");
-        }
-        let o = expander(&a);
-        assert!(o.status.success(), "{a:?}");
+    for args in [&["sweep", "--help"][..], &["sweep", "merge", "--help"]] {
+        let o = expander(args);
+        assert!(o.status.success(), "{args:?}");
         let t = String::from_utf8_lossy(&o.stdout).into_owned();
         assert!(t.contains("Usage: expander sweep"), "{t}");
     }
