@@ -15,6 +15,9 @@ use serde::{Deserialize, Serialize};
 /// The most cases a sweep may have (a grid's product of counts, or samples).
 pub const MAX_CASES: usize = 10_000_000;
 
+/// The table of parameters a constant-speed revolution does not read.
+const UNUSED_BY_A_REVOLUTION: &str = "free_running.";
+
 /// How the values of one axis are given.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
@@ -68,6 +71,12 @@ impl Axis {
         };
         let path = path.trim();
         let kind = base.kind_of(path).map_err(|e| fail(e.to_string()))?;
+        if path.starts_with(UNUSED_BY_A_REVOLUTION) {
+            return Err(fail(format!(
+                "`{path}` belongs to the free-running machine (`expander free`); the \
+                 revolutions of a sweep run at constant speed and do not read it"
+            )));
+        }
         let unit = unit_of(path).unwrap_or("1").to_string();
         let spread = if spec.contains(':') {
             let parts: Vec<&str> = spec.split(':').collect();
@@ -365,6 +374,7 @@ mod tests {
             ("geometry.piston_count=3:7:4", "whole numbers"),
             ("geometry.piston_count=3,4.5", "4.5"),
             ("geometry.piston_count=3:7", "Latin hypercube"),
+            ("free_running.revolutions=1,2", "do not read it"),
         ] {
             let e = axis(arg).unwrap_err().to_string();
             assert!(
