@@ -10,6 +10,7 @@
 mod free;
 mod params;
 mod revolution;
+mod sweep;
 
 use clap::{Args, Parser, Subcommand};
 use expander::error::ExpanderError;
@@ -52,6 +53,11 @@ enum Command {
         #[arg(long)]
         list: bool,
     },
+    /// Run many cases: vary parameters over a grid (`--vary PATH=START:STOP:N`,
+    /// `--vary PATH=v1,v2,...`) or a Latin hypercube (`--samples N`), in
+    /// parallel, into one table of figures of merit per case (`sweep.csv`),
+    /// `sweep.json` and figures; `sweep merge` joins the shards of a split sweep.
+    Sweep(sweep::SweepCli),
 }
 
 /// Options shared by the revolution subcommands.
@@ -187,6 +193,7 @@ fn main() {
         Some(Command::Export(a)) => revolution::case_params(&a.as_run())
             .and_then(|p| expander::export::write_model_file(&p, &a.out)),
         Some(Command::Params { out, list }) => params::params(out.as_deref(), list),
+        Some(Command::Sweep(a)) => sweep::sweep(&a),
     };
     match result {
         Ok(()) => {}
