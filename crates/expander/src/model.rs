@@ -1,6 +1,7 @@
 //! The 12-body mechanism of the spec, built on the generic joint-graph API.
 //!
-//! Bodies: shaft Z, wobble plate W, N piston rods, N pistons. Joints:
+//! Bodies: shaft Z (with its counterweights, if any: `crate::balancing`),
+//! wobble plate W, N piston rods, N pistons. Joints:
 //! `shaft_bearing` (revolute shaft-ground at O about N z, with the `brake`
 //! driver), `plate_bearing` (revolute plate-shaft at O about T z), `gear`
 //! (1:1 nutating bevel pair plate / crank case, carrier = shaft, tooth force at
@@ -13,11 +14,12 @@
 //! crank-case gear, ON rod k BY the plate, ON rod k BY piston k, ON piston k
 //! BY its cylinder.
 
+use crate::balancing::MassProperties;
 use crate::error::ExpanderError;
 use crate::geometry::ExpanderGeometry;
 use crate::params::{BrakeLaw, ExpanderParams};
 use crate::steam::SteamModel;
-use multibody::math::{frame_from_z_axis, twist_angle};
+use multibody::math::{frame_from_z_axis, twist_angle, Mat3};
 use multibody::{
     Body, BodyId, DrivenCoordinate, DriverId, ForceElement, GearPair, JointId, MarkerId, Model,
     ModelBuilder, MotionProfile, MultibodyError, Rot, State, Vec3,
@@ -103,8 +105,7 @@ pub fn build_expander(
     let ground = b.ground();
     let bp = &params.bodies;
 
-    // Shaft: frame Rz(phi), centre of mass on the axis.
-    let shaft_com = Vec3::new(0.0, 0.0, g.shaft_com_z_m);
+    // Shaft: frame Rz(phi), centre of mass on the axis unless counterweights move it.
     let mut shaft_inertia = bp.shaft.inertia_kgm2;
     if let ShaftDrive::Free {
         flywheel_inertia_kgm2,
@@ -116,8 +117,16 @@ pub fn build_expander(
         shaft_inertia[1] += 0.5 * flywheel_inertia_kgm2;
         shaft_inertia[2] += flywheel_inertia_kgm2;
     }
+    let shaft_props = MassProperties {
+        mass_kg: bp.shaft.mass_kg,
+        com_b: Vec3::new(0.0, 0.0, g.shaft_com_z_m),
+        inertia_b: Mat3::from_diagonal(&Vec3::from(shaft_inertia)),
+    }
+    .with_counterweights(&bp.counterweights);
+    let shaft_com = shaft_props.com_b;
     let shaft = b.add_body(
-        Body::new("shaft", bp.shaft.mass_kg, shaft_inertia).at(shaft_com, Rot::identity()),
+        Body::with_inertia_tensor("shaft", shaft_props.mass_kg, shaft_props.inertia_b)
+            .at(shaft_com, Rot::identity()),
     )?;
     let shaft_o = point(&mut b, "shaft_at_o", shaft, -shaft_com)?;
     let ground_o = point(&mut b, "ground_at_o", ground, Vec3::zeros())?;

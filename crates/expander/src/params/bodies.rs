@@ -1,6 +1,6 @@
 //! `[bodies.*]`: mass and principal inertia of the four kinds of body.
 
-use super::{ensure, positive};
+use super::{ensure, positive, Counterweight};
 use crate::error::{short_number, ParamError};
 use serde::{Deserialize, Serialize};
 
@@ -62,6 +62,10 @@ pub struct BodyParams {
     pub piston: RigidBodyParams,
     /// Each piston rod Pr_i: 0.465 kg, (0.754e-3, 0.754e-3, 0.034e-3) kg m^2.
     pub rod: RigidBodyParams,
+    /// Balancing masses fixed to the shaft (`[[bodies.counterweights]]`);
+    /// none by default (the paper's machine), and then not written.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub counterweights: Vec<Counterweight>,
 }
 
 impl Default for BodyParams {
@@ -71,6 +75,7 @@ impl Default for BodyParams {
             plate: RigidBodyParams::new(1.639, [3e-3, 3e-3, 6e-3]),
             piston: RigidBodyParams::new(0.408, [0.437e-3, 0.437e-3, 0.093e-3]),
             rod: RigidBodyParams::new(0.465, [0.754e-3, 0.754e-3, 0.034e-3]),
+            counterweights: Vec::new(),
         }
     }
 }
@@ -95,6 +100,7 @@ struct BodyParamsToml {
     plate: Option<RigidBodyToml>,
     piston: Option<RigidBodyToml>,
     rod: Option<RigidBodyToml>,
+    counterweights: Option<Vec<Counterweight>>,
 }
 
 #[derive(Deserialize)]
@@ -136,6 +142,7 @@ impl TryFrom<BodyParamsToml> for BodyParams {
             plate: merge_body("plate", t.plate, d.plate)?,
             piston: merge_body("piston", t.piston, d.piston)?,
             rod: merge_body("rod", t.rod, d.rod)?,
+            counterweights: t.counterweights.unwrap_or_default(),
         })
     }
 }

@@ -24,6 +24,7 @@
 //! ```
 
 mod bodies;
+mod counterweight;
 mod free_running;
 mod geometry;
 mod operation;
@@ -31,6 +32,7 @@ mod paths;
 mod steam;
 
 pub use bodies::{BodyParams, RigidBodyParams};
+pub use counterweight::Counterweight;
 pub use free_running::{BrakeLaw, FreeRunningParams};
 pub use geometry::{GeometryParams, MAX_PISTON_COUNT};
 pub use operation::{
@@ -89,6 +91,10 @@ impl ExpanderParams {
             body.validate(name)?;
         }
         self.geometry.validate()?;
+        let reach = self.geometry.rod_length_m + self.geometry.plate_radius_m;
+        for (k, c) in self.bodies.counterweights.iter().enumerate() {
+            c.validate(k, reach)?;
+        }
         self.steam.validate()?;
         let (bore, max_bore) = (
             self.steam.bore_m,
@@ -111,13 +117,14 @@ impl ExpanderParams {
     pub fn omega_rad_s(&self) -> f64 {
         self.operation.omega_rad_s()
     }
-    /// Mass of the 2 + 2N bodies: shaft + plate + N (piston + rod) \[kg\]
-    /// (6.569 kg for the defaults).
+    /// Mass of the 2 + 2N bodies: shaft + plate + N (piston + rod), and of
+    /// the shaft's counterweights \[kg\] (6.569 kg for the defaults).
     pub fn total_mass_kg(&self) -> f64 {
         let b = &self.bodies;
-        b.shaft.mass_kg
+        let machine = b.shaft.mass_kg
             + b.plate.mass_kg
-            + self.geometry.piston_count as f64 * (b.piston.mass_kg + b.rod.mass_kg)
+            + self.geometry.piston_count as f64 * (b.piston.mass_kg + b.rod.mass_kg);
+        b.counterweights.iter().fold(machine, |m, c| m + c.mass_kg)
     }
 }
 
