@@ -1,6 +1,6 @@
 //! Figures of merit of one revolution: the numbers a design study compares
 //! between cases (peak joint loads with their shaft angle, brake torque,
-//! steam work, mass).
+//! the shaft bearing's load turning with the shaft, steam work, mass).
 //!
 //! Each peak is a signal of the step records taken at one step, so that the
 //! derivative of a peak with respect to a parameter is the derivative of its
@@ -8,6 +8,7 @@
 //! to first order the value at the moved peak changes as the value at the
 //! old one (the signal's slope is zero at a smooth interior maximum).
 
+use super::harmonic::FirstHarmonic;
 use crate::revolution::{RevolutionInfo, StepRecord};
 use multibody::Vec3;
 
@@ -170,6 +171,9 @@ impl Tracker {
 /// (memory independent of the step count).
 pub struct MeritBuilder {
     trackers: Vec<Tracker>,
+    /// First harmonics of the shaft bearing's moment and force (what
+    /// counterweights balance), by [`MeritBuilder::HARMONICS`].
+    harmonics: [FirstHarmonic; 2],
     step: usize,
 }
 
@@ -222,25 +226,43 @@ impl MeritBuilder {
         ));
         MeritBuilder {
             trackers: t,
+            harmonics: [FirstHarmonic::default(); 2],
             step: 0,
         }
     }
+
+    /// Names of the first-harmonic figures: the magnitude of the shaft
+    /// bearing's transverse moment and force turning with the shaft
+    /// ([`FirstHarmonic`]).
+    pub const HARMONICS: [&'static str; 2] =
+        ["shaft_bearing_moment_h1_nm", "shaft_bearing_force_h1_n"];
 
     /// Adds the next step.
     pub fn add(&mut self, rec: &StepRecord) {
         for t in &mut self.trackers {
             t.add(self.step, rec);
         }
+        let bearing = rec.shaft_bearing();
+        self.harmonics[0].add(rec.phi_rad, bearing.torque_on_i_nm);
+        self.harmonics[1].add(rec.phi_rad, bearing.force_on_i_n);
         self.step += 1;
     }
 
     /// The figures: the reductions in the order of [`MeritBuilder::new`], each
-    /// peak followed by its angle, then the steam work per revolution and the
-    /// total mass.
+    /// peak followed by its angle, then the first harmonics, the steam work
+    /// per revolution and the total mass.
     pub fn finish(self, info: &RevolutionInfo) -> Vec<Figure> {
         let mut out = Vec::new();
         for t in self.trackers {
             t.finish(&mut out);
+        }
+        for (name, h) in Self::HARMONICS.iter().zip(&self.harmonics) {
+            out.push(Figure {
+                name: name.to_string(),
+                value: h.magnitude(),
+                at: None,
+                at_phi_deg: None,
+            });
         }
         for (name, value) in [
             ("steam_work_j", info.steam_work_j),
