@@ -1,0 +1,230 @@
+//! Where the optimiser gets figures of merit and their gradients from:
+//! [`GradientSource`], a swappable interface. [`CentralDifferences`] runs
+//! the revolution at x +- h e_j for every varied parameter (in parallel);
+//! exact sensitivities plug in behind the same trait.
+
+use super::merit::{figures_of_merit, Figure};
+use crate::error::ExpanderError;
+use crate::params::{ExpanderParams, ParamError};
+use rayon::prelude::*;
+
+/// The parameters being varied: a base set and the paths of the variables.
+#[derive(Debug, Clone, Copy)]
+pub struct Design<'a> {
+    /// Everything not varied.
+    pub base: &'a ExpanderParams,
+    /// The varied paths (`bodies.counterweights[0].mass_kg`, ...).
+    pub paths: &'a [String],
+    /// The bounds (lower, upper) of each variable, in its unit: no point
+    /// outside them is evaluated, and their range scales difference steps.
+    pub bounds: &'a [(f64, f64)],
+}
+
+impl Design<'_> {
+    /// The base with the variables at `x` (one value per path), validated.
+    pub fn params(&self, x: &[f64]) -> Result<ExpanderParams, ParamError> {
+        let values: Vec<(&str, f64)> = self
+            .paths
+            .iter()
+            .map(String::as_str)
+            .zip(x.iter().copied())
+            .collect();
+        self.base.with_all(&values)
+    }
+}
+
+/// Figures of merit at one point, and their gradient if asked for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Evaluation {
+    /// Every figure of the revolution at the point.
+    pub figures: Vec<Figure>,
+    /// `gradient[f][j]`: d figure f / d x_j, figures in the order of
+    /// `figures`, variables in the order of the design's paths.
+    pub gradient: Option<Vec<Vec<f64>>>,
+    /// Revolutions run for this evaluation.
+    pub revolutions: usize,
+}
+
+/// A provider of figures of merit and their derivatives with respect to the
+/// design variables.
+pub trait GradientSource: Sync {
+    /// A short description for reports ("central differences, h = 1e-6 range").
+    fn describe(&self) -> String;
+
+    /// The figures at `x`, with their gradient when `with_gradient`.
+    /// `progress` is called once per revolution finished (from any thread).
+    fn evaluate(
+        &self,
+        design: &Design,
+        x: &[f64],
+        with_gradient: bool,
+        progress: &(dyn Fn() + Sync),
+    ) -> Result<Evaluation, ExpanderError>;
+}
+
+/// Central differences of whole revolutions: d f / d x_j ~ (f(x + h_j e_j) -
+/// f(x - h_j e_j)) / (2 h_j), h_j = `relative_step` times variable j's
+/// range; within h_j of a bound the one-sided second-order stencil
+/// (-3 f(x) + 4 f(x + h) - f(x + 2 h)) / (2 h) (and its mirror) keeps every
+/// point inside. The 2n + 1 revolutions run in parallel. The error is O(h^2)
+/// for smooth figures; a peak whose step moves within the stencil gets the
+/// slope of the chord, a mean of its two signals' slopes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CentralDifferences {
+    /// Step as a fraction of each variable's scale.
+    pub relative_step: f64,
+}
+
+impl Default for CentralDifferences {
+    /// h = 1e-5 of the range: the truncation error (h^2 of the range squared
+    /// times the third derivative) and the round-off (1e-13 of a figure over
+    /// h) are then both far below the optimiser's tolerances.
+    fn default() -> Self {
+        CentralDifferences {
+            relative_step: 1e-5,
+        }
+    }
+}
+
+/// The figures of the revolution of `params`, calling `progress` when done.
+fn run(
+    params: &ExpanderParams,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Figure>, ExpanderError> {
+    let figures = figures_of_merit(params, |_, _| {})?;
+    progress();
+    Ok(figures)
+}
+
+impl GradientSource for CentralDifferences {
+    fn describe(&self) -> String {
+        format!(
+            "central differences of whole revolutions, step {} of each variable's range",
+            self.relative_step
+        )
+    }
+
+    fn evaluate(
+        &self,
+        design: &Design,
+        x: &[f64],
+        with_gradient: bool,
+        progress: &(dyn Fn() + Sync),
+    ) -> Result<Evaluation, ExpanderError> {
+        let n = x.len();
+        // the two offsets of each variable's stencil, in steps h_j
+        let stencil: Vec<(f64, f64)> = (design.bounds.iter().zip(x))
+            .map(|(&(lo, hi), &xj)| {
+                let h = self.relative_step * (hi - lo);
+                // +1: forward from a lower bound, -1: backward, 0: central
+                let side = if xj - h < lo {
+                    1.0
+                } else if xj + h > hi {
+                    -1.0
+                } else {
+                    0.0
+                };
+                (h, side)
+            })
+            .collect();
+        // point 0 is x, points 2j + 1 and 2j + 2 are x + a h_j e_j, a the offsets
+        let points: Vec<Vec<f64>> = std::iter::once(x.to_vec())
+            .chain((0..n * usize::from(with_gradient)).flat_map(|j| {
+                let (h, side) = stencil[j];
+                let offsets = if side == 0.0 {
+                    [1.0, -1.0]
+                } else {
+                    [side, 2.0 * side]
+                };
+                offsets.map(|a| {
+                    let mut p = x.to_vec();
+                    p[j] += a * h;
+                    p
+                })
+            }))
+            .collect();
+        let runs: Vec<Result<Vec<Figure>, ExpanderError>> = points
+            .par_iter()
+            .map(|p| run(&design.params(p)?, progress))
+            .collect();
+        let mut runs = runs.into_iter();
+        let figures = runs.next().expect("the centre point is always run")?;
+        let revolutions = points.len();
+        if !with_gradient {
+            return Ok(Evaluation {
+                figures,
+                gradient: None,
+                revolutions,
+            });
+        }
+        let mut gradient = vec![vec![0.0; n]; figures.len()];
+        for (j, &(h, side)) in stencil.iter().enumerate() {
+            let first = runs.next().expect("two runs per variable")?;
+            let second = runs.next().expect("two runs per variable")?;
+            for (f, row) in gradient.iter_mut().enumerate() {
+                let (a, b, c) = (figures[f].value, first[f].value, second[f].value);
+                row[j] = if side == 0.0 {
+                    (b - c) / (2.0 * h)
+                } else {
+                    side * (-3.0 * a + 4.0 * b - c) / (2.0 * h)
+                };
+            }
+        }
+        Ok(Evaluation {
+            figures,
+            gradient: Some(gradient),
+            revolutions,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The total mass is linear in a counterweight's mass (slope 1) and
+    /// does not depend on its angle: central differences give both exactly
+    /// (to round-off).
+    #[test]
+    fn central_differences_of_a_linear_figure() {
+        let mut base = ExpanderParams::default();
+        base.operation.steps_per_revolution = 8;
+        base.operation.filling_deg = None;
+        base.bodies
+            .counterweights
+            .push(crate::params::Counterweight::point(0.2, 0.04, 0.1, 0.0));
+        let paths = [
+            "bodies.counterweights[0].mass_kg".to_string(),
+            "bodies.counterweights[0].angle_deg".to_string(),
+        ];
+        let design = Design {
+            base: &base,
+            paths: &paths,
+            bounds: &[(0.0, 1.0), (-90.0, 90.0)],
+        };
+        let count = std::sync::atomic::AtomicUsize::new(0);
+        let tick = || {
+            count.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        };
+        let e = CentralDifferences::default()
+            .evaluate(&design, &[0.3, 10.0], true, &tick)
+            .unwrap();
+        assert_eq!(e.revolutions, 5);
+        assert_eq!(count.into_inner(), 5);
+        let k = e
+            .figures
+            .iter()
+            .position(|f| f.name == "total_mass_kg")
+            .unwrap();
+        let g = &e.gradient.unwrap()[k];
+        assert!((g[0] - 1.0).abs() < 1e-9, "{g:?}");
+        assert!(g[1].abs() < 1e-9, "{g:?}");
+        assert!((e.figures[k].value - (base.total_mass_kg() + 0.1)).abs() < 1e-12);
+        // on a bound the stencil is one-sided and stays inside
+        let e = CentralDifferences::default()
+            .evaluate(&design, &[0.0, 90.0], true, &tick)
+            .unwrap();
+        let g = &e.gradient.unwrap()[k];
+        assert!((g[0] - 1.0).abs() < 1e-9 && g[1].abs() < 1e-9, "{g:?}");
+    }
+}

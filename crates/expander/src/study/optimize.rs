@@ -1,0 +1,735 @@
+//! Optimisation of the expander: minimise a weighted sum of figures of merit
+//! over chosen parameter paths within bounds, subject to limits on other
+//! figures.
+//!
+//! Method: an augmented Lagrangian (Powell-Hestenes-Rockafellar) for the
+//! limits, each inner problem solved by argmin's L-BFGS with the More-Thuente
+//! line search, over variables scaled to their ranges, u = (x - lo) / (hi -
+//! lo), with the bounds by projection: the model is evaluated at the point
+//! projected onto the box, x = lo + (hi - lo) clamp(u, 0, 1) (it is only
+//! defined there), and a stiff quadratic penalty on the distance outside the
+//! box brings a step that left it back onto the bound. The optimum reported
+//! is the projected point. The objective is divided by its magnitude at the
+//! start, each limit by its bound's magnitude, so that every tolerance is
+//! relative.
+//!
+//! The merit of the inner problems is
+//!
+//!   L(u) = J(x) / J_0 + sum_i (mu / 2) (max(0, g_i + lambda_i / mu)^2 - (lambda_i / mu)^2)
+//!          + (mu_box / 2) |u - clamp(u, 0, 1)|^2,
+//!
+//! g_i <= 0 the scaled limits; after each inner solve lambda_i <- max(0,
+//! lambda_i + mu g_i), and mu grows tenfold when the largest violation did
+//! not fall below a quarter of the previous one. A figure whose minimum is
+//! a cone (an amplitude reaching zero) is best minimised squared (`NAME^2`):
+//! L-BFGS converges on a smooth bowl, and only slowly on a kink.
+
+use super::gradient::{Design, Evaluation, GradientSource};
+use super::merit::Figure;
+use crate::error::{short_number, ExpanderError};
+use crate::params::{ExpanderParams, ParamError, ValueKind};
+use argmin::core::observers::{Observe, ObserverMode};
+use argmin::core::{CostFunction, Executor, Gradient, State, TerminationStatus, KV};
+use argmin::solver::linesearch::MoreThuenteLineSearch;
+use argmin::solver::quasinewton::LBFGS;
+use std::sync::{Arc, Mutex};
+
+/// Errors of an optimisation's set-up and run.
+#[derive(Debug, thiserror::Error)]
+pub enum OptimizeError {
+    /// A figure of merit that does not exist, with the nearest that does.
+    #[error("unknown figure of merit `{name}`{}", nearest.as_ref().map(|n| format!("; did you mean `{n}`?")).unwrap_or_default())]
+    UnknownFigure {
+        name: String,
+        nearest: Option<String>,
+    },
+    /// Bounds of a variable that give no range.
+    #[error("bounds of `{path}` are reversed or empty: {} to {} (the lower bound must be less than the upper)", short_number(*.lower, 12), short_number(*.upper, 12))]
+    Bounds {
+        path: String,
+        lower: f64,
+        upper: f64,
+    },
+    /// A variable that cannot vary continuously.
+    #[error(
+        "`{0}` is a whole number: it cannot be optimised by a gradient method (sweep it instead)"
+    )]
+    NotContinuous(String),
+    /// A variable given twice.
+    #[error("`{0}` is varied twice")]
+    Duplicate(String),
+    /// Nothing to minimise or nothing to vary.
+    #[error("{0}")]
+    Empty(&'static str),
+    /// A limit that the optimum does not meet.
+    #[error("no feasible point found: {}", .0.join("; "))]
+    Infeasible(Vec<String>),
+    /// The model failed (a parameter out of its limits, a geometry that does not close).
+    #[error(transparent)]
+    Model(#[from] ExpanderError),
+    /// The minimiser itself failed.
+    #[error("the minimiser stopped: {0}")]
+    Solver(String),
+}
+
+impl From<ParamError> for OptimizeError {
+    fn from(e: ParamError) -> Self {
+        OptimizeError::Model(e.into())
+    }
+}
+
+/// One term of the objective: `weight` times the figure (or its square).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Term {
+    /// Figure of merit name (`shaft_bearing_moment_peak_nm`).
+    pub figure: String,
+    /// Weight [1 / unit of the figure (squared)].
+    pub weight: f64,
+    /// The figure squared: smooth at a zero of an amplitude, whose own
+    /// minimum is a cone (gradient methods converge on a cone slowly).
+    pub squared: bool,
+}
+
+impl Term {
+    /// `NAME` or `NAME^2` with weight `weight`.
+    pub fn parse(text: &str, weight: f64) -> Self {
+        let text = text.trim();
+        match text.strip_suffix("^2") {
+            Some(name) => Term {
+                figure: name.trim().to_string(),
+                weight,
+                squared: true,
+            },
+            None => Term {
+                figure: text.to_string(),
+                weight,
+                squared: false,
+            },
+        }
+    }
+
+    fn value_and_slope(&self, f: f64) -> (f64, f64) {
+        if self.squared {
+            (self.weight * f * f, 2.0 * self.weight * f)
+        } else {
+            (self.weight * f, self.weight)
+        }
+    }
+}
+
+impl std::fmt::Display for Term {
+    fn fmt(&self, out: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let sq = if self.squared { "^2" } else { "" };
+        write!(out, "{} {}{sq}", short_number(self.weight, 12), self.figure)
+    }
+}
+
+/// Which side of its bound a limited figure must stay on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Relation {
+    /// figure <= value
+    AtMost,
+    /// figure >= value
+    AtLeast,
+}
+
+/// A limit on a figure of merit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Limit {
+    pub figure: String,
+    pub relation: Relation,
+    /// Bound [unit of the figure].
+    pub value: f64,
+}
+
+impl Limit {
+    /// The scaled violation g (<= 0 when met) of the figure value `f`, and dg/df.
+    fn scaled(&self, f: f64) -> (f64, f64) {
+        let s = if self.value != 0.0 {
+            self.value.abs()
+        } else {
+            1.0
+        };
+        match self.relation {
+            Relation::AtMost => ((f - self.value) / s, 1.0 / s),
+            Relation::AtLeast => ((self.value - f) / s, -1.0 / s),
+        }
+    }
+}
+
+impl std::fmt::Display for Limit {
+    fn fmt(&self, out: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let op = match self.relation {
+            Relation::AtMost => "<=",
+            Relation::AtLeast => ">=",
+        };
+        write!(out, "{} {op} {}", self.figure, short_number(self.value, 12))
+    }
+}
+
+/// A varied parameter and its bounds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    pub path: String,
+    pub lower: f64,
+    pub upper: f64,
+}
+
+/// What to optimise.
+#[derive(Debug, Clone)]
+pub struct Problem {
+    /// The parameters not varied, and the start of the varied ones.
+    pub base: ExpanderParams,
+    pub variables: Vec<Variable>,
+    pub objective: Vec<Term>,
+    pub limits: Vec<Limit>,
+}
+
+/// Stopping rules.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// Most L-BFGS iterations of each inner solve.
+    pub max_iterations: u64,
+    /// Most augmented-Lagrangian updates (without limits: one solve).
+    pub max_outer: usize,
+    /// L-BFGS stops when the gradient of the scaled merit (per unit of u,
+    /// i.e. per half range) is below this.
+    pub gradient_tolerance: f64,
+    /// ... or when the scaled merit changes by less than this in an iteration.
+    pub cost_tolerance: f64,
+    /// A scaled limit is met when g <= this.
+    pub feasibility_tolerance: f64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            max_iterations: 100,
+            max_outer: 12,
+            gradient_tolerance: 1e-8,
+            cost_tolerance: 1e-14,
+            feasibility_tolerance: 1e-6,
+        }
+    }
+}
+
+/// One L-BFGS iteration (or the start) as recorded.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HistoryRow {
+    /// Augmented-Lagrangian pass (0 without limits).
+    pub outer: usize,
+    /// Iteration within the pass (0: its start).
+    pub iteration: u64,
+    /// The objective J = sum of the weighted terms [unit of the terms].
+    pub objective: f64,
+    /// Largest scaled limit violation (0 when every limit is met).
+    pub violation: f64,
+    /// The variables.
+    pub x: Vec<f64>,
+}
+
+/// The result of an optimisation.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    /// The optimised parameters (the base with the variables at `x`).
+    pub params: ExpanderParams,
+    /// The variables at the start and at the optimum.
+    pub start: Vec<f64>,
+    pub x: Vec<f64>,
+    /// Objective at the start and at the optimum.
+    pub objective_start: f64,
+    pub objective: f64,
+    /// Every figure at the start and at the optimum.
+    pub figures_start: Vec<Figure>,
+    pub figures: Vec<Figure>,
+    /// Every L-BFGS iteration.
+    pub history: Vec<HistoryRow>,
+    /// Why the last inner solve stopped, and whether the limits are met.
+    pub termination: String,
+    /// Limits not met at the optimum (scaled violation above the tolerance).
+    pub unmet: Vec<String>,
+    /// Revolutions run (every point, every difference).
+    pub revolutions: usize,
+    /// How the gradients were had.
+    pub gradient_source: String,
+}
+
+/// The value of the figure `name` among `figures`, or the error naming the nearest.
+pub fn figure_value(figures: &[Figure], name: &str) -> Result<f64, OptimizeError> {
+    figures
+        .iter()
+        .find(|f| f.name == name)
+        .map(|f| f.value)
+        .ok_or_else(|| OptimizeError::UnknownFigure {
+            name: name.to_string(),
+            nearest: figures
+                .iter()
+                .min_by_key(|f| strsim::levenshtein(&f.name, name))
+                .map(|f| f.name.clone()),
+        })
+}
+
+impl Problem {
+    /// Checks the variables (known, continuous, once each, bounds in order)
+    /// and returns their start values, inside the bounds.
+    pub fn check(&self) -> Result<Vec<f64>, OptimizeError> {
+        if self.variables.is_empty() {
+            return Err(OptimizeError::Empty(
+                "nothing to vary: give at least one --vary",
+            ));
+        }
+        if self.objective.is_empty() {
+            return Err(OptimizeError::Empty("nothing to minimise"));
+        }
+        let paths = self.base.paths()?;
+        let mut start = Vec::new();
+        for (k, v) in self.variables.iter().enumerate() {
+            if self.variables[..k].iter().any(|w| w.path == v.path) {
+                return Err(OptimizeError::Duplicate(v.path.clone()));
+            }
+            let value = self.base.get(&v.path)?;
+            // an integer path shows as a whole number in the TOML form
+            let is_integer = crate::params::parameter_paths()?
+                .iter()
+                .any(|p| p.path == v.path && p.kind == ValueKind::Integer);
+            if is_integer {
+                return Err(OptimizeError::NotContinuous(v.path.clone()));
+            }
+            debug_assert!(paths.contains(&v.path));
+            let ordered = v.lower.is_finite() && v.upper.is_finite() && v.lower < v.upper;
+            if !ordered {
+                return Err(OptimizeError::Bounds {
+                    path: v.path.clone(),
+                    lower: v.lower,
+                    upper: v.upper,
+                });
+            }
+            let mid = 0.5 * (v.lower + v.upper);
+            start.push(value.unwrap_or(mid).clamp(v.lower, v.upper));
+        }
+        Ok(start)
+    }
+
+    /// The figures the objective and the limits use, each once.
+    fn used_figures(&self) -> Vec<&str> {
+        let mut names: Vec<&str> = Vec::new();
+        let all = self.objective.iter().map(|t| t.figure.as_str());
+        for n in all.chain(self.limits.iter().map(|l| l.figure.as_str())) {
+            if !names.contains(&n) {
+                names.push(n);
+            }
+        }
+        names
+    }
+
+    /// The objective J of a point's figures, and its gradient when given.
+    fn objective(
+        &self,
+        figures: &[Figure],
+        gradient: Option<&[Vec<f64>]>,
+    ) -> Result<(f64, Vec<f64>), OptimizeError> {
+        let n = self.variables.len();
+        let (mut j, mut dj) = (0.0, vec![0.0; n]);
+        for t in &self.objective {
+            let k = figure_index(figures, &t.figure)?;
+            let (v, slope) = t.value_and_slope(figures[k].value);
+            j += v;
+            if let Some(g) = gradient {
+                for (d, gk) in dj.iter_mut().zip(&g[k]) {
+                    *d += slope * gk;
+                }
+            }
+        }
+        Ok((j, dj))
+    }
+
+    /// The scaled violations g_i and, when given, their gradients.
+    fn violations(
+        &self,
+        figures: &[Figure],
+        gradient: Option<&[Vec<f64>]>,
+    ) -> Result<Vec<(f64, Vec<f64>)>, OptimizeError> {
+        self.limits
+            .iter()
+            .map(|l| {
+                let k = figure_index(figures, &l.figure)?;
+                let (g, slope) = l.scaled(figures[k].value);
+                let dg =
+                    gradient.map_or_else(Vec::new, |gr| gr[k].iter().map(|x| slope * x).collect());
+                Ok((g, dg))
+            })
+            .collect()
+    }
+}
+
+fn figure_index(figures: &[Figure], name: &str) -> Result<usize, OptimizeError> {
+    figure_value(figures, name)?;
+    Ok(figures
+        .iter()
+        .position(|f| f.name == name)
+        .unwrap_or_default())
+}
+
+/// Stiffness of the box penalty, per scaled range squared: a step 1e-3 of
+/// the range outside costs 1 (the scaled objective's size).
+const BOX_PENALTY: f64 = 1e6;
+
+/// The scaled variable projected onto the box, mapped to x.
+fn to_x(v: &Variable, u: f64) -> f64 {
+    v.lower + (v.upper - v.lower) * u.clamp(0.0, 1.0)
+}
+fn to_u(v: &Variable, x: f64) -> f64 {
+    (x - v.lower) / (v.upper - v.lower)
+}
+
+/// Evaluations kept by point (the line search asks for the cost and then
+/// the gradient at the same point).
+#[derive(Default)]
+struct Memo {
+    points: Vec<(Vec<f64>, Evaluation)>,
+    revolutions: usize,
+}
+
+/// One inner problem for argmin: the augmented Lagrangian in u.
+struct Merit<'a> {
+    problem: &'a Problem,
+    design: Design<'a>,
+    source: &'a dyn GradientSource,
+    objective_scale: f64,
+    multipliers: Vec<f64>,
+    penalty: f64,
+    memo: &'a Mutex<Memo>,
+    tick: &'a (dyn Fn() + Sync),
+}
+
+impl Merit<'_> {
+    fn x_of(&self, u: &[f64]) -> Vec<f64> {
+        self.problem
+            .variables
+            .iter()
+            .zip(u)
+            .map(|(v, &ui)| to_x(v, ui))
+            .collect()
+    }
+
+    /// The evaluation at u (from the memo when it has what is asked).
+    fn evaluation(&self, u: &[f64], with_gradient: bool) -> Result<Evaluation, OptimizeError> {
+        let x = self.x_of(u);
+        let memo = |m: &Memo| {
+            m.points
+                .iter()
+                .find(|(p, e)| *p == x && (e.gradient.is_some() || !with_gradient))
+                .map(|(_, e)| e.clone())
+        };
+        let known = memo(&*self.memo.lock().map_err(poisoned)?);
+        if let Some(e) = known {
+            return Ok(e);
+        }
+        let e = self
+            .source
+            .evaluate(&self.design, &x, with_gradient, self.tick)?;
+        let mut m = self.memo.lock().map_err(poisoned)?;
+        m.revolutions += e.revolutions;
+        m.points.push((x, e.clone()));
+        Ok(e)
+    }
+
+    /// L(u) and dL/du.
+    fn merit(&self, u: &[f64], with_gradient: bool) -> Result<(f64, Vec<f64>), OptimizeError> {
+        let e = self.evaluation(u, with_gradient)?;
+        let g = e.gradient.as_deref();
+        let (j, dj) = self.problem.objective(&e.figures, g)?;
+        let mut l = j / self.objective_scale;
+        let mut dl: Vec<f64> = dj.iter().map(|d| d / self.objective_scale).collect();
+        let mu = self.penalty;
+        for ((gi, dgi), &lambda) in self
+            .problem
+            .violations(&e.figures, g)?
+            .into_iter()
+            .zip(&self.multipliers)
+        {
+            let active = (gi + lambda / mu).max(0.0);
+            l += 0.5 * mu * (active * active - (lambda / mu) * (lambda / mu));
+            for (d, dg) in dl.iter_mut().zip(&dgi) {
+                *d += mu * active * dg;
+            }
+        }
+        // inside the box dx/du is the range; outside, the projection holds x
+        let mut du = Vec::with_capacity(u.len());
+        for ((v, &ui), &d) in self.problem.variables.iter().zip(u).zip(&dl) {
+            let outside = ui - ui.clamp(0.0, 1.0);
+            l += 0.5 * BOX_PENALTY * outside * outside;
+            let inside = if outside == 0.0 {
+                d * (v.upper - v.lower)
+            } else {
+                0.0
+            };
+            du.push(inside + BOX_PENALTY * outside);
+        }
+        Ok((l, du))
+    }
+}
+
+fn poisoned<T>(_: std::sync::PoisonError<T>) -> OptimizeError {
+    OptimizeError::Solver("an evaluation thread panicked".into())
+}
+
+impl CostFunction for Merit<'_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, u: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        Ok(self.merit(u, false)?.0)
+    }
+}
+
+impl Gradient for Merit<'_> {
+    type Param = Vec<f64>;
+    type Gradient = Vec<f64>;
+    fn gradient(&self, u: &Vec<f64>) -> Result<Vec<f64>, argmin::core::Error> {
+        Ok(self.merit(u, true)?.1)
+    }
+}
+
+/// Records the start and the point of every iteration, numbered from 0.
+struct Iterates(Arc<Mutex<Vec<(u64, Vec<f64>)>>>);
+
+impl Iterates {
+    fn record<I: State<Param = Vec<f64>>>(&self, state: &I) {
+        if let (Some(p), Ok(mut v)) = (state.get_param(), self.0.lock()) {
+            let k = v.len() as u64;
+            v.push((k, p.clone()));
+        }
+    }
+}
+
+impl<I: State<Param = Vec<f64>>> Observe<I> for Iterates {
+    fn observe_init(&mut self, _: &str, state: &I, _: &KV) -> Result<(), argmin::core::Error> {
+        self.record(state);
+        Ok(())
+    }
+    fn observe_iter(&mut self, state: &I, _: &KV) -> Result<(), argmin::core::Error> {
+        self.record(state);
+        Ok(())
+    }
+}
+
+/// Minimises `problem` with gradients from `source`; `tick` is called after
+/// every revolution, `on_iteration` after every recorded iteration.
+pub fn optimize(
+    problem: &Problem,
+    source: &dyn GradientSource,
+    settings: &Settings,
+    tick: &(dyn Fn() + Sync),
+    on_iteration: &mut dyn FnMut(&HistoryRow),
+) -> Result<Outcome, OptimizeError> {
+    let start = problem.check()?;
+    let paths: Vec<String> = problem.variables.iter().map(|v| v.path.clone()).collect();
+    let bounds: Vec<(f64, f64)> = problem
+        .variables
+        .iter()
+        .map(|v| (v.lower, v.upper))
+        .collect();
+    let design = Design {
+        base: &problem.base,
+        paths: &paths,
+        bounds: &bounds,
+    };
+    let memo = Mutex::new(Memo::default());
+    // the start itself (the figures before)
+    let first = source.evaluate(&design, &start, false, tick)?;
+    memo.lock().map_err(poisoned)?.revolutions += first.revolutions;
+    for name in problem.used_figures() {
+        figure_value(&first.figures, name)?;
+    }
+    let (objective_start, _) = problem.objective(&first.figures, None)?;
+    let objective_scale = if objective_start.abs() > 0.0 && objective_start.is_finite() {
+        objective_start.abs()
+    } else {
+        1.0
+    };
+    let mut u: Vec<f64> = (problem.variables.iter().zip(&start))
+        .map(|(v, &x)| to_u(v, x))
+        .collect();
+    let mut multipliers = vec![0.0; problem.limits.len()];
+    let mut penalty = 100.0;
+    let mut previous_violation = f64::INFINITY;
+    let mut history: Vec<HistoryRow> = Vec::new();
+    let mut termination = String::new();
+    let outer_passes = if problem.limits.is_empty() {
+        1
+    } else {
+        settings.max_outer.max(1)
+    };
+    for outer in 0..outer_passes {
+        let merit = Merit {
+            problem,
+            design,
+            source,
+            objective_scale,
+            multipliers: multipliers.clone(),
+            penalty,
+            memo: &memo,
+            tick,
+        };
+        let iterates = Arc::new(Mutex::new(Vec::new()));
+        let solver = LBFGS::new(MoreThuenteLineSearch::new(), 7)
+            .with_tolerance_grad(settings.gradient_tolerance)
+            .and_then(|s| s.with_tolerance_cost(settings.cost_tolerance))
+            .map_err(|e| OptimizeError::Solver(e.to_string()))?;
+        let run = Executor::new(merit, solver)
+            .configure(|state| state.param(u.clone()).max_iters(settings.max_iterations))
+            .add_observer(Iterates(Arc::clone(&iterates)), ObserverMode::Always)
+            .run();
+        let points = std::mem::take(&mut *iterates.lock().map_err(poisoned)?);
+        let merit = Merit {
+            problem,
+            design,
+            source,
+            objective_scale,
+            multipliers: multipliers.clone(),
+            penalty,
+            memo: &memo,
+            tick,
+        };
+        for (iteration, p) in &points {
+            let x = merit.x_of(p);
+            let e = merit.evaluation(p, false)?;
+            let (objective, _) = problem.objective(&e.figures, None)?;
+            let violation = problem
+                .violations(&e.figures, None)?
+                .iter()
+                .fold(0.0f64, |a, (g, _)| a.max(*g));
+            let row = HistoryRow {
+                outer,
+                iteration: *iteration,
+                objective,
+                violation,
+                x,
+            };
+            on_iteration(&row);
+            history.push(row);
+        }
+        match run {
+            Ok(result) => {
+                let state = result.state();
+                if let Some(best) = state.get_best_param() {
+                    u = best.clone();
+                }
+                termination = match state.get_termination_status() {
+                    TerminationStatus::Terminated(r) => r.text().to_string(),
+                    TerminationStatus::NotTerminated => "running".to_string(),
+                };
+            }
+            // A line search that finds no descent near the optimum ends the
+            // pass at its last iterate (noise in the gradient, a kink).
+            Err(e) => {
+                if let Some((_, last)) = points.last() {
+                    u = last.clone();
+                }
+                termination = format!("line search stopped: {e}");
+            }
+        }
+        if problem.limits.is_empty() {
+            break;
+        }
+        let e = merit.evaluation(&u, false)?;
+        let g = problem.violations(&e.figures, None)?;
+        let violation = g.iter().fold(0.0f64, |a, (gi, _)| a.max(*gi));
+        for (lambda, (gi, _)) in multipliers.iter_mut().zip(&g) {
+            *lambda = (*lambda + penalty * gi).max(0.0);
+        }
+        if violation <= settings.feasibility_tolerance
+            && outer > 0
+            && (violation - previous_violation).abs() <= settings.feasibility_tolerance
+        {
+            break;
+        }
+        if violation > 0.25 * previous_violation {
+            penalty *= 10.0;
+        }
+        previous_violation = violation;
+    }
+    let x: Vec<f64> = (problem.variables.iter().zip(&u))
+        .map(|(v, &ui)| to_x(v, ui))
+        .collect();
+    let params = design.params(&x)?;
+    let last = Merit {
+        problem,
+        design,
+        source,
+        objective_scale,
+        multipliers,
+        penalty,
+        memo: &memo,
+        tick,
+    }
+    .evaluation(&u, false)?;
+    let (objective, _) = problem.objective(&last.figures, None)?;
+    let unmet: Vec<String> = (problem.limits.iter())
+        .zip(problem.violations(&last.figures, None)?)
+        .filter(|(_, (g, _))| *g > settings.feasibility_tolerance)
+        .map(|(l, _)| {
+            let reached = figure_value(&last.figures, &l.figure).unwrap_or(f64::NAN);
+            format!(
+                "{l} is not met: the best point reached has {} = {}",
+                l.figure,
+                short_number(reached, 6)
+            )
+        })
+        .collect();
+    let revolutions = memo.lock().map_err(poisoned)?.revolutions;
+    Ok(Outcome {
+        params,
+        start,
+        x,
+        objective_start,
+        objective,
+        figures_start: first.figures,
+        figures: last.figures,
+        history,
+        termination,
+        unmet,
+        revolutions,
+        gradient_source: source.describe(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bound_map_round_trips_and_projects() {
+        let v = Variable {
+            path: "x".into(),
+            lower: -2.0,
+            upper: 3.0,
+        };
+        for x in [-2.0, 0.0, 2.5, 3.0] {
+            assert!((to_x(&v, to_u(&v, x)) - x).abs() < 1e-14);
+        }
+        assert_eq!(to_x(&v, -0.5), -2.0);
+        assert_eq!(to_x(&v, 7.0), 3.0);
+    }
+
+    #[test]
+    fn terms_and_limits_parse_and_scale() {
+        let t = Term::parse(" shaft_bearing_moment_h1_nm^2", 2.0);
+        assert!(t.squared && t.figure == "shaft_bearing_moment_h1_nm");
+        assert_eq!(t.value_and_slope(3.0), (18.0, 12.0));
+        let t = Term::parse("total_mass_kg", 0.5);
+        assert!(!t.squared);
+        assert_eq!(t.value_and_slope(3.0), (1.5, 0.5));
+        let l = Limit {
+            figure: "total_mass_kg".into(),
+            relation: Relation::AtMost,
+            value: 8.0,
+        };
+        assert_eq!(l.scaled(10.0), (0.25, 0.125));
+        let l = Limit {
+            relation: Relation::AtLeast,
+            ..l
+        };
+        assert_eq!(l.scaled(10.0), (-0.25, -0.125));
+    }
+}
