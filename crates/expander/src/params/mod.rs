@@ -118,7 +118,7 @@ impl ExpanderParams {
         self.operation.omega_rad_s()
     }
     /// Mass of the 2 + 2N bodies: shaft + plate + N (piston + rod), and of
-    /// the shaft's counterweights \[kg\] (6.569 kg for the defaults).
+    /// the shaft's counterweights \[kg\] (7.569 kg for the defaults).
     pub fn total_mass_kg(&self) -> f64 {
         let b = &self.bodies;
         let machine = b.shaft.mass_kg

@@ -8,6 +8,7 @@
 //! the command quietly with its files written.
 
 mod free;
+mod optimize;
 mod params;
 mod revolution;
 
@@ -38,6 +39,10 @@ enum Command {
     /// Run the free-running machine (forward dynamics): shaft loaded by the
     /// brake law of `[free_running]` with a flywheel; reports mean speed and ripple.
     Free(FreeArgs),
+    /// Minimise a figure of merit (or a weighted sum) over parameter paths
+    /// within bounds, subject to limits on other figures: shaft
+    /// counterweights against the shaft bearing's moment, for example.
+    Optimize(optimize::OptimizeArgs),
     /// Write the default parameters (the paper's values) as TOML to stdout or
     /// a file, or list every parameter path with its unit, default and limits.
     Params {
@@ -143,6 +148,7 @@ fn main() {
         Some(Command::Paper(a)) => revolution::paper(&a),
         Some(Command::Run(a)) => revolution::run(&a),
         Some(Command::Free(a)) => free::free_run(&a),
+        Some(Command::Optimize(a)) => optimize::optimize_command(&a),
         Some(Command::Params { out, list }) => params::params(out.as_deref(), list),
     };
     match result {

@@ -1,0 +1,405 @@
+//! `expander optimize`: minimise figures of merit over parameter paths.
+
+use crate::{load_params, say};
+use clap::Args;
+use expander::error::{short_number, ExpanderError};
+use expander::params::Counterweight;
+use expander::report::files::OutputSet;
+use expander::report::plot::{render, Panel, Series};
+use expander::revolution::run_revolution;
+use expander::study::gradient::CentralDifferences;
+use expander::study::optimize::{
+    figure_value, optimize, HistoryRow, Limit, Outcome, Problem, Relation, Settings, Term, Variable,
+};
+use expander::ExpanderParams;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+#[derive(Args)]
+#[command(after_long_help = "\
+Examples:
+  expander optimize --rpm 6000 --no-steam --counterweights 1 \\
+      --minimize shaft_bearing_moment_peak_nm \\
+      --vary 'bodies.counterweights[0].mass_kg=0:2' \\
+      --vary 'bodies.counterweights[0].angle_deg=-90:90'
+
+  expander optimize --rpm 6000 --no-steam --counterweights 2 \\
+      --minimize shaft_bearing_moment_peak_nm --weight shaft_bearing_force_h1_n=1 \\
+      --vary 'bodies.counterweights[0].mass_kg=0:1' \\
+      --vary 'bodies.counterweights[1].mass_kg=0:1' --subject-to 'total_mass_kg<=7'
+
+Figures of merit: every joint's `{joint}_force_peak_n` and `{joint}_moment_peak_nm`,
+`shaft_bearing_moment_h1_nm` and `shaft_bearing_force_h1_n` (the load turning with the
+shaft), `piston_lateral_force_peak_n`, `gear_tooth_force_peak_n`, `brake_torque_{max,min,mean}_nm`,
+`steam_work_j`, `total_mass_kg`. A figure written NAME^2 enters squared (smooth where an
+amplitude reaches zero). Parameter paths: `expander params --list` (a parameter file's
+counterweights add `bodies.counterweights[k].*`).
+
+Writes optimum.toml (the optimised parameter file), optimize.json (optimum, objective,
+limits, history, termination, revolutions run), optimize_history.csv, optimize_history.svg
+(objective per iteration) and shaft_bearing_moment.svg (the shaft bearing's moment over the
+revolution before and after). A limit not met is reported as an error after the files are written.")]
+pub(crate) struct OptimizeArgs {
+    /// Figure of merit to minimise (weight 1); NAME^2 for its square.
+    #[arg(long, value_name = "FIGURE")]
+    minimize: String,
+    /// A further term of the objective: W times FIGURE (or FIGURE^2); repeatable.
+    #[arg(long, value_name = "FIGURE=W")]
+    weight: Vec<String>,
+    /// A parameter path to vary between bounds [its unit]; repeatable.
+    #[arg(long, value_name = "PATH=LO:HI", required = true)]
+    vary: Vec<String>,
+    /// A limit on a figure of merit (FIGURE<=VALUE or FIGURE>=VALUE); repeatable.
+    #[arg(long, value_name = "FIGURE<=VALUE")]
+    subject_to: Vec<String>,
+    /// Shaft speed [rpm] (default: the parameter file's).
+    #[arg(long, allow_negative_numbers = true)]
+    rpm: Option<f64>,
+    /// Filling angle [deg] (default: the parameter file's).
+    #[arg(long, conflicts_with = "no_steam", allow_negative_numbers = true)]
+    fill: Option<f64>,
+    /// No steam: zero pressure in every cylinder.
+    #[arg(long)]
+    no_steam: bool,
+    /// Parameter file (TOML); missing values take the paper's defaults.
+    #[arg(long)]
+    params: Option<PathBuf>,
+    /// Steps per revolution of every evaluation (overrides the parameter file).
+    #[arg(long)]
+    steps: Option<usize>,
+    /// Add K point counterweights of zero mass to the parameters, to be
+    /// varied: at radius R (the plate radius) and z = +-(l_pr + R) / 2,
+    /// alternately on the plate's high side above O (angle 0) and on its
+    /// low side below O (angle 180 deg).
+    #[arg(long, value_name = "K", default_value_t = 0)]
+    counterweights: usize,
+    /// Most L-BFGS iterations (per augmented-Lagrangian pass with limits).
+    #[arg(long, default_value_t = 100)]
+    max_iterations: u64,
+    /// Output directory.
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+}
+
+fn usage(text: String) -> ExpanderError {
+    ExpanderError::Output(text)
+}
+
+fn number(text: &str, what: &str) -> Result<f64, ExpanderError> {
+    text.trim()
+        .parse::<f64>()
+        .map_err(|_| usage(format!("{what}: `{text}` is not a number")))
+}
+
+/// `PATH=LO:HI`.
+fn parse_vary(text: &str) -> Result<Variable, ExpanderError> {
+    let bad = || usage(format!("--vary `{text}`: expected PATH=LO:HI"));
+    let (path, range) = text.split_once('=').ok_or_else(bad)?;
+    let (lo, hi) = range.split_once(':').ok_or_else(bad)?;
+    Ok(Variable {
+        path: path.trim().to_string(),
+        lower: number(lo, &format!("lower bound of `{}`", path.trim()))?,
+        upper: number(hi, &format!("upper bound of `{}`", path.trim()))?,
+    })
+}
+
+/// `FIGURE<=VALUE` or `FIGURE>=VALUE`.
+fn parse_limit(text: &str) -> Result<Limit, ExpanderError> {
+    let (figure, relation, value) = if let Some((f, v)) = text.split_once("<=") {
+        (f, Relation::AtMost, v)
+    } else if let Some((f, v)) = text.split_once(">=") {
+        (f, Relation::AtLeast, v)
+    } else {
+        return Err(usage(format!(
+            "--subject-to `{text}`: expected FIGURE<=VALUE or FIGURE>=VALUE"
+        )));
+    };
+    Ok(Limit {
+        figure: figure.trim().to_string(),
+        relation,
+        value: number(value, &format!("limit on `{}`", figure.trim()))?,
+    })
+}
+
+/// The case: parameter file, then the options that override it.
+fn base_params(args: &OptimizeArgs) -> Result<ExpanderParams, ExpanderError> {
+    let mut p = load_params(args.params.as_deref())?;
+    if let Some(rpm) = args.rpm {
+        p.operation.speed_rpm = rpm;
+    }
+    if args.no_steam {
+        p.operation.filling_deg = None;
+    } else if let Some(fill) = args.fill {
+        p.operation.filling_deg = Some(fill);
+    }
+    if let Some(k) = args.steps {
+        p.operation.steps_per_revolution = k;
+    }
+    let (r, l) = (p.geometry.plate_radius_m, p.geometry.rod_length_m);
+    for k in 0..args.counterweights {
+        let (z, angle) = if k % 2 == 0 {
+            (1.0, 0.0)
+        } else {
+            (-1.0, 180.0)
+        };
+        p.bodies
+            .counterweights
+            .push(Counterweight::point(0.0, r, z * 0.5 * (l + r), angle));
+    }
+    p.validate()?;
+    Ok(p)
+}
+
+/// A progress line on standard error, drawn once the run has taken a second.
+struct Progress {
+    bar: ProgressBar,
+    started: Instant,
+    revolutions: AtomicUsize,
+}
+
+impl Progress {
+    fn new() -> Self {
+        let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
+        if let Ok(style) = ProgressStyle::with_template("{spinner} {msg} ({elapsed})") {
+            bar.set_style(style);
+        }
+        Progress {
+            bar,
+            started: Instant::now(),
+            revolutions: AtomicUsize::new(0),
+        }
+    }
+
+    fn show(&self) {
+        if self.bar.is_hidden() && self.started.elapsed() > Duration::from_secs(1) {
+            self.bar.set_draw_target(ProgressDrawTarget::stderr());
+        }
+    }
+
+    fn revolution(&self) {
+        let n = self.revolutions.fetch_add(1, Ordering::Relaxed) + 1;
+        self.show();
+        self.bar.set_position(n as u64);
+    }
+
+    fn iteration(&self, row: &HistoryRow) {
+        self.show();
+        self.bar.set_message(format!(
+            "pass {} iteration {}: objective {}, {} revolutions",
+            row.outer,
+            row.iteration,
+            short_number(row.objective, 8),
+            self.revolutions.load(Ordering::Relaxed)
+        ));
+    }
+}
+
+pub(crate) fn optimize_command(args: &OptimizeArgs) -> Result<(), ExpanderError> {
+    let base = base_params(args)?;
+    let mut objective = vec![Term::parse(&args.minimize, 1.0)];
+    for w in &args.weight {
+        let (figure, weight) = w
+            .rsplit_once('=')
+            .ok_or_else(|| usage(format!("--weight `{w}`: expected FIGURE=W")))?;
+        objective.push(Term::parse(
+            figure,
+            number(weight, &format!("weight of `{figure}`"))?,
+        ));
+    }
+    let problem = Problem {
+        base,
+        variables: args
+            .vary
+            .iter()
+            .map(|v| parse_vary(v))
+            .collect::<Result<_, _>>()?,
+        objective,
+        limits: args
+            .subject_to
+            .iter()
+            .map(|l| parse_limit(l))
+            .collect::<Result<_, _>>()?,
+    };
+    let settings = Settings {
+        max_iterations: args.max_iterations,
+        ..Settings::default()
+    };
+    let set = OutputSet::create(&args.out)?;
+    let started = Instant::now();
+    let progress = Progress::new();
+    let tick = || progress.revolution();
+    let outcome = optimize(
+        &problem,
+        &CentralDifferences::default(),
+        &settings,
+        &tick,
+        &mut |row| progress.iteration(row),
+    )
+    .map_err(|e| usage(e.to_string()))?;
+    progress.bar.finish_and_clear();
+    write_outputs(set, &problem, &outcome, started.elapsed())?;
+    let line = format!(
+        "objective {} -> {} after {} iterations ({} revolutions): {}\n",
+        short_number(outcome.objective_start, 8),
+        short_number(outcome.objective, 8),
+        outcome.history.len().saturating_sub(1),
+        outcome.revolutions,
+        outcome.termination
+    );
+    say(&line)?;
+    if outcome.unmet.is_empty() {
+        Ok(())
+    } else {
+        Err(usage(format!(
+            "no feasible point found: {}",
+            outcome.unmet.join("; ")
+        )))
+    }
+}
+
+/// The shaft bearing's transverse moment |M| over the revolution [deg, N m].
+fn bearing_moment_curve(params: &ExpanderParams) -> Result<Vec<(f64, f64)>, ExpanderError> {
+    let rev = run_revolution(params, |_, _| {})?;
+    Ok(rev
+        .steps
+        .iter()
+        .map(|s| {
+            (
+                s.phi_rad.to_degrees(),
+                s.shaft_bearing().torque_on_i_nm.norm(),
+            )
+        })
+        .collect())
+}
+
+fn svg(panels: &[Panel]) -> Result<Vec<u8>, ExpanderError> {
+    render("", 1, 1, panels, 900, 520)
+        .map(String::into_bytes)
+        .map_err(|e| usage(format!("cannot draw the figure: {e}")))
+}
+
+fn write_outputs(
+    mut set: OutputSet,
+    problem: &Problem,
+    outcome: &Outcome,
+    elapsed: Duration,
+) -> Result<(), ExpanderError> {
+    set.write("optimum.toml", outcome.params.to_toml_string()?.as_bytes())?;
+    // history table
+    let mut csv = String::from("pass,iteration,objective,violation");
+    for v in &problem.variables {
+        csv.push(',');
+        csv.push_str(&v.path);
+    }
+    csv.push('\n');
+    for row in &outcome.history {
+        csv.push_str(&format!(
+            "{},{},{:e},{:e}",
+            row.outer, row.iteration, row.objective, row.violation
+        ));
+        for x in &row.x {
+            csv.push_str(&format!(",{x:e}"));
+        }
+        csv.push('\n');
+    }
+    set.write("optimize_history.csv", csv.as_bytes())?;
+    // the report
+    let value = |figures: &[expander::study::Figure], name: &str| {
+        figure_value(figures, name).unwrap_or(f64::NAN)
+    };
+    let json = serde_json::json!({
+        "program": format!("expander {}", env!("CARGO_PKG_VERSION")),
+        "objective": {
+            "terms": problem.objective.iter().map(|t| serde_json::json!({
+                "figure": t.figure,
+                "weight": t.weight,
+                "squared": t.squared,
+                "start": value(&outcome.figures_start, &t.figure),
+                "optimum": value(&outcome.figures, &t.figure),
+            })).collect::<Vec<_>>(),
+            "start": outcome.objective_start,
+            "optimum": outcome.objective,
+        },
+        "variables": problem.variables.iter().enumerate().map(|(j, v)| serde_json::json!({
+            "path": v.path,
+            "lower": v.lower,
+            "upper": v.upper,
+            "start": outcome.start[j],
+            "optimum": outcome.x[j],
+        })).collect::<Vec<_>>(),
+        "limits": problem.limits.iter().map(|l| serde_json::json!({
+            "limit": l.to_string(),
+            "start": value(&outcome.figures_start, &l.figure),
+            "optimum": value(&outcome.figures, &l.figure),
+        })).collect::<Vec<_>>(),
+        "feasible": outcome.unmet.is_empty(),
+        "unmet": outcome.unmet,
+        "termination": outcome.termination,
+        "iterations": outcome.history.len().saturating_sub(1),
+        "revolutions": outcome.revolutions,
+        "gradient": outcome.gradient_source,
+        "method": "augmented Lagrangian (PHR) over argmin L-BFGS (More-Thuente line search), bounds by projection with a box penalty",
+        "run_time_s": elapsed.as_secs_f64(),
+        "history": outcome.history.iter().map(|r| serde_json::json!({
+            "pass": r.outer,
+            "iteration": r.iteration,
+            "objective": r.objective,
+            "violation": r.violation,
+            "x": r.x,
+        })).collect::<Vec<_>>(),
+        "figures": outcome.figures.iter().map(|f| (f.name.clone(), serde_json::json!({
+            "start": value(&outcome.figures_start, &f.name),
+            "optimum": f.value,
+        }))).collect::<serde_json::Map<_, _>>(),
+    });
+    let text = serde_json::to_string_pretty(&json)
+        .map_err(|e| usage(format!("cannot write optimize.json: {e}")))?;
+    set.write("optimize.json", text.as_bytes())?;
+    // figures
+    let history = Panel {
+        title: "Objective per iteration".into(),
+        x_label: "iteration (all passes)".into(),
+        y_label: "objective".into(),
+        series: vec![Series {
+            label: problem
+                .objective
+                .iter()
+                .map(ToString::to_string)
+                .collect::<Vec<_>>()
+                .join(" + "),
+            points: (outcome.history.iter().enumerate())
+                .map(|(k, r)| (k as f64, r.objective))
+                .collect(),
+            shape: None,
+        }],
+        equal_aspect: false,
+    };
+    set.write("optimize_history.svg", &svg(&[history])?)?;
+    let start_params = problem.base.with_all(
+        &(problem.variables.iter().map(|v| v.path.as_str()))
+            .zip(outcome.start.iter().copied())
+            .collect::<Vec<_>>(),
+    )?;
+    let moment = Panel {
+        title: "Shaft bearing moment over the revolution".into(),
+        x_label: "shaft angle phi [deg]".into(),
+        y_label: "|M| ON the shaft BY the ground at O [N m]".into(),
+        series: vec![
+            Series {
+                label: "start".into(),
+                points: bearing_moment_curve(&start_params)?,
+                shape: None,
+            },
+            Series {
+                label: "optimum".into(),
+                points: bearing_moment_curve(&outcome.params)?,
+                shape: None,
+            },
+        ],
+        equal_aspect: false,
+    };
+    set.write("shaft_bearing_moment.svg", &svg(&[moment])?)?;
+    set.commit()
+}
