@@ -1,0 +1,322 @@
+//! Balancing the expander's shaft with counterweights: what they do to the
+//! joints, the closed-form balancing condition, and the optimiser finding it.
+//!
+//! Derivation (docs/design-studies.md, "Optimisation", at more length).
+//!
+//! 1. What a counterweight changes. The shaft's motion is prescribed
+//!    (phi = omega t), and the plate, rods and pistons alone fix the plate
+//!    bearing, gear, ball and cylinder reactions: their 61 equations (66
+//!    Newton-Euler equations less the 5 rod spins, 0 = 0) in the 61 unknowns
+//!    of those joints do not contain the shaft's mass. A counterweight of
+//!    mass m fixed to the shaft at r_b = (-r sin beta, r cos beta, z) (shaft
+//!    frame Rz(phi), beta from the plate's high side) changes only the shaft's
+//!    own equations, so the shaft bearing (ON the shaft BY the ground, at O)
+//!    takes its d'Alembert load and nothing else changes:
+//!
+//!      dF = m (a - g_vec) = m (-omega^2 r e(phi + beta + 90 deg) + g e_z),
+//!      dM = r_w x dF = m r (g + omega^2 z) e(phi + beta),
+//!
+//!    e(a) = (cos a, sin a, 0); a small body with principal axes along the
+//!    shaft's adds omega x (J omega) = 0. In complex form (M_x + i M_y) the
+//!    counterweights add H e^{i phi}, H = sum_k m_k r_k (g + omega^2 z_k) e^{i beta_k}.
+//!
+//! 2. The unbalance. Without steam at constant speed the shaft bearing's
+//!    moment of the machine is c_1 e^{i phi}: the plate nutates (W = Rz(phi)
+//!    Rx(alpha) Rz(-phi)), so in the shaft's frame every body's motion repeats
+//!    at every angle and, the pistons being equally spaced and moving
+//!    harmonically, the harmonics 1 -+ 5 j of the rotating load cancel (checked
+//!    below to 1e-12). To leading order in d / l_pr (rods as point masses on
+//!    the cylinder radius, moving up and down with the plate balls), c_1 is
+//!    the machine's rate of angular momentum about O:
+//!
+//!      c_1 ~ -omega^2 sin(alpha) [J_z - (J_z - J_x) cos(alpha)
+//!                                 + (m_p + m_r) y_cyl R N / 2],
+//!
+//!    the plate's part from H_W = omega (J_x e_z + ((J_z - J_x) cos(alpha) - J_z) n),
+//!    dn/dt = omega e_z x n, and the pistons' and rods' from sum r x m a with
+//!    z_i = R sin(alpha) sin(theta_i - phi) + h. This is 0.8 % above the exact
+//!    c_1 (the rods' own rotation and lateral motion, and the lateral piston
+//!    forces at height ~ l_pr, make the rest); the exact c_1 is the reference
+//!    Newton-Euler solution's (tests/support/newton_euler.rs).
+//!
+//! 3. Balancing condition: H = -c_1. For one counterweight at (r, z):
+//!    m = |c_1| / (r (g + omega^2 z)), beta = arg(-c_1) (0: on the high side,
+//!    above O). Since the whole moment is the first harmonic, its peak over
+//!    the revolution is |c_1 + H| at every angle: the smallest peak is zero,
+//!    reached exactly at the balancing condition.
+
+#[path = "support/newton_euler.rs"]
+mod newton_euler;
+mod support;
+
+use expander::params::Counterweight;
+use expander::study::gradient::CentralDifferences;
+use expander::study::harmonic::FirstHarmonic;
+use expander::study::optimize::{optimize, Limit, Problem, Relation, Settings, Term, Variable};
+use expander::{run_revolution, ExpanderParams};
+use multibody::Vec3;
+use std::f64::consts::TAU;
+
+const G: f64 = 9.81;
+
+fn case(rpm: f64, fill: Option<f64>, steps: usize) -> ExpanderParams {
+    let mut p = ExpanderParams::default();
+    p.operation.speed_rpm = rpm;
+    p.operation.filling_deg = fill;
+    p.operation.steps_per_revolution = steps;
+    p
+}
+
+fn omega(p: &ExpanderParams) -> f64 {
+    p.operation.speed_rpm * TAU / 60.0
+}
+
+/// c_1 of the reference Newton-Euler solution, from `n` angles [N m].
+fn reference_harmonic(omega: f64, n: usize) -> [f64; 2] {
+    let reference = newton_euler::Params::default();
+    let mut h = FirstHarmonic::default();
+    for k in 0..n {
+        let phi = TAU * k as f64 / n as f64;
+        let m = newton_euler::reactions(&reference, phi, omega, [0.0; 5]).shaft_bearing_moment_nm;
+        h.add(phi, Vec3::new(m[0], m[1], m[2]));
+    }
+    h.amplitude()
+}
+
+/// The single counterweight at (r, z) that cancels c_1 (item 3): (m, beta [deg]).
+fn balancing_counterweight(c1: [f64; 2], r: f64, z: f64, omega: f64) -> (f64, f64) {
+    let mass = c1[0].hypot(c1[1]) / (r * (G + omega * omega * z));
+    (mass, (-c1[1]).atan2(-c1[0]).to_degrees())
+}
+
+/// Item 1 at every step, with steam and without: with two counterweights
+/// (one a small body), every joint but the shaft bearing, and the brake
+/// torque, are unchanged, and the shaft bearing changes by the
+/// counterweights' d'Alembert force and moment. Tolerance: both runs solve
+/// the same equations to the assembly tolerance (1e-12 relative); 1e-9 of
+/// the largest load of the case leaves room for the conditioning.
+#[test]
+fn counterweights_load_only_the_shaft_bearing_with_their_dalembert_force() {
+    for (rpm, fill) in [(6000.0, None), (2000.0, Some(45.0))] {
+        let base = case(rpm, fill, 48);
+        let mut with = base.clone();
+        with.bodies.counterweights = vec![
+            Counterweight::point(0.4, 0.05, 0.11, 15.0),
+            Counterweight {
+                inertia_kgm2: [2e-4, 2e-4, 3e-4],
+                ..Counterweight::point(0.25, 0.03, -0.08, 200.0)
+            },
+        ];
+        let a = run_revolution(&base, |_, _| {}).unwrap();
+        let b = run_revolution(&with, |_, _| {}).unwrap();
+        let w = omega(&base);
+        let scale = a
+            .steps
+            .iter()
+            .chain(&b.steps)
+            .flat_map(|s| s.joints.iter())
+            .map(|j| j.force_on_i_n.norm().max(j.torque_on_i_nm.norm()))
+            .fold(1.0, f64::max);
+        let tol = 1e-9 * scale;
+        for (sa, sb) in a.steps.iter().zip(&b.steps) {
+            let at = format!("{rpm} rpm, phi = {:.1} deg", sa.phi_rad.to_degrees());
+            for (j, name) in a.joint_names.iter().enumerate().skip(1) {
+                let (ja, jb) = (&sa.joints[j], &sb.joints[j]);
+                support::close3(
+                    format!("{name} force, {at}"),
+                    jb.force_on_i_n,
+                    ja.force_on_i_n,
+                    tol,
+                );
+                support::close3(
+                    format!("{name} moment, {at}"),
+                    jb.torque_on_i_nm,
+                    ja.torque_on_i_nm,
+                    tol,
+                );
+            }
+            support::close(
+                format!("brake, {at}"),
+                sb.brake_torque_nm,
+                sa.brake_torque_nm,
+                tol,
+            );
+            let rot = nalgebra::Rotation3::from_axis_angle(&Vec3::z_axis(), sa.phi_rad);
+            let (mut df, mut dm) = (Vec3::zeros(), Vec3::zeros());
+            for c in &with.bodies.counterweights {
+                let r_w = rot * Vec3::from(c.position_b());
+                let f =
+                    c.mass_kg * (-w * w * Vec3::new(r_w.x, r_w.y, 0.0) + Vec3::new(0.0, 0.0, G));
+                df += f;
+                dm += r_w.cross(&f);
+            }
+            let (ba, bb) = (sa.shaft_bearing(), sb.shaft_bearing());
+            support::close3(
+                format!("shaft bearing force, {at}"),
+                bb.force_on_i_n - ba.force_on_i_n,
+                df,
+                tol,
+            );
+            support::close3(
+                format!("shaft bearing moment, {at}"),
+                bb.torque_on_i_nm - ba.torque_on_i_nm,
+                dm,
+                tol,
+            );
+        }
+    }
+}
+
+/// Item 2: the model's shaft bearing moment at 6000 rpm without steam is a
+/// pure first harmonic (its magnitude constant to 1e-10 of itself, the solver's
+/// round-off), c_1
+/// agrees with the reference solution's (1e-9, the two solvers' agreement,
+/// tests/expander_reference.rs), and the leading-order closed form is within
+/// 1 % of it, on the same side (it keeps the rods' translation only).
+#[test]
+fn the_unbalance_is_a_first_harmonic_as_the_reference_and_the_closed_form_say() {
+    let p = case(6000.0, None, 72);
+    let rev = run_revolution(&p, |_, _| {}).unwrap();
+    let w = omega(&p);
+    let mut h = FirstHarmonic::default();
+    for s in &rev.steps {
+        h.add(s.phi_rad, s.shaft_bearing().torque_on_i_nm);
+    }
+    let c1 = h.amplitude();
+    let size = h.magnitude();
+    for s in &rev.steps {
+        let m = s.shaft_bearing().torque_on_i_nm;
+        support::close(
+            format!("|M| at {:.0} deg", s.phi_rad.to_degrees()),
+            m.norm(),
+            size,
+            1e-10 * size,
+        );
+    }
+    let reference = reference_harmonic(w, 72);
+    support::close("c_1 x", c1[0], reference[0], 1e-9 * size);
+    support::close("c_1 y", c1[1], reference[1], 1e-9 * size);
+    let (a, r) = (20f64.to_radians(), 0.0585);
+    let (jx, jz) = (3e-3, 6e-3);
+    let y_cyl = r * (1.0 + a.cos()) / 2.0;
+    let leading = -w * w * a.sin() * (jz - (jz - jx) * a.cos() + (0.408 + 0.465) * y_cyl * r * 2.5);
+    assert!(
+        c1[1].abs() < 1e-9 * size,
+        "c_1 lies along -x at phi = 0: {c1:?}"
+    );
+    assert!(
+        leading < c1[0] && c1[0] < 0.99 * leading,
+        "{leading} against {c1:?}"
+    );
+}
+
+fn one_counterweight_problem(rpm: f64, r: f64, z: f64) -> Problem {
+    let mut base = case(rpm, None, 36);
+    base.bodies.counterweights = vec![Counterweight::point(0.0, r, z, 0.0)];
+    Problem {
+        base,
+        variables: vec![
+            Variable {
+                path: "bodies.counterweights[0].mass_kg".into(),
+                lower: 0.0,
+                upper: 2.0,
+            },
+            Variable {
+                path: "bodies.counterweights[0].angle_deg".into(),
+                lower: -90.0,
+                upper: 90.0,
+            },
+        ],
+        objective: vec![Term::parse("shaft_bearing_moment_peak_nm", 1.0)],
+        limits: Vec::new(),
+    }
+}
+
+/// The test: the counterweight the optimiser finds for the smallest
+/// peak shaft-bearing moment at 6000 rpm without steam is item 3's. The
+/// peak is |c_1 + H|, H = m r (g + omega^2 z) e^{i beta}, so at the optimum
+/// |dm| / m* and |d beta| [rad] are each at most peak / |c_1| (to first
+/// order). L-BFGS stops when the scaled objective changes by less than 1e-14
+/// or its gradient is below 1e-8 per half range; 1e-6 on both leaves room for
+/// the central differences' noise (1e-13 of the figure over a step of 2e-5).
+#[test]
+fn optimiser_finds_the_closed_form_counterweight() {
+    let (r, z) = (0.05, 0.1);
+    let problem = one_counterweight_problem(6000.0, r, z);
+    let w = omega(&problem.base);
+    let c1 = reference_harmonic(w, 36);
+    let (mass, beta) = balancing_counterweight(c1, r, z, w);
+    let out = optimize(
+        &problem,
+        &CentralDifferences::default(),
+        &Settings::default(),
+        &|| {},
+        &mut |_| {},
+    )
+    .unwrap();
+    let size = c1[0].hypot(c1[1]);
+    assert!(
+        out.objective < 1e-6 * size,
+        "peak {} of {size}",
+        out.objective
+    );
+    support::close("mass [kg]", out.x[0], mass, 1e-6 * mass);
+    support::close(
+        "angle [rad]",
+        out.x[1].to_radians(),
+        beta.to_radians(),
+        1e-6,
+    );
+    assert!(out.unmet.is_empty() && out.history.len() >= 2);
+    // the peak is the first harmonic: both figures agree at the optimum
+    let h1 = out
+        .figures
+        .iter()
+        .find(|f| f.name == "shaft_bearing_moment_h1_nm")
+        .unwrap();
+    assert!((h1.value - out.objective).abs() < 1e-9 * size);
+}
+
+/// With a limit on the total mass below the balancing counterweight's, the
+/// optimum puts the whole allowance into the counterweight on the balancing
+/// angle: the peak is |c_1| - m r (g + omega^2 z), decreasing in m, so the
+/// limit is active (within the feasibility tolerance, 1e-6 of the limit) and
+/// the angle is item 3's (to 1e-6 rad, as above).
+#[test]
+fn mass_limit_is_active_at_the_optimum() {
+    let (r, z) = (0.05, 0.1);
+    let mut problem = one_counterweight_problem(6000.0, r, z);
+    let machine = problem.base.total_mass_kg();
+    let allowance = 0.3;
+    problem.limits.push(Limit {
+        figure: "total_mass_kg".into(),
+        relation: Relation::AtMost,
+        value: machine + allowance,
+    });
+    let w = omega(&problem.base);
+    let (mass, beta) = balancing_counterweight(reference_harmonic(w, 36), r, z, w);
+    assert!(mass > allowance);
+    // squared: the passes of the augmented Lagrangian then never sit on the cone's tip
+    problem.objective = vec![Term::parse("shaft_bearing_moment_peak_nm^2", 1.0)];
+    let out = optimize(
+        &problem,
+        &CentralDifferences::default(),
+        &Settings::default(),
+        &|| {},
+        &mut |_| {},
+    )
+    .unwrap();
+    assert!(out.unmet.is_empty(), "{:?}", out.unmet);
+    support::close(
+        "mass [kg]",
+        out.x[0],
+        allowance,
+        1e-6 * (machine + allowance),
+    );
+    support::close(
+        "angle [rad]",
+        out.x[1].to_radians(),
+        beta.to_radians(),
+        1e-6,
+    );
+}
