@@ -8,6 +8,7 @@
 //! the command quietly with its files written.
 
 mod free;
+mod optimize;
 mod params;
 mod revolution;
 mod sweep;
@@ -42,6 +43,10 @@ enum Command {
     /// Write the model file (for `mbs run`) of one case: the 12 bodies, the
     /// brake driver, the steam forces tabulated against the shaft angle.
     Export(ExportArgs),
+    /// Minimise a figure of merit (or a weighted sum) over parameter paths
+    /// within bounds, subject to limits on other figures: shaft
+    /// counterweights against the shaft bearing's moment, for example.
+    Optimize(optimize::OptimizeArgs),
     /// Write the default parameters (the paper's values) as TOML to stdout or
     /// a file, or list every parameter path with its unit, default and limits.
     Params {
@@ -192,6 +197,7 @@ fn main() {
         Some(Command::Free(a)) => free::free_run(&a),
         Some(Command::Export(a)) => revolution::case_params(&a.as_run())
             .and_then(|p| expander::export::write_model_file(&p, &a.out)),
+        Some(Command::Optimize(a)) => optimize::optimize_command(&a),
         Some(Command::Params { out, list }) => params::params(out.as_deref(), list),
         Some(Command::Sweep(a)) => sweep::sweep(&a),
     };
