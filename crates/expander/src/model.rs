@@ -6,7 +6,8 @@
 //! (1:1 nutating bevel pair plate / crank case, carrier = shaft, tooth force at
 //! the pitch point C), `rod{k}_plate_ball`, `rod{k}_piston_ball` and
 //! `piston{k}_cylinder` (prismatic along N z), k = 1..N. Gravity along -z, and
-//! the steam force on each piston at its ball centre.
+//! the steam force on each piston at its ball centre (a force law of the
+//! shaft angle, so that sensitivities differentiate it).
 //!
 //! Joint bodies are ordered so that every reaction is reported as the spec asks:
 //! ON the shaft BY the ground, ON the plate BY the shaft, ON the plate BY the
@@ -16,7 +17,7 @@
 use crate::error::ExpanderError;
 use crate::geometry::ExpanderGeometry;
 use crate::params::{BrakeLaw, ExpanderParams};
-use crate::steam::SteamModel;
+use crate::steam::{SteamForce, SteamModel};
 use multibody::math::{frame_from_z_axis, twist_angle};
 use multibody::{
     Body, BodyId, DrivenCoordinate, DriverId, ForceElement, GearPair, JointId, MarkerId, Model,
@@ -225,17 +226,8 @@ pub fn build_expander(
         b.ball(&format!("rod{k}_piston_ball"), rod_high, piston_wrist)?;
         cylinders.push(b.prismatic(&format!("piston{k}_cylinder"), piston_wrist, cylinder_axis)?);
         if steam.has_steam() {
-            let s = Arc::clone(&steam);
-            b.add_force(
-                &format!("steam{k}"),
-                ForceElement::PointForce {
-                    marker: piston_wrist,
-                    force_w: Arc::new(move |_t, state: &State| {
-                        let phi = shaft_angle(state, shaft);
-                        Vec3::new(0.0, 0.0, -s.gas_force_n(phi, i))
-                    }),
-                },
-            )?;
+            let law = SteamForce::new(shaft_o, piston_wrist, i, Arc::clone(&steam));
+            b.add_force_law(&format!("steam{k}"), law)?;
         }
         rods.push(rod);
         pistons.push(piston);

@@ -24,8 +24,12 @@
 //! unless the recompression curve reaches p_adm before TDC, at TDC.
 
 use std::f64::consts::{PI, TAU};
+use std::sync::Arc;
 
 use crate::params::{ExpanderParams, SteamParams};
+use multibody::force::{ForceAt, ForceInput, ForceLaw};
+use multibody::math::{twist_about_z, V3};
+use multibody::{MarkerId, Real};
 
 /// The marked angles of the cycle (the paper's Fig. 9 markers) \[rad\].
 /// From [`SteamModel::phase_boundaries`] they are crank angles of the
@@ -237,24 +241,87 @@ impl SteamModel {
 
     /// Absolute pressure \[Pa\] at a crank angle (any real; reduced mod 2 pi).
     pub fn pressure_pa(&self, crank_angle_rad: f64) -> f64 {
+        self.pressure(crank_angle_rad, &self.law_values())
+    }
+
+    /// The steam force law's parameters (names with units, values): what
+    /// the pressure is a function of besides the crank angle. The phase
+    /// boundaries only choose the phase: at an angle off them the pressure
+    /// has no derivative with respect to them, and they are not parameters
+    /// (the filling and recompression angles are, through the volumes).
+    pub fn law_parameters(&self) -> Vec<(&'static str, f64)> {
+        LAW_PARAMETERS
+            .iter()
+            .copied()
+            .zip(self.law_values())
+            .collect()
+    }
+
+    /// The values of [`SteamModel::law_parameters`].
+    fn law_values(&self) -> [f64; LAW_PARAMETERS.len()] {
+        let s = &self.steam;
+        let (fill, recompression) = self
+            .cycle
+            .as_ref()
+            .map_or((0.0, 0.0), |c| (c.fill_rad, c.recompression_rad));
+        [
+            s.admission_pressure_pa,
+            s.condenser_pressure_pa,
+            s.back_pressure_pa,
+            s.kappa,
+            self.area_m2,
+            self.half_stroke_m,
+            s.clearance_ratio,
+            fill,
+            recompression,
+        ]
+    }
+
+    /// The pressure \[Pa\] at a crank angle as a function of the law's
+    /// parameters `values` ([`SteamModel::law_parameters`] order), generic
+    /// so that its derivatives are exact: the phase is chosen on the
+    /// values, and in each phase the formula of the module docs is
+    /// evaluated on `values` (for f64 the same operations, in the same
+    /// order, as the precomputed model's).
+    pub fn pressure<S: Real>(&self, crank_angle_rad: S, values: &[S]) -> S {
         let Some(c) = self.cycle.as_ref() else {
-            return 0.0;
+            return S::zero();
         };
-        let phi = wrap(crank_angle_rad);
-        let (pa, pc, k) = (
-            self.steam.admission_pressure_pa,
-            self.steam.condenser_pressure_pa,
-            self.steam.kappa,
-        );
-        if phi < c.fill_rad {
+        let phi = crank_angle_rad.with_re(wrap(crank_angle_rad.re()));
+        let [pa, pc, _, k, area, half, clearance, fill, recompression] = law_array(values);
+        let volume = |x: S| area * (clearance * half.scale(2.0) + half * (S::one() - x.cos()));
+        let at = phi.re();
+        if at < c.fill_rad {
             pa
-        } else if phi < c.outlet_rad {
-            pa * (c.v_fill / self.volume_m3(phi)).powf(k)
-        } else if phi < c.recompression_rad {
+        } else if at < c.outlet_rad {
+            pa * (volume(fill) / volume(phi)).powf(k)
+        } else if at < c.recompression_rad {
             pc
         } else {
-            pa.min(pc * (c.v_recompression / self.volume_m3(phi)).powf(k))
+            let curve = pc * (volume(recompression) / volume(phi)).powf(k);
+            // f64::min: the smaller, and pa if the curve is NaN.
+            if curve.re().is_nan() || pa.re() <= curve.re() {
+                pa
+            } else {
+                curve
+            }
         }
+    }
+
+    /// The crank angle of cylinder i at a shaft angle (as
+    /// [`SteamModel::crank_angle_rad`], the same derivative as the shaft angle).
+    pub fn crank_angle<S: Real>(&self, shaft_angle_rad: S, piston_index: usize) -> S {
+        shaft_angle_rad.with_re(self.crank_angle_rad(shaft_angle_rad.re(), piston_index))
+    }
+
+    /// The gas force on piston i \[N\] along ground -z at a shaft angle,
+    /// as a function of the law's parameters (see [`SteamModel::pressure`]).
+    pub fn gas_force<S: Real>(&self, shaft_angle_rad: S, piston_index: usize, values: &[S]) -> S {
+        if !self.has_steam() {
+            return S::zero();
+        }
+        let p = self.pressure(self.crank_angle(shaft_angle_rad, piston_index), values);
+        (p - values[2]) * values[4]
     }
 
     /// Absolute pressure \[Pa\] in cylinder i (0-based) at shaft angle phi.
@@ -265,11 +332,7 @@ impl SteamModel {
     /// Gas force on piston i \[N\]: (p - p_back) A, the component along ground
     /// -z (toward the plate; negative if p < p_back). Zero without steam.
     pub fn gas_force_n(&self, shaft_angle_rad: f64, piston_index: usize) -> f64 {
-        if !self.has_steam() {
-            return 0.0;
-        }
-        (self.cylinder_pressure_pa(shaft_angle_rad, piston_index) - self.steam.back_pressure_pa)
-            * self.area_m2
+        self.gas_force(shaft_angle_rad, piston_index, &self.law_values())
     }
 
     /// The brake torque T_zz [N m] that holds the shaft at constant speed
@@ -330,6 +393,74 @@ impl SteamModel {
         }
         let e = 1.0 - self.steam.kappa;
         p0 * v_ref.powf(self.steam.kappa) * (vb.powf(e) - va.powf(e)) / e
+    }
+}
+
+/// Names (with units) of the steam force law's parameters, in order.
+const LAW_PARAMETERS: [&str; 9] = [
+    "admission_pressure_pa",
+    "condenser_pressure_pa",
+    "back_pressure_pa",
+    "kappa",
+    "piston_area_m2",
+    "half_stroke_m",
+    "clearance_ratio",
+    "filling_rad",
+    "recompression_start_rad",
+];
+
+/// The law's parameters as an array (the pressure reads them by name).
+fn law_array<S: Real>(values: &[S]) -> [S; LAW_PARAMETERS.len()] {
+    std::array::from_fn(|k| values[k])
+}
+
+/// The gas force on one piston as a force law, so that sensitivities
+/// differentiate it: marker 0 turns with the shaft (its frame is the
+/// shaft's, and its twist about z is the shaft angle), marker 1 is the
+/// piston's ball centre, where the force `-(p - p_back) A` along ground z
+/// acts. Its parameters are [`SteamModel::law_parameters`].
+#[derive(Debug)]
+pub struct SteamForce {
+    markers: [MarkerId; 2],
+    piston_index: usize,
+    steam: Arc<SteamModel>,
+}
+
+impl SteamForce {
+    /// The force on piston `piston_index` (0-based) at `piston_marker`,
+    /// reading the shaft angle from `shaft_marker`.
+    pub fn new(
+        shaft_marker: MarkerId,
+        piston_marker: MarkerId,
+        piston_index: usize,
+        steam: Arc<SteamModel>,
+    ) -> Self {
+        SteamForce {
+            markers: [shaft_marker, piston_marker],
+            piston_index,
+            steam,
+        }
+    }
+}
+
+impl ForceLaw for SteamForce {
+    fn kind(&self) -> &'static str {
+        "steam force"
+    }
+    fn markers(&self) -> &[MarkerId] {
+        &self.markers
+    }
+    fn parameters(&self) -> Vec<(&'static str, f64)> {
+        self.steam.law_parameters()
+    }
+    fn evaluate<S: Real>(&self, input: &ForceInput<S>, out: &mut [ForceAt<S>]) {
+        let phi = twist_about_z(&input.markers[0].rot_wm);
+        let f = self.steam.gas_force(phi, self.piston_index, input.params);
+        out[0] = ForceAt::default();
+        out[1] = ForceAt {
+            force_w: V3::new(S::zero(), S::zero(), -f),
+            torque_w: V3::zeros(),
+        };
     }
 }
 
@@ -568,6 +699,68 @@ mod tests {
                 "{fill}: {brake} vs {}",
                 m.total_work_per_revolution_j()
             );
+        }
+    }
+
+    /// The pressure in dual numbers: its derivative with respect to each
+    /// law parameter and to the crank angle against Richardson-extrapolated
+    /// central differences of the f64 pressure, (4 D(h/2) - D(h)) / 3 with
+    /// D(h) = (p(x + h) - p(x - h)) / 2h, truncation O(h^4), in every phase
+    /// (angles off the boundaries, recompression both below and at p_adm),
+    /// to 1e-7 relative plus the differences' round-off.
+    #[test]
+    fn pressure_derivatives_match_differences() {
+        use multibody::math::{Dual, LANES};
+        for (fill, pc) in [(40.0, 1e5), (30.0, 3e5)] {
+            let mut p = ExpanderParams::default();
+            p.operation.filling_deg = Some(fill);
+            p.steam.condenser_pressure_pa = pc;
+            let m = SteamModel::from_params(&p);
+            let values = m.law_values();
+            let n = values.len();
+            for deg in [5.0, 100.0, 180.0, 200.0, 300.0, 355.0] {
+                let x = f64::to_radians(deg);
+                // lanes: parameters 0..8 in a first pass, then the rest and the angle
+                for first in [0, LANES] {
+                    let lane = |j: usize| (j >= first && j < first + LANES).then(|| j - first);
+                    let duals: Vec<Dual> = (0..n)
+                        .map(|j| match lane(j) {
+                            Some(l) => Dual::variable(values[j], l),
+                            None => Dual::cst(values[j]),
+                        })
+                        .collect();
+                    let angle = match lane(n) {
+                        Some(l) => Dual::variable(x, l),
+                        None => Dual::cst(x),
+                    };
+                    let got = m.pressure(angle, &duals);
+                    // (dual division multiplies by the reciprocal: an ulp apart)
+                    assert!((got.re - m.pressure_pa(x)).abs() <= 1e-15 * got.re.abs());
+                    for j in (first..(first + LANES)).filter(|&j| j <= n) {
+                        let base = if j < n { values[j] } else { x };
+                        let h = if base == 0.0 { 1e-4 } else { 1e-4 * base.abs() };
+                        let at = |d: f64| {
+                            let mut v = values;
+                            if j < n {
+                                v[j] += d;
+                                m.pressure(x, &v)
+                            } else {
+                                m.pressure(x + d, &v)
+                            }
+                        };
+                        let diff = |h: f64| (at(h) - at(-h)) / (2.0 * h);
+                        let want = (4.0 * diff(0.5 * h) - diff(h)) / 3.0;
+                        let exact = got.du[j - first];
+                        // the differences' round-off: 100 epsilons of p over h
+                        let round_off = 100.0 * f64::EPSILON * m.pressure_pa(x) / h;
+                        assert!(
+                            (exact - want).abs() <= 1e-7 * want.abs() + round_off,
+                            "fill {fill}, {deg} deg, d/d {}: {exact} against {want}",
+                            LAW_PARAMETERS.get(j).unwrap_or(&"crank angle")
+                        );
+                    }
+                }
+            }
         }
     }
 
