@@ -7,7 +7,9 @@
 //! the slider, F = -k (x - x_ref). The parameters: crank radius r and rod
 //! length l (marker placements), rod mass and inertia, gravity, the
 //! driver's speed (at a fixed time, and at a fixed crank angle through a
-//! time scale), and the spring rate k (a force-law parameter).
+//! time scale), and the spring rate k (a force-law parameter). Compared:
+//! poses, velocities, accelerations, the driver's effort, every joint's
+//! reaction and relative motion, and the kinetic energy.
 //!
 //! Reference: for each parameter, the same instant solved from scratch
 //! (assembly from a rough start, velocity projection, inverse dynamics) in
@@ -185,18 +187,16 @@ fn collect(m: &Mech, sol: &multibody::Solution) -> Vec<f64> {
         v.extend(r.torque_on_i.iter());
         v.extend(r.force_on_j.iter());
         v.extend(r.torque_on_j.iter());
+        let rel = sol.relative_motion(j).unwrap();
+        v.extend(rel.velocity_w.iter());
+        v.extend(rel.angular_velocity_w.iter());
     }
+    v.push(s.kinetic_energy(&m.model));
     v
 }
 
 /// The same quantities' derivatives from the sensitivity analysis, parameter `p`.
-fn derivatives(
-    m: &Mech,
-    state: &State,
-    ws: &Workspace,
-    sens: &mut Sensitivity,
-    p: usize,
-) -> Vec<f64> {
+fn derivatives(m: &Mech, state: &State, sens: &Sensitivity, p: usize) -> Vec<f64> {
     let mut v = Vec::new();
     for k in 0..3 {
         let (dx, _) = sens.pose(p, k);
@@ -210,12 +210,16 @@ fn derivatives(
     }
     v.push(sens.driver_effort(&m.model, state, m.motor).unwrap()[p]);
     for &j in &m.joints {
-        let r = sens.joint_reaction(&m.model, state, ws, j).unwrap()[p];
+        let r = sens.joint_reaction(&m.model, state, j).unwrap()[p];
         v.extend(r.force_on_i_w.iter());
         v.extend(r.torque_on_i_w.iter());
         v.extend(r.force_on_j_w.iter());
         v.extend(r.torque_on_j_w.iter());
+        let rel = sens.relative_motion(&m.model, state, j).unwrap()[p];
+        v.extend(rel.velocity_w.iter());
+        v.extend(rel.angular_velocity_w.iter());
     }
+    v.push(sens.kinetic_energy(state).unwrap()[p]);
     v
 }
 
@@ -284,7 +288,7 @@ fn check(fixed_angle: bool) {
         }
         sensitivity_step(&m.model, &state, &mut ws, &mut sens).unwrap();
         for (p, name) in NAMES.iter().enumerate() {
-            let got = derivatives(&m, &state, &ws, &mut sens, p);
+            let got = derivatives(&m, &state, &sens, p);
             let time = |q: &[f64; 7]| if fixed_angle { t * P0[5] / q[5] } else { t };
             let want = reference(p, &time);
             // Per quantity group: positions, velocities, ... reactions; the

@@ -125,13 +125,36 @@ impl Parameter {
     /// 1e-3 of p's size, the seeds are exact to about 1e-12; the propagation
     /// through the motion is then exact.
     pub fn from_models(name: &str, base: &Model, around: [&Model; 4], h: f64) -> Result<Parameter> {
+        let w = 1.0 / (12.0 * h);
+        Self::from_weighted_models(
+            name,
+            base,
+            &[
+                (around[0], w),
+                (around[1], -8.0 * w),
+                (around[2], 8.0 * w),
+                (around[3], -w),
+            ],
+        )
+    }
+
+    /// The seeds of a parameter from any difference formula over models
+    /// built at nearby values of it: the derivative of every datum is
+    /// `sum_k w_k (datum(model_k) - datum(base))` for `models` = (model_k,
+    /// w_k) (weights that sum to zero; a one-sided formula for a parameter
+    /// at a limit, for instance). A datum equal in every model has no seed.
+    pub fn from_weighted_models(
+        name: &str,
+        base: &Model,
+        models: &[(&Model, f64)],
+    ) -> Result<Parameter> {
         let mismatch = |what: &str| MultibodyError::InvalidParameter {
             element: "parameter",
             name: name.into(),
             parameter: "models",
             problem: format!("the models built around the parameter differ in their {what}"),
         };
-        for m in around {
+        for (m, _) in models {
             if m.bodies().len() != base.bodies().len() {
                 return Err(mismatch("bodies"));
             }
@@ -140,16 +163,22 @@ impl Parameter {
             }
             if m.parameter_values().len() != base.parameter_values().len()
                 || m.constraint_blocks().len() != base.constraint_blocks().len()
+                || m.constraint_blocks()
+                    .iter()
+                    .zip(base.constraint_blocks())
+                    .any(|(a, b)| a.params != b.params)
             {
                 return Err(mismatch("constraints"));
             }
-            if m.force_parameter_values().len() != base.force_parameter_values().len() {
+            if m.forces().len() != base.forces().len()
+                || m.force_parameter_values().len() != base.force_parameter_values().len()
+            {
                 return Err(mismatch("force laws"));
             }
         }
         let diff = |f: &dyn Fn(&Model) -> f64| -> f64 {
-            let v: Vec<f64> = around.iter().map(|m| f(m)).collect();
-            (v[0] - 8.0 * v[1] + 8.0 * v[2] - v[3]) / (12.0 * h)
+            let at = f(base);
+            models.iter().map(|(m, w)| w * (f(m) - at)).sum()
         };
         let diff3 = |f: &dyn Fn(&Model) -> Vec3| -> Vec3 {
             Vec3::new(diff(&|m| f(m).x), diff(&|m| f(m).y), diff(&|m| f(m).z))
@@ -241,6 +270,20 @@ struct Lanes {
     force_params: Vec<[f64; LANES]>,
     gravity: [Vec3; LANES],
     time_rate: [f64; LANES],
+    /// The blocks whose equations the seeds move at fixed poses (a seeded
+    /// marker or parameter; every block when the time moves): the
+    /// position-level right-hand side is zero in the others.
+    seeded_blocks: Vec<usize>,
+}
+
+/// The derivative of a joint's relative motion (as `Solution::relative_motion`)
+/// with respect to one parameter, world components.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RelativeMotionDerivative {
+    /// Of the slip velocity of body i's material point relative to body j's at the joint point.
+    pub velocity_w: Vec3,
+    /// Of the angular velocity of body i relative to body j.
+    pub angular_velocity_w: Vec3,
 }
 
 /// Sensitivities of one step, per parameter, and the buffers to compute them.
@@ -250,6 +293,8 @@ pub struct Sensitivity {
     groups: Vec<Lanes>,
     nb: usize,
     m: usize,
+    /// Joints (the first blocks).
+    nj: usize,
     /// Per parameter and body: position (world) and rotation (world rotation vector) derivatives.
     dq: Vec<[Vec3; 2]>,
     /// Per parameter and body: derivatives of the velocity (world) and of the angular velocity (body frame).
@@ -260,9 +305,22 @@ pub struct Sensitivity {
     dlambda: Vec<f64>,
     /// Per parameter: derivative of the time of the step.
     dtime: Vec<f64>,
+    /// Per joint and parameter (`joint * np + p`): reaction derivatives
+    /// (joints on at most two bodies).
+    reactions: Vec<ReactionDerivative>,
+    /// Per joint and parameter: relative motion derivatives.
+    relative: Vec<RelativeMotionDerivative>,
+    /// Per parameter: derivative of the kinetic energy.
+    kinetic_energy: Vec<f64>,
     rhs: Vec<f64>,
     rows: Vec<DualRows>,
     bodies: Vec<BodyKin<Dual>>,
+    /// Scratch: the dual parameters of one block or force law.
+    params: Vec<Dual>,
+    /// Scratch: the dual angular velocities (body frame) at the acceleration level.
+    omega_b: Vec<V3<Dual>>,
+    /// Scratch: the dual generalised forces.
+    forces: Vec<[Dual; 6]>,
     stamp: Option<u64>,
 }
 
@@ -304,6 +362,7 @@ impl Sensitivity {
                 force_params: vec![[0.0; LANES]; model.force_parameter_values().len()],
                 gravity: [Vec3::zeros(); LANES],
                 time_rate: [0.0; LANES],
+                seeded_blocks: Vec::new(),
             };
             for (l, p) in chunk.iter().enumerate() {
                 for seed in &p.seeds {
@@ -367,20 +426,49 @@ impl Sensitivity {
                     }
                 }
             }
+            let timed = g.time_rate.iter().any(|r| *r != 0.0);
+            g.seeded_blocks = model
+                .constraint_blocks()
+                .iter()
+                .enumerate()
+                .filter(|(_, block)| {
+                    timed
+                        || model
+                            .block_markers(block)
+                            .iter()
+                            .any(|id| g.markers[id.index()].is_some())
+                        || g.params[block.params.clone()]
+                            .iter()
+                            .any(|lanes| lanes.iter().any(|d| *d != 0.0))
+                })
+                .map(|(b, _)| b)
+                .collect();
             groups.push(g);
         }
         let np = params.len();
         let m = model.equation_count();
+        let nj = model.joints().len();
+        let most_params = model
+            .constraint_blocks()
+            .iter()
+            .map(|b| b.params.len())
+            .chain(model.forces().iter().map(|f| f.params.len()))
+            .max()
+            .unwrap_or(0);
         Ok(Sensitivity {
             names: params.iter().map(|p| p.name.clone()).collect(),
             groups,
             nb,
             m,
+            nj,
             dq: vec![[Vec3::zeros(); 2]; np * nb],
             dnu: vec![[Vec3::zeros(); 2]; np * nb],
             dnu_dot: vec![[Vec3::zeros(); 2]; np * nb],
             dlambda: vec![0.0; np * m],
             dtime: vec![0.0; np],
+            reactions: vec![ReactionDerivative::default(); nj * np],
+            relative: vec![RelativeMotionDerivative::default(); nj * np],
+            kinetic_energy: vec![0.0; np],
             rhs: vec![0.0; (6 * nb + m) * LANES],
             rows: model
                 .constraint_blocks()
@@ -388,6 +476,9 @@ impl Sensitivity {
                 .map(DualRows::for_block)
                 .collect(),
             bodies: vec![BodyKin::ground(); nb],
+            params: vec![Dual::zero(); most_params],
+            omega_b: vec![V3::zeros(); nb],
+            forces: vec![[Dual::zero(); 6]; nb],
             stamp: None,
         })
     }
@@ -462,16 +553,27 @@ impl Sensitivity {
         }
     }
 
-    /// Evaluates every block in dual numbers with the current dual bodies.
-    fn evaluate(&mut self, model: &Model, state: &State, g: usize, dt: [f64; LANES], need: Need) {
+    /// Evaluates the blocks `only` (every block if `None`) in dual numbers
+    /// with the current dual bodies.
+    fn evaluate(
+        &mut self,
+        model: &Model,
+        state: &State,
+        g: usize,
+        dt: [f64; LANES],
+        need: Need,
+        only: Option<&[usize]>,
+    ) {
         let group = &self.groups[g];
         let time = Dual::new(state.time, dt);
-        for (b, block) in model.constraint_blocks().iter().enumerate() {
-            let params: Vec<Dual> = block
-                .params
-                .clone()
-                .map(|i| Dual::new(model.parameter_values()[i], group.params[i]))
-                .collect();
+        let blocks = model.constraint_blocks();
+        let all = 0..blocks.len();
+        let mut each = |b: usize| {
+            let block = &blocks[b];
+            let params = &mut self.params[..block.params.len()];
+            for (x, i) in params.iter_mut().zip(block.params.clone()) {
+                *x = Dual::new(model.parameter_values()[i], group.params[i]);
+            }
             let seeds = &group.markers;
             evaluate_block_on(
                 model,
@@ -480,12 +582,129 @@ impl Sensitivity {
                 &self.bodies,
                 &|i| seeds[i],
                 time,
-                &params,
+                params,
                 need,
                 &mut self.rows[b],
             );
+        };
+        match only {
+            Some(list) => list.iter().for_each(|&b| each(b)),
+            None => all.for_each(each),
         }
     }
+
+    /// The joint outputs of group `g` at the dual bodies of the
+    /// acceleration level (poses moved by dq, velocities by dnu; the rows'
+    /// Jacobians those of the velocity level, at dq): reactions from the
+    /// dual multipliers, relative motion, kinetic energy.
+    fn joint_outputs(&mut self, model: &Model, ws: &Workspace, g: usize, first: usize) {
+        let count = self.groups[g].count;
+        let np = self.names.len();
+        let blocks = model.constraint_blocks();
+        for (j, block) in blocks.iter().enumerate().take(self.nj) {
+            let bodies = model.block_bodies(block);
+            let nbb = bodies.len();
+            let ids = model.block_markers(block);
+            let seeds = &self.groups[g].markers;
+            let kin = |body: BodyId| body.moving().map_or(BodyKin::ground(), |k| self.bodies[k]);
+            let point = |t: usize| -> V3<Dual> {
+                match model.report_marker(block, t) {
+                    Some(mk) => {
+                        let m = &model.markers()[ids[mk].index()];
+                        super::derivatives::dual_marker(
+                            kin(m.body),
+                            &m.position_b,
+                            &m.rot_bm_matrix,
+                            seeds[ids[mk].index()].as_ref(),
+                            false,
+                        )
+                        .point_w
+                    }
+                    None => kin(bodies[t]).position_w,
+                }
+            };
+            // Relative motion: body 0 against body 1 (or the ground) at body 0's point.
+            let p0 = point(0);
+            let other = bodies.get(1).copied().unwrap_or(BodyId::GROUND);
+            let (ki, kj) = (kin(bodies[0]), kin(other));
+            let slip = ki.point_velocity_w(&(p0 - ki.position_w))
+                - kj.point_velocity_w(&(p0 - kj.position_w));
+            let spin = ki.omega_w - kj.omega_w;
+            for l in 0..count {
+                self.relative[j * np + first + l] = RelativeMotionDerivative {
+                    velocity_w: crate::math::lane3(&slip, l),
+                    angular_velocity_w: crate::math::lane3(&spin, l),
+                };
+            }
+            if nbb > 2 {
+                continue;
+            }
+            let lambda = |i: usize| {
+                let r = block.first_row + i;
+                Dual::new(
+                    ws.lambda[r],
+                    std::array::from_fn(|l| {
+                        if l < count {
+                            self.dlambda[(first + l) * self.m + r]
+                        } else {
+                            0.0
+                        }
+                    }),
+                )
+            };
+            let rows = &self.rows[j];
+            let side = |t: usize, p: V3<Dual>| -> (V3<Dual>, V3<Dual>) {
+                let (mut f, mut tq) = (V3::<Dual>::zeros(), V3::<Dual>::zeros());
+                for i in 0..block.rows {
+                    let jac = &rows.jac[i * nbb + t];
+                    let l = lambda(i);
+                    f -= mul3(&jac.lin_w, l);
+                    tq -= mul3(&jac.ang_w, l);
+                }
+                let x = bodies[t]
+                    .moving()
+                    .map_or(V3::zeros(), |k| self.bodies[k].position_w);
+                (f, tq - (p - x).cross(&f))
+            };
+            let (fi, ti) = side(0, p0);
+            let (fj, tj, pj) = if nbb > 1 {
+                let pj = point(1);
+                let (f, t) = side(1, pj);
+                (f, t, pj)
+            } else {
+                (V3::zeros(), V3::zeros(), p0)
+            };
+            for l in 0..count {
+                let lane = |v: &V3<Dual>| crate::math::lane3(v, l);
+                self.reactions[j * np + first + l] = ReactionDerivative {
+                    force_on_i_w: lane(&fi),
+                    torque_on_i_w: lane(&ti),
+                    force_on_j_w: lane(&fj),
+                    torque_on_j_w: lane(&tj),
+                    point_i_w: lane(&p0),
+                    point_j_w: lane(&pj),
+                };
+            }
+        }
+        // Kinetic energy: sum of m v.v / 2 + w_b . J w_b / 2, in duals.
+        let group = &self.groups[g];
+        let mut energy = Dual::zero();
+        for (k, b) in model.bodies().iter().enumerate() {
+            let m = Dual::new(b.mass, group.mass[k]);
+            let v = self.bodies[k].velocity_w;
+            let w = self.omega_b[k];
+            let jw = inertia_dual(&b.inertia_b, &group.inertia[k]) * w;
+            energy += (m * v.dot(&v) + w.dot(&jw)).scale(0.5);
+        }
+        for l in 0..count {
+            self.kinetic_energy[first + l] = energy.du[l];
+        }
+    }
+}
+
+/// A body's inertia tensor and its lane derivatives as a dual matrix.
+fn inertia_dual(inertia_b: &Mat3, d: &[Mat3; LANES]) -> M3<Dual> {
+    M3::from_fn(|r, c| Dual::new(inertia_b[(r, c)], std::array::from_fn(|l| d[l][(r, c)])))
 }
 
 /// The body-frame column of a dual Jacobian block: (lin, R^T ang).
@@ -503,34 +722,32 @@ fn body_column(jac: &crate::joint::constraint::Jac<Dual>, body: &BodyKin<Dual>) 
 }
 
 /// The generalised forces (6 per body: world force, body-frame torque) in
-/// dual numbers: gravity, gyroscopic terms and the force laws.
+/// dual numbers, into `q`: gravity, gyroscopic terms and the force laws
+/// (`params` is scratch for a law's dual parameters).
+#[allow(clippy::too_many_arguments)]
 fn generalized_forces_dual(
     model: &Model,
     state: &State,
     group: &Lanes,
     bodies: &[BodyKin<Dual>],
     omega_b: &[V3<Dual>],
-) -> Vec<[Dual; 6]> {
+    params: &mut [Dual],
+    q: &mut [[Dual; 6]],
+) {
     let g = dual3(&model.gravity(), &group.gravity);
-    let mut q = Vec::with_capacity(bodies.len());
     for (k, b) in model.bodies().iter().enumerate() {
         let m = Dual::new(b.mass, group.mass[k]);
-        let j: M3<Dual> = M3::from_fn(|r, c| {
-            Dual::new(
-                b.inertia_b[(r, c)],
-                std::array::from_fn(|l| group.inertia[k][l][(r, c)]),
-            )
-        });
+        let j = inertia_dual(&b.inertia_b, &group.inertia[k]);
         let w = omega_b[k];
         let gyro = -w.cross(&(j * w));
         let f = mul3(&g, m);
-        q.push([f.x, f.y, f.z, gyro.x, gyro.y, gyro.z]);
+        q[k] = [f.x, f.y, f.z, gyro.x, gyro.y, gyro.z];
     }
     let time = Dual::new(
         state.time,
         std::array::from_fn(|l| group.time_rate[l] * state.time),
     );
-    let apply = |q: &mut Vec<[Dual; 6]>, k: usize, f: V3<Dual>, torque_w: V3<Dual>| {
+    let apply = |q: &mut [[Dual; 6]], k: usize, f: V3<Dual>, torque_w: V3<Dual>| {
         let tb = bodies[k].rot_wb.transpose() * torque_w;
         for a in 0..3 {
             q[k][a] += f[a];
@@ -568,23 +785,22 @@ fn generalized_forces_dual(
                     frames[t] = f;
                     owners[t] = owner;
                 }
-                let params: Vec<Dual> = force
-                    .params
-                    .clone()
-                    .map(|i| Dual::new(model.force_parameter_values()[i], group.force_params[i]))
-                    .collect();
+                let params = &mut params[..force.params.len()];
+                for (x, i) in params.iter_mut().zip(force.params.clone()) {
+                    *x = Dual::new(model.force_parameter_values()[i], group.force_params[i]);
+                }
                 let mut out = [ForceAt::<Dual>::default(); MAX_CONSTRAINT_MARKERS];
                 let input = ForceInput {
                     markers: &frames[..ids.len()],
                     time,
-                    params: &params,
+                    params,
                 };
                 law.evaluate_dual(&input, &mut out[..ids.len()]);
                 for t in 0..ids.len() {
                     if let Some(k) = owners[t] {
                         let w = out[t];
                         apply(
-                            &mut q,
+                            q,
                             k,
                             w.force_w,
                             w.torque_w + frames[t].arm_w.cross(&w.force_w),
@@ -610,22 +826,23 @@ fn generalized_forces_dual(
                         (len - Dual::cst(*free_length)).scale(*stiffness) + rate.scale(*damping);
                     let f = mul3(&u, tension);
                     if let Some(k) = bi {
-                        apply(&mut q, k, -f, mi.arm_w.cross(&(-f)));
+                        apply(q, k, -f, mi.arm_w.cross(&(-f)));
                     }
                     if let Some(k) = bj {
-                        apply(&mut q, k, f, mj.arm_w.cross(&f));
+                        apply(q, k, f, mj.arm_w.cross(&f));
                     }
                 }
             }
             _ => unreachable!("closure forces are refused by Sensitivity::new"),
         }
     }
-    q
 }
 
 /// Computes the sensitivities at `state`, just solved by inverse dynamics
 /// with `ws` (an error otherwise): for every parameter, the derivatives of
-/// the poses, velocities, accelerations and multipliers.
+/// the poses, velocities, accelerations and multipliers, and of every
+/// joint's reaction and relative motion and of the kinetic energy. After
+/// the first call it allocates nothing.
 pub fn sensitivity_step(
     model: &Model,
     state: &State,
@@ -643,7 +860,7 @@ pub fn sensitivity_step(
     for g in 0..sens.groups.len() {
         let count = sens.groups[g].count;
         let dt: [f64; LANES] = std::array::from_fn(|l| sens.groups[g].time_rate[l] * state.time);
-        // Position level: G dq = -(Phi_p + Phi_t dt).
+        // Position level: G dq = -(Phi_p + Phi_t dt), zero but in the seeded blocks.
         for k in 0..nb {
             sens.bodies[k] = dual_body(
                 &state.kin(k),
@@ -651,10 +868,12 @@ pub fn sensitivity_step(
                 &BodySeed::default(),
             );
         }
-        sens.evaluate(model, state, g, dt, Need::Positions);
+        let seeded = std::mem::take(&mut sens.groups[g].seeded_blocks);
+        sens.evaluate(model, state, g, dt, Need::Positions, Some(&seeded));
         sens.rhs.fill(0.0);
-        for (block, rows) in model.constraint_blocks().iter().zip(&sens.rows) {
-            for (i, phi) in rows.phi.iter().enumerate() {
+        for &b in &seeded {
+            let block = &model.constraint_blocks()[b];
+            for (i, phi) in sens.rows[b].phi.iter().enumerate() {
                 let r = block.first_row + i;
                 if ws.row_active[r] {
                     for l in 0..count {
@@ -663,6 +882,7 @@ pub fn sensitivity_step(
                 }
             }
         }
+        sens.groups[g].seeded_blocks = seeded;
         ws.stats.solves += count;
         ws.solver
             .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
@@ -680,7 +900,7 @@ pub fn sensitivity_step(
         }
         // Velocity level: G dnu = d(vel_rhs) - d(G) nu, nu held.
         sens.dual_kinematics(state, g, first, true, false);
-        sens.evaluate(model, state, g, dt, Need::Positions);
+        sens.evaluate(model, state, g, dt, Need::Positions, None);
         sens.rhs.fill(0.0);
         for (block, rows) in model.constraint_blocks().iter().zip(&sens.rows) {
             let bodies = model.block_bodies(block);
@@ -715,43 +935,31 @@ pub fn sensitivity_step(
                 sens.dnu[p * nb + k] = [Vec3::new(x[0], x[1], x[2]), Vec3::new(x[3], x[4], x[5])];
             }
         }
-        // The Jacobian's derivative (body-frame columns) at dq, kept for the
-        // acceleration level.
-        let columns: Vec<Vec<[Dual; 6]>> = model
-            .constraint_blocks()
-            .iter()
-            .zip(&sens.rows)
-            .map(|(block, rows)| {
-                let bodies = model.block_bodies(block);
-                rows.jac
-                    .iter()
-                    .enumerate()
-                    .map(|(e, jac)| match bodies[e % bodies.len()].moving() {
-                        Some(k) => body_column(jac, &sens.bodies[k]),
-                        None => [Dual::zero(); 6],
-                    })
-                    .collect()
-            })
-            .collect();
-        // Acceleration level.
+        // Acceleration level (the rows keep the velocity level's Jacobians, at dq).
         sens.dual_kinematics(state, g, first, true, true);
-        sens.evaluate(model, state, g, dt, Need::Gamma);
-        let omega_b: Vec<V3<Dual>> = (0..nb)
-            .map(|k| {
-                let mut d = [Vec3::zeros(); LANES];
-                for (l, dl) in d.iter_mut().enumerate().take(count) {
-                    *dl = sens.dnu[(first + l) * nb + k][1];
-                }
-                dual3(&state.angular_velocity_b[k], &d)
-            })
-            .collect();
-        let q = generalized_forces_dual(model, state, &sens.groups[g], &sens.bodies, &omega_b);
+        sens.evaluate(model, state, g, dt, Need::Gamma, None);
+        for k in 0..nb {
+            let mut d = [Vec3::zeros(); LANES];
+            for (l, dl) in d.iter_mut().enumerate().take(count) {
+                *dl = sens.dnu[(first + l) * nb + k][1];
+            }
+            sens.omega_b[k] = dual3(&state.angular_velocity_b[k], &d);
+        }
+        generalized_forces_dual(
+            model,
+            state,
+            &sens.groups[g],
+            &sens.bodies,
+            &sens.omega_b,
+            &mut sens.params,
+            &mut sens.forces,
+        );
         sens.rhs.fill(0.0);
         let accel = |k: usize| -> [f64; 6] {
             let (a, w) = (state.acceleration_w[k], state.angular_acceleration_b[k]);
             [a.x, a.y, a.z, w.x, w.y, w.z]
         };
-        for (k, qk) in q.iter().enumerate() {
+        for (k, qk) in sens.forces.iter().enumerate() {
             let a = accel(k);
             let group = &sens.groups[g];
             let wd = state.angular_acceleration_b[k];
@@ -764,12 +972,7 @@ pub fn sensitivity_step(
                 }
             }
         }
-        for ((block, rows), cols) in model
-            .constraint_blocks()
-            .iter()
-            .zip(&sens.rows)
-            .zip(&columns)
-        {
+        for (block, rows) in model.constraint_blocks().iter().zip(&sens.rows) {
             let bodies = model.block_bodies(block);
             let nbb = bodies.len();
             for i in 0..block.rows {
@@ -778,7 +981,7 @@ pub fn sensitivity_step(
                 let mut g_a = [0.0; LANES];
                 for (t, b) in bodies.iter().enumerate() {
                     if let Some(k) = b.moving() {
-                        let col = &cols[i * nbb + t];
+                        let col = body_column(&rows.jac[i * nbb + t], &sens.bodies[k]);
                         let a = accel(k);
                         for (l, g_al) in g_a.iter_mut().enumerate().take(count) {
                             for c in 0..6 {
@@ -809,6 +1012,7 @@ pub fn sensitivity_step(
                 sens.dlambda[p * m + r] = ws.row_scale[r] * sens.rhs[l * dim + n + r];
             }
         }
+        sens.joint_outputs(model, ws, g, first);
         first += count;
     }
     sens.stamp = Some(motion_fingerprint(state));
@@ -834,19 +1038,17 @@ pub struct ReactionDerivative {
 
 impl Sensitivity {
     /// The derivatives of `joint`'s reaction (as `Solution::joint_reaction`
-    /// in the world frame) with respect to every parameter, at the state of
-    /// the last [`sensitivity_step`].
+    /// in the world frame) with respect to every parameter (one entry per
+    /// parameter), at the state of the last [`sensitivity_step`].
     pub fn joint_reaction(
-        &mut self,
+        &self,
         model: &Model,
         state: &State,
-        ws: &Workspace,
         joint: JointId,
-    ) -> Result<Vec<ReactionDerivative>> {
+    ) -> Result<&[ReactionDerivative]> {
         self.check(state)?;
         let block = model.joint_block(joint)?;
-        let bodies = model.block_bodies(block);
-        if bodies.len() > 2 {
+        if block.bodies.len() > 2 {
             return Err(MultibodyError::InvalidParameter {
                 element: "joint",
                 name: model.joint(joint)?.name.clone(),
@@ -854,106 +1056,29 @@ impl Sensitivity {
                 problem: "involves more than two bodies".into(),
             });
         }
-        // Joints come first among the blocks.
-        let b_index = joint.index();
-        let mut out = vec![ReactionDerivative::default(); self.names.len()];
-        let mut first = 0;
-        for g in 0..self.groups.len() {
-            let count = self.groups[g].count;
-            let dt: [f64; LANES] =
-                std::array::from_fn(|l| self.groups[g].time_rate[l] * state.time);
-            self.dual_kinematics(state, g, first, true, true);
-            let group = &self.groups[g];
-            let params: Vec<Dual> = block
-                .params
-                .clone()
-                .map(|i| Dual::new(model.parameter_values()[i], group.params[i]))
-                .collect();
-            let seeds = &group.markers;
-            let rows = &mut self.rows[b_index];
-            evaluate_block_on(
-                model,
-                state,
-                block,
-                &self.bodies,
-                &|i| seeds[i],
-                Dual::new(state.time, dt),
-                &params,
-                Need::Positions,
-                rows,
-            );
-            let lambda: Vec<Dual> = (0..block.rows)
-                .map(|i| {
-                    let r = block.first_row + i;
-                    Dual::new(
-                        ws.lambda[r],
-                        std::array::from_fn(|l| {
-                            if l < count {
-                                self.dlambda[(first + l) * self.m + r]
-                            } else {
-                                0.0
-                            }
-                        }),
-                    )
-                })
-                .collect();
-            let ids = model.block_markers(block);
-            let point = |t: usize, this: &Self| -> V3<Dual> {
-                let body = bodies[t];
-                let bk = body.moving().map_or(BodyKin::ground(), |k| this.bodies[k]);
-                match model.report_marker(block, t) {
-                    Some(mk) => {
-                        let m = &model.markers()[ids[mk].index()];
-                        let mb = m
-                            .body
-                            .moving()
-                            .map_or(BodyKin::ground(), |k| this.bodies[k]);
-                        super::derivatives::dual_marker(
-                            mb,
-                            &m.position_b,
-                            &m.rot_bm_matrix,
-                            seeds[ids[mk].index()].as_ref(),
-                            false,
-                        )
-                        .point_w
-                    }
-                    None => bk.position_w,
-                }
-            };
-            let nbb = bodies.len();
-            let side = |t: usize, this: &Self| -> (V3<Dual>, V3<Dual>, V3<Dual>) {
-                let (mut f, mut tq) = (V3::<Dual>::zeros(), V3::<Dual>::zeros());
-                for (i, l) in lambda.iter().enumerate() {
-                    let jac = &this.rows[b_index].jac[i * nbb + t];
-                    f -= mul3(&jac.lin_w, *l);
-                    tq -= mul3(&jac.ang_w, *l);
-                }
-                let p = point(t, this);
-                let x = bodies[t]
-                    .moving()
-                    .map_or(V3::zeros(), |k| this.bodies[k].position_w);
-                (f, tq - (p - x).cross(&f), p)
-            };
-            let (fi, ti, pi) = side(0, self);
-            let (fj, tj, pj) = if nbb > 1 {
-                side(1, self)
-            } else {
-                (V3::zeros(), V3::zeros(), pi)
-            };
-            for l in 0..count {
-                let lane = |v: &V3<Dual>| crate::math::lane3(v, l);
-                out[first + l] = ReactionDerivative {
-                    force_on_i_w: lane(&fi),
-                    torque_on_i_w: lane(&ti),
-                    force_on_j_w: lane(&fj),
-                    torque_on_j_w: lane(&tj),
-                    point_i_w: lane(&pi),
-                    point_j_w: lane(&pj),
-                };
-            }
-            first += count;
-        }
-        Ok(out)
+        let np = self.names.len();
+        Ok(&self.reactions[joint.index() * np..(joint.index() + 1) * np])
+    }
+
+    /// The derivatives of `joint`'s relative motion (as
+    /// `Solution::relative_motion`) with respect to every parameter.
+    pub fn relative_motion(
+        &self,
+        model: &Model,
+        state: &State,
+        joint: JointId,
+    ) -> Result<&[RelativeMotionDerivative]> {
+        self.check(state)?;
+        model.joint_block(joint)?;
+        let np = self.names.len();
+        Ok(&self.relative[joint.index() * np..(joint.index() + 1) * np])
+    }
+
+    /// The derivatives of the kinetic energy (as `State::kinetic_energy`)
+    /// with respect to every parameter [J per unit].
+    pub fn kinetic_energy(&self, state: &State) -> Result<&[f64]> {
+        self.check(state)?;
+        Ok(&self.kinetic_energy)
     }
 
     /// The derivatives of a driver's effort (as `Solution::driver_effort`).

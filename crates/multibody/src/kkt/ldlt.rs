@@ -173,11 +173,12 @@ impl LdltSolver {
 
     /// Solves K X = B in place for `k` right-hand sides stored column after
     /// column in `rhs` (each of the system's dimension). Scratch is
-    /// allocated on the first call with a given `k` only.
+    /// allocated when `k` exceeds every earlier call's only, so that calls
+    /// with fewer columns (the last group of parameters) allocate nothing.
     pub fn solve_many(&mut self, rhs: &mut [f64], k: usize) {
         let n = self.forward.len();
         debug_assert_eq!(rhs.len(), n * k);
-        if self.permuted_many.len() != n * k {
+        if self.permuted_many.len() < n * k {
             self.permuted_many = vec![0.0; n * k];
             let req = self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq);
             self.buffer_many = MemBuffer::new(req);
@@ -194,7 +195,7 @@ impl LdltSolver {
         let ldlt = LdltRef::new(&self.symbolic, &self.l_values);
         ldlt.solve_in_place_with_conj(
             Conj::No,
-            MatMut::from_column_major_slice_mut(&mut self.permuted_many, n, k),
+            MatMut::from_column_major_slice_mut(&mut self.permuted_many[..n * k], n, k),
             Par::Seq,
             MemStack::new(&mut self.buffer_many),
         );
