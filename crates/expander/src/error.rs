@@ -79,6 +79,15 @@ pub enum ExpanderError {
     /// A result that cannot be right (a non-finite output, a stalled shaft).
     #[error("{0}")]
     Output(String),
+    /// A derivative that cannot be taken: a count, an absent value, the
+    /// speed of a quasi-static sweep, a parameter at limits on both sides.
+    #[error("cannot differentiate with respect to `{path}`: {reason}")]
+    NotDifferentiable {
+        /// The parameter path.
+        path: String,
+        /// Why.
+        reason: String,
+    },
 }
 
 impl ExpanderError {

@@ -171,6 +171,18 @@ fn record(
     Ok(rec)
 }
 
+/// How a revolution at `params`' speed holds the shaft, and the time per
+/// radian of shaft angle: the brake driver at constant speed, or at zero
+/// speed a quasi-static sweep (time variable = angle).
+pub fn revolution_drive(params: &ExpanderParams) -> (ShaftDrive, f64) {
+    let omega = params.omega_rad_s();
+    if omega > 0.0 {
+        (ShaftDrive::ConstantSpeed { omega }, 1.0 / omega)
+    } else {
+        (ShaftDrive::QuasiStatic, 1.0)
+    }
+}
+
 /// Runs one revolution at the speed and filling of `params.operation` (at zero
 /// speed, a quasi-static sweep of the shaft angle, whose records have
 /// `time_s` = 0: no time passes), `steps_per_revolution` steps from phi = 0,
@@ -180,17 +192,36 @@ fn record(
 pub fn run_revolution_with(
     params: &ExpanderParams,
     mut on_step: impl FnMut(&[String], &StepRecord) -> Result<(), ExpanderError>,
+    progress: impl FnMut(usize, usize),
+) -> Result<RevolutionInfo, ExpanderError> {
+    let ex = build_expander(params, revolution_drive(params).0)?;
+    let joint_names = joint_names(&ex);
+    solve_revolution(
+        params,
+        &ex,
+        |_, _, rec| on_step(&joint_names, rec),
+        progress,
+    )
+}
+
+/// The joint names of the model, in model order.
+pub(crate) fn joint_names(ex: &Expander) -> Vec<String> {
+    ex.model.joints().iter().map(|j| j.name.clone()).collect()
+}
+
+/// The revolution of `ex` (built for `params` with [`revolution_drive`]):
+/// each step's record handed to `each(state, workspace, record)` with the
+/// state and workspace it was solved at (the workspace's solution is that
+/// of the state, for analyses that reuse its factorisation).
+pub(crate) fn solve_revolution(
+    params: &ExpanderParams,
+    ex: &Expander,
+    mut each: impl FnMut(&State, &mut Workspace, &StepRecord) -> Result<(), ExpanderError>,
     mut progress: impl FnMut(usize, usize),
 ) -> Result<RevolutionInfo, ExpanderError> {
     let omega = params.omega_rad_s();
-    // At zero speed the revolution is a quasi-static sweep (time variable = angle).
-    let (drive, time_per_rad) = if omega > 0.0 {
-        (ShaftDrive::ConstantSpeed { omega }, 1.0 / omega)
-    } else {
-        (ShaftDrive::QuasiStatic, 1.0)
-    };
+    let time_per_rad = revolution_drive(params).1;
     let time_s = |state: &State| if omega > 0.0 { state.time } else { 0.0 };
-    let ex = build_expander(params, drive)?;
     let m = &ex.model;
     let steps = params.operation.steps_per_revolution;
     let dphi = TAU / steps as f64;
@@ -201,24 +232,23 @@ pub fn run_revolution_with(
     let io = InverseDynamicsOptions::default();
     project_velocities(m, &mut state, &mut ws, &io)?;
     let sol = inverse_dynamics(m, &mut state, &mut ws, &io)?;
-    let joint_names: Vec<String> = m.joints().iter().map(|j| j.name.clone()).collect();
-    let first = record(&ex, 0.0, time_s(sol.state()), &sol, rep.iterations)?;
+    let first = record(ex, 0.0, time_s(sol.state()), &sol, rep.iterations)?;
     // The same order of additions as a sum over the records (from -0).
     let mut brake_work_j = -0.0 + first.brake_torque_nm * dphi;
-    on_step(&joint_names, &first)?;
+    each(&state, &mut ws, &first)?;
     progress(1, steps);
     for k in 1..steps {
         let phi = TAU * k as f64 / steps as f64;
         let sol = inverse_dynamics_step(m, &mut state, &mut ws, phi * time_per_rad, &opts)?;
         let iterations = sol.assembly().map_or(0, |a| a.iterations);
-        let rec = record(&ex, phi, time_s(sol.state()), &sol, iterations)?;
+        let rec = record(ex, phi, time_s(sol.state()), &sol, iterations)?;
         brake_work_j += rec.brake_torque_nm * dphi;
-        on_step(&joint_names, &rec)?;
+        each(&state, &mut ws, &rec)?;
         progress(k + 1, steps);
     }
     Ok(RevolutionInfo {
         params: params.clone(),
-        joint_names,
+        joint_names: joint_names(ex),
         steam_work_j: ex.steam.total_work_per_revolution_j(),
         brake_work_j,
     })

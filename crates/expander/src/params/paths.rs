@@ -189,6 +189,17 @@ impl ExpanderParams {
         }
     }
 
+    /// Whether the value at `path` is a real number or a count (an error
+    /// naming the nearest path for an unknown one).
+    pub fn kind_of(&self, path: &str) -> Result<ValueKind, ParamError> {
+        self.check_path(path)?;
+        let mut table = to_table(self)?;
+        Ok(match slot(&mut table, path) {
+            Some(Value::Integer(_)) => ValueKind::Integer,
+            _ => ValueKind::Real,
+        })
+    }
+
     /// These parameters with `value` at `path`, validated: the error names
     /// the path (unknown, with the nearest valid one; not an integer where
     /// one is needed; or a limit broken).
@@ -392,6 +403,10 @@ mod tests {
         assert_eq!(by("operation.speed_rpm").unit, "rpm");
         assert_eq!(by("bodies.shaft.inertia_kgm2[0]").unit, "kg m^2");
         assert_eq!(by("geometry.piston_count").kind, ValueKind::Integer);
+        let base = ExpanderParams::default();
+        for p in &all {
+            assert_eq!(base.kind_of(&p.path).unwrap(), p.kind, "{}", p.path);
+        }
         // every path that can break a limit says which
         for p in &all {
             assert!(!p.limits.is_empty(), "{} lists no limit", p.path);

@@ -12,23 +12,69 @@ use multibody::Vec3;
 use std::io::Write;
 use std::path::PathBuf;
 
+/// The family of a column: per piston, the whole machine, or per joint.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Family {
+    /// The shaft angle (the row's key).
+    Angle,
+    /// Per piston: pressure, position, velocity, acceleration, lateral force.
+    Pistons,
+    /// The machine: time, brake torque, gear tooth force, kinetic energy.
+    Machine,
+    /// Per joint: reaction and relative motion.
+    Joints,
+}
+
+/// A value of a record and of its derivative record.
+pub type Rate = Box<dyn Fn(&StepRecord, &StepRecord) -> f64>;
+
 /// One CSV column: its name and its value in a record.
 pub struct Column {
     /// The header name, ending in the unit.
     pub name: String,
     /// The value in a record.
     pub value: Box<dyn Fn(&StepRecord) -> f64>,
+    /// Its family.
+    pub family: Family,
+    /// The derivative from a record and the record of its derivatives
+    /// (every field d/dp), where the value is not linear in the fields;
+    /// `None`: linear, the derivative is the value of the derivative record.
+    pub rate: Option<Rate>,
+}
+
+impl Column {
+    /// The derivative of the column's value: `rec` a record, `rate` the
+    /// record of its fields' derivatives.
+    pub fn derivative(&self, rec: &StepRecord, rate: &StepRecord) -> f64 {
+        match &self.rate {
+            Some(f) => f(rec, rate),
+            None => (self.value)(rate),
+        }
+    }
 }
 
 /// The columns of a revolution of `pistons` pistons whose joints are
 /// `joint_names` (model order). The bearing loads are the joint columns of
 /// `shaft_bearing` and `plate_bearing`.
 pub fn columns(pistons: usize, joint_names: &[String]) -> Vec<Column> {
+    use Family::{Angle, Joints, Machine, Pistons};
+    type Value = Box<dyn Fn(&StepRecord) -> f64>;
     let mut out: Vec<Column> = Vec::new();
-    let mut col =
-        |name: String, value: Box<dyn Fn(&StepRecord) -> f64>| out.push(Column { name, value });
-    col("phi_deg".into(), Box::new(|s| s.phi_rad.to_degrees()));
-    col("time_s".into(), Box::new(|s| s.time_s));
+    let mut col = |family: Family, name: String, value: Value, rate: Option<Rate>| {
+        out.push(Column {
+            name,
+            value,
+            family,
+            rate,
+        })
+    };
+    col(
+        Angle,
+        "phi_deg".into(),
+        Box::new(|s| s.phi_rad.to_degrees()),
+        None,
+    );
+    col(Machine, "time_s".into(), Box::new(|s| s.time_s), None);
     type PerPiston = fn(&StepRecord, usize) -> f64;
     let per_piston: [(&str, PerPiston); 6] = [
         ("p{}_pa", |s, i| s.pressure_pa[i]),
@@ -43,15 +89,18 @@ pub fn columns(pistons: usize, joint_names: &[String]) -> Vec<Column> {
     for (pattern, f) in per_piston {
         for i in 0..pistons {
             let name = pattern.replace("{}", &(i + 1).to_string());
-            col(name, Box::new(move |s| f(s, i)));
+            col(Pistons, name, Box::new(move |s| f(s, i)), None);
         }
     }
-    col("brake_torque_nm".into(), Box::new(|s| s.brake_torque_nm));
-    col(
-        "gear_tooth_force_n".into(),
-        Box::new(|s| s.gear_tooth_force_n),
-    );
-    col("kinetic_energy_j".into(), Box::new(|s| s.kinetic_energy_j));
+    type Whole = fn(&StepRecord) -> f64;
+    let machine: [(&str, Whole); 3] = [
+        ("brake_torque_nm", |s| s.brake_torque_nm),
+        ("gear_tooth_force_n", |s| s.gear_tooth_force_n),
+        ("kinetic_energy_j", |s| s.kinetic_energy_j),
+    ];
+    for (name, f) in machine {
+        col(Machine, name.into(), Box::new(f), None);
+    }
     for (j, name) in joint_names.iter().enumerate() {
         type Part = fn(&JointSample) -> Vec3;
         let parts: [(&str, &str, Part); 4] = [
@@ -63,11 +112,21 @@ pub fn columns(pistons: usize, joint_names: &[String]) -> Vec<Column> {
         for (k, (quantity, unit, part)) in parts.into_iter().enumerate() {
             for (c, x) in ["x", "y", "z"].iter().enumerate() {
                 let value = move |s: &StepRecord| part(&s.joints[j])[c];
-                col(format!("{name}_{quantity}{x}_{unit}"), Box::new(value));
+                let name = format!("{name}_{quantity}{x}_{unit}");
+                col(Joints, name, Box::new(value), None);
             }
             if k == 2 {
-                let speed = move |s: &StepRecord| s.joints[j].slip_velocity_mps.norm();
-                col(format!("{name}_slip_speed_mps"), Box::new(speed));
+                let slip = move |s: &StepRecord| s.joints[j].slip_velocity_mps;
+                // A norm: its derivative is v . dv / |v|.
+                let rate = move |s: &StepRecord, r: &StepRecord| {
+                    crate::study::merit::norm_and_rate(slip(s), slip(r)).1
+                };
+                col(
+                    Joints,
+                    format!("{name}_slip_speed_mps"),
+                    Box::new(move |s| slip(s).norm()),
+                    Some(Box::new(rate)),
+                );
             }
         }
     }
@@ -101,9 +160,22 @@ impl<W: Write> CsvWriter<W> {
         values: impl IntoIterator<Item = f64>,
         row: impl Fn() -> String,
     ) -> Result<(), ExpanderError> {
+        self.row_with_gaps(values.into_iter().map(Some), row)
+    }
+
+    /// Writes one row in which a value may be absent (`None`: an empty field).
+    pub fn row_with_gaps(
+        &mut self,
+        values: impl IntoIterator<Item = Option<f64>>,
+        row: impl Fn() -> String,
+    ) -> Result<(), ExpanderError> {
         use std::fmt::Write as _;
         self.line.clear();
         for (k, v) in values.into_iter().enumerate() {
+            if k > 0 {
+                self.line.push(',');
+            }
+            let Some(v) = v else { continue };
             if !v.is_finite() {
                 return Err(ExpanderError::Output(format!(
                     "{}: non-finite value {} in column `{}` at {}",
@@ -113,8 +185,7 @@ impl<W: Write> CsvWriter<W> {
                     row()
                 )));
             }
-            let sep = if k == 0 { "" } else { "," };
-            let _ = write!(self.line, "{sep}{v:.10e}");
+            let _ = write!(self.line, "{v:.10e}");
         }
         self.line.push('\n');
         self.out

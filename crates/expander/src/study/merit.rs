@@ -28,7 +28,7 @@ pub enum Signal {
 
 /// Euclidean norm and its derivative along `dv`: |v|' = v . dv / |v| (0 at v = 0,
 /// the one-sided value of a norm's kink is not a derivative).
-fn norm_and_rate(v: Vec3, dv: Vec3) -> (f64, f64) {
+pub(crate) fn norm_and_rate(v: Vec3, dv: Vec3) -> (f64, f64) {
     let n = v.norm();
     let rate = if n > 0.0 { v.dot(&dv) / n } else { 0.0 };
     (n, rate)
@@ -107,6 +107,9 @@ struct Tracker {
     best: Option<(f64, Signal, usize, f64)>,
     sum: f64,
     count: usize,
+    /// Per parameter: the derivative of the best value's signal at its step
+    /// (peaks), or the sum of the signal's derivatives (means).
+    rates: Vec<f64>,
 }
 
 impl Tracker {
@@ -118,10 +121,14 @@ impl Tracker {
             best: None,
             sum: -0.0,
             count: 0,
+            rates: Vec::new(),
         }
     }
 
-    fn add(&mut self, step: usize, rec: &StepRecord) {
+    /// Adds a step; `rates` are the records of its derivatives, one per
+    /// parameter (none for the figures alone).
+    fn add(&mut self, step: usize, rec: &StepRecord, rates: &[StepRecord]) {
+        self.rates.resize(rates.len(), 0.0);
         for &s in &self.signals {
             let x = s.value(rec);
             let better = match (self.best, self.reduction) {
@@ -132,34 +139,55 @@ impl Tracker {
             };
             if better {
                 self.best = Some((x, s, step, rec.phi_rad.to_degrees()));
+                for (r, rate) in self.rates.iter_mut().zip(rates) {
+                    *r = s.derivative(rec, rate);
+                }
             }
             self.sum += x;
+            if self.reduction == Reduction::Mean {
+                for (r, rate) in self.rates.iter_mut().zip(rates) {
+                    *r += s.derivative(rec, rate);
+                }
+            }
         }
         self.count += 1;
     }
 
-    fn finish(self, out: &mut Vec<Figure>) {
+    /// The figures with their derivatives (none for a peak's angle).
+    fn finish(self, out: &mut Vec<(Figure, Vec<f64>)>) {
         match (self.reduction, self.best) {
-            (Reduction::Mean, _) => out.push(Figure {
-                name: self.name,
-                value: self.sum / self.count.max(1) as f64,
-                at: None,
-                at_phi_deg: None,
-            }),
+            (Reduction::Mean, _) => {
+                let n = self.count.max(1) as f64;
+                out.push((
+                    Figure {
+                        name: self.name,
+                        value: self.sum / n,
+                        at: None,
+                        at_phi_deg: None,
+                    },
+                    self.rates.iter().map(|r| r / n).collect(),
+                ))
+            }
             (_, Some((value, signal, step, phi_deg))) => {
                 let stem = self.name.rsplit_once('_').map_or("", |s| s.0).to_string();
-                out.push(Figure {
-                    name: self.name,
-                    value,
-                    at: Some((signal, step)),
-                    at_phi_deg: Some(phi_deg),
-                });
-                out.push(Figure {
-                    name: format!("{stem}_phi_deg"),
-                    value: phi_deg,
-                    at: None,
-                    at_phi_deg: None,
-                });
+                out.push((
+                    Figure {
+                        name: self.name,
+                        value,
+                        at: Some((signal, step)),
+                        at_phi_deg: Some(phi_deg),
+                    },
+                    self.rates,
+                ));
+                out.push((
+                    Figure {
+                        name: format!("{stem}_phi_deg"),
+                        value: phi_deg,
+                        at: None,
+                        at_phi_deg: None,
+                    },
+                    Vec::new(),
+                ));
             }
             (_, None) => {}
         }
@@ -228,8 +256,16 @@ impl MeritBuilder {
 
     /// Adds the next step.
     pub fn add(&mut self, rec: &StepRecord) {
+        self.add_with_rates(rec, &[]);
+    }
+
+    /// Adds the next step with the records of its derivatives with respect
+    /// to each parameter (`rates[p]`: every field d/dp): a peak's derivative
+    /// is its signal's at the peak's step, a mean's the mean of the
+    /// derivatives.
+    pub fn add_with_rates(&mut self, rec: &StepRecord, rates: &[StepRecord]) {
         for t in &mut self.trackers {
-            t.add(self.step, rec);
+            t.add(self.step, rec, rates);
         }
         self.step += 1;
     }
@@ -238,6 +274,18 @@ impl MeritBuilder {
     /// peak followed by its angle, then the steam work per revolution and the
     /// total mass.
     pub fn finish(self, info: &RevolutionInfo) -> Vec<Figure> {
+        self.finish_with_rates(info)
+            .into_iter()
+            .map(|(f, _)| f)
+            .collect()
+    }
+
+    /// [`MeritBuilder::finish`] with each figure's derivatives from
+    /// [`MeritBuilder::add_with_rates`]: one per parameter for the
+    /// reductions, none for a peak's angle (piecewise constant on the step
+    /// grid) and for the steam work and the mass (closed forms of the
+    /// parameters, not reductions of the records).
+    pub fn finish_with_rates(self, info: &RevolutionInfo) -> Vec<(Figure, Vec<f64>)> {
         let mut out = Vec::new();
         for t in self.trackers {
             t.finish(&mut out);
@@ -246,12 +294,15 @@ impl MeritBuilder {
             ("steam_work_j", info.steam_work_j),
             ("total_mass_kg", info.params.total_mass_kg()),
         ] {
-            out.push(Figure {
-                name: name.into(),
-                value,
-                at: None,
-                at_phi_deg: None,
-            });
+            out.push((
+                Figure {
+                    name: name.into(),
+                    value,
+                    at: None,
+                    at_phi_deg: None,
+                },
+                Vec::new(),
+            ));
         }
         out
     }
