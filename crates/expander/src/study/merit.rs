@@ -139,8 +139,10 @@ impl Tracker {
             };
             if better {
                 self.best = Some((x, s, step, rec.phi_rad.to_degrees()));
-                for (r, rate) in self.rates.iter_mut().zip(rates) {
-                    *r = s.derivative(rec, rate);
+                if self.reduction != Reduction::Mean {
+                    for (r, rate) in self.rates.iter_mut().zip(rates) {
+                        *r = s.derivative(rec, rate);
+                    }
                 }
             }
             self.sum += x;
@@ -252,6 +254,15 @@ impl MeritBuilder {
             trackers: t,
             step: 0,
         }
+    }
+
+    /// The names of the figures that have derivatives, in output order:
+    /// the reductions, then the steam work and the total mass (not the
+    /// peaks' angles).
+    pub fn differentiable_names(&self) -> Vec<String> {
+        let mut out: Vec<String> = self.trackers.iter().map(|t| t.name.clone()).collect();
+        out.extend(["steam_work_j".to_string(), "total_mass_kg".to_string()]);
+        out
     }
 
     /// Adds the next step.
