@@ -88,6 +88,14 @@ pub enum ExpanderError {
         /// Why.
         reason: String,
     },
+    /// A figure of merit that the run does not have, with the nearest one.
+    #[error("unknown figure of merit `{name}`{}", nearest.as_ref().map(|n| format!("; did you mean `{n}`?")).unwrap_or_default())]
+    UnknownFigure {
+        /// The name asked for.
+        name: String,
+        /// The nearest name the run has.
+        nearest: Option<String>,
+    },
 }
 
 impl ExpanderError {

@@ -418,6 +418,111 @@ fn draw_panel<DB: DrawingBackend>(cell: &DrawingArea<DB, Shift>, p: &Panel) -> R
     Ok(())
 }
 
+/// One bar of a horizontal bar chart: its label and its signed length.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bar {
+    pub label: String,
+    pub value: f64,
+}
+
+/// A horizontal bar chart (a tornado: the first bar on top), bars from 0,
+/// positive ones in the first colour and negative ones in the second, a
+/// vertical line at 0, as SVG text. The label area fits the longest label.
+pub fn render_bars(
+    title: &str,
+    x_label: &str,
+    bars: &[Bar],
+    width: u32,
+    height: u32,
+) -> Result<String, String> {
+    if width == 0 || height == 0 {
+        return Err(format!("a bar chart of {width} x {height} pixels"));
+    }
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let area = if title.is_empty() {
+            root.clone()
+        } else {
+            root.titled(title, (FONT, 20).into_font().style(FontStyle::Bold))
+                .map_err(err)?
+        };
+        let finite: Vec<f64> = bars
+            .iter()
+            .map(|b| b.value)
+            .filter(|v| v.is_finite())
+            .collect();
+        let lo = finite.iter().fold(0f64, |m, v| m.min(*v));
+        let hi = finite.iter().fold(0f64, |m, v| m.max(*v));
+        let (x0, x1) = padded(lo, hi, 0.05);
+        let n = bars.len().max(1) as f64;
+        let label_px = bars
+            .iter()
+            .map(|b| {
+                (FONT, 14)
+                    .into_font()
+                    .box_size(&b.label)
+                    .map_or(8 * b.label.len() as u32, |s| s.0)
+            })
+            .max()
+            .unwrap_or(0)
+            + 16;
+        let (w, _) = area.dim_in_pixel();
+        let pw = f64::from(w) - f64::from(2 * MARGIN + label_px);
+        let mut chart = ChartBuilder::on(&area)
+            .margin(MARGIN)
+            .x_label_area_size(X_AREA)
+            .y_label_area_size(label_px)
+            .build_cartesian_2d(
+                Axis {
+                    linear: (x0..x1).into(),
+                    ticks: ticks(x0, x1, pw.max(70.0), false),
+                },
+                Axis {
+                    linear: (-0.5..n - 0.5).into(),
+                    ticks: (0..bars.len()).map(|k| k as f64).collect(),
+                },
+            )
+            .map_err(err)?;
+        // Bar k is drawn at y = n - 1 - k (the first on top).
+        let label_of = |y: &f64| {
+            let k = (n - 1.0 - y).round();
+            if k >= 0.0 && (k as usize) < bars.len() && (n - 1.0 - y - k).abs() < 1e-9 {
+                bars[k as usize].label.clone()
+            } else {
+                String::new()
+            }
+        };
+        chart
+            .configure_mesh()
+            .x_desc(x_label)
+            .x_label_formatter(&|v: &f64| short_number(*v, 6))
+            .y_label_formatter(&label_of)
+            .label_style((FONT, 14))
+            .axis_desc_style((FONT, 16))
+            .bold_line_style(BLACK.mix(0.12))
+            .draw()
+            .map_err(err)?;
+        let shapes = bars.iter().enumerate().filter(|(_, b)| b.value.is_finite());
+        chart
+            .draw_series(shapes.map(|(k, b)| {
+                let y = n - 1.0 - k as f64;
+                let c = if b.value >= 0.0 { colour(0) } else { colour(1) };
+                Rectangle::new([(0.0, y - 0.35), (b.value, y + 0.35)], c.filled())
+            }))
+            .map_err(err)?;
+        chart
+            .draw_series([PathElement::new(
+                vec![(0.0, -0.5), (0.0, n - 0.5)],
+                BLACK.mix(0.6),
+            )])
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -493,5 +598,28 @@ mod tests {
         let multiples = |s: f64, n: i32| (0..=n).map(|k| s * f64::from(k)).collect::<Vec<_>>();
         assert_eq!(ticks(-7.0, 366.0, 500.0, true), multiples(60.0, 6));
         assert_eq!(ticks(-7.0, 366.0, 700.0, true), multiples(45.0, 8));
+    }
+
+    #[test]
+    fn bars_are_labelled_in_order_and_bad_sizes_refused() {
+        let bars = [
+            Bar {
+                label: "first.path".into(),
+                value: 0.8,
+            },
+            Bar {
+                label: "second.path".into(),
+                value: -0.3,
+            },
+        ];
+        let svg = render_bars("t", "relative change [1]", &bars, 700, 300).unwrap();
+        let (a, b) = (svg.find("first.path"), svg.find("second.path"));
+        assert!(svg.starts_with("<svg") && a.is_some() && b.is_some());
+        // Two filled rectangles, one per colour.
+        assert!(
+            svg.contains("fill=\"#1F77B4\"") && svg.contains("fill=\"#FF7F0E\""),
+            "{svg}"
+        );
+        assert!(render_bars("t", "x", &bars, 0, 300).is_err());
     }
 }

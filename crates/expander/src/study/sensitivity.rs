@@ -479,6 +479,30 @@ fn closed_form(
         .collect()
 }
 
+/// The names of the figures of merit that a sensitivity run of `params`
+/// differentiates (see [`MeritBuilder::differentiable_names`]).
+pub fn figure_names(params: &ExpanderParams) -> Result<Vec<String>, ExpanderError> {
+    let ex = build_expander(params, revolution_drive(params).0)?;
+    Ok(MeritBuilder::new(&joint_names(&ex), ex.pistons.len()).differentiable_names())
+}
+
+/// `Ok` if a sensitivity run of `params` has the figure `name`, else an
+/// error naming the nearest one.
+pub fn check_figure(params: &ExpanderParams, name: &str) -> Result<(), ExpanderError> {
+    let names = figure_names(params)?;
+    if names.iter().any(|n| n == name) {
+        return Ok(());
+    }
+    let nearest = names
+        .iter()
+        .min_by_key(|n| strsim::levenshtein(n, name))
+        .cloned();
+    Err(ExpanderError::UnknownFigure {
+        name: name.into(),
+        nearest,
+    })
+}
+
 /// The figures of merit of `params`' revolution and their derivatives with
 /// respect to each of `paths` (nothing kept of the steps): what an
 /// optimiser asks for its gradients.

@@ -10,6 +10,7 @@
 mod free;
 mod params;
 mod revolution;
+mod sensitivity;
 
 use clap::{Args, Parser, Subcommand};
 use expander::error::ExpanderError;
@@ -38,6 +39,11 @@ enum Command {
     /// Run the free-running machine (forward dynamics): shaft loaded by the
     /// brake law of `[free_running]` with a flywheel; reports mean speed and ripple.
     Free(FreeArgs),
+    /// Exact derivatives of every signal and figure of merit of one
+    /// revolution with respect to parameter paths, raw and normalised
+    /// (p/y dy/dp): a CSV per signal family, a JSON table of the figures of
+    /// merit and a tornado chart (SVG) of the largest influences on one figure.
+    Sensitivity(SensitivityArgs),
     /// Write the default parameters (the paper's values) as TOML to stdout or
     /// a file, or list every parameter path with its unit, default and limits.
     Params {
@@ -76,6 +82,30 @@ pub(crate) struct RunArgs {
     /// No steam: zero pressure in every cylinder.
     #[arg(long)]
     no_steam: bool,
+    #[command(flatten)]
+    common: PaperArgs,
+}
+
+#[derive(Args)]
+pub(crate) struct SensitivityArgs {
+    /// Shaft speed [rpm] (greater than 0).
+    #[arg(long, allow_negative_numbers = true)]
+    rpm: f64,
+    /// Filling angle [deg] (steam admission after top dead centre).
+    #[arg(long, conflicts_with = "no_steam", allow_negative_numbers = true)]
+    fill: Option<f64>,
+    /// No steam: zero pressure in every cylinder.
+    #[arg(long)]
+    no_steam: bool,
+    /// Parameter paths to differentiate with respect to, comma-separated
+    /// (default: every continuous path that changes the revolution; see
+    /// `expander params --list`).
+    #[arg(long, value_delimiter = ',')]
+    wrt: Option<Vec<String>>,
+    /// The figure of merit of the tornado chart (a name of
+    /// `sensitivity_figures.json`, e.g. `shaft_bearing_moment_peak_nm`).
+    #[arg(long, default_value = sensitivity::DEFAULT_TORNADO)]
+    tornado: String,
     #[command(flatten)]
     common: PaperArgs,
 }
@@ -143,6 +173,7 @@ fn main() {
         Some(Command::Paper(a)) => revolution::paper(&a),
         Some(Command::Run(a)) => revolution::run(&a),
         Some(Command::Free(a)) => free::free_run(&a),
+        Some(Command::Sensitivity(a)) => sensitivity::sensitivity(&a),
         Some(Command::Params { out, list }) => params::params(out.as_deref(), list),
     };
     match result {
