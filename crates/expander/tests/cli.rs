@@ -350,6 +350,7 @@ fn every_subcommand_has_help() {
         vec!["paper", "--help"],
         vec!["free", "--help"],
         vec!["params", "--help"],
+        vec!["sensitivity", "--help"],
     ] {
         let o = bin().args(&args).output().unwrap();
         assert!(o.status.success(), "{args:?}");
