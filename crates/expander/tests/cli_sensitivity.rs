@@ -210,7 +210,7 @@ fn files_columns_and_the_json_agree_with_the_tables() {
         assert!(close(normalised, p_value / norm * want, 0.0));
         // Normalised columns: p / y dy/dp with y from the plain run, empty at y = 0.
         for (table, column) in [(machine, "brake_torque_nm"), (pistons, "p1_pa")] {
-            let y = plain.column(&format!("{column}"));
+            let y = plain.column(column);
             let d = table.column(&format!("d_{column}_d_{slug}"));
             let rel = table.column(&format!("rel_{column}_rel_{slug}"));
             for s in 0..y.len() {
