@@ -27,3 +27,28 @@ pub fn assembled(strategy: KktStrategy) -> (Expander, State, Workspace, f64) {
         .expect("the expander assembles");
     (ex, state, ws, dt)
 }
+
+/// Twenty parameter paths over every part of the parameter file (the
+/// sensitivity bench and profile).
+pub const SENSITIVITY_PATHS: [&str; 20] = [
+    "bodies.shaft.mass_kg",
+    "bodies.plate.mass_kg",
+    "bodies.piston.mass_kg",
+    "bodies.rod.mass_kg",
+    "bodies.shaft.inertia_kgm2[2]",
+    "bodies.plate.inertia_kgm2[2]",
+    "bodies.piston.inertia_kgm2[2]",
+    "bodies.rod.inertia_kgm2[2]",
+    "geometry.tilt_deg",
+    "geometry.rod_length_m",
+    "geometry.plate_radius_m",
+    "geometry.cylinder_radius_m",
+    "geometry.rod_com_fraction",
+    "geometry.pitch_radius_factor",
+    "operation.speed_rpm",
+    "operation.filling_deg",
+    "operation.gravity_mps2",
+    "steam.admission_pressure_pa",
+    "steam.kappa",
+    "steam.bore_m",
+];

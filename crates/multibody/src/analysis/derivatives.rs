@@ -89,14 +89,37 @@ pub fn dual_marker(
     seed: Option<&MarkerSeed>,
     axes: bool,
 ) -> MarkerKin<Dual> {
-    let zero = [Vec3::zeros(); LANES];
-    let (dp, dr) = seed.map_or((&zero, &zero), |s| (&s.dposition_b, &s.drot_b));
-    let p = dual3(position_b, dp);
+    let Some(s) = seed else {
+        // A fixed placement: products of the dual rotation with constants.
+        let arm_w = mul_by_constant(&body.rot_wb, position_b);
+        return MarkerKin {
+            body,
+            arm_w,
+            point_w: body.position_w + arm_w,
+            rot_wm: if axes {
+                M3::from_fn(|r, c| {
+                    let row = body.rot_wb.row(r);
+                    row[0].scale(rot_bm[(0, c)])
+                        + row[1].scale(rot_bm[(1, c)])
+                        + row[2].scale(rot_bm[(2, c)])
+                })
+            } else {
+                M3::from_element(Dual::cst(f64::NAN))
+            },
+        };
+    };
+    let p = dual3(position_b, &s.dposition_b);
     if axes {
-        MarkerKin::new(body, &p, &turned(rot_bm, dr))
+        MarkerKin::new(body, &p, &turned(rot_bm, &s.drot_b))
     } else {
         MarkerKin::origin_only(body, &p)
     }
+}
+
+/// A dual matrix times a constant vector.
+#[inline(always)]
+fn mul_by_constant(m: &M3<Dual>, v: &Vec3) -> V3<Dual> {
+    V3::from_fn(|r, _| m[(r, 0)].scale(v.x) + m[(r, 1)].scale(v.y) + m[(r, 2)].scale(v.z))
 }
 
 /// Dual buffers for one block's equations.

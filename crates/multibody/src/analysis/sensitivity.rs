@@ -261,6 +261,12 @@ impl Parameter {
 #[derive(Debug, Clone)]
 struct Lanes {
     count: usize,
+    /// The parameter (index into the parameters given) of each lane.
+    index: [usize; LANES],
+    /// Whether a lane moves the kinematics (a marker, a joint's or a
+    /// driver's parameter, the time); a group without such a lane has
+    /// dq = dq' = 0 and skips the position and velocity levels.
+    kinematic: bool,
     markers: Vec<Option<MarkerSeed>>,
     mass: Vec<[f64; LANES]>,
     inertia: Vec<[Mat3; LANES]>,
@@ -351,10 +357,33 @@ impl Sensitivity {
             }
         }
         let nb = model.bodies().len();
+        // Kinematic parameters first, then those that move only masses,
+        // inertias, gravity and force laws, each kind in groups of its own.
+        let moves_kinematics = |p: &Parameter| {
+            p.seeds.iter().any(|s| {
+                matches!(
+                    s,
+                    Seed::MarkerPosition { .. }
+                        | Seed::MarkerRotation { .. }
+                        | Seed::JointParameter { .. }
+                        | Seed::DriverParameter { .. }
+                        | Seed::TimeScale { .. }
+                )
+            })
+        };
+        let (kinematic, dynamic): (Vec<usize>, Vec<usize>) =
+            (0..params.len()).partition(|&i| moves_kinematics(&params[i]));
+        let chunks = kinematic
+            .chunks(LANES)
+            .map(|c| (c, true))
+            .chain(dynamic.chunks(LANES).map(|c| (c, false)));
         let mut groups = Vec::new();
-        for chunk in params.chunks(LANES) {
+        for (indices, is_kinematic) in chunks {
+            let chunk: Vec<&Parameter> = indices.iter().map(|&i| &params[i]).collect();
             let mut g = Lanes {
                 count: chunk.len(),
+                index: std::array::from_fn(|l| indices.get(l).copied().unwrap_or(0)),
+                kinematic: is_kinematic,
                 markers: vec![None; model.markers().len()],
                 mass: vec![[0.0; LANES]; nb],
                 inertia: vec![[Mat3::zeros(); LANES]; nb],
@@ -527,19 +556,13 @@ impl Sensitivity {
     /// The dual kinematics of every body for parameter group `g` (lanes
     /// of its parameters): poses moved by the computed `dq` (and velocities by
     /// `dnu` when `velocities`).
-    fn dual_kinematics(
-        &mut self,
-        state: &State,
-        g: usize,
-        first: usize,
-        positions: bool,
-        velocities: bool,
-    ) {
+    fn dual_kinematics(&mut self, state: &State, g: usize, positions: bool, velocities: bool) {
         let count = self.groups[g].count;
+        let index = self.groups[g].index;
         for k in 0..self.nb {
             let mut seed = BodySeed::default();
             for l in 0..count {
-                let p = first + l;
+                let p = index[l];
                 if positions {
                     seed.dx_w[l] = self.dq[p * self.nb + k][0];
                     seed.dtheta_w[l] = self.dq[p * self.nb + k][1];
@@ -597,8 +620,9 @@ impl Sensitivity {
     /// acceleration level (poses moved by dq, velocities by dnu; the rows'
     /// Jacobians those of the velocity level, at dq): reactions from the
     /// dual multipliers, relative motion, kinetic energy.
-    fn joint_outputs(&mut self, model: &Model, ws: &Workspace, g: usize, first: usize) {
+    fn joint_outputs(&mut self, model: &Model, ws: &Workspace, g: usize) {
         let count = self.groups[g].count;
+        let index = self.groups[g].index;
         let np = self.names.len();
         let blocks = model.constraint_blocks();
         for (j, block) in blocks.iter().enumerate().take(self.nj) {
@@ -631,7 +655,7 @@ impl Sensitivity {
                 - kj.point_velocity_w(&(p0 - kj.position_w));
             let spin = ki.omega_w - kj.omega_w;
             for l in 0..count {
-                self.relative[j * np + first + l] = RelativeMotionDerivative {
+                self.relative[j * np + index[l]] = RelativeMotionDerivative {
                     velocity_w: crate::math::lane3(&slip, l),
                     angular_velocity_w: crate::math::lane3(&spin, l),
                 };
@@ -645,7 +669,7 @@ impl Sensitivity {
                     ws.lambda[r],
                     std::array::from_fn(|l| {
                         if l < count {
-                            self.dlambda[(first + l) * self.m + r]
+                            self.dlambda[index[l] * self.m + r]
                         } else {
                             0.0
                         }
@@ -676,7 +700,7 @@ impl Sensitivity {
             };
             for l in 0..count {
                 let lane = |v: &V3<Dual>| crate::math::lane3(v, l);
-                self.reactions[j * np + first + l] = ReactionDerivative {
+                self.reactions[j * np + index[l]] = ReactionDerivative {
                     force_on_i_w: lane(&fi),
                     torque_on_i_w: lane(&ti),
                     force_on_j_w: lane(&fj),
@@ -697,7 +721,7 @@ impl Sensitivity {
             energy += (m * v.dot(&v) + w.dot(&jw)).scale(0.5);
         }
         for l in 0..count {
-            self.kinetic_energy[first + l] = energy.du[l];
+            self.kinetic_energy[index[l]] = energy.du[l];
         }
     }
 }
@@ -856,92 +880,120 @@ pub fn sensitivity_step(
         model.bodies().len(),
     );
     let dim = n + m;
-    let mut first = 0;
+    // Whether the dual rows hold this state's Jacobians (after a velocity level).
+    let mut rows_current = false;
     for g in 0..sens.groups.len() {
         let count = sens.groups[g].count;
+        let index = sens.groups[g].index;
+        let kinematic = sens.groups[g].kinematic;
         let dt: [f64; LANES] = std::array::from_fn(|l| sens.groups[g].time_rate[l] * state.time);
-        // Position level: G dq = -(Phi_p + Phi_t dt), zero but in the seeded blocks.
-        for k in 0..nb {
-            sens.bodies[k] = dual_body(
-                &state.kin(k),
-                &state.angular_velocity_b[k],
-                &BodySeed::default(),
-            );
-        }
-        let seeded = std::mem::take(&mut sens.groups[g].seeded_blocks);
-        sens.evaluate(model, state, g, dt, Need::Positions, Some(&seeded));
-        sens.rhs.fill(0.0);
-        for &b in &seeded {
-            let block = &model.constraint_blocks()[b];
-            for (i, phi) in sens.rows[b].phi.iter().enumerate() {
-                let r = block.first_row + i;
-                if ws.row_active[r] {
+        if !kinematic {
+            // Masses, inertias, gravity, force laws: the kinematics do not move.
+            for &p in &index[..count] {
+                sens.dtime[p] = 0.0;
+                for k in 0..nb {
+                    sens.dq[p * nb + k] = [Vec3::zeros(); 2];
+                    sens.dnu[p * nb + k] = [Vec3::zeros(); 2];
+                }
+            }
+            sens.dual_kinematics(state, g, false, false);
+            if rows_current {
+                for rows in &mut sens.rows {
+                    for jac in &mut rows.jac {
+                        jac.lin_w = jac.lin_w.map(|d| Dual::cst(d.re()));
+                        jac.ang_w = jac.ang_w.map(|d| Dual::cst(d.re()));
+                    }
+                }
+            } else {
+                sens.evaluate(model, state, g, dt, Need::Positions, None);
+                rows_current = true;
+            }
+        } else {
+            // Position level: G dq = -(Phi_p + Phi_t dt), zero but in the seeded blocks.
+            for k in 0..nb {
+                sens.bodies[k] = dual_body(
+                    &state.kin(k),
+                    &state.angular_velocity_b[k],
+                    &BodySeed::default(),
+                );
+            }
+            let seeded = std::mem::take(&mut sens.groups[g].seeded_blocks);
+            sens.evaluate(model, state, g, dt, Need::Positions, Some(&seeded));
+            sens.rhs.fill(0.0);
+            for &b in &seeded {
+                let block = &model.constraint_blocks()[b];
+                for (i, phi) in sens.rows[b].phi.iter().enumerate() {
+                    let r = block.first_row + i;
+                    if ws.row_active[r] {
+                        for l in 0..count {
+                            sens.rhs[l * dim + n + r] = -ws.row_scale[r] * phi.du[l];
+                        }
+                    }
+                }
+            }
+            sens.groups[g].seeded_blocks = seeded;
+            ws.stats.solves += count;
+            ws.solver
+                .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
+            for (l, dt_l) in dt.iter().enumerate().take(count) {
+                let p = index[l];
+                sens.dtime[p] = *dt_l;
+                for k in 0..nb {
+                    let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
+                    let rot = ws.kin[k].rot_wb;
+                    sens.dq[p * nb + k] = [
+                        Vec3::new(x[0], x[1], x[2]),
+                        rot * Vec3::new(x[3], x[4], x[5]),
+                    ];
+                }
+            }
+            // Velocity level: G dnu = d(vel_rhs) - d(G) nu, nu held.
+            sens.dual_kinematics(state, g, true, false);
+            sens.evaluate(model, state, g, dt, Need::Positions, None);
+            rows_current = true;
+            sens.rhs.fill(0.0);
+            for (block, rows) in model.constraint_blocks().iter().zip(&sens.rows) {
+                let bodies = model.block_bodies(block);
+                let nbb = bodies.len();
+                for i in 0..block.rows {
+                    let r = block.first_row + i;
+                    if !ws.row_active[r] {
+                        continue;
+                    }
+                    let mut g_nu = Dual::zero();
+                    for (t, b) in bodies.iter().enumerate() {
+                        if let Some(k) = b.moving() {
+                            let jac = &rows.jac[i * nbb + t];
+                            let body = &sens.bodies[k];
+                            g_nu += jac.lin_w.dot(&cst3(&state.velocity_w[k]))
+                                + jac.ang_w.dot(&body.omega_w);
+                        }
+                    }
                     for l in 0..count {
-                        sens.rhs[l * dim + n + r] = -ws.row_scale[r] * phi.du[l];
+                        sens.rhs[l * dim + n + r] =
+                            ws.row_scale[r] * (rows.vel_rhs[i].du[l] - g_nu.du[l]);
                     }
                 }
             }
-        }
-        sens.groups[g].seeded_blocks = seeded;
-        ws.stats.solves += count;
-        ws.solver
-            .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
-        for (l, dt_l) in dt.iter().enumerate().take(count) {
-            let p = first + l;
-            sens.dtime[p] = *dt_l;
-            for k in 0..nb {
-                let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
-                let rot = ws.kin[k].rot_wb;
-                sens.dq[p * nb + k] = [
-                    Vec3::new(x[0], x[1], x[2]),
-                    rot * Vec3::new(x[3], x[4], x[5]),
-                ];
-            }
-        }
-        // Velocity level: G dnu = d(vel_rhs) - d(G) nu, nu held.
-        sens.dual_kinematics(state, g, first, true, false);
-        sens.evaluate(model, state, g, dt, Need::Positions, None);
-        sens.rhs.fill(0.0);
-        for (block, rows) in model.constraint_blocks().iter().zip(&sens.rows) {
-            let bodies = model.block_bodies(block);
-            let nbb = bodies.len();
-            for i in 0..block.rows {
-                let r = block.first_row + i;
-                if !ws.row_active[r] {
-                    continue;
-                }
-                let mut g_nu = Dual::zero();
-                for (t, b) in bodies.iter().enumerate() {
-                    if let Some(k) = b.moving() {
-                        let jac = &rows.jac[i * nbb + t];
-                        let body = &sens.bodies[k];
-                        g_nu += jac.lin_w.dot(&cst3(&state.velocity_w[k]))
-                            + jac.ang_w.dot(&body.omega_w);
-                    }
-                }
-                for l in 0..count {
-                    sens.rhs[l * dim + n + r] =
-                        ws.row_scale[r] * (rows.vel_rhs[i].du[l] - g_nu.du[l]);
+            ws.stats.solves += count;
+            ws.solver
+                .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
+            for l in 0..count {
+                let p = index[l];
+                for k in 0..nb {
+                    let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
+                    sens.dnu[p * nb + k] =
+                        [Vec3::new(x[0], x[1], x[2]), Vec3::new(x[3], x[4], x[5])];
                 }
             }
+            // Acceleration level (the rows keep the velocity level's Jacobians, at dq).
+            sens.dual_kinematics(state, g, true, true);
+            sens.evaluate(model, state, g, dt, Need::Gamma, None);
         }
-        ws.stats.solves += count;
-        ws.solver
-            .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
-        for l in 0..count {
-            let p = first + l;
-            for k in 0..nb {
-                let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
-                sens.dnu[p * nb + k] = [Vec3::new(x[0], x[1], x[2]), Vec3::new(x[3], x[4], x[5])];
-            }
-        }
-        // Acceleration level (the rows keep the velocity level's Jacobians, at dq).
-        sens.dual_kinematics(state, g, first, true, true);
-        sens.evaluate(model, state, g, dt, Need::Gamma, None);
         for k in 0..nb {
             let mut d = [Vec3::zeros(); LANES];
             for (l, dl) in d.iter_mut().enumerate().take(count) {
-                *dl = sens.dnu[(first + l) * nb + k][1];
+                *dl = sens.dnu[index[l] * nb + k][1];
             }
             sens.omega_b[k] = dual3(&state.angular_velocity_b[k], &d);
         }
@@ -972,7 +1024,14 @@ pub fn sensitivity_step(
                 }
             }
         }
-        for (block, rows) in model.constraint_blocks().iter().zip(&sens.rows) {
+        // The Jacobians' and gamma's derivatives, zero in a group that
+        // does not move the kinematics.
+        let moved = if kinematic {
+            model.constraint_blocks()
+        } else {
+            &[]
+        };
+        for (block, rows) in moved.iter().zip(&sens.rows) {
             let bodies = model.block_bodies(block);
             let nbb = bodies.len();
             for i in 0..block.rows {
@@ -1002,7 +1061,7 @@ pub fn sensitivity_step(
         ws.solver
             .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
         for l in 0..count {
-            let p = first + l;
+            let p = index[l];
             for k in 0..nb {
                 let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
                 sens.dnu_dot[p * nb + k] =
@@ -1012,8 +1071,7 @@ pub fn sensitivity_step(
                 sens.dlambda[p * m + r] = ws.row_scale[r] * sens.rhs[l * dim + n + r];
             }
         }
-        sens.joint_outputs(model, ws, g, first);
-        first += count;
+        sens.joint_outputs(model, ws, g);
     }
     sens.stamp = Some(motion_fingerprint(state));
     Ok(())
