@@ -117,6 +117,16 @@ impl PathParameter {
             .map(|(k, w)| (self.value + k * self.step, w / self.step))
     }
 
+    /// The parameters at the formula's points with their weights.
+    fn point_params(
+        &self,
+        params: &ExpanderParams,
+    ) -> Result<Vec<(ExpanderParams, f64)>, ExpanderError> {
+        self.points()
+            .map(|(value, w)| Ok((params.with(&self.path, value)?, w)))
+            .collect()
+    }
+
     /// The derivative of a closed form `f` of the parameters, by the same
     /// differences as the model data.
     pub fn closed_form_derivative(
@@ -124,13 +134,18 @@ impl PathParameter {
         params: &ExpanderParams,
         f: impl Fn(&ExpanderParams) -> f64,
     ) -> Result<f64, ExpanderError> {
-        let at = f(params);
-        let mut sum = 0.0;
-        for (value, w) in self.points() {
-            sum += w * (f(&params.with(&self.path, value)?) - at);
-        }
-        Ok(sum)
+        Ok(difference(params, &self.point_params(params)?, f))
     }
+}
+
+/// The difference formula over the parameters at its points.
+fn difference(
+    params: &ExpanderParams,
+    points: &[(ExpanderParams, f64)],
+    f: impl Fn(&ExpanderParams) -> f64,
+) -> f64 {
+    let at = f(params);
+    points.iter().map(|(q, w)| w * (f(q) - at)).sum()
 }
 
 fn not_differentiable(path: &str, reason: impl Into<String>) -> ExpanderError {
@@ -225,14 +240,13 @@ pub fn default_paths(params: &ExpanderParams) -> Result<Vec<String>, ExpanderErr
 /// formula's points, and for the speed the time scale of outputs at fixed
 /// shaft angles (t = phi / omega: dt/dn = -t / n).
 fn multibody_parameter(
-    params: &ExpanderParams,
     p: &PathParameter,
+    points: &[(ExpanderParams, f64)],
     base: &Model,
 ) -> Result<Parameter, ExpanderError> {
     let mut models = Vec::new();
-    for (value, w) in p.points() {
-        let q = params.with(&p.path, value)?;
-        models.push((build_expander(&q, revolution_drive(&q).0)?.model, w));
+    for (q, w) in points {
+        models.push((build_expander(q, revolution_drive(q).0)?.model, *w));
     }
     let refs: Vec<(&Model, f64)> = models.iter().map(|(m, w)| (m, *w)).collect();
     let mut parameter = Parameter::from_weighted_models(&p.path, base, &refs)?;
@@ -422,9 +436,14 @@ pub fn run_revolution_sensitivities_with(
         .map(|p| path_parameter(params, p))
         .collect::<Result<Vec<_>, _>>()?;
     let ex = build_expander(params, revolution_drive(params).0)?;
+    let points = parameters
+        .iter()
+        .map(|p| p.point_params(params))
+        .collect::<Result<Vec<_>, _>>()?;
     let seeds = parameters
         .iter()
-        .map(|p| multibody_parameter(params, p, &ex.model))
+        .zip(&points)
+        .map(|(p, points)| multibody_parameter(p, points, &ex.model))
         .collect::<Result<Vec<_>, _>>()?;
     let mut sens = Sensitivity::new(&ex.model, &seeds)?;
     let mut reader = RateReader::new(&ex, &seeds)?;
@@ -448,10 +467,10 @@ pub fn run_revolution_sensitivities_with(
     let mut figures = Vec::new();
     for (figure, derivatives) in merit.finish_with_rates(&info) {
         let derivatives = match figure.name.as_str() {
-            "steam_work_j" => closed_form(params, &parameters, |q| {
+            "steam_work_j" => closed_form(params, &points, |q| {
                 SteamModel::from_params(q).total_work_per_revolution_j()
-            })?,
-            "total_mass_kg" => closed_form(params, &parameters, ExpanderParams::total_mass_kg)?,
+            }),
+            "total_mass_kg" => closed_form(params, &points, ExpanderParams::total_mass_kg),
             _ if derivatives.len() == parameters.len() => derivatives,
             _ => continue, // a peak's angle
         };
@@ -470,13 +489,10 @@ pub fn run_revolution_sensitivities_with(
 /// The derivatives of a closed form with respect to every parameter.
 fn closed_form(
     params: &ExpanderParams,
-    parameters: &[PathParameter],
+    points: &[Vec<(ExpanderParams, f64)>],
     f: impl Fn(&ExpanderParams) -> f64,
-) -> Result<Vec<f64>, ExpanderError> {
-    parameters
-        .iter()
-        .map(|p| p.closed_form_derivative(params, &f))
-        .collect()
+) -> Vec<f64> {
+    points.iter().map(|p| difference(params, p, &f)).collect()
 }
 
 /// The names of the figures of merit that a sensitivity run of `params`
