@@ -19,14 +19,20 @@
 //! alone (no kinematic parameter in the analysis) give the same.
 //!
 //! Slider-crank (crank r turned at constant rate W from theta0, rod l,
-//! slider on x): x(theta) = r cos + s, s = sqrt(l^2 - r^2 sin^2),
-//! x' = -r sin - r^2 sin cos / s, x'' = -r cos - r^2 cos(2 theta) / s
-//! - r^4 sin^2 cos^2 / s^3 (derivatives in theta), and with theta'' = 0 the
-//! slider's velocity W x' and acceleration W^2 x''. Their derivatives with
-//! respect to r and l are those of these closed forms, taken exactly by
-//! evaluating them in dual numbers, and compared with the sensitivities
-//! of the slider's position, velocity and acceleration (r and l are marker
-//! placements, declared through models built around them).
+//! slider on x), derivatives in theta:
+//!
+//! ```text
+//! x = r cos + s,  s = sqrt(l^2 - r^2 sin^2)
+//! x' = -r sin - r^2 sin cos / s
+//! x'' = -r cos - r^2 cos(2 theta) / s - r^4 sin^2 cos^2 / s^3
+//! ```
+//!
+//! and with theta'' = 0 the slider's velocity is W x' and its acceleration
+//! W^2 x''. Their derivatives with respect to r and l are those of these
+//! closed forms, taken exactly by evaluating them in dual numbers, and
+//! compared with the sensitivities of the slider's position, velocity and
+//! acceleration (r and l are marker placements, declared through models
+//! built around them).
 //!
 //! Tolerance: 1e-9 of each quantity's scale. The sensitivities are exact up
 //! to the assembly tolerance (1e-11 of the length scale) and the seeds'
@@ -287,7 +293,7 @@ fn slider_crank_kinematics_follow_the_closed_form_in_crank_and_rod_length() {
     assert!((state.velocity_w[k].x - closed[1].re).abs() < 1e-9 * closed[1].re.abs());
     assert!((state.acceleration_w[k].x - closed[2].re).abs() < 1e-9 * closed[2].re.abs());
     sensitivity_step(m, &state, &mut ws, &mut sens).unwrap();
-    for p in 0..2 {
+    for (p, param) in params.iter().enumerate() {
         let got = [
             sens.pose(p, k).0.x,
             sens.velocity(p, k).0.x,
@@ -299,7 +305,7 @@ fn slider_crank_kinematics_follow_the_closed_form_in_crank_and_rod_length() {
             assert!(
                 (g - w).abs() <= 1e-9 * scale,
                 "d/d{} of slider level {level}: sensitivity {g:.12e}, closed form {w:.12e}",
-                params[p].name
+                param.name
             );
         }
     }

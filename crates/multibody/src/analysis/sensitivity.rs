@@ -561,8 +561,7 @@ impl Sensitivity {
         let index = self.groups[g].index;
         for k in 0..self.nb {
             let mut seed = BodySeed::default();
-            for l in 0..count {
-                let p = index[l];
+            for (l, &p) in index[..count].iter().enumerate() {
                 if positions {
                     seed.dx_w[l] = self.dq[p * self.nb + k][0];
                     seed.dtheta_w[l] = self.dq[p * self.nb + k][1];
@@ -654,8 +653,8 @@ impl Sensitivity {
             let slip = ki.point_velocity_w(&(p0 - ki.position_w))
                 - kj.point_velocity_w(&(p0 - kj.position_w));
             let spin = ki.omega_w - kj.omega_w;
-            for l in 0..count {
-                self.relative[j * np + index[l]] = RelativeMotionDerivative {
+            for (l, &p) in index[..count].iter().enumerate() {
+                self.relative[j * np + p] = RelativeMotionDerivative {
                     velocity_w: crate::math::lane3(&slip, l),
                     angular_velocity_w: crate::math::lane3(&spin, l),
                 };
@@ -698,9 +697,9 @@ impl Sensitivity {
             } else {
                 (V3::zeros(), V3::zeros(), p0)
             };
-            for l in 0..count {
+            for (l, &p) in index[..count].iter().enumerate() {
                 let lane = |v: &V3<Dual>| crate::math::lane3(v, l);
-                self.reactions[j * np + index[l]] = ReactionDerivative {
+                self.reactions[j * np + p] = ReactionDerivative {
                     force_on_i_w: lane(&fi),
                     torque_on_i_w: lane(&ti),
                     force_on_j_w: lane(&fj),
@@ -720,8 +719,8 @@ impl Sensitivity {
             let jw = inertia_dual(&b.inertia_b, &group.inertia[k]) * w;
             energy += (m * v.dot(&v) + w.dot(&jw)).scale(0.5);
         }
-        for l in 0..count {
-            self.kinetic_energy[index[l]] = energy.du[l];
+        for (l, &p) in index[..count].iter().enumerate() {
+            self.kinetic_energy[p] = energy.du[l];
         }
     }
 }
@@ -978,8 +977,7 @@ pub fn sensitivity_step(
             ws.stats.solves += count;
             ws.solver
                 .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
-            for l in 0..count {
-                let p = index[l];
+            for (l, &p) in index[..count].iter().enumerate() {
                 for k in 0..nb {
                     let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
                     sens.dnu[p * nb + k] =
@@ -1060,8 +1058,7 @@ pub fn sensitivity_step(
         ws.stats.solves += count;
         ws.solver
             .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
-        for l in 0..count {
-            let p = index[l];
+        for (l, &p) in index[..count].iter().enumerate() {
             for k in 0..nb {
                 let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
                 sens.dnu_dot[p * nb + k] =
