@@ -7,11 +7,12 @@
 //! shaft and the plate off O and the plate's transverse inertias 3 % above
 //! the triangle inequality's bound (the paper's flat plate is on it), and
 //! the cylinder radius 1 mm above the paper's eq. 2 value (there the
-//! offset e0 = 0 is where the geometry's |e0| has its kink), so
-//! that every path is differentiated by central differences of its model
-//! data, and every one has an effect to compare. The phase boundaries of the steam cycle (40, 170 and 190 deg
-//! of crank angle, cylinder i at shaft angle phi - 72 i deg) fall on no
-//! step, so every signal is smooth in every parameter at every step.
+//! offset e0 = 0 is where the geometry's |e0| has its kink), so that every
+//! path is differentiated by central differences of its model data, and
+//! every one has an effect to compare. The phase boundaries of the steam
+//! cycle (40, 170 and 190 deg of crank angle, cylinder i at shaft angle
+//! phi - 72 i deg) fall on no step, so every signal is smooth in every
+//! parameter at every step. The run takes about a second in release mode.
 //!
 //! Reference: for path p with h = 1e-3 |p|, the revolutions rebuilt at p +-
 //! h and p +- 2h (`ExpanderParams::with`, each solved from scratch at the
@@ -28,7 +29,8 @@
 //! moment) has no relative accuracy of its own, and normalising it by
 //! itself would test noise. 1e-6 is well above both error sources and
 //! far below any error of a missing or wrong term (those show as 1e-3 and
-//! more of the scale).
+//! more of the scale). One exception, see [`relative`]: the rods'
+//! transverse inertias, to 1e-4.
 //!
 //! Figures of merit: a peak's derivative is its signal's at the peak's
 //! step, so it is compared with the differences of that signal at that

@@ -88,7 +88,8 @@ pub(crate) struct RunArgs {
 
 #[derive(Args)]
 pub(crate) struct SensitivityArgs {
-    /// Shaft speed [rpm] (greater than 0).
+    /// Shaft speed [rpm] (at 0 a quasi-static sweep, without the speed
+    /// among the parameters).
     #[arg(long, allow_negative_numbers = true)]
     rpm: f64,
     /// Filling angle [deg] (steam admission after top dead centre).
