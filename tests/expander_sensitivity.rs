@@ -5,16 +5,15 @@
 //! The case: 3000 rpm, filling 40 deg, condenser angle 20 deg, 24 steps per
 //! revolution (15 deg), back pressure 2 bar, the centres of mass of the
 //! shaft and the plate off O and the plate's transverse inertias 3 % above
-//! the triangle inequality's bound (the paper's flat plate is on it), and
-//! the cylinder radius 1 mm above the paper's eq. 2 value (there the
-//! offset e0 = 0 is where the geometry's |e0| has its kink), so that every
-//! path is differentiated by central differences of its model data, and
+//! the triangle inequality's bound (the paper's flat plate is on it), so
+//! that every path is differentiated by central differences of its model data, and
 //! every one has an effect to compare. The phase boundaries of the steam
 //! cycle (40, 170 and 190 deg of crank angle, cylinder i at shaft angle
 //! phi - 72 i deg) fall on no step, so every signal is smooth in every
 //! parameter at every step. The run takes about a second in release mode.
 //!
-//! Reference: for path p with h = 1e-3 |p|, the revolutions rebuilt at p +-
+//! Reference: for path p with h = 1e-3 |p| (1e-4 for the cylinder radius,
+//! see [`reference_step`]), the revolutions rebuilt at p +-
 //! h and p +- 2h (`ExpanderParams::with`, each solved from scratch at the
 //! same shaft angles), D(h) = (y(p + h) - y(p - h)) / 2h, and Richardson's
 //! (4 D(h) - D(2h)) / 3: truncation O(h^4) (about 1e-12 relative) and
@@ -60,10 +59,20 @@ fn case() -> ExpanderParams {
         [bodies.plate]
         inertia_kgm2 = [3.1e-3, 3.1e-3, 6e-3]
     ";
-    let mut p = ExpanderParams::from_toml_str(text).unwrap();
-    let eq2 = expander::geometry::ExpanderGeometry::from_params(&p).cylinder_radius_m;
-    p.geometry.cylinder_radius_m = Some(eq2 + 1e-3);
-    p
+    ExpanderParams::from_toml_str(text).unwrap()
+}
+
+/// The reference's step relative to the value: 1e-3, but 1e-4 for the
+/// cylinder radius. A rod's lateral offset sqrt(e0^2 + d^2 - 2 e0 d cos)
+/// varies with the radius (through e0) on the scale of d = 1.8 mm, so that
+/// 1e-3 of the 57 mm radius would leave a truncation of (h/d)^4, about
+/// 1e-6, in the differences.
+fn reference_step(path: &str) -> f64 {
+    if path == "geometry.cylinder_radius_m" {
+        1e-4
+    } else {
+        1e-3
+    }
 }
 
 /// The relative tolerance of path `path`: 1e-6, but 1e-4 for the rods'
@@ -129,7 +138,7 @@ fn every_signal_and_figure_matches_richardson_differences_for_every_parameter() 
     for (k, p) in run.parameters.iter().enumerate() {
         let mut worst = (0.0f64, String::new());
         assert_eq!(p.differences.name(), "central", "{}", p.path);
-        let h = 1e-3 * p.value.abs();
+        let h = reference_step(&p.path) * p.value.abs();
         let at = |d: f64| revolution(&base, &p.path, p.value + d);
         let (up, down, up2, down2) = (at(h), at(-h), at(2.0 * h), at(-2.0 * h));
         let richardson = |f: &dyn Fn(&StepRecord) -> f64, s: usize| {
