@@ -1,12 +1,16 @@
 //! The hot step allocates nothing: a counting global allocator around
-//! inverse-dynamics steps of the expander (after the first step). Only the
+//! inverse-dynamics steps of the expander (after the first step), and
+//! around the same steps each followed by a sensitivity step (one group of
+//! a kinematic parameter, the time scale, and two of masses and gravity). Only the
 //! stepping thread's allocations count (the test harness's own threads may
 //! allocate at any time).
 
 #[path = "../benches/support/expander_case.rs"]
 mod expander_case;
 
-use multibody::analysis::{inverse_dynamics_step, AssemblyOptions};
+use multibody::analysis::{
+    inverse_dynamics_step, sensitivity_step, AssemblyOptions, Parameter, Seed, Sensitivity,
+};
 use multibody::kkt::KktStrategy;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -82,4 +86,41 @@ fn expander_steps_do_not_allocate() {
         "stats after 362 steps: {s:?}; allocations on other threads meanwhile: {}",
         OTHER_THREADS.load(Ordering::SeqCst)
     );
+    // Sensitivity steps (in this test: the counter is global).
+    let mut params = vec![Parameter {
+        name: "time scale".into(),
+        seeds: vec![Seed::TimeScale { rate: -1e-3 }],
+    }];
+    for (i, &piston) in ex.pistons.iter().enumerate() {
+        params.push(Parameter {
+            name: format!("piston {i} mass"),
+            seeds: vec![Seed::BodyMass {
+                body: piston,
+                d: 1.0,
+            }],
+        });
+    }
+    for k in 0..4 {
+        params.push(Parameter {
+            name: format!("gravity {k}"),
+            seeds: vec![Seed::Gravity {
+                d_w: multibody::Vec3::new(0.0, 0.0, -1.0 - k as f64),
+            }],
+        });
+    }
+    let mut sens = Sensitivity::new(m, &params).unwrap();
+    let t0 = state.time;
+    inverse_dynamics_step(m, &mut state, &mut ws, t0 + dt, &opts).unwrap();
+    sensitivity_step(m, &state, &mut ws, &mut sens).unwrap();
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    COUNTING.store(true, Ordering::SeqCst);
+    for k in 2..38 {
+        inverse_dynamics_step(m, &mut state, &mut ws, t0 + k as f64 * dt, &opts).unwrap();
+        sensitivity_step(m, &state, &mut ws, &mut sens).unwrap();
+    }
+    COUNTING.store(false, Ordering::SeqCst);
+    let n = ALLOCATIONS.load(Ordering::SeqCst) - before;
+    assert_eq!(n, 0, "{n} allocations in 36 steps with sensitivities");
+    // The groups did something: gravity moves the reactions.
+    assert!(sens.multipliers(5).iter().any(|x| *x != 0.0));
 }
