@@ -3,34 +3,10 @@
 //! columns against the plain run's values), and bad input writing nothing.
 
 use std::collections::HashSet;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_expander"))
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("expander-sens-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
-
-fn files_in(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .map(|r| {
-            r.filter_map(|e| e.ok())
-                .map(|e| e.file_name().to_string_lossy().into_owned())
-                .collect()
-        })
-        .unwrap_or_default();
-    v.sort();
-    v
-}
-
-fn expander(args: &[&str], out: &Path) -> Output {
-    bin().args(args).arg("--out").arg(out).output().unwrap()
-}
+mod support;
+use support::{bin, expander, files_in, temp_dir};
 
 /// A CSV table: header and rows (an empty field is NaN).
 struct Csv {

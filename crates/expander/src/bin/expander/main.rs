@@ -88,16 +88,10 @@ pub(crate) struct RunArgs {
 
 #[derive(Args)]
 pub(crate) struct SensitivityArgs {
-    /// Shaft speed [rpm] (at 0 a quasi-static sweep, without the speed
-    /// among the parameters).
-    #[arg(long, allow_negative_numbers = true)]
-    rpm: f64,
-    /// Filling angle [deg] (steam admission after top dead centre).
-    #[arg(long, conflicts_with = "no_steam", allow_negative_numbers = true)]
-    fill: Option<f64>,
-    /// No steam: zero pressure in every cylinder.
-    #[arg(long)]
-    no_steam: bool,
+    /// The operating point (at 0 rpm a quasi-static sweep, without the
+    /// speed among the parameters), the parameter file and the output.
+    #[command(flatten)]
+    case: RunArgs,
     /// Parameter paths to differentiate with respect to, comma-separated
     /// (default: every continuous path that changes the revolution; see
     /// `expander params --list`).
@@ -107,8 +101,6 @@ pub(crate) struct SensitivityArgs {
     /// `sensitivity_figures.json`, e.g. `shaft_bearing_moment_peak_nm`).
     #[arg(long, default_value = sensitivity::DEFAULT_TORNADO)]
     tornado: String,
-    #[command(flatten)]
-    common: PaperArgs,
 }
 
 #[derive(Args)]

@@ -109,7 +109,9 @@ pub(crate) fn paper(args: &PaperArgs) -> Result<(), ExpanderError> {
     ))
 }
 
-pub(crate) fn run(args: &RunArgs) -> Result<(), ExpanderError> {
+/// The parameters of one operating point: the file's (or the defaults)
+/// with the speed, filling and step count of the command line, validated.
+pub(crate) fn operating_point(args: &RunArgs) -> Result<ExpanderParams, ExpanderError> {
     let c = &args.common;
     let mut p = load_params(c.params.as_deref())?;
     p.operation.speed_rpm = args.rpm;
@@ -122,6 +124,12 @@ pub(crate) fn run(args: &RunArgs) -> Result<(), ExpanderError> {
         p.operation.steps_per_revolution = k;
     }
     p.validate()?;
+    Ok(p)
+}
+
+pub(crate) fn run(args: &RunArgs) -> Result<(), ExpanderError> {
+    let c = &args.common;
+    let p = operating_point(args)?;
     let mut set = OutputSet::create(&c.out)?;
     let (line, trace) = run_case(&p, &mut set)?;
     let name = case_name(&p);

@@ -1,7 +1,8 @@
 //! `expander sensitivity`: exact derivatives of a revolution's signals and
 //! figures of merit with respect to parameter paths.
 
-use crate::{load_params, progress_bar, say, SensitivityArgs};
+use crate::revolution::operating_point;
+use crate::{progress_bar, say, SensitivityArgs};
 use expander::error::{short_number, ExpanderError};
 use expander::report::files::OutputSet;
 use expander::report::sensitivity::{SensitivityReport, SensitivityTables, FIGURES_FILE};
@@ -21,18 +22,8 @@ const TORNADO_BARS: usize = 15;
 const QUIET_START: Duration = Duration::from_secs(1);
 
 pub(crate) fn sensitivity(args: &SensitivityArgs) -> Result<(), ExpanderError> {
-    let c = &args.common;
-    let mut p = load_params(c.params.as_deref())?;
-    p.operation.speed_rpm = args.rpm;
-    if args.no_steam {
-        p.operation.filling_deg = None;
-    } else if let Some(f) = args.fill {
-        p.operation.filling_deg = Some(f);
-    }
-    if let Some(k) = c.steps {
-        p.operation.steps_per_revolution = k;
-    }
-    p.validate()?;
+    let c = &args.case.common;
+    let p = operating_point(&args.case)?;
     let paths = match &args.wrt {
         Some(list) => list.clone(),
         None => default_paths(&p)?,
