@@ -82,6 +82,23 @@ pub enum ExpanderError {
     /// A result that cannot be right (a non-finite output, a stalled shaft).
     #[error("{0}")]
     Output(String),
+    /// A derivative that cannot be taken: a count, an absent value, the
+    /// speed of a quasi-static sweep, a parameter at limits on both sides.
+    #[error("cannot differentiate with respect to `{path}`: {reason}")]
+    NotDifferentiable {
+        /// The parameter path.
+        path: String,
+        /// Why.
+        reason: String,
+    },
+    /// A figure of merit that the run does not have, with the nearest one.
+    #[error("unknown figure of merit `{name}`{}", nearest.as_ref().map(|n| format!("; did you mean `{n}`?")).unwrap_or_default())]
+    UnknownFigure {
+        /// The name asked for.
+        name: String,
+        /// The nearest name the run has.
+        nearest: Option<String>,
+    },
 }
 
 impl ExpanderError {

@@ -190,15 +190,15 @@ impl ExpanderParams {
         }
     }
 
-    /// Whether the value at `path` is a real number or a count (the error
-    /// for an unknown path suggests the nearest one).
+    /// Whether the value at `path` is a real number or a count (an error
+    /// naming the nearest path for an unknown one).
     pub fn kind_of(&self, path: &str) -> Result<ValueKind, ParamError> {
         self.check_path(path)?;
         let mut table = to_table(self)?;
-        match slot(&mut table, path) {
-            Some(Value::Integer(_)) => Ok(ValueKind::Integer),
-            _ => Ok(ValueKind::Real),
-        }
+        Ok(match slot(&mut table, path) {
+            Some(Value::Integer(_)) => ValueKind::Integer,
+            _ => ValueKind::Real,
+        })
     }
 
     /// These parameters with `value` at `path`, validated: the error names

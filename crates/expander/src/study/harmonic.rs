@@ -40,6 +40,19 @@ impl FirstHarmonic {
         let [re, im] = self.amplitude();
         re.hypot(im)
     }
+
+    /// The derivative of [`FirstHarmonic::magnitude`] when the samples move
+    /// at the rates whose harmonic is `rate` (taken at the same angles):
+    /// (re d_re + im d_im) / |c_1|, 0 where c_1 = 0.
+    pub fn magnitude_rate(&self, rate: &FirstHarmonic) -> f64 {
+        let ([re, im], [d_re, d_im]) = (self.amplitude(), rate.amplitude());
+        let m = re.hypot(im);
+        if m > 0.0 {
+            (re * d_re + im * d_im) / m
+        } else {
+            0.0
+        }
+    }
 }
 
 #[cfg(test)]

@@ -29,7 +29,7 @@ pub enum Signal {
 
 /// Euclidean norm and its derivative along `dv`: |v|' = v . dv / |v| (0 at v = 0,
 /// the one-sided value of a norm's kink is not a derivative).
-fn norm_and_rate(v: Vec3, dv: Vec3) -> (f64, f64) {
+pub(crate) fn norm_and_rate(v: Vec3, dv: Vec3) -> (f64, f64) {
     let n = v.norm();
     let rate = if n > 0.0 { v.dot(&dv) / n } else { 0.0 };
     (n, rate)
@@ -112,6 +112,9 @@ struct Tracker {
     best: Option<(f64, Signal, usize, f64)>,
     sum: f64,
     count: usize,
+    /// Per parameter: the derivative of the best value's signal at its step
+    /// (peaks), or the sum of the signal's derivatives (means).
+    rates: Vec<f64>,
 }
 
 impl Tracker {
@@ -123,10 +126,14 @@ impl Tracker {
             best: None,
             sum: -0.0,
             count: 0,
+            rates: Vec::new(),
         }
     }
 
-    fn add(&mut self, step: usize, rec: &StepRecord) {
+    /// Adds a step; `rates` are the records of its derivatives, one per
+    /// parameter (none for the figures alone).
+    fn add(&mut self, step: usize, rec: &StepRecord, rates: &[StepRecord]) {
+        self.rates.resize(rates.len(), 0.0);
         for &s in &self.signals {
             let x = s.value(rec);
             let better = match (self.best, self.reduction) {
@@ -137,8 +144,18 @@ impl Tracker {
             };
             if better {
                 self.best = Some((x, s, step, rec.phi_rad.to_degrees()));
+                if self.reduction != Reduction::Mean {
+                    for (r, rate) in self.rates.iter_mut().zip(rates) {
+                        *r = s.derivative(rec, rate);
+                    }
+                }
             }
             self.sum += x;
+            if self.reduction == Reduction::Mean {
+                for (r, rate) in self.rates.iter_mut().zip(rates) {
+                    *r += s.derivative(rec, rate);
+                }
+            }
         }
         self.count += 1;
     }
@@ -157,28 +174,41 @@ impl Tracker {
         }
     }
 
-    fn finish(self, out: &mut Vec<Figure>) {
+    /// The figures with their derivatives (none for a peak's angle).
+    fn finish(self, out: &mut Vec<(Figure, Vec<f64>)>) {
         match (self.reduction, self.best) {
-            (Reduction::Mean, _) => out.push(Figure {
-                name: self.name,
-                value: self.sum / self.count.max(1) as f64,
-                at: None,
-                at_phi_deg: None,
-            }),
+            (Reduction::Mean, _) => {
+                let n = self.count.max(1) as f64;
+                out.push((
+                    Figure {
+                        name: self.name,
+                        value: self.sum / n,
+                        at: None,
+                        at_phi_deg: None,
+                    },
+                    self.rates.iter().map(|r| r / n).collect(),
+                ))
+            }
             (_, Some((value, signal, step, phi_deg))) => {
                 let angle = self.angle_name();
-                out.push(Figure {
-                    name: self.name,
-                    value,
-                    at: Some((signal, step)),
-                    at_phi_deg: Some(phi_deg),
-                });
-                out.push(Figure {
-                    name: angle,
-                    value: phi_deg,
-                    at: None,
-                    at_phi_deg: None,
-                });
+                out.push((
+                    Figure {
+                        name: self.name,
+                        value,
+                        at: Some((signal, step)),
+                        at_phi_deg: Some(phi_deg),
+                    },
+                    self.rates,
+                ));
+                out.push((
+                    Figure {
+                        name: angle,
+                        value: phi_deg,
+                        at: None,
+                        at_phi_deg: None,
+                    },
+                    Vec::new(),
+                ));
             }
             (_, None) => {}
         }
@@ -192,6 +222,9 @@ pub struct MeritBuilder {
     /// First harmonics of the shaft bearing's moment and force (what
     /// counterweights balance), by [`MeritBuilder::HARMONICS`].
     harmonics: [FirstHarmonic; 2],
+    /// The same harmonics of the derivative records, one pair per parameter
+    /// (the harmonic is linear in the samples; the angles do not move).
+    harmonic_rates: Vec<[FirstHarmonic; 2]>,
     step: usize,
 }
 
@@ -245,6 +278,7 @@ impl MeritBuilder {
         MeritBuilder {
             trackers: t,
             harmonics: [FirstHarmonic::default(); 2],
+            harmonic_rates: Vec::new(),
             step: 0,
         }
     }
@@ -255,14 +289,39 @@ impl MeritBuilder {
     pub const HARMONICS: [&'static str; 2] =
         ["shaft_bearing_moment_h1_nm", "shaft_bearing_force_h1_n"];
 
+    /// The names of the figures that have derivatives, in output order:
+    /// the reductions, the first harmonics, then the steam work and the
+    /// total mass (not the peaks' angles).
+    pub fn differentiable_names(&self) -> Vec<String> {
+        let mut out: Vec<String> = self.trackers.iter().map(|t| t.name.clone()).collect();
+        out.extend(Self::HARMONICS.map(String::from));
+        out.extend(OTHER_FIGURES.map(String::from));
+        out
+    }
+
     /// Adds the next step.
     pub fn add(&mut self, rec: &StepRecord) {
+        self.add_with_rates(rec, &[]);
+    }
+
+    /// Adds the next step with the records of its derivatives with respect
+    /// to each parameter (`rates[p]`: every field d/dp): a peak's derivative
+    /// is its signal's at the peak's step, a mean's the mean of the
+    /// derivatives.
+    pub fn add_with_rates(&mut self, rec: &StepRecord, rates: &[StepRecord]) {
         for t in &mut self.trackers {
-            t.add(self.step, rec);
+            t.add(self.step, rec, rates);
         }
         let bearing = rec.shaft_bearing();
         self.harmonics[0].add(rec.phi_rad, bearing.torque_on_i_nm);
         self.harmonics[1].add(rec.phi_rad, bearing.force_on_i_n);
+        self.harmonic_rates
+            .resize(rates.len(), [FirstHarmonic::default(); 2]);
+        for (h, rate) in self.harmonic_rates.iter_mut().zip(rates) {
+            let d = rate.shaft_bearing();
+            h[0].add(rec.phi_rad, d.torque_on_i_nm);
+            h[1].add(rec.phi_rad, d.force_on_i_n);
+        }
         self.step += 1;
     }
 
@@ -279,26 +338,49 @@ impl MeritBuilder {
     /// peak followed by its angle, then the first harmonics, the steam work
     /// per revolution and the total mass.
     pub fn finish(self, info: &RevolutionInfo) -> Vec<Figure> {
+        self.finish_with_rates(info)
+            .into_iter()
+            .map(|(f, _)| f)
+            .collect()
+    }
+
+    /// [`MeritBuilder::finish`] with each figure's derivatives from
+    /// [`MeritBuilder::add_with_rates`]: one per parameter for the
+    /// reductions, none for a peak's angle (piecewise constant on the step
+    /// grid) and for the steam work and the mass (closed forms of the
+    /// parameters, not reductions of the records).
+    pub fn finish_with_rates(self, info: &RevolutionInfo) -> Vec<(Figure, Vec<f64>)> {
         let mut out = Vec::new();
         for t in self.trackers {
             t.finish(&mut out);
         }
-        for (name, h) in Self::HARMONICS.iter().zip(&self.harmonics) {
-            out.push(Figure {
-                name: name.to_string(),
-                value: h.magnitude(),
-                at: None,
-                at_phi_deg: None,
-            });
+        for (k, (name, h)) in Self::HARMONICS.iter().zip(&self.harmonics).enumerate() {
+            let rates = self
+                .harmonic_rates
+                .iter()
+                .map(|r| h.magnitude_rate(&r[k]))
+                .collect();
+            out.push((
+                Figure {
+                    name: name.to_string(),
+                    value: h.magnitude(),
+                    at: None,
+                    at_phi_deg: None,
+                },
+                rates,
+            ));
         }
         let values = [info.steam_work_j, info.params.total_mass_kg()];
         for (name, value) in OTHER_FIGURES.into_iter().zip(values) {
-            out.push(Figure {
-                name: name.into(),
-                value,
-                at: None,
-                at_phi_deg: None,
-            });
+            out.push((
+                Figure {
+                    name: name.into(),
+                    value,
+                    at: None,
+                    at_phi_deg: None,
+                },
+                Vec::new(),
+            ));
         }
         out
     }

@@ -11,6 +11,7 @@ mod free;
 mod optimize;
 mod params;
 mod revolution;
+mod sensitivity;
 mod sweep;
 
 use clap::{Args, Parser, Subcommand};
@@ -47,6 +48,11 @@ enum Command {
     /// within bounds, subject to limits on other figures: shaft
     /// counterweights against the shaft bearing's moment, for example.
     Optimize(optimize::OptimizeArgs),
+    /// Exact derivatives of every signal and figure of merit of one
+    /// revolution with respect to parameter paths, raw and normalised
+    /// (p/y dy/dp): a CSV per signal family, a JSON table of the figures of
+    /// merit and a tornado chart (SVG) of the largest influences on one figure.
+    Sensitivity(SensitivityArgs),
     /// Write the default parameters (the paper's values) as TOML to stdout or
     /// a file, or list every parameter path with its unit, default and limits.
     Params {
@@ -133,6 +139,23 @@ impl ExportArgs {
 }
 
 #[derive(Args)]
+pub(crate) struct SensitivityArgs {
+    /// The operating point (at 0 rpm a quasi-static sweep, without the
+    /// speed among the parameters), the parameter file and the output.
+    #[command(flatten)]
+    case: RunArgs,
+    /// Parameter paths to differentiate with respect to, comma-separated
+    /// (default: every continuous path that changes the revolution; see
+    /// `expander params --list`).
+    #[arg(long, value_delimiter = ',')]
+    wrt: Option<Vec<String>>,
+    /// The figure of merit of the tornado chart (a name of
+    /// `sensitivity_figures.json`, e.g. `shaft_bearing_moment_peak_nm`).
+    #[arg(long, default_value = sensitivity::DEFAULT_TORNADO)]
+    tornado: String,
+}
+
+#[derive(Args)]
 pub(crate) struct FreeArgs {
     /// Filling angle [deg] (default: the parameter file's, 15 deg).
     #[arg(long, allow_negative_numbers = true)]
@@ -195,9 +218,10 @@ fn main() {
         Some(Command::Paper(a)) => revolution::paper(&a),
         Some(Command::Run(a)) => revolution::run(&a),
         Some(Command::Free(a)) => free::free_run(&a),
-        Some(Command::Export(a)) => revolution::case_params(&a.as_run())
+        Some(Command::Export(a)) => revolution::operating_point(&a.as_run())
             .and_then(|p| expander::export::write_model_file(&p, &a.out)),
         Some(Command::Optimize(a)) => optimize::optimize_command(&a),
+        Some(Command::Sensitivity(a)) => sensitivity::sensitivity(&a),
         Some(Command::Params { out, list }) => params::params(out.as_deref(), list),
         Some(Command::Sweep(a)) => sweep::sweep(&a),
     };
