@@ -14,9 +14,10 @@ use multibody::analysis::{
 };
 use multibody::math::frame_from_z_axis;
 use multibody::{
-    Body, DrivenCoordinate, FrictionGeometry, JointFriction, ModelBuilder, MotionProfile, Rot,
-    State, Vec3, Workspace,
+    Body, DrivenCoordinate, ForceElement, FrictionGeometry, GearPair, JointFriction, ModelBuilder,
+    MotionProfile, Rot, State, Vec3, Workspace,
 };
+use std::sync::Arc;
 
 const G: f64 = 9.81;
 
@@ -116,10 +117,27 @@ fn block_on_an_incline_in_both_directions_and_the_stick_band() {
 /// (radius r, no bending moment: the motion is planar and the centre of
 /// mass in the pin's plane), and a torque about the axis does not change the
 /// pin force, m (a - g). Power balance: T w = d(KE + PE)/dt + P_friction.
+/// A sleeve of the same radius carries the same load here (no moment: each
+/// end takes half of F_pin), so the same closed form holds for it.
 #[test]
 fn driven_pendulum_with_pin_friction() {
-    let (m, l, j, w) = (2.0, 0.5, 0.03, 6.0);
     let (mu, r, vt) = (0.15, 0.01, 1e-4);
+    for geometry in [
+        FrictionGeometry::Pin {
+            radius: r,
+            length: 0.02,
+        },
+        FrictionGeometry::Sleeve {
+            radius: r,
+            length: 0.02,
+        },
+    ] {
+        driven_pendulum(mu, r, vt, geometry);
+    }
+}
+
+fn driven_pendulum(mu: f64, r: f64, vt: f64, geometry: FrictionGeometry) {
+    let (m, l, j, w) = (2.0, 0.5, 0.03, 6.0);
     let mut b = ModelBuilder::new();
     b.gravity(Vec3::new(0.0, 0.0, -G));
     let axis = frame_from_z_axis(&Vec3::y());
@@ -133,20 +151,8 @@ fn driven_pendulum_with_pin_friction() {
         .add_marker("pin_g", b.ground(), Vec3::zeros(), axis)
         .unwrap();
     let pin = b.revolute("pin", pin_b, pin_g).unwrap();
-    b.add_friction(
-        "pin_friction",
-        pin,
-        law(
-            mu,
-            mu,
-            vt,
-            FrictionGeometry::Pin {
-                radius: r,
-                length: 0.02,
-            },
-        ),
-    )
-    .unwrap();
+    b.add_friction("pin_friction", pin, law(mu, mu, vt, geometry))
+        .unwrap();
     let motor = b
         .add_driver(
             "motor",
@@ -181,7 +187,7 @@ fn driven_pendulum_with_pin_friction() {
         let got = sol.driver_effort(motor).unwrap();
         assert!(
             (got - want).abs() < 1e-10 * m * G * l,
-            "step {k}: torque {got} against {want}"
+            "{geometry:?}, step {k}: torque {got} against {want}"
         );
         let fr = sol.joint_friction(pin).unwrap();
         assert!((fr.normal_load - f_pin.norm()).abs() < 1e-10 * m * G);
@@ -260,6 +266,284 @@ fn ball_friction_on_a_turntable() {
         (fr.power - got * w).abs() < 1e-12 * got * w,
         "the driver's power is all dissipated"
     );
+}
+
+/// A block of mass m driven at constant speed v along a horizontal guide
+/// (z_j along world x), its centre of mass a distance e ahead of the joint
+/// point along the guide. The guide carries F_r = m g up and the moment
+/// M = -e m g y about the joint point; the friction acts along the guide
+/// through the joint point and changes neither. A sleeve of length b splits
+/// them into end forces F_+- = F_r / 2 +- (M x z) / b = m g z (1/2 +- e/b),
+/// so N = m g (|1/2 + e/b| + |1/2 - e/b|) = m g max(1, 2 e / b): the whole
+/// weight while the centre of mass lies between the ends, more once it
+/// overhangs (the far end pulls down). The driver's force is
+/// N factor(v) sign(v).
+#[test]
+fn sleeve_ends_carry_a_tilting_moment_on_a_guide() {
+    let (m, b_len, v) = (2.5, 0.04, 0.3);
+    let (mu, vt) = (0.2, 1e-3);
+    for e_over_b in [0.0, 0.2, 0.5, 1.5] {
+        let e = e_over_b * b_len;
+        let mut b = ModelBuilder::new();
+        b.gravity(Vec3::new(0.0, 0.0, -G));
+        let block = b
+            .add_body(
+                Body::new("block", m, [0.01, 0.01, 0.01])
+                    .at(Vec3::new(e, 0.0, 0.0), Rot::identity()),
+            )
+            .unwrap();
+        let axes = frame_from_z_axis(&Vec3::x());
+        let on_block = b
+            .add_marker("on_block", block, Vec3::new(-e, 0.0, 0.0), axes)
+            .unwrap();
+        let on_guide = b
+            .add_marker("on_guide", b.ground(), Vec3::zeros(), axes)
+            .unwrap();
+        let slide = b.prismatic("slide", on_block, on_guide).unwrap();
+        let geometry = FrictionGeometry::Sleeve {
+            radius: 0.02,
+            length: b_len,
+        };
+        b.add_friction("guide_friction", slide, law(mu, mu, vt, geometry))
+            .unwrap();
+        let push = b
+            .add_driver(
+                "push",
+                slide,
+                DrivenCoordinate::Translation,
+                MotionProfile::ConstantVelocity {
+                    initial: 0.0,
+                    rate: v,
+                },
+            )
+            .unwrap();
+        let model = b.build().unwrap();
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+        let io = InverseDynamicsOptions::default();
+        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
+        let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+        let n = m * G * (1.0f64).max(2.0 * e_over_b);
+        let fr = sol.joint_friction(slide).unwrap();
+        assert!(
+            (fr.normal_load - n).abs() < 1e-12 * n,
+            "e/b = {e_over_b}: normal load {} against {n}",
+            fr.normal_load
+        );
+        let want = n * factor(mu, mu, vt, v);
+        let got = sol.driver_effort(push).unwrap();
+        assert!(
+            (got - want).abs() < 1e-12 * m * G,
+            "e/b = {e_over_b}: driver force {got} against {want}"
+        );
+        // The end loads themselves reproduce the reaction.
+        let r = sol
+            .joint_reaction(slide, multibody::output::Frame::World)
+            .unwrap();
+        let z = Vec3::x();
+        let [up, down] = multibody::friction::end_loads(&r.force_on_i, &r.torque_on_i, &z, b_len);
+        let expect = |sign: f64| Vec3::new(0.0, 0.0, m * G * (0.5 + sign * e_over_b));
+        assert!((up - expect(1.0)).norm() < 1e-12 * m * G, "{up}");
+        assert!((down - expect(-1.0)).norm() < 1e-12 * m * G, "{down}");
+    }
+}
+
+/// A turntable A driven at w about the axis k = (sin beta, 0, cos beta)
+/// through the origin; a disc B on a ball at its centre of mass at the
+/// origin, held from turning by an orientation primitive to the ground. The
+/// ball carries B's weight, F = m_B g z (up, ON B), whatever the friction
+/// torque (B's orientation primitive takes torques only). A loaded ball
+/// slides with the rotation across the load: w_rel = -w k, so
+/// w_perp = -w sin(beta) x and s = r w sin(beta); the friction torque on B
+/// is -mu N r (r w_perp) / sqrt(s^2 + v_t^2), on A the opposite, and A's
+/// driver supplies its part along k:
+/// T = mu m_B g r^2 w sin^2(beta) / sqrt(s^2 + v_t^2). At beta = 0 the
+/// ball only pivots under its load: no friction at all.
+#[test]
+fn a_loaded_ball_slides_only_across_its_load() {
+    let (mb, mu, r, w, vt) = (4.0, 0.2, 0.015, 10.0, 1e-5);
+    for beta in [0.0f64, 30f64.to_radians(), 90f64.to_radians()] {
+        let k = Vec3::new(beta.sin(), 0.0, beta.cos());
+        let mut b = ModelBuilder::new();
+        b.gravity(Vec3::new(0.0, 0.0, -G));
+        let table = b
+            .add_body(Body::new("table", 1.0, [0.01, 0.01, 0.02]))
+            .unwrap();
+        let disc = b
+            .add_body(Body::new("disc", mb, [0.02, 0.02, 0.04]))
+            .unwrap();
+        let axes = frame_from_z_axis(&k);
+        let g0 = b.add_marker("g0", b.ground(), Vec3::zeros(), axes).unwrap();
+        let t_axis = b.add_marker("t_axis", table, Vec3::zeros(), axes).unwrap();
+        let t0 = b
+            .add_marker("t0", table, Vec3::zeros(), Rot::identity())
+            .unwrap();
+        let d0 = b
+            .add_marker("d0", disc, Vec3::zeros(), Rot::identity())
+            .unwrap();
+        let hold_g = b
+            .add_marker("hold_g", b.ground(), Vec3::zeros(), Rot::identity())
+            .unwrap();
+        let spin = b.revolute("spin", t_axis, g0).unwrap();
+        let ball = b.ball("ball", d0, t0).unwrap();
+        b.orientation("hold", d0, hold_g).unwrap();
+        b.add_friction(
+            "ball_friction",
+            ball,
+            law(mu, mu, vt, FrictionGeometry::LoadedBall { radius: r }),
+        )
+        .unwrap();
+        let motor = b
+            .add_driver(
+                "motor",
+                spin,
+                DrivenCoordinate::Rotation,
+                MotionProfile::ConstantVelocity {
+                    initial: 0.0,
+                    rate: w,
+                },
+            )
+            .unwrap();
+        let model = b.build().unwrap();
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+        let io = InverseDynamicsOptions::default();
+        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
+        let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+        let n = mb * G;
+        let s = r * w * beta.sin();
+        let want = mu * n * r * r * w * beta.sin().powi(2) / (s * s + vt * vt).sqrt();
+        let got = sol.driver_effort(motor).unwrap();
+        let scale = mu * n * r;
+        assert!(
+            (got - want).abs() < 1e-12 * scale,
+            "beta = {beta}: torque {got} against {want}"
+        );
+        let fr = sol.joint_friction(ball).unwrap();
+        assert!((fr.normal_load - n).abs() < 1e-12 * n);
+        assert!(
+            (fr.sliding_speed - s).abs() < 1e-14 * r * w,
+            "{}",
+            fr.sliding_speed
+        );
+        assert!(
+            (fr.power - got * w).abs() < 1e-12 * scale * w,
+            "the driver's power is all dissipated"
+        );
+    }
+}
+
+/// Two spur gears on fixed parallel axes (z), gear 1 (pitch radius r1, at
+/// the origin) driven at w1, gear 2 (r2, at (r1 + r2, 0, 0)) loaded by a
+/// constant torque tau_L; pitch point C = (r1, 0, 0), tangent e_t = y,
+/// external pair (s = -1): w2 = -w1 r1 / r2. With the tooth force F_t ON
+/// gear 1 along y (gear 2 gets -F_t y at C) and the mesh friction as the
+/// torque pair -c N z on gear 1, +c N z on gear 2, where
+/// c = mu a^2 w_r / sqrt((a w_r)^2 + v_t^2), w_r = w1 - w2 and N = |F_t|,
+/// the moments about z at constant speed are
+///   gear 2: 0 = tau_L - s r2 F_t + c N,   gear 1: 0 = T_d + r1 F_t - c N.
+/// With F_t = eps N (eps = +-1): N = tau_L / (eps s r2 - c), the sign that
+/// makes N positive; then T_d = -r1 F_t + c N. Power:
+/// T_d w1 + tau_L w2 = c N w_r = mu N (a w_r)^2 / sqrt(...), the dissipated power.
+#[test]
+fn mesh_friction_in_a_spur_pair() {
+    let (r1, r2, a) = (0.03, 0.05, 0.004);
+    let (mu, vt) = (0.08, 1e-3);
+    for (w1, tau_l) in [(40.0, 3.0), (40.0, -3.0), (-25.0, 2.0)] {
+        let mut b = ModelBuilder::new();
+        let id = Rot::identity();
+        let o2 = Vec3::new(r1 + r2, 0.0, 0.0);
+        let g1 = b
+            .add_body(Body::new("gear_1", 0.6, [2e-4, 2e-4, 3.5e-4]))
+            .unwrap();
+        let g2 = b
+            .add_body(Body::new("gear_2", 2.0, [3e-3, 3e-3, 5.6e-3]).at(o2, id))
+            .unwrap();
+        let ca1 = b
+            .add_marker("axis_1", b.ground(), Vec3::zeros(), id)
+            .unwrap();
+        let ca2 = b.add_marker("axis_2", b.ground(), o2, id).unwrap();
+        let m1 = b.add_marker("hub_1", g1, Vec3::zeros(), id).unwrap();
+        let m2 = b.add_marker("hub_2", g2, Vec3::zeros(), id).unwrap();
+        let rev1 = b.revolute("bearing_1", m1, ca1).unwrap();
+        b.revolute("bearing_2", m2, ca2).unwrap();
+        let mesh = b
+            .gear(
+                "mesh",
+                GearPair {
+                    carrier_axis_1: ca1,
+                    gear_1: m1,
+                    carrier_axis_2: ca2,
+                    gear_2: m2,
+                    pitch_point_b: Vec3::new(r1, 0.0, 0.0),
+                },
+            )
+            .unwrap();
+        b.add_friction(
+            "mesh_friction",
+            mesh,
+            law(mu, mu, vt, FrictionGeometry::Mesh { sliding_arm: a }),
+        )
+        .unwrap();
+        let motor = b
+            .add_driver(
+                "motor",
+                rev1,
+                DrivenCoordinate::Rotation,
+                MotionProfile::ConstantVelocity {
+                    initial: 0.0,
+                    rate: w1,
+                },
+            )
+            .unwrap();
+        b.add_force(
+            "load",
+            ForceElement::BodyTorque {
+                body: g2,
+                torque_w: Arc::new(move |_t, _st: &State| tau_l * Vec3::z()),
+            },
+        )
+        .unwrap();
+        let model = b.build().unwrap();
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+        let io = InverseDynamicsOptions::default();
+        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
+        let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+        let s = -1.0;
+        let w2 = -w1 * r1 / r2;
+        let wr = w1 - w2;
+        let c = mu * a * a * wr / ((a * wr).powi(2) + vt * vt).sqrt();
+        let (n, eps) = [1.0, -1.0]
+            .into_iter()
+            .map(|eps| (tau_l / (eps * s * r2 - c), eps))
+            .find(|(n, _)| *n > 0.0)
+            .unwrap();
+        let ft = eps * n;
+        let fr = sol.joint_friction(mesh).unwrap();
+        let scale = tau_l.abs() / r2;
+        assert!(
+            (fr.normal_load - n).abs() < 1e-12 * scale,
+            "w1 = {w1}, tau_L = {tau_l}: tooth load {} against {n}",
+            fr.normal_load
+        );
+        assert!((fr.sliding_speed - a * wr.abs()).abs() < 1e-14 * a * wr.abs());
+        let t_d = sol.driver_effort(motor).unwrap();
+        let want = -r1 * ft + c * n;
+        assert!(
+            (t_d - want).abs() < 1e-12 * scale * r1,
+            "w1 = {w1}, tau_L = {tau_l}: driver torque {t_d} against {want}"
+        );
+        let balance = t_d * w1 + tau_l * w2 - fr.power;
+        assert!(
+            balance.abs() < 1e-12 * scale * r1 * w1.abs(),
+            "power balance {balance}"
+        );
+        assert!(fr.power > 0.0);
+    }
 }
 
 /// A free pendulum with pin friction, integrated forward: the mechanical
@@ -389,6 +673,37 @@ fn bad_friction_is_an_error_naming_the_parameter() {
         (
             law(0.1, 0.1, 1e-3, FrictionGeometry::Ball { radius: 0.01 }),
             "geometry",
+        ),
+        (
+            law(
+                0.1,
+                0.1,
+                1e-3,
+                FrictionGeometry::Sleeve {
+                    radius: 0.01,
+                    length: -1.0,
+                },
+            ),
+            "length",
+        ),
+        (
+            law(0.1, 0.1, 1e-3, FrictionGeometry::LoadedBall { radius: 0.0 }),
+            "radius",
+        ),
+        (
+            law(0.1, 0.1, 1e-3, FrictionGeometry::Mesh { sliding_arm: 1e-3 }),
+            "geometry",
+        ),
+        (
+            law(
+                0.1,
+                0.1,
+                1e-3,
+                FrictionGeometry::Mesh {
+                    sliding_arm: f64::NAN,
+                },
+            ),
+            "sliding_arm",
         ),
     ];
     for (f, parameter) in cases {

@@ -6,16 +6,32 @@
 //!
 //! Normal load N (reaction ON body i BY body j at the joint point, marker
 //! j's z axis the joint axis; F_r the force across the axis, F_a along it,
-//! M_b the moment across the axis, M_a about it):
+//! M_b the moment across the axis, M_a about it; w the angular velocity and
+//! v_a the axial velocity of body i relative to body j):
 //!
 //! | geometry | joints | normal load | sliding speed at the surface |
 //! |---|---|---|---|
 //! | pin (radius r, length b) | revolute, cylindrical | `|F_r| + 2 |M_b| / b + preload` | `sqrt((r w_a)^2 + v_a^2)` |
+//! | sleeve (radius r, length b) | revolute, cylindrical, prismatic | `|F_+| + |F_-| + preload` | `sqrt((r w_a)^2 + v_a^2)` |
 //! | ball (radius r) | ball | `|F| + preload` | `r |w|` |
+//! | loaded ball (radius r) | ball | `|F| + preload` | `r |w x n|`, n = F / |F| |
 //! | slider (contact length b) | prismatic | `|F_r| + 2 |M| / b + preload` | `|v_a|` |
+//! | mesh (sliding arm a) | gear | `|F| + preload` (the tooth force) | `a |w|` |
 //!
 //! A moment across a pin, or any moment on a slider, is carried by two
-//! opposite contact forces a length b apart: `2 |M| / b` adds to the load.
+//! opposite contact forces a length b apart: `2 |M| / b` adds to the load
+//! (an upper bound). A sleeve carries the force across its axis and the
+//! tilting moment at its two ends, `+-b/2` along the axis from the joint
+//! point: `F_+- = F_r / 2 +- (M_b x z) / b` ([`end_loads`]), which reproduce
+//! F_r and M_b exactly; a round sleeve carries no moment about its axis. A
+//! loaded ball touches its socket where the reaction pushes it, at `r n`:
+//! the rotation across n slides the contact, the spin about n only pivots
+//! it (pivoting friction is left out). A mesh's flanks slide past each other
+//! at the relative rotation w times their distance from the pitch point;
+//! `a` is that distance's mean along the path of contact, and the friction
+//! acts as the torque pair that dissipates the flanks' power (the friction
+//! forces' share in the bearing loads is left out).
+//!
 //! The friction force has magnitude `mu(s) N` along the sliding direction,
 //! scaled by `s / sqrt(s^2 + v_t^2)` (s the sliding speed, v_t the
 //! transition speed): full Coulomb friction above v_t, a steep linear rise
@@ -46,6 +62,40 @@ pub enum FrictionGeometry {
         /// [m].
         length: f64,
     },
+    /// A sleeve of radius `radius` carrying the joint at its two ends,
+    /// `length` apart (journal bearings, a piston in its bore; revolute,
+    /// cylindrical, prismatic).
+    Sleeve {
+        /// [m].
+        radius: f64,
+        /// [m].
+        length: f64,
+    },
+    /// A ball of radius `radius` pressed into its socket by the reaction
+    /// (ball joints): the contact slides at `r |w x n|`.
+    LoadedBall {
+        /// [m].
+        radius: f64,
+    },
+    /// A gear mesh whose flanks slide at the relative rotation times
+    /// `sliding_arm` (gear pairs).
+    Mesh {
+        /// Mean distance of the contact from the pitch point along the path of contact [m].
+        sliding_arm: f64,
+    },
+}
+
+/// The forces ON body i at the two ends of a sleeve, `+length / 2` and
+/// `-length / 2` along `axis_w` from the joint point, that carry the force
+/// across the axis and the moment across it (`force_w`, `torque_w` about
+/// the joint point): `F_+- = F_r / 2 +- (M_b x z) / length`. Their sum is
+/// F_r and their moment about the joint point is M_b.
+pub fn end_loads(force_w: &Vec3, torque_w: &Vec3, axis_w: &Vec3, length: f64) -> [Vec3; 2] {
+    let z = axis_w;
+    let across = |v: &Vec3| v - z * z.dot(v);
+    let half = 0.5 * across(force_w);
+    let couple = across(torque_w).cross(z) / length;
+    [half + couple, half - couple]
 }
 
 /// A friction element on a joint.
@@ -100,8 +150,15 @@ impl JointFriction {
                 positive("radius", radius)?;
                 positive("length", length)
             }
-            FrictionGeometry::Ball { radius } => positive("radius", radius),
+            FrictionGeometry::Sleeve { radius, length } => {
+                positive("radius", radius)?;
+                positive("length", length)
+            }
+            FrictionGeometry::Ball { radius } | FrictionGeometry::LoadedBall { radius } => {
+                positive("radius", radius)
+            }
             FrictionGeometry::Slider { length } => positive("length", length),
+            FrictionGeometry::Mesh { sliding_arm } => positive("sliding_arm", sliding_arm),
         }
     }
 
@@ -116,10 +173,21 @@ impl JointFriction {
         matches!(
             (self.geometry, kind),
             (FrictionGeometry::Pin { .. }, "revolute" | "cylindrical")
-                | (FrictionGeometry::Ball { .. }, "ball")
+                | (
+                    FrictionGeometry::Sleeve { .. },
+                    "revolute" | "cylindrical" | "prismatic"
+                )
+                | (
+                    FrictionGeometry::Ball { .. } | FrictionGeometry::LoadedBall { .. },
+                    "ball"
+                )
                 | (FrictionGeometry::Slider { .. }, "prismatic")
+                | (FrictionGeometry::Mesh { .. }, "gear")
         )
     }
+
+    /// The joint kinds each geometry fits, for error messages.
+    pub(crate) const FITS: &'static str = "pin: revolute or cylindrical; sleeve: revolute, cylindrical or prismatic; ball and loaded ball: ball; slider: prismatic; mesh: gear";
 
     /// The friction at a joint: from the reaction on body i (`force_w`,
     /// `torque_w` about the joint point), the relative motion at the point
@@ -135,23 +203,30 @@ impl JointFriction {
     ) -> FrictionState {
         let z = axis_w;
         let across = |v: &Vec3| v - z * z.dot(v);
-        let (normal, slip_w, arm) = match self.geometry {
-            FrictionGeometry::Pin { radius, length } => {
-                let n = across(force_w).norm() + 2.0 * across(torque_w).norm() / length;
-                // Sliding at the pin surface: tangential r w_a and axial v_a,
-                // as a vector of (rotation, axial) parts.
-                (
-                    n,
-                    Vec3::new(radius * z.dot(omega_w), z.dot(velocity_w), 0.0),
-                    radius,
-                )
+        // Sliding at the surface of a pin or sleeve: tangential r w_a and
+        // axial v_a, as a vector of (rotation, axial) parts.
+        let on_axis = |radius: f64| Vec3::new(radius * z.dot(omega_w), z.dot(velocity_w), 0.0);
+        let (normal, slip_w) = match self.geometry {
+            FrictionGeometry::Pin { radius, length } => (
+                across(force_w).norm() + 2.0 * across(torque_w).norm() / length,
+                on_axis(radius),
+            ),
+            FrictionGeometry::Sleeve { radius, length } => {
+                let [upper, lower] = end_loads(force_w, torque_w, z, length);
+                (upper.norm() + lower.norm(), on_axis(radius))
             }
-            FrictionGeometry::Ball { radius } => (force_w.norm(), radius * omega_w, radius),
+            FrictionGeometry::Ball { radius } => (force_w.norm(), radius * omega_w),
+            FrictionGeometry::LoadedBall { radius } => {
+                let f = force_w.norm();
+                // The rotation across the load direction (all of it without a load).
+                let n = if f > 0.0 { force_w / f } else { Vec3::zeros() };
+                (f, radius * (omega_w - n * n.dot(omega_w)))
+            }
             FrictionGeometry::Slider { length } => (
                 across(force_w).norm() + 2.0 * torque_w.norm() / length,
                 Vec3::new(0.0, z.dot(velocity_w), 0.0),
-                0.0,
             ),
+            FrictionGeometry::Mesh { sliding_arm } => (force_w.norm(), sliding_arm * omega_w),
         };
         let normal = normal + self.preload;
         let s = slip_w.norm();
@@ -160,13 +235,19 @@ impl JointFriction {
         // Regularised direction: slip / sqrt(s^2 + v_t^2).
         let reg = 1.0 / (s * s + self.transition_speed * self.transition_speed).sqrt();
         let (force_on_i_w, torque_on_i_w) = match self.geometry {
-            FrictionGeometry::Pin { .. } => {
-                let torque = -f * arm * slip_w.x * reg;
+            FrictionGeometry::Pin { radius, .. } | FrictionGeometry::Sleeve { radius, .. } => {
+                let torque = -f * radius * slip_w.x * reg;
                 let axial = -f * slip_w.y * reg;
                 (z * axial, z * torque)
             }
-            FrictionGeometry::Ball { .. } => (Vec3::zeros(), -f * arm * slip_w * reg),
+            // A surface velocity r w_perp: the torque r x (-f slip / s) is -f r w_perp / |w_perp|.
+            FrictionGeometry::Ball { radius } | FrictionGeometry::LoadedBall { radius } => {
+                (Vec3::zeros(), -f * radius * slip_w * reg)
+            }
             FrictionGeometry::Slider { .. } => (z * (-f * slip_w.y * reg), Vec3::zeros()),
+            FrictionGeometry::Mesh { sliding_arm } => {
+                (Vec3::zeros(), -f * sliding_arm * slip_w * reg)
+            }
         };
         FrictionState {
             normal_load: normal,

@@ -627,8 +627,9 @@ impl ModelBuilder {
 
     /// Adds a friction element on a joint: its reaction, through the
     /// geometry, is the normal load (see [`crate::friction`]). One per joint;
-    /// the geometry must fit the joint's kind (pin: revolute or cylindrical,
-    /// ball: ball, slider: prismatic).
+    /// the geometry must fit the joint's kind (pin: revolute or cylindrical;
+    /// sleeve: revolute, cylindrical or prismatic; ball and loaded ball:
+    /// ball; slider: prismatic; mesh: gear).
     pub fn add_friction(
         &mut self,
         name: &str,
@@ -645,8 +646,9 @@ impl ModelBuilder {
                 name: name.into(),
                 parameter: "geometry",
                 problem: format!(
-                    "{:?} does not fit joint '{joint_name}', a {kind} joint (pin: revolute or cylindrical; ball: ball; slider: prismatic)",
-                    friction.geometry
+                    "{:?} does not fit joint '{joint_name}', a {kind} joint ({})",
+                    friction.geometry,
+                    crate::friction::JointFriction::FITS
                 ),
             });
         }
