@@ -28,6 +28,7 @@ mod free_running;
 mod geometry;
 mod operation;
 mod steam;
+mod tribology;
 
 pub use bodies::{BodyParams, RigidBodyParams};
 pub use free_running::{BrakeLaw, FreeRunningParams};
@@ -36,6 +37,10 @@ pub use operation::{
     OperationParams, MAX_GRAVITY_MPS2, MAX_SPEED_RPM, MAX_STEPS_PER_REVOLUTION, MIN_SPEED_RPM,
 };
 pub use steam::{SteamParams, MAX_KAPPA, MAX_PRESSURE_PA};
+pub use tribology::{
+    BallParams, JournalParams, MeshParams, SkirtParams, TribologyParams, CONTACT_LENGTH_RANGE_M,
+    MAX_FRICTION_COEFFICIENT,
+};
 
 pub use crate::error::ParamError;
 use crate::geometry::ExpanderGeometry;
@@ -53,6 +58,8 @@ pub struct ExpanderParams {
     pub operation: OperationParams,
     /// The free-running machine (forward dynamics); not used by constant-speed runs.
     pub free_running: FreeRunningParams,
+    /// The contact interfaces and their friction (off by default).
+    pub tribology: TribologyParams,
 }
 
 impl ExpanderParams {
@@ -98,7 +105,8 @@ impl ExpanderParams {
         );
         ensure(bore < max_bore, "steam.bore_m", bore, limit)?;
         self.operation.validate(self.steam.condenser_angle_deg)?;
-        self.free_running.validate()
+        self.free_running.validate()?;
+        self.tribology.validate()
     }
 
     /// phi_fill \[rad\], `None` for no steam.
@@ -314,7 +322,23 @@ mod tests {
             operation.speed_rpm | -1.0; 100001.0; nan; 1e-6; 5e-324; 9.9e-4
             operation.filling_deg | 0.0; -10.0; 171.0; 175.0; 180.0; nan
             operation.steps_per_revolution | 0; 3; 1000001
-            operation.gravity_mps2 | nan; inf; 1.0001e4; -1e12";
+            operation.gravity_mps2 | nan; inf; 1.0001e4; -1e12
+            tribology.transition_speed_mps | 0.0; -1e-3; nan; 1.5
+            tribology.piston_cylinder.skirt_length_m | 0.0; -0.04; nan; 9e-7; 11.0
+            tribology.piston_cylinder.friction_coefficient | -0.1; nan; inf; 1.01
+            tribology.rod_plate_ball.ball_radius_m | 0.0; -0.01; nan
+            tribology.rod_plate_ball.friction_coefficient | -1e-300; 2.0
+            tribology.rod_piston_ball.ball_radius_m | 0.0; inf
+            tribology.rod_piston_ball.friction_coefficient | -0.1
+            tribology.shaft_bearing.journal_diameter_m | 0.0; -0.03
+            tribology.shaft_bearing.width_m | 0.0; nan
+            tribology.shaft_bearing.friction_coefficient | -0.1; nan
+            tribology.plate_bearing.journal_diameter_m | 0.0
+            tribology.plate_bearing.width_m | -1.0
+            tribology.plate_bearing.friction_coefficient | 1.5
+            tribology.gear_mesh.face_width_m | 0.0
+            tribology.gear_mesh.module_m | 0.0; 1e3
+            tribology.gear_mesh.friction_coefficient | -0.2";
         let mut cases: Vec<(String, String)> = Vec::new();
         for line in table.trim().lines() {
             let cols: Vec<&str> = line.split(" | ").map(str::trim).collect();
@@ -432,7 +456,7 @@ mod tests {
         let mut all = Vec::new();
         paths(&base, Vec::new(), &mut all);
         all.push(vec!["geometry".into(), "cylinder_radius_m".into()]);
-        assert_eq!(all.len(), 34);
+        assert_eq!(all.len(), 50);
         let (mut accepted, mut ran) = (0, 0);
         for path in &all {
             let values: Vec<toml::Value> = floats
