@@ -10,6 +10,7 @@ pub mod params;
 pub mod report;
 pub mod revolution;
 pub mod steam;
+pub mod tribology;
 
 pub use error::{ExpanderError, ParamError};
 pub use model::{build_expander, Expander, ShaftDrive};

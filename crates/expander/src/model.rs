@@ -122,6 +122,8 @@ pub fn build_expander(
     let shaft_o = point(&mut b, "shaft_at_o", shaft, -shaft_com)?;
     let ground_o = point(&mut b, "ground_at_o", ground, Vec3::zeros())?;
     let shaft_bearing = b.revolute("shaft_bearing", shaft_o, ground_o)?;
+    // Every joint by name, for the friction elements of the contact interfaces.
+    let mut joints = vec![("shaft_bearing".to_string(), shaft_bearing)];
     let brake = match drive {
         ShaftDrive::ConstantSpeed { omega } => Some(b.add_driver(
             "brake",
@@ -175,6 +177,7 @@ pub fn build_expander(
         )),
     )?;
     let plate_bearing = b.revolute("plate_bearing", plate_o, shaft_tilted)?;
+    joints.push(("plate_bearing".into(), plate_bearing));
 
     // Gear: plate (gear 1) on T z, crank case (gear 2) on N z, carrier = shaft.
     let gear = b.gear(
@@ -187,6 +190,7 @@ pub fn build_expander(
             pitch_point_b: g.pitch_point(0.0) - shaft_com,
         },
     )?;
+    joints.push(("gear".into(), gear));
 
     let mut rods = Vec::with_capacity(n);
     let mut pistons = Vec::with_capacity(n);
@@ -221,9 +225,18 @@ pub fn build_expander(
         let piston_wrist = point(&mut b, &format!("piston{k}_wrist"), piston, Vec3::zeros())?;
         let axis_at = g.cylinder_axis_point(i);
         let cylinder_axis = point(&mut b, &format!("cylinder{k}_axis"), ground, axis_at)?;
-        b.ball(&format!("rod{k}_plate_ball"), rod_low, plate_socket)?;
-        b.ball(&format!("rod{k}_piston_ball"), rod_high, piston_wrist)?;
-        cylinders.push(b.prismatic(&format!("piston{k}_cylinder"), piston_wrist, cylinder_axis)?);
+        for (name, marker_i, marker_j) in [
+            (format!("rod{k}_plate_ball"), rod_low, plate_socket),
+            (format!("rod{k}_piston_ball"), rod_high, piston_wrist),
+        ] {
+            let id = b.ball(&name, marker_i, marker_j)?;
+            joints.push((name, id));
+        }
+        let name = format!("piston{k}_cylinder");
+        let cylinder = b.prismatic(&name, piston_wrist, cylinder_axis)?;
+        joints.push((name, cylinder));
+        cylinders.push(cylinder);
+        crate::tribology::friction::add_spin_lock(&mut b, params, k, rod, piston, &rod_rot)?;
         if steam.has_steam() {
             let s = Arc::clone(&steam);
             b.add_force(
@@ -242,6 +255,7 @@ pub fn build_expander(
     }
     // The records name the bearings by position (`StepRecord::shaft_bearing`).
     debug_assert!(shaft_bearing.index() == 0 && plate_bearing.index() == 1);
+    crate::tribology::friction::add_friction(&mut b, params, &joints)?;
     Ok(Expander {
         model: b.build()?,
         geometry: g,

@@ -24,6 +24,9 @@ pub struct JointSample {
     pub slip_velocity_mps: Vec3,
     /// Angular velocity of body i relative to body j [rad/s].
     pub relative_angular_velocity_rad_s: Vec3,
+    /// The joint's axis, the z axis of its second marker (unit; for the
+    /// gear, the plate's reference marker's).
+    pub axis_w: Vec3,
 }
 
 /// Everything recorded at one step.
@@ -80,12 +83,18 @@ pub struct RevolutionInfo {
     pub steam_work_j: f64,
     /// Work of the brake torque over the revolution, sum of T_zz dphi [J].
     pub brake_work_j: f64,
+    /// Energy dissipated by the model's friction elements over the
+    /// revolution, sum of P dt [J] (0 without friction, and in a
+    /// quasi-static sweep, where no time passes).
+    pub friction_loss_j: f64,
 }
 
 impl RevolutionInfo {
-    /// Relative work balance error |W_steam + W_brake| / max(|W_steam|, 1 J).
+    /// Relative work balance error
+    /// |W_steam + W_brake - W_friction| / max(|W_steam|, 1 J).
     pub fn work_balance_error(&self) -> f64 {
-        (self.steam_work_j + self.brake_work_j).abs() / self.steam_work_j.abs().max(1.0)
+        (self.steam_work_j + self.brake_work_j - self.friction_loss_j).abs()
+            / self.steam_work_j.abs().max(1.0)
     }
 }
 
@@ -161,11 +170,13 @@ fn record(
     for id in m.joint_ids() {
         let r = sol.joint_reaction(id, Frame::World)?;
         let rel = sol.relative_motion(id)?;
+        let marker_j = m.block_markers(m.joint_block(id)?)[1];
         rec.joints.push(JointSample {
             force_on_i_n: r.force_on_i,
             torque_on_i_nm: r.torque_on_i,
             slip_velocity_mps: rel.velocity_w,
             relative_angular_velocity_rad_s: rel.angular_velocity_w,
+            axis_w: state.marker_kin(m, marker_j)?.z_w(),
         });
     }
     Ok(rec)
@@ -205,6 +216,8 @@ pub fn run_revolution_with(
     let first = record(&ex, 0.0, time_s(sol.state()), &sol, rep.iterations)?;
     // The same order of additions as a sum over the records (from -0).
     let mut brake_work_j = -0.0 + first.brake_torque_nm * dphi;
+    let dt = if omega > 0.0 { dphi / omega } else { 0.0 };
+    let mut friction_loss_j = sol.friction_power() * dt;
     on_step(&joint_names, &first)?;
     progress(1, steps);
     for k in 1..steps {
@@ -213,6 +226,7 @@ pub fn run_revolution_with(
         let iterations = sol.assembly().map_or(0, |a| a.iterations);
         let rec = record(&ex, phi, time_s(sol.state()), &sol, iterations)?;
         brake_work_j += rec.brake_torque_nm * dphi;
+        friction_loss_j += sol.friction_power() * dt;
         on_step(&joint_names, &rec)?;
         progress(k + 1, steps);
     }
@@ -221,6 +235,7 @@ pub fn run_revolution_with(
         joint_names,
         steam_work_j: ex.steam.total_work_per_revolution_j(),
         brake_work_j,
+        friction_loss_j,
     })
 }
 

@@ -24,7 +24,7 @@ pub struct Extremes {
 
 /// Running extremes and sum of one quantity (the first of equal extremes wins).
 #[derive(Debug, Clone)]
-struct Running {
+pub(crate) struct Running {
     max: f64,
     max_at: f64,
     min: f64,
@@ -34,7 +34,7 @@ struct Running {
 }
 
 impl Running {
-    fn new() -> Self {
+    pub(crate) fn new() -> Self {
         Running {
             max: f64::NAN,
             max_at: f64::NAN,
@@ -45,7 +45,7 @@ impl Running {
         }
     }
 
-    fn add(&mut self, phi_deg: f64, x: f64) {
+    pub(crate) fn add(&mut self, phi_deg: f64, x: f64) {
         if self.count == 0 || x > self.max {
             (self.max, self.max_at) = (x, phi_deg);
         }
@@ -56,7 +56,7 @@ impl Running {
         self.count += 1;
     }
 
-    fn extremes(&self) -> Extremes {
+    pub(crate) fn extremes(&self) -> Extremes {
         Extremes {
             max: self.max,
             max_at_phi_deg: self.max_at,
@@ -74,8 +74,17 @@ pub struct WorkBalance {
     pub steam_work_j: f64,
     /// Work of the brake torque, sum of T_zz dphi over the steps [J].
     pub brake_work_j: f64,
-    /// |steam + brake| / max(|steam|, 1 J); converges to 0 (first order) with the step count.
+    /// Energy dissipated by friction, sum of P dt over the steps [J]
+    /// (written only when the model has friction).
+    #[serde(skip_serializing_if = "no_friction")]
+    pub friction_loss_j: f64,
+    /// |steam + brake - friction| / max(|steam|, 1 J); converges to 0 (first
+    /// order) with the step count.
     pub relative_error: f64,
+}
+
+fn no_friction(loss: &f64) -> bool {
+    *loss == 0.0
 }
 
 /// The summary file.
@@ -180,11 +189,13 @@ impl SummaryBuilder {
         let work_balance = WorkBalance {
             steam_work_j: rev.steam_work_j,
             brake_work_j: rev.brake_work_j,
+            friction_loss_j: rev.friction_loss_j,
             relative_error: rev.work_balance_error(),
         };
         let mut numbers = vec![
             ("work_balance.steam_work_j", work_balance.steam_work_j),
             ("work_balance.brake_work_j", work_balance.brake_work_j),
+            ("work_balance.friction_loss_j", work_balance.friction_loss_j),
             ("work_balance.relative_error", work_balance.relative_error),
         ];
         for (name, e) in &q {

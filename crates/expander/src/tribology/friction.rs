@@ -1,0 +1,89 @@
+//! Friction in the model: every interface whose coefficient is not 0 puts a
+//! friction element on its joint, so that inverse dynamics solves reactions
+//! and friction together (a fixed point per step) and the brake torque
+//! pays for the losses. With every coefficient 0 the model has no friction
+//! element at all and is exactly the frictionless one.
+//!
+//! With ball friction the rods' spin is held. A rod between two balls may
+//! spin about its own axis; without friction nothing turns it (the spec's
+//! spin rate is zero). The balls' friction torques about the rod axis
+//! nearly cancel, and the spin about the load direction only pivots a
+//! contact, so nothing but that small imbalance acts on the spin: at 2000
+//! rpm it spins the rods up by about 10 rad/s per revolution, toward no
+//! periodic state within tens of revolutions (pivoting friction, left out,
+//! would decide it). So the model keeps the spec's rod: a spin lock, the
+//! rod's x axis perpendicular to an axis fixed on the piston (the rod's y
+//! axis at phi = 0), holds the spin at zero to second order in the rod's
+//! 0.5 deg deflection; its torque passes to the piston and through the
+//! prismatic joint's torsion to the cylinder (a round skirt carries none of
+//! it: the skirt's sleeve leaves the moment about its axis out).
+
+use super::interface::interfaces;
+use crate::error::ExpanderError;
+use crate::params::ExpanderParams;
+use multibody::{BodyId, JointId, ModelBuilder, Rot, Vec3};
+
+/// Adds the friction elements of `params.tribology` to the joints of
+/// `joints` (name, handle), each named `{interface}_friction`.
+pub(crate) fn add_friction(
+    b: &mut ModelBuilder,
+    params: &ExpanderParams,
+    joints: &[(String, JointId)],
+) -> Result<(), ExpanderError> {
+    for i in interfaces(params) {
+        if i.law.mu_dynamic == 0.0 && i.law.mu_static == 0.0 {
+            continue;
+        }
+        let joint = joints
+            .iter()
+            .find(|(name, _)| *name == i.joint)
+            .map(|(_, id)| *id)
+            .ok_or_else(|| {
+                ExpanderError::Output(format!(
+                    "interface '{}': the model has no joint '{}'",
+                    i.name, i.joint
+                ))
+            })?;
+        b.add_friction(&format!("{}_friction", i.name), joint, i.law)?;
+    }
+    Ok(())
+}
+
+/// Whether the rods' spin is held: when a ball joint has friction.
+pub fn holds_rod_spin(params: &ExpanderParams) -> bool {
+    let t = &params.tribology;
+    t.rod_plate_ball.friction_coefficient != 0.0 || t.rod_piston_ball.friction_coefficient != 0.0
+}
+
+/// The spin lock `rod{k}_spin_lock` of `rod` on `piston` (see the module
+/// docs), when [`holds_rod_spin`]; `rot_rod` is the rod's orientation at
+/// phi = 0 (the piston's is the identity).
+pub(crate) fn add_spin_lock(
+    b: &mut ModelBuilder,
+    params: &ExpanderParams,
+    k: usize,
+    rod: BodyId,
+    piston: BodyId,
+    rot_rod: &Rot,
+) -> Result<Option<JointId>, ExpanderError> {
+    if !holds_rod_spin(params) {
+        return Ok(None);
+    }
+    let across = b.add_axis_marker(
+        &format!("rod{k}_spin_lock_x"),
+        rod,
+        Vec3::zeros(),
+        Vec3::x(),
+    )?;
+    let guide = b.add_axis_marker(
+        &format!("piston{k}_spin_lock_y"),
+        piston,
+        Vec3::zeros(),
+        rot_rod * Vec3::y(),
+    )?;
+    Ok(Some(b.perpendicular(
+        &format!("rod{k}_spin_lock"),
+        across,
+        guide,
+    )?))
+}

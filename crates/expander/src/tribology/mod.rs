@@ -1,0 +1,13 @@
+//! Tribology of the expander: its contact interfaces (piston skirts, the
+//! ten ball joints, the shaft and plate bearings, the gear mesh), each
+//! contact's load, sliding speed, pressure, PV and friction loss over a
+//! revolution, the per-revolution figures (mean and peak PV, energy
+//! dissipated, mechanical efficiency), and the load cycles a test rig must
+//! reproduce. With friction coefficients other than 0 the model carries
+//! multibody friction elements on the joints, so that the reactions, and
+//! the brake torque, include friction.
+
+pub(crate) mod friction;
+pub mod interface;
+
+pub use interface::{interfaces, ContactKind, Interface};
