@@ -7,7 +7,13 @@
 //! multibody friction elements on the joints, so that the reactions, and
 //! the brake torque, include friction.
 
+pub mod contact;
+pub mod cycle;
 pub(crate) mod friction;
 pub mod interface;
+pub mod merit;
 
+pub use contact::{ContactDetail, ContactSample, Contacts};
+pub use cycle::{run_cycle, run_cycle_with, CycleSummary, InterfaceCycle};
 pub use interface::{interfaces, ContactKind, Interface};
+pub use merit::figures_of_merit;

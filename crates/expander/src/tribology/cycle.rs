@@ -1,0 +1,218 @@
+//! One revolution of the contact interfaces: every interface sampled at
+//! every step, and the per-revolution figures: extremes and means of load,
+//! sliding speed, pressure, PV and friction power, the energy each
+//! interface dissipates, the total loss and the mechanical efficiency.
+//!
+//! Energies are sums of P dt over the steps (dt = 2 pi / (N omega)), the
+//! same rectangle rule as the brake work sum T_zz dphi, so that the work
+//! balance W_steam + W_brake = W_friction closes to the discretisation
+//! order: first order with steam (the pressure jumps at TDC and at the
+//! outlet), second without (the friction power has kinks where a sliding
+//! speed passes through zero).
+
+use super::contact::{ContactSample, Contacts};
+use crate::error::{num, ExpanderError};
+use crate::params::ExpanderParams;
+use crate::report::summary::{Extremes, Running};
+use crate::revolution::{run_revolution_with, StepRecord};
+use serde::Serialize;
+use std::f64::consts::TAU;
+
+/// One interface over the revolution.
+#[derive(Debug, Clone, Serialize)]
+pub struct InterfaceCycle {
+    /// The interface (its CSV is `{name}.csv`).
+    pub name: String,
+    /// Its kind: skirt, ball, journal, mesh.
+    pub kind: &'static str,
+    /// The `[tribology]` table of its parameters.
+    pub group: &'static str,
+    /// Its friction coefficient.
+    pub friction_coefficient: f64,
+    /// The area of its contact pressure [m^2].
+    pub projected_area_m2: f64,
+    /// Normal load [N].
+    pub normal_load_n: Extremes,
+    /// Sliding speed at the surface [m/s].
+    pub sliding_speed_mps: Extremes,
+    /// Contact pressure [Pa].
+    pub contact_pressure_pa: Extremes,
+    /// PV [Pa m/s].
+    pub pv_pa_mps: Extremes,
+    /// Friction power [W].
+    pub friction_power_w: Extremes,
+    /// Energy dissipated over the revolution, sum of P dt [J].
+    pub dissipated_energy_j: f64,
+}
+
+/// The interfaces over one revolution, and the machine's losses.
+#[derive(Debug, Clone, Serialize)]
+pub struct CycleSummary {
+    /// Shaft speed [rpm].
+    pub speed_rpm: f64,
+    /// Filling angle [deg], null for no steam.
+    pub filling_deg: Option<f64>,
+    /// Steps per revolution.
+    pub steps: usize,
+    /// Every interface, model order.
+    pub interfaces: Vec<InterfaceCycle>,
+    /// Steam work on all pistons over the revolution, closed form [J].
+    pub steam_work_j: f64,
+    /// Work of the brake torque over the revolution, sum of T_zz dphi
+    /// (negative when the brake absorbs work) [J].
+    pub brake_work_j: f64,
+    /// Energy dissipated by all interfaces over the revolution [J].
+    pub friction_loss_j: f64,
+    /// Brake work absorbed over steam work, -W_brake / W_steam; null
+    /// without steam work.
+    pub mechanical_efficiency: Option<f64>,
+    /// |W_steam + W_brake - W_friction| / max(|W_steam|, |W_brake|): falls
+    /// with the step count to the discretisation order.
+    pub work_balance_relative_error: f64,
+    /// Sign conventions of the outputs.
+    pub conventions: &'static str,
+}
+
+const CONVENTIONS: &str = "SI units, ground frame N. Normal load: the contact's share of the joint's reaction through the interface's geometry (never negative). Sliding speed: at the contact surface (skirt |v_z|; ball r |w_rel x n|, n along the reaction; journal r |w_rel . axis|; mesh module |w_rel|), never negative. Contact pressure: normal load over projected area. PV: pressure times sliding speed. Friction power: dissipated, never negative. End loads: ON the piston (skirt) or the journal's first body (ON the shaft BY the ground, ON the plate BY the shaft) at +-length/2 along the axis; axial_load_n along the axis ON that body. brake_work_j: sum of T_zz dphi, negative when the brake absorbs work; steam_work_j + brake_work_j = friction_loss_j to the discretisation order.";
+
+/// Builds the summary step by step (memory independent of the step count).
+struct CycleBuilder {
+    running: Vec<[Running; 5]>,
+    energy_j: Vec<f64>,
+    dt_s: f64,
+    steps: usize,
+}
+
+impl CycleBuilder {
+    fn new(interfaces: usize, dt_s: f64) -> Self {
+        CycleBuilder {
+            running: (0..interfaces)
+                .map(|_| std::array::from_fn(|_| Running::new()))
+                .collect(),
+            energy_j: vec![-0.0; interfaces],
+            dt_s,
+            steps: 0,
+        }
+    }
+
+    fn add(&mut self, phi_deg: f64, samples: &[ContactSample]) {
+        for ((r, e), s) in self.running.iter_mut().zip(&mut self.energy_j).zip(samples) {
+            let values = [
+                s.normal_load_n,
+                s.sliding_speed_mps,
+                s.contact_pressure_pa,
+                s.pv_pa_mps,
+                s.friction_power_w,
+            ];
+            for (q, v) in r.iter_mut().zip(values) {
+                q.add(phi_deg, v);
+            }
+            *e += s.friction_power_w * self.dt_s;
+        }
+        self.steps += 1;
+    }
+
+    fn finish(
+        self,
+        params: &ExpanderParams,
+        contacts: &Contacts,
+        steam_work_j: f64,
+        brake_work_j: f64,
+    ) -> Result<CycleSummary, ExpanderError> {
+        let interfaces: Vec<InterfaceCycle> = contacts
+            .interfaces()
+            .iter()
+            .zip(self.running)
+            .zip(self.energy_j)
+            .map(|((i, r), e)| {
+                let [load, speed, pressure, pv, power] = r.map(|q| q.extremes());
+                InterfaceCycle {
+                    name: i.name.clone(),
+                    kind: i.kind.name(),
+                    group: i.group,
+                    friction_coefficient: i.law.mu_dynamic,
+                    projected_area_m2: i.projected_area_m2,
+                    normal_load_n: load,
+                    sliding_speed_mps: speed,
+                    contact_pressure_pa: pressure,
+                    pv_pa_mps: pv,
+                    friction_power_w: power,
+                    dissipated_energy_j: e,
+                }
+            })
+            .collect();
+        let friction_loss_j: f64 = interfaces.iter().map(|i| i.dissipated_energy_j).sum();
+        let scale = steam_work_j.abs().max(brake_work_j.abs());
+        let imbalance = (steam_work_j + brake_work_j - friction_loss_j).abs();
+        let summary = CycleSummary {
+            speed_rpm: params.operation.speed_rpm,
+            filling_deg: params.operation.filling_deg,
+            steps: self.steps,
+            interfaces,
+            steam_work_j,
+            brake_work_j,
+            friction_loss_j,
+            mechanical_efficiency: (steam_work_j > 0.0).then(|| -brake_work_j / steam_work_j),
+            work_balance_relative_error: if scale > 0.0 { imbalance / scale } else { 0.0 },
+            conventions: CONVENTIONS,
+        };
+        if let Some((name, v)) = summary.named().into_iter().find(|(n, v)| {
+            !v.is_finite()
+                && !(n == "mechanical_efficiency" && summary.mechanical_efficiency.is_none())
+        }) {
+            return Err(ExpanderError::Output(format!(
+                "non-finite value {} of `{name}` in the tribology summary",
+                num(v)
+            )));
+        }
+        Ok(summary)
+    }
+}
+
+/// Runs one revolution of `params` (see [`run_revolution_with`]) and
+/// samples every interface at every step, handing each step's record, the
+/// interfaces and their samples (interface order) to `on_step`.
+/// `progress(done, total)` is called after every step.
+pub fn run_cycle_with(
+    params: &ExpanderParams,
+    mut on_step: impl FnMut(&StepRecord, &Contacts, &[ContactSample]) -> Result<(), ExpanderError>,
+    progress: impl FnMut(usize, usize),
+) -> Result<CycleSummary, ExpanderError> {
+    let omega = params.omega_rad_s();
+    let steps = params.operation.steps_per_revolution;
+    // No time passes in a quasi-static sweep: nothing is dissipated.
+    let dt_s = if omega > 0.0 {
+        TAU / (steps as f64 * omega)
+    } else {
+        0.0
+    };
+    let mut contacts: Option<Contacts> = None;
+    let mut builder: Option<CycleBuilder> = None;
+    let mut samples = Vec::new();
+    let info = run_revolution_with(
+        params,
+        |joint_names, rec| {
+            if contacts.is_none() {
+                let c = Contacts::new(params, joint_names)?;
+                builder = Some(CycleBuilder::new(c.interfaces().len(), dt_s));
+                contacts = Some(c);
+            }
+            if let (Some(c), Some(b)) = (contacts.as_ref(), builder.as_mut()) {
+                c.sample(rec, &mut samples);
+                b.add(rec.phi_rad.to_degrees(), &samples);
+                on_step(rec, c, &samples)?;
+            }
+            Ok(())
+        },
+        progress,
+    )?;
+    match (contacts, builder) {
+        (Some(c), Some(b)) => b.finish(params, &c, info.steam_work_j, info.brake_work_j),
+        _ => Err(ExpanderError::Output("a revolution of no steps".into())),
+    }
+}
+
+/// [`run_cycle_with`] keeping nothing but the summary.
+pub fn run_cycle(params: &ExpanderParams) -> Result<CycleSummary, ExpanderError> {
+    run_cycle_with(params, |_, _, _| Ok(()), |_, _| {})
+}
