@@ -15,6 +15,7 @@ use expander::report::files::{write_atomic, OutputSet};
 use expander::report::summary::{to_json, SummaryBuilder};
 use expander::report::{free, table::RevolutionTable};
 use expander::revolution::run_revolution_with;
+use expander::tribology::write_cycle;
 use expander::ExpanderParams;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::Write;
@@ -40,6 +41,15 @@ enum Command {
     /// Run the free-running machine (forward dynamics): shaft loaded by the
     /// brake law of `[free_running]` with a flywheel; reports mean speed and ripple.
     Free(FreeArgs),
+    /// The contact interfaces over one revolution, the load cycles a rig
+    /// must reproduce: per interface (piston skirts, ball joints, shaft and
+    /// plate bearings, gear mesh) its normal load, sliding speed, contact
+    /// pressure, PV and friction power, one CSV each; the losses and the
+    /// mechanical efficiency (summary.json); load against sliding speed, PV
+    /// and loss figures. Contact geometry and friction coefficients are the
+    /// parameter file's `[tribology]` table (coefficients 0 by default:
+    /// friction off).
+    Tribology(RunArgs),
     /// Write the default parameters (the paper's values) as TOML to stdout or a file.
     Params {
         /// File to write (stdout if absent).
@@ -223,7 +233,8 @@ fn paper(args: &PaperArgs) -> Result<(), ExpanderError> {
     ))
 }
 
-fn run(args: &RunArgs) -> Result<(), ExpanderError> {
+/// The parameters of a one-case command.
+fn case_params(args: &RunArgs) -> Result<ExpanderParams, ExpanderError> {
     let c = &args.common;
     let mut p = load_params(c.params.as_deref())?;
     p.operation.speed_rpm = args.rpm;
@@ -236,7 +247,12 @@ fn run(args: &RunArgs) -> Result<(), ExpanderError> {
         p.operation.steps_per_revolution = k;
     }
     p.validate()?;
-    let mut set = OutputSet::create(&c.out)?;
+    Ok(p)
+}
+
+fn run(args: &RunArgs) -> Result<(), ExpanderError> {
+    let p = case_params(args)?;
+    let mut set = OutputSet::create(&args.common.out)?;
     let (line, trace) = run_case(&p, &mut set)?;
     let name = case_name(&p);
     set.write(
@@ -255,6 +271,34 @@ fn run(args: &RunArgs) -> Result<(), ExpanderError> {
     }
     set.commit()?;
     say(&line)
+}
+
+fn tribology(args: &RunArgs) -> Result<(), ExpanderError> {
+    let p = case_params(args)?;
+    let mut set = OutputSet::create(&args.common.out)?;
+    let name = case_name(&p);
+    let bar = progress_bar(
+        format!("{name} tribology"),
+        p.operation.steps_per_revolution,
+    );
+    let summary = write_cycle(&p, &mut set, |done, _| bar.set_position(done as u64));
+    bar.finish_and_clear();
+    let s = summary?;
+    set.commit()?;
+    let peak = s
+        .interfaces
+        .iter()
+        .max_by(|a, b| a.pv_pa_mps.max.total_cmp(&b.pv_pa_mps.max));
+    let efficiency = s
+        .mechanical_efficiency
+        .map_or("none (no steam work)".into(), |e| format!("{e:.4}"));
+    say(&format!(
+        "{name}: friction loss {:.4} J per revolution, mechanical efficiency {efficiency}, highest PV {:.4e} Pa m/s ({}); wrote {}\n",
+        s.friction_loss_j,
+        peak.map_or(0.0, |i| i.pv_pa_mps.max),
+        peak.map_or("", |i| i.name.as_str()),
+        args.common.out.display()
+    ))
 }
 
 fn free_run(args: &FreeArgs) -> Result<(), ExpanderError> {
@@ -328,6 +372,7 @@ fn main() {
         Some(Command::Paper(a)) => paper(&a),
         Some(Command::Run(a)) => run(&a),
         Some(Command::Free(a)) => free_run(&a),
+        Some(Command::Tribology(a)) => tribology(&a),
         Some(Command::Params { out }) => params(out.as_deref()),
     };
     match result {

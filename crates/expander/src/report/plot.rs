@@ -12,13 +12,18 @@
 //!   symmetric around 0 (for loci such as radial against tangential force).
 //!
 //! Non-finite points are skipped and break their line.
+//!
+//! [`render_bars`] draws a bar chart of named values (one bar per category).
 
 use crate::error::short_number;
-use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
+use plotters::coord::ranged1d::{
+    DefaultFormatting, IntoSegmentedCoord, KeyPointHint, Ranged, SegmentValue,
+};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::element::MultiLineText;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// A marker shape: circle, hollow rhomb (square on its corner), square,
 /// diamond (a tall rhomb).
@@ -131,6 +136,96 @@ pub fn render(
         for (panel, cell) in panels.iter().zip(body.split_evenly((rows, cols))) {
             draw_panel(&cell, panel)?;
         }
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
+/// A bar chart: one bar per (category, value), labelled below and with its
+/// value above, from 0 (bars may be negative), `width` x `height` pixels,
+/// as SVG text. Non-finite values draw no bar.
+pub fn render_bars(
+    title: &str,
+    y_label: &str,
+    bars: &[(String, f64)],
+    width: u32,
+    height: u32,
+) -> Result<String, String> {
+    if bars.is_empty() || width == 0 || height == 0 {
+        return Err(format!(
+            "{} bars do not fit {width} x {height} pixels",
+            bars.len()
+        ));
+    }
+    let finite = || bars.iter().map(|b| b.1).filter(|v| v.is_finite());
+    let (lo, hi) = finite().fold((0f64, 0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    // Room above (and below) the bars for their values.
+    let (y0, y1) = padded(lo, hi, 0.12);
+    let (y0, y1) = (
+        if lo < 0.0 { y0 } else { 0.0 },
+        if hi > 0.0 || lo == hi { y1 } else { 0.0 },
+    );
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let area = if title.is_empty() {
+            root.clone()
+        } else {
+            root.titled(title, (FONT, 22).into_font().style(FontStyle::Bold))
+                .map_err(err)?
+        };
+        let n = bars.len() as i32;
+        let mut chart = ChartBuilder::on(&area)
+            .margin(MARGIN)
+            .x_label_area_size(X_AREA)
+            .y_label_area_size(Y_AREA)
+            .build_cartesian_2d((0..n).into_segmented(), y0..y1)
+            .map_err(err)?;
+        let category = |v: &SegmentValue<i32>| match v {
+            SegmentValue::CenterOf(k) | SegmentValue::Exact(k) => {
+                bars.get(*k as usize).map_or(String::new(), |b| b.0.clone())
+            }
+            SegmentValue::Last => String::new(),
+        };
+        let fmt = |v: &f64| short_number(*v, 6);
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(bars.len())
+            .x_label_formatter(&category)
+            .y_desc(y_label)
+            .y_label_formatter(&fmt)
+            .label_style((FONT, 14))
+            .axis_desc_style((FONT, 16))
+            .bold_line_style(BLACK.mix(0.12))
+            .draw()
+            .map_err(err)?;
+        let drawn = bars.iter().enumerate().filter(|(_, b)| b.1.is_finite());
+        chart
+            .draw_series(drawn.clone().map(|(k, b)| {
+                let k = k as i32;
+                let mut bar = Rectangle::new(
+                    [
+                        (SegmentValue::Exact(k), 0.0),
+                        (SegmentValue::Exact(k + 1), b.1),
+                    ],
+                    colour(0).filled(),
+                );
+                bar.set_margin(0, 0, 12, 12);
+                bar
+            }))
+            .map_err(err)?;
+        chart
+            .draw_series(drawn.map(|(k, b)| {
+                let at = (SegmentValue::CenterOf(k as i32), b.1);
+                let style = TextStyle::from((FONT, 14).into_font()).pos(Pos::new(
+                    HPos::Center,
+                    if b.1 < 0.0 { VPos::Top } else { VPos::Bottom },
+                ));
+                Text::new(short_number(b.1, 4), at, style)
+            }))
+            .map_err(err)?;
         root.present().map_err(err)?;
     }
     Ok(svg)
@@ -493,5 +588,34 @@ mod tests {
         let multiples = |s: f64, n: i32| (0..=n).map(|k| s * f64::from(k)).collect::<Vec<_>>();
         assert_eq!(ticks(-7.0, 366.0, 500.0, true), multiples(60.0, 6));
         assert_eq!(ticks(-7.0, 366.0, 700.0, true), multiples(45.0, 8));
+    }
+
+    /// A bar per category, each labelled and with its value; a non-finite
+    /// value draws no bar, and no bars is an error.
+    #[test]
+    fn bars_are_labelled_with_their_categories_and_values() {
+        let bars = [
+            ("shaft bearing".to_string(), 12.5),
+            ("gear mesh".to_string(), 0.25),
+            ("skirts".to_string(), f64::NAN),
+            ("balls".to_string(), -3.0),
+        ];
+        let svg = render_bars("losses", "energy [J]", &bars, 800, 500).unwrap();
+        for label in [
+            "shaft bearing",
+            "gear mesh",
+            "skirts",
+            "balls",
+            "12.5",
+            "0.25",
+            "-3",
+        ] {
+            assert!(svg.contains(&format!(">\n{label}\n<")), "{label}");
+        }
+        // Three bars: one filled rectangle each, besides the background.
+        let filled = svg.matches("<rect").count();
+        let empty = render_bars("losses", "energy [J]", &bars[2..3], 800, 500).unwrap();
+        assert_eq!(filled - empty.matches("<rect").count(), 3, "{svg}");
+        assert!(render_bars("t", "y", &[], 100, 100).is_err());
     }
 }

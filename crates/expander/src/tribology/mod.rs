@@ -9,11 +9,14 @@
 
 pub mod contact;
 pub mod cycle;
+pub mod figures;
 pub(crate) mod friction;
 pub mod interface;
 pub mod merit;
+pub mod output;
 
 pub use contact::{ContactDetail, ContactSample, Contacts};
 pub use cycle::{run_cycle, run_cycle_with, CycleSummary, InterfaceCycle};
 pub use interface::{interfaces, ContactKind, Interface};
 pub use merit::figures_of_merit;
+pub use output::write_cycle;
