@@ -99,6 +99,11 @@ impl Contacts {
         &self.interfaces
     }
 
+    /// The position of each interface's joint in `StepRecord::joints`.
+    pub fn joint_indices(&self) -> &[usize] {
+        &self.joint_index
+    }
+
     /// Every interface at the step of `rec`, into `out` (cleared first).
     pub fn sample(&self, rec: &StepRecord, out: &mut Vec<ContactSample>) {
         out.clear();
