@@ -9,7 +9,7 @@
 //! friction_coefficient = 0.05
 //!
 //! [tribology.shaft_bearing]
-//! journal_diameter_m = 0.035
+//! journal_diameter_m = 0.045
 //! friction_coefficient = 0.02
 //! ```
 
@@ -37,25 +37,28 @@ pub struct SkirtParams {
     pub friction_coefficient: f64,
 }
 
-/// A ball joint's ball in its socket.
+/// A ball joint's ball in its socket (the plate's and the piston's alike:
+/// a table that gives only some keys keeps these defaults for the rest).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct BallParams {
-    /// Ball radius \[m\].
+    /// Ball radius \[m\]. Default 0.010 (**assumed**).
     pub ball_radius_m: f64,
     /// Coefficient of friction, ball on socket. Default 0.
     pub friction_coefficient: f64,
 }
 
-/// A journal bearing.
+/// A journal bearing (the shaft's and the plate's alike: a table that
+/// gives only some keys keeps these defaults for the rest).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct JournalParams {
-    /// Journal diameter \[m\].
+    /// Journal diameter \[m\]. Default 0.040 (**assumed**).
     pub journal_diameter_m: f64,
     /// Width along the axis over which the journal carries its load \[m\]:
     /// a plain bearing's length, or the span of a bearing pair. Its two
-    /// edges carry the radial force and the bending moment.
+    /// edges carry the radial force and the bending moment. Default 0.050
+    /// (**assumed**).
     pub width_m: f64,
     /// Coefficient of friction, journal on bearing. Default 0.
     pub friction_coefficient: f64,
@@ -88,16 +91,15 @@ pub struct TribologyParams {
     pub transition_speed_mps: f64,
     /// Every piston in its cylinder.
     pub piston_cylinder: SkirtParams,
-    /// Every rod's ball in the plate. Default radius 0.010 m (**assumed**).
+    /// Every rod's ball in the plate.
     pub rod_plate_ball: BallParams,
-    /// Every rod's ball in its piston. Default radius 0.008 m (**assumed**).
+    /// Every rod's ball in its piston.
     pub rod_piston_ball: BallParams,
     /// The shaft in the crank case at O (the shaft's only support, so it
-    /// carries the rotating bending moment too). Default diameter 0.035 m,
-    /// width 0.060 m (**assumed**).
+    /// carries the rotating bending moment too).
     pub shaft_bearing: JournalParams,
     /// The plate on the shaft's tilted journal at O (it carries the plate's
-    /// tilting moment). Default diameter 0.045 m, width 0.040 m (**assumed**).
+    /// tilting moment).
     pub plate_bearing: JournalParams,
     /// The plate / crank-case gear mesh.
     pub gear_mesh: MeshParams,
@@ -124,8 +126,8 @@ impl Default for BallParams {
 impl Default for JournalParams {
     fn default() -> Self {
         JournalParams {
-            journal_diameter_m: 0.035,
-            width_m: 0.060,
+            journal_diameter_m: 0.040,
+            width_m: 0.050,
             friction_coefficient: 0.0,
         }
     }
@@ -147,16 +149,9 @@ impl Default for TribologyParams {
             transition_speed_mps: 1e-3,
             piston_cylinder: SkirtParams::default(),
             rod_plate_ball: BallParams::default(),
-            rod_piston_ball: BallParams {
-                ball_radius_m: 0.008,
-                ..BallParams::default()
-            },
+            rod_piston_ball: BallParams::default(),
             shaft_bearing: JournalParams::default(),
-            plate_bearing: JournalParams {
-                journal_diameter_m: 0.045,
-                width_m: 0.040,
-                ..JournalParams::default()
-            },
+            plate_bearing: JournalParams::default(),
             gear_mesh: MeshParams::default(),
         }
     }
@@ -262,5 +257,35 @@ impl TribologyParams {
         let name = "tribology.transition_speed_mps";
         finite(name, v)?;
         ensure(v > 0.0 && v <= 1.0, name, v, "in (0, 1] m/s")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::ExpanderParams;
+
+    /// A table that gives only its coefficient keeps every default
+    /// dimension (a table's missing keys take the defaults of its type, so
+    /// interfaces of one type must share their defaults).
+    #[test]
+    fn a_table_of_only_a_coefficient_keeps_the_default_geometry() {
+        let defaults = TribologyParams::default();
+        for table in [
+            "piston_cylinder",
+            "rod_plate_ball",
+            "rod_piston_ball",
+            "shaft_bearing",
+            "plate_bearing",
+            "gear_mesh",
+        ] {
+            let text = format!("[tribology.{table}]\nfriction_coefficient = 0.1\n");
+            let p = ExpanderParams::from_toml_str(&text).unwrap().tribology;
+            assert_eq!(p.dimensions(), defaults.dimensions(), "{table}");
+            assert_eq!(p.gear_mesh.module_m, defaults.gear_mesh.module_m);
+            let set: Vec<f64> = p.coefficients().iter().map(|c| c.1).collect();
+            assert_eq!(set.iter().filter(|&&mu| mu == 0.1).count(), 1, "{table}");
+            assert!(p.has_friction() && !defaults.has_friction());
+        }
     }
 }
