@@ -268,11 +268,12 @@ fn two_end_statics(force: Vec3, moment: Vec3, z: Vec3, length: f64) -> (Vec3, Ve
             .max_by(|&x, &y| a[x][col].abs().total_cmp(&a[y][col].abs()))
             .unwrap();
         a.swap(col, pivot);
-        for r in 0..4 {
+        let row = a[col];
+        for (r, other) in a.iter_mut().enumerate() {
             if r != col {
-                let f = a[r][col] / a[col][col];
-                for k in 0..5 {
-                    a[r][k] -= f * a[col][k];
+                let f = other[col] / row[col];
+                for (x, y) in other.iter_mut().zip(row) {
+                    *x -= f * y;
                 }
             }
         }

@@ -156,10 +156,14 @@ impl CycleBuilder {
             work_balance_relative_error: if scale > 0.0 { imbalance / scale } else { 0.0 },
             conventions: CONVENTIONS,
         };
-        if let Some((name, v)) = summary.named().into_iter().find(|(n, v)| {
-            !v.is_finite()
-                && !(n == "mechanical_efficiency" && summary.mechanical_efficiency.is_none())
-        }) {
+        // Without steam work the efficiency is undefined (NaN in the named list).
+        let undefined =
+            |n: &str| n == "mechanical_efficiency" && summary.mechanical_efficiency.is_none();
+        if let Some((name, v)) = summary
+            .named()
+            .into_iter()
+            .find(|(n, v)| !(v.is_finite() || undefined(n)))
+        {
             return Err(ExpanderError::Output(format!(
                 "non-finite value {} of `{name}` in the tribology summary",
                 num(v)
