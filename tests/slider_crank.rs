@@ -20,129 +20,19 @@
 //! Only the finite-difference energy check has a truncation error, bounded in
 //! its own comment.
 
-use multibody::analysis::{applied_power, Solution};
-use multibody::output::{coordinate, relative_motion, Frame};
-use multibody::{Body, BodyId, DriverId, JointId, JointKind, Model, ModelBuilder, Rot, Vec3};
-use std::f64::consts::TAU;
-
 mod support;
-use support::jet::Jet;
-use support::{close, close3};
-
-const R: f64 = 0.08; // crank radius O-A [m]
-const L: f64 = 0.30; // rod length A-B [m]
-const A_CG: f64 = 0.03; // crank centre of mass from O along O-A [m]
-const B_CG: f64 = 0.11; // rod centre of mass from A along A-B [m]
-const D_SLIDER: [f64; 2] = [0.015, 0.02]; // slider centre of mass minus wrist pin B [m]
-const M1: f64 = 1.2;
-const M2: f64 = 0.7;
-const M3: f64 = 0.9;
-const J1: [f64; 3] = [1.0e-3, 2.0e-3, 2.5e-3];
-const J2: [f64; 3] = [1.0e-4, 5.3e-3, 5.3e-3]; // rod body x along the rod
-const J3: [f64; 3] = [4.0e-4, 5.0e-4, 6.0e-4];
-const OMEGA: f64 = 12.0; // crank speed [rad/s]
-const THETA0: f64 = 0.3; // crank angle at t = 0 [rad]
-const G: f64 = 9.81; // gravity along -y (in the plane of motion)
-
-type V2 = [f64; 2];
-fn cross2(a: V2, b: V2) -> f64 {
-    a[0] * b[1] - a[1] * b[0]
-}
-fn v3(a: V2) -> Vec3 {
-    Vec3::new(a[0], a[1], 0.0)
-}
-
-// ---------------------------------------------------------------------------
-// Closed forms
-// ---------------------------------------------------------------------------
-
-/// Textbook slider position, velocity, acceleration at crank angle `th`
-/// (constant crank speed OMEGA).
-fn slider_closed_form(th: f64) -> [f64; 3] {
-    let (s, c) = th.sin_cos();
-    let q = (L * L - R * R * s * s).sqrt();
-    let x = R * c + q;
-    let xd = -R * OMEGA * s - R * R * OMEGA * s * c / q;
-    let xdd = -R * OMEGA * OMEGA * c
-        - OMEGA * OMEGA * (R * R * (2.0 * th).cos() / q + R.powi(4) * s * s * c * c / q.powi(3));
-    [x, xd, xdd]
-}
-
-/// The planar Newton-Euler solution of the three links (9 equations, 9 unknowns).
-#[derive(Debug)]
-struct Planar {
-    /// pin A (crank-pin centre), B (wrist pin), crank and rod centres of mass
-    a: V2,
-    b: V2,
-    /// rod angle and its derivatives
-    beta: [f64; 3],
-    /// force ON the crank BY the ground at O
-    f_o: V2,
-    /// force ON the rod BY the crank at A
-    f_a: V2,
-    /// force ON the rod BY the slider at B
-    f_b: V2,
-    /// force ON the slider BY the ground, perpendicular to the slide (y)
-    side_force: f64,
-    /// moment about z ON the slider BY the ground, about the wrist pin B
-    /// (the slide's line and its marker pass through B)
-    slide_moment: f64,
-    /// driving torque ON the crank about z
-    torque: f64,
-}
-
-fn planar_newton_euler(th: f64) -> Planar {
-    let t = Jet {
-        v: th,
-        d: OMEGA,
-        dd: 0.0,
-    };
-    let (c, s) = (t.cos(), t.sin());
-    let a = [R * c, R * s];
-    let x = R * c + (Jet::cst(L * L) - (R * R) * (s * s)).sqrt();
-    let b = [x, Jet::cst(0.0)];
-    let u = [(1.0 / L) * (b[0] - a[0]), (1.0 / L) * (b[1] - a[1])];
-    let c1 = [A_CG * c, A_CG * s];
-    let c2 = [a[0] + B_CG * u[0], a[1] + B_CG * u[1]];
-    // u' = beta' u_perp, u'' = beta'' u_perp - beta'^2 u, u_perp = (-u_y, u_x)
-    let beta = u[1].v.atan2(u[0].v);
-    let beta_d = -u[1].v * u[0].d + u[0].v * u[1].d;
-    let beta_dd = -u[1].v * u[0].dd + u[0].v * u[1].dd;
-    let g = [0.0, -G];
-    let a1 = [c1[0].dd, c1[1].dd];
-    let a2 = [c2[0].dd, c2[1].dd];
-    let val = |p: [Jet; 2]| [p[0].v, p[1].v];
-    let (av, bv, c1v, c2v) = (val(a), val(b), val(c1), val(c2));
-    // Slider (translation only, no x force from the slide): m3 x'' = -F_Bx.
-    let f_bx = -M3 * x.dd;
-    // Rod: F_A + F_B + m2 g = m2 a2 and J2 beta'' = (A-c2) x F_A + (B-c2) x F_B,
-    // i.e. (B - A) x F_B = J2 beta'' - (A - c2) x m2 (a2 - g).
-    let m2ag = [M2 * (a2[0] - g[0]), M2 * (a2[1] - g[1])];
-    let rhs = J2[2] * beta_dd - cross2([av[0] - c2v[0], av[1] - c2v[1]], m2ag);
-    let ba = [bv[0] - av[0], bv[1] - av[1]];
-    let f_by = (rhs + ba[1] * f_bx) / ba[0];
-    let f_b = [f_bx, f_by];
-    let f_a = [m2ag[0] - f_b[0], m2ag[1] - f_b[1]];
-    // Slider y: 0 = -F_By + N + m3 g_y; moments about its centre of mass c3
-    // (the slide's force N y and moment M act at B):
-    // 0 = (B - c3) x (-F_B) + (B - c3) x (N y) + M.
-    let side_force = f_by - M3 * g[1];
-    let slide_moment = cross2([-D_SLIDER[0], -D_SLIDER[1]], [f_b[0], f_b[1] - side_force]);
-    // Crank about the fixed O (alpha = 0, c1 x a1 = 0): T + A x (-F_A) + c1 x m1 g = 0.
-    let torque = cross2(av, f_a) - cross2(c1v, [M1 * g[0], M1 * g[1]]);
-    let f_o = [M1 * (a1[0] - g[0]) + f_a[0], M1 * (a1[1] - g[1]) + f_a[1]];
-    Planar {
-        a: av,
-        b: bv,
-        beta: [beta, beta_d, beta_dd],
-        f_o,
-        f_a,
-        f_b,
-        side_force,
-        slide_moment,
-        torque,
-    }
-}
+use multibody::analysis::{
+    applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
+    AssemblyOptions, InverseDynamicsOptions, Solution,
+};
+use multibody::output::{coordinate, relative_motion, Frame};
+use multibody::{
+    Body, BodyId, DrivenCoordinate, DriverId, JointId, JointKind, Model, ModelBuilder,
+    MotionProfile, Rot, State, Vec3, Workspace,
+};
+use planar_slider_crank::*;
+use std::f64::consts::TAU;
+use support::planar_slider_crank;
 
 // ---------------------------------------------------------------------------
 // The model
@@ -231,7 +121,17 @@ fn build() -> Mech {
         .unwrap();
     let wrist = b.ball("wrist_pin", rod_b, slider_b).unwrap();
     let slide = b.prismatic("slide", slider_slide, g_slide).unwrap();
-    let motor = support::motor(&mut b, pivot, THETA0, OMEGA);
+    let motor = b
+        .add_driver(
+            "motor",
+            pivot,
+            DrivenCoordinate::Rotation,
+            MotionProfile::ConstantVelocity {
+                initial: THETA0,
+                rate: OMEGA,
+            },
+        )
+        .unwrap();
     Mech {
         model: b.build().unwrap(),
         crank,
@@ -245,12 +145,67 @@ fn build() -> Mech {
     }
 }
 
+fn start(m: &Mech) -> (State, Workspace) {
+    let mut state = State::initial(&m.model);
+    let mut ws = Workspace::new(&m.model).unwrap();
+    // Default policy: an error here would mean the joint set is redundant.
+    let report = assemble(&m.model, &mut state, &mut ws, &AssemblyOptions::default())
+        .expect("the R-U-S-P slider-crank is not redundant");
+    assert!(report.dropped.is_empty());
+    assert!(ws.dependent_equations().is_empty());
+    project_velocities(
+        &m.model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
+    inverse_dynamics(
+        &m.model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
+    (state, ws)
+}
+
+/// d/dt of the kinetic energy from the solved state: sum m v.a + w_b . J w_b'.
+fn kinetic_energy_rate(model: &Model, state: &State) -> f64 {
+    model
+        .bodies()
+        .iter()
+        .enumerate()
+        .map(|(k, b)| {
+            b.mass * state.velocity_w[k].dot(&state.acceleration_w[k])
+                + state.angular_velocity_b[k].dot(&(b.inertia_b * state.angular_acceleration_b[k]))
+        })
+        .sum()
+}
+
+fn close(what: &str, got: f64, want: f64, tol: f64) {
+    assert!(
+        (got - want).abs() <= tol,
+        "{what}: got {got:.15e}, want {want:.15e} (|diff| {:.3e} > {tol:.1e})",
+        (got - want).abs()
+    );
+}
+
+fn close3(what: &str, got: Vec3, want: Vec3, tol: f64) {
+    assert!(
+        (got - want).norm() <= tol,
+        "{what}: got {got:?}, want {want:?} (|diff| {:.3e} > {tol:.1e})",
+        (got - want).norm()
+    );
+}
+
 #[test]
 fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
     let m = build();
-    let (mut state, mut ws) = support::start(&m.model);
+    let (mut state, mut ws) = start(&m);
     let steps = 72;
     let dt = TAU / OMEGA / steps as f64;
+    let opts = AssemblyOptions::default();
     let tol_x = 1e-9 * R;
     let tol_v = 1e-9 * R * OMEGA;
     let tol_a = 1e-9 * R * OMEGA * OMEGA;
@@ -259,8 +214,11 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
     let tol_t = 1e-9 * f_ref * L;
     let tol_p = 1e-9 * f_ref * L * OMEGA;
     let mut max_side: f64 = 0.0;
-    support::step_loop(&m.model, &mut state, &mut ws, steps, dt, |_, state, ws| {
-        let sol = Solution::of(&m.model, state, ws).unwrap();
+    for k in 0..=steps {
+        if k > 0 {
+            inverse_dynamics_step(&m.model, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+        }
+        let sol = Solution::of(&m.model, &state, &ws).unwrap();
         let th = THETA0 + OMEGA * state.time;
         let [x, xd, xdd] = slider_closed_form(th);
         let p = planar_newton_euler(th);
@@ -304,13 +262,13 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
 
         // The joint coordinates as relative motion reports them: the slide's
         // marker passes through B and the ground's is at the origin.
-        let slide_motion = relative_motion(&m.model, state, m.slide).unwrap();
-        let slide_x = coordinate(&m.model, state, m.slide, "translation").unwrap();
+        let slide_motion = relative_motion(&m.model, &state, m.slide).unwrap();
+        let slide_x = coordinate(&m.model, &state, m.slide, "translation").unwrap();
         close("slide displacement", slide_x, x, tol_x);
         close("slide speed", slide_motion.axial_speed, xd, tol_v);
-        let pivot_motion = relative_motion(&m.model, state, m.pivot).unwrap();
+        let pivot_motion = relative_motion(&m.model, &state, m.pivot).unwrap();
         // The pivot angle is unwrapped: it follows the driver over the turns.
-        let pivot_angle = coordinate(&m.model, state, m.pivot, "rotation").unwrap();
+        let pivot_angle = coordinate(&m.model, &state, m.pivot, "rotation").unwrap();
         close("pivot angle", pivot_angle, th, 1e-11);
         close("pivot rate", pivot_motion.axial_rate, OMEGA, 1e-9 * OMEGA);
 
@@ -368,7 +326,7 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
 
         // Power balance: T w = dKE/dt - P_applied (P_applied includes gravity,
         // so this is T w = d/dt (KE + PE)).
-        let p_applied = applied_power(&m.model, state, ws).unwrap();
+        let p_applied = applied_power(&m.model, &state, &mut ws).unwrap();
         let p_gravity: f64 = m
             .model
             .bodies()
@@ -380,10 +338,10 @@ fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
         close(
             "power balance",
             torque * OMEGA,
-            support::kinetic_energy_rate(&m.model, state) - p_applied,
+            kinetic_energy_rate(&m.model, &state) - p_applied,
             tol_p,
         );
-    });
+    }
     // The side force is not trivially small (the check has teeth).
     assert!(max_side > 0.1 * f_ref, "side force {max_side}");
 }
@@ -396,16 +354,20 @@ fn slider_crank_energy_rate_by_finite_differences() {
     // ratio l/r = 3.75), the error is about (4.4e-3)^2 / 6 * 16 = 5e-5 of the
     // power amplitude; we allow 1e-3 of it.
     let m = build();
-    let (mut state, mut ws) = support::start(&m.model);
+    let (mut state, mut ws) = start(&m);
     let steps = 1440;
     let dt = TAU / OMEGA / steps as f64;
+    let opts = AssemblyOptions::default();
     let mut energy = Vec::with_capacity(steps + 1);
     let mut power = Vec::with_capacity(steps + 1);
-    support::step_loop(&m.model, &mut state, &mut ws, steps, dt, |_, state, ws| {
+    for k in 0..=steps {
+        if k > 0 {
+            inverse_dynamics_step(&m.model, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+        }
         energy.push(state.kinetic_energy(&m.model) + state.gravity_potential_energy(&m.model));
-        let sol = Solution::of(&m.model, state, ws).unwrap();
+        let sol = Solution::of(&m.model, &state, &ws).unwrap();
         power.push(sol.driver_effort(m.motor).unwrap() * OMEGA);
-    });
+    }
     let p_max = power.iter().fold(0.0_f64, |a, p| a.max(p.abs()));
     assert!(p_max > 1.0, "power amplitude {p_max}");
     for k in 1..steps {

@@ -5,12 +5,14 @@
 //! the test that uses it.)
 #![allow(dead_code)]
 
+pub mod four_bar;
 pub mod jet;
+pub mod planar_slider_crank;
 pub mod slider_crank;
 
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,
-    InverseDynamicsOptions,
+    ForwardOptions, Integrator, InverseDynamicsOptions, RedundancyPolicy,
 };
 use multibody::math::frame_from_z_axis;
 use multibody::{
@@ -120,4 +122,39 @@ pub fn motor(b: &mut ModelBuilder, joint: JointId, initial: f64, rate: f64) -> D
     let profile = MotionProfile::ConstantVelocity { initial, rate };
     b.add_driver("motor", joint, DrivenCoordinate::Rotation, profile)
         .unwrap()
+}
+
+/// The initial state assembled, projected and solved under `policy`.
+pub fn solved_start_with(model: &Model, policy: RedundancyPolicy) -> (State, Workspace) {
+    let mut state = State::initial(model);
+    let mut ws = Workspace::new(model).unwrap();
+    let assembly = AssemblyOptions {
+        redundancy: policy,
+        ..Default::default()
+    };
+    assemble(model, &mut state, &mut ws, &assembly).unwrap();
+    let opts = InverseDynamicsOptions { redundancy: policy };
+    project_velocities(model, &mut state, &mut ws, &opts).unwrap();
+    inverse_dynamics(model, &mut state, &mut ws, &opts).unwrap();
+    (state, ws)
+}
+
+/// [`solved_start_with`] under the default policy (redundant equations are errors).
+pub fn solved_start(model: &Model) -> (State, Workspace) {
+    solved_start_with(model, RedundancyPolicy::Error)
+}
+
+/// Dormand-Prince at 1e-12 (relative, lengths relative to the model's size,
+/// angles): errors of order 1e-10 over a second of smooth motion.
+pub fn tight_forward_options() -> ForwardOptions {
+    ForwardOptions {
+        integrator: Integrator::DormandPrince {
+            rtol: 1e-12,
+            atol_length: 1e-12,
+            atol_angle: 1e-12,
+            initial_step: 1e-4,
+            min_step: 1e-12,
+        },
+        ..Default::default()
+    }
 }

@@ -3,6 +3,7 @@
 //! one revolution of inverse dynamics, and the files the `expander` command writes.
 
 pub mod error;
+pub mod export;
 pub mod free_running;
 pub mod geometry;
 pub mod model;
@@ -10,6 +11,7 @@ pub mod params;
 pub mod report;
 pub mod revolution;
 pub mod steam;
+pub mod study;
 pub mod tribology;
 
 pub use error::{ExpanderError, ParamError};

@@ -87,14 +87,25 @@ pub struct RevolutionInfo {
     /// revolution, sum of P dt [J] (0 without friction, and in a
     /// quasi-static sweep, where no time passes).
     pub friction_loss_j: f64,
+    /// Largest kinetic energy over the revolution [J]: the scale of the work
+    /// balance when there is no steam.
+    pub max_kinetic_energy_j: f64,
 }
 
 impl RevolutionInfo {
-    /// Relative work balance error
-    /// |W_steam + W_brake - W_friction| / max(|W_steam|, 1 J).
+    /// Relative work balance error |W_steam + W_brake - W_friction| /
+    /// max(|W_steam|, max KE): relative to the steam work, or without steam
+    /// to the machine's kinetic energy (a ratio of energies, whatever the
+    /// units); the bare error when both are 0 (a machine at rest without
+    /// steam).
     pub fn work_balance_error(&self) -> f64 {
-        (self.steam_work_j + self.brake_work_j - self.friction_loss_j).abs()
-            / self.steam_work_j.abs().max(1.0)
+        let scale = self.steam_work_j.abs().max(self.max_kinetic_energy_j);
+        let error = (self.steam_work_j + self.brake_work_j - self.friction_loss_j).abs();
+        if scale > 0.0 {
+            error / scale
+        } else {
+            error
+        }
     }
 }
 
@@ -218,6 +229,7 @@ pub fn run_revolution_with(
     let mut brake_work_j = -0.0 + first.brake_torque_nm * dphi;
     let dt = if omega > 0.0 { dphi / omega } else { 0.0 };
     let mut friction_loss_j = sol.friction_power() * dt;
+    let mut max_kinetic_energy_j = first.kinetic_energy_j;
     on_step(&joint_names, &first)?;
     progress(1, steps);
     for k in 1..steps {
@@ -227,6 +239,7 @@ pub fn run_revolution_with(
         let rec = record(&ex, phi, time_s(sol.state()), &sol, iterations)?;
         brake_work_j += rec.brake_torque_nm * dphi;
         friction_loss_j += sol.friction_power() * dt;
+        max_kinetic_energy_j = max_kinetic_energy_j.max(rec.kinetic_energy_j);
         on_step(&joint_names, &rec)?;
         progress(k + 1, steps);
     }
@@ -236,6 +249,7 @@ pub fn run_revolution_with(
         steam_work_j: ex.steam.total_work_per_revolution_j(),
         brake_work_j,
         friction_loss_j,
+        max_kinetic_energy_j,
     })
 }
 

@@ -78,7 +78,7 @@ pub struct WorkBalance {
     /// (written only when the model has friction).
     #[serde(skip_serializing_if = "no_friction")]
     pub friction_loss_j: f64,
-    /// |steam + brake - friction| / max(|steam|, 1 J); converges to 0 (first
+    /// |steam + brake - friction| / max(|steam|, largest kinetic energy); converges to 0 (first
     /// order) with the step count.
     pub relative_error: f64,
 }

@@ -223,6 +223,8 @@ pub fn inverse_dynamics_step<'a>(
     t: f64,
     options: &AssemblyOptions,
 ) -> Result<Solution<'a>> {
+    // Before the prediction moves the state.
+    super::assemble::check_objects(model, state, ws)?;
     let t_now = state.time;
     for k in 0..state.position_w.len() {
         ws.backup_position[k] = state.position_w[k];

@@ -56,7 +56,8 @@ pub struct ConstraintBlock {
     pub params: Range<usize>,
     /// The constraint's own memory, in the state's memory.
     pub memory: Range<usize>,
-    /// One value per coordinate: its unwrapped value, in the state's memory.
+    /// One [`crate::math::AngleTrack`] per coordinate (its unwrapped value,
+    /// rate and time), in the state's memory.
     pub coordinate_memory: Range<usize>,
 }
 
@@ -324,11 +325,12 @@ impl Model {
             Err(_) => "unknown body",
         }
     }
-    /// Name of the owner of a block.
+    /// Name of the owner of a block ("unknown joint" or "unknown driver"
+    /// for a handle of another model or out of range).
     pub fn owner_name(&self, owner: ConstraintOwner) -> &str {
         match owner {
-            ConstraintOwner::Joint(j) => &self.joints[j.index()].name,
-            ConstraintOwner::Driver(d) => &self.drivers[d.index()].name,
+            ConstraintOwner::Joint(j) => self.joint(j).map_or("unknown joint", |j| &j.name),
+            ConstraintOwner::Driver(d) => self.driver(d).map_or("unknown driver", |d| &d.name),
         }
     }
     /// Looks a body up by name ("ground" is the ground).
