@@ -556,47 +556,109 @@ fn steam_work_is_brake_work_plus_friction_loss_to_first_order() {
     );
 }
 
-/// The figures of merit: six per interface and five for the machine, the
-/// same names in the same order for every case, each the summary's value.
+/// The figures of merit: ten per interface (four peaks, each with its
+/// angle, the mean PV and the loss) and four for the machine, the same
+/// names in the same order for every case, each recomputed here from the
+/// steps' samples (peaks, their angles, energies as sums of P dt) and the
+/// revolution's works; and the design studies' list
+/// (`expander::study::figures_of_merit`) holds every one of them with the
+/// same value, its names unique.
 #[test]
-fn figures_of_merit_are_named_and_taken_from_the_summary() {
+fn figures_of_merit_are_named_and_recomputed_from_the_samples() {
     let p = with_friction(case(Some(45.0), 36), true);
     let c = Cycle::run(&p);
-    let named = c.summary.named();
-    assert_eq!(named.len(), 6 * c.interfaces.len() + 5);
-    let value = |n: &str| named.iter().find(|(k, _)| k == n).unwrap().1;
-    let skirt = &c.summary.interfaces[c.index("piston1_cylinder")];
-    assert_eq!(
-        value("piston1_cylinder_pv_peak_pa_mps"),
-        skirt.pv_pa_mps.max
-    );
-    assert_eq!(value("piston1_cylinder_loss_j"), skirt.dissipated_energy_j);
-    assert_eq!(value("friction_loss_j"), c.summary.friction_loss_j);
-    assert_eq!(
-        value("mechanical_efficiency"),
-        c.summary.mechanical_efficiency.unwrap()
-    );
-    // The peak PV is the largest of the steps' PV.
-    let k = c.index("rod3_plate_ball");
-    let peak = c
-        .steps
-        .iter()
-        .map(|s| s.samples[k].pv_pa_mps)
-        .fold(0.0, f64::max);
-    assert_eq!(value("rod3_plate_ball_pv_peak_pa_mps"), peak);
-    let none = run_cycle(&case(None, 36)).unwrap().named();
-    let names = |v: &[(String, f64)]| v.iter().map(|x| x.0.clone()).collect::<Vec<_>>();
-    assert_eq!(names(&none), names(&named));
-    let eff = none
-        .iter()
-        .find(|(k, _)| k == "mechanical_efficiency")
-        .unwrap()
-        .1;
-    assert!(eff.is_nan(), "no steam work: no efficiency");
-    assert!(named.iter().all(|(k, v)| v.is_finite() && k.contains('_')));
-    // Friction off: every loss is 0.
+    let figures = c.summary.figures();
+    assert_eq!(figures.len(), 10 * c.interfaces.len() + 4);
+    let get = |n: &str| {
+        figures
+            .iter()
+            .find(|f| f.name == n)
+            .unwrap_or_else(|| panic!("no figure {n}"))
+    };
+    // dt = 2 pi / (N omega): the energy of an interface is sum P dt.
+    let dt = std::f64::consts::TAU / (36.0 * p.omega_rad_s());
+    let peak_of = |k: usize, q: fn(&ContactSample) -> f64| {
+        c.steps
+            .iter()
+            .map(|s| (q(&s.samples[k]), s.rec.phi_rad.to_degrees()))
+            .fold(
+                (f64::NEG_INFINITY, 0.0),
+                |a, x| if x.0 > a.0 { x } else { a },
+            )
+    };
+    let mut loss = 0.0;
+    for (k, i) in c.interfaces.iter().enumerate() {
+        let n = &i.name;
+        let quantities: [(&str, &str, fn(&ContactSample) -> f64); 4] = [
+            ("load", "n", |s| s.normal_load_n),
+            ("pressure", "pa", |s| s.contact_pressure_pa),
+            ("sliding_speed", "mps", |s| s.sliding_speed_mps),
+            ("pv", "pa_mps", |s| s.pv_pa_mps),
+        ];
+        for (q, unit, f) in quantities {
+            let (value, phi) = peak_of(k, f);
+            let fig = get(&format!("{n}_{q}_peak_{unit}"));
+            assert_eq!(fig.value, value, "{n} {q}");
+            assert_eq!(fig.at_phi_deg, Some(phi), "{n} {q}");
+            assert_eq!(get(&format!("{n}_{q}_peak_phi_deg")).value, phi);
+        }
+        let pv_mean = c.steps.iter().map(|s| s.samples[k].pv_pa_mps).sum::<f64>() / 36.0;
+        let got = get(&format!("{n}_pv_mean_pa_mps")).value;
+        assert!(
+            (got - pv_mean).abs() <= 1e-12 * pv_mean,
+            "{n}: {got} {pv_mean}"
+        );
+        let e: f64 = c
+            .steps
+            .iter()
+            .map(|s| s.samples[k].friction_power_w * dt)
+            .sum();
+        let got = get(&format!("{n}_loss_j")).value;
+        assert!((got - e).abs() <= 1e-12 * e, "{n}: {got} {e}");
+        loss += e;
+    }
+    let total = get("friction_loss_j").value;
+    assert!((total - loss).abs() <= 1e-12 * loss);
+    let mean_power = get("friction_power_mean_w").value;
+    assert!((mean_power - loss / (60.0 / p.operation.speed_rpm)).abs() <= 1e-12 * mean_power);
+    // Efficiency: brake work absorbed over steam work, both from the revolution.
+    let rev = run_revolution(&p, |_, _| {}).unwrap();
+    let brake: f64 =
+        rev.steps.iter().map(|s| s.brake_torque_nm).sum::<f64>() * (std::f64::consts::TAU / 36.0);
+    assert!((get("brake_work_j").value - brake).abs() <= 1e-12 * brake.abs());
+    let eff = get("mechanical_efficiency").value;
+    assert!((eff + brake / rev.info.steam_work_j).abs() <= 1e-12);
+    assert!(eff > 0.0 && eff < 1.0, "{eff}");
+    assert!(figures.iter().all(|f| f.value.is_finite()));
+
+    // Friction off, no steam: the same names, no losses, no efficiency.
+    let none = run_cycle(&case(None, 36)).unwrap().figures();
+    let names =
+        |v: &[expander::study::Figure]| v.iter().map(|x| x.name.clone()).collect::<Vec<_>>();
+    assert_eq!(names(&none), names(&figures));
     assert!(none
         .iter()
-        .filter(|(k, _)| k.ends_with("_loss_j"))
-        .all(|(_, v)| *v == 0.0));
+        .find(|f| f.name == "mechanical_efficiency")
+        .unwrap()
+        .value
+        .is_nan());
+    assert!(none
+        .iter()
+        .filter(|f| f.name.ends_with("_loss_j"))
+        .all(|f| f.value == 0.0));
+
+    // The design studies' list holds them all, with the same values.
+    let study = expander::study::figures_of_merit(&p, |_, _| {}).unwrap();
+    let mut all = names(&study);
+    all.sort();
+    let count = all.len();
+    all.dedup();
+    assert_eq!(all.len(), count, "figure names are unique");
+    for f in &figures {
+        let g = study
+            .iter()
+            .find(|g| g.name == f.name)
+            .unwrap_or_else(|| panic!("the study lacks {}", f.name));
+        assert_eq!(g.value, f.value, "{}", f.name);
+    }
 }

@@ -1,6 +1,7 @@
 //! Figures of merit of one revolution: the numbers a design study compares
 //! between cases (peak joint loads with their shaft angle, brake torque,
-//! steam work, mass).
+//! steam work, mass, and the contact interfaces' peaks, losses and the
+//! mechanical efficiency of [`crate::tribology`]).
 //!
 //! Each peak is a signal of the step records taken at one step, so that the
 //! derivative of a peak with respect to a parameter is the derivative of its
@@ -9,6 +10,7 @@
 //! old one (the signal's slope is zero at a smooth interior maximum).
 
 use crate::revolution::{RevolutionInfo, StepRecord};
+use crate::tribology::CycleBuilder;
 use multibody::Vec3;
 
 /// A scalar of one step record.
@@ -171,6 +173,7 @@ impl Tracker {
 pub struct MeritBuilder {
     trackers: Vec<Tracker>,
     step: usize,
+    contacts: Option<CycleBuilder>,
 }
 
 impl MeritBuilder {
@@ -223,7 +226,20 @@ impl MeritBuilder {
         MeritBuilder {
             trackers: t,
             step: 0,
+            contacts: None,
         }
+    }
+
+    /// For the machine of `params` whose joints are `joint_names`, with the
+    /// figures of its contact interfaces ([`crate::tribology::CycleSummary::figures`])
+    /// after the others.
+    pub fn with_contacts(
+        params: &crate::ExpanderParams,
+        joint_names: &[String],
+    ) -> Result<Self, crate::ExpanderError> {
+        let mut b = MeritBuilder::new(joint_names, params.geometry.piston_count);
+        b.contacts = Some(CycleBuilder::new(params, joint_names)?);
+        Ok(b)
     }
 
     /// Adds the next step.
@@ -231,12 +247,16 @@ impl MeritBuilder {
         for t in &mut self.trackers {
             t.add(self.step, rec);
         }
+        if let Some(c) = self.contacts.as_mut() {
+            c.add(rec);
+        }
         self.step += 1;
     }
 
     /// The figures: the reductions in the order of [`MeritBuilder::new`], each
     /// peak followed by its angle, then the steam work per revolution and the
-    /// total mass.
+    /// total mass, then (built [`MeritBuilder::with_contacts`]) the contact
+    /// interfaces' figures.
     pub fn finish(self, info: &RevolutionInfo) -> Vec<Figure> {
         let mut out = Vec::new();
         for t in self.trackers {
@@ -253,11 +273,16 @@ impl MeritBuilder {
                 at_phi_deg: None,
             });
         }
+        if let Some(c) = self.contacts {
+            let summary = c.finish(&info.params, info.steam_work_j, info.brake_work_j);
+            out.extend(summary.figures());
+        }
         out
     }
 }
 
-/// The figures of merit of `params`' revolution (run here, nothing kept but the figures).
+/// The figures of merit of `params`' revolution, the contact interfaces'
+/// included (run here, nothing kept but the figures).
 pub fn figures_of_merit(
     params: &crate::ExpanderParams,
     progress: impl FnMut(usize, usize),
@@ -266,15 +291,20 @@ pub fn figures_of_merit(
     let info = crate::revolution::run_revolution_with(
         params,
         |joints, rec| {
-            builder
-                .get_or_insert_with(|| MeritBuilder::new(joints, params.geometry.piston_count))
-                .add(rec);
+            if builder.is_none() {
+                builder = Some(MeritBuilder::with_contacts(params, joints)?);
+            }
+            if let Some(b) = builder.as_mut() {
+                b.add(rec);
+            }
             Ok(())
         },
         progress,
     )?;
-    let builder = builder
-        .unwrap_or_else(|| MeritBuilder::new(&info.joint_names, params.geometry.piston_count));
+    let builder = match builder {
+        Some(b) => b,
+        None => MeritBuilder::with_contacts(params, &info.joint_names)?,
+    };
     Ok(builder.finish(&info))
 }
 

@@ -75,8 +75,12 @@ pub struct CycleSummary {
 
 const CONVENTIONS: &str = "SI units, ground frame N. Normal load: the contact's share of the joint's reaction through the interface's geometry (never negative). Sliding speed: at the contact surface (skirt |v_z|; ball r |w_rel x n|, n along the reaction; journal r |w_rel . axis|; mesh module |w_rel|), never negative. Contact pressure: normal load over projected area. PV: pressure times sliding speed. Friction power: dissipated, never negative. End loads: ON the piston (skirt) or the journal's first body (ON the shaft BY the ground, ON the plate BY the shaft) at +-length/2 along the axis; axial_load_n along the axis ON that body. brake_work_j: sum of T_zz dphi, negative when the brake absorbs work; steam_work_j + brake_work_j = friction_loss_j to the discretisation order.";
 
-/// Builds the summary step by step (memory independent of the step count).
-struct CycleBuilder {
+/// Builds the summary one step record at a time (memory independent of the
+/// step count, no allocation per step): samples every interface of the
+/// record and reduces the samples.
+pub struct CycleBuilder {
+    contacts: Contacts,
+    samples: Vec<ContactSample>,
     running: Vec<[Running; 5]>,
     energy_j: Vec<f64>,
     dt_s: f64,
@@ -84,19 +88,51 @@ struct CycleBuilder {
 }
 
 impl CycleBuilder {
-    fn new(interfaces: usize, dt_s: f64) -> Self {
-        CycleBuilder {
-            running: (0..interfaces)
+    /// For the interfaces of `params`, whose joints are `joint_names`
+    /// (model order, as the records' joints).
+    pub fn new(params: &ExpanderParams, joint_names: &[String]) -> Result<Self, ExpanderError> {
+        let contacts = Contacts::new(params, joint_names)?;
+        let n = contacts.interfaces().len();
+        let omega = params.omega_rad_s();
+        let steps = params.operation.steps_per_revolution;
+        // No time passes in a quasi-static sweep: nothing is dissipated.
+        let dt_s = if omega > 0.0 {
+            TAU / (steps as f64 * omega)
+        } else {
+            0.0
+        };
+        Ok(CycleBuilder {
+            contacts,
+            samples: Vec::with_capacity(n),
+            running: (0..n)
                 .map(|_| std::array::from_fn(|_| Running::new()))
                 .collect(),
-            energy_j: vec![-0.0; interfaces],
+            energy_j: vec![-0.0; n],
             dt_s,
             steps: 0,
-        }
+        })
     }
 
-    fn add(&mut self, phi_deg: f64, samples: &[ContactSample]) {
-        for ((r, e), s) in self.running.iter_mut().zip(&mut self.energy_j).zip(samples) {
+    /// The interfaces and their joints.
+    pub fn contacts(&self) -> &Contacts {
+        &self.contacts
+    }
+
+    /// The samples of the last step added (interface order).
+    pub fn samples(&self) -> &[ContactSample] {
+        &self.samples
+    }
+
+    /// Samples every interface at `rec` and adds the samples.
+    pub fn add(&mut self, rec: &StepRecord) {
+        self.contacts.sample(rec, &mut self.samples);
+        let phi_deg = rec.phi_rad.to_degrees();
+        for ((r, e), s) in self
+            .running
+            .iter_mut()
+            .zip(&mut self.energy_j)
+            .zip(&self.samples)
+        {
             let values = [
                 s.normal_load_n,
                 s.sliding_speed_mps,
@@ -112,14 +148,15 @@ impl CycleBuilder {
         self.steps += 1;
     }
 
-    fn finish(
+    /// The summary, with the revolution's steam work and brake work.
+    pub fn finish(
         self,
         params: &ExpanderParams,
-        contacts: &Contacts,
         steam_work_j: f64,
         brake_work_j: f64,
-    ) -> Result<CycleSummary, ExpanderError> {
-        let interfaces: Vec<InterfaceCycle> = contacts
+    ) -> CycleSummary {
+        let interfaces: Vec<InterfaceCycle> = self
+            .contacts
             .interfaces()
             .iter()
             .zip(self.running)
@@ -144,7 +181,7 @@ impl CycleBuilder {
         let friction_loss_j: f64 = interfaces.iter().map(|i| i.dissipated_energy_j).sum();
         let scale = steam_work_j.abs().max(brake_work_j.abs());
         let imbalance = (steam_work_j + brake_work_j - friction_loss_j).abs();
-        let summary = CycleSummary {
+        CycleSummary {
             speed_rpm: params.operation.speed_rpm,
             filling_deg: params.operation.filling_deg,
             steps: self.steps,
@@ -155,21 +192,28 @@ impl CycleBuilder {
             mechanical_efficiency: (steam_work_j > 0.0).then(|| -brake_work_j / steam_work_j),
             work_balance_relative_error: if scale > 0.0 { imbalance / scale } else { 0.0 },
             conventions: CONVENTIONS,
-        };
-        // Without steam work the efficiency is undefined (NaN in the named list).
-        let undefined =
-            |n: &str| n == "mechanical_efficiency" && summary.mechanical_efficiency.is_none();
-        if let Some((name, v)) = summary
-            .named()
-            .into_iter()
-            .find(|(n, v)| !(v.is_finite() || undefined(n)))
-        {
-            return Err(ExpanderError::Output(format!(
-                "non-finite value {} of `{name}` in the tribology summary",
-                num(v)
-            )));
         }
-        Ok(summary)
+    }
+}
+
+impl CycleSummary {
+    /// An error naming the first figure of merit that is not finite (the
+    /// efficiency without steam work is undefined, not an error).
+    pub fn check_finite(&self) -> Result<(), ExpanderError> {
+        let undefined =
+            |n: &str| n == "mechanical_efficiency" && self.mechanical_efficiency.is_none();
+        match self
+            .figures()
+            .into_iter()
+            .find(|f| !(f.value.is_finite() || undefined(&f.name)))
+        {
+            Some(f) => Err(ExpanderError::Output(format!(
+                "non-finite value {} of `{}` in the tribology summary",
+                num(f.value),
+                f.name
+            ))),
+            None => Ok(()),
+        }
     }
 }
 
@@ -182,38 +226,26 @@ pub fn run_cycle_with(
     mut on_step: impl FnMut(&StepRecord, &Contacts, &[ContactSample]) -> Result<(), ExpanderError>,
     progress: impl FnMut(usize, usize),
 ) -> Result<CycleSummary, ExpanderError> {
-    let omega = params.omega_rad_s();
-    let steps = params.operation.steps_per_revolution;
-    // No time passes in a quasi-static sweep: nothing is dissipated.
-    let dt_s = if omega > 0.0 {
-        TAU / (steps as f64 * omega)
-    } else {
-        0.0
-    };
-    let mut contacts: Option<Contacts> = None;
     let mut builder: Option<CycleBuilder> = None;
-    let mut samples = Vec::new();
     let info = run_revolution_with(
         params,
         |joint_names, rec| {
-            if contacts.is_none() {
-                let c = Contacts::new(params, joint_names)?;
-                builder = Some(CycleBuilder::new(c.interfaces().len(), dt_s));
-                contacts = Some(c);
+            if builder.is_none() {
+                builder = Some(CycleBuilder::new(params, joint_names)?);
             }
-            if let (Some(c), Some(b)) = (contacts.as_ref(), builder.as_mut()) {
-                c.sample(rec, &mut samples);
-                b.add(rec.phi_rad.to_degrees(), &samples);
-                on_step(rec, c, &samples)?;
+            if let Some(b) = builder.as_mut() {
+                b.add(rec);
+                on_step(rec, b.contacts(), b.samples())?;
             }
             Ok(())
         },
         progress,
     )?;
-    match (contacts, builder) {
-        (Some(c), Some(b)) => b.finish(params, &c, info.steam_work_j, info.brake_work_j),
-        _ => Err(ExpanderError::Output("a revolution of no steps".into())),
-    }
+    let summary = builder
+        .ok_or_else(|| ExpanderError::Output("a revolution of no steps".into()))?
+        .finish(params, info.steam_work_j, info.brake_work_j);
+    summary.check_finite()?;
+    Ok(summary)
 }
 
 /// [`run_cycle_with`] keeping nothing but the summary.

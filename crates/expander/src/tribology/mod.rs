@@ -16,7 +16,6 @@ pub mod merit;
 pub mod output;
 
 pub use contact::{ContactDetail, ContactSample, Contacts};
-pub use cycle::{run_cycle, run_cycle_with, CycleSummary, InterfaceCycle};
+pub use cycle::{run_cycle, run_cycle_with, CycleBuilder, CycleSummary, InterfaceCycle};
 pub use interface::{interfaces, ContactKind, Interface};
-pub use merit::figures_of_merit;
 pub use output::write_cycle;
