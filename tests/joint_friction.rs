@@ -546,6 +546,125 @@ fn mesh_friction_in_a_spur_pair() {
     }
 }
 
+/// A wedge on a vertical guide, driven down at speed v, pushes a block
+/// along a horizontal guide (prismatic along x, with friction) against a
+/// constant load P along -x; the block's joint point stays on the wedge's
+/// face (in-plane primitive, frictionless), whose normal is
+/// n = (cos a, 0, -sin a). The block moves at u = v tan(a), both at
+/// constant speed: no inertia. On the block, the face pushes F n, the guide
+/// carries N = F sin(a) (no moment: everything acts at the joint point)
+/// and its friction is c N against the motion, c = factor(u), so along x:
+/// F cos(a) - c F sin(a) = P, F = P / (cos(a) - c sin(a)). This is the
+/// coupled problem in its plainest form: the friction raises the load that
+/// makes it, with the gain c tan(a) per fixed-point iteration. Below 1 the
+/// iteration converges to the closed form, and the driver's power is
+/// P u + c N u (the load's work and the dissipation). At c tan(a) > 1 the
+/// wedge is self-locking, no positive F solves the balance, and inverse
+/// dynamics reports it as an error naming the friction element and joint.
+/// (The plain fixed point needs about 30 / -log10(gain) iterations: 0.71 at
+/// mu = 0.6 converges well within its 200.)
+#[test]
+fn self_locking_wedge_converges_below_the_limit_and_is_an_error_beyond() {
+    let (p_load, v, vt, a) = (50.0, 0.2, 1e-3, 50f64.to_radians());
+    let run = |mu: f64| {
+        let mut b = ModelBuilder::new();
+        let block = b
+            .add_body(Body::new("block", 1.0, [0.01, 0.01, 0.01]))
+            .unwrap();
+        let wedge = b
+            .add_body(Body::new("wedge", 2.0, [0.02, 0.02, 0.02]))
+            .unwrap();
+        let along_x = frame_from_z_axis(&Vec3::x());
+        let along_z = Rot::identity();
+        let normal = Vec3::new(a.cos(), 0.0, -a.sin());
+        let face = frame_from_z_axis(&normal);
+        let bx = b
+            .add_marker("block_x", block, Vec3::zeros(), along_x)
+            .unwrap();
+        let gx = b
+            .add_marker("guide_x", b.ground(), Vec3::zeros(), along_x)
+            .unwrap();
+        let wz = b
+            .add_marker("wedge_z", wedge, Vec3::zeros(), along_z)
+            .unwrap();
+        let gz = b
+            .add_marker("guide_z", b.ground(), Vec3::zeros(), along_z)
+            .unwrap();
+        let wf = b
+            .add_marker("wedge_face", wedge, Vec3::zeros(), face)
+            .unwrap();
+        let guide = b.prismatic("block_guide", bx, gx).unwrap();
+        let drop = b.prismatic("wedge_guide", wz, gz).unwrap();
+        b.in_plane("face_contact", bx, wf).unwrap();
+        b.add_friction(
+            "guide_friction",
+            guide,
+            law(mu, mu, vt, FrictionGeometry::Slider { length: 0.1 }),
+        )
+        .unwrap();
+        let push = b
+            .add_driver(
+                "push",
+                drop,
+                DrivenCoordinate::Translation,
+                MotionProfile::ConstantVelocity {
+                    initial: 0.0,
+                    rate: -v,
+                },
+            )
+            .unwrap();
+        b.add_force(
+            "load",
+            ForceElement::PointForce {
+                marker: bx,
+                force_w: Arc::new(move |_t, _st: &State| Vec3::new(-p_load, 0.0, 0.0)),
+            },
+        )
+        .unwrap();
+        let model = b.build().unwrap();
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+        let io = InverseDynamicsOptions::default();
+        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
+        inverse_dynamics(&model, &mut state, &mut ws, &io)
+            .map(|sol| {
+                let fr = sol.joint_friction(guide).unwrap();
+                let effort = sol.driver_effort(push).unwrap();
+                (fr.normal_load, fr.sliding_speed, fr.power, effort * -v)
+            })
+            .map_err(|e| e.to_string())
+    };
+    let u = v * a.tan();
+    for mu in [0.0, 0.3, 0.6] {
+        let c = factor(mu, mu, vt, u);
+        assert!(c * a.tan() < 1.0);
+        let f = p_load / (a.cos() - c * a.sin());
+        let n = f * a.sin();
+        let (normal, speed, power, driver_power) = run(mu).unwrap();
+        assert!(
+            (normal - n).abs() < 1e-11 * n,
+            "mu = {mu}: normal load {normal} against {n}"
+        );
+        assert!((speed - u).abs() < 1e-12 * u, "{speed} against {u}");
+        let dissipated = c * n * u;
+        assert!((power - dissipated).abs() <= 1e-11 * (p_load * u));
+        assert!(
+            (driver_power - (p_load * u + dissipated)).abs() < 1e-10 * p_load * u,
+            "mu = {mu}: driver power {driver_power} against {}",
+            p_load * u + dissipated
+        );
+    }
+    // tan(50 deg) = 1.19: mu = 1 locks the wedge.
+    let e = run(1.0).unwrap_err();
+    assert!(
+        e.contains("did not converge")
+            && e.contains("'guide_friction'")
+            && e.contains("'block_guide'"),
+        "{e}"
+    );
+}
+
 /// A free pendulum with pin friction, integrated forward: the mechanical
 /// energy only decreases, and KE + PE + dissipated stays constant to the
 /// integration tolerance; without friction nothing is dissipated.

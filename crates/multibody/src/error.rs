@@ -133,9 +133,11 @@ pub enum MultibodyError {
     #[error("linear solver: {0}")]
     LinearSolver(String),
     /// The fixed point of friction forces and reactions did not converge.
-    #[error("friction did not converge at t = {time} s after {iterations} iterations (last change of a multiplier {change:.3e}); the most loaded friction element is '{friction}': its coefficient or geometry may make the joint self-locking")]
+    #[error("friction did not converge at t = {time} s after {iterations} iterations (last change of a multiplier {change:.3e}, tolerance {tolerance:.0e} of the largest); the most loaded friction element is '{friction}' of joint '{joint}': its coefficient or geometry may make the joint self-locking")]
     FrictionNotConverged {
         friction: String,
+        joint: String,
+        tolerance: f64,
         iterations: usize,
         change: f64,
         time: f64,

@@ -111,15 +111,20 @@ pub(crate) fn iterate(model: &Model, state: &State, ws: &mut Workspace) -> Resul
             return Ok(());
         }
     }
-    let worst = model
+    let (friction, joint) = model
         .frictions()
         .iter()
         .zip(&ws.friction_state)
         .max_by(|a, b| a.1.normal_load.total_cmp(&b.1.normal_load))
-        .map(|(f, _)| f.name.clone())
+        .map(|(f, _)| {
+            let joint = model.joint(f.joint).map(|j| j.name.clone());
+            (f.name.clone(), joint.unwrap_or_default())
+        })
         .unwrap_or_default();
     Err(MultibodyError::FrictionNotConverged {
-        friction: worst,
+        friction,
+        joint,
+        tolerance: TOLERANCE,
         iterations: MAX_ITERATIONS,
         change,
         time: state.time,
