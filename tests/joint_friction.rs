@@ -202,6 +202,88 @@ fn driven_pendulum(mu: f64, r: f64, vt: f64, geometry: FrictionGeometry) {
     }
 }
 
+/// The power balance with the kinetic energy changing: a pendulum whose
+/// centre of mass sits off the pin's plane (a distance e along the pin, so
+/// the pin carries a bending moment too), of unequal principal inertias,
+/// driven harmonically through its revolute, theta = A sin(W t): the speed
+/// passes through zero twice a period (static to dynamic friction and
+/// back). Whatever the law gives, the driver's power must be
+/// T theta' = d(KE + PE)/dt + P_friction, with
+/// dKE/dt = m v . a + w_b . J dw_b/dt and dPE/dt = -m g . v from the state,
+/// to 1e-8 of m g l W (inverse dynamics solves these balances exactly; the
+/// residual is round-off).
+#[test]
+fn power_balance_of_a_harmonically_driven_pendulum_with_pin_friction() {
+    let (m, l, e, inertia) = (2.0, 0.5, 0.08, [0.03, 0.05, 0.02]);
+    let (amplitude, big_w) = (1.2, 5.0);
+    let mut b = ModelBuilder::new();
+    b.gravity(Vec3::new(0.0, 0.0, -G));
+    let axis = frame_from_z_axis(&Vec3::y());
+    let bob = b
+        .add_body(Body::new("bob", m, inertia).at(Vec3::new(0.0, e, -l), Rot::identity()))
+        .unwrap();
+    let pin_b = b
+        .add_marker("pin_b", bob, Vec3::new(0.0, -e, l), axis)
+        .unwrap();
+    let pin_g = b
+        .add_marker("pin_g", b.ground(), Vec3::zeros(), axis)
+        .unwrap();
+    let pin = b.revolute("pin", pin_b, pin_g).unwrap();
+    let geometry = FrictionGeometry::Pin {
+        radius: 0.01,
+        length: 0.03,
+    };
+    b.add_friction("pin_friction", pin, law(0.25, 0.15, 1e-3, geometry))
+        .unwrap();
+    let motor = b
+        .add_driver(
+            "motor",
+            pin,
+            DrivenCoordinate::Rotation,
+            MotionProfile::Harmonic {
+                mean: 0.0,
+                amplitude,
+                omega: big_w,
+                phase: 0.0,
+            },
+        )
+        .unwrap();
+    let model = b.build().unwrap();
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let opts = AssemblyOptions::default();
+    assemble(&model, &mut state, &mut ws, &opts).unwrap();
+    let io = InverseDynamicsOptions::default();
+    project_velocities(&model, &mut state, &mut ws, &io).unwrap();
+    inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+    let j = Vec3::new(inertia[0], inertia[1], inertia[2]);
+    let g = Vec3::new(0.0, 0.0, -G);
+    let scale = m * G * l * big_w;
+    let (mut ke_rates, mut dissipated) = (0.0f64, 0.0f64);
+    for k in 1..=200 {
+        let t = k as f64 * 0.01;
+        let sol = inverse_dynamics_step(&model, &mut state, &mut ws, t, &opts).unwrap();
+        let s = sol.state();
+        let rate = amplitude * big_w * (big_w * t).cos();
+        let (v, a) = (s.velocity_w[0], s.acceleration_w[0]);
+        let (w_b, dw_b) = (s.angular_velocity_b[0], s.angular_acceleration_b[0]);
+        let ke_rate = m * v.dot(&a) + w_b.dot(&j.component_mul(&dw_b));
+        let pe_rate = -m * g.dot(&v);
+        let fr = sol.joint_friction(pin).unwrap();
+        let driver_power = sol.driver_effort(motor).unwrap() * rate;
+        assert!(
+            (driver_power - (ke_rate + pe_rate + fr.power)).abs() < 1e-8 * scale,
+            "t = {t}: driver power {driver_power} against {}",
+            ke_rate + pe_rate + fr.power
+        );
+        assert!(fr.power >= 0.0);
+        ke_rates = ke_rates.max(ke_rate.abs());
+        dissipated = dissipated.max(fr.power);
+    }
+    // Both terms matter: the check is not of a balance that holds without one.
+    assert!(ke_rates > 0.1 * scale && dissipated > 1e-3 * scale);
+}
+
 /// A turntable A driven at w about z by a revolute; a disc B on a ball at
 /// its centre of mass on A, held from turning by an orientation primitive
 /// to the ground. The ball carries B's weight, N = m_B g; its friction
