@@ -275,7 +275,17 @@ fn ticks(lo: f64, hi: f64, px: f64, degrees: bool) -> Vec<f64> {
             let last = (hi / s).floor() as i64;
             (first..=last).map(|k| k as f64 * s).collect()
         }
-        _ => RangedCoordf64::from(lo..hi).key_points(n as usize),
+        _ => {
+            // The key points are multiples of the step summed in floating
+            // point: the one at zero can come out as +-1e-18 (a label of
+            // "-3.46945e-18"); it is zero.
+            let round_off = 1e-9 * (hi - lo).abs();
+            RangedCoordf64::from(lo..hi)
+                .key_points(n as usize)
+                .into_iter()
+                .map(|t| if t.abs() <= round_off { 0.0 } else { t })
+                .collect()
+        }
     }
 }
 
@@ -516,6 +526,21 @@ fn draw_panel<DB: DrawingBackend>(cell: &DrawingArea<DB, Shift>, p: &Panel) -> R
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The key points of [-0.001, 0.0237] over 310 px step by 0.01 from
+    /// -0.0 and reach -1.7e-18 where the tick is 0: it is 0, printed "0".
+    #[test]
+    fn the_tick_at_zero_is_zero() {
+        for (lo, hi, px) in [(-0.001, 0.0237, 310.0), (-0.001, 0.0437, 495.0)] {
+            let t = ticks(lo, hi, px, false);
+            assert!(t.len() >= 3, "{t:?}");
+            assert!(
+                t.iter().all(|&x| x == 0.0 || x.abs() > 1e-6 * (hi - lo)),
+                "{t:?}"
+            );
+            assert!(t.iter().any(|&x| x == 0.0 && x.is_sign_positive()), "{t:?}");
+        }
+    }
 
     fn locus(a: f64) -> Vec<(f64, f64)> {
         (0..=200)
