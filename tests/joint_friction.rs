@@ -431,6 +431,70 @@ fn sleeve_ends_carry_a_tilting_moment_on_a_guide() {
     }
 }
 
+/// A slider of contact length b with a preload P0: a block of mass m
+/// driven at constant speed v along a horizontal guide (z_j along world x),
+/// its centre of mass at r = (e, d, 0) from the joint point: e ahead along
+/// the guide (a tilting moment) and d to the side (a moment about the slide
+/// direction). The guide carries F_r = m g up and the moment of the weight,
+/// |M| = m g sqrt(e^2 + d^2) (friction acts along the guide through the
+/// joint point and changes neither); the slider's law takes the moment as
+/// two opposite forces b apart, N = |F_r| + 2 |M| / b + P0, and the
+/// driver's force is N factor(v).
+#[test]
+fn slider_moments_and_preload_load_the_guide() {
+    let (m, b_len, v, p0) = (2.0, 0.05, 0.4, 3.0);
+    let (mu_s, mu_d, vt) = (0.3, 0.2, 1e-3);
+    for (e, d) in [(0.0, 0.0), (0.02, 0.0), (0.0, 0.015), (0.03, -0.01)] {
+        let mut b = ModelBuilder::new();
+        b.gravity(Vec3::new(0.0, 0.0, -G));
+        let com = Vec3::new(e, d, 0.0);
+        let block = b
+            .add_body(Body::new("block", m, [0.01, 0.02, 0.03]).at(com, Rot::identity()))
+            .unwrap();
+        let axes = frame_from_z_axis(&Vec3::x());
+        let on_block = b.add_marker("on_block", block, -com, axes).unwrap();
+        let on_guide = b
+            .add_marker("on_guide", b.ground(), Vec3::zeros(), axes)
+            .unwrap();
+        let slide = b.prismatic("slide", on_block, on_guide).unwrap();
+        let mut f = law(mu_s, mu_d, vt, FrictionGeometry::Slider { length: b_len });
+        f.preload = p0;
+        b.add_friction("slide_friction", slide, f).unwrap();
+        let push = b
+            .add_driver(
+                "push",
+                slide,
+                DrivenCoordinate::Translation,
+                MotionProfile::ConstantVelocity {
+                    initial: 0.0,
+                    rate: v,
+                },
+            )
+            .unwrap();
+        let model = b.build().unwrap();
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+        let io = InverseDynamicsOptions::default();
+        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
+        let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+        let n = m * G + 2.0 * m * G * e.hypot(d) / b_len + p0;
+        let fr = sol.joint_friction(slide).unwrap();
+        assert!(
+            (fr.normal_load - n).abs() < 1e-12 * n,
+            "e = {e}, d = {d}: normal load {} against {n}",
+            fr.normal_load
+        );
+        let want = n * factor(mu_s, mu_d, vt, v);
+        let got = sol.driver_effort(push).unwrap();
+        assert!(
+            (got - want).abs() < 1e-12 * n,
+            "e = {e}, d = {d}: driver force {got} against {want}"
+        );
+        assert!((fr.power - got * v).abs() < 1e-12 * n * v);
+    }
+}
+
 /// A turntable A driven at w about the axis k = (sin beta, 0, cos beta)
 /// through the origin; a disc B on a ball at its centre of mass at the
 /// origin, held from turning by an orientation primitive to the ground. The
