@@ -707,8 +707,9 @@ fn mesh_friction_in_a_spur_pair() {
 /// P u + c N u (the load's work and the dissipation). At c tan(a) > 1 the
 /// wedge is self-locking, no positive F solves the balance, and inverse
 /// dynamics reports it as an error naming the friction element and joint.
-/// (The plain fixed point needs about 30 / -log10(gain) iterations: 0.71 at
-/// mu = 0.6 converges well within its 200.)
+/// The gains 0.95 (mu = 0.8) and 0.995 (mu = 0.835) need the fixed point's
+/// acceleration: the plain iteration would take 30 / -log10(gain)
+/// iterations, 600 and 14000, against its limit of 200.
 #[test]
 fn self_locking_wedge_converges_below_the_limit_and_is_an_error_beyond() {
     let (p_load, v, vt, a) = (50.0, 0.2, 1e-3, 50f64.to_radians());
@@ -782,7 +783,7 @@ fn self_locking_wedge_converges_below_the_limit_and_is_an_error_beyond() {
             .map_err(|e| e.to_string())
     };
     let u = v * a.tan();
-    for mu in [0.0, 0.3, 0.6] {
+    for mu in [0.0, 0.3, 0.6, 0.8, 0.835] {
         let c = factor(mu, mu, vt, u);
         assert!(c * a.tan() < 1.0);
         let f = p_load / (a.cos() - c * a.sin());

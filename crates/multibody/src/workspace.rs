@@ -80,6 +80,10 @@ pub struct Workspace {
     pub(crate) q_friction: Vec<f64>,
     /// Each friction element at the last solve.
     pub(crate) friction_state: Vec<crate::friction::FrictionState>,
+    /// The friction fixed point's previous iterate: its image (the
+    /// multipliers solved from it) and its residual (image - iterate).
+    pub(crate) friction_image_prev: Vec<f64>,
+    pub(crate) friction_residual_prev: Vec<f64>,
 }
 
 impl Workspace {
@@ -141,6 +145,8 @@ impl Workspace {
             q_base: vec![0.0; 6 * nb],
             q_friction: vec![0.0; 6 * nb],
             friction_state: vec![Default::default(); model.frictions().len()],
+            friction_image_prev: vec![0.0; pattern.m],
+            friction_residual_prev: vec![0.0; pattern.m],
             pattern,
         };
         write_body_blocks(model, &mut ws, Metric::Mass);

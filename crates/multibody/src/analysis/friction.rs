@@ -83,13 +83,23 @@ fn friction_forces(model: &Model, state: &State, ws: &mut Workspace, q: &mut [f6
 /// After the frictionless solve of inverse dynamics (`ws.q_base` the
 /// applied forces, `ws.lambda` its multipliers): iterates the friction
 /// forces and the multipliers to a fixed point, leaving the accelerations in
-/// `ws.rhs[..n]` and the multipliers in `ws.lambda`. An error names the
-/// friction element that changed most if it does not converge.
+/// `ws.rhs[..n]` and the multipliers in `ws.lambda` (both of the last
+/// solve). An error names the friction element that changed most, and its
+/// joint, if it does not converge.
+///
+/// The map g (multipliers -> friction forces -> one solve -> multipliers)
+/// is iterated with Anderson acceleration of depth 1: the next iterate is
+/// `g_k - theta (g_k - g_{k-1})`, theta the least-squares factor that
+/// cancels the residual r = g - x along its last change,
+/// `theta = (dr . r_k) / (dr . dr)`. For a loop of gain c (friction raising
+/// its own load), the plain iteration shrinks the error by c per solve;
+/// the accelerated one solves a linear loop in two, so that a joint close to
+/// self-locking converges too.
 pub(crate) fn iterate(model: &Model, state: &State, ws: &mut Workspace) -> Result<()> {
     let n = ws.pattern.n;
     let m = ws.pattern.m;
     let mut change = f64::INFINITY;
-    for _ in 0..MAX_ITERATIONS {
+    for k in 0..MAX_ITERATIONS {
         let mut q = std::mem::take(&mut ws.q_friction);
         q.copy_from_slice(&ws.q_base);
         friction_forces(model, state, ws, &mut q)?;
@@ -99,16 +109,43 @@ pub(crate) fn iterate(model: &Model, state: &State, ws: &mut Workspace) -> Resul
             ws.rhs[n + r] = ws.row_scale[r] * ws.gamma[r];
         }
         ws.solve_rhs();
+        // The image g_k, its residual r_k = g_k - x_k and the secant terms.
         let mut size: f64 = 0.0;
         change = 0.0;
+        let (mut dr_r, mut dr_dr) = (0.0, 0.0);
         for r in 0..m {
-            let new = ws.row_scale[r] * ws.rhs[n + r];
-            change = change.max((new - ws.lambda[r]).abs());
-            size = size.max(new.abs());
-            ws.lambda[r] = new;
+            let image = ws.row_scale[r] * ws.rhs[n + r];
+            let residual = image - ws.lambda[r];
+            change = change.max(residual.abs());
+            size = size.max(image.abs());
+            let dr = residual - ws.friction_residual_prev[r];
+            dr_r += dr * residual;
+            dr_dr += dr * dr;
         }
         if change <= TOLERANCE * size {
+            for r in 0..m {
+                ws.lambda[r] = ws.row_scale[r] * ws.rhs[n + r];
+            }
             return Ok(());
+        }
+        let theta = if k > 0 && dr_dr > 0.0 {
+            dr_r / dr_dr
+        } else {
+            0.0
+        };
+        // A factor that is not finite or extrapolates far (a kink of the
+        // law between the iterates) falls back to the plain step.
+        let theta = if theta.is_finite() && theta.abs() <= 1e3 {
+            theta
+        } else {
+            0.0
+        };
+        for r in 0..m {
+            let image = ws.row_scale[r] * ws.rhs[n + r];
+            let residual = image - ws.lambda[r];
+            ws.lambda[r] = image - theta * (image - ws.friction_image_prev[r]);
+            ws.friction_image_prev[r] = image;
+            ws.friction_residual_prev[r] = residual;
         }
     }
     let (friction, joint) = model
