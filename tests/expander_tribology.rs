@@ -556,6 +556,9 @@ fn steam_work_is_brake_work_plus_friction_loss_to_first_order() {
     );
 }
 
+/// One quantity of a sample.
+type Quantity = fn(&ContactSample) -> f64;
+
 /// The figures of merit: ten per interface (four peaks, each with its
 /// angle, the mean PV and the loss) and four for the machine, the same
 /// names in the same order for every case, each recomputed here from the
@@ -577,7 +580,7 @@ fn figures_of_merit_are_named_and_recomputed_from_the_samples() {
     };
     // dt = 2 pi / (N omega): the energy of an interface is sum P dt.
     let dt = std::f64::consts::TAU / (36.0 * p.omega_rad_s());
-    let peak_of = |k: usize, q: fn(&ContactSample) -> f64| {
+    let peak_of = |k: usize, q: Quantity| {
         c.steps
             .iter()
             .map(|s| (q(&s.samples[k]), s.rec.phi_rad.to_degrees()))
@@ -589,7 +592,7 @@ fn figures_of_merit_are_named_and_recomputed_from_the_samples() {
     let mut loss = 0.0;
     for (k, i) in c.interfaces.iter().enumerate() {
         let n = &i.name;
-        let quantities: [(&str, &str, fn(&ContactSample) -> f64); 4] = [
+        let quantities: [(&str, &str, Quantity); 4] = [
             ("load", "n", |s| s.normal_load_n),
             ("pressure", "pa", |s| s.contact_pressure_pa),
             ("sliding_speed", "mps", |s| s.sliding_speed_mps),
