@@ -6,9 +6,11 @@
 //! Energies are sums of P dt over the steps (dt = 2 pi / (N omega)), the
 //! same rectangle rule as the brake work sum T_zz dphi, so that the work
 //! balance W_steam + W_brake = W_friction closes to the discretisation
-//! order: first order with steam (the pressure jumps at TDC and at the
-//! outlet), second without (the friction power has kinks where a sliding
-//! speed passes through zero).
+//! order: first order with steam (the steam work is the closed-form
+//! integral, the brake work a sum over a pressure that jumps at TDC and at
+//! the outlet); without steam exactly, to round-off, at every step count
+//! (at constant speed each step's brake power is its friction power, and
+//! both sums take the same rectangles).
 
 use super::contact::{ContactSample, Contacts};
 use crate::error::{num, ExpanderError};
