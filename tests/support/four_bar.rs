@@ -366,7 +366,12 @@ pub fn close(what: &str, k: usize, got: f64, want: f64, tol: f64) {
 
 /// Checks the solver's motion at step `k` against the closed form; returns the driver torque.
 pub fn check_motion(m: &Mech, state: &State, ws: &Workspace, k: usize, sig: f64) -> f64 {
-    let sol = Solution::of(&m.model, state, ws).unwrap();
+    check_solution(m, &Solution::of(&m.model, state, ws).unwrap(), k, sig)
+}
+
+/// [`check_motion`] of a solution.
+pub fn check_solution(m: &Mech, sol: &Solution, k: usize, sig: f64) -> f64 {
+    let state = sol.state();
     let th2 = THETA0 + OMEGA * state.time;
     let f = freudenstein(th2, sig);
     // My closed form closes the loop (|B - A| = b).

@@ -1,7 +1,8 @@
 //! Figures of merit of one revolution: the numbers a design study compares
 //! between cases (peak joint loads with their shaft angle, brake torque,
-//! steam work, mass, and the contact interfaces' peaks, losses and the
-//! mechanical efficiency of [`crate::tribology`]).
+//! the shaft bearing's load turning with the shaft, steam work, mass, and
+//! the contact interfaces' peaks, losses and the mechanical efficiency of
+//! [`crate::tribology`]).
 //!
 //! Each peak is a signal of the step records taken at one step, so that the
 //! derivative of a peak with respect to a parameter is the derivative of its
@@ -9,6 +10,7 @@
 //! to first order the value at the moved peak changes as the value at the
 //! old one (the signal's slope is zero at a smooth interior maximum).
 
+use super::harmonic::FirstHarmonic;
 use crate::revolution::{RevolutionInfo, StepRecord};
 use crate::tribology::CycleBuilder;
 use multibody::Vec3;
@@ -100,6 +102,10 @@ pub struct Figure {
     pub at_phi_deg: Option<f64>,
 }
 
+/// The figures that are not reductions over the steps, in the order
+/// [`MeritBuilder::finish`] appends them.
+const OTHER_FIGURES: [&str; 2] = ["steam_work_j", "total_mass_kg"];
+
 /// A figure being reduced over the steps.
 struct Tracker {
     name: String,
@@ -140,6 +146,20 @@ impl Tracker {
         self.count += 1;
     }
 
+    /// The name of a peak's angle: the figure's name with `_phi_deg` for its unit.
+    fn angle_name(&self) -> String {
+        let stem = self.name.rsplit_once('_').map_or("", |s| s.0);
+        format!("{stem}_phi_deg")
+    }
+
+    /// The names [`Tracker::finish`] gives (a peak and its angle, or a mean).
+    fn names(&self) -> Vec<String> {
+        match self.reduction {
+            Reduction::Mean => vec![self.name.clone()],
+            Reduction::Max | Reduction::Min => vec![self.name.clone(), self.angle_name()],
+        }
+    }
+
     fn finish(self, out: &mut Vec<Figure>) {
         match (self.reduction, self.best) {
             (Reduction::Mean, _) => out.push(Figure {
@@ -149,7 +169,7 @@ impl Tracker {
                 at_phi_deg: None,
             }),
             (_, Some((value, signal, step, phi_deg))) => {
-                let stem = self.name.rsplit_once('_').map_or("", |s| s.0).to_string();
+                let angle = self.angle_name();
                 out.push(Figure {
                     name: self.name,
                     value,
@@ -157,7 +177,7 @@ impl Tracker {
                     at_phi_deg: Some(phi_deg),
                 });
                 out.push(Figure {
-                    name: format!("{stem}_phi_deg"),
+                    name: angle,
                     value: phi_deg,
                     at: None,
                     at_phi_deg: None,
@@ -172,6 +192,9 @@ impl Tracker {
 /// (memory independent of the step count).
 pub struct MeritBuilder {
     trackers: Vec<Tracker>,
+    /// First harmonics of the shaft bearing's moment and force (what
+    /// counterweights balance), by [`MeritBuilder::HARMONICS`].
+    harmonics: [FirstHarmonic; 2],
     step: usize,
     contacts: Option<CycleBuilder>,
 }
@@ -225,6 +248,7 @@ impl MeritBuilder {
         ));
         MeritBuilder {
             trackers: t,
+            harmonics: [FirstHarmonic::default(); 2],
             step: 0,
             contacts: None,
         }
@@ -242,6 +266,12 @@ impl MeritBuilder {
         Ok(b)
     }
 
+    /// Names of the first-harmonic figures: the magnitude of the shaft
+    /// bearing's transverse moment and force turning with the shaft
+    /// ([`FirstHarmonic`]).
+    pub const HARMONICS: [&'static str; 2] =
+        ["shaft_bearing_moment_h1_nm", "shaft_bearing_force_h1_n"];
+
     /// Adds the next step.
     pub fn add(&mut self, rec: &StepRecord) {
         for t in &mut self.trackers {
@@ -250,22 +280,46 @@ impl MeritBuilder {
         if let Some(c) = self.contacts.as_mut() {
             c.add(rec);
         }
+        let bearing = rec.shaft_bearing();
+        self.harmonics[0].add(rec.phi_rad, bearing.torque_on_i_nm);
+        self.harmonics[1].add(rec.phi_rad, bearing.force_on_i_n);
         self.step += 1;
     }
 
+    /// The names of the figures [`MeritBuilder::finish`] gives, in its order
+    /// (known before the first step).
+    pub fn names(&self) -> Vec<String> {
+        let mut out: Vec<String> = self.trackers.iter().flat_map(Tracker::names).collect();
+        out.extend(Self::HARMONICS.map(String::from));
+        out.extend(OTHER_FIGURES.map(String::from));
+        if let Some(c) = &self.contacts {
+            let interfaces = c.contacts().interfaces();
+            out.extend(crate::tribology::merit::figure_names(
+                interfaces.iter().map(|i| i.name.as_str()),
+            ));
+        }
+        out
+    }
+
     /// The figures: the reductions in the order of [`MeritBuilder::new`], each
-    /// peak followed by its angle, then the steam work per revolution and the
-    /// total mass, then (built [`MeritBuilder::with_contacts`]) the contact
-    /// interfaces' figures.
+    /// peak followed by its angle, then the first harmonics, the steam work
+    /// per revolution and the total mass, then (built
+    /// [`MeritBuilder::with_contacts`]) the contact interfaces' figures.
     pub fn finish(self, info: &RevolutionInfo) -> Vec<Figure> {
         let mut out = Vec::new();
         for t in self.trackers {
             t.finish(&mut out);
         }
-        for (name, value) in [
-            ("steam_work_j", info.steam_work_j),
-            ("total_mass_kg", info.params.total_mass_kg()),
-        ] {
+        for (name, h) in Self::HARMONICS.iter().zip(&self.harmonics) {
+            out.push(Figure {
+                name: name.to_string(),
+                value: h.magnitude(),
+                at: None,
+                at_phi_deg: None,
+            });
+        }
+        let values = [info.steam_work_j, info.params.total_mass_kg()];
+        for (name, value) in OTHER_FIGURES.into_iter().zip(values) {
             out.push(Figure {
                 name: name.into(),
                 value,
@@ -332,6 +386,11 @@ mod tests {
         let before = names.len();
         names.dedup();
         assert_eq!(names.len(), before, "figure names are unique");
+        let known = MeritBuilder::with_contacts(&p, &rev.joint_names)
+            .unwrap()
+            .names();
+        let given: Vec<&str> = figures.iter().map(|f| f.name.as_str()).collect();
+        assert_eq!(known, given, "names known before the run");
         for (j, name) in rev.joint_names.iter().enumerate() {
             let (k, peak) = rev
                 .steps

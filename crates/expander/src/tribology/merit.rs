@@ -8,74 +8,85 @@
 //! shaft angle and is followed by it as a figure, as the study's own peaks.
 
 use super::cycle::CycleSummary;
-use crate::report::summary::Extremes;
 use crate::study::Figure;
 
-fn plain(name: String, value: f64) -> Figure {
-    Figure {
-        name,
-        value,
-        at: None,
-        at_phi_deg: None,
-    }
-}
+/// Each interface's figures, `{interface}_{suffix}`, in order.
+pub const INTERFACE_FIGURES: [&str; 10] = [
+    "load_peak_n",
+    "load_peak_phi_deg",
+    "pressure_peak_pa",
+    "pressure_peak_phi_deg",
+    "sliding_speed_peak_mps",
+    "sliding_speed_peak_phi_deg",
+    "pv_peak_pa_mps",
+    "pv_peak_phi_deg",
+    "pv_mean_pa_mps",
+    "loss_j",
+];
 
-/// A peak `{stem}_{unit}` and its angle `{stem}_phi_deg`.
-fn peak(out: &mut Vec<Figure>, stem: &str, unit: &str, e: &Extremes) {
-    out.push(Figure {
-        name: format!("{stem}_{unit}"),
-        value: e.max,
-        at: None,
-        at_phi_deg: Some(e.max_at_phi_deg),
-    });
-    out.push(plain(format!("{stem}_phi_deg"), e.max_at_phi_deg));
+/// The machine's figures after the interfaces'.
+pub const MACHINE_FIGURES: [&str; 4] = [
+    "friction_loss_j",
+    "friction_power_mean_w",
+    "brake_work_j",
+    "mechanical_efficiency",
+];
+
+/// The names of [`CycleSummary::figures`] for interfaces named `interfaces`.
+pub fn figure_names<'a>(interfaces: impl IntoIterator<Item = &'a str>) -> Vec<String> {
+    let mut out: Vec<String> = interfaces
+        .into_iter()
+        .flat_map(|n| INTERFACE_FIGURES.map(|s| format!("{n}_{s}")))
+        .collect();
+    out.extend(MACHINE_FIGURES.map(String::from));
+    out
 }
 
 impl CycleSummary {
-    /// The figures of merit, in a fixed order: per interface
-    /// `{interface}_load_peak_n`, `_pressure_peak_pa`,
-    /// `_sliding_speed_peak_mps`, `_pv_peak_pa_mps` (each followed by its
-    /// `..._peak_phi_deg`), `_pv_mean_pa_mps`, `_loss_j` (energy per
-    /// revolution); then `friction_loss_j`, `friction_power_mean_w` (loss
-    /// over the revolution's period, 0 in a quasi-static sweep),
-    /// `brake_work_j` and `mechanical_efficiency` (NaN without steam work).
-    /// Every run of one machine (same piston count) gives the same names in
-    /// the same order.
+    /// The figures of merit, named by [`figure_names`]: per interface the
+    /// peak load, contact pressure, sliding speed and PV (each followed by
+    /// its shaft angle), the mean PV and the energy dissipated per
+    /// revolution; then the total friction loss, its mean power (loss over
+    /// the revolution's period, 0 in a quasi-static sweep), the brake work
+    /// and the mechanical efficiency (NaN without steam work). Every run of
+    /// one machine (same piston count) gives the same names in the same
+    /// order.
     pub fn figures(&self) -> Vec<Figure> {
-        let mut out = Vec::with_capacity(10 * self.interfaces.len() + 4);
+        let names = figure_names(self.interfaces.iter().map(|i| i.name.as_str()));
+        let mut values: Vec<(f64, Option<f64>)> = Vec::with_capacity(names.len());
         for i in &self.interfaces {
-            let n = &i.name;
-            peak(&mut out, &format!("{n}_load_peak"), "n", &i.normal_load_n);
-            peak(
-                &mut out,
-                &format!("{n}_pressure_peak"),
-                "pa",
+            for e in [
+                &i.normal_load_n,
                 &i.contact_pressure_pa,
-            );
-            peak(
-                &mut out,
-                &format!("{n}_sliding_speed_peak"),
-                "mps",
                 &i.sliding_speed_mps,
-            );
-            peak(&mut out, &format!("{n}_pv_peak"), "pa_mps", &i.pv_pa_mps);
-            out.push(plain(format!("{n}_pv_mean_pa_mps"), i.pv_pa_mps.mean));
-            out.push(plain(format!("{n}_loss_j"), i.dissipated_energy_j));
+                &i.pv_pa_mps,
+            ] {
+                values.push((e.max, Some(e.max_at_phi_deg)));
+                values.push((e.max_at_phi_deg, None));
+            }
+            values.push((i.pv_pa_mps.mean, None));
+            values.push((i.dissipated_energy_j, None));
         }
         let mean_power = if self.speed_rpm > 0.0 {
             self.friction_loss_j * self.speed_rpm / 60.0
         } else {
             0.0
         };
-        out.extend([
-            plain("friction_loss_j".into(), self.friction_loss_j),
-            plain("friction_power_mean_w".into(), mean_power),
-            plain("brake_work_j".into(), self.brake_work_j),
-            plain(
-                "mechanical_efficiency".into(),
-                self.mechanical_efficiency.unwrap_or(f64::NAN),
-            ),
+        values.extend([
+            (self.friction_loss_j, None),
+            (mean_power, None),
+            (self.brake_work_j, None),
+            (self.mechanical_efficiency.unwrap_or(f64::NAN), None),
         ]);
-        out
+        names
+            .into_iter()
+            .zip(values)
+            .map(|(name, (value, at_phi_deg))| Figure {
+                name,
+                value,
+                at: None,
+                at_phi_deg,
+            })
+            .collect()
     }
 }

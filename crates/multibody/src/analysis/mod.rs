@@ -8,15 +8,20 @@ pub mod energy;
 pub(crate) mod evaluate;
 pub mod forward;
 pub mod friction;
+pub mod implicit;
 pub(crate) mod rank;
 pub mod sensitivity;
 pub mod solution;
 pub mod step;
+pub(crate) mod tangent;
 
 pub use assemble::{assemble, AssemblyOptions, AssemblyReport, RedundancyPolicy};
 pub use dynamics::{inverse_dynamics, project_velocities, InverseDynamicsOptions};
 pub use energy::{applied_power, constraint_residual_norm};
-pub use forward::{simulate, Energies, ForwardOptions, ForwardReport, Integrator};
+pub use forward::{
+    simulate, Energies, ErrorControl, ForwardOptions, ForwardReport, Integrator, NewtonMethod,
+};
+pub use implicit::AlphaCoefficients;
 pub use sensitivity::{sensitivity_step, Parameter, ReactionDerivative, Seed, Sensitivity};
 pub use solution::{Solution, SolutionStamp};
 pub use step::{inverse_dynamics_step, predict};

@@ -7,6 +7,7 @@ pub mod coordinate_table_load;
 pub mod harmonic_load;
 pub mod law;
 pub mod load_frame;
+pub mod spring_damper;
 pub mod time_table_load;
 
 pub use constant_load::ConstantLoad;
@@ -14,6 +15,7 @@ pub use coordinate_table_load::{CoordinateLoadAction, CoordinateTableLoad};
 pub use harmonic_load::HarmonicLoad;
 pub use law::{DynForceLaw, ForceAt, ForceInput, ForceLaw};
 pub use load_frame::LoadFrame;
+pub use spring_damper::SpringDamper;
 pub use time_table_load::TimeTableLoad;
 
 use crate::math::Vec3;

@@ -8,8 +8,10 @@
 //! the command quietly with its files written.
 
 mod free;
+mod optimize;
 mod params;
 mod revolution;
+mod sweep;
 mod tribology;
 
 use clap::{Args, Parser, Subcommand};
@@ -51,6 +53,10 @@ enum Command {
     /// Write the model file (for `mbs run`) of one case: the 12 bodies, the
     /// brake driver, the steam forces tabulated against the shaft angle.
     Export(ExportArgs),
+    /// Minimise a figure of merit (or a weighted sum) over parameter paths
+    /// within bounds, subject to limits on other figures: shaft
+    /// counterweights against the shaft bearing's moment, for example.
+    Optimize(optimize::OptimizeArgs),
     /// Write the default parameters (the paper's values) as TOML to stdout or
     /// a file, or list every parameter path with its unit, default and limits.
     Params {
@@ -62,6 +68,11 @@ enum Command {
         #[arg(long)]
         list: bool,
     },
+    /// Run many cases: vary parameters over a grid (`--vary PATH=START:STOP:N`,
+    /// `--vary PATH=v1,v2,...`) or a Latin hypercube (`--samples N`), in
+    /// parallel, into one table of figures of merit per case (`sweep.csv`),
+    /// `sweep.json` and figures; `sweep merge` joins the shards of a split sweep.
+    Sweep(sweep::SweepCli),
 }
 
 /// Options shared by the revolution subcommands.
@@ -197,7 +208,9 @@ fn main() {
         Some(Command::Tribology(a)) => tribology::tribology(&a),
         Some(Command::Export(a)) => revolution::case_params(&a.as_run())
             .and_then(|p| expander::export::write_model_file(&p, &a.out)),
+        Some(Command::Optimize(a)) => optimize::optimize_command(&a),
         Some(Command::Params { out, list }) => params::params(out.as_deref(), list),
+        Some(Command::Sweep(a)) => sweep::sweep(&a),
     };
     match result {
         Ok(()) => {}
