@@ -14,9 +14,10 @@ use multibody::analysis::{
 };
 use multibody::math::frame_from_z_axis;
 use multibody::{
-    Body, DrivenCoordinate, FrictionGeometry, JointFriction, ModelBuilder, MotionProfile, Rot,
-    State, Vec3, Workspace,
+    Body, DrivenCoordinate, ForceElement, FrictionGeometry, GearPair, JointFriction, ModelBuilder,
+    MotionProfile, Rot, State, Vec3, Workspace,
 };
+use std::sync::Arc;
 
 const G: f64 = 9.81;
 
@@ -116,10 +117,27 @@ fn block_on_an_incline_in_both_directions_and_the_stick_band() {
 /// (radius r, no bending moment: the motion is planar and the centre of
 /// mass in the pin's plane), and a torque about the axis does not change the
 /// pin force, m (a - g). Power balance: T w = d(KE + PE)/dt + P_friction.
+/// A sleeve of the same radius carries the same load here (no moment: each
+/// end takes half of F_pin), so the same closed form holds for it.
 #[test]
 fn driven_pendulum_with_pin_friction() {
-    let (m, l, j, w) = (2.0, 0.5, 0.03, 6.0);
     let (mu, r, vt) = (0.15, 0.01, 1e-4);
+    for geometry in [
+        FrictionGeometry::Pin {
+            radius: r,
+            length: 0.02,
+        },
+        FrictionGeometry::Sleeve {
+            radius: r,
+            length: 0.02,
+        },
+    ] {
+        driven_pendulum(mu, r, vt, geometry);
+    }
+}
+
+fn driven_pendulum(mu: f64, r: f64, vt: f64, geometry: FrictionGeometry) {
+    let (m, l, j, w) = (2.0, 0.5, 0.03, 6.0);
     let mut b = ModelBuilder::new();
     b.gravity(Vec3::new(0.0, 0.0, -G));
     let axis = frame_from_z_axis(&Vec3::y());
@@ -133,20 +151,8 @@ fn driven_pendulum_with_pin_friction() {
         .add_marker("pin_g", b.ground(), Vec3::zeros(), axis)
         .unwrap();
     let pin = b.revolute("pin", pin_b, pin_g).unwrap();
-    b.add_friction(
-        "pin_friction",
-        pin,
-        law(
-            mu,
-            mu,
-            vt,
-            FrictionGeometry::Pin {
-                radius: r,
-                length: 0.02,
-            },
-        ),
-    )
-    .unwrap();
+    b.add_friction("pin_friction", pin, law(mu, mu, vt, geometry))
+        .unwrap();
     let motor = b
         .add_driver(
             "motor",
@@ -181,7 +187,7 @@ fn driven_pendulum_with_pin_friction() {
         let got = sol.driver_effort(motor).unwrap();
         assert!(
             (got - want).abs() < 1e-10 * m * G * l,
-            "step {k}: torque {got} against {want}"
+            "{geometry:?}, step {k}: torque {got} against {want}"
         );
         let fr = sol.joint_friction(pin).unwrap();
         assert!((fr.normal_load - f_pin.norm()).abs() < 1e-10 * m * G);
@@ -194,6 +200,88 @@ fn driven_pendulum_with_pin_friction() {
             pe_rate + fr.power
         );
     }
+}
+
+/// The power balance with the kinetic energy changing: a pendulum whose
+/// centre of mass sits off the pin's plane (a distance e along the pin, so
+/// the pin carries a bending moment too), of unequal principal inertias,
+/// driven harmonically through its revolute, theta = A sin(W t): the speed
+/// passes through zero twice a period (static to dynamic friction and
+/// back). Whatever the law gives, the driver's power must be
+/// T theta' = d(KE + PE)/dt + P_friction, with
+/// dKE/dt = m v . a + w_b . J dw_b/dt and dPE/dt = -m g . v from the state,
+/// to 1e-8 of m g l W (inverse dynamics solves these balances exactly; the
+/// residual is round-off).
+#[test]
+fn power_balance_of_a_harmonically_driven_pendulum_with_pin_friction() {
+    let (m, l, e, inertia) = (2.0, 0.5, 0.08, [0.03, 0.05, 0.02]);
+    let (amplitude, big_w) = (1.2, 5.0);
+    let mut b = ModelBuilder::new();
+    b.gravity(Vec3::new(0.0, 0.0, -G));
+    let axis = frame_from_z_axis(&Vec3::y());
+    let bob = b
+        .add_body(Body::new("bob", m, inertia).at(Vec3::new(0.0, e, -l), Rot::identity()))
+        .unwrap();
+    let pin_b = b
+        .add_marker("pin_b", bob, Vec3::new(0.0, -e, l), axis)
+        .unwrap();
+    let pin_g = b
+        .add_marker("pin_g", b.ground(), Vec3::zeros(), axis)
+        .unwrap();
+    let pin = b.revolute("pin", pin_b, pin_g).unwrap();
+    let geometry = FrictionGeometry::Pin {
+        radius: 0.01,
+        length: 0.03,
+    };
+    b.add_friction("pin_friction", pin, law(0.25, 0.15, 1e-3, geometry))
+        .unwrap();
+    let motor = b
+        .add_driver(
+            "motor",
+            pin,
+            DrivenCoordinate::Rotation,
+            MotionProfile::Harmonic {
+                mean: 0.0,
+                amplitude,
+                omega: big_w,
+                phase: 0.0,
+            },
+        )
+        .unwrap();
+    let model = b.build().unwrap();
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let opts = AssemblyOptions::default();
+    assemble(&model, &mut state, &mut ws, &opts).unwrap();
+    let io = InverseDynamicsOptions::default();
+    project_velocities(&model, &mut state, &mut ws, &io).unwrap();
+    inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+    let j = Vec3::new(inertia[0], inertia[1], inertia[2]);
+    let g = Vec3::new(0.0, 0.0, -G);
+    let scale = m * G * l * big_w;
+    let (mut ke_rates, mut dissipated) = (0.0f64, 0.0f64);
+    for k in 1..=200 {
+        let t = k as f64 * 0.01;
+        let sol = inverse_dynamics_step(&model, &mut state, &mut ws, t, &opts).unwrap();
+        let s = sol.state();
+        let rate = amplitude * big_w * (big_w * t).cos();
+        let (v, a) = (s.velocity_w[0], s.acceleration_w[0]);
+        let (w_b, dw_b) = (s.angular_velocity_b[0], s.angular_acceleration_b[0]);
+        let ke_rate = m * v.dot(&a) + w_b.dot(&j.component_mul(&dw_b));
+        let pe_rate = -m * g.dot(&v);
+        let fr = sol.joint_friction(pin).unwrap();
+        let driver_power = sol.driver_effort(motor).unwrap() * rate;
+        assert!(
+            (driver_power - (ke_rate + pe_rate + fr.power)).abs() < 1e-8 * scale,
+            "t = {t}: driver power {driver_power} against {}",
+            ke_rate + pe_rate + fr.power
+        );
+        assert!(fr.power >= 0.0);
+        ke_rates = ke_rates.max(ke_rate.abs());
+        dissipated = dissipated.max(fr.power);
+    }
+    // Both terms matter: the check is not of a balance that holds without one.
+    assert!(ke_rates > 0.1 * scale && dissipated > 1e-3 * scale);
 }
 
 /// A turntable A driven at w about z by a revolute; a disc B on a ball at
@@ -259,6 +347,468 @@ fn ball_friction_on_a_turntable() {
     assert!(
         (fr.power - got * w).abs() < 1e-12 * got * w,
         "the driver's power is all dissipated"
+    );
+}
+
+/// A block of mass m driven at constant speed v along a horizontal guide
+/// (z_j along world x), its centre of mass a distance e ahead of the joint
+/// point along the guide. The guide carries F_r = m g up and the moment
+/// M = -e m g y about the joint point; the friction acts along the guide
+/// through the joint point and changes neither. A sleeve of length b splits
+/// them into end forces F_+- = F_r / 2 +- (M x z) / b = m g z (1/2 +- e/b),
+/// so N = m g (|1/2 + e/b| + |1/2 - e/b|) = m g max(1, 2 e / b): the whole
+/// weight while the centre of mass lies between the ends, more once it
+/// overhangs (the far end pulls down). The driver's force is
+/// N factor(v) sign(v).
+#[test]
+fn sleeve_ends_carry_a_tilting_moment_on_a_guide() {
+    let (m, b_len, v) = (2.5, 0.04, 0.3);
+    let (mu, vt) = (0.2, 1e-3);
+    for e_over_b in [0.0, 0.2, 0.5, 1.5] {
+        let e = e_over_b * b_len;
+        let mut b = ModelBuilder::new();
+        b.gravity(Vec3::new(0.0, 0.0, -G));
+        let block = b
+            .add_body(
+                Body::new("block", m, [0.01, 0.01, 0.01])
+                    .at(Vec3::new(e, 0.0, 0.0), Rot::identity()),
+            )
+            .unwrap();
+        let axes = frame_from_z_axis(&Vec3::x());
+        let on_block = b
+            .add_marker("on_block", block, Vec3::new(-e, 0.0, 0.0), axes)
+            .unwrap();
+        let on_guide = b
+            .add_marker("on_guide", b.ground(), Vec3::zeros(), axes)
+            .unwrap();
+        let slide = b.prismatic("slide", on_block, on_guide).unwrap();
+        let geometry = FrictionGeometry::Sleeve {
+            radius: 0.02,
+            length: b_len,
+        };
+        b.add_friction("guide_friction", slide, law(mu, mu, vt, geometry))
+            .unwrap();
+        let push = b
+            .add_driver(
+                "push",
+                slide,
+                DrivenCoordinate::Translation,
+                MotionProfile::ConstantVelocity {
+                    initial: 0.0,
+                    rate: v,
+                },
+            )
+            .unwrap();
+        let model = b.build().unwrap();
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+        let io = InverseDynamicsOptions::default();
+        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
+        let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+        let n = m * G * (1.0f64).max(2.0 * e_over_b);
+        let fr = sol.joint_friction(slide).unwrap();
+        assert!(
+            (fr.normal_load - n).abs() < 1e-12 * n,
+            "e/b = {e_over_b}: normal load {} against {n}",
+            fr.normal_load
+        );
+        let want = n * factor(mu, mu, vt, v);
+        let got = sol.driver_effort(push).unwrap();
+        assert!(
+            (got - want).abs() < 1e-12 * m * G,
+            "e/b = {e_over_b}: driver force {got} against {want}"
+        );
+        // The end loads themselves reproduce the reaction.
+        let r = sol
+            .joint_reaction(slide, multibody::output::Frame::World)
+            .unwrap();
+        let z = Vec3::x();
+        let [up, down] = multibody::friction::end_loads(&r.force_on_i, &r.torque_on_i, &z, b_len);
+        let expect = |sign: f64| Vec3::new(0.0, 0.0, m * G * (0.5 + sign * e_over_b));
+        assert!((up - expect(1.0)).norm() < 1e-12 * m * G, "{up}");
+        assert!((down - expect(-1.0)).norm() < 1e-12 * m * G, "{down}");
+    }
+}
+
+/// A slider of contact length b with a preload P0: a block of mass m
+/// driven at constant speed v along a horizontal guide (z_j along world x),
+/// its centre of mass at r = (e, d, 0) from the joint point: e ahead along
+/// the guide (a tilting moment) and d to the side (a moment about the slide
+/// direction). The guide carries F_r = m g up and the moment of the weight,
+/// |M| = m g sqrt(e^2 + d^2) (friction acts along the guide through the
+/// joint point and changes neither); the slider's law takes the moment as
+/// two opposite forces b apart, N = |F_r| + 2 |M| / b + P0, and the
+/// driver's force is N factor(v).
+#[test]
+fn slider_moments_and_preload_load_the_guide() {
+    let (m, b_len, v, p0) = (2.0, 0.05, 0.4, 3.0);
+    let (mu_s, mu_d, vt) = (0.3, 0.2, 1e-3);
+    for (e, d) in [(0.0, 0.0), (0.02, 0.0), (0.0, 0.015), (0.03, -0.01)] {
+        let mut b = ModelBuilder::new();
+        b.gravity(Vec3::new(0.0, 0.0, -G));
+        let com = Vec3::new(e, d, 0.0);
+        let block = b
+            .add_body(Body::new("block", m, [0.01, 0.02, 0.03]).at(com, Rot::identity()))
+            .unwrap();
+        let axes = frame_from_z_axis(&Vec3::x());
+        let on_block = b.add_marker("on_block", block, -com, axes).unwrap();
+        let on_guide = b
+            .add_marker("on_guide", b.ground(), Vec3::zeros(), axes)
+            .unwrap();
+        let slide = b.prismatic("slide", on_block, on_guide).unwrap();
+        let mut f = law(mu_s, mu_d, vt, FrictionGeometry::Slider { length: b_len });
+        f.preload = p0;
+        b.add_friction("slide_friction", slide, f).unwrap();
+        let push = b
+            .add_driver(
+                "push",
+                slide,
+                DrivenCoordinate::Translation,
+                MotionProfile::ConstantVelocity {
+                    initial: 0.0,
+                    rate: v,
+                },
+            )
+            .unwrap();
+        let model = b.build().unwrap();
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+        let io = InverseDynamicsOptions::default();
+        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
+        let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+        let n = m * G + 2.0 * m * G * e.hypot(d) / b_len + p0;
+        let fr = sol.joint_friction(slide).unwrap();
+        assert!(
+            (fr.normal_load - n).abs() < 1e-12 * n,
+            "e = {e}, d = {d}: normal load {} against {n}",
+            fr.normal_load
+        );
+        let want = n * factor(mu_s, mu_d, vt, v);
+        let got = sol.driver_effort(push).unwrap();
+        assert!(
+            (got - want).abs() < 1e-12 * n,
+            "e = {e}, d = {d}: driver force {got} against {want}"
+        );
+        assert!((fr.power - got * v).abs() < 1e-12 * n * v);
+    }
+}
+
+/// A turntable A driven at w about the axis k = (sin beta, 0, cos beta)
+/// through the origin; a disc B on a ball at its centre of mass at the
+/// origin, held from turning by an orientation primitive to the ground. The
+/// ball carries B's weight, F = m_B g z (up, ON B), whatever the friction
+/// torque (B's orientation primitive takes torques only). A loaded ball
+/// slides with the rotation across the load: w_rel = -w k, so
+/// w_perp = -w sin(beta) x and s = r w sin(beta); the friction torque on B
+/// is -mu N r (r w_perp) / sqrt(s^2 + v_t^2), on A the opposite, and A's
+/// driver supplies its part along k:
+/// T = mu m_B g r^2 w sin^2(beta) / sqrt(s^2 + v_t^2). At beta = 0 the
+/// ball only pivots under its load: no friction at all.
+#[test]
+fn a_loaded_ball_slides_only_across_its_load() {
+    let (mb, mu, r, w, vt) = (4.0, 0.2, 0.015, 10.0, 1e-5);
+    for beta in [0.0f64, 30f64.to_radians(), 90f64.to_radians()] {
+        let k = Vec3::new(beta.sin(), 0.0, beta.cos());
+        let mut b = ModelBuilder::new();
+        b.gravity(Vec3::new(0.0, 0.0, -G));
+        let table = b
+            .add_body(Body::new("table", 1.0, [0.01, 0.01, 0.02]))
+            .unwrap();
+        let disc = b
+            .add_body(Body::new("disc", mb, [0.02, 0.02, 0.04]))
+            .unwrap();
+        let axes = frame_from_z_axis(&k);
+        let g0 = b.add_marker("g0", b.ground(), Vec3::zeros(), axes).unwrap();
+        let t_axis = b.add_marker("t_axis", table, Vec3::zeros(), axes).unwrap();
+        let t0 = b
+            .add_marker("t0", table, Vec3::zeros(), Rot::identity())
+            .unwrap();
+        let d0 = b
+            .add_marker("d0", disc, Vec3::zeros(), Rot::identity())
+            .unwrap();
+        let hold_g = b
+            .add_marker("hold_g", b.ground(), Vec3::zeros(), Rot::identity())
+            .unwrap();
+        let spin = b.revolute("spin", t_axis, g0).unwrap();
+        let ball = b.ball("ball", d0, t0).unwrap();
+        b.orientation("hold", d0, hold_g).unwrap();
+        b.add_friction(
+            "ball_friction",
+            ball,
+            law(mu, mu, vt, FrictionGeometry::LoadedBall { radius: r }),
+        )
+        .unwrap();
+        let motor = b
+            .add_driver(
+                "motor",
+                spin,
+                DrivenCoordinate::Rotation,
+                MotionProfile::ConstantVelocity {
+                    initial: 0.0,
+                    rate: w,
+                },
+            )
+            .unwrap();
+        let model = b.build().unwrap();
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+        let io = InverseDynamicsOptions::default();
+        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
+        let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+        let n = mb * G;
+        let s = r * w * beta.sin();
+        let want = mu * n * r * r * w * beta.sin().powi(2) / (s * s + vt * vt).sqrt();
+        let got = sol.driver_effort(motor).unwrap();
+        let scale = mu * n * r;
+        assert!(
+            (got - want).abs() < 1e-12 * scale,
+            "beta = {beta}: torque {got} against {want}"
+        );
+        let fr = sol.joint_friction(ball).unwrap();
+        assert!((fr.normal_load - n).abs() < 1e-12 * n);
+        assert!(
+            (fr.sliding_speed - s).abs() < 1e-14 * r * w,
+            "{}",
+            fr.sliding_speed
+        );
+        assert!(
+            (fr.power - got * w).abs() < 1e-12 * scale * w,
+            "the driver's power is all dissipated"
+        );
+    }
+}
+
+/// Two spur gears on fixed parallel axes (z), gear 1 (pitch radius r1, at
+/// the origin) driven at w1, gear 2 (r2, at (r1 + r2, 0, 0)) loaded by a
+/// constant torque tau_L; pitch point C = (r1, 0, 0), tangent e_t = y,
+/// external pair (s = -1): w2 = -w1 r1 / r2. With the tooth force F_t ON
+/// gear 1 along y (gear 2 gets -F_t y at C) and the mesh friction as the
+/// torque pair -c N z on gear 1, +c N z on gear 2, where
+/// c = mu a^2 w_r / sqrt((a w_r)^2 + v_t^2), w_r = w1 - w2 and N = |F_t|,
+/// the moments about z at constant speed are
+///   gear 2: 0 = tau_L - s r2 F_t + c N,   gear 1: 0 = T_d + r1 F_t - c N.
+/// With F_t = eps N (eps = +-1): N = tau_L / (eps s r2 - c), the sign that
+/// makes N positive; then T_d = -r1 F_t + c N. Power:
+/// T_d w1 + tau_L w2 = c N w_r = mu N (a w_r)^2 / sqrt(...), the dissipated power.
+#[test]
+fn mesh_friction_in_a_spur_pair() {
+    let (r1, r2, a) = (0.03, 0.05, 0.004);
+    let (mu, vt) = (0.08, 1e-3);
+    for (w1, tau_l) in [(40.0, 3.0), (40.0, -3.0), (-25.0, 2.0)] {
+        let mut b = ModelBuilder::new();
+        let id = Rot::identity();
+        let o2 = Vec3::new(r1 + r2, 0.0, 0.0);
+        let g1 = b
+            .add_body(Body::new("gear_1", 0.6, [2e-4, 2e-4, 3.5e-4]))
+            .unwrap();
+        let g2 = b
+            .add_body(Body::new("gear_2", 2.0, [3e-3, 3e-3, 5.6e-3]).at(o2, id))
+            .unwrap();
+        let ca1 = b
+            .add_marker("axis_1", b.ground(), Vec3::zeros(), id)
+            .unwrap();
+        let ca2 = b.add_marker("axis_2", b.ground(), o2, id).unwrap();
+        let m1 = b.add_marker("hub_1", g1, Vec3::zeros(), id).unwrap();
+        let m2 = b.add_marker("hub_2", g2, Vec3::zeros(), id).unwrap();
+        let rev1 = b.revolute("bearing_1", m1, ca1).unwrap();
+        b.revolute("bearing_2", m2, ca2).unwrap();
+        let mesh = b
+            .gear(
+                "mesh",
+                GearPair {
+                    carrier_axis_1: ca1,
+                    gear_1: m1,
+                    carrier_axis_2: ca2,
+                    gear_2: m2,
+                    pitch_point_b: Vec3::new(r1, 0.0, 0.0),
+                },
+            )
+            .unwrap();
+        b.add_friction(
+            "mesh_friction",
+            mesh,
+            law(mu, mu, vt, FrictionGeometry::Mesh { sliding_arm: a }),
+        )
+        .unwrap();
+        let motor = b
+            .add_driver(
+                "motor",
+                rev1,
+                DrivenCoordinate::Rotation,
+                MotionProfile::ConstantVelocity {
+                    initial: 0.0,
+                    rate: w1,
+                },
+            )
+            .unwrap();
+        b.add_force(
+            "load",
+            ForceElement::BodyTorque {
+                body: g2,
+                torque_w: Arc::new(move |_t, _st: &State| tau_l * Vec3::z()),
+            },
+        )
+        .unwrap();
+        let model = b.build().unwrap();
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+        let io = InverseDynamicsOptions::default();
+        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
+        let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+        let s = -1.0;
+        let w2 = -w1 * r1 / r2;
+        let wr = w1 - w2;
+        let c = mu * a * a * wr / ((a * wr).powi(2) + vt * vt).sqrt();
+        let (n, eps) = [1.0, -1.0]
+            .into_iter()
+            .map(|eps| (tau_l / (eps * s * r2 - c), eps))
+            .find(|(n, _)| *n > 0.0)
+            .unwrap();
+        let ft = eps * n;
+        let fr = sol.joint_friction(mesh).unwrap();
+        let scale = tau_l.abs() / r2;
+        assert!(
+            (fr.normal_load - n).abs() < 1e-12 * scale,
+            "w1 = {w1}, tau_L = {tau_l}: tooth load {} against {n}",
+            fr.normal_load
+        );
+        assert!((fr.sliding_speed - a * wr.abs()).abs() < 1e-14 * a * wr.abs());
+        let t_d = sol.driver_effort(motor).unwrap();
+        let want = -r1 * ft + c * n;
+        assert!(
+            (t_d - want).abs() < 1e-12 * scale * r1,
+            "w1 = {w1}, tau_L = {tau_l}: driver torque {t_d} against {want}"
+        );
+        let balance = t_d * w1 + tau_l * w2 - fr.power;
+        assert!(
+            balance.abs() < 1e-12 * scale * r1 * w1.abs(),
+            "power balance {balance}"
+        );
+        assert!(fr.power > 0.0);
+    }
+}
+
+/// A wedge on a vertical guide, driven down at speed v, pushes a block
+/// along a horizontal guide (prismatic along x, with friction) against a
+/// constant load P along -x; the block's joint point stays on the wedge's
+/// face (in-plane primitive, frictionless), whose normal is
+/// n = (cos a, 0, -sin a). The block moves at u = v tan(a), both at
+/// constant speed: no inertia. On the block, the face pushes F n, the guide
+/// carries N = F sin(a) (no moment: everything acts at the joint point)
+/// and its friction is c N against the motion, c = factor(u), so along x:
+/// F cos(a) - c F sin(a) = P, F = P / (cos(a) - c sin(a)). This is the
+/// coupled problem in its plainest form: the friction raises the load that
+/// makes it, with the gain c tan(a) per fixed-point iteration. Below 1 the
+/// iteration converges to the closed form, and the driver's power is
+/// P u + c N u (the load's work and the dissipation). At c tan(a) > 1 the
+/// wedge is self-locking, no positive F solves the balance, and inverse
+/// dynamics reports it as an error naming the friction element and joint.
+/// The gains 0.95 (mu = 0.8) and 0.995 (mu = 0.835) need the fixed point's
+/// acceleration: the plain iteration would take 30 / -log10(gain)
+/// iterations, 600 and 14000, against its limit of 200.
+#[test]
+fn self_locking_wedge_converges_below_the_limit_and_is_an_error_beyond() {
+    let (p_load, v, vt, a) = (50.0, 0.2, 1e-3, 50f64.to_radians());
+    let run = |mu: f64| {
+        let mut b = ModelBuilder::new();
+        let block = b
+            .add_body(Body::new("block", 1.0, [0.01, 0.01, 0.01]))
+            .unwrap();
+        let wedge = b
+            .add_body(Body::new("wedge", 2.0, [0.02, 0.02, 0.02]))
+            .unwrap();
+        let along_x = frame_from_z_axis(&Vec3::x());
+        let along_z = Rot::identity();
+        let normal = Vec3::new(a.cos(), 0.0, -a.sin());
+        let face = frame_from_z_axis(&normal);
+        let bx = b
+            .add_marker("block_x", block, Vec3::zeros(), along_x)
+            .unwrap();
+        let gx = b
+            .add_marker("guide_x", b.ground(), Vec3::zeros(), along_x)
+            .unwrap();
+        let wz = b
+            .add_marker("wedge_z", wedge, Vec3::zeros(), along_z)
+            .unwrap();
+        let gz = b
+            .add_marker("guide_z", b.ground(), Vec3::zeros(), along_z)
+            .unwrap();
+        let wf = b
+            .add_marker("wedge_face", wedge, Vec3::zeros(), face)
+            .unwrap();
+        let guide = b.prismatic("block_guide", bx, gx).unwrap();
+        let drop = b.prismatic("wedge_guide", wz, gz).unwrap();
+        b.in_plane("face_contact", bx, wf).unwrap();
+        b.add_friction(
+            "guide_friction",
+            guide,
+            law(mu, mu, vt, FrictionGeometry::Slider { length: 0.1 }),
+        )
+        .unwrap();
+        let push = b
+            .add_driver(
+                "push",
+                drop,
+                DrivenCoordinate::Translation,
+                MotionProfile::ConstantVelocity {
+                    initial: 0.0,
+                    rate: -v,
+                },
+            )
+            .unwrap();
+        b.add_force(
+            "load",
+            ForceElement::PointForce {
+                marker: bx,
+                force_w: Arc::new(move |_t, _st: &State| Vec3::new(-p_load, 0.0, 0.0)),
+            },
+        )
+        .unwrap();
+        let model = b.build().unwrap();
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+        let io = InverseDynamicsOptions::default();
+        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
+        inverse_dynamics(&model, &mut state, &mut ws, &io)
+            .map(|sol| {
+                let fr = sol.joint_friction(guide).unwrap();
+                let effort = sol.driver_effort(push).unwrap();
+                (fr.normal_load, fr.sliding_speed, fr.power, effort * -v)
+            })
+            .map_err(|e| e.to_string())
+    };
+    let u = v * a.tan();
+    for mu in [0.0, 0.3, 0.6, 0.8, 0.835] {
+        let c = factor(mu, mu, vt, u);
+        assert!(c * a.tan() < 1.0);
+        let f = p_load / (a.cos() - c * a.sin());
+        let n = f * a.sin();
+        let (normal, speed, power, driver_power) = run(mu).unwrap();
+        assert!(
+            (normal - n).abs() < 1e-11 * n,
+            "mu = {mu}: normal load {normal} against {n}"
+        );
+        assert!((speed - u).abs() < 1e-12 * u, "{speed} against {u}");
+        let dissipated = c * n * u;
+        assert!((power - dissipated).abs() <= 1e-11 * (p_load * u));
+        assert!(
+            (driver_power - (p_load * u + dissipated)).abs() < 1e-10 * p_load * u,
+            "mu = {mu}: driver power {driver_power} against {}",
+            p_load * u + dissipated
+        );
+    }
+    // tan(50 deg) = 1.19: mu = 1 locks the wedge.
+    let e = run(1.0).unwrap_err();
+    assert!(
+        e.contains("did not converge")
+            && e.contains("'guide_friction'")
+            && e.contains("'block_guide'"),
+        "{e}"
     );
 }
 
@@ -389,6 +939,37 @@ fn bad_friction_is_an_error_naming_the_parameter() {
         (
             law(0.1, 0.1, 1e-3, FrictionGeometry::Ball { radius: 0.01 }),
             "geometry",
+        ),
+        (
+            law(
+                0.1,
+                0.1,
+                1e-3,
+                FrictionGeometry::Sleeve {
+                    radius: 0.01,
+                    length: -1.0,
+                },
+            ),
+            "length",
+        ),
+        (
+            law(0.1, 0.1, 1e-3, FrictionGeometry::LoadedBall { radius: 0.0 }),
+            "radius",
+        ),
+        (
+            law(0.1, 0.1, 1e-3, FrictionGeometry::Mesh { sliding_arm: 1e-3 }),
+            "geometry",
+        ),
+        (
+            law(
+                0.1,
+                0.1,
+                1e-3,
+                FrictionGeometry::Mesh {
+                    sliding_arm: f64::NAN,
+                },
+            ),
+            "sliding_arm",
         ),
     ];
     for (f, parameter) in cases {

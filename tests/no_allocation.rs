@@ -1,16 +1,19 @@
 //! The hot step allocates nothing: a counting global allocator around
-//! inverse-dynamics steps of the expander (after the first step), and
-//! around implicit forward-dynamics steps, and around inverse-dynamics steps
-//! each followed by a sensitivity step (one group of a kinematic parameter,
-//! the time scale, and two of masses and gravity). Only the stepping
-//! thread's allocations count (the test harness's own threads may allocate
-//! at any time); the tests take turns.
+//! inverse-dynamics steps of the expander (after the first step), without
+//! friction and with friction on every interface (the friction fixed
+//! point), around implicit forward-dynamics steps, and around
+//! inverse-dynamics steps each followed by a sensitivity step (one group of
+//! a kinematic parameter, the time scale, and two of masses and gravity).
+//! Only the stepping thread's allocations count (the test harness's own
+//! threads may allocate at any time); the tests take turns.
 
 mod support;
 use support::double_pendulum;
 #[path = "../benches/support/expander_case.rs"]
 mod expander_case;
 
+use expander::{build_expander, ExpanderParams, ShaftDrive};
+use multibody::analysis::assemble;
 use multibody::analysis::{
     inverse_dynamics_step, sensitivity_step, simulate, AssemblyOptions, ForwardOptions, Integrator,
     NewtonMethod, Parameter, Seed, Sensitivity,
@@ -138,6 +141,46 @@ fn expander_steps_do_not_allocate() {
     assert_eq!(n, 0, "{n} allocations in 36 steps with sensitivities");
     // The groups did something: gravity moves the reactions.
     assert!(sens.multipliers(5).iter().any(|x| *x != 0.0));
+}
+
+/// The expander with friction on every interface: the friction fixed point
+/// (its Anderson buffers included) reuses the workspace's buffers.
+#[test]
+fn expander_steps_with_friction_do_not_allocate() {
+    let _turn = TURN.lock().unwrap();
+    let mut p = ExpanderParams::default();
+    p.operation.filling_deg = Some(45.0);
+    let t = &mut p.tribology;
+    t.piston_cylinder.friction_coefficient = 0.05;
+    t.rod_plate_ball.friction_coefficient = 0.05;
+    t.rod_piston_ball.friction_coefficient = 0.05;
+    t.shaft_bearing.friction_coefficient = 0.01;
+    t.plate_bearing.friction_coefficient = 0.01;
+    t.gear_mesh.friction_coefficient = 0.05;
+    let omega = p.omega_rad_s();
+    let dt = std::f64::consts::TAU / omega / 360.0;
+    let ex = build_expander(&p, ShaftDrive::ConstantSpeed { omega }).unwrap();
+    let m = &ex.model;
+    let mut state = multibody::State::initial(m);
+    let mut ws = multibody::Workspace::new(m).unwrap();
+    let opts = AssemblyOptions::default();
+    assemble(m, &mut state, &mut ws, &opts).unwrap();
+    inverse_dynamics_step(m, &mut state, &mut ws, dt, &opts).unwrap();
+    let solves = ws.stats().solves;
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    STEPPING.with(|s| s.set(true));
+    COUNTING.store(true, Ordering::SeqCst);
+    for k in 2..362 {
+        inverse_dynamics_step(m, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+    }
+    COUNTING.store(false, Ordering::SeqCst);
+    STEPPING.with(|s| s.set(false));
+    let n = ALLOCATIONS.load(Ordering::SeqCst) - before;
+    assert_eq!(n, 0, "{n} allocations in 360 steps with friction");
+    println!(
+        "with friction: {:.1} solves per step",
+        (ws.stats().solves - solves) as f64 / 360.0
+    );
 }
 
 /// The allocations of one implicit simulation of the double pendulum

@@ -91,6 +91,18 @@ pub fn model_file(params: &ExpanderParams) -> Result<ModelFile, ExpanderError> {
             "a model file needs a positive shaft speed (the quasi-static sweep at 0 rpm has no file form)".into(),
         ));
     }
+    // The schema has no joint friction: a file of a model with friction
+    // would silently be another machine.
+    if let Some((path, mu)) = params
+        .tribology
+        .coefficients()
+        .into_iter()
+        .find(|(_, mu)| *mu != 0.0)
+    {
+        return Err(ExpanderError::Output(format!(
+            "a model file carries no joint friction: `{path}` = {mu} must be 0 to export"
+        )));
+    }
     let g = ExpanderGeometry::from_params(params);
     let steam = SteamModel::from_params(params);
     let bp = &params.bodies;

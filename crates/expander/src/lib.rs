@@ -13,6 +13,7 @@ pub mod report;
 pub mod revolution;
 pub mod steam;
 pub mod study;
+pub mod tribology;
 
 pub use error::{ExpanderError, ParamError};
 pub use model::{build_expander, Expander, ShaftDrive};

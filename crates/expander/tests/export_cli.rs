@@ -47,4 +47,24 @@ fn export_writes_the_model_file_of_a_case() {
         .unwrap();
     assert!(!status.status.success());
     assert!(String::from_utf8_lossy(&status.stderr).contains("needs a positive shaft speed"));
+    // A model with friction has no file form: refused, naming the coefficient.
+    std::fs::write(
+        dir.join("friction.toml"),
+        "[tribology.plate_bearing]\nfriction_coefficient = 0.05\n",
+    )
+    .unwrap();
+    let status = Command::new(env!("CARGO_BIN_EXE_expander"))
+        .args(["export", "--rpm", "3000", "--no-steam", "--params"])
+        .arg(dir.join("friction.toml"))
+        .arg("--out")
+        .arg(dir.join("friction_model.toml"))
+        .output()
+        .unwrap();
+    assert!(!status.status.success());
+    let err = String::from_utf8_lossy(&status.stderr);
+    assert!(
+        err.contains("tribology.plate_bearing.friction_coefficient"),
+        "{err}"
+    );
+    assert!(!dir.join("friction_model.toml").exists());
 }

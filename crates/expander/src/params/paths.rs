@@ -69,8 +69,9 @@ pub fn unit_of(field: &str) -> Option<&'static str> {
         ("_fraction", "1"),
         ("_factor", "1"),
     ];
-    const DIMENSIONLESS: [&str; 6] = [
+    const DIMENSIONLESS: [&str; 7] = [
         "kappa",
+        "friction_coefficient",
         "piston_count",
         "steps_per_revolution",
         "revolutions",

@@ -13,10 +13,13 @@
 //!
 //! Non-finite points are skipped and break their line.
 //!
+//! [`render_bars`] draws a bar chart of named values (one bar per category).
 //! [`render_heat_map`] draws a grid of values as coloured cells with a colour bar.
 
 use crate::error::short_number;
-use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
+use plotters::coord::ranged1d::{
+    DefaultFormatting, IntoSegmentedCoord, KeyPointHint, Ranged, SegmentValue,
+};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::element::MultiLineText;
@@ -139,6 +142,96 @@ pub fn render(
     Ok(svg)
 }
 
+/// A bar chart: one bar per (category, value), labelled below and with its
+/// value above, from 0 (bars may be negative), `width` x `height` pixels,
+/// as SVG text. Non-finite values draw no bar.
+pub fn render_bars(
+    title: &str,
+    y_label: &str,
+    bars: &[(String, f64)],
+    width: u32,
+    height: u32,
+) -> Result<String, String> {
+    if bars.is_empty() || width == 0 || height == 0 {
+        return Err(format!(
+            "{} bars do not fit {width} x {height} pixels",
+            bars.len()
+        ));
+    }
+    let finite = || bars.iter().map(|b| b.1).filter(|v| v.is_finite());
+    let (lo, hi) = finite().fold((0f64, 0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    // Room above (and below) the bars for their values.
+    let (y0, y1) = padded(lo, hi, 0.12);
+    let (y0, y1) = (
+        if lo < 0.0 { y0 } else { 0.0 },
+        if hi > 0.0 || lo == hi { y1 } else { 0.0 },
+    );
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let area = if title.is_empty() {
+            root.clone()
+        } else {
+            root.titled(title, (FONT, 22).into_font().style(FontStyle::Bold))
+                .map_err(err)?
+        };
+        let n = bars.len() as i32;
+        let mut chart = ChartBuilder::on(&area)
+            .margin(MARGIN)
+            .x_label_area_size(X_AREA)
+            .y_label_area_size(Y_AREA)
+            .build_cartesian_2d((0..n).into_segmented(), y0..y1)
+            .map_err(err)?;
+        let category = |v: &SegmentValue<i32>| match v {
+            SegmentValue::CenterOf(k) | SegmentValue::Exact(k) => {
+                bars.get(*k as usize).map_or(String::new(), |b| b.0.clone())
+            }
+            SegmentValue::Last => String::new(),
+        };
+        let fmt = |v: &f64| short_number(*v, 6);
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(bars.len())
+            .x_label_formatter(&category)
+            .y_desc(y_label)
+            .y_label_formatter(&fmt)
+            .label_style((FONT, 14))
+            .axis_desc_style((FONT, 16))
+            .bold_line_style(BLACK.mix(0.12))
+            .draw()
+            .map_err(err)?;
+        let drawn = bars.iter().enumerate().filter(|(_, b)| b.1.is_finite());
+        chart
+            .draw_series(drawn.clone().map(|(k, b)| {
+                let k = k as i32;
+                let mut bar = Rectangle::new(
+                    [
+                        (SegmentValue::Exact(k), 0.0),
+                        (SegmentValue::Exact(k + 1), b.1),
+                    ],
+                    colour(0).filled(),
+                );
+                bar.set_margin(0, 0, 12, 12);
+                bar
+            }))
+            .map_err(err)?;
+        chart
+            .draw_series(drawn.map(|(k, b)| {
+                let at = (SegmentValue::CenterOf(k as i32), b.1);
+                let style = TextStyle::from((FONT, 14).into_font()).pos(Pos::new(
+                    HPos::Center,
+                    if b.1 < 0.0 { VPos::Top } else { VPos::Bottom },
+                ));
+                Text::new(short_number(b.1, 4), at, style)
+            }))
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
 /// The finite runs of a line (a non-finite point ends a run).
 fn runs(points: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
     points
@@ -184,7 +277,17 @@ fn ticks(lo: f64, hi: f64, px: f64, degrees: bool) -> Vec<f64> {
             let last = (hi / s).floor() as i64;
             (first..=last).map(|k| k as f64 * s).collect()
         }
-        _ => RangedCoordf64::from(lo..hi).key_points(n as usize),
+        _ => {
+            // The key points are multiples of the step summed in floating
+            // point: the one at zero can come out as +-1e-18 (a label of
+            // "-3.46945e-18"); it is zero.
+            let round_off = 1e-9 * (hi - lo).abs();
+            RangedCoordf64::from(lo..hi)
+                .key_points(n as usize)
+                .into_iter()
+                .map(|t| if t.abs() <= round_off { 0.0 } else { t })
+                .collect()
+        }
     }
 }
 
@@ -630,7 +733,7 @@ pub struct Bar {
 /// A horizontal bar chart (a tornado: the first bar on top), bars from 0,
 /// positive ones in the first colour and negative ones in the second, a
 /// vertical line at 0, as SVG text. The label area fits the longest label.
-pub fn render_bars(
+pub fn render_tornado(
     title: &str,
     x_label: &str,
     bars: &[Bar],
@@ -728,6 +831,21 @@ pub fn render_bars(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The key points of [-0.001, 0.0237] over 310 px step by 0.01 from
+    /// -0.0 and reach -1.7e-18 where the tick is 0: it is 0, printed "0".
+    #[test]
+    fn the_tick_at_zero_is_zero() {
+        for (lo, hi, px) in [(-0.001, 0.0237, 310.0), (-0.001, 0.0437, 495.0)] {
+            let t = ticks(lo, hi, px, false);
+            assert!(t.len() >= 3, "{t:?}");
+            assert!(
+                t.iter().all(|&x| x == 0.0 || x.abs() > 1e-6 * (hi - lo)),
+                "{t:?}"
+            );
+            assert!(t.iter().any(|&x| x == 0.0 && x.is_sign_positive()), "{t:?}");
+        }
+    }
 
     fn locus(a: f64) -> Vec<(f64, f64)> {
         (0..=200)
@@ -842,7 +960,7 @@ mod tests {
     }
 
     #[test]
-    fn bars_are_labelled_in_order_and_bad_sizes_refused() {
+    fn tornado_bars_are_labelled_in_order_and_bad_sizes_refused() {
         let bars = [
             Bar {
                 label: "first.path".into(),
@@ -853,7 +971,7 @@ mod tests {
                 value: -0.3,
             },
         ];
-        let svg = render_bars("t", "relative change [1]", &bars, 700, 300).unwrap();
+        let svg = render_tornado("t", "relative change [1]", &bars, 700, 300).unwrap();
         let (a, b) = (svg.find("first.path"), svg.find("second.path"));
         assert!(svg.starts_with("<svg") && a.is_some() && b.is_some());
         // Two filled rectangles, one per colour.
@@ -861,6 +979,35 @@ mod tests {
             svg.contains("fill=\"#1F77B4\"") && svg.contains("fill=\"#FF7F0E\""),
             "{svg}"
         );
-        assert!(render_bars("t", "x", &bars, 0, 300).is_err());
+        assert!(render_tornado("t", "x", &bars, 0, 300).is_err());
+    }
+
+    /// A bar per category, each labelled and with its value; a non-finite
+    /// value draws no bar, and no bars is an error.
+    #[test]
+    fn bars_are_labelled_with_their_categories_and_values() {
+        let bars = [
+            ("shaft bearing".to_string(), 12.5),
+            ("gear mesh".to_string(), 0.25),
+            ("skirts".to_string(), f64::NAN),
+            ("balls".to_string(), -3.0),
+        ];
+        let svg = render_bars("losses", "energy [J]", &bars, 800, 500).unwrap();
+        for label in [
+            "shaft bearing",
+            "gear mesh",
+            "skirts",
+            "balls",
+            "12.5",
+            "0.25",
+            "-3",
+        ] {
+            assert!(svg.contains(&format!(">\n{label}\n<")), "{label}");
+        }
+        // Three bars: one filled rectangle each, besides the background.
+        let filled = svg.matches("<rect").count();
+        let empty = render_bars("losses", "energy [J]", &bars[2..3], 800, 500).unwrap();
+        assert_eq!(filled - empty.matches("<rect").count(), 3, "{svg}");
+        assert!(render_bars("t", "y", &[], 100, 100).is_err());
     }
 }

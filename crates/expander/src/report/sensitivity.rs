@@ -12,7 +12,7 @@
 //! `_` (`bodies.shaft.inertia_kgm2[0]`: `bodies_shaft_inertia_kgm2_0`). A
 //! normalised field is empty where the column's value is exactly 0.
 
-use super::plot::{render_bars, Bar};
+use super::plot::{render_tornado, Bar};
 use super::table::{columns, Column, CsvWriter, Family};
 use crate::error::{num, ExpanderError};
 use crate::params::ExpanderParams;
@@ -285,7 +285,7 @@ impl SensitivityReport {
             format!("{name} at {case}: largest influences")
         };
         let height = 140 + 28 * bars.len().max(1) as u32;
-        let svg = render_bars(
+        let svg = render_tornado(
             &title,
             "relative change of the figure per relative change of the parameter [1]",
             &bars,

@@ -1,6 +1,8 @@
 //! Figures of merit of one revolution: the numbers a design study compares
 //! between cases (peak joint loads with their shaft angle, brake torque,
-//! the shaft bearing's load turning with the shaft, steam work, mass).
+//! the shaft bearing's load turning with the shaft, steam work, mass, and
+//! the contact interfaces' peaks, losses and the mechanical efficiency of
+//! [`crate::tribology`]).
 //!
 //! Each peak is a signal of the step records taken at one step, so that the
 //! derivative of a peak with respect to a parameter is the derivative of its
@@ -10,6 +12,7 @@
 
 use super::harmonic::FirstHarmonic;
 use crate::revolution::{RevolutionInfo, StepRecord};
+use crate::tribology::CycleBuilder;
 use multibody::Vec3;
 
 /// A scalar of one step record.
@@ -226,6 +229,7 @@ pub struct MeritBuilder {
     /// (the harmonic is linear in the samples; the angles do not move).
     harmonic_rates: Vec<[FirstHarmonic; 2]>,
     step: usize,
+    contacts: Option<CycleBuilder>,
 }
 
 impl MeritBuilder {
@@ -280,7 +284,20 @@ impl MeritBuilder {
             harmonics: [FirstHarmonic::default(); 2],
             harmonic_rates: Vec::new(),
             step: 0,
+            contacts: None,
         }
+    }
+
+    /// For the machine of `params` whose joints are `joint_names`, with the
+    /// figures of its contact interfaces ([`crate::tribology::CycleSummary::figures`])
+    /// after the others.
+    pub fn with_contacts(
+        params: &crate::ExpanderParams,
+        joint_names: &[String],
+    ) -> Result<Self, crate::ExpanderError> {
+        let mut b = MeritBuilder::new(joint_names, params.geometry.piston_count);
+        b.contacts = Some(CycleBuilder::new(params, joint_names)?);
+        Ok(b)
     }
 
     /// Names of the first-harmonic figures: the magnitude of the shaft
@@ -312,6 +329,9 @@ impl MeritBuilder {
         for t in &mut self.trackers {
             t.add(self.step, rec, rates);
         }
+        if let Some(c) = self.contacts.as_mut() {
+            c.add(rec);
+        }
         let bearing = rec.shaft_bearing();
         self.harmonics[0].add(rec.phi_rad, bearing.torque_on_i_nm);
         self.harmonics[1].add(rec.phi_rad, bearing.force_on_i_n);
@@ -331,12 +351,19 @@ impl MeritBuilder {
         let mut out: Vec<String> = self.trackers.iter().flat_map(Tracker::names).collect();
         out.extend(Self::HARMONICS.map(String::from));
         out.extend(OTHER_FIGURES.map(String::from));
+        if let Some(c) = &self.contacts {
+            let interfaces = c.contacts().interfaces();
+            out.extend(crate::tribology::merit::figure_names(
+                interfaces.iter().map(|i| i.name.as_str()),
+            ));
+        }
         out
     }
 
     /// The figures: the reductions in the order of [`MeritBuilder::new`], each
     /// peak followed by its angle, then the first harmonics, the steam work
-    /// per revolution and the total mass.
+    /// per revolution and the total mass, then (built
+    /// [`MeritBuilder::with_contacts`]) the contact interfaces' figures.
     pub fn finish(self, info: &RevolutionInfo) -> Vec<Figure> {
         self.finish_with_rates(info)
             .into_iter()
@@ -382,11 +409,17 @@ impl MeritBuilder {
                 Vec::new(),
             ));
         }
+        if let Some(c) = self.contacts {
+            let summary = c.finish(&info.params, info.steam_work_j, info.brake_work_j);
+            // Through the friction laws: no derivatives from the records.
+            out.extend(summary.figures().into_iter().map(|f| (f, Vec::new())));
+        }
         out
     }
 }
 
-/// The figures of merit of `params`' revolution (run here, nothing kept but the figures).
+/// The figures of merit of `params`' revolution, the contact interfaces'
+/// included (run here, nothing kept but the figures).
 pub fn figures_of_merit(
     params: &crate::ExpanderParams,
     progress: impl FnMut(usize, usize),
@@ -395,15 +428,20 @@ pub fn figures_of_merit(
     let info = crate::revolution::run_revolution_with(
         params,
         |joints, rec| {
-            builder
-                .get_or_insert_with(|| MeritBuilder::new(joints, params.geometry.piston_count))
-                .add(rec);
+            if builder.is_none() {
+                builder = Some(MeritBuilder::with_contacts(params, joints)?);
+            }
+            if let Some(b) = builder.as_mut() {
+                b.add(rec);
+            }
             Ok(())
         },
         progress,
     )?;
-    let builder = builder
-        .unwrap_or_else(|| MeritBuilder::new(&info.joint_names, params.geometry.piston_count));
+    let builder = match builder {
+        Some(b) => b,
+        None => MeritBuilder::with_contacts(params, &info.joint_names)?,
+    };
     Ok(builder.finish(&info))
 }
 
@@ -431,7 +469,9 @@ mod tests {
         let before = names.len();
         names.dedup();
         assert_eq!(names.len(), before, "figure names are unique");
-        let known = MeritBuilder::new(&rev.joint_names, 5).names();
+        let known = MeritBuilder::with_contacts(&p, &rev.joint_names)
+            .unwrap()
+            .names();
         let given: Vec<&str> = figures.iter().map(|f| f.name.as_str()).collect();
         assert_eq!(known, given, "names known before the run");
         for (j, name) in rev.joint_names.iter().enumerate() {

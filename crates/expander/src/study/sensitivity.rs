@@ -160,6 +160,13 @@ fn not_differentiable(path: &str, reason: impl Into<String>) -> ExpanderError {
 /// filling (no steam), the speed of a quasi-static sweep, or a value
 /// whose nearby values break limits on both sides.
 pub fn path_parameter(params: &ExpanderParams, path: &str) -> Result<PathParameter, ExpanderError> {
+    if path.starts_with("tribology.") {
+        return Err(not_differentiable(
+            path,
+            "the contact interfaces reach the revolution only through joint friction, which \
+             sensitivities do not differentiate; compare cases with `expander sweep`",
+        ));
+    }
     if params.kind_of(path)? == ValueKind::Integer {
         return Err(not_differentiable(
             path,
@@ -219,7 +226,8 @@ pub fn path_parameter(params: &ExpanderParams, path: &str) -> Result<PathParamet
 /// The paths a sensitivity run takes by default: every continuous path
 /// that can change the constant-speed revolution of `params`. Left out:
 /// counts (`geometry.piston_count`, `operation.steps_per_revolution`), the
-/// free-running machine (`free_running.*`), the steam without steam
+/// free-running machine (`free_running.*`), the contact interfaces
+/// (`tribology.*`, see [`path_parameter`]), the steam without steam
 /// (`steam.*`, `operation.filling_deg`), and the speed at 0 rpm.
 pub fn default_paths(params: &ExpanderParams) -> Result<Vec<String>, ExpanderError> {
     let steam = params.operation.filling_deg.is_some();
@@ -227,6 +235,7 @@ pub fn default_paths(params: &ExpanderParams) -> Result<Vec<String>, ExpanderErr
     for path in params.paths()? {
         let applies = params.kind_of(&path)? == ValueKind::Real
             && !path.starts_with("free_running.")
+            && !path.starts_with("tribology.")
             && (steam || !(path.starts_with("steam.") || path == "operation.filling_deg"))
             && !(path == "operation.speed_rpm" && params.operation.speed_rpm == 0.0);
         if applies {
@@ -384,6 +393,9 @@ impl RateReader {
                     torque_on_i_nm: d.torque_on_i_w,
                     slip_velocity_mps: v.velocity_w,
                     relative_angular_velocity_rad_s: v.angular_velocity_w,
+                    // Read only by the contact interfaces, whose figures are
+                    // not differentiated here: marked unknown, not zero.
+                    axis_w: multibody::Vec3::repeat(f64::NAN),
                 };
             }
         }
@@ -431,6 +443,15 @@ pub fn run_revolution_sensitivities_with(
     progress: impl FnMut(usize, usize),
 ) -> Result<RevolutionSensitivities, ExpanderError> {
     params.validate()?;
+    for path in params.paths()? {
+        if path.ends_with("friction_coefficient") && params.get(&path)?.is_some_and(|v| v > 0.0) {
+            return Err(ExpanderError::Output(format!(
+                "sensitivities differentiate the machine without joint friction, and `{path}` \
+                 is {}: set the friction coefficients to 0, or compare cases with `expander sweep`",
+                crate::error::num(params.get(&path)?.unwrap_or(0.0))
+            )));
+        }
+    }
     let parameters = paths
         .iter()
         .map(|p| path_parameter(params, p))
@@ -558,6 +579,30 @@ mod tests {
                 .sum();
             assert!((sum - exact).abs() < 1e-12, "{d:?}: {sum} vs {exact}");
         }
+    }
+
+    /// Friction is not differentiated: its paths are left out and refused,
+    /// and a machine with friction on is refused before any revolution.
+    #[test]
+    fn friction_is_refused_by_path_and_when_on() {
+        let p = ExpanderParams::default();
+        assert!(!default_paths(&p)
+            .unwrap()
+            .iter()
+            .any(|x| x.starts_with("tribology.")));
+        let path = "tribology.shaft_bearing.friction_coefficient";
+        let e = path_parameter(&p, path).unwrap_err().to_string();
+        assert!(e.contains(path) && e.contains("friction"), "{e}");
+        let on = p.with(path, 0.05).unwrap();
+        let e = run_revolution_sensitivities_with(
+            &on,
+            &["bodies.piston.mass_kg".to_string()],
+            |_, _, _| Ok(()),
+            |_, _| {},
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains(path) && e.contains("0.05"), "{e}");
     }
 
     #[test]

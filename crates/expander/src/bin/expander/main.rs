@@ -13,6 +13,7 @@ mod params;
 mod revolution;
 mod sensitivity;
 mod sweep;
+mod tribology;
 
 use clap::{Args, Parser, Subcommand};
 use expander::error::ExpanderError;
@@ -41,6 +42,15 @@ enum Command {
     /// Run the free-running machine (forward dynamics): shaft loaded by the
     /// brake law of `[free_running]` with a flywheel; reports mean speed and ripple.
     Free(FreeArgs),
+    /// The contact interfaces over one revolution, the load cycles a rig
+    /// must reproduce: per interface (piston skirts, ball joints, shaft and
+    /// plate bearings, gear mesh) its normal load, sliding speed, contact
+    /// pressure, PV and friction power, one CSV each; the losses and the
+    /// mechanical efficiency (summary.json); load against sliding speed, PV
+    /// and loss figures. Contact geometry and friction coefficients are the
+    /// parameter file's `[tribology]` table (coefficients 0 by default:
+    /// friction off).
+    Tribology(RunArgs),
     /// Write the model file (for `mbs run`) of one case: the 12 bodies, the
     /// brake driver, the steam forces tabulated against the shaft angle.
     Export(ExportArgs),
@@ -218,6 +228,7 @@ fn main() {
         Some(Command::Paper(a)) => revolution::paper(&a),
         Some(Command::Run(a)) => revolution::run(&a),
         Some(Command::Free(a)) => free::free_run(&a),
+        Some(Command::Tribology(a)) => tribology::tribology(&a),
         Some(Command::Export(a)) => revolution::operating_point(&a.as_run())
             .and_then(|p| expander::export::write_model_file(&p, &a.out)),
         Some(Command::Optimize(a)) => optimize::optimize_command(&a),

@@ -10,7 +10,7 @@ use expander::revolution::run_revolution_with;
 use expander::ExpanderParams;
 
 /// `n2000_fill45`, `n0_no_steam`: six significant digits at most.
-fn case_name(p: &ExpanderParams) -> String {
+pub(crate) fn case_name(p: &ExpanderParams) -> String {
     let rpm = short_number(p.operation.speed_rpm, 6);
     match p.operation.filling_deg {
         Some(f) => format!("n{rpm}_fill{}", short_number(f, 6)),

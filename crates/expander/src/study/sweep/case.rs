@@ -15,8 +15,14 @@ use rayon::prelude::*;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// The parameter paths on which the names of [`case_figure_names`] depend
-/// (the mechanism's joints); every other value changes the figures' values only.
-pub const STRUCTURE_PATHS: [&str; 1] = ["geometry.piston_count"];
+/// (the mechanism's joints: the piston count, and ball friction, with which
+/// the model holds the rods' spin by a joint of each rod); every other
+/// value changes the figures' values only.
+pub const STRUCTURE_PATHS: [&str; 3] = [
+    "geometry.piston_count",
+    "tribology.rod_plate_ball.friction_coefficient",
+    "tribology.rod_piston_ball.friction_coefficient",
+];
 
 /// The figures of merit of one case: those of its revolution
 /// ([`figures_of_merit`]), in the order of [`case_figure_names`].
@@ -31,7 +37,7 @@ pub fn case_figures(
 pub fn case_figure_names(params: &ExpanderParams) -> Result<Vec<String>, ExpanderError> {
     let ex = build_expander(params, ShaftDrive::QuasiStatic)?;
     let joints: Vec<String> = ex.model.joints().iter().map(|j| j.name.clone()).collect();
-    Ok(MeritBuilder::new(&joints, params.geometry.piston_count).names())
+    Ok(MeritBuilder::with_contacts(params, &joints)?.names())
 }
 
 /// The figure columns of a sweep: the names of every structure its cases

@@ -1,0 +1,21 @@
+//! Tribology of the expander: its contact interfaces (piston skirts, the
+//! ten ball joints, the shaft and plate bearings, the gear mesh), each
+//! contact's load, sliding speed, pressure, PV and friction loss over a
+//! revolution, the per-revolution figures (mean and peak PV, energy
+//! dissipated, mechanical efficiency), and the load cycles a test rig must
+//! reproduce. With friction coefficients other than 0 the model carries
+//! multibody friction elements on the joints, so that the reactions, and
+//! the brake torque, include friction.
+
+pub mod contact;
+pub mod cycle;
+pub mod figures;
+pub(crate) mod friction;
+pub mod interface;
+pub mod merit;
+pub mod output;
+
+pub use contact::{ContactDetail, ContactSample, Contacts};
+pub use cycle::{run_cycle, run_cycle_with, CycleBuilder, CycleSummary, InterfaceCycle};
+pub use interface::{interfaces, ContactKind, Interface};
+pub use output::write_cycle;
