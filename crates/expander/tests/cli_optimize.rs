@@ -70,6 +70,39 @@ fn help_names_every_option_and_the_files() {
     assert!(top.contains("optimize"), "{top}");
 }
 
+/// Every example of `optimize --help` runs (at 12 steps per revolution)
+/// and meets its limits: an example whose limit no point can meet (a total
+/// mass below the machine's own 7.569 kg) would teach a failing command.
+#[test]
+fn help_examples_run_and_meet_their_limits() {
+    let o = bin().args(["optimize", "--help"]).output().unwrap();
+    let help = text(&o.stdout);
+    let examples = help
+        .split_once("Examples:")
+        .and_then(|(_, rest)| rest.split_once("Figures of merit"))
+        .map(|(examples, _)| examples)
+        .expect("--help has an Examples block");
+    let commands: Vec<String> = examples
+        .split("\n\n")
+        .map(|e| e.replace("\\\n", " "))
+        .filter(|e| e.trim().starts_with("expander optimize"))
+        .collect();
+    assert!(commands.len() >= 2, "{examples}");
+    for (k, command) in commands.iter().enumerate() {
+        let words: Vec<String> = command
+            .split_whitespace()
+            .skip(2)
+            .map(|w| w.trim_matches('\'').to_string())
+            .collect();
+        let out = temp_dir(&format!("example{k}"));
+        let mut args: Vec<&str> = words.iter().map(String::as_str).collect();
+        args.extend(["--steps", "12"]);
+        let o = run(&args, &out);
+        assert!(o.status.success(), "{command}: {}", text(&o.stderr));
+        let _ = std::fs::remove_dir_all(&out);
+    }
+}
+
 /// The files, and their content against the run's own constraints: the
 /// optimum's parameter file holds the optimum of the JSON, the objective
 /// does not rise, the history has one row per recorded iteration.

@@ -28,7 +28,7 @@ Examples:
   expander optimize --rpm 6000 --no-steam --counterweights 2 \\
       --minimize shaft_bearing_moment_peak_nm --weight shaft_bearing_force_h1_n=1 \\
       --vary 'bodies.counterweights[0].mass_kg=0:1' \\
-      --vary 'bodies.counterweights[1].mass_kg=0:1' --subject-to 'total_mass_kg<=7'
+      --vary 'bodies.counterweights[1].mass_kg=0:1' --subject-to 'total_mass_kg<=8'
 
 Figures of merit: every joint's `{joint}_force_peak_n` and `{joint}_moment_peak_nm`,
 `shaft_bearing_moment_h1_nm` and `shaft_bearing_force_h1_n` (the load turning with the
