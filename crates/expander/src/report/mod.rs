@@ -1,9 +1,10 @@
 //! Output files of a run: the per-step CSV table, the JSON summary and the SVG
-//! figures. Every file is written whole or not at all (temporary file, then rename).
+//! figures. The output directory (whole or not at all) and the plots are the
+//! `outputs` crate's, re-exported here as `files` and `plot`.
 
 pub mod figures;
-pub mod files;
 pub mod free;
-pub mod plot;
 pub mod summary;
 pub mod table;
+
+pub use outputs::{files, plot};

@@ -401,5 +401,5 @@ fn write_outputs(
         equal_aspect: false,
     };
     set.write("shaft_bearing_moment.svg", &svg(&[moment])?)?;
-    set.commit()
+    Ok(set.commit()?)
 }

@@ -157,7 +157,10 @@ fn label(name: &str, is_path: bool) -> (String, f64) {
     }
 }
 
-fn svg(name: &str, text: Result<String, String>) -> Result<Vec<u8>, ExpanderError> {
+fn svg<E: std::fmt::Display>(
+    name: &str,
+    text: Result<String, E>,
+) -> Result<Vec<u8>, ExpanderError> {
     text.map(String::into_bytes)
         .map_err(|e| ExpanderError::Output(format!("figure {name}: {e}")))
 }

@@ -15,7 +15,8 @@
 //!
 //! [`render_heat_map`] draws a grid of values as coloured cells with a colour bar.
 
-use crate::error::short_number;
+use crate::number::short_number;
+use crate::OutputError;
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -101,8 +102,8 @@ impl Ranged for Axis {
     }
 }
 
-fn err<E: std::fmt::Display>(e: E) -> String {
-    e.to_string()
+fn err<E: std::fmt::Display>(e: E) -> OutputError {
+    OutputError::Plot(e.to_string())
 }
 
 /// A figure of `rows` x `cols` panels (row-major), `width` x `height`
@@ -114,12 +115,12 @@ pub fn render(
     panels: &[Panel],
     width: u32,
     height: u32,
-) -> Result<String, String> {
+) -> Result<String, OutputError> {
     if rows == 0 || cols == 0 || panels.len() > rows * cols || width == 0 || height == 0 {
-        return Err(format!(
+        return Err(OutputError::Plot(format!(
             "{} panels do not fit a grid of {rows} x {cols} of {width} x {height} pixels",
             panels.len()
-        ));
+        )));
     }
     let mut svg = String::new();
     {
@@ -290,7 +291,10 @@ fn free_place(
     .map(|(pos, _, _)| pos)
 }
 
-fn draw_panel<DB: DrawingBackend>(cell: &DrawingArea<DB, Shift>, p: &Panel) -> Result<(), String> {
+fn draw_panel<DB: DrawingBackend>(
+    cell: &DrawingArea<DB, Shift>,
+    p: &Panel,
+) -> Result<(), OutputError> {
     let area = if p.title.is_empty() {
         cell.clone()
     } else {
@@ -471,18 +475,18 @@ fn cell_ticks(n: usize, most: usize) -> Vec<f64> {
 }
 
 /// The heat map as SVG text, `width` x `height` pixels.
-pub fn render_heat_map(map: &HeatMap, width: u32, height: u32) -> Result<String, String> {
+pub fn render_heat_map(map: &HeatMap, width: u32, height: u32) -> Result<String, OutputError> {
     let (nx, ny) = (map.x_values.len(), map.y_values.len());
     if nx == 0 || ny == 0 || map.values.len() != nx || map.values.iter().any(|c| c.len() != ny) {
-        return Err(format!(
+        return Err(OutputError::Plot(format!(
             "a heat map of {nx} x {ny} cells needs {nx} columns of {ny} values"
-        ));
+        )));
     }
     const BAR: u32 = 150;
     if width < BAR + 2 * (MARGIN + Y_AREA) || height < 2 * (MARGIN + X_AREA) + 40 {
-        return Err(format!(
+        return Err(OutputError::Plot(format!(
             "{width} x {height} pixels is too small for a heat map"
-        ));
+        )));
     }
     let finite: Vec<f64> = map
         .values

@@ -4,7 +4,7 @@
 //! leave one run's complete set). A run that fails, panics or is dropped
 //! before the commit leaves nothing behind.
 
-use crate::error::ExpanderError;
+use crate::OutputError;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -12,7 +12,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant, SystemTime};
 
 /// The lock taken by a commit, in the output directory.
-const LOCK: &str = ".expander-commit.lock";
+const LOCK: &str = ".outputs-commit.lock";
 /// A lock older than this is left over from a run that died while renaming.
 const STALE_LOCK: Duration = Duration::from_secs(30);
 
@@ -36,16 +36,16 @@ fn unique_suffix() -> String {
 impl OutputSet {
     /// Creates `dir` (and its parents) if needed and a temporary directory in
     /// it: this checks up front that `dir` is a writable directory.
-    pub fn create(dir: &Path) -> Result<Self, ExpanderError> {
+    pub fn create(dir: &Path) -> Result<Self, OutputError> {
         if dir.exists() && !dir.is_dir() {
-            return Err(ExpanderError::io(
+            return Err(OutputError::io(
                 dir,
                 std::io::Error::other("not a directory"),
             ));
         }
-        std::fs::create_dir_all(dir).map_err(|e| ExpanderError::io(dir, e))?;
-        let tmp = dir.join(format!(".expander-{}.partial", unique_suffix()));
-        std::fs::create_dir(&tmp).map_err(|e| ExpanderError::io(dir, e))?;
+        std::fs::create_dir_all(dir).map_err(|e| OutputError::io(dir, e))?;
+        let tmp = dir.join(format!(".outputs-{}.partial", unique_suffix()));
+        std::fs::create_dir(&tmp).map_err(|e| OutputError::io(dir, e))?;
         Ok(OutputSet {
             dir: dir.to_path_buf(),
             tmp,
@@ -59,16 +59,16 @@ impl OutputSet {
     }
 
     /// A new file `name` of the set, buffered; errors name its final path.
-    pub fn file(&mut self, name: &str) -> Result<BufWriter<File>, ExpanderError> {
+    pub fn file(&mut self, name: &str) -> Result<BufWriter<File>, OutputError> {
         let f = File::create(self.tmp.join(name))
-            .map_err(|e| ExpanderError::io(self.final_path(name), e))?;
+            .map_err(|e| OutputError::io(self.final_path(name), e))?;
         self.names.push(name.to_string());
         Ok(BufWriter::with_capacity(1 << 16, f))
     }
 
     /// Flushes and syncs a file made by [`OutputSet::file`].
-    pub fn close(&self, name: &str, f: BufWriter<File>) -> Result<(), ExpanderError> {
-        let io = |e| ExpanderError::io(self.final_path(name), e);
+    pub fn close(&self, name: &str, f: BufWriter<File>) -> Result<(), OutputError> {
+        let io = |e| OutputError::io(self.final_path(name), e);
         f.into_inner()
             .map_err(|e| io(e.into_error()))?
             .sync_all()
@@ -76,16 +76,16 @@ impl OutputSet {
     }
 
     /// Writes file `name` of the set whole.
-    pub fn write(&mut self, name: &str, bytes: &[u8]) -> Result<(), ExpanderError> {
+    pub fn write(&mut self, name: &str, bytes: &[u8]) -> Result<(), OutputError> {
         let mut f = self.file(name)?;
         f.write_all(bytes)
-            .map_err(|e| ExpanderError::io(self.final_path(name), e))?;
+            .map_err(|e| OutputError::io(self.final_path(name), e))?;
         self.close(name, f)
     }
 
     /// Renames every file into the output directory, then removes the
     /// temporary directory.
-    pub fn commit(self) -> Result<(), ExpanderError> {
+    pub fn commit(self) -> Result<(), OutputError> {
         let lock = self.dir.join(LOCK);
         let start = Instant::now();
         loop {
@@ -100,12 +100,12 @@ impl OutputSet {
                     }
                     std::thread::sleep(Duration::from_millis(5));
                 }
-                Err(e) => return Err(ExpanderError::io(lock, e)),
+                Err(e) => return Err(OutputError::io(lock, e)),
             }
         }
         let renamed = self.names.iter().try_for_each(|n| {
             std::fs::rename(self.tmp.join(n), self.final_path(n))
-                .map_err(|e| ExpanderError::io(self.final_path(n), e))
+                .map_err(|e| OutputError::io(self.final_path(n), e))
         });
         let _ = std::fs::remove_dir(&lock);
         renamed
@@ -121,10 +121,10 @@ impl Drop for OutputSet {
 
 /// Writes `bytes` to `path` whole or not at all (a one-file [`OutputSet`]
 /// in the file's directory).
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ExpanderError> {
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
     let name = path
         .file_name()
-        .ok_or_else(|| ExpanderError::io(path, std::io::Error::other("not a file name")))?
+        .ok_or_else(|| OutputError::io(path, std::io::Error::other("not a file name")))?
         .to_string_lossy()
         .into_owned();
     let dir = match path.parent() {
@@ -134,4 +134,64 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ExpanderError> {
     let mut set = OutputSet::create(dir)?;
     set.write(&name, bytes)?;
     set.commit()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("outputs-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        dir
+    }
+
+    /// Every entry of `dir`, hidden ones (temporary directories, the lock) too.
+    fn listing(dir: &Path) -> Vec<String> {
+        let mut names: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        names
+    }
+
+    /// A set's files appear at its commit, not before; a set dropped before
+    /// its commit (a failed run) changes nothing; neither leaves a
+    /// temporary directory or the lock behind.
+    #[test]
+    fn a_set_appears_at_its_commit_or_not_at_all() {
+        let dir = scratch("set");
+        let mut set = OutputSet::create(&dir).unwrap();
+        set.write("a.csv", b"1\n").unwrap();
+        let mut f = set.file("b.json").unwrap();
+        f.write_all(b"{}").unwrap();
+        set.close("b.json", f).unwrap();
+        assert!(!dir.join("a.csv").exists(), "nothing before the commit");
+        set.commit().unwrap();
+        assert_eq!(listing(&dir), ["a.csv", "b.json"]);
+        let mut failed = OutputSet::create(&dir).unwrap();
+        failed.write("a.csv", b"2\n").unwrap();
+        drop(failed);
+        assert_eq!(listing(&dir), ["a.csv", "b.json"]);
+        assert_eq!(std::fs::read(dir.join("a.csv")).unwrap(), b"1\n");
+        write_atomic(&dir.join("c.txt"), b"c").unwrap();
+        assert_eq!(listing(&dir), ["a.csv", "b.json", "c.txt"]);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// An output directory that is a file is refused up front, by its path.
+    #[test]
+    fn a_file_is_not_an_output_directory() {
+        let dir = scratch("file");
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("x");
+        std::fs::write(&file, "").unwrap();
+        let e = OutputSet::create(&file).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            format!("{}: not a directory", file.display())
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
