@@ -72,6 +72,21 @@ pub enum MbsError {
     },
 }
 
+impl From<outputs::OutputError> for MbsError {
+    fn from(e: outputs::OutputError) -> Self {
+        match e {
+            outputs::OutputError::Io { path, source } => MbsError::Io {
+                path: path.display().to_string(),
+                source,
+            },
+            outputs::OutputError::Plot(message) => MbsError::Output {
+                what: "a plot".into(),
+                message,
+            },
+        }
+    }
+}
+
 fn path_prefix(path: &str) -> String {
     if path.is_empty() || path == "." {
         String::new()

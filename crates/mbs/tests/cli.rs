@@ -140,6 +140,30 @@ fn a_failing_run_writes_nothing() {
     assert_eq!(files_in(&out), ["bad.toml"]);
 }
 
+/// An output directory that is a file is refused by its path, after the
+/// analyses and before any file is written: the file is left as it was and
+/// nothing else appears beside it.
+#[test]
+fn an_output_directory_that_is_a_file_is_refused() {
+    let out = temp_dir("not_dir");
+    let file = out.join("results");
+    std::fs::write(&file, "kept").unwrap();
+    let o = mbs(&[
+        "run",
+        &example("pendulum.toml"),
+        "--out",
+        file.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    let err = text(&o.stderr);
+    assert!(
+        err.contains(&format!("{}: not a directory", file.display())),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "kept");
+    assert_eq!(files_in(&out), ["results"]);
+}
+
 /// TOML -> JSON -> TOML gives the same model; the schema is JSON naming the fields.
 #[test]
 fn convert_and_schema() {

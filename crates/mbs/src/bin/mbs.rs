@@ -103,7 +103,7 @@ fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
             };
             let results =
                 run::run_all(&model, &mut |a, d, t| progress.update(a, d, t)).map_err(at(&path))?;
-            let files = output::run_files(&model, &results);
+            let files = output::run_files(&model, &results).map_err(|e| (None, e))?;
             output::write_all(&out, &files).map_err(|e| (None, e))?;
             for r in &results {
                 say(&format!(
