@@ -110,17 +110,7 @@ fn torque_between_two_coaxial_wheels() {
     )
     .unwrap();
     let model = b.build().unwrap();
-    let mut state = State::initial(&model);
-    let mut ws = Workspace::new(&model).unwrap();
-    assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    let sol = inverse_dynamics(
-        &model,
-        &mut state,
-        &mut ws,
-        &InverseDynamicsOptions::default(),
-    )
-    .unwrap();
-    let state = sol.state();
+    let (state, _) = support::solved_start(&model);
     assert!((state.angular_acceleration_b[0].z - t / j1).abs() < 1e-10 * t / j1);
     assert!((state.angular_acceleration_b[1].z + t / j2).abs() < 1e-10 * t / j2);
 }

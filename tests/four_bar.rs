@@ -33,7 +33,7 @@ use multibody::analysis::{
 use multibody::output::Frame;
 use multibody::{MultibodyError, State, Workspace};
 use std::f64::consts::TAU;
-use support::four_bar;
+use support::{four_bar, start};
 
 fn drop_opts() -> AssemblyOptions {
     AssemblyOptions {
@@ -46,25 +46,8 @@ fn drop_opts() -> AssemblyOptions {
 fn non_redundant_four_bar_follows_freudenstein() {
     let sig = sigma();
     let m = build(Joints::Rrus);
-    let mut state = State::initial(&m.model);
-    let mut ws = Workspace::new(&m.model).unwrap();
-    let report = assemble(&m.model, &mut state, &mut ws, &AssemblyOptions::default())
-        .expect("the R-R-U-S four-bar is not redundant");
-    assert!(report.dropped.is_empty() && ws.dependent_equations().is_empty());
-    project_velocities(
-        &m.model,
-        &mut state,
-        &mut ws,
-        &InverseDynamicsOptions::default(),
-    )
-    .unwrap();
-    inverse_dynamics(
-        &m.model,
-        &mut state,
-        &mut ws,
-        &InverseDynamicsOptions::default(),
-    )
-    .unwrap();
+    // An error here would mean the R-R-U-S four-bar is redundant.
+    let (mut state, mut ws) = start(&m.model);
     let steps = 72;
     let dt = TAU / OMEGA / steps as f64;
     let mut rocker_range = (f64::MAX, f64::MIN);

@@ -9,14 +9,16 @@
 //! axis), so that the closed form follows in one line.
 
 use multibody::analysis::{
-    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate,
-    AssemblyOptions, ForwardOptions, Integrator, InverseDynamicsOptions,
+    inverse_dynamics_step, simulate, AssemblyOptions, ForwardOptions, Integrator, Solution,
 };
 use multibody::math::frame_from_z_axis;
 use multibody::{
     Body, DrivenCoordinate, FrictionGeometry, JointFriction, ModelBuilder, MotionProfile, Rot,
     State, Vec3, Workspace,
 };
+
+mod support;
+use support::solved_start;
 
 const G: f64 = 9.81;
 
@@ -80,12 +82,8 @@ fn block_on_an_incline_in_both_directions_and_the_stick_band() {
             )
             .unwrap();
         let model = b.build().unwrap();
-        let mut state = State::initial(&model);
-        let mut ws = Workspace::new(&model).unwrap();
-        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-        let io = InverseDynamicsOptions::default();
-        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
-        let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+        let (state, ws) = solved_start(&model);
+        let sol = Solution::of(&model, &state, &ws).unwrap();
         let n = m * G * theta.cos();
         let want = m * G * theta.sin() + n * factor(mu_s, mu_d, vt, v.abs()) * v.signum();
         let got = sol.driver_effort(push).unwrap();
@@ -159,13 +157,8 @@ fn driven_pendulum_with_pin_friction() {
         )
         .unwrap();
     let model = b.build().unwrap();
-    let mut state = State::initial(&model);
-    let mut ws = Workspace::new(&model).unwrap();
+    let (mut state, mut ws) = solved_start(&model);
     let opts = AssemblyOptions::default();
-    assemble(&model, &mut state, &mut ws, &opts).unwrap();
-    let io = InverseDynamicsOptions::default();
-    project_velocities(&model, &mut state, &mut ws, &io).unwrap();
-    inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
     let dt = 0.01;
     for k in 1..=60 {
         let sol = inverse_dynamics_step(&model, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
@@ -243,12 +236,8 @@ fn ball_friction_on_a_turntable() {
         )
         .unwrap();
     let model = b.build().unwrap();
-    let mut state = State::initial(&model);
-    let mut ws = Workspace::new(&model).unwrap();
-    assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    let io = InverseDynamicsOptions::default();
-    project_velocities(&model, &mut state, &mut ws, &io).unwrap();
-    let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+    let (state, ws) = solved_start(&model);
+    let sol = Solution::of(&model, &state, &ws).unwrap();
     let n = mb * G;
     let s = r * w;
     let want = mu * r * n * s / (s * s + vt * vt).sqrt();

@@ -21,18 +21,15 @@
 //! its own comment.
 
 mod support;
-use multibody::analysis::{
-    applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
-    AssemblyOptions, InverseDynamicsOptions, Solution,
-};
+use multibody::analysis::{applied_power, inverse_dynamics_step, AssemblyOptions, Solution};
 use multibody::output::{coordinate, relative_motion, Frame};
 use multibody::{
     Body, BodyId, DrivenCoordinate, DriverId, JointId, JointKind, Model, ModelBuilder,
-    MotionProfile, Rot, State, Vec3, Workspace,
+    MotionProfile, Rot, Vec3,
 };
 use planar_slider_crank::*;
 use std::f64::consts::TAU;
-use support::planar_slider_crank;
+use support::{close, close3, kinetic_energy_rate, planar_slider_crank, start};
 
 // ---------------------------------------------------------------------------
 // The model
@@ -145,64 +142,10 @@ fn build() -> Mech {
     }
 }
 
-fn start(m: &Mech) -> (State, Workspace) {
-    let mut state = State::initial(&m.model);
-    let mut ws = Workspace::new(&m.model).unwrap();
-    // Default policy: an error here would mean the joint set is redundant.
-    let report = assemble(&m.model, &mut state, &mut ws, &AssemblyOptions::default())
-        .expect("the R-U-S-P slider-crank is not redundant");
-    assert!(report.dropped.is_empty());
-    assert!(ws.dependent_equations().is_empty());
-    project_velocities(
-        &m.model,
-        &mut state,
-        &mut ws,
-        &InverseDynamicsOptions::default(),
-    )
-    .unwrap();
-    inverse_dynamics(
-        &m.model,
-        &mut state,
-        &mut ws,
-        &InverseDynamicsOptions::default(),
-    )
-    .unwrap();
-    (state, ws)
-}
-
-/// d/dt of the kinetic energy from the solved state: sum m v.a + w_b . J w_b'.
-fn kinetic_energy_rate(model: &Model, state: &State) -> f64 {
-    model
-        .bodies()
-        .iter()
-        .enumerate()
-        .map(|(k, b)| {
-            b.mass * state.velocity_w[k].dot(&state.acceleration_w[k])
-                + state.angular_velocity_b[k].dot(&(b.inertia_b * state.angular_acceleration_b[k]))
-        })
-        .sum()
-}
-
-fn close(what: &str, got: f64, want: f64, tol: f64) {
-    assert!(
-        (got - want).abs() <= tol,
-        "{what}: got {got:.15e}, want {want:.15e} (|diff| {:.3e} > {tol:.1e})",
-        (got - want).abs()
-    );
-}
-
-fn close3(what: &str, got: Vec3, want: Vec3, tol: f64) {
-    assert!(
-        (got - want).norm() <= tol,
-        "{what}: got {got:?}, want {want:?} (|diff| {:.3e} > {tol:.1e})",
-        (got - want).norm()
-    );
-}
-
 #[test]
 fn slider_crank_kinematics_reactions_torque_and_power_over_a_revolution() {
     let m = build();
-    let (mut state, mut ws) = start(&m);
+    let (mut state, mut ws) = start(&m.model);
     let steps = 72;
     let dt = TAU / OMEGA / steps as f64;
     let opts = AssemblyOptions::default();
@@ -354,7 +297,7 @@ fn slider_crank_energy_rate_by_finite_differences() {
     // ratio l/r = 3.75), the error is about (4.4e-3)^2 / 6 * 16 = 5e-5 of the
     // power amplitude; we allow 1e-3 of it.
     let m = build();
-    let (mut state, mut ws) = start(&m);
+    let (mut state, mut ws) = start(&m.model);
     let steps = 1440;
     let dt = TAU / OMEGA / steps as f64;
     let opts = AssemblyOptions::default();

@@ -52,13 +52,8 @@ pub fn at(k: usize, what: &str) -> String {
 /// would mean a redundant joint set: no equation is dropped, the reactions
 /// are unique), with velocities and accelerations solved.
 pub fn start(model: &Model) -> (State, Workspace) {
-    let mut state = State::initial(model);
-    let mut ws = Workspace::new(model).unwrap();
-    let report = assemble(model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    assert!(report.dropped.is_empty() && ws.dependent_equations().is_empty());
-    let io = InverseDynamicsOptions::default();
-    project_velocities(model, &mut state, &mut ws, &io).unwrap();
-    inverse_dynamics(model, &mut state, &mut ws, &io).unwrap();
+    let (state, ws) = solved_start(model);
+    assert!(ws.dependent_equations().is_empty());
     (state, ws)
 }
 

@@ -5,8 +5,8 @@
 //! moment, the driving torque), on exact second-order jets of the motion.
 #![allow(dead_code)]
 
+use super::jet::Jet;
 use multibody::Vec3;
-use std::ops::{Add, Mul, Sub};
 
 pub const R: f64 = 0.08; // crank radius O-A [m]
 pub const L: f64 = 0.30; // rod length A-B [m]
@@ -22,86 +22,6 @@ pub const J3: [f64; 3] = [4.0e-4, 5.0e-4, 6.0e-4];
 pub const OMEGA: f64 = 12.0; // crank speed [rad/s]
 pub const THETA0: f64 = 0.3; // crank angle at t = 0 [rad]
 pub const G: f64 = 9.81; // gravity along -y (in the plane of motion)
-
-// ---------------------------------------------------------------------------
-// Exact derivatives: second-order jets (value, d/dt, d2/dt2).
-// ---------------------------------------------------------------------------
-
-#[derive(Clone, Copy, Debug)]
-pub struct Jet {
-    pub v: f64,
-    pub d: f64,
-    pub dd: f64,
-}
-impl Jet {
-    fn cst(v: f64) -> Jet {
-        Jet { v, d: 0.0, dd: 0.0 }
-    }
-    fn sin(self) -> Jet {
-        let (s, c) = self.v.sin_cos();
-        Jet {
-            v: s,
-            d: c * self.d,
-            dd: c * self.dd - s * self.d * self.d,
-        }
-    }
-    fn cos(self) -> Jet {
-        let (s, c) = self.v.sin_cos();
-        Jet {
-            v: c,
-            d: -s * self.d,
-            dd: -s * self.dd - c * self.d * self.d,
-        }
-    }
-    fn sqrt(self) -> Jet {
-        let s = self.v.sqrt();
-        Jet {
-            v: s,
-            d: self.d / (2.0 * s),
-            dd: self.dd / (2.0 * s) - self.d * self.d / (4.0 * s * s * s),
-        }
-    }
-}
-impl Add for Jet {
-    type Output = Jet;
-    fn add(self, o: Jet) -> Jet {
-        Jet {
-            v: self.v + o.v,
-            d: self.d + o.d,
-            dd: self.dd + o.dd,
-        }
-    }
-}
-impl Sub for Jet {
-    type Output = Jet;
-    fn sub(self, o: Jet) -> Jet {
-        Jet {
-            v: self.v - o.v,
-            d: self.d - o.d,
-            dd: self.dd - o.dd,
-        }
-    }
-}
-impl Mul for Jet {
-    type Output = Jet;
-    fn mul(self, o: Jet) -> Jet {
-        Jet {
-            v: self.v * o.v,
-            d: self.d * o.v + self.v * o.d,
-            dd: self.dd * o.v + 2.0 * self.d * o.d + self.v * o.dd,
-        }
-    }
-}
-impl Mul<Jet> for f64 {
-    type Output = Jet;
-    fn mul(self, o: Jet) -> Jet {
-        Jet {
-            v: self * o.v,
-            d: self * o.d,
-            dd: self * o.dd,
-        }
-    }
-}
 
 pub type V2 = [f64; 2];
 pub fn cross2(a: V2, b: V2) -> f64 {
