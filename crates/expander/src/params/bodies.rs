@@ -1,7 +1,7 @@
 //! `[bodies.*]`: mass and principal inertia of the four kinds of body.
 
-use super::{ensure, positive, Counterweight};
-use crate::error::{short_number, ParamError};
+use super::{positive, triangle_inequality, Counterweight};
+use crate::error::ParamError;
 use serde::{Deserialize, Serialize};
 
 /// Mass and principal inertia of one rigid body.
@@ -31,18 +31,7 @@ impl RigidBodyParams {
         for (k, &jk) in j.iter().enumerate() {
             positive(&format!("bodies.{name}.inertia_kgm2[{k}]"), jk)?;
         }
-        for k in 0..3 {
-            let others = j[(k + 1) % 3] + j[(k + 2) % 3];
-            // A small relative tolerance admits thin rods and flat discs
-            // whose moments satisfy the inequality with equality.
-            let limit = format!(
-                "at most the sum of the other two principal moments ({}) \
-                 (triangle inequality)",
-                short_number(others, 12)
-            );
-            let ok = j[k] <= others * (1.0 + 1e-12);
-            ensure(ok, &format!("bodies.{name}.inertia_kgm2[{k}]"), j[k], limit)?;
-        }
+        triangle_inequality(&format!("bodies.{name}.inertia_kgm2"), j)?;
         Ok(())
     }
 }

@@ -10,7 +10,7 @@
 //! ground +y axis, toward piston 1). The model adds the counterweights' mass
 //! and inertia to the shaft body (`crate::balancing`).
 
-use super::{ensure, finite};
+use super::{ensure, finite, triangle_inequality};
 use crate::error::short_number;
 use serde::{Deserialize, Serialize};
 
@@ -92,16 +92,7 @@ impl Counterweight {
         for (i, &ji) in j.iter().enumerate() {
             non_negative(&format!("inertia_kgm2[{i}]"), ji)?;
         }
-        for i in 0..3 {
-            let others = j[(i + 1) % 3] + j[(i + 2) % 3];
-            let limit = format!(
-                "at most the sum of the other two principal moments ({}) \
-                 (triangle inequality)",
-                short_number(others, 12)
-            );
-            let ok = j[i] <= others * (1.0 + 1e-12);
-            ensure(ok, &path(&format!("inertia_kgm2[{i}]")), j[i], limit)?;
-        }
+        triangle_inequality(&path("inertia_kgm2"), j)?;
         Ok(())
     }
 }

@@ -151,6 +151,27 @@ pub(crate) fn positive(name: &str, v: f64) -> Result<(), ParamError> {
     ensure(v > 0.0, name, v, "greater than 0")
 }
 
+/// Each principal moment of `j` [kg m^2] at most the sum of the other two;
+/// `name` is the array's TOML path. A small relative tolerance admits thin
+/// rods and flat discs whose moments satisfy the inequality with equality.
+pub(crate) fn triangle_inequality(name: &str, j: [f64; 3]) -> Result<(), ParamError> {
+    for k in 0..3 {
+        let others = j[(k + 1) % 3] + j[(k + 2) % 3];
+        let limit = format!(
+            "at most the sum of the other two principal moments ({}) \
+             (triangle inequality)",
+            crate::error::short_number(others, 12)
+        );
+        ensure(
+            j[k] <= others * (1.0 + 1e-12),
+            &format!("{name}[{k}]"),
+            j[k],
+            limit,
+        )?;
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -564,7 +564,8 @@ pub fn optimize(
         settings.max_outer.max(1)
     };
     for outer in 0..outer_passes {
-        let merit = Merit {
+        // The merit of this pass's multipliers and penalty.
+        let pass_merit = || Merit {
             problem,
             design,
             source,
@@ -574,6 +575,7 @@ pub fn optimize(
             memo: &memo,
             tick,
         };
+        let merit = pass_merit();
         let iterates = Arc::new(Mutex::new(Vec::new()));
         let solver = LBFGS::new(MoreThuenteLineSearch::new(), 7)
             .with_tolerance_grad(settings.gradient_tolerance)
@@ -584,16 +586,7 @@ pub fn optimize(
             .add_observer(Iterates(Arc::clone(&iterates)), ObserverMode::Always)
             .run();
         let points = std::mem::take(&mut *iterates.lock().map_err(poisoned)?);
-        let merit = Merit {
-            problem,
-            design,
-            source,
-            objective_scale,
-            multipliers: multipliers.clone(),
-            penalty,
-            memo: &memo,
-            tick,
-        };
+        let merit = pass_merit();
         for (iteration, p) in &points {
             let x = merit.x_of(p);
             let e = merit.evaluation(p, false)?;
