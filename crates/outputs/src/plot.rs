@@ -16,7 +16,8 @@
 //! [`render_bars`] draws a bar chart of named values (one bar per category).
 //! [`render_heat_map`] draws a grid of values as coloured cells with a colour bar.
 
-use crate::error::short_number;
+use crate::number::short_number;
+use crate::OutputError;
 use plotters::coord::ranged1d::{
     DefaultFormatting, IntoSegmentedCoord, KeyPointHint, Ranged, SegmentValue,
 };
@@ -104,8 +105,8 @@ impl Ranged for Axis {
     }
 }
 
-fn err<E: std::fmt::Display>(e: E) -> String {
-    e.to_string()
+fn err<E: std::fmt::Display>(e: E) -> OutputError {
+    OutputError::Plot(e.to_string())
 }
 
 /// A figure of `rows` x `cols` panels (row-major), `width` x `height`
@@ -117,12 +118,12 @@ pub fn render(
     panels: &[Panel],
     width: u32,
     height: u32,
-) -> Result<String, String> {
+) -> Result<String, OutputError> {
     if rows == 0 || cols == 0 || panels.len() > rows * cols || width == 0 || height == 0 {
-        return Err(format!(
+        return Err(OutputError::Plot(format!(
             "{} panels do not fit a grid of {rows} x {cols} of {width} x {height} pixels",
             panels.len()
-        ));
+        )));
     }
     let mut svg = String::new();
     {
@@ -151,12 +152,12 @@ pub fn render_bars(
     bars: &[(String, f64)],
     width: u32,
     height: u32,
-) -> Result<String, String> {
+) -> Result<String, OutputError> {
     if bars.is_empty() || width == 0 || height == 0 {
-        return Err(format!(
+        return Err(OutputError::Plot(format!(
             "{} bars do not fit {width} x {height} pixels",
             bars.len()
-        ));
+        )));
     }
     let finite = || bars.iter().map(|b| b.1).filter(|v| v.is_finite());
     let (lo, hi) = finite().fold((0f64, 0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
@@ -393,7 +394,10 @@ fn free_place(
     .map(|(pos, _, _)| pos)
 }
 
-fn draw_panel<DB: DrawingBackend>(cell: &DrawingArea<DB, Shift>, p: &Panel) -> Result<(), String> {
+fn draw_panel<DB: DrawingBackend>(
+    cell: &DrawingArea<DB, Shift>,
+    p: &Panel,
+) -> Result<(), OutputError> {
     let area = if p.title.is_empty() {
         cell.clone()
     } else {
@@ -574,18 +578,18 @@ fn cell_ticks(n: usize, most: usize) -> Vec<f64> {
 }
 
 /// The heat map as SVG text, `width` x `height` pixels.
-pub fn render_heat_map(map: &HeatMap, width: u32, height: u32) -> Result<String, String> {
+pub fn render_heat_map(map: &HeatMap, width: u32, height: u32) -> Result<String, OutputError> {
     let (nx, ny) = (map.x_values.len(), map.y_values.len());
     if nx == 0 || ny == 0 || map.values.len() != nx || map.values.iter().any(|c| c.len() != ny) {
-        return Err(format!(
+        return Err(OutputError::Plot(format!(
             "a heat map of {nx} x {ny} cells needs {nx} columns of {ny} values"
-        ));
+        )));
     }
     const BAR: u32 = 150;
     if width < BAR + 2 * (MARGIN + Y_AREA) || height < 2 * (MARGIN + X_AREA) + 40 {
-        return Err(format!(
+        return Err(OutputError::Plot(format!(
             "{width} x {height} pixels is too small for a heat map"
-        ));
+        )));
     }
     let finite: Vec<f64> = map
         .values
@@ -739,9 +743,11 @@ pub fn render_tornado(
     bars: &[Bar],
     width: u32,
     height: u32,
-) -> Result<String, String> {
+) -> Result<String, OutputError> {
     if width == 0 || height == 0 {
-        return Err(format!("a bar chart of {width} x {height} pixels"));
+        return Err(OutputError::Plot(format!(
+            "a bar chart of {width} x {height} pixels"
+        )));
     }
     let mut svg = String::new();
     {
