@@ -26,22 +26,31 @@ impl RigidBodyParams {
     /// Checks the mass and the inertia (positive, triangle inequality);
     /// `name` is the body's TOML table under `bodies`.
     pub fn validate(&self, name: &str) -> Result<(), ParamError> {
-        positive(&format!("bodies.{name}.mass_kg"), self.mass_kg)?;
+        // The names and limits are written only for a value at fault.
+        let mass = || format!("bodies.{name}.mass_kg");
+        if !(self.mass_kg.is_finite() && self.mass_kg > 0.0) {
+            positive(&mass(), self.mass_kg)?;
+        }
         let j = self.inertia_kgm2;
+        let inertia = |k: usize| format!("bodies.{name}.inertia_kgm2[{k}]");
         for (k, &jk) in j.iter().enumerate() {
-            positive(&format!("bodies.{name}.inertia_kgm2[{k}]"), jk)?;
+            if !(jk.is_finite() && jk > 0.0) {
+                positive(&inertia(k), jk)?;
+            }
         }
         for k in 0..3 {
             let others = j[(k + 1) % 3] + j[(k + 2) % 3];
             // A small relative tolerance admits thin rods and flat discs
             // whose moments satisfy the inequality with equality.
-            let limit = format!(
-                "at most the sum of the other two principal moments ({}) \
-                 (triangle inequality)",
-                short_number(others, 12)
-            );
             let ok = j[k] <= others * (1.0 + 1e-12);
-            ensure(ok, &format!("bodies.{name}.inertia_kgm2[{k}]"), j[k], limit)?;
+            if !ok {
+                let limit = format!(
+                    "at most the sum of the other two principal moments ({}) \
+                     (triangle inequality)",
+                    short_number(others, 12)
+                );
+                ensure(ok, &inertia(k), j[k], limit)?;
+            }
         }
         Ok(())
     }

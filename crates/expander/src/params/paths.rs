@@ -229,15 +229,25 @@ impl ExpanderParams {
                 _ => Value::Float(*value),
             };
         }
-        let text = toml::to_string(&table).map_err(|e| ParamError::Serialize(e.to_string()))?;
-        let p: Self = toml::from_str(&text).map_err(|e| ParamError::Parse(e.to_string()))?;
+        // Straight from the table: no text in between.
+        let p: Self = table
+            .try_into()
+            .map_err(|e: toml::de::Error| ParamError::Parse(e.to_string()))?;
         p.validate()?;
         Ok(p)
     }
 
     /// `Ok` for a known path, else the error suggesting the nearest one.
+    /// `Ok` if `path` is one of [`ExpanderParams::paths`]: a numeric leaf
+    /// of the table, or an optional value (present or not).
     fn check_path(&self, path: &str) -> Result<(), ParamError> {
-        if self.paths()?.iter().any(|p| p == path) {
+        let mut table = to_table(self)?;
+        let known = match slot(&mut table, path) {
+            Some(Value::Float(_) | Value::Integer(_)) => true,
+            Some(Value::String(_)) => OPTIONAL.iter().any(|(o, _)| *o == path),
+            _ => false,
+        };
+        if known {
             Ok(())
         } else {
             Err(self.unknown(path))
