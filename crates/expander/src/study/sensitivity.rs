@@ -350,7 +350,8 @@ impl RateReader {
         let m = &ex.model;
         let g = &ex.geometry;
         let shaft = ex.shaft.index();
-        let kinetic = sens.kinetic_energy(state)?;
+        let at = sens.at(m, state)?;
+        let kinetic = at.kinetic_energy();
         for (p, r) in rates.iter_mut().enumerate() {
             r.phi_rad = 0.0;
             r.time_s = if state.time > 0.0 { sens.time(p) } else { 0.0 };
@@ -369,15 +370,15 @@ impl RateReader {
             r.kinetic_energy_j = kinetic[p];
         }
         for (i, &c) in ex.cylinders.iter().enumerate() {
-            let d = sens.joint_reaction(m, state, c)?;
+            let d = at.joint_reaction(c)?;
             for (r, d) in rates.iter_mut().zip(d) {
                 r.lateral_radial_n[i] = d.force_on_i_w.dot(&g.radial_direction(i));
                 r.lateral_tangential_n[i] = d.force_on_i_w.dot(&g.tangential_direction(i));
             }
         }
         for (j, id) in m.joint_ids().enumerate() {
-            let reaction = sens.joint_reaction(m, state, id)?;
-            let relative = sens.relative_motion(m, state, id)?;
+            let reaction = at.joint_reaction(id)?;
+            let relative = at.relative_motion(id)?;
             for ((r, d), v) in rates.iter_mut().zip(reaction).zip(relative) {
                 r.joints[j] = JointSample {
                     force_on_i_n: d.force_on_i_w,

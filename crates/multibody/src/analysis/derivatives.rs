@@ -87,7 +87,7 @@ pub fn dual_body(kin: &BodyKin<f64>, omega_b: &Vec3, seed: &BodySeed) -> BodyKin
 /// The dual frame of a marker on a body of dual kinematics `body`, with the
 /// placement's own derivatives `seed`.
 pub fn dual_marker(
-    body: BodyKin<Dual>,
+    body: &BodyKin<Dual>,
     position_b: &Vec3,
     rot_bm: &M3<f64>,
     seed: Option<&MarkerSeed>,
@@ -97,7 +97,7 @@ pub fn dual_marker(
         // A fixed placement: products of the dual rotation with constants.
         let arm_w = mul_by_constant(&body.rot_wb, position_b);
         return MarkerKin {
-            body,
+            body: *body,
             arm_w,
             point_w: body.position_w + arm_w,
             rot_wm: if axes {
@@ -114,9 +114,9 @@ pub fn dual_marker(
     };
     let p = dual3(position_b, &s.dposition_b);
     if axes {
-        MarkerKin::new(body, &p, &turned(rot_bm, &s.drot_b))
+        MarkerKin::new(*body, &p, &turned(rot_bm, &s.drot_b))
     } else {
-        MarkerKin::origin_only(body, &p)
+        MarkerKin::origin_only(*body, &p)
     }
 }
 
@@ -154,7 +154,9 @@ impl DualRows {
 
 /// Evaluates `block` in dual numbers with the bodies' dual kinematics
 /// `bodies` (moving index; the ground is fixed), marker placements moving
-/// along `markers(index)`, the dual time and the block's dual parameters.
+/// along `markers(index)`, the dual time and the block's dual parameters;
+/// `frames` is scratch (of capacity [`MAX_CONSTRAINT_MARKERS`], so that
+/// nothing is allocated).
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate_block_on(
     model: &Model,
@@ -166,28 +168,31 @@ pub fn evaluate_block_on(
     params: &[Dual],
     need: Need,
     out: &mut DualRows,
+    frames: &mut Vec<MarkerKin<Dual>>,
 ) {
     let ids = model.block_markers(block);
-    let ground = BodyKin::<Dual>::ground();
-    let mut frames = [MarkerKin {
-        body: ground,
-        arm_w: V3::zeros(),
-        point_w: V3::zeros(),
-        rot_wm: M3::identity(),
-    }; MAX_CONSTRAINT_MARKERS];
-    for (slot, id) in frames.iter_mut().zip(ids) {
+    // Only the block's own frames are written (a dual frame is 2.4 kB).
+    frames.clear();
+    for id in ids {
         let m = &model.markers()[id.index()];
-        let body = m.body.moving().map_or(ground, |k| bodies[k]);
-        *slot = dual_marker(
+        let ground;
+        let body = match m.body.moving() {
+            Some(k) => &bodies[k],
+            None => {
+                ground = BodyKin::<Dual>::ground();
+                &ground
+            }
+        };
+        frames.push(dual_marker(
             body,
             &m.position_b,
             &m.rot_bm_matrix,
             markers(id.index()).as_ref(),
             block.axes,
-        );
+        ));
     }
     let input = ConstraintInput {
-        markers: &frames[..ids.len()],
+        markers: &frames[..],
         time,
         params,
         memory: &state.memory[block.memory.clone()],
@@ -267,7 +272,7 @@ pub(crate) fn evaluate_own_block_dual(
             Some(k) => dual_body(&state.kin(k), &state.angular_velocity_b[k], &seeds(k)),
         };
         *slot = dual_marker(
-            body,
+            &body,
             &m.position_b,
             &m.rot_bm_matrix,
             markers(id.index()).as_ref(),

@@ -22,6 +22,8 @@ pub use forward::{
     simulate, Energies, ErrorControl, ForwardOptions, ForwardReport, Integrator, NewtonMethod,
 };
 pub use implicit::AlphaCoefficients;
-pub use sensitivity::{sensitivity_step, Parameter, ReactionDerivative, Seed, Sensitivity};
+pub use sensitivity::{
+    sensitivity_step, Parameter, ReactionDerivative, Seed, Sensitivity, StepSensitivities,
+};
 pub use solution::{Solution, SolutionStamp};
 pub use step::{inverse_dynamics_step, predict};

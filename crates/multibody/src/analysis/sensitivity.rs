@@ -327,6 +327,8 @@ pub struct Sensitivity {
     omega_b: Vec<V3<Dual>>,
     /// Scratch: the dual generalised forces.
     forces: Vec<[Dual; 6]>,
+    /// Scratch: the dual marker frames of one block.
+    frames: Vec<MarkerKin<Dual>>,
     stamp: Option<u64>,
 }
 
@@ -508,6 +510,7 @@ impl Sensitivity {
             params: vec![Dual::zero(); most_params],
             omega_b: vec![V3::zeros(); nb],
             forces: vec![[Dual::zero(); 6]; nb],
+            frames: Vec::with_capacity(MAX_CONSTRAINT_MARKERS),
             stamp: None,
         })
     }
@@ -607,11 +610,76 @@ impl Sensitivity {
                 params,
                 need,
                 &mut self.rows[b],
+                &mut self.frames,
             );
         };
         match only {
             Some(list) => list.iter().for_each(|&b| each(b)),
             None => all.for_each(each),
+        }
+    }
+
+    /// The joint outputs of a group `g` that does not move the kinematics
+    /// (dq = dnu = 0): no relative motion changes, and a reaction changes
+    /// only by its multipliers' derivatives against the Jacobian's values.
+    fn static_joint_outputs(&mut self, model: &Model, ws: &Workspace, g: usize) {
+        let count = self.groups[g].count;
+        let index = self.groups[g].index;
+        let np = self.names.len();
+        let blocks = model.constraint_blocks();
+        for (j, block) in blocks.iter().enumerate().take(self.nj) {
+            for &p in &index[..count] {
+                self.relative[j * np + p] = RelativeMotionDerivative::default();
+            }
+            let bodies = model.block_bodies(block);
+            let nbb = bodies.len();
+            if nbb > 2 {
+                continue;
+            }
+            let ids = model.block_markers(block);
+            let point = |t: usize| -> Vec3 {
+                match model.report_marker(block, t) {
+                    Some(mk) => {
+                        let m = &model.markers()[ids[mk].index()];
+                        m.body.moving().map_or(m.position_b, |k| {
+                            ws.kin[k].position_w + ws.kin[k].rot_wb * m.position_b
+                        })
+                    }
+                    None => bodies[t]
+                        .moving()
+                        .map_or(Vec3::zeros(), |k| ws.kin[k].position_w),
+                }
+            };
+            // Per side: the lever from the body's centre to its point.
+            let lever = |t: usize| {
+                let x = bodies[t]
+                    .moving()
+                    .map_or(Vec3::zeros(), |k| ws.kin[k].position_w);
+                point(t) - x
+            };
+            let levers = [lever(0), if nbb > 1 { lever(1) } else { Vec3::zeros() }];
+            let rows = &self.rows[j];
+            for &p in &index[..count] {
+                let dlambda = &self.dlambda[p * self.m + block.first_row..][..block.rows];
+                let mut sides = [[Vec3::zeros(); 2]; 2];
+                for (t, side) in sides.iter_mut().enumerate().take(nbb) {
+                    let (mut f, mut tq) = (Vec3::zeros(), Vec3::zeros());
+                    for (i, dl) in dlambda.iter().enumerate() {
+                        let jac = &rows.jac[i * nbb + t];
+                        f -= crate::math::re3(&jac.lin_w) * *dl;
+                        tq -= crate::math::re3(&jac.ang_w) * *dl;
+                    }
+                    *side = [f, tq - levers[t].cross(&f)];
+                }
+                self.reactions[j * np + p] = ReactionDerivative {
+                    force_on_i_w: sides[0][0],
+                    torque_on_i_w: sides[0][1],
+                    force_on_j_w: sides[1][0],
+                    torque_on_j_w: sides[1][1],
+                    point_i_w: Vec3::zeros(),
+                    point_j_w: Vec3::zeros(),
+                };
+            }
         }
     }
 
@@ -624,7 +692,13 @@ impl Sensitivity {
         let index = self.groups[g].index;
         let np = self.names.len();
         let blocks = model.constraint_blocks();
-        for (j, block) in blocks.iter().enumerate().take(self.nj) {
+        let joints = if self.groups[g].kinematic {
+            &blocks[..self.nj]
+        } else {
+            self.static_joint_outputs(model, ws, g);
+            &[]
+        };
+        for (j, block) in joints.iter().enumerate() {
             let bodies = model.block_bodies(block);
             let nbb = bodies.len();
             let ids = model.block_markers(block);
@@ -635,7 +709,7 @@ impl Sensitivity {
                     Some(mk) => {
                         let m = &model.markers()[ids[mk].index()];
                         super::derivatives::dual_marker(
-                            kin(m.body),
+                            &kin(m.body),
                             &m.position_b,
                             &m.rot_bm_matrix,
                             seeds[ids[mk].index()].as_ref(),
@@ -784,7 +858,7 @@ fn generalized_forces_dual(
         (
             m.body.moving(),
             super::derivatives::dual_marker(
-                body,
+                &body,
                 &m.position_b,
                 &m.rot_bm_matrix,
                 seed.as_ref(),
@@ -1092,6 +1166,18 @@ pub struct ReactionDerivative {
 }
 
 impl Sensitivity {
+    /// The derivatives of the last [`sensitivity_step`], checked once
+    /// against `state`: its readers do not re-check the state, so that a
+    /// step's outputs are read at the cost of copying them.
+    pub fn at<'a, 'm>(
+        &'a self,
+        model: &'m Model,
+        state: &State,
+    ) -> Result<StepSensitivities<'a, 'm>> {
+        self.check(state)?;
+        Ok(StepSensitivities { sens: self, model })
+    }
+
     /// The derivatives of `joint`'s reaction (as `Solution::joint_reaction`
     /// in the world frame) with respect to every parameter (one entry per
     /// parameter), at the state of the last [`sensitivity_step`].
@@ -1101,18 +1187,7 @@ impl Sensitivity {
         state: &State,
         joint: JointId,
     ) -> Result<&[ReactionDerivative]> {
-        self.check(state)?;
-        let block = model.joint_block(joint)?;
-        if block.bodies.len() > 2 {
-            return Err(MultibodyError::InvalidParameter {
-                element: "joint",
-                name: model.joint(joint)?.name.clone(),
-                parameter: "reaction",
-                problem: "involves more than two bodies".into(),
-            });
-        }
-        let np = self.names.len();
-        Ok(&self.reactions[joint.index() * np..(joint.index() + 1) * np])
+        self.at(model, state)?.joint_reaction(joint)
     }
 
     /// The derivatives of `joint`'s relative motion (as
@@ -1123,10 +1198,7 @@ impl Sensitivity {
         state: &State,
         joint: JointId,
     ) -> Result<&[RelativeMotionDerivative]> {
-        self.check(state)?;
-        model.joint_block(joint)?;
-        let np = self.names.len();
-        Ok(&self.relative[joint.index() * np..(joint.index() + 1) * np])
+        self.at(model, state)?.relative_motion(joint)
     }
 
     /// The derivatives of the kinetic energy (as `State::kinetic_energy`)
@@ -1143,11 +1215,7 @@ impl Sensitivity {
         state: &State,
         driver: DriverId,
     ) -> Result<Vec<f64>> {
-        self.check(state)?;
-        let r = model.driver_block(driver)?.first_row;
-        Ok((0..self.names.len())
-            .map(|p| -self.dlambda[p * self.m + r])
-            .collect())
+        self.at(model, state)?.driver_effort(driver)
     }
 
     /// The derivatives of a gear's tooth force (as `Solution::gear_tooth_force`).
@@ -1157,10 +1225,61 @@ impl Sensitivity {
         state: &State,
         joint: JointId,
     ) -> Result<Vec<f64>> {
-        self.check(state)?;
-        let r = model.joint_block(joint)?.first_row;
-        Ok((0..self.names.len())
-            .map(|p| -self.dlambda[p * self.m + r])
-            .collect())
+        self.at(model, state)?.gear_tooth_force(joint)
+    }
+}
+
+/// The derivatives of one step, known to be those of the state given to
+/// [`Sensitivity::at`]; handles are still checked against the model.
+#[derive(Debug, Clone, Copy)]
+pub struct StepSensitivities<'a, 'm> {
+    sens: &'a Sensitivity,
+    model: &'m Model,
+}
+
+impl<'a> StepSensitivities<'a, '_> {
+    /// As [`Sensitivity::joint_reaction`].
+    pub fn joint_reaction(&self, joint: JointId) -> Result<&'a [ReactionDerivative]> {
+        let block = self.model.joint_block(joint)?;
+        if block.bodies.len() > 2 {
+            return Err(MultibodyError::InvalidParameter {
+                element: "joint",
+                name: self.model.joint(joint)?.name.clone(),
+                parameter: "reaction",
+                problem: "involves more than two bodies".into(),
+            });
+        }
+        let np = self.sens.names.len();
+        Ok(&self.sens.reactions[joint.index() * np..(joint.index() + 1) * np])
+    }
+
+    /// As [`Sensitivity::relative_motion`].
+    pub fn relative_motion(&self, joint: JointId) -> Result<&'a [RelativeMotionDerivative]> {
+        self.model.joint_block(joint)?;
+        let np = self.sens.names.len();
+        Ok(&self.sens.relative[joint.index() * np..(joint.index() + 1) * np])
+    }
+
+    /// As [`Sensitivity::kinetic_energy`].
+    pub fn kinetic_energy(&self) -> &'a [f64] {
+        &self.sens.kinetic_energy
+    }
+
+    /// As [`Sensitivity::driver_effort`].
+    pub fn driver_effort(&self, driver: DriverId) -> Result<Vec<f64>> {
+        let r = self.model.driver_block(driver)?.first_row;
+        Ok(self.efforts(r).collect())
+    }
+
+    /// As [`Sensitivity::gear_tooth_force`].
+    pub fn gear_tooth_force(&self, joint: JointId) -> Result<Vec<f64>> {
+        let r = self.model.joint_block(joint)?.first_row;
+        Ok(self.efforts(r).collect())
+    }
+
+    /// Minus the multiplier derivatives of equation `r`, per parameter.
+    fn efforts(&self, r: usize) -> impl Iterator<Item = f64> + 'a {
+        let s = self.sens;
+        (0..s.names.len()).map(move |p| -s.dlambda[p * s.m + r])
     }
 }

@@ -502,7 +502,7 @@ fn force_pass(
                 )
             }
         };
-        *slot = dual_marker(body, &m.position_b, &m.rot_bm_matrix, None, true);
+        *slot = dual_marker(&body, &m.position_b, &m.rot_bm_matrix, None, true);
     }
     let mut out = [ForceAt::<Dual>::default(); MAX_CONSTRAINT_MARKERS];
     let input = ForceInput {
