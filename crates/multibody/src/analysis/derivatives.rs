@@ -71,7 +71,7 @@ fn turned(rot: &M3<f64>, d: &[Vec3; LANES]) -> M3<Dual> {
 /// frame `omega_b`) along `seed`.
 pub fn dual_body(kin: &BodyKin<f64>, omega_b: &Vec3, seed: &BodySeed) -> BodyKin<Dual> {
     let rot_wb = turned(&kin.rot_wb, &seed.dtheta_w);
-    let omega_w = rot_wb * crate::math::cst3::<Dual>(omega_b)
+    let omega_w = mul_by_constant(&rot_wb, omega_b)
         + dual3(
             &Vec3::zeros(),
             &std::array::from_fn(|l| kin.rot_wb * seed.domega_b[l]),
@@ -113,11 +113,36 @@ pub fn dual_marker(
         };
     };
     let p = dual3(position_b, &s.dposition_b);
-    if axes {
-        MarkerKin::new(*body, &p, &turned(rot_bm, &s.drot_b))
-    } else {
-        MarkerKin::origin_only(*body, &p)
+    let arm_w = mul3v(&body.rot_wb, &p);
+    MarkerKin {
+        body: *body,
+        arm_w,
+        point_w: body.position_w + arm_w,
+        rot_wm: if axes {
+            mul33(&body.rot_wb, &turned(rot_bm, &s.drot_b))
+        } else {
+            M3::from_element(Dual::cst(f64::NAN))
+        },
     }
+}
+
+/// `a b` of dual matrices, written out: nalgebra's generic product goes
+/// through its BLAS-like kernels, several times slower on duals.
+#[inline]
+pub(crate) fn mul33(a: &M3<Dual>, b: &M3<Dual>) -> M3<Dual> {
+    M3::from_fn(|r, c| a[(r, 0)] * b[(0, c)] + a[(r, 1)] * b[(1, c)] + a[(r, 2)] * b[(2, c)])
+}
+
+/// `a v` of a dual matrix and vector, written out.
+#[inline]
+pub(crate) fn mul3v(a: &M3<Dual>, v: &V3<Dual>) -> V3<Dual> {
+    V3::from_fn(|r, _| a[(r, 0)] * v.x + a[(r, 1)] * v.y + a[(r, 2)] * v.z)
+}
+
+/// `a^T v` of a dual matrix and vector, written out.
+#[inline]
+pub(crate) fn tr_mul3v(a: &M3<Dual>, v: &V3<Dual>) -> V3<Dual> {
+    V3::from_fn(|r, _| a[(0, r)] * v.x + a[(1, r)] * v.y + a[(2, r)] * v.z)
 }
 
 /// A dual matrix times a constant vector.

@@ -790,7 +790,7 @@ impl Sensitivity {
             let m = Dual::new(b.mass, group.mass[k]);
             let v = self.bodies[k].velocity_w;
             let w = self.omega_b[k];
-            let jw = inertia_dual(&b.inertia_b, &group.inertia[k]) * w;
+            let jw = super::derivatives::mul3v(&inertia_dual(&b.inertia_b, &group.inertia[k]), &w);
             energy += (m * v.dot(&v) + w.dot(&jw)).scale(0.5);
         }
         for (l, &p) in index[..count].iter().enumerate() {
@@ -807,7 +807,7 @@ fn inertia_dual(inertia_b: &Mat3, d: &[Mat3; LANES]) -> M3<Dual> {
 /// The body-frame column of a dual Jacobian block: (lin, R^T ang).
 #[inline]
 fn body_column(jac: &crate::joint::constraint::Jac<Dual>, body: &BodyKin<Dual>) -> [Dual; 6] {
-    let ang_b = body.rot_wb.transpose() * jac.ang_w;
+    let ang_b = super::derivatives::tr_mul3v(&body.rot_wb, &jac.ang_w);
     [
         jac.lin_w.x,
         jac.lin_w.y,
@@ -836,7 +836,7 @@ fn generalized_forces_dual(
         let m = Dual::new(b.mass, group.mass[k]);
         let j = inertia_dual(&b.inertia_b, &group.inertia[k]);
         let w = omega_b[k];
-        let gyro = -w.cross(&(j * w));
+        let gyro = -w.cross(&super::derivatives::mul3v(&j, &w));
         let f = mul3(&g, m);
         q[k] = [f.x, f.y, f.z, gyro.x, gyro.y, gyro.z];
     }
@@ -845,7 +845,7 @@ fn generalized_forces_dual(
         std::array::from_fn(|l| group.time_rate[l] * state.time),
     );
     let apply = |q: &mut [[Dual; 6]], k: usize, f: V3<Dual>, torque_w: V3<Dual>| {
-        let tb = bodies[k].rot_wb.transpose() * torque_w;
+        let tb = super::derivatives::tr_mul3v(&bodies[k].rot_wb, &torque_w);
         for a in 0..3 {
             q[k][a] += f[a];
             q[k][3 + a] += tb[a];
