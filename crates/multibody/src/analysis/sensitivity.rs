@@ -698,18 +698,19 @@ impl Sensitivity {
             self.static_joint_outputs(model, ws, g);
             &[]
         };
+        let ground = BodyKin::<Dual>::ground();
         for (j, block) in joints.iter().enumerate() {
             let bodies = model.block_bodies(block);
             let nbb = bodies.len();
             let ids = model.block_markers(block);
             let seeds = &self.groups[g].markers;
-            let kin = |body: BodyId| body.moving().map_or(BodyKin::ground(), |k| self.bodies[k]);
+            let kin = |body: BodyId| body.moving().map_or(&ground, |k| &self.bodies[k]);
             let point = |t: usize| -> V3<Dual> {
                 match model.report_marker(block, t) {
                     Some(mk) => {
                         let m = &model.markers()[ids[mk].index()];
                         super::derivatives::dual_marker(
-                            &kin(m.body),
+                            kin(m.body),
                             &m.position_b,
                             &m.rot_bm_matrix,
                             seeds[ids[mk].index()].as_ref(),
@@ -820,7 +821,7 @@ fn body_column(jac: &crate::joint::constraint::Jac<Dual>, body: &BodyKin<Dual>) 
 
 /// The generalised forces (6 per body: world force, body-frame torque) in
 /// dual numbers, into `q`: gravity, gyroscopic terms and the force laws
-/// (`params` is scratch for a law's dual parameters).
+/// (`params` and `frames` are scratch for a law's dual parameters and frames).
 #[allow(clippy::too_many_arguments)]
 fn generalized_forces_dual(
     model: &Model,
@@ -829,6 +830,7 @@ fn generalized_forces_dual(
     bodies: &[BodyKin<Dual>],
     omega_b: &[V3<Dual>],
     params: &mut [Dual],
+    frames: &mut Vec<MarkerKin<Dual>>,
     q: &mut [[Dual; 6]],
 ) {
     let g = dual3(&model.gravity(), &group.gravity);
@@ -851,17 +853,17 @@ fn generalized_forces_dual(
             q[k][3 + a] += tb[a];
         }
     };
+    let ground = BodyKin::<Dual>::ground();
     let frame = |id: MarkerId, axes: bool| {
         let m = &model.markers()[id.index()];
-        let body = m.body.moving().map_or(BodyKin::ground(), |k| bodies[k]);
-        let seed = group.markers[id.index()];
+        let body = m.body.moving().map_or(&ground, |k| &bodies[k]);
         (
             m.body.moving(),
             super::derivatives::dual_marker(
-                &body,
+                body,
                 &m.position_b,
                 &m.rot_bm_matrix,
-                seed.as_ref(),
+                group.markers[id.index()].as_ref(),
                 axes,
             ),
         )
@@ -870,16 +872,12 @@ fn generalized_forces_dual(
         match &force.element {
             ForceElement::Law(law) => {
                 let ids = law.markers();
-                let mut frames = [MarkerKin {
-                    body: BodyKin::ground(),
-                    arm_w: V3::zeros(),
-                    point_w: V3::zeros(),
-                    rot_wm: M3::identity(),
-                }; MAX_CONSTRAINT_MARKERS];
+                // Only the law's own frames are written (a dual frame is 2.4 kB).
+                frames.clear();
                 let mut owners = [None; MAX_CONSTRAINT_MARKERS];
                 for (t, id) in ids.iter().enumerate() {
                     let (owner, f) = frame(*id, true);
-                    frames[t] = f;
+                    frames.push(f);
                     owners[t] = owner;
                 }
                 let params = &mut params[..force.params.len()];
@@ -888,7 +886,7 @@ fn generalized_forces_dual(
                 }
                 let mut out = [ForceAt::<Dual>::default(); MAX_CONSTRAINT_MARKERS];
                 let input = ForceInput {
-                    markers: &frames[..ids.len()],
+                    markers: &frames[..],
                     time,
                     params,
                 };
@@ -1076,6 +1074,7 @@ pub fn sensitivity_step(
             &sens.bodies,
             &sens.omega_b,
             &mut sens.params,
+            &mut sens.frames,
             &mut sens.forces,
         );
         sens.rhs.fill(0.0);
