@@ -26,10 +26,17 @@ impl RigidBodyParams {
     /// Checks the mass and the inertia (positive, triangle inequality);
     /// `name` is the body's TOML table under `bodies`.
     pub fn validate(&self, name: &str) -> Result<(), ParamError> {
-        positive(&format!("bodies.{name}.mass_kg"), self.mass_kg)?;
+        // The names and limits are written only for a value at fault.
+        let mass = || format!("bodies.{name}.mass_kg");
+        if !(self.mass_kg.is_finite() && self.mass_kg > 0.0) {
+            positive(&mass(), self.mass_kg)?;
+        }
         let j = self.inertia_kgm2;
+        let inertia = |k: usize| format!("bodies.{name}.inertia_kgm2[{k}]");
         for (k, &jk) in j.iter().enumerate() {
-            positive(&format!("bodies.{name}.inertia_kgm2[{k}]"), jk)?;
+            if !(jk.is_finite() && jk > 0.0) {
+                positive(&inertia(k), jk)?;
+            }
         }
         triangle_inequality(&format!("bodies.{name}.inertia_kgm2"), j)?;
         Ok(())

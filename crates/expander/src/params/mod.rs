@@ -165,17 +165,16 @@ pub(crate) fn positive(name: &str, v: f64) -> Result<(), ParamError> {
 pub(crate) fn triangle_inequality(name: &str, j: [f64; 3]) -> Result<(), ParamError> {
     for k in 0..3 {
         let others = j[(k + 1) % 3] + j[(k + 2) % 3];
-        let limit = format!(
-            "at most the sum of the other two principal moments ({}) \
-             (triangle inequality)",
-            crate::error::short_number(others, 12)
-        );
-        ensure(
-            j[k] <= others * (1.0 + 1e-12),
-            &format!("{name}[{k}]"),
-            j[k],
-            limit,
-        )?;
+        let ok = j[k] <= others * (1.0 + 1e-12);
+        // The name and limit are written only for a value at fault.
+        if !ok {
+            let limit = format!(
+                "at most the sum of the other two principal moments ({}) \
+                 (triangle inequality)",
+                crate::error::short_number(others, 12)
+            );
+            ensure(ok, &format!("{name}[{k}]"), j[k], limit)?;
+        }
     }
     Ok(())
 }

@@ -71,7 +71,7 @@ fn turned(rot: &M3<f64>, d: &[Vec3; LANES]) -> M3<Dual> {
 /// frame `omega_b`) along `seed`.
 pub fn dual_body(kin: &BodyKin<f64>, omega_b: &Vec3, seed: &BodySeed) -> BodyKin<Dual> {
     let rot_wb = turned(&kin.rot_wb, &seed.dtheta_w);
-    let omega_w = rot_wb * crate::math::cst3::<Dual>(omega_b)
+    let omega_w = mul_by_constant(&rot_wb, omega_b)
         + dual3(
             &Vec3::zeros(),
             &std::array::from_fn(|l| kin.rot_wb * seed.domega_b[l]),
@@ -87,7 +87,7 @@ pub fn dual_body(kin: &BodyKin<f64>, omega_b: &Vec3, seed: &BodySeed) -> BodyKin
 /// The dual frame of a marker on a body of dual kinematics `body`, with the
 /// placement's own derivatives `seed`.
 pub fn dual_marker(
-    body: BodyKin<Dual>,
+    body: &BodyKin<Dual>,
     position_b: &Vec3,
     rot_bm: &M3<f64>,
     seed: Option<&MarkerSeed>,
@@ -97,7 +97,7 @@ pub fn dual_marker(
         // A fixed placement: products of the dual rotation with constants.
         let arm_w = mul_by_constant(&body.rot_wb, position_b);
         return MarkerKin {
-            body,
+            body: *body,
             arm_w,
             point_w: body.position_w + arm_w,
             rot_wm: if axes {
@@ -113,11 +113,36 @@ pub fn dual_marker(
         };
     };
     let p = dual3(position_b, &s.dposition_b);
-    if axes {
-        MarkerKin::new(body, &p, &turned(rot_bm, &s.drot_b))
-    } else {
-        MarkerKin::origin_only(body, &p)
+    let arm_w = mul3v(&body.rot_wb, &p);
+    MarkerKin {
+        body: *body,
+        arm_w,
+        point_w: body.position_w + arm_w,
+        rot_wm: if axes {
+            mul33(&body.rot_wb, &turned(rot_bm, &s.drot_b))
+        } else {
+            M3::from_element(Dual::cst(f64::NAN))
+        },
     }
+}
+
+/// `a b` of dual matrices, written out: nalgebra's generic product goes
+/// through its BLAS-like kernels, several times slower on duals.
+#[inline]
+pub(crate) fn mul33(a: &M3<Dual>, b: &M3<Dual>) -> M3<Dual> {
+    M3::from_fn(|r, c| a[(r, 0)] * b[(0, c)] + a[(r, 1)] * b[(1, c)] + a[(r, 2)] * b[(2, c)])
+}
+
+/// `a v` of a dual matrix and vector, written out.
+#[inline]
+pub(crate) fn mul3v(a: &M3<Dual>, v: &V3<Dual>) -> V3<Dual> {
+    V3::from_fn(|r, _| a[(r, 0)] * v.x + a[(r, 1)] * v.y + a[(r, 2)] * v.z)
+}
+
+/// `a^T v` of a dual matrix and vector, written out.
+#[inline]
+pub(crate) fn tr_mul3v(a: &M3<Dual>, v: &V3<Dual>) -> V3<Dual> {
+    V3::from_fn(|r, _| a[(0, r)] * v.x + a[(1, r)] * v.y + a[(2, r)] * v.z)
 }
 
 /// A dual matrix times a constant vector.
@@ -154,7 +179,9 @@ impl DualRows {
 
 /// Evaluates `block` in dual numbers with the bodies' dual kinematics
 /// `bodies` (moving index; the ground is fixed), marker placements moving
-/// along `markers(index)`, the dual time and the block's dual parameters.
+/// along `markers(index)`, the dual time and the block's dual parameters;
+/// `frames` is scratch (of capacity [`MAX_CONSTRAINT_MARKERS`], so that
+/// nothing is allocated).
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate_block_on(
     model: &Model,
@@ -166,28 +193,31 @@ pub fn evaluate_block_on(
     params: &[Dual],
     need: Need,
     out: &mut DualRows,
+    frames: &mut Vec<MarkerKin<Dual>>,
 ) {
     let ids = model.block_markers(block);
-    let ground = BodyKin::<Dual>::ground();
-    let mut frames = [MarkerKin {
-        body: ground,
-        arm_w: V3::zeros(),
-        point_w: V3::zeros(),
-        rot_wm: M3::identity(),
-    }; MAX_CONSTRAINT_MARKERS];
-    for (slot, id) in frames.iter_mut().zip(ids) {
+    // Only the block's own frames are written (a dual frame is 2.4 kB).
+    frames.clear();
+    for id in ids {
         let m = &model.markers()[id.index()];
-        let body = m.body.moving().map_or(ground, |k| bodies[k]);
-        *slot = dual_marker(
+        let ground;
+        let body = match m.body.moving() {
+            Some(k) => &bodies[k],
+            None => {
+                ground = BodyKin::<Dual>::ground();
+                &ground
+            }
+        };
+        frames.push(dual_marker(
             body,
             &m.position_b,
             &m.rot_bm_matrix,
             markers(id.index()).as_ref(),
             block.axes,
-        );
+        ));
     }
     let input = ConstraintInput {
-        markers: &frames[..ids.len()],
+        markers: &frames[..],
         time,
         params,
         memory: &state.memory[block.memory.clone()],
@@ -267,7 +297,7 @@ pub(crate) fn evaluate_own_block_dual(
             Some(k) => dual_body(&state.kin(k), &state.angular_velocity_b[k], &seeds(k)),
         };
         *slot = dual_marker(
-            body,
+            &body,
             &m.position_b,
             &m.rot_bm_matrix,
             markers(id.index()).as_ref(),

@@ -327,6 +327,8 @@ pub struct Sensitivity {
     omega_b: Vec<V3<Dual>>,
     /// Scratch: the dual generalised forces.
     forces: Vec<[Dual; 6]>,
+    /// Scratch: the dual marker frames of one block.
+    frames: Vec<MarkerKin<Dual>>,
     stamp: Option<u64>,
 }
 
@@ -508,6 +510,7 @@ impl Sensitivity {
             params: vec![Dual::zero(); most_params],
             omega_b: vec![V3::zeros(); nb],
             forces: vec![[Dual::zero(); 6]; nb],
+            frames: Vec::with_capacity(MAX_CONSTRAINT_MARKERS),
             stamp: None,
         })
     }
@@ -607,11 +610,76 @@ impl Sensitivity {
                 params,
                 need,
                 &mut self.rows[b],
+                &mut self.frames,
             );
         };
         match only {
             Some(list) => list.iter().for_each(|&b| each(b)),
             None => all.for_each(each),
+        }
+    }
+
+    /// The joint outputs of a group `g` that does not move the kinematics
+    /// (dq = dnu = 0): no relative motion changes, and a reaction changes
+    /// only by its multipliers' derivatives against the Jacobian's values.
+    fn static_joint_outputs(&mut self, model: &Model, ws: &Workspace, g: usize) {
+        let count = self.groups[g].count;
+        let index = self.groups[g].index;
+        let np = self.names.len();
+        let blocks = model.constraint_blocks();
+        for (j, block) in blocks.iter().enumerate().take(self.nj) {
+            for &p in &index[..count] {
+                self.relative[j * np + p] = RelativeMotionDerivative::default();
+            }
+            let bodies = model.block_bodies(block);
+            let nbb = bodies.len();
+            if nbb > 2 {
+                continue;
+            }
+            let ids = model.block_markers(block);
+            let point = |t: usize| -> Vec3 {
+                match model.report_marker(block, t) {
+                    Some(mk) => {
+                        let m = &model.markers()[ids[mk].index()];
+                        m.body.moving().map_or(m.position_b, |k| {
+                            ws.kin[k].position_w + ws.kin[k].rot_wb * m.position_b
+                        })
+                    }
+                    None => bodies[t]
+                        .moving()
+                        .map_or(Vec3::zeros(), |k| ws.kin[k].position_w),
+                }
+            };
+            // Per side: the lever from the body's centre to its point.
+            let lever = |t: usize| {
+                let x = bodies[t]
+                    .moving()
+                    .map_or(Vec3::zeros(), |k| ws.kin[k].position_w);
+                point(t) - x
+            };
+            let levers = [lever(0), if nbb > 1 { lever(1) } else { Vec3::zeros() }];
+            let rows = &self.rows[j];
+            for &p in &index[..count] {
+                let dlambda = &self.dlambda[p * self.m + block.first_row..][..block.rows];
+                let mut sides = [[Vec3::zeros(); 2]; 2];
+                for (t, side) in sides.iter_mut().enumerate().take(nbb) {
+                    let (mut f, mut tq) = (Vec3::zeros(), Vec3::zeros());
+                    for (i, dl) in dlambda.iter().enumerate() {
+                        let jac = &rows.jac[i * nbb + t];
+                        f -= crate::math::re3(&jac.lin_w) * *dl;
+                        tq -= crate::math::re3(&jac.ang_w) * *dl;
+                    }
+                    *side = [f, tq - levers[t].cross(&f)];
+                }
+                self.reactions[j * np + p] = ReactionDerivative {
+                    force_on_i_w: sides[0][0],
+                    torque_on_i_w: sides[0][1],
+                    force_on_j_w: sides[1][0],
+                    torque_on_j_w: sides[1][1],
+                    point_i_w: Vec3::zeros(),
+                    point_j_w: Vec3::zeros(),
+                };
+            }
         }
     }
 
@@ -624,12 +692,19 @@ impl Sensitivity {
         let index = self.groups[g].index;
         let np = self.names.len();
         let blocks = model.constraint_blocks();
-        for (j, block) in blocks.iter().enumerate().take(self.nj) {
+        let joints = if self.groups[g].kinematic {
+            &blocks[..self.nj]
+        } else {
+            self.static_joint_outputs(model, ws, g);
+            &[]
+        };
+        let ground = BodyKin::<Dual>::ground();
+        for (j, block) in joints.iter().enumerate() {
             let bodies = model.block_bodies(block);
             let nbb = bodies.len();
             let ids = model.block_markers(block);
             let seeds = &self.groups[g].markers;
-            let kin = |body: BodyId| body.moving().map_or(BodyKin::ground(), |k| self.bodies[k]);
+            let kin = |body: BodyId| body.moving().map_or(&ground, |k| &self.bodies[k]);
             let point = |t: usize| -> V3<Dual> {
                 match model.report_marker(block, t) {
                     Some(mk) => {
@@ -716,7 +791,7 @@ impl Sensitivity {
             let m = Dual::new(b.mass, group.mass[k]);
             let v = self.bodies[k].velocity_w;
             let w = self.omega_b[k];
-            let jw = inertia_dual(&b.inertia_b, &group.inertia[k]) * w;
+            let jw = super::derivatives::mul3v(&inertia_dual(&b.inertia_b, &group.inertia[k]), &w);
             energy += (m * v.dot(&v) + w.dot(&jw)).scale(0.5);
         }
         for (l, &p) in index[..count].iter().enumerate() {
@@ -733,7 +808,7 @@ fn inertia_dual(inertia_b: &Mat3, d: &[Mat3; LANES]) -> M3<Dual> {
 /// The body-frame column of a dual Jacobian block: (lin, R^T ang).
 #[inline]
 fn body_column(jac: &crate::joint::constraint::Jac<Dual>, body: &BodyKin<Dual>) -> [Dual; 6] {
-    let ang_b = body.rot_wb.transpose() * jac.ang_w;
+    let ang_b = super::derivatives::tr_mul3v(&body.rot_wb, &jac.ang_w);
     [
         jac.lin_w.x,
         jac.lin_w.y,
@@ -746,7 +821,7 @@ fn body_column(jac: &crate::joint::constraint::Jac<Dual>, body: &BodyKin<Dual>) 
 
 /// The generalised forces (6 per body: world force, body-frame torque) in
 /// dual numbers, into `q`: gravity, gyroscopic terms and the force laws
-/// (`params` is scratch for a law's dual parameters).
+/// (`params` and `frames` are scratch for a law's dual parameters and frames).
 #[allow(clippy::too_many_arguments)]
 fn generalized_forces_dual(
     model: &Model,
@@ -755,6 +830,7 @@ fn generalized_forces_dual(
     bodies: &[BodyKin<Dual>],
     omega_b: &[V3<Dual>],
     params: &mut [Dual],
+    frames: &mut Vec<MarkerKin<Dual>>,
     q: &mut [[Dual; 6]],
 ) {
     let g = dual3(&model.gravity(), &group.gravity);
@@ -762,7 +838,7 @@ fn generalized_forces_dual(
         let m = Dual::new(b.mass, group.mass[k]);
         let j = inertia_dual(&b.inertia_b, &group.inertia[k]);
         let w = omega_b[k];
-        let gyro = -w.cross(&(j * w));
+        let gyro = -w.cross(&super::derivatives::mul3v(&j, &w));
         let f = mul3(&g, m);
         q[k] = [f.x, f.y, f.z, gyro.x, gyro.y, gyro.z];
     }
@@ -771,23 +847,23 @@ fn generalized_forces_dual(
         std::array::from_fn(|l| group.time_rate[l] * state.time),
     );
     let apply = |q: &mut [[Dual; 6]], k: usize, f: V3<Dual>, torque_w: V3<Dual>| {
-        let tb = bodies[k].rot_wb.transpose() * torque_w;
+        let tb = super::derivatives::tr_mul3v(&bodies[k].rot_wb, &torque_w);
         for a in 0..3 {
             q[k][a] += f[a];
             q[k][3 + a] += tb[a];
         }
     };
+    let ground = BodyKin::<Dual>::ground();
     let frame = |id: MarkerId, axes: bool| {
         let m = &model.markers()[id.index()];
-        let body = m.body.moving().map_or(BodyKin::ground(), |k| bodies[k]);
-        let seed = group.markers[id.index()];
+        let body = m.body.moving().map_or(&ground, |k| &bodies[k]);
         (
             m.body.moving(),
             super::derivatives::dual_marker(
                 body,
                 &m.position_b,
                 &m.rot_bm_matrix,
-                seed.as_ref(),
+                group.markers[id.index()].as_ref(),
                 axes,
             ),
         )
@@ -796,16 +872,12 @@ fn generalized_forces_dual(
         match &force.element {
             ForceElement::Law(law) => {
                 let ids = law.markers();
-                let mut frames = [MarkerKin {
-                    body: BodyKin::ground(),
-                    arm_w: V3::zeros(),
-                    point_w: V3::zeros(),
-                    rot_wm: M3::identity(),
-                }; MAX_CONSTRAINT_MARKERS];
+                // Only the law's own frames are written (a dual frame is 2.4 kB).
+                frames.clear();
                 let mut owners = [None; MAX_CONSTRAINT_MARKERS];
                 for (t, id) in ids.iter().enumerate() {
                     let (owner, f) = frame(*id, true);
-                    frames[t] = f;
+                    frames.push(f);
                     owners[t] = owner;
                 }
                 let params = &mut params[..force.params.len()];
@@ -814,7 +886,7 @@ fn generalized_forces_dual(
                 }
                 let mut out = [ForceAt::<Dual>::default(); MAX_CONSTRAINT_MARKERS];
                 let input = ForceInput {
-                    markers: &frames[..ids.len()],
+                    markers: &frames[..],
                     time,
                     params,
                 };
@@ -1002,6 +1074,7 @@ pub fn sensitivity_step(
             &sens.bodies,
             &sens.omega_b,
             &mut sens.params,
+            &mut sens.frames,
             &mut sens.forces,
         );
         sens.rhs.fill(0.0);
@@ -1092,6 +1165,18 @@ pub struct ReactionDerivative {
 }
 
 impl Sensitivity {
+    /// The derivatives of the last [`sensitivity_step`], checked once
+    /// against `state`: its readers do not re-check the state, so that a
+    /// step's outputs are read at the cost of copying them.
+    pub fn at<'a, 'm>(
+        &'a self,
+        model: &'m Model,
+        state: &State,
+    ) -> Result<StepSensitivities<'a, 'm>> {
+        self.check(state)?;
+        Ok(StepSensitivities { sens: self, model })
+    }
+
     /// The derivatives of `joint`'s reaction (as `Solution::joint_reaction`
     /// in the world frame) with respect to every parameter (one entry per
     /// parameter), at the state of the last [`sensitivity_step`].
@@ -1101,18 +1186,7 @@ impl Sensitivity {
         state: &State,
         joint: JointId,
     ) -> Result<&[ReactionDerivative]> {
-        self.check(state)?;
-        let block = model.joint_block(joint)?;
-        if block.bodies.len() > 2 {
-            return Err(MultibodyError::InvalidParameter {
-                element: "joint",
-                name: model.joint(joint)?.name.clone(),
-                parameter: "reaction",
-                problem: "involves more than two bodies".into(),
-            });
-        }
-        let np = self.names.len();
-        Ok(&self.reactions[joint.index() * np..(joint.index() + 1) * np])
+        self.at(model, state)?.joint_reaction(joint)
     }
 
     /// The derivatives of `joint`'s relative motion (as
@@ -1123,10 +1197,7 @@ impl Sensitivity {
         state: &State,
         joint: JointId,
     ) -> Result<&[RelativeMotionDerivative]> {
-        self.check(state)?;
-        model.joint_block(joint)?;
-        let np = self.names.len();
-        Ok(&self.relative[joint.index() * np..(joint.index() + 1) * np])
+        self.at(model, state)?.relative_motion(joint)
     }
 
     /// The derivatives of the kinetic energy (as `State::kinetic_energy`)
@@ -1143,11 +1214,7 @@ impl Sensitivity {
         state: &State,
         driver: DriverId,
     ) -> Result<Vec<f64>> {
-        self.check(state)?;
-        let r = model.driver_block(driver)?.first_row;
-        Ok((0..self.names.len())
-            .map(|p| -self.dlambda[p * self.m + r])
-            .collect())
+        self.at(model, state)?.driver_effort(driver)
     }
 
     /// The derivatives of a gear's tooth force (as `Solution::gear_tooth_force`).
@@ -1157,10 +1224,61 @@ impl Sensitivity {
         state: &State,
         joint: JointId,
     ) -> Result<Vec<f64>> {
-        self.check(state)?;
-        let r = model.joint_block(joint)?.first_row;
-        Ok((0..self.names.len())
-            .map(|p| -self.dlambda[p * self.m + r])
-            .collect())
+        self.at(model, state)?.gear_tooth_force(joint)
+    }
+}
+
+/// The derivatives of one step, known to be those of the state given to
+/// [`Sensitivity::at`]; handles are still checked against the model.
+#[derive(Debug, Clone, Copy)]
+pub struct StepSensitivities<'a, 'm> {
+    sens: &'a Sensitivity,
+    model: &'m Model,
+}
+
+impl<'a> StepSensitivities<'a, '_> {
+    /// As [`Sensitivity::joint_reaction`].
+    pub fn joint_reaction(&self, joint: JointId) -> Result<&'a [ReactionDerivative]> {
+        let block = self.model.joint_block(joint)?;
+        if block.bodies.len() > 2 {
+            return Err(MultibodyError::InvalidParameter {
+                element: "joint",
+                name: self.model.joint(joint)?.name.clone(),
+                parameter: "reaction",
+                problem: "involves more than two bodies".into(),
+            });
+        }
+        let np = self.sens.names.len();
+        Ok(&self.sens.reactions[joint.index() * np..(joint.index() + 1) * np])
+    }
+
+    /// As [`Sensitivity::relative_motion`].
+    pub fn relative_motion(&self, joint: JointId) -> Result<&'a [RelativeMotionDerivative]> {
+        self.model.joint_block(joint)?;
+        let np = self.sens.names.len();
+        Ok(&self.sens.relative[joint.index() * np..(joint.index() + 1) * np])
+    }
+
+    /// As [`Sensitivity::kinetic_energy`].
+    pub fn kinetic_energy(&self) -> &'a [f64] {
+        &self.sens.kinetic_energy
+    }
+
+    /// As [`Sensitivity::driver_effort`].
+    pub fn driver_effort(&self, driver: DriverId) -> Result<Vec<f64>> {
+        let r = self.model.driver_block(driver)?.first_row;
+        Ok(self.efforts(r).collect())
+    }
+
+    /// As [`Sensitivity::gear_tooth_force`].
+    pub fn gear_tooth_force(&self, joint: JointId) -> Result<Vec<f64>> {
+        let r = self.model.joint_block(joint)?.first_row;
+        Ok(self.efforts(r).collect())
+    }
+
+    /// Minus the multiplier derivatives of equation `r`, per parameter.
+    fn efforts(&self, r: usize) -> impl Iterator<Item = f64> + 'a {
+        let s = self.sens;
+        (0..s.names.len()).map(move |p| -s.dlambda[p * s.m + r])
     }
 }
