@@ -69,6 +69,7 @@ fn pair(name: &str, marker_i: &str, marker_j: &str) -> PairJoint {
         name: name.into(),
         marker_i: marker_i.into(),
         marker_j: marker_j.into(),
+        friction: None,
     }
 }
 

@@ -9,8 +9,9 @@ use multibody::force::{
 };
 use multibody::math::{frame_from_z_axis, Interpolation, Mat3, Table};
 use multibody::{
-    Body, BodyId, CouplerTerm, DrivenCoordinate, DriverId, ForceElement, GearPair, JointId,
-    JointKind, MarkerId, Model, ModelBuilder, MotionProfile, MultibodyError, Rot, Vec3,
+    Body, BodyId, CouplerTerm, DrivenCoordinate, DriverId, ForceElement, FrictionGeometry,
+    GearPair, JointFriction, JointId, JointKind, MarkerId, Model, ModelBuilder, MotionProfile,
+    MultibodyError, Rot, Vec3,
 };
 use nalgebra::{Quaternion, Rotation3, UnitQuaternion};
 use std::collections::HashMap;
@@ -539,6 +540,97 @@ fn coordinate_of(
     }
 }
 
+/// The friction element a joint's `friction` table describes, checked at
+/// `path` (`joints[k].friction`): the coefficients, the transition speed,
+/// the preload, and the geometry of the joint's kind (`kind`, as `type` in
+/// the file). Every friction kind the file knows is mapped here.
+pub fn joint_friction(path: &str, kind: &str, f: &FrictionSpec) -> Result<JointFriction> {
+    let at = |field: &str| format!("{path}.{field}");
+    let non_negative = |field: &str, v: f64| {
+        if v.is_finite() && v >= 0.0 {
+            Ok(v)
+        } else {
+            Err(invalid(
+                at(field),
+                format!("must be non-negative and finite, got {v}"),
+            ))
+        }
+    };
+    let positive = |field: &str, v: Option<f64>, role: &str| match v {
+        Some(v) if v.is_finite() && v > 0.0 => Ok(v),
+        Some(v) => Err(invalid(
+            at(field),
+            format!("must be positive and finite, got {v} m"),
+        )),
+        None => Err(invalid(
+            path,
+            format!("a {kind} joint's friction needs {field} ({role})"),
+        )),
+    };
+    let mu_static = non_negative("mu_static", f.mu_static)?;
+    let mu_dynamic = non_negative("mu_dynamic", f.mu_dynamic.unwrap_or(f.mu_static))?;
+    let preload = non_negative("preload_n", f.preload_n)?;
+    let transition_speed = f.transition_speed_mps;
+    if !(transition_speed.is_finite() && transition_speed > 0.0) {
+        return Err(invalid(
+            at("transition_speed_mps"),
+            format!("must be positive and finite, got {transition_speed} m/s"),
+        ));
+    }
+    // The geometry fields each kind takes; any other given is a misfit.
+    let (takes, geometry): (&[&str], _) = match kind {
+        "revolute" | "cylindrical" => (&["radius_m", "length_m"], "a pin"),
+        "ball" => (&["radius_m"], "a ball"),
+        "prismatic" => (&["contact_length_m"], "a slider"),
+        _ => {
+            return Err(invalid(
+                path,
+                format!(
+                    "a {kind} joint takes no friction; friction fits revolute and cylindrical joints (a pin), ball joints (a ball) and prismatic joints (a slider)"
+                ),
+            ))
+        }
+    };
+    for (field, given) in [
+        ("radius_m", f.radius_m.is_some()),
+        ("length_m", f.length_m.is_some()),
+        ("contact_length_m", f.contact_length_m.is_some()),
+    ] {
+        if given && !takes.contains(&field) {
+            return Err(invalid(
+                at(field),
+                format!(
+                    "does not fit a {kind} joint, whose friction is that of {geometry}: it takes {}",
+                    takes.join(" and ")
+                ),
+            ));
+        }
+    }
+    let geometry = match kind {
+        "revolute" | "cylindrical" => FrictionGeometry::Pin {
+            radius: positive("radius_m", f.radius_m, "the pin's radius")?,
+            length: positive("length_m", f.length_m, "the pin's length")?,
+        },
+        "ball" => FrictionGeometry::Ball {
+            radius: positive("radius_m", f.radius_m, "the ball's radius")?,
+        },
+        _ => FrictionGeometry::Slider {
+            length: positive(
+                "contact_length_m",
+                f.contact_length_m,
+                "the length the slider is guided over",
+            )?,
+        },
+    };
+    Ok(JointFriction {
+        mu_static,
+        mu_dynamic,
+        transition_speed,
+        preload,
+        geometry,
+    })
+}
+
 fn add_joint(
     b: &mut ModelBuilder,
     names: &Names,
@@ -576,9 +668,19 @@ fn add_joint(
                 ),
             ));
         }
-        return b
+        let friction = p
+            .friction
+            .as_ref()
+            .map(|f| joint_friction(&format!("{path}.friction"), s.kind_name(), f))
+            .transpose()?;
+        let id = b
             .add_joint(&p.name, kind, mi, mj)
-            .map_err(|e| element_error(path, e));
+            .map_err(|e| element_error(path, e))?;
+        if let Some(f) = friction {
+            b.add_friction(&p.name, id, f)
+                .map_err(|e| element_error(&format!("{path}.friction"), e))?;
+        }
+        return Ok(id);
     }
     let joint =
         |field: &str, name: &str| find_joint(file, joints, &format!("{path}.{field}"), name);

@@ -6,8 +6,8 @@ use crate::error::{analysis_error, invalid, Result};
 use crate::schema::*;
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate,
-    AssemblyOptions, Energies, ForwardOptions, Integrator, InverseDynamicsOptions,
-    RedundancyPolicy, Solution,
+    AssemblyOptions, Energies, ErrorControl, ForwardOptions, Integrator, InverseDynamicsOptions,
+    NewtonMethod, RedundancyPolicy, Solution,
 };
 use multibody::output::Frame;
 use multibody::{BodyId, DriverId, JointId, Model, State, Unit, Workspace};
@@ -34,6 +34,9 @@ enum Request {
     Effort {
         driver: DriverId,
     },
+    Friction {
+        joint: JointId,
+    },
     Pose {
         body: BodyId,
     },
@@ -46,6 +49,21 @@ enum Request {
 }
 
 const XYZ: [&str; 3] = ["x", "y", "z"];
+
+/// "a, b, c" or "none".
+fn listing<'a>(names: impl Iterator<Item = &'a str>) -> String {
+    let v: Vec<&str> = names.collect();
+    if v.is_empty() {
+        "none".into()
+    } else {
+        v.join(", ")
+    }
+}
+
+/// Whether a joint of the file has a friction table.
+fn has_friction(j: &JointSpec) -> bool {
+    j.pair().is_some_and(|p| p.friction.is_some())
+}
 
 fn frame_name(f: ReactionFrameSpec) -> &'static str {
     match f {
@@ -232,6 +250,36 @@ impl Recorder {
                 requests.push(Request::Effort { driver: id });
             }
         }
+        if dynamic {
+            for (k, name) in o.friction.iter().enumerate() {
+                let path = format!("outputs.friction[{k}]");
+                let id = joint(path.clone(), name)?;
+                if m.friction_of(id).is_none() {
+                    return Err(invalid(
+                        path,
+                        format!(
+                            "joint \"{name}\" has no friction table; joints with one are: {}",
+                            listing(
+                                file.joints
+                                    .iter()
+                                    .filter(|j| has_friction(j))
+                                    .map(|j| j.name())
+                            )
+                        ),
+                    ));
+                }
+                for a in XYZ {
+                    columns.push(format!("{name}.friction_force_{a}_n"));
+                }
+                for a in XYZ {
+                    columns.push(format!("{name}.friction_torque_{a}_nm"));
+                }
+                columns.push(format!("{name}.friction_normal_load_n"));
+                columns.push(format!("{name}.friction_sliding_speed_mps"));
+                columns.push(format!("{name}.friction_power_w"));
+                requests.push(Request::Friction { joint: id });
+            }
+        }
         for (k, name) in o.body_poses.iter().enumerate() {
             let id = body(format!("outputs.body_poses[{k}]"), name)?;
             for a in XYZ {
@@ -258,6 +306,7 @@ impl Recorder {
             if forward {
                 columns.push("applied_work_j".into());
                 columns.push("driver_work_j".into());
+                columns.push("dissipated_energy_j".into());
                 columns.push("energy_balance_j".into());
             }
             requests.push(Request::Energies { works: forward });
@@ -312,6 +361,14 @@ impl Recorder {
                     }
                 }
                 Request::Effort { driver } => row.push(sol.driver_effort(*driver)?),
+                Request::Friction { joint } => {
+                    let f = sol.joint_friction(*joint)?;
+                    row.extend(f.force_on_i_w.iter());
+                    row.extend(f.torque_on_i_w.iter());
+                    row.push(f.normal_load);
+                    row.push(f.sliding_speed);
+                    row.push(f.power);
+                }
                 Request::Pose { body } => {
                     row.extend(state.position(*body)?.iter());
                     row.extend(state.rotation(*body)?.scaled_axis().iter());
@@ -327,6 +384,7 @@ impl Recorder {
                         let e = energies.copied().unwrap_or_default();
                         row.push(e.applied_work);
                         row.push(e.driver_work);
+                        row.push(e.dissipated);
                         row.push(e.balance());
                     }
                 }
@@ -430,7 +488,13 @@ pub fn prepare(file: &ModelFile, built: &Built) -> Result<Vec<Recorder>> {
                 ..
             } => {
                 grid_times(&format!("{path}.time"), time)?;
-                forward_options(&path, integrator, *max_step, RedundancySpec::Error)?;
+                forward_options(
+                    &built.model,
+                    &path,
+                    integrator,
+                    *max_step,
+                    RedundancySpec::Error,
+                )?;
             }
         }
         recorders.push(Recorder::new(file, built, a)?);
@@ -487,6 +551,7 @@ pub fn prepare(file: &ModelFile, built: &Built) -> Result<Vec<Recorder>> {
 }
 
 fn forward_options(
+    model: &Model,
     path: &str,
     integrator: &IntegratorSpec,
     max_step: Option<f64>,
@@ -519,6 +584,56 @@ fn forward_options(
             initial_step: positive("integrator.initial_step", initial_step)?,
             min_step: positive("integrator.min_step", min_step)?,
         },
+        IntegratorSpec::GeneralizedAlpha {
+            spectral_radius,
+            step,
+            ref error_control,
+            newton,
+        } => {
+            if let Some(f) = model.frictions().first() {
+                return Err(invalid(
+                    format!("{path}.integrator.method"),
+                    format!(
+                        "generalized_alpha does not integrate joint friction, and joint \"{}\" has a friction table; use rk4 or dormand_prince",
+                        f.name
+                    ),
+                ));
+            }
+            if !(0.0..=1.0).contains(&spectral_radius) {
+                return Err(invalid(
+                    format!("{path}.integrator.spectral_radius"),
+                    format!("must be in [0, 1], got {spectral_radius}"),
+                ));
+            }
+            let error_control = match error_control {
+                Some(ec) => {
+                    let field = |f: &str| format!("integrator.error_control.{f}");
+                    let rtol = positive(&field("rtol"), ec.rtol)?;
+                    Some(ErrorControl {
+                        rtol,
+                        atol_length: positive(
+                            &field("atol_length"),
+                            ec.atol_length.unwrap_or(1e-3 * rtol),
+                        )?,
+                        atol_angle: positive(
+                            &field("atol_angle"),
+                            ec.atol_angle.unwrap_or(1e-3 * rtol),
+                        )?,
+                        min_step: positive(&field("min_step"), ec.min_step)?,
+                    })
+                }
+                None => None,
+            };
+            Integrator::GeneralizedAlpha {
+                spectral_radius,
+                step: positive("integrator.step", step)?,
+                error_control,
+                newton: match newton {
+                    NewtonSpec::Full => NewtonMethod::Full,
+                    NewtonSpec::Modified => NewtonMethod::Modified,
+                },
+            }
+        }
     };
     Ok(ForwardOptions {
         integrator,
@@ -639,7 +754,7 @@ pub fn run_analysis(
             ..
         } => {
             let times = grid_times(&format!("{path}.time"), time)?;
-            let opts = forward_options(&path, integrator, *max_step, *redundancy)?;
+            let opts = forward_options(model, &path, integrator, *max_step, *redundancy)?;
             let mut state = initial_state(model, times[0]).map_err(failed)?;
             let mut error = None;
             let mut done = 0;

@@ -18,6 +18,10 @@ fn is_false(b: &bool) -> bool {
     !*b
 }
 
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
 fn is_zero3(v: &[f64; 3]) -> bool {
     *v == [0.0; 3]
 }
@@ -154,6 +158,45 @@ pub struct PairJoint {
     pub marker_i: String,
     /// Marker on body j (the reference).
     pub marker_j: String,
+    /// Coulomb friction driven by the joint's reaction (revolute,
+    /// cylindrical, ball and prismatic joints only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub friction: Option<FrictionSpec>,
+}
+
+/// Coulomb friction in a joint: the joint's reaction, through the contact
+/// geometry, is the normal load N; the friction opposes the sliding at the
+/// contact surface with magnitude `mu(s) N s / sqrt(s^2 + v_t^2)`, where
+/// `mu(s) = mu_dynamic + (mu_static - mu_dynamic) exp(-(s / v_t)^2)`, s the
+/// sliding speed and v_t `transition_speed_mps`. The geometry is that of
+/// the joint's kind: a pin (`radius_m`, `length_m`) for revolute and
+/// cylindrical joints, a ball (`radius_m`) for ball joints, a slider
+/// (`contact_length_m`) for prismatic joints.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FrictionSpec {
+    /// Static coefficient (at rest), non-negative.
+    pub mu_static: f64,
+    /// Dynamic coefficient (sliding), non-negative; `mu_static` if absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mu_dynamic: Option<f64>,
+    /// Sliding speed below which friction is regularised, and the
+    /// Stribeck speed [m/s], positive.
+    pub transition_speed_mps: f64,
+    /// A normal load present without any reaction [N], non-negative.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub preload_n: f64,
+    /// Pin radius (revolute, cylindrical) or ball radius (ball) [m], positive.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radius_m: Option<f64>,
+    /// Pin length (revolute, cylindrical) [m], positive: a moment across
+    /// the pin adds `2 |M| / length` to the normal load.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length_m: Option<f64>,
+    /// Length over which a prismatic joint is guided [m], positive: a
+    /// moment on the slider adds `2 |M| / contact_length` to the normal load.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contact_length_m: Option<f64>,
 }
 
 /// A gear pair on a carrier.
@@ -306,8 +349,8 @@ impl JointSpec {
         }
     }
 
-    /// The joint's name.
-    pub fn name(&self) -> &str {
+    /// The two-marker joint's fields (`None` for gears and couplings).
+    pub fn pair(&self) -> Option<&PairJoint> {
         match self {
             JointSpec::Ball(p)
             | JointSpec::Revolute(p)
@@ -320,12 +363,20 @@ impl JointSpec {
             | JointSpec::InPlane(p)
             | JointSpec::Orientation(p)
             | JointSpec::ParallelAxes(p)
-            | JointSpec::Perpendicular(p) => &p.name,
+            | JointSpec::Perpendicular(p) => Some(p),
+            _ => None,
+        }
+    }
+
+    /// The joint's name.
+    pub fn name(&self) -> &str {
+        match self {
             JointSpec::Gear(g) => &g.name,
             JointSpec::Coupler(c) => &c.name,
             JointSpec::RackAndPinion(r) => &r.name,
             JointSpec::Screw(s) => &s.name,
             JointSpec::Differential(d) => &d.name,
+            _ => self.pair().map_or("", |p| &p.name),
         }
     }
 }
@@ -599,6 +650,60 @@ pub enum IntegratorSpec {
         #[serde(default = "default_min_step")]
         min_step: f64,
     },
+    /// Generalized-alpha (implicit, second order) on the index-3
+    /// equations with Newton iterations: for stiff mechanisms, whose
+    /// fastest modes it damps instead of resolving. It does not integrate
+    /// joint friction.
+    GeneralizedAlpha {
+        /// Spectral radius at an infinite step, in [0, 1]: 1 keeps every
+        /// amplitude (no numerical damping), 0 removes the unresolved
+        /// modes in one step.
+        #[serde(default = "default_spectral_radius")]
+        spectral_radius: f64,
+        /// The step [s], or with `error_control` the first step tried.
+        step: f64,
+        /// Step adaptation to a tolerance (fixed steps if absent).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        error_control: Option<ErrorControlSpec>,
+        /// When the Newton iteration matrix is formed and factorised.
+        #[serde(default)]
+        newton: NewtonSpec,
+    },
+}
+
+/// Error control of generalized-alpha: a step is accepted when its
+/// estimated position and rotation errors are within the tolerances.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ErrorControlSpec {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute position tolerance, relative to the mechanism's size
+    /// (`1e-3 rtol` if absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub atol_length: Option<f64>,
+    /// Absolute rotation tolerance [rad] (`1e-3 rtol` if absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub atol_angle: Option<f64>,
+    /// Smallest step [s].
+    #[serde(default = "default_min_step")]
+    pub min_step: f64,
+}
+
+/// When the implicit method forms and factorises its iteration matrix.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum NewtonSpec {
+    /// At every iteration (quadratic convergence, one factorisation each).
+    Full,
+    /// Only when the iterations converge slowly or the step has changed
+    /// by more than a fifth.
+    #[default]
+    Modified,
+}
+
+fn default_spectral_radius() -> f64 {
+    0.8
 }
 
 fn default_rtol() -> f64 {
@@ -744,7 +849,13 @@ pub struct Outputs {
     /// Bodies whose velocities to write (world).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub body_velocities: Vec<String>,
-    /// Kinetic and gravity potential energy (forward dynamics: also the works and the balance).
+    /// Joints whose friction to write (dynamic analyses): force and torque
+    /// ON body i BY body j at marker i's origin, world; normal load,
+    /// sliding speed, dissipated power.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub friction: Vec<String>,
+    /// Kinetic and gravity potential energy (forward dynamics: also the
+    /// works, the energy dissipated by joint friction, and the balance).
     #[serde(default, skip_serializing_if = "is_false")]
     pub energies: bool,
 }
