@@ -2,6 +2,7 @@
 //! compared with a closed form or an independent computation.
 
 use mbs::run::{run_all, AnalysisResult};
+use mbs::schema::{AnalysisSpec, IntegratorSpec};
 use mbs::ModelFile;
 use std::f64::consts::PI;
 use std::path::PathBuf;
@@ -458,4 +459,151 @@ fn shaker_force_balances_spring_damper_and_loads() {
         let expect = m * a + k * (x - l0) + c * v - (1.0 + 4.0 * (5.0 * ti + 0.2).sin()) - table;
         assert!((f[i] - expect).abs() < 1e-9, "t {ti}: {} vs {expect}", f[i]);
     }
+}
+
+/// The pendulum driven at a constant rate w by its pin, with pin friction.
+/// The driver turns the bob about world y by theta = w t, so its centre of
+/// mass is at p = L (-sin theta, 0, -cos theta) (L = 0.5 m below the pin at
+/// the start) and accelerates toward the pin, a = -w^2 p. The pin's force
+/// ON the bob is then F = m (a - g) = m (w^2 L sin theta, 0, w^2 L cos
+/// theta + G), |F| = m sqrt(w^4 L^2 + G^2 + 2 w^2 L G cos theta). About
+/// the pin axis (I_O theta'' = 0) the driver's torque balances gravity's
+/// moment, (p x m g)_y = -m G L sin theta, and the friction's: without
+/// friction T_0 = m G L sin theta; with it
+///
+/// ```text
+/// T = T_0 + mu r |F| s / sqrt(s^2 + v_t^2),   s = r w (sliding at the pin surface),
+/// ```
+///
+/// the pin's normal load being |F| alone: the motion is planar and the
+/// centre of mass in the pin's mid-plane, so the pin carries no moment
+/// across its axis, and the friction torque, about the axis, does not
+/// change F. The dissipated power is mu |F| s^2 / sqrt(s^2 + v_t^2) = -T_f
+/// w. Inverse dynamics solves these equations to rounding: 1e-9 of m G L.
+#[test]
+fn pin_friction_adds_mu_r_times_the_pin_force_to_the_driver_torque() {
+    let mut file = load("pendulum_friction.toml");
+    let (m, l, g, w): (f64, f64, f64, f64) = (2.0, 0.5, 9.81, 6.0);
+    let (mu, r, vt): (f64, f64, f64) = (0.15, 0.01, 1e-4);
+    let tol = 1e-9 * m * g * l;
+    let with = &run(&file)[0];
+    if let mbs::schema::JointSpec::Revolute(p) = &mut file.joints[0] {
+        p.friction = None;
+    }
+    file.outputs.friction.clear();
+    let without = &run(&file)[0];
+    let s = r * w;
+    let factor = s / (s * s + vt * vt).sqrt();
+    let t = col(with, "time_s");
+    let theta = col(with, "pin.rotation_rad");
+    let torque = col(with, "motor.effort_nm");
+    let torque_0 = col(without, "motor.effort_nm");
+    let normal = col(with, "pin.friction_normal_load_n");
+    let speed = col(with, "pin.friction_sliding_speed_mps");
+    let power = col(with, "pin.friction_power_w");
+    let friction_torque_y = col(with, "pin.friction_torque_y_nm");
+    for (k, &tk) in t.iter().enumerate() {
+        let th = w * tk;
+        assert!((theta[k] - th).abs() < 1e-12, "t {tk}: angle {}", theta[k]);
+        let f = m * (w.powi(4) * l * l + g * g + 2.0 * w * w * l * g * th.cos()).sqrt();
+        let t0 = m * g * l * th.sin();
+        let tf = mu * r * f * factor;
+        assert!(
+            (torque_0[k] - t0).abs() < tol,
+            "t {tk}: {} vs {t0}",
+            torque_0[k]
+        );
+        assert!(
+            (torque[k] - (t0 + tf)).abs() < tol,
+            "t {tk}: {} vs {}",
+            torque[k],
+            t0 + tf
+        );
+        assert!((torque[k] - torque_0[k] - tf).abs() < tol);
+        assert!(
+            (normal[k] - f).abs() < 1e-9 * m * g,
+            "t {tk}: N {}",
+            normal[k]
+        );
+        assert!((speed[k] - s).abs() < 1e-12);
+        assert!((friction_torque_y[k] + tf).abs() < tol);
+        assert!(
+            (power[k] - tf * w).abs() < tol * w,
+            "t {tk}: P {}",
+            power[k]
+        );
+        for a in ["x", "y", "z"] {
+            let v = col(with, &format!("pin.friction_force_{a}_n"))[k];
+            assert_eq!(v, 0.0, "no axial sliding, no axial friction force");
+        }
+    }
+}
+
+/// Quarter- and three-quarter-period times of the pendulum of
+/// `pendulum.toml` in one of `pendulum_generalized_alpha.toml`'s analyses,
+/// less their closed form (see `pendulum_period_is_the_elliptic_closed_form`),
+/// and the largest deviation of its energy from the initial one [J].
+fn generalized_alpha_errors(file: &ModelFile, analysis: usize) -> ([f64; 2], f64) {
+    let r = &run(file)[analysis];
+    let (m, g, d, j): (f64, f64, f64, f64) = (1.0, 9.81, 0.5, 0.02);
+    let period = 4.0 * ((j + m * d * d) / (m * g * d)).sqrt() * elliptic_k((PI / 4.0).sin());
+    let t = col(r, "time_s");
+    let bottom = crossings(&t, &col(r, "pivot.rotation_rad"), -PI / 2.0);
+    assert_eq!(bottom.len(), 2, "{bottom:?}");
+    let e: Vec<f64> = col(r, "kinetic_energy_j")
+        .iter()
+        .zip(col(r, "potential_energy_j"))
+        .map(|(k, p)| k + p)
+        .collect();
+    let de = e.iter().map(|v| (v - e[0]).abs()).fold(0.0, f64::max);
+    ([bottom[0] - period / 4.0, bottom[1] - 0.75 * period], de)
+}
+
+/// Generalized-alpha at spectral radius 1 is the trapezoidal rule of the
+/// index-3 equations: second order, without numerical damping. Its phase
+/// error after time t is about (w h)^2 / 12 w t (w the angular rate, up
+/// to sqrt(2 m g d / I_O) = 6.0 rad/s here), so at h = 1 ms the quarter-
+/// and three-quarter-period times are within 2e-5 s of the elliptic closed
+/// form, and halving the step divides their errors by 4 (3.5 to 4.5: the
+/// next term is O(h^4)). The energy is not drifted but oscillates at
+/// O(h^2), within 1e-4 m g d, and also falls fourfold with the step. With
+/// error control (rtol 1e-9, spectral radius 0.8), the times are within
+/// 1e-6 s. The crossings are located between 1 ms rows to < 1e-8 s (see
+/// `pendulum_period_is_the_elliptic_closed_form`).
+#[test]
+fn generalized_alpha_pendulum_period_is_the_elliptic_closed_form() {
+    let mut file = load("pendulum_generalized_alpha.toml");
+    let (m, g, d) = (1.0, 9.81, 0.5);
+    let (times, energy) = generalized_alpha_errors(&file, 0);
+    for e in times {
+        assert!(e.abs() < 2e-5, "fixed step: time error {e} s");
+    }
+    assert!(
+        energy < 1e-4 * m * g * d,
+        "fixed step: energy deviation {energy} J"
+    );
+    let (adaptive, _) = generalized_alpha_errors(&file, 1);
+    for e in adaptive {
+        assert!(e.abs() < 1e-6, "error control: time error {e} s");
+    }
+    let AnalysisSpec::ForwardDynamics { integrator, .. } = &mut file.analyses[0] else {
+        panic!("the first analysis is forward dynamics");
+    };
+    let IntegratorSpec::GeneralizedAlpha { step, .. } = integrator else {
+        panic!("the first analysis is integrated by generalized-alpha");
+    };
+    *step = 5e-4;
+    let (halved, halved_energy) = generalized_alpha_errors(&file, 0);
+    for (e, h) in times.iter().zip(halved) {
+        let ratio = e / h;
+        assert!(
+            (3.5..4.5).contains(&ratio),
+            "time errors {e} and {h}: ratio {ratio}"
+        );
+    }
+    let ratio = energy / halved_energy;
+    assert!(
+        (3.5..4.5).contains(&ratio),
+        "energy deviations {energy} and {halved_energy}"
+    );
 }
