@@ -26,6 +26,19 @@ fn edit(from: &str, to: &str) -> String {
     BASE.replacen(from, to, 1)
 }
 
+/// BASE with `from` (which must occur once) replaced by `to` and the
+/// inverse-dynamics sweep turned into a forward-dynamics run with the
+/// `integrator` line.
+fn forward_with(to: &str, integrator: &str) -> String {
+    let from = "marker_j = \"crank_a\"";
+    let sweep = "type = \"inverse_dynamics\"\nname = \"sweep\"";
+    edit(from, to).replacen(
+        sweep,
+        &format!("type = \"forward_dynamics\"\nname = \"sweep\"\n{integrator}"),
+        1,
+    )
+}
+
 /// BASE with `extra` appended.
 fn append(extra: &str) -> String {
     format!("{BASE}\n{extra}")
@@ -73,6 +86,18 @@ fn broken_files_give_located_messages() {
         ("non-positive integrator step", edit("type = \"inverse_dynamics\"\nname = \"sweep\"\ntime = { start = 0.0, end = 1.0, steps = 10 }", "type = \"forward_dynamics\"\nname = \"sweep\"\ntime = { start = 0.0, end = 1.0, steps = 10 }\nintegrator = { method = \"rk4\", step = 0.0 }"), Format::Toml, "analyses[0].integrator.step: must be positive and finite, got 0"),
         ("output of an unknown joint", edit("coordinates = [\"pivot\"]", "coordinates = [\"pivot\"]\nreactions = [{ joint = \"elbow\" }]"), Format::Toml, "outputs.reactions[0].joint: no joint named \"elbow\"; joints are: pivot, pin"),
         ("plot of an unknown column", append("[[plots]]\nfile = \"p.svg\"\nanalysis = \"sweep\"\ny = [\"pivot.angle_deg\"]"), Format::Toml, "plots[0].y[0]: analysis \"sweep\" has no column \"pivot.angle_deg\"; its columns are: time_s, pivot.rotation_rad"),
+        ("negative friction coefficient", edit("marker_j = \"crank_a\"", "marker_j = \"crank_a\"\nfriction = { mu_static = -0.1, transition_speed_mps = 1e-3, radius_m = 0.01, length_m = 0.02 }"), Format::Toml, "joints[1].friction.mu_static: must be non-negative and finite, got -0.1"),
+        ("zero pin radius", edit("marker_j = \"crank_a\"", "marker_j = \"crank_a\"\nfriction = { mu_static = 0.1, transition_speed_mps = 1e-3, radius_m = 0.0, length_m = 0.02 }"), Format::Toml, "joints[1].friction.radius_m: must be positive and finite, got 0 m"),
+        ("zero transition speed", edit("marker_j = \"crank_a\"", "marker_j = \"crank_a\"\nfriction = { mu_static = 0.1, transition_speed_mps = 0.0, radius_m = 0.01, length_m = 0.02 }"), Format::Toml, "joints[1].friction.transition_speed_mps: must be positive and finite, got 0 m/s"),
+        ("pin friction without its length", edit("marker_j = \"crank_a\"", "marker_j = \"crank_a\"\nfriction = { mu_static = 0.1, transition_speed_mps = 1e-3, radius_m = 0.01 }"), Format::Toml, "joints[1].friction: a revolute joint's friction needs length_m (the pin's length)"),
+        ("slider geometry on a revolute", edit("marker_j = \"crank_a\"", "marker_j = \"crank_a\"\nfriction = { mu_static = 0.1, transition_speed_mps = 1e-3, radius_m = 0.01, length_m = 0.02, contact_length_m = 0.05 }"), Format::Toml, "joints[1].friction.contact_length_m: does not fit a revolute joint, whose friction is that of a pin: it takes radius_m and length_m"),
+        ("pin geometry on a prismatic", edit("type = \"revolute\"\nname = \"pin\"\nmarker_i = \"rod_a\"\nmarker_j = \"crank_a\"", "type = \"prismatic\"\nname = \"pin\"\nmarker_i = \"rod_a\"\nmarker_j = \"crank_a\"\nfriction = { mu_static = 0.1, transition_speed_mps = 1e-3, radius_m = 0.01 }"), Format::Toml, "joints[1].friction.radius_m: does not fit a prismatic joint, whose friction is that of a slider: it takes contact_length_m"),
+        ("friction on a fixed joint", edit("type = \"revolute\"\nname = \"pin\"\nmarker_i = \"rod_a\"\nmarker_j = \"crank_a\"", "type = \"fixed\"\nname = \"pin\"\nmarker_i = \"rod_a\"\nmarker_j = \"crank_a\"\nfriction = { mu_static = 0.1, transition_speed_mps = 1e-3 }"), Format::Toml, "joints[1].friction: a fixed joint takes no friction; friction fits revolute and cylindrical joints (a pin), ball joints (a ball) and prismatic joints (a slider)"),
+        ("unknown key in a friction table", edit("marker_j = \"crank_a\"", "marker_j = \"crank_a\"\nfriction = { mu = 0.1, transition_speed_mps = 1e-3, radius_m = 0.01, length_m = 0.02 }"), Format::Toml, "line 35, column 1: joints[1]: unknown field `mu`, expected one of `mu_static`, `mu_dynamic`, `transition_speed_mps`, `preload_n`, `radius_m`, `length_m`, `contact_length_m`"),
+        ("friction output of a joint without friction", edit("coordinates = [\"pivot\"]", "coordinates = [\"pivot\"]\nfriction = [\"pivot\"]"), Format::Toml, "outputs.friction[0]: joint \"pivot\" has no friction table; joints with one are: none"),
+        ("generalized-alpha on a model with friction", forward_with("marker_j = \"crank_a\"\nfriction = { mu_static = 0.1, transition_speed_mps = 1e-3, radius_m = 0.01, length_m = 0.02 }", "integrator = { method = \"generalized_alpha\", step = 1e-3 }"), Format::Toml, "analyses[0].integrator.method: generalized_alpha does not integrate joint friction, and joint \"pin\" has a friction table; use rk4 or dormand_prince"),
+        ("spectral radius above one", forward_with("marker_j = \"crank_a\"", "integrator = { method = \"generalized_alpha\", spectral_radius = 1.5, step = 1e-3 }"), Format::Toml, "analyses[0].integrator.spectral_radius: must be in [0, 1], got 1.5"),
+        ("zero tolerance of error control", forward_with("marker_j = \"crank_a\"", "integrator = { method = \"generalized_alpha\", step = 1e-3, error_control = { rtol = 0.0 } }"), Format::Toml, "analyses[0].integrator.error_control.rtol: must be positive and finite, got 0"),
         ("column named twice", edit("coordinates = [\"pivot\"]", "coordinates = [\"pivot\", \"pivot\"]"), Format::Toml, "outputs: the column \"pivot.rotation_rad\" would appear twice (a name shared by elements of different kinds, or an output asked for twice)"),
     ];
     assert!(cases.len() >= 20);

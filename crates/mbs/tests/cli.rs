@@ -166,6 +166,12 @@ fn convert_and_schema() {
         "pitch_point",
         "drop_dependent_rows",
         "coordinate_table",
+        "transition_speed_mps",
+        "contact_length_m",
+        "generalized_alpha",
+        "spectral_radius",
+        "error_control",
+        "modified",
     ] {
         assert!(s.contains(field), "{field}");
     }

@@ -73,3 +73,134 @@ fn the_json_example_is_its_toml_twin() {
     let json = mbs::read(&dir.join("pendulum.json")).unwrap();
     assert_eq!(toml, json);
 }
+
+/// A file with friction on each geometry (every field given, a dynamic
+/// coefficient and a preload among them) and a generalized-alpha analysis
+/// with error control: written in either format and read back, it is the
+/// same file, and both build the friction elements the file states.
+#[test]
+fn friction_and_generalized_alpha_read_write_and_read_back_the_same() {
+    use multibody::{FrictionGeometry, JointFriction};
+    let text = r#"
+name = "frictions"
+
+[[bodies]]
+name = "slider"
+mass = 1.0
+inertia = [0.01, 0.01, 0.01]
+
+[[bodies]]
+name = "wheel"
+mass = 1.0
+inertia = [0.01, 0.01, 0.01]
+
+[[bodies]]
+name = "knob"
+mass = 1.0
+inertia = [0.01, 0.01, 0.01]
+
+[[markers]]
+name = "o"
+body = "ground"
+
+[[markers]]
+name = "on_slider"
+body = "slider"
+
+[[markers]]
+name = "on_wheel"
+body = "wheel"
+
+[[markers]]
+name = "on_knob"
+body = "knob"
+
+[[joints]]
+type = "prismatic"
+name = "guide"
+marker_i = "on_slider"
+marker_j = "o"
+friction = { mu_static = 0.3, mu_dynamic = 0.2, transition_speed_mps = 1e-3, preload_n = 5.0, contact_length_m = 0.08 }
+
+[[joints]]
+type = "cylindrical"
+name = "axle"
+marker_i = "on_wheel"
+marker_j = "on_slider"
+friction = { mu_static = 0.1, transition_speed_mps = 2e-3, radius_m = 0.01, length_m = 0.03 }
+
+[[joints]]
+type = "ball"
+name = "socket"
+marker_i = "on_knob"
+marker_j = "on_wheel"
+friction = { mu_static = 0.05, mu_dynamic = 0.04, transition_speed_mps = 1e-4, radius_m = 0.012 }
+
+[[analyses]]
+type = "forward_dynamics"
+name = "run"
+time = { end = 1.0, steps = 10 }
+integrator = { method = "generalized_alpha", spectral_radius = 0.6, step = 1e-3, newton = "full", error_control = { rtol = 1e-6, atol_angle = 1e-8 } }
+
+[outputs]
+friction = ["guide", "axle", "socket"]
+energies = true
+"#;
+    let model = parse(text, Format::Toml).unwrap();
+    for format in [Format::Toml, Format::Json] {
+        let written = to_text(&model, format).unwrap();
+        let back: ModelFile = parse(&written, format).unwrap();
+        assert_eq!(back, model, "{format:?}");
+        assert_eq!(to_text(&back, format).unwrap(), written);
+    }
+    let law = |mu_static, mu_dynamic, transition_speed, preload, geometry| JointFriction {
+        mu_static,
+        mu_dynamic,
+        transition_speed,
+        preload,
+        geometry,
+    };
+    let expected = [
+        (
+            "guide",
+            law(
+                0.3,
+                0.2,
+                1e-3,
+                5.0,
+                FrictionGeometry::Slider { length: 0.08 },
+            ),
+        ),
+        (
+            "axle",
+            law(
+                0.1,
+                0.1,
+                2e-3,
+                0.0,
+                FrictionGeometry::Pin {
+                    radius: 0.01,
+                    length: 0.03,
+                },
+            ),
+        ),
+        (
+            "socket",
+            law(
+                0.05,
+                0.04,
+                1e-4,
+                0.0,
+                FrictionGeometry::Ball { radius: 0.012 },
+            ),
+        ),
+    ];
+    let built = mbs::build::build(&model, true).unwrap();
+    let frictions = built.model.frictions();
+    assert_eq!(frictions.len(), expected.len());
+    for (name, want) in expected {
+        let joint = built.joints[name];
+        let f = frictions.iter().find(|f| f.joint == joint).unwrap();
+        assert_eq!(f.friction, want, "{name}");
+    }
+}
