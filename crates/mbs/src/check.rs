@@ -34,6 +34,9 @@ pub struct JointReport {
     pub force_unique: [bool; 3],
     /// Which torque components are unique.
     pub torque_unique: [bool; 3],
+    /// Whether it has a friction element (loaded by its reaction, which
+    /// must then be unique).
+    pub friction: bool,
 }
 
 /// The result of `mbs check`.
@@ -115,6 +118,7 @@ fn assess(built: &Built, t: f64) -> multibody::Result<(Vec<EquationRef>, Vec<Joi
             bodies: j.bodies().len(),
             force_unique,
             torque_unique,
+            friction: model.friction_of(id).is_some(),
         });
     }
     Ok((report.dropped, joints))
@@ -251,11 +255,17 @@ impl fmt::Display for CheckReport {
                     .into_iter()
                     .filter(|s| !s.is_empty())
                     .collect();
-                format!("not unique: {} (world)", parts.join(", "))
+                let verdict = format!("not unique: {} (world)", parts.join(", "));
+                if j.friction {
+                    format!("{verdict}; so is the normal load of its friction")
+                } else {
+                    verdict
+                }
             };
+            let friction = if j.friction { ", friction" } else { "" };
             writeln!(
                 f,
-                "  {} ({}, {} equations): {verdict}",
+                "  {} ({}, {} equations{friction}): {verdict}",
                 j.name, j.kind, j.equations
             )?;
         }

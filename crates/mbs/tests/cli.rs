@@ -75,6 +75,39 @@ fn check_reports_dof_and_redundant_equations() {
     );
 }
 
+/// A joint with friction is marked; in the overconstrained four-bar its
+/// reaction, and so its friction's normal load, is one of many, and the
+/// check says so. The driven pendulum's pin carries a unique reaction.
+#[test]
+fn check_marks_friction_and_its_undetermined_load() {
+    let o = mbs(&["check", &example("pendulum_friction.toml")]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(
+        out.contains("  pin (revolute, 5 equations, friction): reactions unique"),
+        "{out}"
+    );
+    let dir = temp_dir("check-friction");
+    let four_bar = std::fs::read_to_string(example("four_bar_revolutes.toml")).unwrap();
+    let pivot = "marker_i = \"crank_o\"\nmarker_j = \"o\"\n";
+    assert_eq!(four_bar.matches(pivot).count(), 1);
+    let with_friction = four_bar.replacen(
+        pivot,
+        &format!("{pivot}friction = {{ mu_static = 0.1, transition_speed_mps = 1e-3, radius_m = 0.01, length_m = 0.02 }}\n"),
+        1,
+    );
+    let file = dir.join("four_bar_friction.toml");
+    std::fs::write(&file, with_friction).unwrap();
+    let o = mbs(&["check", file.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(
+        out.contains("  pivot_o (revolute, 5 equations, friction): not unique: force z, torque xy (world); so is the normal load of its friction"),
+        "{out}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// `run` writes the table (unique headers with units), the summary and the
 /// plot; a second run into the same directory replaces them.
 #[test]
