@@ -607,3 +607,76 @@ fn generalized_alpha_pendulum_period_is_the_elliptic_closed_form() {
         "energy deviations {energy} and {halved_energy}"
     );
 }
+
+/// Forward dynamics of the driven pendulum with pin friction: the motion is
+/// the driver's, theta = w t, so the kinetic energy stays m (w L)^2 / 2 +
+/// J w^2 / 2, and the energy the friction dissipates is the integral of
+/// its power (see `pin_friction_adds_mu_r_times_the_pin_force_to_the_driver_torque`),
+///
+/// ```text
+/// E_d(t) = integral_0^t mu r |F(w t')| s / sqrt(s^2 + v_t^2) w dt',
+/// ```
+///
+/// integrated here by Simpson's rule on 4000 intervals per row (error
+/// ~1e-14 J). The driver's work is then the rise of the potential energy,
+/// m G L (1 - cos theta), plus E_d; the balance (kinetic + potential -
+/// works + dissipated) stays at its start. The integrator's tolerance
+/// (rtol 1e-10) and its quadrature of the powers over the stages bound the
+/// works' errors to 1e-8 of m G L.
+#[test]
+fn driven_pendulum_dissipates_the_integral_of_its_friction_power() {
+    let file = load("pendulum_friction.toml");
+    let r = &run(&file)[1];
+    let (m, l, g, w): (f64, f64, f64, f64) = (2.0, 0.5, 9.81, 6.0);
+    let (mu, rad, vt): (f64, f64, f64) = (0.15, 0.01, 1e-4);
+    let s = rad * w;
+    let power = |t: f64| {
+        let th = w * t;
+        let f = m * (w.powi(4) * l * l + g * g + 2.0 * w * w * l * g * th.cos()).sqrt();
+        mu * rad * f * s / (s * s + vt * vt).sqrt() * w
+    };
+    let simpson = |t: f64| {
+        let n = 4000;
+        let h = t / n as f64;
+        (0..=n)
+            .map(|k| {
+                let c = if k == 0 || k == n {
+                    1.0
+                } else if k % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                c * power(k as f64 * h)
+            })
+            .sum::<f64>()
+            * h
+            / 3.0
+    };
+    let tol = 1e-8 * m * g * l;
+    let t = col(r, "time_s");
+    let dissipated = col(r, "dissipated_energy_j");
+    let driver = col(r, "driver_work_j");
+    let balance = col(r, "energy_balance_j");
+    for (k, &tk) in t.iter().enumerate() {
+        let e_d = simpson(tk);
+        assert!(
+            (dissipated[k] - e_d).abs() < tol,
+            "t {tk}: dissipated {} vs {e_d}",
+            dissipated[k]
+        );
+        let rise = m * g * l * (1.0 - (w * tk).cos());
+        assert!(
+            (driver[k] - (rise + e_d)).abs() < tol,
+            "t {tk}: driver work {} vs {}",
+            driver[k],
+            rise + e_d
+        );
+        assert!(
+            (balance[k] - balance[0]).abs() < tol,
+            "t {tk}: balance {}",
+            balance[k]
+        );
+    }
+    assert!(dissipated.last().unwrap() > &0.3, "the friction dissipates");
+}
