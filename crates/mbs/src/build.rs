@@ -108,7 +108,7 @@ pub fn rotation(path: &str, o: &Orientation) -> Result<Rot> {
 }
 
 /// "a, b, c" or "none".
-fn listing<'a>(names: impl Iterator<Item = &'a str>) -> String {
+pub(crate) fn listing<'a>(names: impl Iterator<Item = &'a str>) -> String {
     let v: Vec<&str> = names.collect();
     if v.is_empty() {
         "none".into()

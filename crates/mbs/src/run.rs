@@ -1,7 +1,7 @@
 //! Running a file's analyses: each from the model's initial state, one row
 //! of the requested outputs per output time.
 
-use crate::build::{build, Built};
+use crate::build::{build, listing, Built};
 use crate::error::{analysis_error, invalid, Result};
 use crate::schema::*;
 use multibody::analysis::{
@@ -49,16 +49,6 @@ enum Request {
 }
 
 const XYZ: [&str; 3] = ["x", "y", "z"];
-
-/// "a, b, c" or "none".
-fn listing<'a>(names: impl Iterator<Item = &'a str>) -> String {
-    let v: Vec<&str> = names.collect();
-    if v.is_empty() {
-        "none".into()
-    } else {
-        v.join(", ")
-    }
-}
 
 /// Whether a joint of the file has a friction table.
 fn has_friction(j: &JointSpec) -> bool {
