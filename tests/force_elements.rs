@@ -2,12 +2,9 @@
 //! reported as an error.
 
 mod support;
-use support::slider_crank;
+use support::{slider_crank, solved_start};
 
-use multibody::analysis::{
-    applied_power, assemble, inverse_dynamics, inverse_dynamics_step, project_velocities,
-    AssemblyOptions, InverseDynamicsOptions,
-};
+use multibody::analysis::{applied_power, assemble, inverse_dynamics_step, AssemblyOptions};
 use multibody::{
     Body, DrivenCoordinate, ForceElement, ModelBuilder, MotionProfile, MultibodyError, Rot, State,
     Vec3, Workspace,
@@ -45,23 +42,7 @@ fn spring_damper_on_a_slider() {
     )
     .unwrap();
     let model = b.build().unwrap();
-    let mut state = State::initial(&model);
-    let mut ws = Workspace::new(&model).unwrap();
-    assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    project_velocities(
-        &model,
-        &mut state,
-        &mut ws,
-        &InverseDynamicsOptions::default(),
-    )
-    .unwrap();
-    inverse_dynamics(
-        &model,
-        &mut state,
-        &mut ws,
-        &InverseDynamicsOptions::default(),
-    )
-    .unwrap();
+    let (state, mut ws) = solved_start(&model);
     let tension = k * (x - l0) + c * v;
     let a = -tension / m;
     assert!(

@@ -14,13 +14,13 @@ use multibody::analysis::{
 };
 use multibody::math::frame_from_z_axis;
 use multibody::{
-    Body, DrivenCoordinate, ForceElement, FrictionGeometry, GearPair, JointFriction, ModelBuilder,
-    MotionProfile, Rot, State, Vec3, Workspace,
+    Body, BodyId, DrivenCoordinate, DriverId, ForceElement, FrictionGeometry, GearPair,
+    JointFriction, JointId, ModelBuilder, MotionProfile, Rot, State, Vec3, Workspace,
 };
 use std::sync::Arc;
 
 mod support;
-use support::solved_start;
+use support::{motor, solved_start};
 
 const G: f64 = 9.81;
 
@@ -38,6 +38,36 @@ fn law(mu_s: f64, mu_d: f64, vt: f64, geometry: FrictionGeometry) -> JointFricti
 fn factor(mu_s: f64, mu_d: f64, vt: f64, s: f64) -> f64 {
     let mu = mu_d + (mu_s - mu_d) * (-(s / vt).powi(2)).exp();
     mu * s / (s * s + vt * vt).sqrt()
+}
+
+/// A driver named "push" sliding `joint` at `rate` [m/s] from 0.
+fn push(b: &mut ModelBuilder, joint: JointId, rate: f64) -> DriverId {
+    let profile = MotionProfile::ConstantVelocity { initial: 0.0, rate };
+    b.add_driver("push", joint, DrivenCoordinate::Translation, profile)
+        .unwrap()
+}
+
+/// `bob` hung from a pin about world y at the origin: a revolute "pin"
+/// between a marker at `pin_on_bob_b` (in the bob's frame) and the ground.
+fn hang_on_a_pin(b: &mut ModelBuilder, bob: Body, pin_on_bob_b: Vec3) -> JointId {
+    let axis = frame_from_z_axis(&Vec3::y());
+    let bob = b.add_body(bob).unwrap();
+    let pin_b = b.add_marker("pin_b", bob, pin_on_bob_b, axis).unwrap();
+    let pin_g = b
+        .add_marker("pin_g", b.ground(), Vec3::zeros(), axis)
+        .unwrap();
+    b.revolute("pin", pin_b, pin_g).unwrap()
+}
+
+/// The turntable (1 kg) and the disc (mass `mb`) of the ball-friction tests.
+fn table_and_disc(b: &mut ModelBuilder, mb: f64) -> (BodyId, BodyId) {
+    let table = b
+        .add_body(Body::new("table", 1.0, [0.01, 0.01, 0.02]))
+        .unwrap();
+    let disc = b
+        .add_body(Body::new("disc", mb, [0.02, 0.02, 0.04]))
+        .unwrap();
+    (table, disc)
 }
 
 /// A block of mass m driven at constant speed v along an incline of angle
@@ -72,17 +102,7 @@ fn block_on_an_incline_in_both_directions_and_the_stick_band() {
             law(mu_s, mu_d, vt, FrictionGeometry::Slider { length: 0.1 }),
         )
         .unwrap();
-        let push = b
-            .add_driver(
-                "push",
-                slide,
-                DrivenCoordinate::Translation,
-                MotionProfile::ConstantVelocity {
-                    initial: 0.0,
-                    rate: v,
-                },
-            )
-            .unwrap();
+        let push = push(&mut b, slide, v);
         let model = b.build().unwrap();
         let (state, ws) = solved_start(&model);
         let sol = Solution::of(&model, &state, &ws).unwrap();
@@ -139,30 +159,11 @@ fn driven_pendulum(mu: f64, r: f64, vt: f64, geometry: FrictionGeometry) {
     let (m, l, j, w) = (2.0, 0.5, 0.03, 6.0);
     let mut b = ModelBuilder::new();
     b.gravity(Vec3::new(0.0, 0.0, -G));
-    let axis = frame_from_z_axis(&Vec3::y());
-    let bob = b
-        .add_body(Body::new("bob", m, [j, j, j]).at(Vec3::new(0.0, 0.0, -l), Rot::identity()))
-        .unwrap();
-    let pin_b = b
-        .add_marker("pin_b", bob, Vec3::new(0.0, 0.0, l), axis)
-        .unwrap();
-    let pin_g = b
-        .add_marker("pin_g", b.ground(), Vec3::zeros(), axis)
-        .unwrap();
-    let pin = b.revolute("pin", pin_b, pin_g).unwrap();
+    let bob = Body::new("bob", m, [j, j, j]).at(Vec3::new(0.0, 0.0, -l), Rot::identity());
+    let pin = hang_on_a_pin(&mut b, bob, Vec3::new(0.0, 0.0, l));
     b.add_friction("pin_friction", pin, law(mu, mu, vt, geometry))
         .unwrap();
-    let motor = b
-        .add_driver(
-            "motor",
-            pin,
-            DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity {
-                initial: 0.0,
-                rate: w,
-            },
-        )
-        .unwrap();
+    let motor = motor(&mut b, pin, 0.0, w);
     let model = b.build().unwrap();
     let (mut state, mut ws) = solved_start(&model);
     let opts = AssemblyOptions::default();
@@ -212,17 +213,8 @@ fn power_balance_of_a_harmonically_driven_pendulum_with_pin_friction() {
     let (amplitude, big_w) = (1.2, 5.0);
     let mut b = ModelBuilder::new();
     b.gravity(Vec3::new(0.0, 0.0, -G));
-    let axis = frame_from_z_axis(&Vec3::y());
-    let bob = b
-        .add_body(Body::new("bob", m, inertia).at(Vec3::new(0.0, e, -l), Rot::identity()))
-        .unwrap();
-    let pin_b = b
-        .add_marker("pin_b", bob, Vec3::new(0.0, -e, l), axis)
-        .unwrap();
-    let pin_g = b
-        .add_marker("pin_g", b.ground(), Vec3::zeros(), axis)
-        .unwrap();
-    let pin = b.revolute("pin", pin_b, pin_g).unwrap();
+    let bob = Body::new("bob", m, inertia).at(Vec3::new(0.0, e, -l), Rot::identity());
+    let pin = hang_on_a_pin(&mut b, bob, Vec3::new(0.0, -e, l));
     let geometry = FrictionGeometry::Pin {
         radius: 0.01,
         length: 0.03,
@@ -243,13 +235,8 @@ fn power_balance_of_a_harmonically_driven_pendulum_with_pin_friction() {
         )
         .unwrap();
     let model = b.build().unwrap();
-    let mut state = State::initial(&model);
-    let mut ws = Workspace::new(&model).unwrap();
+    let (mut state, mut ws) = solved_start(&model);
     let opts = AssemblyOptions::default();
-    assemble(&model, &mut state, &mut ws, &opts).unwrap();
-    let io = InverseDynamicsOptions::default();
-    project_velocities(&model, &mut state, &mut ws, &io).unwrap();
-    inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
     let j = Vec3::new(inertia[0], inertia[1], inertia[2]);
     let g = Vec3::new(0.0, 0.0, -G);
     let scale = m * G * l * big_w;
@@ -289,12 +276,7 @@ fn ball_friction_on_a_turntable() {
     let (mb, mu, r, w, vt) = (4.0, 0.2, 0.015, 10.0, 1e-5);
     let mut b = ModelBuilder::new();
     b.gravity(Vec3::new(0.0, 0.0, -G));
-    let table = b
-        .add_body(Body::new("table", 1.0, [0.01, 0.01, 0.02]))
-        .unwrap();
-    let disc = b
-        .add_body(Body::new("disc", mb, [0.02, 0.02, 0.04]))
-        .unwrap();
+    let (table, disc) = table_and_disc(&mut b, mb);
     let g0 = b
         .add_marker("g0", b.ground(), Vec3::zeros(), Rot::identity())
         .unwrap();
@@ -313,17 +295,7 @@ fn ball_friction_on_a_turntable() {
         law(mu, mu, vt, FrictionGeometry::Ball { radius: r }),
     )
     .unwrap();
-    let motor = b
-        .add_driver(
-            "motor",
-            spin,
-            DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity {
-                initial: 0.0,
-                rate: w,
-            },
-        )
-        .unwrap();
+    let motor = motor(&mut b, spin, 0.0, w);
     let model = b.build().unwrap();
     let (state, ws) = solved_start(&model);
     let sol = Solution::of(&model, &state, &ws).unwrap();
@@ -378,24 +350,10 @@ fn sleeve_ends_carry_a_tilting_moment_on_a_guide() {
         };
         b.add_friction("guide_friction", slide, law(mu, mu, vt, geometry))
             .unwrap();
-        let push = b
-            .add_driver(
-                "push",
-                slide,
-                DrivenCoordinate::Translation,
-                MotionProfile::ConstantVelocity {
-                    initial: 0.0,
-                    rate: v,
-                },
-            )
-            .unwrap();
+        let push = push(&mut b, slide, v);
         let model = b.build().unwrap();
-        let mut state = State::initial(&model);
-        let mut ws = Workspace::new(&model).unwrap();
-        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-        let io = InverseDynamicsOptions::default();
-        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
-        let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+        let (state, ws) = solved_start(&model);
+        let sol = Solution::of(&model, &state, &ws).unwrap();
         let n = m * G * (1.0f64).max(2.0 * e_over_b);
         let fr = sol.joint_friction(slide).unwrap();
         assert!(
@@ -450,24 +408,10 @@ fn slider_moments_and_preload_load_the_guide() {
         let mut f = law(mu_s, mu_d, vt, FrictionGeometry::Slider { length: b_len });
         f.preload = p0;
         b.add_friction("slide_friction", slide, f).unwrap();
-        let push = b
-            .add_driver(
-                "push",
-                slide,
-                DrivenCoordinate::Translation,
-                MotionProfile::ConstantVelocity {
-                    initial: 0.0,
-                    rate: v,
-                },
-            )
-            .unwrap();
+        let push = push(&mut b, slide, v);
         let model = b.build().unwrap();
-        let mut state = State::initial(&model);
-        let mut ws = Workspace::new(&model).unwrap();
-        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-        let io = InverseDynamicsOptions::default();
-        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
-        let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+        let (state, ws) = solved_start(&model);
+        let sol = Solution::of(&model, &state, &ws).unwrap();
         let n = m * G + 2.0 * m * G * e.hypot(d) / b_len + p0;
         let fr = sol.joint_friction(slide).unwrap();
         assert!(
@@ -503,12 +447,7 @@ fn a_loaded_ball_slides_only_across_its_load() {
         let k = Vec3::new(beta.sin(), 0.0, beta.cos());
         let mut b = ModelBuilder::new();
         b.gravity(Vec3::new(0.0, 0.0, -G));
-        let table = b
-            .add_body(Body::new("table", 1.0, [0.01, 0.01, 0.02]))
-            .unwrap();
-        let disc = b
-            .add_body(Body::new("disc", mb, [0.02, 0.02, 0.04]))
-            .unwrap();
+        let (table, disc) = table_and_disc(&mut b, mb);
         let axes = frame_from_z_axis(&k);
         let g0 = b.add_marker("g0", b.ground(), Vec3::zeros(), axes).unwrap();
         let t_axis = b.add_marker("t_axis", table, Vec3::zeros(), axes).unwrap();
@@ -530,24 +469,10 @@ fn a_loaded_ball_slides_only_across_its_load() {
             law(mu, mu, vt, FrictionGeometry::LoadedBall { radius: r }),
         )
         .unwrap();
-        let motor = b
-            .add_driver(
-                "motor",
-                spin,
-                DrivenCoordinate::Rotation,
-                MotionProfile::ConstantVelocity {
-                    initial: 0.0,
-                    rate: w,
-                },
-            )
-            .unwrap();
+        let motor = motor(&mut b, spin, 0.0, w);
         let model = b.build().unwrap();
-        let mut state = State::initial(&model);
-        let mut ws = Workspace::new(&model).unwrap();
-        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-        let io = InverseDynamicsOptions::default();
-        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
-        let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+        let (state, ws) = solved_start(&model);
+        let sol = Solution::of(&model, &state, &ws).unwrap();
         let n = mb * G;
         let s = r * w * beta.sin();
         let want = mu * n * r * r * w * beta.sin().powi(2) / (s * s + vt * vt).sqrt();
@@ -623,17 +548,7 @@ fn mesh_friction_in_a_spur_pair() {
             law(mu, mu, vt, FrictionGeometry::Mesh { sliding_arm: a }),
         )
         .unwrap();
-        let motor = b
-            .add_driver(
-                "motor",
-                rev1,
-                DrivenCoordinate::Rotation,
-                MotionProfile::ConstantVelocity {
-                    initial: 0.0,
-                    rate: w1,
-                },
-            )
-            .unwrap();
+        let motor = motor(&mut b, rev1, 0.0, w1);
         b.add_force(
             "load",
             ForceElement::BodyTorque {
@@ -643,12 +558,8 @@ fn mesh_friction_in_a_spur_pair() {
         )
         .unwrap();
         let model = b.build().unwrap();
-        let mut state = State::initial(&model);
-        let mut ws = Workspace::new(&model).unwrap();
-        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-        let io = InverseDynamicsOptions::default();
-        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
-        let sol = inverse_dynamics(&model, &mut state, &mut ws, &io).unwrap();
+        let (state, ws) = solved_start(&model);
+        let sol = Solution::of(&model, &state, &ws).unwrap();
         let s = -1.0;
         let w2 = -w1 * r1 / r2;
         let wr = w1 - w2;
@@ -739,17 +650,7 @@ fn self_locking_wedge_converges_below_the_limit_and_is_an_error_beyond() {
             law(mu, mu, vt, FrictionGeometry::Slider { length: 0.1 }),
         )
         .unwrap();
-        let push = b
-            .add_driver(
-                "push",
-                drop,
-                DrivenCoordinate::Translation,
-                MotionProfile::ConstantVelocity {
-                    initial: 0.0,
-                    rate: -v,
-                },
-            )
-            .unwrap();
+        let push = push(&mut b, drop, -v);
         b.add_force(
             "load",
             ForceElement::PointForce {
@@ -811,27 +712,12 @@ fn friction_dissipates_energy_in_forward_dynamics() {
         let (m, l, j) = (1.5, 0.4, 0.02);
         let mut b = ModelBuilder::new();
         b.gravity(Vec3::new(0.0, 0.0, -G));
-        let axis = frame_from_z_axis(&Vec3::y());
         let theta0 = 1.0f64;
         let com = Vec3::new(l * theta0.sin(), 0.0, -l * theta0.cos());
-        let bob = b
-            .add_body(
-                Body::new("bob", m, [j, j, j])
-                    .at(com, Rot::from_scaled_axis(Vec3::new(0.0, -theta0, 0.0))),
-            )
-            .unwrap();
-        let pin_b = b
-            .add_marker(
-                "pin_b",
-                bob,
-                Rot::from_scaled_axis(Vec3::new(0.0, theta0, 0.0)) * -com,
-                axis,
-            )
-            .unwrap();
-        let pin_g = b
-            .add_marker("pin_g", b.ground(), Vec3::zeros(), axis)
-            .unwrap();
-        let pin = b.revolute("pin", pin_b, pin_g).unwrap();
+        let bob = Body::new("bob", m, [j, j, j])
+            .at(com, Rot::from_scaled_axis(Vec3::new(0.0, -theta0, 0.0)));
+        let pin_on_bob = Rot::from_scaled_axis(Vec3::new(0.0, theta0, 0.0)) * -com;
+        let pin = hang_on_a_pin(&mut b, bob, pin_on_bob);
         b.add_friction(
             "pin_friction",
             pin,

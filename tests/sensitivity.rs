@@ -24,12 +24,12 @@ use multibody::analysis::{
     AssemblyOptions, InverseDynamicsOptions, Parameter, Seed, Sensitivity,
 };
 use multibody::force::{ForceAt, ForceInput, ForceLaw};
-use multibody::math::frame_from_z_axis;
 use multibody::output::Frame;
-use multibody::{
-    Body, DrivenCoordinate, DriverId, JointId, JointKind, MarkerId, Model, ModelBuilder,
-    MotionProfile, Real, Rot, State, Vec3, Workspace,
-};
+use multibody::{DriverId, JointId, MarkerId, Model, Real, Rot, State, Vec3, Workspace};
+
+mod support;
+use support::motor;
+use support::slider_crank::{slider_crank_of, Rod, BUILT_IN};
 
 /// A spring on the slider along x: F = -k (x - x_ref), a force law with parameter k.
 #[derive(Debug)]
@@ -69,74 +69,16 @@ struct Mech {
 
 fn build(p: &[f64; 7]) -> Mech {
     let [r, l, m_rod, j_rod, g, omega, k] = *p;
-    let th = TH0;
-    let mut b = ModelBuilder::new();
-    b.gravity(Vec3::new(0.0, -g, 0.0));
-    let tip = Vec3::new(r * th.cos(), r * th.sin(), 0.0);
-    let x0 = r * th.cos() + (l * l - (r * th.sin()).powi(2)).sqrt();
-    let beta = -(r * th.sin() / l).asin();
-    let crank = b
-        .add_body(
-            Body::new("crank", 1.0, [1e-3, 1e-3, 2e-3])
-                .at(0.5 * tip, Rot::from_scaled_axis(Vec3::new(0.0, 0.0, th))),
-        )
-        .unwrap();
-    let rod_rot = Rot::from_scaled_axis(Vec3::new(0.0, 0.0, beta));
-    let rod = b
-        .add_body(
-            Body::new("rod", m_rod, [1e-4, j_rod, j_rod])
-                .at(0.5 * (tip + Vec3::new(x0, 0.0, 0.0)), rod_rot),
-        )
-        .unwrap();
-    let slider = b
-        .add_body(
-            Body::new("slider", 2.0, [1e-3, 1e-3, 1e-3])
-                .at(Vec3::new(x0, 0.0, 0.0), Rot::identity()),
-        )
-        .unwrap();
-    let g0 = b
-        .add_marker("g0", b.ground(), Vec3::zeros(), Rot::identity())
-        .unwrap();
-    let c0 = b
-        .add_marker("c0", crank, Vec3::new(-0.5 * r, 0.0, 0.0), Rot::identity())
-        .unwrap();
-    let c1 = b
-        .add_marker("c1", crank, Vec3::new(0.5 * r, 0.0, 0.0), Rot::identity())
-        .unwrap();
-    let r0 = b
-        .add_marker("r0", rod, Vec3::new(-0.5 * l, 0.0, 0.0), Rot::identity())
-        .unwrap();
-    let r1 = b
-        .add_marker("r1", rod, Vec3::new(0.5 * l, 0.0, 0.0), rod_rot.inverse())
-        .unwrap();
-    let s0 = b
-        .add_marker("s0", slider, Vec3::zeros(), frame_from_z_axis(&Vec3::x()))
-        .unwrap();
-    let gx = b
-        .add_marker(
-            "gx",
-            b.ground(),
-            Vec3::zeros(),
-            frame_from_z_axis(&Vec3::x()),
-        )
-        .unwrap();
-    let pin = b.revolute("crank_pin", c0, g0).unwrap();
-    let ball = b.ball("crank_rod", r0, c1).unwrap();
-    let cross = b
-        .add_joint("rod_slider", JointKind::Universal, r1, s0)
-        .unwrap();
-    let slide = b.prismatic("slide", s0, gx).unwrap();
-    let motor = b
-        .add_driver(
-            "motor",
-            pin,
-            DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity {
-                initial: TH0,
-                rate: omega,
-            },
-        )
-        .unwrap();
+    let rod = Rod {
+        mass: m_rod,
+        inertia: j_rod,
+    };
+    let gravity = Vec3::new(0.0, -g, 0.0);
+    let sc = slider_crank_of(r, l, TH0, gravity, Rot::identity(), &rod, &BUILT_IN);
+    let mut b = sc.builder;
+    let s0 = sc.slider_marker;
+    let (pin, ball, cross, slide) = (sc.crank_pin, sc.crank_rod, sc.rod_slider, sc.slide);
+    let motor = motor(&mut b, pin, TH0, omega);
     b.add_force_law(
         "spring",
         SliderSpring {

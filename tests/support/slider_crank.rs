@@ -21,11 +21,28 @@ pub const BUILT_IN: PinJoints = PinJoints {
     ball: |b, name, m, _| b.ball(name, m[0], m[1]).unwrap(),
 };
 
-/// The builder (no driver yet) and the crank and slide joints.
+/// The rod's mass [kg] and its moment of inertia about its centre of mass
+/// across its length (y and z) [kg m^2]; along it, 1e-4 kg m^2.
+pub struct Rod {
+    pub mass: f64,
+    pub inertia: f64,
+}
+
+/// The rod of [`slider_crank`].
+pub const ROD: Rod = Rod {
+    mass: 0.8,
+    inertia: 8e-3,
+};
+
+/// The builder (no driver yet), the joints, and the slider's marker.
 pub struct SliderCrank {
     pub builder: ModelBuilder,
     pub crank_pin: JointId,
+    pub crank_rod: JointId,
+    pub rod_slider: JointId,
     pub slide: JointId,
+    /// On the slider at its centre of mass, z along world x.
+    pub slider_marker: MarkerId,
     /// Slider position at the start [m].
     pub x0: f64,
 }
@@ -47,6 +64,19 @@ pub fn slider_crank_with(
     crank_marker_rot: Rot,
     pins: &PinJoints,
 ) -> SliderCrank {
+    slider_crank_of(r, l, th, gravity, crank_marker_rot, &ROD, pins)
+}
+
+/// As [`slider_crank_with`], with the rod `rod`.
+pub fn slider_crank_of(
+    r: f64,
+    l: f64,
+    th: f64,
+    gravity: Vec3,
+    crank_marker_rot: Rot,
+    rod: &Rod,
+    pins: &PinJoints,
+) -> SliderCrank {
     let mut b = ModelBuilder::new();
     b.gravity(gravity);
     let tip = Vec3::new(r * th.cos(), r * th.sin(), 0.0);
@@ -57,9 +87,9 @@ pub fn slider_crank_with(
         .add_body(Body::new("crank", 1.0, [1e-3, 1e-3, 2e-3]).at(0.5 * tip, crank_rot))
         .unwrap();
     let rod_rot = Rot::from_scaled_axis(Vec3::new(0.0, 0.0, beta));
-    let rod = b
+    let rod_body = b
         .add_body(
-            Body::new("rod", 0.8, [1e-4, 8e-3, 8e-3])
+            Body::new("rod", rod.mass, [1e-4, rod.inertia, rod.inertia])
                 .at(0.5 * (tip + Vec3::new(x0, 0.0, 0.0)), rod_rot),
         )
         .unwrap();
@@ -79,11 +109,21 @@ pub fn slider_crank_with(
         .add_marker("c1", crank, Vec3::new(0.5 * r, 0.0, 0.0), Rot::identity())
         .unwrap();
     let r0 = b
-        .add_marker("r0", rod, Vec3::new(-0.5 * l, 0.0, 0.0), Rot::identity())
+        .add_marker(
+            "r0",
+            rod_body,
+            Vec3::new(-0.5 * l, 0.0, 0.0),
+            Rot::identity(),
+        )
         .unwrap();
     // The universal's arms: z of the rod marker (world z) and z of the slider marker (world x).
     let r1 = b
-        .add_marker("r1", rod, Vec3::new(0.5 * l, 0.0, 0.0), rod_rot.inverse())
+        .add_marker(
+            "r1",
+            rod_body,
+            Vec3::new(0.5 * l, 0.0, 0.0),
+            rod_rot.inverse(),
+        )
         .unwrap();
     let s0 = b
         .add_marker("s0", slider, Vec3::zeros(), frame_from_z_axis(&Vec3::x()))
@@ -97,14 +137,18 @@ pub fn slider_crank_with(
         )
         .unwrap();
     let crank_pin = (pins.revolute)(&mut b, "crank_pin", [c0, g0], [crank, BodyId::GROUND]);
-    (pins.ball)(&mut b, "crank_rod", [r0, c1], [rod, crank]);
-    b.add_joint("rod_slider", JointKind::Universal, r1, s0)
+    let crank_rod = (pins.ball)(&mut b, "crank_rod", [r0, c1], [rod_body, crank]);
+    let rod_slider = b
+        .add_joint("rod_slider", JointKind::Universal, r1, s0)
         .unwrap();
     let slide = b.prismatic("slide", s0, gx).unwrap();
     SliderCrank {
         builder: b,
         crank_pin,
+        crank_rod,
+        rod_slider,
         slide,
+        slider_marker: s0,
         x0,
     }
 }
