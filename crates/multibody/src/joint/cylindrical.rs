@@ -3,12 +3,10 @@
 //! coordinates).
 
 use super::constraint::{
-    Constraint, ConstraintInput, ConstraintRows, Coordinate, CoordinateRow, Equation, Unit,
+    ConstraintInput, ConstraintRows, Coordinate, CoordinateRow, Equation, Unit,
 };
 use super::primitives::*;
-use super::MarkerPair;
 use crate::math::Real;
-use crate::model::handles::{BodyId, MarkerId};
 
 /// What each equation says.
 pub const EQUATIONS: [Equation; 4] = [
@@ -30,52 +28,28 @@ pub const COORDINATES: [Coordinate; 2] = [
     },
 ];
 
-/// A cylindrical joint between marker i (markers[0]) and marker j (markers[1]).
-#[derive(Debug, Clone, Copy)]
-pub struct Cylindrical {
-    pair: MarkerPair,
-}
-
-impl Cylindrical {
-    /// The joint between the two markers of `pair`.
-    pub fn new(pair: MarkerPair) -> Self {
-        Cylindrical { pair }
-    }
-}
-
-impl Constraint for Cylindrical {
-    fn kind(&self) -> &'static str {
-        "cylindrical"
-    }
-    fn markers(&self) -> &[MarkerId] {
-        &self.pair.markers
-    }
-    fn bodies(&self) -> &[BodyId] {
-        &self.pair.bodies
-    }
-    fn equations(&self) -> &[Equation] {
-        &EQUATIONS
-    }
-    fn evaluate<S: Real>(&self, input: &ConstraintInput<S>, rows: &mut ConstraintRows<S>) {
-        let (mi, mj, need) = (&input.markers[0], &input.markers[1], input.need);
-        let (wi, wj) = (mi.body.omega_w, mj.body.omega_w);
-        rows.put(0, &dot2(&mj.x_w(), mi, mj, need));
-        rows.put(1, &dot2(&mj.y_w(), mi, mj, need));
-        rows.put(2, &dot1(&mj.x_w(), &wj, &mi.z_w(), &wi, need));
-        rows.put(3, &dot1(&mj.y_w(), &wj, &mi.z_w(), &wi, need));
-    }
-    fn coordinates(&self) -> &[Coordinate] {
-        &COORDINATES
-    }
-    fn coordinate<S: Real>(&self, input: &ConstraintInput<S>, index: usize) -> CoordinateRow<S> {
-        match index {
-            0 => twist_coordinate(&input.markers[0], &input.markers[1]),
-            1 => displacement_coordinate(
-                &input.markers[1].z_w(),
-                &input.markers[0],
-                &input.markers[1],
-            ),
-            _ => unreachable!("cylindrical joints have 2 coordinate(s)"),
+two_marker_joint! {
+    /// A cylindrical joint between marker i (markers[0]) and marker j (markers[1]).
+    Cylindrical, "cylindrical", {
+        fn evaluate<S: Real>(&self, input: &ConstraintInput<S>, rows: &mut ConstraintRows<S>) {
+            let pair = MarkerPairKin::of(input);
+            pair.put_origin_on_z_axis(rows, 0);
+            pair.put_z_axes_parallel(rows, 2);
+        }
+        fn coordinates(&self) -> &[Coordinate] {
+            &COORDINATES
+        }
+        fn coordinate<S: Real>(
+            &self,
+            input: &ConstraintInput<S>,
+            index: usize,
+        ) -> CoordinateRow<S> {
+            let pair = MarkerPairKin::of(input);
+            match index {
+                0 => pair.twist(),
+                1 => pair.displacement(&pair.mj.z_w()),
+                _ => unreachable!("cylindrical joints have 2 coordinate(s)"),
+            }
         }
     }
 }

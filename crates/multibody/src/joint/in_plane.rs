@@ -2,12 +2,10 @@
 //! equation). Its coordinates are the origin's position along x_j and y_j.
 
 use super::constraint::{
-    Constraint, ConstraintInput, ConstraintRows, Coordinate, CoordinateRow, Equation, Unit,
+    ConstraintInput, ConstraintRows, Coordinate, CoordinateRow, Equation, Unit,
 };
 use super::primitives::*;
-use super::MarkerPair;
 use crate::math::Real;
-use crate::model::handles::{BodyId, MarkerId};
 
 /// What each equation says.
 pub const EQUATIONS: [Equation; 1] = [Equation::length("in-plane: origin i in the xy plane of j")];
@@ -24,52 +22,27 @@ pub const COORDINATES: [Coordinate; 2] = [
     },
 ];
 
-/// A in-plane joint between marker i (markers[0]) and marker j (markers[1]).
-#[derive(Debug, Clone, Copy)]
-pub struct InPlane {
-    pair: MarkerPair,
-}
-
-impl InPlane {
-    /// The joint between the two markers of `pair`.
-    pub fn new(pair: MarkerPair) -> Self {
-        InPlane { pair }
-    }
-}
-
-impl Constraint for InPlane {
-    fn kind(&self) -> &'static str {
-        "in-plane"
-    }
-    fn markers(&self) -> &[MarkerId] {
-        &self.pair.markers
-    }
-    fn bodies(&self) -> &[BodyId] {
-        &self.pair.bodies
-    }
-    fn equations(&self) -> &[Equation] {
-        &EQUATIONS
-    }
-    fn evaluate<S: Real>(&self, input: &ConstraintInput<S>, rows: &mut ConstraintRows<S>) {
-        let (mi, mj, need) = (&input.markers[0], &input.markers[1], input.need);
-        rows.put(0, &dot2(&mj.z_w(), mi, mj, need));
-    }
-    fn coordinates(&self) -> &[Coordinate] {
-        &COORDINATES
-    }
-    fn coordinate<S: Real>(&self, input: &ConstraintInput<S>, index: usize) -> CoordinateRow<S> {
-        match index {
-            0 => displacement_coordinate(
-                &input.markers[1].x_w(),
-                &input.markers[0],
-                &input.markers[1],
-            ),
-            1 => displacement_coordinate(
-                &input.markers[1].y_w(),
-                &input.markers[0],
-                &input.markers[1],
-            ),
-            _ => unreachable!("in-plane joints have 2 coordinate(s)"),
+two_marker_joint! {
+    /// A in-plane joint between marker i (markers[0]) and marker j (markers[1]).
+    InPlane, "in-plane", {
+        fn evaluate<S: Real>(&self, input: &ConstraintInput<S>, rows: &mut ConstraintRows<S>) {
+            let pair = MarkerPairKin::of(input);
+            rows.put(0, &pair.along_j(&pair.mj.z_w()));
+        }
+        fn coordinates(&self) -> &[Coordinate] {
+            &COORDINATES
+        }
+        fn coordinate<S: Real>(
+            &self,
+            input: &ConstraintInput<S>,
+            index: usize,
+        ) -> CoordinateRow<S> {
+            let pair = MarkerPairKin::of(input);
+            match index {
+                0 => pair.displacement(&pair.mj.x_w()),
+                1 => pair.displacement(&pair.mj.y_w()),
+                _ => unreachable!("in-plane joints have 2 coordinate(s)"),
+            }
         }
     }
 }

@@ -5,6 +5,43 @@
 //! (on body j, the reference). Its reaction is reported as the action ON
 //! body i BY body j (and the opposite on j).
 
+/// A built-in two-marker joint: its struct over a [`MarkerPair`], `new`, and
+/// the [`Constraint`] impl whose kind, markers, bodies and equations (the
+/// module's `EQUATIONS`) follow from the pair; the rest of the impl
+/// (`evaluate`, coordinates, ...) is given in braces.
+macro_rules! two_marker_joint {
+    ($(#[$attr:meta])* $name:ident, $kind:literal, { $($rest:tt)* }) => {
+        $(#[$attr])*
+        #[derive(Debug, Clone, Copy)]
+        pub struct $name {
+            pair: $crate::joint::MarkerPair,
+        }
+
+        impl $name {
+            /// The joint between the two markers of `pair`.
+            pub fn new(pair: $crate::joint::MarkerPair) -> Self {
+                $name { pair }
+            }
+        }
+
+        impl $crate::joint::Constraint for $name {
+            fn kind(&self) -> &'static str {
+                $kind
+            }
+            fn markers(&self) -> &[$crate::model::handles::MarkerId] {
+                &self.pair.markers
+            }
+            fn bodies(&self) -> &[$crate::model::handles::BodyId] {
+                &self.pair.bodies
+            }
+            fn equations(&self) -> &[$crate::joint::Equation] {
+                &EQUATIONS
+            }
+            $($rest)*
+        }
+    };
+}
+
 pub mod ball;
 pub mod constraint;
 pub mod coupler;

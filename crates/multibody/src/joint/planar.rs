@@ -5,12 +5,10 @@
 //! mechanism in 3-D without redundant equations.
 
 use super::constraint::{
-    Constraint, ConstraintInput, ConstraintRows, Coordinate, CoordinateRow, Equation, Unit,
+    ConstraintInput, ConstraintRows, Coordinate, CoordinateRow, Equation, Unit,
 };
 use super::primitives::*;
-use super::MarkerPair;
 use crate::math::Real;
-use crate::model::handles::{BodyId, MarkerId};
 
 /// What each equation says.
 pub const EQUATIONS: [Equation; 3] = [
@@ -35,56 +33,29 @@ pub const COORDINATES: [Coordinate; 3] = [
     },
 ];
 
-/// A planar joint between marker i (markers[0]) and marker j (markers[1]).
-#[derive(Debug, Clone, Copy)]
-pub struct Planar {
-    pair: MarkerPair,
-}
-
-impl Planar {
-    /// The joint between the two markers of `pair`.
-    pub fn new(pair: MarkerPair) -> Self {
-        Planar { pair }
-    }
-}
-
-impl Constraint for Planar {
-    fn kind(&self) -> &'static str {
-        "planar"
-    }
-    fn markers(&self) -> &[MarkerId] {
-        &self.pair.markers
-    }
-    fn bodies(&self) -> &[BodyId] {
-        &self.pair.bodies
-    }
-    fn equations(&self) -> &[Equation] {
-        &EQUATIONS
-    }
-    fn evaluate<S: Real>(&self, input: &ConstraintInput<S>, rows: &mut ConstraintRows<S>) {
-        let (mi, mj, need) = (&input.markers[0], &input.markers[1], input.need);
-        let (wi, wj) = (mi.body.omega_w, mj.body.omega_w);
-        rows.put(0, &dot1(&mj.x_w(), &wj, &mi.z_w(), &wi, need));
-        rows.put(1, &dot1(&mj.y_w(), &wj, &mi.z_w(), &wi, need));
-        rows.put(2, &dot2(&mj.z_w(), mi, mj, need));
-    }
-    fn coordinates(&self) -> &[Coordinate] {
-        &COORDINATES
-    }
-    fn coordinate<S: Real>(&self, input: &ConstraintInput<S>, index: usize) -> CoordinateRow<S> {
-        match index {
-            0 => displacement_coordinate(
-                &input.markers[1].x_w(),
-                &input.markers[0],
-                &input.markers[1],
-            ),
-            1 => displacement_coordinate(
-                &input.markers[1].y_w(),
-                &input.markers[0],
-                &input.markers[1],
-            ),
-            2 => twist_coordinate(&input.markers[0], &input.markers[1]),
-            _ => unreachable!("planar joints have 3 coordinate(s)"),
+two_marker_joint! {
+    /// A planar joint between marker i (markers[0]) and marker j (markers[1]).
+    Planar, "planar", {
+        fn evaluate<S: Real>(&self, input: &ConstraintInput<S>, rows: &mut ConstraintRows<S>) {
+            let pair = MarkerPairKin::of(input);
+            pair.put_z_axes_parallel(rows, 0);
+            rows.put(2, &pair.along_j(&pair.mj.z_w()));
+        }
+        fn coordinates(&self) -> &[Coordinate] {
+            &COORDINATES
+        }
+        fn coordinate<S: Real>(
+            &self,
+            input: &ConstraintInput<S>,
+            index: usize,
+        ) -> CoordinateRow<S> {
+            let pair = MarkerPairKin::of(input);
+            match index {
+                0 => pair.displacement(&pair.mj.x_w()),
+                1 => pair.displacement(&pair.mj.y_w()),
+                2 => pair.twist(),
+                _ => unreachable!("planar joints have 3 coordinate(s)"),
+            }
         }
     }
 }

@@ -6,7 +6,7 @@
 //! Names: a vector fixed on body j is `..._of_j_w` (world components);
 //! `omega_i_w` is body i's angular velocity.
 
-use super::constraint::{CoordinateRow, Jac, Need, Row2};
+use super::constraint::{ConstraintInput, ConstraintRows, CoordinateRow, Jac, Need, Row2};
 use crate::kinematics::MarkerKin;
 use crate::math::{twist_about_z, Real, V3};
 
@@ -198,4 +198,86 @@ pub fn displacement_coordinate<S: Real>(
 pub fn world_axes<S: Real>() -> [V3<S>; 3] {
     let (z, o) = (S::zero(), S::one());
     [V3::new(o, z, z), V3::new(z, o, z), V3::new(z, z, o)]
+}
+
+/// Marker i and marker j of a two-marker joint at one evaluation, with the
+/// equation groups the built-in joints are assembled from.
+#[derive(Clone, Copy)]
+pub struct MarkerPairKin<'a, S: Real> {
+    /// Marker i (on body i, the first).
+    pub mi: &'a MarkerKin<S>,
+    /// Marker j (on body j, the reference).
+    pub mj: &'a MarkerKin<S>,
+    /// What to compute.
+    pub need: Need,
+}
+
+impl<'a, S: Real> MarkerPairKin<'a, S> {
+    /// The first two markers of `input`.
+    #[inline(always)]
+    pub fn of(input: &ConstraintInput<'a, S>) -> Self {
+        MarkerPairKin {
+            mi: &input.markers[0],
+            mj: &input.markers[1],
+            need: input.need,
+        }
+    }
+
+    /// [`dot1`]: `a` fixed on body j perpendicular to `b` fixed on body i.
+    #[inline(always)]
+    pub fn perpendicular(&self, a_of_j_w: &V3<S>, b_of_i_w: &V3<S>) -> Row2<S> {
+        let (wi, wj) = (self.mi.body.omega_w, self.mj.body.omega_w);
+        dot1(a_of_j_w, &wj, b_of_i_w, &wi, self.need)
+    }
+
+    /// [`dot2`]: the distance between the origins along `a` fixed on body j.
+    #[inline(always)]
+    pub fn along_j(&self, a_of_j_w: &V3<S>) -> Row2<S> {
+        dot2(a_of_j_w, self.mi, self.mj, self.need)
+    }
+
+    /// Rows `first..first + 3`: the origins coincide along world x, y, z.
+    #[inline(always)]
+    pub fn put_origins_coincide(&self, rows: &mut ConstraintRows<S>, first: usize) {
+        let [ex, ey, ez] = world_axes::<S>();
+        rows.put(first, &point_along(&ex, self.mi, self.mj, self.need));
+        rows.put(first + 1, &point_along(&ey, self.mi, self.mj, self.need));
+        rows.put(first + 2, &point_along(&ez, self.mi, self.mj, self.need));
+    }
+
+    /// Rows `first`, `first + 1`: origin i on axis z_j (along x_j, along y_j).
+    #[inline(always)]
+    pub fn put_origin_on_z_axis(&self, rows: &mut ConstraintRows<S>, first: usize) {
+        rows.put(first, &self.along_j(&self.mj.x_w()));
+        rows.put(first + 1, &self.along_j(&self.mj.y_w()));
+    }
+
+    /// Rows `first`, `first + 1`: z_i parallel to z_j (z_i perpendicular to
+    /// x_j and to y_j).
+    #[inline(always)]
+    pub fn put_z_axes_parallel(&self, rows: &mut ConstraintRows<S>, first: usize) {
+        rows.put(first, &self.perpendicular(&self.mj.x_w(), &self.mi.z_w()));
+        rows.put(
+            first + 1,
+            &self.perpendicular(&self.mj.y_w(), &self.mi.z_w()),
+        );
+    }
+
+    /// Row `first`: no twist about z (y_i perpendicular to x_j).
+    #[inline(always)]
+    pub fn put_no_twist(&self, rows: &mut ConstraintRows<S>, first: usize) {
+        rows.put(first, &self.perpendicular(&self.mj.x_w(), &self.mi.y_w()));
+    }
+
+    /// [`displacement_coordinate`] along `a` fixed on body j.
+    #[inline(always)]
+    pub fn displacement(&self, a_of_j_w: &V3<S>) -> CoordinateRow<S> {
+        displacement_coordinate(a_of_j_w, self.mi, self.mj)
+    }
+
+    /// [`twist_coordinate`]: the rotation of marker i about z_j.
+    #[inline(always)]
+    pub fn twist(&self) -> CoordinateRow<S> {
+        twist_coordinate(self.mi, self.mj)
+    }
 }
