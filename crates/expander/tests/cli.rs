@@ -3,25 +3,10 @@
 
 use std::collections::HashSet;
 use std::path::Path;
-use std::process::{Output, Stdio};
+use std::process::Stdio;
 
 mod support;
-use support::{bin, expander, files_in, temp_dir};
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// The header and the rows of a CSV file.
-fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
-    (header, rows)
-}
+use support::{bin, expander, files_in, read_csv, stderr, temp_dir};
 
 /// Every CSV in `dir` has unique column names and full rows; no temporary file is left.
 fn check_dir(dir: &Path) {

@@ -1,18 +1,11 @@
 //! `expander optimize` and the counterweight parameters: help, files,
 //! errors, and the default run unchanged by an empty or massless counterweight.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Output;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_expander"))
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("expander-opt-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+mod support;
+use support::{bin, temp_dir};
 
 fn run(args: &[&str], out: &Path) -> Output {
     bin()

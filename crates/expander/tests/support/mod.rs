@@ -1,5 +1,5 @@
 //! Running the `expander` command in the tests: the binary, a fresh
-//! temporary directory, the files of a directory.
+//! temporary directory, the files of a directory, standard error, CSV files.
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
@@ -32,4 +32,20 @@ pub fn files_in(dir: &Path) -> Vec<String> {
 /// The command with `args` and `--out out`.
 pub fn expander(args: &[&str], out: &Path) -> Output {
     bin().args(args).arg("--out").arg(out).output().unwrap()
+}
+
+/// Standard error of a finished command, as text.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The header and the rows of a CSV file.
+pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
 }

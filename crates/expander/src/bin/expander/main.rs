@@ -81,15 +81,56 @@ enum Command {
     Sweep(sweep::SweepCli),
 }
 
-/// Options shared by the revolution subcommands.
-#[derive(Args, Default)]
-pub(crate) struct PaperArgs {
+/// The parameter file and the step count that overrides it.
+#[derive(Args, Default, Clone)]
+pub(crate) struct ParamsArgs {
     /// Parameter file (TOML); missing values take the paper's defaults.
     #[arg(long)]
     params: Option<PathBuf>,
     /// Steps per revolution (overrides the parameter file).
     #[arg(long)]
     steps: Option<usize>,
+}
+
+impl ParamsArgs {
+    /// The file's parameters (the paper's without one) with `--steps` applied.
+    pub(crate) fn load(&self) -> Result<ExpanderParams, ExpanderError> {
+        let mut p = load_params(self.params.as_deref())?;
+        if let Some(k) = self.steps {
+            p.operation.steps_per_revolution = k;
+        }
+        Ok(p)
+    }
+}
+
+/// The steam admission of a case.
+#[derive(Args, Default, Clone, Copy)]
+pub(crate) struct SteamArgs {
+    /// Filling angle [deg] (steam admission after top dead centre; default:
+    /// the parameter file's).
+    #[arg(long, conflicts_with = "no_steam", allow_negative_numbers = true)]
+    fill: Option<f64>,
+    /// No steam: zero pressure in every cylinder.
+    #[arg(long)]
+    no_steam: bool,
+}
+
+impl SteamArgs {
+    /// Sets the filling of `p` as asked (leaves the file's when neither is given).
+    pub(crate) fn apply(&self, p: &mut ExpanderParams) {
+        if self.no_steam {
+            p.operation.filling_deg = None;
+        } else if let Some(f) = self.fill {
+            p.operation.filling_deg = Some(f);
+        }
+    }
+}
+
+/// Options shared by the revolution subcommands.
+#[derive(Args, Default)]
+pub(crate) struct PaperArgs {
+    #[command(flatten)]
+    file: ParamsArgs,
     /// Output directory.
     #[arg(long, default_value = "out")]
     out: PathBuf,
@@ -100,12 +141,8 @@ pub(crate) struct RunArgs {
     /// Shaft speed [rpm].
     #[arg(long, allow_negative_numbers = true)]
     rpm: f64,
-    /// Filling angle [deg] (steam admission after top dead centre).
-    #[arg(long, conflicts_with = "no_steam", allow_negative_numbers = true)]
-    fill: Option<f64>,
-    /// No steam: zero pressure in every cylinder.
-    #[arg(long)]
-    no_steam: bool,
+    #[command(flatten)]
+    steam: SteamArgs,
     #[command(flatten)]
     common: PaperArgs,
 }
@@ -116,18 +153,10 @@ pub(crate) struct ExportArgs {
     /// Shaft speed [rpm] (positive).
     #[arg(long, allow_negative_numbers = true)]
     rpm: f64,
-    /// Filling angle [deg] (steam admission after top dead centre).
-    #[arg(long, conflicts_with = "no_steam", allow_negative_numbers = true)]
-    fill: Option<f64>,
-    /// No steam: zero pressure in every cylinder.
-    #[arg(long)]
-    no_steam: bool,
-    /// Parameter file (TOML); missing values take the paper's defaults.
-    #[arg(long)]
-    params: Option<PathBuf>,
-    /// Steps per revolution (overrides the parameter file).
-    #[arg(long)]
-    steps: Option<usize>,
+    #[command(flatten)]
+    steam: SteamArgs,
+    #[command(flatten)]
+    file: ParamsArgs,
     /// The model file to write (.toml or .json).
     #[arg(long, default_value = "expander.toml")]
     out: PathBuf,
@@ -137,11 +166,9 @@ impl ExportArgs {
     fn as_run(&self) -> RunArgs {
         RunArgs {
             rpm: self.rpm,
-            fill: self.fill,
-            no_steam: self.no_steam,
+            steam: self.steam,
             common: PaperArgs {
-                params: self.params.clone(),
-                steps: self.steps,
+                file: self.file.clone(),
                 out: PathBuf::new(),
             },
         }

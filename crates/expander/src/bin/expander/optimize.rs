@@ -1,6 +1,6 @@
 //! `expander optimize`: minimise figures of merit over parameter paths.
 
-use crate::{load_params, say};
+use crate::{say, ParamsArgs, SteamArgs};
 use clap::Args;
 use expander::error::{short_number, ExpanderError};
 use expander::params::Counterweight;
@@ -57,18 +57,10 @@ pub(crate) struct OptimizeArgs {
     /// Shaft speed [rpm] (default: the parameter file's).
     #[arg(long, allow_negative_numbers = true)]
     rpm: Option<f64>,
-    /// Filling angle [deg] (default: the parameter file's).
-    #[arg(long, conflicts_with = "no_steam", allow_negative_numbers = true)]
-    fill: Option<f64>,
-    /// No steam: zero pressure in every cylinder.
-    #[arg(long)]
-    no_steam: bool,
-    /// Parameter file (TOML); missing values take the paper's defaults.
-    #[arg(long)]
-    params: Option<PathBuf>,
-    /// Steps per revolution of every evaluation (overrides the parameter file).
-    #[arg(long)]
-    steps: Option<usize>,
+    #[command(flatten)]
+    steam: SteamArgs,
+    #[command(flatten)]
+    file: ParamsArgs,
     /// Add K point counterweights of zero mass to the parameters, to be
     /// varied: at radius R (the plate radius) and z = +-(l_pr + R) / 2,
     /// alternately on the plate's high side above O (angle 0) and on its
@@ -125,18 +117,11 @@ fn parse_limit(text: &str) -> Result<Limit, ExpanderError> {
 
 /// The case: parameter file, then the options that override it.
 fn base_params(args: &OptimizeArgs) -> Result<ExpanderParams, ExpanderError> {
-    let mut p = load_params(args.params.as_deref())?;
+    let mut p = args.file.load()?;
     if let Some(rpm) = args.rpm {
         p.operation.speed_rpm = rpm;
     }
-    if args.no_steam {
-        p.operation.filling_deg = None;
-    } else if let Some(fill) = args.fill {
-        p.operation.filling_deg = Some(fill);
-    }
-    if let Some(k) = args.steps {
-        p.operation.steps_per_revolution = k;
-    }
+    args.steam.apply(&mut p);
     let (r, l) = (p.geometry.plate_radius_m, p.geometry.rod_length_m);
     for k in 0..args.counterweights {
         let (z, angle) = if k % 2 == 0 {

@@ -1,6 +1,6 @@
 //! `expander paper` and `expander run`: constant-speed revolutions.
 
-use crate::{load_params, progress_bar, say, PaperArgs, RunArgs};
+use crate::{progress_bar, say, PaperArgs, RunArgs};
 use expander::error::{short_number, ExpanderError};
 use expander::report::figures::{self, Trace};
 use expander::report::files::OutputSet;
@@ -67,10 +67,7 @@ fn run_case(
 }
 
 pub(crate) fn paper(args: &PaperArgs) -> Result<(), ExpanderError> {
-    let mut base = load_params(args.params.as_deref())?;
-    if let Some(k) = args.steps {
-        base.operation.steps_per_revolution = k;
-    }
+    let base = args.file.load()?;
     base.validate()?;
     let mut set = OutputSet::create(&args.out)?;
     let mut lines = String::new();
@@ -112,17 +109,9 @@ pub(crate) fn paper(args: &PaperArgs) -> Result<(), ExpanderError> {
 /// The parameters of one operating point: the file's (or the defaults)
 /// with the speed, filling and step count of the command line, validated.
 pub(crate) fn operating_point(args: &RunArgs) -> Result<ExpanderParams, ExpanderError> {
-    let c = &args.common;
-    let mut p = load_params(c.params.as_deref())?;
+    let mut p = args.common.file.load()?;
     p.operation.speed_rpm = args.rpm;
-    if args.no_steam {
-        p.operation.filling_deg = None;
-    } else if let Some(f) = args.fill {
-        p.operation.filling_deg = Some(f);
-    }
-    if let Some(k) = c.steps {
-        p.operation.steps_per_revolution = k;
-    }
+    args.steam.apply(&mut p);
     p.validate()?;
     Ok(p)
 }
