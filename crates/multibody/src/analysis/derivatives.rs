@@ -216,8 +216,21 @@ pub fn evaluate_block_on(
             block.axes,
         ));
     }
+    evaluate_rows(state, block, frames, time, params, need, out);
+}
+
+/// Evaluates `block`'s rows in dual numbers from its marker frames.
+fn evaluate_rows(
+    state: &State,
+    block: &ConstraintBlock,
+    frames: &[MarkerKin<Dual>],
+    time: Dual,
+    params: &[Dual],
+    need: Need,
+    out: &mut DualRows,
+) {
     let input = ConstraintInput {
-        markers: &frames[..],
+        markers: frames,
         time,
         params,
         memory: &state.memory[block.memory.clone()],
@@ -322,21 +335,6 @@ pub(crate) fn evaluate_own_block_dual(
         many = values.iter().enumerate().map(dual_param).collect();
         &many
     };
-    let input = ConstraintInput {
-        markers: &frames[..ids.len()],
-        time: Dual::new(state.time, time_du),
-        params,
-        memory: &state.memory[block.memory.clone()],
-        need,
-    };
-    let mut rows = ConstraintRows::new(
-        need,
-        &mut out.phi,
-        &mut out.vel_rhs,
-        &mut out.gamma,
-        &mut out.jac,
-        block.bodies.len(),
-        &mut [],
-    );
-    Dual::evaluate_dyn(&*block.constraint, &input, &mut rows);
+    let time = Dual::new(state.time, time_du);
+    evaluate_rows(state, block, &frames[..ids.len()], time, params, need, out);
 }
