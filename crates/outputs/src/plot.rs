@@ -129,12 +129,7 @@ pub fn render(
     {
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let body = if title.is_empty() {
-            root.clone()
-        } else {
-            root.titled(title, (FONT, 26).into_font().style(FontStyle::Bold))
-                .map_err(err)?
-        };
+        let body = titled(&root, title, 26)?;
         for (panel, cell) in panels.iter().zip(body.split_evenly((rows, cols))) {
             draw_panel(&cell, panel)?;
         }
@@ -171,12 +166,7 @@ pub fn render_bars(
     {
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let area = if title.is_empty() {
-            root.clone()
-        } else {
-            root.titled(title, (FONT, 22).into_font().style(FontStyle::Bold))
-                .map_err(err)?
-        };
+        let area = titled(&root, title, 22)?;
         let n = bars.len() as i32;
         let mut chart = ChartBuilder::on(&area)
             .margin(MARGIN)
@@ -392,6 +382,21 @@ fn free_place(
             .any(|p| p.0 >= x - 4.0 && p.0 <= x + w + 4.0 && p.1 >= y - 4.0 && p.1 <= y + h + 4.0)
     })
     .map(|(pos, _, _)| pos)
+}
+
+/// The area under a bold title of `size` points, or all of `root` when the
+/// title is empty.
+fn titled<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    size: u32,
+) -> Result<DrawingArea<DB, Shift>, OutputError> {
+    if title.is_empty() {
+        Ok(root.clone())
+    } else {
+        root.titled(title, (FONT, size).into_font().style(FontStyle::Bold))
+            .map_err(err)
+    }
 }
 
 fn draw_panel<DB: DrawingBackend>(
@@ -612,12 +617,7 @@ pub fn render_heat_map(map: &HeatMap, width: u32, height: u32) -> Result<String,
     {
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let body = if map.title.is_empty() {
-            root.clone()
-        } else {
-            root.titled(&map.title, (FONT, 22).into_font().style(FontStyle::Bold))
-                .map_err(err)?
-        };
+        let body = titled(&root, &map.title, 22)?;
         let (bw, _) = body.dim_in_pixel();
         let (cells, bar) = body.split_horizontally(bw - BAR);
         let (cw, ch) = cells.dim_in_pixel();
@@ -753,12 +753,7 @@ pub fn render_tornado(
     {
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let area = if title.is_empty() {
-            root.clone()
-        } else {
-            root.titled(title, (FONT, 20).into_font().style(FontStyle::Bold))
-                .map_err(err)?
-        };
+        let area = titled(&root, title, 20)?;
         let finite: Vec<f64> = bars
             .iter()
             .map(|b| b.value)
