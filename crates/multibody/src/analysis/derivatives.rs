@@ -84,6 +84,26 @@ pub fn dual_body(kin: &BodyKin<f64>, omega_b: &Vec3, seed: &BodySeed) -> BodyKin
     }
 }
 
+/// The arm (centre of mass to origin, world) of a marker on a body of dual
+/// kinematics `body`, with the placement's own derivatives `seed`.
+fn dual_arm(body: &BodyKin<Dual>, position_b: &Vec3, seed: Option<&MarkerSeed>) -> V3<Dual> {
+    match seed {
+        // A fixed placement: products of the dual rotation with constants.
+        None => mul_by_constant(&body.rot_wb, position_b),
+        Some(s) => mul3v(&body.rot_wb, &dual3(position_b, &s.dposition_b)),
+    }
+}
+
+/// The origin (world) of a marker on a body of dual kinematics `body`:
+/// [`dual_marker`]'s `point_w` without the rest of the frame.
+pub(crate) fn dual_marker_point(
+    body: &BodyKin<Dual>,
+    position_b: &Vec3,
+    seed: Option<&MarkerSeed>,
+) -> V3<Dual> {
+    body.position_w + dual_arm(body, position_b, seed)
+}
+
 /// The dual frame of a marker on a body of dual kinematics `body`, with the
 /// placement's own derivatives `seed`.
 pub fn dual_marker(
@@ -93,36 +113,22 @@ pub fn dual_marker(
     seed: Option<&MarkerSeed>,
     axes: bool,
 ) -> MarkerKin<Dual> {
-    let Some(s) = seed else {
-        // A fixed placement: products of the dual rotation with constants.
-        let arm_w = mul_by_constant(&body.rot_wb, position_b);
-        return MarkerKin {
-            body: *body,
-            arm_w,
-            point_w: body.position_w + arm_w,
-            rot_wm: if axes {
-                M3::from_fn(|r, c| {
-                    let row = body.rot_wb.row(r);
-                    row[0].scale(rot_bm[(0, c)])
-                        + row[1].scale(rot_bm[(1, c)])
-                        + row[2].scale(rot_bm[(2, c)])
-                })
-            } else {
-                M3::from_element(Dual::cst(f64::NAN))
-            },
-        };
+    let arm_w = dual_arm(body, position_b, seed);
+    let rot_wm = match (axes, seed) {
+        (false, _) => M3::from_element(Dual::cst(f64::NAN)),
+        (true, None) => M3::from_fn(|r, c| {
+            let row = body.rot_wb.row(r);
+            row[0].scale(rot_bm[(0, c)])
+                + row[1].scale(rot_bm[(1, c)])
+                + row[2].scale(rot_bm[(2, c)])
+        }),
+        (true, Some(s)) => mul33(&body.rot_wb, &turned(rot_bm, &s.drot_b)),
     };
-    let p = dual3(position_b, &s.dposition_b);
-    let arm_w = mul3v(&body.rot_wb, &p);
     MarkerKin {
         body: *body,
         arm_w,
         point_w: body.position_w + arm_w,
-        rot_wm: if axes {
-            mul33(&body.rot_wb, &turned(rot_bm, &s.drot_b))
-        } else {
-            M3::from_element(Dual::cst(f64::NAN))
-        },
+        rot_wm,
     }
 }
 
@@ -195,10 +201,22 @@ pub fn evaluate_block_on(
     out: &mut DualRows,
     frames: &mut Vec<MarkerKin<Dual>>,
 ) {
-    let ids = model.block_markers(block);
-    // Only the block's own frames are written (a dual frame is 2.4 kB).
     frames.clear();
-    for id in ids {
+    push_block_frames(model, block, bodies, markers, frames);
+    evaluate_rows(state, block, frames, time, params, need, out);
+}
+
+/// Appends the dual frames of `block`'s markers to `frames` (bodies and
+/// marker seeds as for [`evaluate_block_on`]). Only the block's own frames
+/// are written: a dual frame is 2.4 kB.
+pub(crate) fn push_block_frames(
+    model: &Model,
+    block: &ConstraintBlock,
+    bodies: &[BodyKin<Dual>],
+    markers: &dyn Fn(usize) -> Option<MarkerSeed>,
+    frames: &mut Vec<MarkerKin<Dual>>,
+) {
+    for id in model.block_markers(block) {
         let m = &model.markers()[id.index()];
         let ground;
         let body = match m.body.moving() {
@@ -216,11 +234,10 @@ pub fn evaluate_block_on(
             block.axes,
         ));
     }
-    evaluate_rows(state, block, frames, time, params, need, out);
 }
 
 /// Evaluates `block`'s rows in dual numbers from its marker frames.
-fn evaluate_rows(
+pub(crate) fn evaluate_rows(
     state: &State,
     block: &ConstraintBlock,
     frames: &[MarkerKin<Dual>],

@@ -23,7 +23,9 @@
 //! spinning between two ball joints) get the mass-weighted least-norm
 //! derivative: zero for a motion that no parameter excites.
 
-use super::derivatives::{dual3, dual_body, evaluate_block_on, BodySeed, DualRows, MarkerSeed};
+use super::derivatives::{
+    dual3, dual_body, evaluate_rows, push_block_frames, BodySeed, DualRows, MarkerSeed,
+};
 use super::evaluate::motion_fingerprint;
 use crate::error::{MultibodyError, Result};
 use crate::force::{ForceAt, ForceElement, ForceInput};
@@ -256,6 +258,18 @@ impl Parameter {
     }
 }
 
+/// Where an evaluation's dual marker frames come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Frames {
+    /// Made per block in scratch.
+    Scratch,
+    /// Made for every block and kept (the velocity level).
+    Keep,
+    /// The kept frames with the bodies' current velocities (the
+    /// acceleration level, at the poses of the velocity level).
+    Refresh,
+}
+
 /// The seeds of one group of up to [`LANES`] parameters, laid out for the
 /// dual evaluations.
 #[derive(Debug, Clone)]
@@ -270,6 +284,8 @@ struct Lanes {
     markers: Vec<Option<MarkerSeed>>,
     mass: Vec<[f64; LANES]>,
     inertia: Vec<[Mat3; LANES]>,
+    /// Per body: its inertia tensor with `inertia`'s lanes, as a dual matrix.
+    inertia_dual: Vec<M3<Dual>>,
     /// Per entry of `Model::parameter_values`.
     params: Vec<[f64; LANES]>,
     /// Per entry of `Model::force_parameter_values`.
@@ -318,9 +334,16 @@ pub struct Sensitivity {
     relative: Vec<RelativeMotionDerivative>,
     /// Per parameter: derivative of the kinetic energy.
     kinetic_energy: Vec<f64>,
+    /// The right-hand sides of one group, interleaved: unknown `i` of lane
+    /// `l` at `i * LANES + l`, as the KKT solver takes them.
     rhs: Vec<f64>,
+    /// Scratch of one column, for strategies that solve column by column.
+    column: Vec<f64>,
     rows: Vec<DualRows>,
     bodies: Vec<BodyKin<Dual>>,
+    /// The bodies' kinematics as constant duals (no lane moves them), made
+    /// once per step for every group and level that needs them.
+    constant_bodies: Vec<BodyKin<Dual>>,
     /// Scratch: the dual parameters of one block or force law.
     params: Vec<Dual>,
     /// Scratch: the dual angular velocities (body frame) at the acceleration level.
@@ -329,6 +352,16 @@ pub struct Sensitivity {
     forces: Vec<[Dual; 6]>,
     /// Scratch: the dual marker frames of one block.
     frames: Vec<MarkerKin<Dual>>,
+    /// The dual marker frames of every block, block after block, kept from
+    /// the velocity level for the acceleration level (the same poses).
+    kept_frames: Vec<MarkerKin<Dual>>,
+    /// Where each block's frames start in `kept_frames` (and the end).
+    frame_start: Vec<usize>,
+    /// The forces' dual marker frames of the current group.
+    force_frames: Vec<MarkerKin<Dual>>,
+    /// The forces' frames of the constant bodies, shared by the groups
+    /// that do not move the kinematics.
+    constant_force_frames: Vec<MarkerKin<Dual>>,
     stamp: Option<u64>,
 }
 
@@ -389,6 +422,7 @@ impl Sensitivity {
                 markers: vec![None; model.markers().len()],
                 mass: vec![[0.0; LANES]; nb],
                 inertia: vec![[Mat3::zeros(); LANES]; nb],
+                inertia_dual: Vec::with_capacity(nb),
                 params: vec![[0.0; LANES]; model.parameter_values().len()],
                 force_params: vec![[0.0; LANES]; model.force_parameter_values().len()],
                 gravity: [Vec3::zeros(); LANES],
@@ -457,6 +491,12 @@ impl Sensitivity {
                     }
                 }
             }
+            g.inertia_dual = model
+                .bodies()
+                .iter()
+                .zip(&g.inertia)
+                .map(|(b, d)| inertia_dual(&b.inertia_b, d))
+                .collect();
             let timed = g.time_rate.iter().any(|r| *r != 0.0);
             g.seeded_blocks = model
                 .constraint_blocks()
@@ -486,6 +526,18 @@ impl Sensitivity {
             .chain(model.forces().iter().map(|f| f.params.len()))
             .max()
             .unwrap_or(0);
+        let force_markers = model
+            .forces()
+            .iter()
+            .map(|f| match &f.element {
+                ForceElement::Law(law) => law.markers().len(),
+                _ => 2,
+            })
+            .sum();
+        let mut frame_start = vec![0];
+        for block in model.constraint_blocks() {
+            frame_start.push(frame_start[frame_start.len() - 1] + model.block_markers(block).len());
+        }
         Ok(Sensitivity {
             names: params.iter().map(|p| p.name.clone()).collect(),
             groups,
@@ -501,16 +553,22 @@ impl Sensitivity {
             relative: vec![RelativeMotionDerivative::default(); nj * np],
             kinetic_energy: vec![0.0; np],
             rhs: vec![0.0; (6 * nb + m) * LANES],
+            column: vec![0.0; 6 * nb + m],
             rows: model
                 .constraint_blocks()
                 .iter()
                 .map(DualRows::for_block)
                 .collect(),
             bodies: vec![BodyKin::ground(); nb],
+            constant_bodies: vec![BodyKin::ground(); nb],
             params: vec![Dual::zero(); most_params],
             omega_b: vec![V3::zeros(); nb],
             forces: vec![[Dual::zero(); 6]; nb],
             frames: Vec::with_capacity(MAX_CONSTRAINT_MARKERS),
+            kept_frames: Vec::with_capacity(frame_start[frame_start.len() - 1]),
+            force_frames: Vec::with_capacity(force_markers),
+            constant_force_frames: Vec::with_capacity(force_markers),
+            frame_start,
             stamp: None,
         })
     }
@@ -559,16 +617,14 @@ impl Sensitivity {
     /// The dual kinematics of every body for parameter group `g` (lanes
     /// of its parameters): poses moved by the computed `dq` (and velocities by
     /// `dnu` when `velocities`).
-    fn dual_kinematics(&mut self, state: &State, g: usize, positions: bool, velocities: bool) {
+    fn dual_kinematics(&mut self, state: &State, g: usize, velocities: bool) {
         let count = self.groups[g].count;
         let index = self.groups[g].index;
         for k in 0..self.nb {
             let mut seed = BodySeed::default();
             for (l, &p) in index[..count].iter().enumerate() {
-                if positions {
-                    seed.dx_w[l] = self.dq[p * self.nb + k][0];
-                    seed.dtheta_w[l] = self.dq[p * self.nb + k][1];
-                }
+                seed.dx_w[l] = self.dq[p * self.nb + k][0];
+                seed.dtheta_w[l] = self.dq[p * self.nb + k][1];
                 if velocities {
                     seed.dv_w[l] = self.dnu[p * self.nb + k][0];
                     seed.domega_b[l] = self.dnu[p * self.nb + k][1];
@@ -579,7 +635,8 @@ impl Sensitivity {
     }
 
     /// Evaluates the blocks `only` (every block if `None`) in dual numbers
-    /// with the current dual bodies.
+    /// with the current dual bodies, their marker frames made as `frames` says.
+    #[allow(clippy::too_many_arguments)]
     fn evaluate(
         &mut self,
         model: &Model,
@@ -588,11 +645,14 @@ impl Sensitivity {
         dt: [f64; LANES],
         need: Need,
         only: Option<&[usize]>,
+        frames: Frames,
     ) {
         let group = &self.groups[g];
         let time = Dual::new(state.time, dt);
         let blocks = model.constraint_blocks();
-        let all = 0..blocks.len();
+        if frames == Frames::Keep {
+            self.kept_frames.clear();
+        }
         let mut each = |b: usize| {
             let block = &blocks[b];
             let params = &mut self.params[..block.params.len()];
@@ -600,22 +660,43 @@ impl Sensitivity {
                 *x = Dual::new(model.parameter_values()[i], group.params[i]);
             }
             let seeds = &group.markers;
-            evaluate_block_on(
-                model,
+            let seed_of = |i: usize| seeds[i];
+            let span = self.frame_start[b]..self.frame_start[b + 1];
+            let block_frames = match frames {
+                Frames::Scratch => {
+                    self.frames.clear();
+                    push_block_frames(model, block, &self.bodies, &seed_of, &mut self.frames);
+                    &self.frames[..]
+                }
+                Frames::Keep => {
+                    push_block_frames(model, block, &self.bodies, &seed_of, &mut self.kept_frames);
+                    &self.kept_frames[span]
+                }
+                Frames::Refresh => {
+                    // The poses are those the frames were kept at: only the
+                    // bodies' velocities have moved.
+                    let ids = model.block_markers(block);
+                    for (frame, id) in self.kept_frames[span.clone()].iter_mut().zip(ids) {
+                        if let Some(k) = model.markers()[id.index()].body.moving() {
+                            frame.body = self.bodies[k];
+                        }
+                    }
+                    &self.kept_frames[span]
+                }
+            };
+            evaluate_rows(
                 state,
                 block,
-                &self.bodies,
-                &|i| seeds[i],
+                block_frames,
                 time,
                 params,
                 need,
                 &mut self.rows[b],
-                &mut self.frames,
             );
         };
         match only {
             Some(list) => list.iter().for_each(|&b| each(b)),
-            None => all.for_each(each),
+            None => (0..blocks.len()).for_each(each),
         }
     }
 
@@ -709,14 +790,11 @@ impl Sensitivity {
                 match model.report_marker(block, t) {
                     Some(mk) => {
                         let m = &model.markers()[ids[mk].index()];
-                        super::derivatives::dual_marker(
+                        super::derivatives::dual_marker_point(
                             kin(m.body),
                             &m.position_b,
-                            &m.rot_bm_matrix,
                             seeds[ids[mk].index()].as_ref(),
-                            false,
                         )
-                        .point_w
                     }
                     None => kin(bodies[t]).position_w,
                 }
@@ -737,17 +815,15 @@ impl Sensitivity {
             if nbb > 2 {
                 continue;
             }
+            // The multipliers' derivatives, read from the acceleration
+            // level's solution (interleaved, as the lanes of a dual).
             let lambda = |i: usize| {
                 let r = block.first_row + i;
+                let at = (6 * self.nb + r) * LANES;
+                let solved = &self.rhs[at..at + LANES];
                 Dual::new(
                     ws.lambda[r],
-                    std::array::from_fn(|l| {
-                        if l < count {
-                            self.dlambda[index[l] * self.m + r]
-                        } else {
-                            0.0
-                        }
-                    }),
+                    std::array::from_fn(|l| ws.row_scale[r] * solved[l]),
                 )
             };
             let rows = &self.rows[j];
@@ -791,13 +867,18 @@ impl Sensitivity {
             let m = Dual::new(b.mass, group.mass[k]);
             let v = self.bodies[k].velocity_w;
             let w = self.omega_b[k];
-            let jw = super::derivatives::mul3v(&inertia_dual(&b.inertia_b, &group.inertia[k]), &w);
+            let jw = super::derivatives::mul3v(&group.inertia_dual[k], &w);
             energy += (m * v.dot(&v) + w.dot(&jw)).scale(0.5);
         }
         for (l, &p) in index[..count].iter().enumerate() {
             self.kinetic_energy[p] = energy.du[l];
         }
     }
+}
+
+/// The six unknowns of body `k` in lane `l` of interleaved right-hand sides.
+fn body_lane(rhs: &[f64], k: usize, l: usize) -> [f64; 6] {
+    std::array::from_fn(|c| rhs[(6 * k + c) * LANES + l])
 }
 
 /// A body's inertia tensor and its lane derivatives as a dual matrix.
@@ -819,9 +900,46 @@ fn body_column(jac: &crate::joint::constraint::Jac<Dual>, body: &BodyKin<Dual>) 
     ]
 }
 
+/// The dual frames of every force's markers, force after force (a law's
+/// markers with their axes, a spring-damper's two without), for bodies of
+/// dual kinematics `bodies` and marker seeds `seeds`, into `frames`.
+fn push_force_frames(
+    model: &Model,
+    bodies: &[BodyKin<Dual>],
+    seeds: &[Option<MarkerSeed>],
+    frames: &mut Vec<MarkerKin<Dual>>,
+) {
+    frames.clear();
+    let ground = BodyKin::<Dual>::ground();
+    let mut push = |id: MarkerId, axes: bool| {
+        let m = &model.markers()[id.index()];
+        let body = m.body.moving().map_or(&ground, |k| &bodies[k]);
+        frames.push(super::derivatives::dual_marker(
+            body,
+            &m.position_b,
+            &m.rot_bm_matrix,
+            seeds[id.index()].as_ref(),
+            axes,
+        ));
+    };
+    for force in model.forces() {
+        match &force.element {
+            ForceElement::Law(law) => law.markers().iter().for_each(|id| push(*id, true)),
+            ForceElement::SpringDamper {
+                marker_i, marker_j, ..
+            } => {
+                push(*marker_i, false);
+                push(*marker_j, false);
+            }
+            _ => unreachable!("closure forces are refused by Sensitivity::new"),
+        }
+    }
+}
+
 /// The generalised forces (6 per body: world force, body-frame torque) in
-/// dual numbers, into `q`: gravity, gyroscopic terms and the force laws
-/// (`params` and `frames` are scratch for a law's dual parameters and frames).
+/// dual numbers, into `q`: gravity, gyroscopic terms and the force laws, on
+/// the forces' marker frames `frames` (from [`push_force_frames`]; `params`
+/// is scratch for a law's dual parameters).
 #[allow(clippy::too_many_arguments)]
 fn generalized_forces_dual(
     model: &Model,
@@ -830,13 +948,13 @@ fn generalized_forces_dual(
     bodies: &[BodyKin<Dual>],
     omega_b: &[V3<Dual>],
     params: &mut [Dual],
-    frames: &mut Vec<MarkerKin<Dual>>,
+    frames: &[MarkerKin<Dual>],
     q: &mut [[Dual; 6]],
 ) {
     let g = dual3(&model.gravity(), &group.gravity);
     for (k, b) in model.bodies().iter().enumerate() {
         let m = Dual::new(b.mass, group.mass[k]);
-        let j = inertia_dual(&b.inertia_b, &group.inertia[k]);
+        let j = &group.inertia_dual[k];
         let w = omega_b[k];
         let gyro = -w.cross(&super::derivatives::mul3v(&j, &w));
         let f = mul3(&g, m);
@@ -853,46 +971,27 @@ fn generalized_forces_dual(
             q[k][3 + a] += tb[a];
         }
     };
-    let ground = BodyKin::<Dual>::ground();
-    let frame = |id: MarkerId, axes: bool| {
-        let m = &model.markers()[id.index()];
-        let body = m.body.moving().map_or(&ground, |k| &bodies[k]);
-        (
-            m.body.moving(),
-            super::derivatives::dual_marker(
-                body,
-                &m.position_b,
-                &m.rot_bm_matrix,
-                group.markers[id.index()].as_ref(),
-                axes,
-            ),
-        )
-    };
+    let owner = |id: &MarkerId| model.markers()[id.index()].body.moving();
+    let mut next = 0;
     for force in model.forces() {
         match &force.element {
             ForceElement::Law(law) => {
                 let ids = law.markers();
-                // Only the law's own frames are written (a dual frame is 2.4 kB).
-                frames.clear();
-                let mut owners = [None; MAX_CONSTRAINT_MARKERS];
-                for (t, id) in ids.iter().enumerate() {
-                    let (owner, f) = frame(*id, true);
-                    frames.push(f);
-                    owners[t] = owner;
-                }
+                let frames = &frames[next..next + ids.len()];
+                next += ids.len();
                 let params = &mut params[..force.params.len()];
                 for (x, i) in params.iter_mut().zip(force.params.clone()) {
                     *x = Dual::new(model.force_parameter_values()[i], group.force_params[i]);
                 }
                 let mut out = [ForceAt::<Dual>::default(); MAX_CONSTRAINT_MARKERS];
                 let input = ForceInput {
-                    markers: &frames[..],
+                    markers: frames,
                     time,
                     params,
                 };
                 law.evaluate_dual(&input, &mut out[..ids.len()]);
-                for t in 0..ids.len() {
-                    if let Some(k) = owners[t] {
+                for (t, id) in ids.iter().enumerate() {
+                    if let Some(k) = owner(id) {
                         let w = out[t];
                         apply(
                             q,
@@ -910,8 +1009,9 @@ fn generalized_forces_dual(
                 damping,
                 free_length,
             } => {
-                let (bi, mi) = frame(*marker_i, false);
-                let (bj, mj) = frame(*marker_j, false);
+                let (bi, bj) = (owner(marker_i), owner(marker_j));
+                let (mi, mj) = (&frames[next], &frames[next + 1]);
+                next += 2;
                 let d = mi.point_w - mj.point_w;
                 let len = d.dot(&d).sqrt();
                 if len.re() > 0.0 {
@@ -950,9 +1050,16 @@ pub fn sensitivity_step(
         model.equation_count(),
         model.bodies().len(),
     );
-    let dim = n + m;
-    // Whether the dual rows hold this state's Jacobians (after a velocity level).
+    // Whether the dual rows hold this state's Jacobians (their values).
     let mut rows_current = false;
+    let mut constant_force_frames_made = false;
+    for k in 0..nb {
+        sens.constant_bodies[k] = dual_body(
+            &state.kin(k),
+            &state.angular_velocity_b[k],
+            &BodySeed::default(),
+        );
+    }
     for g in 0..sens.groups.len() {
         let count = sens.groups[g].count;
         let index = sens.groups[g].index;
@@ -967,37 +1074,35 @@ pub fn sensitivity_step(
                     sens.dnu[p * nb + k] = [Vec3::zeros(); 2];
                 }
             }
-            sens.dual_kinematics(state, g, false, false);
-            if rows_current {
-                for rows in &mut sens.rows {
-                    for jac in &mut rows.jac {
-                        jac.lin_w = jac.lin_w.map(|d| Dual::cst(d.re()));
-                        jac.ang_w = jac.ang_w.map(|d| Dual::cst(d.re()));
-                    }
-                }
-            } else {
-                sens.evaluate(model, state, g, dt, Need::Positions, None);
+            sens.bodies.copy_from_slice(&sens.constant_bodies);
+            // Only the Jacobian's values are read in such a group (by the
+            // reactions): a kinematic group's rows already hold them.
+            if !rows_current {
+                sens.evaluate(model, state, g, dt, Need::Positions, None, Frames::Scratch);
                 rows_current = true;
             }
         } else {
             // Position level: G dq = -(Phi_p + Phi_t dt), zero but in the seeded blocks.
-            for k in 0..nb {
-                sens.bodies[k] = dual_body(
-                    &state.kin(k),
-                    &state.angular_velocity_b[k],
-                    &BodySeed::default(),
-                );
-            }
+            sens.bodies.copy_from_slice(&sens.constant_bodies);
             let seeded = std::mem::take(&mut sens.groups[g].seeded_blocks);
-            sens.evaluate(model, state, g, dt, Need::Positions, Some(&seeded));
+            sens.evaluate(
+                model,
+                state,
+                g,
+                dt,
+                Need::Residual,
+                Some(&seeded),
+                Frames::Scratch,
+            );
             sens.rhs.fill(0.0);
             for &b in &seeded {
                 let block = &model.constraint_blocks()[b];
                 for (i, phi) in sens.rows[b].phi.iter().enumerate() {
                     let r = block.first_row + i;
                     if ws.row_active[r] {
-                        for l in 0..count {
-                            sens.rhs[l * dim + n + r] = -ws.row_scale[r] * phi.du[l];
+                        let at = (n + r) * LANES;
+                        for (o, du) in sens.rhs[at..at + LANES].iter_mut().zip(phi.du) {
+                            *o = -ws.row_scale[r] * du;
                         }
                     }
                 }
@@ -1005,12 +1110,12 @@ pub fn sensitivity_step(
             sens.groups[g].seeded_blocks = seeded;
             ws.stats.solves += count;
             ws.solver
-                .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
+                .solve_interleaved::<LANES>(&ws.pattern, &mut sens.rhs, &mut sens.column);
             for (l, dt_l) in dt.iter().enumerate().take(count) {
                 let p = index[l];
                 sens.dtime[p] = *dt_l;
                 for k in 0..nb {
-                    let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
+                    let x = body_lane(&sens.rhs, k, l);
                     let rot = ws.kin[k].rot_wb;
                     sens.dq[p * nb + k] = [
                         Vec3::new(x[0], x[1], x[2]),
@@ -1019,8 +1124,8 @@ pub fn sensitivity_step(
                 }
             }
             // Velocity level: G dnu = d(vel_rhs) - d(G) nu, nu held.
-            sens.dual_kinematics(state, g, true, false);
-            sens.evaluate(model, state, g, dt, Need::Positions, None);
+            sens.dual_kinematics(state, g, false);
+            sens.evaluate(model, state, g, dt, Need::Positions, None, Frames::Keep);
             rows_current = true;
             sens.rhs.fill(0.0);
             for (block, rows) in model.constraint_blocks().iter().zip(&sens.rows) {
@@ -1040,25 +1145,29 @@ pub fn sensitivity_step(
                                 + jac.ang_w.dot(&body.omega_w);
                         }
                     }
-                    for l in 0..count {
-                        sens.rhs[l * dim + n + r] =
-                            ws.row_scale[r] * (rows.vel_rhs[i].du[l] - g_nu.du[l]);
+                    let at = (n + r) * LANES;
+                    for ((o, du), g_du) in sens.rhs[at..at + LANES]
+                        .iter_mut()
+                        .zip(rows.vel_rhs[i].du)
+                        .zip(g_nu.du)
+                    {
+                        *o = ws.row_scale[r] * (du - g_du);
                     }
                 }
             }
             ws.stats.solves += count;
             ws.solver
-                .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
+                .solve_interleaved::<LANES>(&ws.pattern, &mut sens.rhs, &mut sens.column);
             for (l, &p) in index[..count].iter().enumerate() {
                 for k in 0..nb {
-                    let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
+                    let x = body_lane(&sens.rhs, k, l);
                     sens.dnu[p * nb + k] =
                         [Vec3::new(x[0], x[1], x[2]), Vec3::new(x[3], x[4], x[5])];
                 }
             }
             // Acceleration level (the rows keep the velocity level's Jacobians, at dq).
-            sens.dual_kinematics(state, g, true, true);
-            sens.evaluate(model, state, g, dt, Need::Gamma, None);
+            sens.dual_kinematics(state, g, true);
+            sens.evaluate(model, state, g, dt, Need::Gamma, None, Frames::Refresh);
         }
         for k in 0..nb {
             let mut d = [Vec3::zeros(); LANES];
@@ -1067,6 +1176,28 @@ pub fn sensitivity_step(
             }
             sens.omega_b[k] = dual3(&state.angular_velocity_b[k], &d);
         }
+        // The forces' frames: a group that does not move the kinematics
+        // has the constant ones, made once per step.
+        let force_frames = if kinematic {
+            push_force_frames(
+                model,
+                &sens.bodies,
+                &sens.groups[g].markers,
+                &mut sens.force_frames,
+            );
+            &sens.force_frames
+        } else {
+            if !constant_force_frames_made {
+                push_force_frames(
+                    model,
+                    &sens.constant_bodies,
+                    &sens.groups[g].markers,
+                    &mut sens.constant_force_frames,
+                );
+                constant_force_frames_made = true;
+            }
+            &sens.constant_force_frames
+        };
         generalized_forces_dual(
             model,
             state,
@@ -1074,7 +1205,7 @@ pub fn sensitivity_step(
             &sens.bodies,
             &sens.omega_b,
             &mut sens.params,
-            &mut sens.frames,
+            force_frames,
             &mut sens.forces,
         );
         sens.rhs.fill(0.0);
@@ -1086,12 +1217,19 @@ pub fn sensitivity_step(
             let a = accel(k);
             let group = &sens.groups[g];
             let wd = state.angular_acceleration_b[k];
-            for l in 0..count {
-                let dm = group.mass[k][l];
-                let dj = group.inertia[k][l] * wd;
-                for c in 0..6 {
-                    let dm_a = if c < 3 { dm * a[c] } else { dj[c - 3] };
-                    sens.rhs[l * dim + 6 * k + c] = qk[c].du[l] - dm_a;
+            let mut dj = [Vec3::zeros(); LANES];
+            for (d, inertia) in dj.iter_mut().zip(&group.inertia[k]).take(count) {
+                *d = inertia * wd;
+            }
+            for (c, q) in qk.iter().enumerate() {
+                let at = (6 * k + c) * LANES;
+                for (l, o) in sens.rhs[at..at + LANES].iter_mut().enumerate() {
+                    let dm_a = if c < 3 {
+                        group.mass[k][l] * a[c]
+                    } else {
+                        dj[l][c - 3]
+                    };
+                    *o = q.du[l] - dm_a;
                 }
             }
         }
@@ -1113,32 +1251,42 @@ pub fn sensitivity_step(
                     if let Some(k) = b.moving() {
                         let col = body_column(&rows.jac[i * nbb + t], &sens.bodies[k]);
                         let a = accel(k);
-                        for (l, g_al) in g_a.iter_mut().enumerate().take(count) {
-                            for c in 0..6 {
-                                sens.rhs[l * dim + 6 * k + c] -= lambda * col[c].du[l];
-                                *g_al += col[c].du[l] * a[c];
+                        // Lane by lane in each component: the interleaved
+                        // layout makes these contiguous (the lanes past
+                        // `count` have zero derivatives).
+                        for (c, (column, a_c)) in col.iter().zip(a).enumerate() {
+                            let at = (6 * k + c) * LANES;
+                            let out = &mut sens.rhs[at..at + LANES];
+                            for ((o, g_al), du) in out.iter_mut().zip(&mut g_a).zip(column.du) {
+                                *o -= lambda * du;
+                                *g_al += du * a_c;
                             }
                         }
                     }
                 }
                 if ws.row_active[r] {
-                    for (l, g_al) in g_a.iter().enumerate().take(count) {
-                        sens.rhs[l * dim + n + r] = ws.row_scale[r] * (rows.gamma[i].du[l] - g_al);
+                    let at = (n + r) * LANES;
+                    for ((o, g_al), du) in sens.rhs[at..at + LANES]
+                        .iter_mut()
+                        .zip(g_a)
+                        .zip(rows.gamma[i].du)
+                    {
+                        *o = ws.row_scale[r] * (du - g_al);
                     }
                 }
             }
         }
         ws.stats.solves += count;
         ws.solver
-            .solve_many(&ws.pattern, &mut sens.rhs[..dim * count], count);
+            .solve_interleaved::<LANES>(&ws.pattern, &mut sens.rhs, &mut sens.column);
         for (l, &p) in index[..count].iter().enumerate() {
             for k in 0..nb {
-                let x = &sens.rhs[l * dim + 6 * k..l * dim + 6 * k + 6];
+                let x = body_lane(&sens.rhs, k, l);
                 sens.dnu_dot[p * nb + k] =
                     [Vec3::new(x[0], x[1], x[2]), Vec3::new(x[3], x[4], x[5])];
             }
             for r in 0..m {
-                sens.dlambda[p * m + r] = ws.row_scale[r] * sens.rhs[l * dim + n + r];
+                sens.dlambda[p * m + r] = ws.row_scale[r] * sens.rhs[(n + r) * LANES + l];
             }
         }
         sens.joint_outputs(model, ws, g);

@@ -77,18 +77,30 @@ pub enum Need {
     Gamma,
     /// Everything.
     All,
+    /// The residual; the Jacobian rows and velocity right-hand side may be
+    /// skipped (the parameter derivative of the residual at fixed poses,
+    /// which is all a sensitivity's position level reads). A constraint
+    /// that ignores the difference and computes them as for `Positions`
+    /// is still right.
+    Residual,
 }
 
 impl Need {
-    /// Whether residuals, Jacobian rows and velocity right-hand sides are computed.
+    /// Whether residuals (and, unless only the residual is asked for,
+    /// Jacobian rows and velocity right-hand sides) are computed.
     #[inline(always)]
     pub fn positions(self) -> bool {
         self != Need::Gamma
     }
+    /// Whether Jacobian rows and velocity right-hand sides are needed.
+    #[inline(always)]
+    pub fn jacobian(self) -> bool {
+        matches!(self, Need::Positions | Need::All)
+    }
     /// Whether gamma is computed.
     #[inline(always)]
     pub fn gamma(self) -> bool {
-        self != Need::Positions
+        matches!(self, Need::Gamma | Need::All)
     }
 }
 

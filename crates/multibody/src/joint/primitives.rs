@@ -27,6 +27,8 @@ pub fn point_along<S: Real>(
     }
     if need.positions() {
         r.phi = e_w.dot(&(mi.point_w - mj.point_w));
+    }
+    if need.jacobian() {
         r.i = Jac {
             lin_w: *e_w,
             ang_w: mi.arm_w.cross(e_w),
@@ -59,6 +61,8 @@ pub fn dot1<S: Real>(
     }
     if need.positions() {
         r.phi = a_of_j_w.dot(b_of_i_w);
+    }
+    if need.jacobian() {
         r.i.ang_w = b_of_i_w.cross(a_of_j_w);
         r.j.ang_w = a_of_j_w.cross(b_of_i_w);
     }
@@ -86,6 +90,8 @@ pub fn dot2<S: Real>(
     }
     if need.positions() {
         r.phi = a_of_j_w.dot(&d);
+    }
+    if need.jacobian() {
         r.i = Jac {
             lin_w: *a_of_j_w,
             ang_w: mi.arm_w.cross(a_of_j_w),

@@ -45,8 +45,17 @@ pub struct LdltSolver {
     forward: Vec<usize>,
     permuted: Vec<f64>,
     buffer: MemBuffer,
+    /// Scratch of the interleaved solves.
     permuted_many: Vec<f64>,
-    buffer_many: MemBuffer,
+    /// L by rows (below the diagonal), for the forward pass of the
+    /// interleaved solves: `row_ptr` into `row_cols`, and each entry's slot
+    /// in `l_values`; `row_values` is gathered after a factorisation, when
+    /// `row_values_current` is false.
+    row_ptr: Vec<u32>,
+    row_cols: Vec<u32>,
+    row_slots: Vec<u32>,
+    row_values: Vec<f64>,
+    row_values_current: bool,
 }
 
 impl std::fmt::Debug for LdltSolver {
@@ -118,6 +127,10 @@ impl LdltSolver {
             }
         };
         let pivot_slot: Vec<usize> = (0..dim).map(|old| col_ptr[inv[old]]).collect();
+        let (row_ptr, row_cols, row_slots) = match symbolic.raw() {
+            SymbolicCholeskyRaw::Simplicial(s) => rows_of_factor(s.col_ptr(), s.row_idx()),
+            SymbolicCholeskyRaw::Supernodal(_) => unreachable!("checked above"),
+        };
         // Only the equations' pivots are regularised (sign -1). A body
         // coordinate's pivot is its mass or inertia plus positive updates,
         // in kg or kg m^2: an absolute threshold would replace the inertia
@@ -143,7 +156,11 @@ impl LdltSolver {
             permuted: vec![0.0; dim],
             buffer: MemBuffer::new(req),
             permuted_many: Vec::new(),
-            buffer_many: MemBuffer::new(StackReq::EMPTY),
+            row_values: vec![0.0; row_slots.len()],
+            row_ptr,
+            row_cols,
+            row_slots,
+            row_values_current: false,
         })
     }
 
@@ -166,6 +183,7 @@ impl LdltSolver {
         values: &[f64],
         regularize: bool,
     ) -> std::result::Result<(), FactorError> {
+        self.row_values_current = false;
         let uv = self.upper.val_mut();
         for (value, &slot) in values.iter().zip(&self.gather) {
             uv[slot as usize] = *value;
@@ -207,42 +225,69 @@ impl LdltSolver {
         }
     }
 
-    /// Solves K X = B in place for `k` right-hand sides stored column after
-    /// column in `rhs` (each of the system's dimension). Scratch is
-    /// allocated when `k` exceeds every earlier call's only, so that calls
-    /// with fewer columns (the last group of parameters) allocate nothing.
-    pub fn solve_many(&mut self, rhs: &mut [f64], k: usize) {
+    /// Solves K X = B in place for `W` right-hand sides stored interleaved:
+    /// `rhs[i * W + c]` is unknown `i` of column `c`. One pass over the
+    /// factor serves every column (each entry of L is read once and applied
+    /// to `W` values that sit side by side), which is several times cheaper
+    /// than `W` separate solves. The scratch is allocated on the first call
+    /// with a given `W` only.
+    pub fn solve_interleaved<const W: usize>(&mut self, rhs: &mut [f64]) {
         let n = self.forward.len();
-        debug_assert_eq!(rhs.len(), n * k);
-        if self.permuted_many.len() < n * k {
-            self.permuted_many = vec![0.0; n * k];
-            let req = self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq);
-            self.buffer_many = MemBuffer::new(req);
+        debug_assert_eq!(rhs.len(), n * W);
+        if self.permuted_many.len() != n * W {
+            self.permuted_many = vec![0.0; n * W];
         }
-        for c in 0..k {
-            let (src, dst) = (
-                &rhs[c * n..(c + 1) * n],
-                &mut self.permuted_many[c * n..(c + 1) * n],
-            );
-            for (new, &old) in self.forward.iter().enumerate() {
-                dst[new] = src[old];
+        let (col_ptr, row_idx) = match self.symbolic.raw() {
+            SymbolicCholeskyRaw::Simplicial(s) => (s.col_ptr(), s.row_idx()),
+            SymbolicCholeskyRaw::Supernodal(_) => {
+                unreachable!("the symbolic analysis is forced simplicial")
             }
+        };
+        let (x, _) = self.permuted_many.as_chunks_mut::<W>();
+        let (b, _) = rhs.as_chunks_mut::<W>();
+        for (new, &old) in self.forward.iter().enumerate() {
+            x[new] = b[old];
         }
-        let ldlt = LdltRef::new(&self.symbolic, &self.l_values);
-        ldlt.solve_in_place_with_conj(
-            Conj::No,
-            MatMut::from_column_major_slice_mut(&mut self.permuted_many[..n * k], n, k),
-            Par::Seq,
-            MemStack::new(&mut self.buffer_many),
-        );
-        for c in 0..k {
-            let (src, dst) = (
-                &self.permuted_many[c * n..(c + 1) * n],
-                &mut rhs[c * n..(c + 1) * n],
-            );
-            for (new, &old) in self.forward.iter().enumerate() {
-                dst[old] = src[new];
+        if !self.row_values_current {
+            for (v, &slot) in self.row_values.iter_mut().zip(&self.row_slots) {
+                *v = self.l_values[slot as usize];
             }
+            self.row_values_current = true;
+        }
+        // L y = b, row by row: each unknown is finished in registers, and
+        // only read (not written) where it is used.
+        for i in 0..n {
+            let (start, end) = (self.row_ptr[i] as usize, self.row_ptr[i + 1] as usize);
+            let mut acc = x[i];
+            for (&j, &lij) in self.row_cols[start..end]
+                .iter()
+                .zip(&self.row_values[start..end])
+            {
+                let xj = x[j as usize];
+                for c in 0..W {
+                    acc[c] -= lij * xj[c];
+                }
+            }
+            x[i] = acc;
+        }
+        let l = &self.l_values;
+        // Each column of L holds its pivot D first, then the entries below
+        // the (unit) diagonal.
+        // L^T x = D^-1 y, the division by D folded into the backward pass.
+        for j in (0..n).rev() {
+            let (start, end) = (col_ptr[j] as usize, col_ptr[j + 1] as usize);
+            let d_inv = l[start].recip();
+            let mut acc = x[j].map(|v| v * d_inv);
+            for (&i, &lij) in row_idx[start + 1..end].iter().zip(&l[start + 1..end]) {
+                let xi = x[i as usize];
+                for c in 0..W {
+                    acc[c] -= lij * xi[c];
+                }
+            }
+            x[j] = acc;
+        }
+        for (new, &old) in self.forward.iter().enumerate() {
+            b[old] = x[new];
         }
     }
 
@@ -272,6 +317,36 @@ impl LdltSolver {
     pub fn is_dependent(&self, original_index: usize) -> bool {
         self.pivot(original_index).abs() <= 2.0 * DELTA
     }
+}
+
+/// The strictly lower entries of a simplicial factor (columns `col_ptr`,
+/// `row_idx`, the pivot first in each column) listed by rows: row pointers,
+/// column indices, and each entry's slot in the factor's values.
+fn rows_of_factor(col_ptr: &[u32], row_idx: &[u32]) -> (Vec<u32>, Vec<u32>, Vec<u32>) {
+    let n = col_ptr.len() - 1;
+    let mut count = vec![0u32; n + 1];
+    for j in 0..n {
+        for &i in &row_idx[col_ptr[j] as usize + 1..col_ptr[j + 1] as usize] {
+            count[i as usize + 1] += 1;
+        }
+    }
+    for i in 0..n {
+        count[i + 1] += count[i];
+    }
+    let row_ptr = count.clone();
+    let total = row_ptr[n] as usize;
+    let (mut cols, mut slots) = (vec![0u32; total], vec![0u32; total]);
+    let mut next = count;
+    for j in 0..n {
+        for p in col_ptr[j] as usize + 1..col_ptr[j + 1] as usize {
+            let i = row_idx[p] as usize;
+            let at = next[i] as usize;
+            cols[at] = j as u32;
+            slots[at] = p as u32;
+            next[i] += 1;
+        }
+    }
+    (row_ptr, cols, slots)
 }
 
 /// A faer error, with the permuted index of a failed pivot turned into the
@@ -311,4 +386,58 @@ fn narrow_indices(m: SparseColMat<usize, f64>) -> Result<SparseColMat<u32, f64>>
         row_idx,
     );
     Ok(SparseColMat::new(symbolic, m.val().to_vec()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::sparse::Triplet;
+
+    /// A quasi-definite KKT matrix `[M G^T; G 0]` (5 unknowns with masses,
+    /// 3 equations) with fill in L, solved for 4 interleaved right-hand
+    /// sides, against the one-column solve of each: the two passes must
+    /// give the same solution to rounding.
+    #[test]
+    fn interleaved_solve_matches_column_solves() {
+        let (n, m) = (5, 3);
+        let masses = [2.0, 1.5, 3.0, 0.7, 1.1];
+        let g = [
+            [1.0, -0.5, 0.0, 0.3, 0.0],
+            [0.0, 0.8, 1.2, 0.0, -0.4],
+            [0.6, 0.0, 0.0, -1.0, 0.9],
+        ];
+        let mut entries = Vec::new();
+        for (k, &mass) in masses.iter().enumerate() {
+            entries.push(Triplet::new(k, k, mass));
+        }
+        for (r, row) in g.iter().enumerate() {
+            for (c, &v) in row.iter().enumerate() {
+                if v != 0.0 {
+                    entries.push(Triplet::new(n + r, c, v));
+                }
+            }
+        }
+        let dim = n + m;
+        let lower = SparseColMat::<usize, f64>::try_new_from_triplets(dim, dim, &entries).unwrap();
+        // An elimination order that mixes bodies and equations: fill-in.
+        let forward = [4, 0, 2, 1, 3, 5, 6, 7];
+        let mut solver = LdltSolver::from_lower(&lower, n, &forward, true).unwrap();
+        solver.factorize_values(lower.val(), true).unwrap();
+        const W: usize = 4;
+        let rhs: Vec<f64> = (0..dim * W).map(|k| ((k * 37 % 11) as f64) - 5.0).collect();
+        let mut interleaved = rhs.clone();
+        solver.solve_interleaved::<W>(&mut interleaved);
+        for c in 0..W {
+            let mut column: Vec<f64> = (0..dim).map(|i| rhs[i * W + c]).collect();
+            solver.solve_in_place(&mut column);
+            let scale = column.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            for (i, v) in column.iter().enumerate() {
+                let got = interleaved[i * W + c];
+                assert!(
+                    (got - v).abs() <= 1e-14 * scale,
+                    "unknown {i}, column {c}: {got} against {v}"
+                );
+            }
+        }
+    }
 }

@@ -222,19 +222,33 @@ impl KktSolver {
             KktSolver::DenseLu(s) => s.solve_in_place(rhs),
         }
     }
-    /// Solves for `k` right-hand sides stored column after column in `rhs`.
-    pub fn solve_many(&mut self, pattern: &KktPattern, rhs: &mut [f64], k: usize) {
+    /// Solves for `W` right-hand sides stored interleaved in `rhs`
+    /// (`rhs[i * W + c]`: unknown `i` of column `c`), in one pass over the
+    /// factor for LDL^T; the other strategies solve column by column through
+    /// `column` (scratch of the system's dimension).
+    pub fn solve_interleaved<const W: usize>(
+        &mut self,
+        pattern: &KktPattern,
+        rhs: &mut [f64],
+        column: &mut [f64],
+    ) {
         if let KktSolver::Ldlt(s) = self {
             if s.use_plain {
                 if let Some(p) = &mut s.plain {
-                    return p.solve_many(rhs, k);
+                    return p.solve_interleaved::<W>(rhs);
                 }
             }
-            return s.fast.solve_many(rhs, k);
+            return s.fast.solve_interleaved::<W>(rhs);
         }
         let n = pattern.n + pattern.m;
-        for c in 0..k {
-            self.solve_in_place(pattern, &mut rhs[c * n..(c + 1) * n]);
+        for c in 0..W {
+            for (i, x) in column[..n].iter_mut().enumerate() {
+                *x = rhs[i * W + c];
+            }
+            self.solve_in_place(pattern, &mut column[..n]);
+            for (i, x) in column[..n].iter().enumerate() {
+                rhs[i * W + c] = *x;
+            }
         }
     }
     /// Whether the pivot of an unknown marks a dependent equation (LDL^T and Schur only).
