@@ -182,7 +182,7 @@ impl ExpanderParams {
     /// cylinder radius, no steam).
     pub fn get(&self, path: &str) -> Result<Option<f64>, ParamError> {
         let mut table = to_table(self)?;
-        self.check_path(path)?;
+        self.check_path(&mut table, path)?;
         match slot(&mut table, path) {
             Some(Value::Float(x)) if x.is_nan() => Ok(None),
             Some(Value::Float(x)) => Ok(Some(*x)),
@@ -194,8 +194,8 @@ impl ExpanderParams {
     /// Whether the value at `path` is a real number or a count (an error
     /// naming the nearest path for an unknown one).
     pub fn kind_of(&self, path: &str) -> Result<ValueKind, ParamError> {
-        self.check_path(path)?;
         let mut table = to_table(self)?;
+        self.check_path(&mut table, path)?;
         Ok(match slot(&mut table, path) {
             Some(Value::Integer(_)) => ValueKind::Integer,
             _ => ValueKind::Real,
@@ -214,7 +214,7 @@ impl ExpanderParams {
         let mut table = to_table(self)?;
         for (path, value) in values {
             let path = path.as_ref();
-            self.check_path(path)?;
+            self.check_path(&mut table, path)?;
             let invalid = |limit: &str| ParamError::invalid(path, *value, limit);
             let Some(v) = slot(&mut table, path) else {
                 return Err(self.unknown(path));
@@ -240,10 +240,10 @@ impl ExpanderParams {
 
     /// `Ok` for a known path, else the error suggesting the nearest one.
     /// `Ok` if `path` is one of [`ExpanderParams::paths`]: a numeric leaf
-    /// of the table, or an optional value (present or not).
-    fn check_path(&self, path: &str) -> Result<(), ParamError> {
-        let mut table = to_table(self)?;
-        let known = match slot(&mut table, path) {
+    /// of `table` (these parameters as a table), or an optional value
+    /// (present or not).
+    fn check_path(&self, table: &mut toml::Table, path: &str) -> Result<(), ParamError> {
+        let known = match slot(table, path) {
             Some(Value::Float(_) | Value::Integer(_)) => true,
             Some(Value::String(_)) => OPTIONAL.iter().any(|(o, _)| *o == path),
             _ => false,

@@ -160,6 +160,15 @@ fn not_differentiable(path: &str, reason: impl Into<String>) -> ExpanderError {
 /// filling (no steam), the speed of a quasi-static sweep, or a value
 /// whose nearby values break limits on both sides.
 pub fn path_parameter(params: &ExpanderParams, path: &str) -> Result<PathParameter, ExpanderError> {
+    parameter_with_points(params, path).map(|(p, _)| p)
+}
+
+/// [`path_parameter`] with the parameters at its formula's points (made
+/// once: they both decide the formula and seed the model data).
+fn parameter_with_points(
+    params: &ExpanderParams,
+    path: &str,
+) -> Result<(PathParameter, Vec<(ExpanderParams, f64)>), ExpanderError> {
     if path.starts_with("tribology.") {
         return Err(not_differentiable(
             path,
@@ -197,29 +206,29 @@ pub fn path_parameter(params: &ExpanderParams, path: &str) -> Result<PathParamet
         RELATIVE_STEP * value.abs()
     };
     let unit = crate::params::unit_of(path).unwrap_or("1");
-    let fits = |offsets: &[f64]| {
-        offsets
-            .iter()
-            .all(|k| params.with(path, value + k * step).is_ok())
-    };
-    let differences = if fits(&[-2.0, 2.0]) {
-        Differences::Central
-    } else if fits(&[4.0]) {
-        Differences::Forward
-    } else if fits(&[-4.0]) {
-        Differences::Backward
-    } else {
-        return Err(not_differentiable(
+    // The first formula whose points all keep within the limits.
+    [
+        Differences::Central,
+        Differences::Forward,
+        Differences::Backward,
+    ]
+    .into_iter()
+    .find_map(|differences| {
+        let p = PathParameter {
+            path: path.into(),
+            unit,
+            value,
+            step,
+            differences,
+        };
+        let points = p.point_params(params).ok()?;
+        Some((p, points))
+    })
+    .ok_or_else(|| {
+        not_differentiable(
             path,
             format!("values {} either side of {value} break a limit", 2.0 * step),
-        ));
-    };
-    Ok(PathParameter {
-        path: path.into(),
-        unit,
-        value,
-        step,
-        differences,
+        )
     })
 }
 
@@ -453,15 +462,13 @@ pub fn run_revolution_sensitivities_with(
             )));
         }
     }
-    let parameters = paths
+    let (parameters, points): (Vec<_>, Vec<_>) = paths
         .iter()
-        .map(|p| path_parameter(params, p))
-        .collect::<Result<Vec<_>, _>>()?;
+        .map(|p| parameter_with_points(params, p))
+        .collect::<Result<Vec<_>, _>>()?
+        .into_iter()
+        .unzip();
     let ex = build_expander(params, revolution_drive(params).0)?;
-    let points = parameters
-        .iter()
-        .map(|p| p.point_params(params))
-        .collect::<Result<Vec<_>, _>>()?;
     let seeds = parameters
         .iter()
         .zip(&points)

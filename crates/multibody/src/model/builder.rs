@@ -71,16 +71,21 @@ impl ModelBuilder {
                 problem: "is empty".into(),
             });
         }
-        if (kind == "body" && name == "ground")
-            || self.names.contains_key(&(kind, name.to_string()))
-        {
-            return Err(MultibodyError::DuplicateName {
-                kind,
-                name: name.into(),
-            });
+        let duplicate = || MultibodyError::DuplicateName {
+            kind,
+            name: name.into(),
+        };
+        if kind == "body" && name == "ground" {
+            return Err(duplicate());
         }
-        self.names.insert((kind, name.to_string()), index);
-        Ok(())
+        // One hash and one copy of the name per element.
+        match self.names.entry((kind, name.to_string())) {
+            std::collections::hash_map::Entry::Occupied(_) => Err(duplicate()),
+            std::collections::hash_map::Entry::Vacant(slot) => {
+                slot.insert(index);
+                Ok(())
+            }
+        }
     }
 
     fn check(&self, kind: &'static str, tag: ModelTag, index: usize, len: usize) -> Result<usize> {
