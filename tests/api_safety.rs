@@ -34,6 +34,10 @@ use multibody::{
 };
 use std::sync::Arc;
 
+mod support;
+use support::solved_start;
+use support::spur_pair::spur_pair;
+
 /// Two gears on revolutes to the ground, the first driven, a load torque on
 /// the second; a bob on a ball joint, free to spin (its velocity is not
 /// fixed by the constraints).
@@ -63,28 +67,11 @@ fn rig(name: &str) -> Rig {
         .unwrap();
     let id = Rot::identity();
     let ground = b.ground();
-    let a1 = b.add_marker("axis_1", ground, Vec3::zeros(), id).unwrap();
-    let a2 = b.add_marker("axis_2", ground, o2, id).unwrap();
-    let h1 = b.add_marker("hub_1", g1, Vec3::zeros(), id).unwrap();
-    let h2 = b.add_marker("hub_2", g2, Vec3::zeros(), id).unwrap();
-    let rev1 = b.revolute("bearing_1", h1, a1).unwrap();
-    let rev2 = b.revolute("bearing_2", h2, a2).unwrap();
-    let mesh = b
-        .gear(
-            "mesh",
-            GearPair {
-                carrier_axis_1: a1,
-                gear_1: h1,
-                carrier_axis_2: a2,
-                gear_2: h2,
-                pitch_point_b: Vec3::new(r1, 0.0, 0.0),
-            },
-        )
-        .unwrap();
+    let pair = spur_pair(&mut b, g1, g2, o2, Vec3::new(r1, 0.0, 0.0));
     let driver = b
         .add_driver(
             "motor",
-            rev1,
+            pair.bearing_1,
             DrivenCoordinate::Rotation,
             MotionProfile::ConstantVelocity {
                 initial: 0.0,
@@ -116,8 +103,8 @@ fn rig(name: &str) -> Rig {
     Rig {
         model: b.build().unwrap(),
         bodies: [g1, g2],
-        markers: [a1, a2, h1, h2],
-        joints: [rev1, rev2, mesh],
+        markers: pair.markers,
+        joints: [pair.bearing_1, pair.bearing_2, pair.mesh],
         driver,
         force,
     }
@@ -125,13 +112,7 @@ fn rig(name: &str) -> Rig {
 
 /// A rig assembled and solved at its start.
 fn solved(r: &Rig) -> (State, Workspace) {
-    let mut state = State::initial(&r.model);
-    let mut ws = Workspace::new(&r.model).unwrap();
-    assemble(&r.model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    let opts = InverseDynamicsOptions::default();
-    project_velocities(&r.model, &mut state, &mut ws, &opts).unwrap();
-    inverse_dynamics(&r.model, &mut state, &mut ws, &opts).unwrap();
-    (state, ws)
+    solved_start(&r.model)
 }
 
 /// Everything read from a solution, to compare bit for bit.

@@ -26,13 +26,14 @@
 use multibody::analysis::{applied_power, inverse_dynamics_step, AssemblyOptions, Solution};
 use multibody::output::Frame;
 use multibody::{
-    Body, BodyId, DrivenCoordinate, DriverId, ForceElement, GearPair, JointId, Model, ModelBuilder,
+    Body, BodyId, DrivenCoordinate, DriverId, ForceElement, JointId, Model, ModelBuilder,
     MotionProfile, Rot, State, Vec3, Workspace,
 };
 use std::f64::consts::{PI, TAU};
 use std::sync::Arc;
 
 mod support;
+use support::spur_pair::{spur_pair, SpurPair};
 use support::{close, close3};
 
 const J1: [f64; 3] = [2.0e-4, 2.0e-4, 3.5e-4];
@@ -72,27 +73,12 @@ fn build(internal: bool, r1: f64, r2: f64, h: f64, load: f64, profile: MotionPro
             Rot::from_axis_angle(&Vec3::z_axis(), -0.02),
         ))
         .unwrap();
-    let id = Rot::identity();
-    let ca1 = b
-        .add_marker("axis_1", b.ground(), Vec3::zeros(), id)
-        .unwrap();
-    let ca2 = b.add_marker("axis_2", b.ground(), o2, id).unwrap();
-    let m1 = b.add_marker("gear_1_hub", g1, Vec3::zeros(), id).unwrap();
-    let m2 = b.add_marker("gear_2_hub", g2, Vec3::zeros(), id).unwrap();
-    let rev1 = b.revolute("bearing_1", m1, ca1).unwrap();
-    let rev2 = b.revolute("bearing_2", m2, ca2).unwrap();
-    let gear = b
-        .gear(
-            "mesh",
-            GearPair {
-                carrier_axis_1: ca1,
-                gear_1: m1,
-                carrier_axis_2: ca2,
-                gear_2: m2,
-                pitch_point_b: c,
-            },
-        )
-        .unwrap();
+    let SpurPair {
+        bearing_1: rev1,
+        bearing_2: rev2,
+        mesh: gear,
+        ..
+    } = spur_pair(&mut b, g1, g2, o2, c);
     let motor = b
         .add_driver("motor", rev1, DrivenCoordinate::Rotation, profile)
         .unwrap();

@@ -1,6 +1,6 @@
 //! What the cross-crate tests share: exact derivatives (jets), closeness
 //! checks, a pendulum, the start of a driven motion and its step loop, the
-//! spatial slider-crank. (The independent Newton-Euler computation of the
+//! spatial slider-crank, a spur gear pair. (The independent Newton-Euler computation of the
 //! expander, `newton_euler.rs`, has tests of its own and is included only by
 //! the test that uses it.)
 #![allow(dead_code)]
@@ -13,6 +13,7 @@ pub mod pendulum_period;
 pub mod planar_slider_crank;
 pub mod slider_crank;
 pub mod spring_block;
+pub mod spur_pair;
 
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,
@@ -83,9 +84,20 @@ pub fn step_loop(
 /// are those of the pose). Returns the model, the bob and the pin.
 pub fn pendulum(
     theta: f64,
-    (m, l, j, g): (f64, f64, f64, f64),
+    parameters: (f64, f64, f64, f64),
     place: impl FnOnce(Body) -> Body,
 ) -> (Model, BodyId, JointId) {
+    let (b, body, pin) = pendulum_builder(theta, parameters, place);
+    (b.build().unwrap(), body, pin)
+}
+
+/// The builder of [`pendulum`] before it is built (drivers and forces may
+/// be added), the bob and the pin.
+pub fn pendulum_builder(
+    theta: f64,
+    (m, l, j, g): (f64, f64, f64, f64),
+    place: impl FnOnce(Body) -> Body,
+) -> (ModelBuilder, BodyId, JointId) {
     let mut b = ModelBuilder::new();
     b.gravity(Vec3::new(0.0, 0.0, -g));
     let com = Vec3::new(l * theta.sin(), 0.0, -l * theta.cos());
@@ -100,7 +112,7 @@ pub fn pendulum(
         .add_marker("ground_pivot", b.ground(), Vec3::zeros(), axis)
         .unwrap();
     let pin = b.revolute("pin", mb, mg).unwrap();
-    (b.build().unwrap(), body, pin)
+    (b, body, pin)
 }
 
 /// d/dt of the kinetic energy from a solved state: sum m v.a + w_b . J w_b'.
@@ -123,8 +135,9 @@ pub fn motor(b: &mut ModelBuilder, joint: JointId, initial: f64, rate: f64) -> D
         .unwrap()
 }
 
-/// The initial state assembled, projected and solved under `policy`.
-pub fn solved_start_with(model: &Model, policy: RedundancyPolicy) -> (State, Workspace) {
+/// The initial state assembled and its velocities projected under `policy`
+/// (the accelerations not yet solved).
+pub fn projected_start_with(model: &Model, policy: RedundancyPolicy) -> (State, Workspace) {
     let mut state = State::initial(model);
     let mut ws = Workspace::new(model).unwrap();
     let assembly = AssemblyOptions {
@@ -134,6 +147,18 @@ pub fn solved_start_with(model: &Model, policy: RedundancyPolicy) -> (State, Wor
     assemble(model, &mut state, &mut ws, &assembly).unwrap();
     let opts = InverseDynamicsOptions { redundancy: policy };
     project_velocities(model, &mut state, &mut ws, &opts).unwrap();
+    (state, ws)
+}
+
+/// [`projected_start_with`] under the default policy.
+pub fn projected_start(model: &Model) -> (State, Workspace) {
+    projected_start_with(model, RedundancyPolicy::Error)
+}
+
+/// The initial state assembled, projected and solved under `policy`.
+pub fn solved_start_with(model: &Model, policy: RedundancyPolicy) -> (State, Workspace) {
+    let (mut state, mut ws) = projected_start_with(model, policy);
+    let opts = InverseDynamicsOptions { redundancy: policy };
     inverse_dynamics(model, &mut state, &mut ws, &opts).unwrap();
     (state, ws)
 }
@@ -143,17 +168,24 @@ pub fn solved_start(model: &Model) -> (State, Workspace) {
     solved_start_with(model, RedundancyPolicy::Error)
 }
 
-/// Dormand-Prince at 1e-12 (relative, lengths relative to the model's size,
-/// angles): errors of order 1e-10 over a second of smooth motion.
-pub fn tight_forward_options() -> ForwardOptions {
+/// Dormand-Prince at relative tolerance `rtol` and absolute tolerance
+/// `atol` on lengths (relative to the model's size) and angles, from a
+/// first step of 1e-4 s down to steps of 1e-12 s at the least.
+pub fn dormand_prince(rtol: f64, atol: f64) -> ForwardOptions {
     ForwardOptions {
         integrator: Integrator::DormandPrince {
-            rtol: 1e-12,
-            atol_length: 1e-12,
-            atol_angle: 1e-12,
+            rtol,
+            atol_length: atol,
+            atol_angle: atol,
             initial_step: 1e-4,
             min_step: 1e-12,
         },
         ..Default::default()
     }
+}
+
+/// Dormand-Prince at 1e-12 (relative, lengths relative to the model's size,
+/// angles): errors of order 1e-10 over a second of smooth motion.
+pub fn tight_forward_options() -> ForwardOptions {
+    dormand_prince(1e-12, 1e-12)
 }
