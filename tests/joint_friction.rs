@@ -9,18 +9,19 @@
 //! axis), so that the closed form follows in one line.
 
 use multibody::analysis::{
-    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate,
-    AssemblyOptions, ForwardOptions, Integrator, InverseDynamicsOptions, Solution,
+    inverse_dynamics, inverse_dynamics_step, simulate, AssemblyOptions, InverseDynamicsOptions,
+    Solution,
 };
 use multibody::math::frame_from_z_axis;
 use multibody::{
-    Body, BodyId, DrivenCoordinate, DriverId, ForceElement, FrictionGeometry, GearPair,
-    JointFriction, JointId, ModelBuilder, MotionProfile, Rot, State, Vec3, Workspace,
+    Body, DrivenCoordinate, DriverId, ForceElement, FrictionGeometry, JointFriction, JointId,
+    Model, ModelBuilder, MotionProfile, Rot, State, Vec3, Workspace,
 };
 use std::sync::Arc;
 
 mod support;
-use support::{motor, solved_start};
+use support::spur_pair::spur_pair;
+use support::{dormand_prince, motor, projected_start, solved_start};
 
 const G: f64 = 9.81;
 
@@ -59,15 +60,65 @@ fn hang_on_a_pin(b: &mut ModelBuilder, bob: Body, pin_on_bob_b: Vec3) -> JointId
     b.revolute("pin", pin_b, pin_g).unwrap()
 }
 
-/// The turntable (1 kg) and the disc (mass `mb`) of the ball-friction tests.
-fn table_and_disc(b: &mut ModelBuilder, mb: f64) -> (BodyId, BodyId) {
+/// A block of mass `m` and principal inertias `inertia` with its centre of
+/// mass at `com`, on a prismatic joint "slide" to the ground along
+/// `direction` through the origin (the joint point, where the block's
+/// marker sits). Returns the slide.
+fn block_on_a_guide(
+    b: &mut ModelBuilder,
+    m: f64,
+    inertia: [f64; 3],
+    com: Vec3,
+    direction: Vec3,
+) -> JointId {
+    let block = b
+        .add_body(Body::new("block", m, inertia).at(com, Rot::identity()))
+        .unwrap();
+    let axes = frame_from_z_axis(&direction);
+    let on_block = b.add_marker("on_block", block, -com, axes).unwrap();
+    let on_guide = b
+        .add_marker("on_guide", b.ground(), Vec3::zeros(), axes)
+        .unwrap();
+    b.prismatic("slide", on_block, on_guide).unwrap()
+}
+
+/// A turntable (1 kg) on a revolute "spin" about `axis` through the origin,
+/// driven at `w` by "motor"; a disc of mass `mb` on a ball "ball" at its
+/// centre of mass at the origin on the table, with the friction `friction`,
+/// held from turning by an orientation primitive to the ground; gravity
+/// along -z. Returns the model, the ball and the motor.
+fn disc_on_a_turntable(
+    mb: f64,
+    axis: Vec3,
+    w: f64,
+    friction: JointFriction,
+) -> (Model, JointId, DriverId) {
+    let mut b = ModelBuilder::new();
+    b.gravity(Vec3::new(0.0, 0.0, -G));
     let table = b
         .add_body(Body::new("table", 1.0, [0.01, 0.01, 0.02]))
         .unwrap();
     let disc = b
         .add_body(Body::new("disc", mb, [0.02, 0.02, 0.04]))
         .unwrap();
-    (table, disc)
+    let axes = frame_from_z_axis(&axis);
+    let g0 = b.add_marker("g0", b.ground(), Vec3::zeros(), axes).unwrap();
+    let t_axis = b.add_marker("t_axis", table, Vec3::zeros(), axes).unwrap();
+    let t0 = b
+        .add_marker("t0", table, Vec3::zeros(), Rot::identity())
+        .unwrap();
+    let d0 = b
+        .add_marker("d0", disc, Vec3::zeros(), Rot::identity())
+        .unwrap();
+    let hold_g = b
+        .add_marker("hold_g", b.ground(), Vec3::zeros(), Rot::identity())
+        .unwrap();
+    let spin = b.revolute("spin", t_axis, g0).unwrap();
+    let ball = b.ball("ball", d0, t0).unwrap();
+    b.orientation("hold", d0, hold_g).unwrap();
+    b.add_friction("ball_friction", ball, friction).unwrap();
+    let motor = motor(&mut b, spin, 0.0, w);
+    (b.build().unwrap(), ball, motor)
 }
 
 /// A block of mass m driven at constant speed v along an incline of angle
@@ -85,17 +136,7 @@ fn block_on_an_incline_in_both_directions_and_the_stick_band() {
     for v in [0.2, -0.2, 5e-4, -3e-4, 0.0, 2e-3] {
         let mut b = ModelBuilder::new();
         b.gravity(Vec3::new(0.0, 0.0, -G));
-        let block = b
-            .add_body(Body::new("block", m, [0.01, 0.01, 0.01]))
-            .unwrap();
-        let axes = frame_from_z_axis(&slope);
-        let on_block = b
-            .add_marker("on_block", block, Vec3::zeros(), axes)
-            .unwrap();
-        let on_slope = b
-            .add_marker("on_slope", b.ground(), Vec3::zeros(), axes)
-            .unwrap();
-        let slide = b.prismatic("slide", on_block, on_slope).unwrap();
+        let slide = block_on_a_guide(&mut b, m, [0.01, 0.01, 0.01], Vec3::zeros(), slope);
         b.add_friction(
             "slide_friction",
             slide,
@@ -274,29 +315,8 @@ fn power_balance_of_a_harmonically_driven_pendulum_with_pin_friction() {
 #[test]
 fn ball_friction_on_a_turntable() {
     let (mb, mu, r, w, vt) = (4.0, 0.2, 0.015, 10.0, 1e-5);
-    let mut b = ModelBuilder::new();
-    b.gravity(Vec3::new(0.0, 0.0, -G));
-    let (table, disc) = table_and_disc(&mut b, mb);
-    let g0 = b
-        .add_marker("g0", b.ground(), Vec3::zeros(), Rot::identity())
-        .unwrap();
-    let t0 = b
-        .add_marker("t0", table, Vec3::zeros(), Rot::identity())
-        .unwrap();
-    let d0 = b
-        .add_marker("d0", disc, Vec3::zeros(), Rot::identity())
-        .unwrap();
-    let spin = b.revolute("spin", t0, g0).unwrap();
-    let ball = b.ball("ball", d0, t0).unwrap();
-    b.orientation("hold", d0, g0).unwrap();
-    b.add_friction(
-        "ball_friction",
-        ball,
-        law(mu, mu, vt, FrictionGeometry::Ball { radius: r }),
-    )
-    .unwrap();
-    let motor = motor(&mut b, spin, 0.0, w);
-    let model = b.build().unwrap();
+    let friction = law(mu, mu, vt, FrictionGeometry::Ball { radius: r });
+    let (model, ball, motor) = disc_on_a_turntable(mb, Vec3::z(), w, friction);
     let (state, ws) = solved_start(&model);
     let sol = Solution::of(&model, &state, &ws).unwrap();
     let n = mb * G;
@@ -330,20 +350,8 @@ fn sleeve_ends_carry_a_tilting_moment_on_a_guide() {
         let e = e_over_b * b_len;
         let mut b = ModelBuilder::new();
         b.gravity(Vec3::new(0.0, 0.0, -G));
-        let block = b
-            .add_body(
-                Body::new("block", m, [0.01, 0.01, 0.01])
-                    .at(Vec3::new(e, 0.0, 0.0), Rot::identity()),
-            )
-            .unwrap();
-        let axes = frame_from_z_axis(&Vec3::x());
-        let on_block = b
-            .add_marker("on_block", block, Vec3::new(-e, 0.0, 0.0), axes)
-            .unwrap();
-        let on_guide = b
-            .add_marker("on_guide", b.ground(), Vec3::zeros(), axes)
-            .unwrap();
-        let slide = b.prismatic("slide", on_block, on_guide).unwrap();
+        let com = Vec3::new(e, 0.0, 0.0);
+        let slide = block_on_a_guide(&mut b, m, [0.01, 0.01, 0.01], com, Vec3::x());
         let geometry = FrictionGeometry::Sleeve {
             radius: 0.02,
             length: b_len,
@@ -396,15 +404,7 @@ fn slider_moments_and_preload_load_the_guide() {
         let mut b = ModelBuilder::new();
         b.gravity(Vec3::new(0.0, 0.0, -G));
         let com = Vec3::new(e, d, 0.0);
-        let block = b
-            .add_body(Body::new("block", m, [0.01, 0.02, 0.03]).at(com, Rot::identity()))
-            .unwrap();
-        let axes = frame_from_z_axis(&Vec3::x());
-        let on_block = b.add_marker("on_block", block, -com, axes).unwrap();
-        let on_guide = b
-            .add_marker("on_guide", b.ground(), Vec3::zeros(), axes)
-            .unwrap();
-        let slide = b.prismatic("slide", on_block, on_guide).unwrap();
+        let slide = block_on_a_guide(&mut b, m, [0.01, 0.02, 0.03], com, Vec3::x());
         let mut f = law(mu_s, mu_d, vt, FrictionGeometry::Slider { length: b_len });
         f.preload = p0;
         b.add_friction("slide_friction", slide, f).unwrap();
@@ -445,32 +445,8 @@ fn a_loaded_ball_slides_only_across_its_load() {
     let (mb, mu, r, w, vt) = (4.0, 0.2, 0.015, 10.0, 1e-5);
     for beta in [0.0f64, 30f64.to_radians(), 90f64.to_radians()] {
         let k = Vec3::new(beta.sin(), 0.0, beta.cos());
-        let mut b = ModelBuilder::new();
-        b.gravity(Vec3::new(0.0, 0.0, -G));
-        let (table, disc) = table_and_disc(&mut b, mb);
-        let axes = frame_from_z_axis(&k);
-        let g0 = b.add_marker("g0", b.ground(), Vec3::zeros(), axes).unwrap();
-        let t_axis = b.add_marker("t_axis", table, Vec3::zeros(), axes).unwrap();
-        let t0 = b
-            .add_marker("t0", table, Vec3::zeros(), Rot::identity())
-            .unwrap();
-        let d0 = b
-            .add_marker("d0", disc, Vec3::zeros(), Rot::identity())
-            .unwrap();
-        let hold_g = b
-            .add_marker("hold_g", b.ground(), Vec3::zeros(), Rot::identity())
-            .unwrap();
-        let spin = b.revolute("spin", t_axis, g0).unwrap();
-        let ball = b.ball("ball", d0, t0).unwrap();
-        b.orientation("hold", d0, hold_g).unwrap();
-        b.add_friction(
-            "ball_friction",
-            ball,
-            law(mu, mu, vt, FrictionGeometry::LoadedBall { radius: r }),
-        )
-        .unwrap();
-        let motor = motor(&mut b, spin, 0.0, w);
-        let model = b.build().unwrap();
+        let friction = law(mu, mu, vt, FrictionGeometry::LoadedBall { radius: r });
+        let (model, ball, motor) = disc_on_a_turntable(mb, k, w, friction);
         let (state, ws) = solved_start(&model);
         let sol = Solution::of(&model, &state, &ws).unwrap();
         let n = mb * G;
@@ -522,33 +498,15 @@ fn mesh_friction_in_a_spur_pair() {
         let g2 = b
             .add_body(Body::new("gear_2", 2.0, [3e-3, 3e-3, 5.6e-3]).at(o2, id))
             .unwrap();
-        let ca1 = b
-            .add_marker("axis_1", b.ground(), Vec3::zeros(), id)
-            .unwrap();
-        let ca2 = b.add_marker("axis_2", b.ground(), o2, id).unwrap();
-        let m1 = b.add_marker("hub_1", g1, Vec3::zeros(), id).unwrap();
-        let m2 = b.add_marker("hub_2", g2, Vec3::zeros(), id).unwrap();
-        let rev1 = b.revolute("bearing_1", m1, ca1).unwrap();
-        b.revolute("bearing_2", m2, ca2).unwrap();
-        let mesh = b
-            .gear(
-                "mesh",
-                GearPair {
-                    carrier_axis_1: ca1,
-                    gear_1: m1,
-                    carrier_axis_2: ca2,
-                    gear_2: m2,
-                    pitch_point_b: Vec3::new(r1, 0.0, 0.0),
-                },
-            )
-            .unwrap();
+        let pair = spur_pair(&mut b, g1, g2, o2, Vec3::new(r1, 0.0, 0.0));
+        let mesh = pair.mesh;
         b.add_friction(
             "mesh_friction",
             mesh,
             law(mu, mu, vt, FrictionGeometry::Mesh { sliding_arm: a }),
         )
         .unwrap();
-        let motor = motor(&mut b, rev1, 0.0, w1);
+        let motor = motor(&mut b, pair.bearing_1, 0.0, w1);
         b.add_force(
             "load",
             ForceElement::BodyTorque {
@@ -660,18 +618,19 @@ fn self_locking_wedge_converges_below_the_limit_and_is_an_error_beyond() {
         )
         .unwrap();
         let model = b.build().unwrap();
-        let mut state = State::initial(&model);
-        let mut ws = Workspace::new(&model).unwrap();
-        assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-        let io = InverseDynamicsOptions::default();
-        project_velocities(&model, &mut state, &mut ws, &io).unwrap();
-        inverse_dynamics(&model, &mut state, &mut ws, &io)
-            .map(|sol| {
-                let fr = sol.joint_friction(guide).unwrap();
-                let effort = sol.driver_effort(push).unwrap();
-                (fr.normal_load, fr.sliding_speed, fr.power, effort * -v)
-            })
-            .map_err(|e| e.to_string())
+        let (mut state, mut ws) = projected_start(&model);
+        inverse_dynamics(
+            &model,
+            &mut state,
+            &mut ws,
+            &InverseDynamicsOptions::default(),
+        )
+        .map(|sol| {
+            let fr = sol.joint_friction(guide).unwrap();
+            let effort = sol.driver_effort(push).unwrap();
+            (fr.normal_load, fr.sliding_speed, fr.power, effort * -v)
+        })
+        .map_err(|e| e.to_string())
     };
     let u = v * a.tan();
     for mu in [0.0, 0.3, 0.6, 0.8, 0.835] {
@@ -735,16 +694,7 @@ fn friction_dissipates_energy_in_forward_dynamics() {
         let model = b.build().unwrap();
         let mut state = State::initial(&model);
         let mut ws = Workspace::new(&model).unwrap();
-        let opts = ForwardOptions {
-            integrator: Integrator::DormandPrince {
-                rtol: 1e-9,
-                atol_length: 1e-11,
-                atol_angle: 1e-11,
-                initial_step: 1e-4,
-                min_step: 1e-12,
-            },
-            ..Default::default()
-        };
+        let opts = dormand_prince(1e-9, 1e-11);
         let times: Vec<f64> = (0..=40).map(|k| k as f64 * 0.025).collect();
         let mut mech = Vec::new();
         let mut balance = Vec::new();
