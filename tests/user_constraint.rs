@@ -44,8 +44,8 @@
 
 mod support;
 use multibody::analysis::{
-    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate,
-    AssemblyOptions, ForwardOptions, Integrator, InverseDynamicsOptions, Solution,
+    inverse_dynamics, inverse_dynamics_step, simulate, AssemblyOptions, InverseDynamicsOptions,
+    Solution,
 };
 use multibody::joint::primitives::{dot1, point_along, twist_coordinate, world_axes};
 use multibody::math::V3;
@@ -59,11 +59,31 @@ use slider_crank::{slider_crank_with, PinJoints, BUILT_IN};
 use std::f64::consts::{FRAC_PI_2, TAU};
 use std::sync::Arc;
 use support::slider_crank;
-use support::solved_start;
+use support::{dormand_prince, projected_start, solved_start};
 
 // ---------------------------------------------------------------------------
 // A revolute and a ball of our own
 // ---------------------------------------------------------------------------
+
+/// The methods of a `Constraint` that only name what it is and what it
+/// joins: its kind, its markers and bodies (the fields `markers` and
+/// `bodies`) and its equations.
+macro_rules! constraint_names {
+    ($kind:literal, $equations:expr) => {
+        fn kind(&self) -> &'static str {
+            $kind
+        }
+        fn markers(&self) -> &[MarkerId] {
+            &self.markers
+        }
+        fn bodies(&self) -> &[BodyId] {
+            &self.bodies
+        }
+        fn equations(&self) -> &[Equation] {
+            &$equations
+        }
+    };
+}
 
 const HINGE_EQUATIONS: [Equation; 5] = [
     Equation::length("hinge: pins coincide along world x"),
@@ -88,18 +108,7 @@ struct Hinge {
 }
 
 impl Constraint for Hinge {
-    fn kind(&self) -> &'static str {
-        "hinge"
-    }
-    fn markers(&self) -> &[MarkerId] {
-        &self.markers
-    }
-    fn bodies(&self) -> &[BodyId] {
-        &self.bodies
-    }
-    fn equations(&self) -> &[Equation] {
-        &HINGE_EQUATIONS
-    }
+    constraint_names!("hinge", HINGE_EQUATIONS);
     fn evaluate<S: Real>(&self, input: &ConstraintInput<S>, rows: &mut ConstraintRows<S>) {
         let (mi, mj, need) = (&input.markers[0], &input.markers[1], input.need);
         for (row, e) in world_axes::<S>().iter().enumerate() {
@@ -135,18 +144,7 @@ struct Socket {
 }
 
 impl Constraint for Socket {
-    fn kind(&self) -> &'static str {
-        "socket"
-    }
-    fn markers(&self) -> &[MarkerId] {
-        &self.markers
-    }
-    fn bodies(&self) -> &[BodyId] {
-        &self.bodies
-    }
-    fn equations(&self) -> &[Equation] {
-        &SOCKET_EQUATIONS
-    }
+    constraint_names!("socket", SOCKET_EQUATIONS);
     fn needs_marker_axes(&self) -> bool {
         false
     }
@@ -158,33 +156,29 @@ impl Constraint for Socket {
     }
 }
 
+/// Adds a [`Hinge`] named `name` on `markers` of `bodies`.
+fn add_hinge(
+    b: &mut ModelBuilder,
+    name: &str,
+    markers: [MarkerId; 2],
+    bodies: [BodyId; 2],
+    wrong_gamma_sign: bool,
+) -> multibody::JointId {
+    let hinge = Hinge {
+        markers,
+        bodies,
+        wrong_gamma_sign,
+    };
+    b.add_constraint(name, hinge).unwrap()
+}
+
 const USER_PINS: PinJoints = PinJoints {
-    revolute: |b, name, markers, bodies| {
-        b.add_constraint(
-            name,
-            Hinge {
-                markers,
-                bodies,
-                wrong_gamma_sign: false,
-            },
-        )
-        .unwrap()
-    },
+    revolute: |b, name, markers, bodies| add_hinge(b, name, markers, bodies, false),
     ball: |b, name, markers, bodies| b.add_constraint(name, Socket { markers, bodies }).unwrap(),
 };
 
 const BUGGY_PINS: PinJoints = PinJoints {
-    revolute: |b, name, markers, bodies| {
-        b.add_constraint(
-            name,
-            Hinge {
-                markers,
-                bodies,
-                wrong_gamma_sign: true,
-            },
-        )
-        .unwrap()
-    },
+    revolute: |b, name, markers, bodies| add_hinge(b, name, markers, bodies, true),
     ball: USER_PINS.ball,
 };
 
@@ -204,15 +198,21 @@ struct Driven {
     motor: multibody::DriverId,
 }
 
-fn driven(pins: &PinJoints, drive: bool) -> Driven {
-    let sc = slider_crank_with(
+/// The slider-crank of CRANK and ROD at THETA0 under gravity G along -y,
+/// its pins made by `pins`.
+fn slider_crank_of(pins: &PinJoints) -> slider_crank::SliderCrank {
+    slider_crank_with(
         CRANK,
         ROD,
         THETA0,
         Vec3::new(0.0, -G, 0.0),
         Rot::identity(),
         pins,
-    );
+    )
+}
+
+fn driven(pins: &PinJoints, drive: bool) -> Driven {
+    let sc = slider_crank_of(pins);
     let mut b = sc.builder;
     // The crank's pin marker turns with the crank: the pin angle is THETA0
     // at the start.
@@ -338,27 +338,11 @@ fn a_wrong_gamma_sign_in_a_user_hinge_is_caught() {
 fn user_revolute_and_ball_reproduce_the_built_ins_in_forward_dynamics() {
     let run = |pins: &PinJoints| -> Vec<Vec<f64>> {
         // No drive: the mechanism swings under gravity from its start.
-        let sc = slider_crank_with(
-            CRANK,
-            ROD,
-            THETA0,
-            Vec3::new(0.0, -G, 0.0),
-            Rot::identity(),
-            pins,
-        );
+        let sc = slider_crank_of(pins);
         let model = sc.builder.build().unwrap();
         let mut state = State::initial(&model);
         let mut ws = Workspace::new(&model).unwrap();
-        let opts = ForwardOptions {
-            integrator: Integrator::DormandPrince {
-                rtol: 1e-9,
-                atol_length: 1e-9,
-                atol_angle: 1e-9,
-                initial_step: 1e-4,
-                min_step: 1e-12,
-            },
-            ..Default::default()
-        };
+        let opts = dormand_prince(1e-9, 1e-9);
         let times: Vec<f64> = (0..=20).map(|k| 0.01 * k as f64).collect();
         let mut out = Vec::new();
         let report = simulate(&model, &mut state, &mut ws, &opts, &times, |sol, e| {
@@ -410,18 +394,7 @@ struct Lever {
 const LEVER_COEFFICIENTS: [f64; 3] = [-0.5, -0.5, 1.0];
 
 impl Constraint for Lever {
-    fn kind(&self) -> &'static str {
-        "lever"
-    }
-    fn markers(&self) -> &[MarkerId] {
-        &self.markers
-    }
-    fn bodies(&self) -> &[BodyId] {
-        &self.bodies
-    }
-    fn equations(&self) -> &[Equation] {
-        &LEVER_EQUATIONS
-    }
+    constraint_names!("lever", LEVER_EQUATIONS);
     fn needs_marker_axes(&self) -> bool {
         false
     }
@@ -610,12 +583,9 @@ fn check_lever_solution(rig: &LeverRig, sol: &Solution) {
 #[test]
 fn three_body_lever_against_its_closed_form() {
     let rig = lever_rig();
-    let mut state = State::initial(&rig.model);
-    let mut ws = Workspace::new(&rig.model).unwrap();
     // One equation on three bodies, no redundancy under the default policy.
-    assemble(&rig.model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+    let (mut state, mut ws) = projected_start(&rig.model);
     let opts = InverseDynamicsOptions::default();
-    project_velocities(&rig.model, &mut state, &mut ws, &opts).unwrap();
     let v = |k: usize| state.velocity_w[rig.sliders[k].index()].x;
     assert!(
         (v(1) - V_B0).abs() < 1e-14,
@@ -651,16 +621,7 @@ fn three_body_lever_trajectory_in_forward_dynamics() {
     let rig = lever_rig();
     let mut state = State::initial(&rig.model);
     let mut ws = Workspace::new(&rig.model).unwrap();
-    let opts = ForwardOptions {
-        integrator: Integrator::DormandPrince {
-            rtol: 1e-11,
-            atol_length: 1e-11,
-            atol_angle: 1e-11,
-            initial_step: 1e-4,
-            min_step: 1e-12,
-        },
-        ..Default::default()
-    };
+    let opts = dormand_prince(1e-11, 1e-11);
     let times: Vec<f64> = (0..=10).map(|k| 0.05 * k as f64).collect();
     let kappa = M_C / (M_C + 4.0 * M_B);
     let (xa0, va0, xb0) = (0.0, X_AMP * W_A, 0.1);
