@@ -4,8 +4,8 @@
 use multibody::analysis::{assemble, AssemblyOptions};
 use multibody::math::Mat3;
 use multibody::{
-    Body, BodyId, DrivenCoordinate, ForceElement, GearPair, JointKind, ModelBuilder, MotionProfile,
-    MultibodyError, Rot, State, Vec3, Workspace,
+    Body, BodyId, DrivenCoordinate, ForceElement, GearPair, JointKind, MarkerId, ModelBuilder,
+    MotionProfile, MultibodyError, Rot, State, Vec3, Workspace,
 };
 use std::sync::Arc;
 
@@ -21,6 +21,57 @@ fn error_naming<T: std::fmt::Debug>(r: multibody::Result<T>, names: &[&str]) -> 
 
 fn body(name: &str) -> Body {
     Body::new(name, 1.0, [0.1, 0.1, 0.1])
+}
+
+/// A marker named `name` at the origin of `body`'s frame, unturned.
+fn marker(b: &mut ModelBuilder, name: &str, body: BodyId) -> MarkerId {
+    b.add_marker(name, body, Vec3::zeros(), Rot::identity())
+        .unwrap()
+}
+
+/// The error of `r`, naming every string of `names`: a duplicate name of
+/// an element of `kind`.
+fn duplicate<T: std::fmt::Debug>(r: multibody::Result<T>, names: &[&str], kind: &str) {
+    let e = error_naming(r, names);
+    assert!(
+        matches!(e, MultibodyError::DuplicateName { kind: k, .. } if k == kind),
+        "{e:?}"
+    );
+}
+
+/// The error of `r`, naming `kind`: a handle of kind `kind` of another model.
+fn foreign<T: std::fmt::Debug>(r: multibody::Result<T>, kind: &str) {
+    let e = error_naming(r, &[kind]);
+    assert!(
+        matches!(e, MultibodyError::ForeignObject { kind: k, .. } if k == kind),
+        "{e:?}"
+    );
+}
+
+/// The assembly of the model `b` builds fails, naming as the worst
+/// equations only joints of `joints`; returns the largest residual.
+fn failed_assembly(b: ModelBuilder, joints: &[&str]) -> f64 {
+    let model = b.build().unwrap();
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let r = assemble(&model, &mut state, &mut ws, &AssemblyOptions::default());
+    let e = error_naming(r, &[]);
+    let text = e.to_string();
+    match e {
+        MultibodyError::AssemblyFailed {
+            max_residual,
+            worst,
+            ..
+        } => {
+            assert!(!worst.is_empty(), "{text}");
+            for eq in &worst {
+                assert!(joints.contains(&eq.element.as_str()), "{text}");
+                assert!(text.contains(&eq.element));
+            }
+            max_residual
+        }
+        other => panic!("expected AssemblyFailed, got {other:?}: {text}"),
+    }
 }
 
 fn invalid(e: &MultibodyError, el: &str, nm: &str, par: &str) {
@@ -48,41 +99,23 @@ fn duplicate_names() {
         matches!(e, MultibodyError::DuplicateName { kind: "body", ref name } if name == "link")
     );
     // "ground" is taken by the ground.
-    let e = error_naming(b.add_body(body("ground")), &["ground"]);
-    assert!(matches!(
-        e,
-        MultibodyError::DuplicateName { kind: "body", .. }
-    ));
+    duplicate(b.add_body(body("ground")), &["ground"], "body");
 
-    let m1 = b
-        .add_marker("pin", link, Vec3::zeros(), Rot::identity())
-        .unwrap();
-    let e = error_naming(
+    let m1 = marker(&mut b, "pin", link);
+    duplicate(
         b.add_marker("pin", link, Vec3::x(), Rot::identity()),
         &["pin", "marker"],
+        "marker",
     );
-    assert!(matches!(
-        e,
-        MultibodyError::DuplicateName { kind: "marker", .. }
-    ));
-    let e = error_naming(
+    duplicate(
         b.add_axis_marker("pin", b.ground(), Vec3::zeros(), Vec3::z()),
         &["pin"],
+        "marker",
     );
-    assert!(matches!(
-        e,
-        MultibodyError::DuplicateName { kind: "marker", .. }
-    ));
 
-    let g1 = b
-        .add_marker("g1", b.ground(), Vec3::zeros(), Rot::identity())
-        .unwrap();
+    let g1 = marker(&mut b, "g1", BodyId::GROUND);
     let j = b.revolute("hinge", m1, g1).unwrap();
-    let e = error_naming(b.ball("hinge", m1, g1), &["hinge", "joint"]);
-    assert!(matches!(
-        e,
-        MultibodyError::DuplicateName { kind: "joint", .. }
-    ));
+    duplicate(b.ball("hinge", m1, g1), &["hinge", "joint"], "joint");
 
     let profile = MotionProfile::ConstantVelocity {
         initial: 0.0,
@@ -90,25 +123,18 @@ fn duplicate_names() {
     };
     b.add_driver("motor", j, DrivenCoordinate::Rotation, profile.clone())
         .unwrap();
-    let e = error_naming(
+    duplicate(
         b.add_driver("motor", j, DrivenCoordinate::Rotation, profile),
         &["motor", "driver"],
+        "driver",
     );
-    assert!(matches!(
-        e,
-        MultibodyError::DuplicateName { kind: "driver", .. }
-    ));
 
     let torque = || ForceElement::BodyTorque {
         body: link,
         torque_w: Arc::new(|_, _| Vec3::zeros()),
     };
     b.add_force("brake", torque()).unwrap();
-    let e = error_naming(b.add_force("brake", torque()), &["brake", "force"]);
-    assert!(matches!(
-        e,
-        MultibodyError::DuplicateName { kind: "force", .. }
-    ));
+    duplicate(b.add_force("brake", torque()), &["brake", "force"], "force");
 
     // Names of different kinds do not clash.
     b.add_marker("link", link, Vec3::zeros(), Rot::identity())
@@ -123,12 +149,8 @@ fn duplicate_names() {
 fn unknown_names() {
     let mut b = ModelBuilder::new();
     let link = b.add_body(body("link")).unwrap();
-    let m = b
-        .add_marker("pin", link, Vec3::zeros(), Rot::identity())
-        .unwrap();
-    let g = b
-        .add_marker("pivot", b.ground(), Vec3::zeros(), Rot::identity())
-        .unwrap();
+    let m = marker(&mut b, "pin", link);
+    let g = marker(&mut b, "pivot", BodyId::GROUND);
     let j = b.revolute("hinge", m, g).unwrap();
     let d = b
         .add_driver(
@@ -189,40 +211,26 @@ fn foreign_handles() {
         );
     }
     let mut small = ModelBuilder::new();
-    let e = error_naming(
+    foreign(
         small.add_marker("m", last_body, Vec3::zeros(), Rot::identity()),
-        &["body"],
+        "body",
     );
-    assert!(matches!(
-        e,
-        MultibodyError::ForeignObject { kind: "body", .. }
-    ));
-    let g = small
-        .add_marker("g", small.ground(), Vec3::zeros(), Rot::identity())
-        .unwrap();
-    let e = error_naming(small.ball("j", last_marker.unwrap(), g), &["marker"]);
-    assert!(matches!(
-        e,
-        MultibodyError::ForeignObject { kind: "marker", .. }
-    ));
+    let g = marker(&mut small, "g", BodyId::GROUND);
+    foreign(small.ball("j", last_marker.unwrap(), g), "marker");
 }
 
 #[test]
 fn self_joints() {
     let mut b = ModelBuilder::new();
     let link = b.add_body(body("link")).unwrap();
-    let m1 = b
-        .add_marker("a", link, Vec3::zeros(), Rot::identity())
-        .unwrap();
+    let m1 = marker(&mut b, "a", link);
     let m2 = b.add_marker("b", link, Vec3::x(), Rot::identity()).unwrap();
     let e = error_naming(b.revolute("loop", m1, m2), &["loop", "link"]);
     assert!(
         matches!(e, MultibodyError::SelfJoint { ref joint, ref body } if joint == "loop" && body == "link")
     );
     // Ground to ground too.
-    let g1 = b
-        .add_marker("g1", b.ground(), Vec3::zeros(), Rot::identity())
-        .unwrap();
+    let g1 = marker(&mut b, "g1", BodyId::GROUND);
     let g2 = b
         .add_marker("g2", b.ground(), Vec3::x(), Rot::identity())
         .unwrap();
@@ -334,19 +342,13 @@ fn bad_markers() {
 fn bad_drivers() {
     let mut b = ModelBuilder::new();
     let link = b.add_body(body("link")).unwrap();
-    let mk = |b: &mut ModelBuilder, n: &str| {
-        b.add_marker(n, link, Vec3::zeros(), Rot::identity())
-            .unwrap()
-    };
     let (m1, m2, m3, m4) = (
-        mk(&mut b, "m1"),
-        mk(&mut b, "m2"),
-        mk(&mut b, "m3"),
-        mk(&mut b, "m4"),
+        marker(&mut b, "m1", link),
+        marker(&mut b, "m2", link),
+        marker(&mut b, "m3", link),
+        marker(&mut b, "m4", link),
     );
-    let g = b
-        .add_marker("g", b.ground(), Vec3::zeros(), Rot::identity())
-        .unwrap();
+    let g = marker(&mut b, "g", BodyId::GROUND);
     let ball = b.ball("socket", m1, g).unwrap();
     let rev = b.revolute("hinge", m2, g).unwrap();
     let pri = b.prismatic("slide", m3, g).unwrap();
@@ -394,12 +396,8 @@ fn bad_drivers() {
 fn bad_forces_and_gravity() {
     let mut b = ModelBuilder::new();
     let link = b.add_body(body("link")).unwrap();
-    let m = b
-        .add_marker("m", link, Vec3::zeros(), Rot::identity())
-        .unwrap();
-    let g = b
-        .add_marker("g", b.ground(), Vec3::zeros(), Rot::identity())
-        .unwrap();
+    let m = marker(&mut b, "m", link);
+    let g = marker(&mut b, "g", BodyId::GROUND);
     for (k, c, l0, par) in [
         (-1.0, 0.0, 0.1, "stiffness"),
         (1.0, f64::NAN, 0.1, "damping"),
@@ -511,32 +509,10 @@ fn infeasible_assembly_names_the_joints() {
         .unwrap();
     b.ball("left_ball", ra, ga).unwrap();
     b.ball("right_ball", rb, gb).unwrap();
-    let model = b.build().unwrap();
-    let mut state = State::initial(&model);
-    let mut ws = Workspace::new(&model).unwrap();
-    let r = assemble(&model, &mut state, &mut ws, &AssemblyOptions::default());
-    let e = error_naming(r, &[]);
-    let text = e.to_string();
-    match e {
-        MultibodyError::AssemblyFailed {
-            max_residual,
-            worst,
-            ..
-        } => {
-            // The gap is 0.5 m; the residual cannot be below a quarter of it
-            // along the line (split between the two balls at best).
-            assert!(max_residual >= 0.2, "{text}");
-            assert!(!worst.is_empty(), "{text}");
-            for eq in &worst {
-                assert!(
-                    eq.element == "left_ball" || eq.element == "right_ball",
-                    "{text}"
-                );
-                assert!(text.contains(&eq.element));
-            }
-        }
-        other => panic!("expected AssemblyFailed, got {other:?}: {text}"),
-    }
+    let max_residual = failed_assembly(b, &["left_ball", "right_ball"]);
+    // The gap is 0.5 m; the residual cannot be below a quarter of it
+    // along the line (split between the two balls at best).
+    assert!(max_residual >= 0.2, "{max_residual}");
 }
 
 #[test]
@@ -577,23 +553,5 @@ fn infeasible_crank_assembly_names_the_joints() {
     b.revolute("crank_pivot", c_o, g_o).unwrap();
     b.ball("big_end", r_a, c_a).unwrap();
     b.ball("anchor", r_b, g_b).unwrap();
-    let model = b.build().unwrap();
-    let mut state = State::initial(&model);
-    let mut ws = Workspace::new(&model).unwrap();
-    let r = assemble(&model, &mut state, &mut ws, &AssemblyOptions::default());
-    let e = error_naming(r, &[]);
-    let text = e.to_string();
-    match e {
-        MultibodyError::AssemblyFailed { worst, .. } => {
-            assert!(!worst.is_empty(), "{text}");
-            for eq in &worst {
-                assert!(
-                    ["crank_pivot", "big_end", "anchor"].contains(&eq.element.as_str()),
-                    "{text}"
-                );
-                assert!(text.contains(&eq.element));
-            }
-        }
-        other => panic!("expected AssemblyFailed, got {other:?}: {text}"),
-    }
+    failed_assembly(b, &["crank_pivot", "big_end", "anchor"]);
 }
