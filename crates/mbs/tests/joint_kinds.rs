@@ -4,35 +4,24 @@
 use mbs::{parse, Format};
 use multibody::JointKind;
 
+mod support;
+use support::{body, constant_speed, joint, kinematics_of, marker};
+
 /// A body on the ground through one joint of `kind` (markers at the
 /// body's centre and the world origin, z axes crossing where the joint
 /// needs them so).
 fn one_joint(kind: &str) -> String {
     let turn = if kind == "universal" || kind == "perpendicular" {
-        "orientation = { z_axis = [1.0, 0.0, 0.0] }"
+        "orientation = { z_axis = [1.0, 0.0, 0.0] }\n"
     } else {
         ""
     };
-    format!(
-        r#"name = "{kind}"
-[[bodies]]
-name = "b"
-mass = 1.0
-inertia = [1.0, 1.0, 1.0]
-[[markers]]
-name = "on_b"
-body = "b"
-{turn}
-[[markers]]
-name = "origin"
-body = "ground"
-[[joints]]
-type = "{kind}"
-name = "j"
-marker_i = "on_b"
-marker_j = "origin"
-"#
-    )
+    format!("name = \"{kind}\"\n")
+        + &body("b", 1.0)
+        + &marker("on_b", "b")
+        + turn
+        + &marker("origin", "ground")
+        + &joint(kind, "j", "on_b", "origin")
 }
 
 /// The file's kind names are the library's kinds, with their equation
@@ -70,40 +59,15 @@ fn two_marker_kinds_build_the_library_joints() {
 /// mean, 1.5 rad/s.
 #[test]
 fn screw_and_differential_relations_hold() {
-    let screw = r#"name = "screw"
-[[bodies]]
-name = "nut"
-mass = 1.0
-inertia = [1.0, 1.0, 1.0]
-[[markers]]
-name = "on_nut"
-body = "nut"
-[[markers]]
-name = "axis"
-body = "ground"
-[[joints]]
-type = "cylindrical"
-name = "thread"
-marker_i = "on_nut"
-marker_j = "axis"
-[[joints]]
-type = "screw"
-name = "lead"
-joint = "thread"
-lead = 0.01
-[[drivers]]
-name = "turn"
-joint = "thread"
-coordinate = "rotation"
-motion = { type = "constant_speed", rate = 3.0 }
-[[analyses]]
-type = "kinematics"
-name = "k"
-time = { end = 2.0, steps = 4 }
-[outputs]
-coordinates = ["thread"]
-"#;
-    let file = parse(screw, Format::Toml).unwrap();
+    let screw = String::from("name = \"screw\"\n")
+        + &body("nut", 1.0)
+        + &marker("on_nut", "nut")
+        + &marker("axis", "ground")
+        + &joint("cylindrical", "thread", "on_nut", "axis")
+        + "[[joints]]\ntype = \"screw\"\nname = \"lead\"\njoint = \"thread\"\nlead = 0.01\n"
+        + &constant_speed("turn", "thread", Some("rotation"), 3.0)
+        + &kinematics_of("thread", 2.0, 4);
+    let file = parse(&screw, Format::Toml).unwrap();
     let r = &mbs::run::run_all(&file, &mut |_, _, _| {}).unwrap()[0];
     let (theta, x) = (
         r.column("thread.rotation_rad").unwrap(),
@@ -115,31 +79,17 @@ coordinates = ["thread"]
     assert!((theta[4] - 6.0).abs() < 1e-12);
     let mut diff = String::from("name = \"differential\"\n");
     for b in ["a", "b", "c"] {
-        diff += &format!(
-            "[[bodies]]\nname = \"{b}\"\nmass = 1.0\ninertia = [1.0, 1.0, 1.0]\n[[markers]]\nname = \"on_{b}\"\nbody = \"{b}\"\n[[markers]]\nname = \"axis_{b}\"\nbody = \"ground\"\n[[joints]]\ntype = \"revolute\"\nname = \"bearing_{b}\"\nmarker_i = \"on_{b}\"\nmarker_j = \"axis_{b}\"\n"
-        );
+        let (on, axis) = (format!("on_{b}"), format!("axis_{b}"));
+        diff += &(body(b, 1.0)
+            + &marker(&on, b)
+            + &marker(&axis, "ground")
+            + &joint("revolute", &format!("bearing_{b}"), &on, &axis));
     }
-    diff += r#"[[joints]]
-type = "differential"
-name = "mean"
-output_a = "bearing_a"
-output_b = "bearing_b"
-carrier = "bearing_c"
-[[drivers]]
-name = "drive_a"
-joint = "bearing_a"
-motion = { type = "constant_speed", rate = 1.0 }
-[[drivers]]
-name = "drive_b"
-joint = "bearing_b"
-motion = { type = "constant_speed", rate = 2.0 }
-[[analyses]]
-type = "kinematics"
-name = "k"
-time = { end = 1.0, steps = 2 }
-[outputs]
-coordinates = ["bearing_c"]
-"#;
+    diff += "[[joints]]\ntype = \"differential\"\nname = \"mean\"\n";
+    diff += "output_a = \"bearing_a\"\noutput_b = \"bearing_b\"\ncarrier = \"bearing_c\"\n";
+    diff += &constant_speed("drive_a", "bearing_a", None, 1.0);
+    diff += &constant_speed("drive_b", "bearing_b", None, 2.0);
+    diff += &kinematics_of("bearing_c", 1.0, 2);
     let file = parse(&diff, Format::Toml).unwrap();
     let r = &mbs::run::run_all(&file, &mut |_, _, _| {}).unwrap()[0];
     let (t, c) = (

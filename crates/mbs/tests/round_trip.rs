@@ -4,6 +4,9 @@
 use mbs::{parse, to_text, Format, ModelFile};
 use std::path::PathBuf;
 
+mod support;
+use support::{body, joint, marker};
+
 fn examples() -> Vec<PathBuf> {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/models");
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
@@ -81,61 +84,24 @@ fn the_json_example_is_its_toml_twin() {
 #[test]
 fn friction_and_generalized_alpha_read_write_and_read_back_the_same() {
     use multibody::{FrictionGeometry, JointFriction};
-    let text = r#"
-name = "frictions"
-
-[[bodies]]
-name = "slider"
-mass = 1.0
-inertia = [0.01, 0.01, 0.01]
-
-[[bodies]]
-name = "wheel"
-mass = 1.0
-inertia = [0.01, 0.01, 0.01]
-
-[[bodies]]
-name = "knob"
-mass = 1.0
-inertia = [0.01, 0.01, 0.01]
-
-[[markers]]
-name = "o"
-body = "ground"
-
-[[markers]]
-name = "on_slider"
-body = "slider"
-
-[[markers]]
-name = "on_wheel"
-body = "wheel"
-
-[[markers]]
-name = "on_knob"
-body = "knob"
-
-[[joints]]
-type = "prismatic"
-name = "guide"
-marker_i = "on_slider"
-marker_j = "o"
-friction = { mu_static = 0.3, mu_dynamic = 0.2, transition_speed_mps = 1e-3, preload_n = 5.0, contact_length_m = 0.08 }
-
-[[joints]]
-type = "cylindrical"
-name = "axle"
-marker_i = "on_wheel"
-marker_j = "on_slider"
-friction = { mu_static = 0.1, transition_speed_mps = 2e-3, radius_m = 0.01, length_m = 0.03 }
-
-[[joints]]
-type = "ball"
-name = "socket"
-marker_i = "on_knob"
-marker_j = "on_wheel"
-friction = { mu_static = 0.05, mu_dynamic = 0.04, transition_speed_mps = 1e-4, radius_m = 0.012 }
-
+    let mut text = String::from("name = \"frictions\"\n");
+    for b in ["slider", "wheel", "knob"] {
+        text += &body(b, 0.01);
+    }
+    text += &marker("o", "ground");
+    for b in ["slider", "wheel", "knob"] {
+        text += &marker(&format!("on_{b}"), b);
+    }
+    let joints = [
+        ("prismatic", "guide", "on_slider", "o", "mu_static = 0.3, mu_dynamic = 0.2, transition_speed_mps = 1e-3, preload_n = 5.0, contact_length_m = 0.08"),
+        ("cylindrical", "axle", "on_wheel", "on_slider", "mu_static = 0.1, transition_speed_mps = 2e-3, radius_m = 0.01, length_m = 0.03"),
+        ("ball", "socket", "on_knob", "on_wheel", "mu_static = 0.05, mu_dynamic = 0.04, transition_speed_mps = 1e-4, radius_m = 0.012"),
+    ];
+    for (kind, name, marker_i, marker_j, friction) in joints {
+        text += &joint(kind, name, marker_i, marker_j);
+        text += &format!("friction = {{ {friction} }}\n");
+    }
+    text += r#"
 [[analyses]]
 type = "forward_dynamics"
 name = "run"
@@ -146,7 +112,7 @@ integrator = { method = "generalized_alpha", spectral_radius = 0.6, step = 1e-3,
 friction = ["guide", "axle", "socket"]
 energies = true
 "#;
-    let model = parse(text, Format::Toml).unwrap();
+    let model = parse(&text, Format::Toml).unwrap();
     for format in [Format::Toml, Format::Json] {
         let written = to_text(&model, format).unwrap();
         let back: ModelFile = parse(&written, format).unwrap();
