@@ -39,18 +39,13 @@
 //! fourth-order differences (about 1e-12 for these smooth data); a wrong or
 //! missing term shows at order 1.
 
-use multibody::analysis::{
-    assemble, inverse_dynamics, project_velocities, sensitivity_step, AssemblyOptions,
-    InverseDynamicsOptions, Parameter, Seed, Sensitivity,
-};
+use multibody::analysis::{sensitivity_step, Parameter, Seed, Sensitivity};
 use multibody::math::{Dual, Mat3};
 use multibody::output::Frame;
-use multibody::{
-    BodyId, DrivenCoordinate, DriverId, JointId, Model, MotionProfile, Real, Rot, State, Vec3,
-    Workspace,
-};
+use multibody::{BodyId, DriverId, JointId, Model, Real, Rot, Vec3};
 
 mod support;
+use support::solved_start;
 
 const M: f64 = 2.0;
 const L: f64 = 0.8;
@@ -69,51 +64,17 @@ struct Pendulum {
 /// The pendulum of length `l` at angle THETA, turning at theta' = W (the
 /// bob's angular velocity is -W about y: theta is measured from -z towards +x).
 fn pendulum(l: f64) -> Pendulum {
-    let mut b = multibody::ModelBuilder::new();
-    b.gravity(Vec3::new(0.0, 0.0, -G));
-    let com = Vec3::new(l * THETA.sin(), 0.0, -l * THETA.cos());
     let e = Vec3::new(THETA.cos(), 0.0, THETA.sin());
-    let body = b
-        .add_body(
-            multibody::Body::new("bob", M, [J, J, J])
-                .at(com, Rot::identity())
-                .moving(l * W * e, Vec3::new(0.0, -W, 0.0)),
-        )
-        .unwrap();
-    let axis = multibody::math::frame_from_z_axis(&Vec3::y());
-    let mb = b.add_marker("bob_pivot", body, -com, axis).unwrap();
-    let mg = b
-        .add_marker("ground_pivot", b.ground(), Vec3::zeros(), axis)
-        .unwrap();
-    let pin = b.revolute("pin", mb, mg).unwrap();
-    let motor = b
-        .add_driver(
-            "motor",
-            pin,
-            DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity {
-                initial: 0.0,
-                rate: -W,
-            },
-        )
-        .unwrap();
+    let (mut b, body, pin) = support::pendulum_builder(THETA, (M, l, J, G), |bob| {
+        bob.moving(l * W * e, Vec3::new(0.0, -W, 0.0))
+    });
+    let motor = support::motor(&mut b, pin, 0.0, -W);
     Pendulum {
         model: b.build().unwrap(),
         body,
         pin,
         motor,
     }
-}
-
-/// Assembly, velocities and inverse dynamics at the build pose (t = 0).
-fn solve(model: &Model) -> (State, Workspace) {
-    let mut state = State::initial(model);
-    let mut ws = Workspace::new(model).unwrap();
-    assemble(model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-    let io = InverseDynamicsOptions::default();
-    project_velocities(model, &mut state, &mut ws, &io).unwrap();
-    inverse_dynamics(model, &mut state, &mut ws, &io).unwrap();
-    (state, ws)
 }
 
 /// The parameter of a length of `base` (built at `value`) whose models
@@ -170,7 +131,7 @@ fn driven_pendulum_reactions_follow_the_closed_form_in_length_mass_and_inertia()
         },
     ];
     let mut sens = Sensitivity::new(m, &params).unwrap();
-    let (state, mut ws) = solve(m);
+    let (state, mut ws) = solved_start(m);
     let sol = multibody::Solution::of(m, &state, &ws).unwrap();
     let force = sol.joint_reaction(p.pin, Frame::World).unwrap().force_on_i;
     let tau = sol.driver_effort(p.motor).unwrap();
@@ -245,21 +206,11 @@ const R: f64 = 0.05;
 const ROD: f64 = 0.18;
 const TH0: f64 = 0.9;
 
-struct Crank {
-    model: Model,
-    slider: usize,
-}
-
-fn slider_crank(r: f64, l: f64) -> Crank {
+/// The slider-crank of crank `r` and rod `l` at TH0, turned at W.
+fn slider_crank(r: f64, l: f64) -> Model {
     let mut sc = support::slider_crank::slider_crank(r, l, TH0, Vec3::zeros(), Rot::identity());
     support::motor(&mut sc.builder, sc.crank_pin, TH0, W);
-    let model = sc.builder.build().unwrap();
-    let slider = model
-        .bodies()
-        .iter()
-        .position(|b| b.name == "slider")
-        .unwrap();
-    Crank { model, slider }
+    sc.builder.build().unwrap()
 }
 
 /// Slider position, velocity and acceleration along x at crank angle TH0
@@ -278,14 +229,14 @@ fn slider_closed_form(r: Dual, l: Dual) -> [Dual; 3] {
 #[test]
 fn slider_crank_kinematics_follow_the_closed_form_in_crank_and_rod_length() {
     let c = slider_crank(R, ROD);
-    let m = &c.model;
+    let m = &c;
     let params = vec![
-        length_parameter("r", m, R, |r| slider_crank(r, ROD), |c| &c.model),
-        length_parameter("l", m, ROD, |l| slider_crank(R, l), |c| &c.model),
+        length_parameter("r", m, R, |r| slider_crank(r, ROD), |c| c),
+        length_parameter("l", m, ROD, |l| slider_crank(R, l), |c| c),
     ];
     let mut sens = Sensitivity::new(m, &params).unwrap();
-    let (state, mut ws) = solve(m);
-    let k = c.slider;
+    let (state, mut ws) = solved_start(m);
+    let k = m.body_by_name("slider").unwrap().index();
     let lanes = |i: usize| std::array::from_fn(|l| if l == i { 1.0 } else { 0.0 });
     let closed = slider_closed_form(Dual::new(R, lanes(0)), Dual::new(ROD, lanes(1)));
     // The solved motion is the closed form's (crank turning at +W about z).
