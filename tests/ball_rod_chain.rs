@@ -130,17 +130,9 @@ fn build(spin: f64) -> Mech {
         ))
         .unwrap();
     let id = Rot::identity();
-    let g_o = b
-        .add_marker("ground_O", b.ground(), Vec3::zeros(), id)
-        .unwrap();
+    let (crank_a, pivot) = support::crank_pivot(&mut b, crank, R, A_CG);
     let g_line = b
         .add_marker("ground_line", b.ground(), Vec3::new(P, Q, 0.0), id)
-        .unwrap();
-    let crank_o = b
-        .add_marker("crank_O", crank, Vec3::new(-A_CG, 0.0, 0.0), id)
-        .unwrap();
-    let crank_a = b
-        .add_marker("crank_A", crank, Vec3::new(R - A_CG, 0.0, 0.0), id)
         .unwrap();
     let rod_a = b
         .add_marker("rod_A", rod, Vec3::new(0.0, 0.0, -KAPPA * L), id)
@@ -152,7 +144,6 @@ fn build(spin: f64) -> Mech {
         .add_marker("piston_B", piston, Vec3::new(0.0, 0.0, -H_S), id)
         .unwrap();
     let piston_c = b.add_marker("piston_C", piston, Vec3::zeros(), id).unwrap();
-    let pivot = b.revolute("crank_pivot", crank_o, g_o).unwrap();
     let big_end = b.ball("big_end", rod_a, crank_a).unwrap();
     let small_end = b.ball("small_end", rod_b, piston_b).unwrap();
     let cylinder = b.prismatic("cylinder", piston_c, g_line).unwrap();

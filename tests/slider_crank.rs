@@ -23,10 +23,7 @@
 mod support;
 use multibody::analysis::{applied_power, inverse_dynamics_step, AssemblyOptions, Solution};
 use multibody::output::{coordinate, relative_motion, Frame};
-use multibody::{
-    Body, BodyId, DrivenCoordinate, DriverId, JointId, JointKind, Model, ModelBuilder,
-    MotionProfile, Rot, Vec3,
-};
+use multibody::{Body, BodyId, DriverId, JointId, Model, ModelBuilder, Rot, Vec3};
 use planar_slider_crank::*;
 use std::f64::consts::TAU;
 use support::{close, close3, kinetic_energy_rate, planar_slider_crank, start};
@@ -76,59 +73,8 @@ fn build() -> Mech {
             rot_z(0.005),
         ))
         .unwrap();
-    let id = Rot::identity();
-    let g_o = b
-        .add_marker("ground_O", b.ground(), Vec3::zeros(), id)
-        .unwrap();
-    let g_slide = b
-        .add_axis_marker("ground_slide", b.ground(), Vec3::zeros(), Vec3::x())
-        .unwrap();
-    let crank_o = b
-        .add_marker("crank_O", crank, Vec3::new(-A_CG, 0.0, 0.0), id)
-        .unwrap();
-    let crank_a = b
-        .add_marker("crank_A", crank, Vec3::new(R - A_CG, 0.0, 0.0), id)
-        .unwrap();
-    // The rod's cross arm: its in-plane normal (body y).
-    let rod_a = b
-        .add_axis_marker("rod_A", rod, Vec3::new(-B_CG, 0.0, 0.0), Vec3::y())
-        .unwrap();
-    let rod_b = b
-        .add_marker("rod_B", rod, Vec3::new(L - B_CG, 0.0, 0.0), id)
-        .unwrap();
-    let slider_b = b
-        .add_marker(
-            "slider_B",
-            slider,
-            -Vec3::new(D_SLIDER[0], D_SLIDER[1], 0.0),
-            id,
-        )
-        .unwrap();
-    let slider_slide = b
-        .add_axis_marker(
-            "slider_slide",
-            slider,
-            -Vec3::new(D_SLIDER[0], D_SLIDER[1], 0.0),
-            Vec3::x(),
-        )
-        .unwrap();
-    let pivot = b.revolute("crank_pivot", crank_o, g_o).unwrap();
-    let pin = b
-        .add_joint("crank_pin", JointKind::Universal, rod_a, crank_a)
-        .unwrap();
-    let wrist = b.ball("wrist_pin", rod_b, slider_b).unwrap();
-    let slide = b.prismatic("slide", slider_slide, g_slide).unwrap();
-    let motor = b
-        .add_driver(
-            "motor",
-            pivot,
-            DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity {
-                initial: THETA0,
-                rate: OMEGA,
-            },
-        )
-        .unwrap();
+    let [pivot, pin, wrist, slide] = slider_crank_joints(&mut b, [crank, rod, slider], &DIMENSIONS);
+    let motor = support::motor(&mut b, pivot, THETA0, OMEGA);
     Mech {
         model: b.build().unwrap(),
         crank,

@@ -46,6 +46,9 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
 use std::f64::consts::TAU;
 
+mod support;
+use support::planar_slider_crank::{slider_crank_joints, Dimensions};
+
 const G: f64 = 9.81;
 const W: f64 = 9.0; // crank speed [rad/s]
 
@@ -399,37 +402,14 @@ fn slider_crank(theta: f64, scale: Scale) -> (Reactions, Reactions) {
     let crank_body = add_link_body(&mut b, "crank", bodies[0], crank.phi, c1);
     let rod_body = add_link_body(&mut b, "rod", bodies[1], rod.phi, c2);
     let slider_body = add_link_body(&mut b, "slider", bodies[2], [0.0; 3], c3);
-    let id = Rot::identity();
-    let x_at = |k: f64| Vec3::new(k, 0.0, 0.0);
-    let g_o = b
-        .add_marker("ground_O", b.ground(), Vec3::zeros(), id)
-        .unwrap();
-    let g_slide = b
-        .add_axis_marker("ground_slide", b.ground(), Vec3::zeros(), Vec3::x())
-        .unwrap();
-    let crank_o = b
-        .add_marker("crank_O", crank_body, x_at(-a_cg), id)
-        .unwrap();
-    let crank_a = b
-        .add_marker("crank_A", crank_body, x_at(r - a_cg), id)
-        .unwrap();
-    let rod_a = b
-        .add_axis_marker("rod_A", rod_body, x_at(-b_cg), Vec3::y())
-        .unwrap();
-    let rod_b = b.add_marker("rod_B", rod_body, x_at(l - b_cg), id).unwrap();
-    let slider_b = b
-        .add_marker("slider_B", slider_body, -v3(d_slider), id)
-        .unwrap();
-    let slider_slide = b
-        .add_axis_marker("slider_slide", slider_body, -v3(d_slider), Vec3::x())
-        .unwrap();
-    let joints = [
-        b.revolute("crank_pivot", crank_o, g_o).unwrap(),
-        b.add_joint("crank_pin", JointKind::Universal, rod_a, crank_a)
-            .unwrap(),
-        b.ball("wrist_pin", rod_b, slider_b).unwrap(),
-        b.prismatic("slide", slider_slide, g_slide).unwrap(),
-    ];
+    let dimensions = Dimensions {
+        r,
+        l,
+        a_cg,
+        b_cg,
+        d_slider,
+    };
+    let joints = slider_crank_joints(&mut b, [crank_body, rod_body, slider_body], &dimensions);
     driven(
         b,
         &joints,

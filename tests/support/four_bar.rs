@@ -17,8 +17,8 @@
 use multibody::analysis::Solution;
 use multibody::output::Frame;
 use multibody::{
-    Body, BodyId, DrivenCoordinate, DriverId, JointId, JointKind, MarkerId, Model, ModelBuilder,
-    MotionProfile, Rot, State, Vec3, Workspace,
+    Body, BodyId, DriverId, JointId, JointKind, MarkerId, Model, ModelBuilder, Rot, State, Vec3,
+    Workspace,
 };
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::{PI, TAU};
@@ -333,17 +333,7 @@ pub fn build(joints: Joints) -> Mech {
     } else {
         pins[0]
     };
-    let motor = b
-        .add_driver(
-            "motor",
-            driven,
-            DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity {
-                initial: THETA0,
-                rate: OMEGA,
-            },
-        )
-        .unwrap();
+    let motor = super::motor(&mut b, driven, THETA0, OMEGA);
     Mech {
         model: b.build().unwrap(),
         links,

@@ -21,8 +21,8 @@ use multibody::analysis::{
 };
 use multibody::math::frame_from_z_axis;
 use multibody::{
-    Body, BodyId, DrivenCoordinate, DriverId, JointId, Model, ModelBuilder, MotionProfile, Rot,
-    State, Vec3, Workspace,
+    Body, BodyId, DrivenCoordinate, DriverId, JointId, MarkerId, Model, ModelBuilder,
+    MotionProfile, Rot, State, Vec3, Workspace,
 };
 use std::fmt::Display;
 
@@ -126,6 +126,25 @@ pub fn kinetic_energy_rate(model: &Model, state: &State) -> f64 {
                 + state.angular_velocity_b[k].dot(&(b.inertia_b * state.angular_acceleration_b[k]))
         })
         .sum()
+}
+
+/// A crank's pivot: markers "crank_O" and "crank_A" on `crank` along its
+/// body x, at -a_cg and r - a_cg from its centre of mass (which lies a_cg
+/// from the pivot O towards the crank pin A, r from O), "ground_O" at the
+/// world origin, all unturned, and the revolute "crank_pivot" about z
+/// between the markers at O. Returns the crank-pin marker and the pivot.
+pub fn crank_pivot(b: &mut ModelBuilder, crank: BodyId, r: f64, a_cg: f64) -> (MarkerId, JointId) {
+    let id = Rot::identity();
+    let g_o = b
+        .add_marker("ground_O", b.ground(), Vec3::zeros(), id)
+        .unwrap();
+    let crank_o = b
+        .add_marker("crank_O", crank, Vec3::new(-a_cg, 0.0, 0.0), id)
+        .unwrap();
+    let crank_a = b
+        .add_marker("crank_A", crank, Vec3::new(r - a_cg, 0.0, 0.0), id)
+        .unwrap();
+    (crank_a, b.revolute("crank_pivot", crank_o, g_o).unwrap())
 }
 
 /// A driver named "motor" turning `joint` at `rate` [rad/s] from `initial` [rad].

@@ -6,7 +6,7 @@
 #![allow(dead_code)]
 
 use super::jet::Jet;
-use multibody::Vec3;
+use multibody::{BodyId, JointId, JointKind, ModelBuilder, Rot, Vec3};
 
 pub const R: f64 = 0.08; // crank radius O-A [m]
 pub const L: f64 = 0.30; // rod length A-B [m]
@@ -29,6 +29,62 @@ pub fn cross2(a: V2, b: V2) -> f64 {
 }
 pub fn v3(a: V2) -> Vec3 {
     Vec3::new(a[0], a[1], 0.0)
+}
+
+/// The lengths of a planar slider-crank: crank radius O-A, rod A-B, the
+/// crank's centre of mass from O along O-A, the rod's from A along A-B, and
+/// the slider's centre of mass minus the wrist pin B [m].
+pub struct Dimensions {
+    pub r: f64,
+    pub l: f64,
+    pub a_cg: f64,
+    pub b_cg: f64,
+    pub d_slider: V2,
+}
+
+/// The dimensions of this module's slider-crank.
+pub const DIMENSIONS: Dimensions = Dimensions {
+    r: R,
+    l: L,
+    a_cg: A_CG,
+    b_cg: B_CG,
+    d_slider: D_SLIDER,
+};
+
+/// The joints of a planar slider-crank on `[crank, rod, slider]` (bodies x
+/// along O-A, along A-B, and of the slider any), counted to be
+/// non-redundant: the crank pivot about z at the origin (revolute, 5), the
+/// crank pin (universal, 4; cross arms z of the crank and the rod's
+/// in-plane normal, body y), the wrist pin (ball, 3), the slide along x
+/// through the origin (prismatic, 5). Returns them in that order.
+pub fn slider_crank_joints(
+    b: &mut ModelBuilder,
+    [crank, rod, slider]: [BodyId; 3],
+    d: &Dimensions,
+) -> [JointId; 4] {
+    let id = Rot::identity();
+    let x_at = |k: f64| Vec3::new(k, 0.0, 0.0);
+    let (crank_a, pivot) = super::crank_pivot(b, crank, d.r, d.a_cg);
+    let g_slide = b
+        .add_axis_marker("ground_slide", b.ground(), Vec3::zeros(), Vec3::x())
+        .unwrap();
+    let rod_a = b
+        .add_axis_marker("rod_A", rod, x_at(-d.b_cg), Vec3::y())
+        .unwrap();
+    let rod_b = b.add_marker("rod_B", rod, x_at(d.l - d.b_cg), id).unwrap();
+    let slider_b = b
+        .add_marker("slider_B", slider, -v3(d.d_slider), id)
+        .unwrap();
+    let slider_slide = b
+        .add_axis_marker("slider_slide", slider, -v3(d.d_slider), Vec3::x())
+        .unwrap();
+    [
+        pivot,
+        b.add_joint("crank_pin", JointKind::Universal, rod_a, crank_a)
+            .unwrap(),
+        b.ball("wrist_pin", rod_b, slider_b).unwrap(),
+        b.prismatic("slide", slider_slide, g_slide).unwrap(),
+    ]
 }
 
 // ---------------------------------------------------------------------------
