@@ -6,6 +6,8 @@ use expander::steam::SteamModel;
 use expander::{run_revolution, ExpanderParams, Revolution};
 use std::f64::consts::TAU;
 
+mod support;
+
 fn case(rpm: f64, fill: Option<f64>, steps: usize) -> (ExpanderParams, Revolution) {
     let mut p = ExpanderParams::default();
     p.operation.speed_rpm = rpm;
@@ -15,12 +17,15 @@ fn case(rpm: f64, fill: Option<f64>, steps: usize) -> (ExpanderParams, Revolutio
     (p, rev)
 }
 
+/// The step counts of the convergence study.
+const STEPS: [usize; 4] = [90, 180, 360, 720];
+
 /// Check 1: the brake's work balances the steam's, converging at first order;
 /// pointwise T_zz = -sum p_i dV_i/dphi (the kinetic energy is constant).
 #[test]
 fn check1_work_balance_converges_first_order() {
     let mut errors = Vec::new();
-    for steps in [90, 180, 360, 720] {
+    for steps in STEPS {
         let (p, rev) = case(2000.0, Some(45.0), steps);
         let steam = SteamModel::from_params(&p);
         let scale = rev
@@ -46,19 +51,7 @@ fn check1_work_balance_converges_first_order() {
     // First order: the error times the step count stays of one size (its
     // constant depends on where the pressure jumps fall within a step, so it
     // wanders by up to 2x between grids) while the error itself falls.
-    let scaled: Vec<f64> = errors
-        .iter()
-        .zip([90.0, 180.0, 360.0, 720.0])
-        .map(|(e, n)| e * n)
-        .collect();
-    let (lo, hi) = scaled
-        .iter()
-        .fold((f64::MAX, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
-    assert!(hi / lo < 2.5, "errors {errors:?} are not first order");
-    assert!(
-        errors.windows(2).all(|w| w[1] < w[0]),
-        "errors {errors:?} do not fall"
-    );
+    support::assert_first_order(&errors, &STEPS);
 }
 
 /// Check 2: without steam, at constant speed, T_zz is zero at every angle, and

@@ -541,19 +541,7 @@ fn steam_work_is_brake_work_plus_friction_loss_to_first_order() {
             1e-10 * s.friction_loss_j,
         );
     }
-    let scaled: Vec<f64> = errors
-        .iter()
-        .zip(counts)
-        .map(|(e, n)| e * n as f64)
-        .collect();
-    let (lo, hi) = scaled
-        .iter()
-        .fold((f64::MAX, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
-    assert!(hi / lo < 2.5, "errors {errors:?} are not first order");
-    assert!(
-        errors.windows(2).all(|w| w[1] < w[0]),
-        "errors {errors:?} do not fall"
-    );
+    support::assert_first_order(&errors, &counts);
 }
 
 /// One quantity of a sample.

@@ -44,6 +44,26 @@ pub fn close3(what: impl Display, got: Vec3, want: Vec3, tol: f64) {
     );
 }
 
+/// Asserts that `errors`, of runs of `steps` steps each, converge at first
+/// order: each falls below the one before, while the error times the step
+/// count stays of one size (within a factor 2.5: its constant depends on
+/// where the jumps of the data fall within a step).
+pub fn assert_first_order(errors: &[f64], steps: &[usize]) {
+    let scaled: Vec<f64> = errors
+        .iter()
+        .zip(steps)
+        .map(|(e, &n)| e * n as f64)
+        .collect();
+    let (lo, hi) = scaled
+        .iter()
+        .fold((f64::MAX, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+    assert!(hi / lo < 2.5, "errors {errors:?} are not first order");
+    assert!(
+        errors.windows(2).all(|w| w[1] < w[0]),
+        "errors {errors:?} do not fall"
+    );
+}
+
 /// "step k: what", for the checks of a step loop.
 pub fn at(k: usize, what: &str) -> String {
     format!("step {k}: {what}")
