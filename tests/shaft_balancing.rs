@@ -56,7 +56,9 @@ mod support;
 use expander::params::Counterweight;
 use expander::study::gradient::CentralDifferences;
 use expander::study::harmonic::FirstHarmonic;
-use expander::study::optimize::{optimize, Limit, Problem, Relation, Settings, Term, Variable};
+use expander::study::optimize::{
+    optimize, Limit, Outcome, Problem, Relation, Settings, Term, Variable,
+};
 use expander::{run_revolution, ExpanderParams};
 use multibody::Vec3;
 use std::f64::consts::TAU;
@@ -236,6 +238,31 @@ fn one_counterweight_problem(rpm: f64, r: f64, z: f64) -> Problem {
     }
 }
 
+/// The optimum of `problem` by L-BFGS at its default settings on central
+/// differences.
+fn optimum(problem: &Problem) -> Outcome {
+    optimize(
+        problem,
+        &CentralDifferences::default(),
+        &Settings::default(),
+        &|| {},
+        &mut |_| {},
+    )
+    .unwrap()
+}
+
+/// Asserts the optimum's counterweight (mass [kg], angle [deg]): its mass
+/// `mass` to `mass_tol`, its angle `beta` [deg] to 1e-6 rad.
+fn assert_counterweight(out: &Outcome, mass: f64, mass_tol: f64, beta: f64) {
+    support::close("mass [kg]", out.x[0], mass, mass_tol);
+    support::close(
+        "angle [rad]",
+        out.x[1].to_radians(),
+        beta.to_radians(),
+        1e-6,
+    );
+}
+
 /// The test: the counterweight the optimiser finds for the smallest
 /// peak shaft-bearing moment at 6000 rpm without steam is item 3's. The
 /// peak is |c_1 + H|, H = m r (g + omega^2 z) e^{i beta}, so at the optimum
@@ -250,27 +277,14 @@ fn optimiser_finds_the_closed_form_counterweight() {
     let w = omega(&problem.base);
     let c1 = reference_harmonic(w, 36);
     let (mass, beta) = balancing_counterweight(c1, r, z, w);
-    let out = optimize(
-        &problem,
-        &CentralDifferences::default(),
-        &Settings::default(),
-        &|| {},
-        &mut |_| {},
-    )
-    .unwrap();
+    let out = optimum(&problem);
     let size = c1[0].hypot(c1[1]);
     assert!(
         out.objective < 1e-6 * size,
         "peak {} of {size}",
         out.objective
     );
-    support::close("mass [kg]", out.x[0], mass, 1e-6 * mass);
-    support::close(
-        "angle [rad]",
-        out.x[1].to_radians(),
-        beta.to_radians(),
-        1e-6,
-    );
+    assert_counterweight(&out, mass, 1e-6 * mass, beta);
     assert!(out.unmet.is_empty() && out.history.len() >= 2);
     // the peak is the first harmonic: both figures agree at the optimum
     let h1 = out
@@ -302,25 +316,7 @@ fn mass_limit_is_active_at_the_optimum() {
     assert!(mass > allowance);
     // squared: the passes of the augmented Lagrangian then never sit on the cone's tip
     problem.objective = vec![Term::parse("shaft_bearing_moment_peak_nm^2", 1.0)];
-    let out = optimize(
-        &problem,
-        &CentralDifferences::default(),
-        &Settings::default(),
-        &|| {},
-        &mut |_| {},
-    )
-    .unwrap();
+    let out = optimum(&problem);
     assert!(out.unmet.is_empty(), "{:?}", out.unmet);
-    support::close(
-        "mass [kg]",
-        out.x[0],
-        allowance,
-        1e-6 * (machine + allowance),
-    );
-    support::close(
-        "angle [rad]",
-        out.x[1].to_radians(),
-        beta.to_radians(),
-        1e-6,
-    );
+    assert_counterweight(&out, allowance, 1e-6 * (machine + allowance), beta);
 }
