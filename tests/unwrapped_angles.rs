@@ -226,20 +226,21 @@ fn sleeve(driven: bool) -> (Model, JointId) {
     (b.build().unwrap(), joint)
 }
 
+/// Asserts that the coordinate `name` of `joint` in `sol` is `want` to `tol`.
+fn close_coordinate(sol: &Solution, joint: JointId, name: &str, want: f64, tol: f64) {
+    close(name, sol.coordinate(joint, name).unwrap(), want, tol);
+}
+
 #[test]
 fn cylindrical_rotation_over_several_turns() {
     let (model, joint) = sleeve(true);
     let check = |sol: &Solution, tol: f64| {
         let t = sol.time();
-        close(
-            "rotation",
-            sol.coordinate(joint, "rotation").unwrap(),
-            W * t,
-            tol,
-        );
-        close(
+        close_coordinate(sol, joint, "rotation", W * t, tol);
+        close_coordinate(
+            sol,
+            joint,
             "translation",
-            sol.coordinate(joint, "translation").unwrap(),
             Z_AMP * (Z_RATE * t).sin(),
             tol * Z_AMP,
         );
@@ -259,18 +260,8 @@ fn free_cylindrical_spins_and_falls_under_long_steps() {
     let (model, joint) = sleeve(false);
     let max_step = simulated(&model, &output_times(0.5, 4), |sol| {
         let t = sol.time();
-        close(
-            "rotation",
-            sol.coordinate(joint, "rotation").unwrap(),
-            W * t,
-            1e-9,
-        );
-        close(
-            "translation",
-            sol.coordinate(joint, "translation").unwrap(),
-            V0 * t - 0.5 * G * t * t,
-            1e-9,
-        );
+        close_coordinate(sol, joint, "rotation", W * t, 1e-9);
+        close_coordinate(sol, joint, "translation", V0 * t - 0.5 * G * t * t, 1e-9);
     });
     assert!(W * max_step > PI, "largest step {max_step} s");
 }
@@ -319,18 +310,8 @@ fn cardan() -> (Model, BodyId, JointId) {
 
 fn check_cardan(sol: &Solution, body: BodyId, joint: JointId, tol: f64) {
     let t = sol.time();
-    close(
-        "rotation_j",
-        sol.coordinate(joint, "rotation_j").unwrap(),
-        W * t,
-        tol,
-    );
-    close(
-        "rotation_i",
-        sol.coordinate(joint, "rotation_i").unwrap(),
-        SPIN * t,
-        tol,
-    );
+    close_coordinate(sol, joint, "rotation_j", W * t, tol);
+    close_coordinate(sol, joint, "rotation_i", SPIN * t, tol);
     let want = Rot::from_axis_angle(&Vec3::z_axis(), W * t)
         * Rot::from_axis_angle(&Vec3::x_axis(), SPIN * t);
     let got = sol.state().rotation(body).unwrap();
