@@ -64,35 +64,36 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-#[test]
-fn expander_steps_do_not_allocate() {
-    let _turn = TURN.lock().unwrap();
-    ALLOCATIONS.store(0, Ordering::SeqCst);
-    let (ex, mut state, mut ws, dt) = expander_case::assembled(KktStrategy::default());
-    let m = &ex.model;
-    let opts = AssemblyOptions::default();
-    inverse_dynamics_step(m, &mut state, &mut ws, dt, &opts).unwrap();
+/// The allocations this thread makes in `f`, counted.
+fn allocations_in(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
     STEPPING.with(|s| s.set(true));
     COUNTING.store(true, Ordering::SeqCst);
-    for k in 2..362 {
-        inverse_dynamics_step(m, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
-    }
+    f();
     COUNTING.store(false, Ordering::SeqCst);
     // This thread's later allocations (the harness reporting the test's end,
     // while another test counts) are not this test's.
     STEPPING.with(|s| s.set(false));
-    let n = ALLOCATIONS.load(Ordering::SeqCst);
+    ALLOCATIONS.load(Ordering::SeqCst) - before
+}
+
+#[test]
+fn expander_steps_do_not_allocate() {
+    let _turn = TURN.lock().unwrap();
+    let (ex, mut state, mut ws, dt) = expander_case::assembled(KktStrategy::default());
+    let m = &ex.model;
+    let opts = AssemblyOptions::default();
+    inverse_dynamics_step(m, &mut state, &mut ws, dt, &opts).unwrap();
+    let n = allocations_in(|| {
+        for k in 2..362 {
+            inverse_dynamics_step(m, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+        }
+    });
     // The counter is able to count: a Vec allocates.
-    COUNTING.store(true, Ordering::SeqCst);
-    STEPPING.with(|s| s.set(true));
-    let v: Vec<u64> = Vec::with_capacity(16);
-    STEPPING.with(|s| s.set(false));
-    COUNTING.store(false, Ordering::SeqCst);
+    let mut v: Vec<u64> = Vec::new();
+    let counted = allocations_in(|| v = Vec::with_capacity(16));
     drop(v);
-    assert!(
-        ALLOCATIONS.load(Ordering::SeqCst) > n,
-        "the counting allocator counts"
-    );
+    assert!(counted > 0, "the counting allocator counts");
     assert_eq!(
         n,
         0,
@@ -130,14 +131,12 @@ fn expander_steps_do_not_allocate() {
     let t0 = state.time;
     inverse_dynamics_step(m, &mut state, &mut ws, t0 + dt, &opts).unwrap();
     sensitivity_step(m, &state, &mut ws, &mut sens).unwrap();
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
-    COUNTING.store(true, Ordering::SeqCst);
-    for k in 2..38 {
-        inverse_dynamics_step(m, &mut state, &mut ws, t0 + k as f64 * dt, &opts).unwrap();
-        sensitivity_step(m, &state, &mut ws, &mut sens).unwrap();
-    }
-    COUNTING.store(false, Ordering::SeqCst);
-    let n = ALLOCATIONS.load(Ordering::SeqCst) - before;
+    let n = allocations_in(|| {
+        for k in 2..38 {
+            inverse_dynamics_step(m, &mut state, &mut ws, t0 + k as f64 * dt, &opts).unwrap();
+            sensitivity_step(m, &state, &mut ws, &mut sens).unwrap();
+        }
+    });
     assert_eq!(n, 0, "{n} allocations in 36 steps with sensitivities");
     // The groups did something: gravity moves the reactions.
     assert!(sens.multipliers(5).iter().any(|x| *x != 0.0));
@@ -167,15 +166,11 @@ fn expander_steps_with_friction_do_not_allocate() {
     assemble(m, &mut state, &mut ws, &opts).unwrap();
     inverse_dynamics_step(m, &mut state, &mut ws, dt, &opts).unwrap();
     let solves = ws.stats().solves;
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
-    STEPPING.with(|s| s.set(true));
-    COUNTING.store(true, Ordering::SeqCst);
-    for k in 2..362 {
-        inverse_dynamics_step(m, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
-    }
-    COUNTING.store(false, Ordering::SeqCst);
-    STEPPING.with(|s| s.set(false));
-    let n = ALLOCATIONS.load(Ordering::SeqCst) - before;
+    let n = allocations_in(|| {
+        for k in 2..362 {
+            inverse_dynamics_step(m, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
+        }
+    });
     assert_eq!(n, 0, "{n} allocations in 360 steps with friction");
     println!(
         "with friction: {:.1} solves per step",
@@ -201,14 +196,12 @@ fn implicit_run_allocations(steps: usize, newton: NewtonMethod) -> usize {
         ..Default::default()
     };
     let times = [0.0, steps as f64 * h];
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
-    STEPPING.with(|s| s.set(true));
-    COUNTING.store(true, Ordering::SeqCst);
-    let report = simulate(&model, &mut state, &mut ws, &opts, &times, |_, _| {}).unwrap();
-    COUNTING.store(false, Ordering::SeqCst);
-    STEPPING.with(|s| s.set(false));
-    assert_eq!(report.steps, steps);
-    ALLOCATIONS.load(Ordering::SeqCst) - before
+    let mut report = None;
+    let n = allocations_in(|| {
+        report = Some(simulate(&model, &mut state, &mut ws, &opts, &times, |_, _| {}).unwrap());
+    });
+    assert_eq!(report.unwrap().steps, steps);
+    n
 }
 
 /// A run of 200 implicit steps allocates exactly what a run of 20 does:
