@@ -83,69 +83,65 @@ fn planar_four_bar_is_not_redundant_and_follows_freudenstein() {
     assert_eq!(m.model.equation_count(), 18);
     let (mut state, mut ws) = start(&m.model, RedundancyPolicy::Error);
     let f_ref = MASS.iter().sum::<f64>() * (A * OMEGA * OMEGA + G);
-    for k in 0..=STEPS {
-        if k > 0 {
-            let t = four_bar_time(k);
-            inverse_dynamics_step(
-                &m.model,
-                &mut state,
-                &mut ws,
-                t,
-                &AssemblyOptions::default(),
-            )
-            .unwrap();
-        }
-        check_motion(&m, &state, &ws, k, sig);
-        let sol = Solution::of(&m.model, &state, &ws).unwrap();
-        check_pin_forces(&m, &sol, k, sig, true);
-        for &j in m.joints.iter().chain(&m.planes) {
-            let r = sol.joint_reaction(j, Frame::World).unwrap();
-            assert_all_unique(&r, &m.model.joint(j).unwrap().name);
-        }
-        // The planar joints carry nothing under in-plane loads.
-        for &j in &m.planes {
-            let r = sol.joint_reaction(j, Frame::World).unwrap();
-            close3("planar force", r.force_on_i, Vec3::zeros(), 1e-9 * f_ref);
-            close3(
-                "planar torque",
-                r.torque_on_i,
-                Vec3::zeros(),
-                1e-9 * f_ref * B,
-            );
-        }
-        // Coordinates: the crank's angle unwrapped, the other links' angles,
-        // the links' centres of mass in the plane, the pins' (zero) slide.
-        let th2 = THETA0 + OMEGA * state.time;
-        let f = freudenstein(th2, sig);
-        let crank_angle = sol.coordinate(m.planes[0], "rotation").unwrap();
-        close("crank rotation", crank_angle, th2, 1e-10);
-        let coupler = sol.coordinate(m.planes[1], "rotation").unwrap();
-        close("coupler rotation", wrap(coupler - f.th3), 0.0, 1e-10);
-        let rocker = sol.coordinate(m.planes[2], "rotation").unwrap();
-        close("rocker rotation", wrap(rocker - f.th4), 0.0, 1e-10);
-        let pa = A * four_bar::e(th2);
-        let com = pa + KAPPA[1] * B * four_bar::e(f.th3);
-        close(
-            "coupler x",
-            sol.coordinate(m.planes[1], "x").unwrap(),
-            com.x,
-            1e-10,
-        );
-        close(
-            "coupler y",
-            sol.coordinate(m.planes[1], "y").unwrap(),
-            com.y,
-            1e-10,
-        );
-        for &j in &m.joints {
+    support::step_loop_at(
+        &m.model,
+        &mut state,
+        &mut ws,
+        STEPS,
+        four_bar_time,
+        |k, state, ws| {
+            check_motion(&m, &state, &ws, k, sig);
+            let sol = Solution::of(&m.model, &state, &ws).unwrap();
+            check_pin_forces(&m, &sol, k, sig, true);
+            for &j in m.joints.iter().chain(&m.planes) {
+                let r = sol.joint_reaction(j, Frame::World).unwrap();
+                assert_all_unique(&r, &m.model.joint(j).unwrap().name);
+            }
+            // The planar joints carry nothing under in-plane loads.
+            for &j in &m.planes {
+                let r = sol.joint_reaction(j, Frame::World).unwrap();
+                close3("planar force", r.force_on_i, Vec3::zeros(), 1e-9 * f_ref);
+                close3(
+                    "planar torque",
+                    r.torque_on_i,
+                    Vec3::zeros(),
+                    1e-9 * f_ref * B,
+                );
+            }
+            // Coordinates: the crank's angle unwrapped, the other links' angles,
+            // the links' centres of mass in the plane, the pins' (zero) slide.
+            let th2 = THETA0 + OMEGA * state.time;
+            let f = freudenstein(th2, sig);
+            let crank_angle = sol.coordinate(m.planes[0], "rotation").unwrap();
+            close("crank rotation", crank_angle, th2, 1e-10);
+            let coupler = sol.coordinate(m.planes[1], "rotation").unwrap();
+            close("coupler rotation", wrap(coupler - f.th3), 0.0, 1e-10);
+            let rocker = sol.coordinate(m.planes[2], "rotation").unwrap();
+            close("rocker rotation", wrap(rocker - f.th4), 0.0, 1e-10);
+            let pa = A * four_bar::e(th2);
+            let com = pa + KAPPA[1] * B * four_bar::e(f.th3);
             close(
-                "pin slide",
-                sol.coordinate(j, "translation").unwrap(),
-                0.0,
-                1e-11,
+                "coupler x",
+                sol.coordinate(m.planes[1], "x").unwrap(),
+                com.x,
+                1e-10,
             );
-        }
-    }
+            close(
+                "coupler y",
+                sol.coordinate(m.planes[1], "y").unwrap(),
+                com.y,
+                1e-10,
+            );
+            for &j in &m.joints {
+                close(
+                    "pin slide",
+                    sol.coordinate(j, "translation").unwrap(),
+                    0.0,
+                    1e-11,
+                );
+            }
+        },
+    );
     // 2.5 turns: the crank's planar rotation reads 5 pi more than at the start.
     let end = multibody::output::coordinate(&m.model, &state, m.planes[0], "rotation").unwrap();
     close("unwrapped crank", end - THETA0, 5.0 * PI, 1e-9);
@@ -350,127 +346,123 @@ fn planar_slider_crank_is_not_redundant_and_matches_the_hand_analysis() {
     let f_ref = (M1 + M2 + M3) * (R * OMEGA * OMEGA + G);
     let (tol_f, tol_t) = (1e-9 * f_ref, 1e-9 * f_ref * L);
     let mut max_side: f64 = 0.0;
-    for k in 0..=STEPS {
-        if k > 0 {
-            let t = k as f64 * 2.5 * TAU / OMEGA / STEPS as f64;
-            inverse_dynamics_step(
-                &m.model,
-                &mut state,
-                &mut ws,
-                t,
-                &AssemblyOptions::default(),
-            )
-            .unwrap();
-        }
-        let sol = Solution::of(&m.model, &state, &ws).unwrap();
-        let th = THETA0 + OMEGA * state.time;
-        let [x, xd, xdd] = sc::slider_closed_form(th);
-        let p = sc::planar_newton_euler(th);
-        close("jet x", p.b[0], x, 1e-15);
+    support::step_loop_at(
+        &m.model,
+        &mut state,
+        &mut ws,
+        STEPS,
+        |k| k as f64 * 2.5 * TAU / OMEGA / STEPS as f64,
+        |_, state, ws| {
+            let sol = Solution::of(&m.model, &state, &ws).unwrap();
+            let th = THETA0 + OMEGA * state.time;
+            let [x, xd, xdd] = sc::slider_closed_form(th);
+            let p = sc::planar_newton_euler(th);
+            close("jet x", p.b[0], x, 1e-15);
 
-        // Kinematics: the slider's centre of mass is B + d.
-        let s = m.links[2].index();
-        close3(
-            "slider position",
-            state.position_w[s],
-            Vec3::new(x + D_SLIDER[0], D_SLIDER[1], 0.0),
-            tol_x,
-        );
-        close3(
-            "slider velocity",
-            state.velocity_w[s],
-            Vec3::new(xd, 0.0, 0.0),
-            tol_v,
-        );
-        close3(
-            "slider acceleration",
-            state.acceleration_w[s],
-            Vec3::new(xdd, 0.0, 0.0),
-            tol_a,
-        );
-        let r = m.links[1].index();
-        close3(
-            "rod w",
-            state.angular_velocity_w(m.links[1]).unwrap(),
-            Vec3::new(0.0, 0.0, p.beta[1]),
-            1e-9 * OMEGA,
-        );
-        close3(
-            "rod alpha",
-            state.rot_wb[r] * state.angular_acceleration_b[r],
-            Vec3::new(0.0, 0.0, p.beta[2]),
-            1e-9 * OMEGA * OMEGA,
-        );
+            // Kinematics: the slider's centre of mass is B + d.
+            let s = m.links[2].index();
+            close3(
+                "slider position",
+                state.position_w[s],
+                Vec3::new(x + D_SLIDER[0], D_SLIDER[1], 0.0),
+                tol_x,
+            );
+            close3(
+                "slider velocity",
+                state.velocity_w[s],
+                Vec3::new(xd, 0.0, 0.0),
+                tol_v,
+            );
+            close3(
+                "slider acceleration",
+                state.acceleration_w[s],
+                Vec3::new(xdd, 0.0, 0.0),
+                tol_a,
+            );
+            let r = m.links[1].index();
+            close3(
+                "rod w",
+                state.angular_velocity_w(m.links[1]).unwrap(),
+                Vec3::new(0.0, 0.0, p.beta[1]),
+                1e-9 * OMEGA,
+            );
+            close3(
+                "rod alpha",
+                state.rot_wb[r] * state.angular_acceleration_b[r],
+                Vec3::new(0.0, 0.0, p.beta[2]),
+                1e-9 * OMEGA * OMEGA,
+            );
 
-        // Coordinates.
-        close(
-            "crank rotation",
-            sol.coordinate(m.planes[0], "rotation").unwrap(),
-            th,
-            1e-10,
-        );
-        let rod_angle = sol.coordinate(m.planes[1], "rotation").unwrap();
-        close("rod rotation", wrap(rod_angle - p.beta[0]), 0.0, 1e-10);
-        let slider_angle = sol.coordinate(m.planes[2], "rotation").unwrap();
-        close("slider rotation", slider_angle, 0.0, 1e-10);
-        close(
-            "slider x",
-            sol.coordinate(m.planes[2], "x").unwrap(),
-            x + D_SLIDER[0],
-            tol_x,
-        );
-        close("slide x", sol.coordinate(m.slide, "x").unwrap(), x, tol_x);
+            // Coordinates.
+            close(
+                "crank rotation",
+                sol.coordinate(m.planes[0], "rotation").unwrap(),
+                th,
+                1e-10,
+            );
+            let rod_angle = sol.coordinate(m.planes[1], "rotation").unwrap();
+            close("rod rotation", wrap(rod_angle - p.beta[0]), 0.0, 1e-10);
+            let slider_angle = sol.coordinate(m.planes[2], "rotation").unwrap();
+            close("slider rotation", slider_angle, 0.0, 1e-10);
+            close(
+                "slider x",
+                sol.coordinate(m.planes[2], "x").unwrap(),
+                x + D_SLIDER[0],
+                tol_x,
+            );
+            close("slide x", sol.coordinate(m.slide, "x").unwrap(), x, tol_x);
 
-        // Reactions against the hand Newton-Euler analysis.
-        let rx = |j: JointId| sol.joint_reaction(j, Frame::World).unwrap();
-        for j in [m.pivot, m.pin, m.wrist, m.slide, m.no_turn]
-            .into_iter()
-            .chain(m.planes)
-        {
-            assert_all_unique(&rx(j), &m.model.joint(j).unwrap().name);
-        }
-        let (pivot, pin, wrist) = (rx(m.pivot), rx(m.pin), rx(m.wrist));
-        close3("F_O on crank", pivot.force_on_i, sc::v3(p.f_o), tol_f);
-        close3("F_A on rod", pin.force_on_i, sc::v3(p.f_a), tol_f);
-        close3("F_B on rod", wrist.force_on_i, sc::v3(p.f_b), tol_f);
-        close3("F_B on slider", wrist.force_on_j, -sc::v3(p.f_b), tol_f);
-        for r in [pivot, pin, wrist] {
-            close3("pin torque", r.torque_on_i, Vec3::zeros(), tol_t);
-        }
-        let slide = rx(m.slide);
-        close3(
-            "side force",
-            slide.force_on_i,
-            Vec3::new(0.0, p.side_force, 0.0),
-            tol_f,
-        );
-        close3(
-            "side force at the wrist",
-            slide.torque_on_i,
-            Vec3::zeros(),
-            tol_t,
-        );
-        let no_turn = rx(m.no_turn);
-        close3("no-turn force", no_turn.force_on_i, Vec3::zeros(), tol_f);
-        close3(
-            "slide moment",
-            no_turn.torque_on_i,
-            Vec3::new(0.0, 0.0, p.slide_moment),
-            tol_t,
-        );
-        for j in m.planes {
-            let r = rx(j);
-            close3("planar force", r.force_on_i, Vec3::zeros(), tol_f);
-            close3("planar torque", r.torque_on_i, Vec3::zeros(), tol_t);
-        }
-        close(
-            "crank torque",
-            sol.driver_effort(m.motor).unwrap(),
-            p.torque,
-            tol_t,
-        );
-        max_side = max_side.max(p.side_force.abs());
-    }
+            // Reactions against the hand Newton-Euler analysis.
+            let rx = |j: JointId| sol.joint_reaction(j, Frame::World).unwrap();
+            for j in [m.pivot, m.pin, m.wrist, m.slide, m.no_turn]
+                .into_iter()
+                .chain(m.planes)
+            {
+                assert_all_unique(&rx(j), &m.model.joint(j).unwrap().name);
+            }
+            let (pivot, pin, wrist) = (rx(m.pivot), rx(m.pin), rx(m.wrist));
+            close3("F_O on crank", pivot.force_on_i, sc::v3(p.f_o), tol_f);
+            close3("F_A on rod", pin.force_on_i, sc::v3(p.f_a), tol_f);
+            close3("F_B on rod", wrist.force_on_i, sc::v3(p.f_b), tol_f);
+            close3("F_B on slider", wrist.force_on_j, -sc::v3(p.f_b), tol_f);
+            for r in [pivot, pin, wrist] {
+                close3("pin torque", r.torque_on_i, Vec3::zeros(), tol_t);
+            }
+            let slide = rx(m.slide);
+            close3(
+                "side force",
+                slide.force_on_i,
+                Vec3::new(0.0, p.side_force, 0.0),
+                tol_f,
+            );
+            close3(
+                "side force at the wrist",
+                slide.torque_on_i,
+                Vec3::zeros(),
+                tol_t,
+            );
+            let no_turn = rx(m.no_turn);
+            close3("no-turn force", no_turn.force_on_i, Vec3::zeros(), tol_f);
+            close3(
+                "slide moment",
+                no_turn.torque_on_i,
+                Vec3::new(0.0, 0.0, p.slide_moment),
+                tol_t,
+            );
+            for j in m.planes {
+                let r = rx(j);
+                close3("planar force", r.force_on_i, Vec3::zeros(), tol_f);
+                close3("planar torque", r.torque_on_i, Vec3::zeros(), tol_t);
+            }
+            close(
+                "crank torque",
+                sol.driver_effort(m.motor).unwrap(),
+                p.torque,
+                tol_t,
+            );
+            max_side = max_side.max(p.side_force.abs());
+        },
+    );
     assert!(max_side > 0.1 * f_ref, "side force {max_side}");
     let end = multibody::output::coordinate(&m.model, &state, m.planes[0], "rotation").unwrap();
     close("unwrapped crank", end - THETA0, 5.0 * PI, 1e-9);

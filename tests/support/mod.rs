@@ -86,12 +86,24 @@ pub fn step_loop(
     ws: &mut Workspace,
     steps: usize,
     dt: f64,
+    check: impl FnMut(usize, &State, &mut Workspace),
+) {
+    step_loop_at(model, state, ws, steps, |k| k as f64 * dt, check);
+}
+
+/// Calls `check(k, state, ws)` at the start (k = 0) and after each of
+/// `steps` inverse-dynamics steps, step k to the time `time(k)`.
+pub fn step_loop_at(
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+    steps: usize,
+    time: impl Fn(usize) -> f64,
     mut check: impl FnMut(usize, &State, &mut Workspace),
 ) {
     for k in 0..=steps {
         if k > 0 {
-            let t = k as f64 * dt;
-            inverse_dynamics_step(model, state, ws, t, &AssemblyOptions::default()).unwrap();
+            inverse_dynamics_step(model, state, ws, time(k), &AssemblyOptions::default()).unwrap();
         }
         check(k, state, ws);
     }
