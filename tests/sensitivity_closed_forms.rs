@@ -42,7 +42,7 @@
 use multibody::analysis::{sensitivity_step, Parameter, Seed, Sensitivity};
 use multibody::math::{Dual, Mat3};
 use multibody::output::Frame;
-use multibody::{BodyId, DriverId, JointId, Model, Real, Rot, Vec3};
+use multibody::{Model, Real, Rot, Vec3};
 
 mod support;
 use support::solved_start;
@@ -54,49 +54,32 @@ const G: f64 = 9.81;
 const THETA: f64 = 0.7;
 const W: f64 = 3.0;
 
-struct Pendulum {
-    model: Model,
-    body: BodyId,
-    pin: JointId,
-    motor: DriverId,
-}
-
 /// The pendulum of length `l` at angle THETA, turning at theta' = W (the
-/// bob's angular velocity is -W about y: theta is measured from -z towards +x).
-fn pendulum(l: f64) -> Pendulum {
+/// bob's angular velocity is -W about y: theta is measured from -z towards
+/// +x): the bob "bob" on the revolute "pin", driven by "motor".
+fn pendulum(l: f64) -> Model {
     let e = Vec3::new(THETA.cos(), 0.0, THETA.sin());
-    let (mut b, body, pin) = support::pendulum_builder(THETA, (M, l, J, G), |bob| {
+    let (mut b, _, pin) = support::pendulum_builder(THETA, (M, l, J, G), |bob| {
         bob.moving(l * W * e, Vec3::new(0.0, -W, 0.0))
     });
-    let motor = support::motor(&mut b, pin, 0.0, -W);
-    Pendulum {
-        model: b.build().unwrap(),
-        body,
-        pin,
-        motor,
-    }
+    support::motor(&mut b, pin, 0.0, -W);
+    b.build().unwrap()
 }
 
 /// The parameter of a length of `base` (built at `value`) whose models
 /// `build` makes, by differences at h = 1e-3 of the value.
-fn length_parameter<T>(
+fn length_parameter(
     name: &str,
     base: &Model,
     value: f64,
-    build: impl Fn(f64) -> T,
-    model: impl Fn(&T) -> &Model,
+    build: impl Fn(f64) -> Model,
 ) -> Parameter {
     let h = 1e-3 * value;
     let around = [-2.0 * h, -h, h, 2.0 * h].map(|d| build(value + d));
     Parameter::from_models(
         name,
         base,
-        [
-            model(&around[0]),
-            model(&around[1]),
-            model(&around[2]),
-            model(&around[3]),
-        ],
+        [&around[0], &around[1], &around[2], &around[3]],
         h,
     )
     .unwrap()
@@ -111,21 +94,20 @@ fn assert_close(got: Vec3, want: Vec3, scale: f64, what: &str) {
 
 #[test]
 fn driven_pendulum_reactions_follow_the_closed_form_in_length_mass_and_inertia() {
-    let p = pendulum(L);
-    let m = &p.model;
+    let m = &pendulum(L);
+    let body = m.body_by_name("bob").unwrap();
+    let pin = m.joint_by_name("pin").unwrap();
+    let motor = m.driver_by_name("motor").unwrap();
     let params = vec![
-        length_parameter("L", m, L, pendulum, |p| &p.model),
+        length_parameter("L", m, L, pendulum),
         Parameter {
             name: "M".into(),
-            seeds: vec![Seed::BodyMass {
-                body: p.body,
-                d: 1.0,
-            }],
+            seeds: vec![Seed::BodyMass { body, d: 1.0 }],
         },
         Parameter {
             name: "J".into(),
             seeds: vec![Seed::BodyInertia {
-                body: p.body,
+                body,
                 d_b: Mat3::identity(),
             }],
         },
@@ -133,8 +115,8 @@ fn driven_pendulum_reactions_follow_the_closed_form_in_length_mass_and_inertia()
     let mut sens = Sensitivity::new(m, &params).unwrap();
     let (state, mut ws) = solved_start(m);
     let sol = multibody::Solution::of(m, &state, &ws).unwrap();
-    let force = sol.joint_reaction(p.pin, Frame::World).unwrap().force_on_i;
-    let tau = sol.driver_effort(p.motor).unwrap();
+    let force = sol.joint_reaction(pin, Frame::World).unwrap().force_on_i;
+    let tau = sol.driver_effort(motor).unwrap();
     // The solved state is the closed form's.
     let u = Vec3::new(THETA.sin(), 0.0, -THETA.cos());
     let e = Vec3::new(THETA.cos(), 0.0, THETA.sin());
@@ -144,8 +126,8 @@ fn driven_pendulum_reactions_follow_the_closed_form_in_length_mass_and_inertia()
     assert_close(force, M * a - M * g_w, scale_f, "reaction");
     assert!((tau.abs() - M * G * L * THETA.sin()).abs() <= 1e-9 * tau.abs());
     sensitivity_step(m, &state, &mut ws, &mut sens).unwrap();
-    let reactions = sens.joint_reaction(m, &state, p.pin).unwrap().to_vec();
-    let efforts = sens.driver_effort(m, &state, p.motor).unwrap().to_vec();
+    let reactions = sens.joint_reaction(m, &state, pin).unwrap().to_vec();
+    let efforts = sens.driver_effort(m, &state, motor).unwrap().to_vec();
     // d/dL
     assert_close(sens.pose(0, 0).0, u, 1.0, "dx/dL");
     assert_close(sens.velocity(0, 0).0, W * e, W, "dv/dL");
@@ -189,7 +171,7 @@ fn driven_pendulum_reactions_follow_the_closed_form_in_length_mass_and_inertia()
     // Without a kinematic parameter beside them, M and J give the same.
     let mut alone = Sensitivity::new(m, &params[1..]).unwrap();
     sensitivity_step(m, &state, &mut ws, &mut alone).unwrap();
-    let by_itself = alone.joint_reaction(m, &state, p.pin).unwrap();
+    let by_itself = alone.joint_reaction(m, &state, pin).unwrap();
     for q in 0..2 {
         assert_close(
             by_itself[q].force_on_i_w,
@@ -197,7 +179,7 @@ fn driven_pendulum_reactions_follow_the_closed_form_in_length_mass_and_inertia()
             scale_f / J,
             "dF alone",
         );
-        let effort = alone.driver_effort(m, &state, p.motor).unwrap()[q];
+        let effort = alone.driver_effort(m, &state, motor).unwrap()[q];
         assert!((effort - efforts[q + 1]).abs() <= 1e-12 * tau.abs() / J);
     }
 }
@@ -228,11 +210,10 @@ fn slider_closed_form(r: Dual, l: Dual) -> [Dual; 3] {
 
 #[test]
 fn slider_crank_kinematics_follow_the_closed_form_in_crank_and_rod_length() {
-    let c = slider_crank(R, ROD);
-    let m = &c;
+    let m = &slider_crank(R, ROD);
     let params = vec![
-        length_parameter("r", m, R, |r| slider_crank(r, ROD), |c| c),
-        length_parameter("l", m, ROD, |l| slider_crank(R, l), |c| c),
+        length_parameter("r", m, R, |r| slider_crank(r, ROD)),
+        length_parameter("l", m, ROD, |l| slider_crank(R, l)),
     ];
     let mut sens = Sensitivity::new(m, &params).unwrap();
     let (state, mut ws) = solved_start(m);
