@@ -192,12 +192,6 @@ const THETA0: f64 = 0.7;
 const OMEGA: f64 = 40.0;
 const G: f64 = 9.81;
 
-struct Driven {
-    model: Model,
-    crank_pin: multibody::JointId,
-    motor: multibody::DriverId,
-}
-
 /// The slider-crank of CRANK and ROD at THETA0 under gravity G along -y,
 /// its pins made by `pins`.
 fn slider_crank_of(pins: &PinJoints) -> slider_crank::SliderCrank {
@@ -211,32 +205,32 @@ fn slider_crank_of(pins: &PinJoints) -> slider_crank::SliderCrank {
     )
 }
 
-fn driven(pins: &PinJoints, drive: bool) -> Driven {
+/// The slider-crank of `pins`, its crank pin "crank_pin" driven at OMEGA
+/// (or held, without `drive`) by "motor".
+fn driven(pins: &PinJoints, drive: bool) -> Model {
     let sc = slider_crank_of(pins);
     let mut b = sc.builder;
     // The crank's pin marker turns with the crank: the pin angle is THETA0
     // at the start.
-    let motor = b
-        .add_driver(
-            "motor",
-            sc.crank_pin,
-            DrivenCoordinate::Rotation,
-            MotionProfile::ConstantVelocity {
-                initial: THETA0,
-                rate: if drive { OMEGA } else { 0.0 },
-            },
-        )
-        .unwrap();
-    Driven {
-        model: b.build().unwrap(),
-        crank_pin: sc.crank_pin,
-        motor,
-    }
+    b.add_driver(
+        "motor",
+        sc.crank_pin,
+        DrivenCoordinate::Rotation,
+        MotionProfile::ConstantVelocity {
+            initial: THETA0,
+            rate: if drive { OMEGA } else { 0.0 },
+        },
+    )
+    .unwrap();
+    b.build().unwrap()
 }
 
-/// Every number a user reads from a solved state, in a fixed order.
-fn readings(sol: &Solution, crank_pin: multibody::JointId, motor: multibody::DriverId) -> Vec<f64> {
+/// Every number a user reads from a solved state of [`driven`], in a fixed
+/// order.
+fn readings(sol: &Solution) -> Vec<f64> {
     let model = sol.model();
+    let crank_pin = model.joint_by_name("crank_pin").unwrap();
+    let motor = model.driver_by_name("motor").unwrap();
     let s = sol.state();
     let mut out = vec![s.time];
     for k in 0..s.position_w.len() {
@@ -277,29 +271,25 @@ fn assert_bit_identical(what: &str, got: &[f64], want: &[f64]) {
 
 /// The readings of a driven motion over 2.5 crank turns, at each step.
 fn driven_run(pins: &PinJoints) -> Vec<Vec<f64>> {
-    let m = driven(pins, true);
-    let (mut state, mut ws) = solved_start(&m.model);
+    let model = driven(pins, true);
+    let (mut state, mut ws) = solved_start(&model);
     let steps = 150;
     let dt = 2.5 * TAU / OMEGA / steps as f64;
     let mut out = Vec::new();
     {
-        let sol = Solution::of(&m.model, &state, &ws).unwrap();
-        out.push(readings(&sol, m.crank_pin, m.motor));
+        let sol = Solution::of(&model, &state, &ws).unwrap();
+        out.push(readings(&sol));
     }
     for k in 1..=steps {
         let t = k as f64 * dt;
-        let sol = inverse_dynamics_step(
-            &m.model,
-            &mut state,
-            &mut ws,
-            t,
-            &AssemblyOptions::default(),
-        )
-        .unwrap();
-        out.push(readings(&sol, m.crank_pin, m.motor));
+        let sol =
+            inverse_dynamics_step(&model, &mut state, &mut ws, t, &AssemblyOptions::default())
+                .unwrap();
+        out.push(readings(&sol));
     }
     // The driven angle, unwrapped: 2.5 turns = 5 pi.
-    let angle = multibody::output::coordinate(&m.model, &state, m.crank_pin, "rotation").unwrap();
+    let crank_pin = model.joint_by_name("crank_pin").unwrap();
+    let angle = multibody::output::coordinate(&model, &state, crank_pin, "rotation").unwrap();
     let want = THETA0 + 5.0 * std::f64::consts::PI;
     assert!((angle - want).abs() < 1e-9, "{angle} vs {want}");
     out
@@ -323,10 +313,10 @@ fn user_revolute_and_ball_reproduce_the_built_ins_over_a_driven_motion() {
 #[test]
 fn a_wrong_gamma_sign_in_a_user_hinge_is_caught() {
     let built_in = driven_run(&BUILT_IN);
-    let m = driven(&BUGGY_PINS, true);
-    let (state, ws) = solved_start(&m.model);
-    let sol = Solution::of(&m.model, &state, &ws).unwrap();
-    let buggy = readings(&sol, m.crank_pin, m.motor);
+    let model = driven(&BUGGY_PINS, true);
+    let (state, ws) = solved_start(&model);
+    let sol = Solution::of(&model, &state, &ws).unwrap();
+    let buggy = readings(&sol);
     let differs = buggy
         .iter()
         .zip(&built_in[0])
