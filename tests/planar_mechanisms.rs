@@ -90,8 +90,8 @@ fn planar_four_bar_is_not_redundant_and_follows_freudenstein() {
         STEPS,
         four_bar_time,
         |k, state, ws| {
-            check_motion(&m, &state, &ws, k, sig);
-            let sol = Solution::of(&m.model, &state, &ws).unwrap();
+            check_motion(&m, state, ws, k, sig);
+            let sol = Solution::of(&m.model, state, ws).unwrap();
             check_pin_forces(&m, &sol, k, sig, true);
             for &j in m.joints.iter().chain(&m.planes) {
                 let r = sol.joint_reaction(j, Frame::World).unwrap();
@@ -353,7 +353,7 @@ fn planar_slider_crank_is_not_redundant_and_matches_the_hand_analysis() {
         STEPS,
         |k| k as f64 * 2.5 * TAU / OMEGA / STEPS as f64,
         |_, state, ws| {
-            let sol = Solution::of(&m.model, &state, &ws).unwrap();
+            let sol = Solution::of(&m.model, state, ws).unwrap();
             let th = THETA0 + OMEGA * state.time;
             let [x, xd, xdd] = sc::slider_closed_form(th);
             let p = sc::planar_newton_euler(th);
