@@ -98,6 +98,15 @@ pub fn build_expander(
     drive: ShaftDrive,
 ) -> Result<Expander, ExpanderError> {
     params.validate()?;
+    build_validated(params, drive)
+}
+
+/// [`build_expander`] for parameters already validated (those made by
+/// [`ExpanderParams::with`], for instance).
+pub(crate) fn build_validated(
+    params: &ExpanderParams,
+    drive: ShaftDrive,
+) -> Result<Expander, ExpanderError> {
     let g = ExpanderGeometry::from_params(params);
     let steam = Arc::new(SteamModel::from_params(params));
     let n = g.piston_count;

@@ -33,7 +33,7 @@
 
 use crate::error::ExpanderError;
 use crate::geometry::ExpanderGeometry;
-use crate::model::{build_expander, shaft_angle, Expander};
+use crate::model::{build_expander, build_validated, shaft_angle, Expander};
 use crate::params::{ExpanderParams, ValueKind};
 use crate::revolution::{joint_names, revolution_drive, solve_revolution, RevolutionInfo};
 use crate::revolution::{JointSample, StepRecord};
@@ -264,7 +264,8 @@ fn multibody_parameter(
 ) -> Result<Parameter, ExpanderError> {
     let mut models = Vec::new();
     for (q, w) in points {
-        models.push((build_expander(q, revolution_drive(q).0)?.model, *w));
+        // Validated when made (`ExpanderParams::with`).
+        models.push((build_validated(q, revolution_drive(q).0)?.model, *w));
     }
     let refs: Vec<(&Model, f64)> = models.iter().map(|(m, w)| (m, *w)).collect();
     let mut parameter = Parameter::from_weighted_models(&p.path, base, &refs)?;

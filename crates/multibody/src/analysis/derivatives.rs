@@ -70,18 +70,30 @@ fn turned(rot: &M3<f64>, d: &[Vec3; LANES]) -> M3<Dual> {
 /// The dual kinematics of a body at `kin` (its angular velocity in the body
 /// frame `omega_b`) along `seed`.
 pub fn dual_body(kin: &BodyKin<f64>, omega_b: &Vec3, seed: &BodySeed) -> BodyKin<Dual> {
-    let rot_wb = turned(&kin.rot_wb, &seed.dtheta_w);
-    let omega_w = mul_by_constant(&rot_wb, omega_b)
+    let mut body = BodyKin {
+        position_w: dual3(&kin.position_w, &seed.dx_w),
+        rot_wb: turned(&kin.rot_wb, &seed.dtheta_w),
+        velocity_w: V3::zeros(),
+        omega_w: V3::zeros(),
+    };
+    set_dual_velocities(&mut body, kin, omega_b, seed);
+    body
+}
+
+/// The velocities of [`dual_body`] on a dual body whose pose is already
+/// moved along `seed` (its pose lanes are not read).
+pub(crate) fn set_dual_velocities(
+    body: &mut BodyKin<Dual>,
+    kin: &BodyKin<f64>,
+    omega_b: &Vec3,
+    seed: &BodySeed,
+) {
+    body.velocity_w = dual3(&kin.velocity_w, &seed.dv_w);
+    body.omega_w = mul_by_constant(&body.rot_wb, omega_b)
         + dual3(
             &Vec3::zeros(),
             &std::array::from_fn(|l| kin.rot_wb * seed.domega_b[l]),
         );
-    BodyKin {
-        position_w: dual3(&kin.position_w, &seed.dx_w),
-        rot_wb,
-        velocity_w: dual3(&kin.velocity_w, &seed.dv_w),
-        omega_w,
-    }
 }
 
 /// The arm (centre of mass to origin, world) of a marker on a body of dual

@@ -24,7 +24,8 @@
 //! derivative: zero for a motion that no parameter excites.
 
 use super::derivatives::{
-    dual3, dual_body, evaluate_rows, push_block_frames, BodySeed, DualRows, MarkerSeed,
+    dual3, dual_body, evaluate_rows, push_block_frames, set_dual_velocities, BodySeed, DualRows,
+    MarkerSeed,
 };
 use super::evaluate::motion_fingerprint;
 use crate::error::{MultibodyError, Result};
@@ -615,9 +616,9 @@ impl Sensitivity {
     }
 
     /// The dual kinematics of every body for parameter group `g` (lanes
-    /// of its parameters): poses moved by the computed `dq` (and velocities by
-    /// `dnu` when `velocities`).
-    fn dual_kinematics(&mut self, state: &State, g: usize, velocities: bool) {
+    /// of its parameters): poses moved by the computed `dq`, velocities
+    /// held.
+    fn dual_poses(&mut self, state: &State, g: usize) {
         let count = self.groups[g].count;
         let index = self.groups[g].index;
         for k in 0..self.nb {
@@ -625,12 +626,28 @@ impl Sensitivity {
             for (l, &p) in index[..count].iter().enumerate() {
                 seed.dx_w[l] = self.dq[p * self.nb + k][0];
                 seed.dtheta_w[l] = self.dq[p * self.nb + k][1];
-                if velocities {
-                    seed.dv_w[l] = self.dnu[p * self.nb + k][0];
-                    seed.domega_b[l] = self.dnu[p * self.nb + k][1];
-                }
             }
             self.bodies[k] = dual_body(&state.kin(k), &state.angular_velocity_b[k], &seed);
+        }
+    }
+
+    /// After [`Self::dual_poses`] for group `g`: the velocities moved by
+    /// the computed `dnu` too (the poses are kept).
+    fn dual_velocities(&mut self, state: &State, g: usize) {
+        let count = self.groups[g].count;
+        let index = self.groups[g].index;
+        for k in 0..self.nb {
+            let mut seed = BodySeed::default();
+            for (l, &p) in index[..count].iter().enumerate() {
+                seed.dv_w[l] = self.dnu[p * self.nb + k][0];
+                seed.domega_b[l] = self.dnu[p * self.nb + k][1];
+            }
+            set_dual_velocities(
+                &mut self.bodies[k],
+                &state.kin(k),
+                &state.angular_velocity_b[k],
+                &seed,
+            );
         }
     }
 
@@ -1124,7 +1141,7 @@ pub fn sensitivity_step(
                 }
             }
             // Velocity level: G dnu = d(vel_rhs) - d(G) nu, nu held.
-            sens.dual_kinematics(state, g, false);
+            sens.dual_poses(state, g);
             sens.evaluate(model, state, g, dt, Need::Positions, None, Frames::Keep);
             rows_current = true;
             sens.rhs.fill(0.0);
@@ -1166,7 +1183,7 @@ pub fn sensitivity_step(
                 }
             }
             // Acceleration level (the rows keep the velocity level's Jacobians, at dq).
-            sens.dual_kinematics(state, g, true);
+            sens.dual_velocities(state, g);
             sens.evaluate(model, state, g, dt, Need::Gamma, None, Frames::Refresh);
         }
         for k in 0..nb {

@@ -58,7 +58,8 @@ impl ModelBuilder {
             force_params: Vec::new(),
             frictions: Vec::new(),
             gravity_w: Vec3::zeros(),
-            names: HashMap::new(),
+            // Room for a model of some tens of elements without rehashing.
+            names: HashMap::with_capacity(64),
         }
     }
 
