@@ -38,23 +38,6 @@ pub struct Equation {
     pub unit: Unit,
 }
 
-impl Equation {
-    /// An equation with a residual in metres.
-    pub const fn length(description: &'static str) -> Self {
-        Equation {
-            description,
-            unit: Unit::Length,
-        }
-    }
-    /// An equation with a residual in radians (or dimensionless).
-    pub const fn angle(description: &'static str) -> Self {
-        Equation {
-            description,
-            unit: Unit::Angle,
-        }
-    }
-}
-
 /// A scalar coordinate of a joint (a revolute's angle, a prismatic's
 /// displacement) that drivers and couplers can act on and outputs report.
 /// Angles are reported unwrapped over any motion.
@@ -65,6 +48,38 @@ pub struct Coordinate {
     /// Metres or radians; radians wrap at pi and are unwrapped by the solver.
     pub unit: Unit,
 }
+
+/// One constructor per [`Unit`] for a named quantity with a unit:
+/// `Type { field }: /// doc  constructor => Unit, ...`.
+macro_rules! unit_constructors {
+    ($type:ident { $field:ident }: $($(#[$doc:meta])* $constructor:ident => $unit:ident,)+) => {
+        impl $type {
+            $(
+                $(#[$doc])*
+                pub const fn $constructor($field: &'static str) -> Self {
+                    $type {
+                        $field,
+                        unit: Unit::$unit,
+                    }
+                }
+            )+
+        }
+    };
+}
+
+unit_constructors!(Equation { description }:
+    /// An equation with a residual in metres.
+    length => Length,
+    /// An equation with a residual in radians (or dimensionless).
+    angle => Angle,
+);
+
+unit_constructors!(Coordinate { name }:
+    /// A coordinate in metres.
+    length => Length,
+    /// A coordinate in radians.
+    angle => Angle,
+);
 
 /// What an evaluation computes: a step evaluates the position level
 /// (residual, Jacobian, velocity right-hand side) at the new poses, and,
