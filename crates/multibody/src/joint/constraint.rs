@@ -232,25 +232,19 @@ impl<'a, S: Real> ConstraintRows<'a, S> {
     /// Writes the residual of `row` (position level only).
     #[inline(always)]
     pub fn put_phi(&mut self, row: usize, phi: S) {
-        if self.need.positions() {
-            self.phi[row] = phi;
-        }
+        put_if(self.need.positions(), self.phi, row, phi);
     }
 
     /// Writes the velocity right-hand side of `row` (position level only).
     #[inline(always)]
     pub fn put_vel_rhs(&mut self, row: usize, v: S) {
-        if self.need.positions() {
-            self.vel_rhs[row] = v;
-        }
+        put_if(self.need.positions(), self.vel_rhs, row, v);
     }
 
     /// Writes gamma of `row` (when asked for).
     #[inline(always)]
     pub fn put_gamma(&mut self, row: usize, g: S) {
-        if self.need.gamma() {
-            self.gamma[row] = g;
-        }
+        put_if(self.need.gamma(), self.gamma, row, g);
     }
 
     /// Writes value `k` of the memory to commit if this configuration is the
@@ -272,6 +266,15 @@ impl<'a, S: Real> ConstraintRows<'a, S> {
         if self.need.positions() {
             self.jac[row * self.bodies + body] = jac;
         }
+    }
+}
+
+/// Writes `value` into `row` of one part of the rows when the evaluation
+/// asks for that part.
+#[inline(always)]
+fn put_if<S: Copy>(wanted: bool, part: &mut [S], row: usize, value: S) {
+    if wanted {
+        part[row] = value;
     }
 }
 
