@@ -126,7 +126,7 @@ pub struct ConstraintInput<'a, S: Real> {
 
 /// One block of a Jacobian row: the coefficients of one body's centre-of-mass
 /// velocity and angular velocity, both world components.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Jac<S: Real> {
     /// Against the centre-of-mass velocity.
     pub lin_w: V3<S>,
@@ -134,17 +134,8 @@ pub struct Jac<S: Real> {
     pub ang_w: V3<S>,
 }
 
-impl<S: Real> Default for Jac<S> {
-    fn default() -> Self {
-        Jac {
-            lin_w: V3::zeros(),
-            ang_w: V3::zeros(),
-        }
-    }
-}
-
 /// One evaluated equation between two bodies, i (the first) and j.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Row2<S: Real> {
     /// Position-level residual.
     pub phi: S,
@@ -156,18 +147,6 @@ pub struct Row2<S: Real> {
     pub i: Jac<S>,
     /// Body j's block.
     pub j: Jac<S>,
-}
-
-impl<S: Real> Default for Row2<S> {
-    fn default() -> Self {
-        Row2 {
-            phi: S::zero(),
-            vel_rhs: S::zero(),
-            gamma: S::zero(),
-            i: Jac::default(),
-            j: Jac::default(),
-        }
-    }
 }
 
 /// Where a constraint writes its equations. Parts that the evaluation's

@@ -23,11 +23,13 @@ mod sealed {
 }
 
 /// A real scalar: `f64` or [`Dual`]. Branches in generic code should test
-/// [`Real::re`], the value, so that both scalars take the same branch.
+/// [`Real::re`], the value, so that both scalars take the same branch. Its
+/// default is zero.
 pub trait Real:
     sealed::Sealed
     + nalgebra::Scalar
     + Copy
+    + Default
     + Send
     + Sync
     + num_traits::Zero
