@@ -5,12 +5,31 @@
 //! (on body j, the reference). Its reaction is reported as the action ON
 //! body i BY body j (and the opposite on j).
 
-/// A built-in two-marker joint: its struct over a [`MarkerPair`], `new`, and
-/// the [`Constraint`] impl whose kind, markers, bodies and equations (the
-/// module's `EQUATIONS`) follow from the pair; the rest of the impl
-/// (`evaluate`, coordinates, ...) is given in braces.
+/// A built-in two-marker joint from what is particular to it: its struct
+/// over a [`MarkerPair`] with `new`, the module's `EQUATIONS` (and
+/// `COORDINATES`, each with the expression of the pair's
+/// [`primitives::MarkerPairKin`] that computes it), and the [`Constraint`]
+/// impl whose kind, markers, bodies, equations and coordinates follow from
+/// them; `evaluate(pair, rows)` writes the equations.
 macro_rules! two_marker_joint {
-    ($(#[$attr:meta])* $name:ident, $kind:literal, { $($rest:tt)* }) => {
+    (
+        $(#[$attr:meta])*
+        $name:ident, $kind:literal,
+        equations: [$($equation:expr),+ $(,)?],
+        $(coordinates($coordinate_pair:ident): [$($coordinate:expr => $value:expr),+ $(,)?],)?
+        $(needs_marker_axes: $needs_marker_axes:literal,)?
+        evaluate($pair:ident, $rows:ident) $evaluate:block
+    ) => {
+        /// What each equation says.
+        pub const EQUATIONS: [$crate::joint::Equation; [$(stringify!($equation)),+].len()] =
+            [$($equation),+];
+
+        $(
+            /// Its coordinates.
+            pub const COORDINATES: [$crate::joint::Coordinate; [$(stringify!($coordinate)),+].len()] =
+                [$($coordinate),+];
+        )?
+
         $(#[$attr])*
         #[derive(Debug, Clone, Copy)]
         pub struct $name {
@@ -37,7 +56,39 @@ macro_rules! two_marker_joint {
             fn equations(&self) -> &[$crate::joint::Equation] {
                 &EQUATIONS
             }
-            $($rest)*
+            $(
+                fn needs_marker_axes(&self) -> bool {
+                    $needs_marker_axes
+                }
+            )?
+            fn evaluate<S: $crate::math::Real>(
+                &self,
+                input: &$crate::joint::ConstraintInput<S>,
+                $rows: &mut $crate::joint::ConstraintRows<S>,
+            ) {
+                let $pair = $crate::joint::primitives::MarkerPairKin::of(input);
+                $evaluate
+            }
+            $(
+                fn coordinates(&self) -> &[$crate::joint::Coordinate] {
+                    &COORDINATES
+                }
+                fn coordinate<S: $crate::math::Real>(
+                    &self,
+                    input: &$crate::joint::ConstraintInput<S>,
+                    index: usize,
+                ) -> $crate::joint::CoordinateRow<S> {
+                    let $coordinate_pair = $crate::joint::primitives::MarkerPairKin::of(input);
+                    let mut k = 0;
+                    $(
+                        if index == k {
+                            return $value;
+                        }
+                        k += 1;
+                    )+
+                    unreachable!("{} joints have {} coordinate(s), not {index}", $kind, k)
+                }
+            )?
         }
     };
 }

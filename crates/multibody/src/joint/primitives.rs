@@ -269,6 +269,14 @@ impl<'a, S: Real> MarkerPairKin<'a, S> {
         rows.put(first, &self.perpendicular(&self.mj.x_w(), &self.mi.y_w()));
     }
 
+    /// Rows `first..first + 3`: the same orientation of both markers (z axes
+    /// parallel, then no twist).
+    #[inline(always)]
+    pub fn put_same_orientation(&self, rows: &mut ConstraintRows<S>, first: usize) {
+        self.put_z_axes_parallel(rows, first);
+        self.put_no_twist(rows, first + 2);
+    }
+
     /// [`displacement_coordinate`] along `a` fixed on body j.
     #[inline(always)]
     pub fn displacement(&self, a_of_j_w: &V3<S>) -> CoordinateRow<S> {
@@ -279,5 +287,25 @@ impl<'a, S: Real> MarkerPairKin<'a, S> {
     #[inline(always)]
     pub fn twist(&self) -> CoordinateRow<S> {
         twist_coordinate(self.mi, self.mj)
+    }
+
+    /// [`arm_angle_coordinate`] about the z axis of the marker on the body
+    /// `axis_on` (from its x axis toward its y axis) of the other marker's
+    /// z axis: the universal joint's angles.
+    #[inline(always)]
+    pub fn arm_angle(&self, axis_on: FixedOn) -> CoordinateRow<S> {
+        let (axis, arm) = match axis_on {
+            FixedOn::J => (self.mj, self.mi),
+            FixedOn::I => (self.mi, self.mj),
+        };
+        arm_angle_coordinate(
+            &axis.z_w(),
+            &axis.x_w(),
+            &axis.y_w(),
+            &arm.z_w(),
+            axis_on,
+            &self.mi.body.omega_w,
+            &self.mj.body.omega_w,
+        )
     }
 }
