@@ -157,34 +157,34 @@ impl Coupler {
         }
     }
 
-    /// The markers of term `k`'s joint, copied in that joint's order.
-    fn term_markers<S: Real>(
+    /// The input of term `k`'s joint: its markers, copied into `buf` in
+    /// that joint's order, and its parameters.
+    fn term_input<'a, S: Real>(
         &self,
         k: usize,
-        markers: &[MarkerKin<S>],
-        out: &mut [MarkerKin<S>; MAX_MARKERS],
-    ) -> usize {
-        let map = &self.terms[k].marker_map;
-        for (slot, &m) in out.iter_mut().zip(map) {
-            *slot = markers[m];
+        input: &ConstraintInput<'a, S>,
+        buf: &'a mut [MarkerKin<S>; MAX_MARKERS],
+    ) -> ConstraintInput<'a, S> {
+        let t = &self.terms[k];
+        for (slot, &m) in buf.iter_mut().zip(&t.marker_map) {
+            *slot = input.markers[m];
         }
-        map.len()
+        ConstraintInput {
+            markers: &buf[..t.marker_map.len()],
+            time: input.time,
+            params: &input.params[t.params.clone()],
+            memory: &[],
+            need: input.need,
+        }
     }
 
     /// The raw value of term `k`'s coordinate and its rate.
     fn raw(&self, input: &ConstraintInput<f64>, k: usize) -> (f64, f64) {
         let mut buf = [input.markers[0]; MAX_MARKERS];
-        let n = self.term_markers(k, input.markers, &mut buf);
         let t = &self.terms[k];
-        let sub = ConstraintInput {
-            markers: &buf[..n],
-            time: input.time,
-            params: &input.params[t.params.clone()],
-            memory: &[],
-            need: input.need,
-        };
+        let sub = self.term_input(k, input, &mut buf);
         let c = t.target.coordinate_f64(&sub, t.coordinate);
-        (c.value, coordinate_rate(&c, &buf[..n], t.body_markers))
+        (c.value, coordinate_rate(&c, sub.markers, t.body_markers))
     }
 
     /// Term `k`'s value at `time` from its raw reading (unwrapped for angles).
@@ -233,14 +233,7 @@ impl Constraint for Coupler {
         let (mut phi, mut gamma) = (-input.params[self.terms.len()], S::zero());
         let mut buf = [input.markers[0]; MAX_MARKERS];
         for (k, t) in self.terms.iter().enumerate() {
-            let n = self.term_markers(k, input.markers, &mut buf);
-            let sub = ConstraintInput {
-                markers: &buf[..n],
-                time: input.time,
-                params: &input.params[t.params.clone()],
-                memory: &[],
-                need: input.need,
-            };
+            let sub = self.term_input(k, input, &mut buf);
             let c = S::coordinate_dyn(&*t.target, &sub, t.coordinate);
             let coef = input.params[k];
             let time = input.time.re();
@@ -250,7 +243,7 @@ impl Constraint for Coupler {
             if input.need.positions() {
                 let track = AngleTrack {
                     value: value.re(),
-                    rate: coordinate_rate(&c, &buf[..n], t.body_markers),
+                    rate: coordinate_rate(&c, sub.markers, t.body_markers),
                     time,
                 };
                 for (slot, v) in track.values().into_iter().enumerate() {
