@@ -31,7 +31,7 @@ pub use friction::{FrictionGeometry, FrictionState, JointFriction};
 pub use joint::{
     Constraint, ConstraintInput, ConstraintRows, Coordinate, CoordinateRow, CouplerTerm,
     DrivenCoordinate, Equation, GearPair, Jac, JointKind, MarkerPair, MotionProfile, Need, Row2,
-    Unit,
+    RowBuffers, Unit,
 };
 pub use kinematics::{BodyKin, MarkerKin};
 pub use math::{Real, Rot, Vec3};

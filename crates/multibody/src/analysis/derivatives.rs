@@ -11,7 +11,7 @@
 //! derivative; sensitivities and tangent matrices are built on them.
 
 use crate::error::{MultibodyError, Result};
-use crate::joint::constraint::{ConstraintInput, ConstraintRows, Jac, Need};
+use crate::joint::constraint::{ConstraintInput, ConstraintRows, Jac, Need, RowBuffers};
 use crate::kinematics::{BodyKin, MarkerKin};
 use crate::math::{skew, Dual, Real, Vec3, LANES, M3, V3};
 use crate::model::{ConstraintBlock, Model, MAX_CONSTRAINT_MARKERS};
@@ -236,15 +236,13 @@ fn evaluate_rows(
         memory: &state.memory[block.memory.clone()],
         need,
     };
-    let mut rows = ConstraintRows::new(
-        need,
-        &mut out.phi,
-        &mut out.vel_rhs,
-        &mut out.gamma,
-        &mut out.jac,
-        block.bodies.len(),
-        &mut [],
-    );
+    let buffers = RowBuffers {
+        phi: &mut out.phi,
+        vel_rhs: &mut out.vel_rhs,
+        gamma: &mut out.gamma,
+        jac: &mut out.jac,
+    };
+    let mut rows = ConstraintRows::new(need, buffers, block.bodies.len(), &mut []);
     Dual::evaluate_dyn(&*block.constraint, &input, &mut rows);
 }
 

@@ -2,7 +2,9 @@
 //! KKT matrix values, and the constraints' memory (unwrapped angles). No
 //! allocation.
 
-use crate::joint::constraint::{ConstraintInput, ConstraintRows, CoordinateRow, Need, Unit};
+use crate::joint::constraint::{
+    ConstraintInput, ConstraintRows, CoordinateRow, Need, RowBuffers, Unit,
+};
 use crate::kinematics::{BodyKin, MarkerKin};
 use crate::kkt::pattern::INERTIA_LOWER;
 use crate::math::{AngleTrack, Vec3};
@@ -97,15 +99,14 @@ fn evaluate(model: &Model, state: &State, ws: &mut Workspace, need: Need) {
         };
         let rows = block.first_row..block.first_row + block.rows;
         let nb = block.bodies.len();
-        let mut out = ConstraintRows::new(
-            need,
-            &mut ws.phi[rows.clone()],
-            &mut ws.vel_rhs[rows.clone()],
-            &mut ws.gamma[rows],
-            &mut ws.jac[block.jac_offset..block.jac_offset + block.rows * nb],
-            nb,
-            &mut ws.memory_next[block.memory.clone()],
-        );
+        let buffers = RowBuffers {
+            phi: &mut ws.phi[rows.clone()],
+            vel_rhs: &mut ws.vel_rhs[rows.clone()],
+            gamma: &mut ws.gamma[rows],
+            jac: &mut ws.jac[block.jac_offset..block.jac_offset + block.rows * nb],
+        };
+        let mut out =
+            ConstraintRows::new(need, buffers, nb, &mut ws.memory_next[block.memory.clone()]);
         block.constraint.evaluate_f64(&input, &mut out);
     }
     if need.positions() {

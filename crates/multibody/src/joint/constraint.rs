@@ -149,40 +149,44 @@ pub struct Row2<S: Real> {
     pub j: Jac<S>,
 }
 
+/// The buffers the equations of a constraint are written into, one entry
+/// per equation (named, so that the three scalar parts cannot be swapped).
+#[derive(Debug)]
+pub struct RowBuffers<'a, S: Real> {
+    /// Position-level residuals.
+    pub phi: &'a mut [S],
+    /// Velocity right-hand sides.
+    pub vel_rhs: &'a mut [S],
+    /// Acceleration right-hand sides.
+    pub gamma: &'a mut [S],
+    /// Jacobian blocks, row-major: `jac[row * bodies + body]`.
+    pub jac: &'a mut [Jac<S>],
+}
+
 /// Where a constraint writes its equations. Parts that the evaluation's
 /// [`Need`] does not ask for are left as they are.
 #[derive(Debug)]
 pub struct ConstraintRows<'a, S: Real> {
     need: Need,
-    phi: &'a mut [S],
-    vel_rhs: &'a mut [S],
-    gamma: &'a mut [S],
-    /// Row-major: `jac[row * bodies + body]`.
-    jac: &'a mut [Jac<S>],
+    buffers: RowBuffers<'a, S>,
+    /// Jacobian blocks per equation.
     bodies: usize,
     /// The memory the constraint would commit at this configuration.
     memory: &'a mut [f64],
 }
 
 impl<'a, S: Real> ConstraintRows<'a, S> {
-    /// Rows over the given buffers (one entry per equation, `bodies` Jacobian
-    /// blocks per equation).
+    /// Rows over `buffers`, with `bodies` Jacobian blocks per equation.
     pub fn new(
         need: Need,
-        phi: &'a mut [S],
-        vel_rhs: &'a mut [S],
-        gamma: &'a mut [S],
-        jac: &'a mut [Jac<S>],
+        buffers: RowBuffers<'a, S>,
         bodies: usize,
         memory: &'a mut [f64],
     ) -> Self {
-        debug_assert_eq!(jac.len(), phi.len() * bodies);
+        debug_assert_eq!(buffers.jac.len(), buffers.phi.len() * bodies);
         ConstraintRows {
             need,
-            phi,
-            vel_rhs,
-            gamma,
-            jac,
+            buffers,
             bodies,
             memory,
         }
@@ -198,32 +202,32 @@ impl<'a, S: Real> ConstraintRows<'a, S> {
     #[inline(always)]
     pub fn put(&mut self, row: usize, r: &Row2<S>) {
         if self.need.positions() {
-            self.phi[row] = r.phi;
-            self.vel_rhs[row] = r.vel_rhs;
-            self.jac[row * self.bodies] = r.i;
-            self.jac[row * self.bodies + 1] = r.j;
+            self.buffers.phi[row] = r.phi;
+            self.buffers.vel_rhs[row] = r.vel_rhs;
+            self.buffers.jac[row * self.bodies] = r.i;
+            self.buffers.jac[row * self.bodies + 1] = r.j;
         }
         if self.need.gamma() {
-            self.gamma[row] = r.gamma;
+            self.buffers.gamma[row] = r.gamma;
         }
     }
 
     /// Writes the residual of `row` (position level only).
     #[inline(always)]
     pub fn put_phi(&mut self, row: usize, phi: S) {
-        put_if(self.need.positions(), self.phi, row, phi);
+        put_if(self.need.positions(), self.buffers.phi, row, phi);
     }
 
     /// Writes the velocity right-hand side of `row` (position level only).
     #[inline(always)]
     pub fn put_vel_rhs(&mut self, row: usize, v: S) {
-        put_if(self.need.positions(), self.vel_rhs, row, v);
+        put_if(self.need.positions(), self.buffers.vel_rhs, row, v);
     }
 
     /// Writes gamma of `row` (when asked for).
     #[inline(always)]
     pub fn put_gamma(&mut self, row: usize, g: S) {
-        put_if(self.need.gamma(), self.gamma, row, g);
+        put_if(self.need.gamma(), self.buffers.gamma, row, g);
     }
 
     /// Writes value `k` of the memory to commit if this configuration is the
@@ -243,7 +247,7 @@ impl<'a, S: Real> ConstraintRows<'a, S> {
     #[inline(always)]
     pub fn put_jac(&mut self, row: usize, body: usize, jac: Jac<S>) {
         if self.need.positions() {
-            self.jac[row * self.bodies + body] = jac;
+            self.buffers.jac[row * self.bodies + body] = jac;
         }
     }
 }

@@ -114,7 +114,7 @@ pub mod universal;
 use crate::model::handles::{BodyId, MarkerId};
 pub use constraint::{
     Constraint, ConstraintInput, ConstraintRows, Coordinate, CoordinateRow, DynConstraint,
-    Equation, Jac, Need, Row2, Unit,
+    Equation, Jac, Need, Row2, RowBuffers, Unit,
 };
 pub use coupler::CouplerTerm;
 pub use driver::{DrivenCoordinate, MotionProfile};
