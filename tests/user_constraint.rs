@@ -53,7 +53,7 @@ use multibody::output::Frame;
 use multibody::{
     Body, BodyId, Constraint, ConstraintInput, ConstraintRows, Coordinate, CoordinateRow,
     DrivenCoordinate, Equation, Jac, MarkerId, Model, ModelBuilder, MotionProfile, MultibodyError,
-    Real, Rot, State, Unit, Vec3, Workspace,
+    Real, Rot, State, Vec3, Workspace,
 };
 use slider_crank::{slider_crank_with, PinJoints, BUILT_IN};
 use std::f64::consts::{FRAC_PI_2, TAU};
@@ -73,10 +73,7 @@ const HINGE_EQUATIONS: [Equation; 5] = [
     Equation::angle("hinge: axis of i perpendicular to y_j"),
 ];
 
-const HINGE_COORDINATES: [Coordinate; 1] = [Coordinate {
-    name: "rotation",
-    unit: Unit::Angle,
-}];
+const HINGE_COORDINATES: [Coordinate; 1] = [Coordinate::angle("rotation")];
 
 /// A revolute joint: the marker origins coincide and z_i stays along z_j.
 #[derive(Debug)]
