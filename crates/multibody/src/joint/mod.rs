@@ -5,12 +5,23 @@
 //! (on body j, the reference). Its reaction is reported as the action ON
 //! body i BY body j (and the opposite on j).
 
-/// A built-in two-marker joint from what is particular to it: its struct
-/// over a [`MarkerPair`] with `new`, the module's `EQUATIONS` (and
-/// `COORDINATES`, each with the expression of the pair's
-/// [`primitives::MarkerPairKin`] that computes it), and the [`Constraint`]
-/// impl whose kind, markers, bodies, equations and coordinates follow from
-/// them; `evaluate(pair, rows)` writes the equations.
+/// A built-in two-marker joint from what is particular to it:
+///
+/// ```text
+/// two_marker_joint! {
+///     /// Its doc.
+///     Name, "kind",
+///     equations: [Equation::length("kind: ..."), ...],
+///     coordinates(pair): [Coordinate::angle("rotation") => pair.twist(), ...],
+///     needs_marker_axes: false,
+///     evaluate(pair, rows) { pair.put_origins_coincide(rows, 0); ... }
+/// }
+/// ```
+///
+/// (coordinates and `needs_marker_axes` optional). It writes the module's
+/// `EQUATIONS` and `COORDINATES`, the struct over a [`MarkerPair`] with
+/// `new`, and its [`Constraint`] impl, in which `pair` is the input's
+/// [`primitives::MarkerPairKin`] and coordinate `k` the `k`-th expression.
 macro_rules! two_marker_joint {
     (
         $(#[$attr:meta])*
