@@ -38,23 +38,6 @@ pub struct Equation {
     pub unit: Unit,
 }
 
-impl Equation {
-    /// An equation with a residual in metres.
-    pub const fn length(description: &'static str) -> Self {
-        Equation {
-            description,
-            unit: Unit::Length,
-        }
-    }
-    /// An equation with a residual in radians (or dimensionless).
-    pub const fn angle(description: &'static str) -> Self {
-        Equation {
-            description,
-            unit: Unit::Angle,
-        }
-    }
-}
-
 /// A scalar coordinate of a joint (a revolute's angle, a prismatic's
 /// displacement) that drivers and couplers can act on and outputs report.
 /// Angles are reported unwrapped over any motion.
@@ -65,6 +48,38 @@ pub struct Coordinate {
     /// Metres or radians; radians wrap at pi and are unwrapped by the solver.
     pub unit: Unit,
 }
+
+/// One constructor per [`Unit`] for a named quantity with a unit:
+/// `Type { field }: /// doc  constructor => Unit, ...`.
+macro_rules! unit_constructors {
+    ($type:ident { $field:ident }: $($(#[$doc:meta])* $constructor:ident => $unit:ident,)+) => {
+        impl $type {
+            $(
+                $(#[$doc])*
+                pub const fn $constructor($field: &'static str) -> Self {
+                    $type {
+                        $field,
+                        unit: Unit::$unit,
+                    }
+                }
+            )+
+        }
+    };
+}
+
+unit_constructors!(Equation { description }:
+    /// An equation with a residual in metres.
+    length => Length,
+    /// An equation with a residual in radians (or dimensionless).
+    angle => Angle,
+);
+
+unit_constructors!(Coordinate { name }:
+    /// A coordinate in metres.
+    length => Length,
+    /// A coordinate in radians.
+    angle => Angle,
+);
 
 /// What an evaluation computes: a step evaluates the position level
 /// (residual, Jacobian, velocity right-hand side) at the new poses, and,
@@ -123,7 +138,7 @@ pub struct ConstraintInput<'a, S: Real> {
 
 /// One block of a Jacobian row: the coefficients of one body's centre-of-mass
 /// velocity and angular velocity, both world components.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Jac<S: Real> {
     /// Against the centre-of-mass velocity.
     pub lin_w: V3<S>,
@@ -131,17 +146,8 @@ pub struct Jac<S: Real> {
     pub ang_w: V3<S>,
 }
 
-impl<S: Real> Default for Jac<S> {
-    fn default() -> Self {
-        Jac {
-            lin_w: V3::zeros(),
-            ang_w: V3::zeros(),
-        }
-    }
-}
-
 /// One evaluated equation between two bodies, i (the first) and j.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Row2<S: Real> {
     /// Position-level residual.
     pub phi: S,
@@ -155,16 +161,18 @@ pub struct Row2<S: Real> {
     pub j: Jac<S>,
 }
 
-impl<S: Real> Default for Row2<S> {
-    fn default() -> Self {
-        Row2 {
-            phi: S::zero(),
-            vel_rhs: S::zero(),
-            gamma: S::zero(),
-            i: Jac::default(),
-            j: Jac::default(),
-        }
-    }
+/// The buffers the equations of a constraint are written into, one entry
+/// per equation (named, so that the three scalar parts cannot be swapped).
+#[derive(Debug)]
+pub struct RowBuffers<'a, S: Real> {
+    /// Position-level residuals.
+    pub phi: &'a mut [S],
+    /// Velocity right-hand sides.
+    pub vel_rhs: &'a mut [S],
+    /// Acceleration right-hand sides.
+    pub gamma: &'a mut [S],
+    /// Jacobian blocks, row-major: `jac[row * bodies + body]`.
+    pub jac: &'a mut [Jac<S>],
 }
 
 /// Where a constraint writes its equations. Parts that the evaluation's
@@ -172,35 +180,25 @@ impl<S: Real> Default for Row2<S> {
 #[derive(Debug)]
 pub struct ConstraintRows<'a, S: Real> {
     need: Need,
-    phi: &'a mut [S],
-    vel_rhs: &'a mut [S],
-    gamma: &'a mut [S],
-    /// Row-major: `jac[row * bodies + body]`.
-    jac: &'a mut [Jac<S>],
+    buffers: RowBuffers<'a, S>,
+    /// Jacobian blocks per equation.
     bodies: usize,
     /// The memory the constraint would commit at this configuration.
     memory: &'a mut [f64],
 }
 
 impl<'a, S: Real> ConstraintRows<'a, S> {
-    /// Rows over the given buffers (one entry per equation, `bodies` Jacobian
-    /// blocks per equation).
+    /// Rows over `buffers`, with `bodies` Jacobian blocks per equation.
     pub fn new(
         need: Need,
-        phi: &'a mut [S],
-        vel_rhs: &'a mut [S],
-        gamma: &'a mut [S],
-        jac: &'a mut [Jac<S>],
+        buffers: RowBuffers<'a, S>,
         bodies: usize,
         memory: &'a mut [f64],
     ) -> Self {
-        debug_assert_eq!(jac.len(), phi.len() * bodies);
+        debug_assert_eq!(buffers.jac.len(), buffers.phi.len() * bodies);
         ConstraintRows {
             need,
-            phi,
-            vel_rhs,
-            gamma,
-            jac,
+            buffers,
             bodies,
             memory,
         }
@@ -216,38 +214,32 @@ impl<'a, S: Real> ConstraintRows<'a, S> {
     #[inline(always)]
     pub fn put(&mut self, row: usize, r: &Row2<S>) {
         if self.need.positions() {
-            self.phi[row] = r.phi;
-            self.vel_rhs[row] = r.vel_rhs;
-            self.jac[row * self.bodies] = r.i;
-            self.jac[row * self.bodies + 1] = r.j;
+            self.buffers.phi[row] = r.phi;
+            self.buffers.vel_rhs[row] = r.vel_rhs;
+            self.buffers.jac[row * self.bodies] = r.i;
+            self.buffers.jac[row * self.bodies + 1] = r.j;
         }
         if self.need.gamma() {
-            self.gamma[row] = r.gamma;
+            self.buffers.gamma[row] = r.gamma;
         }
     }
 
     /// Writes the residual of `row` (position level only).
     #[inline(always)]
     pub fn put_phi(&mut self, row: usize, phi: S) {
-        if self.need.positions() {
-            self.phi[row] = phi;
-        }
+        put_if(self.need.positions(), self.buffers.phi, row, phi);
     }
 
     /// Writes the velocity right-hand side of `row` (position level only).
     #[inline(always)]
     pub fn put_vel_rhs(&mut self, row: usize, v: S) {
-        if self.need.positions() {
-            self.vel_rhs[row] = v;
-        }
+        put_if(self.need.positions(), self.buffers.vel_rhs, row, v);
     }
 
     /// Writes gamma of `row` (when asked for).
     #[inline(always)]
     pub fn put_gamma(&mut self, row: usize, g: S) {
-        if self.need.gamma() {
-            self.gamma[row] = g;
-        }
+        put_if(self.need.gamma(), self.buffers.gamma, row, g);
     }
 
     /// Writes value `k` of the memory to commit if this configuration is the
@@ -267,8 +259,17 @@ impl<'a, S: Real> ConstraintRows<'a, S> {
     #[inline(always)]
     pub fn put_jac(&mut self, row: usize, body: usize, jac: Jac<S>) {
         if self.need.positions() {
-            self.jac[row * self.bodies + body] = jac;
+            self.buffers.jac[row * self.bodies + body] = jac;
         }
+    }
+}
+
+/// Writes `value` into `row` of one part of the rows when the evaluation
+/// asks for that part.
+#[inline(always)]
+fn put_if<S: Copy>(wanted: bool, part: &mut [S], row: usize, value: S) {
+    if wanted {
+        part[row] = value;
     }
 }
 
