@@ -84,21 +84,7 @@ impl ModelBuilder {
     }
 
     fn check(&self, kind: &'static str, tag: ModelTag, index: usize, len: usize) -> Result<usize> {
-        if tag != self.tag {
-            Err(MultibodyError::ForeignObject {
-                kind,
-                what: format!("handle {index}"),
-                model: self.name.clone(),
-            })
-        } else if index >= len {
-            Err(MultibodyError::InvalidHandle {
-                kind,
-                index,
-                model: self.name.clone(),
-            })
-        } else {
-            Ok(index)
-        }
+        super::checked_index(&self.name, self.tag, kind, tag, index, len)
     }
 
     fn check_body(&self, id: BodyId) -> Result<()> {

@@ -144,6 +144,34 @@ pub struct Model {
     pub(crate) length_scale: f64,
 }
 
+/// `index` into the `len` objects of `kind` of the model `model` (tagged
+/// `own`), checked the same way by the model and by its builder: a handle
+/// of another model, or one past the end, is an error.
+fn checked_index(
+    model: &str,
+    own: ModelTag,
+    kind: &'static str,
+    tag: ModelTag,
+    index: usize,
+    len: usize,
+) -> Result<usize> {
+    if tag != own {
+        Err(MultibodyError::ForeignObject {
+            kind,
+            what: format!("handle {index}"),
+            model: model.into(),
+        })
+    } else if index >= len {
+        Err(MultibodyError::InvalidHandle {
+            kind,
+            index,
+            model: model.into(),
+        })
+    } else {
+        Ok(index)
+    }
+}
+
 impl Model {
     /// The model's name (used in error messages).
     pub fn name(&self) -> &str {
@@ -201,26 +229,8 @@ impl Model {
         self.length_scale
     }
 
-    fn foreign(&self, kind: &'static str, index: usize) -> MultibodyError {
-        MultibodyError::ForeignObject {
-            kind,
-            what: format!("handle {index}"),
-            model: self.name.clone(),
-        }
-    }
-
     fn check(&self, kind: &'static str, tag: ModelTag, index: usize, len: usize) -> Result<usize> {
-        if tag != self.tag {
-            Err(self.foreign(kind, index))
-        } else if index >= len {
-            Err(MultibodyError::InvalidHandle {
-                kind,
-                index,
-                model: self.name.clone(),
-            })
-        } else {
-            Ok(index)
-        }
+        checked_index(&self.name, self.tag, kind, tag, index, len)
     }
 
     /// The index of a moving body, `None` for the ground; an error for a foreign handle.
