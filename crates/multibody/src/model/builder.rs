@@ -7,7 +7,7 @@ use super::{
     MAX_CONSTRAINT_BODIES, MAX_CONSTRAINT_MARKERS,
 };
 use crate::error::{MultibodyError, Result};
-use crate::force::{Force, ForceElement};
+use crate::force::{Force, ForceElement, ForceLaw, SpringDamper};
 use crate::joint::constraint::{Constraint, DynConstraint};
 use crate::joint::coupler::{CoupledCoordinate, Coupler, CouplerTerm, MAX_TERMS};
 use crate::joint::driver::{DrivenCoordinate, Driver, MotionProfile};
@@ -715,21 +715,13 @@ impl ModelBuilder {
                 self.check_body(*body_i)?;
                 self.check_body(*body_j)?;
             }
-            ForceElement::SpringDamper {
-                marker_i,
-                marker_j,
-                stiffness,
-                damping,
-                free_length,
-            } => {
-                self.check_marker(*marker_i)?;
-                self.check_marker(*marker_j)?;
-                for (p, v) in [
-                    ("stiffness", stiffness),
-                    ("damping", damping),
-                    ("free length", free_length),
-                ] {
-                    if !v.is_finite() || *v < 0.0 {
+            ForceElement::SpringDamper { .. } => {
+                let spring = SpringDamper::of_element(&element).expect("a spring-damper");
+                for &m in spring.markers() {
+                    self.check_marker(m)?;
+                }
+                for (p, v) in spring.parameters() {
+                    if !v.is_finite() || v < 0.0 {
                         return Err(MultibodyError::InvalidParameter {
                             element: "force",
                             name: name.into(),
