@@ -40,13 +40,12 @@ pub(crate) fn ensure_factorized(
     Ok(())
 }
 
-/// Replaces the velocities of `state` by the consistent velocities closest to
-/// them in the kinetic-energy norm: solves [M G^T; G 0][nu; mu] = [M nu_guess; b].
-/// Free motions the constraints do not fix (a rod spinning between two ball
-/// joints) keep the guess's value.
-pub fn project_velocities(
+/// Checks that `state` and `ws` belong to `model` and makes sure the
+/// factorisation is that of `state` under the options' policy: what the
+/// velocity projection and inverse dynamics start from.
+fn factorize_for_inverse_dynamics(
     model: &Model,
-    state: &mut State,
+    state: &State,
     ws: &mut Workspace,
     options: &InverseDynamicsOptions,
 ) -> Result<()> {
@@ -57,7 +56,20 @@ pub fn project_velocities(
         ws,
         options.redundancy,
         Analysis::InverseDynamics,
-    )?;
+    )
+}
+
+/// Replaces the velocities of `state` by the consistent velocities closest to
+/// them in the kinetic-energy norm: solves [M G^T; G 0][nu; mu] = [M nu_guess; b].
+/// Free motions the constraints do not fix (a rod spinning between two ball
+/// joints) keep the guess's value.
+pub fn project_velocities(
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+    options: &InverseDynamicsOptions,
+) -> Result<()> {
+    factorize_for_inverse_dynamics(model, state, ws, options)?;
     project_velocities_factorized(model, state, ws)
 }
 
@@ -200,14 +212,7 @@ pub fn inverse_dynamics<'a>(
     ws: &'a mut Workspace,
     options: &InverseDynamicsOptions,
 ) -> Result<Solution<'a>> {
-    check_objects(model, state, ws)?;
-    ensure_factorized(
-        model,
-        state,
-        ws,
-        options.redundancy,
-        Analysis::InverseDynamics,
-    )?;
+    factorize_for_inverse_dynamics(model, state, ws, options)?;
     inverse_dynamics_factorized(model, state, ws)?;
     Ok(Solution::new(model, state, ws, None))
 }
