@@ -292,15 +292,13 @@ const DP_A: [[f64; 6]; 7] = [
         -5103.0 / 18656.0,
         0.0,
     ],
-    [
-        35.0 / 384.0,
-        0.0,
-        500.0 / 1113.0,
-        125.0 / 192.0,
-        -2187.0 / 6784.0,
-        11.0 / 84.0,
-    ],
+    // The last stage is taken at the new solution (first same as last).
+    stages_of(DP_B),
 ];
+/// The coefficients of the six earlier stages in weights `b`.
+const fn stages_of(b: [f64; 7]) -> [f64; 6] {
+    [b[0], b[1], b[2], b[3], b[4], b[5]]
+}
 const DP_B: [f64; 7] = [
     35.0 / 384.0,
     0.0,
