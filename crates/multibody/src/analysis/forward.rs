@@ -589,7 +589,7 @@ pub fn simulate(
             ws,
             options,
             output_times,
-            on_output,
+            &mut on_output,
         );
     }
     let stats0 = ws.stats;

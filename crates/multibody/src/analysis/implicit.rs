@@ -654,14 +654,16 @@ fn output_state(
     inverse_dynamics_factorized(model, state, ws)
 }
 
-/// [`super::simulate`] with [`Integrator::GeneralizedAlpha`].
+/// [`super::simulate`] with [`Integrator::GeneralizedAlpha`]. The output
+/// callback is taken by reference, so that the integrator is compiled once
+/// rather than once for every caller's closure.
 pub(crate) fn simulate_implicit(
     model: &Model,
     state: &mut State,
     ws: &mut Workspace,
     options: &ForwardOptions,
     output_times: &[f64],
-    mut on_output: impl FnMut(&Solution, &Energies),
+    on_output: &mut dyn FnMut(&Solution, &Energies),
 ) -> Result<ForwardReport> {
     let Integrator::GeneralizedAlpha {
         spectral_radius,
