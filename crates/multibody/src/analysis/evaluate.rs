@@ -2,10 +2,10 @@
 //! KKT matrix values, and the constraints' memory (unwrapped angles). No
 //! allocation.
 
-use crate::joint::constraint::{ConstraintInput, ConstraintRows, CoordinateRow, Need, Unit};
+use crate::joint::constraint::{ConstraintInput, ConstraintRows, CoordinateRow, Jac, Need, Unit};
 use crate::kinematics::{BodyKin, MarkerKin};
 use crate::kkt::pattern::INERTIA_LOWER;
-use crate::math::{AngleTrack, Vec3};
+use crate::math::{AngleTrack, Mat3, Vec3};
 use crate::model::{ConstraintBlock, Model, MAX_CONSTRAINT_BODIES, MAX_CONSTRAINT_MARKERS};
 use crate::state::State;
 use crate::workspace::Workspace;
@@ -25,17 +25,7 @@ fn block_frames(
     block: &ConstraintBlock,
     out: &mut [MarkerKin<f64>; MAX_CONSTRAINT_MARKERS],
 ) -> usize {
-    let ids = model.block_markers(block);
-    for (slot, id) in out.iter_mut().zip(ids) {
-        let m = &model.markers[id.index()];
-        let body = m.body.moving().map_or(BodyKin::GROUND, |k| kin[k]);
-        *slot = if block.axes {
-            MarkerKin::new(body, &m.position_b, &m.rot_bm_matrix)
-        } else {
-            MarkerKin::origin_only(body, &m.position_b)
-        };
-    }
-    ids.len()
+    marker_frames(model, block, block.axes, |k| kin[k], out)
 }
 
 /// The frames of a block's markers at `state` (outputs; computes the
@@ -46,11 +36,29 @@ pub(crate) fn frames_at(
     block: &ConstraintBlock,
     out: &mut [MarkerKin<f64>; MAX_CONSTRAINT_MARKERS],
 ) -> usize {
+    marker_frames(model, block, true, |k| state.kin(k), out)
+}
+
+/// The frames of a block's markers into `out`, with `body_kin(k)` the
+/// kinematics of moving body `k` (`axes`: with their axes, else origins
+/// only); returns how many there are.
+#[inline(always)]
+fn marker_frames(
+    model: &Model,
+    block: &ConstraintBlock,
+    axes: bool,
+    body_kin: impl Fn(usize) -> BodyKin<f64>,
+    out: &mut [MarkerKin<f64>; MAX_CONSTRAINT_MARKERS],
+) -> usize {
     let ids = model.block_markers(block);
     for (slot, id) in out.iter_mut().zip(ids) {
         let m = &model.markers[id.index()];
-        let body = m.body.moving().map_or(BodyKin::GROUND, |k| state.kin(k));
-        *slot = MarkerKin::new(body, &m.position_b, &m.rot_bm_matrix);
+        let body = m.body.moving().map_or(BodyKin::GROUND, &body_kin);
+        *slot = if axes {
+            MarkerKin::new(body, &m.position_b, &m.rot_bm_matrix)
+        } else {
+            MarkerKin::origin_only(body, &m.position_b)
+        };
     }
     ids.len()
 }
@@ -62,7 +70,7 @@ pub(crate) fn frame_buffer() -> [MarkerKin<f64>; MAX_CONSTRAINT_MARKERS] {
         body: BodyKin::GROUND,
         arm_w: Vec3::zeros(),
         point_w: Vec3::zeros(),
-        rot_wm: crate::math::Mat3::identity(),
+        rot_wm: Mat3::identity(),
     }; MAX_CONSTRAINT_MARKERS]
 }
 
@@ -288,39 +296,91 @@ pub(crate) fn fill_matrix(model: &Model, ws: &mut Workspace, metric: Metric) {
 
 /// [`fill_matrix`] for one metric (`MASS`: the bodies' inverse masses).
 fn fill_rows<const MASS: bool>(model: &Model, ws: &mut Workspace) {
-    let vals = ws.pattern.lower.val_mut();
+    let rows = RowInputs {
+        kin: &ws.kin,
+        jac: &ws.jac,
+        inv_inertia: &ws.inv_inertia,
+        active: &ws.row_active,
+    };
     let map = &ws.pattern.rows;
+    let layout = |r| (map.slots(r), map.bodies(r));
+    let (row_scale, vel_rhs, vel_rhs_scaled) =
+        (&mut ws.row_scale, &ws.vel_rhs, &mut ws.vel_rhs_scaled);
+    write_scaled_rows::<MASS, false>(
+        model,
+        rows,
+        layout,
+        ws.pattern.lower.val_mut(),
+        |r, scale| {
+            row_scale[r] = scale.unwrap_or(0.0);
+            vel_rhs_scaled[r] = scale.map_or(0.0, |s| s * vel_rhs[r]);
+        },
+    );
+}
+
+/// What the scaled Jacobian rows are made of: the bodies' kinematics and
+/// inverse inertias, the equations' Jacobian blocks, and which equations
+/// are active.
+#[derive(Clone, Copy)]
+pub(crate) struct RowInputs<'a> {
+    pub kin: &'a [BodyKin<f64>],
+    pub jac: &'a [Jac<f64>],
+    pub inv_inertia: &'a [Mat3],
+    pub active: &'a [bool],
+}
+
+/// Writes every equation's Jacobian row, scaled to a unit diagonal of
+/// G W^-1 G^T ([`scaled_row`]), into the KKT values `vals` through the
+/// equation's value slots and moving bodies that `layout(r)` gives (6 slots
+/// per moving body, then the diagonal, 0). `ADD`: the slots are zeroed and
+/// the row added onto them; otherwise the row is written over them. An
+/// inactive equation gets zeros and -1 on its diagonal. `scaled(r, scale)`
+/// is told each equation's scale, `None` for an inactive one. Shared by the
+/// matrix of the constraint solves and the implicit integrator's iteration
+/// matrix; inlined into both, as it is refilled every step.
+#[inline(always)]
+pub(crate) fn write_scaled_rows<'a, const MASS: bool, const ADD: bool>(
+    model: &Model,
+    rows: RowInputs<'_>,
+    layout: impl Fn(usize) -> (&'a [u32], &'a [(u32, u32)]),
+    vals: &mut [f64],
+    mut scaled: impl FnMut(usize, Option<f64>),
+) {
     let mut coef = [[0.0; 6]; MAX_CONSTRAINT_BODIES];
     for block in model.constraint_blocks() {
         let nb = block.bodies.len();
         for r in block.first_row..block.first_row + block.rows {
-            let slots = map.slots(r);
-            let diag = slots[slots.len() - 1] as usize;
-            if !ws.row_active[r] {
-                for s in &slots[..slots.len() - 1] {
+            let (slots, moving) = layout(r);
+            let (diag, off_diag) = slots.split_last().expect("a diagonal slot");
+            let diag = *diag as usize;
+            if !rows.active[r] {
+                for s in off_diag {
                     vals[*s as usize] = 0.0;
                 }
                 vals[diag] = -1.0;
-                ws.row_scale[r] = 0.0;
-                ws.vel_rhs_scaled[r] = 0.0;
+                scaled(r, None);
                 continue;
             }
             let base = block.jac_offset + (r - block.first_row) * nb;
-            let moving = map.bodies(r);
             let scale = scaled_row::<MASS>(
                 model,
-                &ws.kin,
-                &ws.jac[base..],
-                &ws.inv_inertia,
+                rows.kin,
+                &rows.jac[base..],
+                rows.inv_inertia,
                 moving,
                 &mut coef,
             );
-            ws.row_scale[r] = scale;
-            ws.vel_rhs_scaled[r] = scale * ws.vel_rhs[r];
+            scaled(r, Some(scale));
+            if ADD {
+                for s in off_diag {
+                    vals[*s as usize] = 0.0;
+                }
+            }
             for (t, c) in coef.iter().enumerate().take(moving.len()) {
                 let s6 = &slots[6 * t..6 * t + 6];
                 for a in 0..6 {
-                    vals[s6[a] as usize] = scale * c[a];
+                    let v = &mut vals[s6[a] as usize];
+                    *v = if ADD { *v + scale * c[a] } else { scale * c[a] };
                 }
             }
             vals[diag] = 0.0;
@@ -337,8 +397,8 @@ fn fill_rows<const MASS: bool>(model: &Model, ws: &mut Workspace) {
 pub(crate) fn scaled_row<const MASS: bool>(
     model: &Model,
     kin: &[BodyKin<f64>],
-    jac: &[crate::joint::constraint::Jac<f64>],
-    inv_inertia: &[crate::math::Mat3],
+    jac: &[Jac<f64>],
+    inv_inertia: &[Mat3],
     moving: &[(u32, u32)],
     coef: &mut [[f64; 6]; MAX_CONSTRAINT_BODIES],
 ) -> f64 {

@@ -45,7 +45,7 @@ use super::dynamics::{
     ensure_factorized, generalized_forces, inverse_dynamics_factorized,
     project_velocities_factorized,
 };
-use super::evaluate::{commit_memory, evaluate_rows, max_residual, scaled_row};
+use super::evaluate::{commit_memory, evaluate_rows, max_residual, write_scaled_rows, RowInputs};
 use super::forward::{
     at_output, check_output_time, check_step, consistent_start, energies, integration_error,
     powers, Energies, ErrorControl, ErrorScales, ForwardOptions, ForwardReport, Integrator,
@@ -365,42 +365,17 @@ impl GeneralizedAlpha {
         }
         self.tangents
             .add_to(model, &self.work, &self.lambda, c_q, c_v, pattern, vals);
-        let mut coef = [[0.0; 6]; crate::model::MAX_CONSTRAINT_BODIES];
-        for block in model.constraint_blocks() {
-            let nb = block.bodies.len();
-            for r in block.first_row..block.first_row + block.rows {
-                let slots = pattern.row_slots(r);
-                let diag = slots[slots.len() - 1] as usize;
-                if !ws.row_active[r] {
-                    for s in &slots[..slots.len() - 1] {
-                        vals[*s as usize] = 0.0;
-                    }
-                    vals[diag] = -1.0;
-                    self.row_scale[r] = 0.0;
-                    continue;
-                }
-                let base = block.jac_offset + (r - block.first_row) * nb;
-                let moving = pattern.row_bodies(r);
-                let scale = scaled_row::<true>(
-                    model,
-                    &ws.kin,
-                    &ws.jac[base..],
-                    &ws.inv_inertia,
-                    moving,
-                    &mut coef,
-                );
-                self.row_scale[r] = scale;
-                for s in &slots[..slots.len() - 1] {
-                    vals[*s as usize] = 0.0;
-                }
-                for (t, c) in coef.iter().enumerate().take(moving.len()) {
-                    for a in 0..6 {
-                        vals[slots[6 * t + a] as usize] += scale * c[a];
-                    }
-                }
-                vals[diag] = 0.0;
-            }
-        }
+        let rows = RowInputs {
+            kin: &ws.kin,
+            jac: &ws.jac,
+            inv_inertia: &ws.inv_inertia,
+            active: &ws.row_active,
+        };
+        let layout = |r| (pattern.row_slots(r), pattern.row_bodies(r));
+        let row_scale = &mut self.row_scale;
+        write_scaled_rows::<true, true>(model, rows, layout, vals, |r, scale| {
+            row_scale[r] = scale.unwrap_or(0.0);
+        });
         self.solver
             .factorize(&self.values)
             .map_err(NotConverged::Singular)
