@@ -63,6 +63,26 @@ fn marker_frames(
     ids.len()
 }
 
+/// The input of `block`'s constraint at `time`: its markers' `frames`, its
+/// parameters, and its part of `memory` (the model's whole memory).
+#[inline(always)]
+fn block_input<'a>(
+    model: &'a Model,
+    block: &ConstraintBlock,
+    frames: &'a [MarkerKin<f64>],
+    time: f64,
+    memory: &'a [f64],
+    need: Need,
+) -> ConstraintInput<'a, f64> {
+    ConstraintInput {
+        markers: frames,
+        time,
+        params: &model.parameter_values[block.params.clone()],
+        memory: &memory[block.memory.clone()],
+        need,
+    }
+}
+
 /// A frame buffer (contents are overwritten before use).
 #[inline(always)]
 pub(crate) fn frame_buffer() -> [MarkerKin<f64>; MAX_CONSTRAINT_MARKERS] {
@@ -96,13 +116,7 @@ fn evaluate(model: &Model, state: &State, ws: &mut Workspace, need: Need) {
     let time = state.time;
     for block in model.constraint_blocks() {
         let n = block_frames(model, &ws.kin, block, &mut frames);
-        let input = ConstraintInput {
-            markers: &frames[..n],
-            time,
-            params: &model.parameter_values[block.params.clone()],
-            memory: &state.memory[block.memory.clone()],
-            need,
-        };
+        let input = block_input(model, block, &frames[..n], time, &state.memory, need);
         let rows = block.first_row..block.first_row + block.rows;
         let nb = block.bodies.len();
         let mut out = ConstraintRows::new(
@@ -175,13 +189,8 @@ pub(crate) fn init_memory(model: &Model, state: &mut State) {
         let c = &block.constraint;
         let mut own = vec![0.0; block.memory.len()];
         let tracks: Vec<AngleTrack> = {
-            let input = ConstraintInput {
-                markers: &frames[..n],
-                time: state.time,
-                params: &model.parameter_values[block.params.clone()],
-                memory: &state.memory[block.memory.clone()],
-                need: Need::All,
-            };
+            let frames = &frames[..n];
+            let input = block_input(model, block, frames, state.time, &state.memory, Need::All);
             c.init_memory(&input, &mut own);
             (0..c.coordinates().len())
                 .map(|k| {
@@ -219,13 +228,8 @@ pub(crate) fn commit_memory(model: &Model, state: &mut State, ws: &Workspace) {
             continue;
         }
         let n = block_frames(model, &ws.kin, block, &mut frames);
-        let input = ConstraintInput {
-            markers: &frames[..n],
-            time: state.time,
-            params: &model.parameter_values[block.params.clone()],
-            memory: &ws.memory_next[block.memory.clone()],
-            need: Need::All,
-        };
+        let frames = &frames[..n];
+        let input = block_input(model, block, frames, state.time, &ws.memory_next, Need::All);
         for (k, x) in coords.iter().enumerate() {
             if x.unit == Unit::Angle {
                 let row = c.coordinate_f64(&input, k);
@@ -252,13 +256,14 @@ pub(crate) fn coordinate_value(
 ) -> f64 {
     let mut frames = frame_buffer();
     let n = frames_at(model, state, block, &mut frames);
-    let input = ConstraintInput {
-        markers: &frames[..n],
-        time: state.time,
-        params: &model.parameter_values[block.params.clone()],
-        memory: &state.memory[block.memory.clone()],
-        need: Need::All,
-    };
+    let input = block_input(
+        model,
+        block,
+        &frames[..n],
+        state.time,
+        &state.memory,
+        Need::All,
+    );
     let c = &block.constraint;
     let raw = c.coordinate_f64(&input, k).value;
     match c.coordinates()[k].unit {
