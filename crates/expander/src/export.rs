@@ -176,10 +176,8 @@ pub fn model_file(params: &ExpanderParams) -> Result<ModelFile, ExpanderError> {
     let angles: Vec<f64> = (0..=steps).map(|j| TAU * j as f64 / steps as f64).collect();
     for i in 0..n {
         let k = i + 1;
-        let plate_ball = g.plate_ball(0.0, i);
         let piston_ball = g.piston_ball(0.0, i);
-        let axis = (piston_ball - plate_ball).normalize();
-        let rod_com = plate_ball + g.rod_com_fraction * g.rod_length_m * axis;
+        let (axis, rod_com) = g.rod_axis_and_com(0.0, i);
         let (rod, piston) = (format!("rod{k}"), format!("piston{k}"));
         bodies.push(body(
             &rod,

@@ -212,6 +212,15 @@ impl ExpanderGeometry {
         p
     }
 
+    /// Rod i's unit axis (from plate ball i towards piston ball i) and its
+    /// centre of mass, `rod_com_fraction` of the length from the plate ball.
+    pub fn rod_axis_and_com(&self, phi: f64, piston_index: usize) -> (Vector3<f64>, Vector3<f64>) {
+        let plate_ball = self.plate_ball(phi, piston_index);
+        let axis = (self.piston_ball(phi, piston_index) - plate_ball).normalize();
+        let com = plate_ball + self.rod_com_fraction * self.rod_length_m * axis;
+        (axis, com)
+    }
+
     /// Rod vector i: piston ball minus plate ball (length l).
     pub fn rod_vector(&self, phi: f64, piston_index: usize) -> Vector3<f64> {
         self.piston_ball(phi, piston_index) - self.plate_ball(phi, piston_index)

@@ -207,10 +207,8 @@ pub fn build_expander(
     let mut cylinders = Vec::with_capacity(n);
     for i in 0..n {
         let k = i + 1;
-        let plate_ball = g.plate_ball(0.0, i);
         let piston_ball = g.piston_ball(0.0, i);
-        let axis = (piston_ball - plate_ball).normalize();
-        let rod_com = plate_ball + g.rod_com_fraction * g.rod_length_m * axis;
+        let (axis, rod_com) = g.rod_axis_and_com(0.0, i);
         let rod_rot = frame_from_z_axis(&axis);
         let rod = b.add_body(
             Body::new(format!("rod{k}"), bp.rod.mass_kg, bp.rod.inertia_kgm2).at(rod_com, rod_rot),
