@@ -18,8 +18,9 @@
 
 use crate::number::short_number;
 use crate::OutputError;
+use plotters::chart::MeshStyle;
 use plotters::coord::ranged1d::{
-    DefaultFormatting, IntoSegmentedCoord, KeyPointHint, Ranged, SegmentValue,
+    DefaultFormatting, IntoSegmentedCoord, KeyPointHint, Ranged, SegmentValue, ValueFormatter,
 };
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -109,6 +110,47 @@ fn err<E: std::fmt::Display>(e: E) -> OutputError {
     OutputError::Plot(e.to_string())
 }
 
+impl Axis {
+    /// The axis over `lo..hi` with ticks at `ticks`.
+    fn new(lo: f64, hi: f64, ticks: Vec<f64>) -> Self {
+        Axis {
+            linear: (lo..hi).into(),
+            ticks,
+        }
+    }
+}
+
+/// A chart on `area` with the figures' margin and x label area,
+/// `y_area` pixels for the y labels, over the axes `x` and `y`.
+fn chart_on<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    y_area: u32,
+    x: Axis,
+    y: Axis,
+) -> Result<ChartContext<'_, DB, Cartesian2d<Axis, Axis>>, OutputError> {
+    ChartBuilder::on(area)
+        .margin(MARGIN)
+        .x_label_area_size(X_AREA)
+        .y_label_area_size(y_area)
+        .build_cartesian_2d(x, y)
+        .map_err(err)
+}
+
+/// A chart's mesh in the figures' fonts (14 pt tick labels, 16 pt axis
+/// descriptions), for the caller to label and draw.
+fn mesh<'a, 'b, X, Y, XT, YT, DB>(
+    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+) -> MeshStyle<'a, 'b, X, Y, DB>
+where
+    X: Ranged<ValueType = XT> + ValueFormatter<XT>,
+    Y: Ranged<ValueType = YT> + ValueFormatter<YT>,
+    DB: DrawingBackend,
+{
+    let mut mesh = chart.configure_mesh();
+    mesh.label_style((FONT, 14)).axis_desc_style((FONT, 16));
+    mesh
+}
+
 /// A figure of `rows` x `cols` panels (row-major), `width` x `height`
 /// pixels, with an overall `title` (none if empty), as SVG text.
 pub fn render(
@@ -181,15 +223,12 @@ pub fn render_bars(
             SegmentValue::Last => String::new(),
         };
         let fmt = |v: &f64| short_number(*v, 6);
-        chart
-            .configure_mesh()
+        mesh(&mut chart)
             .disable_x_mesh()
             .x_labels(bars.len())
             .x_label_formatter(&category)
             .y_desc(y_label)
             .y_label_formatter(&fmt)
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 16))
             .bold_line_style(BLACK.mix(0.12))
             .draw()
             .map_err(err)?;
@@ -448,30 +487,18 @@ fn draw_panel<DB: DrawingBackend>(
     }
     let ((x0, x1), (y0, y1)) = r;
     let degrees = |label: &str| label.contains("[deg]");
-    let mut chart = ChartBuilder::on(&area)
-        .margin(MARGIN)
-        .x_label_area_size(X_AREA)
-        .y_label_area_size(Y_AREA)
-        .build_cartesian_2d(
-            Axis {
-                linear: (x0..x1).into(),
-                ticks: ticks(x0, x1, pw, degrees(&p.x_label)),
-            },
-            Axis {
-                linear: (y0..y1).into(),
-                ticks: ticks(y0, y1, ph * 70.0 / 45.0, degrees(&p.y_label)),
-            },
-        )
-        .map_err(err)?;
+    let mut chart = chart_on(
+        &area,
+        Y_AREA,
+        Axis::new(x0, x1, ticks(x0, x1, pw, degrees(&p.x_label))),
+        Axis::new(y0, y1, ticks(y0, y1, ph * 70.0 / 45.0, degrees(&p.y_label))),
+    )?;
     let fmt = |v: &f64| short_number(*v, 6);
-    chart
-        .configure_mesh()
+    mesh(&mut chart)
         .x_desc(p.x_label.as_str())
         .y_desc(p.y_label.as_str())
         .x_label_formatter(&fmt)
         .y_label_formatter(&fmt)
-        .label_style((FONT, 14))
-        .axis_desc_style((FONT, 16))
         .bold_line_style(BLACK.mix(0.12))
         .draw()
         .map_err(err)?;
@@ -631,30 +658,18 @@ pub fn render_heat_map(map: &HeatMap, width: u32, height: u32) -> Result<String,
             }
         };
         let (x_fmt, y_fmt) = (label(&map.x_values), label(&map.y_values));
-        let mut chart = ChartBuilder::on(&cells)
-            .margin(MARGIN)
-            .x_label_area_size(X_AREA)
-            .y_label_area_size(Y_AREA)
-            .build_cartesian_2d(
-                Axis {
-                    linear: (0.0..nx as f64).into(),
-                    ticks: cell_ticks(nx, (pw / 60.0) as usize),
-                },
-                Axis {
-                    linear: (0.0..ny as f64).into(),
-                    ticks: cell_ticks(ny, (ph / 30.0) as usize),
-                },
-            )
-            .map_err(err)?;
-        chart
-            .configure_mesh()
+        let mut chart = chart_on(
+            &cells,
+            Y_AREA,
+            Axis::new(0.0, nx as f64, cell_ticks(nx, (pw / 60.0) as usize)),
+            Axis::new(0.0, ny as f64, cell_ticks(ny, (ph / 30.0) as usize)),
+        )?;
+        mesh(&mut chart)
             .disable_mesh()
             .x_desc(map.x_label.as_str())
             .y_desc(map.y_label.as_str())
             .x_label_formatter(&x_fmt)
             .y_label_formatter(&y_fmt)
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 16))
             .draw()
             .map_err(err)?;
         let grey = RGBColor(200, 200, 200);
@@ -691,29 +706,17 @@ pub fn render_heat_map(map: &HeatMap, width: u32, height: u32) -> Result<String,
         // The colour bar: 100 bands from lo to hi, labelled like a y axis.
         let (_, bh) = bar.dim_in_pixel();
         let bar_ph = f64::from(bh) - f64::from(2 * MARGIN + X_AREA);
-        let mut scale = ChartBuilder::on(&bar)
-            .margin(MARGIN)
-            .x_label_area_size(X_AREA)
-            .y_label_area_size(BAR - 2 * MARGIN - 36)
-            .build_cartesian_2d(
-                Axis {
-                    linear: (0.0..1.0).into(),
-                    ticks: Vec::new(),
-                },
-                Axis {
-                    linear: (lo..hi).into(),
-                    ticks: ticks(lo, hi, bar_ph * 70.0 / 45.0, false),
-                },
-            )
-            .map_err(err)?;
+        let mut scale = chart_on(
+            &bar,
+            BAR - 2 * MARGIN - 36,
+            Axis::new(0.0, 1.0, Vec::new()),
+            Axis::new(lo, hi, ticks(lo, hi, bar_ph * 70.0 / 45.0, false)),
+        )?;
         let fmt = |v: &f64| short_number(*v, 6);
-        scale
-            .configure_mesh()
+        mesh(&mut scale)
             .disable_mesh()
             .y_desc(map.value_label.as_str())
             .y_label_formatter(&fmt)
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 16))
             .draw()
             .map_err(err)?;
         let bands = (0..100).map(|k| {
@@ -776,21 +779,12 @@ pub fn render_tornado(
             + 16;
         let (w, _) = area.dim_in_pixel();
         let pw = f64::from(w) - f64::from(2 * MARGIN + label_px);
-        let mut chart = ChartBuilder::on(&area)
-            .margin(MARGIN)
-            .x_label_area_size(X_AREA)
-            .y_label_area_size(label_px)
-            .build_cartesian_2d(
-                Axis {
-                    linear: (x0..x1).into(),
-                    ticks: ticks(x0, x1, pw.max(70.0), false),
-                },
-                Axis {
-                    linear: (-0.5..n - 0.5).into(),
-                    ticks: (0..bars.len()).map(|k| k as f64).collect(),
-                },
-            )
-            .map_err(err)?;
+        let mut chart = chart_on(
+            &area,
+            label_px,
+            Axis::new(x0, x1, ticks(x0, x1, pw.max(70.0), false)),
+            Axis::new(-0.5, n - 0.5, (0..bars.len()).map(|k| k as f64).collect()),
+        )?;
         // Bar k is drawn at y = n - 1 - k (the first on top).
         let label_of = |y: &f64| {
             let k = (n - 1.0 - y).round();
@@ -800,13 +794,10 @@ pub fn render_tornado(
                 String::new()
             }
         };
-        chart
-            .configure_mesh()
+        mesh(&mut chart)
             .x_desc(x_label)
             .x_label_formatter(&|v: &f64| short_number(*v, 6))
             .y_label_formatter(&label_of)
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 16))
             .bold_line_style(BLACK.mix(0.12))
             .draw()
             .map_err(err)?;
