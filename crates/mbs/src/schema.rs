@@ -14,6 +14,20 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+/// `name()` of an enum whose every variant (those listed) has a `name` field.
+macro_rules! named_variants {
+    ($(#[$doc:meta])* $spec:ident: $($variant:ident),+) => {
+        impl $spec {
+            $(#[$doc])*
+            pub fn name(&self) -> &str {
+                match self {
+                    $($spec::$variant { name, .. })|+ => name,
+                }
+            }
+        }
+    };
+}
+
 fn is_false(b: &bool) -> bool {
     !*b
 }
@@ -586,18 +600,10 @@ pub enum ForceSpec {
     },
 }
 
-impl ForceSpec {
+named_variants!(
     /// The force's name.
-    pub fn name(&self) -> &str {
-        match self {
-            ForceSpec::SpringDamper { name, .. }
-            | ForceSpec::Constant { name, .. }
-            | ForceSpec::Harmonic { name, .. }
-            | ForceSpec::TimeTable { name, .. }
-            | ForceSpec::CoordinateTable { name, .. } => name,
-        }
-    }
-}
+    ForceSpec: SpringDamper, Constant, Harmonic, TimeTable, CoordinateTable
+);
 
 /// What to do with dependent constraint equations.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
@@ -785,17 +791,10 @@ pub enum AnalysisSpec {
     },
 }
 
-impl AnalysisSpec {
+named_variants!(
     /// The analysis's name.
-    pub fn name(&self) -> &str {
-        match self {
-            AnalysisSpec::Assemble { name, .. }
-            | AnalysisSpec::Kinematics { name, .. }
-            | AnalysisSpec::InverseDynamics { name, .. }
-            | AnalysisSpec::ForwardDynamics { name, .. } => name,
-        }
-    }
-}
+    AnalysisSpec: Assemble, Kinematics, InverseDynamics, ForwardDynamics
+);
 
 /// The frame of a reaction's components.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
