@@ -260,21 +260,29 @@ fn load_frame(f: LoadFrameSpec) -> LoadFrame {
 }
 
 fn pair_kind(j: &JointSpec) -> Option<(JointKind, &PairJoint)> {
-    Some(match j {
-        JointSpec::Ball(p) => (JointKind::Ball, p),
-        JointSpec::Revolute(p) => (JointKind::Revolute, p),
-        JointSpec::Prismatic(p) => (JointKind::Prismatic, p),
-        JointSpec::Universal(p) => (JointKind::Universal, p),
-        JointSpec::Cylindrical(p) => (JointKind::Cylindrical, p),
-        JointSpec::Fixed(p) => (JointKind::Fixed, p),
-        JointSpec::Planar(p) => (JointKind::Planar, p),
-        JointSpec::InLine(p) => (JointKind::InLine, p),
-        JointSpec::InPlane(p) => (JointKind::InPlane, p),
-        JointSpec::Orientation(p) => (JointKind::Orientation, p),
-        JointSpec::ParallelAxes(p) => (JointKind::ParallelAxes, p),
-        JointSpec::Perpendicular(p) => (JointKind::Perpendicular, p),
-        _ => return None,
-    })
+    // Each two-marker variant is the built-in kind of the same name.
+    macro_rules! same_name {
+        ($($kind:ident),+) => {
+            match j {
+                $(JointSpec::$kind(p) => (JointKind::$kind, p),)+
+                _ => return None,
+            }
+        };
+    }
+    Some(same_name!(
+        Ball,
+        Revolute,
+        Prismatic,
+        Universal,
+        Cylindrical,
+        Fixed,
+        Planar,
+        InLine,
+        InPlane,
+        Orientation,
+        ParallelAxes,
+        Perpendicular
+    ))
 }
 
 /// Builds the model of `file`; without its drivers when `with_drivers` is
