@@ -800,6 +800,15 @@ fn add_force(
         finite(&format!("{path}.{field}"), v)?;
         Ok(v3(v))
     };
+    // A load at a marker: where, in which frame, its force and torque.
+    let at_marker = |m: &str, frame: LoadFrameSpec, force: &[f64; 3], torque: &[f64; 3]| {
+        Ok::<_, MbsError>((
+            marker(m)?,
+            load_frame(frame),
+            vector("force", force)?,
+            vector("torque", torque)?,
+        ))
+    };
     let result = match s {
         ForceSpec::SpringDamper {
             name,
@@ -825,13 +834,8 @@ fn add_force(
             force,
             torque,
         } => {
-            let law = ConstantLoad::new(
-                marker(m)?,
-                load_frame(*frame),
-                vector("force", force)?,
-                vector("torque", torque)?,
-            );
-            b.add_force_law(name, law)
+            let (m, frame, force, torque) = at_marker(m, *frame, force, torque)?;
+            b.add_force_law(name, ConstantLoad::new(m, frame, force, torque))
         }
         ForceSpec::Harmonic {
             name,
@@ -870,14 +874,9 @@ fn add_force(
             torque,
             table: t,
         } => {
-            let law = TimeTableLoad::new(
-                marker(m)?,
-                load_frame(*frame),
-                vector("force", force)?,
-                vector("torque", torque)?,
-                table(&format!("{path}.table"), t)?,
-            );
-            b.add_force_law(name, law)
+            let (m, frame, force, torque) = at_marker(m, *frame, force, torque)?;
+            let t = table(&format!("{path}.table"), t)?;
+            b.add_force_law(name, TimeTableLoad::new(m, frame, force, torque, t))
         }
         ForceSpec::CoordinateTable {
             name,
@@ -900,12 +899,16 @@ fn add_force(
                 "load",
             )?;
             let action = match m {
-                Some(m) => CoordinateLoadAction::AtMarker {
-                    marker: marker(m)?,
-                    frame: load_frame(*frame),
-                    force: vector("force", &force.unwrap_or_default())?,
-                    torque: vector("torque", &torque.unwrap_or_default())?,
-                },
+                Some(m) => {
+                    let (force, torque) = (force.unwrap_or_default(), torque.unwrap_or_default());
+                    let (marker, frame, force, torque) = at_marker(m, *frame, &force, &torque)?;
+                    CoordinateLoadAction::AtMarker {
+                        marker,
+                        frame,
+                        force,
+                        torque,
+                    }
+                }
                 None => {
                     if force.is_some() || torque.is_some() {
                         let field = if force.is_some() { "force" } else { "torque" };
