@@ -167,17 +167,12 @@ pub fn render(
             panels.len()
         )));
     }
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        let body = titled(&root, title, 26)?;
+    svg_figure(width, height, title, 26, |body| {
         for (panel, cell) in panels.iter().zip(body.split_evenly((rows, cols))) {
             draw_panel(&cell, panel)?;
         }
-        root.present().map_err(err)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 /// A bar chart: one bar per (category, value), labelled below and with its
@@ -204,13 +199,9 @@ pub fn render_bars(
         if lo < 0.0 { y0 } else { 0.0 },
         if hi > 0.0 || lo == hi { y1 } else { 0.0 },
     );
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        let area = titled(&root, title, 22)?;
+    svg_figure(width, height, title, 22, |area| {
         let n = bars.len() as i32;
-        let mut chart = ChartBuilder::on(&area)
+        let mut chart = ChartBuilder::on(area)
             .margin(MARGIN)
             .x_label_area_size(X_AREA)
             .y_label_area_size(Y_AREA)
@@ -257,9 +248,8 @@ pub fn render_bars(
                 Text::new(short_number(b.1, 4), at, style)
             }))
             .map_err(err)?;
-        root.present().map_err(err)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 /// The finite runs of a line (a non-finite point ends a run).
@@ -421,6 +411,25 @@ fn free_place(
             .any(|p| p.0 >= x - 4.0 && p.0 <= x + w + 4.0 && p.1 >= y - 4.0 && p.1 <= y + h + 4.0)
     })
     .map(|(pos, _, _)| pos)
+}
+
+/// A `width` x `height` SVG figure on white with a bold `title` of `size`
+/// points (none if empty), `draw` drawing the area under it, as SVG text.
+fn svg_figure(
+    width: u32,
+    height: u32,
+    title: &str,
+    size: u32,
+    draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), OutputError>,
+) -> Result<String, OutputError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        draw(&titled(&root, title, size)?)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
 }
 
 /// The area under a bold title of `size` points, or all of `root` when the
@@ -640,11 +649,7 @@ pub fn render_heat_map(map: &HeatMap, width: u32, height: u32) -> Result<String,
         padded(lo, hi, 0.0)
     };
     let t_of = |v: f64| (v - lo) / (hi - lo);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        let body = titled(&root, &map.title, 22)?;
+    svg_figure(width, height, &map.title, 22, |body| {
         let (bw, _) = body.dim_in_pixel();
         let (cells, bar) = body.split_horizontally(bw - BAR);
         let (cw, ch) = cells.dim_in_pixel();
@@ -725,9 +730,8 @@ pub fn render_heat_map(map: &HeatMap, width: u32, height: u32) -> Result<String,
             Rectangle::new([(0.0, za), (1.0, zb)], viridis(0.5 * (a + b)).filled())
         });
         scale.draw_series(bands).map_err(err)?;
-        root.present().map_err(err)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 /// One bar of a horizontal bar chart: its label and its signed length.
@@ -752,11 +756,7 @@ pub fn render_tornado(
             "a bar chart of {width} x {height} pixels"
         )));
     }
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        let area = titled(&root, title, 20)?;
+    svg_figure(width, height, title, 20, |area| {
         let finite: Vec<f64> = bars
             .iter()
             .map(|b| b.value)
@@ -780,7 +780,7 @@ pub fn render_tornado(
         let (w, _) = area.dim_in_pixel();
         let pw = f64::from(w) - f64::from(2 * MARGIN + label_px);
         let mut chart = chart_on(
-            &area,
+            area,
             label_px,
             Axis::new(x0, x1, ticks(x0, x1, pw.max(70.0), false)),
             Axis::new(-0.5, n - 0.5, (0..bars.len()).map(|k| k as f64).collect()),
@@ -815,9 +815,8 @@ pub fn render_tornado(
                 BLACK.mix(0.6),
             )])
             .map_err(err)?;
-        root.present().map_err(err)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 #[cfg(test)]
