@@ -260,21 +260,29 @@ fn load_frame(f: LoadFrameSpec) -> LoadFrame {
 }
 
 fn pair_kind(j: &JointSpec) -> Option<(JointKind, &PairJoint)> {
-    Some(match j {
-        JointSpec::Ball(p) => (JointKind::Ball, p),
-        JointSpec::Revolute(p) => (JointKind::Revolute, p),
-        JointSpec::Prismatic(p) => (JointKind::Prismatic, p),
-        JointSpec::Universal(p) => (JointKind::Universal, p),
-        JointSpec::Cylindrical(p) => (JointKind::Cylindrical, p),
-        JointSpec::Fixed(p) => (JointKind::Fixed, p),
-        JointSpec::Planar(p) => (JointKind::Planar, p),
-        JointSpec::InLine(p) => (JointKind::InLine, p),
-        JointSpec::InPlane(p) => (JointKind::InPlane, p),
-        JointSpec::Orientation(p) => (JointKind::Orientation, p),
-        JointSpec::ParallelAxes(p) => (JointKind::ParallelAxes, p),
-        JointSpec::Perpendicular(p) => (JointKind::Perpendicular, p),
-        _ => return None,
-    })
+    // Each two-marker variant is the built-in kind of the same name.
+    macro_rules! same_name {
+        ($($kind:ident),+) => {
+            match j {
+                $(JointSpec::$kind(p) => (JointKind::$kind, p),)+
+                _ => return None,
+            }
+        };
+    }
+    Some(same_name!(
+        Ball,
+        Revolute,
+        Prismatic,
+        Universal,
+        Cylindrical,
+        Fixed,
+        Planar,
+        InLine,
+        InPlane,
+        Orientation,
+        ParallelAxes,
+        Perpendicular
+    ))
 }
 
 /// Builds the model of `file`; without its drivers when `with_drivers` is
@@ -792,6 +800,15 @@ fn add_force(
         finite(&format!("{path}.{field}"), v)?;
         Ok(v3(v))
     };
+    // A load at a marker: where, in which frame, its force and torque.
+    let at_marker = |m: &str, frame: LoadFrameSpec, force: &[f64; 3], torque: &[f64; 3]| {
+        Ok::<_, MbsError>((
+            marker(m)?,
+            load_frame(frame),
+            vector("force", force)?,
+            vector("torque", torque)?,
+        ))
+    };
     let result = match s {
         ForceSpec::SpringDamper {
             name,
@@ -817,13 +834,8 @@ fn add_force(
             force,
             torque,
         } => {
-            let law = ConstantLoad::new(
-                marker(m)?,
-                load_frame(*frame),
-                vector("force", force)?,
-                vector("torque", torque)?,
-            );
-            b.add_force_law(name, law)
+            let (m, frame, force, torque) = at_marker(m, *frame, force, torque)?;
+            b.add_force_law(name, ConstantLoad::new(m, frame, force, torque))
         }
         ForceSpec::Harmonic {
             name,
@@ -862,14 +874,9 @@ fn add_force(
             torque,
             table: t,
         } => {
-            let law = TimeTableLoad::new(
-                marker(m)?,
-                load_frame(*frame),
-                vector("force", force)?,
-                vector("torque", torque)?,
-                table(&format!("{path}.table"), t)?,
-            );
-            b.add_force_law(name, law)
+            let (m, frame, force, torque) = at_marker(m, *frame, force, torque)?;
+            let t = table(&format!("{path}.table"), t)?;
+            b.add_force_law(name, TimeTableLoad::new(m, frame, force, torque, t))
         }
         ForceSpec::CoordinateTable {
             name,
@@ -892,12 +899,16 @@ fn add_force(
                 "load",
             )?;
             let action = match m {
-                Some(m) => CoordinateLoadAction::AtMarker {
-                    marker: marker(m)?,
-                    frame: load_frame(*frame),
-                    force: vector("force", &force.unwrap_or_default())?,
-                    torque: vector("torque", &torque.unwrap_or_default())?,
-                },
+                Some(m) => {
+                    let (force, torque) = (force.unwrap_or_default(), torque.unwrap_or_default());
+                    let (marker, frame, force, torque) = at_marker(m, *frame, &force, &torque)?;
+                    CoordinateLoadAction::AtMarker {
+                        marker,
+                        frame,
+                        force,
+                        torque,
+                    }
+                }
                 None => {
                     if force.is_some() || torque.is_some() {
                         let field = if force.is_some() { "force" } else { "torque" };
