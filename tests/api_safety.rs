@@ -18,7 +18,7 @@
 //!   `MultibodyError::InvalidHandle` errors naming the kind, the index and
 //!   the model, never panics.
 
-use multibody::analysis::derivatives::{evaluate_block_dual, DualRows};
+use multibody::analysis::derivatives::{DualDirections, DualRows};
 use multibody::analysis::{
     applied_power, assemble, constraint_residual_norm, inverse_dynamics, inverse_dynamics_step,
     project_velocities, simulate, AssemblyOptions, ForwardOptions, InverseDynamicsOptions,
@@ -680,17 +680,13 @@ fn every_analysis_refuses_a_state_or_workspace_of_another_model() {
         let mut rows = DualRows::for_block(block);
         foreign_object(
             name,
-            evaluate_block_dual(
-                m,
-                &s,
-                block,
-                &|_| Default::default(),
-                &|_| None,
-                [0.0; LANES],
-                &|_| [0.0; LANES],
-                Need::All,
-                &mut rows,
-            ),
+            DualDirections {
+                bodies: &|_| Default::default(),
+                markers: &|_| None,
+                time_du: [0.0; LANES],
+                params_du: &|_| [0.0; LANES],
+            }
+            .evaluate_block(m, &s, block, Need::All, &mut rows),
         );
         assert!(s.check(m).is_err() && w.check(m).is_err());
     }

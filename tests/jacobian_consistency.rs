@@ -43,7 +43,7 @@
 //! size of the terms; on the manifold the twist-based rows differ from the
 //! gradient by O(residual) = O(1e-12).
 
-use multibody::analysis::derivatives::{evaluate_block_dual, BodySeed, DualRows};
+use multibody::analysis::derivatives::{BodySeed, DualDirections, DualRows};
 use multibody::analysis::{assemble, AssemblyOptions};
 use multibody::math::{Dual, LANES};
 use multibody::model::ConstraintBlock;
@@ -311,18 +311,14 @@ fn mismatches(
     time_du[TIME_LANE] = 1.0;
     time_du[MOTION_LANE] = 1.0;
     let mut out = DualRows::for_block(block);
-    evaluate_block_dual(
-        model,
-        state,
-        block,
-        &|k| seeds[k],
-        &|_| None,
+    let dirs = DualDirections {
+        bodies: &|k| seeds[k],
+        markers: &|_| None,
         time_du,
-        &|_| [0.0; LANES],
-        Need::All,
-        &mut out,
-    )
-    .unwrap();
+        params_du: &|_| [0.0; LANES],
+    };
+    dirs.evaluate_block(model, state, block, Need::All, &mut out)
+        .unwrap();
     let bodies = model.block_bodies(block);
     let n = bodies.len();
     let re = |v: &multibody::math::V3<Dual>| Vec3::new(v.x.re, v.y.re, v.z.re);

@@ -54,7 +54,7 @@ mod newton_euler;
 mod support;
 
 use expander::params::Counterweight;
-use expander::study::gradient::CentralDifferences;
+use expander::study::gradient::{CentralDifferences, Design, ExactSensitivities, GradientSource};
 use expander::study::harmonic::FirstHarmonic;
 use expander::study::optimize::{
     optimize, Limit, Outcome, Problem, Relation, Settings, Term, Variable,
@@ -238,17 +238,66 @@ fn one_counterweight_problem(rpm: f64, r: f64, z: f64) -> Problem {
     }
 }
 
-/// The optimum of `problem` by L-BFGS at its default settings on central
-/// differences.
-fn optimum(problem: &Problem) -> Outcome {
-    optimize(
-        problem,
-        &CentralDifferences::default(),
-        &Settings::default(),
-        &|| {},
-        &mut |_| {},
-    )
-    .unwrap()
+/// The optimum of `problem` by L-BFGS at its default settings, with the
+/// gradients of `source`.
+fn optimum(problem: &Problem, source: &dyn GradientSource) -> Outcome {
+    optimize(problem, source, &Settings::default(), &|| {}, &mut |_| {}).unwrap()
+}
+
+/// The exact gradients agree with central differences of whole
+/// revolutions at a point inside the bounds (m = 0.3 kg, 10 deg), for the
+/// figures the balancing problems use. The differences' error is
+/// O(h^2 f^(3)) with h = 1e-5 of the range, plus 1e-13 of the figure over
+/// h: below 1e-6 of the largest slope of each figure.
+#[test]
+fn exact_gradients_agree_with_central_differences() {
+    let problem = one_counterweight_problem(6000.0, 0.05, 0.1);
+    let paths: Vec<String> = problem.variables.iter().map(|v| v.path.clone()).collect();
+    let bounds: Vec<(f64, f64)> = problem
+        .variables
+        .iter()
+        .map(|v| (v.lower, v.upper))
+        .collect();
+    let design = Design {
+        base: &problem.base,
+        paths: &paths,
+        bounds: &bounds,
+    };
+    let x = [0.3, 10.0];
+    let exact = ExactSensitivities
+        .evaluate(&design, &x, true, &|| {})
+        .unwrap();
+    let differences = CentralDifferences::default()
+        .evaluate(&design, &x, true, &|| {})
+        .unwrap();
+    // Both run the same revolution at x (the same figures, NaN included).
+    let same = |a: &[expander::study::merit::Figure], b: &[expander::study::merit::Figure]| {
+        a.len() == b.len()
+            && a.iter()
+                .zip(b)
+                .all(|(f, g)| f.name == g.name && f.value.to_bits() == g.value.to_bits())
+    };
+    assert!(same(&exact.figures, &differences.figures));
+    for name in [
+        "shaft_bearing_moment_peak_nm",
+        "shaft_bearing_moment_h1_nm",
+        "shaft_bearing_force_peak_n",
+        "total_mass_kg",
+    ] {
+        let k = exact.figures.iter().position(|f| f.name == name).unwrap();
+        let (e, d) = (
+            &exact.gradient.as_ref().unwrap()[k],
+            &differences.gradient.as_ref().unwrap()[k],
+        );
+        let scale = d.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        for (j, (a, b)) in e.iter().zip(d).enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-6 * scale,
+                "{name} by {}: exact {a}, differences {b}",
+                paths[j]
+            );
+        }
+    }
 }
 
 /// Asserts the optimum's counterweight (mass [kg], angle [deg]): its mass
@@ -263,7 +312,8 @@ fn assert_counterweight(out: &Outcome, mass: f64, mass_tol: f64, beta: f64) {
     );
 }
 
-/// The test: the counterweight the optimiser finds for the smallest
+/// The counterweight the optimiser finds (exact gradients and central
+/// differences) for the smallest
 /// peak shaft-bearing moment at 6000 rpm without steam is item 3's. The
 /// peak is |c_1 + H|, H = m r (g + omega^2 z) e^{i beta}, so at the optimum
 /// |dm| / m* and |d beta| [rad] are each at most peak / |c_1| (to first
@@ -277,22 +327,27 @@ fn optimiser_finds_the_closed_form_counterweight() {
     let w = omega(&problem.base);
     let c1 = reference_harmonic(w, 36);
     let (mass, beta) = balancing_counterweight(c1, r, z, w);
-    let out = optimum(&problem);
     let size = c1[0].hypot(c1[1]);
-    assert!(
-        out.objective < 1e-6 * size,
-        "peak {} of {size}",
-        out.objective
-    );
-    assert_counterweight(&out, mass, 1e-6 * mass, beta);
-    assert!(out.unmet.is_empty() && out.history.len() >= 2);
-    // the peak is the first harmonic: both figures agree at the optimum
-    let h1 = out
-        .figures
-        .iter()
-        .find(|f| f.name == "shaft_bearing_moment_h1_nm")
-        .unwrap();
-    assert!((h1.value - out.objective).abs() < 1e-9 * size);
+    let differences = CentralDifferences::default();
+    let sources: [&dyn GradientSource; 2] = [&ExactSensitivities, &differences];
+    for source in sources {
+        let out = optimum(&problem, source);
+        assert!(
+            out.objective < 1e-6 * size,
+            "{}: peak {} of {size}",
+            source.describe(),
+            out.objective
+        );
+        assert_counterweight(&out, mass, 1e-6 * mass, beta);
+        assert!(out.unmet.is_empty() && out.history.len() >= 2);
+        // the peak is the first harmonic: both figures agree at the optimum
+        let h1 = out
+            .figures
+            .iter()
+            .find(|f| f.name == "shaft_bearing_moment_h1_nm")
+            .unwrap();
+        assert!((h1.value - out.objective).abs() < 1e-9 * size);
+    }
 }
 
 /// With a limit on the total mass below the balancing counterweight's, the
@@ -316,7 +371,7 @@ fn mass_limit_is_active_at_the_optimum() {
     assert!(mass > allowance);
     // squared: the passes of the augmented Lagrangian then never sit on the cone's tip
     problem.objective = vec![Term::parse("shaft_bearing_moment_peak_nm^2", 1.0)];
-    let out = optimum(&problem);
+    let out = optimum(&problem, &ExactSensitivities);
     assert!(out.unmet.is_empty(), "{:?}", out.unmet);
     assert_counterweight(&out, allowance, 1e-6 * (machine + allowance), beta);
 }

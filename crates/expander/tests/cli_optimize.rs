@@ -51,6 +51,7 @@ fn help_names_every_option_and_the_files() {
         "--steps",
         "--counterweights",
         "--max-iterations",
+        "--gradient",
         "--out",
         "optimum.toml",
         "optimize.json",
@@ -157,7 +158,7 @@ fn writes_the_optimum_report_history_and_figures() {
 /// writes nothing.
 #[test]
 fn errors_name_the_figure_path_or_bounds() {
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 7] = [
         (
             &["--minimize", "shaft_bearing_moment_peak_mn"],
             "unknown figure of merit `shaft_bearing_moment_peak_mn`; did you mean `shaft_bearing_moment_peak_nm`?",
@@ -181,6 +182,10 @@ fn errors_name_the_figure_path_or_bounds() {
         (
             &["--minimize", "total_mass_kg", "--subject-to", "total_mass_kg<8kg"],
             "expected FIGURE<=VALUE or FIGURE>=VALUE",
+        ),
+        (
+            &["--minimize", "total_mass_kg", "--gradient", "exactly"],
+            "invalid value 'exactly' for '--gradient",
         ),
     ];
     for (k, (extra, message)) in cases.iter().enumerate() {

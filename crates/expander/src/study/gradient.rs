@@ -1,9 +1,11 @@
 //! Where the optimiser gets figures of merit and their gradients from:
-//! [`GradientSource`], a swappable interface. [`CentralDifferences`] runs
-//! the revolution at x +- h e_j for every varied parameter (in parallel);
-//! exact sensitivities plug in behind the same trait.
+//! [`GradientSource`], a swappable interface. [`ExactSensitivities`]
+//! differentiates one revolution with respect to every varied parameter
+//! (the `sensitivity` command's derivatives); [`CentralDifferences`] runs
+//! the revolution at x +- h e_j for every varied parameter (in parallel).
 
 use super::merit::{figures_of_merit, Figure};
+use super::sensitivity::run_revolution_sensitivities_with;
 use crate::error::ExpanderError;
 use crate::params::{ExpanderParams, ParamError};
 use rayon::prelude::*;
@@ -60,6 +62,68 @@ pub trait GradientSource: Sync {
         with_gradient: bool,
         progress: &(dyn Fn() + Sync),
     ) -> Result<Evaluation, ExpanderError>;
+}
+
+/// Exact gradients: beside the plain revolution that gives every figure,
+/// one revolution with the derivatives of every figure with respect to the
+/// design's paths ([`run_revolution_sensitivities_with`]: direct
+/// differentiation of each step, reusing its factorisation), the two run in
+/// parallel. A figure without a derivative (the contact interfaces'
+/// figures) gets NaN slopes, which the optimiser refuses for an objective
+/// or a limit; sensitivities refuse joint friction.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ExactSensitivities;
+
+impl GradientSource for ExactSensitivities {
+    fn describe(&self) -> String {
+        "exact sensitivities: one differentiated revolution per gradient".into()
+    }
+
+    fn evaluate(
+        &self,
+        design: &Design,
+        x: &[f64],
+        with_gradient: bool,
+        progress: &(dyn Fn() + Sync),
+    ) -> Result<Evaluation, ExpanderError> {
+        let params = design.params(x)?;
+        if !with_gradient {
+            return Ok(Evaluation {
+                figures: run(&params, progress)?,
+                gradient: None,
+                revolutions: 1,
+            });
+        }
+        let (figures, sensitivities) = rayon::join(
+            || run(&params, progress),
+            || {
+                let s = run_revolution_sensitivities_with(
+                    &params,
+                    design.paths,
+                    |_, _, _| Ok(()),
+                    |_, _| {},
+                );
+                progress();
+                s
+            },
+        );
+        let (figures, sensitivities) = (figures?, sensitivities?);
+        let gradient = figures
+            .iter()
+            .map(|f| {
+                sensitivities
+                    .figures
+                    .iter()
+                    .find(|d| d.figure.name == f.name)
+                    .map_or_else(|| vec![f64::NAN; x.len()], |d| d.derivatives.clone())
+            })
+            .collect();
+        Ok(Evaluation {
+            figures,
+            gradient: Some(gradient),
+            revolutions: 2,
+        })
+    }
 }
 
 /// Central differences of whole revolutions: d f / d x_j ~ (f(x + h_j e_j) -

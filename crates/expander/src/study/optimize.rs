@@ -70,6 +70,9 @@ pub enum OptimizeError {
     /// The minimiser itself failed.
     #[error("the minimiser stopped: {0}")]
     Solver(String),
+    /// An objective or limit whose gradient the source could not give.
+    #[error("`{0}` has no exact derivative (a contact interface's figure): use central differences (`--gradient differences`)")]
+    NoDerivative(String),
 }
 
 impl From<ParamError> for OptimizeError {
@@ -335,7 +338,8 @@ impl Problem {
             let (v, slope) = t.value_and_slope(figures[k].value);
             j += v;
             if let Some(g) = gradient {
-                for (d, gk) in dj.iter_mut().zip(&g[k]) {
+                let g = slopes(g, k, &t.figure)?;
+                for (d, gk) in dj.iter_mut().zip(g) {
                     *d += slope * gk;
                 }
             }
@@ -354,11 +358,27 @@ impl Problem {
             .map(|l| {
                 let k = figure_index(figures, &l.figure)?;
                 let (g, slope) = l.scaled(figures[k].value);
-                let dg =
-                    gradient.map_or_else(Vec::new, |gr| gr[k].iter().map(|x| slope * x).collect());
+                let dg = match gradient {
+                    Some(gr) => slopes(gr, k, &l.figure)?
+                        .iter()
+                        .map(|x| slope * x)
+                        .collect(),
+                    None => Vec::new(),
+                };
                 Ok((g, dg))
             })
             .collect()
+    }
+}
+
+/// Row `k` of a gradient, the slopes of figure `name`: an error if any is
+/// not finite (a figure the source has no derivative of).
+fn slopes<'g>(gradient: &'g [Vec<f64>], k: usize, name: &str) -> Result<&'g [f64], OptimizeError> {
+    let row = &gradient[k];
+    if row.iter().all(|x| x.is_finite()) {
+        Ok(row)
+    } else {
+        Err(OptimizeError::NoDerivative(name.to_string()))
     }
 }
 

@@ -275,50 +275,55 @@ pub(crate) fn evaluate_rows(
     Dual::evaluate_dyn(&*block.constraint, &input, &mut rows);
 }
 
-/// Evaluates `block` in dual numbers at `state`: body `k` (moving index)
-/// moves along `seeds(k)`, marker `id` along `markers(id)`, the time along
-/// `time_du`, and the block's parameters along `params_du(j)` (derivative
-/// lanes of parameter j). An error if `state` or `block` is not `model`'s.
-#[allow(clippy::too_many_arguments)]
-pub fn evaluate_block_dual(
-    model: &Model,
-    state: &State,
-    block: &ConstraintBlock,
-    seeds: &dyn Fn(usize) -> BodySeed,
-    markers: &dyn Fn(usize) -> Option<MarkerSeed>,
-    time_du: [f64; LANES],
-    params_du: &dyn Fn(usize) -> [f64; LANES],
-    need: Need,
-    out: &mut DualRows,
-) -> Result<()> {
-    state.check(model)?;
-    if !model
-        .constraint_blocks()
-        .as_ptr_range()
-        .contains(&(block as *const ConstraintBlock))
-    {
-        return Err(MultibodyError::ForeignObject {
-            kind: "constraint block",
-            what: String::new(),
-            model: model.name().to_string(),
-        });
-    }
-    evaluate_own_block_dual(
-        model, state, block, seeds, markers, time_du, params_du, need, out,
-    );
-    Ok(())
+/// The directions of a dual evaluation of one block, per lane: how body
+/// `k` (moving index) moves (`bodies(k)`), how marker `id`'s placement
+/// moves (`markers(id)`), the time, and the block's parameter `j`
+/// (`params_du(j)`).
+pub struct DualDirections<'a> {
+    /// Each moving body's seed.
+    pub bodies: &'a dyn Fn(usize) -> BodySeed,
+    /// Each marker's seed (`None`: fixed).
+    pub markers: &'a dyn Fn(usize) -> Option<MarkerSeed>,
+    /// The time's lanes.
+    pub time_du: [f64; LANES],
+    /// Each block parameter's lanes.
+    pub params_du: &'a dyn Fn(usize) -> [f64; LANES],
 }
 
-/// [`evaluate_block_dual`] of a block and state known to be `model`'s.
-#[allow(clippy::too_many_arguments)]
+impl DualDirections<'_> {
+    /// Evaluates `block` in dual numbers at `state` along these directions.
+    /// An error if `state` or `block` is not `model`'s.
+    pub fn evaluate_block(
+        &self,
+        model: &Model,
+        state: &State,
+        block: &ConstraintBlock,
+        need: Need,
+        out: &mut DualRows,
+    ) -> Result<()> {
+        state.check(model)?;
+        if !model
+            .constraint_blocks()
+            .as_ptr_range()
+            .contains(&(block as *const ConstraintBlock))
+        {
+            return Err(MultibodyError::ForeignObject {
+                kind: "constraint block",
+                what: String::new(),
+                model: model.name().to_string(),
+            });
+        }
+        evaluate_own_block_dual(model, state, block, self, need, out);
+        Ok(())
+    }
+}
+
+/// [`DualDirections::evaluate_block`] of a block and state known to be `model`'s.
 pub(crate) fn evaluate_own_block_dual(
     model: &Model,
     state: &State,
     block: &ConstraintBlock,
-    seeds: &dyn Fn(usize) -> BodySeed,
-    markers: &dyn Fn(usize) -> Option<MarkerSeed>,
-    time_du: [f64; LANES],
-    params_du: &dyn Fn(usize) -> [f64; LANES],
+    dirs: &DualDirections,
     need: Need,
     out: &mut DualRows,
 ) {
@@ -334,20 +339,24 @@ pub(crate) fn evaluate_own_block_dual(
         let m = &model.markers()[id.index()];
         let body = match m.body.moving() {
             None => ground,
-            Some(k) => dual_body(&state.kin(k), &state.angular_velocity_b[k], &seeds(k)),
+            Some(k) => dual_body(
+                &state.kin(k),
+                &state.angular_velocity_b[k],
+                &(dirs.bodies)(k),
+            ),
         };
         *slot = dual_marker(
             &body,
             &m.position_b,
             &m.rot_bm_matrix,
-            markers(id.index()).as_ref(),
+            (dirs.markers)(id.index()).as_ref(),
             block.axes,
         );
     }
     // Parameters on the stack when there are few (no allocation in the
     // tangent matrices of implicit integration), on the heap otherwise.
     let values = &model.parameter_values()[block.params.clone()];
-    let dual_param = |(j, &v): (usize, &f64)| Dual::new(v, params_du(j));
+    let dual_param = |(j, &v): (usize, &f64)| Dual::new(v, (dirs.params_du)(j));
     let mut few = [Dual::default(); FEW_PARAMETERS];
     let many: Vec<Dual>;
     let params: &[Dual] = if values.len() <= FEW_PARAMETERS {
@@ -362,6 +371,6 @@ pub(crate) fn evaluate_own_block_dual(
         many = values.iter().enumerate().map(dual_param).collect();
         &many
     };
-    let time = Dual::new(state.time, time_du);
+    let time = Dual::new(state.time, dirs.time_du);
     evaluate_rows(state, block, &frames[..ids.len()], time, params, need, out);
 }

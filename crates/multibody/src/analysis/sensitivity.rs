@@ -29,7 +29,7 @@ use super::derivatives::{
 };
 use super::evaluate::motion_fingerprint;
 use crate::error::{MultibodyError, Result};
-use crate::force::{ForceAt, ForceElement, ForceInput};
+use crate::force::{ForceAt, ForceElement, ForceInput, ForceLaw, SpringDamper};
 use crate::joint::constraint::Need;
 use crate::kinematics::{BodyKin, MarkerKin};
 use crate::math::{cst3, mul3, Dual, Mat3, Real, Vec3, LANES, M3, V3};
@@ -431,6 +431,19 @@ impl Sensitivity {
                 seeded_blocks: Vec::new(),
             };
             for (l, p) in chunk.iter().enumerate() {
+                let body_of = |body: &BodyId| {
+                    model
+                        .body_index(*body)
+                        .ok()
+                        .flatten()
+                        .ok_or_else(|| foreign(&p.name, "body"))
+                };
+                // Entry `index` of a parameter range, or the error naming `what`.
+                let entry = |range: &std::ops::Range<usize>, index: usize, what: &str| {
+                    (index < range.len())
+                        .then_some(range.start + index)
+                        .ok_or_else(|| foreign(&p.name, what))
+                };
                 for seed in &p.seeds {
                     match seed {
                         Seed::MarkerPosition { marker, d_b }
@@ -446,46 +459,23 @@ impl Sensitivity {
                                 s.drot_b[l] += d_b;
                             }
                         }
-                        Seed::BodyMass { body, d } => {
-                            let k = model
-                                .body_index(*body)
-                                .ok()
-                                .flatten()
-                                .ok_or_else(|| foreign(&p.name, "body"))?;
-                            g.mass[k][l] += d;
-                        }
-                        Seed::BodyInertia { body, d_b } => {
-                            let k = model
-                                .body_index(*body)
-                                .ok()
-                                .flatten()
-                                .ok_or_else(|| foreign(&p.name, "body"))?;
-                            g.inertia[k][l] += d_b;
-                        }
+                        Seed::BodyMass { body, d } => g.mass[body_of(body)?][l] += d,
+                        Seed::BodyInertia { body, d_b } => g.inertia[body_of(body)?][l] += d_b,
                         Seed::JointParameter { joint, index, d } => {
                             let b = model
                                 .joint_block(*joint)
                                 .map_err(|_| foreign(&p.name, "joint"))?;
-                            if *index >= b.params.len() {
-                                return Err(foreign(&p.name, "joint parameter"));
-                            }
-                            g.params[b.params.start + index][l] += d;
+                            g.params[entry(&b.params, *index, "joint parameter")?][l] += d;
                         }
                         Seed::DriverParameter { driver, index, d } => {
                             let b = model
                                 .driver_block(*driver)
                                 .map_err(|_| foreign(&p.name, "driver"))?;
-                            if *index >= b.params.len() {
-                                return Err(foreign(&p.name, "driver parameter"));
-                            }
-                            g.params[b.params.start + index][l] += d;
+                            g.params[entry(&b.params, *index, "driver parameter")?][l] += d;
                         }
                         Seed::ForceParameter { force, index, d } => {
                             let f = model.force(*force).map_err(|_| foreign(&p.name, "force"))?;
-                            if *index >= f.params.len() {
-                                return Err(foreign(&p.name, "force parameter"));
-                            }
-                            g.force_params[f.params.start + index][l] += d;
+                            g.force_params[entry(&f.params, *index, "force parameter")?][l] += d;
                         }
                         Seed::Gravity { d_w } => g.gravity[l] += d_w,
                         Seed::TimeScale { rate } => g.time_rate[l] += rate,
@@ -615,39 +605,29 @@ impl Sensitivity {
         }
     }
 
-    /// The dual kinematics of every body for parameter group `g` (lanes
-    /// of its parameters): poses moved by the computed `dq`, velocities
-    /// held.
-    fn dual_poses(&mut self, state: &State, g: usize) {
+    /// The dual kinematics of every body for parameter group `g` (lanes of
+    /// its parameters): without `velocities`, the poses moved by the
+    /// computed `dq` and the velocities held; with `velocities` (after a
+    /// call without), the velocities moved by `dnu` too, the poses kept.
+    fn dual_kinematics(&mut self, state: &State, g: usize, velocities: bool) {
         let count = self.groups[g].count;
         let index = self.groups[g].index;
         for k in 0..self.nb {
             let mut seed = BodySeed::default();
             for (l, &p) in index[..count].iter().enumerate() {
-                seed.dx_w[l] = self.dq[p * self.nb + k][0];
-                seed.dtheta_w[l] = self.dq[p * self.nb + k][1];
+                let (x, v) = (self.dq[p * self.nb + k], self.dnu[p * self.nb + k]);
+                if velocities {
+                    (seed.dv_w[l], seed.domega_b[l]) = (v[0], v[1]);
+                } else {
+                    (seed.dx_w[l], seed.dtheta_w[l]) = (x[0], x[1]);
+                }
             }
-            self.bodies[k] = dual_body(&state.kin(k), &state.angular_velocity_b[k], &seed);
-        }
-    }
-
-    /// After [`Self::dual_poses`] for group `g`: the velocities moved by
-    /// the computed `dnu` too (the poses are kept).
-    fn dual_velocities(&mut self, state: &State, g: usize) {
-        let count = self.groups[g].count;
-        let index = self.groups[g].index;
-        for k in 0..self.nb {
-            let mut seed = BodySeed::default();
-            for (l, &p) in index[..count].iter().enumerate() {
-                seed.dv_w[l] = self.dnu[p * self.nb + k][0];
-                seed.domega_b[l] = self.dnu[p * self.nb + k][1];
+            let (kin, omega_b) = (state.kin(k), &state.angular_velocity_b[k]);
+            if velocities {
+                set_dual_velocities(&mut self.bodies[k], &kin, omega_b, &seed);
+            } else {
+                self.bodies[k] = dual_body(&kin, omega_b, &seed);
             }
-            set_dual_velocities(
-                &mut self.bodies[k],
-                &state.kin(k),
-                &state.angular_velocity_b[k],
-                &seed,
-            );
         }
     }
 
@@ -893,9 +873,33 @@ impl Sensitivity {
     }
 }
 
-/// The six unknowns of body `k` in lane `l` of interleaved right-hand sides.
-fn body_lane(rhs: &[f64], k: usize, l: usize) -> [f64; 6] {
-    std::array::from_fn(|c| rhs[(6 * k + c) * LANES + l])
+/// Solves a group's interleaved right-hand sides (`count` lanes in use)
+/// with the step's factorisation.
+fn solve_lanes(ws: &mut Workspace, rhs: &mut [f64], column: &mut [f64], count: usize) {
+    ws.stats.solves += count;
+    ws.solver
+        .solve_interleaved::<LANES>(&ws.pattern, rhs, column);
+}
+
+/// Reads each body's six unknowns (translation, rotation) of lane `l` of
+/// an interleaved solution into `out[index[l] * bodies + k]` (parameter,
+/// body), through `f` (body, unknowns).
+fn read_body_lanes(
+    rhs: &[f64],
+    index: &[usize],
+    bodies: usize,
+    out: &mut [[Vec3; 2]],
+    f: impl Fn(usize, [Vec3; 2]) -> [Vec3; 2],
+) {
+    for (l, &p) in index.iter().enumerate() {
+        for k in 0..bodies {
+            let x = |c: usize| rhs[(6 * k + c) * LANES + l];
+            out[p * bodies + k] = f(
+                k,
+                [Vec3::new(x(0), x(1), x(2)), Vec3::new(x(3), x(4), x(5))],
+            );
+        }
+    }
 }
 
 /// A body's inertia tensor and its lane derivatives as a dual matrix.
@@ -940,14 +944,9 @@ fn push_force_frames(
         ));
     };
     for force in model.forces() {
-        match &force.element {
-            ForceElement::Law(law) => law.markers().iter().for_each(|id| push(*id, true)),
-            ForceElement::SpringDamper {
-                marker_i, marker_j, ..
-            } => {
-                push(*marker_i, false);
-                push(*marker_j, false);
-            }
+        match (&force.element, SpringDamper::of_element(&force.element)) {
+            (ForceElement::Law(law), _) => law.markers().iter().for_each(|id| push(*id, true)),
+            (_, Some(spring)) => spring.markers().iter().for_each(|id| push(*id, false)),
             _ => unreachable!("closure forces are refused by Sensitivity::new"),
         }
     }
@@ -990,62 +989,53 @@ fn generalized_forces_dual(
     };
     let owner = |id: &MarkerId| model.markers()[id.index()].body.moving();
     let mut next = 0;
+    let mut out = [ForceAt::<Dual>::default(); MAX_CONSTRAINT_MARKERS];
     for force in model.forces() {
-        match &force.element {
-            ForceElement::Law(law) => {
-                let ids = law.markers();
-                let frames = &frames[next..next + ids.len()];
-                next += ids.len();
+        // A spring-damper is evaluated through its law, with constant
+        // parameters (the model keeps none of its values as parameters).
+        let spring = SpringDamper::of_element(&force.element);
+        let ids = match (&force.element, &spring) {
+            (ForceElement::Law(law), _) => law.markers(),
+            (_, Some(spring)) => spring.markers(),
+            _ => unreachable!("closure forces are refused by Sensitivity::new"),
+        };
+        let frames = &frames[next..next + ids.len()];
+        next += ids.len();
+        let out = &mut out[..ids.len()];
+        let spring_params;
+        let params = match &spring {
+            Some(spring) => {
+                spring_params = spring.parameter_values().map(Dual::cst);
+                &spring_params[..]
+            }
+            None => {
                 let params = &mut params[..force.params.len()];
                 for (x, i) in params.iter_mut().zip(force.params.clone()) {
                     *x = Dual::new(model.force_parameter_values()[i], group.force_params[i]);
                 }
-                let mut out = [ForceAt::<Dual>::default(); MAX_CONSTRAINT_MARKERS];
-                let input = ForceInput {
-                    markers: frames,
-                    time,
-                    params,
-                };
-                law.evaluate_dual(&input, &mut out[..ids.len()]);
-                for (t, id) in ids.iter().enumerate() {
-                    if let Some(k) = owner(id) {
-                        let w = out[t];
-                        apply(
-                            q,
-                            k,
-                            w.force_w,
-                            w.torque_w + frames[t].arm_w.cross(&w.force_w),
-                        );
-                    }
-                }
+                params
             }
-            ForceElement::SpringDamper {
-                marker_i,
-                marker_j,
-                stiffness,
-                damping,
-                free_length,
-            } => {
-                let (bi, bj) = (owner(marker_i), owner(marker_j));
-                let (mi, mj) = (&frames[next], &frames[next + 1]);
-                next += 2;
-                let d = mi.point_w - mj.point_w;
-                let len = d.dot(&d).sqrt();
-                if len.re() > 0.0 {
-                    let u = d / len;
-                    let rate = u.dot(&(mi.velocity_w() - mj.velocity_w()));
-                    let tension =
-                        (len - Dual::cst(*free_length)).scale(*stiffness) + rate.scale(*damping);
-                    let f = mul3(&u, tension);
-                    if let Some(k) = bi {
-                        apply(q, k, -f, mi.arm_w.cross(&(-f)));
-                    }
-                    if let Some(k) = bj {
-                        apply(q, k, f, mj.arm_w.cross(&f));
-                    }
-                }
-            }
+        };
+        let input = ForceInput {
+            markers: frames,
+            time,
+            params,
+        };
+        match (&force.element, &spring) {
+            (ForceElement::Law(law), _) => law.evaluate_dual(&input, out),
+            (_, Some(spring)) => ForceLaw::evaluate(spring, &input, out),
             _ => unreachable!("closure forces are refused by Sensitivity::new"),
+        }
+        for (t, id) in ids.iter().enumerate() {
+            if let Some(k) = owner(id) {
+                let w = out[t];
+                apply(
+                    q,
+                    k,
+                    w.force_w,
+                    w.torque_w + frames[t].arm_w.cross(&w.force_w),
+                );
+            }
         }
     }
 }
@@ -1125,23 +1115,16 @@ pub fn sensitivity_step(
                 }
             }
             sens.groups[g].seeded_blocks = seeded;
-            ws.stats.solves += count;
-            ws.solver
-                .solve_interleaved::<LANES>(&ws.pattern, &mut sens.rhs, &mut sens.column);
+            solve_lanes(ws, &mut sens.rhs, &mut sens.column, count);
             for (l, dt_l) in dt.iter().enumerate().take(count) {
-                let p = index[l];
-                sens.dtime[p] = *dt_l;
-                for k in 0..nb {
-                    let x = body_lane(&sens.rhs, k, l);
-                    let rot = ws.kin[k].rot_wb;
-                    sens.dq[p * nb + k] = [
-                        Vec3::new(x[0], x[1], x[2]),
-                        rot * Vec3::new(x[3], x[4], x[5]),
-                    ];
-                }
+                sens.dtime[index[l]] = *dt_l;
             }
+            // The rotation unknowns are body-frame: the world rotation vector.
+            read_body_lanes(&sens.rhs, &index[..count], nb, &mut sens.dq, |k, [x, w]| {
+                [x, ws.kin[k].rot_wb * w]
+            });
             // Velocity level: G dnu = d(vel_rhs) - d(G) nu, nu held.
-            sens.dual_poses(state, g);
+            sens.dual_kinematics(state, g, false);
             sens.evaluate(model, state, g, dt, Need::Positions, None, Frames::Keep);
             rows_current = true;
             sens.rhs.fill(0.0);
@@ -1172,18 +1155,10 @@ pub fn sensitivity_step(
                     }
                 }
             }
-            ws.stats.solves += count;
-            ws.solver
-                .solve_interleaved::<LANES>(&ws.pattern, &mut sens.rhs, &mut sens.column);
-            for (l, &p) in index[..count].iter().enumerate() {
-                for k in 0..nb {
-                    let x = body_lane(&sens.rhs, k, l);
-                    sens.dnu[p * nb + k] =
-                        [Vec3::new(x[0], x[1], x[2]), Vec3::new(x[3], x[4], x[5])];
-                }
-            }
+            solve_lanes(ws, &mut sens.rhs, &mut sens.column, count);
+            read_body_lanes(&sens.rhs, &index[..count], nb, &mut sens.dnu, |_, x| x);
             // Acceleration level (the rows keep the velocity level's Jacobians, at dq).
-            sens.dual_velocities(state, g);
+            sens.dual_kinematics(state, g, true);
             sens.evaluate(model, state, g, dt, Need::Gamma, None, Frames::Refresh);
         }
         for k in 0..nb {
@@ -1293,15 +1268,9 @@ pub fn sensitivity_step(
                 }
             }
         }
-        ws.stats.solves += count;
-        ws.solver
-            .solve_interleaved::<LANES>(&ws.pattern, &mut sens.rhs, &mut sens.column);
+        solve_lanes(ws, &mut sens.rhs, &mut sens.column, count);
+        read_body_lanes(&sens.rhs, &index[..count], nb, &mut sens.dnu_dot, |_, x| x);
         for (l, &p) in index[..count].iter().enumerate() {
-            for k in 0..nb {
-                let x = body_lane(&sens.rhs, k, l);
-                sens.dnu_dot[p * nb + k] =
-                    [Vec3::new(x[0], x[1], x[2]), Vec3::new(x[3], x[4], x[5])];
-            }
             for r in 0..m {
                 sens.dlambda[p * m + r] = ws.row_scale[r] * sens.rhs[(n + r) * LANES + l];
             }

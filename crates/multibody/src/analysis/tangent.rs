@@ -29,7 +29,9 @@
 //! of the gyroscopic coupling times the step, small where the step resolves
 //! the motion, and the symmetric matrix keeps the body-first LDL^T.
 
-use super::derivatives::{dual_body, dual_marker, evaluate_own_block_dual, BodySeed, DualRows};
+use super::derivatives::{
+    dual_body, dual_marker, evaluate_own_block_dual, BodySeed, DualDirections, DualRows,
+};
 use crate::force::{ForceAt, ForceElement, ForceInput, ForceLaw, SpringDamper};
 use crate::joint::constraint::Need;
 use crate::kinematics::{BodyKin, MarkerKin};
@@ -408,17 +410,13 @@ fn constraint_pass(
         rot[p] = state.kin(k).rot_wb;
         seeds[p] = seed_of(k, bodies, dirs, &rot[p]);
     }
-    evaluate_own_block_dual(
-        model,
-        state,
-        block,
-        &|k| seeds[element.local(k).expect("an element lists its bodies")],
-        &|_| None,
-        [0.0; LANES],
-        &|_| [0.0; LANES],
-        Need::Positions,
-        rows,
-    );
+    let along = DualDirections {
+        bodies: &|k| seeds[element.local(k).expect("an element lists its bodies")],
+        markers: &|_| None,
+        time_du: [0.0; LANES],
+        params_du: &|_| [0.0; LANES],
+    };
+    evaluate_own_block_dual(model, state, block, &along, Need::Positions, rows);
     let nb = bodies.len();
     let width = 6 * nb;
     let block_bodies = model.block_bodies(block);

@@ -7,7 +7,7 @@ use expander::params::Counterweight;
 use expander::report::files::OutputSet;
 use expander::report::plot::{render, Panel, Series};
 use expander::revolution::run_revolution;
-use expander::study::gradient::CentralDifferences;
+use expander::study::gradient::{CentralDifferences, ExactSensitivities, GradientSource};
 use expander::study::optimize::{
     figure_value, optimize, HistoryRow, Limit, Outcome, Problem, Relation, Settings, Term, Variable,
 };
@@ -16,6 +16,15 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
+
+/// The optimiser's source of gradients.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum Gradient {
+    /// Exact sensitivities.
+    Exact,
+    /// Central differences of whole revolutions.
+    Differences,
+}
 
 #[derive(Args)]
 #[command(after_long_help = "\
@@ -70,6 +79,12 @@ pub(crate) struct OptimizeArgs {
     /// Most L-BFGS iterations (per augmented-Lagrangian pass with limits).
     #[arg(long, default_value_t = 100)]
     max_iterations: u64,
+    /// Where the gradients come from: `exact` (one differentiated
+    /// revolution per gradient; the machine without joint friction) or
+    /// `differences` (central differences, 2n + 1 revolutions for n
+    /// variables; any figure, friction included).
+    #[arg(long, value_enum, default_value_t = Gradient::Exact)]
+    gradient: Gradient,
     /// Output directory.
     #[arg(long, default_value = "out")]
     out: PathBuf,
@@ -215,13 +230,13 @@ pub(crate) fn optimize_command(args: &OptimizeArgs) -> Result<(), ExpanderError>
     let started = Instant::now();
     let progress = Progress::new();
     let tick = || progress.revolution();
-    let outcome = optimize(
-        &problem,
-        &CentralDifferences::default(),
-        &settings,
-        &tick,
-        &mut |row| progress.iteration(row),
-    )
+    let source: &dyn GradientSource = match args.gradient {
+        Gradient::Exact => &ExactSensitivities,
+        Gradient::Differences => &CentralDifferences::default(),
+    };
+    let outcome = optimize(&problem, source, &settings, &tick, &mut |row| {
+        progress.iteration(row)
+    })
     .map_err(|e| usage(e.to_string()))?;
     progress.bar.finish_and_clear();
     write_outputs(set, &problem, &outcome, started.elapsed())?;
