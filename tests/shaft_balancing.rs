@@ -54,7 +54,7 @@ mod newton_euler;
 mod support;
 
 use expander::params::Counterweight;
-use expander::study::gradient::{CentralDifferences, Design, ExactSensitivities, GradientSource};
+use expander::study::gradient::{CentralDifferences, ExactSensitivities, GradientSource};
 use expander::study::harmonic::FirstHarmonic;
 use expander::study::optimize::{
     optimize, Limit, Outcome, Problem, Relation, Settings, Term, Variable,
@@ -252,17 +252,8 @@ fn optimum(problem: &Problem, source: &dyn GradientSource) -> Outcome {
 #[test]
 fn exact_gradients_agree_with_central_differences() {
     let problem = one_counterweight_problem(6000.0, 0.05, 0.1);
-    let paths: Vec<String> = problem.variables.iter().map(|v| v.path.clone()).collect();
-    let bounds: Vec<(f64, f64)> = problem
-        .variables
-        .iter()
-        .map(|v| (v.lower, v.upper))
-        .collect();
-    let design = Design {
-        base: &problem.base,
-        paths: &paths,
-        bounds: &bounds,
-    };
+    let (paths, bounds) = problem.paths_and_bounds();
+    let design = problem.design(&paths, &bounds);
     let x = [0.3, 10.0];
     let exact = ExactSensitivities
         .evaluate(&design, &x, true, &|| {})

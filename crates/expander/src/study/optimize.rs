@@ -273,6 +273,25 @@ pub fn figure_value(figures: &[Figure], name: &str) -> Result<f64, OptimizeError
 }
 
 impl Problem {
+    /// The variables' paths and bounds, in their order (what a [`Design`]
+    /// borrows).
+    pub fn paths_and_bounds(&self) -> (Vec<String>, Vec<(f64, f64)>) {
+        self.variables
+            .iter()
+            .map(|v| (v.path.clone(), (v.lower, v.upper)))
+            .unzip()
+    }
+
+    /// The design of this problem over `paths` and `bounds` (from
+    /// [`Problem::paths_and_bounds`]).
+    pub fn design<'a>(&'a self, paths: &'a [String], bounds: &'a [(f64, f64)]) -> Design<'a> {
+        Design {
+            base: &self.base,
+            paths,
+            bounds,
+        }
+    }
+
     /// Checks the variables (known, continuous, once each, bounds in order)
     /// and returns their start values, inside the bounds.
     pub fn check(&self) -> Result<Vec<f64>, OptimizeError> {
@@ -546,17 +565,8 @@ pub fn optimize(
     on_iteration: &mut dyn FnMut(&HistoryRow),
 ) -> Result<Outcome, OptimizeError> {
     let start = problem.check()?;
-    let paths: Vec<String> = problem.variables.iter().map(|v| v.path.clone()).collect();
-    let bounds: Vec<(f64, f64)> = problem
-        .variables
-        .iter()
-        .map(|v| (v.lower, v.upper))
-        .collect();
-    let design = Design {
-        base: &problem.base,
-        paths: &paths,
-        bounds: &bounds,
-    };
+    let (paths, bounds) = problem.paths_and_bounds();
+    let design = problem.design(&paths, &bounds);
     let memo = Mutex::new(Memo::default());
     // the start itself (the figures before)
     let first = source.evaluate(&design, &start, false, tick)?;
