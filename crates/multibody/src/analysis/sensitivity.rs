@@ -874,11 +874,17 @@ impl Sensitivity {
 }
 
 /// Solves a group's interleaved right-hand sides (`count` lanes in use)
-/// with the step's factorisation.
+/// with the step's factorisation: the lanes in use rounded up to an even
+/// width (the pairs the vector registers hold), not all [`LANES`].
 fn solve_lanes(ws: &mut Workspace, rhs: &mut [f64], column: &mut [f64], count: usize) {
     ws.stats.solves += count;
-    ws.solver
-        .solve_interleaved::<LANES>(&ws.pattern, rhs, column);
+    let (solver, pattern) = (&mut ws.solver, &ws.pattern);
+    match count {
+        0..=2 => solver.solve_interleaved::<LANES, 2>(pattern, rhs, column),
+        3..=4 => solver.solve_interleaved::<LANES, 4>(pattern, rhs, column),
+        5..=6 => solver.solve_interleaved::<LANES, 6>(pattern, rhs, column),
+        _ => solver.solve_interleaved::<LANES, LANES>(pattern, rhs, column),
+    }
 }
 
 /// Reads each body's six unknowns (translation, rotation) of lane `l` of

@@ -225,16 +225,17 @@ impl LdltSolver {
         }
     }
 
-    /// Solves K X = B in place for `W` right-hand sides stored interleaved:
-    /// `rhs[i * W + c]` is unknown `i` of column `c`. One pass over the
-    /// factor serves every column (each entry of L is read once and applied
-    /// to `W` values that sit side by side), which is several times cheaper
-    /// than `W` separate solves. The scratch is allocated on the first call
-    /// with a given `W` only.
-    pub fn solve_interleaved<const W: usize>(&mut self, rhs: &mut [f64]) {
+    /// Solves K X = B in place for the right-hand sides stored interleaved
+    /// with stride `S`: `rhs[i * S + c]` is unknown `i` of column `c`; the
+    /// first `W <= S` columns are solved, the others left as they are. One
+    /// pass over the factor serves every column (each entry of L is read
+    /// once and applied to `W` values that sit side by side), which is
+    /// several times cheaper than `W` separate solves. The scratch is
+    /// allocated when `W` exceeds every earlier call's only.
+    pub fn solve_interleaved<const S: usize, const W: usize>(&mut self, rhs: &mut [f64]) {
         let n = self.forward.len();
-        debug_assert_eq!(rhs.len(), n * W);
-        if self.permuted_many.len() != n * W {
+        debug_assert!(W <= S && rhs.len() == n * S);
+        if self.permuted_many.len() < n * W {
             self.permuted_many = vec![0.0; n * W];
         }
         let (col_ptr, row_idx) = match self.symbolic.raw() {
@@ -243,10 +244,10 @@ impl LdltSolver {
                 unreachable!("the symbolic analysis is forced simplicial")
             }
         };
-        let (x, _) = self.permuted_many.as_chunks_mut::<W>();
-        let (b, _) = rhs.as_chunks_mut::<W>();
+        let (x, _) = self.permuted_many[..n * W].as_chunks_mut::<W>();
+        let (b, _) = rhs.as_chunks_mut::<S>();
         for (new, &old) in self.forward.iter().enumerate() {
-            x[new] = b[old];
+            x[new].copy_from_slice(&b[old][..W]);
         }
         if !self.row_values_current {
             for (v, &slot) in self.row_values.iter_mut().zip(&self.row_slots) {
@@ -287,7 +288,7 @@ impl LdltSolver {
             x[j] = acc;
         }
         for (new, &old) in self.forward.iter().enumerate() {
-            b[old] = x[new];
+            b[old][..W].copy_from_slice(&x[new]);
         }
     }
 
@@ -426,7 +427,7 @@ mod tests {
         const W: usize = 4;
         let rhs: Vec<f64> = (0..dim * W).map(|k| ((k * 37 % 11) as f64) - 5.0).collect();
         let mut interleaved = rhs.clone();
-        solver.solve_interleaved::<W>(&mut interleaved);
+        solver.solve_interleaved::<W, W>(&mut interleaved);
         for c in 0..W {
             let mut column: Vec<f64> = (0..dim).map(|i| rhs[i * W + c]).collect();
             solver.solve_in_place(&mut column);

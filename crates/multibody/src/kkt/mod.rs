@@ -222,11 +222,12 @@ impl KktSolver {
             KktSolver::DenseLu(s) => s.solve_in_place(rhs),
         }
     }
-    /// Solves for `W` right-hand sides stored interleaved in `rhs`
-    /// (`rhs[i * W + c]`: unknown `i` of column `c`), in one pass over the
-    /// factor for LDL^T; the other strategies solve column by column through
-    /// `column` (scratch of the system's dimension).
-    pub fn solve_interleaved<const W: usize>(
+    /// Solves for the first `W` of the right-hand sides stored interleaved
+    /// with stride `S` in `rhs` (`rhs[i * S + c]`: unknown `i` of column
+    /// `c`), in one pass over the factor for LDL^T; the other strategies
+    /// solve column by column through `column` (scratch of the system's
+    /// dimension).
+    pub fn solve_interleaved<const S: usize, const W: usize>(
         &mut self,
         pattern: &KktPattern,
         rhs: &mut [f64],
@@ -235,19 +236,19 @@ impl KktSolver {
         if let KktSolver::Ldlt(s) = self {
             if s.use_plain {
                 if let Some(p) = &mut s.plain {
-                    return p.solve_interleaved::<W>(rhs);
+                    return p.solve_interleaved::<S, W>(rhs);
                 }
             }
-            return s.fast.solve_interleaved::<W>(rhs);
+            return s.fast.solve_interleaved::<S, W>(rhs);
         }
         let n = pattern.n + pattern.m;
         for c in 0..W {
             for (i, x) in column[..n].iter_mut().enumerate() {
-                *x = rhs[i * W + c];
+                *x = rhs[i * S + c];
             }
             self.solve_in_place(pattern, &mut column[..n]);
             for (i, x) in column[..n].iter().enumerate() {
-                rhs[i * W + c] = *x;
+                rhs[i * S + c] = *x;
             }
         }
     }
