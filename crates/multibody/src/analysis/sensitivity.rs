@@ -978,7 +978,7 @@ fn generalized_forces_dual(
         let m = Dual::new(b.mass, group.mass[k]);
         let j = &group.inertia_dual[k];
         let w = omega_b[k];
-        let gyro = -w.cross(&super::derivatives::mul3v(&j, &w));
+        let gyro = -w.cross(&super::derivatives::mul3v(j, &w));
         let f = mul3(&g, m);
         q[k] = [f.x, f.y, f.z, gyro.x, gyro.y, gyro.z];
     }

@@ -339,12 +339,12 @@ fn rows_of_factor(col_ptr: &[u32], row_idx: &[u32]) -> (Vec<u32>, Vec<u32>, Vec<
     let (mut cols, mut slots) = (vec![0u32; total], vec![0u32; total]);
     let mut next = count;
     for j in 0..n {
-        for p in col_ptr[j] as usize + 1..col_ptr[j + 1] as usize {
-            let i = row_idx[p] as usize;
-            let at = next[i] as usize;
+        let below = col_ptr[j] as usize + 1..col_ptr[j + 1] as usize;
+        for (p, &i) in below.clone().zip(&row_idx[below]) {
+            let at = next[i as usize] as usize;
             cols[at] = j as u32;
             slots[at] = p as u32;
-            next[i] += 1;
+            next[i as usize] += 1;
         }
     }
     (row_ptr, cols, slots)
