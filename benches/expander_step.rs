@@ -3,6 +3,8 @@
 //! solve of the same matrix), with the default sparse LDL^T and with a dense LU
 //! of the same KKT matrix.
 
+#[path = "support/bare_solve.rs"]
+mod bare_solve;
 #[path = "support/expander_case.rs"]
 mod expander_case;
 
@@ -49,13 +51,7 @@ fn bench(c: &mut Criterion) {
         let n = ws.kkt_size().0;
         let mut rhs = vec![1.0; n];
         g.bench_function("bare_refill_factorize_solve", |b| {
-            b.iter(|| {
-                ws.set_kkt_values(&values);
-                ws.factorize_current().unwrap();
-                rhs.fill(1.0);
-                ws.solve_current(&mut rhs);
-                rhs[0]
-            })
+            b.iter(|| bare_solve::refill_factorize_solve(&mut ws, &values, &mut rhs))
         });
         g.sample_size(20);
         g.bench_function("revolution_360_steps", |b| {

@@ -1,6 +1,8 @@
 //! The KKT strategies side by side: refill + numeric factorisation + one solve
 //! of the same matrix, on the expander and on spatial chains.
 
+#[path = "support/bare_solve.rs"]
+mod bare_solve;
 #[path = "support/chain.rs"]
 mod chain;
 
@@ -28,13 +30,7 @@ fn factor_solve(
         let values = ws.kkt_values().to_vec();
         let mut rhs = vec![1.0; ws.kkt_size().0];
         g.bench_with_input(BenchmarkId::new(format!("{s:?}"), label), &label, |b, _| {
-            b.iter(|| {
-                ws.set_kkt_values(&values);
-                ws.factorize_current().unwrap();
-                rhs.fill(1.0);
-                ws.solve_current(&mut rhs);
-                rhs[0]
-            })
+            b.iter(|| bare_solve::refill_factorize_solve(&mut ws, &values, &mut rhs))
         });
     }
     g.finish();
