@@ -517,17 +517,10 @@ impl Sensitivity {
             .chain(model.forces().iter().map(|f| f.params.len()))
             .max()
             .unwrap_or(0);
-        let force_markers = model
-            .forces()
-            .iter()
-            .map(|f| match &f.element {
-                ForceElement::Law(law) => law.markers().len(),
-                _ => 2,
-            })
-            .sum();
         let mut frame_start = vec![0];
         for block in model.constraint_blocks() {
-            frame_start.push(frame_start[frame_start.len() - 1] + model.block_markers(block).len());
+            frame_start
+                .push(frame_start.last().copied().unwrap_or(0) + model.block_markers(block).len());
         }
         Ok(Sensitivity {
             names: params.iter().map(|p| p.name.clone()).collect(),
@@ -557,8 +550,9 @@ impl Sensitivity {
             forces: vec![[Dual::zero(); 6]; nb],
             frames: Vec::with_capacity(MAX_CONSTRAINT_MARKERS),
             kept_frames: Vec::with_capacity(frame_start[frame_start.len() - 1]),
-            force_frames: Vec::with_capacity(force_markers),
-            constant_force_frames: Vec::with_capacity(force_markers),
+            // Sized by the first step's frames.
+            force_frames: Vec::new(),
+            constant_force_frames: Vec::new(),
             frame_start,
             stamp: None,
         })
@@ -648,6 +642,8 @@ impl Sensitivity {
         let time = Dual::new(state.time, dt);
         let blocks = model.constraint_blocks();
         if frames == Frames::Keep {
+            // Kept block after block, as `frame_start` lays them out.
+            debug_assert!(only.is_none(), "frames are kept for every block");
             self.kept_frames.clear();
         }
         let mut each = |b: usize| {

@@ -396,8 +396,9 @@ mod tests {
 
     /// A quasi-definite KKT matrix `[M G^T; G 0]` (5 unknowns with masses,
     /// 3 equations) with fill in L, solved for 4 interleaved right-hand
-    /// sides, against the one-column solve of each: the two passes must
-    /// give the same solution to rounding.
+    /// sides (and for the first 4 of 6 stored side by side), against the
+    /// one-column solve of each: the passes must give the same solution to
+    /// rounding.
     #[test]
     fn interleaved_solve_matches_column_solves() {
         let (n, m) = (5, 3);
@@ -428,8 +429,21 @@ mod tests {
         let rhs: Vec<f64> = (0..dim * W).map(|k| ((k * 37 % 11) as f64) - 5.0).collect();
         let mut interleaved = rhs.clone();
         solver.solve_interleaved::<W, W>(&mut interleaved);
+        // A stride wider than the columns solved leaves the others as they are.
+        const S: usize = 6;
+        let strided: Vec<f64> = (0..dim * S).map(|k| ((k * 53 % 13) as f64) - 6.0).collect();
+        let mut partial = strided.clone();
+        solver.solve_interleaved::<S, W>(&mut partial);
+        for i in 0..dim {
+            assert_eq!(
+                partial[i * S + W..(i + 1) * S],
+                strided[i * S + W..(i + 1) * S]
+            );
+        }
         for c in 0..W {
             let mut column: Vec<f64> = (0..dim).map(|i| rhs[i * W + c]).collect();
+            let mut from_strided: Vec<f64> = (0..dim).map(|i| strided[i * S + c]).collect();
+            solver.solve_in_place(&mut from_strided);
             solver.solve_in_place(&mut column);
             let scale = column.iter().fold(0.0f64, |a, v| a.max(v.abs()));
             for (i, v) in column.iter().enumerate() {
@@ -437,6 +451,11 @@ mod tests {
                 assert!(
                     (got - v).abs() <= 1e-14 * scale,
                     "unknown {i}, column {c}: {got} against {v}"
+                );
+                let (got, v) = (partial[i * S + c], from_strided[i]);
+                assert!(
+                    (got - v).abs() <= 1e-14 * v.abs().max(scale),
+                    "stride {S}, unknown {i}, column {c}: {got} against {v}"
                 );
             }
         }
