@@ -60,8 +60,8 @@ fn field_path(path: &serde_path_to_error::Path) -> String {
 }
 
 fn parse_toml(text: &str) -> Result<ModelFile> {
-    let located = |e: &toml::de::Error, path: String| {
-        let (line, column) = e.span().map_or((1, 1), |s| line_column(text, s.start));
+    let located = |offset: Option<usize>, e: &toml::de::Error, path: String| {
+        let (line, column) = offset.map_or((1, 1), |at| line_column(text, at));
         MbsError::Parse {
             line,
             column,
@@ -69,11 +69,100 @@ fn parse_toml(text: &str) -> Result<ModelFile> {
             message: e.message().trim_end().to_string(),
         }
     };
-    let de = toml::de::Deserializer::parse(text).map_err(|e| located(&e, String::new()))?;
+    let de = toml::de::Deserializer::parse(text)
+        .map_err(|e| located(e.span().map(|s| s.start), &e, String::new()))?;
     serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = field_path(e.path());
-        located(e.inner(), path)
+        let (offset, path) = locate_in_document(text, e.path(), e.inner());
+        located(offset, e.inner(), path)
     })
+}
+
+/// Where a TOML error is and the field path to it. Inside an internally
+/// tagged table (a joint, a force, an analysis) serde buffers the table,
+/// so the error's own span is that of the first table of the array and its
+/// path ends at the element; the document's spans give the element itself
+/// and, for an unknown field, the key below it that the message names.
+fn locate_in_document(
+    text: &str,
+    path: &serde_path_to_error::Path,
+    e: &toml::de::Error,
+) -> (Option<usize>, String) {
+    use serde_path_to_error::Segment;
+    use toml::de::{DeTable, DeValue};
+    let own = e.span().map(|s| s.start);
+    let mut name = field_path(path);
+    let Ok(doc) = DeTable::parse(text) else {
+        return (own, name);
+    };
+    let doc = toml::Spanned::new(doc.span(), DeValue::Table(doc.into_inner()));
+    let (mut at, mut table_start) = (&doc, 0);
+    for segment in path.iter() {
+        let next = match (segment, at.get_ref()) {
+            (Segment::Seq { index }, DeValue::Array(items)) => items.get(*index),
+            (Segment::Map { key }, DeValue::Table(table)) => table
+                .iter()
+                .find(|(k, _)| k.get_ref() == key)
+                .map(|(_, v)| v),
+            // A variant's tag is a field of the table itself.
+            (Segment::Enum { .. }, _) => Some(at),
+            _ => None,
+        };
+        match next {
+            Some(v) => at = v,
+            None => break,
+        }
+        if matches!(at.get_ref(), DeValue::Table(_)) {
+            table_start = at.span().start;
+        }
+    }
+    // The error's own place stands when it is inside the table reached.
+    if own.is_some_and(|offset| offset >= table_start) {
+        return (own, name);
+    }
+    let field = e
+        .message()
+        .strip_prefix("unknown field `")
+        .and_then(|m| m.split('`').next());
+    if let Some((offset, below)) = field.and_then(|f| find_key(at, f)) {
+        if !name.is_empty() && !below.starts_with('[') {
+            name.push('.');
+        }
+        name.push_str(&below);
+        return (Some(offset), name);
+    }
+    (Some(at.span().start), name)
+}
+
+/// The first key `field` (by position in the file) in the tables below
+/// `value`: its byte offset and its path relative to `value`.
+fn find_key(value: &toml::Spanned<toml::de::DeValue>, field: &str) -> Option<(usize, String)> {
+    use toml::de::DeValue;
+    let mut found: Option<(usize, String)> = None;
+    let mut keep = |offset: usize, path: String| {
+        if found.as_ref().is_none_or(|(at, _)| offset < *at) {
+            found = Some((offset, path));
+        }
+    };
+    match value.get_ref() {
+        DeValue::Table(table) => {
+            for (k, v) in table.iter() {
+                if k.get_ref() == field {
+                    keep(k.span().start, field.to_string());
+                } else if let Some((offset, below)) = find_key(v, field) {
+                    keep(offset, format!("{}.{below}", k.get_ref()));
+                }
+            }
+        }
+        DeValue::Array(items) => {
+            for (i, v) in items.iter().enumerate() {
+                if let Some((offset, below)) = find_key(v, field) {
+                    keep(offset, format!("[{i}].{below}"));
+                }
+            }
+        }
+        _ => {}
+    }
+    found
 }
 
 fn parse_json(text: &str) -> Result<ModelFile> {
