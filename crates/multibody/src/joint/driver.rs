@@ -71,9 +71,21 @@ impl std::fmt::Debug for MotionProfile {
 }
 
 impl MotionProfile {
-    /// `[q, q', q'']` at time `t` (f64).
+    /// `[q, q', q'']` at time `t` (f64), without allocating.
     pub fn eval(&self, t: f64) -> [f64; 3] {
-        self.eval_generic(t, &self.parameter_values())
+        match self {
+            MotionProfile::ConstantVelocity { initial, rate } => {
+                self.eval_generic(t, &[*initial, *rate])
+            }
+            MotionProfile::Polynomial { coefficients } => self.eval_generic(t, coefficients),
+            MotionProfile::Harmonic {
+                mean,
+                amplitude,
+                omega,
+                phase,
+            } => self.eval_generic(t, &[*mean, *amplitude, *omega, *phase]),
+            MotionProfile::Table(_) | MotionProfile::Function(_) => self.eval_generic(t, &[]),
+        }
     }
 
     /// The profile's parameters, so that sensitivities can be taken with
@@ -104,10 +116,6 @@ impl MotionProfile {
             ],
             MotionProfile::Table(_) | MotionProfile::Function(_) => Vec::new(),
         }
-    }
-
-    fn parameter_values(&self) -> Vec<f64> {
-        self.parameters().into_iter().map(|(_, v)| v).collect()
     }
 
     /// `[q, q', q'']` at time `t` with the parameter values `params`. A

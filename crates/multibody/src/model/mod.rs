@@ -322,8 +322,9 @@ impl Model {
         let k = self.check(DriverId::KIND, id.model, id.index(), self.drivers.len())?;
         Ok(&self.blocks[self.joints.len() + k])
     }
-    /// The block that owns equation `row` (binary search; error paths and outputs).
-    pub fn block_of_row(&self, row: usize) -> &ConstraintBlock {
+    /// The block that owns equation `row` (binary search; error paths and
+    /// outputs). `row` must be below [`Model::equation_count`].
+    pub(crate) fn block_of_row(&self, row: usize) -> &ConstraintBlock {
         let k = self.blocks.partition_point(|b| b.first_row + b.rows <= row);
         &self.blocks[k]
     }
@@ -393,8 +394,9 @@ impl Model {
     pub fn total_mass(&self) -> f64 {
         self.bodies.iter().map(|b| b.mass).sum()
     }
-    /// The equation `row` (global index) as a reference for messages.
-    pub fn equation_ref(&self, row: usize, value: f64) -> crate::error::EquationRef {
+    /// The equation `row` (global index, below [`Model::equation_count`]) as a
+    /// reference for messages.
+    pub(crate) fn equation_ref(&self, row: usize, value: f64) -> crate::error::EquationRef {
         let block = self.block_of_row(row);
         let local = row - block.first_row;
         crate::error::EquationRef {
