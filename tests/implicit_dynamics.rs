@@ -91,7 +91,7 @@ fn falling_and_sliding() -> (Model, Vec3, Vec3, Vec3, Vec3) {
 #[test]
 fn free_fall_and_a_frictionless_slide_are_exact_at_any_step() {
     let (model, x0, v0, spin, slope) = falling_and_sliding();
-    let times = [0.0, 0.013, 0.05, 0.051, 0.2, 0.37, 0.5];
+    let times = [0.0, 0.013, 0.05, 0.051, 0.2, 0.37, 0.5, 0.9];
     let g = Vec3::new(0.0, 0.0, -G);
     let controlled = ErrorControl {
         rtol: 1e-6,
@@ -132,7 +132,8 @@ fn free_fall_and_a_frictionless_slide_are_exact_at_any_step() {
         }
         if control.is_some() {
             // Nothing to control: the error estimate is zero and the step
-            // doubles up to the largest allowed.
+            // doubles up to the largest allowed (reached in the last
+            // interval; the shorter ones end in two equal steps).
             assert!(report.max_step == 0.15, "{report:?}");
             assert_eq!(report.rejected, 0, "{report:?}");
         }

@@ -34,6 +34,12 @@
 //! acceleration (r and l are marker placements, declared through models
 //! built around them).
 //!
+//! Four-bar (the R-R-U-S crank-rocker of `four_bar.rs`): the coupler's and
+//! rocker's angles, rates and angular accelerations from Freudenstein's
+//! solution and the loop's velocity and acceleration equations, and the
+//! driving torque from the power balance, all in dual numbers of the
+//! coupler's and the ground link's lengths.
+//!
 //! Tolerance: 1e-9 of each quantity's scale. The sensitivities are exact up
 //! to the assembly tolerance (1e-11 of the length scale) and the seeds'
 //! fourth-order differences (about 1e-12 for these smooth data); a wrong or
@@ -240,5 +246,86 @@ fn slider_crank_kinematics_follow_the_closed_form_in_crank_and_rod_length() {
                 param.name
             );
         }
+    }
+}
+
+/// The R-R-U-S four-bar of `four_bar.rs` at its start, its crank turned at
+/// OMEGA, with respect to the coupler's and the ground link's lengths (the
+/// coupler's pin markers and the rocker's ground pivot move): the coupler's
+/// and the rocker's angles, rates and angular accelerations, and the
+/// driving torque, against Freudenstein's closed form and the power
+/// balance evaluated in dual numbers of the lengths. The loop closure makes
+/// every output depend on both lengths through the position level, so this
+/// checks the derivative of a closed loop's motion and of the multipliers
+/// on it. Tolerance 1e-9 of each quantity's largest derivative, as above.
+#[test]
+fn four_bar_motion_and_torque_follow_freudenstein_in_coupler_and_ground_length() {
+    use support::four_bar::{
+        build_with, closed_form_torque_of, freudenstein_of, sigma, Joints, LENGTHS, THETA0,
+    };
+    let build = |lengths: [f64; 4]| build_with(Joints::Rrus, lengths);
+    let mech = build(LENGTHS);
+    let m = &mech.model;
+    let with = |k: usize, v: f64| {
+        let mut l = LENGTHS;
+        l[k] = v;
+        build(l).model
+    };
+    let params = vec![
+        length_parameter("b", m, LENGTHS[1], |v| with(1, v)),
+        length_parameter("d", m, LENGTHS[3], |v| with(3, v)),
+    ];
+    let mut sens = Sensitivity::new(m, &params).unwrap();
+    let (state, mut ws) = solved_start(m);
+    let lanes = |i: usize| std::array::from_fn(|l| if l == i { 1.0 } else { 0.0 });
+    let lengths = [
+        Dual::cst(LENGTHS[0]),
+        Dual::new(LENGTHS[1], lanes(0)),
+        Dual::cst(LENGTHS[2]),
+        Dual::new(LENGTHS[3], lanes(1)),
+    ];
+    let f = freudenstein_of(lengths, THETA0, sigma());
+    let torque = closed_form_torque_of(lengths, THETA0, &f);
+    sensitivity_step(m, &state, &mut ws, &mut sens).unwrap();
+    let efforts = sens.driver_effort(m, &state, mech.motor).unwrap().to_vec();
+    let [coupler, rocker] = [mech.links[1].index(), mech.links[2].index()];
+    for (p, param) in params.iter().enumerate() {
+        // The links stay in the xy plane: their rotations, rates and
+        // angular accelerations are along z in the body as in the world.
+        let got = [
+            ("coupler angle", sens.pose(p, coupler).1, f.th3),
+            ("rocker angle", sens.pose(p, rocker).1, f.th4),
+            ("coupler rate", sens.velocity(p, coupler).1, f.w3),
+            ("rocker rate", sens.velocity(p, rocker).1, f.w4),
+            (
+                "coupler angular acceleration",
+                sens.acceleration(p, coupler).1,
+                f.al3,
+            ),
+            (
+                "rocker angular acceleration",
+                sens.acceleration(p, rocker).1,
+                f.al4,
+            ),
+        ];
+        for (what, d, want) in got {
+            let scale = [f.th3, f.th4, f.w3, f.w4, f.al3, f.al4]
+                .iter()
+                .map(|x| x.du[p].abs())
+                .fold(0.0, f64::max);
+            assert_close(
+                d,
+                Vec3::new(0.0, 0.0, want.du[p]),
+                scale,
+                &format!("d {what} / d {}", param.name),
+            );
+        }
+        let want = torque.du[p];
+        assert!(
+            (efforts[p] - want).abs() <= 1e-9 * want.abs(),
+            "d torque / d {}: sensitivity {:.12e}, closed form {want:.12e}",
+            param.name,
+            efforts[p]
+        );
     }
 }

@@ -17,8 +17,8 @@
 use multibody::analysis::Solution;
 use multibody::output::Frame;
 use multibody::{
-    Body, BodyId, DriverId, JointId, JointKind, MarkerId, Model, ModelBuilder, Rot, State, Vec3,
-    Workspace,
+    Body, BodyId, DriverId, JointId, JointKind, MarkerId, Model, ModelBuilder, Real, Rot, State,
+    Vec3, Workspace,
 };
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::{PI, TAU};
@@ -48,41 +48,51 @@ pub fn wrap(a: f64) -> f64 {
     (a + PI).rem_euclid(TAU) - PI
 }
 
+/// The link lengths [crank A, coupler B, rocker C, ground D] [m].
+pub const LENGTHS: [f64; 4] = [A, B, C, D];
+
 /// Closed-form four-bar motion at crank angle th2 (constant speed OMEGA).
 #[derive(Debug, Clone, Copy)]
-pub struct FourBar {
-    pub th3: f64,
-    pub th4: f64,
-    pub w3: f64,
-    pub w4: f64,
-    pub al3: f64,
-    pub al4: f64,
+pub struct FourBar<S = f64> {
+    pub th3: S,
+    pub th4: S,
+    pub w3: S,
+    pub w4: S,
+    pub al3: S,
+    pub al4: S,
 }
 
 /// Branch of the Freudenstein solution: +1 or -1, fixed by continuity.
 pub fn freudenstein(th2: f64, sigma: f64) -> FourBar {
+    freudenstein_of(LENGTHS, th2, sigma)
+}
+
+/// [`freudenstein`] for the link lengths `lengths` in any [`Real`] (in
+/// dual numbers, with its derivatives with respect to the lengths).
+pub fn freudenstein_of<S: Real>(lengths: [S; 4], th2: f64, sigma: f64) -> FourBar<S> {
+    let [a, b, c, d] = lengths;
+    let (cos2, sin2, th2) = (S::cst(th2.cos()), S::cst(th2.sin()), S::cst(th2));
     // K1 cos th4 - K2 cos th2 + K3 = cos(th2 - th4), written
     // P cos th4 + Q sin th4 + R = 0 and solved with t = tan(th4 / 2).
-    let k1 = D / A;
-    let k2 = D / C;
-    let k3 = (A * A - B * B + C * C + D * D) / (2.0 * A * C);
-    let p = k1 - th2.cos();
-    let q = -th2.sin();
-    let r = k3 - k2 * th2.cos();
+    let k1 = d / a;
+    let k2 = d / c;
+    let k3 = (a * a - b * b + c * c + d * d) / (a * c).scale(2.0);
+    let p = k1 - cos2;
+    let q = -sin2;
+    let r = k3 - k2 * cos2;
     let s = (p * p + q * q - r * r).sqrt();
-    let th4 = 2.0 * (-q + sigma * s).atan2(r - p);
-    let pa = A * e(th2);
-    let pb = Vec3::new(D, 0.0, 0.0) + C * e(th4);
-    let th3 = (pb.y - pa.y).atan2(pb.x - pa.x);
+    let th4 = (s.scale(sigma) - q).atan2(r - p).scale(2.0);
+    // A = a e(th2), B = (d, 0) + c e(th4).
+    let th3 = (c * th4.sin() - a * sin2).atan2(d + c * th4.cos() - a * cos2);
     // Velocity loop a w2 e2' + b w3 e3' = c w4 e4', dotted with e3 and e4.
-    let w2 = OMEGA;
-    let w4 = A * w2 * (th3 - th2).sin() / (C * (th3 - th4).sin());
-    let w3 = A * w2 * (th4 - th2).sin() / (B * (th3 - th4).sin());
+    let w2 = S::cst(OMEGA);
+    let w4 = a * w2 * (th3 - th2).sin() / (c * (th3 - th4).sin());
+    let w3 = a * w2 * (th4 - th2).sin() / (b * (th3 - th4).sin());
     // Acceleration loop (alpha2 = 0) dotted with e3 and e4.
-    let al4 = (-A * w2 * w2 * (th2 - th3).cos() - B * w3 * w3 + C * w4 * w4 * (th4 - th3).cos())
-        / (C * (th3 - th4).sin());
-    let al3 = (A * w2 * w2 * (th2 - th4).cos() + B * w3 * w3 * (th3 - th4).cos() - C * w4 * w4)
-        / (B * (th4 - th3).sin());
+    let al4 = (c * w4 * w4 * (th4 - th3).cos() - a * w2 * w2 * (th2 - th3).cos() - b * w3 * w3)
+        / (c * (th3 - th4).sin());
+    let al3 = (a * w2 * w2 * (th2 - th4).cos() + b * w3 * w3 * (th3 - th4).cos() - c * w4 * w4)
+        / (b * (th4 - th3).sin());
     FourBar {
         th3,
         th4,
@@ -108,30 +118,46 @@ pub fn sigma() -> f64 {
 /// Driving torque from the power balance on the closed-form motion:
 /// T w2 = sum (m v.a + J_z w alpha) - sum m g.v (gravity the only load).
 pub fn closed_form_torque(th2: f64, f: &FourBar) -> f64 {
-    let (va, aa) = (A * OMEGA * e_perp(th2), -A * OMEGA * OMEGA * e(th2));
-    let (vb, ab) = (
-        C * f.w4 * e_perp(f.th4),
-        C * f.al4 * e_perp(f.th4) - C * f.w4 * f.w4 * e(f.th4),
-    );
+    closed_form_torque_of(LENGTHS, th2, f)
+}
+
+/// [`closed_form_torque`] for the link lengths `lengths` in any [`Real`].
+pub fn closed_form_torque_of<S: Real>(lengths: [S; 4], th2: f64, f: &FourBar<S>) -> S {
+    let [a, _, c, _] = lengths;
+    let e = |t: S| [t.cos(), t.sin()];
+    let e_perp = |t: S| [-t.sin(), t.cos()];
+    // k x + l y of in-plane vectors.
+    let sum = |k: S, x: [S; 2], l: S, y: [S; 2]| [k * x[0] + l * y[0], k * x[1] + l * y[1]];
+    let (w2, th2, zero) = (S::cst(OMEGA), S::cst(th2), S::zero());
+    let va = sum(a * w2, e_perp(th2), zero, e(th2));
+    let aa = sum(zero, e_perp(th2), -(a * w2 * w2), e(th2));
+    let vb = sum(c * f.w4, e_perp(f.th4), zero, e(f.th4));
+    let ab = sum(c * f.al4, e_perp(f.th4), -(c * f.w4 * f.w4), e(f.th4));
     // Points on a link's line: linear interpolation of the end kinematics.
+    let kappa = KAPPA.map(S::cst);
+    let one = S::cst(1.0);
     let v = [
-        KAPPA[0] * va,
-        (1.0 - KAPPA[1]) * va + KAPPA[1] * vb,
-        KAPPA[2] * vb,
+        sum(kappa[0], va, zero, vb),
+        sum(one - kappa[1], va, kappa[1], vb),
+        sum(zero, va, kappa[2], vb),
     ];
-    let a = [
-        KAPPA[0] * aa,
-        (1.0 - KAPPA[1]) * aa + KAPPA[1] * ab,
-        KAPPA[2] * ab,
+    let acc = [
+        sum(kappa[0], aa, zero, ab),
+        sum(one - kappa[1], aa, kappa[1], ab),
+        sum(zero, aa, kappa[2], ab),
     ];
-    let w = [OMEGA, f.w3, f.w4];
-    let al = [0.0, f.al3, f.al4];
-    let g = Vec3::new(0.0, -G, 0.0);
-    let mut p = 0.0;
+    let w = [w2, f.w3, f.w4];
+    let al = [zero, f.al3, f.al4];
+    let mut p = zero;
     for k in 0..3 {
-        p += MASS[k] * v[k].dot(&a[k]) + INERTIA[k][2] * w[k] * al[k] - MASS[k] * g.dot(&v[k]);
+        let (m, j) = (S::cst(MASS[k]), S::cst(INERTIA[k][2]));
+        // g = (0, -G): -m g.v = m G v_y.
+        p = p
+            + m * (v[k][0] * acc[k][0] + v[k][1] * acc[k][1])
+            + j * w[k] * al[k]
+            + m * S::cst(G) * v[k][1];
     }
-    p / OMEGA
+    p / w2
 }
 
 /// The pin forces and the driving torque of the planar Newton-Euler
@@ -243,12 +269,18 @@ pub struct Mech {
 pub const JOINT_NAMES: [&str; 4] = ["crank_pivot", "rocker_pivot", "coupler_A", "coupler_B"];
 
 pub fn build(joints: Joints) -> Mech {
-    let f = freudenstein(THETA0, sigma());
-    let pa = A * e(THETA0);
-    let o4 = Vec3::new(D, 0.0, 0.0);
+    build_with(joints, LENGTHS)
+}
+
+/// [`build`] with the link lengths `lengths` ([`LENGTHS`]' order).
+pub fn build_with(joints: Joints, lengths: [f64; 4]) -> Mech {
+    let f = freudenstein_of(lengths, THETA0, sigma());
+    let [a, b_len, c, d] = lengths;
+    let pa = a * e(THETA0);
+    let o4 = Vec3::new(d, 0.0, 0.0);
     let angles = [THETA0, f.th3, f.th4];
     let starts = [Vec3::zeros(), pa, o4];
-    let lengths = [A, B, C];
+    let lengths = [a, b_len, c];
     let names = ["crank", "coupler", "rocker"];
     let mut b = ModelBuilder::new();
     b.gravity(Vec3::new(0.0, -G, 0.0));
@@ -274,26 +306,26 @@ pub fn build(joints: Joints) -> Mech {
         .unwrap();
     let g4 = b.add_marker("ground_O4", b.ground(), o4, id).unwrap();
     let crank_o = b
-        .add_marker("crank_O", links[0], x(-KAPPA[0] * A), id)
+        .add_marker("crank_O", links[0], x(-KAPPA[0] * a), id)
         .unwrap();
     let crank_a = b
-        .add_marker("crank_A", links[0], x((1.0 - KAPPA[0]) * A), id)
+        .add_marker("crank_A", links[0], x((1.0 - KAPPA[0]) * a), id)
         .unwrap();
     let coupler_a = if joints == Joints::Rrus {
-        b.add_axis_marker("coupler_A", links[1], x(-KAPPA[1] * B), Vec3::y())
+        b.add_axis_marker("coupler_A", links[1], x(-KAPPA[1] * b_len), Vec3::y())
             .unwrap()
     } else {
-        b.add_marker("coupler_A", links[1], x(-KAPPA[1] * B), id)
+        b.add_marker("coupler_A", links[1], x(-KAPPA[1] * b_len), id)
             .unwrap()
     };
     let coupler_b = b
-        .add_marker("coupler_B", links[1], x((1.0 - KAPPA[1]) * B), id)
+        .add_marker("coupler_B", links[1], x((1.0 - KAPPA[1]) * b_len), id)
         .unwrap();
     let rocker_o = b
-        .add_marker("rocker_O", links[2], x(-KAPPA[2] * C), id)
+        .add_marker("rocker_O", links[2], x(-KAPPA[2] * c), id)
         .unwrap();
     let rocker_b = b
-        .add_marker("rocker_B", links[2], x((1.0 - KAPPA[2]) * C), id)
+        .add_marker("rocker_B", links[2], x((1.0 - KAPPA[2]) * c), id)
         .unwrap();
     let pins = [
         (JOINT_NAMES[0], crank_o, g2),

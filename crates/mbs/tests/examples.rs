@@ -586,6 +586,18 @@ fn generalized_alpha_pendulum_period_is_the_elliptic_closed_form() {
     for e in adaptive {
         assert!(e.abs() < 1e-6, "error control: time error {e} s");
     }
+    // No sliver of a step before an output: the last two steps share what
+    // is left when it is under two steps, so no step is shorter than half
+    // the controller's (above 4e-5 s at this tolerance; a sliver was 5e-9 s).
+    let facts = &run(&file)[1].facts;
+    let fact = |name: &str| {
+        facts
+            .iter()
+            .find(|(n, _)| n == name)
+            .and_then(|(_, v)| v.as_f64())
+            .unwrap_or_else(|| panic!("no fact {name}: {facts:?}"))
+    };
+    assert!(fact("min_step_s") > 2e-5, "{facts:?}");
     let AnalysisSpec::ForwardDynamics { integrator, .. } = &mut file.analyses[0] else {
         panic!("the first analysis is forward dynamics");
     };

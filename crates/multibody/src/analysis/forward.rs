@@ -568,6 +568,21 @@ pub(crate) fn at_output(t_out: f64, t: f64) -> bool {
     (t_out - t).abs() <= 1e-12 * t_out.abs().max(1.0)
 }
 
+/// The next step toward an output time `left` ahead, for a step of at most
+/// `h`: the rest when it is within `h`; with error control, half the rest
+/// when it is within two steps, so that no sliver of a step (whose ratio to
+/// its neighbours upsets the error estimate and the implicit iteration
+/// matrix) is left before the output.
+pub(crate) fn step_toward_output(h: f64, left: f64, error_control: bool) -> f64 {
+    if left <= h * (1.0 + 1e-9) {
+        left
+    } else if error_control && left < 2.0 * h {
+        0.5 * left
+    } else {
+        h
+    }
+}
+
 /// Integrates from `state.time` through every time of `output_times` (ascending,
 /// not before the start). `on_output(solution, energies)` is called at each
 /// output time (and after every internal step if `record_internal_steps`),
@@ -619,7 +634,8 @@ pub fn simulate(
             continue;
         }
         let t0 = state.time;
-        let h_try = h.min(options.max_step).min(t_out - t0);
+        let adaptive = matches!(options.integrator, Integrator::DormandPrince { .. });
+        let h_try = step_toward_output(h.min(options.max_step), t_out - t0, adaptive);
         let (c, a, b, e): Tableau = match options.integrator {
             Integrator::Rk4 { .. } | Integrator::GeneralizedAlpha { .. } => {
                 (&RK4_C, &RK4_A, &RK4_B, None)

@@ -48,8 +48,8 @@ use super::dynamics::{
 use super::evaluate::{commit_memory, evaluate_rows, max_residual, write_scaled_rows, RowInputs};
 use super::forward::{
     at_output, check_output_time, check_step, consistent_start, energies, integration_error,
-    powers, Energies, ErrorControl, ErrorScales, ForwardOptions, ForwardReport, Integrator,
-    NewtonMethod,
+    powers, step_toward_output, Energies, ErrorControl, ErrorScales, ForwardOptions, ForwardReport,
+    Integrator, NewtonMethod,
 };
 use super::solution::Solution;
 use super::tangent::Tangents;
@@ -700,12 +700,8 @@ pub(crate) fn simulate_implicit(
             continue;
         }
         let left = t_out - ga.t0;
-        let h_try = h.min(options.max_step);
-        let (h_try, t1) = if left <= h_try * (1.0 + 1e-9) {
-            (left, t_out)
-        } else {
-            (h_try, ga.t0 + h_try)
-        };
+        let h_try = step_toward_output(h.min(options.max_step), left, scales.is_some());
+        let t1 = if h_try == left { t_out } else { ga.t0 + h_try };
         if !ga.started {
             // The start's pseudo-accelerations are its accelerations, for the first step.
             ga.started = true;
