@@ -14,15 +14,44 @@ use expander::{run_revolution, ExpanderParams};
 /// another order (relative differences of 1e-16). Differences beyond
 /// rounding would show a different model. The file is read back from its
 /// TOML text, so the test covers writing and reading too. Cases: steam
-/// with a filling of 45 deg (jumps of the pressure at the outlet), and no
-/// steam at 6000 rpm (mass forces alone).
+/// with a filling of 45 deg (jumps of the pressure at the outlet), no
+/// steam at 6000 rpm (mass forces alone), and the 45 deg case with
+/// friction at every interface (the file's sleeve, loaded-ball and mesh
+/// friction tables and the rods' spin locks; both runs solve friction and
+/// reactions as a fixed point to 1e-13 of the largest multiplier). With friction the
+/// energy the file's friction elements dissipate, the sum of their
+/// friction power columns times the step, is the expander's friction loss
+/// to 1e-9.
 #[test]
 fn mbs_run_of_the_exported_file_reproduces_expander_run() {
-    for (rpm, fill) in [(2000.0, Some(45.0)), (6000.0, None)] {
-        let mut p = ExpanderParams::default();
+    let friction = "
+        [tribology.gear_mesh]
+        friction_coefficient = 0.05
+        [tribology.piston_cylinder]
+        friction_coefficient = 0.08
+        [tribology.plate_bearing]
+        friction_coefficient = 0.03
+        [tribology.rod_piston_ball]
+        friction_coefficient = 0.06
+        [tribology.rod_plate_ball]
+        friction_coefficient = 0.07
+        [tribology.shaft_bearing]
+        friction_coefficient = 0.02
+    ";
+    for (rpm, fill, with_friction) in [
+        (2000.0, Some(45.0), false),
+        (6000.0, None, false),
+        (2000.0, Some(45.0), true),
+    ] {
+        let mut p = if with_friction {
+            ExpanderParams::from_toml_str(friction).unwrap()
+        } else {
+            ExpanderParams::default()
+        };
         p.operation.speed_rpm = rpm;
         p.operation.filling_deg = fill;
         let rev = run_revolution(&p, |_, _| {}).unwrap();
+        assert_eq!(rev.friction_loss_j > 0.0, with_friction);
         let text = mbs::to_text(&model_file(&p).unwrap(), mbs::Format::Toml).unwrap();
         let file = mbs::parse(&text, mbs::Format::Toml).unwrap();
         let results = mbs::run::run_all(&file, &mut |_, _, _| {}).unwrap();
@@ -93,6 +122,21 @@ fn mbs_run_of_the_exported_file_reproduces_expander_run() {
             rev.steps.iter().map(|s| s.brake_torque_nm).collect(),
         );
         assert_eq!(compared, 6 * rev.joint_names.len() + 1);
-        println!("{rpm} rpm: largest difference {worst:.2e} of the signal's peak");
+        if with_friction {
+            let dt = 60.0 / rpm / p.operation.steps_per_revolution as f64;
+            let joints = &file.outputs.friction;
+            assert_eq!(joints.len(), 18, "every interface has friction");
+            let loss: f64 = joints
+                .iter()
+                .flat_map(|j| r.column(&format!("{j}.friction_power_w")).unwrap())
+                .sum::<f64>()
+                * dt;
+            assert!(
+                (loss - rev.friction_loss_j).abs() <= 1e-9 * rev.friction_loss_j,
+                "friction loss: file {loss} J, expander {} J",
+                rev.friction_loss_j
+            );
+        }
+        println!("{rpm} rpm, friction {with_friction}: largest difference {worst:.2e} of the signal's peak");
     }
 }

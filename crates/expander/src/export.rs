@@ -9,13 +9,18 @@
 //! tabulated against the shaft bearing's angle at the step angles of the
 //! run (`steps_per_revolution` points and the closing one, periodic,
 //! linear), so that at every step of a revolution the table gives the gas
-//! force of [`crate::steam::SteamModel::gas_force_n`] exactly. The analysis
-//! is inverse dynamics at those angles; the outputs are every joint's
-//! reaction (world) and the brake torque.
+//! force of [`crate::steam::SteamModel::gas_force_n`] exactly. Friction:
+//! each interface with a coefficient puts its law on its joint as a
+//! friction table, and ball friction adds the rods' spin locks, as the
+//! model does. The analysis is inverse dynamics at those angles; the
+//! outputs are every joint's reaction (world), the brake torque and the
+//! friction of the joints with friction.
 
 use crate::geometry::ExpanderGeometry;
 use crate::params::ExpanderParams;
 use crate::steam::SteamModel;
+use crate::tribology::friction::holds_rod_spin;
+use crate::tribology::interfaces;
 use crate::ExpanderError;
 use mbs::schema::*;
 use multibody::math::frame_from_z_axis;
@@ -92,18 +97,6 @@ pub fn model_file(params: &ExpanderParams) -> Result<ModelFile, ExpanderError> {
             "a model file needs a positive shaft speed (the quasi-static sweep at 0 rpm has no file form)".into(),
         ));
     }
-    // The schema has no joint friction: a file of a model with friction
-    // would silently be another machine.
-    if let Some((path, mu)) = params
-        .tribology
-        .coefficients()
-        .into_iter()
-        .find(|(_, mu)| *mu != 0.0)
-    {
-        return Err(ExpanderError::Output(format!(
-            "a model file carries no joint friction: `{path}` = {mu} must be 0 to export"
-        )));
-    }
     let g = ExpanderGeometry::from_params(params);
     let steam = SteamModel::from_params(params);
     let bp = &params.bodies;
@@ -171,6 +164,7 @@ pub fn model_file(params: &ExpanderParams) -> Result<ModelFile, ExpanderError> {
         carrier_axis_2: "shaft_at_o".into(),
         gear_2: "ground_at_o".into(),
         pitch_point: a3(&(g.pitch_point(0.0) - shaft_com)),
+        friction: None,
     }));
 
     let angles: Vec<f64> = (0..=steps).map(|j| TAU * j as f64 / steps as f64).collect();
@@ -241,6 +235,31 @@ pub fn model_file(params: &ExpanderParams) -> Result<ModelFile, ExpanderError> {
             &names[3],
             &names[4],
         )));
+        if holds_rod_spin(params) {
+            // The spin lock of `tribology::friction::add_spin_lock`.
+            let (across, guide) = (
+                format!("rod{k}_spin_lock_x"),
+                format!("piston{k}_spin_lock_y"),
+            );
+            let rod_y = frame_from_z_axis(&axis) * Vec3::y();
+            markers.push(marker(
+                &across,
+                &rod,
+                Vec3::zeros(),
+                frame_from_z_axis(&Vec3::x()),
+            ));
+            markers.push(marker(
+                &guide,
+                &piston,
+                Vec3::zeros(),
+                frame_from_z_axis(&rod_y),
+            ));
+            joints.push(JointSpec::Perpendicular(pair(
+                &format!("rod{k}_spin_lock"),
+                &across,
+                &guide,
+            )));
+        }
         if steam.has_steam() {
             let mut y: Vec<f64> = angles
                 .iter()
@@ -265,6 +284,25 @@ pub fn model_file(params: &ExpanderParams) -> Result<ModelFile, ExpanderError> {
         }
     }
 
+    // Each interface with friction: the table of its law on its joint.
+    let mut friction = Vec::new();
+    for i in interfaces(params) {
+        if i.law.mu_static == 0.0 && i.law.mu_dynamic == 0.0 {
+            continue;
+        }
+        let slot = joints
+            .iter_mut()
+            .find(|j| j.name() == i.joint)
+            .and_then(|j| j.friction_mut())
+            .ok_or_else(|| {
+                ExpanderError::Output(format!(
+                    "interface '{}': the model file has no joint '{}' to carry its friction",
+                    i.name, i.joint
+                ))
+            })?;
+        *slot = Some(mbs::build::friction_table(&i.law));
+        friction.push(i.joint);
+    }
     let period = TAU / omega;
     let joint_names: Vec<String> = joints.iter().map(|j| j.name().to_string()).collect();
     Ok(ModelFile {
@@ -302,6 +340,7 @@ pub fn model_file(params: &ExpanderParams) -> Result<ModelFile, ExpanderError> {
                 })
                 .collect(),
             driver_efforts: vec!["brake".into()],
+            friction,
             ..Outputs::default()
         },
         plots: vec![PlotSpec {

@@ -4,7 +4,8 @@ use std::process::Command;
 
 /// The file holds the 12 bodies, 18 joints of the spec, the brake driver,
 /// one steam force per piston tabulated at the step angles, and one
-/// analysis of `steps` rows; without steam it has no forces.
+/// analysis of `steps` rows; without steam it has no forces; with friction
+/// its joints carry friction tables.
 #[test]
 fn export_writes_the_model_file_of_a_case() {
     let dir = std::env::temp_dir().join(format!("expander-export-{}", std::process::id()));
@@ -47,10 +48,11 @@ fn export_writes_the_model_file_of_a_case() {
         .unwrap();
     assert!(!status.status.success());
     assert!(String::from_utf8_lossy(&status.stderr).contains("needs a positive shaft speed"));
-    // A model with friction has no file form: refused, naming the coefficient.
+    // Friction goes into the joints' friction tables: a sleeve on the
+    // plate bearing; ball friction adds the rods' spin locks.
     std::fs::write(
         dir.join("friction.toml"),
-        "[tribology.plate_bearing]\nfriction_coefficient = 0.05\n",
+        "[tribology.plate_bearing]\nfriction_coefficient = 0.05\n[tribology.rod_plate_ball]\nfriction_coefficient = 0.1\n",
     )
     .unwrap();
     let status = Command::new(env!("CARGO_BIN_EXE_expander"))
@@ -58,13 +60,20 @@ fn export_writes_the_model_file_of_a_case() {
         .arg(dir.join("friction.toml"))
         .arg("--out")
         .arg(dir.join("friction_model.toml"))
-        .output()
+        .status()
         .unwrap();
-    assert!(!status.status.success());
-    let err = String::from_utf8_lossy(&status.stderr);
-    assert!(
-        err.contains("tribology.plate_bearing.friction_coefficient"),
-        "{err}"
-    );
-    assert!(!dir.join("friction_model.toml").exists());
+    assert!(status.success());
+    let file = mbs::read(&dir.join("friction_model.toml")).unwrap();
+    assert_eq!(file.joints.len(), 18 + 5, "the joints and the spin locks");
+    let with: Vec<(&str, mbs::schema::ContactSpec)> = file
+        .joints
+        .iter()
+        .filter_map(|j| Some((j.name(), j.friction()?.contact?)))
+        .collect();
+    assert_eq!(with.len(), 6);
+    assert_eq!(with[0], ("plate_bearing", mbs::schema::ContactSpec::Sleeve));
+    assert!(with[1..].iter().all(
+        |(name, c)| name.ends_with("_plate_ball") && *c == mbs::schema::ContactSpec::LoadedBall
+    ));
+    assert_eq!(file.outputs.friction.len(), 6);
 }

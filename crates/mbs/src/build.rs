@@ -550,8 +550,9 @@ fn coordinate_of(
 
 /// The friction element a joint's `friction` table describes, checked at
 /// `path` (`joints[k].friction`): the coefficients, the transition speed,
-/// the preload, and the geometry of the joint's kind (`kind`, as `type` in
-/// the file). Every friction kind the file knows is mapped here.
+/// the preload, and the geometry of its contact (`contact`, or the kind's
+/// own for the joint kind `kind`, as `type` in the file). Every friction
+/// kind the file knows is mapped here.
 pub fn joint_friction(path: &str, kind: &str, f: &FrictionSpec) -> Result<JointFriction> {
     let at = |field: &str| format!("{path}.{field}");
     let non_negative = |field: &str, v: f64| {
@@ -564,17 +565,6 @@ pub fn joint_friction(path: &str, kind: &str, f: &FrictionSpec) -> Result<JointF
             ))
         }
     };
-    let positive = |field: &str, v: Option<f64>, role: &str| match v {
-        Some(v) if v.is_finite() && v > 0.0 => Ok(v),
-        Some(v) => Err(invalid(
-            at(field),
-            format!("must be positive and finite, got {v} m"),
-        )),
-        None => Err(invalid(
-            path,
-            format!("a {kind} joint's friction needs {field} ({role})"),
-        )),
-    };
     let mu_static = non_negative("mu_static", f.mu_static)?;
     let mu_dynamic = non_negative("mu_dynamic", f.mu_dynamic.unwrap_or(f.mu_static))?;
     let preload = non_negative("preload_n", f.preload_n)?;
@@ -585,48 +575,102 @@ pub fn joint_friction(path: &str, kind: &str, f: &FrictionSpec) -> Result<JointF
             format!("must be positive and finite, got {transition_speed} m/s"),
         ));
     }
-    // The geometry fields each kind takes; any other given is a misfit.
-    let (takes, geometry): (&[&str], _) = match kind {
-        "revolute" | "cylindrical" => (&["radius_m", "length_m"], "a pin"),
-        "ball" => (&["radius_m"], "a ball"),
-        "prismatic" => (&["contact_length_m"], "a slider"),
+    // The contacts each kind takes, its own first.
+    let contacts: &[ContactSpec] = match kind {
+        "revolute" | "cylindrical" => &[ContactSpec::Pin, ContactSpec::Sleeve],
+        "ball" => &[ContactSpec::Ball, ContactSpec::LoadedBall],
+        "prismatic" => &[ContactSpec::Slider, ContactSpec::Sleeve],
+        "gear" => &[ContactSpec::Mesh],
         _ => {
             return Err(invalid(
                 path,
                 format!(
-                    "a {kind} joint takes no friction; friction fits revolute and cylindrical joints (a pin), ball joints (a ball) and prismatic joints (a slider)"
+                    "a {kind} joint takes no friction; friction fits revolute and cylindrical joints (a pin or a sleeve), ball joints (a ball or a loaded ball), prismatic joints (a slider or a sleeve) and gears (a mesh)"
                 ),
             ))
         }
     };
+    let contact = f.contact.unwrap_or(contacts[0]);
+    if !contacts.contains(&contact) {
+        return Err(invalid(
+            at("contact"),
+            format!(
+                "a {kind} joint's friction is that of {}, not {}",
+                contacts
+                    .iter()
+                    .map(|c| contact_name(*c))
+                    .collect::<Vec<_>>()
+                    .join(" or "),
+                contact_name(contact)
+            ),
+        ));
+    }
+    // The geometry fields each contact takes; any other given is a misfit.
+    let takes: &[&str] = match contact {
+        ContactSpec::Pin | ContactSpec::Sleeve => &["radius_m", "length_m"],
+        ContactSpec::Ball | ContactSpec::LoadedBall => &["radius_m"],
+        ContactSpec::Slider => &["contact_length_m"],
+        ContactSpec::Mesh => &["sliding_arm_m"],
+    };
+    let what = contact_name(contact);
     for (field, given) in [
         ("radius_m", f.radius_m.is_some()),
         ("length_m", f.length_m.is_some()),
         ("contact_length_m", f.contact_length_m.is_some()),
+        ("sliding_arm_m", f.sliding_arm_m.is_some()),
     ] {
         if given && !takes.contains(&field) {
             return Err(invalid(
                 at(field),
                 format!(
-                    "does not fit a {kind} joint, whose friction is that of {geometry}: it takes {}",
+                    "does not fit a {kind} joint, whose friction is that of {what}: it takes {}",
                     takes.join(" and ")
                 ),
             ));
         }
     }
-    let geometry = match kind {
-        "revolute" | "cylindrical" => FrictionGeometry::Pin {
+    let positive = |field: &str, v: Option<f64>, role: &str| match v {
+        Some(v) if v.is_finite() && v > 0.0 => Ok(v),
+        Some(v) => Err(invalid(
+            at(field),
+            format!("must be positive and finite, got {v} m"),
+        )),
+        None => Err(invalid(
+            path,
+            format!("a {kind} joint's friction ({what}) needs {field} ({role})"),
+        )),
+    };
+    let geometry = match contact {
+        ContactSpec::Pin => FrictionGeometry::Pin {
             radius: positive("radius_m", f.radius_m, "the pin's radius")?,
             length: positive("length_m", f.length_m, "the pin's length")?,
         },
-        "ball" => FrictionGeometry::Ball {
+        ContactSpec::Sleeve => FrictionGeometry::Sleeve {
+            radius: positive("radius_m", f.radius_m, "the sleeve's radius")?,
+            length: positive(
+                "length_m",
+                f.length_m,
+                "the distance between the sleeve's end contacts",
+            )?,
+        },
+        ContactSpec::Ball => FrictionGeometry::Ball {
             radius: positive("radius_m", f.radius_m, "the ball's radius")?,
         },
-        _ => FrictionGeometry::Slider {
+        ContactSpec::LoadedBall => FrictionGeometry::LoadedBall {
+            radius: positive("radius_m", f.radius_m, "the ball's radius")?,
+        },
+        ContactSpec::Slider => FrictionGeometry::Slider {
             length: positive(
                 "contact_length_m",
                 f.contact_length_m,
                 "the length the slider is guided over",
+            )?,
+        },
+        ContactSpec::Mesh => FrictionGeometry::Mesh {
+            sliding_arm: positive(
+                "sliding_arm_m",
+                f.sliding_arm_m,
+                "the mean distance of the contact from the pitch point",
             )?,
         },
     };
@@ -637,6 +681,63 @@ pub fn joint_friction(path: &str, kind: &str, f: &FrictionSpec) -> Result<JointF
         preload,
         geometry,
     })
+}
+
+/// The friction table of a friction element: the inverse of
+/// [`joint_friction`] (the contact always named, `mu_dynamic` only where it
+/// differs from `mu_static`).
+pub fn friction_table(law: &JointFriction) -> FrictionSpec {
+    let mut f = FrictionSpec {
+        contact: None,
+        mu_static: law.mu_static,
+        mu_dynamic: (law.mu_dynamic != law.mu_static).then_some(law.mu_dynamic),
+        transition_speed_mps: law.transition_speed,
+        preload_n: law.preload,
+        radius_m: None,
+        length_m: None,
+        contact_length_m: None,
+        sliding_arm_m: None,
+    };
+    let contact = match law.geometry {
+        FrictionGeometry::Pin { radius, length } => {
+            (f.radius_m, f.length_m) = (Some(radius), Some(length));
+            ContactSpec::Pin
+        }
+        FrictionGeometry::Sleeve { radius, length } => {
+            (f.radius_m, f.length_m) = (Some(radius), Some(length));
+            ContactSpec::Sleeve
+        }
+        FrictionGeometry::Ball { radius } => {
+            f.radius_m = Some(radius);
+            ContactSpec::Ball
+        }
+        FrictionGeometry::LoadedBall { radius } => {
+            f.radius_m = Some(radius);
+            ContactSpec::LoadedBall
+        }
+        FrictionGeometry::Slider { length } => {
+            f.contact_length_m = Some(length);
+            ContactSpec::Slider
+        }
+        FrictionGeometry::Mesh { sliding_arm } => {
+            f.sliding_arm_m = Some(sliding_arm);
+            ContactSpec::Mesh
+        }
+    };
+    f.contact = Some(contact);
+    f
+}
+
+/// A contact's name in messages, with its article.
+fn contact_name(c: ContactSpec) -> &'static str {
+    match c {
+        ContactSpec::Pin => "a pin",
+        ContactSpec::Sleeve => "a sleeve",
+        ContactSpec::Ball => "a ball",
+        ContactSpec::LoadedBall => "a loaded ball",
+        ContactSpec::Slider => "a slider",
+        ContactSpec::Mesh => "a mesh",
+    }
 }
 
 fn add_joint(
@@ -717,7 +818,17 @@ fn add_joint(
                 gear_2: names.marker(format!("{path}.gear_2"), &g.gear_2)?,
                 pitch_point_b: v3(&g.pitch_point),
             };
-            b.gear(&g.name, pair)
+            let friction = g
+                .friction
+                .as_ref()
+                .map(|f| joint_friction(&format!("{path}.friction"), "gear", f))
+                .transpose()?;
+            let id = b.gear(&g.name, pair).map_err(|e| element_error(path, e))?;
+            if let Some(f) = friction {
+                b.add_friction(&g.name, id, f)
+                    .map_err(|e| element_error(&format!("{path}.friction"), e))?;
+            }
+            Ok(id)
         }
         JointSpec::Coupler(c) => {
             let mut terms = Vec::with_capacity(c.terms.len());

@@ -119,11 +119,23 @@ fn locate_in_document(
     if own.is_some_and(|offset| offset >= table_start) {
         return (own, name);
     }
-    let field = e
-        .message()
-        .strip_prefix("unknown field `")
-        .and_then(|m| m.split('`').next());
-    if let Some((offset, below)) = field.and_then(|f| find_key(at, f)) {
+    // An unknown field or variant names what to look for below the element.
+    let quoted = |prefix: &str| {
+        e.message()
+            .strip_prefix(prefix)
+            .and_then(|m| m.split('`').next())
+    };
+    let found = if let Some(field) = quoted("unknown field `") {
+        find_below(at, &|k, _| (k.get_ref() == field).then(|| k.span().start))
+    } else if let Some(variant) = quoted("unknown variant `") {
+        find_below(at, &|_, v| match v.get_ref() {
+            DeValue::String(s) if s == variant => Some(v.span().start),
+            _ => None,
+        })
+    } else {
+        None
+    };
+    if let Some((offset, below)) = found {
         if !name.is_empty() && !below.starts_with('[') {
             name.push('.');
         }
@@ -133,10 +145,23 @@ fn locate_in_document(
     (Some(at.span().start), name)
 }
 
-/// The first key `field` (by position in the file) in the tables below
-/// `value`: its byte offset and its path relative to `value`.
-fn find_key(value: &toml::Spanned<toml::de::DeValue>, field: &str) -> Option<(usize, String)> {
+/// What [`find_below`] looks for: given an entry's key and value, the
+/// offset to report for it, if it is the one.
+type Hit<'a> = dyn Fn(&toml::Spanned<toml::de::DeString>, &toml::Spanned<toml::de::DeValue>) -> Option<usize>
+    + 'a;
+
+/// The first entry (by position in the file) of the tables below `value`
+/// that `hit` places: its offset and its path relative to `value`.
+fn find_below(value: &toml::Spanned<toml::de::DeValue>, hit: &Hit) -> Option<(usize, String)> {
     use toml::de::DeValue;
+    // `key` then `below`, `key[0]...` for an array's path.
+    let join = |head: String, below: String| {
+        if below.starts_with('[') {
+            head + &below
+        } else {
+            format!("{head}.{below}")
+        }
+    };
     let mut found: Option<(usize, String)> = None;
     let mut keep = |offset: usize, path: String| {
         if found.as_ref().is_none_or(|(at, _)| offset < *at) {
@@ -146,17 +171,17 @@ fn find_key(value: &toml::Spanned<toml::de::DeValue>, field: &str) -> Option<(us
     match value.get_ref() {
         DeValue::Table(table) => {
             for (k, v) in table.iter() {
-                if k.get_ref() == field {
-                    keep(k.span().start, field.to_string());
-                } else if let Some((offset, below)) = find_key(v, field) {
-                    keep(offset, format!("{}.{below}", k.get_ref()));
+                if let Some(offset) = hit(k, v) {
+                    keep(offset, k.get_ref().to_string());
+                } else if let Some((offset, below)) = find_below(v, hit) {
+                    keep(offset, join(k.get_ref().to_string(), below));
                 }
             }
         }
         DeValue::Array(items) => {
             for (i, v) in items.iter().enumerate() {
-                if let Some((offset, below)) = find_key(v, field) {
-                    keep(offset, format!("[{i}].{below}"));
+                if let Some((offset, below)) = find_below(v, hit) {
+                    keep(offset, join(format!("[{i}]"), below));
                 }
             }
         }

@@ -52,7 +52,7 @@ const XYZ: [&str; 3] = ["x", "y", "z"];
 
 /// Whether a joint of the file has a friction table.
 fn has_friction(j: &JointSpec) -> bool {
-    j.pair().is_some_and(|p| p.friction.is_some())
+    j.friction().is_some()
 }
 
 fn frame_name(f: ReactionFrameSpec) -> &'static str {

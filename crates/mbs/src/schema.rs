@@ -182,13 +182,17 @@ pub struct PairJoint {
 /// geometry, is the normal load N; the friction opposes the sliding at the
 /// contact surface with magnitude `mu(s) N s / sqrt(s^2 + v_t^2)`, where
 /// `mu(s) = mu_dynamic + (mu_static - mu_dynamic) exp(-(s / v_t)^2)`, s the
-/// sliding speed and v_t `transition_speed_mps`. The geometry is that of
-/// the joint's kind: a pin (`radius_m`, `length_m`) for revolute and
-/// cylindrical joints, a ball (`radius_m`) for ball joints, a slider
-/// (`contact_length_m`) for prismatic joints.
+/// sliding speed and v_t `transition_speed_mps`. The contact is `contact`,
+/// or the joint kind's own: a pin (`radius_m`, `length_m`) for revolute
+/// and cylindrical joints, a ball (`radius_m`) for ball joints, a slider
+/// (`contact_length_m`) for prismatic joints, a mesh (`sliding_arm_m`) for
+/// gears.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct FrictionSpec {
+    /// The contact; the joint kind's own if absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contact: Option<ContactSpec>,
     /// Static coefficient (at rest), non-negative.
     pub mu_static: f64,
     /// Dynamic coefficient (sliding), non-negative; `mu_static` if absent.
@@ -200,17 +204,44 @@ pub struct FrictionSpec {
     /// A normal load present without any reaction [N], non-negative.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub preload_n: f64,
-    /// Pin radius (revolute, cylindrical) or ball radius (ball) [m], positive.
+    /// Radius of a pin, a sleeve or a ball [m], positive.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub radius_m: Option<f64>,
-    /// Pin length (revolute, cylindrical) [m], positive: a moment across
-    /// the pin adds `2 |M| / length` to the normal load.
+    /// Length of a pin (a moment across it adds `2 |M| / length` to the
+    /// normal load) or of a sleeve (the distance between its two end
+    /// contacts) [m], positive.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub length_m: Option<f64>,
-    /// Length over which a prismatic joint is guided [m], positive: a
-    /// moment on the slider adds `2 |M| / contact_length` to the normal load.
+    /// Length over which a slider is guided [m], positive: a moment on the
+    /// slider adds `2 |M| / contact_length` to the normal load.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub contact_length_m: Option<f64>,
+    /// A mesh's mean distance of the contact from the pitch point along
+    /// the path of contact [m], positive: the flanks slide at the relative
+    /// rotation times it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sliding_arm_m: Option<f64>,
+}
+
+/// The contact of a friction table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactSpec {
+    /// A pin (`radius_m`, `length_m`): revolute and cylindrical joints.
+    Pin,
+    /// A sleeve carrying the joint at its two ends, `length_m` apart
+    /// (`radius_m`, `length_m`): journal bearings, a piston in its bore;
+    /// revolute, cylindrical and prismatic joints.
+    Sleeve,
+    /// A ball (`radius_m`) sliding at `r |w|`: ball joints.
+    Ball,
+    /// A ball (`radius_m`) pressed into its socket by the reaction, sliding
+    /// at `r |w x n|` (n along the reaction): ball joints.
+    LoadedBall,
+    /// A slider (`contact_length_m`): prismatic joints.
+    Slider,
+    /// A gear mesh (`sliding_arm_m`): gears.
+    Mesh,
 }
 
 /// A gear pair on a carrier.
@@ -231,6 +262,9 @@ pub struct GearJoint {
     /// (world on the ground). Its distances from the two axes are the pitch
     /// radii; on the same side of both axes for an internal gear.
     pub pitch_point: [f64; 3],
+    /// Coulomb friction of the mesh, loaded by the tooth force.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub friction: Option<FrictionSpec>,
 }
 
 /// One joint coordinate in a coupler.
@@ -360,6 +394,38 @@ impl JointSpec {
             JointSpec::RackAndPinion(_) => "rack_and_pinion",
             JointSpec::Screw(_) => "screw",
             JointSpec::Differential(_) => "differential",
+        }
+    }
+
+    /// The joint's friction table, if it has one (two-marker joints and gears).
+    pub fn friction(&self) -> Option<&FrictionSpec> {
+        match self {
+            JointSpec::Gear(g) => g.friction.as_ref(),
+            _ => self.pair().and_then(|p| p.friction.as_ref()),
+        }
+    }
+
+    /// The joint's friction table to set, if it can have one (two-marker
+    /// joints and gears).
+    pub fn friction_mut(&mut self) -> Option<&mut Option<FrictionSpec>> {
+        match self {
+            JointSpec::Gear(g) => Some(&mut g.friction),
+            JointSpec::Coupler(_)
+            | JointSpec::RackAndPinion(_)
+            | JointSpec::Screw(_)
+            | JointSpec::Differential(_) => None,
+            JointSpec::Ball(p)
+            | JointSpec::Revolute(p)
+            | JointSpec::Prismatic(p)
+            | JointSpec::Universal(p)
+            | JointSpec::Cylindrical(p)
+            | JointSpec::Fixed(p)
+            | JointSpec::Planar(p)
+            | JointSpec::InLine(p)
+            | JointSpec::InPlane(p)
+            | JointSpec::Orientation(p)
+            | JointSpec::ParallelAxes(p)
+            | JointSpec::Perpendicular(p) => Some(&mut p.friction),
         }
     }
 

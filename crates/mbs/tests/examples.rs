@@ -384,6 +384,68 @@ fn gear_train_ratios_and_torque() {
     }
 }
 
+/// The gear train with friction on the mesh of A and B (`contact` left to
+/// the gear's own, a mesh of sliding arm a = 3 mm, mu = 0.1, v_t = 0.1
+/// mm/s). The load on C drives the train and the motor on A brakes it; at
+/// constant speed, with w_rel = w_A - w_B = 15 rad/s and the regularised
+/// coefficient mu_e = mu s / sqrt(s^2 + v_t^2), s = a |w_rel|, the mesh's
+/// torque pair k = mu_e N a resists B (driven by C through F_BC = |tau| /
+/// r_C) and A, so that
+///
+/// ```text
+/// N = F_AB = F_BC / (1 + mu_e a / r_B),  motor torque = -(F_AB r_A - k),
+/// dissipated power = k |w_rel|.
+/// ```
+#[test]
+fn gear_mesh_friction_takes_mu_n_a_from_the_mesh_power() {
+    let mut file = load("gear_train.toml");
+    let mesh = file
+        .joints
+        .iter_mut()
+        .find(|j| j.name() == "mesh_ab")
+        .unwrap();
+    *mesh.friction_mut().unwrap() = Some(mbs::schema::FrictionSpec {
+        contact: None,
+        mu_static: 0.1,
+        mu_dynamic: None,
+        transition_speed_mps: 1e-4,
+        preload_n: 0.0,
+        radius_m: None,
+        length_m: None,
+        contact_length_m: None,
+        sliding_arm_m: Some(3e-3),
+    });
+    file.outputs.friction = vec!["mesh_ab".into()];
+    let r = &run(&file)[0];
+    let (ra, rb, rc, tau, a, w_rel): (f64, f64, f64, f64, f64, f64) =
+        (0.02, 0.04, 0.07, 2.0, 3e-3, 15.0);
+    let s = a * w_rel;
+    let mu = 0.1 * s / (s * s + 1e-8).sqrt();
+    let f_ab = tau / rc / (1.0 + mu * a / rb);
+    let k = mu * f_ab * a;
+    let (effort, tooth, load, power) = (
+        col(r, "motor.effort_nm"),
+        col(r, "mesh_ab.tooth_force_n"),
+        col(r, "mesh_ab.friction_normal_load_n"),
+        col(r, "mesh_ab.friction_power_w"),
+    );
+    for i in 0..effort.len() {
+        assert!((tooth[i].abs() - f_ab).abs() < 1e-9 * f_ab, "{}", tooth[i]);
+        assert!((load[i] - f_ab).abs() < 1e-9 * f_ab, "{}", load[i]);
+        let want = -(f_ab * ra - k);
+        assert!(
+            (effort[i] - want).abs() < 1e-9 * want.abs(),
+            "{} vs {want}",
+            effort[i]
+        );
+        assert!(
+            (power[i] - k * w_rel).abs() < 1e-9 * k * w_rel,
+            "{}",
+            power[i]
+        );
+    }
+}
+
 /// Rack and pinion: x = r theta, and the motor's torque balances the
 /// rack's load at constant speed, T = -F r = 50 N x 0.05 m.
 #[test]

@@ -52,7 +52,8 @@ enum Command {
     /// friction off).
     Tribology(RunArgs),
     /// Write the model file (for `mbs run`) of one case: the 12 bodies, the
-    /// brake driver, the steam forces tabulated against the shaft angle.
+    /// brake driver, the steam forces tabulated against the shaft angle,
+    /// the joints' friction.
     Export(ExportArgs),
     /// Minimise a figure of merit (or a weighted sum) over parameter paths
     /// within bounds, subject to limits on other figures: shaft
