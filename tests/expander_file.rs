@@ -24,27 +24,24 @@ use expander::{run_revolution, ExpanderParams};
 /// to 1e-9.
 #[test]
 fn mbs_run_of_the_exported_file_reproduces_expander_run() {
-    let friction = "
-        [tribology.gear_mesh]
-        friction_coefficient = 0.05
-        [tribology.piston_cylinder]
-        friction_coefficient = 0.08
-        [tribology.plate_bearing]
-        friction_coefficient = 0.03
-        [tribology.rod_piston_ball]
-        friction_coefficient = 0.06
-        [tribology.rod_plate_ball]
-        friction_coefficient = 0.07
-        [tribology.shaft_bearing]
-        friction_coefficient = 0.02
-    ";
+    let friction: String = [
+        ("gear_mesh", 0.05),
+        ("piston_cylinder", 0.08),
+        ("plate_bearing", 0.03),
+        ("rod_piston_ball", 0.06),
+        ("rod_plate_ball", 0.07),
+        ("shaft_bearing", 0.02),
+    ]
+    .iter()
+    .map(|(table, mu)| format!("[tribology.{table}]\nfriction_coefficient = {mu}\n"))
+    .collect();
     for (rpm, fill, with_friction) in [
         (2000.0, Some(45.0), false),
         (6000.0, None, false),
         (2000.0, Some(45.0), true),
     ] {
         let mut p = if with_friction {
-            ExpanderParams::from_toml_str(friction).unwrap()
+            ExpanderParams::from_toml_str(&friction).unwrap()
         } else {
             ExpanderParams::default()
         };

@@ -373,6 +373,28 @@ pub enum JointSpec {
     Differential(DifferentialJoint),
 }
 
+/// `Some(expr)` of the two-marker variant's fields bound to `p`, `None`
+/// for the others: the one list of the two-marker kinds.
+macro_rules! two_marker_variants {
+    ($joint:expr, $p:ident => $e:expr) => {
+        match $joint {
+            JointSpec::Ball($p)
+            | JointSpec::Revolute($p)
+            | JointSpec::Prismatic($p)
+            | JointSpec::Universal($p)
+            | JointSpec::Cylindrical($p)
+            | JointSpec::Fixed($p)
+            | JointSpec::Planar($p)
+            | JointSpec::InLine($p)
+            | JointSpec::InPlane($p)
+            | JointSpec::Orientation($p)
+            | JointSpec::ParallelAxes($p)
+            | JointSpec::Perpendicular($p) => Some($e),
+            _ => None,
+        }
+    };
+}
+
 impl JointSpec {
     /// The kind's name, as `type` in the file.
     pub fn kind_name(&self) -> &'static str {
@@ -410,42 +432,18 @@ impl JointSpec {
     pub fn friction_mut(&mut self) -> Option<&mut Option<FrictionSpec>> {
         match self {
             JointSpec::Gear(g) => Some(&mut g.friction),
-            JointSpec::Coupler(_)
-            | JointSpec::RackAndPinion(_)
-            | JointSpec::Screw(_)
-            | JointSpec::Differential(_) => None,
-            JointSpec::Ball(p)
-            | JointSpec::Revolute(p)
-            | JointSpec::Prismatic(p)
-            | JointSpec::Universal(p)
-            | JointSpec::Cylindrical(p)
-            | JointSpec::Fixed(p)
-            | JointSpec::Planar(p)
-            | JointSpec::InLine(p)
-            | JointSpec::InPlane(p)
-            | JointSpec::Orientation(p)
-            | JointSpec::ParallelAxes(p)
-            | JointSpec::Perpendicular(p) => Some(&mut p.friction),
+            _ => self.pair_mut().map(|p| &mut p.friction),
         }
     }
 
     /// The two-marker joint's fields (`None` for gears and couplings).
     pub fn pair(&self) -> Option<&PairJoint> {
-        match self {
-            JointSpec::Ball(p)
-            | JointSpec::Revolute(p)
-            | JointSpec::Prismatic(p)
-            | JointSpec::Universal(p)
-            | JointSpec::Cylindrical(p)
-            | JointSpec::Fixed(p)
-            | JointSpec::Planar(p)
-            | JointSpec::InLine(p)
-            | JointSpec::InPlane(p)
-            | JointSpec::Orientation(p)
-            | JointSpec::ParallelAxes(p)
-            | JointSpec::Perpendicular(p) => Some(p),
-            _ => None,
-        }
+        two_marker_variants!(self, p => p)
+    }
+
+    /// [`JointSpec::pair`], to change.
+    pub fn pair_mut(&mut self) -> Option<&mut PairJoint> {
+        two_marker_variants!(self, p => p)
     }
 
     /// The joint's name.
