@@ -194,21 +194,19 @@ fn a_closed_stdout_ends_quietly_and_a_full_one_is_one_line_of_error() {
         let code = o.status.code();
         assert!(code == Some(0) || code == Some(141), "{args:?}: {code:?}");
         assert!(o.stderr.is_empty(), "{args:?}: {}", stderr(&o));
-        if args[0] != "--help" {
-            // Full: one line of error, exit 1.
-            let full = std::fs::OpenOptions::new()
-                .write(true)
-                .open("/dev/full")
-                .unwrap();
-            let o = cmd.stdout(full).output().unwrap();
-            let e = stderr(&o);
-            assert_eq!(o.status.code(), Some(1), "{args:?}: {e}");
-            assert_eq!(e.lines().count(), 1, "{args:?}: {e}");
-            assert!(
-                e.starts_with("error: cannot write to standard output"),
-                "{e}"
-            );
-        }
+        // Full: one line of error, exit 1.
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let o = cmd.stdout(full).output().unwrap();
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {e}");
+        assert_eq!(e.lines().count(), 1, "{args:?}: {e}");
+        assert!(
+            e.starts_with("error: cannot write to standard output"),
+            "{e}"
+        );
     }
     let _ = std::fs::remove_dir_all(&out);
 }

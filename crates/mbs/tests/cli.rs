@@ -250,3 +250,44 @@ fn errors_are_located_and_exit_non_zero() {
     assert!(!o.status.success());
     assert_eq!(text(&o.stderr), "error: no_such_file.yaml: no_such_file.yaml: unknown format (the name must end in .toml or .json)\n");
 }
+
+/// Standard output closed before the command writes (`mbs schema | head`)
+/// ends it quietly (exit 0 or 141); a full one (`> /dev/full`) is one line
+/// of error and exit 1, for every command that writes to it.
+#[test]
+fn closed_and_full_standard_output() {
+    use std::process::Stdio;
+    let out = temp_dir("stdout");
+    let model = example("pendulum.toml");
+    let runs = out.join("runs");
+    let cases: [Vec<&str>; 4] = [
+        vec!["schema"],
+        vec!["--help"],
+        vec!["check", &model],
+        vec!["run", &model, "--out", runs.to_str().unwrap()],
+    ];
+    for args in &cases {
+        let command = || {
+            let mut c = Command::new(env!("CARGO_BIN_EXE_mbs"));
+            c.args(args).stderr(Stdio::piped());
+            c
+        };
+        let mut closed = command().stdout(Stdio::piped()).spawn().unwrap();
+        drop(closed.stdout.take());
+        let o = closed.wait_with_output().unwrap();
+        assert!(matches!(o.status.code(), Some(0 | 141)), "{args:?}: {o:?}");
+        assert_eq!(text(&o.stderr), "", "{args:?}");
+        let full = std::fs::File::options()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let o = command().stdout(full).output().unwrap();
+        let e = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {e}");
+        assert_eq!(
+            e, "error: cannot write to standard output: No space left on device (os error 28)\n",
+            "{args:?}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}

@@ -1,11 +1,13 @@
 //! What the commands of the workspace write, knowing nothing of what they
 //! compute: an output directory whose files appear together or not at all
-//! ([`files`]), numbers in their shortest form ([`number`]), and SVG figures
-//! over plotters ([`plot`]).
+//! ([`files`]), numbers in their shortest form ([`number`]), SVG figures
+//! over plotters ([`plot`]), and standard output that reports a full disk
+//! and ends quietly on a closed pipe ([`stdout`]).
 
 pub mod files;
 pub mod number;
 pub mod plot;
+pub mod stdout;
 
 use std::path::PathBuf;
 

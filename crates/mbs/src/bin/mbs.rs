@@ -78,10 +78,12 @@ impl Progress {
     }
 }
 
-/// Writes to stdout; a closed pipe (`mbs check f | head`) is not an error.
+/// Writes to stdout: a closed pipe (`mbs check f | head`) ends the command
+/// quietly, a full disk with a one-line error.
 fn say(text: &str) {
-    use std::io::Write;
-    let _ = std::io::stdout().lock().write_all(text.as_bytes());
+    if let Err(e) = outputs::stdout::write(text) {
+        outputs::stdout::exit_after(&e);
+    }
 }
 
 fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
@@ -139,7 +141,7 @@ fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
 }
 
 fn main() {
-    let cli = Cli::parse();
+    let cli: Cli = outputs::stdout::parse_args();
     if let Err((path, e)) = run_command(cli) {
         use std::io::Write;
         let text = match path {

@@ -226,10 +226,7 @@ pub(crate) fn progress_bar(label: String, total: usize) -> ProgressBar {
 /// Writes to standard output; a closed pipe or a full disk is an error the
 /// caller can tell apart ([`ExpanderError::Stdout`]).
 pub(crate) fn say(text: &str) -> Result<(), ExpanderError> {
-    let mut out = std::io::stdout().lock();
-    out.write_all(text.as_bytes())
-        .and_then(|()| out.flush())
-        .map_err(ExpanderError::Stdout)
+    outputs::stdout::write(text).map_err(ExpanderError::Stdout)
 }
 
 pub(crate) fn load_params(path: Option<&Path>) -> Result<ExpanderParams, ExpanderError> {
@@ -240,14 +237,7 @@ pub(crate) fn load_params(path: Option<&Path>) -> Result<ExpanderParams, Expande
 }
 
 fn main() {
-    let cli = match Cli::try_parse() {
-        Ok(cli) => cli,
-        Err(e) => {
-            // Help and version go to standard output; a closed pipe is ignored.
-            let _ = e.print();
-            std::process::exit(e.exit_code());
-        }
-    };
+    let cli: Cli = outputs::stdout::parse_args();
     let result = match cli.command {
         None => revolution::paper(&PaperArgs {
             out: PathBuf::from("out"),
@@ -266,7 +256,7 @@ fn main() {
     };
     match result {
         Ok(()) => {}
-        Err(ExpanderError::Stdout(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => {}
+        Err(ExpanderError::Stdout(e)) => outputs::stdout::exit_after(&e),
         Err(e) => {
             let _ = writeln!(std::io::stderr(), "error: {e}");
             std::process::exit(1);
