@@ -384,9 +384,9 @@ fn gear_train_ratios_and_torque() {
     }
 }
 
-/// The gear train with friction on the mesh of A and B (`contact` left to
-/// the gear's own, a mesh of sliding arm a = 3 mm, mu = 0.1, v_t = 0.1
-/// mm/s). The load on C drives the train and the motor on A brakes it; at
+/// The gear train with friction on the mesh of A and B
+/// (`gear_train_friction.toml`: a mesh of sliding arm a = 3 mm, mu = 0.1,
+/// v_t = 0.1 mm/s). The load on C drives the train and the motor on A brakes it; at
 /// constant speed, with w_rel = w_A - w_B = 15 rad/s and the regularised
 /// coefficient mu_e = mu s / sqrt(s^2 + v_t^2), s = a |w_rel|, the mesh's
 /// torque pair k = mu_e N a resists B (driven by C through F_BC = |tau| /
@@ -398,24 +398,7 @@ fn gear_train_ratios_and_torque() {
 /// ```
 #[test]
 fn gear_mesh_friction_takes_mu_n_a_from_the_mesh_power() {
-    let mut file = load("gear_train.toml");
-    let mesh = file
-        .joints
-        .iter_mut()
-        .find(|j| j.name() == "mesh_ab")
-        .unwrap();
-    *mesh.friction_mut().unwrap() = Some(mbs::schema::FrictionSpec {
-        contact: None,
-        mu_static: 0.1,
-        mu_dynamic: None,
-        transition_speed_mps: 1e-4,
-        preload_n: 0.0,
-        radius_m: None,
-        length_m: None,
-        contact_length_m: None,
-        sliding_arm_m: Some(3e-3),
-    });
-    file.outputs.friction = vec!["mesh_ab".into()];
+    let file = load("gear_train_friction.toml");
     let r = &run(&file)[0];
     let (ra, rb, rc, tau, a, w_rel): (f64, f64, f64, f64, f64, f64) =
         (0.02, 0.04, 0.07, 2.0, 3e-3, 15.0);
