@@ -81,7 +81,8 @@ fn parse_toml(text: &str) -> Result<ModelFile> {
 /// tagged table (a joint, a force, an analysis) serde buffers the table,
 /// so the error's own span is that of the first table of the array and its
 /// path ends at the element; the document's spans give the element itself
-/// and, for an unknown field, the key below it that the message names.
+/// and, for an unknown field or variant, the key or value below it that the
+/// message names.
 fn locate_in_document(
     text: &str,
     path: &serde_path_to_error::Path,
