@@ -687,45 +687,27 @@ pub fn joint_friction(path: &str, kind: &str, f: &FrictionSpec) -> Result<JointF
 /// [`joint_friction`] (the contact always named, `mu_dynamic` only where it
 /// differs from `mu_static`).
 pub fn friction_table(law: &JointFriction) -> FrictionSpec {
-    let mut f = FrictionSpec {
-        contact: None,
+    use ContactSpec as C;
+    use FrictionGeometry as G;
+    let (contact, radius_m, length_m, contact_length_m, sliding_arm_m) = match law.geometry {
+        G::Pin { radius, length } => (C::Pin, Some(radius), Some(length), None, None),
+        G::Sleeve { radius, length } => (C::Sleeve, Some(radius), Some(length), None, None),
+        G::Ball { radius } => (C::Ball, Some(radius), None, None, None),
+        G::LoadedBall { radius } => (C::LoadedBall, Some(radius), None, None, None),
+        G::Slider { length } => (C::Slider, None, None, Some(length), None),
+        G::Mesh { sliding_arm } => (C::Mesh, None, None, None, Some(sliding_arm)),
+    };
+    FrictionSpec {
+        contact: Some(contact),
         mu_static: law.mu_static,
         mu_dynamic: (law.mu_dynamic != law.mu_static).then_some(law.mu_dynamic),
         transition_speed_mps: law.transition_speed,
         preload_n: law.preload,
-        radius_m: None,
-        length_m: None,
-        contact_length_m: None,
-        sliding_arm_m: None,
-    };
-    let contact = match law.geometry {
-        FrictionGeometry::Pin { radius, length } => {
-            (f.radius_m, f.length_m) = (Some(radius), Some(length));
-            ContactSpec::Pin
-        }
-        FrictionGeometry::Sleeve { radius, length } => {
-            (f.radius_m, f.length_m) = (Some(radius), Some(length));
-            ContactSpec::Sleeve
-        }
-        FrictionGeometry::Ball { radius } => {
-            f.radius_m = Some(radius);
-            ContactSpec::Ball
-        }
-        FrictionGeometry::LoadedBall { radius } => {
-            f.radius_m = Some(radius);
-            ContactSpec::LoadedBall
-        }
-        FrictionGeometry::Slider { length } => {
-            f.contact_length_m = Some(length);
-            ContactSpec::Slider
-        }
-        FrictionGeometry::Mesh { sliding_arm } => {
-            f.sliding_arm_m = Some(sliding_arm);
-            ContactSpec::Mesh
-        }
-    };
-    f.contact = Some(contact);
-    f
+        radius_m,
+        length_m,
+        contact_length_m,
+        sliding_arm_m,
+    }
 }
 
 /// A contact's name in messages, with its article.
