@@ -9,8 +9,8 @@
 //! axis), so that the closed form follows in one line.
 
 use multibody::analysis::{
-    inverse_dynamics, inverse_dynamics_step, simulate, AssemblyOptions, InverseDynamicsOptions,
-    Solution,
+    inverse_dynamics, inverse_dynamics_step, simulate, AssemblyOptions, ForwardOptions, Integrator,
+    InverseDynamicsOptions, Solution,
 };
 use multibody::math::frame_from_z_axis;
 use multibody::{
@@ -664,7 +664,11 @@ fn self_locking_wedge_converges_below_the_limit_and_is_an_error_beyond() {
 
 /// A free pendulum with pin friction, integrated forward: the mechanical
 /// energy only decreases, and KE + PE + dissipated stays constant to the
-/// integration tolerance; without friction nothing is dissipated.
+/// integration tolerance; without friction nothing is dissipated. The
+/// implicit method, whose Newton iterations take the friction at each
+/// iterate's reactions, ends the swing where the explicit one does (1.3e-7
+/// and 4.6e-8 m apart without and with friction) and dissipates the same
+/// energy (2e-6 apart).
 #[test]
 fn friction_dissipates_energy_in_forward_dynamics() {
     for mu in [0.0, 0.3] {
@@ -698,10 +702,12 @@ fn friction_dissipates_energy_in_forward_dynamics() {
         let times: Vec<f64> = (0..=40).map(|k| k as f64 * 0.025).collect();
         let mut mech = Vec::new();
         let mut balance = Vec::new();
+        let mut dissipated = 0.0;
         simulate(&model, &mut state, &mut ws, &opts, &times, |_, e| {
             mech.push(e.kinetic + e.potential);
             balance.push(e.balance());
             assert!(e.dissipated >= 0.0);
+            dissipated = e.dissipated;
         })
         .unwrap();
         for w in mech.windows(2) {
@@ -726,6 +732,101 @@ fn friction_dissipates_energy_in_forward_dynamics() {
         } else {
             assert!(lost.abs() < 1e-6 * scale);
         }
+        // Generalized-alpha (second order, error control at rtol 1e-8)
+        // follows the same swing: its last position and the energy its
+        // friction dissipated match Dormand-Prince's.
+        let explicit = (state.position_w[0], dissipated);
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        let implicit = ForwardOptions {
+            integrator: Integrator::generalized_alpha_adaptive(1e-8, 1e-4),
+            ..opts
+        };
+        let mut implicit_dissipated = 0.0;
+        simulate(&model, &mut state, &mut ws, &implicit, &times, |_, e| {
+            implicit_dissipated = e.dissipated;
+        })
+        .unwrap();
+        let gap = (state.position_w[0] - explicit.0).norm();
+        assert!(
+            gap < 1e-6 * l,
+            "mu {mu}: implicit ends {gap} m from explicit"
+        );
+        // Its dissipated energy is a trapezoidal sum of the friction power
+        // over its steps: second order, within 1e-5 of the explicit one's.
+        assert!(
+            (implicit_dissipated - explicit.1).abs() <= 1e-5 * explicit.1,
+            "mu {mu}: dissipated {implicit_dissipated} J against {} J",
+            explicit.1
+        );
+    }
+}
+
+/// Generalized-alpha reproduces a constant acceleration exactly, at any
+/// step (see `tests/implicit_dynamics.rs`). A block sliding down an incline
+/// of angle theta with friction mu (started at v0 down the slope; mu is
+/// below tan theta, so it speeds up and never sticks) moves with the constant
+/// acceleration g (sin theta - mu cos theta) down the slope: the friction
+/// mu m g cos theta is constant (v_t = 1e-6 m/s far below the speed, so
+/// its regularisation is 1e-12 of it). Fixed steps of 37 and 100 ms: the
+/// positions equal the closed form to 1e-10 of the distance (the Newton
+/// tolerance; friction enters the iterations at each iterate's reactions),
+/// and the dissipated energy is mu N times the distance slid.
+#[test]
+fn generalized_alpha_slides_a_block_down_an_incline_with_friction() {
+    let (m, theta, mu, v0) = (3.0, 0.4f64, 0.2, 1.0);
+    let slope = Vec3::new(theta.cos(), 0.0, theta.sin());
+    let mut b = ModelBuilder::new();
+    b.gravity(Vec3::new(0.0, 0.0, -G));
+    let block = Body::new("block", m, [0.01, 0.01, 0.01])
+        .at(Vec3::zeros(), Rot::identity())
+        .moving(-v0 * slope, Vec3::zeros());
+    let block = b.add_body(block).unwrap();
+    let axes = frame_from_z_axis(&slope);
+    let on_block = b
+        .add_marker("on_block", block, Vec3::zeros(), axes)
+        .unwrap();
+    let on_guide = b
+        .add_marker("on_guide", b.ground(), Vec3::zeros(), axes)
+        .unwrap();
+    let slide = b.prismatic("slide", on_block, on_guide).unwrap();
+    b.add_friction(
+        "slide_friction",
+        slide,
+        law(mu, mu, 1e-6, FrictionGeometry::Slider { length: 0.1 }),
+    )
+    .unwrap();
+    let model = b.build().unwrap();
+    let a = G * (theta.sin() - mu * theta.cos());
+    let n = m * G * theta.cos();
+    let times = [0.0, 0.1, 0.25, 0.3, 0.5];
+    for step in [0.037, 0.1] {
+        let opts = ForwardOptions {
+            integrator: Integrator::generalized_alpha(step),
+            ..Default::default()
+        };
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        let mut k = 0;
+        simulate(&model, &mut state, &mut ws, &opts, &times, |sol, e| {
+            let t = times[k];
+            let down = v0 * t + 0.5 * a * t * t;
+            let x = sol.state().position_w[0];
+            assert!(
+                (x + down * slope).norm() <= 1e-10 * down.max(1e-3),
+                "h = {step}, t = {t}: block at {x:?}, closed form {:?}",
+                -down * slope
+            );
+            let lost = mu * n * down;
+            assert!(
+                (e.dissipated - lost).abs() <= 1e-9 * lost.max(1e-3),
+                "h = {step}, t = {t}: dissipated {} J, closed form {lost} J",
+                e.dissipated
+            );
+            k += 1;
+        })
+        .unwrap();
+        assert_eq!(k, times.len());
     }
 }
 

@@ -478,13 +478,7 @@ pub fn prepare(file: &ModelFile, built: &Built) -> Result<Vec<Recorder>> {
                 ..
             } => {
                 grid_times(&format!("{path}.time"), time)?;
-                forward_options(
-                    &built.model,
-                    &path,
-                    integrator,
-                    *max_step,
-                    RedundancySpec::Error,
-                )?;
+                forward_options(&path, integrator, *max_step, RedundancySpec::Error)?;
             }
         }
         recorders.push(Recorder::new(file, built, a)?);
@@ -541,7 +535,6 @@ pub fn prepare(file: &ModelFile, built: &Built) -> Result<Vec<Recorder>> {
 }
 
 fn forward_options(
-    model: &Model,
     path: &str,
     integrator: &IntegratorSpec,
     max_step: Option<f64>,
@@ -580,15 +573,6 @@ fn forward_options(
             ref error_control,
             newton,
         } => {
-            if let Some(f) = model.frictions().first() {
-                return Err(invalid(
-                    format!("{path}.integrator.method"),
-                    format!(
-                        "generalized_alpha does not integrate joint friction, and joint \"{}\" has a friction table; use rk4 or dormand_prince",
-                        f.name
-                    ),
-                ));
-            }
             if !(0.0..=1.0).contains(&spectral_radius) {
                 return Err(invalid(
                     format!("{path}.integrator.spectral_radius"),
@@ -744,7 +728,7 @@ pub fn run_analysis(
             ..
         } => {
             let times = grid_times(&format!("{path}.time"), time)?;
-            let opts = forward_options(model, &path, integrator, *max_step, *redundancy)?;
+            let opts = forward_options(&path, integrator, *max_step, *redundancy)?;
             let mut state = initial_state(model, times[0]).map_err(failed)?;
             let mut error = None;
             let mut done = 0;

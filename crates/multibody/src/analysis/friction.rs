@@ -35,9 +35,16 @@ fn add_wrench(
     }
 }
 
-/// Evaluates every friction element at the current multipliers into
-/// `ws.friction_state`, and adds their generalised forces to `q`.
-fn friction_forces(model: &Model, state: &State, ws: &mut Workspace, q: &mut [f64]) -> Result<()> {
+/// Evaluates every friction element at the current multipliers (`ws.lambda`,
+/// with `ws`'s rows evaluated at `state`) into `ws.friction_state`, and adds
+/// their generalised forces to `q` (6 per body: world force at the centre
+/// of mass, body-frame torque).
+pub(crate) fn friction_forces(
+    model: &Model,
+    state: &State,
+    ws: &mut Workspace,
+    q: &mut [f64],
+) -> Result<()> {
     for (f, info) in model.frictions().iter().enumerate() {
         let block = model.joint_block(info.joint)?;
         let bodies = model.block_bodies(block);

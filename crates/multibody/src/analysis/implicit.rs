@@ -123,6 +123,8 @@ enum NotConverged {
     Exhausted { last: f64 },
     /// The iteration matrix could not be factorised.
     Singular(crate::kkt::FactorError),
+    /// The joint friction could not be evaluated at an iterate.
+    Friction { iteration: usize },
 }
 
 impl NotConverged {
@@ -140,6 +142,9 @@ impl NotConverged {
             NotConverged::Exhausted { last } => format!(
                 "the Newton iterations did not converge in {MAX_ITERATIONS} iterations (last correction {last:.3e} of its tolerance)"
             ),
+            NotConverged::Friction { iteration } => {
+                format!("the joint friction could not be evaluated at Newton iteration {iteration}")
+            }
             NotConverged::Singular(e) => format!(
                 "the iteration matrix could not be factorised ({} at {})",
                 e.problem,
@@ -303,9 +308,14 @@ impl GeneralizedAlpha {
     }
 
     /// The residual of the equations of motion at the evaluated iterate
-    /// (`ws` holds its rows): `M nu' - Q + G^T lambda`, 6 per body.
-    fn equations_of_motion(&mut self, model: &Model, ws: &Workspace) {
+    /// (`ws` holds its rows): `M nu' - Q + G^T lambda`, 6 per body. Joint
+    /// friction is part of Q, from the iterate's velocities and reactions
+    /// (its multipliers); the iteration matrix leaves it out, so that with
+    /// friction the iterations converge linearly, at a rate that grows
+    /// with the friction's slope below its transition speed.
+    fn equations_of_motion(&mut self, model: &Model, ws: &mut Workspace) -> Result<()> {
         generalized_forces(model, &self.work, &ws.kin, &mut self.forces);
+        self.add_friction(model, ws)?;
         for (k, b) in model.bodies().iter().enumerate() {
             let (a, al) = (self.acc1[k][0], self.acc1[k][1]);
             let h = b.inertia_b * al;
@@ -334,6 +344,18 @@ impl GeneralizedAlpha {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// Adds the joint friction at the evaluated iterate (its velocities and
+    /// multipliers; `ws` holds its rows) to `self.forces`, and leaves its
+    /// state in `ws.friction_state` (for the dissipated power).
+    fn add_friction(&mut self, model: &Model, ws: &mut Workspace) -> Result<()> {
+        if model.frictions().is_empty() {
+            return Ok(());
+        }
+        ws.lambda.copy_from_slice(&self.lambda);
+        super::friction::friction_forces(model, &self.work, ws, &mut self.forces)
     }
 
     /// Forms and factorises the iteration matrix at the evaluated iterate
@@ -423,7 +445,9 @@ impl GeneralizedAlpha {
             if iteration == MAX_ITERATIONS {
                 break;
             }
-            self.equations_of_motion(model, ws);
+            if self.equations_of_motion(model, ws).is_err() {
+                return Err(NotConverged::Friction { iteration });
+            }
             let refresh = match self.newton {
                 NewtonMethod::Full => true,
                 NewtonMethod::Modified => {
@@ -650,18 +674,6 @@ pub(crate) fn simulate_implicit(
         unreachable!("called for the implicit method only")
     };
     check_step(step)?;
-    // Friction acts through the reactions of the current step, which the
-    // Newton iteration's tangent does not yet include.
-    if let Some(f) = model.frictions().first() {
-        return Err(MultibodyError::InvalidParameter {
-            element: "friction",
-            name: f.name.clone(),
-            parameter: "integrator",
-            problem: "joint friction is integrated by the explicit methods only \
-                      (Rk4, DormandPrince), not by generalized-alpha"
-                .into(),
-        });
-    }
     if !(0.0..=1.0).contains(&spectral_radius) {
         return Err(MultibodyError::InvalidParameter {
             element: "integrator",
@@ -774,6 +786,9 @@ pub(crate) fn simulate_implicit(
             continue;
         }
         ga.accept(model, ws, h_try);
+        // The friction's state at the accepted iterate, for its power.
+        ga.add_friction(model, ws)
+            .map_err(|e| integration_error(&ga.work, h_try, format!("joint friction: {e}")))?;
         let power1 = powers(model, &ga.work, ws, &ga.lambda0);
         for (w, (p0, p1)) in works.iter_mut().zip(power0.into_iter().zip(power1)) {
             *w += 0.5 * h_try * (p0 + p1);
