@@ -308,11 +308,10 @@ fn four_bar_motion_and_torque_follow_freudenstein_in_coupler_and_ground_length()
                 f.al4,
             ),
         ];
-        for (what, d, want) in got {
-            let scale = [f.th3, f.th4, f.w3, f.w4, f.al3, f.al4]
-                .iter()
-                .map(|x| x.du[p].abs())
-                .fold(0.0, f64::max);
+        for (k, (what, d, want)) in got.into_iter().enumerate() {
+            // Each level's scale: the larger of the coupler's and the rocker's.
+            let pair = [[f.th3, f.th4], [f.w3, f.w4], [f.al3, f.al4]][k / 2];
+            let scale = pair[0].du[p].abs().max(pair[1].du[p].abs());
             assert_close(
                 d,
                 Vec3::new(0.0, 0.0, want.du[p]),

@@ -27,7 +27,7 @@
 //!    Rx(alpha) Rz(-phi)), so in the shaft's frame every body's motion repeats
 //!    at every angle and, the pistons being equally spaced and moving
 //!    harmonically, the harmonics 1 -+ 5 j of the rotating load cancel (checked
-//!    below to 1e-12). To leading order in d / l_pr (rods as point masses on
+//!    below to 1e-10). To leading order in d / l_pr (rods as point masses on
 //!    the cylinder radius, moving up and down with the plate balls), c_1 is
 //!    the machine's rate of angular momentum about O:
 //!

@@ -374,7 +374,8 @@ pub enum JointSpec {
 }
 
 /// `Some(expr)` of the two-marker variant's fields bound to `p`, `None`
-/// for the others: the one list of the two-marker kinds.
+/// for the others: the two-marker kinds, listed once for `pair` and
+/// `pair_mut`.
 macro_rules! two_marker_variants {
     ($joint:expr, $p:ident => $e:expr) => {
         match $joint {
@@ -722,8 +723,8 @@ pub enum IntegratorSpec {
     },
     /// Generalized-alpha (implicit, second order) on the index-3
     /// equations with Newton iterations: for stiff mechanisms, whose
-    /// fastest modes it damps instead of resolving. It does not integrate
-    /// joint friction.
+    /// fastest modes it damps instead of resolving. Joint friction enters
+    /// its Newton iterations at each iterate's reactions.
     GeneralizedAlpha {
         /// Spectral radius at an infinite step, in [0, 1]: 1 keeps every
         /// amplitude (no numerical damping), 0 removes the unresolved

@@ -588,8 +588,7 @@ fn pin_friction_adds_mu_r_times_the_pin_force_to_the_driver_torque() {
 /// `pendulum.toml` in one of `pendulum_generalized_alpha.toml`'s analyses,
 /// less their closed form (see `pendulum_period_is_the_elliptic_closed_form`),
 /// and the largest deviation of its energy from the initial one [J].
-fn generalized_alpha_errors(file: &ModelFile, analysis: usize) -> ([f64; 2], f64) {
-    let r = &run(file)[analysis];
+fn generalized_alpha_errors(r: &AnalysisResult) -> ([f64; 2], f64) {
     let (m, g, d, j): (f64, f64, f64, f64) = (1.0, 9.81, 0.5, 0.02);
     let period = 4.0 * ((j + m * d * d) / (m * g * d)).sqrt() * elliptic_k((PI / 4.0).sin());
     let t = col(r, "time_s");
@@ -619,7 +618,8 @@ fn generalized_alpha_errors(file: &ModelFile, analysis: usize) -> ([f64; 2], f64
 fn generalized_alpha_pendulum_period_is_the_elliptic_closed_form() {
     let mut file = load("pendulum_generalized_alpha.toml");
     let (m, g, d) = (1.0, 9.81, 0.5);
-    let (times, energy) = generalized_alpha_errors(&file, 0);
+    let results = run(&file);
+    let (times, energy) = generalized_alpha_errors(&results[0]);
     for e in times {
         assert!(e.abs() < 2e-5, "fixed step: time error {e} s");
     }
@@ -627,14 +627,14 @@ fn generalized_alpha_pendulum_period_is_the_elliptic_closed_form() {
         energy < 1e-4 * m * g * d,
         "fixed step: energy deviation {energy} J"
     );
-    let (adaptive, _) = generalized_alpha_errors(&file, 1);
+    let (adaptive, _) = generalized_alpha_errors(&results[1]);
     for e in adaptive {
         assert!(e.abs() < 1e-6, "error control: time error {e} s");
     }
     // No sliver of a step before an output: the last two steps share what
     // is left when it is under two steps, so no step is shorter than half
     // the controller's (above 4e-5 s at this tolerance; a sliver was 5e-9 s).
-    let facts = &run(&file)[1].facts;
+    let facts = &results[1].facts;
     let fact = |name: &str| {
         facts
             .iter()
@@ -650,7 +650,7 @@ fn generalized_alpha_pendulum_period_is_the_elliptic_closed_form() {
         panic!("the first analysis is integrated by generalized-alpha");
     };
     *step = 5e-4;
-    let (halved, halved_energy) = generalized_alpha_errors(&file, 0);
+    let (halved, halved_energy) = generalized_alpha_errors(&run(&file)[0]);
     for (e, h) in times.iter().zip(halved) {
         let ratio = e / h;
         assert!(

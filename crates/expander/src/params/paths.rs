@@ -238,10 +238,9 @@ impl ExpanderParams {
         Ok(p)
     }
 
-    /// `Ok` for a known path, else the error suggesting the nearest one.
     /// `Ok` if `path` is one of [`ExpanderParams::paths`]: a numeric leaf
     /// of `table` (these parameters as a table), or an optional value
-    /// (present or not).
+    /// (present or not); else the error suggesting the nearest one.
     fn check_path(&self, table: &mut toml::Table, path: &str) -> Result<(), ParamError> {
         let known = match slot(table, path) {
             Some(Value::Float(_) | Value::Integer(_)) => true,
