@@ -722,7 +722,32 @@ fn contact_name(c: ContactSpec) -> &'static str {
     }
 }
 
+/// Adds the joint `s` (at `path`, `joints[k]`) and its friction element,
+/// if its table has one (named as the joint).
 fn add_joint(
+    b: &mut ModelBuilder,
+    names: &Names,
+    joints: &HashMap<String, JointId>,
+    path: &str,
+    s: &JointSpec,
+    z_w: &dyn Fn(&str) -> Vec3,
+) -> Result<JointId> {
+    let friction_path = format!("{path}.friction");
+    let law = s
+        .friction()
+        .map(|f| joint_friction(&friction_path, s.kind_name(), f))
+        .transpose()?;
+    let id = add_constraint(b, names, joints, path, s, z_w)?;
+    if let Some(law) = law {
+        b.add_friction(s.name(), id, law)
+            .map_err(|e| element_error(&friction_path, e))?;
+    }
+    Ok(id)
+}
+
+/// The constraint of the joint `s`: a two-marker joint, a gear or a
+/// coupling of joint coordinates, checked at `path`.
+fn add_constraint(
     b: &mut ModelBuilder,
     names: &Names,
     joints: &HashMap<String, JointId>,
@@ -759,19 +784,9 @@ fn add_joint(
                 ),
             ));
         }
-        let friction = p
-            .friction
-            .as_ref()
-            .map(|f| joint_friction(&format!("{path}.friction"), s.kind_name(), f))
-            .transpose()?;
-        let id = b
+        return b
             .add_joint(&p.name, kind, mi, mj)
-            .map_err(|e| element_error(path, e))?;
-        if let Some(f) = friction {
-            b.add_friction(&p.name, id, f)
-                .map_err(|e| element_error(&format!("{path}.friction"), e))?;
-        }
-        return Ok(id);
+            .map_err(|e| element_error(path, e));
     }
     let joint =
         |field: &str, name: &str| find_joint(file, joints, &format!("{path}.{field}"), name);
@@ -800,17 +815,7 @@ fn add_joint(
                 gear_2: names.marker(format!("{path}.gear_2"), &g.gear_2)?,
                 pitch_point_b: v3(&g.pitch_point),
             };
-            let friction = g
-                .friction
-                .as_ref()
-                .map(|f| joint_friction(&format!("{path}.friction"), "gear", f))
-                .transpose()?;
-            let id = b.gear(&g.name, pair).map_err(|e| element_error(path, e))?;
-            if let Some(f) = friction {
-                b.add_friction(&g.name, id, f)
-                    .map_err(|e| element_error(&format!("{path}.friction"), e))?;
-            }
-            Ok(id)
+            b.gear(&g.name, pair)
         }
         JointSpec::Coupler(c) => {
             let mut terms = Vec::with_capacity(c.terms.len());

@@ -116,8 +116,10 @@ fn locate_in_document(
             table_start = at.span().start;
         }
     }
-    // The error's own place stands when it is inside the table reached.
-    if own.is_some_and(|offset| offset >= table_start) {
+    // The error's own place stands when it is inside the table reached
+    // (past its start: a buffered table's errors point at its array's
+    // first table, which is this one's start for the array's first element).
+    if own.is_some_and(|offset| offset > table_start) {
         return (own, name);
     }
     // An unknown field or variant names what to look for below the element.
@@ -127,10 +129,19 @@ fn locate_in_document(
             .and_then(|m| m.split('`').next())
     };
     let found = if let Some(field) = quoted("unknown field `") {
-        find_below(at, &|k, _| (k.get_ref() == field).then(|| k.span().start))
+        // The key in a table whose other keys are all fields serde expected
+        // there (the message lists them) or the schema's variant tags, not
+        // a valid key of that name elsewhere.
+        let expected: Vec<&str> = e.message().split('`').skip(3).step_by(2).collect();
+        let known = |key: &str| key == field || TAGS.contains(&key) || expected.contains(&key);
+        find_below(at, &|table, k, _| {
+            let fits = table.iter().all(|(other, _)| known(other.get_ref()));
+            (k.get_ref() == field && fits).then(|| k.span().start)
+        })
     } else if let Some(variant) = quoted("unknown variant `") {
-        find_below(at, &|_, v| match v.get_ref() {
-            DeValue::String(s) if s == variant => Some(v.span().start),
+        // A string value equal to the variant; names are free text, not variants.
+        find_below(at, &|_, k, v| match v.get_ref() {
+            DeValue::String(s) if s == variant && k.get_ref() != "name" => Some(v.span().start),
             _ => None,
         })
     } else {
@@ -146,9 +157,18 @@ fn locate_in_document(
     (Some(at.span().start), name)
 }
 
-/// What [`find_below`] looks for: given an entry's key and value, the
-/// offset to report for it, if it is the one.
-type Hit<'a> = dyn Fn(&toml::Spanned<toml::de::DeString>, &toml::Spanned<toml::de::DeValue>) -> Option<usize>
+/// The keys that name a table's variant in the schema (`type`, and
+/// `method` for integrators): serde takes them before the fields, so an
+/// error's list of expected fields leaves them out.
+const TAGS: [&str; 2] = ["type", "method"];
+
+/// What [`find_below`] looks for: given an entry's table, key and value,
+/// the offset to report for it, if it is the one.
+type Hit<'a> = dyn Fn(
+        &toml::de::DeTable,
+        &toml::Spanned<toml::de::DeString>,
+        &toml::Spanned<toml::de::DeValue>,
+    ) -> Option<usize>
     + 'a;
 
 /// The first entry (by position in the file) of the tables below `value`
@@ -172,7 +192,7 @@ fn find_below(value: &toml::Spanned<toml::de::DeValue>, hit: &Hit) -> Option<(us
     match value.get_ref() {
         DeValue::Table(table) => {
             for (k, v) in table.iter() {
-                if let Some(offset) = hit(k, v) {
+                if let Some(offset) = hit(table, k, v) {
                     keep(offset, k.get_ref().to_string());
                 } else if let Some((offset, below)) = find_below(v, hit) {
                     keep(offset, join(k.get_ref().to_string(), below));

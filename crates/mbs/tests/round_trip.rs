@@ -77,7 +77,7 @@ fn the_json_example_is_its_toml_twin() {
     assert_eq!(toml, json);
 }
 
-/// A file with friction on each geometry (every field given, a dynamic
+/// A file with friction on each joint kind's own contact (every field given, a dynamic
 /// coefficient and a preload among them) and a generalized-alpha analysis
 /// with error control: written in either format and read back, it is the
 /// same file, and both build the friction elements the file states.
@@ -168,5 +168,56 @@ energies = true
         let joint = built.joints[name];
         let f = frictions.iter().find(|f| f.joint == joint).unwrap();
         assert_eq!(f.friction, want, "{name}");
+    }
+}
+
+/// Every friction geometry as a friction table and back: `friction_table`
+/// names the contact and its fields, and `joint_friction` on a joint kind
+/// that takes the contact reads the same law.
+#[test]
+fn every_friction_geometry_writes_a_table_that_reads_back_the_same_law() {
+    use mbs::build::{friction_table, joint_friction};
+    use mbs::schema::ContactSpec;
+    use multibody::{FrictionGeometry as G, JointFriction};
+    let cases = [
+        (
+            "revolute",
+            G::Pin {
+                radius: 0.01,
+                length: 0.03,
+            },
+            ContactSpec::Pin,
+        ),
+        (
+            "prismatic",
+            G::Sleeve {
+                radius: 0.04,
+                length: 0.05,
+            },
+            ContactSpec::Sleeve,
+        ),
+        ("ball", G::Ball { radius: 0.012 }, ContactSpec::Ball),
+        (
+            "ball",
+            G::LoadedBall { radius: 0.008 },
+            ContactSpec::LoadedBall,
+        ),
+        ("prismatic", G::Slider { length: 0.08 }, ContactSpec::Slider),
+        ("gear", G::Mesh { sliding_arm: 0.003 }, ContactSpec::Mesh),
+    ];
+    for (kind, geometry, contact) in cases {
+        for mu_dynamic in [0.2, 0.3] {
+            let law = JointFriction {
+                mu_static: 0.3,
+                mu_dynamic,
+                transition_speed: 1e-3,
+                preload: 2.0,
+                geometry,
+            };
+            let table = friction_table(&law);
+            assert_eq!(table.contact, Some(contact));
+            assert_eq!(table.mu_dynamic.is_some(), mu_dynamic != 0.3);
+            assert_eq!(joint_friction("f", kind, &table).unwrap(), law, "{kind}");
+        }
     }
 }
