@@ -19,8 +19,7 @@
 use crate::geometry::ExpanderGeometry;
 use crate::params::ExpanderParams;
 use crate::steam::SteamModel;
-use crate::tribology::friction::holds_rod_spin;
-use crate::tribology::interfaces;
+use crate::tribology::friction::{holds_rod_spin, with_friction, SpinLock};
 use crate::ExpanderError;
 use mbs::schema::*;
 use multibody::math::frame_from_z_axis;
@@ -236,28 +235,24 @@ pub fn model_file(params: &ExpanderParams) -> Result<ModelFile, ExpanderError> {
             &names[4],
         )));
         if holds_rod_spin(params) {
-            // The spin lock of `tribology::friction::add_spin_lock`.
-            let (across, guide) = (
-                format!("rod{k}_spin_lock_x"),
-                format!("piston{k}_spin_lock_y"),
-            );
-            let rod_y = frame_from_z_axis(&axis) * Vec3::y();
+            let lock = SpinLock::of_rod(k, &frame_from_z_axis(&axis));
+            let on_axis = |a: &Vec3| frame_from_z_axis(a);
             markers.push(marker(
-                &across,
+                &lock.across,
                 &rod,
                 Vec3::zeros(),
-                frame_from_z_axis(&Vec3::x()),
+                on_axis(&lock.across_b),
             ));
             markers.push(marker(
-                &guide,
+                &lock.guide,
                 &piston,
                 Vec3::zeros(),
-                frame_from_z_axis(&rod_y),
+                on_axis(&lock.guide_b),
             ));
             joints.push(JointSpec::Perpendicular(pair(
-                &format!("rod{k}_spin_lock"),
-                &across,
-                &guide,
+                &lock.joint,
+                &lock.across,
+                &lock.guide,
             )));
         }
         if steam.has_steam() {
@@ -286,10 +281,7 @@ pub fn model_file(params: &ExpanderParams) -> Result<ModelFile, ExpanderError> {
 
     // Each interface with friction: the table of its law on its joint.
     let mut friction = Vec::new();
-    for i in interfaces(params) {
-        if i.law.mu_static == 0.0 && i.law.mu_dynamic == 0.0 {
-            continue;
-        }
+    for i in with_friction(params) {
         let slot = joints
             .iter_mut()
             .find(|j| j.name() == i.joint)

@@ -194,7 +194,7 @@ impl TribologyParams {
     }
 
     /// Every (TOML path, dimension) [m].
-    fn dimensions(&self) -> [(&'static str, f64); 8] {
+    fn dimensions(&self) -> [(&'static str, f64); 9] {
         [
             (
                 "tribology.piston_cylinder.skirt_length_m",
@@ -228,17 +228,14 @@ impl TribologyParams {
                 "tribology.gear_mesh.face_width_m",
                 self.gear_mesh.face_width_m,
             ),
+            ("tribology.gear_mesh.module_m", self.gear_mesh.module_m),
         ]
     }
 
     /// Checks every limit (errors name the TOML path).
     pub fn validate(&self) -> Result<(), ParamError> {
         let (lo, hi) = CONTACT_LENGTH_RANGE_M;
-        let lengths = self
-            .dimensions()
-            .into_iter()
-            .chain([("tribology.gear_mesh.module_m", self.gear_mesh.module_m)]);
-        for (name, v) in lengths {
+        for (name, v) in self.dimensions() {
             finite(name, v)?;
             let limit = format!("in [{lo:e}, {hi}] m");
             ensure((lo..=hi).contains(&v), name, v, limit)?;
@@ -282,7 +279,6 @@ mod tests {
             let text = format!("[tribology.{table}]\nfriction_coefficient = 0.1\n");
             let p = ExpanderParams::from_toml_str(&text).unwrap().tribology;
             assert_eq!(p.dimensions(), defaults.dimensions(), "{table}");
-            assert_eq!(p.gear_mesh.module_m, defaults.gear_mesh.module_m);
             let set: Vec<f64> = p.coefficients().iter().map(|c| c.1).collect();
             assert_eq!(set.iter().filter(|&&mu| mu == 0.1).count(), 1, "{table}");
             assert!(p.has_friction() && !defaults.has_friction());

@@ -454,14 +454,17 @@ pub fn run_revolution_sensitivities_with(
     progress: impl FnMut(usize, usize),
 ) -> Result<RevolutionSensitivities, ExpanderError> {
     params.validate()?;
-    for path in params.paths()? {
-        if path.ends_with("friction_coefficient") && params.get(&path)?.is_some_and(|v| v > 0.0) {
-            return Err(ExpanderError::Output(format!(
-                "sensitivities differentiate the machine without joint friction, and `{path}` \
-                 is {}: set the friction coefficients to 0, or compare cases with `expander sweep`",
-                crate::error::num(params.get(&path)?.unwrap_or(0.0))
-            )));
-        }
+    if let Some((path, mu)) = params
+        .tribology
+        .coefficients()
+        .into_iter()
+        .find(|&(_, mu)| mu != 0.0)
+    {
+        return Err(ExpanderError::Output(format!(
+            "sensitivities differentiate the machine without joint friction, and `{path}` \
+             is {}: set the friction coefficients to 0, or compare cases with `expander sweep`",
+            crate::error::num(mu)
+        )));
     }
     let (parameters, points): (Vec<_>, Vec<_>) = paths
         .iter()

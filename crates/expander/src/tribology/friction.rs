@@ -18,10 +18,18 @@
 //! prismatic joint's torsion to the cylinder (a round skirt carries none of
 //! it: the skirt's sleeve leaves the moment about its axis out).
 
-use super::interface::interfaces;
+use super::interface::{interfaces, Interface};
 use crate::error::ExpanderError;
 use crate::params::ExpanderParams;
 use multibody::{BodyId, JointId, ModelBuilder, Rot, Vec3};
+
+/// The interfaces of `params` whose friction coefficient is not 0: those
+/// that put a friction element on their joint.
+pub(crate) fn with_friction(params: &ExpanderParams) -> impl Iterator<Item = Interface> {
+    interfaces(params)
+        .into_iter()
+        .filter(|i| i.law.mu_dynamic != 0.0 || i.law.mu_static != 0.0)
+}
 
 /// Adds the friction elements of `params.tribology` to the joints of
 /// `joints` (name, handle), each named `{interface}_friction`.
@@ -30,10 +38,7 @@ pub(crate) fn add_friction(
     params: &ExpanderParams,
     joints: &[(String, JointId)],
 ) -> Result<(), ExpanderError> {
-    for i in interfaces(params) {
-        if i.law.mu_dynamic == 0.0 && i.law.mu_static == 0.0 {
-            continue;
-        }
+    for i in with_friction(params) {
         let joint = joints
             .iter()
             .find(|(name, _)| *name == i.joint)
@@ -55,9 +60,32 @@ pub fn holds_rod_spin(params: &ExpanderParams) -> bool {
     t.rod_plate_ball.friction_coefficient != 0.0 || t.rod_piston_ball.friction_coefficient != 0.0
 }
 
-/// The spin lock `rod{k}_spin_lock` of `rod` on `piston` (see the module
-/// docs), when [`holds_rod_spin`]; `rot_rod` is the rod's orientation at
-/// phi = 0 (the piston's is the identity).
+/// The spin lock of rod k (see the module docs): a perpendicular joint
+/// `joint` between the axis `across_b` on the rod (marker `across`, at its
+/// centre of mass) and the axis `guide_b` on the piston (marker `guide`, at
+/// its wrist), for the rod's orientation `rot_rod` at phi = 0 (the
+/// piston's is the identity).
+pub(crate) struct SpinLock {
+    pub joint: String,
+    pub across: String,
+    pub across_b: Vec3,
+    pub guide: String,
+    pub guide_b: Vec3,
+}
+
+impl SpinLock {
+    pub(crate) fn of_rod(k: usize, rot_rod: &Rot) -> SpinLock {
+        SpinLock {
+            joint: format!("rod{k}_spin_lock"),
+            across: format!("rod{k}_spin_lock_x"),
+            across_b: Vec3::x(),
+            guide: format!("piston{k}_spin_lock_y"),
+            guide_b: rot_rod * Vec3::y(),
+        }
+    }
+}
+
+/// Adds the spin lock of rod k, `rod` on `piston`, when [`holds_rod_spin`].
 pub(crate) fn add_spin_lock(
     b: &mut ModelBuilder,
     params: &ExpanderParams,
@@ -65,25 +93,13 @@ pub(crate) fn add_spin_lock(
     rod: BodyId,
     piston: BodyId,
     rot_rod: &Rot,
-) -> Result<Option<JointId>, ExpanderError> {
+) -> Result<(), ExpanderError> {
     if !holds_rod_spin(params) {
-        return Ok(None);
+        return Ok(());
     }
-    let across = b.add_axis_marker(
-        &format!("rod{k}_spin_lock_x"),
-        rod,
-        Vec3::zeros(),
-        Vec3::x(),
-    )?;
-    let guide = b.add_axis_marker(
-        &format!("piston{k}_spin_lock_y"),
-        piston,
-        Vec3::zeros(),
-        rot_rod * Vec3::y(),
-    )?;
-    Ok(Some(b.perpendicular(
-        &format!("rod{k}_spin_lock"),
-        across,
-        guide,
-    )?))
+    let lock = SpinLock::of_rod(k, rot_rod);
+    let across = b.add_axis_marker(&lock.across, rod, Vec3::zeros(), lock.across_b)?;
+    let guide = b.add_axis_marker(&lock.guide, piston, Vec3::zeros(), lock.guide_b)?;
+    b.perpendicular(&lock.joint, across, guide)?;
+    Ok(())
 }

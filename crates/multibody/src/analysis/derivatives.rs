@@ -195,32 +195,11 @@ impl DualRows {
     }
 }
 
-/// Evaluates `block` in dual numbers with the bodies' dual kinematics
-/// `bodies` (moving index; the ground is fixed), marker placements moving
-/// along `markers(index)`, the dual time and the block's dual parameters;
-/// `frames` is scratch (of capacity [`MAX_CONSTRAINT_MARKERS`], so that
-/// nothing is allocated).
-#[allow(clippy::too_many_arguments)]
-pub fn evaluate_block_on(
-    model: &Model,
-    state: &State,
-    block: &ConstraintBlock,
-    bodies: &[BodyKin<Dual>],
-    markers: &dyn Fn(usize) -> Option<MarkerSeed>,
-    time: Dual,
-    params: &[Dual],
-    need: Need,
-    out: &mut DualRows,
-    frames: &mut Vec<MarkerKin<Dual>>,
-) {
-    frames.clear();
-    push_block_frames(model, block, bodies, markers, frames);
-    evaluate_rows(state, block, frames, time, params, need, out);
-}
-
-/// Appends the dual frames of `block`'s markers to `frames` (bodies and
-/// marker seeds as for [`evaluate_block_on`]). Only the block's own frames
-/// are written: a dual frame is 2.4 kB.
+/// Appends the dual frames of `block`'s markers to `frames`, for
+/// [`evaluate_rows`]: the bodies' dual kinematics `bodies` (moving index;
+/// the ground is fixed) and the marker placements moving along
+/// `markers(index)`. Only the block's own frames are written: a dual frame
+/// is 2.4 kB.
 pub(crate) fn push_block_frames(
     model: &Model,
     block: &ConstraintBlock,

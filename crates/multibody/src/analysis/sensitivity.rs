@@ -423,7 +423,7 @@ impl Sensitivity {
                 markers: vec![None; model.markers().len()],
                 mass: vec![[0.0; LANES]; nb],
                 inertia: vec![[Mat3::zeros(); LANES]; nb],
-                inertia_dual: Vec::with_capacity(nb),
+                inertia_dual: Vec::new(),
                 params: vec![[0.0; LANES]; model.parameter_values().len()],
                 force_params: vec![[0.0; LANES]; model.force_parameter_values().len()],
                 gravity: [Vec3::zeros(); LANES],

@@ -116,21 +116,15 @@ impl LdltSolver {
         .map_err(|e| {
             MultibodyError::LinearSolver(format!("symbolic LDL^T analysis failed: {e:?}"))
         })?;
-        let col_ptr = match symbolic.raw() {
-            SymbolicCholeskyRaw::Simplicial(s) => {
-                s.col_ptr().iter().map(|&p| p as usize).collect::<Vec<_>>()
-            }
-            SymbolicCholeskyRaw::Supernodal(_) => {
-                return Err(MultibodyError::LinearSolver(
-                    "expected a simplicial factorisation".into(),
-                ))
-            }
+        let SymbolicCholeskyRaw::Simplicial(simplicial) = symbolic.raw() else {
+            return Err(MultibodyError::LinearSolver(
+                "expected a simplicial factorisation".into(),
+            ));
         };
+        let col_ptr: Vec<usize> = simplicial.col_ptr().iter().map(|&p| p as usize).collect();
         let pivot_slot: Vec<usize> = (0..dim).map(|old| col_ptr[inv[old]]).collect();
-        let (row_ptr, row_cols, row_slots) = match symbolic.raw() {
-            SymbolicCholeskyRaw::Simplicial(s) => rows_of_factor(s.col_ptr(), s.row_idx()),
-            SymbolicCholeskyRaw::Supernodal(_) => unreachable!("checked above"),
-        };
+        let (row_ptr, row_cols, row_slots) =
+            rows_of_factor(simplicial.col_ptr(), simplicial.row_idx());
         // Only the equations' pivots are regularised (sign -1). A body
         // coordinate's pivot is its mass or inertia plus positive updates,
         // in kg or kg m^2: an absolute threshold would replace the inertia
@@ -232,9 +226,13 @@ impl LdltSolver {
     /// once and applied to `W` values that sit side by side), which is
     /// several times cheaper than `W` separate solves. The scratch is
     /// allocated when `W` exceeds every earlier call's only.
+    ///
+    /// # Panics
+    /// If `W > S` or `rhs` does not hold `S` values per unknown.
     pub fn solve_interleaved<const S: usize, const W: usize>(&mut self, rhs: &mut [f64]) {
+        const { assert!(W <= S, "solve_interleaved: W columns of a stride S < W") };
         let n = self.forward.len();
-        debug_assert!(W <= S && rhs.len() == n * S);
+        assert_eq!(rhs.len(), n * S, "solve_interleaved: S values per unknown");
         if self.permuted_many.len() < n * W {
             self.permuted_many = vec![0.0; n * W];
         }

@@ -227,6 +227,10 @@ impl KktSolver {
     /// `c`), in one pass over the factor for LDL^T; the other strategies
     /// solve column by column through `column` (scratch of the system's
     /// dimension).
+    ///
+    /// # Panics
+    /// If `W > S`, `rhs` does not hold `S` values per unknown, or `column`
+    /// is shorter than the system.
     pub fn solve_interleaved<const S: usize, const W: usize>(
         &mut self,
         pattern: &KktPattern,
@@ -242,6 +246,11 @@ impl KktSolver {
             return s.fast.solve_interleaved::<S, W>(rhs);
         }
         let n = pattern.n + pattern.m;
+        const { assert!(W <= S, "solve_interleaved: W columns of a stride S < W") };
+        assert!(
+            rhs.len() == n * S && column.len() >= n,
+            "solve_interleaved: S values per unknown and a column of the system's size"
+        );
         for c in 0..W {
             for (i, x) in column[..n].iter_mut().enumerate() {
                 *x = rhs[i * S + c];
