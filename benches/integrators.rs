@@ -11,9 +11,9 @@
 //! shortest of five runs: on a shared machine the wall clock also counts
 //! the other processes' turns.
 
-#[path = "../tests/support/double_pendulum.rs"]
+#[path = "../crates/multibody/tests/support/double_pendulum.rs"]
 mod double_pendulum;
-#[path = "../tests/support/hanging_chain.rs"]
+#[path = "../crates/multibody/tests/support/hanging_chain.rs"]
 mod hanging_chain;
 
 use criterion::{BatchSize, Criterion};

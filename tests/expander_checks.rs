@@ -6,6 +6,8 @@ use expander::steam::SteamModel;
 use expander::{run_revolution, ExpanderParams, Revolution};
 use std::f64::consts::TAU;
 
+// The library's test helpers, shared by path rather than copied.
+#[path = "../crates/multibody/tests/support/mod.rs"]
 mod support;
 
 fn case(rpm: f64, fill: Option<f64>, steps: usize) -> (ExpanderParams, Revolution) {

@@ -4,6 +4,8 @@
 
 #[path = "support/newton_euler.rs"]
 mod newton_euler;
+// The library's test helpers, shared by path rather than copied.
+#[path = "../crates/multibody/tests/support/mod.rs"]
 mod support;
 
 use expander::{run_revolution, ExpanderParams};

@@ -5,6 +5,8 @@
 //! skirt's or a journal's load between its two ends, the identity of every
 //! output with friction off, and the work balance with friction on.
 
+// The library's test helpers, shared by path rather than copied.
+#[path = "../crates/multibody/tests/support/mod.rs"]
 mod support;
 
 use expander::geometry::ExpanderGeometry;

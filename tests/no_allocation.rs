@@ -7,6 +7,8 @@
 //! Only the stepping thread's allocations count (the test harness's own
 //! threads may allocate at any time); the tests take turns.
 
+// The library's test helpers, shared by path rather than copied.
+#[path = "../crates/multibody/tests/support/mod.rs"]
 mod support;
 use support::double_pendulum;
 #[path = "../benches/support/expander_case.rs"]

@@ -51,6 +51,8 @@
 
 #[path = "support/newton_euler.rs"]
 mod newton_euler;
+// The library's test helpers, shared by path rather than copied.
+#[path = "../crates/multibody/tests/support/mod.rs"]
 mod support;
 
 use expander::params::Counterweight;

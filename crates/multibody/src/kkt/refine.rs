@@ -20,7 +20,7 @@ pub const MAX_STEPS: usize = 6;
 /// to a unit Schur diagonal) is smaller than this. A small pivot from a
 /// mass ratio costs the unrefined solve more digits than `-log10(pivot)`:
 /// over 1500 random trees with masses across six decades
-/// (`tests/random_mechanisms.rs`), the unrefined velocities' relative error
+/// (`crates/multibody/tests/random_mechanisms.rs`), the unrefined velocities' relative error
 /// was up to 7e-14 for pivots from 1e-2 to 1e-1, 8e-12 from 1e-3 to 1e-2,
 /// 5e-10 from 1e-4 to 1e-3 and 2e-9 from 1e-5 to 1e-4. The expander (0.13),
 /// long chains (0.08) and the hub bench's steps stay above it.

@@ -763,7 +763,7 @@ fn friction_dissipates_energy_in_forward_dynamics() {
 }
 
 /// Generalized-alpha reproduces a constant acceleration exactly, at any
-/// step (see `tests/implicit_dynamics.rs`). A block sliding down an incline
+/// step (see `crates/multibody/tests/implicit_dynamics.rs`). A block sliding down an incline
 /// of angle theta with friction mu (started at v0 down the slope; mu is
 /// below tan theta, so it speeds up and never sticks) moves with the constant
 /// acceleration g (sin theta - mu cos theta) down the slope: the friction

@@ -1,8 +1,9 @@
-//! What the cross-crate tests share: exact derivatives (jets), closeness
+//! What the library's tests share: exact derivatives (jets), closeness
 //! checks, a pendulum, the start of a driven motion and its step loop, the
-//! spatial slider-crank, a spur gear pair. (The independent Newton-Euler computation of the
-//! expander, `newton_euler.rs`, has tests of its own and is included only by
-//! the test that uses it.)
+//! spatial slider-crank, a spur gear pair. The expander's tests in the root
+//! package include this module by path (the independent Newton-Euler
+//! computation of the expander, `tests/support/newton_euler.rs` of the root,
+//! uses its jets), so nothing here may depend on the expander.
 #![allow(dead_code)]
 
 pub mod double_pendulum;
