@@ -26,7 +26,7 @@ fn bench(c: &mut Criterion) {
             b.iter(|| Workspace::new(&model).unwrap())
         });
         g.bench_with_input(BenchmarkId::new("factorize", n), &n, |b, _| {
-            b.iter(|| ws.factorize_current().unwrap())
+            b.iter(|| multibody::bare::factorize(&mut ws).unwrap())
         });
         // Each sample steps from the same state (the chain is not driven, and
         // a long series of explicit predictor steps of a hanging chain is not

@@ -47,7 +47,7 @@ fn bench(c: &mut Criterion) {
                     .time()
             })
         });
-        let values = ws.kkt_values().to_vec();
+        let values = multibody::bare::kkt_values(&ws);
         let n = ws.kkt_size().0;
         let mut rhs = vec![1.0; n];
         g.bench_function("bare_refill_factorize_solve", |b| {

@@ -22,7 +22,7 @@ fn bench(c: &mut Criterion) {
                 .unwrap();
         }
         g.bench_with_input(BenchmarkId::new("factorize", n), &n, |b, _| {
-            b.iter(|| ws.factorize_current().unwrap())
+            b.iter(|| multibody::bare::factorize(&mut ws).unwrap())
         });
         let mut k = 5;
         g.bench_with_input(BenchmarkId::new("inverse_dynamics_step", n), &n, |b, _| {

@@ -27,7 +27,7 @@ fn factor_solve(
         let mut state = State::initial(model);
         let mut ws = Workspace::with_strategy(model, s).unwrap();
         assemble(model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-        let values = ws.kkt_values().to_vec();
+        let values = multibody::bare::kkt_values(&ws);
         let mut rhs = vec![1.0; ws.kkt_size().0];
         g.bench_with_input(BenchmarkId::new(format!("{s:?}"), label), &label, |b, _| {
             b.iter(|| bare_solve::refill_factorize_solve(&mut ws, &values, &mut rhs))

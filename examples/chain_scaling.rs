@@ -37,9 +37,9 @@ fn main() {
         let reps = (200_000 / n).clamp(3, 200);
         let setup = min_time(reps.min(20), || drop(Workspace::new(&model).unwrap()));
         let (cold, mut ws) = chain::ready(&model);
-        let fact = min_time(reps, || ws.factorize_current().unwrap());
+        let fact = min_time(reps, || multibody::bare::factorize(&mut ws).unwrap());
         let mut rhs = vec![1.0; ws.kkt_size().0];
-        let solve = min_time(reps, || ws.solve_current(&mut rhs));
+        let solve = min_time(reps, || multibody::bare::solve(&mut ws, &mut rhs));
         let eval = min_time(reps, || {
             multibody::analysis::constraint_residual_norm(&model, &cold, &mut ws).unwrap();
         });

@@ -78,7 +78,7 @@ fn main() {
             let counts = per_step(before, ws.stats(), reps);
             for _ in 0..reps {
                 let t = Instant::now();
-                ws.factorize_current().expect("factorises");
+                multibody::bare::factorize(&mut ws).expect("factorises");
                 factorize = factorize.min(t.elapsed().as_secs_f64());
             }
             println!(

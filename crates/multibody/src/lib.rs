@@ -12,6 +12,8 @@
 //! [`Constraint`], which a user crate can implement too. SI units throughout.
 
 pub mod analysis;
+#[cfg(feature = "bench-internals")]
+pub mod bare;
 pub mod error;
 pub mod force;
 pub mod friction;

@@ -190,11 +190,6 @@ impl Workspace {
         self.solver.factor_nnz()
     }
 
-    /// The KKT pattern (for benchmarks and alternative solvers).
-    pub fn pattern(&self) -> &KktPattern {
-        &self.pattern
-    }
-
     /// The factorisation strategy in use.
     pub fn strategy(&self) -> KktStrategy {
         self.solver.strategy()
@@ -216,33 +211,6 @@ impl Workspace {
     /// masses differ by many orders of magnitude).
     pub fn refines(&self) -> bool {
         self.refine
-    }
-
-    /// The current KKT lower-triangle values (pattern order).
-    pub fn kkt_values(&self) -> &[f64] {
-        self.pattern.lower.val()
-    }
-
-    /// Overwrites the KKT values (for benchmarks of the bare linear algebra).
-    pub fn set_kkt_values(&mut self, values: &[f64]) {
-        self.generation += 1;
-        self.factored_for = None;
-        self.pattern.lower.val_mut().copy_from_slice(values);
-    }
-
-    /// Refactorises the current matrix values (for benchmarks of the bare linear algebra).
-    pub fn factorize_current(&mut self) -> Result<()> {
-        self.stats.factorizations += 1;
-        self.generation += 1;
-        self.solver
-            .factorize(&self.pattern, true)
-            .map_err(|e| MultibodyError::LinearSolver(e.problem.to_string()))
-    }
-
-    /// Solves with the last factorisation (for benchmarks of the bare linear algebra).
-    pub fn solve_current(&mut self, rhs: &mut [f64]) {
-        self.stats.solves += 1;
-        self.solver.solve_in_place(&self.pattern, rhs)
     }
 
     /// Solves `ws.rhs` in place with the current factorisation, refined in

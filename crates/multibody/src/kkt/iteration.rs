@@ -247,14 +247,4 @@ impl IterationSolver {
     pub fn solve_in_place(&mut self, rhs: &mut [f64]) {
         self.ldlt.solve_in_place(rhs)
     }
-
-    /// The pivot of an unknown (original index) in the last factorisation.
-    pub fn pivot(&self, original_index: usize) -> f64 {
-        self.ldlt.pivot(original_index)
-    }
-
-    /// Stored entries of the factor.
-    pub fn factor_nnz(&self) -> usize {
-        self.ldlt.factor_nnz()
-    }
 }

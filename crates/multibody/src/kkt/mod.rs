@@ -10,20 +10,19 @@
 //! per model, the factorisation's symbolic part once, and each step refills
 //! values and refactorises numerically without allocating.
 
-pub mod dense_lu;
-pub mod iteration;
-pub mod ldlt;
-pub mod pattern;
-pub mod refine;
-pub mod schur;
-pub mod sparse_lu;
+pub(crate) mod dense_lu;
+pub(crate) mod iteration;
+pub(crate) mod ldlt;
+pub(crate) mod pattern;
+pub(crate) mod refine;
+pub(crate) mod schur;
+pub(crate) mod sparse_lu;
 
-pub use dense_lu::DenseLuSolver;
-pub use iteration::{IterationPattern, IterationSolver};
-pub use ldlt::LdltSolver;
-pub use pattern::KktPattern;
-pub use schur::SchurSolver;
-pub use sparse_lu::SparseLuSolver;
+pub(crate) use dense_lu::DenseLuSolver;
+pub(crate) use ldlt::LdltSolver;
+pub(crate) use pattern::KktPattern;
+pub(crate) use schur::SchurSolver;
+pub(crate) use sparse_lu::SparseLuSolver;
 
 use crate::error::Result;
 
@@ -31,7 +30,7 @@ use crate::error::Result;
 /// coordinates, then equations) and what happened. The analyses name the
 /// unknown with `Model::unknown_name`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct FactorError {
+pub(crate) struct FactorError {
     /// The unknown whose pivot failed, when known.
     pub unknown: Option<usize>,
     /// What happened.
@@ -67,13 +66,13 @@ pub enum KktStrategy {
 /// so a pivot this small means the mechanism with the hub held still is
 /// nearly singular at this configuration; below it the early elimination
 /// could lose more than four digits.
-pub const EARLY_PIVOT_MIN: f64 = 1e-4;
+pub(crate) const EARLY_PIVOT_MIN: f64 = 1e-4;
 
 /// The LDL^T strategy: the hub-aware order, and the plain body-first order
 /// built when an early pivot is too small, or another pivot eliminated
 /// before a hub was regularised (then used from there on).
 #[derive(Debug)]
-pub struct LdltOrders {
+pub(crate) struct LdltOrders {
     fast: LdltSolver,
     plain: Option<Box<LdltSolver>>,
     use_plain: bool,
@@ -168,7 +167,7 @@ impl LdltOrders {
 
 /// The factorisation in use.
 #[derive(Debug)]
-pub enum KktSolver {
+pub(crate) enum KktSolver {
     /// Sparse LDL^T.
     Ldlt(LdltOrders),
     /// Schur complement with sparse Cholesky.

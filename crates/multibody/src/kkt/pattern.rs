@@ -9,9 +9,6 @@
 use crate::model::Model;
 use faer::sparse::SparseColMat;
 
-/// Marks an absent value slot.
-pub const NO_VALUE: u32 = u32::MAX;
-
 /// A body with at least this many neighbours in the body graph is a hub:
 /// the equations joining it to a neighbour are eliminated with that
 /// neighbour, before the hub, so that a hub with N arms costs O(N) and not
@@ -220,11 +217,6 @@ impl KktPattern {
     #[inline(always)]
     pub fn row_slots(&self, r: usize) -> &[u32] {
         self.rows.slots(r)
-    }
-
-    /// Whether any equation is eliminated early (the model has a hub).
-    pub fn has_early_rows(&self) -> bool {
-        self.early.iter().any(|&e| e)
     }
 }
 
