@@ -90,15 +90,10 @@ fn assess(built: &Built, t: f64) -> multibody::Result<(Vec<EquationRef>, Vec<Joi
     let mut state = State::initial(model);
     state.time = t;
     let mut state = state.rebind(model)?;
-    let mut ws = multibody::Workspace::new(model)?;
-    let opts = AssemblyOptions {
-        redundancy: RedundancyPolicy::DropDependentRows,
-        ..Default::default()
-    };
-    let report = assemble(model, &mut state, &mut ws, &opts)?;
-    let id = InverseDynamicsOptions {
-        redundancy: RedundancyPolicy::DropDependentRows,
-    };
+    let mut ws =
+        multibody::Workspace::new(model)?.with_redundancy(RedundancyPolicy::DropDependentRows);
+    let report = assemble(model, &mut state, &mut ws, &AssemblyOptions::default())?;
+    let id = InverseDynamicsOptions::default();
     project_velocities(model, &mut state, &mut ws, &id)?;
     let sol = inverse_dynamics(model, &mut state, &mut ws, &id)?;
     let mut joints = Vec::new();

@@ -478,7 +478,7 @@ pub fn prepare(file: &ModelFile, built: &Built) -> Result<Vec<Recorder>> {
                 ..
             } => {
                 grid_times(&format!("{path}.time"), time)?;
-                forward_options(&path, integrator, *max_step, RedundancySpec::Error)?;
+                forward_options(&path, integrator, *max_step)?;
             }
         }
         recorders.push(Recorder::new(file, built, a)?);
@@ -538,7 +538,6 @@ fn forward_options(
     path: &str,
     integrator: &IntegratorSpec,
     max_step: Option<f64>,
-    redundancy: RedundancySpec,
 ) -> Result<ForwardOptions> {
     let positive = |field: &str, v: f64| {
         if v.is_finite() && v > 0.0 {
@@ -615,7 +614,6 @@ fn forward_options(
             Some(h) => positive("max_step", h)?,
             None => f64::INFINITY,
         },
-        redundancy: policy(redundancy),
         ..ForwardOptions::default()
     })
 }
@@ -647,14 +645,10 @@ pub fn run_analysis(
             time, redundancy, ..
         } => {
             let mut state = initial_state(model, *time).map_err(failed)?;
-            let opts = AssemblyOptions {
-                redundancy: policy(*redundancy),
-                ..Default::default()
-            };
-            let report = assemble(model, &mut state, &mut ws, &opts).map_err(failed)?;
-            let id = InverseDynamicsOptions {
-                redundancy: policy(*redundancy),
-            };
+            ws.set_redundancy(policy(*redundancy));
+            let report = assemble(model, &mut state, &mut ws, &AssemblyOptions::default())
+                .map_err(failed)?;
+            let id = InverseDynamicsOptions::default();
             project_velocities(model, &mut state, &mut ws, &id).map_err(failed)?;
             let sol = inverse_dynamics(model, &mut state, &mut ws, &id).map_err(failed)?;
             recorder.record(&sol, None, &mut values).map_err(failed)?;
@@ -680,10 +674,8 @@ pub fn run_analysis(
             let times = grid_times(&format!("{path}.time"), time)?;
             let kinematic = matches!(a, AnalysisSpec::Kinematics { .. });
             let mut state = initial_state(model, times[0]).map_err(failed)?;
-            let opts = AssemblyOptions {
-                redundancy: policy(*redundancy),
-                ..Default::default()
-            };
+            ws.set_redundancy(policy(*redundancy));
+            let opts = AssemblyOptions::default();
             let report = assemble(model, &mut state, &mut ws, &opts).map_err(failed)?;
             if kinematic {
                 let rank = model.equation_count() - report.dropped.len();
@@ -697,9 +689,7 @@ pub fn run_analysis(
                     ));
                 }
             }
-            let id = InverseDynamicsOptions {
-                redundancy: policy(*redundancy),
-            };
+            let id = InverseDynamicsOptions::default();
             project_velocities(model, &mut state, &mut ws, &id).map_err(failed)?;
             let sol = inverse_dynamics(model, &mut state, &mut ws, &id).map_err(failed)?;
             recorder.record(&sol, None, &mut values).map_err(failed)?;
@@ -728,7 +718,8 @@ pub fn run_analysis(
             ..
         } => {
             let times = grid_times(&format!("{path}.time"), time)?;
-            let opts = forward_options(&path, integrator, *max_step, *redundancy)?;
+            ws.set_redundancy(policy(*redundancy));
+            let opts = forward_options(&path, integrator, *max_step)?;
             let mut state = initial_state(model, times[0]).map_err(failed)?;
             let mut error = None;
             let mut done = 0;

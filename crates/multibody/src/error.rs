@@ -44,13 +44,10 @@ pub enum Analysis {
 }
 
 impl Analysis {
-    /// Where the redundancy policy of this analysis is set.
+    /// Where the redundancy policy of this analysis is set: on the
+    /// workspace, for every analysis alike.
     pub fn redundancy_option(self) -> &'static str {
-        match self {
-            Analysis::Assembly => "AssemblyOptions::redundancy",
-            Analysis::InverseDynamics => "InverseDynamicsOptions::redundancy",
-            Analysis::ForwardDynamics => "ForwardOptions::redundancy",
-        }
+        "the workspace's policy (Workspace::set_redundancy)"
     }
 }
 
@@ -108,7 +105,7 @@ pub enum MultibodyError {
         worst: Vec<EquationRef>,
     },
     /// Constraint equations that depend on others (an over-constrained loop).
-    #[error("redundant constraints: {} equation(s) depend on the others: {}; set {} = RedundancyPolicy::DropDependentRows to solve with these rows removed (the reactions of the joints involved are then not unique)", .equations.len(), list(.equations), .analysis.redundancy_option())]
+    #[error("redundant constraints: {} equation(s) depend on the others: {}; set {} to RedundancyPolicy::DropDependentRows to solve with these rows removed (the reactions of the joints involved are then not unique)", .equations.len(), list(.equations), .analysis.redundancy_option())]
     RedundantConstraints {
         equations: Vec<EquationRef>,
         analysis: Analysis,

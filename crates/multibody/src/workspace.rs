@@ -2,6 +2,7 @@
 //! per model: the KKT pattern and factorisation, row buffers, right-hand sides.
 
 use crate::analysis::evaluate::{write_body_blocks, Metric};
+use crate::analysis::RedundancyPolicy;
 use crate::error::{MultibodyError, Result};
 use crate::joint::constraint::{Jac, Unit};
 use crate::kinematics::BodyKin;
@@ -86,6 +87,8 @@ pub struct Workspace {
     /// multipliers solved from it) and its residual (image - iterate).
     pub(crate) friction_image_prev: Vec<f64>,
     pub(crate) friction_residual_prev: Vec<f64>,
+    /// What every analysis on this workspace does with dependent equations.
+    pub(crate) redundancy: RedundancyPolicy,
 }
 
 impl Workspace {
@@ -150,10 +153,30 @@ impl Workspace {
             friction_state: vec![Default::default(); model.frictions().len()],
             friction_image_prev: vec![0.0; pattern.m],
             friction_residual_prev: vec![0.0; pattern.m],
+            redundancy: RedundancyPolicy::Error,
             pattern,
         };
         write_body_blocks(model, &mut ws, Metric::Mass);
         Ok(ws)
+    }
+
+    /// Sets what every analysis on this workspace does with dependent
+    /// equations (by default [`RedundancyPolicy::Error`]): one policy for the
+    /// assembly, the velocity projection, inverse and forward dynamics, so
+    /// that rows one analysis dropped are dropped for the next.
+    pub fn set_redundancy(&mut self, policy: RedundancyPolicy) {
+        self.redundancy = policy;
+    }
+
+    /// [`Workspace::set_redundancy`] in a chain: `Workspace::new(&m)?.with_redundancy(p)`.
+    pub fn with_redundancy(mut self, policy: RedundancyPolicy) -> Self {
+        self.redundancy = policy;
+        self
+    }
+
+    /// What the analyses on this workspace do with dependent equations.
+    pub fn redundancy(&self) -> RedundancyPolicy {
+        self.redundancy
     }
 
     /// An error unless this workspace belongs to `model`.

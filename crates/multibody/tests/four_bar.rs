@@ -35,13 +35,6 @@ use multibody::{MultibodyError, State, Workspace};
 use std::f64::consts::TAU;
 use support::{four_bar, start};
 
-fn drop_opts() -> AssemblyOptions {
-    AssemblyOptions {
-        redundancy: RedundancyPolicy::DropDependentRows,
-        ..Default::default()
-    }
-}
-
 #[test]
 fn non_redundant_four_bar_follows_freudenstein() {
     let sig = sigma();
@@ -110,24 +103,66 @@ fn four_revolute_four_bar_is_redundant_by_three_equations() {
     }
 }
 
+/// The redundancy policy is set once, on the workspace: the error names that
+/// setting, and once it is set, assembly, velocity projection, inverse
+/// dynamics, the step and forward dynamics all follow it (none of them takes
+/// a policy of its own to repeat), with the closed-form motion.
+#[test]
+fn one_policy_on_the_workspace_serves_every_analysis() {
+    let sig = sigma();
+    let m = build(Joints::FourRevolutes);
+    let mut state = State::initial(&m.model);
+    let mut ws = Workspace::new(&m.model).unwrap();
+    let opts = AssemblyOptions::default();
+    let err = assemble(&m.model, &mut state, &mut ws, &opts).expect_err("redundant");
+    assert!(
+        err.to_string().contains("Workspace::set_redundancy"),
+        "the error must name the setting that works: {err}"
+    );
+    ws.set_redundancy(RedundancyPolicy::DropDependentRows);
+    assert_eq!(ws.redundancy(), RedundancyPolicy::DropDependentRows);
+    let mut state = State::initial(&m.model);
+    let report = assemble(&m.model, &mut state, &mut ws, &opts).unwrap();
+    assert_eq!(report.dropped.len(), 3);
+    let id = InverseDynamicsOptions::default();
+    project_velocities(&m.model, &mut state, &mut ws, &id).unwrap();
+    let sol = inverse_dynamics(&m.model, &mut state, &mut ws, &id).unwrap();
+    check_solution(&m, &sol, 0, sig);
+    let dt = TAU / OMEGA / 72.0;
+    let sol = inverse_dynamics_step(&m.model, &mut state, &mut ws, dt, &opts).unwrap();
+    check_solution(&m, &sol, 1, sig);
+    let times = [dt, 2.0 * dt, 3.0 * dt];
+    let forward = ForwardOptions {
+        integrator: Integrator::generalized_alpha(dt),
+        ..Default::default()
+    };
+    let mut k = 1;
+    simulate(&m.model, &mut state, &mut ws, &forward, &times, |sol, _| {
+        check_solution(&m, sol, k, sig);
+        k += 1;
+    })
+    .unwrap();
+    assert_eq!(k, 4);
+}
+
 #[test]
 fn four_revolute_four_bar_with_dropped_rows_moves_exactly() {
     let sig = sigma();
     let m = build(Joints::FourRevolutes);
     let reference = build(Joints::Rrus);
     let mut state = State::initial(&m.model);
-    let mut ws = Workspace::new(&m.model).unwrap();
-    let report = assemble(&m.model, &mut state, &mut ws, &drop_opts()).unwrap();
+    let mut ws = Workspace::new(&m.model)
+        .unwrap()
+        .with_redundancy(RedundancyPolicy::DropDependentRows);
+    let report = assemble(&m.model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
     assert_eq!(report.dropped.len(), 3, "{:?}", report.dropped);
     assert_eq!(ws.dependent_equations().len(), 3);
     for eq in &report.dropped {
         assert!(JOINT_NAMES.contains(&eq.element.as_str()), "{eq}");
     }
-    let drop = InverseDynamicsOptions {
-        redundancy: RedundancyPolicy::DropDependentRows,
-    };
-    project_velocities(&m.model, &mut state, &mut ws, &drop).unwrap();
-    inverse_dynamics(&m.model, &mut state, &mut ws, &drop).unwrap();
+    let id = InverseDynamicsOptions::default();
+    project_velocities(&m.model, &mut state, &mut ws, &id).unwrap();
+    inverse_dynamics(&m.model, &mut state, &mut ws, &id).unwrap();
 
     let mut ref_state = State::initial(&reference.model);
     let mut ref_ws = Workspace::new(&reference.model).unwrap();
@@ -159,8 +194,14 @@ fn four_revolute_four_bar_with_dropped_rows_moves_exactly() {
     for k in 0..=steps {
         if k > 0 {
             let t = k as f64 * dt;
-            let sol =
-                inverse_dynamics_step(&m.model, &mut state, &mut ws, t, &drop_opts()).unwrap();
+            let sol = inverse_dynamics_step(
+                &m.model,
+                &mut state,
+                &mut ws,
+                t,
+                &AssemblyOptions::default(),
+            )
+            .unwrap();
             assert!(sol.assembly().unwrap().max_residual <= 1.0);
             inverse_dynamics_step(
                 &reference.model,
@@ -227,13 +268,14 @@ fn redundant_four_bar_driven_through_implicit_forward_dynamics() {
     let sig = sigma();
     let m = build(Joints::FourRevolutes);
     let mut state = State::initial(&m.model);
-    let mut ws = Workspace::new(&m.model).unwrap();
+    let mut ws = Workspace::new(&m.model)
+        .unwrap()
+        .with_redundancy(RedundancyPolicy::DropDependentRows);
     let steps = 36;
     let dt = std::f64::consts::PI / OMEGA / steps as f64;
     let times: Vec<f64> = (0..=steps).map(|k| k as f64 * dt).collect();
     let opts = ForwardOptions {
         integrator: Integrator::generalized_alpha(dt),
-        redundancy: RedundancyPolicy::DropDependentRows,
         ..Default::default()
     };
     let mut k = 0;

@@ -157,10 +157,7 @@ fn planar_four_bar_equals_the_four_revolute_one() {
     let (mut ps, mut pw) = start(&planar.model, RedundancyPolicy::Error);
     let (mut rs, mut rw) = start(&revolutes.model, drop);
     assert_eq!(rw.dependent_equations().len(), 3);
-    let drop_opts = AssemblyOptions {
-        redundancy: drop,
-        ..Default::default()
-    };
+    let drop_opts = AssemblyOptions::default();
     let f_ref = MASS.iter().sum::<f64>() * (A * OMEGA * OMEGA + G);
     let step = |m: &Mech, s: &mut State, w: &mut Workspace, t: f64, o: &AssemblyOptions| {
         inverse_dynamics_step(&m.model, s, w, t, o).unwrap();

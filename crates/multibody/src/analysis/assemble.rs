@@ -10,9 +10,30 @@ use crate::model::Model;
 use crate::state::State;
 use crate::workspace::Workspace;
 
-/// What to do with dependent (redundant) constraint equations. Every
-/// analysis takes it as an explicit option ([`AssemblyOptions::redundancy`],
-/// [`super::InverseDynamicsOptions::redundancy`], [`super::ForwardOptions::redundancy`]).
+/// What to do with dependent (redundant) constraint equations. It is the
+/// workspace's, set once with [`Workspace::set_redundancy`], and every
+/// analysis on that workspace (assembly, velocity projection, inverse and
+/// forward dynamics, the steps) follows it: rows an assembly dropped stay
+/// dropped for the analyses after it.
+///
+/// The analyses' options hold no policy of their own, so setting one there
+/// does not compile:
+///
+/// ```compile_fail
+/// use multibody::analysis::{AssemblyOptions, ForwardOptions, RedundancyPolicy};
+/// let mut options = ForwardOptions::default();
+/// options.projection.redundancy = RedundancyPolicy::DropDependentRows;
+/// ```
+///
+/// ```compile_fail
+/// use multibody::analysis::{ForwardOptions, RedundancyPolicy};
+/// let options = ForwardOptions { redundancy: RedundancyPolicy::DropDependentRows, ..Default::default() };
+/// ```
+///
+/// ```compile_fail
+/// use multibody::analysis::{InverseDynamicsOptions, RedundancyPolicy};
+/// let options = InverseDynamicsOptions { redundancy: RedundancyPolicy::DropDependentRows };
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum RedundancyPolicy {
     /// Return [`MultibodyError::RedundantConstraints`] naming them (default).
@@ -37,8 +58,6 @@ pub struct AssemblyOptions {
     pub angle_tolerance: f64,
     /// Iteration limit.
     pub max_iterations: usize,
-    /// Dependent equations.
-    pub redundancy: RedundancyPolicy,
     /// Reuse the last factorisation for the corrections (a chord method: cheap
     /// when the start is close, as in a time step), falling back to full Newton
     /// when it does not contract fast enough.
@@ -51,7 +70,6 @@ impl Default for AssemblyOptions {
             length_tolerance: 1e-11,
             angle_tolerance: 1e-12,
             max_iterations: 60,
-            redundancy: RedundancyPolicy::Error,
             reuse_factorization: false,
         }
     }
@@ -211,7 +229,8 @@ pub fn assemble(
     commit_memory(model, state, ws);
     // The rows were just evaluated at this configuration: fill and factorise.
     let dropped_before = ws.row_active.iter().filter(|a| !**a).count();
-    factorize_checked(model, state, ws, options.redundancy, Analysis::Assembly)?;
+    let policy = ws.redundancy;
+    factorize_checked(model, state, ws, policy, Analysis::Assembly)?;
     let dropped_now = ws.row_active.iter().filter(|a| !**a).count();
     Ok(AssemblyReport {
         iterations,

@@ -14,12 +14,13 @@ use crate::model::MAX_CONSTRAINT_MARKERS;
 use crate::state::State;
 use crate::workspace::Workspace;
 
-/// Options of inverse dynamics (and of the velocity projection).
+/// Options of inverse dynamics (and of the velocity projection). None at
+/// present: the redundancy policy is the workspace's
+/// ([`Workspace::set_redundancy`]), so that these analyses follow the rows an
+/// assembly dropped. Kept so that options can come without changing every call.
 #[derive(Debug, Clone, Copy, Default)]
-pub struct InverseDynamicsOptions {
-    /// Dependent equations.
-    pub redundancy: RedundancyPolicy,
-}
+#[non_exhaustive]
+pub struct InverseDynamicsOptions {}
 
 /// Makes sure the factorisation belongs to `state` and to the policy
 /// (refactorises if not).
@@ -47,16 +48,11 @@ fn factorize_for_inverse_dynamics(
     model: &Model,
     state: &State,
     ws: &mut Workspace,
-    options: &InverseDynamicsOptions,
+    _options: &InverseDynamicsOptions,
 ) -> Result<()> {
     check_objects(model, state, ws)?;
-    ensure_factorized(
-        model,
-        state,
-        ws,
-        options.redundancy,
-        Analysis::InverseDynamics,
-    )
+    let policy = ws.redundancy;
+    ensure_factorized(model, state, ws, policy, Analysis::InverseDynamics)
 }
 
 /// Replaces the velocities of `state` by the consistent velocities closest to

@@ -137,10 +137,9 @@ pub struct ForwardOptions {
     /// Largest step [s] (adaptive method).
     pub max_step: f64,
     /// Projection after every step (tolerances relative to the mechanism's
-    /// size, iterations); its `redundancy` is overridden by `redundancy`.
+    /// size, iterations). Dependent equations follow the workspace's policy
+    /// ([`Workspace::set_redundancy`]).
     pub projection: AssemblyOptions,
-    /// Dependent equations.
-    pub redundancy: RedundancyPolicy,
     /// Call the output callback after every internal step too.
     pub record_internal_steps: bool,
 }
@@ -162,7 +161,6 @@ impl Default for ForwardOptions {
                 max_iterations: 20,
                 ..Default::default()
             },
-            redundancy: RedundancyPolicy::Error,
             record_internal_steps: false,
         }
     }
@@ -668,7 +666,8 @@ pub fn simulate(
             Ok(x) => x,
             Err(cause) => {
                 stepper.restore(state, t0);
-                solve_at(model, state, ws, options.redundancy)?; // the stages overwrote its accelerations
+                let policy = ws.redundancy;
+                solve_at(model, state, ws, policy)?; // the stages overwrote its accelerations
                 if matches!(options.integrator, Integrator::Rk4 { .. }) || h_try * 0.25 < min_step {
                     return Err(integration_error(
                         state,
@@ -683,7 +682,8 @@ pub fn simulate(
         };
         if err > 1.0 {
             stepper.restore(state, t0);
-            solve_at(model, state, ws, options.redundancy)?; // the stages overwrote its accelerations
+            let policy = ws.redundancy;
+            solve_at(model, state, ws, policy)?; // the stages overwrote its accelerations
             let factor = (0.9 * err.powf(-0.2)).clamp(0.1, 0.9);
             h = h_try * factor;
             report.rejected += 1;
@@ -737,21 +737,19 @@ pub fn simulate(
 }
 
 /// The start of every integration: `state` assembled at its time with the
-/// run's projection options (and its redundancy policy), its velocities
-/// projected and its accelerations solved. Returns those options.
+/// run's projection options (under the workspace's redundancy policy), its
+/// velocities projected and its accelerations solved. Returns those options.
 pub(crate) fn consistent_start(
     model: &Model,
     state: &mut State,
     ws: &mut Workspace,
     options: &ForwardOptions,
 ) -> Result<AssemblyOptions> {
-    let start = AssemblyOptions {
-        redundancy: options.redundancy,
-        ..options.projection
-    };
+    let start = options.projection;
     assemble(model, state, ws, &start)?;
     project_velocities_factorized(model, state, ws)?;
-    solve_at(model, state, ws, options.redundancy)?;
+    let policy = ws.redundancy;
+    solve_at(model, state, ws, policy)?;
     Ok(start)
 }
 

@@ -627,13 +627,7 @@ impl GeneralizedAlpha {
 /// (the index-3 iterate satisfies them only to O(h^2)), the accelerations
 /// and multipliers of that state. The integration itself goes on from its
 /// own variables.
-fn output_state(
-    model: &Model,
-    state: &mut State,
-    ws: &mut Workspace,
-    work: &State,
-    options: &ForwardOptions,
-) -> Result<()> {
+fn output_state(model: &Model, state: &mut State, ws: &mut Workspace, work: &State) -> Result<()> {
     state.time = work.time;
     state.position_w.copy_from_slice(&work.position_w);
     state.rot_wb.copy_from_slice(&work.rot_wb);
@@ -642,13 +636,8 @@ fn output_state(
         .angular_velocity_b
         .copy_from_slice(&work.angular_velocity_b);
     state.memory.copy_from_slice(&work.memory);
-    ensure_factorized(
-        model,
-        state,
-        ws,
-        options.redundancy,
-        Analysis::ForwardDynamics,
-    )?;
+    let policy = ws.redundancy;
+    ensure_factorized(model, state, ws, policy, Analysis::ForwardDynamics)?;
     project_velocities_factorized(model, state, ws)?;
     inverse_dynamics_factorized(model, state, ws)
 }
@@ -703,7 +692,7 @@ pub(crate) fn simulate_implicit(
     while let Some(&t_out) = out_iter.peek() {
         check_output_time(t_out, ga.t0)?;
         if at_output(t_out, ga.t0) {
-            output_state(model, state, ws, &ga.work, options)?;
+            output_state(model, state, ws, &ga.work)?;
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),
@@ -809,7 +798,7 @@ pub(crate) fn simulate_implicit(
             h = step;
         }
         if options.record_internal_steps && !at_output(t_out, ga.t0) {
-            output_state(model, state, ws, &ga.work, options)?;
+            output_state(model, state, ws, &ga.work)?;
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),

@@ -191,14 +191,15 @@ pub fn motor(b: &mut ModelBuilder, joint: JointId, initial: f64, rate: f64) -> D
 /// (the accelerations not yet solved).
 pub fn projected_start_with(model: &Model, policy: RedundancyPolicy) -> (State, Workspace) {
     let mut state = State::initial(model);
-    let mut ws = Workspace::new(model).unwrap();
-    let assembly = AssemblyOptions {
-        redundancy: policy,
-        ..Default::default()
-    };
-    assemble(model, &mut state, &mut ws, &assembly).unwrap();
-    let opts = InverseDynamicsOptions { redundancy: policy };
-    project_velocities(model, &mut state, &mut ws, &opts).unwrap();
+    let mut ws = Workspace::new(model).unwrap().with_redundancy(policy);
+    assemble(model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
+    project_velocities(
+        model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
     (state, ws)
 }
 
@@ -210,8 +211,13 @@ pub fn projected_start(model: &Model) -> (State, Workspace) {
 /// The initial state assembled, projected and solved under `policy`.
 pub fn solved_start_with(model: &Model, policy: RedundancyPolicy) -> (State, Workspace) {
     let (mut state, mut ws) = projected_start_with(model, policy);
-    let opts = InverseDynamicsOptions { redundancy: policy };
-    inverse_dynamics(model, &mut state, &mut ws, &opts).unwrap();
+    inverse_dynamics(
+        model,
+        &mut state,
+        &mut ws,
+        &InverseDynamicsOptions::default(),
+    )
+    .unwrap();
     (state, ws)
 }
 
