@@ -202,7 +202,7 @@ fn four_revolute_four_bar_with_dropped_rows_moves_exactly() {
                 &AssemblyOptions::default(),
             )
             .unwrap();
-            assert!(sol.assembly().unwrap().max_residual <= 1.0);
+            assert!(sol.assembly().unwrap().max_residual_over_tolerance <= 1.0);
             inverse_dynamics_step(
                 &reference.model,
                 &mut ref_state,

@@ -34,7 +34,10 @@ fn pendulum_tension_and_reaction_over_a_swing() {
         let mut state = State::initial(&model);
         let mut ws = Workspace::new(&model).unwrap();
         let report = assemble(&model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
-        assert!(report.max_residual <= 1.0, "converged to its tolerance");
+        assert!(
+            report.max_residual_over_tolerance <= 1.0,
+            "converged to its tolerance"
+        );
         project_velocities(
             &model,
             &mut state,

@@ -82,8 +82,18 @@ pub struct AssemblyReport {
     pub iterations: usize,
     /// Numeric factorisations used.
     pub factorizations: usize,
-    /// Largest residual at the end, in units of its tolerance.
-    pub max_residual: f64,
+    /// Largest residual at the end divided by its tolerance (a length
+    /// residual by [`AssemblyOptions::length_tolerance`] times the length
+    /// scale, an angle residual by [`AssemblyOptions::angle_tolerance`]): at
+    /// most 1 once converged, above 1 only where round-off sets the floor.
+    /// A ratio, not a length or an angle:
+    ///
+    /// ```compile_fail
+    /// fn residual(report: &multibody::analysis::AssemblyReport) -> f64 {
+    ///     report.max_residual
+    /// }
+    /// ```
+    pub max_residual_over_tolerance: f64,
     /// Equations dropped as dependent (only with `DropDependentRows`).
     pub dropped: Vec<EquationRef>,
 }
@@ -235,7 +245,7 @@ pub fn assemble(
     Ok(AssemblyReport {
         iterations,
         factorizations: ws.stats.factorizations - f0,
-        max_residual: res,
+        max_residual_over_tolerance: res,
         dropped: if dropped_now > dropped_before {
             ws.dependent
                 .iter()
