@@ -112,6 +112,9 @@ fn ball_joints_at_the_centres_of_mass_of_a_hub_tree_are_independent() {
         let mut ws = Workspace::with_strategy(&model, strategy).unwrap();
         assemble(&model, &mut state, &mut ws, &AssemblyOptions::default())
             .unwrap_or_else(|e| panic!("{strategy:?}: {e}"));
-        assert!(ws.dependent_equations().is_empty(), "{strategy:?}");
+        assert!(
+            ws.dependent_equations(&model).unwrap().is_empty(),
+            "{strategy:?}"
+        );
     }
 }

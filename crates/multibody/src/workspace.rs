@@ -3,7 +3,7 @@
 
 use crate::analysis::evaluate::{write_body_blocks, Metric};
 use crate::analysis::RedundancyPolicy;
-use crate::error::{MultibodyError, Result};
+use crate::error::{EquationRef, MultibodyError, Result};
 use crate::joint::constraint::{Jac, Unit};
 use crate::kinematics::BodyKin;
 use crate::kkt::{KktPattern, KktSolver, KktStrategy};
@@ -193,9 +193,23 @@ impl Workspace {
     }
 
     /// Equations found dependent on the others (empty for a mechanism
-    /// without redundant constraints).
-    pub fn dependent_equations(&self) -> &[usize] {
-        &self.dependent
+    /// without redundant constraints), named as the errors name them: the
+    /// joint or element, the equation's row within it and its description
+    /// (`value` is 0). An error if this workspace is not `model`'s. Not bare
+    /// row numbers of the KKT system:
+    ///
+    /// ```compile_fail
+    /// fn rows(ws: &multibody::Workspace) -> &[usize] {
+    ///     ws.dependent_equations()
+    /// }
+    /// ```
+    pub fn dependent_equations(&self, model: &Model) -> Result<Vec<EquationRef>> {
+        self.check(model)?;
+        Ok(self
+            .dependent
+            .iter()
+            .map(|&r| model.equation_ref(r, 0.0))
+            .collect())
     }
 
     /// Operation counters since creation.

@@ -156,7 +156,9 @@ fn four_revolute_four_bar_with_dropped_rows_moves_exactly() {
         .with_redundancy(RedundancyPolicy::DropDependentRows);
     let report = assemble(&m.model, &mut state, &mut ws, &AssemblyOptions::default()).unwrap();
     assert_eq!(report.dropped.len(), 3, "{:?}", report.dropped);
-    assert_eq!(ws.dependent_equations().len(), 3);
+    // The workspace names the dependent equations as the report and the
+    // errors do: the loop joints' out-of-plane rows (see the header).
+    assert_eq!(ws.dependent_equations(&m.model).unwrap(), report.dropped);
     for eq in &report.dropped {
         assert!(JOINT_NAMES.contains(&eq.element.as_str()), "{eq}");
     }
@@ -217,7 +219,7 @@ fn four_revolute_four_bar_with_dropped_rows_moves_exactly() {
         let ref_sol = Solution::of(&reference.model, &ref_state, &ref_ws).unwrap();
         let ref_torque = ref_sol.driver_effort(reference.motor).unwrap();
         close("torque vs (a)", k, torque, ref_torque, 1e-9 * f_ref * B);
-        assert_eq!(ws.dependent_equations().len(), 3);
+        assert_eq!(ws.dependent_equations(&m.model).unwrap().len(), 3);
         for (j, rj) in m.joints.iter().zip(reference.joints) {
             let r = sol.joint_reaction(*j, Frame::World).unwrap();
             assert!(!r.unique, "joint reactions must say they are not unique");
@@ -285,6 +287,6 @@ fn redundant_four_bar_driven_through_implicit_forward_dynamics() {
     })
     .unwrap();
     assert_eq!(k, times.len());
-    assert_eq!(ws.dependent_equations().len(), 3);
+    assert_eq!(ws.dependent_equations(&m.model).unwrap().len(), 3);
     println!("{report:?}");
 }

@@ -54,7 +54,7 @@ fn wrap(a: f64) -> f64 {
 fn start(model: &Model, policy: RedundancyPolicy) -> (State, Workspace) {
     let (state, ws) = solved_start_with(model, policy);
     if policy == RedundancyPolicy::Error {
-        assert!(ws.dependent_equations().is_empty());
+        assert!(ws.dependent_equations(model).unwrap().is_empty());
     }
     (state, ws)
 }
@@ -156,7 +156,7 @@ fn planar_four_bar_equals_the_four_revolute_one() {
     let drop = RedundancyPolicy::DropDependentRows;
     let (mut ps, mut pw) = start(&planar.model, RedundancyPolicy::Error);
     let (mut rs, mut rw) = start(&revolutes.model, drop);
-    assert_eq!(rw.dependent_equations().len(), 3);
+    assert_eq!(rw.dependent_equations(&revolutes.model).unwrap().len(), 3);
     let drop_opts = AssemblyOptions::default();
     let f_ref = MASS.iter().sum::<f64>() * (A * OMEGA * OMEGA + G);
     let step = |m: &Mech, s: &mut State, w: &mut Workspace, t: f64, o: &AssemblyOptions| {

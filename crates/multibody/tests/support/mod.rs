@@ -75,7 +75,7 @@ pub fn at(k: usize, what: &str) -> String {
 /// are unique), with velocities and accelerations solved.
 pub fn start(model: &Model) -> (State, Workspace) {
     let (state, ws) = solved_start(model);
-    assert!(ws.dependent_equations().is_empty());
+    assert!(ws.dependent_equations(model).unwrap().is_empty());
     (state, ws)
 }
 
