@@ -9,9 +9,9 @@ use multibody::force::{
 };
 use multibody::math::{frame_from_z_axis, Interpolation, Mat3, Table};
 use multibody::{
-    Body, BodyId, CouplerTerm, DrivenCoordinate, DriverId, ForceElement, FrictionGeometry,
-    GearPair, JointFriction, JointId, JointKind, MarkerId, Model, ModelBuilder, MotionProfile,
-    MultibodyError, Rot, Vec3,
+    Body, BodyId, CouplerTerm, DrivenCoordinate, DriverId, ForceElement, FrictionContact,
+    FrictionGeometry, GearPair, JointFriction, JointId, JointKind, MarkerId, Model, ModelBuilder,
+    MotionProfile, MultibodyError, Rot, Vec3,
 };
 use nalgebra::{Quaternion, Rotation3, UnitQuaternion};
 use std::collections::HashMap;
@@ -257,32 +257,6 @@ fn load_frame(f: LoadFrameSpec) -> LoadFrame {
         LoadFrameSpec::World => LoadFrame::World,
         LoadFrameSpec::Marker => LoadFrame::Marker,
     }
-}
-
-fn pair_kind(j: &JointSpec) -> Option<(JointKind, &PairJoint)> {
-    // Each two-marker variant is the built-in kind of the same name.
-    macro_rules! same_name {
-        ($($kind:ident),+) => {
-            match j {
-                $(JointSpec::$kind(p) => (JointKind::$kind, p),)+
-                _ => return None,
-            }
-        };
-    }
-    Some(same_name!(
-        Ball,
-        Revolute,
-        Prismatic,
-        Universal,
-        Cylindrical,
-        Fixed,
-        Planar,
-        InLine,
-        InPlane,
-        Orientation,
-        ParallelAxes,
-        Perpendicular
-    ))
 }
 
 /// Builds the model of `file`; without its drivers when `with_drivers` is
@@ -575,21 +549,18 @@ pub fn joint_friction(path: &str, kind: &str, f: &FrictionSpec) -> Result<JointF
             format!("must be positive and finite, got {transition_speed} m/s"),
         ));
     }
-    // The contacts each kind takes, its own first.
-    let contacts: &[ContactSpec] = match kind {
-        "revolute" | "cylindrical" => &[ContactSpec::Pin, ContactSpec::Sleeve],
-        "ball" => &[ContactSpec::Ball, ContactSpec::LoadedBall],
-        "prismatic" => &[ContactSpec::Slider, ContactSpec::Sleeve],
-        "gear" => &[ContactSpec::Mesh],
-        _ => {
-            return Err(invalid(
-                path,
-                format!(
-                    "a {kind} joint takes no friction; friction fits revolute and cylindrical joints (a pin or a sleeve), ball joints (a ball or a loaded ball), prismatic joints (a slider or a sleeve) and gears (a mesh)"
-                ),
-            ))
-        }
-    };
+    // The contacts the kind takes, its own first.
+    let contacts = friction_contacts(kind);
+    if contacts.is_empty() {
+        return Err(invalid(
+            path,
+            format!(
+                "a {kind} joint takes no friction; friction fits {}",
+                friction_kinds()
+            ),
+        ));
+    }
+    let contacts: Vec<ContactSpec> = contacts.iter().map(|&c| ContactSpec::from(c)).collect();
     let contact = f.contact.unwrap_or(contacts[0]);
     if !contacts.contains(&contact) {
         return Err(invalid(
@@ -710,6 +681,45 @@ pub fn friction_table(law: &JointFriction) -> FrictionSpec {
     }
 }
 
+/// The contacts a joint of kind `kind` (its `type` in the file) may have,
+/// its default first: the library's own list for the kind.
+fn friction_contacts(kind: &str) -> &'static [FrictionContact] {
+    if kind == "gear" {
+        return multibody::joint::gear::FRICTION_CONTACTS;
+    }
+    JointKind::ALL
+        .iter()
+        .find(|k| k.type_name() == kind)
+        .map_or(&[], |k| k.friction_contacts())
+}
+
+/// The joint kinds that take friction and their contacts, for messages:
+/// "revolute joints (a pin or a sleeve), ... and gears (a mesh)".
+fn friction_kinds() -> String {
+    let mut kinds: Vec<String> = JointKind::ALL
+        .iter()
+        .filter(|k| !k.friction_contacts().is_empty())
+        .map(|k| (format!("{} joints", k.type_name()), k.friction_contacts()))
+        .chain([(
+            "gears".to_string(),
+            multibody::joint::gear::FRICTION_CONTACTS,
+        )])
+        .map(|(kind, contacts)| {
+            let contacts: Vec<&str> = contacts
+                .iter()
+                .map(|&c| contact_name(ContactSpec::from(c)))
+                .collect();
+            format!("{kind} ({})", contacts.join(" or "))
+        })
+        .collect();
+    let last = kinds.pop().unwrap_or_default();
+    if kinds.is_empty() {
+        last
+    } else {
+        format!("{} and {last}", kinds.join(", "))
+    }
+}
+
 /// A contact's name in messages, with its article.
 fn contact_name(c: ContactSpec) -> &'static str {
     match c {
@@ -756,7 +766,7 @@ fn add_constraint(
     z_w: &dyn Fn(&str) -> Vec3,
 ) -> Result<JointId> {
     let file = names.file;
-    if let Some((kind, p)) = pair_kind(s) {
+    if let Some((kind, p)) = s.pair_kind() {
         let mi = names.marker(format!("{path}.marker_i"), &p.marker_i)?;
         let mj = names.marker(format!("{path}.marker_j"), &p.marker_j)?;
         let (bi, bj) = (

@@ -11,6 +11,7 @@
 //! body). A joint's reaction is the action ON the body of marker_i BY the
 //! body of marker_j.
 
+use multibody::{FrictionContact, JointKind};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -244,6 +245,19 @@ pub enum ContactSpec {
     Mesh,
 }
 
+impl From<FrictionContact> for ContactSpec {
+    fn from(c: FrictionContact) -> Self {
+        match c {
+            FrictionContact::Pin => ContactSpec::Pin,
+            FrictionContact::Sleeve => ContactSpec::Sleeve,
+            FrictionContact::Ball => ContactSpec::Ball,
+            FrictionContact::LoadedBall => ContactSpec::LoadedBall,
+            FrictionContact::Slider => ContactSpec::Slider,
+            FrictionContact::Mesh => ContactSpec::Mesh,
+        }
+    }
+}
+
 /// A gear pair on a carrier.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -333,90 +347,70 @@ pub struct DifferentialJoint {
     pub carrier: String,
 }
 
-/// A joint of any built-in kind, tagged by `type`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(tag = "type", rename_all = "snake_case")]
-pub enum JointSpec {
-    /// Spherical joint: origins coincide (3 equations).
-    Ball(PairJoint),
-    /// Origins coincide, z axes aligned; free rotation about z_j (5).
-    Revolute(PairJoint),
-    /// Free translation along z_j, no rotation (5).
-    Prismatic(PairJoint),
-    /// Origins coincide, z_i perpendicular to z_j (4).
-    Universal(PairJoint),
-    /// Free rotation about and translation along z_j (4).
-    Cylindrical(PairJoint),
-    /// No relative motion (6).
-    Fixed(PairJoint),
-    /// The xy planes coincide: coordinates x, y, rotation (3).
-    Planar(PairJoint),
-    /// Origin i on the z axis of j (2).
-    InLine(PairJoint),
-    /// Origin i in the xy plane of j (1).
-    InPlane(PairJoint),
-    /// Same orientation (3).
-    Orientation(PairJoint),
-    /// z_i parallel to z_j (2).
-    ParallelAxes(PairJoint),
-    /// z_i perpendicular to z_j (1).
-    Perpendicular(PairJoint),
-    /// A gear pair on a carrier (1).
-    Gear(GearJoint),
-    /// A linear relation of joint coordinates (1).
-    Coupler(CouplerJoint),
-    /// Rack and pinion (1).
-    RackAndPinion(RackAndPinionJoint),
-    /// Screw (1).
-    Screw(ScrewJoint),
-    /// Differential (1).
-    Differential(DifferentialJoint),
-}
+/// [`JointSpec`], with one variant per built-in two-marker kind of
+/// [`multibody::builtin_joint_kinds!`] (its `type` the kind's
+/// [`JointKind::type_name`]), and what lists those variants.
+macro_rules! joint_spec {
+    ($($variant:ident $module:ident $doc:literal),+) => {
+        /// A joint of any built-in kind, tagged by `type`.
+        #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+        #[serde(tag = "type", rename_all = "snake_case")]
+        pub enum JointSpec {
+            $(
+                #[doc = $doc]
+                $variant(PairJoint),
+            )+
+            /// A gear pair on a carrier (1).
+            Gear(GearJoint),
+            /// A linear relation of joint coordinates (1).
+            Coupler(CouplerJoint),
+            /// Rack and pinion (1).
+            RackAndPinion(RackAndPinionJoint),
+            /// Screw (1).
+            Screw(ScrewJoint),
+            /// Differential (1).
+            Differential(DifferentialJoint),
+        }
 
-/// `Some(expr)` of the two-marker variant's fields bound to `p`, `None`
-/// for the others: the two-marker kinds, listed once for `pair` and
-/// `pair_mut`.
-macro_rules! two_marker_variants {
-    ($joint:expr, $p:ident => $e:expr) => {
-        match $joint {
-            JointSpec::Ball($p)
-            | JointSpec::Revolute($p)
-            | JointSpec::Prismatic($p)
-            | JointSpec::Universal($p)
-            | JointSpec::Cylindrical($p)
-            | JointSpec::Fixed($p)
-            | JointSpec::Planar($p)
-            | JointSpec::InLine($p)
-            | JointSpec::InPlane($p)
-            | JointSpec::Orientation($p)
-            | JointSpec::ParallelAxes($p)
-            | JointSpec::Perpendicular($p) => Some($e),
-            _ => None,
+        impl JointSpec {
+            /// A two-marker joint of `kind` with the fields `p`.
+            pub fn two_marker(kind: JointKind, p: PairJoint) -> JointSpec {
+                match kind {
+                    $(JointKind::$variant => JointSpec::$variant(p),)+
+                }
+            }
+
+            /// The built-in kind and fields of a two-marker joint (`None`
+            /// for gears and couplings).
+            pub fn pair_kind(&self) -> Option<(JointKind, &PairJoint)> {
+                match self {
+                    $(JointSpec::$variant(p) => Some((JointKind::$variant, p)),)+
+                    _ => None,
+                }
+            }
+
+            /// [`JointSpec::pair`], to change.
+            pub fn pair_mut(&mut self) -> Option<&mut PairJoint> {
+                match self {
+                    $(JointSpec::$variant(p) => Some(p),)+
+                    _ => None,
+                }
+            }
         }
     };
 }
+multibody::builtin_joint_kinds!(joint_spec);
 
 impl JointSpec {
     /// The kind's name, as `type` in the file.
     pub fn kind_name(&self) -> &'static str {
         match self {
-            JointSpec::Ball(_) => "ball",
-            JointSpec::Revolute(_) => "revolute",
-            JointSpec::Prismatic(_) => "prismatic",
-            JointSpec::Universal(_) => "universal",
-            JointSpec::Cylindrical(_) => "cylindrical",
-            JointSpec::Fixed(_) => "fixed",
-            JointSpec::Planar(_) => "planar",
-            JointSpec::InLine(_) => "in_line",
-            JointSpec::InPlane(_) => "in_plane",
-            JointSpec::Orientation(_) => "orientation",
-            JointSpec::ParallelAxes(_) => "parallel_axes",
-            JointSpec::Perpendicular(_) => "perpendicular",
             JointSpec::Gear(_) => "gear",
             JointSpec::Coupler(_) => "coupler",
             JointSpec::RackAndPinion(_) => "rack_and_pinion",
             JointSpec::Screw(_) => "screw",
             JointSpec::Differential(_) => "differential",
+            _ => self.pair_kind().map_or("", |(k, _)| k.type_name()),
         }
     }
 
@@ -439,12 +433,7 @@ impl JointSpec {
 
     /// The two-marker joint's fields (`None` for gears and couplings).
     pub fn pair(&self) -> Option<&PairJoint> {
-        two_marker_variants!(self, p => p)
-    }
-
-    /// [`JointSpec::pair`], to change.
-    pub fn pair_mut(&mut self) -> Option<&mut PairJoint> {
-        two_marker_variants!(self, p => p)
+        self.pair_kind().map(|(_, p)| p)
     }
 
     /// The joint's name.

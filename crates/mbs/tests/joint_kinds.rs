@@ -24,26 +24,12 @@ fn one_joint(kind: &str) -> String {
         + &joint(kind, "j", "on_b", "origin")
 }
 
-/// The file's kind names are the library's kinds, with their equation
-/// counts and coordinates.
+/// Every built-in kind is a file `type` of the name the library gives it,
+/// and builds the library's joint, with its equation count.
 #[test]
 fn two_marker_kinds_build_the_library_joints() {
-    let names = [
-        ("ball", JointKind::Ball),
-        ("revolute", JointKind::Revolute),
-        ("prismatic", JointKind::Prismatic),
-        ("universal", JointKind::Universal),
-        ("cylindrical", JointKind::Cylindrical),
-        ("fixed", JointKind::Fixed),
-        ("planar", JointKind::Planar),
-        ("in_line", JointKind::InLine),
-        ("in_plane", JointKind::InPlane),
-        ("orientation", JointKind::Orientation),
-        ("parallel_axes", JointKind::ParallelAxes),
-        ("perpendicular", JointKind::Perpendicular),
-    ];
-    assert_eq!(names.len(), JointKind::ALL.len());
-    for (name, kind) in names {
+    for kind in JointKind::ALL {
+        let name = kind.type_name();
         let file = parse(&one_joint(name), Format::Toml).unwrap();
         let built = mbs::build::build(&file, true).unwrap();
         let j = &built.model.joints()[0];
@@ -98,5 +84,86 @@ fn screw_and_differential_relations_hold() {
     );
     for k in 0..t.len() {
         assert!((c[k] - 1.5 * t[k]).abs() < 1e-12, "{} at {}", c[k], t[k]);
+    }
+}
+
+/// The rows of the markdown table of `doc` whose header starts with
+/// `header`: the cells of each row, trimmed.
+fn doc_table(doc: &str, header: &str) -> Vec<Vec<String>> {
+    let path = format!("{}/../../docs/{doc}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let start = text
+        .find(header)
+        .unwrap_or_else(|| panic!("{doc} has no table `{header}`"));
+    text[start..]
+        .lines()
+        .skip(2)
+        .take_while(|l| l.starts_with('|'))
+        .map(|l| {
+            l.trim_matches('|')
+                .split('|')
+                .map(|c| c.trim().to_string())
+                .collect()
+        })
+        .collect()
+}
+
+/// The kinds named in backticks in a cell ("`revolute`, `cylindrical`").
+fn named(cell: &str) -> Vec<&str> {
+    cell.split('`').skip(1).step_by(2).collect()
+}
+
+/// The joint tables of docs/api.md and docs/model-files.md list every
+/// built-in two-marker kind once, in the library's order, with its
+/// equation count; the friction table gives each contact the kinds that
+/// take it (in any order), and marks the kinds whose default it is.
+#[test]
+fn docs_list_every_joint_kind() {
+    for (doc, header) in [
+        ("api.md", "| shortcut | equations |"),
+        ("model-files.md", "| `type` | equations |"),
+    ] {
+        let rows: Vec<(String, String)> = doc_table(doc, header)
+            .into_iter()
+            .map(|r| (named(&r[0]).join(","), r[1].clone()))
+            .filter(|(n, _)| JointKind::ALL.iter().any(|k| k.type_name() == n))
+            .collect();
+        let kinds: Vec<(String, String)> = JointKind::ALL
+            .iter()
+            .map(|k| (k.type_name().to_string(), k.equation_count().to_string()))
+            .collect();
+        assert_eq!(rows, kinds, "{doc}: the table of joint kinds");
+    }
+    let contacts = doc_table("model-files.md", "| `contact` | joints |");
+    assert_eq!(contacts.len(), multibody::FrictionContact::ALL.len());
+    for row in contacts {
+        let contact = named(&row[0])[0].replace('_', " ");
+        let c = *multibody::FrictionContact::ALL
+            .iter()
+            .find(|c| c.name() == contact)
+            .unwrap_or_else(|| panic!("model-files.md: no contact `{contact}`"));
+        let lists = JointKind::ALL
+            .iter()
+            .map(|k| (k.type_name(), k.friction_contacts()))
+            .chain([("gear", multibody::joint::gear::FRICTION_CONTACTS)]);
+        let (mut takes, mut own) = (Vec::new(), Vec::new());
+        for (kind, list) in lists {
+            if list.contains(&c) {
+                takes.push(kind);
+            }
+            if list.first() == Some(&c) {
+                own.push(kind);
+            }
+        }
+        let mut listed = named(&row[1]);
+        listed.sort_unstable();
+        takes.sort_unstable();
+        assert_eq!(listed, takes, "model-files.md: the kinds of {contact}");
+        let marked = row[1].contains("(its own)") || row[1].contains("(their own)");
+        assert_eq!(
+            marked,
+            !own.is_empty(),
+            "model-files.md: {contact}'s default"
+        );
     }
 }

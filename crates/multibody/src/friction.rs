@@ -42,6 +42,48 @@
 use crate::error::{MultibodyError, Result};
 use crate::math::Vec3;
 
+/// The kind of contact of a [`FrictionGeometry`], without its dimensions:
+/// what a joint kind declares it can carry (its `FRICTION_CONTACTS`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FrictionContact {
+    /// [`FrictionGeometry::Pin`].
+    Pin,
+    /// [`FrictionGeometry::Sleeve`].
+    Sleeve,
+    /// [`FrictionGeometry::Ball`].
+    Ball,
+    /// [`FrictionGeometry::LoadedBall`].
+    LoadedBall,
+    /// [`FrictionGeometry::Slider`].
+    Slider,
+    /// [`FrictionGeometry::Mesh`].
+    Mesh,
+}
+
+impl FrictionContact {
+    /// Every contact.
+    pub const ALL: [FrictionContact; 6] = [
+        FrictionContact::Pin,
+        FrictionContact::Sleeve,
+        FrictionContact::Ball,
+        FrictionContact::LoadedBall,
+        FrictionContact::Slider,
+        FrictionContact::Mesh,
+    ];
+
+    /// Its name in messages ("loaded ball").
+    pub fn name(self) -> &'static str {
+        match self {
+            FrictionContact::Pin => "pin",
+            FrictionContact::Sleeve => "sleeve",
+            FrictionContact::Ball => "ball",
+            FrictionContact::LoadedBall => "loaded ball",
+            FrictionContact::Slider => "slider",
+            FrictionContact::Mesh => "mesh",
+        }
+    }
+}
+
 /// The joint geometry that turns a reaction into a normal load.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum FrictionGeometry {
@@ -113,6 +155,20 @@ pub struct JointFriction {
     pub geometry: FrictionGeometry,
 }
 
+impl FrictionGeometry {
+    /// Its kind of contact.
+    pub fn contact(&self) -> FrictionContact {
+        match self {
+            FrictionGeometry::Pin { .. } => FrictionContact::Pin,
+            FrictionGeometry::Ball { .. } => FrictionContact::Ball,
+            FrictionGeometry::Slider { .. } => FrictionContact::Slider,
+            FrictionGeometry::Sleeve { .. } => FrictionContact::Sleeve,
+            FrictionGeometry::LoadedBall { .. } => FrictionContact::LoadedBall,
+            FrictionGeometry::Mesh { .. } => FrictionContact::Mesh,
+        }
+    }
+}
+
 impl JointFriction {
     /// Checks the values; the error names the parameter.
     pub(crate) fn validate(&self, name: &str) -> Result<()> {
@@ -168,26 +224,27 @@ impl JointFriction {
         self.mu_dynamic + (self.mu_static - self.mu_dynamic) * (-x * x).exp()
     }
 
-    /// Which joint kinds this geometry fits.
-    pub(crate) fn fits(&self, kind: &str) -> bool {
-        matches!(
-            (self.geometry, kind),
-            (FrictionGeometry::Pin { .. }, "revolute" | "cylindrical")
-                | (
-                    FrictionGeometry::Sleeve { .. },
-                    "revolute" | "cylindrical" | "prismatic"
-                )
-                | (
-                    FrictionGeometry::Ball { .. } | FrictionGeometry::LoadedBall { .. },
-                    "ball"
-                )
-                | (FrictionGeometry::Slider { .. }, "prismatic")
-                | (FrictionGeometry::Mesh { .. }, "gear")
-        )
+    /// The joint kinds each contact fits, for error messages ("pin:
+    /// revolute, cylindrical; ..."), from the kinds' own lists.
+    pub(crate) fn fits_listing() -> String {
+        let kinds = crate::joint::JointKind::ALL
+            .iter()
+            .map(|k| (k.type_name(), k.friction_contacts()))
+            .chain([("gear", crate::joint::gear::FRICTION_CONTACTS)]);
+        let kinds: Vec<_> = kinds.collect();
+        FrictionContact::ALL
+            .iter()
+            .map(|c| {
+                let fit: Vec<&str> = kinds
+                    .iter()
+                    .filter(|(_, cs)| cs.contains(c))
+                    .map(|(k, _)| *k)
+                    .collect();
+                format!("{}: {}", c.name(), fit.join(", "))
+            })
+            .collect::<Vec<_>>()
+            .join("; ")
     }
-
-    /// The joint kinds each geometry fits, for error messages.
-    pub(crate) const FITS: &'static str = "pin: revolute or cylindrical; sleeve: revolute, cylindrical or prismatic; ball and loaded ball: ball; slider: prismatic; mesh: gear";
 
     /// The friction at a joint: from the reaction on body i (`force_w`,
     /// `torque_w` about the joint point), the relative motion at the point

@@ -27,7 +27,7 @@ pub mod workspace;
 pub use analysis::{Solution, SolutionStamp};
 pub use error::{EquationRef, MultibodyError, Result};
 pub use force::{Force, ForceElement, VectorFn};
-pub use friction::{FrictionGeometry, FrictionState, JointFriction};
+pub use friction::{FrictionContact, FrictionGeometry, FrictionState, JointFriction};
 pub use joint::{
     Constraint, ConstraintInput, ConstraintRows, Coordinate, CoordinateRow, CouplerTerm,
     DrivenCoordinate, Equation, GearPair, Jac, JointKind, MarkerPair, MotionProfile, Need, Row2,

@@ -12,6 +12,7 @@ two_marker_joint! {
         Equation::length("ball: origins coincide along world z"),
     ],
     needs_marker_axes: false,
+    friction: [Ball, LoadedBall],
     evaluate(pair, rows) {
         pair.put_origins_coincide(rows, 0);
     }

@@ -305,6 +305,12 @@ pub trait Constraint: Send + Sync + Debug + 'static {
     fn needs_marker_axes(&self) -> bool {
         true
     }
+    /// The contacts a friction element on this joint may have
+    /// ([`crate::ModelBuilder::add_friction`] refuses others), its default
+    /// first; none by default.
+    fn friction_contacts(&self) -> &'static [crate::friction::FrictionContact] {
+        &[]
+    }
     /// Scalar parameters the evaluation reads through [`ConstraintInput::params`]
     /// (names and values), so that sensitivities can be taken with respect to them.
     fn parameters(&self) -> Vec<(&'static str, f64)> {
@@ -356,6 +362,8 @@ pub trait DynConstraint: Send + Sync + Debug {
     fn equations(&self) -> &[Equation];
     /// See [`Constraint::needs_marker_axes`].
     fn needs_marker_axes(&self) -> bool;
+    /// See [`Constraint::friction_contacts`].
+    fn friction_contacts(&self) -> &'static [crate::friction::FrictionContact];
     /// See [`Constraint::parameters`].
     fn parameters(&self) -> Vec<(&'static str, f64)>;
     /// [`Constraint::evaluate`] in `f64`.
@@ -391,6 +399,9 @@ impl<C: Constraint> DynConstraint for C {
     }
     fn needs_marker_axes(&self) -> bool {
         Constraint::needs_marker_axes(self)
+    }
+    fn friction_contacts(&self) -> &'static [crate::friction::FrictionContact] {
+        Constraint::friction_contacts(self)
     }
     fn parameters(&self) -> Vec<(&'static str, f64)> {
         Constraint::parameters(self)

@@ -17,6 +17,7 @@ two_marker_joint! {
         Coordinate::angle("rotation") => pair.twist(),
         Coordinate::length("translation") => pair.displacement(&pair.mj.z_w()),
     ],
+    friction: [Pin, Sleeve],
     evaluate(pair, rows) {
         pair.put_origin_on_z_axis(rows, 0);
         pair.put_z_axes_parallel(rows, 2);

@@ -13,6 +13,7 @@ two_marker_joint! {
         Equation::angle("fixed: z_i perpendicular to y_j"),
         Equation::angle("fixed: y_i perpendicular to x_j"),
     ],
+    friction: [],
     evaluate(pair, rows) {
         pair.put_origins_coincide(rows, 0);
         pair.put_same_orientation(rows, 3);

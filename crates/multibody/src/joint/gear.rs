@@ -99,9 +99,16 @@ impl Gear {
     }
 }
 
+/// The contacts a friction element on a gear pair may have.
+pub const FRICTION_CONTACTS: &[crate::friction::FrictionContact] =
+    &[crate::friction::FrictionContact::Mesh];
+
 impl Constraint for Gear {
     fn kind(&self) -> &'static str {
         "gear"
+    }
+    fn friction_contacts(&self) -> &'static [crate::friction::FrictionContact] {
+        FRICTION_CONTACTS
     }
     fn markers(&self) -> &[MarkerId] {
         &self.markers

@@ -13,6 +13,7 @@ two_marker_joint! {
         Equation::length("in-line: origin i on axis z_j (along y_j)"),
     ],
     coordinates(pair): [Coordinate::length("translation") => pair.displacement(&pair.mj.z_w())],
+    friction: [],
     evaluate(pair, rows) {
         pair.put_origin_on_z_axis(rows, 0);
     }

@@ -11,6 +11,7 @@ two_marker_joint! {
         Coordinate::length("x") => pair.displacement(&pair.mj.x_w()),
         Coordinate::length("y") => pair.displacement(&pair.mj.y_w()),
     ],
+    friction: [],
     evaluate(pair, rows) {
         rows.put(0, &pair.along_j(&pair.mj.z_w()));
     }

@@ -14,13 +14,16 @@
 ///     equations: [Equation::length("kind: ..."), ...],
 ///     coordinates(pair): [Coordinate::angle("rotation") => pair.twist(), ...],
 ///     needs_marker_axes: false,
+///     friction: [Pin, Sleeve],
 ///     evaluate(pair, rows) { pair.put_origins_coincide(rows, 0); ... }
 /// }
 /// ```
 ///
-/// (coordinates and `needs_marker_axes` optional). It writes the module's
-/// `EQUATIONS` and `COORDINATES`, the struct over a [`MarkerPair`] with
-/// `new`, and its [`Constraint`] impl, in which `pair` is the input's
+/// (coordinates and `needs_marker_axes` optional; `friction` lists the
+/// [`FrictionContact`]s a friction element on the joint may have, its
+/// default first, `[]` for none). It writes the module's `EQUATIONS`,
+/// `COORDINATES` and `FRICTION_CONTACTS`, the struct over a [`MarkerPair`]
+/// with `new`, and its [`Constraint`] impl, in which `pair` is the input's
 /// [`primitives::MarkerPairKin`] and coordinate `k` the `k`-th expression.
 macro_rules! two_marker_joint {
     (
@@ -29,8 +32,13 @@ macro_rules! two_marker_joint {
         equations: [$($equation:expr),+ $(,)?],
         $(coordinates($coordinate_pair:ident): [$($coordinate:expr => $value:expr),+ $(,)?],)?
         $(needs_marker_axes: $needs_marker_axes:literal,)?
+        friction: [$($contact:ident),* $(,)?],
         evaluate($pair:ident, $rows:ident) $evaluate:block
     ) => {
+        /// The contacts a friction element on this joint may have, its default first.
+        pub const FRICTION_CONTACTS: &[$crate::friction::FrictionContact] =
+            &[$($crate::friction::FrictionContact::$contact),*];
+
         /// What each equation says.
         pub const EQUATIONS: [$crate::joint::Equation; [$(stringify!($equation)),+].len()] =
             [$($equation),+];
@@ -66,6 +74,9 @@ macro_rules! two_marker_joint {
             }
             fn equations(&self) -> &[$crate::joint::Equation] {
                 &EQUATIONS
+            }
+            fn friction_contacts(&self) -> &'static [$crate::friction::FrictionContact] {
+                FRICTION_CONTACTS
             }
             $(
                 fn needs_marker_axes(&self) -> bool {
@@ -104,23 +115,50 @@ macro_rules! two_marker_joint {
     };
 }
 
-pub mod ball;
+/// The built-in two-marker joint kinds, each once: its [`JointKind`]
+/// variant, its module (the file `joint/<module>.rs`, written with
+/// `two_marker_joint!`: equations, coordinates, friction contacts, struct
+/// `<Variant>`) and its doc. The module's name is the kind's `type` in
+/// model files and the [`crate::ModelBuilder`] method that adds it.
+///
+/// Everything that lists the kinds is written from this table by a macro
+/// that takes `$($variant:ident $module:ident $doc:literal),+`: the module
+/// declarations, [`JointKind`] and [`JointKind::ALL`], the builder's
+/// methods here, the model files' joint types in the `mbs` crate. Adding a
+/// kind is one new file and one line here (docs/api.md walks through it);
+/// nothing else can be forgotten, since nothing else lists the kinds.
+#[macro_export]
+macro_rules! builtin_joint_kinds {
+    ($callback:ident) => {
+        $callback! {
+            Ball ball "Spherical joint: origins coincide (3 equations).",
+            Revolute revolute "Revolute joint about the markers' z axes (5 equations).",
+            Prismatic prismatic "Prismatic joint along the markers' z axes (5 equations).",
+            Universal universal "Universal joint with arms z_i and z_j (4 equations).",
+            Cylindrical cylindrical "Cylindrical joint along and about the markers' z axes (4 equations).",
+            Fixed fixed "Fixed joint: no relative motion (6 equations).",
+            Planar planar "Planar joint: the markers' xy planes coincide (3 equations).",
+            InLine in_line "In-line primitive: origin i on the z axis of j (2 equations).",
+            InPlane in_plane "In-plane primitive: origin i in the xy plane of j (1 equation).",
+            Orientation orientation "Orientation primitive: same orientation of both markers (3 equations).",
+            ParallelAxes parallel_axes "Parallel-axes primitive: z_i parallel to z_j (2 equations).",
+            Perpendicular perpendicular "Perpendicular primitive: z_i perpendicular to z_j (1 equation)."
+        }
+    };
+}
+
+/// The built-in kinds' modules.
+macro_rules! joint_modules {
+    ($($variant:ident $module:ident $doc:literal),+) => {
+        $(pub mod $module;)+
+    };
+}
+builtin_joint_kinds!(joint_modules);
 pub mod constraint;
 pub mod coupler;
-pub mod cylindrical;
 pub mod driver;
-pub mod fixed;
 pub mod gear;
-pub mod in_line;
-pub mod in_plane;
-pub mod orientation;
-pub mod parallel_axes;
-pub mod perpendicular;
-pub mod planar;
 pub mod primitives;
-pub mod prismatic;
-pub mod revolute;
-pub mod universal;
 
 use crate::model::handles::{BodyId, MarkerId};
 pub use constraint::{
@@ -141,92 +179,62 @@ pub struct MarkerPair {
     pub bodies: [BodyId; 2],
 }
 
-/// The built-in two-marker joint kinds (other constraints are added with
-/// [`crate::ModelBuilder::add_constraint`], gears with
-/// [`crate::ModelBuilder::gear`], couplers with [`crate::ModelBuilder::coupler`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum JointKind {
-    /// Spherical joint (3 equations).
-    Ball,
-    /// Revolute joint about the markers' z axes (5 equations).
-    Revolute,
-    /// Prismatic joint along the markers' z axes (5 equations).
-    Prismatic,
-    /// Universal joint with arms z_i and z_j (4 equations).
-    Universal,
-    /// Cylindrical joint along and about the markers' z axes (4 equations).
-    Cylindrical,
-    /// Fixed joint (6 equations).
-    Fixed,
-    /// Planar joint: the markers' xy planes coincide (3 equations).
-    Planar,
-    /// Origin i on the z axis of j (2 equations).
-    InLine,
-    /// Origin i in the xy plane of j (1 equation).
-    InPlane,
-    /// Same orientation of both markers (3 equations).
-    Orientation,
-    /// z_i parallel to z_j (2 equations).
-    ParallelAxes,
-    /// z_i perpendicular to z_j (1 equation).
-    Perpendicular,
+/// [`JointKind`] and its tables, from [`builtin_joint_kinds!`].
+macro_rules! joint_kind_enum {
+    ($($variant:ident $module:ident $doc:literal),+) => {
+        /// The built-in two-marker joint kinds (other constraints are added with
+        /// [`crate::ModelBuilder::add_constraint`], gears with
+        /// [`crate::ModelBuilder::gear`], couplers with [`crate::ModelBuilder::coupler`]).
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        pub enum JointKind {
+            $(
+                #[doc = $doc]
+                $variant,
+            )+
+        }
+
+        impl JointKind {
+            /// Every built-in two-marker kind.
+            pub const ALL: [JointKind; [$(stringify!($variant)),+].len()] =
+                [$(JointKind::$variant),+];
+
+            /// The constraint of this kind between the markers of `pair`.
+            pub fn constraint(self, pair: MarkerPair) -> Arc<dyn DynConstraint> {
+                match self {
+                    $(JointKind::$variant => Arc::new($module::$variant::new(pair)),)+
+                }
+            }
+
+            /// What each equation says.
+            pub fn equations(self) -> &'static [Equation] {
+                match self {
+                    $(JointKind::$variant => &$module::EQUATIONS,)+
+                }
+            }
+
+            /// The kind's `type` in model files and the name of the
+            /// [`crate::ModelBuilder`] method that adds it (`in_line`).
+            pub fn type_name(self) -> &'static str {
+                match self {
+                    $(JointKind::$variant => stringify!($module),)+
+                }
+            }
+
+            /// The contacts a friction element on a joint of this kind may
+            /// have, its default first (empty: it takes no friction).
+            pub fn friction_contacts(self) -> &'static [crate::friction::FrictionContact] {
+                match self {
+                    $(JointKind::$variant => $module::FRICTION_CONTACTS,)+
+                }
+            }
+        }
+    };
 }
+builtin_joint_kinds!(joint_kind_enum);
 
 impl JointKind {
-    /// Every built-in two-marker kind.
-    pub const ALL: [JointKind; 12] = [
-        JointKind::Ball,
-        JointKind::Revolute,
-        JointKind::Prismatic,
-        JointKind::Universal,
-        JointKind::Cylindrical,
-        JointKind::Fixed,
-        JointKind::Planar,
-        JointKind::InLine,
-        JointKind::InPlane,
-        JointKind::Orientation,
-        JointKind::ParallelAxes,
-        JointKind::Perpendicular,
-    ];
-
-    /// The constraint of this kind between the markers of `pair`.
-    pub fn constraint(self, pair: MarkerPair) -> Arc<dyn DynConstraint> {
-        match self {
-            JointKind::Ball => Arc::new(ball::Ball::new(pair)),
-            JointKind::Revolute => Arc::new(revolute::Revolute::new(pair)),
-            JointKind::Prismatic => Arc::new(prismatic::Prismatic::new(pair)),
-            JointKind::Universal => Arc::new(universal::Universal::new(pair)),
-            JointKind::Cylindrical => Arc::new(cylindrical::Cylindrical::new(pair)),
-            JointKind::Fixed => Arc::new(fixed::Fixed::new(pair)),
-            JointKind::Planar => Arc::new(planar::Planar::new(pair)),
-            JointKind::InLine => Arc::new(in_line::InLine::new(pair)),
-            JointKind::InPlane => Arc::new(in_plane::InPlane::new(pair)),
-            JointKind::Orientation => Arc::new(orientation::Orientation::new(pair)),
-            JointKind::ParallelAxes => Arc::new(parallel_axes::ParallelAxes::new(pair)),
-            JointKind::Perpendicular => Arc::new(perpendicular::Perpendicular::new(pair)),
-        }
-    }
-
     /// The number of equations.
     pub fn equation_count(self) -> usize {
         self.equations().len()
-    }
-
-    /// What each equation says.
-    pub fn equations(self) -> &'static [Equation] {
-        match self {
-            JointKind::Ball => &ball::EQUATIONS,
-            JointKind::Revolute => &revolute::EQUATIONS,
-            JointKind::Prismatic => &prismatic::EQUATIONS,
-            JointKind::Universal => &universal::EQUATIONS,
-            JointKind::Cylindrical => &cylindrical::EQUATIONS,
-            JointKind::Fixed => &fixed::EQUATIONS,
-            JointKind::Planar => &planar::EQUATIONS,
-            JointKind::InLine => &in_line::EQUATIONS,
-            JointKind::InPlane => &in_plane::EQUATIONS,
-            JointKind::Orientation => &orientation::EQUATIONS,
-            JointKind::ParallelAxes => &parallel_axes::EQUATIONS,
-            JointKind::Perpendicular => &perpendicular::EQUATIONS,
-        }
     }
 }

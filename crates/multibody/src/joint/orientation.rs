@@ -11,6 +11,7 @@ two_marker_joint! {
         Equation::angle("orientation: z_i perpendicular to y_j"),
         Equation::angle("orientation: y_i perpendicular to x_j"),
     ],
+    friction: [],
     evaluate(pair, rows) {
         pair.put_same_orientation(rows, 0);
     }

@@ -11,6 +11,7 @@ two_marker_joint! {
         Equation::angle("parallel axes: z_i perpendicular to y_j"),
     ],
     coordinates(pair): [Coordinate::angle("rotation") => pair.twist()],
+    friction: [],
     evaluate(pair, rows) {
         pair.put_z_axes_parallel(rows, 0);
     }

@@ -19,6 +19,7 @@ two_marker_joint! {
         Coordinate::length("y") => pair.displacement(&pair.mj.y_w()),
         Coordinate::angle("rotation") => pair.twist(),
     ],
+    friction: [],
     evaluate(pair, rows) {
         pair.put_z_axes_parallel(rows, 0);
         rows.put(2, &pair.along_j(&pair.mj.z_w()));

@@ -15,6 +15,7 @@ two_marker_joint! {
         Equation::angle("prismatic: y_i perpendicular to x_j (no twist)"),
     ],
     coordinates(pair): [Coordinate::length("translation") => pair.displacement(&pair.mj.z_w())],
+    friction: [Slider, Sleeve],
     evaluate(pair, rows) {
         pair.put_origin_on_z_axis(rows, 0);
         pair.put_same_orientation(rows, 2);

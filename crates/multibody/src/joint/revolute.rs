@@ -14,6 +14,7 @@ two_marker_joint! {
         Equation::angle("revolute: z_i perpendicular to y_j"),
     ],
     coordinates(pair): [Coordinate::angle("rotation") => pair.twist()],
+    friction: [Pin, Sleeve],
     evaluate(pair, rows) {
         pair.put_origins_coincide(rows, 0);
         pair.put_z_axes_parallel(rows, 3);

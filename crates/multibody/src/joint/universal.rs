@@ -20,6 +20,7 @@ two_marker_joint! {
         Coordinate::angle("rotation_j") => pair.arm_angle(FixedOn::J),
         Coordinate::angle("rotation_i") => pair.arm_angle(FixedOn::I),
     ],
+    friction: [],
     evaluate(pair, rows) {
         pair.put_origins_coincide(rows, 0);
         rows.put(3, &pair.perpendicular(&pair.mj.z_w(), &pair.mi.z_w()));

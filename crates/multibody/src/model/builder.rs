@@ -13,6 +13,24 @@ use crate::joint::coupler::{CoupledCoordinate, Coupler, CouplerTerm, MAX_TERMS};
 use crate::joint::driver::{DrivenCoordinate, Driver, MotionProfile};
 use crate::joint::gear::{Gear, GearPair};
 use crate::joint::{JointKind, MarkerPair};
+
+/// One [`ModelBuilder`] method per built-in joint kind (`b.revolute(..)`), from
+/// [`crate::builtin_joint_kinds!`].
+macro_rules! joint_methods {
+    ($($variant:ident $module:ident $doc:literal),+) => {
+        $(
+            #[doc = concat!("Adds a joint between marker i (on body i) and marker j. ", $doc)]
+            pub fn $module(
+                &mut self,
+                name: &str,
+                marker_i: MarkerId,
+                marker_j: MarkerId,
+            ) -> Result<JointId> {
+                self.add_joint(name, JointKind::$variant, marker_i, marker_j)
+            }
+        )+
+    };
+}
 use crate::math::{finite3, AngleTrack, Rot, Vec3};
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -276,104 +294,7 @@ impl ModelBuilder {
         self.push_joint(name, c)
     }
 
-    /// Ball joint.
-    pub fn ball(&mut self, name: &str, marker_i: MarkerId, marker_j: MarkerId) -> Result<JointId> {
-        self.add_joint(name, JointKind::Ball, marker_i, marker_j)
-    }
-    /// Revolute joint about the markers' z axes.
-    pub fn revolute(
-        &mut self,
-        name: &str,
-        marker_i: MarkerId,
-        marker_j: MarkerId,
-    ) -> Result<JointId> {
-        self.add_joint(name, JointKind::Revolute, marker_i, marker_j)
-    }
-    /// Prismatic joint along the markers' z axes.
-    pub fn prismatic(
-        &mut self,
-        name: &str,
-        marker_i: MarkerId,
-        marker_j: MarkerId,
-    ) -> Result<JointId> {
-        self.add_joint(name, JointKind::Prismatic, marker_i, marker_j)
-    }
-    /// Universal joint with arms z_i and z_j.
-    pub fn universal(
-        &mut self,
-        name: &str,
-        marker_i: MarkerId,
-        marker_j: MarkerId,
-    ) -> Result<JointId> {
-        self.add_joint(name, JointKind::Universal, marker_i, marker_j)
-    }
-    /// Cylindrical joint along and about the markers' z axes.
-    pub fn cylindrical(
-        &mut self,
-        name: &str,
-        marker_i: MarkerId,
-        marker_j: MarkerId,
-    ) -> Result<JointId> {
-        self.add_joint(name, JointKind::Cylindrical, marker_i, marker_j)
-    }
-    /// Fixed joint.
-    pub fn fixed(&mut self, name: &str, marker_i: MarkerId, marker_j: MarkerId) -> Result<JointId> {
-        self.add_joint(name, JointKind::Fixed, marker_i, marker_j)
-    }
-    /// Planar joint: marker i's xy plane in marker j's.
-    pub fn planar(
-        &mut self,
-        name: &str,
-        marker_i: MarkerId,
-        marker_j: MarkerId,
-    ) -> Result<JointId> {
-        self.add_joint(name, JointKind::Planar, marker_i, marker_j)
-    }
-    /// In-line primitive: origin i on the z axis of j.
-    pub fn in_line(
-        &mut self,
-        name: &str,
-        marker_i: MarkerId,
-        marker_j: MarkerId,
-    ) -> Result<JointId> {
-        self.add_joint(name, JointKind::InLine, marker_i, marker_j)
-    }
-    /// In-plane primitive: origin i in the xy plane of j.
-    pub fn in_plane(
-        &mut self,
-        name: &str,
-        marker_i: MarkerId,
-        marker_j: MarkerId,
-    ) -> Result<JointId> {
-        self.add_joint(name, JointKind::InPlane, marker_i, marker_j)
-    }
-    /// Orientation primitive: the marker frames keep the same orientation.
-    pub fn orientation(
-        &mut self,
-        name: &str,
-        marker_i: MarkerId,
-        marker_j: MarkerId,
-    ) -> Result<JointId> {
-        self.add_joint(name, JointKind::Orientation, marker_i, marker_j)
-    }
-    /// Parallel-axes primitive: z_i parallel to z_j.
-    pub fn parallel_axes(
-        &mut self,
-        name: &str,
-        marker_i: MarkerId,
-        marker_j: MarkerId,
-    ) -> Result<JointId> {
-        self.add_joint(name, JointKind::ParallelAxes, marker_i, marker_j)
-    }
-    /// Perpendicular primitive: z_i perpendicular to z_j.
-    pub fn perpendicular(
-        &mut self,
-        name: &str,
-        marker_i: MarkerId,
-        marker_j: MarkerId,
-    ) -> Result<JointId> {
-        self.add_joint(name, JointKind::Perpendicular, marker_i, marker_j)
-    }
+    crate::builtin_joint_kinds!(joint_methods);
 
     /// Adds a gear pair. Gear 1 is body 0 of the joint (its reaction is ON gear
     /// 1 BY gear 2). A marker `"{name}.pitch_point"` is added on the carrier.
@@ -651,15 +572,16 @@ impl ModelBuilder {
         let kind = j.constraint.kind();
         let joint_name = j.name.clone();
         friction.validate(name)?;
-        if !friction.fits(kind) {
+        let contact = friction.geometry.contact();
+        if !j.constraint.friction_contacts().contains(&contact) {
             return Err(MultibodyError::InvalidParameter {
                 element: "friction",
                 name: name.into(),
                 parameter: "geometry",
                 problem: format!(
-                    "{:?} does not fit joint '{joint_name}', a {kind} joint ({})",
-                    friction.geometry,
-                    crate::friction::JointFriction::FITS
+                    "a {} contact does not fit joint '{joint_name}', a {kind} joint ({})",
+                    contact.name(),
+                    crate::friction::JointFriction::fits_listing()
                 ),
             });
         }
