@@ -2,8 +2,9 @@
 //! SVG plots the file asks for, all into a directory whole or not at all
 //! (the output directory writer and the plots are the `outputs` crate's).
 
+use crate::build::build;
 use crate::error::{MbsError, Result};
-use crate::run::AnalysisResult;
+use crate::run::{prepare, row_count, run_analysis, AnalysisResult, Outcome};
 use crate::schema::{ModelFile, PlotSpec};
 use outputs::files::{write_atomic, OutputSet};
 use outputs::plot::{render, Panel, Series};
@@ -20,31 +21,259 @@ fn csv_field(s: &str) -> String {
     }
 }
 
-/// The CSV table of one analysis: a header of unique names ending in their
-/// units, then one row per output time. Numbers are written in the
-/// shortest form that reads back to the same `f64` (in exponent notation
-/// below 1e-5 and from 1e16 on).
-pub fn csv_text(result: &AnalysisResult) -> String {
-    let mut s = String::new();
-    let header: Vec<String> = result.columns.iter().map(|c| csv_field(c)).collect();
-    s.push_str(&header.join(","));
-    s.push('\n');
-    for row in result.values.chunks(result.columns.len().max(1)) {
+/// Writes `v` as the tables do: in the shortest form that reads back to
+/// the same `f64` (in exponent notation below 1e-5 and from 1e16 on).
+fn push_number(s: &mut String, v: f64) {
+    let _ = if v == 0.0 {
+        write!(s, "0")
+    } else if (1e-5..1e16).contains(&v.abs()) || !v.is_finite() {
+        write!(s, "{v}")
+    } else {
+        write!(s, "{v:e}")
+    };
+}
+
+/// The summary's figures of one column, kept as the rows arrive: the first
+/// minimum and maximum with their times, and the sum for the mean.
+#[derive(Debug, Clone, Copy)]
+struct Figures {
+    min: f64,
+    time_of_min: f64,
+    max: f64,
+    time_of_max: f64,
+    sum: f64,
+}
+
+impl Figures {
+    fn first(v: f64, t: f64) -> Figures {
+        // The sum starts where the standard library's float sum starts.
+        let zero: f64 = std::iter::empty::<f64>().sum();
+        Figures {
+            min: v,
+            time_of_min: t,
+            max: v,
+            time_of_max: t,
+            sum: zero + v,
+        }
+    }
+    fn add(&mut self, v: f64, t: f64) {
+        if v < self.min {
+            self.min = v;
+            self.time_of_min = t;
+        }
+        if v > self.max {
+            self.max = v;
+            self.time_of_max = t;
+        }
+        self.sum += v;
+    }
+}
+
+/// What the summary says of one analysis's table.
+#[derive(Debug, Clone)]
+pub struct TableSummary {
+    /// The analysis's name.
+    pub name: String,
+    /// Its type, as in the file.
+    pub kind: &'static str,
+    /// Column names.
+    pub columns: Vec<String>,
+    /// The number of rows.
+    pub rows: usize,
+    /// Facts (iterations, steps, dropped equations).
+    pub facts: Vec<(String, serde_json::Value)>,
+    figures: Vec<Figures>,
+}
+
+/// Beyond this many rows a plot keeps, of each run of rows, only those that
+/// shape its lines (first, last, lowest, highest, first gap), so that its
+/// memory and its SVG stay bounded; the tables keep every row.
+pub const PLOT_ROWS: usize = 20_000;
+
+/// A plot's SVG text and its index in the file's plots.
+type Svg = (usize, String);
+
+/// A point kept for a plot and the row it came from.
+type Kept = (usize, f64, f64);
+
+/// The points of one series of a plot, gathered as the rows arrive.
+#[derive(Debug)]
+struct SeriesPoints {
+    column: usize,
+    points: Vec<(f64, f64)>,
+    /// In the current run of rows: first, last, lowest, highest, first gap.
+    run: [Option<Kept>; 5],
+}
+
+/// The points of one plot of an analysis.
+#[derive(Debug)]
+struct PlotPoints {
+    plot: usize,
+    x: usize,
+    series: Vec<SeriesPoints>,
+    /// Rows per run (1: every row is kept).
+    per_run: usize,
+}
+
+impl PlotPoints {
+    fn add(&mut self, k: usize, row: &[f64]) {
+        let x = row[self.x];
+        for s in &mut self.series {
+            let y = row[s.column];
+            if self.per_run == 1 {
+                s.points.push((x, y));
+                continue;
+            }
+            if k % self.per_run == 0 {
+                s.flush();
+            }
+            let p = Some((k, x, y));
+            if s.run[0].is_none() {
+                s.run[0] = p;
+            }
+            s.run[1] = p;
+            if x.is_finite() && y.is_finite() {
+                if s.run[2].is_none_or(|(_, _, lo)| y < lo) {
+                    s.run[2] = p;
+                }
+                if s.run[3].is_none_or(|(_, _, hi)| y > hi) {
+                    s.run[3] = p;
+                }
+            } else if s.run[4].is_none() {
+                s.run[4] = p;
+            }
+        }
+    }
+}
+
+impl SeriesPoints {
+    /// Moves the current run's kept points, in row order, to `points`.
+    fn flush(&mut self) {
+        let mut kept: Vec<Kept> = self.run.iter_mut().filter_map(Option::take).collect();
+        kept.sort_by_key(|p| p.0);
+        kept.dedup_by_key(|p| p.0);
+        self.points.extend(kept.into_iter().map(|(_, x, y)| (x, y)));
+    }
+}
+
+/// One analysis's table written to `out` row by row, with the running
+/// figures of the summary and the points of its plots: what a run holds
+/// does not grow with its rows (but for plots up to [`PLOT_ROWS`]).
+#[derive(Debug)]
+pub struct TableWriter<W: std::io::Write> {
+    out: W,
+    line: String,
+    rows: usize,
+    figures: Vec<Figures>,
+    plots: Vec<PlotPoints>,
+}
+
+impl<W: std::io::Write> TableWriter<W> {
+    /// Writes the header (unique names ending in their units) of the table
+    /// of `analysis` in `file`, with `columns` and about `rows` rows.
+    pub fn new(
+        mut out: W,
+        file: &ModelFile,
+        analysis: &str,
+        columns: &[String],
+        rows: usize,
+    ) -> std::io::Result<Self> {
+        let header: Vec<String> = columns.iter().map(|c| csv_field(c)).collect();
+        out.write_all(header.join(",").as_bytes())?;
+        out.write_all(b"\n")?;
+        let at = |name: &str| columns.iter().position(|c| c == name);
+        let per_run = if rows <= PLOT_ROWS {
+            1
+        } else {
+            rows.div_ceil(PLOT_ROWS / 5)
+        };
+        let plots = file
+            .plots
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.analysis == analysis)
+            .filter_map(|(k, p)| {
+                Some(PlotPoints {
+                    plot: k,
+                    x: at(&p.x)?,
+                    series: p
+                        .y
+                        .iter()
+                        .map(|c| {
+                            Some(SeriesPoints {
+                                column: at(c)?,
+                                points: Vec::new(),
+                                run: [None; 5],
+                            })
+                        })
+                        .collect::<Option<_>>()?,
+                    per_run,
+                })
+            })
+            .collect();
+        Ok(TableWriter {
+            out,
+            line: String::new(),
+            rows: 0,
+            figures: Vec::new(),
+            plots,
+        })
+    }
+
+    /// Writes one row (time first).
+    pub fn row(&mut self, row: &[f64]) -> std::io::Result<()> {
+        self.line.clear();
         for (k, v) in row.iter().enumerate() {
             if k > 0 {
-                s.push(',');
+                self.line.push(',');
             }
-            let _ = if *v == 0.0 {
-                write!(s, "0")
-            } else if (1e-5..1e16).contains(&v.abs()) || !v.is_finite() {
-                write!(s, "{v}")
-            } else {
-                write!(s, "{v:e}")
-            };
+            push_number(&mut self.line, *v);
         }
-        s.push('\n');
+        self.line.push('\n');
+        self.out.write_all(self.line.as_bytes())?;
+        let t = row.first().copied().unwrap_or(f64::NAN);
+        if self.rows == 0 {
+            self.figures = row.iter().skip(1).map(|&v| Figures::first(v, t)).collect();
+        } else {
+            for (f, &v) in self.figures.iter_mut().zip(row.iter().skip(1)) {
+                f.add(v, t);
+            }
+        }
+        for p in &mut self.plots {
+            p.add(self.rows, row);
+        }
+        self.rows += 1;
+        Ok(())
     }
-    s
+
+    /// The writer, the table's summary and its plots (by their index in
+    /// the file's plots).
+    pub fn finish(
+        self,
+        name: &str,
+        columns: &[String],
+        outcome: Outcome,
+        file: &ModelFile,
+    ) -> Result<(W, TableSummary, Vec<Svg>)> {
+        let mut svgs = Vec::new();
+        for mut p in self.plots {
+            for s in &mut p.series {
+                s.flush();
+            }
+            let spec = &file.plots[p.plot];
+            let points = p.series.into_iter().map(|s| s.points).collect();
+            svgs.push((p.plot, svg_of(spec, points)?));
+        }
+        let summary = TableSummary {
+            name: name.to_string(),
+            kind: outcome.kind,
+            columns: columns.to_vec(),
+            rows: self.rows,
+            facts: outcome.facts,
+            figures: self.figures,
+        };
+        Ok((self.out, summary, svgs))
+    }
 }
 
 fn number(v: f64) -> Value {
@@ -53,41 +282,37 @@ fn number(v: f64) -> Value {
 
 /// The JSON summary: per analysis, its facts and each column's minimum,
 /// maximum (with their times) and mean.
-pub fn summary_json(file: &ModelFile, results: &[AnalysisResult]) -> String {
-    let analyses: Vec<Value> = results
+pub fn summary_json(file: &ModelFile, tables: &[TableSummary]) -> String {
+    let analyses: Vec<Value> = tables
         .iter()
         .map(|r| {
-            let time = r.column("time_s").unwrap_or_default();
             let columns: Vec<Value> = r
                 .columns
                 .iter()
                 .skip(1)
-                .map(|c| {
-                    let v = r.column(c).unwrap_or_default();
-                    let (mut lo, mut hi) = (0, 0);
-                    for k in 0..v.len() {
-                        if v[k] < v[lo] {
-                            lo = k;
-                        }
-                        if v[k] > v[hi] {
-                            hi = k;
-                        }
-                    }
-                    let mean = v.iter().sum::<f64>() / v.len().max(1) as f64;
+                .enumerate()
+                .map(|(k, c)| {
+                    let f = r.figures.get(k).copied().unwrap_or(Figures {
+                        min: f64::NAN,
+                        time_of_min: f64::NAN,
+                        max: f64::NAN,
+                        time_of_max: f64::NAN,
+                        sum: 0.0,
+                    });
                     json!({
                         "name": c,
-                        "min": number(v.get(lo).copied().unwrap_or(f64::NAN)),
-                        "time_of_min_s": number(time.get(lo).copied().unwrap_or(f64::NAN)),
-                        "max": number(v.get(hi).copied().unwrap_or(f64::NAN)),
-                        "time_of_max_s": number(time.get(hi).copied().unwrap_or(f64::NAN)),
-                        "mean": number(mean),
+                        "min": number(f.min),
+                        "time_of_min_s": number(f.time_of_min),
+                        "max": number(f.max),
+                        "time_of_max_s": number(f.time_of_max),
+                        "mean": number(f.sum / r.rows.max(1) as f64),
                     })
                 })
                 .collect();
             let mut o = serde_json::Map::new();
             o.insert("name".into(), r.name.clone().into());
             o.insert("type".into(), r.kind.into());
-            o.insert("rows".into(), r.rows().into());
+            o.insert("rows".into(), r.rows.into());
             o.insert("table".into(), format!("{}.csv", r.name).into());
             for (k, v) in &r.facts {
                 o.insert(k.clone(), v.clone());
@@ -104,19 +329,16 @@ pub fn summary_json(file: &ModelFile, results: &[AnalysisResult]) -> String {
     serde_json::to_string_pretty(&summary).unwrap_or_default() + "\n"
 }
 
-/// An SVG line chart of the plot's columns (non-finite points break the lines).
-pub fn svg_plot(plot: &PlotSpec, result: &AnalysisResult) -> Result<String> {
-    let x = result.column(&plot.x).unwrap_or_default();
+/// An SVG line chart of the plot's series, `points[k]` for `plot.y[k]`
+/// (non-finite points break the lines).
+fn svg_of(plot: &PlotSpec, points: Vec<Vec<(f64, f64)>>) -> Result<String> {
     let series = plot
         .y
         .iter()
-        .map(|c| Series {
+        .zip(points)
+        .map(|(c, points)| Series {
             label: c.clone(),
-            points: x
-                .iter()
-                .copied()
-                .zip(result.column(c).unwrap_or_default())
-                .collect(),
+            points,
             shape: None,
         })
         .collect();
@@ -139,39 +361,112 @@ pub fn write_file(path: &Path, text: &str) -> Result<()> {
     Ok(write_atomic(path, text.as_bytes())?)
 }
 
-/// Every file of a run: the tables, the summary and the plots.
+/// Every file of a run held in memory: the tables, the summary and the plots.
 pub fn run_files(file: &ModelFile, results: &[AnalysisResult]) -> Result<Vec<(String, Vec<u8>)>> {
-    let mut files: Vec<(String, Vec<u8>)> = results
-        .iter()
-        .map(|r| (format!("{}.csv", r.name), csv_text(r).into_bytes()))
-        .collect();
+    let mut files = Vec::new();
+    let mut tables = Vec::new();
+    let mut svgs = Vec::new();
+    for r in results {
+        let io = |e: std::io::Error| MbsError::Output {
+            what: format!("{}.csv", r.name),
+            message: e.to_string(),
+        };
+        let mut t =
+            TableWriter::new(Vec::new(), file, &r.name, &r.columns, r.rows()).map_err(io)?;
+        for row in r.values.chunks(r.columns.len().max(1)) {
+            t.row(row).map_err(io)?;
+        }
+        let outcome = Outcome {
+            kind: r.kind,
+            facts: r.facts.clone(),
+        };
+        let (csv, summary, plots) = t.finish(&r.name, &r.columns, outcome, file)?;
+        files.push((format!("{}.csv", r.name), csv));
+        tables.push(summary);
+        svgs.extend(plots);
+    }
     files.push((
         "summary.json".into(),
-        summary_json(file, results).into_bytes(),
+        summary_json(file, &tables).into_bytes(),
     ));
-    for p in &file.plots {
-        if let Some(r) = results.iter().find(|r| r.name == p.analysis) {
-            files.push((p.file.clone(), svg_plot(p, r)?.into_bytes()));
-        }
+    svgs.sort_by_key(|p| p.0);
+    for (k, svg) in svgs {
+        files.push((file.plots[k].file.clone(), svg.into_bytes()));
     }
     Ok(files)
 }
 
-/// Writes `files` into directory `out`, whole or not at all: they appear
-/// together when all are written; a failure leaves no file (and no `out` if
-/// it did not exist).
-pub fn write_all(out: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
+/// What [`run_into`] wrote.
+#[derive(Debug, Clone)]
+pub struct Written {
+    /// Each analysis's table: its name, rows and columns.
+    pub tables: Vec<(String, usize, usize)>,
+    /// The number of files.
+    pub files: usize,
+}
+
+/// Builds `file`, runs its analyses and writes their files into directory
+/// `out`, whole or not at all: each table is streamed to its file as its
+/// rows are computed; the summary and the plots follow; all appear together
+/// when all are written. A failure leaves no file (and no `out` if it did
+/// not exist). `progress(analysis, done, total)` after each row.
+pub fn run_into(
+    file: &ModelFile,
+    out: &Path,
+    progress: &mut dyn FnMut(&str, usize, usize),
+) -> Result<Written> {
+    let built = build(file, true)?;
+    let recorders = prepare(file, &built)?;
     let existed = out.exists();
-    let written = OutputSet::create(out).and_then(|mut set| {
-        for (name, bytes) in files {
-            set.write(name, bytes)?;
-        }
-        set.commit()
-    });
+    let written = OutputSet::create(out)
+        .map_err(MbsError::from)
+        .and_then(|mut set| {
+            let mut tables = Vec::new();
+            let mut svgs = Vec::new();
+            for (k, recorder) in recorders.iter().enumerate() {
+                let a = &file.analyses[k];
+                let name = format!("{}.csv", a.name());
+                let path = set.final_path(&name);
+                let io = |source| MbsError::Io {
+                    path: path.display().to_string(),
+                    source,
+                };
+                let f = set.file(&name)?;
+                let columns = recorder.columns();
+                let mut table =
+                    TableWriter::new(f, file, a.name(), columns, row_count(a)).map_err(io)?;
+                let outcome = run_analysis(
+                    file,
+                    &built,
+                    recorder,
+                    k,
+                    &mut |row| table.row(row).map_err(io),
+                    &mut |d, t| progress(a.name(), d, t),
+                )?;
+                let (f, summary, plots) = table.finish(a.name(), columns, outcome, file)?;
+                set.close(&name, f)?;
+                tables.push(summary);
+                svgs.extend(plots);
+            }
+            set.write("summary.json", summary_json(file, &tables).as_bytes())?;
+            svgs.sort_by_key(|p| p.0);
+            for (k, svg) in &svgs {
+                set.write(&file.plots[*k].file, svg.as_bytes())?;
+            }
+            let files = tables.len() + 1 + svgs.len();
+            set.commit()?;
+            Ok(Written {
+                tables: tables
+                    .iter()
+                    .map(|t| (t.name.clone(), t.rows, t.columns.len()))
+                    .collect(),
+                files,
+            })
+        });
     if written.is_err() && !existed {
         let _ = std::fs::remove_dir(out);
     }
-    Ok(written?)
+    written
 }
 
 #[cfg(test)]
@@ -183,5 +478,36 @@ mod tests {
         assert_eq!(csv_field("a,b"), "\"a,b\"");
         assert_eq!(csv_field("say \"x\""), "\"say \"\"x\"\"\"");
         assert_eq!(csv_field("plain.x_m"), "plain.x_m");
+    }
+
+    /// A plot of 10^6 rows keeps at most PLOT_ROWS points, among them the
+    /// first and last rows, a one-row spike (the highest point) and a gap.
+    #[test]
+    fn a_long_plot_keeps_its_shape_in_bounded_points() {
+        let file = crate::parse(
+            "name = \"m\"\n[[plots]]\nfile = \"p.svg\"\nanalysis = \"a\"\ny = [\"y\"]\n",
+            crate::Format::Toml,
+        )
+        .unwrap();
+        let columns = ["time_s".to_string(), "y".to_string()];
+        let rows = 1_000_000;
+        let mut t = TableWriter::new(std::io::sink(), &file, "a", &columns, rows).unwrap();
+        for k in 0..rows {
+            let y = match k {
+                654_321 => 10.0,
+                700_000 => f64::NAN,
+                _ => (k as f64 * 1e-4).sin(),
+            };
+            t.row(&[k as f64, y]).unwrap();
+        }
+        let mut p = t.plots.pop().unwrap();
+        let s = &mut p.series[0];
+        s.flush();
+        assert!(s.points.len() <= PLOT_ROWS, "{}", s.points.len());
+        assert_eq!(s.points[0], (0.0, 0.0));
+        assert_eq!(s.points.last().unwrap().0, (rows - 1) as f64);
+        assert!(s.points.contains(&(654_321.0, 10.0)));
+        assert!(s.points.iter().any(|p| p.0 == 700_000.0 && p.1.is_nan()));
+        assert!(s.points.windows(2).all(|w| w[0].0 < w[1].0));
     }
 }

@@ -318,7 +318,7 @@ impl Recorder {
         &self.columns
     }
 
-    /// Appends one row read from `sol`.
+    /// Reads one row from `sol` into `row` (cleared first).
     fn record(
         &self,
         sol: &Solution,
@@ -327,6 +327,7 @@ impl Recorder {
     ) -> multibody::Result<()> {
         let state = sol.state();
         let model = sol.model();
+        row.clear();
         row.push(sol.time());
         for r in &self.requests {
             match r {
@@ -412,8 +413,8 @@ impl AnalysisResult {
     }
 }
 
-/// The times of a grid, checked.
-pub fn grid_times(path: &str, g: &TimeGrid) -> Result<Vec<f64>> {
+/// Checks a grid: finite ends in order and 1 to `MAX_ROWS - 1` steps.
+pub fn check_grid(path: &str, g: &TimeGrid) -> Result<()> {
     if !(g.start.is_finite() && g.end.is_finite()) {
         return Err(invalid(path, "start and end must be finite"));
     }
@@ -429,10 +430,29 @@ pub fn grid_times(path: &str, g: &TimeGrid) -> Result<Vec<f64>> {
             format!("must be 1 to {}, got {}", MAX_ROWS - 1, g.steps),
         ));
     }
-    let n = g.steps as f64;
-    Ok((0..=g.steps)
-        .map(|k| g.start + (g.end - g.start) * (k as f64 / n))
-        .collect())
+    Ok(())
+}
+
+/// Time `k` of a checked grid (computed alone, so that a sweep need not
+/// hold its times).
+pub fn grid_time(g: &TimeGrid, k: usize) -> f64 {
+    g.start + (g.end - g.start) * (k as f64 / g.steps as f64)
+}
+
+/// The times of a grid, checked.
+pub fn grid_times(path: &str, g: &TimeGrid) -> Result<Vec<f64>> {
+    check_grid(path, g)?;
+    Ok((0..=g.steps).map(|k| grid_time(g, k)).collect())
+}
+
+/// The number of rows analysis `a` writes (once its grid is checked).
+pub fn row_count(a: &AnalysisSpec) -> usize {
+    match a {
+        AnalysisSpec::Assemble { .. } => 1,
+        AnalysisSpec::Kinematics { time, .. }
+        | AnalysisSpec::InverseDynamics { time, .. }
+        | AnalysisSpec::ForwardDynamics { time, .. } => time.steps + 1,
+    }
 }
 
 fn policy(r: RedundancySpec) -> RedundancyPolicy {
@@ -469,7 +489,7 @@ pub fn prepare(file: &ModelFile, built: &Built) -> Result<Vec<Recorder>> {
                 }
             }
             AnalysisSpec::Kinematics { time, .. } | AnalysisSpec::InverseDynamics { time, .. } => {
-                grid_times(&format!("{path}.time"), time)?;
+                check_grid(&format!("{path}.time"), time)?;
             }
             AnalysisSpec::ForwardDynamics {
                 time,
@@ -477,7 +497,7 @@ pub fn prepare(file: &ModelFile, built: &Built) -> Result<Vec<Recorder>> {
                 max_step,
                 ..
             } => {
-                grid_times(&format!("{path}.time"), time)?;
+                check_grid(&format!("{path}.time"), time)?;
                 forward_options(&path, integrator, *max_step, RedundancySpec::Error)?;
             }
         }
@@ -627,19 +647,33 @@ fn initial_state(model: &Model, t: f64) -> multibody::Result<State> {
     s.rebind(model)
 }
 
-/// Runs analysis `index` of `file`; `progress(done, total)` after each row.
+/// What one analysis reports beside its rows.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    /// Its type, as in the file.
+    pub kind: &'static str,
+    /// Facts for the summary (iterations, steps, dropped equations).
+    pub facts: Vec<(String, serde_json::Value)>,
+}
+
+/// Runs analysis `index` of `file`, handing each row to `sink` as it is
+/// computed (so that a long run holds one row, not its table);
+/// `progress(done, total)` after each row. An error of `sink` ends the
+/// analysis (forward dynamics integrates to its end first: the integrator
+/// cannot be stopped from its output) and is returned as it is.
 pub fn run_analysis(
     file: &ModelFile,
     built: &Built,
     recorder: &Recorder,
     index: usize,
+    sink: &mut dyn FnMut(&[f64]) -> Result<()>,
     progress: &mut dyn FnMut(usize, usize),
-) -> Result<AnalysisResult> {
+) -> Result<Outcome> {
     let a = &file.analyses[index];
     let path = format!("analyses[{index}]");
     let model = &built.model;
     let failed = |source: multibody::MultibodyError| analysis_error(index, a.name(), source);
-    let mut values = Vec::new();
+    let mut row = Vec::with_capacity(recorder.columns().len());
     let mut facts: Vec<(String, serde_json::Value)> = Vec::new();
     let mut ws = Workspace::new(model).map_err(failed)?;
     let kind = match a {
@@ -657,7 +691,8 @@ pub fn run_analysis(
             };
             project_velocities(model, &mut state, &mut ws, &id).map_err(failed)?;
             let sol = inverse_dynamics(model, &mut state, &mut ws, &id).map_err(failed)?;
-            recorder.record(&sol, None, &mut values).map_err(failed)?;
+            recorder.record(&sol, None, &mut row).map_err(failed)?;
+            sink(&row)?;
             facts.push(("iterations".into(), report.iterations.into()));
             facts.push((
                 "dropped_equations".into(),
@@ -677,9 +712,10 @@ pub fn run_analysis(
         | AnalysisSpec::InverseDynamics {
             time, redundancy, ..
         } => {
-            let times = grid_times(&format!("{path}.time"), time)?;
+            check_grid(&format!("{path}.time"), time)?;
+            let rows = time.steps + 1;
             let kinematic = matches!(a, AnalysisSpec::Kinematics { .. });
-            let mut state = initial_state(model, times[0]).map_err(failed)?;
+            let mut state = initial_state(model, grid_time(time, 0)).map_err(failed)?;
             let opts = AssemblyOptions {
                 redundancy: policy(*redundancy),
                 ..Default::default()
@@ -702,15 +738,18 @@ pub fn run_analysis(
             };
             project_velocities(model, &mut state, &mut ws, &id).map_err(failed)?;
             let sol = inverse_dynamics(model, &mut state, &mut ws, &id).map_err(failed)?;
-            recorder.record(&sol, None, &mut values).map_err(failed)?;
+            recorder.record(&sol, None, &mut row).map_err(failed)?;
+            sink(&row)?;
             let mut iterations = report.iterations;
-            progress(1, times.len());
-            for (k, &t) in times.iter().enumerate().skip(1) {
+            progress(1, rows);
+            for k in 1..rows {
+                let t = grid_time(time, k);
                 let sol =
                     inverse_dynamics_step(model, &mut state, &mut ws, t, &opts).map_err(failed)?;
                 iterations += sol.assembly().map_or(0, |r| r.iterations);
-                recorder.record(&sol, None, &mut values).map_err(failed)?;
-                progress(k + 1, times.len());
+                recorder.record(&sol, None, &mut row).map_err(failed)?;
+                sink(&row)?;
+                progress(k + 1, rows);
             }
             facts.push(("newton_iterations".into(), iterations.into()));
             facts.push(("dropped_equations".into(), report.dropped.len().into()));
@@ -732,18 +771,20 @@ pub fn run_analysis(
             let mut state = initial_state(model, times[0]).map_err(failed)?;
             let mut error = None;
             let mut done = 0;
+            // The library takes the output times as a slice: 8 bytes a row.
             let report = simulate(model, &mut state, &mut ws, &opts, &times, |sol, e| {
                 if error.is_none() {
-                    if let Err(x) = recorder.record(sol, Some(e), &mut values) {
-                        error = Some(x);
-                    }
+                    error = match recorder.record(sol, Some(e), &mut row) {
+                        Ok(()) => sink(&row).err(),
+                        Err(x) => Some(failed(x)),
+                    };
                 }
                 done += 1;
                 progress(done, times.len());
             })
             .map_err(failed)?;
             if let Some(e) = error {
-                return Err(failed(e));
+                return Err(e);
             }
             facts.push(("steps".into(), report.steps.into()));
             facts.push(("rejected_steps".into(), report.rejected.into()));
@@ -753,16 +794,11 @@ pub fn run_analysis(
             "forward_dynamics"
         }
     };
-    Ok(AnalysisResult {
-        name: a.name().to_string(),
-        kind,
-        columns: recorder.columns().to_vec(),
-        values,
-        facts,
-    })
+    Ok(Outcome { kind, facts })
 }
 
-/// Builds `file` and runs every analysis in order.
+/// Builds `file` and runs every analysis in order, each table held in
+/// memory (`mbs run` streams them to their files instead).
 pub fn run_all(
     file: &ModelFile,
     progress: &mut dyn FnMut(&str, usize, usize),
@@ -772,9 +808,25 @@ pub fn run_all(
     let mut results = Vec::with_capacity(recorders.len());
     for (k, r) in recorders.iter().enumerate() {
         let name = file.analyses[k].name().to_string();
-        results.push(run_analysis(file, &built, r, k, &mut |d, t| {
-            progress(&name, d, t)
-        })?);
+        let mut values = Vec::new();
+        let outcome = run_analysis(
+            file,
+            &built,
+            r,
+            k,
+            &mut |row| {
+                values.extend_from_slice(row);
+                Ok(())
+            },
+            &mut |d, t| progress(&name, d, t),
+        )?;
+        results.push(AnalysisResult {
+            name,
+            kind: outcome.kind,
+            columns: r.columns().to_vec(),
+            values,
+            facts: outcome.facts,
+        });
     }
     Ok(results)
 }

@@ -2,7 +2,7 @@
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use mbs::{check::check, file, output, run, Format, MbsError};
+use mbs::{check::check, file, output, Format, MbsError};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -103,22 +103,21 @@ fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
                 start: Instant::now(),
                 bar: None,
             };
-            let results =
-                run::run_all(&model, &mut |a, d, t| progress.update(a, d, t)).map_err(at(&path))?;
-            let files = output::run_files(&model, &results).map_err(|e| (None, e))?;
-            output::write_all(&out, &files).map_err(|e| (None, e))?;
-            for r in &results {
+            // The output files' errors name their own path.
+            let written = output::run_into(&model, &out, &mut |a, d, t| progress.update(a, d, t))
+                .map_err(|e| match e {
+                MbsError::Io { .. } | MbsError::Output { .. } => (None, e),
+                e => (Some(path.clone()), e),
+            })?;
+            for (name, rows, columns) in &written.tables {
                 say(&format!(
-                    "{}: {} rows x {} columns -> {}\n",
-                    r.name,
-                    r.rows(),
-                    r.columns.len(),
-                    out.join(format!("{}.csv", r.name)).display()
+                    "{name}: {rows} rows x {columns} columns -> {}\n",
+                    out.join(format!("{name}.csv")).display()
                 ));
             }
             say(&format!(
                 "wrote {} files into {}\n",
-                files.len(),
+                written.files,
                 out.display()
             ));
         }
