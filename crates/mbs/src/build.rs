@@ -294,6 +294,12 @@ pub fn build(file: &ModelFile, with_drivers: bool) -> Result<Built> {
     } else {
         &file.name
     };
+    if file.bodies.is_empty() {
+        return Err(invalid(
+            "bodies",
+            "none given: a mechanism needs at least one moving body ([[bodies]] with its name, mass and inertia)",
+        ));
+    }
     let mut b = ModelBuilder::named(name);
     b.gravity(v3(&file.gravity));
 

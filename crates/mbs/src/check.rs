@@ -54,6 +54,8 @@ pub struct CheckReport {
     pub drivers: usize,
     /// Forces.
     pub forces: usize,
+    /// Analyses (none: `mbs run` has nothing to run).
+    pub analyses: usize,
     /// Equations of the joints.
     pub joint_equations: usize,
     /// Equations of the drivers.
@@ -158,6 +160,7 @@ pub fn check(file: &ModelFile) -> Result<CheckReport> {
         markers: m.markers().len(),
         drivers: m.drivers().len(),
         forces: m.forces().len(),
+        analyses: file.analyses.len(),
         joint_equations,
         driver_equations,
         mobility_formula_dof: n6 - joint_equations as i64,
@@ -198,6 +201,9 @@ impl fmt::Display for CheckReport {
             count(self.drivers, "driver", "drivers"),
             count(self.forces, "force", "forces")
         )?;
+        if self.analyses == 0 {
+            writeln!(f, "analyses: none; `mbs run` has nothing to run")?;
+        }
         writeln!(
             f,
             "equations: {} of the joints, {} of the drivers",

@@ -27,7 +27,7 @@ pub enum MbsError {
         message: String,
     },
     /// An analysis failed.
-    #[error("analyses[{index}] ('{name}'): {source}{hint}")]
+    #[error("analyses[{index}] ('{name}'): {}", in_file_terms(.source))]
     Analysis {
         /// Its position in `analyses`.
         index: usize,
@@ -35,11 +35,9 @@ pub enum MbsError {
         name: String,
         /// The solver's error, which names the element.
         source: Box<multibody::MultibodyError>,
-        /// What to change in the file, if the error says (else empty).
-        hint: &'static str,
     },
     /// `mbs check` could not assemble the mechanism.
-    #[error("the mechanism does not assemble at t = {time} s{what}: {source}")]
+    #[error("the mechanism does not assemble at t = {time} s{what}: {}", in_file_terms(.source))]
     Check {
         /// The time of the assembly [s].
         time: f64,
@@ -61,6 +59,23 @@ pub enum MbsError {
     UnknownFormat {
         /// The file.
         path: String,
+    },
+    /// A directory where a model file was expected.
+    #[error("{path}: is a directory, not a model file (.toml or .json)")]
+    Directory {
+        /// The directory.
+        path: String,
+    },
+    /// A file beyond [`crate::file::MAX_FILE_BYTES`], refused before parsing.
+    #[error(
+        "{path}: larger than the {} bytes (4 MiB) a model file may have ({bytes} bytes)",
+        crate::file::MAX_FILE_BYTES
+    )]
+    TooLarge {
+        /// The file.
+        path: String,
+        /// Its size, or as much of it as was read.
+        bytes: u64,
     },
     /// Writing a file's text or a plot failed.
     #[error("{what}: {message}")]
@@ -87,6 +102,79 @@ impl From<outputs::OutputError> for MbsError {
     }
 }
 
+impl MbsError {
+    /// Whether the message begins with the path of the file at fault (so
+    /// that the command does not name it twice).
+    pub fn names_its_file(&self) -> bool {
+        matches!(
+            self,
+            MbsError::Io { .. }
+                | MbsError::UnknownFormat { .. }
+                | MbsError::Directory { .. }
+                | MbsError::TooLarge { .. }
+        )
+    }
+}
+
+/// The solver's message with the file's field for its Rust option: the
+/// redundancy policy of an analysis is `redundancy` in the file.
+fn in_file_terms(e: &multibody::MultibodyError) -> String {
+    let mut text = e.to_string();
+    for option in [
+        "AssemblyOptions::redundancy",
+        "InverseDynamicsOptions::redundancy",
+        "ForwardOptions::redundancy",
+    ] {
+        text = text.replace(
+            &format!("set {option} = RedundancyPolicy::DropDependentRows"),
+            "set redundancy = \"drop_dependent_rows\" in this analysis",
+        );
+    }
+    cut_quoted(&text)
+}
+
+/// The most characters of the file's text a message quotes.
+pub const QUOTE_CHARS: usize = 100;
+
+/// `text` with every quotation (between `"` or backticks) and every word
+/// longer than [`QUOTE_CHARS`] cut to that length: a message quotes a
+/// bounded part of what the file holds, however long a line or string.
+pub fn cut_quoted(text: &str) -> String {
+    let mut out = String::with_capacity(text.len().min(4 * QUOTE_CHARS));
+    let mut run = 0; // characters of the current quotation or word
+    let mut quote: Option<char> = None;
+    let mut escaped = false;
+    for c in text.chars() {
+        let ends = match quote {
+            Some(q) => !escaped && c == q,
+            None => c.is_whitespace() || matches!(c, '"' | '`' | ':' | ',' | ';'),
+        };
+        if ends {
+            if run > QUOTE_CHARS {
+                out.push_str("...");
+            }
+            run = 0;
+            quote = match quote {
+                Some(_) => None,
+                None if c == '"' || c == '`' => Some(c),
+                None => None,
+            };
+            out.push(c);
+            escaped = false;
+            continue;
+        }
+        escaped = quote == Some('"') && c == '\\' && !escaped;
+        run += 1;
+        if run <= QUOTE_CHARS {
+            out.push(c);
+        }
+    }
+    if run > QUOTE_CHARS {
+        out.push_str("...");
+    }
+    out
+}
+
 fn path_prefix(path: &str) -> String {
     if path.is_empty() || path == "." {
         String::new()
@@ -95,33 +183,56 @@ fn path_prefix(path: &str) -> String {
     }
 }
 
-/// An [`MbsError::Invalid`] at `path`.
+/// An [`MbsError::Invalid`] at `path`, its quotations of the file cut.
 pub(crate) fn invalid(path: impl Into<String>, message: impl Into<String>) -> MbsError {
     MbsError::Invalid {
-        path: path.into(),
-        message: message.into(),
+        path: cut_quoted(&path.into()),
+        message: cut_quoted(&message.into()),
     }
 }
 
-/// An [`MbsError::Analysis`], with the file's way out of redundant constraints.
+/// An [`MbsError::Analysis`].
 pub(crate) fn analysis_error(
     index: usize,
     name: &str,
     source: multibody::MultibodyError,
 ) -> MbsError {
-    let hint = match source {
-        multibody::MultibodyError::RedundantConstraints { .. } => {
-            " (in the file: redundancy = \"drop_dependent_rows\" in this analysis)"
-        }
-        _ => "",
-    };
     MbsError::Analysis {
         index,
-        name: name.to_string(),
+        name: cut_quoted(name),
         source: Box::new(source),
-        hint,
     }
 }
 
 /// Result alias of this crate.
 pub type Result<T> = std::result::Result<T, MbsError>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_quotations_and_words_are_cut() {
+        let long = "x".repeat(1000);
+        assert_eq!(
+            cut_quoted(&format!("invalid type: string \"{long}\", expected f64")),
+            format!(
+                "invalid type: string \"{}...\", expected f64",
+                &long[..QUOTE_CHARS]
+            )
+        );
+        assert_eq!(
+            cut_quoted(&format!(
+                "bodies[0].{long}: unknown field `{long}`, expected `name`"
+            )),
+            format!(
+                "bodies[0].{}...: unknown field `{}...`, expected `name`",
+                &long[..QUOTE_CHARS - 10],
+                &long[..QUOTE_CHARS]
+            )
+        );
+        // An escaped quote does not end a quotation.
+        let text = "string \"a\\\"b\", short `c`";
+        assert_eq!(cut_quoted(text), text);
+    }
+}

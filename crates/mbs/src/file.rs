@@ -1,7 +1,7 @@
 //! Reading and writing model files: TOML or JSON, chosen by the file name,
 //! with parse errors located by line, column and field path.
 
-use crate::error::{MbsError, Result};
+use crate::error::{cut_quoted, MbsError, Result};
 use crate::schema::ModelFile;
 use std::path::Path;
 
@@ -39,8 +39,10 @@ fn line_column(text: &str, offset: usize) -> (usize, usize) {
     (line, before[start..].chars().count() + 1)
 }
 
-/// Reads a model from text in `format`.
+/// Reads a model from text in `format` (a leading UTF-8 byte-order mark,
+/// which some editors write, is skipped).
 pub fn parse(text: &str, format: Format) -> Result<ModelFile> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     match format {
         Format::Toml => parse_toml(text),
         Format::Json => parse_json(text),
@@ -65,16 +67,65 @@ fn parse_toml(text: &str) -> Result<ModelFile> {
         MbsError::Parse {
             line,
             column,
-            path,
-            message: e.message().trim_end().to_string(),
+            path: cut_quoted(&path),
+            message: cut_quoted(e.message().trim_end()),
         }
     };
-    let de = toml::de::Deserializer::parse(text)
+    let doc = toml::de::DeTable::parse(text)
         .map_err(|e| located(e.span().map(|s| s.start), &e, String::new()))?;
+    if let Some((offset, path, raw)) = non_finite(doc.get_ref(), "") {
+        let (line, column) = line_column(text, offset);
+        return Err(MbsError::Parse {
+            line,
+            column,
+            path: cut_quoted(&path),
+            message: format!(
+                "must be a finite number, got {raw} (no field of a model file takes NaN or infinity)"
+            ),
+        });
+    }
+    let de = toml::de::Deserializer::from(doc);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let (offset, path) = locate_in_document(text, e.path(), e.inner());
         located(offset, e.inner(), path)
     })
+}
+
+/// The first float of the document (by position) that is NaN or infinite:
+/// its offset, field path and text. JSON has no such numbers.
+fn non_finite(table: &toml::de::DeTable, path: &str) -> Option<(usize, String, String)> {
+    use toml::de::DeValue;
+    fn value(v: &toml::Spanned<DeValue>, path: String) -> Option<(usize, String, String)> {
+        match v.get_ref() {
+            DeValue::Float(f) => {
+                let raw = f.as_str();
+                let finite = raw
+                    .replace('_', "")
+                    .parse::<f64>()
+                    .is_ok_and(f64::is_finite);
+                (!finite).then(|| (v.span().start, path, raw.to_string()))
+            }
+            DeValue::Array(items) => items
+                .iter()
+                .enumerate()
+                .filter_map(|(k, x)| value(x, format!("{path}[{k}]")))
+                .min_by_key(|x| x.0),
+            DeValue::Table(t) => non_finite(t, &path),
+            _ => None,
+        }
+    }
+    table
+        .iter()
+        .filter_map(|(k, v)| {
+            let key = k.get_ref();
+            let path = if path.is_empty() {
+                key.to_string()
+            } else {
+                format!("{path}.{key}")
+            };
+            value(v, path)
+        })
+        .min_by_key(|x| x.0)
 }
 
 /// Where a TOML error is and the field path to it. Inside an internally
@@ -231,8 +282,8 @@ fn json_error(e: &serde_json::Error, path: String) -> MbsError {
     MbsError::Parse {
         line: e.line().max(1),
         column: e.column().max(1),
-        path,
-        message,
+        path: cut_quoted(&path),
+        message: cut_quoted(&message),
     }
 }
 
@@ -250,12 +301,42 @@ pub fn to_text(model: &ModelFile, format: Format) -> Result<String> {
     }
 }
 
-/// Reads a model file (its format from its name).
+/// The largest model file read [bytes]: 4 MiB, fifty times the exported
+/// expander. Parsing takes about 80 bytes of memory per byte of a file of
+/// short numbers, so this bounds a run's reading at about 300 MB.
+pub const MAX_FILE_BYTES: u64 = 4 << 20;
+
+/// Reads a model file (its format from its name), refusing a directory
+/// and a file beyond [`MAX_FILE_BYTES`] before parsing it.
 pub fn read(path: &Path) -> Result<ModelFile> {
+    use std::io::Read;
+    let shown = || path.display().to_string();
+    if path.is_dir() {
+        return Err(MbsError::Directory { path: shown() });
+    }
     let format = Format::of_path(path)?;
-    let text = std::fs::read_to_string(path).map_err(|source| MbsError::Io {
-        path: path.display().to_string(),
+    let io = |source| MbsError::Io {
+        path: shown(),
         source,
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    // At most one byte beyond the limit is read: a pipe has no size.
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        let size = std::fs::metadata(path).map_or(0, |m| m.len());
+        return Err(MbsError::TooLarge {
+            path: shown(),
+            bytes: size.max(bytes.len() as u64),
+        });
+    }
+    let text = String::from_utf8(bytes).map_err(|_| {
+        io(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            "stream did not contain valid UTF-8",
+        ))
     })?;
     parse(&text, format)
 }

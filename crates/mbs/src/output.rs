@@ -4,7 +4,7 @@
 
 use crate::build::build;
 use crate::error::{MbsError, Result};
-use crate::run::{prepare, row_count, run_analysis, AnalysisResult, Outcome};
+use crate::run::{prepare, require_analyses, row_count, run_analysis, AnalysisResult, Outcome};
 use crate::schema::{ModelFile, PlotSpec};
 use outputs::files::{write_atomic, OutputSet};
 use outputs::plot::{render, Panel, Series};
@@ -416,6 +416,7 @@ pub fn run_into(
     progress: &mut dyn FnMut(&str, usize, usize),
 ) -> Result<Written> {
     let built = build(file, true)?;
+    require_analyses(file)?;
     let recorders = prepare(file, &built)?;
     let existed = out.exists();
     let written = OutputSet::create(out)

@@ -797,6 +797,17 @@ pub fn run_analysis(
     Ok(Outcome { kind, facts })
 }
 
+/// An error when `file` has no analyses: a run would have nothing to do.
+pub fn require_analyses(file: &ModelFile) -> Result<()> {
+    if file.analyses.is_empty() {
+        return Err(invalid(
+            "analyses",
+            "none given: there is nothing to run ([[analyses]] with its type, name and time)",
+        ));
+    }
+    Ok(())
+}
+
 /// Builds `file` and runs every analysis in order, each table held in
 /// memory (`mbs run` streams them to their files instead).
 pub fn run_all(
@@ -804,6 +815,7 @@ pub fn run_all(
     progress: &mut dyn FnMut(&str, usize, usize),
 ) -> Result<Vec<AnalysisResult>> {
     let built = build(file, true)?;
+    require_analyses(file)?;
     let recorders = prepare(file, &built)?;
     let mut results = Vec::with_capacity(recorders.len());
     for (k, r) in recorders.iter().enumerate() {

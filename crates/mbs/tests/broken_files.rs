@@ -51,6 +51,16 @@ fn the_base_model_is_valid() {
 
 #[test]
 fn broken_files_give_located_messages() {
+    // What the file holds is quoted up to 100 characters.
+    let long_string_message = format!(
+        "line 12, column 8: bodies[1].mass: invalid type: string \"{}...\", expected f64",
+        "x".repeat(100)
+    );
+    let long_key_message = format!(
+        "line 13, column 1: bodies[1].{k}...: unknown field `{}...`, expected one of `name`, `mass`, `inertia`, `inertia_axes`, `inertia_tensor`, `position`, `orientation`, `velocity`, `angular_velocity`",
+        "k".repeat(100),
+        k = "k".repeat(90)
+    );
     let cases: Vec<(&str, String, Format, &str)> = vec![
         ("toml syntax", edit("[[markers]]\nname = \"o\"", "[[markers]\nname = \"o\""), Format::Toml, "line 16, column 11: unclosed array table, expected `]`"),
         ("json syntax", "{ \"name\": \"x\", \"bodies\": [ { \"name\": \"a\", \"mass\": 1.0, } ] }".into(), Format::Json, "line 1, column 56: bodies[0]: trailing comma"),
@@ -108,6 +118,15 @@ fn broken_files_give_located_messages() {
         ("spectral radius above one", forward_with("marker_j = \"crank_a\"", "integrator = { method = \"generalized_alpha\", spectral_radius = 1.5, step = 1e-3 }"), Format::Toml, "analyses[0].integrator.spectral_radius: must be in [0, 1], got 1.5"),
         ("zero tolerance of error control", forward_with("marker_j = \"crank_a\"", "integrator = { method = \"generalized_alpha\", step = 1e-3, error_control = { rtol = 0.0 } }"), Format::Toml, "analyses[0].integrator.error_control.rtol: must be positive and finite, got 0"),
         ("column named twice", edit("coordinates = [\"pivot\"]", "coordinates = [\"pivot\", \"pivot\"]"), Format::Toml, "outputs: the column \"pivot.rotation_rad\" would appear twice (a name shared by elements of different kinds, or an output asked for twice)"),
+        ("NaN mass", edit("mass = 0.5", "mass = nan"), Format::Toml, "line 12, column 8: bodies[1].mass: must be a finite number, got nan (no field of a model file takes NaN or infinity)"),
+        ("infinite end of a grid", edit("end = 1.0, steps = 10", "end = inf, steps = 10"), Format::Toml, "line 55, column 29: analyses[0].time.end: must be a finite number, got inf (no field of a model file takes NaN or infinity)"),
+        ("negative infinite gravity component", edit("gravity = [0.0, -9.81, 0.0]", "gravity = [0.0, -inf, 0.0]"), Format::Toml, "line 2, column 17: gravity[1]: must be a finite number, got -inf (no field of a model file takes NaN or infinity)"),
+        ("number beyond double precision", edit("mass = 0.5", "mass = 1e999"), Format::Toml, "line 12, column 8: bodies[1].mass: must be a finite number, got 1e999 (no field of a model file takes NaN or infinity)"),
+        ("a long string quoted in part", edit("mass = 0.5", &format!("mass = \"{}\"", "x".repeat(1_000_000))), Format::Toml, &long_string_message),
+        ("a long unknown key quoted in part", edit("mass = 0.5", &format!("mass = 0.5\n{} = 1", "k".repeat(1_000_000))), Format::Toml, &long_key_message),
+        ("a name only (toml)", "name = \"x\"\n".into(), Format::Toml, "bodies: none given: a mechanism needs at least one moving body ([[bodies]] with its name, mass and inertia)"),
+        ("a name only (json, with a byte-order mark)", "\u{feff}{\"name\": \"x\"}".into(), Format::Json, "bodies: none given: a mechanism needs at least one moving body ([[bodies]] with its name, mass and inertia)"),
+        ("a byte-order mark before toml", format!("\u{feff}{BASE}"), Format::Toml, "no error"),
     ];
     assert!(cases.len() >= 20);
     for (what, text, format, expected) in &cases {

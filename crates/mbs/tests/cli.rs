@@ -163,12 +163,13 @@ fn a_failing_run_writes_nothing() {
     ]);
     assert!(!o.status.success());
     let err = text(&o.stderr);
-    assert!(
-        err.starts_with(&format!(
-            "error: {}: analyses[0] ('sweep'): redundant constraints",
+    // The way out is the file's field, not the library's option.
+    assert_eq!(
+        err,
+        format!(
+            "error: {}: analyses[0] ('sweep'): redundant constraints: 3 equation(s) depend on the others: pin_b[2] (revolute: origins coincide along world z): 0.000e0; pin_b[3] (revolute: z_i perpendicular to x_j): 0.000e0; pin_b[4] (revolute: z_i perpendicular to y_j): 0.000e0; set redundancy = \"drop_dependent_rows\" in this analysis to solve with these rows removed (the reactions of the joints involved are then not unique)\n",
             model.display()
-        )),
-        "{err}"
+        )
     );
     assert_eq!(files_in(&out), ["bad.toml"]);
 }
@@ -248,7 +249,131 @@ fn errors_are_located_and_exit_non_zero() {
     );
     let o = mbs(&["check", "no_such_file.yaml"]);
     assert!(!o.status.success());
-    assert_eq!(text(&o.stderr), "error: no_such_file.yaml: no_such_file.yaml: unknown format (the name must end in .toml or .json)\n");
+    assert_eq!(
+        text(&o.stderr),
+        "error: no_such_file.yaml: unknown format (the name must end in .toml or .json)\n"
+    );
+}
+
+/// A file that cannot be read is named once; a directory is called one; a
+/// file beyond the size limit is refused before it is parsed.
+#[test]
+fn unreadable_files_are_named_once() {
+    let o = mbs(&["check", "no_such_file.toml"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        text(&o.stderr),
+        "error: no_such_file.toml: No such file or directory (os error 2)\n"
+    );
+    let out = temp_dir("unreadable");
+    let dir = out.join("model.toml");
+    std::fs::create_dir(&dir).unwrap();
+    let o = mbs(&["check", dir.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        text(&o.stderr),
+        format!(
+            "error: {}: is a directory, not a model file (.toml or .json)\n",
+            dir.display()
+        )
+    );
+    // A comment makes the file 1 byte beyond 4 MiB.
+    let big = out.join("big.toml");
+    let text_in = format!("name = \"x\"\n#{}\n", "c".repeat((4 << 20) - 12));
+    assert_eq!(text_in.len(), (4 << 20) + 1);
+    std::fs::write(&big, &text_in).unwrap();
+    let o = mbs(&["check", big.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        text(&o.stderr),
+        format!(
+            "error: {}: larger than the 4194304 bytes (4 MiB) a model file may have (4194305 bytes)\n",
+            big.display()
+        )
+    );
+    // At the limit the file is read (and found to have no bodies).
+    std::fs::write(&big, &text_in[..4 << 20]).unwrap();
+    let o = mbs(&["check", big.to_str().unwrap()]);
+    assert!(
+        text(&o.stderr).ends_with(": bodies: none given: a mechanism needs at least one moving body ([[bodies]] with its name, mass and inertia)\n"),
+        "{}",
+        text(&o.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+/// NaN and infinity are refused by every command that reads a file, with
+/// the field's line and path: `convert` writes nothing (JSON would have
+/// made them null).
+#[test]
+fn non_finite_numbers_are_refused_by_every_command() {
+    let out = temp_dir("non_finite");
+    let model = out.join("nan.toml");
+    let pendulum = std::fs::read_to_string(example("pendulum.toml")).unwrap();
+    assert_eq!(pendulum.matches("mass = 1.0").count(), 1);
+    std::fs::write(&model, pendulum.replacen("mass = 1.0", "mass = nan", 1)).unwrap();
+    let json = out.join("nan.json");
+    let runs = out.join("runs");
+    for args in [
+        vec!["convert", model.to_str().unwrap(), json.to_str().unwrap()],
+        vec!["check", model.to_str().unwrap()],
+        vec![
+            "run",
+            model.to_str().unwrap(),
+            "--out",
+            runs.to_str().unwrap(),
+        ],
+    ] {
+        let o = mbs(&args);
+        assert_eq!(o.status.code(), Some(1), "{args:?}");
+        assert_eq!(
+            text(&o.stderr),
+            format!(
+                "error: {}: line 9, column 8: bodies[0].mass: must be a finite number, got nan (no field of a model file takes NaN or infinity)\n",
+                model.display()
+            ),
+            "{args:?}"
+        );
+    }
+    assert_eq!(files_in(&out), ["nan.toml"]);
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+/// A file of bodies without analyses is refused by `run` (nothing to do)
+/// and reported as such by `check`.
+#[test]
+fn a_file_without_analyses_says_so() {
+    let out = temp_dir("no_analyses");
+    let model = out.join("still.toml");
+    std::fs::write(
+        &model,
+        "name = \"still\"\n[[bodies]]\nname = \"a\"\nmass = 1.0\ninertia = [1.0, 1.0, 1.0]\n",
+    )
+    .unwrap();
+    let o = mbs(&["check", model.to_str().unwrap()]);
+    assert!(o.status.success());
+    assert!(
+        text(&o.stdout).starts_with("model 'still': 1 body, 0 markers, 0 joints, 0 drivers, 0 forces\nanalyses: none; `mbs run` has nothing to run\n"),
+        "{}",
+        text(&o.stdout)
+    );
+    let results = out.join("results");
+    let o = mbs(&[
+        "run",
+        model.to_str().unwrap(),
+        "--out",
+        results.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        text(&o.stderr),
+        format!(
+            "error: {}: analyses: none given: there is nothing to run ([[analyses]] with its type, name and time)\n",
+            model.display()
+        )
+    );
+    assert_eq!(files_in(&out), ["still.toml"]);
+    let _ = std::fs::remove_dir_all(&out);
 }
 
 /// Standard output closed before the command writes (`mbs schema | head`)

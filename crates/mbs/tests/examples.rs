@@ -305,7 +305,7 @@ fn overconstrained_four_bar_needs_the_redundancy_option() {
     assert!(
         e.starts_with(
             "analyses[0] ('sweep'): redundant constraints: 3 equation(s) depend on the others"
-        ) && e.ends_with("(in the file: redundancy = \"drop_dependent_rows\" in this analysis)"),
+        ) && e.ends_with("; set redundancy = \"drop_dependent_rows\" in this analysis to solve with these rows removed (the reactions of the joints involved are then not unique)"),
         "{e}"
     );
 }

@@ -144,8 +144,8 @@ fn main() {
     if let Err((path, e)) = run_command(cli) {
         use std::io::Write;
         let text = match path {
-            Some(p) => format!("error: {}: {e}\n", p.display()),
-            None => format!("error: {e}\n"),
+            Some(p) if !e.names_its_file() => format!("error: {}: {e}\n", p.display()),
+            _ => format!("error: {e}\n"),
         };
         let _ = std::io::stderr().lock().write_all(text.as_bytes());
         std::process::exit(1);
