@@ -14,11 +14,37 @@ use multibody::{
     MultibodyError, Rot, Vec3,
 };
 use nalgebra::{Quaternion, Rotation3, UnitQuaternion};
+use outputs::number::{num, short_number};
 use std::collections::HashMap;
 use std::sync::Arc;
 
 /// The most polynomial coefficients a driver takes.
 pub const MAX_POLYNOMIAL_COEFFICIENTS: usize = 10;
+
+/// The range of a body's mass [kg]. A mass scaled with its inertia solves
+/// at any scale, but a run multiplies masses by gravity, speeds and lengths:
+/// this range keeps every product a normal double far from overflow (and
+/// leaves out the subnormal masses, whose inverse is infinite).
+pub const MASS_RANGE_KG: (f64, f64) = (1e-15, 1e15);
+
+/// The largest ratio of the heaviest to the lightest body's mass: beyond it
+/// the lighter body's equations drown in the round-off (2.2e-16) of the
+/// heavier's in the one system solved for both (a double pendulum of masses
+/// 1 and 6e14 kg fails to assemble, 1 and 6e11 kg solves).
+pub const MAX_MASS_RATIO: f64 = 1e10;
+
+/// The smallest principal moment of a body, as a fraction of its mass times
+/// the square of the mechanism's size l ([`multibody::Model::length_scale`]):
+/// a radius of gyration below a millionth of l leaves the body's rotation in
+/// the round-off of its translation (the pendulum fails at 1e-17 and 1e-20,
+/// solves at 4e-14).
+pub const MIN_INERTIA_FRACTION: f64 = 1e-12;
+
+/// The largest gravity [m/s^2], 1e5 standard gravities (beyond any
+/// centrifuge's): with more, the steps of the integrators fall below their
+/// smallest before a mechanism of metres has moved (the pendulum fails at
+/// t = 0 under 1e50 m/s^2 and runs for hours under 1e9).
+pub const MAX_GRAVITY: f64 = 1e6;
 
 /// A built model and the handles of its named elements.
 #[derive(Debug)]
@@ -285,10 +311,74 @@ fn pair_kind(j: &JointSpec) -> Option<(JointKind, &PairJoint)> {
     ))
 }
 
+/// Checks that the bodies' masses and inertias (at `inertias`, by body)
+/// keep the equations of motion solvable in double precision, for a
+/// mechanism of size `length` [m].
+fn solvable_scales(file: &ModelFile, inertias: &[(String, Mat3)], length: f64) -> Result<()> {
+    let bodies = &file.bodies;
+    let by_mass = |a: &&BodySpec, b: &&BodySpec| a.mass.total_cmp(&b.mass);
+    if let (Some(light), Some(heavy)) =
+        (bodies.iter().min_by(by_mass), bodies.iter().max_by(by_mass))
+    {
+        if heavy.mass > MAX_MASS_RATIO * light.mass {
+            let k = |b: &BodySpec| bodies.iter().position(|x| std::ptr::eq(x, b)).unwrap_or(0);
+            let (at, other) = if k(heavy) > k(light) {
+                (heavy, light)
+            } else {
+                (light, heavy)
+            };
+            return Err(invalid(
+                format!("bodies[{}].mass", k(at)),
+                format!(
+                    "{} kg against {} kg of bodies[{}] (\"{}\"): masses more than {MAX_MASS_RATIO:e} times apart leave the lighter body's equations in the round-off of the heavier's",
+                    num(at.mass),
+                    num(other.mass),
+                    k(other),
+                    other.name
+                ),
+            ));
+        }
+    }
+    for ((path, inertia), s) in inertias.iter().zip(bodies) {
+        let least = inertia.symmetric_eigenvalues().min();
+        let floor = MIN_INERTIA_FRACTION * s.mass * length * length;
+        if least < floor {
+            return Err(invalid(
+                path.clone(),
+                format!(
+                    "its smallest principal moment {} kg m^2 is below {} m l^2 = {} kg m^2 (mass m = {} kg, the mechanism's size l = {} m): a radius of gyration below a millionth of the mechanism's size leaves the body's rotation in the round-off of its translation",
+                    short_number(least, 4),
+                    num(MIN_INERTIA_FRACTION),
+                    short_number(floor, 4),
+                    num(s.mass),
+                    short_number(length, 4)
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Builds the model of `file`; without its drivers when `with_drivers` is
 /// false (for the mobility of the joints alone).
 pub fn build(file: &ModelFile, with_drivers: bool) -> Result<Built> {
     finite("gravity", &file.gravity)?;
+    // The magnitude scaled by the largest component, which cannot overflow.
+    let big = file.gravity.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let g = if big > 0.0 {
+        big * v3(&file.gravity.map(|x| x / big)).norm()
+    } else {
+        0.0
+    };
+    if g > MAX_GRAVITY {
+        return Err(invalid(
+            "gravity",
+            format!(
+                "its magnitude {} m/s^2 is beyond {MAX_GRAVITY:e} m/s^2 (1e5 standard gravities), where the integrators' steps fall below their smallest",
+                short_number(g, 4)
+            ),
+        ));
+    }
     let name = if file.name.trim().is_empty() {
         return Err(invalid("name", "is empty"));
     } else {
@@ -308,6 +398,7 @@ pub fn build(file: &ModelFile, with_drivers: bool) -> Result<Built> {
     bodies.insert("ground".into(), b.ground());
     let mut seen = HashMap::new();
     let mut rot_wb = Vec::new();
+    let mut inertias = Vec::new();
     for (k, s) in file.bodies.iter().enumerate() {
         let path = format!("bodies[{k}]");
         claim(&mut seen, "bodies", k, &s.name)?;
@@ -321,6 +412,18 @@ pub fn build(file: &ModelFile, with_drivers: bool) -> Result<Built> {
             return Err(invalid(
                 format!("{path}.mass"),
                 format!("must be positive and finite, got {} kg", s.mass),
+            ));
+        }
+        let (lo, hi) = MASS_RANGE_KG;
+        if !(lo..=hi).contains(&s.mass) {
+            return Err(invalid(
+                format!("{path}.mass"),
+                format!(
+                    "must be {} to {} kg (for products of masses, speeds and lengths to stay in double precision), got {} kg",
+                    num(lo),
+                    num(hi),
+                    num(s.mass)
+                ),
             ));
         }
         let (inertia_b, field) = match (&s.inertia, &s.inertia_tensor) {
@@ -365,6 +468,7 @@ pub fn build(file: &ModelFile, with_drivers: bool) -> Result<Built> {
             None => Rot::identity(),
         };
         rot_wb.push(rot);
+        inertias.push((format!("{path}.{field}"), inertia_b));
         let body = Body::with_inertia_tensor(s.name.clone(), s.mass, inertia_b)
             .at(v3(&s.position), rot)
             .moving(v3(&s.velocity), v3(&s.angular_velocity));
@@ -488,6 +592,7 @@ pub fn build(file: &ModelFile, with_drivers: bool) -> Result<Built> {
     }
 
     let model = b.build().map_err(|e| invalid("model", e.to_string()))?;
+    solvable_scales(file, &inertias, model.length_scale())?;
     Ok(Built {
         model,
         bodies,
