@@ -21,11 +21,13 @@ pub enum ParamError {
     /// The parameters could not be written as TOML.
     #[error("cannot write parameters as TOML: {0}")]
     Serialize(String),
-    /// A parameter path that does not exist, with the nearest one that does.
-    #[error("unknown parameter `{path}`{}", nearest.as_ref().map(|n| format!("; did you mean `{n}`?")).unwrap_or_default())]
+    /// A parameter path that does not exist, with the nearest one that
+    /// does, or (`note`) what is wrong when no near path fits.
+    #[error("{}", unknown_path(path, nearest.as_deref(), note.as_deref()))]
     UnknownPath {
         path: String,
         nearest: Option<String>,
+        note: Option<String>,
     },
     /// A parameter whose name has no unit suffix (`_m`, `_kg`, `_deg`, ...).
     #[error("parameter `{0}` has no unit suffix in its name")]
@@ -37,6 +39,18 @@ pub enum ParamError {
         #[source]
         source: std::io::Error,
     },
+}
+
+/// The message of [`ParamError::UnknownPath`].
+fn unknown_path(path: &str, nearest: Option<&str>, note: Option<&str>) -> String {
+    if path.trim().is_empty() {
+        return "the parameter path is empty: give one of `expander params --list`".into();
+    }
+    match (note, nearest) {
+        (Some(n), _) => format!("unknown parameter `{path}`: {n}"),
+        (None, Some(n)) => format!("unknown parameter `{path}`; did you mean `{n}`?"),
+        (None, None) => format!("unknown parameter `{path}`"),
+    }
 }
 
 impl ParamError {
@@ -60,8 +74,17 @@ pub enum ExpanderError {
     #[error(transparent)]
     Param(#[from] ParamError),
     /// The mechanism could not be assembled at phi = 0 (the geometry does not close).
-    #[error("the mechanism does not close for these parameters: {0}")]
+    #[error("the mechanism does not close at shaft angle phi = 0 for these parameters: {0}")]
     Assembly(multibody::MultibodyError),
+    /// A step of the revolution failed: the loops named by the solver's
+    /// residuals do not close (or cannot be solved) at this shaft angle.
+    #[error("at shaft angle phi = {} deg (step {step} of {steps}): {source}", short_number(*.phi_deg, 6))]
+    Step {
+        phi_deg: f64,
+        step: usize,
+        steps: usize,
+        source: Box<multibody::MultibodyError>,
+    },
     /// A solver error during the run.
     #[error(transparent)]
     Solver(#[from] multibody::MultibodyError),

@@ -9,7 +9,7 @@
 //! duration (crossing times interpolated between steps), its ripple
 //! (max - min) / mean of the speed over every step of the revolution.
 
-use crate::error::{num, ExpanderError};
+use crate::error::{short_number, ExpanderError};
 use crate::model::{build_expander, shaft_angle, ShaftDrive};
 use crate::params::{ExpanderParams, FreeRunningIntegrator};
 use multibody::analysis::{
@@ -63,6 +63,11 @@ pub struct FreeRun {
 
 /// How many revolutions' samples [`FreeRun::last_samples`] keeps.
 pub const KEPT_REVOLUTIONS: usize = 8;
+
+/// The longest first chunk of a run [s], before the shaft's acceleration
+/// is known: a tenth of a degree at 2000 rpm takes 8.3e-6 s, at 1e-4 rpm
+/// 170 s.
+const FIRST_CHUNK_S: f64 = 1e-3;
 
 /// The shaft is taken as stalled once its speed is at most this fraction of
 /// the highest speed of the run (or not positive).
@@ -205,11 +210,17 @@ pub fn run_free(
         // the time if it slows down), steps of at most half a degree.
         let w = tr.last.omega_rad_s.max(0.0);
         let a = accel.abs();
-        let dt = if a * span > 1e-12 * w * w {
+        let mut dt = if a * span > 1e-12 * w * w {
             (2.0 * span) / (w + (w * w + 2.0 * a * span).sqrt())
         } else {
             span / w
         };
+        if steps == 0 {
+            // The acceleration is not known yet: near rest the turn-time
+            // bound is hours, in which the steam would spin the shaft
+            // through thousands of revolutions in one chunk.
+            dt = dt.min(FIRST_CHUNK_S);
+        }
         let integrator = match fr.integrator {
             FreeRunningIntegrator::DormandPrince => Integrator::DormandPrince {
                 rtol: fr.rtol,
@@ -257,11 +268,11 @@ pub fn run_free(
             return Err(ExpanderError::Output(format!(
                 "free_running: the shaft stalled at t = {} s, after {} of {total} revolutions \
                  (speed {} rpm, at most {STALL_FRACTION} of its highest, {} rpm): the brake \
-                 ({:?}) is stronger than the steam",
-                num(s.time_s),
+                 ({}) is stronger than the steam",
+                short_number(s.time_s, 6),
                 tr.revolutions.len(),
-                num(s.omega_rad_s * 60.0 / TAU),
-                num(tr.highest * 60.0 / TAU),
+                short_number(s.omega_rad_s * 60.0 / TAU, 6),
+                short_number(tr.highest * 60.0 / TAU, 6),
                 fr.brake
             )));
         }

@@ -264,7 +264,13 @@ pub(crate) fn solve_revolution(
     progress(1, steps);
     for k in 1..steps {
         let phi = TAU * k as f64 / steps as f64;
-        let sol = inverse_dynamics_step(m, &mut state, &mut ws, phi * time_per_rad, &opts)?;
+        let sol = inverse_dynamics_step(m, &mut state, &mut ws, phi * time_per_rad, &opts)
+            .map_err(|source| ExpanderError::Step {
+                phi_deg: phi.to_degrees(),
+                step: k,
+                steps,
+                source: Box::new(source),
+            })?;
         let iterations = sol.assembly().map_or(0, |a| a.iterations);
         let rec = record(ex, phi, time_s(sol.state()), &sol, iterations)?;
         brake_work_j += rec.brake_torque_nm * dphi;
@@ -298,4 +304,25 @@ pub fn run_revolution(
         progress,
     )?;
     Ok(Revolution { info, steps })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::build_validated;
+
+    /// A solve that fails says at which shaft angle (the validation keeps
+    /// such masses out; built here past it).
+    #[test]
+    fn a_failed_solve_names_the_shaft_angle() {
+        let mut p = ExpanderParams::default();
+        p.bodies.piston.mass_kg = 1e15;
+        p.operation.steps_per_revolution = 36;
+        let ex = build_validated(&p, revolution_drive(&p).0).unwrap();
+        let e = solve_revolution(&p, &ex, |_, _, _| Ok(()), |_, _| {})
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("at shaft angle phi = "), "{e}");
+        assert!(e.contains("piston") || e.contains("rod"), "{e}");
+    }
 }

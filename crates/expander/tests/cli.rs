@@ -126,7 +126,11 @@ fn bad_input_names_the_parameter_and_the_limit_and_writes_nothing() {
         [geometry]\nshaft_com_z_m = 1e3 | geometry.shaft_com_z_m | at most
         [geometry]\nplate_com_z_m = -1e300 | geometry.plate_com_z_m | = -1e300: must be at most
         [geometry]\nrod_length_m = 0.001 | geometry.rod_length_m | greater than
-        [bodies.rod]\ninertia_kgm2 = [1e-3, 1e-3, 1e-4, 1e-3] | bodies.rod.inertia_kgm2 | must have 3";
+        [bodies.rod]\ninertia_kgm2 = [1e-3, 1e-3, 1e-4, 1e-3] | bodies.rod.inertia_kgm2 | must have 3
+        [bodies.piston]\nmass_kg = 1e-300 | bodies.piston.mass_kg | in [1e-6, 1e6] kg
+        [bodies.piston]\nmass_kg = 1e300 | bodies.piston.mass_kg | in [1e-6, 1e6] kg
+        [steam]\nback_pressure_pa = 1e9 | steam.back_pressure_pa | at most steam.admission_pressure_pa (25000000 Pa)
+        [geometry]\nplate_radius_m = 1e300 | geometry.rod_length_m | offset 3.0153689607e298 m";
     for line in table.lines() {
         let [toml, name, limit] = [0, 1, 2].map(|k| line.split(" | ").nth(k).unwrap().trim());
         let toml = toml.replace("\\n", "\n");
@@ -351,4 +355,91 @@ fn params_list_names_every_path_with_unit_and_default() {
     let cols: Vec<&str> = mass.split_whitespace().collect();
     assert_eq!((cols[1], cols[2]), ("kg", "0.408"));
     assert!(mass.contains("greater than 0"), "{mass}");
+}
+
+/// From near rest (1e-4 rpm, inside the documented range) one revolution
+/// finishes within seconds: the first chunk of integration, before the
+/// acceleration is known, is not the hours a tenth of a degree takes at
+/// the start speed.
+#[test]
+fn free_running_from_near_rest_finishes() {
+    let out = temp_dir("free-rest");
+    let mut child = bin()
+        .args(["free", "--revolutions", "1", "--start-rpm", "1e-4", "--out"])
+        .arg(&out)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        if started.elapsed() > std::time::Duration::from_secs(60) {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("free --start-rpm 1e-4 ran for more than 60 s");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    };
+    assert!(status.success());
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("free_fill15.json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        json["revolutions"].as_array().map(Vec::len),
+        Some(1),
+        "{json}"
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+/// A stall names the brake as a parameter file writes it, with short numbers.
+#[test]
+fn a_stall_names_the_brake_parameter() {
+    let out = temp_dir("free-stall");
+    let params = out.with_extension("toml");
+    std::fs::write(
+        &params,
+        "[free_running.brake]\nkind = \"proportional\"\ncoefficient_nm_s = 1e9\n",
+    )
+    .unwrap();
+    let o = bin()
+        .args(["free", "--revolutions", "1", "--params"])
+        .arg(&params)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(
+        e.contains("the brake (free_running.brake.coefficient_nm_s = 1000000000)")
+            && !e.contains('{')
+            && !e.contains("0000000001"),
+        "{e}"
+    );
+    let _ = std::fs::remove_file(&params);
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+/// `params --out DIR/` (or an existing directory) is refused: the file
+/// would otherwise be named after the directory.
+#[test]
+fn params_out_a_directory_is_refused() {
+    let dir = temp_dir("params-dir");
+    for arg in [format!("{}/", dir.display()), dir.display().to_string()] {
+        if arg.ends_with('/') {
+            let _ = std::fs::remove_dir_all(&dir);
+        } else {
+            std::fs::create_dir_all(&dir).unwrap();
+        }
+        let o = bin().args(["params", "--out", &arg]).output().unwrap();
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{arg}: {e}");
+        assert!(e.contains("names a directory"), "{arg}: {e}");
+        assert!(!Path::new(arg.trim_end_matches('/')).is_file(), "{arg}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

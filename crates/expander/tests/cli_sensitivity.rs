@@ -211,8 +211,22 @@ fn files_columns_and_the_json_agree_with_the_tables() {
 
 #[test]
 fn bad_input_names_the_fault_and_writes_nothing() {
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 10] = [
         (&["--wrt", "steam.kapa"], "did you mean `steam.kappa`"),
+        (&["--wrt", ""], "the parameter path is empty"),
+        // a path that cannot change the revolution: every derivative would be 0
+        (
+            &["--wrt", "free_running.start_speed_rpm"],
+            "`free_running.start_speed_rpm` belongs to the free-running machine",
+        ),
+        (
+            &["--no-steam", "--wrt", "steam.kappa"],
+            "`steam.kappa` changes nothing without steam",
+        ),
+        (
+            &["--wrt", "steam.kappa,steam.kappa"],
+            "`steam.kappa` is given twice",
+        ),
         (&["--wrt", "geometry.piston_count"], "whole number"),
         (
             &["--no-steam", "--wrt", "operation.filling_deg"],

@@ -420,13 +420,71 @@ fn bad_arguments_are_errors_that_name_the_argument() {
             vec!["--vary", "operation.speed_rpm=1,2", "--seed", "4"],
             "--samples",
         ),
+        // a count beyond the case limit, refused before its values are made
+        (
+            vec!["--vary", "operation.speed_rpm=1000:6000:100000000000"],
+            "N = 100000000000 values, more than the 10000000 cases",
+        ),
+        (
+            vec![
+                "--vary",
+                "operation.speed_rpm=1000:6000:10000000",
+                "--vary",
+                "operation.filling_deg=10:20:10000000",
+                "--vary",
+                "geometry.tilt_deg=10:20:10000000",
+            ],
+            "the grid has 1e21 cases (10000000 x 10000000 x 10000000)",
+        ),
+        // one value under two names: an index has one spelling
+        (
+            vec![
+                "--vary",
+                "bodies.plate.inertia_kgm2[0]=3e-3,4e-3",
+                "--vary",
+                "bodies.plate.inertia_kgm2[00]=3e-3,4e-3",
+            ],
+            "an index is written without a sign or leading zeros: \
+             `bodies.plate.inertia_kgm2[0]`",
+        ),
+        (
+            vec!["--vary", "bodies.plate.inertia_kgm2[+1]=3e-3,4e-3"],
+            "without a sign or leading zeros",
+        ),
+        (vec!["--vary", "=1:2:3"], "the parameter path is empty"),
+        (
+            vec![
+                "--vary",
+                "operation.speed_rpm=1,2",
+                "--plot",
+                "operation.speed_rpm",
+            ],
+            "`operation.speed_rpm`: that is a parameter path, not a figure of merit",
+        ),
+        (
+            vec!["--vary", "bodies.counterweights[0].mass_kg=0,1"],
+            "these parameters have no counterweights",
+        ),
     ] {
         let mut all = vec!["sweep"];
         all.extend(&args);
         all.extend(["--steps", "8", "--out", o]);
         let r = expander(&all);
-        assert_ne!(r.status.code(), Some(0), "{args:?}");
+        // an error exit (1, or clap's 2 for usage), not an abort
+        assert!(
+            matches!(r.status.code(), Some(1 | 2)),
+            "{args:?}: {:?} {}",
+            r.status,
+            text(&r)
+        );
         assert!(text(&r).contains(says), "{args:?}: {}", text(&r));
+        // a suggestion only where a near name fits
+        let suggests = says.contains("did you mean");
+        assert!(
+            suggests || !text(&r).contains("did you mean"),
+            "{args:?}: {}",
+            text(&r)
+        );
         assert!(names_in(&out).is_empty(), "{args:?} wrote files");
     }
     // START > STOP is a descending range.
@@ -629,5 +687,40 @@ fn the_sweep_commands_have_help() {
         assert!(o.status.success(), "{args:?}");
         let t = String::from_utf8_lossy(&o.stdout).into_owned();
         assert!(t.contains("Usage: expander sweep"), "{t}");
+    }
+}
+
+/// `--shard 1/1` (a Slurm array of one task) writes a shard, which `sweep
+/// merge` joins into the table of the unsharded sweep, byte for byte.
+#[test]
+fn a_single_shard_merges_into_the_whole_sweep() {
+    let (whole, shard, merged) = (
+        scratch("one-whole"),
+        scratch("one-shard"),
+        scratch("one-merged"),
+    );
+    let args = [
+        "sweep",
+        "--vary",
+        "operation.speed_rpm=1000,2000",
+        "--steps",
+        "8",
+    ];
+    run_into(&args, &whole);
+    let mut sharded = args.to_vec();
+    sharded.extend(["--shard", "1/1"]);
+    run_into(&sharded, &shard);
+    let names = names_in(&shard);
+    for name in ["sweep_shard1of1.csv", "sweep_shard1of1.json"] {
+        assert!(names.iter().any(|n| n == name), "{names:?}");
+    }
+    assert!(!names.iter().any(|n| n == "sweep.csv"), "{names:?}");
+    run_into(&["sweep", "merge", shard.to_str().unwrap()], &merged);
+    assert_eq!(
+        std::fs::read(merged.join("sweep.csv")).unwrap(),
+        std::fs::read(whole.join("sweep.csv")).unwrap()
+    );
+    for d in [whole, shard, merged] {
+        let _ = std::fs::remove_dir_all(d);
     }
 }

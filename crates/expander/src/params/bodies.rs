@@ -1,8 +1,27 @@
 //! `[bodies.*]`: mass and principal inertia of the four kinds of body.
 
-use super::{positive, triangle_inequality, Counterweight};
+use super::{ensure, positive, triangle_inequality, Counterweight};
 use crate::error::ParamError;
+
+/// Body masses \[kg\]: six decades either side of the paper's (0.4 to 1.6
+/// kg). The mass and inertia blocks of the KKT matrix then stay within
+/// 1e12 of the constraint rows (order 1), inside double precision's 1e16;
+/// a piston of 1e15 kg or a shaft of 1e-15 kg already stops the position
+/// assembly converging.
+pub const MASS_RANGE_KG: (f64, f64) = (1e-6, 1e6);
+
+/// Principal moments of inertia \[kg m^2\]: the paper's are 3e-5 to 2e-2;
+/// a plate or rod of 1e12 kg m^2 stops the position assembly converging.
+pub const INERTIA_RANGE_KGM2: (f64, f64) = (1e-12, 1e6);
 use serde::{Deserialize, Serialize};
+
+/// The limit of a mass, as the error states it.
+pub(crate) const MASS_LIMIT: &str = "in [1e-6, 1e6] kg (beyond, the solver's matrix mixes \
+     scales that double precision cannot resolve)";
+
+/// The limit of a principal moment of inertia, as the error states it.
+pub(crate) const INERTIA_LIMIT: &str = "in [1e-12, 1e6] kg m^2 (beyond, the solver's matrix \
+     mixes scales that double precision cannot resolve)";
 
 /// Mass and principal inertia of one rigid body.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -28,14 +47,22 @@ impl RigidBodyParams {
     pub fn validate(&self, name: &str) -> Result<(), ParamError> {
         // The names and limits are written only for a value at fault.
         let mass = || format!("bodies.{name}.mass_kg");
+        let (lo, hi) = MASS_RANGE_KG;
         if !(self.mass_kg.is_finite() && self.mass_kg > 0.0) {
             positive(&mass(), self.mass_kg)?;
         }
+        if !(lo..=hi).contains(&self.mass_kg) {
+            ensure(false, &mass(), self.mass_kg, MASS_LIMIT)?;
+        }
         let j = self.inertia_kgm2;
         let inertia = |k: usize| format!("bodies.{name}.inertia_kgm2[{k}]");
+        let (lo, hi) = INERTIA_RANGE_KGM2;
         for (k, &jk) in j.iter().enumerate() {
             if !(jk.is_finite() && jk > 0.0) {
                 positive(&inertia(k), jk)?;
+            }
+            if !(lo..=hi).contains(&jk) {
+                ensure(false, &inertia(k), jk, INERTIA_LIMIT)?;
             }
         }
         triangle_inequality(&format!("bodies.{name}.inertia_kgm2"), j)?;

@@ -15,6 +15,11 @@ use crate::error::short_number;
 use serde::{Deserialize, Serialize};
 
 /// One counterweight on the shaft.
+/// The most counterweights a parameter set may have (each is one more
+/// body of the shaft's inertia sum, and one more set of optimisation
+/// variables): as many as the most pistons.
+pub const MAX_COUNTERWEIGHTS: usize = 1000;
+
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Counterweight {
@@ -67,6 +72,15 @@ impl Counterweight {
             ensure(v >= 0.0, &path(field), v, "at least 0")
         };
         non_negative("mass_kg", self.mass_kg)?;
+        let heaviest = super::bodies::MASS_RANGE_KG.1;
+        let limit = "at most 1e6 kg (heavier, the solver's matrix mixes scales that \
+                     double precision cannot resolve)";
+        ensure(
+            self.mass_kg <= heaviest,
+            &path("mass_kg"),
+            self.mass_kg,
+            limit,
+        )?;
         non_negative("radius_m", self.radius_m)?;
         let inside = format!(
             "at most geometry.rod_length_m + geometry.plate_radius_m = {} m \
@@ -91,6 +105,15 @@ impl Counterweight {
         let j = self.inertia_kgm2;
         for (i, &ji) in j.iter().enumerate() {
             non_negative(&format!("inertia_kgm2[{i}]"), ji)?;
+            let limit = "at most 1e6 kg m^2 (larger, the solver's matrix mixes scales that \
+                         double precision cannot resolve)";
+            let largest = super::bodies::INERTIA_RANGE_KGM2.1;
+            ensure(
+                ji <= largest,
+                &path(&format!("inertia_kgm2[{i}]")),
+                ji,
+                limit,
+            )?;
         }
         triangle_inequality(&path("inertia_kgm2"), j)?;
         Ok(())

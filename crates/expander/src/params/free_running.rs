@@ -22,6 +22,18 @@ pub enum BrakeLaw {
     },
 }
 
+impl std::fmt::Display for BrakeLaw {
+    /// As a parameter file writes it (`free_running.brake.coefficient_nm_s = 0.3`).
+    fn fmt(&self, out: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (field, value) = match *self {
+            BrakeLaw::Constant { torque_nm } => ("torque_nm", torque_nm),
+            BrakeLaw::Proportional { coefficient_nm_s } => ("coefficient_nm_s", coefficient_nm_s),
+        };
+        let value = crate::error::short_number(value, 12);
+        write!(out, "free_running.brake.{field} = {value}")
+    }
+}
+
 impl BrakeLaw {
     /// The torque ON the shaft BY the brake about +z [N m] at shaft speed `omega` [rad/s].
     pub fn torque_nm(&self, omega: f64) -> f64 {

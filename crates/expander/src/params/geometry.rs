@@ -3,7 +3,7 @@
 //! [`crate::geometry::ExpanderGeometry`].
 
 use super::{ensure, finite, positive};
-use crate::error::ParamError;
+use crate::error::{short_number, ParamError};
 use crate::geometry::ExpanderGeometry;
 use serde::{Deserialize, Serialize};
 
@@ -105,23 +105,29 @@ impl GeometryParams {
         )?;
         let (l, longest) = (g.rod_length_m, 1000.0 * r);
         positive("geometry.rod_length_m", l)?;
-        let limit = format!("at most 1000 geometry.plate_radius_m = {longest} m");
+        let limit = format!(
+            "at most 1000 geometry.plate_radius_m = {} m",
+            short_number(longest, 12)
+        );
         ensure(l <= longest, "geometry.rod_length_m", l, limit)?;
         let offset = ExpanderGeometry::new(g).max_rod_offset_m();
         let limit = format!(
-            "greater than the rod's largest lateral offset {offset} m \
-             (d = R (1 - cos alpha) / 2 plus |y_cyl - R (1 + cos alpha) / 2|)"
+            "greater than the rod's largest lateral offset {} m \
+             (d = R (1 - cos alpha) / 2 plus |y_cyl - R (1 + cos alpha) / 2|)",
+            short_number(offset, 12)
         );
         ensure(l > offset, "geometry.rod_length_m", l, limit)?;
         let (z, reach) = (g.shaft_com_z_m, l + r);
         let limit = format!(
-            "at most geometry.rod_length_m + geometry.plate_radius_m = {reach} m \
-             from O in magnitude (inside the machine)"
+            "at most geometry.rod_length_m + geometry.plate_radius_m = {} m \
+             from O in magnitude (inside the machine)",
+            short_number(reach, 12)
         );
         ensure(z.abs() <= reach, "geometry.shaft_com_z_m", z, limit)?;
         let z = g.plate_com_z_m;
         let limit = format!(
-            "at most geometry.plate_radius_m = {r} m from O in magnitude (inside the plate)"
+            "at most geometry.plate_radius_m = {} m from O in magnitude (inside the plate)",
+            short_number(r, 12)
         );
         ensure(z.abs() <= r, "geometry.plate_com_z_m", z, limit)?;
         let f = g.rod_com_fraction;

@@ -33,7 +33,8 @@ mod steam;
 mod tribology;
 
 pub use bodies::{BodyParams, RigidBodyParams};
-pub use counterweight::Counterweight;
+pub use bodies::{INERTIA_RANGE_KGM2, MASS_RANGE_KG};
+pub use counterweight::{Counterweight, MAX_COUNTERWEIGHTS};
 pub use free_running::{BrakeLaw, FreeRunningIntegrator, FreeRunningParams};
 pub use geometry::{GeometryParams, MAX_PISTON_COUNT};
 pub use operation::{
@@ -99,6 +100,13 @@ impl ExpanderParams {
         }
         self.geometry.validate()?;
         let reach = self.geometry.rod_length_m + self.geometry.plate_radius_m;
+        let count = self.bodies.counterweights.len();
+        ensure(
+            count <= MAX_COUNTERWEIGHTS,
+            "bodies.counterweights",
+            count as f64,
+            format!("at most {MAX_COUNTERWEIGHTS} counterweights"),
+        )?;
         for (k, c) in self.bodies.counterweights.iter().enumerate() {
             c.validate(k, reach)?;
         }
@@ -108,8 +116,9 @@ impl ExpanderParams {
             2.0 * ExpanderGeometry::new(&self.geometry).cylinder_radius_m,
         );
         let limit = format!(
-            "less than twice the cylinder radius y_cyl, {max_bore} m \
-             (a cylinder cannot reach across the shaft axis)"
+            "less than twice the cylinder radius y_cyl, {} m \
+             (a cylinder cannot reach across the shaft axis)",
+            crate::error::short_number(max_bore, 12)
         );
         ensure(bore < max_bore, "steam.bore_m", bore, limit)?;
         self.operation.validate(self.steam.condenser_angle_deg)?;
@@ -343,7 +352,7 @@ mod tests {
             geometry.piston_count | 0; 1001
             steam.admission_pressure_pa | -1.0; nan; inf; 1.0001e9; 1e100
             steam.condenser_pressure_pa | -1.0; nan; inf; 1.0001e9; 1e100; 300e5
-            steam.back_pressure_pa | -1.0; nan; inf; 1.0001e9; 1e100
+            steam.back_pressure_pa | -1.0; nan; inf; 1.0001e9; 1e100; 1e9; 2.5000001e7
             steam.kappa | 1.0; 0.5; nan; 1.67; 100.0
             steam.bore_m | 0.0; -0.04; nan; 9e-7; 1e-300; 0.1135; 1.0; 1e10
             steam.condenser_angle_deg | -1.0; 180.0; 200.0; nan
@@ -379,8 +388,15 @@ mod tests {
         }
         for b in ["shaft", "plate", "piston", "rod"] {
             let t = format!("bodies.{b}");
-            for v in ["0.0", "-1.0", "nan", "inf"] {
+            // beyond [1e-6, 1e6] kg the solve fails in double precision
+            for v in [
+                "0.0", "-1.0", "nan", "inf", "1e-300", "9e-7", "1.1e6", "1e300",
+            ] {
                 cases.push((format!("[{t}]\nmass_kg = {v}\n"), format!("{t}.mass_kg")));
+            }
+            for v in ["1e-300", "9e-13", "1.1e6", "1e300"] {
+                let text = format!("[{t}]\ninertia_kgm2 = [{v}, {v}, {v}]\n");
+                cases.push((text, format!("{t}.inertia_kgm2[0]")));
             }
             for k in 0..3 {
                 // non-positive, NaN, and against the triangle inequality
@@ -392,6 +408,22 @@ mod tests {
                 }
             }
         }
+        // a counterweight of 1e300 kg passes "at least 0" but not the solve
+        for v in ["1e300", "1.1e6"] {
+            cases.push((
+                format!(
+                    "[[bodies.counterweights]]\nmass_kg = {v}\nradius_m = 0.05\nz_m = 0.0\n\
+                     angle_deg = 0.0\n"
+                ),
+                "bodies.counterweights[0].mass_kg".into(),
+            ));
+        }
+        cases.push((
+            "[[bodies.counterweights]]\nmass_kg = 1.0\nradius_m = 0.05\nz_m = 0.0\n\
+             angle_deg = 0.0\ninertia_kgm2 = [1e300, 1e300, 1e300]\n"
+                .into(),
+            "bodies.counterweights[0].inertia_kgm2[0]".into(),
+        ));
         // the filling limit moves with the condenser angle
         cases.push((
             "[steam]\ncondenser_angle_deg = 60.0\n[operation]\nfilling_deg = 155.0\n".into(),
@@ -407,6 +439,9 @@ mod tests {
         }
         // the limits themselves, and equality in the triangle inequality (thin disc)
         for text in [
+            "[bodies.piston]\nmass_kg = 1e-6\ninertia_kgm2 = [1e-12, 1e-12, 1e-12]",
+            "[bodies.rod]\nmass_kg = 1e6\ninertia_kgm2 = [1e6, 1e6, 1e6]",
+            "[steam]\nback_pressure_pa = 2.5e7",
             "[bodies.plate]\ninertia_kgm2 = [3e-3, 3e-3, 6e-3]",
             "[geometry]\ntilt_deg = 1e-6\npitch_radius_factor = 0.01\nrod_length_m = 58.5",
             "[geometry]\npitch_radius_factor = 100.0\n[steam]\nbore_m = 1e-6",
@@ -446,6 +481,11 @@ mod tests {
         // the TOML path reaches the user through from_toml_str
         let e = ExpanderParams::from_toml_str("[geometry]\ntilt_deg = 95\n").unwrap_err();
         assert!(e.to_string().contains("geometry.tilt_deg"), "{e}");
+        // a limit computed from a huge value is written short, not in 300 digits
+        let e = ExpanderParams::from_toml_str("[geometry]\nplate_radius_m = 1e300\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("offset 3.0153689607e298 m"), "{e}");
         // very small and very large values are written short
         p.geometry.rod_length_m = -1e-300;
         assert!(p

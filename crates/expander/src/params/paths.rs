@@ -131,11 +131,35 @@ fn segments(path: &str) -> Option<Vec<(&str, Option<usize>)>> {
         .map(|s| match s.split_once('[') {
             None => (!s.is_empty()).then_some((s, None)),
             Some((key, rest)) => {
-                let index = rest.strip_suffix(']')?.parse().ok()?;
+                let index = canonical_index(rest.strip_suffix(']')?)?;
                 (!key.is_empty()).then_some((key, Some(index)))
             }
         })
         .collect()
+}
+
+/// An array index written as the paths are listed: decimal digits without
+/// a sign or a leading zero, so that one value has one path (`[0]`, never
+/// `[00]` or `[+0]`, which would vary it twice under two names).
+fn canonical_index(text: &str) -> Option<usize> {
+    let digits = !text.is_empty() && text.bytes().all(|b| b.is_ascii_digit());
+    let canonical = digits && (text == "0" || !text.starts_with('0'));
+    canonical.then(|| text.parse().ok()).flatten()
+}
+
+/// `path` with every index written canonically (`[007]` as `[7]`), if
+/// that differs from `path`.
+fn with_canonical_indices(path: &str) -> Option<String> {
+    let mut out = String::new();
+    let mut rest = path;
+    while let Some((head, tail)) = rest.split_once('[') {
+        let (index, after) = tail.split_once(']')?;
+        let k: usize = index.trim().trim_start_matches('+').parse().ok()?;
+        out.push_str(&format!("{head}[{k}]"));
+        rest = after;
+    }
+    out.push_str(rest);
+    (out != path).then_some(out)
 }
 
 /// The value slot at `path` in `table` (created for an absent optional value).
@@ -256,14 +280,51 @@ impl ExpanderParams {
 
     fn unknown(&self, path: &str) -> ParamError {
         let known = self.paths().unwrap_or_default();
+        let fail = |nearest: Option<String>, note: Option<String>| ParamError::UnknownPath {
+            path: path.to_string(),
+            nearest,
+            note,
+        };
+        if path.trim().is_empty() {
+            return fail(None, None);
+        }
+        if let Some(canonical) = with_canonical_indices(path).filter(|c| known.contains(c)) {
+            return fail(
+                None,
+                Some(format!(
+                    "an index is written without a sign or leading zeros: `{canonical}`"
+                )),
+            );
+        }
+        // A counterweight that these parameters do not have.
+        if let Some(rest) = path.strip_prefix("bodies.counterweights[") {
+            let count = self.bodies.counterweights.len();
+            let index = rest
+                .split_once(']')
+                .and_then(|(k, _)| k.parse::<usize>().ok());
+            if index.is_some_and(|k| k >= count) {
+                let have = match count {
+                    0 => "these parameters have no counterweights".to_string(),
+                    1 => "these parameters have 1 counterweight, [0]".to_string(),
+                    n => format!(
+                        "these parameters have {n} counterweights, [0] to [{}]",
+                        n - 1
+                    ),
+                };
+                return fail(
+                    None,
+                    Some(format!(
+                        "{have}; add them with `--counterweights K` (optimize) or \
+                         `[[bodies.counterweights]]` tables in the parameter file"
+                    )),
+                );
+            }
+        }
         let nearest = known
             .iter()
             .min_by_key(|p| strsim::levenshtein(p, path))
             .cloned();
-        ParamError::UnknownPath {
-            path: path.to_string(),
-            nearest,
-        }
+        fail(nearest, None)
     }
 }
 
@@ -393,6 +454,33 @@ mod tests {
                 other => panic!("{bad}: {other:?}"),
             }
         }
+        // one value, one path: no signs or leading zeros in an index
+        for alias in [
+            "bodies.rod.inertia_kgm2[00]",
+            "bodies.rod.inertia_kgm2[+0]",
+            "bodies.rod.inertia_kgm2[01]",
+        ] {
+            let e = base.with(alias, 1e-3).unwrap_err().to_string();
+            assert!(
+                e.contains("without a sign or leading zeros"),
+                "{alias}: {e}"
+            );
+            assert!(base.get(alias).is_err(), "{alias}");
+        }
+        // no suggestion that does not fit: an empty path, a missing counterweight
+        let e = base.with("", 1.0).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "the parameter path is empty: give one of `expander params --list`"
+        );
+        let e = base
+            .with("bodies.counterweights[0].mass_kg", 1.0)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("these parameters have no counterweights") && !e.contains("did you mean"),
+            "{e}"
+        );
         let e = base.with("geometry.piston_count", 2.5).unwrap_err();
         assert!(e.to_string().contains("whole number"), "{e}");
         let e = base.with("geometry.tilt_deg", f64::NAN).unwrap_err();

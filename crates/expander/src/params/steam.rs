@@ -75,8 +75,19 @@ impl SteamParams {
             let limit = format!("in [0, {MAX_PRESSURE_PA:e}] Pa");
             ensure((0.0..=MAX_PRESSURE_PA).contains(&v), name, v, limit)?;
         }
-        let limit = format!("at most steam.admission_pressure_pa ({pa} Pa)");
-        ensure(pc <= pa, "steam.condenser_pressure_pa", pc, limit)?;
+        let limit = format!(
+            "at most steam.admission_pressure_pa ({} Pa)",
+            crate::error::short_number(pa, 12)
+        );
+        ensure(pc <= pa, "steam.condenser_pressure_pa", pc, limit.clone())?;
+        // Above the admission pressure the back face would push every
+        // piston back at every angle: a compressor, not an expander.
+        let back = s.back_pressure_pa;
+        let limit = format!(
+            "{limit}: a back face above the admission pressure pushes every piston \
+             back at every angle"
+        );
+        ensure(back <= pa, "steam.back_pressure_pa", back, limit)?;
         let (k, cond) = (s.kappa, s.condenser_angle_deg);
         finite("steam.kappa", k)?;
         let limit = "greater than 1 and at most 5/3 (a monatomic ideal gas)";

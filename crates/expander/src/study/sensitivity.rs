@@ -155,6 +155,26 @@ fn not_differentiable(path: &str, reason: impl Into<String>) -> ExpanderError {
     }
 }
 
+/// Why varying `path` cannot change a constant-speed revolution of
+/// `params`, if it cannot: the free-running machine's parameters
+/// (`free_running.*`, read by `expander free` only), and without steam
+/// (`operation.filling_deg = "none"`) the steam's (`steam.*`).
+pub fn no_effect(params: &ExpanderParams, path: &str) -> Option<String> {
+    if path.starts_with("free_running.") {
+        return Some(format!(
+            "`{path}` belongs to the free-running machine (`expander free`); a revolution \
+             at constant speed does not read it, so nothing would change"
+        ));
+    }
+    if path.starts_with("steam.") && params.operation.filling_deg.is_none() {
+        return Some(format!(
+            "`{path}` changes nothing without steam (operation.filling_deg is \"none\"; \
+             give a filling with --fill)"
+        ));
+    }
+    None
+}
+
 /// The parameter of `path` at `params`: its value, step and formula. An
 /// error names the path: unknown (with the nearest), a count, an absent
 /// filling (no steam), the speed of a quasi-static sweep, or a value
@@ -176,7 +196,11 @@ fn parameter_with_points(
              sensitivities do not differentiate; compare cases with `expander sweep`",
         ));
     }
-    if params.kind_of(path)? == ValueKind::Integer {
+    let kind = params.kind_of(path)?;
+    if let Some(reason) = no_effect(params, path) {
+        return Err(ExpanderError::Output(reason));
+    }
+    if kind == ValueKind::Integer {
         return Err(not_differentiable(
             path,
             "it is a whole number (a count), not a continuous parameter",
@@ -638,6 +662,14 @@ mod tests {
         );
         let e = path_parameter(&dry, "operation.filling_deg").unwrap_err();
         assert!(e.to_string().contains("no steam"), "{e}");
+        // paths that cannot change the revolution are refused, not differentiated to 0
+        let e = path_parameter(&p, "free_running.start_speed_rpm").unwrap_err();
+        assert!(e.to_string().contains("does not read it"), "{e}");
+        let e = path_parameter(&dry, "steam.kappa").unwrap_err();
+        assert!(
+            e.to_string().contains("changes nothing without steam"),
+            "{e}"
+        );
         let e = path_parameter(&p, "steam.kapa").unwrap_err();
         assert!(e.to_string().contains("did you mean `steam.kappa`"), "{e}");
         let back = path_parameter(&p, "steam.back_pressure_pa").unwrap();

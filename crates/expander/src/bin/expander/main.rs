@@ -229,6 +229,23 @@ pub(crate) fn say(text: &str) -> Result<(), ExpanderError> {
     outputs::stdout::write(text).map_err(ExpanderError::Stdout)
 }
 
+/// `Ok` if `path` can name a file to write (`example`: a file name to suggest): not a directory, and not
+/// written as one (`newdir/`, whose last component would otherwise become
+/// the file's name).
+pub(crate) fn file_path(path: &Path, example: &str) -> Result<(), ExpanderError> {
+    let text = path.as_os_str().to_string_lossy();
+    let dir_like = text.ends_with('/') || text.ends_with(std::path::MAIN_SEPARATOR);
+    if dir_like || path.is_dir() {
+        return Err(ExpanderError::Output(format!(
+            "--out `{text}` names a directory: give the file to write (e.g. `{}`)",
+            Path::new(text.trim_end_matches('/'))
+                .join(example)
+                .display()
+        )));
+    }
+    Ok(())
+}
+
 pub(crate) fn load_params(path: Option<&Path>) -> Result<ExpanderParams, ExpanderError> {
     match path {
         Some(p) => Ok(ExpanderParams::from_file(p)?),
@@ -247,7 +264,8 @@ fn main() {
         Some(Command::Run(a)) => revolution::run(&a),
         Some(Command::Free(a)) => free::free_run(&a),
         Some(Command::Tribology(a)) => tribology::tribology(&a),
-        Some(Command::Export(a)) => revolution::operating_point(&a.as_run())
+        Some(Command::Export(a)) => file_path(&a.out, "expander.toml")
+            .and_then(|()| revolution::operating_point(&a.as_run()))
             .and_then(|p| expander::export::write_model_file(&p, &a.out)),
         Some(Command::Optimize(a)) => optimize::optimize_command(&a),
         Some(Command::Sensitivity(a)) => sensitivity::sensitivity(&a),

@@ -14,7 +14,10 @@ pub(crate) fn params(out: Option<&Path>, list: bool) -> Result<(), ExpanderError
         ExpanderParams::default().to_toml_string()?
     };
     match out {
-        Some(p) => Ok(write_atomic(p, text.as_bytes())?),
+        Some(p) => {
+            crate::file_path(p, "params.toml")?;
+            Ok(write_atomic(p, text.as_bytes())?)
+        }
         None => say(&text),
     }
 }

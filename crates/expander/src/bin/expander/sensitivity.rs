@@ -29,7 +29,12 @@ pub(crate) fn sensitivity(args: &SensitivityArgs) -> Result<(), ExpanderError> {
         None => default_paths(&p)?,
     };
     // Every path and the figure are checked before anything is written.
-    for path in &paths {
+    for (k, path) in paths.iter().enumerate() {
+        if paths[..k].contains(path) {
+            return Err(ExpanderError::Output(format!(
+                "--wrt: `{path}` is given twice"
+            )));
+        }
         path_parameter(&p, path)?;
     }
     check_figure(&p, &args.tornado)?;

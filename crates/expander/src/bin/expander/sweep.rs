@@ -112,15 +112,15 @@ fn run_sweep(args: &SweepArgs) -> Result<(), ExpanderError> {
         None => Sampling::Grid,
     };
     let design = Design::new(axes, sampling)?;
-    let shard = match &args.shard {
-        Some(s) => Shard::parse(s)?,
-        None => Shard::WHOLE,
-    };
+    // A shard asked for, even 1/1, writes a shard's files for `sweep merge`.
+    let asked = args.shard.as_deref().map(Shard::parse).transpose()?;
+    let shard = asked.unwrap_or(Shard::WHOLE);
+    let whole = asked.is_none();
     let figures = figure_columns(&base, &design)?;
     let columns = columns(&design.paths(), &figures)?;
     // Checked for a shard too, so that a misspelt name fails before the run.
     let plotted = plot_figures(args.plot.as_deref(), &figures)?;
-    let stem = if shard.is_whole() {
+    let stem = if whole {
         "sweep".to_string()
     } else {
         shard_stem(shard)
@@ -157,7 +157,7 @@ fn run_sweep(args: &SweepArgs) -> Result<(), ExpanderError> {
                 failures += 1;
                 first_failure.get_or_insert_with(|| (o.case, m.clone()));
             }
-            if shard.is_whole() && draws(&design) {
+            if whole && draws(&design) {
                 data.add(&o);
             }
             Ok(())
@@ -166,14 +166,14 @@ fn run_sweep(args: &SweepArgs) -> Result<(), ExpanderError> {
     bar.finish_and_clear();
     let threads = threads?;
     set.close(&csv_name, csv)?;
-    let mut record = SweepRecord::new(&base, &design, columns, shard);
+    let mut record = SweepRecord::new(&base, &design, columns, asked);
     record.cases_run = mine;
     record.failures = failures;
     record.run_time_s = started.elapsed().as_secs_f64();
     record.threads = threads;
     set.write(&format!("{stem}.json"), &record.to_json()?)?;
     // Figures of a whole sweep in which some case ran.
-    let svgs = if shard.is_whole() && failures < mine {
+    let svgs = if whole && failures < mine {
         plots(&design, &data)?
     } else {
         Vec::new()
@@ -191,7 +191,7 @@ fn run_sweep(args: &SweepArgs) -> Result<(), ExpanderError> {
         }
         .into());
     }
-    let of = if shard.is_whole() {
+    let of = if whole {
         String::new()
     } else {
         format!(" (shard {}/{} of {total})", shard.index, shard.count)

@@ -87,6 +87,11 @@ impl Axis {
                 },
                 [a, b, n] => {
                     let count = match n.trim().parse::<usize>() {
+                        Ok(c) if c > MAX_CASES => {
+                            return Err(fail(format!(
+                                "N = {c} values, more than the {MAX_CASES} cases a sweep may have"
+                            )))
+                        }
                         Ok(c) if c >= 2 => c,
                         Ok(c) => {
                             return Err(fail(format!(
@@ -140,6 +145,15 @@ impl Axis {
             }
         }
         Ok(axis)
+    }
+
+    /// The number of values of a grid axis (0 for a range), without making them.
+    pub fn count(&self) -> usize {
+        match &self.spread {
+            Spread::Linear { count, .. } => *count,
+            Spread::List { values } => values.len(),
+            Spread::Range { .. } => 0,
+        }
     }
 
     /// The values of a grid axis (empty for a range).
@@ -205,7 +219,9 @@ impl Design {
         };
         match sampling {
             Sampling::Grid => {
-                let mut cases = 1usize;
+                // Counted (as a real number, which a product of counts
+                // cannot overflow) before any value is made.
+                let mut cases = 1.0f64;
                 for a in &design.axes {
                     if let Spread::Range { .. } = a.spread {
                         return bad(format!(
@@ -214,14 +230,21 @@ impl Design {
                             a.path
                         ));
                     }
-                    let v = a.values();
-                    cases = cases.saturating_mul(v.len());
-                    design.grid.push(v);
+                    cases *= a.count() as f64;
                 }
-                if cases > MAX_CASES {
-                    return bad(format!("the grid has {cases} cases, more than {MAX_CASES}"));
+                if cases > MAX_CASES as f64 {
+                    let counts: Vec<String> =
+                        design.axes.iter().map(|a| a.count().to_string()).collect();
+                    return bad(format!(
+                        "the grid has {} cases ({}), more than {MAX_CASES}",
+                        case_count_text(cases),
+                        counts.join(" x ")
+                    ));
                 }
-                design.cases = cases;
+                for a in &design.axes {
+                    design.grid.push(a.values());
+                }
+                design.cases = cases as usize;
             }
             Sampling::LatinHypercube { samples, seed } => {
                 if samples == 0 || samples > MAX_CASES {
@@ -272,6 +295,16 @@ impl Design {
     /// The paths, in axis order.
     pub fn paths(&self) -> Vec<&str> {
         self.axes.iter().map(|a| a.path.as_str()).collect()
+    }
+}
+
+/// A number of cases in words: exact up to 1e15, else as a power of ten
+/// (`1e21`).
+fn case_count_text(cases: f64) -> String {
+    if cases < 1e15 {
+        format!("{cases:.0}")
+    } else {
+        crate::error::short_number(cases, 6)
     }
 }
 
@@ -423,6 +456,20 @@ mod tests {
         let tilt = axis("geometry.tilt_deg=10:30:100000").unwrap();
         let e = msg(Design::new(vec![rpm, tilt], Sampling::Grid));
         assert!(e.contains("10000000000 cases"), "{e}");
+        // a count beyond the limit is refused before its values are made
+        let e = axis("operation.speed_rpm=1000:6000:100000000000")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("N = 100000000000 values, more than"), "{e}");
+        // three axes of 1e7 values: 1e21 cases, not a wrapped integer
+        let big = |path: &str| axis(&format!("{path}=10:20:10000000")).unwrap();
+        let three = [
+            "operation.speed_rpm",
+            "operation.filling_deg",
+            "geometry.tilt_deg",
+        ];
+        let e = msg(Design::new(three.map(big).to_vec(), Sampling::Grid));
+        assert!(e.contains("the grid has 1e21 cases"), "{e}");
     }
 
     #[test]

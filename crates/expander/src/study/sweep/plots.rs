@@ -59,6 +59,20 @@ pub fn plot_figures(
     };
     let mut out: Vec<String> = Vec::new();
     for name in chosen.iter().map(|c| c.trim()).filter(|c| !c.is_empty()) {
+        if name.contains('.') || name.contains('[') {
+            // A parameter path (figure names have neither).
+            return Err(SweepError::Design(format!(
+                "--plot `{name}`: that is a parameter path, not a figure of merit; \
+                 --plot takes the table's figure columns ({}, ...), drawn against the \
+                 varied parameters",
+                figures
+                    .iter()
+                    .take(3)
+                    .cloned()
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
+        }
         if !figures.iter().any(|f| f == name) {
             let nearest = figures
                 .iter()

@@ -63,8 +63,14 @@ pub struct SweepRecord {
 
 impl SweepRecord {
     /// The record of a run of `design` on `base` before it ran (no failures,
-    /// no time); the caller fills those in.
-    pub fn new(base: &ExpanderParams, design: &Design, columns: Vec<String>, shard: Shard) -> Self {
+    /// no time); the caller fills those in. `shard` is `None` for a whole
+    /// sweep (a `--shard 1/1` is a shard, which `sweep merge` takes).
+    pub fn new(
+        base: &ExpanderParams,
+        design: &Design,
+        columns: Vec<String>,
+        shard: Option<Shard>,
+    ) -> Self {
         SweepRecord {
             program: "expander".into(),
             version: env!("CARGO_PKG_VERSION").into(),
@@ -80,7 +86,7 @@ impl SweepRecord {
             sampling: design.sampling.clone(),
             cases: design.case_count(),
             columns,
-            shard: (!shard.is_whole()).then_some(shard),
+            shard,
             cases_run: 0,
             failures: 0,
             run_time_s: 0.0,
