@@ -202,6 +202,117 @@ fn errors_name_the_figure_path_or_bounds() {
     }
 }
 
+/// A run that could optimise nothing is refused before its first
+/// revolution, with exit status 1 and no files: bounds outside a
+/// parameter's limits, a path without effect, what exact gradients cannot
+/// differentiate, a number that is not finite, a count beyond its limit,
+/// a path with two spellings or none.
+#[test]
+fn a_run_that_cannot_optimise_is_refused_up_front() {
+    let dir = temp_dir("refused");
+    std::fs::create_dir_all(&dir).unwrap();
+    let friction = dir.join("friction.toml");
+    std::fs::write(
+        &friction,
+        "[tribology.shaft_bearing]\nfriction_coefficient = 0.05\n",
+    )
+    .unwrap();
+    let friction = friction.to_str().unwrap();
+    let mass = "bodies.counterweights[0].mass_kg=0:1";
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec!["--vary", "geometry.tilt_deg=-10:200"],
+            "the lower bound of `geometry.tilt_deg` is outside its limits: invalid parameter \
+             `geometry.tilt_deg` = -10",
+        ),
+        (
+            vec!["--vary", "geometry.tilt_deg=10:200"],
+            "the upper bound of `geometry.tilt_deg` is outside its limits",
+        ),
+        (
+            vec!["--vary", "bodies.counterweights[0].mass_kg=-1:1"],
+            "the lower bound of `bodies.counterweights[0].mass_kg` is outside its limits",
+        ),
+        (
+            vec!["--vary", "free_running.start_speed_rpm=100:200"],
+            "a revolution at constant speed does not read it",
+        ),
+        (
+            vec!["--vary", "steam.kappa=1.1:1.4"],
+            "`steam.kappa` changes nothing without steam",
+        ),
+        (
+            vec![
+                "--vary",
+                "tribology.shaft_bearing.friction_coefficient=0:0.1",
+            ],
+            "cannot differentiate with respect to `tribology.shaft_bearing.friction_coefficient`",
+        ),
+        (
+            vec!["--params", friction, "--vary", mass],
+            "`tribology.shaft_bearing.friction_coefficient` is 0.05",
+        ),
+        (
+            vec!["--vary", mass, "--weight", "shaft_bearing_pv_peak_pa_mps=1"],
+            "`shaft_bearing_pv_peak_pa_mps` has no exact derivative",
+        ),
+        (
+            vec!["--vary", mass, "--weight", "total_mass_kg=nan"],
+            "weight of `total_mass_kg`: `nan` is not a finite number",
+        ),
+        (
+            vec!["--vary", mass, "--subject-to", "total_mass_kg<=nan"],
+            "limit on `total_mass_kg`: `nan` is not a finite number",
+        ),
+        (
+            vec!["--vary", "bodies.counterweights[0].mass_kg=0:inf"],
+            "`inf` is not a finite number",
+        ),
+        (
+            vec!["--vary", mass, "--counterweights", "1000000000000"],
+            "--counterweights 1000000000000: at most 1000 counterweights",
+        ),
+        (
+            vec!["--vary", "bodies.counterweights[1].mass_kg=0:1"],
+            "these parameters have 1 counterweight, [0]; add them with `--counterweights K`",
+        ),
+        (vec!["--vary", "=0:1"], "the parameter path is empty"),
+        (
+            vec![
+                "--vary",
+                "bodies.plate.inertia_kgm2[0]=3e-3:4e-3",
+                "--vary",
+                "bodies.plate.inertia_kgm2[00]=3e-3:4e-3",
+            ],
+            "an index is written without a sign or leading zeros",
+        ),
+    ];
+    for (k, (extra, message)) in cases.iter().enumerate() {
+        let out = dir.join(format!("out{k}"));
+        let mut args = vec![
+            "--rpm",
+            "6000",
+            "--no-steam",
+            "--steps",
+            "12",
+            "--minimize",
+            "shaft_bearing_moment_peak_nm",
+        ];
+        if !extra.contains(&"--counterweights") {
+            args.extend(["--counterweights", "1"]);
+        }
+        args.extend(extra.iter());
+        let o = run(&args, &out);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{extra:?}: {err}");
+        assert!(err.contains(message), "{extra:?}: {err}");
+        assert!(!err.contains("did you mean"), "{extra:?}: {err}");
+        let left = std::fs::read_dir(&out).map(|d| d.count()).unwrap_or(0);
+        assert_eq!(left, 0, "{extra:?} left files");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// A limit no point can meet (the machine alone weighs 7.569 kg) is
 /// reported as an error naming it and the best value reached; the files
 /// are written, with `feasible` false.

@@ -5,7 +5,7 @@
 //! the revolution at x +- h e_j for every varied parameter (in parallel).
 
 use super::merit::{figures_of_merit, Figure};
-use super::sensitivity::run_revolution_sensitivities_with;
+use super::sensitivity::{figure_names, path_parameter, run_revolution_sensitivities_with};
 use crate::error::ExpanderError;
 use crate::params::{ExpanderParams, ParamError};
 use rayon::prelude::*;
@@ -53,6 +53,14 @@ pub trait GradientSource: Sync {
     /// A short description for reports ("central differences, h = 1e-6 range").
     fn describe(&self) -> String;
 
+    /// `Ok` if this source can give the gradients of `figures` with
+    /// respect to the design's paths, checked before any revolution (the
+    /// error names the path, parameter or figure it cannot differentiate).
+    fn check(&self, design: &Design, figures: &[&str]) -> Result<(), ExpanderError> {
+        let _ = (design, figures);
+        Ok(())
+    }
+
     /// The figures at `x`, with their gradient when `with_gradient`.
     /// `progress` is called once per revolution finished (from any thread).
     fn evaluate(
@@ -77,6 +85,33 @@ pub struct ExactSensitivities;
 impl GradientSource for ExactSensitivities {
     fn describe(&self) -> String {
         "exact sensitivities: one differentiated revolution per gradient".into()
+    }
+
+    /// As `sensitivity` refuses them: joint friction on, a path it does not
+    /// differentiate, a figure without a derivative.
+    fn check(&self, design: &Design, figures: &[&str]) -> Result<(), ExpanderError> {
+        let base = design.base;
+        if let Some((path, mu)) =
+            (base.tribology.coefficients().into_iter()).find(|&(_, mu)| mu != 0.0)
+        {
+            return Err(ExpanderError::Output(format!(
+                "exact gradients differentiate the machine without joint friction, and \
+                 `{path}` is {}: set the friction coefficients to 0, or use central \
+                 differences (`--gradient differences`)",
+                crate::error::num(mu)
+            )));
+        }
+        for path in design.paths {
+            path_parameter(base, path)?;
+        }
+        let names = figure_names(base)?;
+        if let Some(f) = figures.iter().find(|f| !names.iter().any(|n| n == *f)) {
+            return Err(ExpanderError::Output(format!(
+                "`{f}` has no exact derivative (a contact interface's figure): use central \
+                 differences (`--gradient differences`)"
+            )));
+        }
+        Ok(())
     }
 
     fn evaluate(

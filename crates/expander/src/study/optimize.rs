@@ -58,6 +58,24 @@ pub enum OptimizeError {
     /// A variable given twice.
     #[error("`{0}` is varied twice")]
     Duplicate(String),
+    /// A bound outside the limits of its parameter: the box would hold
+    /// points the model cannot run.
+    #[error("the {side} bound of `{path}` is outside its limits: {source}")]
+    BoundOutOfLimits {
+        path: String,
+        side: &'static str,
+        source: ParamError,
+    },
+    /// A variable that cannot change the figures (nothing to optimise).
+    #[error("{0}")]
+    NoEffect(String),
+    /// A weight or a limit that is not a finite number.
+    #[error("{what} is {}: it must be a finite number", short_number(*.value, 12))]
+    NotFinite { what: String, value: f64 },
+    /// The model failed at a point the minimiser asked for: the run has no
+    /// valid optimum.
+    #[error("the minimiser stopped at a point the model cannot run ({x}): {message}")]
+    ModelFailed { x: String, message: String },
     /// Nothing to minimise or nothing to vary.
     #[error("{0}")]
     Empty(&'static str),
@@ -255,6 +273,10 @@ pub struct Outcome {
     pub revolutions: usize,
     /// How the gradients were had.
     pub gradient_source: String,
+    /// Why the run has no valid optimum (the model failed at a point the
+    /// minimiser asked for, or the objective is not a number); `None` when
+    /// it ended as the minimiser decided.
+    pub failure: Option<String>,
 }
 
 /// The value of the figure `name` among `figures`, or the error naming the nearest.
@@ -303,6 +325,22 @@ impl Problem {
         if self.objective.is_empty() {
             return Err(OptimizeError::Empty("nothing to minimise"));
         }
+        for t in &self.objective {
+            if !t.weight.is_finite() {
+                return Err(OptimizeError::NotFinite {
+                    what: format!("the weight of `{}`", t.figure),
+                    value: t.weight,
+                });
+            }
+        }
+        for l in &self.limits {
+            if !l.value.is_finite() {
+                return Err(OptimizeError::NotFinite {
+                    what: format!("the limit on `{}`", l.figure),
+                    value: l.value,
+                });
+            }
+        }
         let paths = self.base.paths()?;
         let mut start = Vec::new();
         for (k, v) in self.variables.iter().enumerate() {
@@ -318,6 +356,9 @@ impl Problem {
                 return Err(OptimizeError::NotContinuous(v.path.clone()));
             }
             debug_assert!(paths.contains(&v.path));
+            if let Some(reason) = super::sensitivity::no_effect(&self.base, &v.path) {
+                return Err(OptimizeError::NoEffect(reason));
+            }
             let ordered = v.lower.is_finite() && v.upper.is_finite() && v.lower < v.upper;
             if !ordered {
                 return Err(OptimizeError::Bounds {
@@ -325,6 +366,16 @@ impl Problem {
                     lower: v.lower,
                     upper: v.upper,
                 });
+            }
+            // Each bound within the parameter's limits, the others at the base.
+            for (side, bound) in [("lower", v.lower), ("upper", v.upper)] {
+                if let Err(source) = self.base.with(&v.path, bound) {
+                    return Err(OptimizeError::BoundOutOfLimits {
+                        path: v.path.clone(),
+                        side,
+                        source,
+                    });
+                }
             }
             let mid = 0.5 * (v.lower + v.upper);
             start.push(value.unwrap_or(mid).clamp(v.lower, v.upper));
@@ -427,6 +478,9 @@ fn to_u(v: &Variable, x: f64) -> f64 {
 struct Memo {
     points: Vec<(Vec<f64>, Evaluation)>,
     revolutions: usize,
+    /// The first point at which the model failed, and why: the minimiser
+    /// stops there (argmin reports it as a line search's end).
+    failure: Option<(Vec<f64>, String)>,
 }
 
 /// One inner problem for argmin: the augmented Lagrangian in u.
@@ -464,9 +518,17 @@ impl Merit<'_> {
         if let Some(e) = known {
             return Ok(e);
         }
-        let e = self
+        let e = match self
             .source
-            .evaluate(&self.design, &x, with_gradient, self.tick)?;
+            .evaluate(&self.design, &x, with_gradient, self.tick)
+        {
+            Ok(e) => e,
+            Err(e) => {
+                let mut m = self.memo.lock().map_err(poisoned)?;
+                m.failure.get_or_insert_with(|| (x.clone(), e.to_string()));
+                return Err(e.into());
+            }
+        };
         let mut m = self.memo.lock().map_err(poisoned)?;
         m.revolutions += e.revolutions;
         m.points.push((x, e.clone()));
@@ -567,6 +629,20 @@ pub fn optimize(
     let start = problem.check()?;
     let (paths, bounds) = problem.paths_and_bounds();
     let design = problem.design(&paths, &bounds);
+    // Every figure and what the gradient source needs, before any revolution.
+    let names = super::sweep::case_figure_names(&problem.base)?;
+    for name in problem.used_figures() {
+        if !names.iter().any(|n| n == name) {
+            return Err(OptimizeError::UnknownFigure {
+                name: name.to_string(),
+                nearest: names
+                    .iter()
+                    .min_by_key(|n| strsim::levenshtein(n, name))
+                    .cloned(),
+            });
+        }
+    }
+    source.check(&design, &problem.used_figures())?;
     let memo = Mutex::new(Memo::default());
     // the start itself (the figures before)
     let first = source.evaluate(&design, &start, false, tick)?;
@@ -703,7 +779,24 @@ pub fn optimize(
             )
         })
         .collect();
-    let revolutions = memo.lock().map_err(poisoned)?.revolutions;
+    let (revolutions, failure) = {
+        let m = memo.lock().map_err(poisoned)?;
+        (m.revolutions, m.failure.clone())
+    };
+    let failure = failure.map(|(x, message)| {
+        let x: Vec<String> = (problem.variables.iter().zip(&x))
+            .map(|(v, &xi)| format!("{} = {}", v.path, short_number(xi, 8)))
+            .collect();
+        OptimizeError::ModelFailed {
+            x: x.join(", "),
+            message,
+        }
+        .to_string()
+    });
+    let failure = failure.or_else(|| {
+        (!objective.is_finite())
+            .then(|| format!("the objective at the best point is {objective}, not a number"))
+    });
     Ok(Outcome {
         params,
         start,
@@ -717,12 +810,79 @@ pub fn optimize(
         unmet,
         revolutions,
         gradient_source: source.describe(),
+        failure,
     })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// total_mass_kg = (x - 1.5)^2 of the counterweight's mass x, and a
+    /// model that fails above x = 1: the minimiser must reach the failing
+    /// region on its way to the minimum.
+    struct FailsAboveOne;
+
+    impl GradientSource for FailsAboveOne {
+        fn describe(&self) -> String {
+            "a quadratic that fails above 1".into()
+        }
+        fn evaluate(
+            &self,
+            _: &Design,
+            x: &[f64],
+            with_gradient: bool,
+            _: &(dyn Fn() + Sync),
+        ) -> Result<Evaluation, ExpanderError> {
+            if x[0] > 1.0 {
+                return Err(ExpanderError::Output("the model broke".into()));
+            }
+            Ok(Evaluation {
+                figures: vec![Figure {
+                    name: "total_mass_kg".into(),
+                    value: (x[0] - 1.5).powi(2),
+                    at: None,
+                    at_phi_deg: None,
+                }],
+                gradient: with_gradient.then(|| vec![vec![2.0 * (x[0] - 1.5)]]),
+                revolutions: 1,
+            })
+        }
+    }
+
+    #[test]
+    fn a_run_stopped_by_the_model_has_no_valid_optimum() {
+        let mut base = ExpanderParams::default();
+        base.bodies
+            .counterweights
+            .push(crate::params::Counterweight::point(0.0, 0.05, 0.0, 0.0));
+        let problem = Problem {
+            base,
+            variables: vec![Variable {
+                path: "bodies.counterweights[0].mass_kg".into(),
+                lower: 0.0,
+                upper: 2.0,
+            }],
+            objective: vec![Term::parse("total_mass_kg", 1.0)],
+            limits: Vec::new(),
+        };
+        let outcome = optimize(
+            &problem,
+            &FailsAboveOne,
+            &Settings::default(),
+            &|| {},
+            &mut |_| {},
+        )
+        .unwrap();
+        let failure = outcome.failure.expect("the failure is reported");
+        assert!(
+            failure.contains("bodies.counterweights[0].mass_kg = ")
+                && failure.contains("the model broke"),
+            "{failure}"
+        );
+        // the best point reached is a valid one
+        assert!(outcome.x[0] <= 1.0, "{:?}", outcome.x);
+    }
 
     #[test]
     fn bound_map_round_trips_and_projects() {

@@ -3,7 +3,7 @@
 use crate::{say, ParamsArgs, SteamArgs};
 use clap::Args;
 use expander::error::{short_number, ExpanderError};
-use expander::params::Counterweight;
+use expander::params::{Counterweight, MAX_COUNTERWEIGHTS};
 use expander::report::files::OutputSet;
 use expander::report::plot::{render, Panel, Series};
 use expander::revolution::run_revolution;
@@ -49,7 +49,9 @@ counterweights add `bodies.counterweights[k].*`).
 Writes optimum.toml (the optimised parameter file), optimize.json (optimum, objective,
 limits, history, termination, revolutions run), optimize_history.csv, optimize_history.svg
 (objective per iteration) and shaft_bearing_moment.svg (the shaft bearing's moment over the
-revolution before and after). A limit not met is reported as an error after the files are written.")]
+revolution before and after). Every variable, bound and figure is checked before the first
+revolution. A limit not met, or a run stopped at a point the model cannot run, is an error
+(exit status 1) reported after the files are written.")]
 pub(crate) struct OptimizeArgs {
     /// Figure of merit to minimise (weight 1); NAME^2 for its square.
     #[arg(long, value_name = "FIGURE")]
@@ -94,10 +96,17 @@ fn usage(text: String) -> ExpanderError {
     ExpanderError::Output(text)
 }
 
+/// A number of the command line, checked as a parameter file's are: a
+/// finite number (`nan` and `inf` parse, but mean no bound or weight).
 fn number(text: &str, what: &str) -> Result<f64, ExpanderError> {
-    text.trim()
-        .parse::<f64>()
-        .map_err(|_| usage(format!("{what}: `{text}` is not a number")))
+    match text.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(usage(format!(
+            "{what}: `{}` is not a finite number",
+            text.trim()
+        ))),
+        Err(_) => Err(usage(format!("{what}: `{text}` is not a number"))),
+    }
 }
 
 /// `PATH=LO:HI`.
@@ -138,6 +147,15 @@ fn base_params(args: &OptimizeArgs) -> Result<ExpanderParams, ExpanderError> {
     }
     args.steam.apply(&mut p);
     let (r, l) = (p.geometry.plate_radius_m, p.geometry.rod_length_m);
+    // Counted before any is made.
+    let have = p.bodies.counterweights.len();
+    if args.counterweights > MAX_COUNTERWEIGHTS.saturating_sub(have) {
+        return Err(usage(format!(
+            "--counterweights {}: at most {MAX_COUNTERWEIGHTS} counterweights in all \
+             (the parameter file has {have})",
+            args.counterweights
+        )));
+    }
     for k in 0..args.counterweights {
         let (z, angle) = if k % 2 == 0 {
             (1.0, 0.0)
@@ -249,6 +267,9 @@ pub(crate) fn optimize_command(args: &OptimizeArgs) -> Result<(), ExpanderError>
         outcome.termination
     );
     say(&line)?;
+    if let Some(why) = &outcome.failure {
+        return Err(usage(format!("no valid optimum: {why}")));
+    }
     if outcome.unmet.is_empty() {
         Ok(())
     } else {
@@ -335,6 +356,7 @@ fn write_outputs(
             "optimum": value(&outcome.figures, &l.figure),
         })).collect::<Vec<_>>(),
         "feasible": outcome.unmet.is_empty(),
+        "failure": outcome.failure,
         "unmet": outcome.unmet,
         "termination": outcome.termination,
         "iterations": outcome.history.len().saturating_sub(1),
