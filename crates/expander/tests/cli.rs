@@ -127,8 +127,8 @@ fn bad_input_names_the_parameter_and_the_limit_and_writes_nothing() {
         [geometry]\nplate_com_z_m = -1e300 | geometry.plate_com_z_m | = -1e300: must be at most
         [geometry]\nrod_length_m = 0.001 | geometry.rod_length_m | greater than
         [bodies.rod]\ninertia_kgm2 = [1e-3, 1e-3, 1e-4, 1e-3] | bodies.rod.inertia_kgm2 | must have 3
-        [bodies.piston]\nmass_kg = 1e-300 | bodies.piston.mass_kg | in [1e-6, 1e6] kg
-        [bodies.piston]\nmass_kg = 1e300 | bodies.piston.mass_kg | in [1e-6, 1e6] kg
+        [bodies.piston]\nmass_kg = 1e-300 | bodies.piston.mass_kg | in [1e-13, 1e12] kg
+        [bodies.piston]\nmass_kg = 1e300 | bodies.piston.mass_kg | in [1e-13, 1e12] kg
         [steam]\nback_pressure_pa = 1e9 | steam.back_pressure_pa | at most steam.admission_pressure_pa (25000000 Pa)
         [geometry]\nplate_radius_m = 1e300 | geometry.rod_length_m | offset 3.0153689607e298 m";
     for line in table.lines() {

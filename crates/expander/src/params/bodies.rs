@@ -3,24 +3,27 @@
 use super::{ensure, positive, triangle_inequality, Counterweight};
 use crate::error::ParamError;
 
-/// Body masses \[kg\]: six decades either side of the paper's (0.4 to 1.6
-/// kg). The mass and inertia blocks of the KKT matrix then stay within
-/// 1e12 of the constraint rows (order 1), inside double precision's 1e16;
-/// a piston of 1e15 kg or a shaft of 1e-15 kg already stops the position
-/// assembly converging.
-pub const MASS_RANGE_KG: (f64, f64) = (1e-6, 1e6);
+/// Body masses \[kg\]: twelve decades either side of the paper's (0.4 to
+/// 1.6 kg), the mass ratios the scaling tests hold to the paper's checks
+/// (pistons 1e-12 and 1e12 times their mass); a piston of 1e15 kg or a
+/// shaft of 1e-15 kg already stops the position assembly converging: the
+/// KKT matrix then mixes scales that double precision cannot resolve.
+pub const MASS_RANGE_KG: (f64, f64) = (1e-13, 1e12);
 
-/// Principal moments of inertia \[kg m^2\]: the paper's are 3e-5 to 2e-2;
-/// a plate or rod of 1e12 kg m^2 stops the position assembly converging.
-pub const INERTIA_RANGE_KGM2: (f64, f64) = (1e-12, 1e6);
+/// The largest principal moment of inertia \[kg m^2\]: the paper's are
+/// 3e-5 to 2e-2; a plate or rod of 1e12 kg m^2 stops the position assembly
+/// converging. No lower limit but 0: pistons of 1e-12 times their inertia
+/// (9.3e-17) pass the scaling tests, while a shaft's fails near 1e-16 at
+/// some speeds; such a failure names the shaft angle and the joints.
+pub const MAX_INERTIA_KGM2: f64 = 1e9;
 use serde::{Deserialize, Serialize};
 
 /// The limit of a mass, as the error states it.
-pub(crate) const MASS_LIMIT: &str = "in [1e-6, 1e6] kg (beyond, the solver's matrix mixes \
+pub(crate) const MASS_LIMIT: &str = "in [1e-13, 1e12] kg (beyond, the solver's matrix mixes \
      scales that double precision cannot resolve)";
 
 /// The limit of a principal moment of inertia, as the error states it.
-pub(crate) const INERTIA_LIMIT: &str = "in [1e-12, 1e6] kg m^2 (beyond, the solver's matrix \
+pub(crate) const INERTIA_LIMIT: &str = "at most 1e9 kg m^2 (larger, the solver's matrix \
      mixes scales that double precision cannot resolve)";
 
 /// Mass and principal inertia of one rigid body.
@@ -56,12 +59,11 @@ impl RigidBodyParams {
         }
         let j = self.inertia_kgm2;
         let inertia = |k: usize| format!("bodies.{name}.inertia_kgm2[{k}]");
-        let (lo, hi) = INERTIA_RANGE_KGM2;
         for (k, &jk) in j.iter().enumerate() {
             if !(jk.is_finite() && jk > 0.0) {
                 positive(&inertia(k), jk)?;
             }
-            if !(lo..=hi).contains(&jk) {
+            if jk > MAX_INERTIA_KGM2 {
                 ensure(false, &inertia(k), jk, INERTIA_LIMIT)?;
             }
         }

@@ -73,7 +73,7 @@ impl Counterweight {
         };
         non_negative("mass_kg", self.mass_kg)?;
         let heaviest = super::bodies::MASS_RANGE_KG.1;
-        let limit = "at most 1e6 kg (heavier, the solver's matrix mixes scales that \
+        let limit = "at most 1e12 kg (heavier, the solver's matrix mixes scales that \
                      double precision cannot resolve)";
         ensure(
             self.mass_kg <= heaviest,
@@ -105,9 +105,9 @@ impl Counterweight {
         let j = self.inertia_kgm2;
         for (i, &ji) in j.iter().enumerate() {
             non_negative(&format!("inertia_kgm2[{i}]"), ji)?;
-            let limit = "at most 1e6 kg m^2 (larger, the solver's matrix mixes scales that \
+            let limit = "at most 1e9 kg m^2 (larger, the solver's matrix mixes scales that \
                          double precision cannot resolve)";
-            let largest = super::bodies::INERTIA_RANGE_KGM2.1;
+            let largest = super::bodies::MAX_INERTIA_KGM2;
             ensure(
                 ji <= largest,
                 &path(&format!("inertia_kgm2[{i}]")),

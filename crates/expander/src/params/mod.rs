@@ -33,7 +33,7 @@ mod steam;
 mod tribology;
 
 pub use bodies::{BodyParams, RigidBodyParams};
-pub use bodies::{INERTIA_RANGE_KGM2, MASS_RANGE_KG};
+pub use bodies::{MASS_RANGE_KG, MAX_INERTIA_KGM2};
 pub use counterweight::{Counterweight, MAX_COUNTERWEIGHTS};
 pub use free_running::{BrakeLaw, FreeRunningIntegrator, FreeRunningParams};
 pub use geometry::{GeometryParams, MAX_PISTON_COUNT};
@@ -388,13 +388,13 @@ mod tests {
         }
         for b in ["shaft", "plate", "piston", "rod"] {
             let t = format!("bodies.{b}");
-            // beyond [1e-6, 1e6] kg the solve fails in double precision
+            // beyond [1e-13, 1e12] kg the solve fails in double precision
             for v in [
-                "0.0", "-1.0", "nan", "inf", "1e-300", "9e-7", "1.1e6", "1e300",
+                "0.0", "-1.0", "nan", "inf", "1e-300", "9e-14", "1.1e12", "1e300",
             ] {
                 cases.push((format!("[{t}]\nmass_kg = {v}\n"), format!("{t}.mass_kg")));
             }
-            for v in ["1e-300", "9e-13", "1.1e6", "1e300"] {
+            for v in ["1.1e9", "1e300"] {
                 let text = format!("[{t}]\ninertia_kgm2 = [{v}, {v}, {v}]\n");
                 cases.push((text, format!("{t}.inertia_kgm2[0]")));
             }
@@ -409,7 +409,7 @@ mod tests {
             }
         }
         // a counterweight of 1e300 kg passes "at least 0" but not the solve
-        for v in ["1e300", "1.1e6"] {
+        for v in ["1e300", "1.1e12"] {
             cases.push((
                 format!(
                     "[[bodies.counterweights]]\nmass_kg = {v}\nradius_m = 0.05\nz_m = 0.0\n\
@@ -439,8 +439,8 @@ mod tests {
         }
         // the limits themselves, and equality in the triangle inequality (thin disc)
         for text in [
-            "[bodies.piston]\nmass_kg = 1e-6\ninertia_kgm2 = [1e-12, 1e-12, 1e-12]",
-            "[bodies.rod]\nmass_kg = 1e6\ninertia_kgm2 = [1e6, 1e6, 1e6]",
+            "[bodies.piston]\nmass_kg = 1e-13\ninertia_kgm2 = [1e-300, 1e-300, 1e-300]",
+            "[bodies.rod]\nmass_kg = 1e12\ninertia_kgm2 = [1e9, 1e9, 1e9]",
             "[steam]\nback_pressure_pa = 2.5e7",
             "[bodies.plate]\ninertia_kgm2 = [3e-3, 3e-3, 6e-3]",
             "[geometry]\ntilt_deg = 1e-6\npitch_radius_factor = 0.01\nrod_length_m = 58.5",
