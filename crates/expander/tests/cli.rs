@@ -81,22 +81,26 @@ fn run_writes_csv_json_and_svg_with_the_required_columns() {
 #[test]
 fn every_csv_the_command_writes_has_unique_columns() {
     let out = temp_dir("all");
-    // File names: six significant digits at most, no negative zero.
-    for args in [
+    // File names: six significant digits at most, no negative zero. Each
+    // run into a directory of its own (a run replaces an earlier one's set).
+    let mut csvs: Vec<String> = Vec::new();
+    for (k, args) in [
         "paper --steps 8",
         "run --rpm 0 --fill 30 --steps 8",
         "run --rpm -0 --no-steam --steps 8",
         "run --rpm 2000 --fill=1e-300 --steps 8",
         "run --rpm 1234.56789 --fill=22.5 --steps 8",
         "free --revolutions 1",
-    ] {
-        let o = expander(&args.split(' ').collect::<Vec<_>>(), &out);
+    ]
+    .iter()
+    .enumerate()
+    {
+        let dir = out.join(k.to_string());
+        let o = expander(&args.split(' ').collect::<Vec<_>>(), &dir);
         assert!(o.status.success(), "{args}: {}", stderr(&o));
+        check_dir(&dir);
+        csvs.extend(files_in(&dir).into_iter().filter(|f| f.ends_with(".csv")));
     }
-    let csvs: Vec<String> = files_in(&out)
-        .into_iter()
-        .filter(|f| f.ends_with(".csv"))
-        .collect();
     for name in [
         "n0_no_steam.csv",
         "n1234.57_fill22.5.csv",
@@ -105,9 +109,8 @@ fn every_csv_the_command_writes_has_unique_columns() {
         assert!(csvs.iter().any(|c| c == name), "{name} not in {csvs:?}");
     }
     assert_eq!(csvs.len(), 11, "{csvs:?}");
-    check_dir(&out);
     // A quasi-static sweep takes no time: time_s is 0 in every row.
-    let (header, rows) = read_csv(&out.join("n0_fill30.csv"));
+    let (header, rows) = read_csv(&out.join("1").join("n0_fill30.csv"));
     let t = header.iter().position(|h| h == "time_s").unwrap();
     assert!(rows.iter().all(|r| r[t] == 0.0));
     assert_eq!(rows[2][0], 90.0);

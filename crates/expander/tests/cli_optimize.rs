@@ -115,6 +115,7 @@ fn writes_the_optimum_report_history_and_figures() {
     let mut files: Vec<String> = std::fs::read_dir(&out)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n != ".outputs-manifest")
         .collect();
     files.sort();
     assert_eq!(

@@ -41,10 +41,12 @@ fn run_into(args: &[&str], dir: &Path) {
     assert!(o.status.success(), "{args:?}: {}", text(&o));
 }
 
+/// The files in `dir` but its manifest (the record of what the program wrote).
 fn names_in(dir: &Path) -> Vec<String> {
     let mut v: Vec<String> = std::fs::read_dir(dir)
         .map(|r| {
             r.map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+                .filter(|n| n != ".outputs-manifest")
                 .collect()
         })
         .unwrap_or_default();

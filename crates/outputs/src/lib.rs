@@ -1,10 +1,14 @@
 //! What the commands of the workspace write, knowing nothing of what they
 //! compute: an output directory whose files appear together or not at all
-//! ([`files`]), numbers in their shortest form ([`number`]), SVG figures
+//! and that holds one run's files ([`files`], [`manifest`]), a clean end on
+//! SIGINT and SIGTERM ([`interrupt`]), numbers in their shortest form ([`number`]), SVG figures
 //! over plotters ([`plot`]), and standard output that reports a full disk
 //! and ends quietly on a closed pipe ([`stdout`]).
 
 pub mod files;
+pub mod interrupt;
+mod lock;
+pub mod manifest;
 pub mod number;
 pub mod plot;
 pub mod stdout;

@@ -15,19 +15,17 @@ pub fn write(text: &str) -> std::io::Result<()> {
 /// closed pipe, else with the one-line error.
 pub fn exit_after(e: &std::io::Error) -> ! {
     if e.kind() == std::io::ErrorKind::BrokenPipe {
-        std::process::exit(0);
+        crate::interrupt::exit(0);
     }
-    let _ = writeln!(
-        std::io::stderr(),
-        "error: cannot write to standard output: {e}"
-    );
-    std::process::exit(1);
+    crate::interrupt::fail(&format!("error: cannot write to standard output: {e}\n"))
 }
 
 /// The command line parsed into `C`, or the end of the command: help and
 /// version written to standard output (checked like any output), a usage
-/// error to standard error with clap's exit code.
+/// error to standard error with clap's exit code. The command's handling
+/// of SIGINT and SIGTERM starts here ([`crate::interrupt`]).
 pub fn parse_args<C: clap::Parser>() -> C {
+    crate::interrupt::install();
     match C::try_parse() {
         Ok(c) => c,
         Err(e) if e.use_stderr() => {

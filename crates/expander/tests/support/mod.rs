@@ -16,12 +16,14 @@ pub fn temp_dir(name: &str) -> PathBuf {
     d
 }
 
-/// The file names in `dir`, sorted (none if it does not exist).
+/// The file names in `dir` but its manifest (`.outputs-manifest`, the
+/// record of what the program wrote there), sorted (none if it does not exist).
 pub fn files_in(dir: &Path) -> Vec<String> {
     let mut v: Vec<String> = std::fs::read_dir(dir)
         .map(|r| {
             r.filter_map(|e| e.ok())
                 .map(|e| e.file_name().to_string_lossy().into_owned())
+                .filter(|n| n != ".outputs-manifest")
                 .collect()
         })
         .unwrap_or_default();

@@ -143,12 +143,9 @@ fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
 fn main() {
     let cli: Cli = outputs::stdout::parse_args();
     if let Err((path, e)) = run_command(cli) {
-        use std::io::Write;
-        let text = match path {
+        outputs::interrupt::fail(&match path {
             Some(p) => format!("error: {}: {e}\n", p.display()),
             None => format!("error: {e}\n"),
-        };
-        let _ = std::io::stderr().lock().write_all(text.as_bytes());
-        std::process::exit(1);
+        });
     }
 }

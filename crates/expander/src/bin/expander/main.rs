@@ -19,7 +19,6 @@ use clap::{Args, Parser, Subcommand};
 use expander::error::ExpanderError;
 use expander::ExpanderParams;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 #[derive(Parser)]
@@ -257,9 +256,6 @@ fn main() {
     match result {
         Ok(()) => {}
         Err(ExpanderError::Stdout(e)) => outputs::stdout::exit_after(&e),
-        Err(e) => {
-            let _ = writeln!(std::io::stderr(), "error: {e}");
-            std::process::exit(1);
-        }
+        Err(e) => outputs::interrupt::fail(&format!("error: {e}\n")),
     }
 }

@@ -125,7 +125,16 @@ fn run_sweep(args: &SweepArgs) -> Result<(), ExpanderError> {
     } else {
         shard_stem(shard)
     };
-    let mut set = OutputSet::create(&args.out)?;
+    // The shards of one sweep share their directory.
+    let mut set = if shard.is_whole() {
+        OutputSet::create(&args.out)?
+    } else {
+        OutputSet::create_part(
+            &args.out,
+            &format!("sweep shards of {}", shard.count),
+            &stem,
+        )?
+    };
     let csv_name = format!("{stem}.csv");
     let csv_path = set.final_path(&csv_name);
     let mut csv = set.file(&csv_name)?;

@@ -1,0 +1,127 @@
+//! What `mbs run` leaves in its output directory: a second run of another
+//! model leaves that model's files only; an interrupt leaves the directory
+//! as it was and exits 130 (SIGINT) or 143 (SIGTERM).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::Duration;
+
+fn mbs(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mbs"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn example(name: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/models")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("mbs-outputs-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn text(o: &[u8]) -> String {
+    String::from_utf8_lossy(o).into_owned()
+}
+
+/// Every entry of `dir` (hidden ones too) with its bytes.
+fn contents(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
+        .map(|r| {
+            r.map(|e| {
+                let e = e.unwrap();
+                let bytes = std::fs::read(e.path()).unwrap_or_default();
+                (e.file_name().to_string_lossy().into_owned(), bytes)
+            })
+            .collect()
+        })
+        .unwrap_or_default();
+    v.sort();
+    v
+}
+
+fn names(dir: &Path) -> Vec<String> {
+    contents(dir).into_iter().map(|(n, _)| n).collect()
+}
+
+fn run_into(model: &str, out: &Path) {
+    let o = mbs(&["run", model, "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{model}: {}", text(&o.stderr));
+}
+
+/// A second run of another model into one directory leaves exactly the
+/// files a run of that model into an empty directory writes (the first
+/// model's table, summary and plot are removed), and a file the program
+/// did not write is left alone.
+#[test]
+fn a_second_model_into_one_directory_leaves_its_files_only() {
+    let dir = temp_dir("second");
+    let (shared, alone) = (dir.join("shared"), dir.join("alone"));
+    run_into(&example("pendulum.toml"), &shared);
+    std::fs::write(shared.join("notes.txt"), "mine").unwrap();
+    assert!(names(&shared).contains(&"swing.csv".to_string()));
+    run_into(&example("slider_crank.toml"), &shared);
+    run_into(&example("slider_crank.toml"), &alone);
+    let mut expected = contents(&alone);
+    expected.push(("notes.txt".into(), b"mine".to_vec()));
+    expected.sort();
+    assert_eq!(
+        names(&shared),
+        expected.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>()
+    );
+    assert_eq!(contents(&shared), expected);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// SIGINT and SIGTERM during a long run end it with 130 and 143; the
+/// directory holds the earlier run's files, unchanged, and no temporary.
+#[test]
+fn an_interrupted_run_leaves_the_directory_as_it_was() {
+    let dir = temp_dir("interrupt");
+    let out = dir.join("out");
+    run_into(&example("pendulum.toml"), &out);
+    let before = contents(&out);
+    let long = dir.join("long.toml");
+    let pendulum = std::fs::read_to_string(example("pendulum.toml")).unwrap();
+    std::fs::write(
+        &long,
+        pendulum
+            .replace(
+                "time = { start = 0.0, end = 2.0, steps = 2000 }",
+                "time = { start = 0.0, end = 1000.0, steps = 1000 }",
+            )
+            .replace(
+                "integrator = { method = \"dormand_prince\", rtol = 1e-10 }",
+                "integrator = { method = \"rk4\", step = 1e-5 }",
+            ),
+    )
+    .unwrap();
+    for (signal, code) in [(libc::SIGINT, 130), (libc::SIGTERM, 143)] {
+        let child = Command::new(env!("CARGO_BIN_EXE_mbs"))
+            .args([
+                "run",
+                long.to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+            ])
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(Duration::from_millis(1000));
+        // SAFETY: a signal to our own child.
+        assert_eq!(unsafe { libc::kill(child.id() as libc::pid_t, signal) }, 0);
+        let o = child.wait_with_output().unwrap();
+        assert_eq!(o.status.code(), Some(code), "{}", text(&o.stderr));
+        assert_eq!(contents(&out), before);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
