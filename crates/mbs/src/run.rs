@@ -494,6 +494,13 @@ pub fn prepare(file: &ModelFile, built: &Built) -> Result<Vec<Recorder>> {
                 ),
             ));
         }
+        // Each output file of a run has a name of its own.
+        if let Some(first) = file.plots[..k].iter().position(|q| q.file == p.file) {
+            return Err(invalid(
+                format!("{path}.file"),
+                format!("\"{}\" is already the file of plots[{first}]", p.file),
+            ));
+        }
         let Some(a) = file.analyses.iter().position(|a| a.name() == p.analysis) else {
             return Err(invalid(
                 format!("{path}.analysis"),

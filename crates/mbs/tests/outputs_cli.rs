@@ -1,6 +1,7 @@
-//! What `mbs run` leaves in its output directory: a second run of another
-//! model leaves that model's files only; an interrupt leaves the directory
-//! as it was and exits 130 (SIGINT) or 143 (SIGTERM).
+//! What `mbs run` leaves in its output directory: a file name given twice
+//! is refused at check time by its field; a second run of another model
+//! leaves that model's files only; an interrupt leaves the directory as
+//! it was and exits 130 (SIGINT) or 143 (SIGTERM).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
@@ -55,6 +56,47 @@ fn names(dir: &Path) -> Vec<String> {
 fn run_into(model: &str, out: &Path) {
     let o = mbs(&["run", model, "--out", out.to_str().unwrap()]);
     assert!(o.status.success(), "{model}: {}", text(&o.stderr));
+}
+
+/// Two `[[plots]]` of one file name: `mbs check` and `mbs run` refuse the
+/// file at the second plot's field, and the run writes nothing: a fresh
+/// directory stays absent, an earlier run's set stays as it was.
+#[test]
+fn a_plot_file_named_twice_is_refused_at_check_time() {
+    let dir = temp_dir("twice");
+    let model = dir.join("twice.toml");
+    let pendulum = std::fs::read_to_string(example("pendulum.toml")).unwrap();
+    std::fs::write(
+        &model,
+        format!("{pendulum}\n[[plots]]\nfile = \"angle.svg\"\nanalysis = \"swing\"\ny = [\"pivot.rotation_rad\"]\n"),
+    )
+    .unwrap();
+    let model = model.to_str().unwrap();
+    let expected =
+        format!("error: {model}: plots[1].file: \"angle.svg\" is already the file of plots[0]");
+    let o = mbs(&["check", model]);
+    assert!(!o.status.success());
+    assert!(
+        text(&o.stderr).starts_with(&expected),
+        "{}",
+        text(&o.stderr)
+    );
+    let fresh = dir.join("fresh");
+    let o = mbs(&["run", model, "--out", fresh.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o.stderr).starts_with(&expected),
+        "{}",
+        text(&o.stderr)
+    );
+    assert!(!fresh.exists(), "{:?}", names(&fresh));
+    let earlier = dir.join("earlier");
+    run_into(&example("pendulum.toml"), &earlier);
+    let before = contents(&earlier);
+    let o = mbs(&["run", model, "--out", earlier.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(contents(&earlier), before);
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A second run of another model into one directory leaves exactly the
