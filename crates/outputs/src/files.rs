@@ -299,7 +299,8 @@ impl OutputSet {
         let mut both = now.clone();
         both.extend(stale.iter().map(|e| (*e).clone()));
         manifest::write(&self.dir, &self.tmp, &both)?;
-        let aside = self.tmp.join(".replaced");
+        // A name no file of the set can have (see `plain_name`).
+        let aside = self.tmp.join(".outputs-replaced");
         std::fs::create_dir(&aside).map_err(|e| OutputError::io(&self.dir, e))?;
         // (final path, where the earlier file went if there was one)
         let mut done: Vec<(PathBuf, Option<PathBuf>)> = Vec::new();
@@ -385,7 +386,14 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
     use std::os::unix::fs::FileTypeExt;
     let mut target = path.to_path_buf();
     match std::fs::metadata(path) {
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            if std::fs::symlink_metadata(path).is_ok() {
+                return Err(error(
+                    path,
+                    "is a symbolic link to nothing: only a regular file, a character device or a pipe can be written",
+                ));
+            }
+        }
         Err(e) => return Err(OutputError::io(path, e)),
         Ok(m) if m.is_file() => {
             if std::fs::symlink_metadata(path).is_ok_and(|l| l.file_type().is_symlink()) {

@@ -157,6 +157,14 @@ fn other_files_are_refused_and_links_are_kept() {
     let link = dir.join("link.toml");
     std::os::unix::fs::symlink(sub.join("target.toml"), &link).unwrap();
     write_atomic(&link, b"new").unwrap();
+    let dangling = dir.join("dangling.toml");
+    std::os::unix::fs::symlink(dir.join("nothing"), &dangling).unwrap();
+    let e = write_atomic(&dangling, b"x").unwrap_err().to_string();
+    assert!(e.contains("is a symbolic link to nothing"), "{e}");
+    assert!(std::fs::symlink_metadata(&dangling)
+        .unwrap()
+        .file_type()
+        .is_symlink());
     assert!(std::fs::symlink_metadata(&link)
         .unwrap()
         .file_type()
@@ -165,7 +173,7 @@ fn other_files_are_refused_and_links_are_kept() {
         std::fs::read_to_string(sub.join("target.toml")).unwrap(),
         "new"
     );
-    assert_eq!(listing(&dir), ["link.toml", "sock", "sub"]);
+    assert_eq!(listing(&dir), ["dangling.toml", "link.toml", "sock", "sub"]);
     assert_eq!(listing(&sub), ["target.toml"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
