@@ -698,7 +698,9 @@ fn friction_dissipates_energy_in_forward_dynamics() {
         let model = b.build().unwrap();
         let mut state = State::initial(&model);
         let mut ws = Workspace::new(&model).unwrap();
-        let opts = dormand_prince(1e-9, 1e-11);
+        // rtol 1e-10: outputs between steps carry the 4th-order dense
+        // output's error, which at rtol 1e-9 reaches the 1e-9 J checked below.
+        let opts = dormand_prince(1e-10, 1e-12);
         let times: Vec<f64> = (0..=40).map(|k| k as f64 * 0.025).collect();
         let mut mech = Vec::new();
         let mut balance = Vec::new();

@@ -317,6 +317,19 @@ const DP_E: [f64; 7] = [
     11.0 / 84.0 - 187.0 / 2100.0,
     -1.0 / 40.0,
 ];
+/// Dormand-Prince's continuous extension of order 4 (Hairer, Norsett and
+/// Wanner, Solving ODEs I, II.6; `dopri5`'s `contd5`): with
+/// `y1 - y0 = D`, `B = h k1 - D`, `C = D - h k7 - B`, `E = h sum d_i k_i`,
+/// `y(t0 + s h) = y0 + s (D + (1 - s) (B + s (C + (1 - s) E)))`.
+const DP_DENSE: [f64; 7] = [
+    -12715105075.0 / 11282082432.0,
+    0.0,
+    87487479700.0 / 32700410799.0,
+    -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0,
+    -1453857185.0 / 822651844.0,
+    69997945.0 / 29380423.0,
+];
 const RK4_C: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
 const RK4_A: [[f64; 6]; 4] = [
     [0.0; 6],
@@ -463,6 +476,96 @@ impl Stepper {
         Ok((err_norm, works))
     }
 
+    /// Writes into `out` the state at `t0 + s h` within the accepted step
+    /// of length `h` (before projection onto the constraints), and returns
+    /// the works done since the step's start. Dormand-Prince: its own
+    /// continuous extension of order 4 over the stages. RK4: cubic Hermite
+    /// interpolation between the step's ends (`end`, the projected new
+    /// state with its accelerations; the step's works and the powers at
+    /// its end),
+    /// positions with their velocities and velocities with their
+    /// accelerations (rotations as rotation vectors from the start's),
+    /// local errors O(h^4) like the method's.
+    fn dense(
+        &self,
+        s: f64,
+        h: f64,
+        dormand_prince: bool,
+        end: &State,
+        (step_works, end_power): ([f64; 3], [f64; 3]),
+        out: &mut State,
+    ) -> [f64; 3] {
+        let t0 = end.time - h;
+        let mut works = [0.0; 3];
+        if dormand_prince {
+            let k = &self.stages;
+            let dense = |y0: Vec3, y1: Vec3, comp: usize, kb: usize| {
+                let d = y1 - y0;
+                let b = h * k[0][kb][comp] - d;
+                let c = d - h * k[6][kb][comp] - b;
+                let mut e = Vec3::zeros();
+                for (j, dj) in DP_DENSE.iter().enumerate() {
+                    if *dj != 0.0 {
+                        e += h * dj * k[j][kb][comp];
+                    }
+                }
+                y0 + s * (d + (1.0 - s) * (b + s * (c + (1.0 - s) * e)))
+            };
+            for kb in 0..self.y0.len() {
+                let (y0, y1) = (&self.y0[kb], &self.y_new[kb]);
+                out.position_w[kb] = dense(y0[0], y1[0], 0, kb);
+                out.rot_wb[kb] = self.base_rot[kb] * exp_rotation(&dense(y0[1], y1[1], 1, kb));
+                out.velocity_w[kb] = dense(y0[2], y1[2], 2, kb);
+                out.angular_velocity_b[kb] = dense(y0[3], y1[3], 3, kb);
+            }
+            let p = &self.stage_power;
+            for (i, w) in works.iter_mut().enumerate() {
+                let d: f64 = (0..7).map(|j| h * DP_B[j] * p[j][i]).sum();
+                let b = h * p[0][i] - d;
+                let c = d - h * p[6][i] - b;
+                let e: f64 = (0..7).map(|j| h * DP_DENSE[j] * p[j][i]).sum();
+                *w = s * (d + (1.0 - s) * (b + s * (c + (1.0 - s) * e)));
+            }
+        } else {
+            for kb in 0..self.y0.len() {
+                let start = [
+                    self.y0[kb][0],
+                    Vec3::zeros(),
+                    self.y0[kb][2],
+                    self.y0[kb][3],
+                    self.stages[0][kb][2],
+                    self.stages[0][kb][3],
+                ];
+                let theta1 = (self.base_rot[kb].inverse() * end.rot_wb[kb]).scaled_axis();
+                let stop = [
+                    end.position_w[kb],
+                    theta1,
+                    end.velocity_w[kb],
+                    end.angular_velocity_b[kb],
+                    end.acceleration_w[kb],
+                    end.angular_acceleration_b[kb],
+                ];
+                let [x, theta, v, w] = hermite_body(s, h, &start, &stop);
+                out.position_w[kb] = x;
+                out.rot_wb[kb] = self.base_rot[kb] * exp_rotation(&theta);
+                out.velocity_w[kb] = v;
+                out.angular_velocity_b[kb] = w;
+            }
+            for (i, w) in works.iter_mut().enumerate() {
+                *w = hermite(
+                    s,
+                    h,
+                    0.0,
+                    self.stage_power[0][i],
+                    step_works[i],
+                    end_power[i],
+                );
+            }
+        }
+        out.time = t0 + s * h;
+        works
+    }
+
     /// Restores the state at the start of the step (after a rejected step).
     fn restore(&self, state: &mut State, t0: f64) {
         for k in 0..state.position_w.len() {
@@ -473,6 +576,37 @@ impl Stepper {
         }
         state.time = t0;
     }
+}
+
+/// The cubic Hermite interpolant at `t0 + s h` of a quantity `y0` at
+/// `t0` and `y1` at `t0 + h` with rates `m0` and `m1` there.
+pub(crate) fn hermite<T>(s: f64, h: f64, y0: T, m0: T, y1: T, m1: T) -> T
+where
+    T: std::ops::Mul<f64, Output = T> + std::ops::Add<Output = T>,
+{
+    let s2 = s * s;
+    let s3 = s2 * s;
+    y0 * (2.0 * s3 - 3.0 * s2 + 1.0)
+        + m0 * (h * (s3 - 2.0 * s2 + s))
+        + y1 * (3.0 * s2 - 2.0 * s3)
+        + m1 * (h * (s3 - s2))
+}
+
+/// One body's cubic Hermite interpolant within a step `h`, from its
+/// `[position, rotation vector, velocity, body angular velocity,
+/// acceleration, body angular acceleration]` at both ends (the rotation
+/// vector from the start's rotation, zero at the start): positions with
+/// the velocities as rates, the rotation vector with `J_r(theta)^-1 w`,
+/// the velocities with the accelerations. Returns position, rotation
+/// vector, velocity and angular velocity at `t0 + s h`.
+pub(crate) fn hermite_body(s: f64, h: f64, p0: &[Vec3; 6], p1: &[Vec3; 6]) -> [Vec3; 4] {
+    let theta_rate1 = dexp_inv(&p1[1], &p1[3]);
+    [
+        hermite(s, h, p0[0], p0[2], p1[0], p1[2]),
+        hermite(s, h, p0[1], dexp_inv(&p0[1], &p0[3]), p1[1], theta_rate1),
+        hermite(s, h, p0[2], p0[4], p1[2], p1[4]),
+        hermite(s, h, p0[3], p0[5], p1[3], p1[5]),
+    ]
 }
 
 pub(crate) fn energies(model: &Model, state: &State, works: [f64; 3]) -> Energies {
@@ -563,6 +697,25 @@ pub(crate) fn check_output_time(t_out: f64, t: f64) -> Result<()> {
     Ok(())
 }
 
+/// An error unless the output times are ascending and none lies before
+/// the start `t0`.
+pub(crate) fn check_output_times(times: &[f64], t0: f64) -> Result<()> {
+    let mut last = t0;
+    for &t in times {
+        if !t.is_finite() {
+            return Err(MultibodyError::InvalidParameter {
+                element: "integrator",
+                name: "forward dynamics".into(),
+                parameter: "output times",
+                problem: format!("must be finite (got {t} s)"),
+            });
+        }
+        check_output_time(t, last)?;
+        last = last.max(t);
+    }
+    Ok(())
+}
+
 /// Whether the time `t` reached is the output time `t_out`.
 pub(crate) fn at_output(t_out: f64, t: f64) -> bool {
     (t_out - t).abs() <= 1e-12 * t_out.abs().max(1.0)
@@ -574,7 +727,7 @@ pub(crate) fn at_output(t_out: f64, t: f64) -> bool {
 /// its neighbours upsets the error estimate and the implicit iteration
 /// matrix) is left before the output.
 pub(crate) fn step_toward_output(h: f64, left: f64, error_control: bool) -> f64 {
-    if left <= h * (1.0 + 1e-9) {
+    if left <= h * (1.0 + 1e-6) {
         left
     } else if error_control && left < 2.0 * h {
         0.5 * left
@@ -622,9 +775,16 @@ pub fn simulate(
         Integrator::GeneralizedAlpha { step, .. } => step,
     };
     check_step(h)?;
+    check_output_times(output_times, state.time)?;
+    let t_end = output_times.last().copied().unwrap_or(state.time);
+    // The outputs within a step are interpolated into their own state and
+    // solved in their own workspace, so that the steps are the same
+    // whatever the outputs asked for.
+    let mut out_state = state.clone();
+    let mut out_ws: Option<Workspace> = None;
+    let mut memory0 = state.memory.clone();
     let mut out_iter = output_times.iter().copied().peekable();
     while let Some(&t_out) = out_iter.peek() {
-        check_output_time(t_out, state.time)?;
         if at_output(t_out, state.time) {
             on_output(
                 &Solution::new(model, state, ws, None),
@@ -634,8 +794,9 @@ pub fn simulate(
             continue;
         }
         let t0 = state.time;
+        memory0.copy_from_slice(&state.memory);
         let adaptive = matches!(options.integrator, Integrator::DormandPrince { .. });
-        let h_try = step_toward_output(h.min(options.max_step), t_out - t0, adaptive);
+        let h_try = step_toward_output(h.min(options.max_step), t_end - t0, adaptive);
         let (c, a, b, e): Tableau = match options.integrator {
             Integrator::Rk4 { .. } | Integrator::GeneralizedAlpha { .. } => {
                 (&RK4_C, &RK4_A, &RK4_B, None)
@@ -710,8 +871,57 @@ pub fn simulate(
                 format!("projection onto the constraints failed: {cause}"),
             ));
         }
+        let works0 = works;
         for (w, d) in works.iter_mut().zip(step_works) {
             *w += d;
+        }
+        // Outputs within the step: the method's continuous extension, then
+        // projected onto the constraints and solved there.
+        while let Some(&t_out) = out_iter.peek() {
+            if t_out >= state.time || at_output(t_out, state.time) {
+                break;
+            }
+            let end_power = if adaptive {
+                [0.0; 3]
+            } else {
+                stage_powers(model, state, ws)
+            };
+            let s = (t_out - t0) / h_try;
+            out_state.memory.copy_from_slice(&memory0);
+            let dw = stepper.dense(
+                s,
+                h_try,
+                adaptive,
+                state,
+                (step_works, end_power),
+                &mut out_state,
+            );
+            out_state.time = t_out;
+            if out_ws.is_none() {
+                out_ws = Some(Workspace::new(model)?);
+            }
+            let ows = out_ws.as_mut().expect("created above");
+            // A fresh factorization at each output: a chord from another
+            // output's would leave a projection that depends on the grid.
+            if let Err(cause) = assemble(model, &mut out_state, ows, &start)
+                .and_then(|_| project_velocities_factorized(model, &mut out_state, ows))
+                .and_then(|_| inverse_dynamics_factorized(model, &mut out_state, ows))
+            {
+                return Err(integration_error(
+                    &out_state,
+                    h_try,
+                    format!("projection of an interpolated output failed: {cause}"),
+                ));
+            }
+            let mut w = works0;
+            for (w, d) in w.iter_mut().zip(dw) {
+                *w += d;
+            }
+            on_output(
+                &Solution::new(model, &out_state, ows, None),
+                &energies(model, &out_state, w),
+            );
+            out_iter.next();
         }
         report.steps += 1;
         report.min_step = report.min_step.min(h_try);
@@ -725,7 +935,9 @@ pub fn simulate(
             // Do not let a step shortened to hit an output time set the next one.
             h = (h_try * factor).max(if h_try < h { h } else { 0.0 });
         }
-        if options.record_internal_steps && (state.time - t_out).abs() > 1e-12 {
+        if options.record_internal_steps
+            && out_iter.peek().is_some_and(|&t| !at_output(t, state.time))
+        {
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),

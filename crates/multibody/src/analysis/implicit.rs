@@ -40,16 +40,16 @@
 //! order across step changes and exact for constant accelerations (free
 //! fall).
 
-use super::assemble::worst_equations;
+use super::assemble::{assemble, worst_equations, AssemblyOptions};
 use super::dynamics::{
     ensure_factorized, generalized_forces, inverse_dynamics_factorized,
     project_velocities_factorized,
 };
 use super::evaluate::{commit_memory, evaluate_rows, max_residual, write_scaled_rows, RowInputs};
 use super::forward::{
-    at_output, check_output_time, check_step, consistent_start, energies, integration_error,
-    powers, step_toward_output, Energies, ErrorControl, ErrorScales, ForwardOptions, ForwardReport,
-    Integrator, NewtonMethod,
+    at_output, check_output_times, check_step, consistent_start, energies, hermite, hermite_body,
+    integration_error, powers, step_toward_output, Energies, ErrorControl, ErrorScales,
+    ForwardOptions, ForwardReport, Integrator, NewtonMethod,
 };
 use super::solution::Solution;
 use super::tangent::Tangents;
@@ -156,14 +156,25 @@ impl NotConverged {
 }
 
 /// Tolerances of the iterations: the length [m] and angle [rad] of a
-/// converged correction, and the largest constraint residual in units of
-/// its tolerance (raised to the round-off floor of far-out mechanisms).
+/// converged correction (the round-off floor of the coordinates: see
+/// [`newton_tolerances`]), the largest correction [m, rad] accepted where
+/// the corrections no longer contract (round-off of the linear solve),
+/// and the largest constraint residual in units of its tolerance (raised
+/// to the round-off floor of far-out mechanisms).
 #[derive(Debug, Clone, Copy)]
 struct Convergence {
     length: f64,
     angle: f64,
+    stalled_length: f64,
+    stalled_angle: f64,
     residual: f64,
 }
+
+/// Where the corrections stop contracting below their stalled bound, the
+/// iterate is at the round-off of the linear solve: the bound is this
+/// fraction of the step's local position error (or the projection's
+/// tolerance, whichever is larger).
+const STALLED_FRACTION: f64 = 1e-2;
 
 /// The most iterations of one step attempt.
 const MAX_ITERATIONS: usize = 12;
@@ -192,6 +203,13 @@ struct GeneralizedAlpha {
     lambda0: Vec<f64>,
     /// Whether the first step has been tried (`h0` is its step).
     started: bool,
+    /// The start of the last accepted step (poses, velocities,
+    /// accelerations, constraint memory), for the outputs within it.
+    prev_x: Vec<Vec3>,
+    prev_rot: Vec<Rot>,
+    prev_nu: Vec<Twist>,
+    prev_acc: Vec<Twist>,
+    prev_memory: Vec<f64>,
     /// The iterate: poses, velocities and accelerations in `work`, the
     /// step's increment `d` (displacement, rotation vector), the
     /// pseudo-accelerations at both ends, and the multipliers.
@@ -249,6 +267,11 @@ impl GeneralizedAlpha {
             h0: 0.0,
             lambda0: ws.lambda.clone(),
             started: false,
+            prev_x: state.position_w.clone(),
+            prev_rot: state.rot_wb.clone(),
+            prev_nu: zero.clone(),
+            prev_acc: zero.clone(),
+            prev_memory: state.memory.clone(),
             work: state.clone(),
             d: zero.clone(),
             a_start: zero.clone(),
@@ -433,13 +456,14 @@ impl GeneralizedAlpha {
         // the correction itself until a rate is known.
         let mut left = f64::INFINITY;
         let mut with_this_matrix = 0;
+        let mut stalled = false;
         for iteration in 0..=MAX_ITERATIONS {
             evaluate_rows(model, &self.work, ws);
             let (res, _) = max_residual(ws);
             if !res.is_finite() {
                 return Err(NotConverged::NonFiniteResidual { iteration });
             }
-            if left <= 1.0 && res <= tol.residual {
+            if (left <= 1.0 || stalled) && res <= tol.residual {
                 return Ok(());
             }
             if iteration == MAX_ITERATIONS {
@@ -470,6 +494,7 @@ impl GeneralizedAlpha {
             self.solves += 1;
             self.iterations += 1;
             let mut norm: f64 = 0.0;
+            let mut stalled_norm: f64 = 0.0;
             for k in 0..self.x0.len() {
                 let dx = Vec3::new(self.rhs[6 * k], self.rhs[6 * k + 1], self.rhs[6 * k + 2]);
                 let dth = Vec3::new(
@@ -478,6 +503,9 @@ impl GeneralizedAlpha {
                     self.rhs[6 * k + 5],
                 );
                 norm = norm.max(dx.amax() / tol.length).max(dth.amax() / tol.angle);
+                stalled_norm = stalled_norm
+                    .max(dx.amax() / tol.stalled_length)
+                    .max(dth.amax() / tol.stalled_angle);
                 for (i, dq) in [dx, dth].into_iter().enumerate() {
                     self.d[k][i] += dq;
                     self.a1[k][i] += dq / (c.beta * h * h);
@@ -499,6 +527,11 @@ impl GeneralizedAlpha {
                 let rate = norm / prev;
                 if rate < 1.0 {
                     left = norm.min(norm * rate / (1.0 - rate));
+                }
+                // No contraction with a matrix formed at this iterate (or the
+                // last): the corrections are the linear solve's round-off.
+                if rate > SLOW_RATE && with_this_matrix <= 2 && stalled_norm <= 1.0 {
+                    stalled = true;
                 }
                 if rate > SLOW_RATE && norm > 1.0 {
                     match self.newton {
@@ -588,6 +621,48 @@ impl GeneralizedAlpha {
             worst = worst.max((sum / 6.0).sqrt());
         }
         worst
+    }
+
+    /// Keeps the start of the step being accepted, for the outputs within it.
+    fn keep_start(&mut self) {
+        self.prev_x.copy_from_slice(&self.x0);
+        self.prev_rot.copy_from_slice(&self.rot0);
+        self.prev_nu.copy_from_slice(&self.nu0);
+        self.prev_acc.copy_from_slice(&self.acc0);
+        self.prev_memory.copy_from_slice(&self.work.memory);
+    }
+
+    /// Writes into `out` the state at `t0 + s h` in the step of length `h`
+    /// just accepted (from [`Self::keep_start`] to the present start):
+    /// cubic Hermite interpolation of positions with their velocities and
+    /// of velocities with their accelerations (rotations as the rotation
+    /// vector of the step's increment), which is exact to O(h^4) locally,
+    /// beyond the method's second order; projected by the caller.
+    fn interpolate(&self, s: f64, h: f64, out: &mut State) {
+        for k in 0..self.x0.len() {
+            let start = [
+                self.prev_x[k],
+                Vec3::zeros(),
+                self.prev_nu[k][0],
+                self.prev_nu[k][1],
+                self.prev_acc[k][0],
+                self.prev_acc[k][1],
+            ];
+            let stop = [
+                self.x0[k],
+                self.d[k][1],
+                self.nu0[k][0],
+                self.nu0[k][1],
+                self.acc0[k][0],
+                self.acc0[k][1],
+            ];
+            let [x, theta, v, w] = hermite_body(s, h, &start, &stop);
+            out.position_w[k] = x;
+            out.rot_wb[k] = self.prev_rot[k] * exp_rotation(&theta);
+            out.velocity_w[k] = v;
+            out.angular_velocity_b[k] = w;
+        }
+        out.memory.copy_from_slice(&self.prev_memory);
     }
 
     /// Makes the converged iterate the start of the next step.
@@ -698,10 +773,16 @@ pub(crate) fn simulate_implicit(
     let min_step = error_control.map_or(step / 1024.0, |ec| ec.min_step);
     let mut works = [0.0; 3];
     let mut power0 = powers(model, &ga.work, ws, &ga.lambda0);
+    let mut guard = BlowUpGuard::new(&energies(model, &ga.work, works));
+    check_output_times(output_times, ga.t0)?;
+    let t_end = output_times.last().copied().unwrap_or(ga.t0);
+    let (t_start, mut fixed_steps) = (ga.t0, 0usize);
+    // Interpolated outputs are solved in their own workspace.
+    let mut out_state = state.clone();
+    let mut out_ws: Option<Workspace> = None;
     let mut h = step;
     let mut out_iter = output_times.iter().copied().peekable();
     while let Some(&t_out) = out_iter.peek() {
-        check_output_time(t_out, ga.t0)?;
         if at_output(t_out, ga.t0) {
             output_state(model, state, ws, &ga.work, options)?;
             on_output(
@@ -711,25 +792,22 @@ pub(crate) fn simulate_implicit(
             out_iter.next();
             continue;
         }
-        let left = t_out - ga.t0;
-        let h_try = step_toward_output(h.min(options.max_step), left, scales.is_some());
-        let t1 = if h_try == left { t_out } else { ga.t0 + h_try };
+        // Steps do not land on the output times (those are interpolated),
+        // only on the end; fixed steps on the grid `t_start + k step`.
+        let left = t_end - ga.t0;
+        let h_try = if scales.is_some() {
+            step_toward_output(h.min(options.max_step), left, true)
+        } else {
+            let next = t_start + (fixed_steps + 1) as f64 * h;
+            step_toward_output(next - ga.t0, left, false)
+        };
+        let t1 = if h_try == left { t_end } else { ga.t0 + h_try };
         if !ga.started {
             // The start's pseudo-accelerations are its accelerations, for the first step.
             ga.started = true;
             ga.h0 = h_try;
         }
-        // Converge to the constraint tolerance of the projection, or the
-        // round-off floor of the coordinates.
-        let extent = ga.x0.iter().map(|p| p.amax()).fold(length_scale, f64::max);
-        let floor = 16.0 * f64::EPSILON * extent;
-        let tol = Convergence {
-            length: (options.projection.length_tolerance * length_scale).max(floor),
-            angle: options.projection.angle_tolerance,
-            residual: 1.0_f64
-                .max(floor * ws.residual_weights.0)
-                .max(16.0 * f64::EPSILON * ws.residual_weights.1),
-        };
+        let tol = newton_tolerances(&ga, options, length_scale, ws.residual_weights, h_try);
         let outcome = ga.solve_step(model, ws, h_try, t1, &tol);
         let err = match (&outcome, &scales) {
             (Ok(()), Some(sc)) => ga.error_norm(model, ws, h_try, sc),
@@ -748,7 +826,9 @@ pub(crate) fn simulate_implicit(
             ga.restore();
             report.rejected += 1;
             h = h_try * 0.25;
-            if h < min_step {
+            // A fixed-step run keeps its step: a step that does not converge
+            // is an error, not a silent change of the step.
+            if scales.is_none() || h < min_step {
                 let worst = worst_equations(model, ws, 5);
                 let listed = if worst.is_empty() {
                     String::new()
@@ -762,10 +842,15 @@ pub(crate) fn simulate_implicit(
                             .join("; ")
                     )
                 };
+                let at = if scales.is_none() {
+                    " at the fixed step (a fixed-step run does not shorten its steps: take a shorter step or error control)"
+                } else {
+                    " down to the smallest step"
+                };
                 return Err(integration_error(
                     &ga.work,
                     h_try,
-                    format!("{} down to the smallest step{listed}", why.describe(model)),
+                    format!("{}{at}{listed}", why.describe(model)),
                 ));
             }
             // The shorter step starts with a fresh matrix.
@@ -785,30 +870,55 @@ pub(crate) fn simulate_implicit(
             }
             continue;
         }
+        ga.keep_start();
         ga.accept(model, ws, h_try);
         // The friction's state at the accepted iterate, for its power.
         ga.add_friction(model, ws)
             .map_err(|e| integration_error(&ga.work, h_try, format!("joint friction: {e}")))?;
         let power1 = powers(model, &ga.work, ws, &ga.lambda0);
+        let works0 = works;
         for (w, (p0, p1)) in works.iter_mut().zip(power0.into_iter().zip(power1)) {
             *w += 0.5 * h_try * (p0 + p1);
         }
-        power0 = power1;
+        guard.check(&energies(model, &ga.work, works), &ga.work, h_try)?;
         report.steps += 1;
+        fixed_steps += 1;
         report.min_step = report.min_step.min(h_try);
         report.max_step = report.max_step.max(h_try);
+        // Outputs within the step: interpolated, projected, solved.
+        while let Some(&t_out) = out_iter.peek() {
+            if t_out >= ga.t0 || at_output(t_out, ga.t0) {
+                break;
+            }
+            let s = (t_out - (ga.t0 - h_try)) / h_try;
+            ga.interpolate(s, h_try, &mut out_state);
+            out_state.time = t_out;
+            if out_ws.is_none() {
+                out_ws = Some(Workspace::new(model)?);
+            }
+            let ows = out_ws.as_mut().expect("created above");
+            interpolated_output(model, &mut out_state, ows, options, h_try)?;
+            let mut w = works0;
+            for (i, w) in w.iter_mut().enumerate() {
+                *w += hermite(s, h_try, 0.0, power0[i], works[i] - works0[i], power1[i]);
+            }
+            on_output(
+                &Solution::new(model, &out_state, ows, None),
+                &energies(model, &out_state, w),
+            );
+            out_iter.next();
+        }
+        power0 = power1;
         if scales.is_some() {
             let factor = if err > 0.0 {
                 (0.9 * err.powf(-1.0 / 3.0)).clamp(0.2, 2.0)
             } else {
                 2.0
             };
-            // Do not let a step shortened to hit an output time set the next one.
+            // Do not let a step shortened to reach the end set the next one.
             h = (h_try * factor).max(if h_try < h { h } else { 0.0 });
-        } else {
-            h = step;
         }
-        if options.record_internal_steps && !at_output(t_out, ga.t0) {
+        if options.record_internal_steps && out_iter.peek().is_some_and(|&t| !at_output(t, ga.t0)) {
             output_state(model, state, ws, &ga.work, options)?;
             on_output(
                 &Solution::new(model, state, ws, None),
@@ -821,6 +931,130 @@ pub(crate) fn simulate_implicit(
     report.solves += ga.solves;
     report.newton_iterations = ga.iterations;
     Ok(report)
+}
+
+/// The tolerances of the Newton iterations of a step `h`. A Newton error
+/// `e` in the increment `d` moves the velocities by `gamma / (beta h) e`,
+/// which persists: over a run of `T / h` steps a tolerance `tol` on the
+/// corrections costs the positions up to `T^2 tol / h^2`, which outgrows
+/// the method's own `O(h^2)` error as the step shrinks (a pendulum at
+/// 1e-10 m: 1.7e-4 m after 10 s at 1 ms, 2.6e-4 m at 0.5 ms). The
+/// iterations therefore go to the round-off floor of the coordinates (16
+/// machine epsilons of the largest, and of a radian), where the step's
+/// solution is that of the method; where the corrections stop contracting
+/// above that floor (the round-off of the linear solve of a long chain
+/// grows with its length), a correction within the larger of the
+/// projection's tolerance and 1 % of the step's local position error
+/// (`h^3 |c_e a'|`, from the rate of the pseudo-accelerations over the
+/// last step) is accepted.
+fn newton_tolerances(
+    ga: &GeneralizedAlpha,
+    options: &ForwardOptions,
+    length_scale: f64,
+    residual_weights: (f64, f64),
+    h: f64,
+) -> Convergence {
+    let extent = ga.x0.iter().map(|p| p.amax()).fold(length_scale, f64::max);
+    let floor = 16.0 * f64::EPSILON * extent;
+    let (mut rate_lin, mut rate_ang): (f64, f64) = (0.0, 0.0);
+    for r in &ga.a_rate {
+        rate_lin = rate_lin.max(r[0].amax());
+        rate_ang = rate_ang.max(r[1].amax());
+    }
+    let local = h * h * h * ga.c.error_coefficient().abs() * STALLED_FRACTION;
+    let length = (options.projection.length_tolerance * length_scale).max(floor);
+    let angle = options.projection.angle_tolerance.max(16.0 * f64::EPSILON);
+    Convergence {
+        length: floor,
+        angle: 16.0 * f64::EPSILON,
+        stalled_length: length.max(local * rate_lin),
+        stalled_angle: angle.max(local * rate_ang),
+        residual: 1.0_f64
+            .max(floor * residual_weights.0)
+            .max(16.0 * f64::EPSILON * residual_weights.1),
+    }
+}
+
+/// An energy balance grown by more than this many times the run's
+/// energy scale is a blow-up. The scale is the largest of the start's
+/// kinetic energy, the change of potential energy and the works (not the
+/// kinetic energy reached, which a blow-up inflates with the growth).
+/// Generalized-alpha with `rho < 1` only loses energy, up to its O(h^2)
+/// error; the works of stiff force laws are integrated by the trapezoidal
+/// rule, of the order of their energy even at steps far beyond their
+/// period, so a growth of ten times the scale is an instability, not an
+/// inaccuracy.
+pub const BLOW_UP_FACTOR: f64 = 10.0;
+
+/// Watches the energy balance of the accepted steps for a blow-up.
+struct BlowUpGuard {
+    balance0: f64,
+    potential0: f64,
+    scale: f64,
+}
+
+impl BlowUpGuard {
+    fn new(e: &Energies) -> Self {
+        BlowUpGuard {
+            balance0: e.balance(),
+            potential0: e.potential,
+            scale: e.kinetic,
+        }
+    }
+
+    /// An error if the balance has grown by more than [`BLOW_UP_FACTOR`]
+    /// times the energy scale so far (or is not finite).
+    fn check(&mut self, e: &Energies, state: &State, h: f64) -> Result<()> {
+        let sizes = [
+            (e.potential - self.potential0).abs(),
+            e.applied_work.abs(),
+            e.driver_work.abs(),
+            e.dissipated.abs(),
+        ];
+        self.scale = sizes.into_iter().fold(self.scale, f64::max);
+        let growth = e.balance() - self.balance0;
+        let round_off = 1e3 * f64::EPSILON * (self.balance0.abs() + e.kinetic);
+        if !growth.is_finite() || (growth > BLOW_UP_FACTOR * self.scale && growth > round_off) {
+            return Err(integration_error(
+                state,
+                h,
+                format!(
+                    "the integration blew up: the energy balance grew by {growth:.3e} J, more than {BLOW_UP_FACTOR} times the run's energy scale {:.3e} J",
+                    self.scale
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Solves what an output reports at an interpolated state: positions
+/// projected onto the constraints, velocities onto the velocity
+/// constraints, accelerations and multipliers there.
+fn interpolated_output(
+    model: &Model,
+    out: &mut State,
+    ws: &mut Workspace,
+    options: &ForwardOptions,
+    h: f64,
+) -> Result<()> {
+    let proj = AssemblyOptions {
+        redundancy: options.redundancy,
+        // A fresh factorization at each output: a chord from another
+        // output's would leave a projection that depends on the grid.
+        reuse_factorization: false,
+        ..options.projection
+    };
+    assemble(model, out, ws, &proj)
+        .and_then(|_| project_velocities_factorized(model, out, ws))
+        .and_then(|_| inverse_dynamics_factorized(model, out, ws))
+        .map_err(|cause| {
+            integration_error(
+                out,
+                h,
+                format!("projection of an interpolated output failed: {cause}"),
+            )
+        })
 }
 
 /// An error unless the tolerances of `ec` are usable.

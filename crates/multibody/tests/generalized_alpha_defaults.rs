@@ -1,0 +1,243 @@
+//! Generalized-alpha at its default options on the IFToMM A01 pendulum and
+//! on a long chain in tension: the error falls with the step at the
+//! method's order, spectral radius 1 is correct, and large coordinates do
+//! not stall the Newton iterations.
+
+use multibody::analysis::{
+    constraint_residual_norm, simulate, ForwardOptions, ForwardReport, Integrator, NewtonMethod,
+};
+use multibody::math::frame_from_z_axis;
+use multibody::{Body, Model, ModelBuilder, Rot, State, Vec3, Workspace};
+
+/// The pendulum: a 1 m massless rod, a 1 kg bob (a sphere of radius
+/// 1 cm: 2/5 m r^2 about its centre, so that the inertia is positive
+/// definite), released from rest with the rod horizontal, g = 9.81 m/s^2.
+const LENGTH: f64 = 1.0;
+const MASS: f64 = 1.0;
+const BOB_INERTIA: f64 = 0.4 * MASS * 0.01 * 0.01;
+const G: f64 = 9.81;
+
+fn pendulum() -> Model {
+    let mut b = ModelBuilder::named("A01 pendulum");
+    b.gravity(Vec3::new(0.0, 0.0, -G));
+    let com = Vec3::new(LENGTH, 0.0, 0.0);
+    let bob = b
+        .add_body(Body::new("bob", MASS, [BOB_INERTIA; 3]).at(com, Rot::identity()))
+        .unwrap();
+    let axis = frame_from_z_axis(&Vec3::y());
+    let mb = b.add_marker("bob_pivot", bob, -com, axis).unwrap();
+    let mg = b
+        .add_marker("ground_pivot", b.ground(), Vec3::zeros(), axis)
+        .unwrap();
+    b.revolute("pin", mb, mg).unwrap();
+    b.build().unwrap()
+}
+
+/// The bob's position at `times`, from an independent integration of the
+/// pendulum's minimal coordinate: theta (from the downward vertical, the
+/// bob at (L sin theta, 0, -L cos theta)) with
+/// theta'' = -m g L / (m L^2 + J) sin theta, classical Runge-Kutta at
+/// 1e-5 s (its error, of order (1e-5 s)^4 times the motion's fourth
+/// derivative, is far below the errors measured here).
+fn reference(times: &[f64]) -> Vec<Vec3> {
+    let k = MASS * G * LENGTH / (MASS * LENGTH * LENGTH + BOB_INERTIA);
+    let f = |th: f64, om: f64| (om, -k * th.sin());
+    let (mut t, mut th, mut om) = (0.0, std::f64::consts::FRAC_PI_2, 0.0);
+    let mut out = Vec::new();
+    for &t_out in times {
+        while t_out - t > 1e-12 {
+            let h = (t_out - t).min(1e-5);
+            let (k1t, k1o) = f(th, om);
+            let (k2t, k2o) = f(th + 0.5 * h * k1t, om + 0.5 * h * k1o);
+            let (k3t, k3o) = f(th + 0.5 * h * k2t, om + 0.5 * h * k2o);
+            let (k4t, k4o) = f(th + h * k3t, om + h * k3o);
+            th += h / 6.0 * (k1t + 2.0 * k2t + 2.0 * k3t + k4t);
+            om += h / 6.0 * (k1o + 2.0 * k2o + 2.0 * k3o + k4o);
+            t += h;
+        }
+        out.push(Vec3::new(LENGTH * th.sin(), 0.0, -LENGTH * th.cos()));
+    }
+    out
+}
+
+/// The bob's positions and energy balances at `times`, and the report.
+fn run(
+    model: &Model,
+    integrator: Integrator,
+    times: &[f64],
+) -> multibody::Result<(Vec<Vec3>, Vec<f64>, ForwardReport)> {
+    let mut state = State::initial(model);
+    let mut ws = Workspace::new(model).unwrap();
+    let opts = ForwardOptions {
+        integrator,
+        ..Default::default()
+    };
+    let (mut pos, mut balance) = (Vec::new(), Vec::new());
+    let report = simulate(model, &mut state, &mut ws, &opts, times, |sol, e| {
+        pos.push(sol.state().position_w[0]);
+        balance.push(e.balance());
+    })?;
+    Ok((pos, balance, report))
+}
+
+fn largest_error(got: &[Vec3], want: &[Vec3]) -> f64 {
+    got.iter()
+        .zip(want)
+        .map(|(a, b)| (a - b).norm())
+        .fold(0.0, f64::max)
+}
+
+/// The output times: `rows` equally spaced over [0, 10 s].
+fn grid(rows: usize) -> Vec<f64> {
+    (0..rows)
+        .map(|k| 10.0 * k as f64 / (rows - 1) as f64)
+        .collect()
+}
+
+/// Generalized-alpha at its defaults (`Integrator::generalized_alpha`:
+/// spectral radius 0.8, modified Newton; `ForwardOptions::default()`) on
+/// the pendulum for 10 s: the largest error of the bob's position over
+/// 101 outputs falls 4x (3.5x to 4.5x) each time the step halves from
+/// 2 ms to 0.5 ms (measured 5.09e-4, 1.27e-4, 3.18e-5 m), as for a
+/// second-order method. (With iterations stopped at corrections of
+/// 1e-10 m it did not fall: 3.2e-4, 1.7e-4, 2.6e-4 m.) The run's steps
+/// and the state at its end do not depend on the outputs asked for: 11
+/// and 801 rows give the same steps, iterations and final position (to
+/// 1e-12 m), and the 801 rows, most between steps, are as close to the
+/// reference as the method is (within 2e-4 m).
+#[test]
+fn the_pendulum_error_falls_fourfold_when_the_step_halves() {
+    let model = pendulum();
+    let times = grid(101);
+    let want = reference(&times);
+    let mut errors = Vec::new();
+    for h in [2e-3, 1e-3, 5e-4] {
+        let (got, _, report) = run(&model, Integrator::generalized_alpha(h), &times).unwrap();
+        let e = largest_error(&got, &want);
+        println!("h = {h:e} s: largest error {e:.3e} m, {report:?}");
+        assert_eq!(report.rejected, 0, "{report:?}");
+        errors.push(e);
+    }
+    for w in errors.windows(2) {
+        let ratio = w[0] / w[1];
+        assert!(
+            (3.5..=4.5).contains(&ratio),
+            "errors {errors:?}: ratio {ratio}"
+        );
+    }
+    let (few, many) = (grid(11), grid(801));
+    let (a, _, ra) = run(&model, Integrator::generalized_alpha(1e-3), &few).unwrap();
+    let (b, _, rb) = run(&model, Integrator::generalized_alpha(1e-3), &many).unwrap();
+    assert_eq!(ra.steps, rb.steps);
+    assert_eq!(ra.newton_iterations, rb.newton_iterations);
+    let gap = (a.last().unwrap() - b.last().unwrap()).norm();
+    assert!(gap < 1e-12, "final positions {gap:e} m apart");
+    let e = largest_error(&b, &reference(&many));
+    println!("801 rows: largest error {e:.3e} m");
+    assert!(e < 2e-4, "interpolated outputs off by {e} m");
+}
+
+/// Spectral radius 1 on the pendulum: undamped generalized-alpha is
+/// unstable on the index-3 equations of a mechanism whose constraint
+/// directions turn with it (Cardona and Geradin 1989): the energy grows
+/// until the Newton iterations fail or the bob swings over its pivot. A
+/// run either matches the reference (within 1e-2 m, its energy balance
+/// within 1e-2 of m g L) or ends with an error; it never returns a wrong
+/// motion. (Before, a 10 ms run "succeeded" with the bob 2 m from where
+/// it should be and the balance 5e7 J off.)
+#[test]
+fn spectral_radius_one_is_correct_or_an_error() {
+    let model = pendulum();
+    let times = grid(101);
+    let want = reference(&times);
+    for h in [1e-3, 1e-2] {
+        let integrator = Integrator::GeneralizedAlpha {
+            spectral_radius: 1.0,
+            step: h,
+            error_control: None,
+            newton: NewtonMethod::Modified,
+        };
+        match run(&model, integrator, &times) {
+            Ok((got, balance, _)) => {
+                let e = largest_error(&got, &want);
+                let drift = balance
+                    .iter()
+                    .map(|b| (b - balance[0]).abs())
+                    .fold(0.0, f64::max);
+                println!("h = {h:e} s: error {e:.3e} m, balance drift {drift:.3e} J");
+                assert!(e < 1e-2, "h = {h}: error {e} m");
+                assert!(drift < 1e-2 * MASS * G * LENGTH, "h = {h}: drift {drift} J");
+            }
+            Err(err) => {
+                let text = err.to_string();
+                println!("h = {h:e} s: {text}");
+                assert!(
+                    text.contains("blew up") || text.contains("did not converge"),
+                    "{text}"
+                );
+            }
+        }
+    }
+}
+
+/// A straight chain of steel rods (7850 kg/m^3, 0.1 m long, 10 x 10 mm:
+/// 0.0785 kg, `m (L^2 + a^2) / 12` across and `m a^2 / 6` along) hanging
+/// in tension from ball joints, rod k with transverse velocity
+/// `0.01 sin(0.3 k)` m/s.
+fn steel_chain(n: usize) -> Model {
+    let (length, side) = (0.1, 0.01);
+    let mass = 7850.0 * length * side * side;
+    let across = mass * (length * length + side * side) / 12.0;
+    let along = mass * side * side / 6.0;
+    let mut b = ModelBuilder::named("steel chain");
+    b.gravity(Vec3::new(0.0, 0.0, -G));
+    let mut above = b
+        .add_marker("anchor", b.ground(), Vec3::zeros(), Rot::identity())
+        .unwrap();
+    for k in 0..n {
+        let centre = Vec3::new(0.0, 0.0, -length * (k as f64 + 0.5));
+        let v = Vec3::new(0.01 * (0.3 * k as f64).sin(), 0.0, 0.0);
+        let rod = b
+            .add_body(
+                Body::new(format!("rod{k}"), mass, [across, across, along])
+                    .at(centre, Rot::identity())
+                    .moving(v, Vec3::zeros()),
+            )
+            .unwrap();
+        let half = Vec3::new(0.0, 0.0, 0.5 * length);
+        let top = b
+            .add_marker(&format!("rod{k}_top"), rod, half, Rot::identity())
+            .unwrap();
+        let bottom = b
+            .add_marker(&format!("rod{k}_bottom"), rod, -half, Rot::identity())
+            .unwrap();
+        b.ball(&format!("ball{k}"), top, above).unwrap();
+        above = bottom;
+    }
+    b.build().unwrap()
+}
+
+/// The steel chain of 3 000 rods (300 m; the rocking mode near the top
+/// at 1880 rad/s, 1.5 ms for RK4) runs 0.05 s in five fixed steps of
+/// 10 ms at the defaults, none shortened or rejected, every joint closed
+/// to 1e-9 m at the end. (With iterations stopped at a tolerance below
+/// the round-off of the chain's linear solve, a fixed-step run halved its
+/// step six times without a word.)
+#[test]
+fn a_tensioned_steel_chain_keeps_its_ten_millisecond_steps() {
+    let model = steel_chain(3000);
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
+    let opts = ForwardOptions {
+        integrator: Integrator::generalized_alpha(0.01),
+        ..Default::default()
+    };
+    let report = simulate(&model, &mut state, &mut ws, &opts, &[0.0, 0.05], |_, _| {}).unwrap();
+    let gap =
+        constraint_residual_norm(&model, &state, &mut Workspace::new(&model).unwrap()).unwrap();
+    println!("{report:?}, gap {gap:.2e} m");
+    assert_eq!(report.steps, 5, "{report:?}");
+    assert_eq!(report.rejected, 0, "{report:?}");
+    assert!(report.min_step >= 0.01 * (1.0 - 1e-9), "{report:?}");
+    assert!(gap < 1e-9, "joint gap {gap} m");
+}
