@@ -721,8 +721,8 @@ pub(crate) fn at_output(t_out: f64, t: f64) -> bool {
     (t_out - t).abs() <= 1e-12 * t_out.abs().max(1.0)
 }
 
-/// The next step toward an output time `left` ahead, for a step of at most
-/// `h`: the rest when it is within `h`; with error control, half the rest
+/// The next step toward the end, `left` ahead, for a step of at most
+/// `h`: the rest when it is within `h` (or a millionth more); with error control, half the rest
 /// when it is within two steps, so that no sliver of a step (whose ratio to
 /// its neighbours upsets the error estimate and the implicit iteration
 /// matrix) is left before the output.
@@ -740,7 +740,11 @@ pub(crate) fn step_toward_output(h: f64, left: f64, error_control: bool) -> f64 
 /// not before the start). `on_output(solution, energies)` is called at each
 /// output time (and after every internal step if `record_internal_steps`),
 /// with positions and velocities on the constraints and accelerations,
-/// reactions and driver efforts solved.
+/// reactions and driver efforts solved. The output times do not constrain
+/// the steps (only the last step ends on the last time): an output inside
+/// a step is the method's continuous extension there, projected onto the
+/// constraints and solved in a workspace of its own, so that the steps
+/// are the same whatever the outputs (`docs/dynamics.md`).
 pub fn simulate(
     model: &Model,
     state: &mut State,
