@@ -39,7 +39,9 @@
 //! (1e-8).
 
 mod support;
-use multibody::analysis::{inverse_dynamics_step, simulate, AssemblyOptions, Solution};
+use multibody::analysis::{
+    inverse_dynamics_step, simulate, AssemblyOptions, ForwardOptions, Solution,
+};
 use multibody::output::{coordinate, Frame};
 use multibody::{
     Body, BodyId, CouplerTerm, DrivenCoordinate, DriverId, ForceElement, JointId, Model,
@@ -496,7 +498,14 @@ fn differential_in_forward_dynamics() {
     let d = differential();
     let mut state = State::initial(&d.model);
     let mut ws = Workspace::new(&d.model).unwrap();
-    let opts = tight_forward_options();
+    // Steps of at most 0.2 s (the output spacing, which bounded them when
+    // outputs set the steps): the coupler's unwrapped angles are continued
+    // from their rates over a step, and the outputs' free motion, exact for
+    // the method, would otherwise grow the steps to several turns.
+    let opts = ForwardOptions {
+        max_step: 0.2,
+        ..tight_forward_options()
+    };
     let times: Vec<f64> = (0..=10).map(|k| 0.2 * k as f64).collect();
     let mut count = 0;
     simulate(&d.model, &mut state, &mut ws, &opts, &times, |sol, _| {
