@@ -221,9 +221,8 @@ fn steel_chain(n: usize) -> Model {
 /// The steel chain of 3 000 rods (300 m; the rocking mode near the top
 /// at 1880 rad/s, 1.5 ms for RK4) runs 0.05 s in five fixed steps of
 /// 10 ms at the defaults, none shortened or rejected, every joint closed
-/// to 1e-9 m at the end. (With iterations stopped at a tolerance below
-/// the round-off of the chain's linear solve, a fixed-step run halved its
-/// step six times without a word.)
+/// to 1e-9 m at the end; a fixed-step run may no longer shorten its step
+/// silently, so any stalled iteration would fail this test.
 #[test]
 fn a_tensioned_steel_chain_keeps_its_ten_millisecond_steps() {
     let model = steel_chain(3000);
