@@ -168,6 +168,13 @@ impl Workspace {
         self.redundancy = policy;
     }
 
+    /// A new workspace for the same model with this one's KKT strategy and
+    /// redundancy policy: for solves beside the run's own (the outputs
+    /// between an integrator's steps).
+    pub(crate) fn sibling(&self, model: &Model) -> Result<Workspace> {
+        Ok(Workspace::with_strategy(model, self.strategy())?.with_redundancy(self.redundancy))
+    }
+
     /// [`Workspace::set_redundancy`] in a chain: `Workspace::new(&m)?.with_redundancy(p)`.
     pub fn with_redundancy(mut self, policy: RedundancyPolicy) -> Self {
         self.redundancy = policy;
