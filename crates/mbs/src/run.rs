@@ -5,9 +5,9 @@ use crate::build::{build, listing, Built};
 use crate::error::{analysis_error, invalid, Result};
 use crate::schema::*;
 use multibody::analysis::{
-    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate,
+    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate_with_progress,
     AssemblyOptions, Energies, ErrorControl, ForwardOptions, Integrator, InverseDynamicsOptions,
-    NewtonMethod, RedundancyPolicy, Solution,
+    NewtonMethod, RedundancyPolicy, Solution, DEFAULT_MAX_STEPS,
 };
 use multibody::output::Frame;
 use multibody::{BodyId, DriverId, JointId, Model, State, Unit, Workspace};
@@ -475,10 +475,18 @@ pub fn prepare(file: &ModelFile, built: &Built) -> Result<Vec<Recorder>> {
                 time,
                 integrator,
                 max_step,
+                max_steps,
                 ..
             } => {
                 grid_times(&format!("{path}.time"), time)?;
-                forward_options(&path, integrator, *max_step, RedundancySpec::Error)?;
+                let opts = forward_options(
+                    &path,
+                    integrator,
+                    *max_step,
+                    *max_steps,
+                    RedundancySpec::Error,
+                )?;
+                check_step_count(&path, time, &opts)?;
             }
         }
         recorders.push(Recorder::new(file, built, a)?);
@@ -534,10 +542,51 @@ pub fn prepare(file: &ModelFile, built: &Built) -> Result<Vec<Recorder>> {
     Ok(recorders)
 }
 
+/// A number plain between 1e-4 and 1e7, else in exponent form.
+fn short(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e7).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// Refuses a fixed step that cannot cross the time grid within the step
+/// limit (the library would refuse it too, without the field's path).
+fn check_step_count(path: &str, time: &TimeGrid, opts: &ForwardOptions) -> Result<()> {
+    let (step, field) = match opts.integrator {
+        Integrator::Rk4 { step } => (step, "integrator.step"),
+        Integrator::GeneralizedAlpha {
+            step,
+            error_control: None,
+            ..
+        } => (step, "integrator.step"),
+        _ => return Ok(()),
+    };
+    let (h, field) = if opts.max_step < step {
+        (opts.max_step, "max_step")
+    } else {
+        (step, field)
+    };
+    let needed = (time.end - time.start) / h;
+    if needed > opts.max_steps as f64 {
+        return Err(invalid(
+            format!("{path}.{field}"),
+            format!(
+                "a fixed step of {h:e} s takes {needed:.2e} steps over the {} s of the time grid, more than the limit of {} steps (max_steps in this analysis): take a larger step, a shorter time, or a larger max_steps",
+                short(time.end - time.start),
+                opts.max_steps
+            ),
+        ));
+    }
+    Ok(())
+}
+
 fn forward_options(
     path: &str,
     integrator: &IntegratorSpec,
     max_step: Option<f64>,
+    max_steps: Option<usize>,
     redundancy: RedundancySpec,
 ) -> Result<ForwardOptions> {
     let positive = |field: &str, v: f64| {
@@ -616,6 +665,11 @@ fn forward_options(
             None => f64::INFINITY,
         },
         redundancy: policy(redundancy),
+        max_steps: match max_steps {
+            Some(0) => return Err(invalid(format!("{path}.max_steps"), "must be at least 1")),
+            Some(n) => n,
+            None => DEFAULT_MAX_STEPS,
+        },
         ..ForwardOptions::default()
     })
 }
@@ -724,23 +778,41 @@ pub fn run_analysis(
             time,
             integrator,
             max_step,
+            max_steps,
             redundancy,
             ..
         } => {
             let times = grid_times(&format!("{path}.time"), time)?;
-            let opts = forward_options(&path, integrator, *max_step, *redundancy)?;
+            let opts = forward_options(&path, integrator, *max_step, *max_steps, *redundancy)?;
             let mut state = initial_state(model, times[0]).map_err(failed)?;
             let mut error = None;
-            let mut done = 0;
-            let report = simulate(model, &mut state, &mut ws, &opts, &times, |sol, e| {
-                if error.is_none() {
-                    if let Err(x) = recorder.record(sol, Some(e), &mut values) {
-                        error = Some(x);
+            // Progress in millionths of the time grid, at every output and
+            // every twentieth of a second in between.
+            let span = time.end - time.start;
+            let fraction = |t: f64| ((t - time.start) / span * 1e6).clamp(0.0, 1e6) as usize;
+            let progress = std::cell::RefCell::new(progress);
+            let mut shown = std::time::Instant::now();
+            let report = simulate_with_progress(
+                model,
+                &mut state,
+                &mut ws,
+                &opts,
+                &times,
+                |sol, e| {
+                    if error.is_none() {
+                        if let Err(x) = recorder.record(sol, Some(e), &mut values) {
+                            error = Some(x);
+                        }
                     }
-                }
-                done += 1;
-                progress(done, times.len());
-            })
+                    (progress.borrow_mut())(fraction(sol.time()), 1_000_000);
+                },
+                &mut |t| {
+                    if shown.elapsed().as_millis() >= 50 {
+                        shown = std::time::Instant::now();
+                        (progress.borrow_mut())(fraction(t).min(999_999), 1_000_000);
+                    }
+                },
+            )
             .map_err(failed)?;
             if let Some(e) = error {
                 return Err(failed(e));
@@ -775,6 +847,7 @@ pub fn run_all(
         results.push(run_analysis(file, &built, r, k, &mut |d, t| {
             progress(&name, d, t)
         })?);
+        progress(&name, 1, 1);
     }
     Ok(results)
 }

@@ -850,6 +850,11 @@ pub enum AnalysisSpec {
         /// Largest step [s].
         #[serde(default, skip_serializing_if = "Option::is_none")]
         max_step: Option<f64>,
+        /// The most steps the integrator may take (10 000 000 if absent):
+        /// a fixed step beyond it is refused, and an adaptive run stops as
+        /// soon as its steps so far project beyond it.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        max_steps: Option<usize>,
         /// Dependent equations.
         #[serde(default)]
         redundancy: RedundancySpec,

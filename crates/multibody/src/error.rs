@@ -32,6 +32,29 @@ fn list(eqs: &[EquationRef]) -> String {
         .join("; ")
 }
 
+/// A time in seconds: plain between 1e-4 and 1e7, else in exponent form
+/// (no 300-digit decimals), to 7 significant figures.
+fn seconds(t: f64) -> String {
+    let e = format!("{t:.6e}");
+    let short: f64 = e.parse().unwrap_or(t);
+    if t == 0.0 || (1e-4..1e7).contains(&t.abs()) {
+        format!("{short}")
+    } else {
+        format!("{short:e}")
+    }
+}
+
+/// A projected count of steps, rounded to three figures.
+fn count(n: f64) -> String {
+    if !n.is_finite() {
+        "endless steps (the time does not advance)".into()
+    } else if n < 1e7 {
+        format!("about {} steps", n.ceil())
+    } else {
+        format!("about {n:.2e} steps")
+    }
+}
+
 /// Which analysis an error comes from, and where its redundancy option is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Analysis {
@@ -141,6 +164,24 @@ pub enum MultibodyError {
         iterations: usize,
         change: f64,
         time: f64,
+    },
+    /// A simulation whose steps cannot reach its last output time within
+    /// its step limit: refused up front for a fixed step, else stopped once
+    /// the steps taken project beyond the limit.
+    #[error("the simulation would take {} to reach t = {} s, more than its limit of {limit} steps (max_steps): {} steps of {step:.3e} s have reached t = {} s; the motion is too fast or too stiff for the method at its tolerances (a speed, spring or friction law it must resolve with tiny steps), or the time span too long for the step", count(*.needed), seconds(*.end), .taken, seconds(*.time))]
+    StepLimit {
+        /// The time reached [s].
+        time: f64,
+        /// The step tried there [s].
+        step: f64,
+        /// Steps attempted so far (accepted and rejected).
+        taken: usize,
+        /// Steps the run would take at its mean step so far.
+        needed: f64,
+        /// The last output time [s].
+        end: f64,
+        /// The limit.
+        limit: usize,
     },
     /// A time integration step could not converge.
     #[error("integration failed at t = {time} s with step {step:.3e} s: {reason}")]

@@ -1,7 +1,7 @@
 //! `mbs`: check, run and convert multibody model files (TOML or JSON).
 
 use clap::{Parser, Subcommand};
-use indicatif::{ProgressBar, ProgressStyle};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use mbs::{check::check, file, output, run, Format, MbsError};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -50,7 +50,9 @@ enum Command {
     },
 }
 
-/// A progress bar on stderr, shown once a run has taken more than a second.
+/// A progress bar on stderr (drawn only on a terminal), shown once a run
+/// has taken more than a second: rows of a grid, or the share of the time
+/// grid a simulation has crossed.
 struct Progress {
     start: Instant,
     bar: Option<ProgressBar>,
@@ -59,9 +61,12 @@ struct Progress {
 impl Progress {
     fn update(&mut self, analysis: &str, done: usize, total: usize) {
         if self.bar.is_none() && self.start.elapsed() > Duration::from_secs(1) && done < total {
-            let bar = ProgressBar::new(total as u64);
-            if let Ok(style) = ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} {eta}") {
-                bar.set_style(style.progress_chars("=> "));
+            let bar =
+                ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr());
+            if let Ok(style) =
+                ProgressStyle::with_template("{msg} {wide_bar} {percent}% ({elapsed}, eta {eta})")
+            {
+                bar.set_style(style);
             }
             self.bar = Some(bar);
         }

@@ -12,6 +12,7 @@
 //! index-1 formulation without changing the order.
 
 use super::assemble::{assemble, check_objects, AssemblyOptions, RedundancyPolicy};
+use super::budget::StepBudget;
 use super::dynamics::{
     ensure_factorized, inverse_dynamics_factorized, project_velocities_factorized,
 };
@@ -143,7 +144,16 @@ pub struct ForwardOptions {
     pub redundancy: RedundancyPolicy,
     /// Call the output callback after every internal step too.
     pub record_internal_steps: bool,
+    /// The most steps (accepted and rejected) one simulation may take:
+    /// beyond it, or once the steps so far project beyond it at their mean
+    /// length, the run stops with [`MultibodyError::StepLimit`]; a fixed
+    /// step that cannot reach the end within it is refused up front.
+    pub max_steps: usize,
 }
+
+/// The default of [`ForwardOptions::max_steps`]: about five minutes of a
+/// small mechanism's steps.
+pub const DEFAULT_MAX_STEPS: usize = 10_000_000;
 
 impl Default for ForwardOptions {
     fn default() -> Self {
@@ -164,6 +174,7 @@ impl Default for ForwardOptions {
             },
             redundancy: RedundancyPolicy::Error,
             record_internal_steps: false,
+            max_steps: DEFAULT_MAX_STEPS,
         }
     }
 }
@@ -594,7 +605,30 @@ pub fn simulate(
     ws: &mut Workspace,
     options: &ForwardOptions,
     output_times: &[f64],
+    on_output: impl FnMut(&Solution, &Energies),
+) -> Result<ForwardReport> {
+    simulate_with_progress(
+        model,
+        state,
+        ws,
+        options,
+        output_times,
+        on_output,
+        &mut |_| {},
+    )
+}
+
+/// [`simulate`], with `on_step(t)` called at the start of every step
+/// attempted from the time `t` reached, so that a caller can show the
+/// progress of a run whose output times are far apart.
+pub fn simulate_with_progress(
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+    options: &ForwardOptions,
+    output_times: &[f64],
     mut on_output: impl FnMut(&Solution, &Energies),
+    on_step: &mut dyn FnMut(f64),
 ) -> Result<ForwardReport> {
     check_objects(model, state, ws)?;
     if let Integrator::GeneralizedAlpha { .. } = options.integrator {
@@ -605,6 +639,7 @@ pub fn simulate(
             options,
             output_times,
             &mut on_output,
+            on_step,
         );
     }
     let stats0 = ws.stats;
@@ -622,6 +657,7 @@ pub fn simulate(
         Integrator::GeneralizedAlpha { step, .. } => step,
     };
     check_step(h)?;
+    let mut budget = StepBudget::new(options, state.time, output_times)?;
     let mut out_iter = output_times.iter().copied().peekable();
     while let Some(&t_out) = out_iter.peek() {
         check_output_time(t_out, state.time)?;
@@ -636,6 +672,8 @@ pub fn simulate(
         let t0 = state.time;
         let adaptive = matches!(options.integrator, Integrator::DormandPrince { .. });
         let h_try = step_toward_output(h.min(options.max_step), t_out - t0, adaptive);
+        budget.charge(t0, h_try)?;
+        on_step(t0);
         let (c, a, b, e): Tableau = match options.integrator {
             Integrator::Rk4 { .. } | Integrator::GeneralizedAlpha { .. } => {
                 (&RK4_C, &RK4_A, &RK4_B, None)

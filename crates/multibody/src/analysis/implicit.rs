@@ -41,6 +41,7 @@
 //! fall).
 
 use super::assemble::worst_equations;
+use super::budget::StepBudget;
 use super::dynamics::{
     ensure_factorized, generalized_forces, inverse_dynamics_factorized,
     project_velocities_factorized,
@@ -663,6 +664,7 @@ pub(crate) fn simulate_implicit(
     options: &ForwardOptions,
     output_times: &[f64],
     on_output: &mut dyn FnMut(&Solution, &Energies),
+    on_step: &mut dyn FnMut(f64),
 ) -> Result<ForwardReport> {
     let Integrator::GeneralizedAlpha {
         spectral_radius,
@@ -699,6 +701,7 @@ pub(crate) fn simulate_implicit(
     let mut works = [0.0; 3];
     let mut power0 = powers(model, &ga.work, ws, &ga.lambda0);
     let mut h = step;
+    let mut budget = StepBudget::new(options, ga.t0, output_times)?;
     let mut out_iter = output_times.iter().copied().peekable();
     while let Some(&t_out) = out_iter.peek() {
         check_output_time(t_out, ga.t0)?;
@@ -713,6 +716,8 @@ pub(crate) fn simulate_implicit(
         }
         let left = t_out - ga.t0;
         let h_try = step_toward_output(h.min(options.max_step), left, scales.is_some());
+        budget.charge(ga.t0, h_try)?;
+        on_step(ga.t0);
         let t1 = if h_try == left { t_out } else { ga.t0 + h_try };
         if !ga.started {
             // The start's pseudo-accelerations are its accelerations, for the first step.

@@ -1,6 +1,7 @@
 //! Analyses as free functions over (model, state, workspace).
 
 pub mod assemble;
+pub(crate) mod budget;
 pub mod derivatives;
 pub(crate) mod diagnose;
 pub mod dynamics;
@@ -19,7 +20,8 @@ pub use assemble::{assemble, AssemblyOptions, AssemblyReport, RedundancyPolicy};
 pub use dynamics::{inverse_dynamics, project_velocities, InverseDynamicsOptions};
 pub use energy::{applied_power, constraint_residual_norm};
 pub use forward::{
-    simulate, Energies, ErrorControl, ForwardOptions, ForwardReport, Integrator, NewtonMethod,
+    simulate, simulate_with_progress, Energies, ErrorControl, ForwardOptions, ForwardReport,
+    Integrator, NewtonMethod, DEFAULT_MAX_STEPS,
 };
 pub use implicit::AlphaCoefficients;
 pub use sensitivity::{
