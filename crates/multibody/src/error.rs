@@ -25,6 +25,15 @@ impl std::fmt::Display for EquationRef {
     }
 }
 
+fn names(elements: &[String]) -> String {
+    let quoted: Vec<String> = elements.iter().map(|e| format!("'{e}'")).collect();
+    match quoted.len() {
+        0 => "no element".into(),
+        1 => quoted[0].clone(),
+        n => format!("{} and {}", quoted[..n - 1].join(", "), quoted[n - 1]),
+    }
+}
+
 fn list(eqs: &[EquationRef]) -> String {
     eqs.iter()
         .map(|e| e.to_string())
@@ -136,11 +145,17 @@ pub enum MultibodyError {
         equations: Vec<EquationRef>,
         analysis: Analysis,
     },
-    /// The constraint Jacobian lost rank at a configuration (a singular position).
-    #[error("singular configuration at t = {time} s: the constraint Jacobian lost rank at {}", list(.equations))]
+    /// The constraint equations lost rank at this configuration but not
+    /// at nearby ones (a singular position: a change point, a dead centre):
+    /// not redundant, so no redundancy policy applies.
+    #[error("singular position at t = {time} s: the equations of {} are dependent at this configuration but not at nearby ones (a change point or dead centre, where the mechanism can lock or branch), so they are not redundant and no rows can be dropped; dependent here: {}; start, or drive the mechanism, away from this position (another time or initial position, or a driver on a coordinate that does not stand still here)", names(.elements), list(.equations))]
     SingularConfiguration {
+        /// The time [s].
         time: f64,
+        /// The equations found dependent (eliminated last).
         equations: Vec<EquationRef>,
+        /// The joints and drivers whose equations make up the dependency.
+        elements: Vec<String>,
     },
     /// A solve produced non-finite numbers; `cause` names where they came from.
     #[error("non-finite value in {what} at t = {time} s: {cause}")]

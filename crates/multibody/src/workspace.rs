@@ -56,6 +56,9 @@ pub struct Workspace {
     pub(crate) null_vectors: Vec<f64>,
     /// Whether the rank has been tested (mass-independent) for this workspace.
     pub(crate) rank_tested: bool,
+    /// Whether this workspace tests the rank near another configuration
+    /// (which then is not tested near it again).
+    pub(crate) probing: bool,
     /// Whether solves with the current factorisation are refined.
     pub(crate) refine: bool,
     /// [`crate::kkt::refine::mass_spread`] of the model.
@@ -126,6 +129,7 @@ impl Workspace {
             dependent: Vec::new(),
             null_vectors: Vec::new(),
             rank_tested: false,
+            probing: false,
             refine: false,
             mass_spread: crate::kkt::refine::mass_spread(model),
             rhs: vec![0.0; dim],

@@ -12,6 +12,7 @@ pub mod friction;
 pub mod implicit;
 pub(crate) mod rank;
 pub mod sensitivity;
+pub(crate) mod singular;
 pub mod solution;
 pub mod step;
 pub(crate) mod tangent;

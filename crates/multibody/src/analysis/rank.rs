@@ -15,6 +15,7 @@
 //! solves are refined in extended precision ([`crate::kkt::refine`]).
 
 use super::evaluate::{fill_matrix, fingerprint, write_body_blocks, Metric};
+use super::singular::{involved, singular_rows};
 use crate::analysis::assemble::RedundancyPolicy;
 use crate::error::{Analysis, EquationRef, MultibodyError, Result};
 use crate::kkt::refine::{REFINE_BELOW, SPREAD_REFINE_ABOVE};
@@ -60,6 +61,24 @@ fn dependent_without_masses(model: &Model, ws: &mut Workspace) -> Result<Vec<usi
     result.map(|_| rows)
 }
 
+/// The error of equations that lost their rank at `state` (their pivots
+/// read before the joints involved are found, which refactorises).
+fn singular_position(
+    model: &Model,
+    state: &State,
+    ws: &mut Workspace,
+    rows: &[usize],
+) -> MultibodyError {
+    let equations = references(model, ws, rows);
+    let elements = involved(model, ws, rows);
+    ws.factored_for = None;
+    MultibodyError::SingularConfiguration {
+        time: state.time,
+        equations,
+        elements,
+    }
+}
+
 fn references(model: &Model, ws: &Workspace, rows: &[usize]) -> Vec<EquationRef> {
     rows.iter()
         .map(|&r| model.equation_ref(r, ws.solver.pivot(ws.pattern.n + r).abs()))
@@ -94,6 +113,15 @@ pub(crate) fn factorize_checked(
     if detects && (!ws.rank_tested || suspicious) {
         let found = dependent_without_masses(model, ws)?;
         if !ws.rank_tested {
+            // Dependent here but not nearby: a singular position, not redundancy.
+            let singular = if found.is_empty() || ws.probing {
+                Vec::new()
+            } else {
+                singular_rows(model, state, &found)
+            };
+            if !singular.is_empty() {
+                return Err(singular_position(model, state, ws, &singular));
+            }
             ws.rank_tested = true;
             ws.dependent = found;
         } else {
@@ -102,11 +130,7 @@ pub(crate) fn factorize_checked(
                 .filter(|r| !ws.dependent.contains(r))
                 .collect();
             if !new.is_empty() {
-                ws.factored_for = None;
-                return Err(MultibodyError::SingularConfiguration {
-                    time: state.time,
-                    equations: references(model, ws, &new),
-                });
+                return Err(singular_position(model, state, ws, &new));
             }
         }
         apply_policy(model, ws, policy, analysis)?;
