@@ -61,16 +61,18 @@ fn dependent_without_masses(model: &Model, ws: &mut Workspace) -> Result<Vec<usi
     result.map(|_| rows)
 }
 
-/// The error of equations that lost their rank at `state` (their pivots
-/// read before the joints involved are found, which refactorises).
+/// The error of equations `rows` that lost their rank at `state`, beside
+/// the `redundant` ones (the pivots are read before the joints involved
+/// are found, which refactorises).
 fn singular_position(
     model: &Model,
     state: &State,
     ws: &mut Workspace,
     rows: &[usize],
+    redundant: &[usize],
 ) -> MultibodyError {
     let equations = references(model, ws, rows);
-    let elements = involved(model, ws, rows);
+    let elements = involved(model, ws, rows, redundant);
     ws.factored_for = None;
     MultibodyError::SingularConfiguration {
         time: state.time,
@@ -120,7 +122,12 @@ pub(crate) fn factorize_checked(
                 singular_rows(model, state, &found)
             };
             if !singular.is_empty() {
-                return Err(singular_position(model, state, ws, &singular));
+                let redundant: Vec<usize> = found
+                    .iter()
+                    .copied()
+                    .filter(|r| !singular.contains(r))
+                    .collect();
+                return Err(singular_position(model, state, ws, &singular, &redundant));
             }
             ws.rank_tested = true;
             ws.dependent = found;
@@ -130,7 +137,7 @@ pub(crate) fn factorize_checked(
                 .filter(|r| !ws.dependent.contains(r))
                 .collect();
             if !new.is_empty() {
-                return Err(singular_position(model, state, ws, &new));
+                return Err(singular_position(model, state, ws, &new, &[]));
             }
         }
         apply_policy(model, ws, policy, analysis)?;

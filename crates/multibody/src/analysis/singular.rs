@@ -83,12 +83,17 @@ fn dependent_nearby(model: &Model, state: &State) -> Option<Vec<usize>> {
 
 /// The joints and drivers whose equations make up the dependency of each
 /// of `rows` at the rows' current evaluation (error path; allocates), in
-/// the model's order.
-pub(crate) fn involved(model: &Model, ws: &mut Workspace, rows: &[usize]) -> Vec<String> {
+/// the model's order; the redundant rows `redundant` and those already
+/// dropped stay out of the solves.
+pub(crate) fn involved(
+    model: &Model,
+    ws: &mut Workspace,
+    rows: &[usize],
+    redundant: &[usize],
+) -> Vec<String> {
     let saved_active = ws.row_active.clone();
     let saved_dependent = std::mem::replace(&mut ws.dependent, rows.to_vec());
-    ws.row_active.fill(true);
-    for &r in rows {
+    for &r in rows.iter().chain(redundant) {
         ws.row_active[r] = false;
     }
     write_body_blocks(model, ws, Metric::Unit);
