@@ -444,6 +444,7 @@ pub fn run_into(
                     &mut |row| table.row(row).map_err(io),
                     &mut |d, t| progress(a.name(), d, t),
                 )?;
+                progress(a.name(), 1, 1);
                 let (f, summary, plots) = table.finish(a.name(), columns, outcome, file)?;
                 set.close(&name, f)?;
                 tables.push(summary);

@@ -41,6 +41,7 @@
 //! fall).
 
 use super::assemble::{assemble, worst_equations, AssemblyOptions};
+use super::budget::StepBudget;
 use super::dynamics::{
     ensure_factorized, generalized_forces, inverse_dynamics_factorized,
     project_velocities_factorized,
@@ -727,6 +728,7 @@ pub(crate) fn simulate_implicit(
     options: &ForwardOptions,
     output_times: &[f64],
     on_output: &mut dyn FnMut(&Solution, &Energies),
+    on_step: &mut dyn FnMut(f64),
 ) -> Result<ForwardReport> {
     let Integrator::GeneralizedAlpha {
         spectral_radius,
@@ -770,6 +772,7 @@ pub(crate) fn simulate_implicit(
     let mut out_state = state.clone();
     let mut out_ws: Option<Workspace> = None;
     let mut h = step;
+    let mut budget = StepBudget::new(options, ga.t0, output_times)?;
     let mut out_iter = output_times.iter().copied().peekable();
     while let Some(&t_out) = out_iter.peek() {
         if at_output(t_out, ga.t0) {
@@ -790,6 +793,8 @@ pub(crate) fn simulate_implicit(
             let next = t_start + (fixed_steps + 1) as f64 * h;
             step_toward_output(next - ga.t0, left, false)
         };
+        budget.charge(ga.t0, h_try)?;
+        on_step(ga.t0);
         let t1 = if h_try == left { t_end } else { ga.t0 + h_try };
         if !ga.started {
             // The start's pseudo-accelerations are its accelerations, for the first step.
