@@ -17,6 +17,7 @@ mod double_pendulum;
 mod hanging_chain;
 
 use criterion::{BatchSize, Criterion};
+use multibody::analysis::LengthTolerance;
 use multibody::analysis::{simulate, ForwardOptions, ForwardReport, Integrator, NewtonMethod};
 use multibody::{Model, State, Workspace};
 use std::time::Instant;
@@ -52,7 +53,7 @@ fn cases() -> Vec<Case> {
 fn dormand_prince(rtol: f64) -> Integrator {
     Integrator::DormandPrince {
         rtol,
-        atol_length: 1e-2 * rtol,
+        atol_length: LengthTolerance::Relative(1e-2 * rtol),
         atol_angle: 1e-2 * rtol,
         initial_step: 1e-4,
         min_step: 1e-12,

@@ -12,6 +12,7 @@
 use crate::error::{num, ExpanderError};
 use crate::model::{build_expander, shaft_angle, ShaftDrive};
 use crate::params::{ExpanderParams, FreeRunningIntegrator};
+use multibody::analysis::LengthTolerance;
 use multibody::analysis::{
     assemble, project_velocities, simulate, AssemblyOptions, ErrorControl, ForwardOptions,
     Integrator, InverseDynamicsOptions, NewtonMethod,
@@ -213,7 +214,7 @@ pub fn run_free(
         let integrator = match fr.integrator {
             FreeRunningIntegrator::DormandPrince => Integrator::DormandPrince {
                 rtol: fr.rtol,
-                atol_length: fr.rtol * 1e-3,
+                atol_length: LengthTolerance::Relative(fr.rtol * 1e-3),
                 atol_angle: fr.rtol * 1e-3,
                 initial_step: dt / 20.0,
                 min_step: 1e-13,
@@ -223,7 +224,7 @@ pub fn run_free(
                 step: dt / 20.0,
                 error_control: Some(ErrorControl {
                     rtol: fr.rtol,
-                    atol_length: fr.rtol * 1e-3,
+                    atol_length: LengthTolerance::Relative(fr.rtol * 1e-3),
                     atol_angle: fr.rtol * 1e-3,
                     min_step: 1e-13,
                 }),

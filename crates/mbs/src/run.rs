@@ -7,7 +7,7 @@ use crate::schema::*;
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate,
     AssemblyOptions, Energies, ErrorControl, ForwardOptions, Integrator, InverseDynamicsOptions,
-    NewtonMethod, RedundancyPolicy, Solution,
+    LengthTolerance, NewtonMethod, RedundancyPolicy, Solution,
 };
 use multibody::output::Frame;
 use multibody::{BodyId, DriverId, JointId, Model, State, Unit, Workspace};
@@ -561,7 +561,10 @@ fn forward_options(
             min_step,
         } => Integrator::DormandPrince {
             rtol: positive("integrator.rtol", rtol)?,
-            atol_length: positive("integrator.atol_length", atol_length)?,
+            atol_length: LengthTolerance::Relative(positive(
+                "integrator.atol_length",
+                atol_length,
+            )?),
             atol_angle: positive("integrator.atol_angle", atol_angle)?,
             initial_step: positive("integrator.initial_step", initial_step)?,
             min_step: positive("integrator.min_step", min_step)?,
@@ -584,10 +587,10 @@ fn forward_options(
                     let rtol = positive(&field("rtol"), ec.rtol)?;
                     Some(ErrorControl {
                         rtol,
-                        atol_length: positive(
+                        atol_length: LengthTolerance::Relative(positive(
                             &field("atol_length"),
                             ec.atol_length.unwrap_or(1e-3 * rtol),
-                        )?,
+                        )?),
                         atol_angle: positive(
                             &field("atol_angle"),
                             ec.atol_angle.unwrap_or(1e-3 * rtol),

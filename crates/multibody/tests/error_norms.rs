@@ -2,6 +2,7 @@
 //! embedded in a large model reaches the same error at the same tolerance.
 
 mod support;
+use multibody::analysis::LengthTolerance;
 use multibody::analysis::{simulate, ForwardOptions, ForwardReport, Integrator};
 use multibody::{Body, Rot, State, Vec3, Workspace};
 use spring_block::spring_block;
@@ -60,7 +61,7 @@ fn a_local_motion_reaches_the_same_error_in_a_small_and_a_large_model() {
             "Dormand-Prince",
             Integrator::DormandPrince {
                 rtol: 1e-6,
-                atol_length: 1e-9,
+                atol_length: LengthTolerance::Relative(1e-9),
                 atol_angle: 1e-9,
                 initial_step: 1e-3,
                 min_step: 1e-12,

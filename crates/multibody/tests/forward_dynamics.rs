@@ -3,6 +3,7 @@
 mod support;
 use support::{double_pendulum, hanging_chain, slider_crank};
 
+use multibody::analysis::LengthTolerance;
 use multibody::analysis::{
     assemble, inverse_dynamics_step, simulate, AssemblyOptions, ForwardOptions, Integrator,
 };
@@ -28,7 +29,7 @@ fn large_amplitude_pendulum_period_matches_the_elliptic_integral() {
     let opts = ForwardOptions {
         integrator: Integrator::DormandPrince {
             rtol: 1e-11,
-            atol_length: 1e-12,
+            atol_length: LengthTolerance::Relative(1e-12),
             atol_angle: 1e-12,
             initial_step: 1e-4,
             min_step: 1e-12,
@@ -294,7 +295,7 @@ fn an_unreachable_tolerance_is_a_clear_error() {
     let opts = ForwardOptions {
         integrator: Integrator::DormandPrince {
             rtol: 1e-16,
-            atol_length: 1e-20,
+            atol_length: LengthTolerance::Relative(1e-20),
             atol_angle: 1e-20,
             initial_step: 1e-2,
             min_step: 1e-3,

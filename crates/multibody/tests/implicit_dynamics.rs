@@ -7,6 +7,7 @@ use pendulum_period::{elliptic_k, period_from_zero_crossings};
 use spring_block::spring_block;
 use support::{double_pendulum, pendulum_period, spring_block};
 
+use multibody::analysis::LengthTolerance;
 use multibody::analysis::{
     simulate, AlphaCoefficients, ErrorControl, ForwardOptions, ForwardReport, Integrator,
     NewtonMethod,
@@ -95,7 +96,7 @@ fn free_fall_and_a_frictionless_slide_are_exact_at_any_step() {
     let g = Vec3::new(0.0, 0.0, -G);
     let controlled = ErrorControl {
         rtol: 1e-6,
-        atol_length: 1e-9,
+        atol_length: LengthTolerance::Relative(1e-9),
         atol_angle: 1e-9,
         min_step: 1e-9,
     };
@@ -172,7 +173,7 @@ fn generalized_alpha_is_second_order() {
     let dp = ForwardOptions {
         integrator: Integrator::DormandPrince {
             rtol: 1e-12,
-            atol_length: 1e-13,
+            atol_length: LengthTolerance::Relative(1e-13),
             atol_angle: 1e-13,
             initial_step: 1e-4,
             min_step: 1e-12,
@@ -184,7 +185,7 @@ fn generalized_alpha_is_second_order() {
     let mut errors = Vec::new();
     let tight = |newton, h| {
         let mut opts = alpha(0.8, h, None, newton);
-        opts.projection.length_tolerance = 1e-13;
+        opts.projection.length_tolerance = LengthTolerance::Relative(1e-13);
         opts.projection.angle_tolerance = 1e-13;
         opts
     };
@@ -225,7 +226,7 @@ fn oscillator(omega: f64, zeta: f64, amplitude: f64) -> Model {
 /// model's length scale is 1 m), far below the amplitudes compared.
 fn oscillator_options(rho: f64, h: f64, newton: NewtonMethod) -> ForwardOptions {
     let mut opts = alpha(rho, h, None, newton);
-    opts.projection.length_tolerance = 1e-13;
+    opts.projection.length_tolerance = LengthTolerance::Relative(1e-13);
     opts.projection.angle_tolerance = 1e-13;
     opts
 }

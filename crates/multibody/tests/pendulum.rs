@@ -3,6 +3,7 @@
 
 use multibody::analysis::{
     assemble, inverse_dynamics, project_velocities, AssemblyOptions, InverseDynamicsOptions,
+    LengthTolerance,
 };
 use multibody::output::{relative_motion, Frame};
 use multibody::{Rot, State, Vec3, Workspace};
@@ -95,4 +96,45 @@ fn pendulum_tension_and_reaction_over_a_swing() {
             "{th_dd_solver} vs {th_dd}"
         );
     }
+}
+
+/// A marker far out on the bob (a sensor point 10 m from its centre of
+/// mass) lengthens the model's length scale from L to 10 m: a relative
+/// length tolerance loosens with it, an absolute one stays the same length,
+/// and the assembly meets it (the pivot, computed from the pose, within
+/// 1e-12 m of the ground's).
+#[test]
+fn an_absolute_length_tolerance_does_not_move_with_the_markers() {
+    let theta: f64 = 0.3;
+    let com = Vec3::new(L * theta.sin(), 0.0, -L * theta.cos());
+    let (plain, _, _) = support::pendulum(theta, (M, L, J, G), |b| b);
+    let (mut b, body, _) =
+        support::pendulum_builder(theta, (M, L, J, G), |b| b.at(com * 1.03, Rot::identity()));
+    b.add_marker(
+        "far_point",
+        body,
+        Vec3::new(10.0, 0.0, 0.0),
+        Rot::identity(),
+    )
+    .unwrap();
+    let long = b.build().unwrap();
+    assert!((plain.length_scale() - L).abs() < 1e-15);
+    assert!((long.length_scale() - 10.0).abs() < 1e-15);
+    let relative = LengthTolerance::Relative(1e-11);
+    let absolute = LengthTolerance::Absolute(1e-12);
+    assert!(relative.in_model_units(&long) > 10.0 * relative.in_model_units(&plain));
+    assert_eq!(absolute.in_model_units(&long), 1e-12);
+    assert_eq!(absolute.in_model_units(&plain), 1e-12);
+
+    let mut state = State::initial(&long);
+    let mut ws = Workspace::new(&long).unwrap();
+    let options = AssemblyOptions {
+        length_tolerance: absolute,
+        ..Default::default()
+    };
+    let report = assemble(&long, &mut state, &mut ws, &options).unwrap();
+    assert!(report.max_residual_over_tolerance <= 1.0, "{report:?}");
+    // The bob's pivot marker sits at -com from its centre of mass.
+    let pivot = state.position_w[0] + state.rot_wb[0] * (-com);
+    assert!(pivot.norm() <= 1e-12, "pivot {pivot:?} off the ground's");
 }

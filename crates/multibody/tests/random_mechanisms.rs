@@ -1064,7 +1064,7 @@ fn assembly_closes_from_a_perturbed_start() {
         let options = AssemblyOptions::default();
         let before = worst_violation(&built, &state);
         let report = assemble(model, &mut state, &mut ws, &options).map_err(fail)?;
-        let tol_length = 3.0 * options.length_tolerance * length_scale;
+        let tol_length = 3.0 * options.length_tolerance.in_model_units(model);
         let tol_angle = 3.0 * options.angle_tolerance;
         let (length, angle, joint) = worst_violation(&built, &state);
         ensure(length <= tol_length && angle <= tol_angle, || {

@@ -19,6 +19,7 @@
 //! relative agreement of 1e-6 is a strict test of every term of the
 //! differentiated equations.
 
+use multibody::analysis::LengthTolerance;
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, sensitivity_step,
     AssemblyOptions, InverseDynamicsOptions, Parameter, Seed, Sensitivity,
@@ -101,7 +102,7 @@ fn outputs(m: &Mech, t: f64) -> Vec<f64> {
     state.time = t;
     let mut ws = Workspace::new(&m.model).unwrap();
     let opts = AssemblyOptions {
-        length_tolerance: 1e-14,
+        length_tolerance: LengthTolerance::Relative(1e-14),
         angle_tolerance: 1e-14,
         ..Default::default()
     };

@@ -5,6 +5,7 @@
 
 mod support;
 use hanging_chain::{explicit_limit, hanging_chain, joint_gap, G, ROD_MASS};
+use multibody::analysis::LengthTolerance;
 use multibody::analysis::{simulate, ForwardOptions, ForwardReport, Integrator};
 use multibody::output::Frame;
 use multibody::{Model, State, Workspace};
@@ -96,7 +97,7 @@ fn tensioned_chains_take_ten_times_the_explicit_step() {
         if n == 100 {
             let dp = Integrator::DormandPrince {
                 rtol: 1e-10,
-                atol_length: 1e-12,
+                atol_length: LengthTolerance::Relative(1e-12),
                 atol_angle: 1e-12,
                 initial_step: 1e-4,
                 min_step: 1e-12,

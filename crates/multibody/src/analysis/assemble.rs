@@ -46,14 +46,50 @@ pub enum RedundancyPolicy {
     DropDependentRows,
 }
 
+/// A tolerance on lengths, in one of two meanings, so that the choice is
+/// written where the number is.
+///
+/// ```compile_fail
+/// // A bare number does not say whether it is metres or a fraction of L.
+/// let options = multibody::analysis::AssemblyOptions { length_tolerance: 1e-11, ..Default::default() };
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LengthTolerance {
+    /// A fraction of the model's length scale L ([`Model::length_scale`]: the
+    /// largest distance of a marker from its body's centre of mass): the
+    /// same digits whatever the unit of length, but adding a marker with a
+    /// longer arm lengthens L and loosens the tolerance with it.
+    Relative(f64),
+    /// In the model's unit of length, whatever its markers.
+    Absolute(f64),
+}
+
+impl LengthTolerance {
+    /// The tolerance in the model's unit of length.
+    pub fn in_model_units(self, model: &Model) -> f64 {
+        match self {
+            LengthTolerance::Relative(r) => r * model.length_scale(),
+            LengthTolerance::Absolute(a) => a,
+        }
+    }
+
+    /// The number as given (a fraction or a length), for validation.
+    pub fn value(self) -> f64 {
+        match self {
+            LengthTolerance::Relative(v) | LengthTolerance::Absolute(v) => v,
+        }
+    }
+}
+
 /// Options of the position analysis.
 #[derive(Debug, Clone, Copy)]
 pub struct AssemblyOptions {
-    /// Largest allowed residual of a length equation, relative to the model's
-    /// length scale L ([`Model::length_scale`]); 1e-11 is 1e-12 m for a
-    /// 0.1 m mechanism. Relative, so that results do not depend on the unit
-    /// of length.
-    pub length_tolerance: f64,
+    /// Largest allowed residual of a length equation. By default relative
+    /// to the model's length scale L ([`Model::length_scale`]), 1e-11 of it,
+    /// which is 1e-12 m for a 0.1 m mechanism, so that results do not depend
+    /// on the unit of length; [`LengthTolerance::Absolute`] for a length in
+    /// the model's unit that adding markers does not change.
+    pub length_tolerance: LengthTolerance,
     /// Largest allowed residual of an angle equation [rad].
     pub angle_tolerance: f64,
     /// Iteration limit.
@@ -67,7 +103,7 @@ pub struct AssemblyOptions {
 impl Default for AssemblyOptions {
     fn default() -> Self {
         AssemblyOptions {
-            length_tolerance: 1e-11,
+            length_tolerance: LengthTolerance::Relative(1e-11),
             angle_tolerance: 1e-12,
             max_iterations: 60,
             reuse_factorization: false,
@@ -83,8 +119,8 @@ pub struct AssemblyReport {
     /// Numeric factorisations used.
     pub factorizations: usize,
     /// Largest residual at the end divided by its tolerance (a length
-    /// residual by [`AssemblyOptions::length_tolerance`] times the length
-    /// scale, an angle residual by [`AssemblyOptions::angle_tolerance`]): at
+    /// residual by [`AssemblyOptions::length_tolerance`] in the model's
+    /// unit of length, an angle residual by [`AssemblyOptions::angle_tolerance`]): at
     /// most 1 once converged, above 1 only where round-off sets the floor.
     /// A ratio, not a length or an angle:
     ///
@@ -159,7 +195,7 @@ pub fn assemble(
     let f0 = ws.stats.factorizations;
     let mut chord = options.reuse_factorization && ws.factored_for.is_some();
     ws.residual_weights = (
-        1.0 / (options.length_tolerance * model.length_scale()),
+        1.0 / options.length_tolerance.in_model_units(model),
         1.0 / options.angle_tolerance,
     );
     evaluate_rows(model, state, ws);

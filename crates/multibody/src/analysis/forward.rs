@@ -11,7 +11,9 @@
 //! velocities projected (kinetic-energy norm), which removes the drift of the
 //! index-1 formulation without changing the order.
 
-use super::assemble::{assemble, check_objects, AssemblyOptions, RedundancyPolicy};
+use super::assemble::{
+    assemble, check_objects, AssemblyOptions, LengthTolerance, RedundancyPolicy,
+};
 use super::dynamics::{
     ensure_factorized, inverse_dynamics_factorized, project_velocities_factorized,
 };
@@ -35,16 +37,17 @@ pub enum Integrator {
     /// error norm is at most 1. The norm is the largest, over the bodies, of
     /// the root mean square of a body's 12 scaled error components, so that
     /// a tolerance means the same error whatever the number of bodies:
-    /// positions over `atol_length L + rtol |x|` (L the model's length
-    /// scale), rotation vectors over `atol_angle + rtol |theta|`, and
+    /// positions over `atol_length + rtol |x|` (`atol_length` in the model's
+    /// unit of length, by default relative to its length scale), rotation vectors over `atol_angle + rtol |theta|`, and
     /// velocities (linear and angular) times the step over the same scales
     /// (`|v| h` for `|x|`), so that neither the unit of length nor that of
     /// time changes the steps taken.
     DormandPrince {
         /// Relative tolerance.
         rtol: f64,
-        /// Absolute tolerance of positions, relative to the length scale.
-        atol_length: f64,
+        /// Absolute tolerance of positions (a fraction of the length scale,
+        /// or a length).
+        atol_length: LengthTolerance,
         /// Absolute tolerance of rotations [rad].
         atol_angle: f64,
         /// First step tried [s].
@@ -94,7 +97,7 @@ impl Integrator {
             step: initial_step,
             error_control: Some(ErrorControl {
                 rtol,
-                atol_length: 1e-3 * rtol,
+                atol_length: LengthTolerance::Relative(1e-3 * rtol),
                 atol_angle: 1e-3 * rtol,
                 min_step: 1e-12,
             }),
@@ -111,8 +114,9 @@ impl Integrator {
 pub struct ErrorControl {
     /// Relative tolerance.
     pub rtol: f64,
-    /// Absolute tolerance of positions, relative to the length scale.
-    pub atol_length: f64,
+    /// Absolute tolerance of positions (a fraction of the length scale, or a
+    /// length).
+    pub atol_length: LengthTolerance,
     /// Absolute tolerance of rotations [rad].
     pub atol_angle: f64,
     /// Smallest step before giving up [s].
@@ -149,14 +153,14 @@ impl Default for ForwardOptions {
         ForwardOptions {
             integrator: Integrator::DormandPrince {
                 rtol: 1e-8,
-                atol_length: 1e-10,
+                atol_length: LengthTolerance::Relative(1e-10),
                 atol_angle: 1e-10,
                 initial_step: 1e-4,
                 min_step: 1e-12,
             },
             max_step: f64::INFINITY,
             projection: AssemblyOptions {
-                length_tolerance: 1e-10,
+                length_tolerance: LengthTolerance::Relative(1e-10),
                 angle_tolerance: 1e-11,
                 max_iterations: 20,
                 ..Default::default()
@@ -651,7 +655,7 @@ pub fn simulate(
                     &DP_E[..],
                     ErrorScales {
                         rtol,
-                        length: atol_length * model.length_scale(),
+                        length: atol_length.in_model_units(model),
                         angle: atol_angle,
                     },
                 )),

@@ -681,7 +681,7 @@ pub(crate) fn simulate_implicit(
     let length_scale = model.length_scale();
     let scales = error_control.map(|ec| ErrorScales {
         rtol: ec.rtol,
-        length: ec.atol_length * length_scale,
+        length: ec.atol_length.in_model_units(model),
         angle: ec.atol_angle,
     });
     let min_step = error_control.map_or(step / 1024.0, |ec| ec.min_step);
@@ -713,7 +713,11 @@ pub(crate) fn simulate_implicit(
         let extent = ga.x0.iter().map(|p| p.amax()).fold(length_scale, f64::max);
         let floor = 16.0 * f64::EPSILON * extent;
         let tol = Convergence {
-            length: (options.projection.length_tolerance * length_scale).max(floor),
+            length: options
+                .projection
+                .length_tolerance
+                .in_model_units(model)
+                .max(floor),
             angle: options.projection.angle_tolerance,
             residual: 1.0_f64
                 .max(floor * ws.residual_weights.0)
@@ -816,7 +820,7 @@ pub(crate) fn simulate_implicit(
 fn check_error_control(ec: &ErrorControl) -> Result<()> {
     for (name, v) in [
         ("relative tolerance", ec.rtol),
-        ("length tolerance", ec.atol_length),
+        ("length tolerance", ec.atol_length.value()),
         ("angle tolerance", ec.atol_angle),
         ("minimum step", ec.min_step),
     ] {
@@ -829,7 +833,7 @@ fn check_error_control(ec: &ErrorControl) -> Result<()> {
             });
         }
     }
-    if ec.rtol == 0.0 && (ec.atol_length == 0.0 || ec.atol_angle == 0.0) {
+    if ec.rtol == 0.0 && (ec.atol_length.value() == 0.0 || ec.atol_angle == 0.0) {
         return Err(MultibodyError::InvalidParameter {
             element: "integrator",
             name: "generalized-alpha".into(),

@@ -15,7 +15,7 @@ pub mod solution;
 pub mod step;
 pub(crate) mod tangent;
 
-pub use assemble::{assemble, AssemblyOptions, AssemblyReport, RedundancyPolicy};
+pub use assemble::{assemble, AssemblyOptions, AssemblyReport, LengthTolerance, RedundancyPolicy};
 pub use dynamics::{inverse_dynamics, project_velocities, InverseDynamicsOptions};
 pub use energy::{applied_power, constraint_residual_norm};
 pub use forward::{

@@ -221,10 +221,13 @@ impl Model {
     pub fn gravity(&self) -> Vec3 {
         self.gravity_w
     }
-    /// The mechanism's characteristic length [m]: the largest distance of a
-    /// marker from its body's centre of mass (or of a body from the others'
-    /// centroid, or 1 m if all are zero). Length tolerances are relative to it,
-    /// so that results do not depend on the unit of length.
+    /// The mechanism's characteristic length L, in the model's unit of
+    /// length: the largest distance of a marker from its body's centre of
+    /// mass (or of a body from the others' centroid, or 1 if all are zero).
+    /// It is fixed when the model is built, so adding a marker with a longer
+    /// arm changes it. `LengthTolerance::Relative` tolerances are fractions
+    /// of it, so that results do not depend on the unit of length;
+    /// `LengthTolerance::Absolute` ones are lengths and do not depend on it.
     pub fn length_scale(&self) -> f64 {
         self.length_scale
     }

@@ -16,6 +16,7 @@ pub mod slider_crank;
 pub mod spring_block;
 pub mod spur_pair;
 
+use multibody::analysis::LengthTolerance;
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, AssemblyOptions,
     ForwardOptions, Integrator, InverseDynamicsOptions, RedundancyPolicy,
@@ -233,7 +234,7 @@ pub fn dormand_prince(rtol: f64, atol: f64) -> ForwardOptions {
     ForwardOptions {
         integrator: Integrator::DormandPrince {
             rtol,
-            atol_length: atol,
+            atol_length: LengthTolerance::Relative(atol),
             atol_angle: atol,
             initial_step: 1e-4,
             min_step: 1e-12,
