@@ -89,6 +89,7 @@ fn run_through(
         let e0 = *e0.get_or_insert(total);
         drift = drift.max((total - e0).abs());
         kinetic = kinetic.max(e.kinetic);
+        Ok(())
     })?;
     Ok((state, drift, kinetic, report))
 }
@@ -150,6 +151,7 @@ fn stable(case: &Case, integrator: Integrator, scale: f64) -> bool {
             let total = e.kinetic + e.potential - e.applied_work;
             let e0 = *e0.get_or_insert(total);
             drift = drift.max((total - e0).abs());
+            Ok(())
         },
     );
     ran.is_ok() && drift < 0.1 * scale

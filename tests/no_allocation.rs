@@ -200,7 +200,7 @@ fn implicit_run_allocations(steps: usize, newton: NewtonMethod) -> usize {
     let times = [0.0, steps as f64 * h];
     let mut report = None;
     let n = allocations_in(|| {
-        report = Some(simulate(&model, &mut state, &mut ws, &opts, &times, |_, _| {}).unwrap());
+        report = Some(simulate(&model, &mut state, &mut ws, &opts, &times, |_, _| Ok(())).unwrap());
     });
     assert_eq!(report.unwrap().steps, steps);
     n

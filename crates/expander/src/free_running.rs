@@ -245,6 +245,7 @@ pub fn run_free(
             tr.step(sample(s), shaft_angle(s, ex.shaft));
             chunk_drift = e.balance() - b0;
             worst = worst.max((drift + chunk_drift).abs());
+            Ok(())
         })?;
         drift += chunk_drift;
         steps += report.steps;

@@ -724,21 +724,14 @@ pub fn run_analysis(
             ws.set_redundancy(policy(*redundancy));
             let opts = forward_options(&path, integrator, *max_step)?;
             let mut state = initial_state(model, times[0]).map_err(failed)?;
-            let mut error = None;
             let mut done = 0;
             let report = simulate(model, &mut state, &mut ws, &opts, &times, |sol, e| {
-                if error.is_none() {
-                    if let Err(x) = recorder.record(sol, Some(e), &mut values) {
-                        error = Some(x);
-                    }
-                }
+                recorder.record(sol, Some(e), &mut values)?;
                 done += 1;
                 progress(done, times.len());
+                Ok(())
             })
             .map_err(failed)?;
-            if let Some(e) = error {
-                return Err(failed(e));
-            }
             facts.push(("steps".into(), report.steps.into()));
             facts.push(("rejected_steps".into(), report.rejected.into()));
             facts.push(("min_step_s".into(), report.min_step.into()));

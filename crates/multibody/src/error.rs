@@ -146,6 +146,11 @@ pub enum MultibodyError {
         step: f64,
         reason: String,
     },
+    /// A run's output callback stopped it with a value of its own (recover
+    /// it with `downcast`); errors of the library's own, such as a reaction
+    /// read for a joint of another model, are returned as they are.
+    #[error("the run was stopped by its output: {0}")]
+    Stopped(Box<dyn std::error::Error + Send + Sync>),
 }
 
 /// Result alias of this crate.

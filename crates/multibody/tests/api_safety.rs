@@ -660,10 +660,13 @@ fn every_analysis_refuses_a_state_or_workspace_of_another_model() {
         );
         let times = [0.0, 0.1];
         let fo = ForwardOptions::default();
-        foreign_object(name, simulate(m, &mut s, &mut ws, &fo, &times, |_, _| {}));
         foreign_object(
             name,
-            simulate(m, &mut state, &mut w, &fo, &times, |_, _| {}),
+            simulate(m, &mut s, &mut ws, &fo, &times, |_, _| Ok(())),
+        );
+        foreign_object(
+            name,
+            simulate(m, &mut state, &mut w, &fo, &times, |_, _| Ok(())),
         );
         foreign_object(name, applied_power(m, &s, &mut ws));
         foreign_object(name, applied_power(m, &state, &mut w));

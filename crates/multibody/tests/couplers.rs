@@ -502,6 +502,7 @@ fn differential_in_forward_dynamics() {
     simulate(&d.model, &mut state, &mut ws, &opts, &times, |sol, _| {
         check_differential(&d, sol, 1e-8);
         count += 1;
+        Ok(())
     })
     .unwrap();
     assert_eq!(count, times.len());

@@ -41,7 +41,10 @@ fn error_after_one_second(still: usize, integrator: Integrator) -> (f64, Forward
         ..Default::default()
     };
     let t_end = 1.0;
-    let report = simulate(&model, &mut state, &mut ws, &opts, &[0.0, t_end], |_, _| {}).unwrap();
+    let report = simulate(&model, &mut state, &mut ws, &opts, &[0.0, t_end], |_, _| {
+        Ok(())
+    })
+    .unwrap();
     let exact = AMPLITUDE * (OMEGA * t_end).cos();
     ((state.position_w[0].z - exact).abs(), report)
 }

@@ -40,6 +40,7 @@ fn large_amplitude_pendulum_period_matches_the_elliptic_integral() {
         let s = sol.state();
         let x = s.position_w[0];
         angles.push((s.time, x.x.atan2(-x.z)));
+        Ok(())
     })
     .unwrap();
     let measured = period_from_zero_crossings(&angles).expect("two zero crossings");
@@ -72,6 +73,7 @@ fn energy_drift(h: f64, t_end: f64) -> (f64, f64) {
             multibody::analysis::constraint_residual_norm(sol.model(), sol.state(), &mut ws_check)
                 .unwrap(),
         );
+        Ok(())
     })
     .unwrap();
     (worst, worst_residual)
@@ -114,6 +116,7 @@ fn constraint_residuals_stay_small_over_ten_seconds() {
             let total = e.kinetic + e.potential;
             let e0 = *e0.get_or_insert(total);
             drift = drift.max((total - e0).abs() / e0.abs());
+            Ok(())
         },
     )
     .unwrap();
@@ -172,6 +175,7 @@ fn spinning_symmetric_top_conserves_energy_and_vertical_momentum() {
             let lz = (m * s.position_w[0].cross(&s.velocity_w[0]) + hc).z;
             let lz0 = *lz0.get_or_insert(lz);
             dl = dl.max((lz - lz0).abs() / lz0.abs());
+            Ok(())
         })
         .unwrap();
         println!("top h = {h}: energy drift {de:.3e}, vertical momentum drift {dl:.3e}");
@@ -216,7 +220,8 @@ fn driven_slider_crank_effort_matches_inverse_dynamics() {
         ..Default::default()
     };
     simulate(&model, &mut state, &mut ws, &opts, &times, |sol, _| {
-        forward.push(sol.driver_effort(motor).unwrap())
+        forward.push(sol.driver_effort(motor).unwrap());
+        Ok(())
     })
     .unwrap();
     let mut state = State::initial(&model);
@@ -260,7 +265,10 @@ fn mixed_driving_balances_driver_work() {
         &mut ws,
         &ForwardOptions::default(),
         &times,
-        |sol, e| history.record(sol, e),
+        |sol, e| {
+            history.record(sol, e);
+            Ok(())
+        },
     )
     .unwrap();
     assert_eq!(history.samples.len(), times.len());
@@ -302,7 +310,10 @@ fn an_unreachable_tolerance_is_a_clear_error() {
         },
         ..Default::default()
     };
-    let err = simulate(&model, &mut state, &mut ws, &opts, &[0.0, 1.0], |_, _| {}).unwrap_err();
+    let err = simulate(&model, &mut state, &mut ws, &opts, &[0.0, 1.0], |_, _| {
+        Ok(())
+    })
+    .unwrap_err();
     let text = err.to_string();
     assert!(
         matches!(err, multibody::MultibodyError::IntegrationFailed { .. }),
@@ -328,7 +339,10 @@ fn a_failed_projection_lists_the_largest_residuals_once() {
         },
         ..Default::default()
     };
-    let err = simulate(&model, &mut state, &mut ws, &opts, &[0.0, 0.5], |_, _| {}).unwrap_err();
+    let err = simulate(&model, &mut state, &mut ws, &opts, &[0.0, 0.5], |_, _| {
+        Ok(())
+    })
+    .unwrap_err();
     let text = err.to_string();
     println!("{text}");
     assert!(

@@ -140,6 +140,7 @@ fn one_policy_on_the_workspace_serves_every_analysis() {
     simulate(&m.model, &mut state, &mut ws, &forward, &times, |sol, _| {
         check_solution(&m, sol, k, sig);
         k += 1;
+        Ok(())
     })
     .unwrap();
     assert_eq!(k, 4);
@@ -284,6 +285,7 @@ fn redundant_four_bar_driven_through_implicit_forward_dynamics() {
     let report = simulate(&m.model, &mut state, &mut ws, &opts, &times, |sol, _| {
         check_solution(&m, sol, k, sig);
         k += 1;
+        Ok(())
     })
     .unwrap();
     assert_eq!(k, times.len());

@@ -40,7 +40,8 @@ fn run(model: &Model, opts: &ForwardOptions, times: &[f64]) -> (Vec<State>, Forw
     let mut ws = Workspace::new(model).unwrap();
     let mut out = Vec::new();
     let report = simulate(model, &mut state, &mut ws, opts, times, |sol, _| {
-        out.push(sol.state().clone())
+        out.push(sol.state().clone());
+        Ok(())
     })
     .unwrap();
     (out, report)
@@ -505,6 +506,7 @@ fn a_stiff_spring_damper_in_a_slow_pendulum_takes_the_pendulums_steps() {
         angles.push((sol.state().time, x.x.atan2(-x.z)));
         let b = *balance0.get_or_insert(e.balance());
         drift = drift.max((e.balance() - b).abs());
+        Ok(())
     })
     .unwrap();
     let measured = period_from_zero_crossings(&angles).expect("two zero crossings");

@@ -708,6 +708,7 @@ fn friction_dissipates_energy_in_forward_dynamics() {
             balance.push(e.balance());
             assert!(e.dissipated >= 0.0);
             dissipated = e.dissipated;
+            Ok(())
         })
         .unwrap();
         for w in mech.windows(2) {
@@ -745,6 +746,7 @@ fn friction_dissipates_energy_in_forward_dynamics() {
         let mut implicit_dissipated = 0.0;
         simulate(&model, &mut state, &mut ws, &implicit, &times, |_, e| {
             implicit_dissipated = e.dissipated;
+            Ok(())
         })
         .unwrap();
         let gap = (state.position_w[0] - explicit.0).norm();
@@ -824,6 +826,7 @@ fn generalized_alpha_slides_a_block_down_an_incline_with_friction() {
                 e.dissipated
             );
             k += 1;
+            Ok(())
         })
         .unwrap();
         assert_eq!(k, times.len());

@@ -185,6 +185,7 @@ fn along_motion(rig: &Rig, mut check: impl FnMut(&Solution)) {
         |sol, _| {
             check(sol);
             count += 1;
+            Ok(())
         },
     )
     .unwrap();

@@ -34,6 +34,7 @@ fn run(model: &Model, integrator: Integrator, times: &[f64]) -> multibody::Resul
         kinetic.push(e.kinetic);
         total.push(e.kinetic + e.potential);
         top_force_z = sol.joint_reaction(top, Frame::World).unwrap().force_on_i.z;
+        Ok(())
     })?;
     Ok(Run {
         kinetic,

@@ -70,6 +70,7 @@ fn simulated(model: &Model, times: &[f64], mut check: impl FnMut(&Solution)) -> 
         |sol, _| {
             check(sol);
             count += 1;
+            Ok(())
         },
     )
     .unwrap();

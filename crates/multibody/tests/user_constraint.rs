@@ -344,6 +344,7 @@ fn user_revolute_and_ball_reproduce_the_built_ins_in_forward_dynamics() {
             }
             r.push(sol.coordinate(sc.crank_pin, "rotation").unwrap());
             out.push(r);
+            Ok(())
         })
         .unwrap();
         assert!(report.steps > 10);
@@ -622,6 +623,7 @@ fn three_body_lever_trajectory_in_forward_dynamics() {
         let got = s.position_w[rig.sliders[1].index()].x;
         assert!((got - xb).abs() < 1e-9, "t {t}: X_B {got} vs {xb}");
         count += 1;
+        Ok(())
     })
     .unwrap();
     assert_eq!(count, times.len());

@@ -589,14 +589,24 @@ pub(crate) fn step_toward_output(h: f64, left: f64, error_control: bool) -> f64 
 /// not before the start). `on_output(solution, energies)` is called at each
 /// output time (and after every internal step if `record_internal_steps`),
 /// with positions and velocities on the constraints and accelerations,
-/// reactions and driver efforts solved.
+/// reactions and driver efforts solved. It returns a `Result`, so that it can
+/// read reactions with `?`; an error stops the run at once and is what the
+/// run returns (a value of the caller's own goes in
+/// [`MultibodyError::Stopped`]). A callback that cannot fail still says so:
+///
+/// ```compile_fail
+/// use multibody::analysis::{simulate, ForwardOptions};
+/// fn run(m: &multibody::Model, s: &mut multibody::State, w: &mut multibody::Workspace) {
+///     let _ = simulate(m, s, w, &ForwardOptions::default(), &[1.0], |_, _| {});
+/// }
+/// ```
 pub fn simulate(
     model: &Model,
     state: &mut State,
     ws: &mut Workspace,
     options: &ForwardOptions,
     output_times: &[f64],
-    mut on_output: impl FnMut(&Solution, &Energies),
+    mut on_output: impl FnMut(&Solution, &Energies) -> Result<()>,
 ) -> Result<ForwardReport> {
     check_objects(model, state, ws)?;
     if let Integrator::GeneralizedAlpha { .. } = options.integrator {
@@ -631,7 +641,7 @@ pub fn simulate(
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),
-            );
+            )?;
             out_iter.next();
             continue;
         }
@@ -733,7 +743,7 @@ pub fn simulate(
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),
-            );
+            )?;
         }
     }
     report.finish(model, state, ws, stats0, works);

@@ -651,7 +651,7 @@ pub(crate) fn simulate_implicit(
     ws: &mut Workspace,
     options: &ForwardOptions,
     output_times: &[f64],
-    on_output: &mut dyn FnMut(&Solution, &Energies),
+    on_output: &mut dyn FnMut(&Solution, &Energies) -> Result<()>,
 ) -> Result<ForwardReport> {
     let Integrator::GeneralizedAlpha {
         spectral_radius,
@@ -696,7 +696,7 @@ pub(crate) fn simulate_implicit(
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),
-            );
+            )?;
             out_iter.next();
             continue;
         }
@@ -806,7 +806,7 @@ pub(crate) fn simulate_implicit(
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),
-            );
+            )?;
         }
     }
     report.finish(model, state, ws, stats0, works);
