@@ -7,7 +7,7 @@ use crate::schema::*;
 use multibody::analysis::{
     assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate_with_progress,
     AssemblyOptions, Energies, ErrorControl, ForwardOptions, Integrator, InverseDynamicsOptions,
-    NewtonMethod, RedundancyPolicy, Solution, DEFAULT_MAX_STEPS,
+    LengthTolerance, NewtonMethod, RedundancyPolicy, Solution, DEFAULT_MAX_STEPS,
 };
 use multibody::output::Frame;
 use multibody::{BodyId, DriverId, JointId, Model, State, Unit, Workspace};
@@ -631,7 +631,10 @@ fn forward_options(
             min_step,
         } => Integrator::DormandPrince {
             rtol: positive("integrator.rtol", rtol)?,
-            atol_length: positive("integrator.atol_length", atol_length)?,
+            atol_length: LengthTolerance::Relative(positive(
+                "integrator.atol_length",
+                atol_length,
+            )?),
             atol_angle: positive("integrator.atol_angle", atol_angle)?,
             initial_step: positive("integrator.initial_step", initial_step)?,
             min_step: positive("integrator.min_step", min_step)?,
@@ -654,10 +657,10 @@ fn forward_options(
                     let rtol = positive(&field("rtol"), ec.rtol)?;
                     Some(ErrorControl {
                         rtol,
-                        atol_length: positive(
+                        atol_length: LengthTolerance::Relative(positive(
                             &field("atol_length"),
                             ec.atol_length.unwrap_or(1e-3 * rtol),
-                        )?,
+                        )?),
                         atol_angle: positive(
                             &field("atol_angle"),
                             ec.atol_angle.unwrap_or(1e-3 * rtol),
@@ -831,13 +834,17 @@ pub fn run_analysis(
                 &opts,
                 &times,
                 |sol, e| {
-                    if error.is_none() {
-                        error = match recorder.record(sol, Some(e), &mut row) {
-                            Ok(()) => sink(&row).err(),
-                            Err(x) => Some(failed(x)),
-                        };
-                    }
+                    let recorded = match recorder.record(sol, Some(e), &mut row) {
+                        Ok(()) => sink(&row),
+                        Err(x) => Err(failed(x)),
+                    };
                     (progress.borrow_mut())(fraction(sol.time()), 1_000_000);
+                    // A row that cannot be written stops the run there.
+                    recorded.map_err(|x| {
+                        let why = x.to_string();
+                        error = Some(x);
+                        multibody::MultibodyError::Stopped(why.into())
+                    })
                 },
                 &mut |t| {
                     if shown.elapsed().as_millis() >= 50 {
@@ -845,11 +852,11 @@ pub fn run_analysis(
                         (progress.borrow_mut())(fraction(t).min(999_999), 1_000_000);
                     }
                 },
-            )
-            .map_err(failed)?;
+            );
             if let Some(e) = error {
                 return Err(e);
             }
+            let report = report.map_err(failed)?;
             facts.push(("steps".into(), report.steps.into()));
             facts.push(("rejected_steps".into(), report.rejected.into()));
             facts.push(("min_step_s".into(), report.min_step.into()));

@@ -11,7 +11,9 @@
 //! velocities projected (kinetic-energy norm), which removes the drift of the
 //! index-1 formulation without changing the order.
 
-use super::assemble::{assemble, check_objects, AssemblyOptions, RedundancyPolicy};
+use super::assemble::{
+    assemble, check_objects, AssemblyOptions, LengthTolerance, RedundancyPolicy,
+};
 use super::budget::StepBudget;
 use super::dynamics::{
     ensure_factorized, inverse_dynamics_factorized, project_velocities_factorized,
@@ -36,16 +38,17 @@ pub enum Integrator {
     /// error norm is at most 1. The norm is the largest, over the bodies, of
     /// the root mean square of a body's 12 scaled error components, so that
     /// a tolerance means the same error whatever the number of bodies:
-    /// positions over `atol_length L + rtol |x|` (L the model's length
-    /// scale), rotation vectors over `atol_angle + rtol |theta|`, and
+    /// positions over `atol_length + rtol |x|` (`atol_length` in the model's
+    /// unit of length, by default relative to its length scale), rotation vectors over `atol_angle + rtol |theta|`, and
     /// velocities (linear and angular) times the step over the same scales
     /// (`|v| h` for `|x|`), so that neither the unit of length nor that of
     /// time changes the steps taken.
     DormandPrince {
         /// Relative tolerance.
         rtol: f64,
-        /// Absolute tolerance of positions, relative to the length scale.
-        atol_length: f64,
+        /// Absolute tolerance of positions (a fraction of the length scale,
+        /// or a length).
+        atol_length: LengthTolerance,
         /// Absolute tolerance of rotations [rad].
         atol_angle: f64,
         /// First step tried [s].
@@ -95,7 +98,7 @@ impl Integrator {
             step: initial_step,
             error_control: Some(ErrorControl {
                 rtol,
-                atol_length: 1e-3 * rtol,
+                atol_length: LengthTolerance::Relative(1e-3 * rtol),
                 atol_angle: 1e-3 * rtol,
                 min_step: 1e-12,
             }),
@@ -112,8 +115,9 @@ impl Integrator {
 pub struct ErrorControl {
     /// Relative tolerance.
     pub rtol: f64,
-    /// Absolute tolerance of positions, relative to the length scale.
-    pub atol_length: f64,
+    /// Absolute tolerance of positions (a fraction of the length scale, or a
+    /// length).
+    pub atol_length: LengthTolerance,
     /// Absolute tolerance of rotations [rad].
     pub atol_angle: f64,
     /// Smallest step before giving up [s].
@@ -159,14 +163,14 @@ impl Default for ForwardOptions {
         ForwardOptions {
             integrator: Integrator::DormandPrince {
                 rtol: 1e-8,
-                atol_length: 1e-10,
+                atol_length: LengthTolerance::Relative(1e-10),
                 atol_angle: 1e-10,
                 initial_step: 1e-4,
                 min_step: 1e-12,
             },
             max_step: f64::INFINITY,
             projection: AssemblyOptions {
-                length_tolerance: 1e-10,
+                length_tolerance: LengthTolerance::Relative(1e-10),
                 angle_tolerance: 1e-11,
                 max_iterations: 20,
                 ..Default::default()
@@ -754,13 +758,25 @@ pub(crate) fn step_toward_output(h: f64, left: f64, error_control: bool) -> f64 
 /// a step is the method's continuous extension there, projected onto the
 /// constraints and solved in a workspace of its own, so that the steps
 /// are the same whatever the outputs (`docs/dynamics.md`).
+///
+/// The callback returns a `Result`, so that it can read reactions with
+/// `?`; an error stops the run at once and is what the run returns (a value
+/// of the caller's own goes in [`MultibodyError::Stopped`]). A callback that
+/// cannot fail still says so:
+///
+/// ```compile_fail
+/// use multibody::analysis::{simulate, ForwardOptions};
+/// fn run(m: &multibody::Model, s: &mut multibody::State, w: &mut multibody::Workspace) {
+///     let _ = simulate(m, s, w, &ForwardOptions::default(), &[1.0], |_, _| {});
+/// }
+/// ```
 pub fn simulate(
     model: &Model,
     state: &mut State,
     ws: &mut Workspace,
     options: &ForwardOptions,
     output_times: &[f64],
-    on_output: impl FnMut(&Solution, &Energies),
+    on_output: impl FnMut(&Solution, &Energies) -> Result<()>,
 ) -> Result<ForwardReport> {
     simulate_with_progress(
         model,
@@ -782,7 +798,7 @@ pub fn simulate_with_progress(
     ws: &mut Workspace,
     options: &ForwardOptions,
     output_times: &[f64],
-    mut on_output: impl FnMut(&Solution, &Energies),
+    mut on_output: impl FnMut(&Solution, &Energies) -> Result<()>,
     on_step: &mut dyn FnMut(f64),
 ) -> Result<ForwardReport> {
     check_objects(model, state, ws)?;
@@ -827,7 +843,7 @@ pub fn simulate_with_progress(
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),
-            );
+            )?;
             out_iter.next();
             continue;
         }
@@ -854,7 +870,7 @@ pub fn simulate_with_progress(
                     &DP_E[..],
                     ErrorScales {
                         rtol,
-                        length: atol_length * model.length_scale(),
+                        length: atol_length.in_model_units(model),
                         angle: atol_angle,
                     },
                 )),
@@ -962,7 +978,7 @@ pub fn simulate_with_progress(
             on_output(
                 &Solution::new(model, &out_state, ows, None),
                 &energies(model, &out_state, w),
-            );
+            )?;
             out_iter.next();
         }
         report.steps += 1;
@@ -983,7 +999,7 @@ pub fn simulate_with_progress(
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),
-            );
+            )?;
         }
     }
     report.finish(model, state, ws, stats0, works);

@@ -727,7 +727,7 @@ pub(crate) fn simulate_implicit(
     ws: &mut Workspace,
     options: &ForwardOptions,
     output_times: &[f64],
-    on_output: &mut dyn FnMut(&Solution, &Energies),
+    on_output: &mut dyn FnMut(&Solution, &Energies) -> Result<()>,
     on_step: &mut dyn FnMut(f64),
 ) -> Result<ForwardReport> {
     let Integrator::GeneralizedAlpha {
@@ -755,10 +755,9 @@ pub(crate) fn simulate_implicit(
     let mut report = ForwardReport::starting();
     consistent_start(model, state, ws, options)?;
     let mut ga = GeneralizedAlpha::new(model, state, ws, spectral_radius, newton)?;
-    let length_scale = model.length_scale();
     let scales = error_control.map(|ec| ErrorScales {
         rtol: ec.rtol,
-        length: ec.atol_length * length_scale,
+        length: ec.atol_length.in_model_units(model),
         angle: ec.atol_angle,
     });
     let min_step = error_control.map_or(step / 1024.0, |ec| ec.min_step);
@@ -780,7 +779,7 @@ pub(crate) fn simulate_implicit(
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),
-            );
+            )?;
             out_iter.next();
             continue;
         }
@@ -801,7 +800,7 @@ pub(crate) fn simulate_implicit(
             ga.started = true;
             ga.h0 = h_try;
         }
-        let tol = newton_tolerances(&ga, options, length_scale, ws.residual_weights, h_try);
+        let tol = newton_tolerances(&ga, options, model, ws.residual_weights, h_try);
         let outcome = ga.solve_step(model, ws, h_try, t1, &tol);
         let err = match (&outcome, &scales) {
             (Ok(()), Some(sc)) => ga.error_norm(model, ws, h_try, sc),
@@ -899,7 +898,7 @@ pub(crate) fn simulate_implicit(
             on_output(
                 &Solution::new(model, &out_state, ows, None),
                 &energies(model, &out_state, w),
-            );
+            )?;
             out_iter.next();
         }
         power0 = power1;
@@ -917,7 +916,7 @@ pub(crate) fn simulate_implicit(
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),
-            );
+            )?;
         }
     }
     report.finish(model, state, ws, stats0, works);
@@ -944,10 +943,11 @@ pub(crate) fn simulate_implicit(
 fn newton_tolerances(
     ga: &GeneralizedAlpha,
     options: &ForwardOptions,
-    length_scale: f64,
+    model: &Model,
     residual_weights: (f64, f64),
     h: f64,
 ) -> Convergence {
+    let length_scale = model.length_scale();
     let extent = ga.x0.iter().map(|p| p.amax()).fold(length_scale, f64::max);
     let floor = 16.0 * f64::EPSILON * extent;
     let (mut rate_lin, mut rate_ang): (f64, f64) = (0.0, 0.0);
@@ -956,7 +956,11 @@ fn newton_tolerances(
         rate_ang = rate_ang.max(r[1].amax());
     }
     let local = h * h * h * ga.c.error_coefficient().abs() * STALLED_FRACTION;
-    let length = (options.projection.length_tolerance * length_scale).max(floor);
+    let length = options
+        .projection
+        .length_tolerance
+        .in_model_units(model)
+        .max(floor);
     let angle = options.projection.angle_tolerance.max(16.0 * f64::EPSILON);
     Convergence {
         length: floor,
@@ -1054,7 +1058,7 @@ fn interpolated_output(
 fn check_error_control(ec: &ErrorControl) -> Result<()> {
     for (name, v) in [
         ("relative tolerance", ec.rtol),
-        ("length tolerance", ec.atol_length),
+        ("length tolerance", ec.atol_length.value()),
         ("angle tolerance", ec.atol_angle),
         ("minimum step", ec.min_step),
     ] {
@@ -1067,7 +1071,7 @@ fn check_error_control(ec: &ErrorControl) -> Result<()> {
             });
         }
     }
-    if ec.rtol == 0.0 && (ec.atol_length == 0.0 || ec.atol_angle == 0.0) {
+    if ec.rtol == 0.0 && (ec.atol_length.value() == 0.0 || ec.atol_angle == 0.0) {
         return Err(MultibodyError::InvalidParameter {
             element: "integrator",
             name: "generalized-alpha".into(),
