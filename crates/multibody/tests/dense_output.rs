@@ -4,7 +4,7 @@
 //! interpolant for RK4 and generalized-alpha) projected onto the
 //! constraints.
 
-use multibody::analysis::{simulate, ForwardOptions, ForwardReport, Integrator};
+use multibody::analysis::{simulate, ForwardOptions, ForwardReport, Integrator, LengthTolerance};
 use multibody::math::frame_from_z_axis;
 use multibody::{Body, Model, ModelBuilder, Rot, State, Vec3, Workspace};
 
@@ -70,6 +70,7 @@ fn run(model: &Model, integrator: Integrator, times: &[f64]) -> (Vec<Vec3>, Forw
     let mut pos = Vec::new();
     let report = simulate(model, &mut state, &mut ws, &opts, times, |sol, _| {
         pos.push(sol.state().position_w[0]);
+        Ok(())
     })
     .unwrap();
     (pos, report)
@@ -78,7 +79,7 @@ fn run(model: &Model, integrator: Integrator, times: &[f64]) -> (Vec<Vec3>, Forw
 fn dormand_prince(rtol: f64) -> Integrator {
     Integrator::DormandPrince {
         rtol,
-        atol_length: 1e-3 * rtol,
+        atol_length: LengthTolerance::Relative(1e-3 * rtol),
         atol_angle: 1e-3 * rtol,
         initial_step: 1e-4,
         min_step: 1e-12,

@@ -76,6 +76,7 @@ fn run(
     let report = simulate(model, &mut state, &mut ws, &opts, times, |sol, e| {
         pos.push(sol.state().position_w[0]);
         balance.push(e.balance());
+        Ok(())
     })?;
     Ok((pos, balance, report))
 }
@@ -232,7 +233,10 @@ fn a_tensioned_steel_chain_keeps_its_ten_millisecond_steps() {
         integrator: Integrator::generalized_alpha(0.01),
         ..Default::default()
     };
-    let report = simulate(&model, &mut state, &mut ws, &opts, &[0.0, 0.05], |_, _| {}).unwrap();
+    let report = simulate(&model, &mut state, &mut ws, &opts, &[0.0, 0.05], |_, _| {
+        Ok(())
+    })
+    .unwrap();
     let gap =
         constraint_residual_norm(&model, &state, &mut Workspace::new(&model).unwrap()).unwrap();
     println!("{report:?}, gap {gap:.2e} m");

@@ -163,12 +163,8 @@ fn assemble_at_t(model: &Model, policy: RedundancyPolicy) -> multibody::Result<(
     let mut state = State::initial(model);
     state.time = T;
     let mut state = state.rebind(model)?;
-    let mut ws = Workspace::new(model)?;
-    let options = AssemblyOptions {
-        redundancy: policy,
-        ..Default::default()
-    };
-    assemble(model, &mut state, &mut ws, &options)?;
+    let mut ws = Workspace::new(model)?.with_redundancy(policy);
+    assemble(model, &mut state, &mut ws, &AssemblyOptions::default())?;
     Ok((state, ws))
 }
 
@@ -219,8 +215,9 @@ fn a_four_bar_at_its_change_point_is_singular_not_redundant() {
         );
     }
     // Away from it the same linkage assembles with every equation independent.
-    let (_, ws) = assemble_at_t(&parallelogram(0.6, false), RedundancyPolicy::Error).unwrap();
-    assert!(ws.dependent_equations().is_empty());
+    let model = parallelogram(0.6, false);
+    let (_, ws) = assemble_at_t(&model, RedundancyPolicy::Error).unwrap();
+    assert!(ws.dependent_equations(&model).unwrap().is_empty());
 }
 
 #[test]
@@ -232,8 +229,9 @@ fn a_slider_crank_driven_by_its_slider_at_dead_centre_is_singular() {
             &["push", "pivot", "crank_pin", "wrist_pin"],
         );
     }
-    let (_, ws) = assemble_at_t(&slider_crank(0.6), RedundancyPolicy::Error).unwrap();
-    assert!(ws.dependent_equations().is_empty());
+    let model = slider_crank(0.6);
+    let (_, ws) = assemble_at_t(&model, RedundancyPolicy::Error).unwrap();
+    assert!(ws.dependent_equations(&model).unwrap().is_empty());
 }
 
 /// Four revolutes with parallel axes: 3 x 6 - 4 x 5 = -2 by the mobility
@@ -250,7 +248,7 @@ fn a_four_bar_of_revolutes_is_still_redundant() {
         Ok(_) => panic!("assembled under RedundancyPolicy::Error"),
     }
     let (_, ws) = assemble_at_t(&model, RedundancyPolicy::DropDependentRows).unwrap();
-    assert_eq!(ws.dependent_equations().len(), 3);
+    assert_eq!(ws.dependent_equations(&model).unwrap().len(), 3);
     // At its change point it is both: one rank more is lost there only.
     assert_singular(
         "revolutes at the change point",
