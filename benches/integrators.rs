@@ -388,43 +388,6 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-/// A straight chain of `n` steel rods (0.1 m, 10 x 10 mm: 0.0785 kg)
-/// hanging in tension from ball joints, rod k with transverse velocity
-/// `0.01 sin(0.3 k)` m/s: coordinates down to 1000 m at 10 000 rods.
-fn steel_chain(n: usize) -> Model {
-    use multibody::{Body, ModelBuilder, Rot, Vec3};
-    let (length, side) = (0.1, 0.01);
-    let mass = 7850.0 * length * side * side;
-    let across = mass * (length * length + side * side) / 12.0;
-    let along = mass * side * side / 6.0;
-    let mut b = ModelBuilder::named("steel chain");
-    b.gravity(Vec3::new(0.0, 0.0, -hanging_chain::G));
-    let mut above = b
-        .add_marker("anchor", b.ground(), Vec3::zeros(), Rot::identity())
-        .unwrap();
-    for k in 0..n {
-        let centre = Vec3::new(0.0, 0.0, -length * (k as f64 + 0.5));
-        let v = Vec3::new(0.01 * (0.3 * k as f64).sin(), 0.0, 0.0);
-        let rod = b
-            .add_body(
-                Body::new(format!("rod{k}"), mass, [across, across, along])
-                    .at(centre, Rot::identity())
-                    .moving(v, Vec3::zeros()),
-            )
-            .unwrap();
-        let half = Vec3::new(0.0, 0.0, 0.5 * length);
-        let top = b
-            .add_marker(&format!("rod{k}_top"), rod, half, Rot::identity())
-            .unwrap();
-        let bottom = b
-            .add_marker(&format!("rod{k}_bottom"), rod, -half, Rot::identity())
-            .unwrap();
-        b.ball(&format!("ball{k}"), top, above).unwrap();
-        above = bottom;
-    }
-    b.build().unwrap()
-}
-
 /// The 10 000-rod steel chain, 0.05 s in five generalized-alpha steps of
 /// 10 ms at the defaults (RK4's largest stable step is about 0.9 ms):
 /// checked once (five steps, none rejected, joint gaps below 1e-9 m),
@@ -432,7 +395,7 @@ fn steel_chain(n: usize) -> Model {
 fn steel_chain_bench(c: &mut Criterion) {
     let case = Case {
         name: "steel chain, 10 000 rods, 0.05 s",
-        model: steel_chain(10_000),
+        model: hanging_chain::steel_chain(10_000),
         duration: 0.05,
         explicit_steps: Vec::new(),
         implicit_steps: Vec::new(),

@@ -119,17 +119,10 @@ impl MbsError {
 /// The solver's message with the file's field for its Rust option: the
 /// redundancy policy of an analysis is `redundancy` in the file.
 fn in_file_terms(e: &multibody::MultibodyError) -> String {
-    let mut text = e.to_string();
-    for option in [
-        "AssemblyOptions::redundancy",
-        "InverseDynamicsOptions::redundancy",
-        "ForwardOptions::redundancy",
-    ] {
-        text = text.replace(
-            &format!("set {option} = RedundancyPolicy::DropDependentRows"),
-            "set redundancy = \"drop_dependent_rows\" in this analysis",
-        );
-    }
+    let text = e.to_string().replace(
+        "set the workspace's policy (Workspace::set_redundancy) to RedundancyPolicy::DropDependentRows",
+        "set redundancy = \"drop_dependent_rows\" in this analysis",
+    );
     cut_quoted(&text)
 }
 

@@ -66,11 +66,12 @@ fn memory_of_a_run_does_not_grow_with_its_rows() {
         "[[analyses]]\ntype = \"forward_dynamics\"\nname = \"swing\"\ntime = { start = 0.0, end = 2.0, steps = 2000 }\nintegrator = { method = \"dormand_prince\", rtol = 1e-10 }",
         "[[drivers]]\nname = \"motor\"\njoint = \"pivot\"\nmotion = { type = \"constant_speed\", rate = 1.0 }\n\n[[analyses]]\ntype = \"inverse_dynamics\"\nname = \"swing\"\ntime = { start = 0.0, end = 2.0, steps = STEPS }",
     );
-    // The pendulum's swing by RK4, one step per row.
+    // The pendulum's swing by RK4 in steps of 1 ms, its rows interpolated
+    // between the steps.
     let swing = edit(
         &pendulum(),
         "steps = 2000 }\nintegrator = { method = \"dormand_prince\", rtol = 1e-10 }",
-        "steps = STEPS }\nintegrator = { method = \"rk4\", step = 1.0 }",
+        "steps = STEPS }\nintegrator = { method = \"rk4\", step = 1e-3 }",
     );
     for (name, model, per_row) in [
         ("inverse_dynamics", driven, 0.0),

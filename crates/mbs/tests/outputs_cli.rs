@@ -142,7 +142,7 @@ fn an_interrupted_run_leaves_the_directory_as_it_was() {
             )
             .replace(
                 "integrator = { method = \"dormand_prince\", rtol = 1e-10 }",
-                "integrator = { method = \"rk4\", step = 1e-5 }",
+                "integrator = { method = \"rk4\", step = 1e-5 }\nmax_steps = 1000000000",
             ),
     )
     .unwrap();

@@ -6,59 +6,10 @@
 use multibody::analysis::{
     constraint_residual_norm, simulate, ForwardOptions, ForwardReport, Integrator, NewtonMethod,
 };
-use multibody::math::frame_from_z_axis;
-use multibody::{Body, Model, ModelBuilder, Rot, State, Vec3, Workspace};
+use multibody::{Model, State, Vec3, Workspace};
 
-/// The pendulum: a 1 m massless rod, a 1 kg bob (a sphere of radius
-/// 1 cm: 2/5 m r^2 about its centre, so that the inertia is positive
-/// definite), released from rest with the rod horizontal, g = 9.81 m/s^2.
-const LENGTH: f64 = 1.0;
-const MASS: f64 = 1.0;
-const BOB_INERTIA: f64 = 0.4 * MASS * 0.01 * 0.01;
-const G: f64 = 9.81;
-
-fn pendulum() -> Model {
-    let mut b = ModelBuilder::named("A01 pendulum");
-    b.gravity(Vec3::new(0.0, 0.0, -G));
-    let com = Vec3::new(LENGTH, 0.0, 0.0);
-    let bob = b
-        .add_body(Body::new("bob", MASS, [BOB_INERTIA; 3]).at(com, Rot::identity()))
-        .unwrap();
-    let axis = frame_from_z_axis(&Vec3::y());
-    let mb = b.add_marker("bob_pivot", bob, -com, axis).unwrap();
-    let mg = b
-        .add_marker("ground_pivot", b.ground(), Vec3::zeros(), axis)
-        .unwrap();
-    b.revolute("pin", mb, mg).unwrap();
-    b.build().unwrap()
-}
-
-/// The bob's position at `times`, from an independent integration of the
-/// pendulum's minimal coordinate: theta (from the downward vertical, the
-/// bob at (L sin theta, 0, -L cos theta)) with
-/// theta'' = -m g L / (m L^2 + J) sin theta, classical Runge-Kutta at
-/// 1e-5 s (its error, of order (1e-5 s)^4 times the motion's fourth
-/// derivative, is far below the errors measured here).
-fn reference(times: &[f64]) -> Vec<Vec3> {
-    let k = MASS * G * LENGTH / (MASS * LENGTH * LENGTH + BOB_INERTIA);
-    let f = |th: f64, om: f64| (om, -k * th.sin());
-    let (mut t, mut th, mut om) = (0.0, std::f64::consts::FRAC_PI_2, 0.0);
-    let mut out = Vec::new();
-    for &t_out in times {
-        while t_out - t > 1e-12 {
-            let h = (t_out - t).min(1e-5);
-            let (k1t, k1o) = f(th, om);
-            let (k2t, k2o) = f(th + 0.5 * h * k1t, om + 0.5 * h * k1o);
-            let (k3t, k3o) = f(th + 0.5 * h * k2t, om + 0.5 * h * k2o);
-            let (k4t, k4o) = f(th + h * k3t, om + h * k3o);
-            th += h / 6.0 * (k1t + 2.0 * k2t + 2.0 * k3t + k4t);
-            om += h / 6.0 * (k1o + 2.0 * k2o + 2.0 * k3o + k4o);
-            t += h;
-        }
-        out.push(Vec3::new(LENGTH * th.sin(), 0.0, -LENGTH * th.cos()));
-    }
-    out
-}
+mod support;
+use support::a01_pendulum::{pendulum, reference, G, LENGTH, MASS};
 
 /// The bob's positions and energy balances at `times`, and the report.
 fn run(
@@ -182,43 +133,6 @@ fn spectral_radius_one_is_correct_or_an_error() {
     }
 }
 
-/// A straight chain of steel rods (7850 kg/m^3, 0.1 m long, 10 x 10 mm:
-/// 0.0785 kg, `m (L^2 + a^2) / 12` across and `m a^2 / 6` along) hanging
-/// in tension from ball joints, rod k with transverse velocity
-/// `0.01 sin(0.3 k)` m/s.
-fn steel_chain(n: usize) -> Model {
-    let (length, side) = (0.1, 0.01);
-    let mass = 7850.0 * length * side * side;
-    let across = mass * (length * length + side * side) / 12.0;
-    let along = mass * side * side / 6.0;
-    let mut b = ModelBuilder::named("steel chain");
-    b.gravity(Vec3::new(0.0, 0.0, -G));
-    let mut above = b
-        .add_marker("anchor", b.ground(), Vec3::zeros(), Rot::identity())
-        .unwrap();
-    for k in 0..n {
-        let centre = Vec3::new(0.0, 0.0, -length * (k as f64 + 0.5));
-        let v = Vec3::new(0.01 * (0.3 * k as f64).sin(), 0.0, 0.0);
-        let rod = b
-            .add_body(
-                Body::new(format!("rod{k}"), mass, [across, across, along])
-                    .at(centre, Rot::identity())
-                    .moving(v, Vec3::zeros()),
-            )
-            .unwrap();
-        let half = Vec3::new(0.0, 0.0, 0.5 * length);
-        let top = b
-            .add_marker(&format!("rod{k}_top"), rod, half, Rot::identity())
-            .unwrap();
-        let bottom = b
-            .add_marker(&format!("rod{k}_bottom"), rod, -half, Rot::identity())
-            .unwrap();
-        b.ball(&format!("ball{k}"), top, above).unwrap();
-        above = bottom;
-    }
-    b.build().unwrap()
-}
-
 /// The steel chain of 3 000 rods (300 m; the rocking mode near the top
 /// at 1880 rad/s, 1.5 ms for RK4) runs 0.05 s in five fixed steps of
 /// 10 ms at the defaults, none shortened or rejected, every joint closed
@@ -226,7 +140,7 @@ fn steel_chain(n: usize) -> Model {
 /// silently, so any stalled iteration would fail this test.
 #[test]
 fn a_tensioned_steel_chain_keeps_its_ten_millisecond_steps() {
-    let model = steel_chain(3000);
+    let model = support::hanging_chain::steel_chain(3000);
     let mut state = State::initial(&model);
     let mut ws = Workspace::new(&model).unwrap();
     let opts = ForwardOptions {

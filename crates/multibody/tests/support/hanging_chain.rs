@@ -20,7 +20,23 @@ pub const TRANSVERSE: f64 = 0.01;
 /// The chain of `n` rods, rod k with transverse velocity
 /// `TRANSVERSE sin(0.3 k)` along x (the start makes them consistent).
 pub fn hanging_chain(n: usize) -> Model {
-    let mut b = ModelBuilder::named("hanging chain");
+    chain("hanging chain", n, ROD_MASS, ROD_INERTIA)
+}
+
+/// The same chain of steel rods (7850 kg/m^3, 0.1 m long, 10 x 10 mm:
+/// 0.0785 kg, `m (L^2 + a^2) / 12` across and `m a^2 / 6` along).
+pub fn steel_chain(n: usize) -> Model {
+    let side = 0.01;
+    let mass = 7850.0 * ROD_LENGTH * side * side;
+    let across = mass * (ROD_LENGTH * ROD_LENGTH + side * side) / 12.0;
+    let along = mass * side * side / 6.0;
+    chain("steel chain", n, mass, [across, across, along])
+}
+
+/// `n` rods of `mass` and principal `inertia` about their centres, each
+/// `ROD_LENGTH` long, hanging end to end from the ground by ball joints.
+fn chain(name: &str, n: usize, mass: f64, inertia: [f64; 3]) -> Model {
+    let mut b = ModelBuilder::named(name);
     b.gravity(Vec3::new(0.0, 0.0, -G));
     let mut above = b
         .add_marker("anchor", b.ground(), Vec3::zeros(), Rot::identity())
@@ -30,7 +46,7 @@ pub fn hanging_chain(n: usize) -> Model {
         let v = Vec3::new(TRANSVERSE * (0.3 * k as f64).sin(), 0.0, 0.0);
         let rod = b
             .add_body(
-                Body::new(format!("rod{k}"), ROD_MASS, ROD_INERTIA)
+                Body::new(format!("rod{k}"), mass, inertia)
                     .at(centre, Rot::identity())
                     .moving(v, Vec3::zeros()),
             )

@@ -6,6 +6,7 @@
 //! uses its jets), so nothing here may depend on the expander.
 #![allow(dead_code)]
 
+pub mod a01_pendulum;
 pub mod double_pendulum;
 pub mod four_bar;
 pub mod hanging_chain;
