@@ -439,10 +439,17 @@ pub fn grid_time(g: &TimeGrid, k: usize) -> f64 {
     g.start + (g.end - g.start) * (k as f64 / g.steps as f64)
 }
 
-/// The times of a grid, checked.
-pub fn grid_times(path: &str, g: &TimeGrid) -> Result<Vec<f64>> {
-    check_grid(path, g)?;
-    Ok((0..=g.steps).map(|k| grid_time(g, k)).collect())
+/// A grid's times as the integrator's output times, each from its index
+/// by [`grid_time`] (the values a list of them would hold).
+struct GridTimes<'a>(&'a TimeGrid);
+
+impl multibody::analysis::OutputTimes for GridTimes<'_> {
+    fn count(&self) -> usize {
+        self.0.steps + 1
+    }
+    fn time(&self, k: usize) -> f64 {
+        grid_time(self.0, k)
+    }
 }
 
 /// The number of rows analysis `a` writes (once its grid is checked).
@@ -815,13 +822,13 @@ pub fn run_analysis(
             redundancy,
             ..
         } => {
-            let times = grid_times(&format!("{path}.time"), time)?;
+            check_grid(&format!("{path}.time"), time)?;
             ws.set_redundancy(policy(*redundancy));
             let opts = forward_options(&path, integrator, *max_step, *max_steps)?;
-            let mut state = initial_state(model, times[0]).map_err(failed)?;
+            let mut state = initial_state(model, grid_time(time, 0)).map_err(failed)?;
             let mut error = None;
-            // The library takes the output times as a slice: 8 bytes a row.
-            // Progress in millionths of the time grid, at every output and
+            // The output times are the grid's rule, not a list: memory does
+            // not grow with the rows. Progress in millionths of the time grid, at every output and
             // every twentieth of a second in between.
             let span = time.end - time.start;
             let fraction = |t: f64| ((t - time.start) / span * 1e6).clamp(0.0, 1e6) as usize;
@@ -832,7 +839,7 @@ pub fn run_analysis(
                 &mut state,
                 &mut ws,
                 &opts,
-                &times,
+                &GridTimes(time),
                 |sol, e| {
                     let recorded = match recorder.record(sol, Some(e), &mut row) {
                         Ok(()) => sink(&row),

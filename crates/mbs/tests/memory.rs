@@ -73,18 +73,14 @@ fn memory_of_a_run_does_not_grow_with_its_rows() {
         "steps = 2000 }\nintegrator = { method = \"dormand_prince\", rtol = 1e-10 }",
         "steps = STEPS }\nintegrator = { method = \"rk4\", step = 1e-3 }",
     );
-    for (name, model, per_row) in [
-        ("inverse_dynamics", driven, 0.0),
-        // The integrator takes the output times as one slice: 8 bytes a row.
-        ("forward_dynamics", swing, 8.0),
-    ] {
+    for (name, model) in [("inverse_dynamics", driven), ("forward_dynamics", swing)] {
         let (small, rows) =
             peak_memory_of_run(&format!("{name}-1e4"), &model.replace("STEPS", "9999"));
         assert_eq!(rows, 10_000);
         let (large, rows) =
             peak_memory_of_run(&format!("{name}-1e6"), &model.replace("STEPS", "999999"));
         assert_eq!(rows, 1_000_000);
-        let allowed = 1.2 * small + per_row * 990_000.0;
+        let allowed = 1.2 * small;
         assert!(
             large <= allowed,
             "{name}: {:.1} MB at 1e6 rows, {:.1} MB at 1e4 (allowed {:.1} MB)",

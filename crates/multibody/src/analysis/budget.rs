@@ -17,10 +17,10 @@ pub(crate) struct StepBudget {
 }
 
 impl StepBudget {
-    /// The budget of a run from `start` through `output_times`; an error up
-    /// front when a fixed step cannot reach the end within the limit.
-    pub(crate) fn new(options: &ForwardOptions, start: f64, output_times: &[f64]) -> Result<Self> {
-        let end = output_times.last().copied().unwrap_or(start).max(start);
+    /// The budget of a run from `start` to `end`; an error up front when a
+    /// fixed step cannot reach the end within the limit.
+    pub(crate) fn new(options: &ForwardOptions, start: f64, end: f64) -> Result<Self> {
+        let end = end.max(start);
         let budget = StepBudget {
             start,
             end,

@@ -710,11 +710,65 @@ pub(crate) fn check_output_time(t_out: f64, t: f64) -> Result<()> {
     Ok(())
 }
 
+/// The output times of a run, ascending: a list (`&[f64]`, an array, a
+/// `Vec`), or a rule that gives the `k`-th time, so that a run of a million
+/// outputs need not hold a million times.
+pub trait OutputTimes {
+    /// How many times.
+    fn count(&self) -> usize;
+    /// The `k`-th time [s], `k < count()`.
+    fn time(&self, k: usize) -> f64;
+    /// The last time, if any.
+    fn last_time(&self) -> Option<f64> {
+        self.count().checked_sub(1).map(|k| self.time(k))
+    }
+}
+
+impl OutputTimes for [f64] {
+    fn count(&self) -> usize {
+        self.len()
+    }
+    fn time(&self, k: usize) -> f64 {
+        self[k]
+    }
+}
+
+impl<const N: usize> OutputTimes for [f64; N] {
+    fn count(&self) -> usize {
+        N
+    }
+    fn time(&self, k: usize) -> f64 {
+        self[k]
+    }
+}
+
+impl OutputTimes for Vec<f64> {
+    fn count(&self) -> usize {
+        self.len()
+    }
+    fn time(&self, k: usize) -> f64 {
+        self[k]
+    }
+}
+
+/// Output times of any kind (a slice too) behind one `dyn` type, so that
+/// the integrators are compiled once.
+struct ByRef<'a, T: ?Sized>(&'a T);
+
+impl<T: OutputTimes + ?Sized> OutputTimes for ByRef<'_, T> {
+    fn count(&self) -> usize {
+        self.0.count()
+    }
+    fn time(&self, k: usize) -> f64 {
+        self.0.time(k)
+    }
+}
+
 /// An error unless the output times are ascending and none lies before
 /// the start `t0`.
-pub(crate) fn check_output_times(times: &[f64], t0: f64) -> Result<()> {
+pub(crate) fn check_output_times(times: &dyn OutputTimes, t0: f64) -> Result<()> {
     let mut last = t0;
-    for &t in times {
+    for t in (0..times.count()).map(|k| times.time(k)) {
         if !t.is_finite() {
             return Err(MultibodyError::InvalidParameter {
                 element: "integrator",
@@ -770,12 +824,12 @@ pub(crate) fn step_toward_output(h: f64, left: f64, error_control: bool) -> f64 
 ///     let _ = simulate(m, s, w, &ForwardOptions::default(), &[1.0], |_, _| {});
 /// }
 /// ```
-pub fn simulate(
+pub fn simulate<T: OutputTimes + ?Sized>(
     model: &Model,
     state: &mut State,
     ws: &mut Workspace,
     options: &ForwardOptions,
-    output_times: &[f64],
+    output_times: &T,
     on_output: impl FnMut(&Solution, &Energies) -> Result<()>,
 ) -> Result<ForwardReport> {
     simulate_with_progress(
@@ -792,16 +846,17 @@ pub fn simulate(
 /// [`simulate`], with `on_step(t)` called at the start of every step
 /// attempted from the time `t` reached, so that a caller can show the
 /// progress of a run whose output times are far apart.
-pub fn simulate_with_progress(
+pub fn simulate_with_progress<T: OutputTimes + ?Sized>(
     model: &Model,
     state: &mut State,
     ws: &mut Workspace,
     options: &ForwardOptions,
-    output_times: &[f64],
+    output_times: &T,
     mut on_output: impl FnMut(&Solution, &Energies) -> Result<()>,
     on_step: &mut dyn FnMut(f64),
 ) -> Result<ForwardReport> {
     check_objects(model, state, ws)?;
+    let output_times: &dyn OutputTimes = &ByRef(output_times);
     if let Integrator::GeneralizedAlpha { .. } = options.integrator {
         return super::implicit::simulate_implicit(
             model,
@@ -829,15 +884,17 @@ pub fn simulate_with_progress(
     };
     check_step(h)?;
     check_output_times(output_times, state.time)?;
-    let t_end = output_times.last().copied().unwrap_or(state.time);
+    let t_end = output_times.last_time().unwrap_or(state.time);
     // The outputs within a step are interpolated into their own state and
     // solved in their own workspace, so that the steps are the same
     // whatever the outputs asked for.
     let mut out_state = state.clone();
     let mut out_ws: Option<Workspace> = None;
     let mut memory0 = state.memory.clone();
-    let mut budget = StepBudget::new(options, state.time, output_times)?;
-    let mut out_iter = output_times.iter().copied().peekable();
+    let mut budget = StepBudget::new(options, state.time, t_end)?;
+    let mut out_iter = (0..output_times.count())
+        .map(|k| output_times.time(k))
+        .peekable();
     while let Some(&t_out) = out_iter.peek() {
         if at_output(t_out, state.time) {
             on_output(

@@ -50,7 +50,7 @@ use super::evaluate::{commit_memory, evaluate_rows, max_residual, write_scaled_r
 use super::forward::{
     at_output, check_output_times, check_step, consistent_start, energies, hermite, hermite_body,
     integration_error, powers, step_toward_output, Energies, ErrorControl, ErrorScales,
-    ForwardOptions, ForwardReport, Integrator, NewtonMethod,
+    ForwardOptions, ForwardReport, Integrator, NewtonMethod, OutputTimes,
 };
 use super::solution::Solution;
 use super::tangent::Tangents;
@@ -726,7 +726,7 @@ pub(crate) fn simulate_implicit(
     state: &mut State,
     ws: &mut Workspace,
     options: &ForwardOptions,
-    output_times: &[f64],
+    output_times: &dyn OutputTimes,
     on_output: &mut dyn FnMut(&Solution, &Energies) -> Result<()>,
     on_step: &mut dyn FnMut(f64),
 ) -> Result<ForwardReport> {
@@ -765,14 +765,16 @@ pub(crate) fn simulate_implicit(
     let mut power0 = powers(model, &ga.work, ws, &ga.lambda0);
     let mut guard = BlowUpGuard::new(&energies(model, &ga.work, works));
     check_output_times(output_times, ga.t0)?;
-    let t_end = output_times.last().copied().unwrap_or(ga.t0);
+    let t_end = output_times.last_time().unwrap_or(ga.t0);
     let (t_start, mut fixed_steps) = (ga.t0, 0usize);
     // Interpolated outputs are solved in their own workspace.
     let mut out_state = state.clone();
     let mut out_ws: Option<Workspace> = None;
     let mut h = step;
-    let mut budget = StepBudget::new(options, ga.t0, output_times)?;
-    let mut out_iter = output_times.iter().copied().peekable();
+    let mut budget = StepBudget::new(options, ga.t0, t_end)?;
+    let mut out_iter = (0..output_times.count())
+        .map(|k| output_times.time(k))
+        .peekable();
     while let Some(&t_out) = out_iter.peek() {
         if at_output(t_out, ga.t0) {
             output_state(model, state, ws, &ga.work)?;

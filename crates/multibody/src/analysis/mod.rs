@@ -22,7 +22,7 @@ pub use dynamics::{inverse_dynamics, project_velocities, InverseDynamicsOptions}
 pub use energy::{applied_power, constraint_residual_norm};
 pub use forward::{
     simulate, simulate_with_progress, Energies, ErrorControl, ForwardOptions, ForwardReport,
-    Integrator, NewtonMethod, DEFAULT_MAX_STEPS,
+    Integrator, NewtonMethod, OutputTimes, DEFAULT_MAX_STEPS,
 };
 pub use implicit::AlphaCoefficients;
 pub use sensitivity::{
