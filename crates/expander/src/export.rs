@@ -77,15 +77,6 @@ fn pair(name: &str, marker_i: &str, marker_j: &str) -> PairJoint {
     }
 }
 
-/// The name of a case: `n{rpm}_fill{deg}` or `n{rpm}_no_steam`.
-pub fn case_name(p: &ExpanderParams) -> String {
-    let rpm = p.operation.speed_rpm;
-    match p.operation.filling_deg {
-        Some(f) => format!("n{rpm}_fill{f}"),
-        None => format!("n{rpm}_no_steam"),
-    }
-}
-
 /// The model file of the expander at the speed, filling and steps of
 /// `params.operation` (a positive speed: the file's brake is a constant-speed driver).
 pub fn model_file(params: &ExpanderParams) -> Result<ModelFile, ExpanderError> {
@@ -298,7 +289,7 @@ pub fn model_file(params: &ExpanderParams) -> Result<ModelFile, ExpanderError> {
     let period = TAU / omega;
     let joint_names: Vec<String> = joints.iter().map(|j| j.name().to_string()).collect();
     Ok(ModelFile {
-        name: format!("expander {}", case_name(params)),
+        name: format!("expander {}", params.case_name()),
         units: Units::Si,
         gravity: [0.0, 0.0, -params.operation.gravity_mps2],
         bodies,
@@ -315,7 +306,7 @@ pub fn model_file(params: &ExpanderParams) -> Result<ModelFile, ExpanderError> {
         }],
         forces,
         analyses: vec![AnalysisSpec::InverseDynamics {
-            name: case_name(params),
+            name: params.case_name(),
             time: TimeGrid {
                 start: 0.0,
                 end: period * (steps - 1) as f64 / steps as f64,
@@ -337,7 +328,7 @@ pub fn model_file(params: &ExpanderParams) -> Result<ModelFile, ExpanderError> {
         },
         plots: vec![PlotSpec {
             file: "brake_torque.svg".into(),
-            analysis: case_name(params),
+            analysis: params.case_name(),
             title: Some("Brake torque on the shaft".into()),
             x: "time_s".into(),
             y: vec!["brake.effort_nm".into()],

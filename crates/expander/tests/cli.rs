@@ -81,7 +81,7 @@ fn run_writes_csv_json_and_svg_with_the_required_columns() {
 #[test]
 fn every_csv_the_command_writes_has_unique_columns() {
     let out = temp_dir("all");
-    // File names: six significant digits at most, no negative zero. Each
+    // File names: numbers in their shortest exact form, no negative zero. Each
     // run into a directory of its own (a run replaces an earlier one's set).
     let mut csvs: Vec<String> = Vec::new();
     for (k, args) in [
@@ -103,7 +103,7 @@ fn every_csv_the_command_writes_has_unique_columns() {
     }
     for name in [
         "n0_no_steam.csv",
-        "n1234.57_fill22.5.csv",
+        "n1234.56789_fill22.5.csv",
         "n2000_fill1e-300.csv",
     ] {
         assert!(csvs.iter().any(|c| c == name), "{name} not in {csvs:?}");

@@ -68,6 +68,20 @@ pub struct ExpanderParams {
 }
 
 impl ExpanderParams {
+    /// The case's name in file names and model files: `n{speed}_fill{filling}`
+    /// or `n{speed}_no_steam`, speed in rpm and filling in degrees, each in
+    /// its shortest exact form (`n2000_fill45`, `n1234.56789_fill22.5`,
+    /// `n2000_fill1e-300`; -0 is 0), so that cases of different values never
+    /// share a name.
+    pub fn case_name(&self) -> String {
+        let exact = |v: f64| outputs::number::num(if v == 0.0 { 0.0 } else { v });
+        let rpm = exact(self.operation.speed_rpm);
+        match self.operation.filling_deg {
+            Some(f) => format!("n{rpm}_fill{}", exact(f)),
+            None => format!("n{rpm}_no_steam"),
+        }
+    }
+
     /// Parse TOML text (missing values take their defaults) and validate it.
     pub fn from_toml_str(text: &str) -> Result<Self, ParamError> {
         let p: Self = toml::from_str(text).map_err(|e| ParamError::Parse(e.to_string()))?;

@@ -1,7 +1,7 @@
 //! `expander paper` and `expander run`: constant-speed revolutions.
 
 use crate::{progress_bar, say, PaperArgs, RunArgs};
-use expander::error::{short_number, ExpanderError};
+use expander::error::ExpanderError;
 use expander::report::figures::{self, Trace};
 use expander::report::files::OutputSet;
 use expander::report::summary::{to_json, SummaryBuilder};
@@ -9,22 +9,13 @@ use expander::report::table::RevolutionTable;
 use expander::revolution::run_revolution_with;
 use expander::ExpanderParams;
 
-/// `n2000_fill45`, `n0_no_steam`: six significant digits at most.
-pub(crate) fn case_name(p: &ExpanderParams) -> String {
-    let rpm = short_number(p.operation.speed_rpm, 6);
-    match p.operation.filling_deg {
-        Some(f) => format!("n{rpm}_fill{}", short_number(f, 6)),
-        None => format!("n{rpm}_no_steam"),
-    }
-}
-
 /// Runs one case into `set` (CSV streamed, JSON); returns its line for
 /// standard output and its trace for the figures.
 fn run_case(
     params: &ExpanderParams,
     set: &mut OutputSet,
 ) -> Result<(String, Trace), ExpanderError> {
-    let name = case_name(params);
+    let name = params.case_name();
     let csv_name = format!("{name}.csv");
     let file = set.file(&csv_name)?;
     let path = set.final_path(&csv_name);
@@ -121,7 +112,7 @@ pub(crate) fn run(args: &RunArgs) -> Result<(), ExpanderError> {
     let p = operating_point(args)?;
     let mut set = OutputSet::create(&c.out)?;
     let (line, trace) = run_case(&p, &mut set)?;
-    let name = case_name(&p);
+    let name = p.case_name();
     set.write(
         &format!("{name}_lateral_force.svg"),
         &figures::figure8(&[&trace])?,

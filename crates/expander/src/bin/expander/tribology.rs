@@ -1,7 +1,7 @@
 //! `expander tribology`: the contact interfaces over one revolution, the
 //! load cycles a test rig must reproduce.
 
-use crate::revolution::{case_name, operating_point};
+use crate::revolution::operating_point;
 use crate::{progress_bar, say, RunArgs};
 use expander::error::ExpanderError;
 use expander::report::files::OutputSet;
@@ -10,7 +10,7 @@ use expander::tribology::write_cycle;
 pub(crate) fn tribology(args: &RunArgs) -> Result<(), ExpanderError> {
     let p = operating_point(args)?;
     let mut set = OutputSet::create(&args.common.out)?;
-    let name = case_name(&p);
+    let name = p.case_name();
     let bar = progress_bar(
         format!("{name} tribology"),
         p.operation.steps_per_revolution,
