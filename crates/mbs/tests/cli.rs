@@ -1,33 +1,10 @@
 //! The `mbs` command: check, run, convert, schema, help, and errors.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Command;
 
-fn mbs(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mbs"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn example(name: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/models")
-        .join(name)
-        .display()
-        .to_string()
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("mbs-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn text(o: &[u8]) -> String {
-    String::from_utf8_lossy(o).into_owned()
-}
+mod support;
+use support::{example, mbs, temp_dir, text};
 
 /// The files in `dir` but its manifest (the record of what the program wrote).
 fn files_in(dir: &Path) -> Vec<String> {

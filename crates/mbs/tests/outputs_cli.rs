@@ -3,35 +3,12 @@
 //! leaves that model's files only; an interrupt leaves the directory as
 //! it was and exits 130 (SIGINT) or 143 (SIGTERM).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::path::Path;
+use std::process::{Command, Stdio};
 use std::time::Duration;
 
-fn mbs(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mbs"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn example(name: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/models")
-        .join(name)
-        .display()
-        .to_string()
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("mbs-outputs-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn text(o: &[u8]) -> String {
-    String::from_utf8_lossy(o).into_owned()
-}
+mod support;
+use support::{example, mbs, temp_dir, text};
 
 /// Every entry of `dir` (hidden ones too) with its bytes.
 fn contents(dir: &Path) -> Vec<(String, Vec<u8>)> {

@@ -2,6 +2,39 @@
 //! in place: each returns its lines, newline-terminated, to be joined.
 #![allow(dead_code)]
 
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+/// Runs the `mbs` command with `args` and waits for it.
+pub fn mbs(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mbs"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// The path of the example model file `name` (`examples/models/`).
+pub fn example(name: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/models")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+/// An empty directory of this test process's own, `name` within it.
+pub fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("mbs-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Bytes of a command's output as text.
+pub fn text(o: &[u8]) -> String {
+    String::from_utf8_lossy(o).into_owned()
+}
+
 /// A body of 1 kg with the principal inertias `inertia` (every axis)
 /// [kg m^2], at the world origin.
 pub fn body(name: &str, inertia: f64) -> String {
