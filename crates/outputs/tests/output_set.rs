@@ -3,24 +3,9 @@
 
 use outputs::files::{write_atomic, OutputSet};
 use std::io::Write;
-use std::path::{Path, PathBuf};
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("outputs-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    dir
-}
-
-/// Every entry of `dir`, hidden ones (temporary directories, the lock, the
-/// manifest) too.
-fn listing(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
-}
+mod support;
+use support::{fresh as scratch, listing};
 
 /// A set's files appear at its commit, not before; a set dropped before
 /// its commit (a failed run) changes nothing; neither leaves a
