@@ -22,13 +22,13 @@ create_exception!(
     ranotor,
     ModelError,
     RanotorError,
-    "A model that cannot be built: an unknown or repeated name, a file that does not fit the schema."
+    "A model that cannot be built: text that is not a model file (TOML/JSON, the schema), a repeated or unknown name in the builder."
 );
 create_exception!(
     ranotor,
     ParameterError,
     ModelError,
-    "A value out of its range (a mass, a tolerance, an expander parameter), or an unknown parameter path."
+    "A value that cannot be right: out of its range, not finite, a field naming no element of the file, an unknown parameter path."
 );
 create_exception!(
     ranotor,
@@ -68,7 +68,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     Ok(())
 }
 
-/// The exception of a solver error.
+/// The class of a solver error, by its variant (every variant named, so
+/// that a new one is a compile error here rather than a guess).
 pub fn multibody_error(e: &MultibodyError, message: String) -> PyErr {
     use MultibodyError as E;
     match e {
@@ -85,8 +86,13 @@ pub fn multibody_error(e: &MultibodyError, message: String) -> PyErr {
         }
         E::RedundantConstraints { .. } => RedundancyError::new_err(message),
         E::StepLimit { .. } | E::IntegrationFailed { .. } => IntegrationError::new_err(message),
+        E::NonFinite { .. }
+        | E::StaleSolution(_)
+        | E::LinearSolver(_)
+        | E::FrictionNotConverged { .. }
+        | E::NoEquilibrium { .. }
+        | E::EquilibriumNotUnique { .. } => SolverError::new_err(message),
         E::Stopped(_) => RanotorError::new_err(message),
-        _ => SolverError::new_err(message),
     }
 }
 
@@ -95,33 +101,18 @@ pub fn mbs_error(e: &MbsError) -> PyErr {
     mbs_error_with(e, e.to_string())
 }
 
+/// The class of a model file's error, by its variant: text that is not a
+/// model file (`Parse`, a format or file that is not one) is a
+/// `ModelError`; a field whose value cannot be right (`Invalid`: out of
+/// range, not finite, or naming no element) a `ParameterError`, which is a
+/// `ModelError` too; an analysis's failure the class of the solver's error.
 fn mbs_error_with(e: &MbsError, message: String) -> PyErr {
     match e {
         MbsError::Parse { .. }
         | MbsError::UnknownFormat { .. }
         | MbsError::Directory { .. }
         | MbsError::TooLarge { .. } => ModelError::new_err(message),
-        MbsError::Invalid { message: m, .. } => {
-            // A name that does not resolve, or is repeated, is the model's
-            // fault; any other value the schema takes but the model cannot
-            // (finite, positive, in range) a parameter's.
-            let naming = [
-                "no ",
-                "unknown",
-                "duplicate",
-                "named",
-                "repeated",
-                "appears",
-            ];
-            if naming
-                .iter()
-                .any(|w| m.starts_with(w) || m.contains(&format!(" {w}")))
-            {
-                ModelError::new_err(message)
-            } else {
-                ParameterError::new_err(message)
-            }
-        }
+        MbsError::Invalid { .. } => ParameterError::new_err(message),
         MbsError::Analysis { source, .. } | MbsError::Check { source, .. } => {
             multibody_error(source, message)
         }
@@ -130,22 +121,29 @@ fn mbs_error_with(e: &MbsError, message: String) -> PyErr {
     }
 }
 
-/// The exception of an expander error.
+/// The class of an expander error, by its variant.
 pub fn expander_error(e: &ExpanderError) -> PyErr {
     let message = e.to_string();
     match e {
-        ExpanderError::Param(_) => ParameterError::new_err(message),
-        ExpanderError::NotDifferentiable { .. } | ExpanderError::UnknownFigure { .. } => {
-            ParameterError::new_err(message)
-        }
+        ExpanderError::Param(_)
+        | ExpanderError::NotDifferentiable { .. }
+        | ExpanderError::UnknownFigure { .. } => ParameterError::new_err(message),
         ExpanderError::Assembly(_) => AssemblyError::new_err(message),
         ExpanderError::Step { source, .. } => multibody_error(source, message),
         ExpanderError::Solver(source) => multibody_error(source, message),
         ExpanderError::Model(source) => mbs_error_with(source, message),
-        ExpanderError::Sweep(SweepError::Vary { .. } | SweepError::UnknownFigure { .. }) => {
-            ParameterError::new_err(message)
-        }
-        _ => RanotorError::new_err(message),
+        ExpanderError::Sweep(s) => match s {
+            SweepError::Vary { .. }
+            | SweepError::Shard { .. }
+            | SweepError::Design(_)
+            | SweepError::UnknownFigure { .. } => ParameterError::new_err(message),
+            SweepError::AllFailed { .. } => SolverError::new_err(message),
+            SweepError::File { .. } | SweepError::Merge(_) => RanotorError::new_err(message),
+        },
+        ExpanderError::Io { .. }
+        | ExpanderError::Stdout(_)
+        | ExpanderError::Output(_)
+        | ExpanderError::Animation(_) => RanotorError::new_err(message),
     }
 }
 

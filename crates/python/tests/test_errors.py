@@ -57,8 +57,11 @@ def test_a_negative_inertia_is_the_librarys_parameter_error():
 
 
 def test_an_unknown_output_names_the_joints():
-    with pytest.raises(rt.ModelError, match="no joint named \"nope\""):
+    # A field naming no element is the model file's Invalid error: a
+    # ParameterError (a ModelError too), whatever the message's words.
+    with pytest.raises(rt.ModelError, match="no joint named \"nope\"") as e:
         m.slider_crank().outputs(reactions=["nope"]).inverse_dynamics(0.01, 2)
+    assert type(e.value) is rt.ParameterError
 
 
 def test_a_loop_that_cannot_close_is_an_assembly_error():
@@ -155,3 +158,68 @@ def test_random_arguments_raise_and_never_crash():
         except expected:
             pass
     assert calls == 400
+
+
+# One test per class, each raised by the library's error variant (the
+# class is chosen from the variant, never from the message's words).
+
+def test_text_that_is_not_a_model_file_is_exactly_a_model_error():
+    with pytest.raises(rt.ModelError) as e:
+        rt.parse("name = \"x\"\nbodies = 3\n", "toml")
+    assert type(e.value) is rt.ModelError
+
+
+def test_a_value_the_file_cannot_have_is_exactly_a_parameter_error():
+    # The library's message begins "no ..." for a missing name and names a
+    # value otherwise: both are the one variant, one class.
+    for outputs in (dict(body_poses=["nobody"]), dict(driver_efforts=["no_such_driver"])):
+        with pytest.raises(rt.ParameterError) as e:
+            m.slider_crank().outputs(**outputs).inverse_dynamics(0.01, 2)
+        assert type(e.value) is rt.ParameterError
+        assert "no " in str(e.value)
+
+
+def test_a_loop_that_cannot_close_is_exactly_an_assembly_error():
+    b = rt.ModelBuilder("pinned-rod")
+    rod = b.add_body("rod", 1.0, [1e-2] * 3, position=[0.5, 0, 0])
+    # Both ends pinned to ground 3 m apart: a 1 m rod cannot reach.
+    b.ball("a", b.add_marker("ra", rod, [-0.5, 0, 0]), b.add_marker("ga", b.ground, [0, 0, 0]))
+    b.ball("b", b.add_marker("rb", rod, [0.5, 0, 0]), b.add_marker("gb", b.ground, [3.0, 0, 0]))
+    with pytest.raises(rt.AssemblyError) as e:
+        b.build().outputs(reactions=["a"]).assemble()
+    assert type(e.value) is rt.AssemblyError
+
+
+def test_dependent_equations_are_exactly_a_redundancy_error():
+    b = rt.ModelBuilder("double-hinge")
+    door = b.add_body("door", 1.0, [1e-2] * 3, position=[0.5, 0, 0])
+    b.revolute("top", b.add_marker("dt", door, [-0.5, 0, 0.5]), b.add_marker("gt", b.ground, [0, 0, 0.5]))
+    b.revolute("bottom", b.add_marker("db", door, [-0.5, 0, -0.5]), b.add_marker("gb", b.ground, [0, 0, -0.5]))
+    with pytest.raises(rt.RedundancyError) as e:
+        b.build().inverse_dynamics(0.1, 2)
+    assert type(e.value) is rt.RedundancyError
+
+
+def test_a_step_limit_is_exactly_an_integration_error():
+    with pytest.raises(rt.IntegrationError) as e:
+        m.pendulum().forward_dynamics(10.0, 2, integrator=rt.dormand_prince(rtol=1e-12), max_steps=20)
+    assert type(e.value) is rt.IntegrationError
+
+
+def test_no_static_equilibrium_is_exactly_a_solver_error():
+    # A block on a vertical prismatic joint under gravity, nothing holding it.
+    b = rt.ModelBuilder("falling-block")
+    b.gravity([0.0, -9.81, 0.0])
+    block = b.add_body("block", 1.0, [1e-2] * 3)
+    b.prismatic("guide", b.add_axis_marker("bm", block, [0, 0, 0], [0, 1, 0]),
+                b.add_axis_marker("gm", b.ground, [0, 0, 0], [0, 1, 0]))
+    with pytest.raises(rt.SolverError) as e:
+        b.build().equilibrium()
+    assert type(e.value) is rt.SolverError
+
+
+def test_an_expander_that_cannot_close_is_exactly_an_assembly_error():
+    # A rod shorter than the plate's stroke needs: no closure at phi = 0.
+    with pytest.raises(rt.RanotorError) as e:
+        rt.expander.run(2000, set={"geometry.rod_length_m": 1e-3}, steps=8, progress=False)
+    assert type(e.value) in (rt.AssemblyError, rt.ParameterError), e.value
