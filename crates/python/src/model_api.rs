@@ -4,7 +4,7 @@
 //! schema, so that a model built in Python and its file are one thing.
 
 use crate::errors::{guard, mbs_error};
-use crate::progress::Watch;
+use crate::progress::{run_stoppable, stop_now, Watch};
 use mbs::{Format, MbsError, ModelFile};
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
@@ -93,7 +93,9 @@ fn model_convert(text: &str, from: &str, to: &str) -> PyResult<String> {
 type AnalysisOut<'py> = (String, String, Vec<String>, Bound<'py, PyAny>, String);
 
 /// Builds a model file's text and runs its analyses (all, or those named
-/// in `only`), in order. `progress(done, total)` is called as rows are made.
+/// in `only`), in order. `progress(done, total)` is called as rows are
+/// made, and every 0.1 s within forward dynamics' steps; Ctrl-C stops the
+/// run there with `KeyboardInterrupt`.
 #[pyfunction]
 #[pyo3(signature = (text, fmt, only=None, progress=None))]
 fn model_run<'py>(
@@ -122,14 +124,16 @@ fn model_run<'py>(
         let watch = Watch::new(progress);
         let (run, watch) = py.detach(move || {
             let watch = RefCell::new(watch);
-            let run = run_file(&file, only.as_deref(), &watch);
+            let run = run_stoppable(|| run_file(&file, only.as_deref(), &watch));
             (run, watch.into_inner())
         });
         let mut watch = watch;
         if let Some(e) = watch.interrupt.0.take() {
             return Err(e);
         }
-        let results = run.map_err(|e| mbs_error(&e))?;
+        let results = run
+            .ok_or_else(|| crate::errors::RanotorError::new_err("the run was stopped"))?
+            .map_err(|e| mbs_error(&e))?;
         watch.tick(1, 1, true);
         if let Some(e) = watch.interrupt.0.take() {
             return Err(e);
@@ -185,8 +189,12 @@ fn run_file(
                 }
                 Ok(())
             },
+            // Called within the integrator's step loop too (every 50 ms):
+            // Ctrl-C stops a run whose output rows are far apart there.
             &mut |done, total| {
-                watch.borrow_mut().tick(done, total, false);
+                if watch.borrow_mut().tick(done, total, false) {
+                    stop_now();
+                }
             },
         )?;
         results.push(mbs::run::AnalysisResult {

@@ -52,3 +52,25 @@ impl Watch {
         false
     }
 }
+
+/// The payload of the unwind that stops a run from a hook that cannot
+/// return an error (the integrator's per-step progress hook): the run's
+/// state is dropped with its stack, and [`run_stoppable`] turns it back
+/// into the held exception. `resume_unwind` runs no panic hook, so nothing
+/// is printed.
+struct Stop;
+
+/// Stops the run now (in a closure run by [`run_stoppable`]).
+pub fn stop_now() -> ! {
+    std::panic::resume_unwind(Box::new(Stop))
+}
+
+/// Runs `f`; `None` when [`stop_now`] stopped it. A real panic goes on
+/// unwinding (to the boundary's guard, which raises it).
+pub fn run_stoppable<T>(f: impl FnOnce() -> T) -> Option<T> {
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)) {
+        Ok(v) => Some(v),
+        Err(payload) if payload.is::<Stop>() => None,
+        Err(payload) => std::panic::resume_unwind(payload),
+    }
+}

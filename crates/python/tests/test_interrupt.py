@@ -8,9 +8,11 @@ import sys
 import textwrap
 import time
 
+import pytest
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
-SCRIPT = textwrap.dedent("""
+SCRIPT_TEMPLATE = textwrap.dedent("""
     import sys, threading, time
     sys.path.insert(0, %r)
     import mechanisms as m
@@ -20,17 +22,24 @@ SCRIPT = textwrap.dedent("""
     threading.Thread(target=lambda: [ticks.append(time.sleep(0.01)) for _ in range(10**6)], daemon=True).start()
     print("started", flush=True)
     try:
-        # About 10^7 fixed steps: minutes of work.
-        m.pendulum().forward_dynamics(1000.0, 100000, integrator=rt.rk4(1e-4), max_steps=10**8, progress=False)
+        # About 10^7 fixed steps: minutes of work; output rows: ROWS.
+        m.pendulum().forward_dynamics(1000.0, ROWS, integrator=rt.rk4(1e-4), max_steps=10**8, progress=False)
     except KeyboardInterrupt:
         print("interrupted", len(ticks), flush=True)
         sys.exit(3)
     print("finished", flush=True)
-""") % HERE
+""")
 
 
-def test_ctrl_c_stops_a_long_simulation_within_a_second():
-    p = subprocess.Popen([sys.executable, "-c", SCRIPT], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+def script(rows):
+    return SCRIPT_TEMPLATE.replace("ROWS", str(rows)) % HERE
+
+
+# 100000 rows: one every 0.01 s of simulated time (100 steps); 1 row: the
+# only output at the end, so Ctrl-C is seen within the steps.
+@pytest.mark.parametrize("rows", [100000, 1])
+def test_ctrl_c_stops_a_long_simulation_within_a_second(rows):
+    p = subprocess.Popen([sys.executable, "-c", script(rows)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         assert p.stdout.readline().strip() == "started"
         time.sleep(2.0)
