@@ -398,8 +398,11 @@ impl Recorder {
         &self.columns
     }
 
-    /// Reads one row from `sol` into `row` (cleared first).
-    fn record(
+    /// Reads one row from `sol` into `row` (cleared first): the columns'
+    /// values, then any the animation reads. Public so that a caller can
+    /// solve at times of its own (a list rather than a grid) and still
+    /// write the file's columns.
+    pub fn record(
         &self,
         sol: &Solution,
         energies: Option<&Energies>,

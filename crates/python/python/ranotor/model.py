@@ -16,7 +16,10 @@ import json
 import math
 import numbers
 import os
+import re
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
 
 from . import _native
 from ._native import ModelError, ParameterError
@@ -615,27 +618,102 @@ class Model:
         return self._run({"type": "assemble", "name": "assemble", "time": _number("time", time),
                           "redundancy": redundancy}, progress)
 
-    def kinematics(self, end: float, steps: int, start: float = 0.0, redundancy: str = "error",
-                   progress: ProgressArg = None) -> Table:
+    def kinematics(self, end: Optional[float] = None, steps: Optional[int] = None, start: float = 0.0,
+                   redundancy: str = "error", progress: ProgressArg = None,
+                   times: Optional[Sequence[float]] = None) -> Table:
         """Positions and velocities of a mechanism its drivers hold, at
-        ``steps + 1`` times from ``start`` to ``end`` [s]."""
+        ``steps + 1`` times from ``start`` to ``end`` [s], or at each of
+        ``times`` (ascending, any spacing; then no ``end`` or ``steps``)."""
+        if times is not None:
+            return self._at("kinematics", times, (end, steps), redundancy, progress)
         return self._run({"type": "kinematics", "name": "kinematics", "time": _grid(start, end, steps),
                           "redundancy": redundancy}, progress)
 
-    def inverse_dynamics(self, end: float, steps: int, start: float = 0.0, redundancy: str = "error",
-                         progress: ProgressArg = None) -> Table:
+    def inverse_dynamics(self, end: Optional[float] = None, steps: Optional[int] = None, start: float = 0.0,
+                         redundancy: str = "error", progress: ProgressArg = None,
+                         times: Optional[Sequence[float]] = None) -> Table:
         """Reactions and driver efforts of a driven mechanism over time
-        (``inverse_dynamics_over_time``), ``steps + 1`` rows."""
+        (``inverse_dynamics_over_time``): ``steps + 1`` rows from ``start``
+        to ``end`` [s], or one row at each of ``times`` (ascending, any
+        spacing; then no ``end`` or ``steps``)."""
+        if times is not None:
+            return self._at("inverse_dynamics", times, (end, steps), redundancy, progress)
         return self._run({"type": "inverse_dynamics", "name": "inverse_dynamics", "time": _grid(start, end, steps),
                           "redundancy": redundancy}, progress)
+
+    def _at(self, kind: str, times: Any, grid: Tuple[Any, Any], redundancy: str, progress: ProgressArg) -> Table:
+        if grid != (None, None):
+            raise TypeError("%s: give either times or end and steps, not both" % kind)
+        t = _times(times)
+        f = self._json_ready()
+        f.pop("plots", None)
+        with progress_for("%s: %s" % (self.name, kind), progress) as p:
+            name, columns, values, facts = _native.model_solve_at(json.dumps(f), "json", kind, t,
+                                                                   _name("redundancy", redundancy), p)
+        return Table(name, kind, columns, values, json.loads(facts))
+
+    def sensitivities(self, parameters: Sequence[Any], times: Sequence[float], redundancy: str = "error",
+                      relative_step: float = 1e-3, progress: ProgressArg = None) -> Tuple[Table, Table]:
+        """Inverse dynamics at ``times`` with the exact derivatives of the
+        outputs (body positions and velocities, world reactions, driver
+        efforts, the kinetic energy) with respect to each parameter: the
+        library's sensitivity analysis (``sensitivity_step``).
+
+        A parameter is a path into the model file's data, elements by name
+        (``"bodies.rod.mass"``, ``"markers.crank_a.position[0]"``,
+        ``"gravity[1]"``, ``"drivers.motor.motion.rate"``), or a tuple
+        ``(name, build, value)`` with ``build(p)`` the :class:`Model` at
+        ``p`` (of the same structure as this one, which is ``build(value)``).
+        What the parameter moves in the model is taken from the models at
+        ``p +- h``, ``p +- 2h`` (``h = relative_step |p|``, or
+        ``relative_step`` at 0; fourth-order differences of the data, not
+        of the motion).
+
+        Returns (the outputs' table, the derivatives' table): columns
+        ``d_<column>_d_<parameter>`` (``.``, ``[``, ``]`` of a path as
+        ``_``) in the column's unit per the parameter's, every parameter
+        for each column, ``time_s`` first."""
+        rel = _number("relative_step", relative_step, positive=True)
+        specs = []
+        for k, spec in enumerate(parameters):
+            if isinstance(spec, str):
+                value = _path_value(self._file, spec)
+                h = rel * abs(value) if value != 0 else rel
+                texts = [json.dumps(_with_path(self._json_ready(), spec, value + d * h)) for d in (-2, -1, 1, 2)]
+                specs.append((spec, texts, h))
+            elif isinstance(spec, tuple) and len(spec) == 3 and callable(spec[1]):
+                name, build, value = spec
+                name = _name("parameters[%d] name" % k, name)
+                value = _number("parameter '%s': value" % name, value)
+                h = rel * abs(value) if value != 0 else rel
+                texts = []
+                for d in (-2, -1, 1, 2):
+                    m = build(value + d * h)
+                    if not isinstance(m, Model):
+                        raise TypeError("parameter '%s': build(p) must return a Model, got %s"
+                                        % (name, type(m).__name__))
+                    texts.append(json.dumps(m._json_ready()))
+                specs.append((name, texts, h))
+            else:
+                raise TypeError("parameters[%d] must be a path or a (name, build, value) tuple, got %s"
+                                % (k, type(spec).__name__))
+        t = _times(times)
+        f = self._json_ready()
+        f.pop("plots", None)
+        with progress_for("%s: sensitivities" % self.name, progress) as p:
+            columns, values, dcolumns, dvalues, facts = _native.model_sensitivities(
+                json.dumps(f), "json", specs, t, _name("redundancy", redundancy), p)
+        facts = json.loads(facts)
+        return (Table("inverse_dynamics", "inverse_dynamics", columns, values, facts),
+                Table("sensitivities", "sensitivities", dcolumns, dvalues, facts))
 
     def forward_dynamics(self, end: float, steps: int, start: float = 0.0, integrator: Optional[Dict[str, Any]] = None,
                          max_step: Optional[float] = None, max_steps: Optional[int] = None,
                          redundancy: str = "error", progress: ProgressArg = None) -> Table:
         """Forward dynamics with ``integrator`` (:func:`rk4`,
         :func:`dormand_prince`, the default, :func:`generalized_alpha`), rows
-        at ``steps + 1`` output times. Ctrl-C stops it at the next row with
-        ``KeyboardInterrupt``."""
+        at ``steps + 1`` output times. Ctrl-C stops it within 0.1 s (between
+        steps, however far apart the rows) with ``KeyboardInterrupt``."""
         a: Dict[str, Any] = {"type": "forward_dynamics", "name": "forward_dynamics", "time": _grid(start, end, steps),
                              "redundancy": redundancy}
         if integrator is not None:
@@ -667,6 +745,74 @@ class Model:
         with progress_for(self.name, progress) as p:
             results = _native.model_run(json.dumps(f), "json", None, p)
         return {n: Table(n, k, c, v, json.loads(facts)) for (n, k, c, v, facts) in results}
+
+
+def _times(times: Any) -> "np.ndarray":
+    """Times as a 1-D float64 array (the library checks their order)."""
+    if isinstance(times, (str, bytes)) or not hasattr(times, "__len__"):
+        raise TypeError("times must be a sequence of numbers, got %s" % type(times).__name__)
+    try:
+        t = np.ascontiguousarray(times, dtype=np.float64)
+    except (TypeError, ValueError) as e:
+        raise TypeError("times must be a sequence of numbers: %s" % e) from None
+    if t.ndim != 1:
+        raise ParameterError("times must be one-dimensional, got shape %s" % (t.shape,))
+    return t
+
+
+def _path_tokens(path: str) -> List[Union[str, int]]:
+    if not isinstance(path, str) or not path:
+        raise TypeError("a parameter path must be a non-empty string, got %r" % (path,))
+    tokens: List[Union[str, int]] = []
+    for part in path.split("."):
+        m = re.fullmatch(r"([^\[\]]+)((?:\[\d+\])*)", part)
+        if m is None:
+            raise ParameterError("parameter `%s`: `%s` is not a name with optional [index]es" % (path, part))
+        tokens.append(m.group(1))
+        tokens.extend(int(i) for i in re.findall(r"\[(\d+)\]", m.group(2)))
+    return tokens
+
+
+def _locate(data: Any, path: str) -> Tuple[Any, Union[str, int]]:
+    """The container and key of ``path`` in a model file's data: keys of
+    tables, [k] indices, and in a list of named elements the element's name."""
+    node, parent, key = data, None, None
+    for tok in _path_tokens(path):
+        if isinstance(tok, int):
+            if not isinstance(node, list) or tok >= len(node):
+                raise ParameterError("parameter `%s`: no index [%d] there" % (path, tok))
+            parent, key = node, tok
+        elif isinstance(node, dict):
+            if tok not in node:
+                raise ParameterError("parameter `%s`: no field `%s`; fields are: %s"
+                                     % (path, tok, ", ".join(sorted(node))))
+            parent, key = node, tok
+        elif isinstance(node, list):
+            found = [i for i, e in enumerate(node) if isinstance(e, dict) and e.get("name") == tok]
+            if not found:
+                names = [e.get("name") for e in node if isinstance(e, dict) and "name" in e]
+                raise ParameterError("parameter `%s`: no element named `%s`; names are: %s"
+                                     % (path, tok, ", ".join(map(str, names))))
+            parent, key = node, found[0]
+        else:
+            raise ParameterError("parameter `%s`: `%s` is a number, not a table or list" % (path, tok))
+        node = parent[key]
+    return parent, key  # type: ignore[return-value]
+
+
+def _path_value(data: Dict[str, Any], path: str) -> float:
+    parent, key = _locate(data, path)
+    v = parent[key]
+    if isinstance(v, bool) or not isinstance(v, numbers.Real):
+        raise ParameterError("parameter `%s` is not a number (%s)" % (path, type(v).__name__))
+    return float(v)
+
+
+def _with_path(data: Dict[str, Any], path: str, value: float) -> Dict[str, Any]:
+    out = copy.deepcopy(data)
+    parent, key = _locate(out, path)
+    parent[key] = value
+    return out
 
 
 def _format_of(path: str) -> str:
