@@ -4,6 +4,7 @@
 //! `RanotorError` ("internal error: ..."), never an abort.
 
 use expander::error::SweepError;
+use expander::study::optimize::OptimizeError;
 use expander::{ExpanderError, ParamError};
 use mbs::MbsError;
 use multibody::MultibodyError;
@@ -144,6 +145,28 @@ pub fn expander_error(e: &ExpanderError) -> PyErr {
         | ExpanderError::Stdout(_)
         | ExpanderError::Output(_)
         | ExpanderError::Animation(_) => RanotorError::new_err(message),
+    }
+}
+
+/// The class of an optimisation's error, by its variant: a problem that
+/// is not well posed (figures, bounds, variables) is a `ParameterError`;
+/// a model that fails at a point, or a minimiser that stops, a
+/// `SolverError`; the expander's own errors their class.
+pub fn optimize_error(e: &OptimizeError) -> PyErr {
+    use OptimizeError as O;
+    let message = e.to_string();
+    match e {
+        O::UnknownFigure { .. }
+        | O::Bounds { .. }
+        | O::NotContinuous(_)
+        | O::Duplicate(_)
+        | O::BoundOutOfLimits { .. }
+        | O::NoEffect(_)
+        | O::NotFinite { .. }
+        | O::Empty(_)
+        | O::NoDerivative(_) => ParameterError::new_err(message),
+        O::ModelFailed { .. } | O::Infeasible(_) | O::Solver(_) => SolverError::new_err(message),
+        O::Model(source) => expander_error(source),
     }
 }
 

@@ -25,12 +25,39 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 }
 
 /// The parameters: `text` (TOML, or the defaults) with `sets` applied.
-fn params_of(text: Option<&str>, sets: &[(String, f64)]) -> PyResult<ExpanderParams> {
+pub(crate) fn params_of(text: Option<&str>, sets: &[(String, f64)]) -> PyResult<ExpanderParams> {
     let base = match text {
         Some(t) => ExpanderParams::from_toml_str(t).map_err(|e| param_error(&e))?,
         None => ExpanderParams::default(),
     };
     base.with_all(sets).map_err(|e| param_error(&e))
+}
+
+/// The parameters of one case, as the command's options make them: `rpm`,
+/// `fill` and `steps` replace the parameters' when given; `no_steam`
+/// removes the filling. Validated.
+pub(crate) fn case_params(
+    text: Option<&str>,
+    sets: &[(String, f64)],
+    rpm: Option<f64>,
+    fill: Option<f64>,
+    no_steam: bool,
+    steps: Option<usize>,
+) -> PyResult<ExpanderParams> {
+    let mut p = params_of(text, sets)?;
+    if let Some(r) = rpm {
+        p.operation.speed_rpm = r;
+    }
+    if no_steam {
+        p.operation.filling_deg = None;
+    } else if let Some(f) = fill {
+        p.operation.filling_deg = Some(f);
+    }
+    if let Some(k) = steps {
+        p.operation.steps_per_revolution = k;
+    }
+    p.validate().map_err(|e| param_error(&e))?;
+    Ok(p)
 }
 
 /// The parameters as TOML text, validated.
@@ -68,7 +95,7 @@ fn expander_parameter_list() -> PyResult<Vec<ParameterRow>> {
 }
 
 /// The run's error, or the interrupt that stopped it.
-fn stopped(watch: &mut Watch, e: ExpanderError) -> PyErr {
+pub(crate) fn stopped(watch: &mut Watch, e: ExpanderError) -> PyErr {
     match watch.interrupt.0.take() {
         Some(i) => i,
         None => expander_error(&e),
@@ -92,19 +119,7 @@ fn expander_run<'py>(
     progress: Option<Py<PyAny>>,
 ) -> PyResult<(String, Vec<String>, Bound<'py, PyAny>, String)> {
     guard(|| {
-        let mut p = params_of(text, &sets)?;
-        if let Some(r) = rpm {
-            p.operation.speed_rpm = r;
-        }
-        if no_steam {
-            p.operation.filling_deg = None;
-        } else if let Some(f) = fill {
-            p.operation.filling_deg = Some(f);
-        }
-        if let Some(k) = steps {
-            p.operation.steps_per_revolution = k;
-        }
-        p.validate().map_err(|e| param_error(&e))?;
+        let p = case_params(text, &sets, rpm, fill, no_steam, steps)?;
         let pistons = p.geometry.piston_count;
         let watch = Watch::new(progress);
         let (run, mut watch) = py.detach(move || {

@@ -14,6 +14,7 @@
 
 mod errors;
 mod expander_api;
+mod expander_studies;
 mod model_api;
 mod progress;
 mod times_api;
@@ -27,6 +28,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     model_api::register(m)?;
     expander_api::register(m)?;
     times_api::register(m)?;
+    expander_studies::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -196,7 +196,7 @@ def test_dependent_equations_are_exactly_a_redundancy_error():
     b.revolute("top", b.add_marker("dt", door, [-0.5, 0, 0.5]), b.add_marker("gt", b.ground, [0, 0, 0.5]))
     b.revolute("bottom", b.add_marker("db", door, [-0.5, 0, -0.5]), b.add_marker("gb", b.ground, [0, 0, -0.5]))
     with pytest.raises(rt.RedundancyError) as e:
-        b.build().inverse_dynamics(0.1, 2)
+        b.build().inverse_dynamics(times=[0.0, 0.1])
     assert type(e.value) is rt.RedundancyError
 
 
@@ -218,8 +218,15 @@ def test_no_static_equilibrium_is_exactly_a_solver_error():
     assert type(e.value) is rt.SolverError
 
 
-def test_an_expander_that_cannot_close_is_exactly_an_assembly_error():
-    # A rod shorter than the plate's stroke needs: no closure at phi = 0.
-    with pytest.raises(rt.RanotorError) as e:
+def test_an_expander_parameter_out_of_range_is_exactly_a_parameter_error():
+    # The expander's Param variant (its validation), naming the path and the limit.
+    with pytest.raises(rt.ParameterError, match="geometry.rod_length_m` = 0.001: must be greater than") as e:
         rt.expander.run(2000, set={"geometry.rod_length_m": 1e-3}, steps=8, progress=False)
-    assert type(e.value) in (rt.AssemblyError, rt.ParameterError), e.value
+    assert type(e.value) is rt.ParameterError
+
+
+def test_an_optimisation_that_is_not_well_posed_is_exactly_a_parameter_error():
+    with pytest.raises(rt.ParameterError) as e:
+        rt.expander.optimize("shaft_bearing_moment_peak_nm", {"bodies.counterweights[0].mass_kg": (0, 2)},
+                             rpm=6000, no_steam=True, steps=8, progress=False)
+    assert type(e.value) is rt.ParameterError

@@ -3,10 +3,12 @@
 * :class:`ModelBuilder` builds a mechanism (bodies, markers, every joint kind,
   drivers, forces, friction) into a :class:`Model`, which is a model file
   (``Model.to_text()``, :func:`load`) and runs the library's analyses:
-  assembly, kinematics, inverse dynamics, forward dynamics, equilibrium,
-  modes. Each returns a :class:`Table` (numpy, the CSV's column names).
+  assembly, kinematics and inverse dynamics (over a grid or a list of
+  times), sensitivities, forward dynamics, equilibrium, modes. Each returns
+  a :class:`Table` (numpy, the CSV's column names).
 * :mod:`ranotor.expander`: the Ranotor steam expander (a revolution, the
-  paper's cases, sweeps).
+  paper's cases, sweeps, sensitivities, tribology, free running,
+  optimisation).
 
 Errors are :class:`RanotorError` s: :class:`ModelError`,
 :class:`ParameterError`, :class:`AssemblyError`, :class:`RedundancyError`,

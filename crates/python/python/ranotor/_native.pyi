@@ -44,3 +44,62 @@ def expander_sweep(
     threads: Optional[int] = ...,
     progress: Progress = ...,
 ) -> Tuple[List[str], List[Tuple[int, List[float], List[Optional[float]], Optional[str]]]]: ...
+def model_solve_at(
+    text: str,
+    fmt: str,
+    kind: str,
+    times: npt.NDArray[np.float64],
+    redundancy: str = ...,
+    progress: Progress = ...,
+) -> Tuple[str, List[str], npt.NDArray[np.float64], str]: ...
+def model_sensitivities(
+    text: str,
+    fmt: str,
+    parameters: Sequence[Tuple[str, Sequence[str], float]],
+    times: npt.NDArray[np.float64],
+    redundancy: str = ...,
+    progress: Progress = ...,
+) -> Tuple[List[str], npt.NDArray[np.float64], List[str], npt.NDArray[np.float64], str]: ...
+def expander_sensitivity(
+    text: Optional[str] = ...,
+    sets: Sequence[Tuple[str, float]] = ...,
+    rpm: Optional[float] = ...,
+    fill: Optional[float] = ...,
+    no_steam: bool = ...,
+    steps: Optional[int] = ...,
+    wrt: Optional[Sequence[str]] = ...,
+    tornado: Optional[str] = ...,
+    progress: Progress = ...,
+) -> Tuple[List[Tuple[str, List[str], npt.NDArray[np.float64]]], str]: ...
+def expander_tribology(
+    text: Optional[str] = ...,
+    sets: Sequence[Tuple[str, float]] = ...,
+    rpm: Optional[float] = ...,
+    fill: Optional[float] = ...,
+    no_steam: bool = ...,
+    steps: Optional[int] = ...,
+    progress: Progress = ...,
+) -> Tuple[List[Tuple[str, List[str], npt.NDArray[np.float64]]], str]: ...
+def expander_free(
+    text: Optional[str] = ...,
+    sets: Sequence[Tuple[str, float]] = ...,
+    fill: Optional[float] = ...,
+    start_rpm: Optional[float] = ...,
+    revolutions: Optional[int] = ...,
+    progress: Progress = ...,
+) -> Tuple[str, List[str], npt.NDArray[np.float64], str]: ...
+def expander_optimize(
+    minimize: Sequence[Tuple[str, float, bool]],
+    vary: Sequence[Tuple[str, float, float]],
+    text: Optional[str] = ...,
+    sets: Sequence[Tuple[str, float]] = ...,
+    rpm: Optional[float] = ...,
+    fill: Optional[float] = ...,
+    no_steam: bool = ...,
+    steps: Optional[int] = ...,
+    limits: Sequence[Tuple[str, str, float]] = ...,
+    counterweights: int = ...,
+    max_iterations: int = ...,
+    gradient: str = ...,
+    progress: Progress = ...,
+) -> Tuple[str, List[Tuple[int, int, float, float, List[float]]], str]: ...
