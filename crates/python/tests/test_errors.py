@@ -160,6 +160,29 @@ def test_random_arguments_raise_and_never_crash():
     assert calls == 400
 
 
+def test_random_arguments_to_the_listed_times_and_studies_never_crash():
+    rng = random.Random(20261226)
+    expected = (TypeError, ValueError, KeyError, rt.RanotorError, OverflowError)
+    model = m.slider_crank().outputs(body_poses=["slider"])
+    paths = ["bodies.rod.mass", "gravity", "bodies", "", "a.b[3]", "markers.o.position[7]"]
+    for _ in range(60):
+        calls = [
+            lambda: model.inverse_dynamics(times=rng.choice(WEIRD)),
+            lambda: model.kinematics(rng.choice(WEIRD + [None]), rng.choice(WEIRD + [None]), times=rng.choice(WEIRD)),
+            lambda: model.sensitivities([rng.choice(WEIRD + paths)], rng.choice(WEIRD)),
+            lambda: model.sensitivities([("p", rng.choice(WEIRD), rng.choice(WEIRD))], [0.0, 0.01]),
+            lambda: rt.expander.sensitivity(rng.choice(WEIRD), 45, steps=8, wrt=rng.choice(WEIRD + paths),
+                                            progress=False),
+            lambda: rt.expander.free(rng.choice(WEIRD), revolutions=rng.choice(WEIRD), progress=False),
+            lambda: rt.expander.optimize(rng.choice(WEIRD + ["steam_work_j"]), rng.choice(WEIRD + [{"x": (0, 1)}]),
+                                         steps=8, max_iterations=1, progress=False),
+        ]
+        try:
+            rng.choice(calls)()
+        except expected:
+            pass
+
+
 # One test per class, each raised by the library's error variant (the
 # class is chosen from the variant, never from the message's words).
 

@@ -29,7 +29,7 @@ def unit_of(column):
     return next(u for u in UNITS if column.endswith(u))
 
 
-def check_against_differences(model, derivatives, name, at):
+def check_against_differences(values, derivatives, name, at):
     """Each derivative column of parameter `name` against the central
     difference (f(p + h) - f(p - h)) / 2h of the runs `at(p +- h)`, h = 1e-4
     of p: truncation h^2 f''' ~ 1e-8 and assembly noise (1e-10 of the size
@@ -39,8 +39,8 @@ def check_against_differences(model, derivatives, name, at):
     plus, minus, h = at(+1), at(-1), at(0)
     p = max(abs(at(None)), 1e-3)
     kind = {}
-    for c in model.columns[1:]:
-        kind[unit_of(c)] = max(kind.get(unit_of(c), 0.0), np.max(np.abs(model[c])) / p)
+    for c in values.columns[1:]:
+        kind[unit_of(c)] = max(kind.get(unit_of(c), 0.0), np.max(np.abs(values[c])) / p)
     checked = 0
     for c in derivatives.columns[1:]:
         if not c.endswith("_d_" + slug(name)):
