@@ -6,8 +6,8 @@
 //! `f64` ([`crate::number::num`]: `0.1`, `-3.0000000000000004`, `1e-300`),
 //! so that a table holds exactly the values computed, and no more digits.
 //!
-//! Tables of a run are files of its [`OutputSet`](crate::files::OutputSet)
-//! ([`OutputSet::table`](crate::files::OutputSet::table)), so they appear
+//! Tables of a run are files of its `OutputSet` (`OutputSet::table`, in
+//! the `files` module above this one), so they appear
 //! whole at the commit or not at all. The column names follow one
 //! convention, written in `docs/columns.md`.
 

@@ -72,7 +72,7 @@ impl Counterweight {
             ensure(v >= 0.0, &path(field), v, "at least 0")
         };
         non_negative("mass_kg", self.mass_kg)?;
-        let heaviest = super::bodies::MASS_RANGE_KG.1;
+        let heaviest = super::MASS_RANGE_KG.1;
         let limit = "at most 1e12 kg (heavier, the solver's matrix mixes scales that \
                      double precision cannot resolve)";
         ensure(
@@ -107,7 +107,7 @@ impl Counterweight {
             non_negative(&format!("inertia_kgm2[{i}]"), ji)?;
             let limit = "at most 1e9 kg m^2 (larger, the solver's matrix mixes scales that \
                          double precision cannot resolve)";
-            let largest = super::bodies::MAX_INERTIA_KGM2;
+            let largest = super::MAX_INERTIA_KGM2;
             ensure(
                 ji <= largest,
                 &path(&format!("inertia_kgm2[{i}]")),

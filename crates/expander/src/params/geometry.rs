@@ -1,10 +1,9 @@
 //! `[geometry]`: the mechanism's dimensions (the paper's Fig. 4 and section 4.2).
 //! The derived quantities (y_cyl resolved, rod offset, stroke, ...) are in
-//! [`crate::geometry::ExpanderGeometry`].
+//! `expander::geometry::ExpanderGeometry`, which is made from these.
 
 use super::{ensure, finite, positive};
 use crate::error::{short_number, ParamError};
-use crate::geometry::ExpanderGeometry;
 use serde::{Deserialize, Serialize};
 
 /// Upper limit of `geometry.piston_count`.
@@ -68,8 +67,14 @@ impl GeometryParams {
         self.tilt_deg.to_radians()
     }
 
-    /// Checks every limit (errors name the TOML path).
-    pub fn validate(&self) -> Result<(), ParamError> {
+    /// Checks every limit (errors name the TOML path). `max_rod_offset_m`
+    /// gives the rod's largest lateral offset over a revolution for these
+    /// dimensions (`ExpanderGeometry::max_rod_offset_m`, a derived quantity
+    /// of the layer above), which the rod must exceed.
+    pub fn validate(
+        &self,
+        max_rod_offset_m: impl FnOnce(&GeometryParams) -> f64,
+    ) -> Result<(), ParamError> {
         let g = self;
         for (name, v) in [
             ("geometry.rod_length_m", g.rod_length_m),
@@ -110,7 +115,7 @@ impl GeometryParams {
             short_number(longest, 12)
         );
         ensure(l <= longest, "geometry.rod_length_m", l, limit)?;
-        let offset = ExpanderGeometry::new(g).max_rod_offset_m();
+        let offset = max_rod_offset_m(g);
         let limit = format!(
             "greater than the rod's largest lateral offset {} m \
              (d = R (1 - cos alpha) / 2 plus |y_cyl - R (1 + cos alpha) / 2|)",

@@ -33,7 +33,6 @@ mod steam;
 mod tribology;
 
 pub use bodies::{BodyParams, RigidBodyParams};
-pub use bodies::{MASS_RANGE_KG, MAX_INERTIA_KGM2};
 pub use counterweight::{Counterweight, MAX_COUNTERWEIGHTS};
 pub use free_running::{BrakeLaw, FreeRunningIntegrator, FreeRunningParams};
 pub mod resolved;
@@ -49,6 +48,20 @@ pub use tribology::{
 };
 
 pub use crate::error::ParamError;
+
+/// Body masses \[kg\]: twelve decades either side of the paper's (0.4 to
+/// 1.6 kg), the mass ratios the scaling tests hold to the paper's checks
+/// (pistons 1e-12 and 1e12 times their mass); a piston of 1e15 kg or a
+/// shaft of 1e-15 kg already stops the position assembly converging: the
+/// KKT matrix then mixes scales that double precision cannot resolve.
+pub const MASS_RANGE_KG: (f64, f64) = (1e-13, 1e12);
+
+/// The largest principal moment of inertia \[kg m^2\]: the paper's are
+/// 3e-5 to 2e-2; a plate or rod of 1e12 kg m^2 stops the position assembly
+/// converging. No lower limit but 0: pistons of 1e-12 times their inertia
+/// (9.3e-17) pass the scaling tests, while a shaft's fails near 1e-16 at
+/// some speeds; such a failure names the shaft angle and the joints.
+pub const MAX_INERTIA_KGM2: f64 = 1e9;
 use crate::geometry::ExpanderGeometry;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -113,7 +126,8 @@ impl ExpanderParams {
         for (name, body) in self.bodies.named() {
             body.validate(name)?;
         }
-        self.geometry.validate()?;
+        self.geometry
+            .validate(|g| resolved::ExpanderGeometry::new(g).max_rod_offset_m())?;
         let reach = self.geometry.rod_length_m + self.geometry.plate_radius_m;
         let count = self.bodies.counterweights.len();
         ensure(

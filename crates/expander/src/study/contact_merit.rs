@@ -1,6 +1,6 @@
 //! The tribology's figures of merit for design studies, in the form of
 //! [`crate::study::Figure`], so that a study lists them with the
-//! revolution's other figures ([`crate::study::figures_of_merit`]).
+//! revolution's other figures (`figures_of_merit`).
 //!
 //! They go through each interface's friction law (end loads, the ball's
 //! load direction), not through one signal of the step record, so they

@@ -6,6 +6,7 @@
 //! revolution's.
 
 pub mod contact_merit;
+pub mod figure;
 pub mod gradient;
 pub mod harmonic;
 pub mod merit;

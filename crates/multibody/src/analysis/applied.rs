@@ -8,7 +8,7 @@
 
 use crate::force::{Force, ForceAt, ForceInput, LawScalar};
 use crate::kinematics::{BodyKin, MarkerKin};
-use crate::math::{Real, V3};
+use crate::math::{Real, Vec3, V3};
 use crate::model::{Model, MAX_CONSTRAINT_MARKERS};
 use crate::state::State;
 
@@ -79,5 +79,56 @@ pub(crate) fn evaluate_force<S: LawScalar>(
             w.torque_w
         };
         apply(k, frame, w.force_w, torque_w);
+    }
+}
+
+/// Accumulates the applied generalised forces into `q` (6 per body: world force
+/// at the centre of mass, body-frame torque) including gravity and the
+/// gyroscopic term -w x J w. `kin` must be the bodies' kinematics at `state`.
+pub(crate) fn generalized_forces(
+    model: &Model,
+    state: &State,
+    kin: &[BodyKin<f64>],
+    q: &mut [f64],
+) {
+    let g = model.gravity_w();
+    let apply = |q: &mut [f64], k: usize, f: Vec3, torque_w: Vec3| {
+        let tb = kin[k].rot_wb.transpose() * torque_w;
+        for a in 0..3 {
+            q[6 * k + a] += f[a];
+            q[6 * k + 3 + a] += tb[a];
+        }
+    };
+    for (k, b) in model.bodies().iter().enumerate() {
+        let w = state.angular_velocity_b[k];
+        let gyro = -w.cross(&(b.inertia_b * w));
+        let f = b.mass * g;
+        q[6 * k..6 * k + 6].copy_from_slice(&[f.x, f.y, f.z, gyro.x, gyro.y, gyro.z]);
+    }
+    let mut frames = [MarkerKin {
+        body: BodyKin::GROUND,
+        arm_w: Vec3::zeros(),
+        point_w: Vec3::zeros(),
+        rot_wm: crate::math::Mat3::identity(),
+    }; MAX_CONSTRAINT_MARKERS];
+    let body = |k: Option<usize>| k.map_or(BodyKin::GROUND, |k| kin[k]);
+    for force in model.forces() {
+        let markers = force.law.markers();
+        for (slot, id) in frames.iter_mut().zip(markers) {
+            let m = &model.markers[id.index()];
+            *slot = MarkerKin::new(body(m.body.moving()), &m.position_b, &m.rot_bm_matrix);
+        }
+        for (slot, b) in frames[markers.len()..].iter_mut().zip(force.law.bodies()) {
+            *slot = body_site(body(b.moving()));
+        }
+        evaluate_force(
+            model,
+            state,
+            force,
+            &frames,
+            state.time,
+            &model.force_params[force.params.clone()],
+            |k, _, f, torque_w| apply(q, k, f, torque_w),
+        );
     }
 }

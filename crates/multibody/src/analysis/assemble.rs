@@ -154,6 +154,12 @@ fn non_finite(model: &Model, state: &State, ws: &Workspace, what: &'static str) 
     }
 }
 
+/// The assembly of a nearby configuration in the rank test
+/// ([`super::singular`]): with the default options.
+pub(crate) fn probe(model: &Model, state: &mut State, ws: &mut Workspace) -> Result<()> {
+    assemble(model, state, ws, &AssemblyOptions::default()).map(|_| ())
+}
+
 /// Assembles the mechanism at `state.time`: moves the poses of `state` onto the
 /// constraints. Leaves the workspace factorised at the final configuration.
 pub fn assemble(
@@ -239,7 +245,7 @@ pub fn assemble(
     // The rows were just evaluated at this configuration: fill and factorise.
     let dropped_before = ws.rows.dropped_count();
     let policy = ws.redundancy();
-    factorize_checked(model, state, ws, policy, Analysis::Assembly)?;
+    factorize_checked(model, state, ws, policy, Analysis::Assembly, probe)?;
     let dropped_now = ws.rows.dropped_count();
     Ok(AssemblyReport {
         iterations,

@@ -1,10 +1,9 @@
 //! The step limit of a simulation: a run whose steps are too small to reach
-//! its last output time within [`ForwardOptions::max_steps`] stops early,
+//! its last output time within its limit of steps (`ForwardOptions::max_steps`) stops early,
 //! naming the time reached and the step, instead of running for hours (a
 //! speed of 1e12 rad/s, a self-locking friction coefficient, a fixed step
 //! of 1e-12 s or an end time of 1e300 s).
 
-use super::forward::{ForwardOptions, Integrator};
 use crate::error::{MultibodyError, Result};
 
 /// Steps taken against the limit.
@@ -17,31 +16,22 @@ pub(crate) struct StepBudget {
 }
 
 impl StepBudget {
-    /// The budget of a run from `start` to `end`; an error up front when a
-    /// fixed step cannot reach the end within the limit.
-    pub(crate) fn new(options: &ForwardOptions, start: f64, end: f64) -> Result<Self> {
+    /// The budget of a run from `start` to `end` of at most `limit` steps;
+    /// an error up front when a fixed step `fixed_step` cannot reach the end
+    /// within the limit.
+    pub(crate) fn new(limit: usize, fixed_step: Option<f64>, start: f64, end: f64) -> Result<Self> {
         let end = end.max(start);
         let budget = StepBudget {
             start,
             end,
-            limit: options.max_steps,
+            limit,
             // The mean step of the first steps can be far below the rest's
             // (a transient), so the projection waits for a thousandth of the
             // limit (10 000 steps by default).
-            judge_after: (options.max_steps / 1000).max(100),
+            judge_after: (limit / 1000).max(100),
             taken: 0,
         };
-        let fixed = match options.integrator {
-            Integrator::Rk4 { step } => Some(step),
-            Integrator::GeneralizedAlpha {
-                step,
-                error_control: None,
-                ..
-            } => Some(step),
-            _ => None,
-        };
-        if let Some(h) = fixed {
-            let h = h.min(options.max_step);
+        if let Some(h) = fixed_step {
             let needed = (end - start) / h;
             if needed > budget.limit as f64 {
                 return Err(budget.exceeded(start, h, needed));

@@ -1,7 +1,7 @@
 //! Where a non-finite number came from: the first body, force element or
 //! equation whose data are not finite, named (error paths only; allocates).
 
-use super::dynamics::generalized_forces;
+use super::applied::generalized_forces;
 use crate::math::finite3;
 use crate::model::Model;
 use crate::state::State;

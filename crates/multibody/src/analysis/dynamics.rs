@@ -1,18 +1,15 @@
 //! Velocity projection, applied forces and inverse dynamics (accelerations and
 //! multipliers), all with the factorisation of the current configuration.
 
-use super::applied::{body_site, evaluate_force};
+pub(crate) use super::applied::generalized_forces;
 use super::assemble::check_objects;
 use super::evaluate::{evaluate_rates, motion_fingerprint};
-pub(crate) use super::rank::ensure_factorized;
 use super::solution::Solution;
 use crate::error::{Analysis, MultibodyError, Result};
-use crate::kinematics::{BodyKin, MarkerKin};
 use crate::math::Vec3;
 use crate::model::Model;
-use crate::model::MAX_CONSTRAINT_MARKERS;
 use crate::state::State;
-use crate::workspace::Workspace;
+use crate::workspace::{RedundancyPolicy, Workspace};
 
 /// Options of inverse dynamics (and of the velocity projection). None at
 /// present: the redundancy policy is the workspace's
@@ -21,6 +18,26 @@ use crate::workspace::Workspace;
 #[derive(Debug, Clone, Copy, Default)]
 #[non_exhaustive]
 pub struct InverseDynamicsOptions {}
+
+/// Makes sure the factorisation belongs to `state` and to the policy (as
+/// [`super::rank::ensure_factorized`], whose rank test assembles a nearby
+/// configuration with [`super::assemble::probe`]).
+pub(crate) fn ensure_factorized(
+    model: &Model,
+    state: &State,
+    ws: &mut Workspace,
+    redundancy: RedundancyPolicy,
+    analysis: Analysis,
+) -> Result<()> {
+    super::rank::ensure_factorized(
+        model,
+        state,
+        ws,
+        redundancy,
+        analysis,
+        super::assemble::probe,
+    )
+}
 
 /// Checks that `state` and `ws` belong to `model` and makes sure the
 /// factorisation is that of `state` under the options' policy: what the
@@ -83,57 +100,6 @@ pub(crate) fn project_velocities_factorized(
     Ok(())
 }
 
-/// Accumulates the applied generalised forces into `q` (6 per body: world force
-/// at the centre of mass, body-frame torque) including gravity and the
-/// gyroscopic term -w x J w. `kin` must be the bodies' kinematics at `state`.
-pub(crate) fn generalized_forces(
-    model: &Model,
-    state: &State,
-    kin: &[BodyKin<f64>],
-    q: &mut [f64],
-) {
-    let g = model.gravity_w();
-    let apply = |q: &mut [f64], k: usize, f: Vec3, torque_w: Vec3| {
-        let tb = kin[k].rot_wb.transpose() * torque_w;
-        for a in 0..3 {
-            q[6 * k + a] += f[a];
-            q[6 * k + 3 + a] += tb[a];
-        }
-    };
-    for (k, b) in model.bodies().iter().enumerate() {
-        let w = state.angular_velocity_b[k];
-        let gyro = -w.cross(&(b.inertia_b * w));
-        let f = b.mass * g;
-        q[6 * k..6 * k + 6].copy_from_slice(&[f.x, f.y, f.z, gyro.x, gyro.y, gyro.z]);
-    }
-    let mut frames = [MarkerKin {
-        body: BodyKin::GROUND,
-        arm_w: Vec3::zeros(),
-        point_w: Vec3::zeros(),
-        rot_wm: crate::math::Mat3::identity(),
-    }; MAX_CONSTRAINT_MARKERS];
-    let body = |k: Option<usize>| k.map_or(BodyKin::GROUND, |k| kin[k]);
-    for force in model.forces() {
-        let markers = force.law.markers();
-        for (slot, id) in frames.iter_mut().zip(markers) {
-            let m = &model.markers[id.index()];
-            *slot = MarkerKin::new(body(m.body.moving()), &m.position_b, &m.rot_bm_matrix);
-        }
-        for (slot, b) in frames[markers.len()..].iter_mut().zip(force.law.bodies()) {
-            *slot = body_site(body(b.moving()));
-        }
-        evaluate_force(
-            model,
-            state,
-            force,
-            &frames,
-            state.time,
-            &model.force_params[force.params.clone()],
-            |k, _, f, torque_w| apply(q, k, f, torque_w),
-        );
-    }
-}
-
 /// Inverse dynamics at the current state (positions and velocities
 /// consistent): solves [M G^T; G 0][nu_dot; lambda] = [Q; gamma], stores the
 /// accelerations in `state`, and returns the solution, from which
@@ -146,14 +112,14 @@ pub fn inverse_dynamics<'a>(
 ) -> Result<Solution<'a>> {
     factorize_for_inverse_dynamics(model, state, ws, options)?;
     inverse_dynamics_factorized(model, state, ws)?;
-    super::solution::compute_null_vectors(model, ws);
+    super::rank::compute_null_vectors(model, ws);
     Ok(Solution::new(model, state, ws, None))
 }
 
 /// [`inverse_dynamics`] when the workspace is known to be factorised at
 /// `state`, without the null directions of the dependent rows (one solve
 /// each): an integrator's stages need none, the solutions handed to a
-/// caller do ([`super::solution::compute_null_vectors`]).
+/// caller do ([`super::rank::compute_null_vectors`]).
 pub(crate) fn inverse_dynamics_factorized(
     model: &Model,
     state: &mut State,

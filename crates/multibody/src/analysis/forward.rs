@@ -2,7 +2,8 @@
 //! (accelerations from the KKT system at every stage) on the Lie group of body
 //! poses, with projection of positions and velocities back onto the
 //! constraints after every step; or, for stiff mechanisms, the implicit
-//! generalized-alpha method of [`super::implicit`].
+//! generalized-alpha method of the `implicit` module, which shares this
+//! module's options, step control and dense output.
 //!
 //! Each body's rotation within a step is a body-frame rotation vector theta,
 //! q = q0 exp(theta), with theta' = J_r(theta)^-1 w (Runge-Kutta-Munthe-Kaas),
@@ -11,9 +12,7 @@
 //! velocities projected (kinetic-energy norm), which removes the drift of the
 //! index-1 formulation without changing the order.
 
-use super::assemble::{
-    assemble, check_objects, AssemblyOptions, LengthTolerance, RedundancyPolicy,
-};
+use super::assemble::{assemble, AssemblyOptions, LengthTolerance, RedundancyPolicy};
 use super::budget::StepBudget;
 use super::dynamics::{
     ensure_factorized, inverse_dynamics_factorized, project_velocities_factorized,
@@ -157,6 +156,23 @@ pub struct ForwardOptions {
 /// The default of [`ForwardOptions::max_steps`]: about five minutes of a
 /// small mechanism's steps.
 pub const DEFAULT_MAX_STEPS: usize = 10_000_000;
+
+impl ForwardOptions {
+    /// The step of a fixed-step integrator, at most `max_step`; `None` for
+    /// one that controls its error.
+    pub(crate) fn fixed_step(&self) -> Option<f64> {
+        let fixed = match self.integrator {
+            Integrator::Rk4 { step } => Some(step),
+            Integrator::GeneralizedAlpha {
+                step,
+                error_control: None,
+                ..
+            } => Some(step),
+            _ => None,
+        };
+        fixed.map(|h| h.min(self.max_step))
+    }
+}
 
 impl Default for ForwardOptions {
     fn default() -> Self {
@@ -753,7 +769,7 @@ impl OutputTimes for Vec<f64> {
 
 /// Output times of any kind (a slice too) behind one `dyn` type, so that
 /// the integrators are compiled once.
-struct ByRef<'a, T: ?Sized>(&'a T);
+pub(crate) struct ByRef<'a, T: ?Sized>(pub(crate) &'a T);
 
 impl<T: OutputTimes + ?Sized> OutputTimes for ByRef<'_, T> {
     fn count(&self) -> usize {
@@ -803,71 +819,18 @@ pub(crate) fn step_toward_output(h: f64, left: f64, error_control: bool) -> f64 
     }
 }
 
-/// Integrates from `state.time` through every time of `output_times` (ascending,
-/// not before the start). `on_output(solution, energies)` is called at each
-/// output time (and after every internal step if `record_internal_steps`),
-/// with positions and velocities on the constraints and accelerations,
-/// reactions and driver efforts solved. The output times do not constrain
-/// the steps (only the last step ends on the last time): an output inside
-/// a step is the method's continuous extension there, projected onto the
-/// constraints and solved in a workspace of its own, so that the steps
-/// are the same whatever the outputs (`docs/dynamics.md`).
-///
-/// The callback returns a `Result`, so that it can read reactions with
-/// `?`; an error stops the run at once and is what the run returns (a value
-/// of the caller's own goes in [`MultibodyError::Stopped`]). A callback that
-/// cannot fail still says so:
-///
-/// ```compile_fail
-/// use multibody::analysis::{simulate, ForwardOptions};
-/// fn run(m: &multibody::Model, s: &mut multibody::State, w: &mut multibody::Workspace) {
-///     let _ = simulate(m, s, w, &ForwardOptions::default(), &[1.0], |_, _| {});
-/// }
-/// ```
-pub fn simulate<T: OutputTimes + ?Sized>(
+/// The explicit integrators' run ([`Integrator::Rk4`],
+/// [`Integrator::DormandPrince`]) of `simulate_with_progress`, once the
+/// objects are checked.
+pub(crate) fn simulate_explicit(
     model: &Model,
     state: &mut State,
     ws: &mut Workspace,
     options: &ForwardOptions,
-    output_times: &T,
-    on_output: impl FnMut(&Solution, &Energies) -> Result<()>,
-) -> Result<ForwardReport> {
-    simulate_with_progress(
-        model,
-        state,
-        ws,
-        options,
-        output_times,
-        on_output,
-        &mut |_| {},
-    )
-}
-
-/// [`simulate`], with `on_step(t)` called at the start of every step
-/// attempted from the time `t` reached, so that a caller can show the
-/// progress of a run whose output times are far apart.
-pub fn simulate_with_progress<T: OutputTimes + ?Sized>(
-    model: &Model,
-    state: &mut State,
-    ws: &mut Workspace,
-    options: &ForwardOptions,
-    output_times: &T,
+    output_times: &dyn OutputTimes,
     mut on_output: impl FnMut(&Solution, &Energies) -> Result<()>,
     on_step: &mut dyn FnMut(f64),
 ) -> Result<ForwardReport> {
-    check_objects(model, state, ws)?;
-    let output_times: &dyn OutputTimes = &ByRef(output_times);
-    if let Integrator::GeneralizedAlpha { .. } = options.integrator {
-        return super::implicit::simulate_implicit(
-            model,
-            state,
-            ws,
-            options,
-            output_times,
-            &mut on_output,
-            on_step,
-        );
-    }
     let stats0 = ws.kkt.stats();
     let mut report = ForwardReport::starting();
     let start = consistent_start(model, state, ws, options)?;
@@ -891,13 +854,13 @@ pub fn simulate_with_progress<T: OutputTimes + ?Sized>(
     let mut out_state = state.clone();
     let mut out_ws: Option<Workspace> = None;
     let mut memory0 = state.memory.clone();
-    let mut budget = StepBudget::new(options, state.time, t_end)?;
+    let mut budget = StepBudget::new(options.max_steps, options.fixed_step(), state.time, t_end)?;
     let mut out_iter = (0..output_times.count())
         .map(|k| output_times.time(k))
         .peekable();
     while let Some(&t_out) = out_iter.peek() {
         if at_output(t_out, state.time) {
-            super::solution::prepare_report(model, ws);
+            super::rank::prepare_report(model, ws);
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),
@@ -1033,7 +996,7 @@ pub fn simulate_with_progress<T: OutputTimes + ?Sized>(
             for (w, d) in w.iter_mut().zip(dw) {
                 *w += d;
             }
-            super::solution::prepare_report(model, ows);
+            super::rank::prepare_report(model, ows);
             on_output(
                 &Solution::new(model, &out_state, ows, None),
                 &energies(model, &out_state, w),
@@ -1055,7 +1018,7 @@ pub fn simulate_with_progress<T: OutputTimes + ?Sized>(
         if options.record_internal_steps
             && out_iter.peek().is_some_and(|&t| !at_output(t, state.time))
         {
-            super::solution::prepare_report(model, ws);
+            super::rank::prepare_report(model, ws);
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),

@@ -718,7 +718,7 @@ fn output_state(model: &Model, state: &mut State, ws: &mut Workspace, work: &Sta
     inverse_dynamics_factorized(model, state, ws)
 }
 
-/// [`super::simulate`] with [`Integrator::GeneralizedAlpha`]. The output
+/// `simulate` with [`Integrator::GeneralizedAlpha`]. The output
 /// callback is taken by reference, so that the integrator is compiled once
 /// rather than once for every caller's closure.
 pub(crate) fn simulate_implicit(
@@ -771,14 +771,14 @@ pub(crate) fn simulate_implicit(
     let mut out_state = state.clone();
     let mut out_ws: Option<Workspace> = None;
     let mut h = step;
-    let mut budget = StepBudget::new(options, ga.t0, t_end)?;
+    let mut budget = StepBudget::new(options.max_steps, options.fixed_step(), ga.t0, t_end)?;
     let mut out_iter = (0..output_times.count())
         .map(|k| output_times.time(k))
         .peekable();
     while let Some(&t_out) = out_iter.peek() {
         if at_output(t_out, ga.t0) {
             output_state(model, state, ws, &ga.work)?;
-            super::solution::prepare_report(model, ws);
+            super::rank::prepare_report(model, ws);
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),
@@ -898,7 +898,7 @@ pub(crate) fn simulate_implicit(
             for (i, w) in w.iter_mut().enumerate() {
                 *w += hermite(s, h_try, 0.0, power0[i], works[i] - works0[i], power1[i]);
             }
-            super::solution::prepare_report(model, ows);
+            super::rank::prepare_report(model, ows);
             on_output(
                 &Solution::new(model, &out_state, ows, None),
                 &energies(model, &out_state, w),
@@ -917,7 +917,7 @@ pub(crate) fn simulate_implicit(
         }
         if options.record_internal_steps && out_iter.peek().is_some_and(|&t| !at_output(t, ga.t0)) {
             output_state(model, state, ws, &ga.work)?;
-            super::solution::prepare_report(model, ws);
+            super::rank::prepare_report(model, ws);
             on_output(
                 &Solution::new(model, state, ws, None),
                 &energies(model, state, works),

@@ -566,7 +566,7 @@ fn measure_matrix(
 
 /// The linear model of the mechanism about `state` (positions on the
 /// constraints, velocities consistent; an equilibrium from
-/// [`super::equilibrium`] at rest). Inverse dynamics is solved at a copy
+/// `equilibrium` at rest). Inverse dynamics is solved at a copy
 /// of `state` for the multipliers; `ws` is left with that solution. An
 /// error names a closure force (no derivatives), chosen coordinates that
 /// are not as many as the degrees of freedom or do not fix the

@@ -19,6 +19,7 @@ pub(crate) mod rank;
 pub(crate) mod reaction;
 pub(crate) mod relative;
 pub mod sensitivity;
+mod simulate;
 pub(crate) mod singular;
 pub mod solution;
 pub mod step;
@@ -29,8 +30,8 @@ pub use dynamics::{inverse_dynamics, project_velocities, InverseDynamicsOptions}
 pub use energy::{applied_power, constraint_residual_norm};
 pub use equilibrium::{equilibrium, EquilibriumOptions, EquilibriumReport};
 pub use forward::{
-    simulate, simulate_with_progress, Energies, ErrorControl, ForwardOptions, ForwardReport,
-    Integrator, NewtonMethod, OutputTimes, DEFAULT_MAX_STEPS,
+    Energies, ErrorControl, ForwardOptions, ForwardReport, Integrator, NewtonMethod, OutputTimes,
+    DEFAULT_MAX_STEPS,
 };
 pub use implicit::AlphaCoefficients;
 pub use inverse_over_time::{
@@ -45,5 +46,6 @@ pub use modes::{modes, VibrationMode};
 pub use sensitivity::{
     sensitivity_step, Parameter, ReactionDerivative, Seed, Sensitivity, StepSensitivities,
 };
+pub use simulate::{simulate, simulate_with_progress};
 pub use solution::{Solution, SolutionStamp};
 pub use step::{inverse_dynamics_step, predict};

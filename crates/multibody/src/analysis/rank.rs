@@ -15,7 +15,7 @@
 //! solves are refined in extended precision ([`crate::kkt::refine`]).
 
 use super::evaluate::{evaluate_rows, fill_matrix, fingerprint, Metric};
-use super::singular::{involved, singular_rows};
+use super::singular::{singular_rows, ProbeAssembly};
 use crate::error::{Analysis, EquationRef, MultibodyError, Result};
 use crate::kkt::FactorError;
 use crate::model::Model;
@@ -65,13 +65,14 @@ pub(crate) fn ensure_factorized(
     ws: &mut Workspace,
     redundancy: RedundancyPolicy,
     analysis: Analysis,
+    probe: ProbeAssembly,
 ) -> Result<()> {
     let dropped = ws.rows.any_dropped();
     let policy_holds = ws.rows.dependent().is_empty()
         || (redundancy == RedundancyPolicy::DropDependentRows && dropped);
     if ws.kkt.factored_for() != Some(fingerprint(state)) || !policy_holds {
         evaluate_rows(model, state, ws);
-        factorize_checked(model, state, ws, redundancy, analysis)?;
+        factorize_checked(model, state, ws, redundancy, analysis, probe)?;
     }
     Ok(())
 }
@@ -136,6 +137,7 @@ pub(crate) fn factorize_checked(
     ws: &mut Workspace,
     policy: RedundancyPolicy,
     analysis: Analysis,
+    probe: ProbeAssembly,
 ) -> Result<()> {
     let detects = ws.kkt.detects_dependency();
     apply_policy(model, ws, policy, analysis)?;
@@ -150,7 +152,7 @@ pub(crate) fn factorize_checked(
             let singular = if found.is_empty() || ws.kkt.probing() {
                 Vec::new()
             } else {
-                singular_rows(model, state, &found)
+                singular_rows(model, state, &found, probe)
             };
             if !singular.is_empty() {
                 let redundant: Vec<usize> = found
@@ -278,6 +280,101 @@ fn apply_policy(
                 changed |= ws.rows.set_active(r, false);
             }
             Ok(changed)
+        }
+    }
+}
+
+/// The joints and drivers whose equations make up the dependency of each
+/// of `rows` at the rows' current evaluation (error path; allocates), in
+/// the model's order; the redundant rows `redundant` and those already
+/// dropped stay out of the solves.
+pub(crate) fn involved(
+    model: &Model,
+    ws: &mut Workspace,
+    rows: &[usize],
+    redundant: &[usize],
+) -> Vec<String> {
+    let saved_active = ws.rows.row_active().to_vec();
+    let saved_dependent = ws.rows.replace_dependent(rows.to_vec());
+    for &r in rows.iter().chain(redundant) {
+        ws.rows.set_active(r, false);
+    }
+    let mut part = vec![false; ws.kkt.m()];
+    if factorize_unit_metric(model, ws).is_ok() {
+        compute_null_vectors(model, ws);
+        for v in ws.rows.null_vectors().chunks(ws.kkt.m()) {
+            let largest = v.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+            for (r, x) in v.iter().enumerate() {
+                part[r] |= x.abs() > 1e-8 * largest;
+            }
+        }
+    }
+    for &r in rows {
+        part[r] = true;
+    }
+    ws.kkt.write_body_blocks(model, Metric::Mass);
+    ws.rows.replace_active(saved_active);
+    ws.rows.replace_dependent(saved_dependent);
+    ws.rows.clear_null_vectors();
+    ws.kkt.set_factored_for(None);
+    let mut names: Vec<String> = Vec::new();
+    for (r, _) in part.iter().enumerate().filter(|(_, p)| **p) {
+        let name = model.equation_ref(r, 0.0).element;
+        if !names.contains(&name) {
+            names.push(name);
+        }
+    }
+    names
+}
+
+/// The null directions of the dependent rows for a solution an integrator
+/// hands to its caller, computed once per set of dependent rows (they are
+/// cleared when the set changes) rather than at every output: they cost one
+/// solve per dependent row, which made the outputs of a redundant model
+/// grow as the square of its loops. What they decide is which reaction
+/// components are unique, a matter of which rows share a dependency, not
+/// of the values along the motion; the reactions themselves are those of
+/// each output's state.
+pub(crate) fn prepare_report(model: &Model, ws: &mut Workspace) {
+    if !ws.rows.dependent().is_empty() && ws.rows.null_vectors().is_empty() {
+        compute_null_vectors(model, ws);
+    }
+}
+
+/// For each dependent (dropped) equation d, the multiplier direction that
+/// leaves every generalised force unchanged: `v_d = 1` and `v_s = -a_s` with
+/// `G_d = sum_s a_s G_s` over the active equations (one KKT solve each, with
+/// the dependent rows removed). Stored in the workspace, one row of m
+/// values per dependent equation.
+pub(crate) fn compute_null_vectors(model: &Model, ws: &mut Workspace) {
+    let (n, m) = (ws.kkt.n(), ws.kkt.m());
+    ws.rows.clear_null_vectors();
+    for i in 0..ws.rows.dependent().len() {
+        let d = ws.rows.dependent()[i];
+        let (pattern, rhs) = ws.kkt.pattern_and_rhs_mut();
+        rhs.fill(0.0);
+        let block = model.block_of_row(d);
+        let nb = block.bodies.len();
+        let base = block.jac_offset + (d - block.first_row) * nb;
+        for &(k, local) in pattern.row_bodies(d) {
+            let (k, jac) = (k as usize, &ws.rows.jac()[base + local as usize]);
+            let ang_b = ws.rows.kin()[k].rot_wb.transpose() * jac.ang_w;
+            for a in 0..3 {
+                rhs[6 * k + a] = jac.lin_w[a];
+                rhs[6 * k + 3 + a] = ang_b[a];
+            }
+        }
+        ws.kkt.solve_rhs();
+        let solved = ws.kkt.rhs();
+        let (v, active, scale) = ws.rows.push_null_vector();
+        for r in 0..m {
+            v[r] = if r == d {
+                1.0
+            } else if active[r] {
+                -scale[r] * solved[n + r]
+            } else {
+                0.0
+            };
         }
     }
 }

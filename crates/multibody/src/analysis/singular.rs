@@ -8,14 +8,17 @@
 //! this configuration, which no policy on redundant rows can fix: dropping
 //! them would leave the mechanism unconstrained once it moves on.
 
-use super::assemble::{assemble, AssemblyOptions, RedundancyPolicy};
-use super::evaluate::Metric;
-use super::rank::factorize_unit_metric;
-use super::solution::compute_null_vectors;
+use crate::error::Result;
 use crate::math::{exp_rotation, Vec3};
 use crate::model::Model;
 use crate::state::State;
-use crate::workspace::Workspace;
+use crate::workspace::{RedundancyPolicy, Workspace};
+
+/// The assembly of the nearby configuration, given by the caller (the
+/// assembly, which itself factorises through the rank test that calls this
+/// one), so that this test sits below both: the assembly with default
+/// options of `state` in `ws`.
+pub(crate) type ProbeAssembly = fn(&Model, &mut State, &mut Workspace) -> Result<()>;
 
 /// Size of the step to the nearby configuration, relative to the length
 /// scale (and in radians): large enough that a pivot which vanishes at a
@@ -28,8 +31,13 @@ const STEP: f64 = 1e-2;
 /// those that are independent at a nearby configuration; empty when all
 /// are dependent there too, or when no nearby configuration could be
 /// assembled (then they are taken as redundant, as without this test).
-pub(crate) fn singular_rows(model: &Model, state: &State, found: &[usize]) -> Vec<usize> {
-    let Some(nearby) = dependent_nearby(model, state) else {
+pub(crate) fn singular_rows(
+    model: &Model,
+    state: &State,
+    found: &[usize],
+    assemble: ProbeAssembly,
+) -> Vec<usize> {
+    let Some(nearby) = dependent_nearby(model, state, assemble) else {
         return Vec::new();
     };
     if nearby.len() >= found.len() {
@@ -50,7 +58,7 @@ pub(crate) fn singular_rows(model: &Model, state: &State, found: &[usize]) -> Ve
 
 /// The equations dependent at a configuration near `state`, or `None` if
 /// it cannot be assembled.
-fn dependent_nearby(model: &Model, state: &State) -> Option<Vec<usize>> {
+fn dependent_nearby(model: &Model, state: &State, assemble: ProbeAssembly) -> Option<Vec<usize>> {
     let mut probe = state.clone();
     // xorshift64 with a fixed seed: the same nearby configuration every run.
     let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
@@ -75,49 +83,6 @@ fn dependent_nearby(model: &Model, state: &State) -> Option<Vec<usize>> {
             ws.rows.set_active(r, false);
         }
     }
-    assemble(model, &mut probe, &mut ws, &AssemblyOptions::default()).ok()?;
+    assemble(model, &mut probe, &mut ws).ok()?;
     Some(ws.rows.dependent().to_vec())
-}
-
-/// The joints and drivers whose equations make up the dependency of each
-/// of `rows` at the rows' current evaluation (error path; allocates), in
-/// the model's order; the redundant rows `redundant` and those already
-/// dropped stay out of the solves.
-pub(crate) fn involved(
-    model: &Model,
-    ws: &mut Workspace,
-    rows: &[usize],
-    redundant: &[usize],
-) -> Vec<String> {
-    let saved_active = ws.rows.row_active().to_vec();
-    let saved_dependent = ws.rows.replace_dependent(rows.to_vec());
-    for &r in rows.iter().chain(redundant) {
-        ws.rows.set_active(r, false);
-    }
-    let mut part = vec![false; ws.kkt.m()];
-    if factorize_unit_metric(model, ws).is_ok() {
-        compute_null_vectors(model, ws);
-        for v in ws.rows.null_vectors().chunks(ws.kkt.m()) {
-            let largest = v.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
-            for (r, x) in v.iter().enumerate() {
-                part[r] |= x.abs() > 1e-8 * largest;
-            }
-        }
-    }
-    for &r in rows {
-        part[r] = true;
-    }
-    ws.kkt.write_body_blocks(model, Metric::Mass);
-    ws.rows.replace_active(saved_active);
-    ws.rows.replace_dependent(saved_dependent);
-    ws.rows.clear_null_vectors();
-    ws.kkt.set_factored_for(None);
-    let mut names: Vec<String> = Vec::new();
-    for (r, _) in part.iter().enumerate().filter(|(_, p)| **p) {
-        let name = model.equation_ref(r, 0.0).element;
-        if !names.contains(&name) {
-            names.push(name);
-        }
-    }
-    names
 }

@@ -237,7 +237,7 @@ pub(crate) fn step_to(
     let report = assemble(model, state, ws, &opts)?;
     project_velocities_factorized(model, state, ws)?;
     inverse_dynamics_factorized(model, state, ws)?;
-    super::solution::compute_null_vectors(model, ws);
+    super::rank::compute_null_vectors(model, ws);
     Ok(report)
 }
 

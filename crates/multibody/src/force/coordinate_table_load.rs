@@ -52,7 +52,7 @@ pub struct CoordinateTableLoad {
 impl CoordinateTableLoad {
     /// The load `table(q)` on coordinate `coordinate` of `joint` (a
     /// two-marker joint on two bodies, as every built-in joint with
-    /// coordinates is; [`crate::ModelBuilder::joint_constraint`] gives it).
+    /// coordinates is; `ModelBuilder::joint_constraint` gives it).
     pub fn new(
         joint: Arc<dyn DynConstraint>,
         coordinate: usize,

@@ -317,7 +317,7 @@ pub(crate) fn coordinate_dyn<S: Real>(
 }
 
 /// A constraint of a mechanism. Implement it to add a joint kind in your
-/// own crate; [`crate::ModelBuilder::add_constraint`] adds it to a model.
+/// own crate; `ModelBuilder::add_constraint` adds it to a model.
 pub trait Constraint: Send + Sync + Debug + 'static {
     /// The kind's name, e.g. "revolute".
     fn kind(&self) -> &'static str;
@@ -335,7 +335,7 @@ pub trait Constraint: Send + Sync + Debug + 'static {
         true
     }
     /// The contacts a friction element on this joint may have
-    /// ([`crate::ModelBuilder::add_friction`] refuses others), its default
+    /// (`ModelBuilder::add_friction` refuses others), its default
     /// first; none by default.
     fn friction_contacts(&self) -> &'static [crate::friction::FrictionContact] {
         &[]

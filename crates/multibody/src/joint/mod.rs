@@ -119,7 +119,7 @@ macro_rules! two_marker_joint {
 /// variant, its module (the file `joint/<module>.rs`, written with
 /// `two_marker_joint!`: equations, coordinates, friction contacts, struct
 /// `<Variant>`) and its doc. The module's name is the kind's `type` in
-/// model files and the [`crate::ModelBuilder`] method that adds it.
+/// model files and the `ModelBuilder` method that adds it.
 ///
 /// Everything that lists the kinds is written from this table by a macro
 /// that takes `$($variant:ident $module:ident $doc:literal),+`: the module
@@ -183,8 +183,8 @@ pub struct MarkerPair {
 macro_rules! joint_kind_enum {
     ($($variant:ident $module:ident $doc:literal),+) => {
         /// The built-in two-marker joint kinds (other constraints are added with
-        /// [`crate::ModelBuilder::add_constraint`], gears with
-        /// [`crate::ModelBuilder::gear`], couplers with [`crate::ModelBuilder::coupler`]).
+        /// `ModelBuilder::add_constraint`, gears with
+        /// `ModelBuilder::gear`, couplers with `ModelBuilder::coupler`).
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
         pub enum JointKind {
             $(
@@ -213,7 +213,7 @@ macro_rules! joint_kind_enum {
             }
 
             /// The kind's `type` in model files and the name of the
-            /// [`crate::ModelBuilder`] method that adds it (`in_line`).
+            /// `ModelBuilder` method that adds it (`in_line`).
             pub fn type_name(self) -> &'static str {
                 match self {
                     $(JointKind::$variant => stringify!($module),)+

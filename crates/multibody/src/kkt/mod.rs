@@ -47,7 +47,7 @@ pub(crate) struct FactorError {
 /// the Schur strategy takes 5-12 % less time per step on long chains and
 /// about the same on the expander (see `docs/performance.md`), but forms a
 /// dense block for the equations of a hub body; choose it with
-/// [`crate::Workspace::with_strategy`]. The LU strategies are baselines.
+/// `Workspace::with_strategy`. The LU strategies are baselines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum KktStrategy {
     /// Sparse LDL^T of the full KKT matrix in body-first order (default).
