@@ -14,7 +14,6 @@ pub use super::figure::{Figure, Signal};
 use super::harmonic::FirstHarmonic;
 use crate::revolution::{RevolutionInfo, StepRecord};
 use crate::tribology::CycleBuilder;
-use multibody::Vec3;
 
 /// How a figure reduces its signals over the revolution.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -375,6 +374,7 @@ mod tests {
     use super::*;
     use crate::revolution::run_revolution;
     use crate::ExpanderParams;
+    use multibody::Vec3;
 
     /// Every figure recomputed by brute force over the records held in memory.
     #[test]
