@@ -130,7 +130,7 @@ impl Crate {
                 continue;
             }
             let after = &text[i + word.len()..];
-            if after.starts_with("::") {
+            if let Some(rest_after) = after.strip_prefix("::") {
                 let base: Option<ModPath> = match word.as_str() {
                     "crate" => Some(Vec::new()),
                     "self" => Some(here.to_vec()),
@@ -143,11 +143,13 @@ impl Crate {
                     _ => None,
                 };
                 if let Some(mut base) = base {
-                    let mut rest = &after[2..];
+                    let mut rest = rest_after;
                     // `super::super::x`
-                    while word == "super" && rest.starts_with("super::") {
-                        base.pop();
-                        rest = &rest["super::".len()..];
+                    if word == "super" {
+                        while let Some(r) = rest.strip_prefix("super::") {
+                            base.pop();
+                            rest = r;
+                        }
                     }
                     let mut paths = Vec::new();
                     tree(rest, base, &mut paths);
