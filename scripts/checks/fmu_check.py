@@ -3,15 +3,23 @@
 
 Usage: python fmu_check.py EXPANDER_BINARY WORK_DIR
 
-Both runs integrate with the parameter file's tolerance, free_running.rtol
-= 1e-11. The integrator's global error over this 0.3 s run is far above
-rtol: the speeds at rtol 1e-11 and 1e-13 differ by 1e-7 of the speed at
-0.3 s (the local error accumulates over some ten thousand steps and the
-restarts). Runs whose step boundaries differ (the FMU restarts at every
-communication point; 1 ms against 50 ms) can then differ by up to about
-that much: the bounds below are 1e-7 for the FMU against the command at
-the same 1 ms points (measured 1.3e-8) and 5e-7 for 50 ms against 1 ms
-(measured 1.6e-7).
+The FMU and `expander free --inputs` are one computation (the same machine
+stepped to the same times from the same inputs), so at the 1 ms points
+their speeds agree to the last bit; the bound is 1e-9 of the speed. The
+inputs must be the same bits: between two rows of its input table FMPy
+sets w0 v0 + (1 - w0) v1, which for two equal rows is not always v0 (a
+last-bit change), and at this tolerance a last-bit change of the load
+alone moves the speed by 1e-9 to 3e-9 (the adaptive steps and the
+projection's iterations then differ). FMPy's table therefore has a row at
+every communication point, where its interpolation returns the row's
+value exactly.
+
+Both runs integrate with free_running.rtol = 1e-11. The integrator's
+global error over this 0.3 s run is far above rtol: the speeds at rtol
+1e-11 and 1e-13 differ by 1e-7 of the speed at 0.3 s. Runs whose step
+boundaries differ (1 ms against 50 ms communication steps: the unit
+restarts its integration at every communication point) differ by up to
+about that much: the bound is 5e-7 (measured 1.6e-7).
 """
 
 import csv
@@ -60,8 +68,23 @@ start = {var.name: float(var.start) for var in md.modelVariables if var.start is
 load0 = start["load_torque_nm"]
 p_adm0 = start["admission_pressure_pa"]
 
-# 2. A step in the load torque at 0.1 s and in the admission pressure at 0.2 s.
-rows = [(0.0, p_adm0, load0), (0.1, p_adm0, load0 + 10.0), (0.2, 1.1 * p_adm0, load0 + 10.0)]
+# 2. A step in the load torque at 0.1 s and in the admission pressure at 0.2 s,
+# at communication points (k * 1 ms, as FMPy computes them).
+T_LOAD, T_PRESSURE = 100 * 1e-3, 200 * 1e-3
+
+
+def inputs_at(t, after):
+    """The table's inputs at t (after a step at t when `after`)."""
+    def past(t_step):
+        return t > t_step + 1e-12 or (after and abs(t - t_step) <= 1e-12)
+
+    load = load0 + 10.0 if past(T_LOAD) else load0
+    p = 1.1 * p_adm0 if past(T_PRESSURE) else p_adm0
+    return p, load
+
+
+rows = [(0.0, *inputs_at(0.0, True)), (T_LOAD, *inputs_at(T_LOAD, True)),
+        (T_PRESSURE, *inputs_at(T_PRESSURE, True))]
 table = WORK / "inputs.csv"
 with open(table, "w", newline="") as f:
     w = csv.writer(f)
@@ -75,16 +98,24 @@ with open(WORK / "free" / "free_inputs.csv") as f:
 free_t = np.array([float(r["time_s"]) for r in free_rows])
 free_w = np.array([float(r["shaft_speed_rad_s"]) for r in free_rows])
 
-# fmpy's input table: a step is two rows at one time (left, right value).
-steps = [(0.0, p_adm0, load0), (0.1, p_adm0, load0), (0.1, p_adm0, load0 + 10.0),
-         (0.2, p_adm0, load0 + 10.0), (0.2, 1.1 * p_adm0, load0 + 10.0),
-         (STOP, 1.1 * p_adm0, load0 + 10.0)]
-signals = np.array(steps, dtype=[("time", float), ("admission_pressure_pa", float),
-                                 ("load_torque_nm", float)])
+
+def signals(interval):
+    """FMPy's input table for communication steps of `interval`: a row at
+    every communication point (where FMPy sets the row's value exactly),
+    and a step as two rows at one time (left, right value)."""
+    n = int(round(STOP / interval))
+    out = []
+    for k in range(n + 1):
+        t = k * interval
+        if min(abs(t - T_LOAD), abs(t - T_PRESSURE)) <= 1e-12:
+            out.append((t, *inputs_at(t, False)))
+        out.append((t, *inputs_at(t, True)))
+    return np.array(out, dtype=[("time", float), ("admission_pressure_pa", float),
+                                ("load_torque_nm", float)])
 
 
 def simulate(interval):
-    return simulate_fmu(str(fmu), stop_time=STOP, output_interval=interval, input=signals,
+    return simulate_fmu(str(fmu), stop_time=STOP, output_interval=interval, input=signals(interval),
                         output=["shaft_speed_rad_s", "shaft_angle_rad"])
 
 
@@ -92,7 +123,13 @@ fine = simulate(1e-3)
 check(len(fine) == len(free_t) and np.allclose(fine["time"], free_t, rtol=0, atol=1e-12),
       f"the FMU's 1 ms points are the command's samples ({len(fine)} and {len(free_t)})")
 worst = np.max(np.abs(fine["shaft_speed_rad_s"] - free_w) / np.abs(free_w))
-check(worst <= 1e-7, f"shaft speed, FMU against expander free: {worst:.2e} of the speed (at most 1e-7)")
+check(worst <= 1e-9, f"shaft speed, FMU against expander free: {worst:.2e} of the speed (at most 1e-9)")
+# At a step's own time the command writes the outputs under the new inputs,
+# FMPy those before them (it samples after doStep, then sets the inputs): the
+# state re-solved under the new inputs may differ there in its last bit.
+steps_k = [int(round(T_LOAD / 1e-3)), int(round(T_PRESSURE / 1e-3))]
+differ = [k for k in np.flatnonzero(fine["shaft_speed_rad_s"] != free_w) if k not in steps_k]
+check(not differ, f"the speeds are equal to the last bit but at the steps' instants (differ at {differ[:5]})")
 check(free_w[-1] != free_w[100], "the speed moves after the steps")
 
 coarse = simulate(0.05)
@@ -162,6 +199,6 @@ refused("negative admission pressure", negative_pressure, "steam.admission_press
 refused("parameter outside its limits", parameter_out_of_limits, "free_running.flywheel_inertia_kgm2")
 refused("doStep with a negative step", negative_step, "communicationStepSize")
 
-n = 7 + 4
+n = 8 + 4
 print(f"{n - len(failures)} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)
