@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# The expander's FMU (`expander fmu`) in an importer nobody here wrote:
-# FMPy from the package index validates it, simulates it with steps in the
-# load torque and the admission pressure against `expander free --inputs`,
-# and feeds it bad values (scripts/checks/fmu_check.py says what each
-# comparison holds to, and why).
+# The expander's FMUs (`expander fmu`, `expander fmu --imposed-speed`) in
+# an importer nobody here wrote: FMPy from the package index validates
+# them, simulates the free-running one with steps in the load torque and
+# the admission pressure against `expander free --inputs` and the
+# imposed-speed one at a constant speed against `expander run`, and feeds
+# them bad values (scripts/checks/fmu_check.py and fmu_imposed_check.py say
+# what each comparison holds to, and why).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 source scripts/lib/venv.sh
@@ -14,3 +16,4 @@ cargo build --release -q
 work=$(mktemp -d)
 trap 'rm -rf "${work}"' EXIT
 python scripts/checks/fmu_check.py target/release/expander "${work}"
+python scripts/checks/fmu_imposed_check.py target/release/expander "${work}"

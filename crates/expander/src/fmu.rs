@@ -1,14 +1,16 @@
 //! The expander as an FMI 3.0 co-simulation unit (FMU): its variables, the
 //! model description that declares them, and the archive that carries the
 //! description, the shared library (`crates/fmu`, which runs
-//! [`crate::machine::FreeMachine`]) and the parameter file it reads.
+//! [`crate::machine::FreeMachine`], or with the shaft speed as input
+//! [`crate::imposed_speed::ImposedSpeedMachine`]) and the files it reads.
 //!
 //! The variables are made from one parameter set by [`variables`], here
 //! for the description and in the shared library for the value references,
 //! so that the two agree whatever paths the set has (counterweights).
 
 use crate::error::{short_number, ExpanderError};
-use crate::machine::{is_run_parameter, INPUTS, OUTPUTS};
+use crate::imposed_speed::{is_imposed_run_parameter, ImposedInputs, IMPOSED_INPUTS};
+use crate::machine::{is_run_parameter, MachineInputs, INPUTS, OUTPUTS};
 use crate::params::{parameter_paths, unit_of};
 use crate::ExpanderParams;
 use std::io::Write;
@@ -19,6 +21,63 @@ pub const MODEL_IDENTIFIER: &str = "ranotor_expander";
 
 /// The parameter file inside the archive's `resources/`.
 pub const PARAMS_RESOURCE: &str = "expander.toml";
+
+/// The file inside the archive's `resources/` that names the shaft's
+/// input ([`ShaftInput::name`]).
+pub const SHAFT_INPUT_RESOURCE: &str = "shaft_input.txt";
+
+/// What the importer sets on the shaft: the variant of the unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ShaftInput {
+    /// The load torque: the free-running machine (forward dynamics).
+    LoadTorque,
+    /// The shaft speed: the machine held at that speed (inverse dynamics),
+    /// the shaft torque an output.
+    ImposedSpeed,
+}
+
+impl ShaftInput {
+    /// The name in [`SHAFT_INPUT_RESOURCE`].
+    pub fn name(self) -> &'static str {
+        match self {
+            ShaftInput::LoadTorque => "load_torque",
+            ShaftInput::ImposedSpeed => "imposed_speed",
+        }
+    }
+
+    /// The variant of a [`SHAFT_INPUT_RESOURCE`] text.
+    pub fn parse(text: &str) -> Option<Self> {
+        match text.trim() {
+            "load_torque" => Some(ShaftInput::LoadTorque),
+            "imposed_speed" => Some(ShaftInput::ImposedSpeed),
+            _ => None,
+        }
+    }
+
+    /// The inputs' names, units and descriptions.
+    pub fn inputs(self) -> [(&'static str, &'static str, &'static str); 4] {
+        match self {
+            ShaftInput::LoadTorque => INPUTS,
+            ShaftInput::ImposedSpeed => IMPOSED_INPUTS,
+        }
+    }
+
+    /// The inputs' start values from a parameter set.
+    pub fn start_inputs(self, params: &ExpanderParams) -> [f64; 4] {
+        match self {
+            ShaftInput::LoadTorque => MachineInputs::of(params).values(),
+            ShaftInput::ImposedSpeed => ImposedInputs::of(params).values(),
+        }
+    }
+
+    /// Whether a parameter path is fixed during a run of this variant.
+    pub fn is_parameter(self, path: &str) -> bool {
+        match self {
+            ShaftInput::LoadTorque => is_run_parameter(path),
+            ShaftInput::ImposedSpeed => is_imposed_run_parameter(path),
+        }
+    }
+}
 
 /// First value reference of the inputs, outputs and parameters (0 is time).
 pub const INPUT_VR: u32 = 1;
@@ -68,10 +127,13 @@ fn fmi_unit(unit: &str) -> Option<String> {
 /// from `params`), the outputs, and every path of `params` fixed during a
 /// run with a value (an absent optional value, the derived cylinder radius,
 /// is left to its derivation).
-pub fn variables(params: &ExpanderParams) -> Result<Vec<Variable>, ExpanderError> {
+pub fn variables(
+    params: &ExpanderParams,
+    shaft: ShaftInput,
+) -> Result<Vec<Variable>, ExpanderError> {
     let mut out = Vec::new();
-    let starts = crate::machine::MachineInputs::of(params).values();
-    for (k, ((name, unit, description), start)) in INPUTS.iter().zip(starts).enumerate() {
+    let starts = shaft.start_inputs(params);
+    for (k, ((name, unit, description), start)) in shaft.inputs().iter().zip(starts).enumerate() {
         out.push(Variable {
             name: name.to_string(),
             vr: INPUT_VR + k as u32,
@@ -94,7 +156,7 @@ pub fn variables(params: &ExpanderParams) -> Result<Vec<Variable>, ExpanderError
     let listed = parameter_paths()?;
     let mut vr = PARAMETER_VR;
     for path in params.paths()? {
-        if !is_run_parameter(&path) {
+        if !shaft.is_parameter(&path) {
             continue;
         }
         let Some(value) = params.get(&path)? else {
@@ -127,12 +189,13 @@ pub fn variables(params: &ExpanderParams) -> Result<Vec<Variable>, ExpanderError
     Ok(out)
 }
 
-/// The token that ties the description to the parameter file the library
-/// reads: a 64-bit FNV-1a hash of the file's text, in the standard's
-/// brace form.
-pub fn instantiation_token(params_text: &str) -> String {
+/// The token that ties the description to the files the library reads: a
+/// 64-bit FNV-1a hash of the shaft input's name, a new line and the
+/// parameter file's text, in the standard's brace form.
+pub fn instantiation_token(shaft: ShaftInput, params_text: &str) -> String {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in params_text.bytes() {
+    let name = shaft.name().bytes().chain(std::iter::once(b'\n'));
+    for b in name.chain(params_text.bytes()) {
         h ^= u64::from(b);
         h = h.wrapping_mul(0x0100_0000_01b3);
     }
@@ -185,7 +248,18 @@ fn base_unit(unit: &str) -> Option<(&'static str, f64)> {
 }
 
 /// The FMI 3.0 model description of the variables.
-pub fn model_description(variables: &[Variable], token: &str) -> String {
+pub fn model_description(variables: &[Variable], token: &str, shaft: ShaftInput) -> String {
+    let what = match shaft {
+        ShaftInput::LoadTorque => {
+            "free running: the 12-body forward dynamics of `expander free` with steam pressures, \
+             filling and load torque as inputs"
+        }
+        ShaftInput::ImposedSpeed => {
+            "shaft speed imposed: the 12-body inverse dynamics of `expander run` at the speed \
+             given, with steam pressures, filling and shaft speed as inputs and the shaft torque \
+             as output"
+        }
+    };
     let mut units: Vec<&str> = variables.iter().filter_map(|v| v.unit.as_deref()).collect();
     units.push("s");
     units.sort_unstable();
@@ -195,9 +269,8 @@ pub fn model_description(variables: &[Variable], token: &str) -> String {
     s.push_str(&format!(
         "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"{MODEL_IDENTIFIER}\" \
          instantiationToken=\"{token}\" description=\"The Ranotor axial-piston steam expander, \
-         free running: the 12-body forward dynamics of `expander free` with steam pressures, \
-         filling and load torque as inputs\" generationTool=\"expander {}\" \
-         variableNamingConvention=\"flat\">\n",
+         {}\" generationTool=\"expander {}\" variableNamingConvention=\"flat\">\n",
+        xml(what),
         env!("CARGO_PKG_VERSION")
     ));
     s.push_str(&format!(

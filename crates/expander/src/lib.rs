@@ -9,6 +9,7 @@ pub mod error;
 pub mod export;
 pub mod fmu;
 pub mod free_running;
+pub mod imposed_speed;
 pub mod interface;
 pub mod machine;
 pub mod model;

@@ -446,7 +446,7 @@ fn build_free(p: &ExpanderParams, inputs: &MachineInputs) -> Result<Expander, Ex
 }
 
 /// The outputs of one solved state, into `out` (the peaks kept).
-fn signals(
+pub(crate) fn signals(
     ex: &Expander,
     sol: &Solution,
     out: &mut MachineOutputs,

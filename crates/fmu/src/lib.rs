@@ -1,8 +1,10 @@
-//! The FMI 3.0 co-simulation functions of the free-running expander: the
-//! shared library an importing tool loads from the FMU that `expander fmu`
-//! writes. The unit reads its parameter file from the archive's
-//! `resources/`, exposes the variables of [`expander::fmu::variables`] and
-//! advances [`expander::machine::FreeMachine`] at every `fmi3DoStep`.
+//! The FMI 3.0 co-simulation functions of the expander: the shared library
+//! an importing tool loads from the FMU that `expander fmu` writes. The
+//! unit reads its parameter file and its shaft input (the load torque or
+//! the imposed speed) from the archive's `resources/`, exposes the
+//! variables of [`expander::fmu::variables`] and advances
+//! [`expander::machine::FreeMachine`] (or
+//! [`expander::imposed_speed::ImposedSpeedMachine`]) at every `fmi3DoStep`.
 //!
 //! Written by hand over the C interface rather than with a derive-macro
 //! exporter, because the variables are not known when the library is
@@ -12,10 +14,13 @@
 //! with the message sent to the importer's logger.
 
 use expander::error::short_number;
+use expander::error::ExpanderError;
 use expander::fmu::{
-    instantiation_token, variables, Causality, Variable, INPUT_VR, OUTPUT_VR, PARAMS_RESOURCE,
+    variables, Causality, ShaftInput, Variable, INPUT_VR, OUTPUT_VR, PARAMS_RESOURCE,
+    SHAFT_INPUT_RESOURCE,
 };
-use expander::machine::{FreeMachine, MachineInputs, INPUTS, OUTPUTS};
+use expander::imposed_speed::{ImposedInputs, ImposedSpeedMachine};
+use expander::machine::{FreeMachine, MachineInputs, MachineOutputs, OUTPUTS};
 use expander::ExpanderParams;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -51,6 +56,60 @@ enum Mode {
     Failed,
 }
 
+/// The machine of either variant, behind one interface.
+#[derive(Debug)]
+enum Machine {
+    Free(FreeMachine),
+    Imposed(ImposedSpeedMachine),
+}
+
+impl Machine {
+    fn new(
+        shaft: ShaftInput,
+        params: &ExpanderParams,
+        inputs: [f64; 4],
+    ) -> Result<Self, ExpanderError> {
+        Ok(match shaft {
+            ShaftInput::LoadTorque => Machine::Free(FreeMachine::with_inputs(
+                params,
+                MachineInputs::from_values(inputs),
+            )?),
+            ShaftInput::ImposedSpeed => Machine::Imposed(ImposedSpeedMachine::with_inputs(
+                params,
+                ImposedInputs::from_values(inputs),
+            )?),
+        })
+    }
+
+    fn time(&self) -> f64 {
+        match self {
+            Machine::Free(m) => m.time(),
+            Machine::Imposed(m) => m.time(),
+        }
+    }
+
+    fn outputs(&self) -> &MachineOutputs {
+        match self {
+            Machine::Free(m) => m.outputs(),
+            Machine::Imposed(m) => m.outputs(),
+        }
+    }
+
+    fn set_inputs(&mut self, inputs: [f64; 4]) -> Result<(), ExpanderError> {
+        match self {
+            Machine::Free(m) => m.set_inputs(MachineInputs::from_values(inputs)),
+            Machine::Imposed(m) => m.set_inputs(ImposedInputs::from_values(inputs)),
+        }
+    }
+
+    fn advance_to(&mut self, t: f64) -> Result<(), ExpanderError> {
+        match self {
+            Machine::Free(m) => m.advance_to(t),
+            Machine::Imposed(m) => m.advance_to(t),
+        }
+    }
+}
+
 /// One instance: the parameters and inputs set so far, and the machine
 /// once initialised.
 struct Instance {
@@ -58,11 +117,12 @@ struct Instance {
     env: *mut c_void,
     log: LogMessage,
     base: ExpanderParams,
+    shaft: ShaftInput,
     parameters: Vec<Variable>,
     parameter_values: Vec<f64>,
     inputs: [f64; 4],
     start_time: f64,
-    machine: Option<FreeMachine>,
+    machine: Option<Machine>,
     mode: Mode,
 }
 
@@ -88,7 +148,7 @@ impl Instance {
     /// The start values of every variable, as the description has them.
     fn restart(&mut self) {
         self.parameter_values = self.parameters.iter().filter_map(|v| v.start).collect();
-        self.inputs = MachineInputs::of(&self.base).values();
+        self.inputs = self.shaft.start_inputs(&self.base);
         self.machine = None;
         self.start_time = 0.0;
         self.mode = Mode::Instantiated;
@@ -107,18 +167,17 @@ impl Instance {
             .map(|(v, &x)| (v.name.as_str(), x))
             .collect();
         let params = self.base.with_all(&values).map_err(|e| e.to_string())?;
-        let inputs = MachineInputs::from_values(self.inputs);
-        let machine = FreeMachine::with_inputs(&params, inputs).map_err(|e| e.to_string())?;
+        let machine = Machine::new(self.shaft, &params, self.inputs).map_err(|e| e.to_string())?;
         self.machine = Some(machine);
         Ok(())
     }
 
     fn get(&mut self, vr: u32) -> Result<f64, String> {
         if vr == 0 {
-            let t = self.machine.as_ref().map_or(0.0, FreeMachine::time);
+            let t = self.machine.as_ref().map_or(0.0, Machine::time);
             return Ok(self.start_time + t);
         }
-        if let Some(k) = index(vr, INPUT_VR, INPUTS.len()) {
+        if let Some(k) = index(vr, INPUT_VR, self.inputs.len()) {
             return Ok(self.inputs[k]);
         }
         if let Some(k) = index(vr, OUTPUT_VR, OUTPUTS.len()) {
@@ -155,11 +214,11 @@ impl Instance {
         let mut inputs = self.inputs;
         let mut changed_parameter = false;
         for (&vr, &x) in vrs.iter().zip(values) {
-            if let Some(k) = index(vr, INPUT_VR, INPUTS.len()) {
+            if let Some(k) = index(vr, INPUT_VR, inputs.len()) {
                 if !x.is_finite() {
                     return self.error(&format!(
                         "input {} = {}: must be a finite number",
-                        INPUTS[k].0,
+                        self.shaft.inputs()[k].0,
                         short_number(x, 12)
                     ));
                 }
@@ -185,7 +244,7 @@ impl Instance {
             self.machine = None;
         }
         if let Some(m) = &mut self.machine {
-            if let Err(e) = m.set_inputs(MachineInputs::from_values(inputs)) {
+            if let Err(e) = m.set_inputs(inputs) {
                 return self.error(&format!("inputs refused: {e}"));
             }
         }
@@ -318,6 +377,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             env: instance_environment,
             log: log_message,
             base: ExpanderParams::default(),
+            shaft: ShaftInput::LoadTorque,
             parameters: Vec::new(),
             parameter_values: Vec::new(),
             inputs: [0.0; 4],
@@ -328,25 +388,37 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         let result = (|| {
             let dir = resources
                 .ok_or("no resource path was given: the unit reads its parameters there")?;
-            let file = Path::new(&dir).join(PARAMS_RESOURCE);
-            let body = std::fs::read_to_string(&file)
-                .map_err(|e| format!("cannot read {}: {e}", file.display()))?;
-            if token.as_deref() != Some(instantiation_token_of(&body).as_str()) {
+            let read = |name: &str| {
+                let file = Path::new(&dir).join(name);
+                std::fs::read_to_string(&file)
+                    .map(|body| (file.display().to_string(), body))
+                    .map_err(|e| format!("cannot read {}: {e}", file.display()))
+            };
+            let (file, body) = read(PARAMS_RESOURCE)?;
+            let (shaft_file, shaft_text) = read(SHAFT_INPUT_RESOURCE)?;
+            let shaft = ShaftInput::parse(&shaft_text).ok_or_else(|| {
+                format!(
+                    "{shaft_file} names the shaft input `{}`: the unit knows load_torque and \
+                     imposed_speed",
+                    shaft_text.trim()
+                )
+            })?;
+            let expected = expander::fmu::instantiation_token(shaft, &body);
+            if token.as_deref() != Some(expected.as_str()) {
                 return Err(format!(
-                    "the instantiation token {} is not the one of {} ({}): the description and the \
-                     resources are of different exports",
+                    "the instantiation token {} is not the one of {file} and {shaft_file} \
+                     ({expected}): the description and the resources are of different exports",
                     token.as_deref().unwrap_or("(none)"),
-                    file.display(),
-                    instantiation_token_of(&body)
                 ));
             }
             let base = ExpanderParams::from_toml_str(&body).map_err(|e| e.to_string())?;
-            let all = variables(&base).map_err(|e| e.to_string())?;
-            Ok((base, all))
+            let all = variables(&base, shaft).map_err(|e| e.to_string())?;
+            Ok((base, shaft, all))
         })();
         match result {
-            Ok((base, all)) => {
+            Ok((base, shaft, all)) => {
                 inst.base = base;
+                inst.shaft = shaft;
                 inst.parameters = all
                     .into_iter()
                     .filter(|v| v.causality == Causality::Parameter)
@@ -361,10 +433,6 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         }
     }));
     made.unwrap_or(std::ptr::null_mut())
-}
-
-fn instantiation_token_of(body: &str) -> String {
-    instantiation_token(body)
 }
 
 /// `fmi3FreeInstance`.

@@ -12,7 +12,9 @@
 //! of the load in its last bit alone moves this run's speed by about 1e-9
 //! (the adaptive steps then differ), see docs/fmu.md.
 
-use expander::fmu::{instantiation_token, INPUT_VR, OUTPUT_VR, PARAMS_RESOURCE};
+use expander::fmu::{
+    instantiation_token, ShaftInput, INPUT_VR, OUTPUT_VR, PARAMS_RESOURCE, SHAFT_INPUT_RESOURCE,
+};
 use expander::machine::{FreeMachine, MachineInputs};
 use expander::ExpanderParams;
 use ranotor_fmu::*;
@@ -56,7 +58,9 @@ fn through_fmu(params: &ExpanderParams) -> Vec<f64> {
     let dir = std::env::temp_dir().join(format!("ranotor-fmu-agreement-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join(PARAMS_RESOURCE), PARAMS).unwrap();
-    let token = CString::new(instantiation_token(PARAMS)).unwrap();
+    let shaft = ShaftInput::LoadTorque;
+    std::fs::write(dir.join(SHAFT_INPUT_RESOURCE), shaft.name()).unwrap();
+    let token = CString::new(instantiation_token(shaft, PARAMS)).unwrap();
     let resources = CString::new(dir.to_str().unwrap()).unwrap();
     let start = MachineInputs::of(params);
     let speed_vr = OUTPUT_VR + 1;

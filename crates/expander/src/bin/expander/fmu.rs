@@ -1,13 +1,13 @@
-//! `expander fmu`: the free-running expander as an FMI 3.0 co-simulation
-//! unit. The archive carries the shared library built beside this program
+//! `expander fmu`: the free-running expander (or, with `--imposed-speed`,
+//! the expander held at a speed given) as an FMI 3.0 co-simulation unit. The archive carries the shared library built beside this program
 //! by the workspace's `cargo build --release` (`crates/fmu`), found next to
 //! the executable, so that the unit and the program are of one build.
 
 use crate::{load_params, say, FmuArgs};
 use expander::error::ExpanderError;
 use expander::fmu::{
-    archive, instantiation_token, library_file_name, model_description, variables,
-    MODEL_IDENTIFIER, PARAMS_RESOURCE,
+    archive, instantiation_token, library_file_name, model_description, variables, ShaftInput,
+    MODEL_IDENTIFIER, PARAMS_RESOURCE, SHAFT_INPUT_RESOURCE,
 };
 use expander::report::files::write_atomic;
 use std::path::PathBuf;
@@ -24,20 +24,29 @@ pub(crate) fn fmu(args: &FmuArgs) -> Result<(), ExpanderError> {
         path: library_path.clone(),
         source,
     })?;
+    let shaft = if args.imposed_speed {
+        ShaftInput::ImposedSpeed
+    } else {
+        ShaftInput::LoadTorque
+    };
     let text = params.to_toml_string()?;
-    let token = instantiation_token(&text);
-    let vars = variables(&params)?;
-    let description = model_description(&vars, &token);
+    let token = instantiation_token(shaft, &text);
+    let vars = variables(&params, shaft)?;
+    let description = model_description(&vars, &token, shaft);
     let bytes = archive(
         &description,
         MODEL_IDENTIFIER,
         &library,
-        &[(PARAMS_RESOURCE, text.as_bytes())],
+        &[
+            (PARAMS_RESOURCE, text.as_bytes()),
+            (SHAFT_INPUT_RESOURCE, shaft.name().as_bytes()),
+        ],
     )?;
     write_atomic(&args.out, &bytes)?;
     say(&format!(
-        "{}: FMI 3.0 co-simulation, {} variables ({} parameters)\n",
+        "{}: FMI 3.0 co-simulation, {} as input, {} variables ({} parameters)\n",
         args.out.display(),
+        shaft.name().replace('_', " "),
         vars.len() + 1,
         vars.iter()
             .filter(|v| v.causality == expander::fmu::Causality::Parameter)

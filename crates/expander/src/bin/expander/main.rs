@@ -287,6 +287,11 @@ pub(crate) struct FmuArgs {
     /// The FMU file to write.
     #[arg(long, default_value = "expander.fmu")]
     out: PathBuf,
+    /// The shaft speed as input instead of the load torque: the machine
+    /// held at that speed (the inverse dynamics of `expander run`), the
+    /// shaft torque an output (docs/fmu.md).
+    #[arg(long)]
+    imposed_speed: bool,
 }
 
 /// A progress bar on standard error (drawn only on a terminal; a closed
