@@ -22,7 +22,9 @@ restarts its integration at every communication point) differ by up to
 about that much: the bound is 5e-7 (measured 1.6e-7).
 """
 
+import contextlib
 import csv
+import io
 import math
 import subprocess
 import sys
@@ -30,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 from fmpy import simulate_fmu
+from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave
 from fmpy.model_description import read_model_description
 from fmpy import extract
@@ -114,8 +117,8 @@ def signals(interval):
                                 ("load_torque_nm", float)])
 
 
-def simulate(interval):
-    return simulate_fmu(str(fmu), stop_time=STOP, output_interval=interval, input=signals(interval),
+def simulate(interval, unit=fmu):
+    return simulate_fmu(str(unit), stop_time=STOP, output_interval=interval, input=signals(interval),
                         output=["shaft_speed_rad_s", "shaft_angle_rad"])
 
 
@@ -137,6 +140,36 @@ idx = [int(round(t / 1e-3)) for t in coarse["time"]]
 diff = np.max(np.abs(coarse["shaft_speed_rad_s"] - fine["shaft_speed_rad_s"][idx])
               / np.abs(fine["shaft_speed_rad_s"][idx]))
 check(diff <= 5e-7, f"communication steps 50 ms against 1 ms: {diff:.2e} of the speed (at most 5e-7)")
+
+# FMI 2.0: the same library behind the 2.0 functions and description.
+fmu2 = WORK / "expander2.fmu"
+run("fmu", "--fmi-version", "2", "--params", str(params), "--out", str(fmu2))
+v2 = subprocess.run(["fmpy", "validate", str(fmu2)], capture_output=True, text=True)
+check(v2.returncode == 0 and "problem" not in v2.stdout.lower().replace("no problems", ""),
+      f"fmpy validate, FMI 2.0: {v2.stdout.strip()} {v2.stderr.strip()}")
+md2 = read_model_description(str(fmu2))
+check(md2.fmiVersion == "2.0" and md2.coSimulation is not None, "the 2.0 description is co-simulation")
+fine2 = simulate(1e-3, fmu2)
+worst2 = np.max(np.abs(fine2["shaft_speed_rad_s"] - free_w) / np.abs(free_w))
+check(worst2 <= 1e-9,
+      f"shaft speed, FMI 2.0 FMU against expander free: {worst2:.2e} of the speed (at most 1e-9)")
+f2 = FMU2Slave(guid=md2.guid, unzipDirectory=extract(str(fmu2)),
+               modelIdentifier=md2.coSimulation.modelIdentifier, instanceName="bad2")
+f2.instantiate(callbacks=None, loggingOn=False)
+f2.setupExperiment(startTime=0.0)
+f2.enterInitializationMode()
+f2.exitInitializationMode()
+printed = io.StringIO()
+with contextlib.redirect_stdout(printed):  # FMPy's default logger prints
+    try:
+        f2.setReal([md2.modelVariables[3].valueReference], [math.nan])
+        status2 = None
+    except Exception as e:
+        status2 = getattr(e, "status", str(e))
+f2.terminate()
+f2.freeInstance()
+check(status2 is not None and "load_torque_nm" in printed.getvalue(),
+      f"FMI 2.0, NaN input: status {status2}, logged: {printed.getvalue().strip()[:120]}")
 
 # 3. Bad values: an error status and a logged message, never a crash.
 unzip = extract(str(fmu))
@@ -199,6 +232,6 @@ refused("negative admission pressure", negative_pressure, "steam.admission_press
 refused("parameter outside its limits", parameter_out_of_limits, "free_running.flywheel_inertia_kgm2")
 refused("doStep with a negative step", negative_step, "communicationStepSize")
 
-n = 8 + 4
+n = 12 + 4
 print(f"{n - len(failures)} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)

@@ -51,6 +51,12 @@ v = subprocess.run(["fmpy", "validate", str(fmu)], capture_output=True, text=Tru
 check(v.returncode == 0 and "problem" not in v.stdout.lower().replace("no problems", ""),
       f"fmpy validate: {v.stdout.strip()} {v.stderr.strip()}")
 
+fmu2 = WORK / "imposed2.fmu"
+run("fmu", "--imposed-speed", "--fmi-version", "2", "--params", str(params), "--out", str(fmu2))
+v2 = subprocess.run(["fmpy", "validate", str(fmu2)], capture_output=True, text=True)
+check(v2.returncode == 0 and "problem" not in v2.stdout.lower().replace("no problems", ""),
+      f"fmpy validate, FMI 2.0: {v2.stdout.strip()} {v2.stderr.strip()}")
+
 md = read_model_description(str(fmu))
 names = {var.name: var for var in md.modelVariables}
 omega = RPM * math.pi / 30.0
@@ -113,6 +119,6 @@ messages = " | ".join(log)
 check(status is not None and "imposed_speed_rad_s" in messages,
       f"negative imposed speed: status {status}, logged: {messages[:160]}")
 
-n = 9
+n = 10
 print(f"{n - len(failures)} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)

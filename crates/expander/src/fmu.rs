@@ -344,6 +344,84 @@ pub fn model_description(variables: &[Variable], token: &str, shaft: ShaftInput)
     s
 }
 
+/// The FMI 2.0 model description of the same variables (value references
+/// and names as in 3.0; no time variable, 2.0 has none in co-simulation),
+/// for the same library's `fmi2` functions.
+pub fn model_description_fmi2(variables: &[Variable], token: &str, shaft: ShaftInput) -> String {
+    let three = model_description(variables, token, shaft);
+    // The header's description and the unit definitions are those of 3.0.
+    let description = three
+        .split("description=\"")
+        .nth(1)
+        .and_then(|d| d.split('"').next())
+        .unwrap_or_default()
+        .to_string();
+    let units = three
+        .split("<UnitDefinitions>")
+        .nth(1)
+        .and_then(|u| u.split("</UnitDefinitions>").next())
+        .unwrap_or_default()
+        .to_string();
+    let mut s = String::new();
+    s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    s.push_str(&format!(
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{MODEL_IDENTIFIER}\" \
+         guid=\"{token}\" description=\"{description}\" generationTool=\"expander {}\" \
+         variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n",
+        env!("CARGO_PKG_VERSION")
+    ));
+    s.push_str(&format!(
+        "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" needsExecutionTool=\"false\" \
+         canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" \
+         maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" \
+         canBeInstantiatedOnlyOncePerProcess=\"false\" \
+         canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"false\" \
+         canSerializeFMUstate=\"false\" providesDirectionalDerivative=\"false\"/>\n"
+    ));
+    s.push_str(&format!("  <UnitDefinitions>{units}</UnitDefinitions>\n"));
+    s.push_str(
+        "  <LogCategories>\n    <Category name=\"logStatusError\" description=\"refused \
+         values, failed steps and calls out of order\"/>\n  </LogCategories>\n",
+    );
+    s.push_str("  <DefaultExperiment startTime=\"0\" stopTime=\"0.5\" stepSize=\"0.001\"/>\n");
+    s.push_str("  <ModelVariables>\n");
+    let mut outputs = Vec::new();
+    for (k, v) in variables.iter().enumerate() {
+        let (causality, variability, initial) = match v.causality {
+            Causality::Input => ("input", "continuous", ""),
+            Causality::Output => {
+                outputs.push(k + 1);
+                ("output", "continuous", " initial=\"calculated\"")
+            }
+            Causality::Parameter => ("parameter", "fixed", " initial=\"exact\""),
+        };
+        s.push_str(&format!(
+            "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"{causality}\" \
+             variability=\"{variability}\"{initial} description=\"{}\">\n      <Real",
+            xml(&v.name),
+            v.vr,
+            xml(&v.description)
+        ));
+        if let Some(u) = &v.unit {
+            s.push_str(&format!(" unit=\"{}\"", xml(u)));
+        }
+        if let Some(x) = v.start {
+            s.push_str(&format!(" start=\"{}\"", short_number(x, 17)));
+        }
+        s.push_str("/>\n    </ScalarVariable>\n");
+    }
+    s.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
+    for k in &outputs {
+        s.push_str(&format!("      <Unknown index=\"{k}\"/>\n"));
+    }
+    s.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    for k in &outputs {
+        s.push_str(&format!("      <Unknown index=\"{k}\"/>\n"));
+    }
+    s.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
+    s
+}
+
 /// The platform folder of the archive's `binaries/` for this build.
 pub fn platform() -> Result<&'static str, ExpanderError> {
     match (std::env::consts::ARCH, std::env::consts::OS) {
@@ -358,6 +436,19 @@ pub fn platform() -> Result<&'static str, ExpanderError> {
     }
 }
 
+/// The platform folder of an FMI 2.0 archive's `binaries/` for this build
+/// (2.0 names only the operating system and the word size).
+pub fn platform_fmi2() -> Result<&'static str, ExpanderError> {
+    match (std::env::consts::ARCH, std::env::consts::OS) {
+        ("x86_64", "linux") => Ok("linux64"),
+        ("x86_64", "macos") | ("aarch64", "macos") => Ok("darwin64"),
+        ("x86_64", "windows") => Ok("win64"),
+        (arch, os) => Err(ExpanderError::Output(format!(
+            "an FMI 2.0 unit for {arch}-{os} has no platform folder in the standard"
+        ))),
+    }
+}
+
 /// The shared library's file name on this platform.
 pub fn library_file_name(identifier: &str) -> String {
     format!(
@@ -368,10 +459,11 @@ pub fn library_file_name(identifier: &str) -> String {
 }
 
 /// The FMU archive: the description, the library as
-/// `binaries/PLATFORM/IDENTIFIER.so` and the resources, in memory, for the
-/// caller to write atomically.
+/// `binaries/PLATFORM/IDENTIFIER.so` ([`platform`] or [`platform_fmi2`])
+/// and the resources, in memory, for the caller to write atomically.
 pub fn archive(
     description: &str,
+    platform: &str,
     identifier: &str,
     library: &[u8],
     resources: &[(&str, &[u8])],
@@ -382,8 +474,7 @@ pub fn archive(
         .compression_method(zip::CompressionMethod::Stored)
         .unix_permissions(0o644);
     let lib_name = format!(
-        "binaries/{}/{identifier}{}",
-        platform()?,
+        "binaries/{platform}/{identifier}{}",
         std::env::consts::DLL_SUFFIX
     );
     let mut files: Vec<(String, &[u8])> = vec![

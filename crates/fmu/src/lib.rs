@@ -26,7 +26,9 @@ use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
 
-/// `fmi3Status`.
+pub mod fmi2;
+
+/// `fmi3Status` (and `fmi2Status`: the same numbers).
 pub type Status = c_int;
 /// `fmi3OK`.
 pub const OK: Status = 0;
@@ -44,6 +46,13 @@ pub type LogMessage = Option<
         message: *const c_char,
     ),
 >;
+
+/// The importer's logger, of either version of the standard.
+#[derive(Clone, Copy)]
+pub(crate) enum Logger {
+    Fmi3(LogMessage),
+    Fmi2(fmi2::CallbackLogger),
+}
 
 /// Where an instance is in the standard's state machine.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -112,10 +121,10 @@ impl Machine {
 
 /// One instance: the parameters and inputs set so far, and the machine
 /// once initialised.
-struct Instance {
+pub(crate) struct Instance {
     name: String,
     env: *mut c_void,
-    log: LogMessage,
+    log: Logger,
     base: ExpanderParams,
     shaft: ShaftInput,
     parameters: Vec<Variable>,
@@ -130,13 +139,32 @@ impl Instance {
     /// Sends `message` to the importer's logger (errors always, whatever
     /// the debug-logging flag says: they are what the importer needs).
     fn log(&self, status: Status, message: &str) {
-        let Some(log) = self.log else { return };
         let clean = |s: &str| CString::new(s.replace('\0', " ")).unwrap_or_default();
-        let text = clean(&format!("{}: {message}", self.name));
         let category = clean("logStatusError");
-        // SAFETY: the importer gave the callback and its environment for
-        // this instance's lifetime; the strings live across the call.
-        unsafe { log(self.env, status, category.as_ptr(), text.as_ptr()) };
+        match self.log {
+            Logger::Fmi3(Some(log)) => {
+                let text = clean(&format!("{}: {message}", self.name));
+                // SAFETY: the importer gave the callback and its environment
+                // for this instance's lifetime; the strings live across the call.
+                unsafe { log(self.env, status, category.as_ptr(), text.as_ptr()) };
+            }
+            Logger::Fmi2(Some(log)) => {
+                // FMI 2.0's message is a printf format: a literal % doubled.
+                let text = clean(&message.replace('%', "%%"));
+                let name = clean(&self.name);
+                // SAFETY: as above (FMI 2.0's callback takes the instance name).
+                unsafe {
+                    log(
+                        self.env,
+                        name.as_ptr(),
+                        status,
+                        category.as_ptr(),
+                        text.as_ptr(),
+                    )
+                };
+            }
+            Logger::Fmi3(None) | Logger::Fmi2(None) => {}
+        }
     }
 
     /// Logs `message` and returns `fmi3Error`.
@@ -255,7 +283,7 @@ impl Instance {
     fn do_step(&mut self, point: f64, h: f64, reached: &mut f64) -> Status {
         *reached = point;
         if self.mode != Mode::Step {
-            return self.error("fmi3DoStep is allowed in step mode only (after initialisation)");
+            return self.error("doStep is allowed in step mode only (after initialisation)");
         }
         if !(h.is_finite() && h >= 0.0) {
             return self.error(&format!(
@@ -371,11 +399,30 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     let name = text(instance_name).unwrap_or("expander").to_string();
     let token = text(instantiation_token).map(str::to_string);
     let resources = text(resource_path).map(str::to_string);
+    instantiate(
+        name,
+        instance_environment,
+        Logger::Fmi3(log_message),
+        token,
+        resources,
+    )
+}
+
+/// A new instance reading its files from the `resources` folder, checked
+/// against the description's `token`: null (with the reason logged) when
+/// it cannot.
+pub(crate) fn instantiate(
+    name: String,
+    env: *mut c_void,
+    log: Logger,
+    token: Option<String>,
+    resources: Option<String>,
+) -> *mut c_void {
     let made = catch_unwind(AssertUnwindSafe(|| {
         let mut inst = Instance {
             name,
-            env: instance_environment,
-            log: log_message,
+            env,
+            log,
             base: ExpanderParams::default(),
             shaft: ShaftInput::LoadTorque,
             parameters: Vec::new(),

@@ -6,8 +6,9 @@
 use crate::{load_params, say, FmuArgs};
 use expander::error::ExpanderError;
 use expander::fmu::{
-    archive, instantiation_token, library_file_name, model_description, variables, ShaftInput,
-    MODEL_IDENTIFIER, PARAMS_RESOURCE, SHAFT_INPUT_RESOURCE,
+    archive, instantiation_token, library_file_name, model_description, model_description_fmi2,
+    platform, platform_fmi2, variables, ShaftInput, MODEL_IDENTIFIER, PARAMS_RESOURCE,
+    SHAFT_INPUT_RESOURCE,
 };
 use expander::report::files::write_atomic;
 use std::path::PathBuf;
@@ -32,9 +33,16 @@ pub(crate) fn fmu(args: &FmuArgs) -> Result<(), ExpanderError> {
     let text = params.to_toml_string()?;
     let token = instantiation_token(shaft, &text);
     let vars = variables(&params, shaft)?;
-    let description = model_description(&vars, &token, shaft);
+    let (description, platform) = match args.fmi_version {
+        2 => (
+            model_description_fmi2(&vars, &token, shaft),
+            platform_fmi2()?,
+        ),
+        _ => (model_description(&vars, &token, shaft), platform()?),
+    };
     let bytes = archive(
         &description,
+        platform,
         MODEL_IDENTIFIER,
         &library,
         &[
@@ -44,10 +52,12 @@ pub(crate) fn fmu(args: &FmuArgs) -> Result<(), ExpanderError> {
     )?;
     write_atomic(&args.out, &bytes)?;
     say(&format!(
-        "{}: FMI 3.0 co-simulation, {} as input, {} variables ({} parameters)\n",
+        "{}: FMI {}.0 co-simulation, {} as input, {} variables ({} parameters)\n",
         args.out.display(),
+        args.fmi_version,
         shaft.name().replace('_', " "),
-        vars.len() + 1,
+        // 3.0 declares the time as a variable, 2.0 does not.
+        vars.len() + usize::from(args.fmi_version == 3),
         vars.iter()
             .filter(|v| v.causality == expander::fmu::Causality::Parameter)
             .count()

@@ -292,6 +292,11 @@ pub(crate) struct FmuArgs {
     /// shaft torque an output (docs/fmu.md).
     #[arg(long)]
     imposed_speed: bool,
+    /// The version of the standard the description declares: 3 (FMI 3.0)
+    /// or 2 (FMI 2.0, for importers that speak only 2.0; the same library
+    /// carries both interfaces).
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u8).range(2..=3))]
+    fmi_version: u8,
 }
 
 /// A progress bar on standard error (drawn only on a terminal; a closed
