@@ -39,9 +39,7 @@
 //! (1e-8).
 
 mod support;
-use multibody::analysis::{
-    inverse_dynamics_step, simulate, AssemblyOptions, ForwardOptions, Solution,
-};
+use multibody::analysis::{simulate, ForwardOptions, Solution};
 use multibody::output::{coordinate, Frame};
 use multibody::{
     Body, BodyId, CouplerTerm, DrivenCoordinate, DriverId, ForceElement, JointId, Model,
@@ -473,20 +471,12 @@ fn differential_splits_the_effort_in_inverse_dynamics_steps() {
     let block = d.model.joint_block(d.coupler).unwrap();
     assert_eq!(d.model.block_bodies(block).len(), 4);
     let (mut state, mut ws) = solved_start(&d.model);
-    check_differential(&d, &Solution::of(&d.model, &state, &ws).unwrap(), 1e-10);
     // The outputs' free motion is integrated by the step's predictor, exact
     // for constant accelerations.
-    for k in 1..=40 {
-        let sol = inverse_dynamics_step(
-            &d.model,
-            &mut state,
-            &mut ws,
-            0.05 * k as f64,
-            &AssemblyOptions::default(),
-        )
-        .unwrap();
-        check_differential(&d, &sol, 1e-9);
-    }
+    support::step_loop(&d.model, &mut state, &mut ws, 40, 0.05, |k, state, ws| {
+        let tol = if k == 0 { 1e-10 } else { 1e-9 };
+        check_differential(&d, &Solution::of(&d.model, state, ws).unwrap(), tol);
+    });
     // Over 2 s the carrier made more than a turn and a half.
     assert!(state.time * W_C > 1.5 * TAU);
 }

@@ -5,8 +5,8 @@ mod support;
 use support::{slider_crank, solved_start};
 
 use multibody::analysis::{
-    applied_power, assemble, inverse_dynamics_step, sensitivity_step, AssemblyOptions, Parameter,
-    Seed, Sensitivity,
+    applied_power, assemble, inverse_dynamics_over_time, sensitivity_step, AssemblyOptions,
+    FnTimes, InverseOverTimeOptions, Parameter, Seed, Sensitivity, Start,
 };
 use multibody::force::{ForceAt, ForceInput, ForceLaw, SpringDamper};
 use multibody::{
@@ -327,14 +327,23 @@ fn full_extension_is_a_singular_configuration() {
     let mut ws = Workspace::new(&model).unwrap();
     let opts = AssemblyOptions::default();
     assemble(&model, &mut state, &mut ws, &opts).unwrap();
-    let mut failure = None;
-    for k in 1..=10 {
-        if let Err(e) = inverse_dynamics_step(&model, &mut state, &mut ws, k as f64 * 0.1, &opts) {
-            failure = Some((k, e));
-            break;
-        }
-    }
-    let (k, e) = failure.expect("the step onto full extension must fail");
+    // Steps k = 1 ..= 10 of 0.1 s; the run stops at the first that fails.
+    let continued = InverseOverTimeOptions {
+        assembly: opts,
+        start: Start::Step,
+        ..Default::default()
+    };
+    let times = FnTimes {
+        count: 10,
+        time: |k| (k + 1) as f64 * 0.1,
+    };
+    let mut solved = 0;
+    let e = inverse_dynamics_over_time(&model, &mut state, &mut ws, &continued, &times, |s| {
+        solved = s.index() + 1;
+        Ok(())
+    })
+    .expect_err("the step onto full extension must fail");
+    let k = solved + 1;
     assert_eq!(k, 10, "only the singular step fails: {e}");
     let text = e.to_string();
     match e {

@@ -5,7 +5,8 @@ use support::{double_pendulum, hanging_chain, slider_crank};
 
 use multibody::analysis::LengthTolerance;
 use multibody::analysis::{
-    assemble, inverse_dynamics_step, simulate, AssemblyOptions, ForwardOptions, Integrator,
+    assemble, inverse_dynamics_over_time, simulate, AssemblyOptions, ForwardOptions, Integrator,
+    InverseOverTimeOptions, Start,
 };
 use multibody::math::frame_from_z_axis;
 use multibody::{Body, DrivenCoordinate, ModelBuilder, MotionProfile, Rot, State, Vec3, Workspace};
@@ -228,17 +229,26 @@ fn driven_slider_crank_effort_matches_inverse_dynamics() {
     let mut ws = Workspace::new(&model).unwrap();
     let ao = AssemblyOptions::default();
     assemble(&model, &mut state, &mut ws, &ao).unwrap();
+    // Steps to the later output times from the assembled start.
+    let continued = InverseOverTimeOptions {
+        assembly: ao,
+        start: Start::Step,
+        ..Default::default()
+    };
     let mut scale = 0.0f64;
-    for (k, &t) in times.iter().enumerate().skip(1) {
-        let sol = inverse_dynamics_step(&model, &mut state, &mut ws, t, &ao).unwrap();
-        let inv = sol.driver_effort(motor).unwrap();
+    inverse_dynamics_over_time(&model, &mut state, &mut ws, &continued, &times[1..], |s| {
+        let k = s.index() + 1;
+        let t = times[k];
+        let inv = s.solution().driver_effort(motor).unwrap();
         scale = scale.max(inv.abs());
         assert!(
             (forward[k] - inv).abs() < 1e-8 * scale.max(1.0),
             "t = {t}: {} vs {inv}",
             forward[k]
         );
-    }
+        Ok(())
+    })
+    .unwrap();
 }
 
 /// Mixed driving: the first joint of the double pendulum driven, the second

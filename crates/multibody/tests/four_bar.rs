@@ -26,9 +26,9 @@
 mod support;
 use four_bar::*;
 use multibody::analysis::{
-    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, simulate,
-    AssemblyOptions, ForwardOptions, Integrator, InverseDynamicsOptions, RedundancyPolicy,
-    Solution,
+    assemble, inverse_dynamics, inverse_dynamics_over_time, inverse_dynamics_step,
+    project_velocities, simulate, AssemblyOptions, FnTimes, ForwardOptions, Integrator,
+    InverseDynamicsOptions, InverseOverTimeOptions, RedundancyPolicy, Solution, Start,
 };
 use multibody::output::Frame;
 use multibody::{MultibodyError, State, Workspace};
@@ -157,61 +157,42 @@ fn four_revolute_four_bar_with_dropped_rows_moves_exactly() {
     project_velocities(&m.model, &mut state, &mut ws, &id).unwrap();
     inverse_dynamics(&m.model, &mut state, &mut ws, &id).unwrap();
 
-    let mut ref_state = State::initial(&reference.model);
-    let mut ref_ws = Workspace::new(&reference.model).unwrap();
-    assemble(
-        &reference.model,
-        &mut ref_state,
-        &mut ref_ws,
-        &AssemblyOptions::default(),
-    )
-    .unwrap();
-    project_velocities(
-        &reference.model,
-        &mut ref_state,
-        &mut ref_ws,
-        &InverseDynamicsOptions::default(),
-    )
-    .unwrap();
-    inverse_dynamics(
-        &reference.model,
-        &mut ref_state,
-        &mut ref_ws,
-        &InverseDynamicsOptions::default(),
-    )
-    .unwrap();
-
     let steps = 72;
     let dt = TAU / OMEGA / steps as f64;
     let f_ref = MASS.iter().sum::<f64>() * (A * OMEGA * OMEGA + G);
-    for k in 0..=steps {
-        if k > 0 {
-            let t = k as f64 * dt;
-            let sol = inverse_dynamics_step(
-                &m.model,
-                &mut state,
-                &mut ws,
-                t,
-                &AssemblyOptions::default(),
-            )
-            .unwrap();
-            assert!(sol.assembly().unwrap().max_residual_over_tolerance <= 1.0);
-            inverse_dynamics_step(
-                &reference.model,
-                &mut ref_state,
-                &mut ref_ws,
-                t,
-                &AssemblyOptions::default(),
-            )
-            .unwrap();
-        }
-        let torque = check_motion(&m, &state, &ws, k, sig);
-        let sol = Solution::of(&m.model, &state, &ws).unwrap();
-        let ref_sol = Solution::of(&reference.model, &ref_state, &ref_ws).unwrap();
-        let ref_torque = ref_sol.driver_effort(reference.motor).unwrap();
-        close("torque vs (a)", k, torque, ref_torque, 1e-9 * f_ref * B);
+    // The reference (a) over the turn first: its driver torque and joint
+    // reactions at the start (k = 0) and after each step.
+    let mut ref_state = State::initial(&reference.model);
+    let mut ref_ws = Workspace::new(&reference.model).unwrap();
+    let mut references = Vec::new();
+    inverse_dynamics_over_time(
+        &reference.model,
+        &mut ref_state,
+        &mut ref_ws,
+        &InverseOverTimeOptions::default(),
+        &FnTimes {
+            count: steps + 1,
+            time: |k| k as f64 * dt,
+        },
+        |s| {
+            let ref_sol = s.solution();
+            let ref_torque = ref_sol.driver_effort(reference.motor)?;
+            let reactions = reference
+                .joints
+                .map(|rj| ref_sol.joint_reaction(rj, Frame::World).unwrap());
+            references.push((ref_torque, reactions));
+            Ok(())
+        },
+    )
+    .unwrap();
+
+    let check = |k: usize, state: &State, ws: &Workspace| {
+        let torque = check_motion(&m, state, ws, k, sig);
+        let sol = Solution::of(&m.model, state, ws).unwrap();
+        let (ref_torque, ref_reactions) = &references[k];
+        close("torque vs (a)", k, torque, *ref_torque, 1e-9 * f_ref * B);
         assert_eq!(ws.dependent_equations(&m.model).unwrap().len(), 3);
-        for (j, rj) in m.joints.iter().zip(reference.joints) {
+        for (j, r_ref) in m.joints.iter().zip(ref_reactions) {
             let r = sol.joint_reaction(*j, Frame::World).unwrap();
             assert!(!r.unique, "joint reactions must say they are not unique");
             // In-plane forces are determinate (see the header), and say so;
@@ -232,7 +213,6 @@ fn four_revolute_four_bar_with_dropped_rows_moves_exactly() {
                 0.0,
                 1e-9 * f_ref * B,
             );
-            let r_ref = ref_sol.joint_reaction(rj, Frame::World).unwrap();
             let diff = (r.force_on_i.xy() - r_ref.force_on_i.xy()).norm();
             assert!(
                 diff <= 1e-9 * f_ref,
@@ -244,7 +224,24 @@ fn four_revolute_four_bar_with_dropped_rows_moves_exactly() {
         }
         // The determinate components against the hand Newton-Euler solution.
         check_pin_forces(&m, &sol, k, sig, false);
-    }
+    };
+    check(0, &state, &ws);
+    let continued = InverseOverTimeOptions {
+        start: Start::Step,
+        ..Default::default()
+    };
+    let times = FnTimes {
+        count: steps,
+        time: |k| (k + 1) as f64 * dt,
+    };
+    inverse_dynamics_over_time(&m.model, &mut state, &mut ws, &continued, &times, |s| {
+        assert!(s.assembly().max_residual_over_tolerance <= 1.0);
+        let k = s.index() + 1;
+        let (_, state, ws) = s.parts();
+        check(k, state, ws);
+        Ok(())
+    })
+    .unwrap();
 }
 
 /// The redundant four-bar (four revolutes, three dependent equations

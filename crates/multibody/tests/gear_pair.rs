@@ -23,7 +23,9 @@
 //! Tolerances: no discretisation (states assembled to 1e-12, exact linear
 //! solves), so 1e-9 of the natural scale of each quantity.
 
-use multibody::analysis::{applied_power, inverse_dynamics_step, AssemblyOptions, Solution};
+use multibody::analysis::{
+    applied_power, inverse_dynamics_over_time, FnTimes, InverseOverTimeOptions, Solution, Start,
+};
 use multibody::output::Frame;
 use multibody::{
     Body, BodyId, DrivenCoordinate, DriverId, ForceElement, JointId, Model, ModelBuilder,
@@ -282,16 +284,17 @@ fn many_revolutions(internal: bool) {
     let mut th2 = planar_angle(&state.rot_wb[p.g2.index()]);
     close("th1(0)", th1, 0.0, 1e-12);
     close("th2(0)", th2, 0.0, 1e-12);
-    for k in 1..=steps_per_rev * revs {
-        let t = k as f64 * dt;
-        inverse_dynamics_step(
-            &p.model,
-            &mut state,
-            &mut ws,
-            t,
-            &AssemblyOptions::default(),
-        )
-        .unwrap();
+    let continued = InverseOverTimeOptions {
+        start: Start::Step,
+        ..Default::default()
+    };
+    let times = FnTimes {
+        count: steps_per_rev * revs,
+        time: |k| (k + 1) as f64 * dt,
+    };
+    inverse_dynamics_over_time(&p.model, &mut state, &mut ws, &continued, &times, |s| {
+        let t = (s.index() + 1) as f64 * dt;
+        let state = s.state();
         // The test's own unwrapping of the body orientations.
         let raw1 = planar_angle(&state.rot_wb[p.g1.index()]);
         let raw2 = planar_angle(&state.rot_wb[p.g2.index()]);
@@ -307,7 +310,9 @@ fn many_revolutions(internal: bool) {
             ratio * w1,
             1e-12 * w1,
         );
-    }
+        Ok(())
+    })
+    .unwrap();
     // Gear 2 really turned several times.
     assert!(th2.abs() > 8.0 * TAU, "th2 = {th2}");
 }

@@ -213,6 +213,7 @@ fn a_continued_run_is_the_steps_taken_one_by_one() {
         count: 40,
     };
     let mut want = Vec::new();
+    // By hand on purpose: the single steps are what the driver is checked against.
     for k in 0..times.count {
         let sol = inverse_dynamics_step(
             &model,

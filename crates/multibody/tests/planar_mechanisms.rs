@@ -33,8 +33,8 @@
 //! rates, forces and torques.
 
 mod support;
-use four_bar::{build, check_motion, check_pin_forces, freudenstein, sigma, Joints, Mech};
-use multibody::analysis::{inverse_dynamics_step, AssemblyOptions, RedundancyPolicy, Solution};
+use four_bar::{build, check_motion, check_pin_forces, freudenstein, sigma, Joints};
+use multibody::analysis::{RedundancyPolicy, Solution};
 use multibody::output::{Frame, JointReaction};
 use multibody::{
     Body, BodyId, DrivenCoordinate, DriverId, JointId, Model, ModelBuilder, MotionProfile, Rot,
@@ -157,67 +157,80 @@ fn planar_four_bar_equals_the_four_revolute_one() {
     let (mut ps, mut pw) = start(&planar.model, RedundancyPolicy::Error);
     let (mut rs, mut rw) = start(&revolutes.model, drop);
     assert_eq!(rw.dependent_equations(&revolutes.model).unwrap().len(), 3);
-    let drop_opts = AssemblyOptions::default();
     let f_ref = MASS.iter().sum::<f64>() * (A * OMEGA * OMEGA + G);
-    let step = |m: &Mech, s: &mut State, w: &mut Workspace, t: f64, o: &AssemblyOptions| {
-        inverse_dynamics_step(&m.model, s, w, t, o).unwrap();
-    };
-    for k in 0..=STEPS / 2 {
-        if k > 0 {
-            let t = four_bar_time(k);
-            step(&planar, &mut ps, &mut pw, t, &AssemblyOptions::default());
-            step(&revolutes, &mut rs, &mut rw, t, &drop_opts);
-        }
-        let p = Solution::of(&planar.model, &ps, &pw).unwrap();
-        let r = Solution::of(&revolutes.model, &rs, &rw).unwrap();
-        for (&a, &b) in planar.links.iter().zip(&revolutes.links) {
-            close3(
-                "centre of mass",
-                ps.position_w(a).unwrap(),
-                rs.position_w(b).unwrap(),
-                1e-10,
-            );
-            let turn = (ps.rot_wb(a).unwrap().inverse() * rs.rot_wb(b).unwrap()).angle();
-            close("orientation", turn, 0.0, 1e-10);
-            close3(
-                "angular acceleration",
-                ps.rot_wb[a.index()] * ps.angular_acceleration_b[a.index()],
-                rs.rot_wb[b.index()] * rs.angular_acceleration_b[b.index()],
-                1e-9 * OMEGA * OMEGA,
-            );
-        }
-        close(
-            "torque",
-            p.driver_effort(planar.motor).unwrap(),
-            r.driver_effort(revolutes.motor).unwrap(),
-            1e-9 * f_ref * B,
-        );
-        for (&jp, &jr) in planar.joints.iter().zip(&revolutes.joints) {
-            let (a, b) = (
-                p.joint_reaction(jp, Frame::World).unwrap(),
-                r.joint_reaction(jr, Frame::World).unwrap(),
-            );
-            // Everything of the planar set is determinate ...
-            assert_all_unique(&a, "planar set");
-            // ... and equals what is determinate in the revolute set.
-            assert!(!b.unique);
-            for c in 0..3 {
-                if b.force_unique[c] {
-                    close("force", a.force_on_i[c], b.force_on_i[c], 1e-9 * f_ref);
-                }
-                if b.torque_unique[c] {
-                    close(
-                        "torque",
-                        a.torque_on_i[c],
-                        b.torque_on_i[c],
-                        1e-9 * f_ref * B,
-                    );
-                }
+    // The four-revolute set over the half run first: its states, driver
+    // torques and pin reactions at the start (k = 0) and after each step.
+    let mut revolute_steps = Vec::new();
+    support::step_loop_at(
+        &revolutes.model,
+        &mut rs,
+        &mut rw,
+        STEPS / 2,
+        four_bar_time,
+        |k, rs, rw| {
+            let r = Solution::of(&revolutes.model, rs, rw).unwrap();
+            check_pin_forces(&revolutes, &r, k, sig, false);
+            let torque = r.driver_effort(revolutes.motor).unwrap();
+            let reactions = revolutes
+                .joints
+                .map(|jr| r.joint_reaction(jr, Frame::World).unwrap());
+            revolute_steps.push((rs.clone(), torque, reactions));
+        },
+    );
+    support::step_loop_at(
+        &planar.model,
+        &mut ps,
+        &mut pw,
+        STEPS / 2,
+        four_bar_time,
+        |k, ps, pw| {
+            let p = Solution::of(&planar.model, ps, pw).unwrap();
+            let (rs, r_torque, r_reactions) = &revolute_steps[k];
+            for (&a, &b) in planar.links.iter().zip(&revolutes.links) {
+                close3(
+                    "centre of mass",
+                    ps.position_w(a).unwrap(),
+                    rs.position_w(b).unwrap(),
+                    1e-10,
+                );
+                let turn = (ps.rot_wb(a).unwrap().inverse() * rs.rot_wb(b).unwrap()).angle();
+                close("orientation", turn, 0.0, 1e-10);
+                close3(
+                    "angular acceleration",
+                    ps.rot_wb[a.index()] * ps.angular_acceleration_b[a.index()],
+                    rs.rot_wb[b.index()] * rs.angular_acceleration_b[b.index()],
+                    1e-9 * OMEGA * OMEGA,
+                );
             }
-            assert_eq!(b.force_unique, [true, true, false]);
-        }
-        check_pin_forces(&revolutes, &r, k, sig, false);
-    }
+            close(
+                "torque",
+                p.driver_effort(planar.motor).unwrap(),
+                *r_torque,
+                1e-9 * f_ref * B,
+            );
+            for (&jp, b) in planar.joints.iter().zip(r_reactions) {
+                let a = p.joint_reaction(jp, Frame::World).unwrap();
+                // Everything of the planar set is determinate ...
+                assert_all_unique(&a, "planar set");
+                // ... and equals what is determinate in the revolute set.
+                assert!(!b.unique);
+                for c in 0..3 {
+                    if b.force_unique[c] {
+                        close("force", a.force_on_i[c], b.force_on_i[c], 1e-9 * f_ref);
+                    }
+                    if b.torque_unique[c] {
+                        close(
+                            "torque",
+                            a.torque_on_i[c],
+                            b.torque_on_i[c],
+                            1e-9 * f_ref * B,
+                        );
+                    }
+                }
+                assert_eq!(b.force_unique, [true, true, false]);
+            }
+        },
+    );
 }
 
 // ---------------------------------------------------------------------------

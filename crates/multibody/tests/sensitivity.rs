@@ -21,8 +21,9 @@
 
 use multibody::analysis::LengthTolerance;
 use multibody::analysis::{
-    assemble, inverse_dynamics, inverse_dynamics_step, project_velocities, sensitivity_step,
-    AssemblyOptions, InverseDynamicsOptions, Parameter, Seed, Sensitivity,
+    assemble, inverse_dynamics, inverse_dynamics_over_time, project_velocities, sensitivity_step,
+    AssemblyOptions, InverseDynamicsOptions, InverseOverTimeOptions, Parameter, Seed, Sensitivity,
+    UniformTimes,
 };
 use multibody::force::{ForceAt, ForceInput, ForceLaw};
 use multibody::output::Frame;
@@ -217,21 +218,24 @@ fn check(fixed_angle: bool) {
     let mut sens = Sensitivity::new(&m.model, &params).unwrap();
     let mut state = State::initial(&m.model);
     let mut ws = Workspace::new(&m.model).unwrap();
-    let opts = AssemblyOptions::default();
-    assemble(&m.model, &mut state, &mut ws, &opts).unwrap();
-    let io = InverseDynamicsOptions::default();
-    project_velocities(&m.model, &mut state, &mut ws, &io).unwrap();
-    inverse_dynamics(&m.model, &mut state, &mut ws, &io).unwrap();
     let dt = 2e-3;
-    for step in 1..=6 {
+    // The assembled start at t = 0, then six steps; sensitivities at steps 3 and 6.
+    let times = UniformTimes {
+        start: 0.0,
+        step: dt,
+        count: 7,
+    };
+    let opts = InverseOverTimeOptions::default();
+    inverse_dynamics_over_time(&m.model, &mut state, &mut ws, &opts, &times, |s| {
+        let step = s.index();
         let t = step as f64 * dt;
-        inverse_dynamics_step(&m.model, &mut state, &mut ws, t, &opts).unwrap();
-        if step % 3 != 0 {
-            continue;
+        if step == 0 || step % 3 != 0 {
+            return Ok(());
         }
-        sensitivity_step(&m.model, &state, &mut ws, &mut sens).unwrap();
+        let (model, state, ws) = s.parts();
+        sensitivity_step(model, state, ws, &mut sens)?;
         for (p, name) in NAMES.iter().enumerate() {
-            let got = derivatives(&m, &state, &sens, p);
+            let got = derivatives(&m, state, &sens, p);
             let time = |q: &[f64; 7]| if fixed_angle { t * P0[5] / q[5] } else { t };
             let want = reference(p, &time);
             // Per quantity group: positions, velocities, ... reactions; the
@@ -245,7 +249,9 @@ fn check(fixed_angle: bool) {
                 );
             }
         }
-    }
+        Ok(())
+    })
+    .unwrap();
 }
 
 #[test]

@@ -49,6 +49,9 @@ fn one_workspace_serves_two_motions_in_turn() {
     let dt = 2e-3;
     let energy = |w: Vec3| 0.5 * (0.01 * w.x * w.x + 0.02 * w.y * w.y + 0.03 * w.z * w.z);
     let mut e_warm = 0.0;
+    // Stepped by hand, not through the driver over time: the point is two
+    // motions interleaved step by step in one workspace, which a run of
+    // one motion at a time cannot do.
     for step in 1..=200 {
         let t = step as f64 * dt;
         inverse_dynamics_step(&model, &mut alone_a, &mut ws_a, t, &opts).unwrap();

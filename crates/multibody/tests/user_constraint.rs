@@ -44,8 +44,8 @@
 
 mod support;
 use multibody::analysis::{
-    inverse_dynamics, inverse_dynamics_step, simulate, AssemblyOptions, InverseDynamicsOptions,
-    Solution,
+    inverse_dynamics, inverse_dynamics_over_time, simulate, FnTimes, InverseDynamicsOptions,
+    InverseOverTimeOptions, Solution, Start, UniformTimes,
 };
 use multibody::joint::primitives::{dot1, point_along, twist_coordinate, world_axes};
 use multibody::math::V3;
@@ -269,21 +269,23 @@ fn assert_bit_identical(what: &str, got: &[f64], want: &[f64]) {
 /// The readings of a driven motion over 2.5 crank turns, at each step.
 fn driven_run(pins: &PinJoints) -> Vec<Vec<f64>> {
     let model = driven(pins, true);
-    let (mut state, mut ws) = solved_start(&model);
+    let mut state = State::initial(&model);
+    let mut ws = Workspace::new(&model).unwrap();
     let steps = 150;
     let dt = 2.5 * TAU / OMEGA / steps as f64;
     let mut out = Vec::new();
-    {
-        let sol = Solution::of(&model, &state, &ws).unwrap();
-        out.push(readings(&sol));
-    }
-    for k in 1..=steps {
-        let t = k as f64 * dt;
-        let sol =
-            inverse_dynamics_step(&model, &mut state, &mut ws, t, &AssemblyOptions::default())
-                .unwrap();
-        out.push(readings(&sol));
-    }
+    // The assembled start (k = 0), then `steps` steps.
+    let times = UniformTimes {
+        start: 0.0,
+        step: dt,
+        count: steps + 1,
+    };
+    let opts = InverseOverTimeOptions::default();
+    inverse_dynamics_over_time(&model, &mut state, &mut ws, &opts, &times, |s| {
+        out.push(readings(&s.solution()));
+        Ok(())
+    })
+    .unwrap();
     // The driven angle, unwrapped: 2.5 turns = 5 pi.
     let crank_pin = model.joint_by_name("crank_pin").unwrap();
     let angle = multibody::output::coordinate(&model, &state, crank_pin, "rotation").unwrap();
@@ -591,17 +593,19 @@ fn three_body_lever_against_its_closed_form() {
     assert!(e.to_string().contains("lever"), "{e}");
 
     // Inverse-dynamics steps: the closed form holds at every state reached.
-    for k in 1..=40 {
-        let sol = inverse_dynamics_step(
-            &rig.model,
-            &mut state,
-            &mut ws,
-            0.01 * k as f64,
-            &AssemblyOptions::default(),
-        )
-        .unwrap();
-        check_lever_solution(&rig, &sol);
-    }
+    let continued = InverseOverTimeOptions {
+        start: Start::Step,
+        ..Default::default()
+    };
+    let times = FnTimes {
+        count: 40,
+        time: |k| 0.01 * (k + 1) as f64,
+    };
+    inverse_dynamics_over_time(&rig.model, &mut state, &mut ws, &continued, &times, |s| {
+        check_lever_solution(&rig, &s.solution());
+        Ok(())
+    })
+    .unwrap();
 }
 
 #[test]
