@@ -159,24 +159,35 @@ fn piston_motion_and_rod_deflection_closed_forms() {
     let mut ws = multibody::Workspace::new(&ex.model).unwrap();
     let opts = multibody::analysis::AssemblyOptions::default();
     multibody::analysis::assemble(&ex.model, &mut state, &mut ws, &opts).unwrap();
-    for k in 1..40 {
-        multibody::analysis::inverse_dynamics_step(
-            &ex.model,
-            &mut state,
-            &mut ws,
-            k as f64 * 1e-4,
-            &opts,
-        )
-        .unwrap();
-        for &rod in &ex.rods {
-            let axis = state.rot_wb(rod).unwrap() * multibody::Vec3::z();
-            let deflection = axis.z.acos().to_degrees();
-            assert!(
-                (deflection - 0.5054).abs() < 5e-5,
-                "deflection {deflection}"
-            );
-        }
-    }
+    // Steps k = 1 .. 39 of 1e-4 s from the assembled start.
+    let continued = multibody::analysis::InverseOverTimeOptions {
+        assembly: opts,
+        start: multibody::analysis::Start::Step,
+        ..Default::default()
+    };
+    let times = multibody::analysis::FnTimes {
+        count: 39,
+        time: |k| (k + 1) as f64 * 1e-4,
+    };
+    multibody::analysis::inverse_dynamics_over_time(
+        &ex.model,
+        &mut state,
+        &mut ws,
+        &continued,
+        &times,
+        |s| {
+            for &rod in &ex.rods {
+                let axis = s.state().rot_wb(rod)? * multibody::Vec3::z();
+                let deflection = axis.z.acos().to_degrees();
+                assert!(
+                    (deflection - 0.5054).abs() < 5e-5,
+                    "deflection {deflection}"
+                );
+            }
+            Ok(())
+        },
+    )
+    .unwrap();
 }
 
 /// Two loops of the lateral force per revolution without steam: the force

@@ -189,10 +189,16 @@ fn expander_steps_with_friction_do_not_allocate() {
     assemble(m, &mut state, &mut ws, &opts).unwrap();
     inverse_dynamics_step(m, &mut state, &mut ws, dt, &opts).unwrap();
     let solves = ws.stats().solves;
+    let continued = InverseOverTimeOptions {
+        start: Start::Step,
+        ..Default::default()
+    };
+    let times = FnTimes {
+        count: 360,
+        time: |k| (k + 2) as f64 * dt,
+    };
     let n = allocations_in(|| {
-        for k in 2..362 {
-            inverse_dynamics_step(m, &mut state, &mut ws, k as f64 * dt, &opts).unwrap();
-        }
+        inverse_dynamics_over_time(m, &mut state, &mut ws, &continued, &times, |_| Ok(())).unwrap();
     });
     assert_eq!(n, 0, "{n} allocations in 360 steps with friction");
     println!(
