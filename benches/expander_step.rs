@@ -9,7 +9,10 @@ mod bare_solve;
 mod expander_case;
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
-use multibody::analysis::{inverse_dynamics_step, AssemblyOptions};
+use multibody::analysis::{
+    inverse_dynamics_over_time, inverse_dynamics_step, AssemblyOptions, FnTimes,
+    InverseOverTimeOptions, Start,
+};
 use multibody::kkt::KktStrategy;
 use multibody::{State, Workspace};
 
@@ -28,6 +31,10 @@ fn setup(strategy: KktStrategy) -> (expander::Expander, State, Workspace, f64) {
 
 fn bench(c: &mut Criterion) {
     let opts = AssemblyOptions::default();
+    let continued = InverseOverTimeOptions {
+        start: Start::Step,
+        ..Default::default()
+    };
     for (name, strategy) in [
         ("sparse_ldlt", KktStrategy::SparseLdltBodyFirst),
         ("dense_lu", KktStrategy::DenseLu),
@@ -59,9 +66,12 @@ fn bench(c: &mut Criterion) {
                 || state0.clone(),
                 |s| {
                     let t0 = s.time;
-                    for k in 1..=360 {
-                        inverse_dynamics_step(m, s, &mut ws, t0 + k as f64 * dt, &opts).unwrap();
-                    }
+                    let times = FnTimes {
+                        count: 360,
+                        time: |k| t0 + (k + 1) as f64 * dt,
+                    };
+                    inverse_dynamics_over_time(m, s, &mut ws, &continued, &times, |_| Ok(()))
+                        .unwrap();
                 },
                 BatchSize::SmallInput,
             )

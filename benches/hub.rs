@@ -6,10 +6,17 @@
 mod hub;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use multibody::analysis::{inverse_dynamics_step, AssemblyOptions};
+use multibody::analysis::{
+    inverse_dynamics_over_time, inverse_dynamics_step, AssemblyOptions, FnTimes,
+    InverseOverTimeOptions, Start,
+};
 
 fn bench(c: &mut Criterion) {
     let opts = AssemblyOptions::default();
+    let continued = InverseOverTimeOptions {
+        start: Start::Step,
+        ..Default::default()
+    };
     let mut g = c.benchmark_group("hub");
     for n in [10usize, 100, 1_000, 10_000] {
         if n >= 1_000 {
@@ -17,10 +24,20 @@ fn bench(c: &mut Criterion) {
         }
         let model = hub::hub(n);
         let (mut state, mut ws) = hub::ready(&model);
-        for k in 1..=5 {
-            inverse_dynamics_step(&model, &mut state, &mut ws, k as f64 * hub::STEP, &opts)
-                .unwrap();
-        }
+        // Five steps into the motion, so that the predictor has its past.
+        let warm_up = FnTimes {
+            count: 5,
+            time: |k| (k + 1) as f64 * hub::STEP,
+        };
+        inverse_dynamics_over_time(
+            &model,
+            &mut state,
+            &mut ws,
+            &continued,
+            &warm_up,
+            |_| Ok(()),
+        )
+        .unwrap();
         g.bench_with_input(BenchmarkId::new("factorize", n), &n, |b, _| {
             b.iter(|| multibody::bare::factorize(&mut ws).unwrap())
         });
