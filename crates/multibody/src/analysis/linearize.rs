@@ -32,52 +32,18 @@
 
 use super::assemble::check_objects;
 use super::dynamics::{inverse_dynamics, InverseDynamicsOptions};
+use super::measure::measure_row;
+pub use super::measure::Measure;
+use super::rates::{constraint_rates, measure_rates, RowRates};
 use super::tangent::Tangents;
 use crate::error::{MultibodyError, Result};
-use crate::joint::constraint::Need;
 use crate::math::{skew, Vec3};
-use crate::model::frames::{block_input, frame_buffer, frames_at};
 use crate::model::handles::{BodyId, DriverId, JointId, MarkerId};
 use crate::model::Model;
 use crate::state::State;
 use crate::workspace::Workspace;
 use faer::linalg::solvers::{DenseSolveCore, Solve};
 use faer::{Mat, Side};
-
-/// A scalar displacement of the mechanism: an output, or one of the chosen
-/// independent coordinates.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Measure {
-    /// A joint coordinate (by its name, e.g. "rotation") [m or rad].
-    Coordinate {
-        /// The joint.
-        joint: JointId,
-        /// The coordinate's name.
-        name: String,
-    },
-    /// A body's centre-of-mass displacement along a world direction [m].
-    Position {
-        /// The body.
-        body: BodyId,
-        /// The direction (normalised here).
-        direction_w: Vec3,
-    },
-    /// A body's rotation about a world axis [rad].
-    Rotation {
-        /// The body.
-        body: BodyId,
-        /// The axis (normalised here).
-        axis_w: Vec3,
-    },
-    /// A marker origin's displacement along a world direction [m]: a
-    /// sensor's position (its velocity and acceleration as outputs).
-    Point {
-        /// The marker.
-        marker: MarkerId,
-        /// The direction (normalised here).
-        direction_w: Vec3,
-    },
-}
 
 /// An input of the linear model.
 #[derive(Debug, Clone, PartialEq)]
@@ -381,92 +347,6 @@ pub(crate) fn null_space(jacobian: &Mat<f64>, length: f64) -> Result<Mat<f64>> {
     }))
 }
 
-/// The row of a measure in body coordinates at `state`.
-pub(crate) fn measure_row(model: &Model, state: &State, measure: &Measure) -> Result<Vec<f64>> {
-    let n = 6 * model.bodies().len();
-    let mut row = vec![0.0; n];
-    let unit = |v: &Vec3, what: &'static str| -> Result<Vec3> {
-        let norm = v.norm();
-        if !(norm.is_finite() && norm > 0.0) {
-            return Err(MultibodyError::InvalidParameter {
-                element: "measure",
-                name: format!("{measure:?}"),
-                parameter: what,
-                problem: "must be a finite, non-zero vector".into(),
-            });
-        }
-        Ok(v / norm)
-    };
-    match measure {
-        Measure::Position { body, direction_w } => {
-            let e = unit(direction_w, "direction_w")?;
-            if let Some(k) = model.body_index(*body)? {
-                row[6 * k..6 * k + 3].copy_from_slice(e.as_slice());
-            }
-        }
-        Measure::Rotation { body, axis_w } => {
-            let e = unit(axis_w, "axis_w")?;
-            if let Some(k) = model.body_index(*body)? {
-                let e_b = state.kin(k).rot_wb.tr_mul(&e);
-                row[6 * k + 3..6 * k + 6].copy_from_slice(e_b.as_slice());
-            }
-        }
-        Measure::Point {
-            marker,
-            direction_w,
-        } => {
-            let e = unit(direction_w, "direction_w")?;
-            let at = state.marker_kin(model, *marker)?;
-            if let Some(k) = model.marker(*marker)?.body.moving() {
-                // d(x + R a) = dx + R (dtheta x a_b) = dx - arm_w x R dtheta.
-                let ang_b = state.kin(k).rot_wb.tr_mul(&at.arm_w.cross(&e));
-                row[6 * k..6 * k + 3].copy_from_slice(e.as_slice());
-                row[6 * k + 3..6 * k + 6].copy_from_slice(ang_b.as_slice());
-            }
-        }
-        Measure::Coordinate { joint, name } => {
-            let j = model.joint(*joint)?;
-            let index =
-                j.coordinate_index(name)
-                    .ok_or_else(|| MultibodyError::InvalidCoordinate {
-                        element: "measure",
-                        name: name.clone(),
-                        joint: j.name.clone(),
-                        kind: j.kind(),
-                        problem: format!(
-                            "it has no coordinate '{name}' (it has: {})",
-                            j.coordinates()
-                                .iter()
-                                .map(|c| c.name)
-                                .collect::<Vec<_>>()
-                                .join(", ")
-                        ),
-                    })?;
-            let block = model.joint_block(*joint)?;
-            let mut frames = frame_buffer();
-            let count = frames_at(model, state, block, &mut frames);
-            let input = block_input(
-                model,
-                block,
-                &frames[..count],
-                state.time,
-                &state.memory,
-                Need::All,
-            );
-            let r = block.constraint.coordinate_f64(&input, index);
-            for (jac, body) in [r.i, r.j].iter().zip(model.block_bodies(block)) {
-                let Some(k) = body.moving() else { continue };
-                let ang_b = state.kin(k).rot_wb.tr_mul(&jac.ang_w);
-                for i in 0..3 {
-                    row[6 * k + i] += jac.lin_w[i];
-                    row[6 * k + 3 + i] += ang_b[i];
-                }
-            }
-        }
-    }
-    Ok(row)
-}
-
 /// The generalised force (body coordinates) of one unit of an input.
 fn input_column(
     model: &Model,
@@ -546,31 +426,78 @@ fn input_column(
     Ok(f)
 }
 
-/// `R V` for the rows of `measures`.
-fn measure_matrix(
-    model: &Model,
-    state: &State,
-    measures: &[Measure],
-    basis: &Mat<f64>,
-) -> Result<Mat<f64>> {
-    let n = basis.nrows();
-    let mut out = Mat::<f64>::zeros(measures.len(), basis.ncols());
+/// The rows `R` (one per measure, body coordinates) of `measures`.
+fn measure_rows(model: &Model, state: &State, measures: &[Measure]) -> Result<Mat<f64>> {
+    let n = 6 * model.bodies().len();
+    let mut out = Mat::<f64>::zeros(measures.len(), n);
     for (i, m) in measures.iter().enumerate() {
-        let row = measure_row(model, state, m)?;
-        for j in 0..basis.ncols() {
-            out[(i, j)] = (0..n).map(|r| row[r] * basis[(r, j)]).sum();
+        for (j, x) in measure_row(model, state, m)?.into_iter().enumerate() {
+            out[(i, j)] = x;
         }
     }
     Ok(out)
 }
 
+/// The rates of coordinates `z = R dq` whose rows are fixed in body
+/// coordinates (the orthonormal basis): a body's rotation vector turns with
+/// it, `theta' = domega - omega x theta`, so with `W` the blocks
+/// `[omega_b]x`, `z' = R dnu - R W dq` and
+/// `z'' = R dnu' - R W dnu + R (W^2 - W') dq`.
+fn body_fixed_rates(state: &State, rows: &Mat<f64>) -> RowRates {
+    let n = rows.ncols();
+    let mut w = Mat::<f64>::zeros(n, n);
+    let mut w_rate = Mat::<f64>::zeros(n, n);
+    for k in 0..n / 6 {
+        let (o, a) = (
+            skew(&state.angular_velocity_b[k]),
+            skew(&state.angular_acceleration_b[k]),
+        );
+        for i in 0..3 {
+            for j in 0..3 {
+                w[(6 * k + 3 + i, 6 * k + 3 + j)] = o[(i, j)];
+                w_rate[(6 * k + 3 + i, 6 * k + 3 + j)] = a[(i, j)];
+            }
+        }
+    }
+    let rw = rows * &w;
+    let rw2 = &rw * &w;
+    let rwd = rows * &w_rate;
+    RowRates {
+        velocity_q: negated(&rw),
+        acceleration_q: &rw2 - &rwd,
+        acceleration_nu: negated(&rw),
+    }
+}
+
+fn negated(a: &Mat<f64>) -> Mat<f64> {
+    Mat::from_fn(a.nrows(), a.ncols(), |i, j| -a[(i, j)])
+}
+
+/// `[a | b]`.
+fn beside(a: &Mat<f64>, b: &Mat<f64>) -> Mat<f64> {
+    let k = a.ncols();
+    Mat::from_fn(a.nrows(), k + b.ncols(), |i, j| {
+        if j < k {
+            a[(i, j)]
+        } else {
+            b[(i, j - k)]
+        }
+    })
+}
+
+/// Columns `from..to` of `a`.
+fn columns(a: &Mat<f64>, from: usize, to: usize) -> Mat<f64> {
+    Mat::from_fn(a.nrows(), to - from, |i, j| a[(i, from + j)])
+}
+
 /// The linear model of the mechanism about `state` (positions on the
-/// constraints, velocities consistent; an equilibrium from
-/// `equilibrium` at rest). Inverse dynamics is solved at a copy
-/// of `state` for the multipliers; `ws` is left with that solution. An
-/// error names a closure force (no derivatives), chosen coordinates that
-/// are not as many as the degrees of freedom or do not fix the
-/// configuration, or a mass matrix that is singular on the free motions.
+/// constraints, velocities consistent; an equilibrium from `equilibrium`
+/// at rest, or any state of a motion). Inverse dynamics is solved at a copy
+/// of `state` for the accelerations and multipliers; `ws` is left with that
+/// solution. An error names a closure force (no derivatives), chosen
+/// coordinates that are not as many as the degrees of freedom or do not
+/// fix the configuration, or a mass matrix that is singular on the free
+/// motions.
 pub fn linearize(
     model: &Model,
     state: &State,
@@ -599,42 +526,56 @@ pub fn linearize(
     let held = Mat::from_fn(kept.len(), t.n, |a, j| t.jacobian[(kept[a], j)]);
     let mut basis = null_space(&held, model.length_scale())?;
     let dof = basis.ncols();
-    if let IndependentCoordinates::Chosen(measures) = &options.coordinates {
-        if measures.len() != dof {
-            return Err(MultibodyError::InvalidParameter {
-                element: "linearisation",
-                name: model.name().into(),
-                parameter: "coordinates",
-                problem: format!(
-                    "lists {} coordinate(s) but the mechanism has {dof} degree(s) of freedom here",
-                    measures.len()
-                ),
-            });
+    let (rows, rates) = match &options.coordinates {
+        IndependentCoordinates::Chosen(measures) => {
+            if measures.len() != dof {
+                return Err(MultibodyError::InvalidParameter {
+                    element: "linearisation",
+                    name: model.name().into(),
+                    parameter: "coordinates",
+                    problem: format!(
+                        "lists {} coordinate(s) but the mechanism has {dof} degree(s) of freedom here",
+                        measures.len()
+                    ),
+                });
+            }
+            let full = measure_rows(model, &at, measures)?;
+            let r = &full * &basis;
+            let lu = r.full_piv_lu();
+            let sv = r
+                .singular_values()
+                .map_err(|e| MultibodyError::LinearSolver(format!("{e:?}")))?;
+            let (hi, lo) = (
+                sv.first().copied().unwrap_or(0.0),
+                sv.last().copied().unwrap_or(0.0),
+            );
+            if dof > 0 && (lo.is_nan() || lo <= 1e-9 * hi) {
+                return Err(MultibodyError::InvalidParameter {
+                    element: "linearisation",
+                    name: model.name().into(),
+                    parameter: "coordinates",
+                    problem: format!(
+                        "{measures:?} do not fix the configuration to first order (smallest singular value {lo:.3e} of {hi:.3e}): choose coordinates that are independent here"
+                    ),
+                });
+            }
+            let inverse = lu.inverse();
+            basis = &basis * &inverse;
+            (full, measure_rates(model, &at, measures)?)
         }
-        let r = measure_matrix(model, &at, measures, &basis)?;
-        let lu = r.full_piv_lu();
-        let sv = r
-            .singular_values()
-            .map_err(|e| MultibodyError::LinearSolver(format!("{e:?}")))?;
-        let (hi, lo) = (
-            sv.first().copied().unwrap_or(0.0),
-            sv.last().copied().unwrap_or(0.0),
-        );
-        if dof > 0 && (lo.is_nan() || lo <= 1e-9 * hi) {
-            return Err(MultibodyError::InvalidParameter {
-                element: "linearisation",
-                name: model.name().into(),
-                parameter: "coordinates",
-                problem: format!(
-                    "{measures:?} do not fix the configuration to first order (smallest singular value {lo:.3e} of {hi:.3e}): choose coordinates that are independent here"
-                ),
+        IndependentCoordinates::Orthonormal => {
+            // z = N_u^T S dq for V = S^-1 N_u: rows V^T S^2.
+            let l2 = model.length_scale().powi(2);
+            let r = Mat::from_fn(dof, t.n, |i, j| {
+                basis[(j, i)] * if j % 6 < 3 { 1.0 } else { l2 }
             });
+            let rates = body_fixed_rates(&at, &r);
+            (r, rates)
         }
-        let inverse = lu.inverse();
-        basis = &basis * &inverse;
-    }
+    };
+    let held_rows: Vec<usize> = kept.iter().map(|&a| t.rows[a]).collect();
+    let constraint = constraint_rates(model, &at, &held_rows);
     let released_jacobian = std::mem::replace(&mut t.jacobian, held);
-    let held_rows = kept.iter().map(|&a| t.rows[a]).collect();
     let all_rows = std::mem::replace(&mut t.rows, held_rows);
     let full = Tangent {
         jacobian: released_jacobian,
@@ -649,6 +590,9 @@ pub fn linearize(
             full: &full,
             lambda: &lambda,
             released: &released,
+            rows: &rows,
+            rates: &rates,
+            constraint: &constraint,
         },
         &mut tangents,
         basis,
@@ -666,14 +610,75 @@ struct Reduction<'a> {
     lambda: &'a [f64],
     /// The equations of released drivers.
     released: &'a [usize],
+    /// The coordinates' rows `R` (`R V = I`).
+    rows: &'a Mat<f64>,
+    /// Their rates.
+    rates: &'a RowRates,
+    /// The rates of the held constraint rows.
+    constraint: &'a RowRates,
+}
+
+/// The body-coordinate motion of a state `x = (z, z')` of the linear model
+/// (see [`reduce`]).
+struct Motion {
+    /// `dnu = U z + V z'`: `U` (n x d).
+    u: Mat<f64>,
+    /// The particular part of `dnu'` that keeps the acceleration level:
+    /// `G p = -(H_q dq + H_nu dnu)` (n x 2d).
+    particular: Mat<f64>,
+    /// `z'' - w`, with `dnu' = V w + p` (d x 2d).
+    extra: Mat<f64>,
+    /// `dnu' = V z'' + corr x` (n x 2d).
+    corr: Mat<f64>,
+}
+
+/// `G^+ rhs`: the least-norm solution of `G x = rhs` (`G` of full row rank:
+/// its active rows).
+fn least_norm(g: &Mat<f64>, rhs: &Mat<f64>) -> Mat<f64> {
+    if g.nrows() == 0 {
+        return Mat::zeros(g.ncols(), rhs.ncols());
+    }
+    let normal = g * g.transpose();
+    g.transpose() * normal.full_piv_lu().solve(rhs)
+}
+
+impl Motion {
+    /// With `H_q`, `H_nu`, `E_q` the constraint rates and `P_q`, `S_q`,
+    /// `S_nu` those of the coordinates:
+    /// `dq = V z`; `dnu = U z + V z'` from `G dnu = -E_q dq` and
+    /// `R dnu + P_q dq = z'`; `dnu' = V w + p` from the acceleration level;
+    /// `z'' = R dnu' + S_q dq + S_nu dnu = w + extra x`.
+    fn of(r: &Reduction, basis: &Mat<f64>) -> Motion {
+        let g = &r.t.jacobian;
+        let (c, m) = (r.constraint, r.rates);
+        let d = basis.ncols();
+        let p = negated(&least_norm(g, &(&c.velocity_q * basis)));
+        let u = &p - basis * (&(&m.velocity_q * basis) + r.rows * &p);
+        let dq_x = beside(basis, &Mat::zeros(basis.nrows(), d));
+        let dnu_x = beside(&u, basis);
+        let h = &c.acceleration_q * &dq_x + &c.acceleration_nu * &dnu_x;
+        let particular = negated(&least_norm(g, &h));
+        let extra = r.rows * &particular + &m.acceleration_q * &dq_x + &m.acceleration_nu * &dnu_x;
+        let corr = &particular - basis * &extra;
+        Motion {
+            u,
+            particular,
+            extra,
+            corr,
+        }
+    }
 }
 
 /// The reduced matrices and the state-space model for `basis`.
 ///
-/// With `z'' = A21 z + A22 z' + B2 u`, the body accelerations are
-/// `V z''` and the multipliers follow from the unreduced equations,
-/// `G^T dlambda = F u - K V z - C V z' - M V z''` (a right-hand side in
-/// the range of `G^T` by construction, solved by the normal equations).
+/// `M_r z'' + C_r z' + K_r z = V^T F u` with, from the projected equations
+/// `V^T (M dnu' + C dnu + K dq) = V^T F u` and [`Motion`]:
+/// `K_r = V^T (K V + C U + M p_z) - M_r extra_z`,
+/// `C_r = V^T (C V + M p_z') - M_r extra_z'` (the motion terms vanish at
+/// rest in an equilibrium). The multipliers follow from the unreduced
+/// equations, `G^T dlambda = F u - K dq - C dnu - M dnu'` (a right-hand
+/// side in the range of `G^T` by construction, solved by the normal
+/// equations).
 fn reduce(
     model: &Model,
     state: &State,
@@ -687,8 +692,16 @@ fn reduce(
     let d = basis.ncols();
     let vt = basis.transpose();
     let mass = vt * &t.mass * &basis;
-    let stiffness = vt * &t.stiffness * &basis;
-    let damping = vt * &t.damping * &basis;
+    let motion = Motion::of(r, &basis);
+    let mp = vt * &t.mass * &motion.particular;
+    let me = &mass * &motion.extra;
+    let mut stiffness = vt * &t.stiffness * &basis;
+    stiffness += vt * &t.damping * &motion.u;
+    stiffness += columns(&mp, 0, d);
+    stiffness -= columns(&me, 0, d);
+    let mut damping = vt * &t.damping * &basis;
+    damping += columns(&mp, d, 2 * d);
+    damping -= columns(&me, d, 2 * d);
     let sym = Mat::from_fn(d, d, |i, j| 0.5 * (mass[(i, j)] + mass[(j, i)]));
     let llt = sym
         .llt(Side::Lower)
@@ -735,20 +748,35 @@ fn reduce(
         .iter()
         .any(|o| !matches!(o, LinearOutput::Motion { .. }));
     let (lambda_x, lambda_u) = if needs_multipliers {
-        multipliers(t, &basis, &acc_x, &mf, &loads)?
+        multipliers(t, &basis, &motion, &acc_x, &mf, &loads)?
     } else {
         (Mat::zeros(0, 2 * d), Mat::zeros(0, p))
     };
+    let measured: Vec<Measure> = options
+        .outputs
+        .iter()
+        .filter_map(|o| match o {
+            LinearOutput::Motion { measure, .. } => Some(measure.clone()),
+            _ => None,
+        })
+        .collect();
+    let output_rates = measure_rates(model, state, &measured)?;
+    let mut motion_index = 0;
     for (i, output) in options.outputs.iter().enumerate() {
         match output {
             LinearOutput::Motion {
                 measure,
                 derivative,
             } => {
+                let o = motion_index;
+                motion_index += 1;
                 let row = measure_row(model, state, measure)?;
-                let rv: Vec<f64> = (0..d)
-                    .map(|j| (0..n).map(|k| row[k] * basis[(k, j)]).sum())
-                    .collect();
+                let along =
+                    |m: &Mat<f64>, k: usize| -> f64 { (0..n).map(|l| row[l] * m[(l, k)]).sum() };
+                let rate = |m: &Mat<f64>, v: &Mat<f64>, k: usize| -> f64 {
+                    (0..n).map(|l| m[(o, l)] * v[(l, k)]).sum()
+                };
+                let rv: Vec<f64> = (0..d).map(|j| along(&basis, j)).collect();
                 match derivative {
                     Derivative::Position => {
                         for j in 0..d {
@@ -756,11 +784,15 @@ fn reduce(
                         }
                     }
                     Derivative::Velocity => {
+                        // R_o dnu + P_o dq.
                         for j in 0..d {
                             c[(i, d + j)] = rv[j];
+                            c[(i, j)] =
+                                along(&motion.u, j) + rate(&output_rates.velocity_q, &basis, j);
                         }
                     }
                     Derivative::Acceleration => {
+                        // R_o dnu' + S_o dq + S_o,nu dnu.
                         for k in 0..d {
                             for j in 0..2 * d {
                                 c[(i, j)] += rv[k] * acc_x[(k, j)];
@@ -768,6 +800,14 @@ fn reduce(
                             for j in 0..p {
                                 dm[(i, j)] += rv[k] * mf[(k, j)];
                             }
+                        }
+                        for j in 0..2 * d {
+                            c[(i, j)] += along(&motion.corr, j);
+                        }
+                        for j in 0..d {
+                            c[(i, j)] += rate(&output_rates.acceleration_q, &basis, j)
+                                + rate(&output_rates.acceleration_nu, &motion.u, j);
+                            c[(i, d + j)] += rate(&output_rates.acceleration_nu, &basis, j);
                         }
                     }
                 }
@@ -858,10 +898,11 @@ fn reduce(
 }
 
 /// The multipliers' change of the held rows, `dlambda = Lx x + Lu u`, from
-/// `G^T dlambda = F u - K V z - C V z' - M V z''`.
+/// `G^T dlambda = F u - K dq - C dnu - M dnu'`.
 fn multipliers(
     t: &Tangent,
     basis: &Mat<f64>,
+    motion: &Motion,
     acc_x: &Mat<f64>,
     acc_u: &Mat<f64>,
     loads: &Mat<f64>,
@@ -869,6 +910,7 @@ fn multipliers(
     let (n, d) = (t.n, basis.ncols());
     let kv = &t.stiffness * basis;
     let cv = &t.damping * basis;
+    let cu = &t.damping * &motion.u;
     let mv = &t.mass * basis;
     let mut rhs_x = Mat::<f64>::zeros(n, 2 * d);
     for i in 0..n {
@@ -878,6 +920,12 @@ fn multipliers(
         }
     }
     rhs_x -= &mv * acc_x;
+    for i in 0..n {
+        for j in 0..d {
+            rhs_x[(i, j)] -= cu[(i, j)];
+        }
+    }
+    rhs_x -= &t.mass * &motion.corr;
     let rhs_u = loads - &mv * acc_u;
     let g = &t.jacobian;
     let normal = g * g.transpose();
