@@ -76,7 +76,8 @@ fn start_time(file: &ModelFile) -> f64 {
         Some(
             AnalysisSpec::Assemble { time, .. }
             | AnalysisSpec::Equilibrium { time, .. }
-            | AnalysisSpec::Modes { time, .. },
+            | AnalysisSpec::Modes { time, .. }
+            | AnalysisSpec::Campbell { time, .. },
         ) => *time,
         Some(
             AnalysisSpec::Kinematics { time, .. }

@@ -6,6 +6,7 @@
 
 pub mod animate;
 pub mod build;
+pub mod campbell;
 pub mod check;
 pub mod error;
 pub mod file;

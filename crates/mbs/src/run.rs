@@ -5,11 +5,11 @@ use crate::build::{build, listing, Built};
 use crate::error::{analysis_error, invalid, Result};
 use crate::schema::*;
 use multibody::analysis::{
-    assemble, equilibrium, inverse_dynamics_over_time, linearize, modes, project_velocities,
-    simulate_with_progress, AssemblyOptions, Energies, EquilibriumOptions, EquilibriumReport,
-    ErrorControl, ForwardOptions, Integrator, InverseDynamicsOptions, InverseOverTimeOptions,
-    InverseOverTimeReport, LengthTolerance, LinearizeOptions, Measure, NewtonMethod, OutputTimes,
-    RedundancyPolicy, Solution, DEFAULT_MAX_STEPS,
+    assemble, equilibrium, hold_coordinates, inverse_dynamics_over_time, linearize, modes,
+    project_velocities, simulate_with_progress, AssemblyOptions, Energies, EquilibriumOptions,
+    EquilibriumReport, ErrorControl, ForwardOptions, Integrator, InverseDynamicsOptions,
+    InverseOverTimeOptions, InverseOverTimeReport, LengthTolerance, LinearizeOptions, Measure,
+    NewtonMethod, OutputTimes, RedundancyPolicy, Solution, DEFAULT_MAX_STEPS,
 };
 use multibody::output::Frame;
 use multibody::{BodyId, DriverId, JointId, Model, State, Unit, Workspace};
@@ -112,6 +112,25 @@ impl Recorder {
             let (columns, _) = mode_columns(file, built)?;
             return Ok(Recorder {
                 columns,
+                requests: Vec::new(),
+                hidden: Vec::new(),
+            });
+        }
+        if let AnalysisSpec::Campbell {
+            driver,
+            coordinates,
+            ..
+        } = analysis
+        {
+            let k = file
+                .analyses
+                .iter()
+                .position(|a| std::ptr::eq(a, analysis))
+                .unwrap_or(0);
+            let (_, unit) =
+                crate::campbell::driver_of(file, built, &format!("analyses[{k}]"), driver)?;
+            return Ok(Recorder {
+                columns: crate::campbell::columns(unit, coordinates.len()),
                 requests: Vec::new(),
                 hidden: Vec::new(),
             });
@@ -713,6 +732,7 @@ pub fn row_count(a: &AnalysisSpec) -> usize {
         AnalysisSpec::Assemble { .. } | AnalysisSpec::Equilibrium { .. } => 1,
         // Known once the mechanism is linearised: at most 6 per body.
         AnalysisSpec::Modes { .. } => 1,
+        AnalysisSpec::Campbell { speeds, .. } => speeds.len(),
         AnalysisSpec::Kinematics { time, .. }
         | AnalysisSpec::InverseDynamics { time, .. }
         | AnalysisSpec::ForwardDynamics { time, .. } => time.steps + 1,
@@ -761,6 +781,20 @@ pub fn prepare(file: &ModelFile, built: &Built) -> Result<Vec<Recorder>> {
                 if !time.is_finite() {
                     return Err(invalid(format!("{path}.time"), "must be finite"));
                 }
+            }
+            AnalysisSpec::Campbell {
+                time,
+                speeds,
+                coordinates,
+                driver,
+                ..
+            } => {
+                if !time.is_finite() {
+                    return Err(invalid(format!("{path}.time"), "must be finite"));
+                }
+                crate::campbell::check(&path, speeds, coordinates)?;
+                crate::campbell::driver_of(file, built, &path, driver)?;
+                crate::linear::linear_spec(built, &path, coordinates, &[], &[])?;
             }
             AnalysisSpec::Kinematics { time, .. } | AnalysisSpec::InverseDynamics { time, .. } => {
                 check_grid(&format!("{path}.time"), time)?;
@@ -1257,6 +1291,48 @@ pub fn run_analysis(
             progress(1, 1);
             "modes"
         }
+        AnalysisSpec::Campbell {
+            driver,
+            speeds,
+            time,
+            redundancy,
+            coordinates,
+            ..
+        } => {
+            let (di, unit) = crate::campbell::driver_of(file, built, &path, driver)?;
+            let mut unstable = Vec::new();
+            for (s, &speed) in speeds.iter().enumerate() {
+                let f = crate::campbell::at_speed(file, di, speed);
+                let b = build(&f, true)?;
+                let spec = crate::linear::linear_spec(&b, &path, coordinates, &[], &[])?;
+                let m = &b.model;
+                let mut w = Workspace::new(m).map_err(failed)?;
+                w.set_redundancy(policy(*redundancy));
+                let mut scratch = Vec::new();
+                let mut state = start_state(&f, &b, index, *time, *redundancy, &mut scratch)?;
+                assemble(m, &mut state, &mut w, &AssemblyOptions::default()).map_err(failed)?;
+                if let multibody::analysis::IndependentCoordinates::Chosen(measures) =
+                    &spec.coordinates
+                {
+                    hold_coordinates(m, &mut state, &mut w, measures).map_err(failed)?;
+                }
+                let options = LinearizeOptions {
+                    coordinates: spec.coordinates.clone(),
+                    ..Default::default()
+                };
+                let lin = linearize(m, &state, &mut w, &options).map_err(failed)?;
+                let found = modes(&lin).map_err(failed)?;
+                crate::campbell::row(unit, speed, &found, coordinates.len(), &mut row);
+                if found.iter().any(|m| m.real > 0.0) {
+                    unstable.push(speed);
+                }
+                sink(&row)?;
+                progress(s + 1, speeds.len());
+            }
+            facts.push(("degrees_of_freedom".into(), coordinates.len().into()));
+            facts.push(("unstable_speeds".into(), unstable.into()));
+            "campbell"
+        }
         AnalysisSpec::ForwardDynamics {
             time,
             integrator,
@@ -1364,6 +1440,7 @@ pub fn analysis_kind(a: &AnalysisSpec) -> &'static str {
         AnalysisSpec::ForwardDynamics { .. } => "forward_dynamics",
         AnalysisSpec::Equilibrium { .. } => "equilibrium",
         AnalysisSpec::Modes { .. } => "modes",
+        AnalysisSpec::Campbell { .. } => "campbell",
     }
 }
 

@@ -995,6 +995,29 @@ pub enum AnalysisSpec {
         #[serde(default, skip_serializing_if = "Vec::is_empty")]
         outputs: Vec<LinearOutputSpec>,
     },
+    /// A Campbell table: the modes of the mechanism linearised along the
+    /// steady motion of a constant-speed driver, at each of several
+    /// speeds, in coordinates that move with the mechanism (the
+    /// centrifugal softening and the gyroscopic coupling included): one row
+    /// per speed, the modes in increasing frequency.
+    Campbell {
+        /// Unique name among analyses.
+        name: String,
+        /// The driver whose speed varies (its motion a `constant_speed`).
+        driver: String,
+        /// Its speeds [rad/s or m/s], one row each.
+        speeds: Vec<f64>,
+        /// The time [s] of the operating point on each motion.
+        #[serde(default)]
+        time: f64,
+        /// Dependent equations.
+        #[serde(default)]
+        redundancy: RedundancySpec,
+        /// The independent coordinates, "JOINT.COORDINATE" each, as many as
+        /// the degrees of freedom: joint coordinates move with the
+        /// mechanism, so that the steady motion is at rest in them.
+        coordinates: Vec<String>,
+    },
 }
 
 /// An input of a modes analysis's linear model.
@@ -1087,7 +1110,8 @@ pub enum LinearOutputSpec {
 
 named_variants!(
     /// The analysis's name.
-    AnalysisSpec: Assemble, Kinematics, InverseDynamics, ForwardDynamics, Equilibrium, Modes
+    AnalysisSpec: Assemble, Kinematics, InverseDynamics, ForwardDynamics, Equilibrium, Modes,
+    Campbell
 );
 
 fn yes() -> bool {

@@ -932,3 +932,70 @@ fn multipliers(
     let lu = normal.full_piv_lu();
     Ok((lu.solve(g * &rhs_x), lu.solve(g * &rhs_u)))
 }
+
+/// Sets the velocities of `state` (positions on the constraints) to those
+/// of a steady motion: the drivers' rates kept (the constraints' velocity
+/// level), the chosen `coordinates` (as many as the degrees of freedom)
+/// at rest. About a driver turning a body, this is the mechanism turning
+/// with it, the operating point of a linearisation along that motion. An
+/// error names coordinates that are not as many as the degrees of freedom
+/// or do not fix the configuration.
+pub fn hold_coordinates(
+    model: &Model,
+    state: &mut State,
+    ws: &mut Workspace,
+    coordinates: &[Measure],
+) -> Result<()> {
+    check_objects(model, state, ws)?;
+    super::dynamics::project_velocities(model, state, ws, &InverseDynamicsOptions::default())?;
+    let (g, _) = jacobian_and_loads(model, state, ws, true);
+    let basis = null_space(&g, model.length_scale())?;
+    let d = basis.ncols();
+    if coordinates.len() != d {
+        return Err(MultibodyError::InvalidParameter {
+            element: "steady motion",
+            name: model.name().into(),
+            parameter: "coordinates",
+            problem: format!(
+                "lists {} coordinate(s) but the mechanism has {d} degree(s) of freedom here",
+                coordinates.len()
+            ),
+        });
+    }
+    if d == 0 {
+        return Ok(());
+    }
+    let rows = measure_rows(model, state, coordinates)?;
+    let rn = &rows * &basis;
+    let sv = rn
+        .singular_values()
+        .map_err(|e| MultibodyError::LinearSolver(format!("{e:?}")))?;
+    let (hi, lo) = (sv[0], sv[sv.len() - 1]);
+    if lo.is_nan() || lo <= 1e-9 * hi {
+        return Err(MultibodyError::InvalidParameter {
+            element: "steady motion",
+            name: model.name().into(),
+            parameter: "coordinates",
+            problem: format!(
+                "{coordinates:?} do not fix the configuration to first order (smallest singular value {lo:.3e} of {hi:.3e})"
+            ),
+        });
+    }
+    let n = rows.ncols();
+    let nu = Mat::from_fn(n, 1, |i, _| {
+        let k = i / 6;
+        match i % 6 {
+            c @ 0..=2 => state.velocity_w[k][c],
+            c => state.angular_velocity_b[k][c - 3],
+        }
+    });
+    let w = rn.full_piv_lu().solve(&rows * &nu);
+    let held = &nu - &basis * &w;
+    for k in 0..n / 6 {
+        for c in 0..3 {
+            state.velocity_w[k][c] = held[(6 * k + c, 0)];
+            state.angular_velocity_b[k][c] = held[(6 * k + 3 + c, 0)];
+        }
+    }
+    Ok(())
+}

@@ -41,8 +41,8 @@ pub use inverse_over_time::{
     InverseOverTimeOptions, InverseOverTimeReport, Solved, Start, UniformTimes,
 };
 pub use linearize::{
-    linearize, Derivative, IndependentCoordinates, LinearInput, LinearOutput, Linearization,
-    LinearizeOptions, Measure,
+    hold_coordinates, linearize, Derivative, IndependentCoordinates, LinearInput, LinearOutput,
+    Linearization, LinearizeOptions, Measure,
 };
 pub use modes::{modes, VibrationMode};
 pub use sensitivity::{
