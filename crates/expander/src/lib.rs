@@ -4,6 +4,7 @@
 
 pub mod animate;
 pub mod balancing;
+pub mod brake;
 pub mod description;
 pub mod error;
 pub mod export;
@@ -15,6 +16,7 @@ pub mod model;
 pub mod params;
 pub mod report;
 pub mod revolution;
+pub mod speed_mode;
 pub mod steam;
 pub mod study;
 pub mod tribology;

@@ -3,8 +3,10 @@
 //! ([`mbs::build::build_with`]), with the laws the description holds only
 //! in file form attached by name: the steam force on each piston (a force
 //! law of the shaft angle, so that sensitivities differentiate it), the
-//! quasi-static brake motion and a free run's brake torque.
+//! quasi-static brake motion and a free run's brake torque (a law of the
+//! shaft's speed, [`crate::brake`]).
 
+use crate::brake::BrakeTorque;
 use crate::description::{description_with, steam_force_name, SteamTables, BRAKE};
 use crate::error::ExpanderError;
 use crate::geometry::ExpanderGeometry;
@@ -83,14 +85,7 @@ pub(crate) fn build_validated(
         ShaftDrive::Free { brake, .. } => {
             laws.force(BRAKE, move |at: &mbs::build::Elements| {
                 let shaft = at.body("shaft")?;
-                Ok(ForceElement::BodyTorque {
-                    body: shaft,
-                    torque_w: Arc::new(move |_t, state: &State| {
-                        let k = shaft.index();
-                        let w = (state.rot_wb[k] * state.angular_velocity_b[k]).z;
-                        Vec3::new(0.0, 0.0, brake.torque_nm(w))
-                    }),
-                })
+                Ok(ForceElement::Law(Arc::new(BrakeTorque::new(shaft, brake))))
             });
         }
     }

@@ -9,6 +9,7 @@
 
 mod fmu;
 mod free;
+mod modes;
 mod optimize;
 mod params;
 mod revolution;
@@ -42,6 +43,13 @@ enum Command {
     /// Run the free-running machine (forward dynamics): shaft loaded by the
     /// brake law of `[free_running]` with a flywheel; reports mean speed and ripple.
     Free(FreeArgs),
+    /// The free-running machine's speed mode about its operating speed
+    /// (flywheel and brake of `[free_running]`): its eigenvalue, the mean
+    /// over a revolution of the linear model's speed rate, against the
+    /// closed form (brake and steam slopes) x mean(1/J), its time constant
+    /// and decay per revolution (`speed_mode.json`), and per shaft angle the
+    /// reduced inertia and the rate (`speed_mode.csv`).
+    Modes(ModesArgs),
     /// Write the free-running machine as an FMI 3.0 co-simulation unit
     /// (FMU): inputs admission and back pressure, filling angle and load
     /// torque; outputs shaft angle, speed and torque, indicated power,
@@ -278,6 +286,25 @@ pub(crate) struct FreeArgs {
     out: PathBuf,
 }
 
+#[derive(Args)]
+pub(crate) struct ModesArgs {
+    /// Filling angle [deg] (default: the parameter file's, 15 deg).
+    #[arg(long, allow_negative_numbers = true)]
+    fill: Option<f64>,
+    /// Operating speed [rpm] (default: `free_running.start_speed_rpm`).
+    #[arg(long, allow_negative_numbers = true)]
+    rpm: Option<f64>,
+    /// Shaft angles sampled over the revolution.
+    #[arg(long, default_value_t = 72)]
+    angles: usize,
+    /// Parameter file (TOML); missing values take the defaults.
+    #[arg(long)]
+    params: Option<PathBuf>,
+    /// Output directory.
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+}
+
 #[derive(clap::Args, Debug)]
 pub(crate) struct FmuArgs {
     /// Parameter file (TOML); missing values take the defaults. Its values
@@ -343,6 +370,7 @@ fn main() {
         Some(Command::Paper(a)) => revolution::paper(&a),
         Some(Command::Run(a)) => revolution::run(&a),
         Some(Command::Free(a)) => free::free_run(&a),
+        Some(Command::Modes(a)) => modes::modes(&a),
         Some(Command::Fmu(a)) => fmu::fmu(&a),
         Some(Command::Tribology(a)) => tribology::tribology(&a),
         Some(Command::Export(a)) => file_path(&a.out, "expander.toml")
