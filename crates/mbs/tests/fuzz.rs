@@ -48,6 +48,7 @@ fn shorten(file: &mut ModelFile) {
             AnalysisSpec::Assemble { .. }
             | AnalysisSpec::Equilibrium { .. }
             | AnalysisSpec::Modes { .. } => {}
+            AnalysisSpec::Campbell { speeds, .. } => speeds.truncate(2),
             AnalysisSpec::Kinematics { time, .. } | AnalysisSpec::InverseDynamics { time, .. } => {
                 short(time)
             }
