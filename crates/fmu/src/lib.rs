@@ -1,8 +1,10 @@
-//! The FMI 3.0 co-simulation functions of the free-running expander: the
-//! shared library an importing tool loads from the FMU that `expander fmu`
-//! writes. The unit reads its parameter file from the archive's
-//! `resources/`, exposes the variables of [`expander::fmu::variables`] and
-//! advances [`expander::machine::FreeMachine`] at every `fmi3DoStep`.
+//! The FMI 3.0 co-simulation functions of the expander: the shared library
+//! an importing tool loads from the FMU that `expander fmu` writes. The
+//! unit reads its parameter file and its shaft input (the load torque or
+//! the imposed speed) from the archive's `resources/`, exposes the
+//! variables of [`expander::fmu::variables`] and advances
+//! [`expander::machine::FreeMachine`] (or
+//! [`expander::imposed_speed::ImposedSpeedMachine`]) at every `fmi3DoStep`.
 //!
 //! Written by hand over the C interface rather than with a derive-macro
 //! exporter, because the variables are not known when the library is
@@ -12,16 +14,21 @@
 //! with the message sent to the importer's logger.
 
 use expander::error::short_number;
+use expander::error::ExpanderError;
 use expander::fmu::{
-    instantiation_token, variables, Causality, Variable, INPUT_VR, OUTPUT_VR, PARAMS_RESOURCE,
+    variables, Causality, ShaftInput, Variable, INPUT_VR, OUTPUT_VR, PARAMS_RESOURCE,
+    SHAFT_INPUT_RESOURCE,
 };
-use expander::machine::{FreeMachine, MachineInputs, INPUTS, OUTPUTS};
+use expander::imposed_speed::{ImposedInputs, ImposedSpeedMachine};
+use expander::machine::{FreeMachine, MachineInputs, MachineOutputs, OUTPUTS};
 use expander::ExpanderParams;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
 
-/// `fmi3Status`.
+pub mod fmi2;
+
+/// `fmi3Status` (and `fmi2Status`: the same numbers).
 pub type Status = c_int;
 /// `fmi3OK`.
 pub const OK: Status = 0;
@@ -40,6 +47,13 @@ pub type LogMessage = Option<
     ),
 >;
 
+/// The importer's logger, of either version of the standard.
+#[derive(Clone, Copy)]
+pub(crate) enum Logger {
+    Fmi3(LogMessage),
+    Fmi2(fmi2::CallbackLogger),
+}
+
 /// Where an instance is in the standard's state machine.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Mode {
@@ -51,18 +65,73 @@ enum Mode {
     Failed,
 }
 
+/// The machine of either variant, behind one interface.
+#[derive(Debug)]
+enum Machine {
+    Free(FreeMachine),
+    Imposed(ImposedSpeedMachine),
+}
+
+impl Machine {
+    fn new(
+        shaft: ShaftInput,
+        params: &ExpanderParams,
+        inputs: [f64; 4],
+    ) -> Result<Self, ExpanderError> {
+        Ok(match shaft {
+            ShaftInput::LoadTorque => Machine::Free(FreeMachine::with_inputs(
+                params,
+                MachineInputs::from_values(inputs),
+            )?),
+            ShaftInput::ImposedSpeed => Machine::Imposed(ImposedSpeedMachine::with_inputs(
+                params,
+                ImposedInputs::from_values(inputs),
+            )?),
+        })
+    }
+
+    fn time(&self) -> f64 {
+        match self {
+            Machine::Free(m) => m.time(),
+            Machine::Imposed(m) => m.time(),
+        }
+    }
+
+    fn outputs(&self) -> &MachineOutputs {
+        match self {
+            Machine::Free(m) => m.outputs(),
+            Machine::Imposed(m) => m.outputs(),
+        }
+    }
+
+    fn set_inputs(&mut self, inputs: [f64; 4]) -> Result<(), ExpanderError> {
+        match self {
+            Machine::Free(m) => m.set_inputs(MachineInputs::from_values(inputs)),
+            Machine::Imposed(m) => m.set_inputs(ImposedInputs::from_values(inputs)),
+        }
+    }
+
+    fn advance_to(&mut self, t: f64) -> Result<(), ExpanderError> {
+        match self {
+            Machine::Free(m) => m.advance_to(t),
+            Machine::Imposed(m) => m.advance_to(t),
+        }
+    }
+}
+
 /// One instance: the parameters and inputs set so far, and the machine
 /// once initialised.
-struct Instance {
+pub(crate) struct Instance {
     name: String,
     env: *mut c_void,
-    log: LogMessage,
+    log: Logger,
     base: ExpanderParams,
+    shaft: ShaftInput,
     parameters: Vec<Variable>,
     parameter_values: Vec<f64>,
     inputs: [f64; 4],
     start_time: f64,
-    machine: Option<FreeMachine>,
+    machine: Option<Machine>,
     mode: Mode,
 }
 
@@ -70,13 +139,32 @@ impl Instance {
     /// Sends `message` to the importer's logger (errors always, whatever
     /// the debug-logging flag says: they are what the importer needs).
     fn log(&self, status: Status, message: &str) {
-        let Some(log) = self.log else { return };
         let clean = |s: &str| CString::new(s.replace('\0', " ")).unwrap_or_default();
-        let text = clean(&format!("{}: {message}", self.name));
         let category = clean("logStatusError");
-        // SAFETY: the importer gave the callback and its environment for
-        // this instance's lifetime; the strings live across the call.
-        unsafe { log(self.env, status, category.as_ptr(), text.as_ptr()) };
+        match self.log {
+            Logger::Fmi3(Some(log)) => {
+                let text = clean(&format!("{}: {message}", self.name));
+                // SAFETY: the importer gave the callback and its environment
+                // for this instance's lifetime; the strings live across the call.
+                unsafe { log(self.env, status, category.as_ptr(), text.as_ptr()) };
+            }
+            Logger::Fmi2(Some(log)) => {
+                // FMI 2.0's message is a printf format: a literal % doubled.
+                let text = clean(&message.replace('%', "%%"));
+                let name = clean(&self.name);
+                // SAFETY: as above (FMI 2.0's callback takes the instance name).
+                unsafe {
+                    log(
+                        self.env,
+                        name.as_ptr(),
+                        status,
+                        category.as_ptr(),
+                        text.as_ptr(),
+                    )
+                };
+            }
+            Logger::Fmi3(None) | Logger::Fmi2(None) => {}
+        }
     }
 
     /// Logs `message` and returns `fmi3Error`.
@@ -88,7 +176,7 @@ impl Instance {
     /// The start values of every variable, as the description has them.
     fn restart(&mut self) {
         self.parameter_values = self.parameters.iter().filter_map(|v| v.start).collect();
-        self.inputs = MachineInputs::of(&self.base).values();
+        self.inputs = self.shaft.start_inputs(&self.base);
         self.machine = None;
         self.start_time = 0.0;
         self.mode = Mode::Instantiated;
@@ -107,18 +195,17 @@ impl Instance {
             .map(|(v, &x)| (v.name.as_str(), x))
             .collect();
         let params = self.base.with_all(&values).map_err(|e| e.to_string())?;
-        let inputs = MachineInputs::from_values(self.inputs);
-        let machine = FreeMachine::with_inputs(&params, inputs).map_err(|e| e.to_string())?;
+        let machine = Machine::new(self.shaft, &params, self.inputs).map_err(|e| e.to_string())?;
         self.machine = Some(machine);
         Ok(())
     }
 
     fn get(&mut self, vr: u32) -> Result<f64, String> {
         if vr == 0 {
-            let t = self.machine.as_ref().map_or(0.0, FreeMachine::time);
+            let t = self.machine.as_ref().map_or(0.0, Machine::time);
             return Ok(self.start_time + t);
         }
-        if let Some(k) = index(vr, INPUT_VR, INPUTS.len()) {
+        if let Some(k) = index(vr, INPUT_VR, self.inputs.len()) {
             return Ok(self.inputs[k]);
         }
         if let Some(k) = index(vr, OUTPUT_VR, OUTPUTS.len()) {
@@ -155,11 +242,11 @@ impl Instance {
         let mut inputs = self.inputs;
         let mut changed_parameter = false;
         for (&vr, &x) in vrs.iter().zip(values) {
-            if let Some(k) = index(vr, INPUT_VR, INPUTS.len()) {
+            if let Some(k) = index(vr, INPUT_VR, inputs.len()) {
                 if !x.is_finite() {
                     return self.error(&format!(
                         "input {} = {}: must be a finite number",
-                        INPUTS[k].0,
+                        self.shaft.inputs()[k].0,
                         short_number(x, 12)
                     ));
                 }
@@ -185,7 +272,7 @@ impl Instance {
             self.machine = None;
         }
         if let Some(m) = &mut self.machine {
-            if let Err(e) = m.set_inputs(MachineInputs::from_values(inputs)) {
+            if let Err(e) = m.set_inputs(inputs) {
                 return self.error(&format!("inputs refused: {e}"));
             }
         }
@@ -196,7 +283,7 @@ impl Instance {
     fn do_step(&mut self, point: f64, h: f64, reached: &mut f64) -> Status {
         *reached = point;
         if self.mode != Mode::Step {
-            return self.error("fmi3DoStep is allowed in step mode only (after initialisation)");
+            return self.error("doStep is allowed in step mode only (after initialisation)");
         }
         if !(h.is_finite() && h >= 0.0) {
             return self.error(&format!(
@@ -312,12 +399,32 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     let name = text(instance_name).unwrap_or("expander").to_string();
     let token = text(instantiation_token).map(str::to_string);
     let resources = text(resource_path).map(str::to_string);
+    instantiate(
+        name,
+        instance_environment,
+        Logger::Fmi3(log_message),
+        token,
+        resources,
+    )
+}
+
+/// A new instance reading its files from the `resources` folder, checked
+/// against the description's `token`: null (with the reason logged) when
+/// it cannot.
+pub(crate) fn instantiate(
+    name: String,
+    env: *mut c_void,
+    log: Logger,
+    token: Option<String>,
+    resources: Option<String>,
+) -> *mut c_void {
     let made = catch_unwind(AssertUnwindSafe(|| {
         let mut inst = Instance {
             name,
-            env: instance_environment,
-            log: log_message,
+            env,
+            log,
             base: ExpanderParams::default(),
+            shaft: ShaftInput::LoadTorque,
             parameters: Vec::new(),
             parameter_values: Vec::new(),
             inputs: [0.0; 4],
@@ -328,25 +435,37 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         let result = (|| {
             let dir = resources
                 .ok_or("no resource path was given: the unit reads its parameters there")?;
-            let file = Path::new(&dir).join(PARAMS_RESOURCE);
-            let body = std::fs::read_to_string(&file)
-                .map_err(|e| format!("cannot read {}: {e}", file.display()))?;
-            if token.as_deref() != Some(instantiation_token_of(&body).as_str()) {
+            let read = |name: &str| {
+                let file = Path::new(&dir).join(name);
+                std::fs::read_to_string(&file)
+                    .map(|body| (file.display().to_string(), body))
+                    .map_err(|e| format!("cannot read {}: {e}", file.display()))
+            };
+            let (file, body) = read(PARAMS_RESOURCE)?;
+            let (shaft_file, shaft_text) = read(SHAFT_INPUT_RESOURCE)?;
+            let shaft = ShaftInput::parse(&shaft_text).ok_or_else(|| {
+                format!(
+                    "{shaft_file} names the shaft input `{}`: the unit knows load_torque and \
+                     imposed_speed",
+                    shaft_text.trim()
+                )
+            })?;
+            let expected = expander::fmu::instantiation_token(shaft, &body);
+            if token.as_deref() != Some(expected.as_str()) {
                 return Err(format!(
-                    "the instantiation token {} is not the one of {} ({}): the description and the \
-                     resources are of different exports",
+                    "the instantiation token {} is not the one of {file} and {shaft_file} \
+                     ({expected}): the description and the resources are of different exports",
                     token.as_deref().unwrap_or("(none)"),
-                    file.display(),
-                    instantiation_token_of(&body)
                 ));
             }
             let base = ExpanderParams::from_toml_str(&body).map_err(|e| e.to_string())?;
-            let all = variables(&base).map_err(|e| e.to_string())?;
-            Ok((base, all))
+            let all = variables(&base, shaft).map_err(|e| e.to_string())?;
+            Ok((base, shaft, all))
         })();
         match result {
-            Ok((base, all)) => {
+            Ok((base, shaft, all)) => {
                 inst.base = base;
+                inst.shaft = shaft;
                 inst.parameters = all
                     .into_iter()
                     .filter(|v| v.causality == Causality::Parameter)
@@ -361,10 +480,6 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         }
     }));
     made.unwrap_or(std::ptr::null_mut())
-}
-
-fn instantiation_token_of(body: &str) -> String {
-    instantiation_token(body)
 }
 
 /// `fmi3FreeInstance`.
