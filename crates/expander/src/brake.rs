@@ -1,6 +1,6 @@
 //! A free run's brake as a force law of the shaft's speed, so that the
 //! linearisation of the free-running machine differentiates it (its slope
-//! `dT/domega` damps the speed mode, [`crate::speed_mode`]).
+//! `dT/domega` damps the speed mode of the free machine).
 //!
 //! The torque is [`BrakeLaw::torque_nm`] about world z on the shaft, at
 //! the shaft's centre of mass. In `f64` the speed is read from the state as
