@@ -203,6 +203,8 @@ fn shapes(params: &ExpanderParams) -> Vec<(String, Placed)> {
 #[derive(Debug)]
 pub struct Recording {
     bodies: Vec<BodyId>,
+    /// The shaft, whose speed is the first signal of a free run's page.
+    speed_of: Option<BodyId>,
     forces: Vec<(JointId, MarkerId)>,
     joint_index: Vec<usize>,
     scene: Scene,
@@ -291,6 +293,7 @@ impl Recording {
         }
         Ok(Recording {
             bodies,
+            speed_of: None,
             forces: force_ids,
             joint_index,
             scene: Scene {
@@ -323,6 +326,33 @@ impl Recording {
                 up: [0.0, 0.0, 1.0],
             },
         })
+    }
+
+    /// The recording of a free run of `model` (the free-running expander):
+    /// as [`Recording::new`], with the speed of its body `shaft`
+    /// (`speed_rpm`) as the first signal of the page. A free run does not
+    /// loop.
+    pub fn free_run(
+        params: &ExpanderParams,
+        model: &Model,
+        forces: &ForceArrows,
+        clip: &str,
+    ) -> Result<Recording, ExpanderError> {
+        let shaft = model
+            .body_ids()
+            .zip(model.bodies())
+            .find_map(|(id, b)| (b.name == "shaft").then_some(id))
+            .ok_or_else(|| ExpanderError::Animation("the model has no body \"shaft\"".into()))?;
+        let mut r = Recording::new(params, model, forces, clip)?;
+        r.speed_of = Some(shaft);
+        r.scene.signals.insert(
+            0,
+            Signal {
+                name: "speed_rpm".into(),
+                values: Vec::new(),
+            },
+        );
+        Ok(r)
     }
 
     /// Adds one step: the bodies' poses at `state`, the arrows' forces from
@@ -360,7 +390,14 @@ impl Recording {
             rec.shaft_bearing().force_on_i_w_n.norm(),
             rec.plate_bearing().force_on_i_w_n.norm(),
         ];
-        for (s, v) in self.scene.signals.iter_mut().zip(values) {
+        let mut signals = self.scene.signals.iter_mut();
+        if let Some(shaft) = self.speed_of {
+            let omega_w = state.angular_velocity_w(shaft)?;
+            if let Some(s) = signals.next() {
+                s.values.push(omega_w.z * 60.0 / TAU);
+            }
+        }
+        for (s, v) in signals.zip(values) {
             s.values.push(v);
         }
         if let Some(a) = self.scene.angle.as_mut() {

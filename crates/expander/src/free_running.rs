@@ -12,13 +12,14 @@
 use crate::error::{short_number, ExpanderError};
 use crate::model::{build_expander, shaft_angle, ShaftDrive};
 use crate::params::{ExpanderParams, FreeRunningIntegrator};
+use crate::revolution::StepRecord;
 use multibody::analysis::LengthTolerance;
 use multibody::analysis::{
     inverse_dynamics_over_time, simulate, ErrorControl, ForwardOptions, Integrator,
     InverseOverTimeOptions, NewtonMethod,
 };
 use multibody::math::wrap_angle;
-use multibody::{State, Workspace};
+use multibody::{Model, MultibodyError, State, Workspace};
 use std::f64::consts::TAU;
 
 /// One output sample.
@@ -162,6 +163,13 @@ pub fn start_state(params: &ExpanderParams, omega0_rad_s: f64) -> Result<State, 
     Ok(state)
 }
 
+/// What a free run hands out at each sample besides its row (for an
+/// animation): the sample, the free model, its state and the step's record
+/// (joint reactions, pressures, lateral forces; the brake's torque that of
+/// the sample).
+pub type StateObserver<'a> =
+    &'a mut dyn FnMut(&SpeedSample, &Model, &State, &StepRecord) -> Result<(), ExpanderError>;
+
 /// Runs the free-running machine with `params.operation.filling_deg` and
 /// `params.free_running`. Every sample goes to `on_sample` as it is taken;
 /// `progress(done, total)` reports whole degrees turned, after every few
@@ -169,7 +177,21 @@ pub fn start_state(params: &ExpanderParams, omega0_rad_s: f64) -> Result<State, 
 /// below) is an error.
 pub fn run_free(
     params: &ExpanderParams,
+    on_sample: impl FnMut(&SpeedSample) -> Result<(), ExpanderError>,
+    progress: impl FnMut(usize, usize),
+) -> Result<FreeRun, ExpanderError> {
+    run_free_observed(params, on_sample, None, progress)
+}
+
+/// [`run_free`], with `observer` (if any) given every sample with the state
+/// it was taken at, in the order of the samples, as the run takes it (the
+/// rows go to `on_sample` after every chunk of integration). The first
+/// sample's reactions are those solved at the start of the integration.
+/// The observer does not change the run: the same steps, the same rows.
+pub fn run_free_observed(
+    params: &ExpanderParams,
     mut on_sample: impl FnMut(&SpeedSample) -> Result<(), ExpanderError>,
+    mut observer: Option<StateObserver<'_>>,
     mut progress: impl FnMut(usize, usize),
 ) -> Result<FreeRun, ExpanderError> {
     params.validate()?;
@@ -215,7 +237,12 @@ pub fn run_free(
         stalled: None,
     };
     tr.step(first, tr.last_raw);
+    // The first sample's, handed to the observer at the start of the
+    // integration (where its reactions are solved).
+    let mut first_pending = tr.pending.first().copied().filter(|_| observer.is_some());
     tr.pending.drain(..).try_for_each(|s| on_sample(&s))?;
+    // The observer's error that stopped the integration.
+    let mut stopped: Option<ExpanderError> = None;
     let (mut steps, mut drift, mut worst) = (0, 0.0f64, 0.0f64);
     // The first tenth of a degree finds the acceleration.
     let mut accel = 0.0f64;
@@ -265,13 +292,48 @@ pub fn run_free(
         let b0 = state.kinetic_energy(m) + state.gravity_potential_energy(m);
         let mut chunk_drift = 0.0;
         let t_end = state.time + dt;
-        let report = simulate(m, &mut state, &mut ws, &opts, &[t_end], |sol, e| {
+        // With an observer, the first chunk also outputs its start (the
+        // output times do not change the steps).
+        let start = [state.time, t_end];
+        let times: &[f64] = if first_pending.is_some() {
+            &start
+        } else {
+            &start[1..]
+        };
+        let mut observe = |smp: &SpeedSample, sol: &multibody::analysis::Solution| {
+            let Some(obs) = observer.as_mut() else {
+                return Ok(());
+            };
+            let result = crate::revolution::record(&ex, smp.phi_rad, smp.time_s, sol, 0)
+                .map_err(ExpanderError::from)
+                .and_then(|mut rec| {
+                    rec.brake_torque_nm = smp.brake_torque_nm;
+                    obs(smp, m, sol.state(), &rec)
+                });
+            result.map_err(|e| {
+                let why = e.to_string();
+                stopped = Some(e);
+                MultibodyError::Stopped(why.into())
+            })
+        };
+        let report = simulate(m, &mut state, &mut ws, &opts, times, |sol, e| {
+            if let Some(smp) = first_pending.take() {
+                return observe(&smp, sol);
+            }
             let s = sol.state();
+            let before = tr.pending.len();
             tr.step(sample(s), shaft_angle(s, ex.shaft));
             chunk_drift = e.balance() - b0;
             worst = worst.max((drift + chunk_drift).abs());
-            Ok(())
-        })?;
+            match tr.pending.get(before) {
+                Some(&smp) => observe(&smp, sol),
+                None => Ok(()),
+            }
+        });
+        if let Some(e) = stopped.take() {
+            return Err(e);
+        }
+        let report = report?;
         drift += chunk_drift;
         steps += report.steps;
         accel = ex

@@ -125,7 +125,7 @@ impl std::ops::Deref for Revolution {
     }
 }
 
-fn record(
+pub(crate) fn record(
     ex: &Expander,
     phi: f64,
     time_s: f64,

@@ -1,11 +1,14 @@
 //! `expander free`: the free-running machine.
 
 use crate::{load_params, progress_bar, say, FreeArgs};
+use expander::animate::Recording;
 use expander::error::{short_number, ExpanderError};
-use expander::free_running::run_free;
+use expander::free_running::{run_free_observed, SpeedSample, StateObserver};
 use expander::machine::{FreeMachine, MachineInputs, INPUTS, OUTPUTS};
 use expander::report::files::OutputSet;
 use expander::report::free;
+use expander::StepRecord;
+use multibody::{Model, State};
 
 pub(crate) fn free_run(args: &FreeArgs) -> Result<(), ExpanderError> {
     let mut p = load_params(args.params.as_deref())?;
@@ -19,7 +22,13 @@ pub(crate) fn free_run(args: &FreeArgs) -> Result<(), ExpanderError> {
         p.free_running.revolutions = n;
     }
     p.validate()?;
+    let arrows = args.animate.arrows();
     if let Some(table) = &args.inputs {
+        if arrows.is_some() {
+            return Err(ExpanderError::Output(
+                "--animate: a run with --inputs is not animated (the animation follows the free run by shaft angle, without --inputs)".into(),
+            ));
+        }
         return free_with_inputs(&p, table, args);
     }
     let mut set = OutputSet::create(&args.out)?;
@@ -33,14 +42,37 @@ pub(crate) fn free_run(args: &FreeArgs) -> Result<(), ExpanderError> {
         format!("{name} (degrees)"),
         360 * p.free_running.revolutions,
     );
-    let run = run_free(
+    let mut recording: Option<Recording> = None;
+    let mut observe = |s: &SpeedSample, model: &Model, state: &State, rec: &StepRecord| {
+        let Some(forces) = &arrows else {
+            return Ok(());
+        };
+        if recording.is_none() {
+            recording = Some(Recording::free_run(&p, model, forces, &name)?);
+        }
+        match recording.as_mut() {
+            Some(r) => r.add(model, state, rec, s.time_s),
+            None => Ok(()),
+        }
+    };
+    let observer: Option<StateObserver<'_>> = match arrows {
+        Some(_) => Some(&mut observe),
+        None => None,
+    };
+    let run = run_free_observed(
         &p,
         |s| free::write_sample(&mut csv, s),
+        observer,
         |done, _| bar.set_position(done as u64),
     );
     bar.finish_and_clear();
     let run = run?;
     set.close(&csv_name, csv.finish()?)?;
+    if let Some(r) = recording {
+        let (glb, page) = r.files()?;
+        set.write("animation.glb", &glb)?;
+        set.write("animation.html", page.as_bytes())?;
+    }
     set.write(&format!("{name}.json"), &free::to_json(&run)?)?;
     set.write(&format!("{name}_speed.svg"), &free::speed_plot(&run)?)?;
     set.commit()?;

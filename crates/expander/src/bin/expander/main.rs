@@ -146,9 +146,9 @@ pub(crate) struct PaperArgs {
 /// The 3-D animation of a run.
 #[derive(Args, Default, Clone)]
 pub(crate) struct AnimateArgs {
-    /// Also write the revolution as a 3-D animation: animation.glb (glTF
-    /// 2.0) and animation.html (a page that plays it), with the bearings'
-    /// reaction forces as arrows.
+    /// Also write the run as a 3-D animation: animation.glb (glTF 2.0) and
+    /// animation.html (a page that plays it), with the bearings' reaction
+    /// forces as arrows.
     #[arg(long)]
     pub(crate) animate: bool,
     /// The joints whose reaction forces are drawn (or `all`; default the
@@ -276,6 +276,8 @@ pub(crate) struct FreeArgs {
     /// Output directory.
     #[arg(long, default_value = "out")]
     out: PathBuf,
+    #[command(flatten)]
+    pub(crate) animate: AnimateArgs,
 }
 
 #[derive(clap::Args, Debug)]
