@@ -3,8 +3,8 @@
 # and the acceptance runs write passes the Khronos glTF validator with 0
 # errors and 0 warnings; the pages open offline in headless Chromium and
 # show the tracked marker (the slider-crank's crank pin, the expander's
-# piston 1) where the run's table puts it; the viewer bundle inlined in the
-# pages is the build of its lock file. Installs the npm packages of its
+# piston 1 in a revolution and in a free run) where the run's table puts
+# it; the viewer bundle inlined in the pages is the build of its lock file. Installs the npm packages of its
 # lock files, and Debian's chromium when run as root. About a minute warm.
 # Usage: scripts/checks/animation.sh [SCREENSHOT_DIR]
 set -euo pipefail
@@ -40,9 +40,11 @@ out=target/animation-check
 rm -rf "$out"
 target/release/mbs run examples/models/slider_crank.toml --animate --animate-forces pivot --out "$out/sc" >/dev/null
 target/release/expander run --rpm 2000 --fill 45 --animate --out "$out/anim" >/dev/null
+target/release/expander free --fill 45 --revolutions 2 --animate --out "$out/free" >/dev/null
 [ -d target/tmp/animation ] || echo "animation check: no .glb of the Rust tests (run cargo test first); checking the acceptance runs' only"
 node "$here/check.mjs" validate "$out" target/tmp/animation
 shots=${1:-}
 node "$here/check.mjs" page "$out/sc/animation.html" "$out/sc/turn.csv" slider-crank $shots
 node "$here/check.mjs" page "$out/anim/animation.html" "$out/anim/n2000_fill45.csv" expander $shots
+node "$here/check.mjs" page "$out/free/animation.html" "$out/free/free_fill45.csv" expander-free $shots
 echo "animation check: passed"

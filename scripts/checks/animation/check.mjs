@@ -79,6 +79,21 @@ function tracked(kind, table) {
     const z = table.column('piston1.position_world_z_m');
     return t.map((time, k) => ({ time, point: [0, yCyl, z[k]] }));
   }
+  if (kind === 'expander-free') {
+    // A free run's table has the shaft angle only: piston 1's height from
+    // the closed-form kinematics for the default geometry (R = 58.5 mm,
+    // alpha = 20 deg, l = 0.2 m, theta_1 = 90 deg, the eq. 2 cylinder
+    // radius): z = R sin(alpha) cos(phi) + sqrt(l^2 - d^2), with the rod
+    // offset d = R (1 - cos alpha) / 2.
+    const [R, alpha, l] = [0.0585, (20 * Math.PI) / 180, 0.2];
+    const yCyl = 0.5 * R * (1 + Math.cos(alpha));
+    const d = 0.5 * R * (1 - Math.cos(alpha));
+    const phi = table.column('phi_deg').map((x) => (x * Math.PI) / 180);
+    return t.map((time, k) => ({
+      time,
+      point: [0, yCyl, R * Math.sin(alpha) * Math.cos(phi[k]) + Math.sqrt(l * l - d * d)],
+    }));
+  }
   fail(`unknown kind ${kind}`);
 }
 
