@@ -5,18 +5,21 @@
 //! every time of the scene and interpolated linearly between them.
 //!
 //! The document is gltf-json's (the crate that reads and checks glTF for
-//! the `gltf` crate), the binary container the `gltf` crate's, so that no
-//! field of the format is written by hand.
+//! the `gltf` crate), so that no field of the document is written by hand;
+//! the container's three headers are written here, since the `gltf`
+//! crate's writer wants the whole binary chunk in memory and the channels'
+//! values are streamed from the samples' store.
 
 use crate::error::AnimationError;
+use crate::record::Samples;
 use crate::scene::{heat, Pose, Scene};
-use crate::shape::{rotation_between, Shape, Vec3, Visual};
+use crate::shape::{Shape, Vec3, Visual};
 use gltf::json;
 use json::validation::Checked::Valid;
 use json::validation::USize64;
 use nalgebra::UnitQuaternion;
-use std::borrow::Cow;
 use std::collections::BTreeMap;
+use std::io::Write;
 
 /// The prefix of a force arrow's node name (then the joint's name).
 pub const ARROW_PREFIX: &str = "force: ";
@@ -203,18 +206,73 @@ fn node_pose(pose: &Pose) -> ([f32; 3], [f32; 4]) {
     )
 }
 
-/// The arrow's rotation (+y to the force) and length [m] for a force of
-/// `unit` metres per newton, at least `shortest` (a zero force keeps an
-/// invertible transform).
-fn arrow_transform(force: Vec3, unit: f64, shortest: f64) -> (UnitQuaternion<f64>, f64) {
-    let length = (force.norm() * unit).max(shortest);
-    (rotation_between(Vec3::y(), force), length)
-}
-
 /// The scene as a `.glb` file's bytes.
 pub fn to_glb(scene: &Scene) -> Result<Vec<u8>, AnimationError> {
-    scene.check()?;
-    let size = scene.size();
+    let mut r = Samples::from_scene(scene)?;
+    let mut out = Vec::new();
+    write_glb(&mut r, &mut out)?;
+    Ok(out)
+}
+
+/// What a channel's values are made of, read from the recorder's columns.
+#[derive(Debug, Clone, Copy)]
+enum Data {
+    /// The sample times (and the period of a loop).
+    Times,
+    /// A position: three columns.
+    Translation(usize),
+    /// A quaternion: four columns.
+    Rotation(usize),
+    /// An arrow's scale from its force's magnitude (one column).
+    Length(usize),
+}
+
+impl Data {
+    fn columns(self) -> (usize, usize) {
+        match self {
+            Data::Times => (0, 1),
+            Data::Translation(c) => (c, 3),
+            Data::Rotation(c) => (c, 4),
+            Data::Length(c) => (c, 1),
+        }
+    }
+
+    /// The components of one sample of the channel.
+    fn width(self) -> usize {
+        match self {
+            Data::Times => 1,
+            Data::Translation(_) | Data::Length(_) => 3,
+            Data::Rotation(_) => 4,
+        }
+    }
+
+    /// One sample's f32 components from its columns' values.
+    fn put(self, v: &[f64], unit: f64, shortest: f64, out: &mut Vec<u8>) {
+        let mut f32s = |x: &[f32]| {
+            x.iter()
+                .for_each(|x| out.extend_from_slice(&x.to_le_bytes()))
+        };
+        match self {
+            Data::Times => f32s(&[v[0] as f32]),
+            Data::Translation(_) => f32s(&[v[0] as f32, v[1] as f32, v[2] as f32]),
+            Data::Rotation(_) => {
+                let q = [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32];
+                let len = q.iter().map(|x| x * x).sum::<f32>().sqrt();
+                f32s(&q.map(|x| x / len))
+            }
+            Data::Length(_) => f32s(&[1.0, (v[0] * unit).max(shortest) as f32, 1.0]),
+        }
+    }
+}
+
+/// The recorder's scene and samples as a `.glb` into `out`, the samples
+/// read back from its store a block at a time: the document first (its
+/// views' offsets and lengths follow from the count of samples), then the
+/// binary chunk, the shapes' vertices and then each channel's values.
+pub fn write_glb(rec: &mut Samples, out: &mut dyn Write) -> Result<(), AnimationError> {
+    rec.seal()?;
+    let size = rec.size();
+    let scene = rec.scene().clone();
     let mut w = Writer {
         root: json::Root::default(),
         bin: Vec::new(),
@@ -224,24 +282,58 @@ pub fn to_glb(scene: &Scene) -> Result<Vec<u8>, AnimationError> {
         version: "2.0".into(),
         ..Default::default()
     };
-    let mut times: Vec<f32> = scene.times.iter().map(|&t| t as f32).collect();
     let looped = scene.period.is_some();
-    if let Some(p) = scene.period {
-        times.push(p as f32);
-    }
-    // Each sample's index in the scene's (the loop's last is the first).
-    let sample = |k: usize| if k == scene.samples() { 0 } else { k };
-    let count = times.len();
-    let input = w.floats(&times, 1, true, None);
+    let rows = rec.rows();
+    let count = rows + usize::from(looped);
+    let (t0, t1) = rec.time_span();
+    let last = scene.period.unwrap_or(t1);
+    // The channels' values, in the order of their views after the shapes'.
+    let mut deferred: Vec<(json::Index<json::buffer::View>, Data)> = Vec::new();
+    let mut later = 0usize;
+    let mut accessor = |w: &mut Writer, data: Data, bounds: Option<(f32, f32)>| {
+        let width = data.width();
+        let bytes = count * width * 4;
+        let view = w.root.push(json::buffer::View {
+            buffer: json::Index::new(0),
+            byte_length: USize64::from(bytes),
+            byte_offset: Some(USize64::from(later)),
+            byte_stride: None,
+            extensions: None,
+            extras: Default::default(),
+            name: None,
+            target: None,
+        });
+        later += bytes;
+        deferred.push((view, data));
+        let type_ = match width {
+            1 => json::accessor::Type::Scalar,
+            3 => json::accessor::Type::Vec3,
+            _ => json::accessor::Type::Vec4,
+        };
+        w.root.push(json::Accessor {
+            buffer_view: Some(view),
+            byte_offset: None,
+            count: USize64::from(count),
+            component_type: Valid(json::accessor::GenericComponentType(
+                json::accessor::ComponentType::F32,
+            )),
+            extensions: None,
+            extras: Default::default(),
+            type_: Valid(type_),
+            min: bounds.map(|(lo, _)| json::Value::from(vec![lo])),
+            max: bounds.map(|(_, hi)| json::Value::from(vec![hi])),
+            name: None,
+            normalized: false,
+            sparse: None,
+        })
+    };
+    let input = accessor(&mut w, Data::Times, Some((t0 as f32, last as f32)));
     let mut nodes = Vec::new();
     let mut channels = Vec::new();
     let mut samplers = Vec::new();
-    let mut channel = |w: &mut Writer,
-                       node: json::Index<json::Node>,
+    let mut channel = |node: json::Index<json::Node>,
                        path: json::animation::Property,
-                       values: &[f32],
-                       width: usize| {
-        let output = w.floats(values, width, false, None);
+                       output: json::Index<json::Accessor>| {
         let s = json::Index::push(
             &mut samplers,
             json::animation::Sampler {
@@ -264,9 +356,10 @@ pub fn to_glb(scene: &Scene) -> Result<Vec<u8>, AnimationError> {
             extras: Default::default(),
         });
     };
-    for b in &scene.bodies {
+    for (k, b) in scene.bodies.iter().enumerate() {
         let mesh = w.mesh(&b.name, &b.visuals);
-        let (translation, rotation) = node_pose(b.poses.first().unwrap_or(&b.rest));
+        let m = rec.moving().iter().position(|&i| i == k);
+        let (translation, rotation) = node_pose(&m.map_or(b.rest, |m| rec.first_pose(m)));
         let node = w.root.push(json::Node {
             mesh,
             name: Some(b.name.clone()),
@@ -275,30 +368,25 @@ pub fn to_glb(scene: &Scene) -> Result<Vec<u8>, AnimationError> {
             ..Default::default()
         });
         nodes.push(node);
-        if b.poses.is_empty() {
+        let Some(m) = m else {
             continue;
-        }
-        let mut t = Vec::with_capacity(count * 3);
-        let mut r: Vec<f32> = Vec::with_capacity(count * 4);
-        for k in 0..count {
-            let p = &b.poses[sample(k)];
-            t.extend(p.position_w.iter().map(|&x| x as f32));
-            let previous =
-                (k > 0).then(|| [r[4 * k - 4], r[4 * k - 3], r[4 * k - 2], r[4 * k - 1]]);
-            r.extend(quaternion(&p.rot_wb, previous));
-        }
-        channel(&mut w, node, json::animation::Property::Translation, &t, 3);
-        channel(&mut w, node, json::animation::Property::Rotation, &r, 4);
+        };
+        let c = rec.body_column(m);
+        let t = accessor(&mut w, Data::Translation(c), None);
+        channel(node, json::animation::Property::Translation, t);
+        let r = accessor(&mut w, Data::Rotation(c + 3), None);
+        channel(node, json::animation::Property::Rotation, r);
     }
-    let largest = scene.largest_force();
+    let largest = rec.largest_force();
     let unit = if largest > 0.0 {
         ARROW_LENGTH * size / largest
     } else {
         0.0
     };
+    let shortest = 1e-6 * size;
     let width = 0.008 * size;
-    for a in &scene.arrows {
-        let peak = a.forces_w.iter().map(|f| f.norm()).fold(0.0, f64::max);
+    for (a, arrow) in scene.arrows.iter().enumerate() {
+        let peak = rec.peaks()[a];
         let colour = heat(if largest > 0.0 { peak / largest } else { 0.0 });
         let shaft = Visual::along(
             Shape::Cylinder {
@@ -318,32 +406,27 @@ pub fn to_glb(scene: &Scene) -> Result<Vec<u8>, AnimationError> {
             Vec3::y(),
             colour,
         );
-        let name = format!("{ARROW_PREFIX}{}", a.name);
+        let name = format!("{ARROW_PREFIX}{}", arrow.name);
         let mesh = w.mesh(&name, &[shaft, head]);
-        let mut t = Vec::with_capacity(count * 3);
-        let mut r: Vec<f32> = Vec::with_capacity(count * 4);
-        let mut s = Vec::with_capacity(count * 3);
-        for k in 0..count {
-            let j = sample(k);
-            t.extend(a.points_w[j].iter().map(|&x| x as f32));
-            let (rot, length) = arrow_transform(a.forces_w[j], unit, 1e-6 * size);
-            let previous =
-                (k > 0).then(|| [r[4 * k - 4], r[4 * k - 3], r[4 * k - 2], r[4 * k - 1]]);
-            r.extend(quaternion(&rot, previous));
-            s.extend([1.0, length as f32, 1.0]);
-        }
+        let c = rec.arrow_column(a);
+        let f = &rec.first()[c..c + 8];
+        let q = [f[3] as f32, f[4] as f32, f[5] as f32, f[6] as f32];
+        let len = q.iter().map(|x| x * x).sum::<f32>().sqrt();
         let node = w.root.push(json::Node {
             mesh,
             name: Some(name),
-            translation: Some([t[0], t[1], t[2]]),
-            rotation: Some(json::scene::UnitQuaternion([r[0], r[1], r[2], r[3]])),
-            scale: Some([s[0], s[1], s[2]]),
+            translation: Some([f[0] as f32, f[1] as f32, f[2] as f32]),
+            rotation: Some(json::scene::UnitQuaternion(q.map(|x| x / len))),
+            scale: Some([1.0, (f[7] * unit).max(shortest) as f32, 1.0]),
             ..Default::default()
         });
         nodes.push(node);
-        channel(&mut w, node, json::animation::Property::Translation, &t, 3);
-        channel(&mut w, node, json::animation::Property::Rotation, &r, 4);
-        channel(&mut w, node, json::animation::Property::Scale, &s, 3);
+        let t = accessor(&mut w, Data::Translation(c), None);
+        channel(node, json::animation::Property::Translation, t);
+        let r = accessor(&mut w, Data::Rotation(c + 3), None);
+        channel(node, json::animation::Property::Rotation, r);
+        let s = accessor(&mut w, Data::Length(c + 7), None);
+        channel(node, json::animation::Property::Scale, s);
     }
     if !channels.is_empty() {
         w.root.push(json::Animation {
@@ -368,8 +451,16 @@ pub fn to_glb(scene: &Scene) -> Result<Vec<u8>, AnimationError> {
     while w.bin.len() % 4 != 0 {
         w.bin.push(0);
     }
+    // The channels' views follow the shapes' data.
+    let shapes = w.bin.len();
+    for (view, _) in &deferred {
+        let v = &mut w.root.buffer_views[view.value()];
+        let at = v.byte_offset.map_or(0, |o| o.0 as usize);
+        v.byte_offset = Some(USize64::from(shapes + at));
+    }
+    let bin_length = shapes + later;
     w.root.push(json::Buffer {
-        byte_length: USize64::from(w.bin.len()),
+        byte_length: USize64::from(bin_length),
         extensions: None,
         extras: Default::default(),
         name: None,
@@ -377,21 +468,58 @@ pub fn to_glb(scene: &Scene) -> Result<Vec<u8>, AnimationError> {
     });
     let text = json::serialize::to_string(&w.root)
         .map_err(|e| AnimationError::Scene(format!("the glTF document: {e}")))?;
-    let length =
-        u32::try_from(12 + 8 + text.len().div_ceil(4) * 4 + 8 + w.bin.len()).map_err(|_| {
-            AnimationError::Scene(
-                "the animation exceeds the 4 GiB of a .glb: write fewer samples".into(),
-            )
-        })?;
-    let glb = gltf::binary::Glb {
-        header: gltf::binary::Header {
-            magic: *b"glTF",
-            version: 2,
-            length,
-        },
-        json: Cow::Owned(text.into_bytes()),
-        bin: Some(Cow::Owned(w.bin)),
+    let json_length = text.len().div_ceil(4) * 4;
+    let too_big = || {
+        AnimationError::Scene(
+            "the animation exceeds the 4 GiB of a .glb: write fewer samples".into(),
+        )
     };
-    glb.to_vec()
-        .map_err(|e| AnimationError::Scene(format!("the .glb container: {e}")))
+    let length = u32::try_from(12 + 8 + json_length + 8 + bin_length).map_err(|_| too_big())?;
+    // The container (glTF 2.0, "Binary glTF Layout"): a header, the JSON
+    // chunk padded with spaces, the binary chunk (its pieces all 4-aligned).
+    let io = |e: std::io::Error| AnimationError::Scene(format!("writing the .glb: {e}"));
+    let mut head = Vec::with_capacity(20 + json_length + 8);
+    head.extend_from_slice(b"glTF");
+    head.extend_from_slice(&2u32.to_le_bytes());
+    head.extend_from_slice(&length.to_le_bytes());
+    head.extend_from_slice(&(json_length as u32).to_le_bytes());
+    head.extend_from_slice(b"JSON");
+    head.extend_from_slice(text.as_bytes());
+    head.resize(20 + json_length, b' ');
+    head.extend_from_slice(&(bin_length as u32).to_le_bytes());
+    head.extend_from_slice(b"BIN\0");
+    out.write_all(&head).map_err(io)?;
+    out.write_all(&w.bin).map_err(io)?;
+    let mut bytes = Vec::new();
+    for (_, data) in deferred {
+        let (column, width) = data.columns();
+        rec.read(column, width, |values| {
+            bytes.clear();
+            for v in values.chunks_exact(width) {
+                data.put(v, unit, shortest, &mut bytes);
+            }
+            out.write_all(&bytes).map_err(io)
+        })?;
+        if looped {
+            // The loop's closing sample: the first, at the period, its
+            // rotation on the side of the last.
+            bytes.clear();
+            let first = &rec.first()[column..column + width];
+            match data {
+                Data::Times => data.put(&[last], unit, shortest, &mut bytes),
+                Data::Rotation(c) => {
+                    let p = rec.last_quaternion(c - 3);
+                    let dot: f64 = p.iter().zip(first).map(|(a, b)| a * b).sum();
+                    let q: Vec<f64> = first
+                        .iter()
+                        .map(|&x| if dot < 0.0 { -x } else { x })
+                        .collect();
+                    data.put(&q, unit, shortest, &mut bytes)
+                }
+                _ => data.put(first, unit, shortest, &mut bytes),
+            }
+            out.write_all(&bytes).map_err(io)?;
+        }
+    }
+    Ok(())
 }

@@ -7,9 +7,10 @@
 
 use crate::error::AnimationError;
 use crate::glb::ARROW_LENGTH;
+use crate::record::Samples;
 use crate::scene::Scene;
-use base64::Engine as _;
 use serde_json::{json, Value};
+use std::io::Write;
 
 /// The bundled viewer (built by `npm run build` in `viewer/`, checked to
 /// be the build of its lock file).
@@ -36,35 +37,32 @@ fn escape_html(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-/// The page's text for `scene`, whose `.glb` bytes are `glb`.
-pub fn page(scene: &Scene, glb: &[u8]) -> Result<String, AnimationError> {
-    scene.check()?;
-    let times: Vec<Value> = scene.times.iter().map(|&t| short(t)).collect();
-    let signal = |name: &str, values: &[f64]| {
-        json!({
-            "name": name,
-            "values": values.iter().map(|&v| short(v)).collect::<Vec<_>>(),
-        })
-    };
-    let last = scene.period.unwrap_or(scene.times[scene.times.len() - 1]);
-    let duration = last - scene.times[0];
-    let data = json!({
-        "name": scene.name,
-        "clip": scene.clip,
-        "times": times,
-        "period": scene.period,
-        "up": scene.up,
-        "slowdown": if duration > 0.0 { (SHORTEST_PLAY_S / duration).max(1.0) } else { 1.0 },
-        "largest_arrow_m": ARROW_LENGTH * scene.size(),
-        "signals": scene.signals.iter().map(|s| signal(&s.name, &s.values)).collect::<Vec<_>>(),
-        "angle": scene.angle.as_ref().map(|s| signal(&s.name, &s.values)),
-    });
-    // "</" would end the script element that holds the data.
-    let data = data.to_string().replace("</", "<\\/");
-    let model = base64::engine::general_purpose::STANDARD.encode(glb);
-    let viewer = VIEWER.replace("</script", "<\\/script");
+/// The page's text for `scene` (with its `.glb` inlined).
+pub fn page(scene: &Scene) -> Result<String, AnimationError> {
+    let mut r = Samples::from_scene(scene)?;
+    let mut out = Vec::new();
+    write_page(&mut r, &mut out)?;
+    String::from_utf8(out).map_err(|e| AnimationError::Scene(format!("the page: {e}")))
+}
+
+/// JSON text that may stand inside a script element ("</" would end it).
+fn in_script(v: &Value) -> String {
+    v.to_string().replace("</", "<\\/")
+}
+
+/// The page for the recorder's scene into `out`: the run's times and
+/// signals read back from its store column by column, then its `.glb`
+/// written through a base64 encoder, so that neither is held whole.
+pub fn write_page(rec: &mut Samples, out: &mut dyn Write) -> Result<(), AnimationError> {
+    rec.seal()?;
+    let io = |e: std::io::Error| AnimationError::Scene(format!("writing the page: {e}"));
+    let scene = rec.scene().clone();
+    let (t0, t1) = rec.time_span();
+    let last = scene.period.unwrap_or(t1);
+    let duration = last - t0;
     let title = escape_html(&format!("{}: {}", scene.name, scene.clip));
-    Ok(format!(
+    write!(
+        out,
         r#"<!doctype html>
 <html lang="en">
 <head>
@@ -86,11 +84,77 @@ h1 {{ font-size: 15px; margin: 6px 10px; font-weight: 600; }}
 <div id="view"></div>
 <div id="panel"></div>
 <canvas id="plot"></canvas>
-<script type="application/json" id="run-data">{data}</script>
-<script type="text/plain" id="model-data">{model}</script>
-<script>{viewer}</script>
-</body>
-</html>
-"#
-    ))
+<script type="application/json" id="run-data">"#
+    )
+    .map_err(io)?;
+    // The data's keys in order (as a JSON object's are written), the
+    // columns streamed.
+    let values = |rec: &mut Samples, column: usize, out: &mut dyn Write| {
+        out.write_all(b"[").map_err(io)?;
+        let mut first = true;
+        rec.read(column, 1, |v| {
+            for &x in v {
+                if !first {
+                    out.write_all(b",").map_err(io)?;
+                }
+                first = false;
+                out.write_all(short(x).to_string().as_bytes()).map_err(io)?;
+            }
+            Ok(())
+        })?;
+        out.write_all(b"]").map_err(io)
+    };
+    let signal = |rec: &mut Samples, name: &str, column: usize, out: &mut dyn Write| {
+        write!(out, "{{\"name\":{},\"values\":", in_script(&json!(name))).map_err(io)?;
+        values(rec, column, out)?;
+        out.write_all(b"}").map_err(io)
+    };
+    out.write_all(b"{\"angle\":").map_err(io)?;
+    let signals = scene.signals.len();
+    match &scene.angle {
+        Some(a) => signal(rec, &a.name, rec.signal_column(signals), out)?,
+        None => out.write_all(b"null").map_err(io)?,
+    }
+    write!(
+        out,
+        ",\"clip\":{},\"largest_arrow_m\":{},\"name\":{},\"period\":{},\"signals\":[",
+        in_script(&json!(scene.clip)),
+        json!(ARROW_LENGTH * rec.size()),
+        in_script(&json!(scene.name)),
+        json!(scene.period),
+    )
+    .map_err(io)?;
+    for (k, s) in scene.signals.iter().enumerate() {
+        if k > 0 {
+            out.write_all(b",").map_err(io)?;
+        }
+        signal(rec, &s.name, rec.signal_column(k), out)?;
+    }
+    let slowdown = if duration > 0.0 {
+        (SHORTEST_PLAY_S / duration).max(1.0)
+    } else {
+        1.0
+    };
+    write!(out, "],\"slowdown\":{},\"times\":", json!(slowdown)).map_err(io)?;
+    values(rec, 0, out)?;
+    write!(
+        out,
+        ",\"up\":{}}}</script>\n<script type=\"text/plain\" id=\"model-data\">",
+        json!(scene.up)
+    )
+    .map_err(io)?;
+    {
+        let mut model = base64::write::EncoderWriter::new(
+            &mut *out,
+            &base64::engine::general_purpose::STANDARD,
+        );
+        crate::glb::write_glb(rec, &mut model)?;
+        model.finish().map_err(io)?;
+    }
+    let viewer = VIEWER.replace("</script", "<\\/script");
+    write!(
+        out,
+        "</script>\n<script>{viewer}</script>\n</body>\n</html>\n"
+    )
+    .map_err(io)
 }

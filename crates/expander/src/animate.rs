@@ -9,9 +9,8 @@ use crate::error::ExpanderError;
 use crate::geometry::ExpanderGeometry;
 use crate::params::ExpanderParams;
 use crate::revolution::StepRecord;
-use animation::{Arrow, Body, Pose, Scene, Shape, Signal, Visual};
+use animation::{Arrow, Body, Pose, Row, Samples, Scene, Shape, Signal, Store, Visual};
 use multibody::{BodyId, JointId, MarkerId, Model, State, Vec3};
-use nalgebra::UnitQuaternion;
 use std::f64::consts::TAU;
 
 /// The joints whose reactions are drawn without `--animate-forces`.
@@ -199,7 +198,8 @@ fn shapes(params: &ExpanderParams) -> Vec<(String, Placed)> {
     out
 }
 
-/// An animation being recorded from a revolution's or a free run's steps.
+/// An animation being recorded from a revolution's or a free run's steps,
+/// its samples in a store (a scratch file of the run's output set).
 #[derive(Debug)]
 pub struct Recording {
     bodies: Vec<BodyId>,
@@ -207,17 +207,27 @@ pub struct Recording {
     speed_of: Option<BodyId>,
     forces: Vec<(JointId, MarkerId)>,
     joint_index: Vec<usize>,
-    scene: Scene,
+    samples: Samples,
+    // One row's values, kept between rows.
+    poses: Vec<Pose>,
+    arrows: Vec<(Vec3, Vec3)>,
+    signals: Vec<f64>,
+}
+
+fn animation_error(e: animation::AnimationError) -> ExpanderError {
+    ExpanderError::Animation(e.to_string())
 }
 
 impl Recording {
     /// The recording of `model` (the expander built for `params`), with the
-    /// arrows of `forces`: an error names a joint the model does not have.
+    /// arrows of `forces`, its samples into `store`: an error names a joint
+    /// the model does not have.
     pub fn new(
         params: &ExpanderParams,
         model: &Model,
         forces: &ForceArrows,
         clip: &str,
+        store: Box<dyn Store>,
     ) -> Result<Recording, ExpanderError> {
         let mut scene_bodies = vec![Body {
             name: "ground".into(),
@@ -291,40 +301,45 @@ impl Recording {
                 forces_w: Vec::new(),
             });
         }
+        let moving = (1..=bodies.len()).collect();
+        let scene = Scene {
+            name: "Ranotor expander".into(),
+            clip: clip.into(),
+            times: Vec::new(),
+            period: None,
+            bodies: scene_bodies,
+            arrows,
+            signals: [
+                "piston1.lateral_force_cylinder_radial_n",
+                "piston1.lateral_force_cylinder_tangential_n",
+                "piston1.pressure_pa",
+                "brake_torque_nm",
+                "gear.tooth_force_n",
+                "shaft_bearing.force_magnitude_n",
+                "plate_bearing.force_magnitude_n",
+            ]
+            .iter()
+            .map(|n| Signal {
+                name: n.to_string(),
+                values: Vec::new(),
+            })
+            .collect(),
+            angle: Some(Signal {
+                name: "phi_deg".into(),
+                values: Vec::new(),
+            }),
+            // The shaft's axis is up on screen, whichever way gravity points.
+            up: [0.0, 0.0, 1.0],
+        };
         Ok(Recording {
+            poses: Vec::with_capacity(bodies.len()),
+            arrows: Vec::with_capacity(force_ids.len()),
+            signals: Vec::with_capacity(scene.signals.len() + 1),
             bodies,
             speed_of: None,
             forces: force_ids,
             joint_index,
-            scene: Scene {
-                name: "Ranotor expander".into(),
-                clip: clip.into(),
-                times: Vec::new(),
-                period: None,
-                bodies: scene_bodies,
-                arrows,
-                signals: [
-                    "piston1.lateral_force_cylinder_radial_n",
-                    "piston1.lateral_force_cylinder_tangential_n",
-                    "piston1.pressure_pa",
-                    "brake_torque_nm",
-                    "gear.tooth_force_n",
-                    "shaft_bearing.force_magnitude_n",
-                    "plate_bearing.force_magnitude_n",
-                ]
-                .iter()
-                .map(|n| Signal {
-                    name: n.to_string(),
-                    values: Vec::new(),
-                })
-                .collect(),
-                angle: Some(Signal {
-                    name: "phi_deg".into(),
-                    values: Vec::new(),
-                }),
-                // The shaft's axis is up on screen, whichever way gravity points.
-                up: [0.0, 0.0, 1.0],
-            },
+            samples: Samples::new(scene, moving, store),
         })
     }
 
@@ -337,21 +352,20 @@ impl Recording {
         model: &Model,
         forces: &ForceArrows,
         clip: &str,
+        store: Box<dyn Store>,
     ) -> Result<Recording, ExpanderError> {
         let shaft = model
             .body_ids()
             .zip(model.bodies())
             .find_map(|(id, b)| (b.name == "shaft").then_some(id))
             .ok_or_else(|| ExpanderError::Animation("the model has no body \"shaft\"".into()))?;
-        let mut r = Recording::new(params, model, forces, clip)?;
+        let mut r = Recording::new(params, model, forces, clip, store)?;
         r.speed_of = Some(shaft);
-        r.scene.signals.insert(
-            0,
-            Signal {
-                name: "speed_rpm".into(),
-                values: Vec::new(),
-            },
-        );
+        let scene = r.samples.scene();
+        let mut names = vec!["speed_rpm".to_string()];
+        names.extend(scene.signals.iter().map(|s| s.name.clone()));
+        let angle = scene.angle.as_ref().map(|a| a.name.clone());
+        r.samples.set_signals(names, angle);
         Ok(r)
     }
 
@@ -364,24 +378,26 @@ impl Recording {
         rec: &StepRecord,
         time_s: f64,
     ) -> Result<(), ExpanderError> {
-        self.scene.times.push(time_s);
-        for (k, &b) in self.bodies.iter().enumerate() {
-            let rot: UnitQuaternion<f64> = state.rot_wb(b)?;
-            self.scene.bodies[k + 1].poses.push(Pose {
+        self.poses.clear();
+        for &b in &self.bodies {
+            self.poses.push(Pose {
                 position_w: state.position_w(b)?,
-                rot_wb: rot,
+                rot_wb: state.rot_wb(b)?,
             });
         }
-        for (a, (&(_, marker), &k)) in self
-            .scene
-            .arrows
-            .iter_mut()
-            .zip(self.forces.iter().zip(&self.joint_index))
-        {
-            a.points_w.push(state.marker_point_w(model, marker)?);
-            a.forces_w.push(rec.joints[k].force_on_i_w_n);
+        self.arrows.clear();
+        for (&(_, marker), &k) in self.forces.iter().zip(&self.joint_index) {
+            self.arrows.push((
+                state.marker_point_w(model, marker)?,
+                rec.joints[k].force_on_i_w_n,
+            ));
         }
-        let values = [
+        self.signals.clear();
+        if let Some(shaft) = self.speed_of {
+            self.signals
+                .push(state.angular_velocity_w(shaft)?.z * 60.0 / TAU);
+        }
+        self.signals.extend([
             rec.lateral_radial_n[0],
             rec.lateral_tangential_n[0],
             rec.pressure_pa[0],
@@ -389,39 +405,73 @@ impl Recording {
             rec.gear_tooth_force_n,
             rec.shaft_bearing().force_on_i_w_n.norm(),
             rec.plate_bearing().force_on_i_w_n.norm(),
-        ];
-        let mut signals = self.scene.signals.iter_mut();
-        if let Some(shaft) = self.speed_of {
-            let omega_w = state.angular_velocity_w(shaft)?;
-            if let Some(s) = signals.next() {
-                s.values.push(omega_w.z * 60.0 / TAU);
-            }
-        }
-        for (s, v) in signals.zip(values) {
-            s.values.push(v);
-        }
-        if let Some(a) = self.scene.angle.as_mut() {
-            a.values.push(rec.phi_rad.to_degrees().rem_euclid(360.0));
-        }
+        ]);
+        self.samples.push(&Row {
+            time_s,
+            poses: &self.poses,
+            arrows: &self.arrows,
+            signals: &self.signals,
+            angle: Some(rec.phi_rad.to_degrees().rem_euclid(360.0)),
+        });
         Ok(())
     }
 
     /// Closes the loop: the motion repeats after `period` (the revolution's
     /// time).
     pub fn set_period(&mut self, period: f64) {
-        self.scene.period = Some(period);
+        self.samples.set_period(period);
     }
 
-    /// The `.glb` and the page's text.
-    pub fn files(&self) -> Result<(Vec<u8>, String), ExpanderError> {
-        let fail = |e: animation::AnimationError| ExpanderError::Animation(e.to_string());
-        let glb = animation::glb::to_glb(&self.scene).map_err(fail)?;
-        let page = animation::page::page(&self.scene, &glb).map_err(fail)?;
+    /// Writes the `.glb` into `out`.
+    pub fn write_glb(&mut self, out: &mut dyn std::io::Write) -> Result<(), ExpanderError> {
+        animation::glb::write_glb(&mut self.samples, out).map_err(animation_error)
+    }
+
+    /// Writes the page (the `.glb` inlined) into `out`.
+    pub fn write_page(&mut self, out: &mut dyn std::io::Write) -> Result<(), ExpanderError> {
+        animation::page::write_page(&mut self.samples, out).map_err(animation_error)
+    }
+
+    /// The `.glb` and the page's text, in memory.
+    pub fn files(&mut self) -> Result<(Vec<u8>, String), ExpanderError> {
+        let mut glb = Vec::new();
+        self.write_glb(&mut glb)?;
+        let mut page = Vec::new();
+        self.write_page(&mut page)?;
+        let page = String::from_utf8(page)
+            .map_err(|e| ExpanderError::Animation(format!("the page: {e}")))?;
         Ok((glb, page))
     }
 
-    /// The scene so far.
+    /// Writes `STEM.glb` and `STEM.html` into `set`.
+    pub fn write_files(
+        &mut self,
+        set: &mut outputs::files::OutputSet,
+        stem: &str,
+    ) -> Result<(), ExpanderError> {
+        for (name, glb) in [
+            (format!("{stem}.glb"), true),
+            (format!("{stem}.html"), false),
+        ] {
+            let mut f = set.file(&name)?;
+            if glb {
+                self.write_glb(&mut f)?;
+            } else {
+                self.write_page(&mut f)?;
+            }
+            set.close(&name, f)?;
+        }
+        Ok(())
+    }
+
+    /// The scene's fixed parts (bodies with their shapes, arrows, signals'
+    /// names).
     pub fn scene(&self) -> &Scene {
-        &self.scene
+        self.samples.scene()
+    }
+
+    /// The mechanism's size over the rows so far [m].
+    pub fn size(&self) -> f64 {
+        self.samples.size()
     }
 }

@@ -12,6 +12,11 @@ use expander::ExpanderParams;
 use std::path::{Path, PathBuf};
 use support::{expander, read_csv, stderr, temp_dir};
 
+/// A store in memory for a recording's samples.
+fn memory() -> Box<dyn animation::Store> {
+    Box::new(std::io::Cursor::new(Vec::new()))
+}
+
 fn kept_dir(name: &str) -> PathBuf {
     let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
         .join("animation")
@@ -124,7 +129,8 @@ fn shapes(params: &ExpanderParams) -> Vec<(String, Vec<animation::Visual>)> {
     run_revolution_observed(
         &p,
         |_, rec, model, state| {
-            let r = scene.get_or_insert(Recording::new(&p, model, &ForceArrows::All, "x")?);
+            let r =
+                scene.get_or_insert(Recording::new(&p, model, &ForceArrows::All, "x", memory())?);
             r.add(model, state, rec, rec.time_s)
         },
         |_, _| {},
@@ -289,7 +295,13 @@ fn the_free_runs_nodes_are_its_states_poses() {
     let mut observe = |s: &SpeedSample, m: &Model, state: &State, rec: &expander::StepRecord| {
         let r = match recording.as_mut() {
             Some(r) => r,
-            None => recording.insert(Recording::free_run(&p, m, &ForceArrows::Bearings, "free")?),
+            None => recording.insert(Recording::free_run(
+                &p,
+                m,
+                &ForceArrows::Bearings,
+                "free",
+                memory(),
+            )?),
         };
         r.add(m, state, rec, s.time_s)?;
         ids = m.body_ids().collect();
@@ -306,16 +318,16 @@ fn the_free_runs_nodes_are_its_states_poses() {
         |_, _| {},
     )
     .unwrap();
-    let r = recording.unwrap();
+    let mut r = recording.unwrap();
     assert_eq!(states.len(), rows.len());
     for (k, ((s, st), row)) in states.iter().zip(&rows).enumerate() {
         assert_eq!(s.time_s, row.time_s, "row {k}");
         assert_eq!(s.phi_rad, row.phi_rad, "row {k}");
         assert_eq!(st.time, row.time_s, "row {k}: the state's time");
     }
-    let scene = r.scene();
-    let size = scene.size();
+    let size = r.size();
     let (glb, _) = r.files().unwrap();
+    let scene = r.scene();
     let g = gltf::Gltf::from_slice(&glb).unwrap();
     let blob = g.blob.as_deref().unwrap();
     let animation = g.animations().next().unwrap();

@@ -10,7 +10,7 @@ use crate::error::{invalid, Result};
 use crate::run::Recorder;
 use crate::schema::{AnalysisSpec, ModelFile};
 use crate::visual::{inertia_box, joint_glyphs, visuals};
-use animation::{Arrow, Body, Pose, Scene, Signal};
+use animation::{Arrow, Body, Pose, Row, Samples, Scene, Store};
 use multibody::{BodyId, JointId, MarkerId, Vec3};
 use nalgebra::{Quaternion, UnitQuaternion};
 use std::path::PathBuf;
@@ -42,7 +42,8 @@ pub const GLB_FILE: &str = "animation.glb";
 pub const HTML_FILE: &str = "animation.html";
 
 /// An animation being recorded: the bodies and arrows, and the samples of
-/// the analysis it follows.
+/// the analysis it follows (in a store, a scratch file of the run's output
+/// set, from [`Recording::start`] on).
 #[derive(Debug)]
 pub struct Recording {
     /// The analysis it follows (its index in the file).
@@ -56,7 +57,15 @@ pub struct Recording {
     plotted: Vec<String>,
     /// The column of each signal.
     signal_columns: Vec<usize>,
-    scene: Scene,
+    /// The scene's fixed parts until the recording starts.
+    scene: Option<Scene>,
+    /// The moving bodies among the scene's.
+    moving: Vec<usize>,
+    samples: Option<Samples>,
+    // One row's values, kept between rows.
+    poses: Vec<Pose>,
+    arrows: Vec<(Vec3, Vec3)>,
+    signals: Vec<f64>,
 }
 
 /// Whether an analysis gives a time history to animate.
@@ -179,7 +188,13 @@ impl Recording {
             });
         }
         let a = &file.analyses[analysis];
+        let moving = (scene_bodies.len() - bodies.len()..scene_bodies.len()).collect();
         Ok(Recording {
+            moving,
+            samples: None,
+            poses: Vec::with_capacity(bodies.len()),
+            arrows: Vec::with_capacity(forces.len()),
+            signals: Vec::new(),
             analysis,
             bodies,
             forces,
@@ -191,7 +206,7 @@ impl Recording {
                 .flat_map(|p| p.y.iter().cloned())
                 .collect(),
             signal_columns: Vec::new(),
-            scene: Scene {
+            scene: Some(Scene {
                 name: file.name.clone(),
                 clip: a.name().to_string(),
                 times: Vec::new(),
@@ -201,8 +216,15 @@ impl Recording {
                 signals: Vec::new(),
                 angle: None,
                 up: up(file.gravity),
-            },
+            }),
         })
+    }
+
+    /// Starts recording into `store`.
+    pub fn start(&mut self, store: Box<dyn Store>) {
+        if let Some(scene) = self.scene.take() {
+            self.samples = Some(Samples::new(scene, self.moving.clone(), store));
+        }
     }
 
     /// `recorder` reading what this recording needs beside its columns.
@@ -211,67 +233,92 @@ impl Recording {
     }
 
     /// Adds the sample of one row: its columns (`columns` names them) and
-    /// what the recorder read after them.
+    /// what the recorder read after them (nothing before [`Recording::start`]).
     pub fn add(&mut self, columns: &[String], row: &[f64]) {
+        let Some(samples) = self.samples.as_mut() else {
+            return;
+        };
         let n = columns.len();
         let (values, hidden) = row.split_at(n.min(row.len()));
-        if self.signal_columns.is_empty() {
+        if samples.rows() == 0 {
             let mut order: Vec<usize> = (1..n).collect();
             order.sort_by_key(|&k| !self.plotted.contains(&columns[k]));
-            self.scene.signals = order
-                .iter()
-                .map(|&k| Signal {
-                    name: columns[k].clone(),
-                    values: Vec::new(),
-                })
-                .collect();
+            let names = order.iter().map(|&k| columns[k].clone()).collect();
             self.signal_columns = order;
-            if let Some(k) = columns.iter().position(|c| c.ends_with(".rotation_rad")) {
-                self.scene.angle = Some(Signal {
-                    name: columns[k].replace("_rad", "_deg"),
-                    values: Vec::new(),
-                });
-                self.angle_column = Some(k);
-            }
+            self.angle_column = columns.iter().position(|c| c.ends_with(".rotation_rad"));
+            let angle = self
+                .angle_column
+                .map(|k| columns[k].replace("_rad", "_deg"));
+            samples.set_signals(names, angle);
         }
-        self.scene
-            .times
-            .push(values.first().copied().unwrap_or(f64::NAN));
-        for (s, &k) in self.scene.signals.iter_mut().zip(&self.signal_columns) {
-            s.values.push(values[k]);
-        }
-        if let (Some(a), Some(k)) = (self.scene.angle.as_mut(), self.angle_column) {
-            a.values.push(values[k].to_degrees());
-        }
-        let moving = self.scene.bodies.len() - self.bodies.len();
-        for (k, c) in hidden.chunks_exact(7).take(self.bodies.len()).enumerate() {
+        self.signals.clear();
+        self.signals
+            .extend(self.signal_columns.iter().map(|&k| values[k]));
+        self.poses.clear();
+        for c in hidden.chunks_exact(7).take(self.bodies.len()) {
             let rot_wb = UnitQuaternion::from_quaternion(Quaternion::new(c[3], c[4], c[5], c[6]));
-            self.scene.bodies[moving + k].poses.push(Pose {
+            self.poses.push(Pose {
                 position_w: Vec3::new(c[0], c[1], c[2]),
                 rot_wb,
             });
         }
         let forces = &hidden[(7 * self.bodies.len()).min(hidden.len())..];
-        for (a, c) in self.scene.arrows.iter_mut().zip(forces.chunks_exact(6)) {
-            a.forces_w.push(Vec3::new(c[0], c[1], c[2]));
-            a.points_w.push(Vec3::new(c[3], c[4], c[5]));
+        self.arrows.clear();
+        for c in forces.chunks_exact(6).take(self.forces.len()) {
+            self.arrows
+                .push((Vec3::new(c[3], c[4], c[5]), Vec3::new(c[0], c[1], c[2])));
         }
+        samples.push(&Row {
+            time_s: values.first().copied().unwrap_or(f64::NAN),
+            poses: &self.poses,
+            arrows: &self.arrows,
+            signals: &self.signals,
+            angle: self.angle_column.map(|k| values[k].to_degrees()),
+        });
     }
 
-    /// The files: `animation.glb` and `animation.html`.
-    pub fn files(&self) -> Result<Vec<(&'static str, Vec<u8>)>> {
+    /// The rows recorded.
+    pub fn rows(&self) -> usize {
+        self.samples.as_ref().map_or(0, Samples::rows)
+    }
+
+    /// Writes `animation.glb` and `animation.html` into `set`, from the
+    /// samples' store (neither file held whole).
+    pub fn write_files(&mut self, set: &mut outputs::files::OutputSet) -> Result<()> {
         let fail = |e: animation::AnimationError| crate::error::MbsError::Output {
             what: GLB_FILE.into(),
             message: e.to_string(),
         };
-        let glb = animation::glb::to_glb(&self.scene).map_err(fail)?;
-        let html = animation::page::page(&self.scene, &glb).map_err(fail)?;
-        Ok(vec![(GLB_FILE, glb), (HTML_FILE, html.into_bytes())])
+        let samples = self.samples.as_mut().ok_or_else(|| {
+            fail(animation::AnimationError::Scene(
+                "no samples to animate".into(),
+            ))
+        })?;
+        let mut f = set.file(GLB_FILE)?;
+        animation::glb::write_glb(samples, &mut f).map_err(fail)?;
+        set.close(GLB_FILE, f)?;
+        let mut f = set.file(HTML_FILE)?;
+        animation::page::write_page(samples, &mut f).map_err(fail)?;
+        set.close(HTML_FILE, f)?;
+        Ok(())
     }
 
-    /// The scene recorded so far.
-    pub fn scene(&self) -> &Scene {
-        &self.scene
+    /// The files in memory: `animation.glb` and `animation.html`.
+    pub fn files(&mut self) -> Result<Vec<(&'static str, Vec<u8>)>> {
+        let fail = |e: animation::AnimationError| crate::error::MbsError::Output {
+            what: GLB_FILE.into(),
+            message: e.to_string(),
+        };
+        let samples = self.samples.as_mut().ok_or_else(|| {
+            fail(animation::AnimationError::Scene(
+                "no samples to animate".into(),
+            ))
+        })?;
+        let mut glb = Vec::new();
+        animation::glb::write_glb(samples, &mut glb).map_err(fail)?;
+        let mut html = Vec::new();
+        animation::page::write_page(samples, &mut html).map_err(fail)?;
+        Ok(vec![(GLB_FILE, glb), (HTML_FILE, html)])
     }
 }
 

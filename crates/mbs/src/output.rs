@@ -432,6 +432,10 @@ pub fn run_into_with(
     let written = OutputSet::create(out)
         .map_err(MbsError::from)
         .and_then(|mut set| {
+            if let Some(r) = recording.as_mut() {
+                // The animation's samples wait in a scratch file of the set.
+                r.start(Box::new(set.scratch("animation.samples")?));
+            }
             let mut stopped = None;
             let mut tables = Vec::new();
             let mut svgs = Vec::new();
@@ -506,11 +510,9 @@ pub fn run_into_with(
                 set.write(&file.plots[*k].file, svg.as_bytes())?;
             }
             let mut files = tables.len() + 1 + svgs.len();
-            if let Some(r) = recording.as_ref().filter(|r| !r.scene().times.is_empty()) {
-                for (name, bytes) in r.files()? {
-                    set.write(name, &bytes)?;
-                    files += 1;
-                }
+            if let Some(r) = recording.as_mut().filter(|r| r.rows() > 0) {
+                r.write_files(&mut set)?;
+                files += 2;
             }
             set.commit()?;
             if let Some(e) = stopped {

@@ -235,6 +235,23 @@ impl OutputSet {
         Ok(BufWriter::with_capacity(1 << 16, f))
     }
 
+    /// A scratch file of the run (read and write), in its temporary
+    /// directory beside its files but none of them: never committed, and
+    /// removed with the temporary directory. For data too large to keep in
+    /// memory until the files are written from it (an animation's samples).
+    pub fn scratch(&mut self, name: &str) -> Result<File, OutputError> {
+        let path = self.tmp.join(format!(".outputs-scratch-{name}"));
+        if !plain_name(name) {
+            return Err(error(path, "a scratch file needs a plain file name"));
+        }
+        std::fs::OpenOptions::new()
+            .read(true)
+            .write(true)
+            .create_new(true)
+            .open(&path)
+            .map_err(|e| OutputError::io(&path, e))
+    }
+
     /// Flushes and syncs a file made by [`OutputSet::file`].
     pub fn close(&self, name: &str, f: BufWriter<File>) -> Result<(), OutputError> {
         let io = |e| OutputError::io(self.final_path(name), e);

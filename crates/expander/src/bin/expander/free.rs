@@ -43,12 +43,23 @@ pub(crate) fn free_run(args: &FreeArgs) -> Result<(), ExpanderError> {
         360 * p.free_running.revolutions,
     );
     let mut recording: Option<Recording> = None;
+    // The animation's samples wait in a scratch file of the set.
+    let mut store = match arrows {
+        Some(_) => Some(set.scratch("animation.samples")?),
+        None => None,
+    };
     let mut observe = |s: &SpeedSample, model: &Model, state: &State, rec: &StepRecord| {
         let Some(forces) = &arrows else {
             return Ok(());
         };
-        if recording.is_none() {
-            recording = Some(Recording::free_run(&p, model, forces, &name)?);
+        if let Some(store) = store.take() {
+            recording = Some(Recording::free_run(
+                &p,
+                model,
+                forces,
+                &name,
+                Box::new(store),
+            )?);
         }
         match recording.as_mut() {
             Some(r) => r.add(model, state, rec, s.time_s),
@@ -68,10 +79,8 @@ pub(crate) fn free_run(args: &FreeArgs) -> Result<(), ExpanderError> {
     bar.finish_and_clear();
     let run = run?;
     set.close(&csv_name, csv.finish()?)?;
-    if let Some(r) = recording {
-        let (glb, page) = r.files()?;
-        set.write("animation.glb", &glb)?;
-        set.write("animation.html", page.as_bytes())?;
+    if let Some(mut r) = recording {
+        r.write_files(&mut set, "animation")?;
     }
     set.write(&format!("{name}.json"), &free::to_json(&run)?)?;
     set.write(&format!("{name}_speed.svg"), &free::speed_plot(&run)?)?;

@@ -28,6 +28,11 @@ fn run_case(
     let bar = progress_bar(name.clone(), params.operation.steps_per_revolution);
     let mut file = Some(file);
     let mut recording = None;
+    // The animation's samples wait in a scratch file of the set.
+    let mut store = match animate {
+        Some((_, stem)) => Some(set.scratch(&format!("{stem}.samples"))?),
+        None => None,
+    };
     // A quasi-static sweep (0 rpm) takes no time: its animation's clock
     // is the shaft angle, one second per radian.
     let (_, time_per_rad) = expander::revolution::revolution_drive(params);
@@ -36,8 +41,14 @@ fn run_case(
         |joints, rec, model, state| {
             if let Some(f) = file.take() {
                 table = Some(RevolutionTable::new(f, path.clone(), pistons, joints)?);
-                if let Some((forces, _)) = animate {
-                    recording = Some(Recording::new(params, model, forces, &name)?);
+                if let (Some((forces, _)), Some(store)) = (animate, store.take()) {
+                    recording = Some(Recording::new(
+                        params,
+                        model,
+                        forces,
+                        &name,
+                        Box::new(store),
+                    )?);
                 }
             }
             if let Some(t) = table.as_mut() {
@@ -59,9 +70,7 @@ fn run_case(
     }
     if let (Some(mut r), Some((_, stem))) = (recording, animate) {
         r.set_period(std::f64::consts::TAU * time_per_rad);
-        let (glb, page) = r.files()?;
-        set.write(&format!("{stem}.glb"), &glb)?;
-        set.write(&format!("{stem}.html"), page.as_bytes())?;
+        r.write_files(set, stem)?;
     }
     let s = summary.finish(&info)?;
     set.write(&format!("{name}.json"), &to_json(&s)?)?;
