@@ -528,9 +528,9 @@ mod tests {
             .open(&dir)
             .unwrap();
         let mut s = Samples::new(scene.clone(), vec![0], Box::new(file));
-        for k in 0..n {
+        for (k, &time_s) in times.iter().enumerate() {
             s.push(&Row {
-                time_s: times[k],
+                time_s,
                 poses: &[pose(k)],
                 arrows: &[(scene.arrows[0].points_w[k], scene.arrows[0].forces_w[k])],
                 signals: &[k as f64],
