@@ -12,9 +12,10 @@
 //! With FILTERs only the files whose names contain one of them run. The
 //! references: A01 the closed form in elliptic functions, A03 the test
 //! set's published solution at t = 0.03 s, A05 the minimal-coordinate
-//! model (`crates/mbs/tests/support/iftomm.rs`); any other file the
-//! largest difference over the rows of its world positions (`*_world_*_m`
-//! columns) from a Dormand-Prince run of the same file at rtol 1e-11.
+//! model, A02 its minimal coordinate (`crates/mbs/tests/support/iftomm.rs`);
+//! any other file (A04) the largest difference over the rows of its world
+//! positions (`*_world_*_m` columns) from a Dormand-Prince run of the same
+//! file at rtol 1e-11.
 
 #[path = "../crates/mbs/tests/support/iftomm.rs"]
 mod iftomm;
@@ -55,6 +56,9 @@ enum Reference {
     Andrews,
     /// A05: the slider's largest height error [m] over the rows.
     Governor,
+    /// A02 with this many windows: B0's largest distance [m] from the
+    /// minimal coordinate over the rows.
+    FourBars(usize),
     /// Any other: world positions against a tight run [m].
     TightRun,
 }
@@ -181,6 +185,31 @@ fn benchmarks_of(path: &Path) -> Vec<Benchmark> {
                 alpha_control(1e-3, &[1e-4, 1e-6, 1e-8]),
             ],
         )]
+    } else if stem.starts_with("a02") {
+        let n = if stem.contains("n40") { 40 } else { 2 };
+        let joints = if stem.contains("planar") {
+            "planar joints"
+        } else {
+            "revolutes"
+        };
+        // RK4 at 1e-4 s and the finer implicit settings on 81 bodies take
+        // minutes: left to the small model.
+        let (rk4_steps, alpha_steps, alpha_rtols): (&[f64], &[f64], &[f64]) = if n == 40 {
+            (&[1e-3], &[1e-2], &[1e-4])
+        } else {
+            (&[1e-3, 1e-4], &[1e-2, 1e-3], &[1e-4, 1e-6])
+        };
+        vec![make(
+            &format!("A02 N-four-bar, N = {n}, {joints}, 10 s"),
+            &[],
+            Reference::FourBars(n),
+            vec![
+                dormand_prince(&[1e-6, 1e-8, 1e-10, 1e-12]),
+                rk4(rk4_steps),
+                alpha_fixed(alpha_steps),
+                alpha_control(1e-3, alpha_rtols),
+            ],
+        )]
     } else {
         let label = stem.replace('_', " ");
         vec![make(
@@ -228,6 +257,7 @@ fn error(reference: Reference, r: &AnalysisResult, tight: Option<&[Vec<f64>]>) -
             static GOVERNOR: std::sync::OnceLock<Vec<f64>> = std::sync::OnceLock::new();
             iftomm::a05_error(r, GOVERNOR.get_or_init(iftomm::a05_reference))
         }
+        Reference::FourBars(n) => iftomm::a02_error(r, n),
         Reference::TightRun => {
             let tight = tight.expect("the tight run");
             positions(r)

@@ -267,3 +267,48 @@ pub fn a05_error(r: &AnalysisResult, reference: &[f64]) -> f64 {
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max)
 }
+
+/// The A02 N-four-bar in its minimal coordinate: the bars' common angle
+/// theta from the vertical (B0, the top of bar 0, at (sin theta, cos
+/// theta) m), with ((N + 1) / 3 + N) theta'' = g ((N + 1) / 2 + N) sin
+/// theta from the bars' rotation about their pivots (m L^2 / 3 each) and
+/// the couplers' translation at the bars' tip speed; theta = 0, theta' =
+/// 1 rad/s at the start. Classical Runge-Kutta at 1e-5 s (error below
+/// 1e-12 m here). B0's position [m] at each of `times`.
+pub fn a02_reference(n: usize, times: &[f64]) -> Vec<[f64; 2]> {
+    let n = n as f64;
+    let k = 9.81 * ((n + 1.0) / 2.0 + n) / ((n + 1.0) / 3.0 + n);
+    let f = |th: f64, om: f64| (om, k * th.sin());
+    let (mut t, mut th, mut om) = (0.0, 0.0_f64, 1.0);
+    let mut out = Vec::new();
+    for &t_out in times {
+        while t_out - t > 1e-12 {
+            let h = (t_out - t).min(1e-5);
+            let (k1t, k1o) = f(th, om);
+            let (k2t, k2o) = f(th + 0.5 * h * k1t, om + 0.5 * h * k1o);
+            let (k3t, k3o) = f(th + 0.5 * h * k2t, om + 0.5 * h * k2o);
+            let (k4t, k4o) = f(th + h * k3t, om + h * k3o);
+            th += h / 6.0 * (k1t + 2.0 * k2t + 2.0 * k3t + k4t);
+            om += h / 6.0 * (k1o + 2.0 * k2o + 2.0 * k3o + k4o);
+            t += h;
+        }
+        out.push([th.sin(), th.cos()]);
+    }
+    out
+}
+
+/// The largest distance [m] over the rows of B0 from the minimal
+/// coordinate of [`a02_reference`] with `n` windows: B0 is twice the
+/// centre of bar 0 (`bar_0.position_world_*` of the files' body poses),
+/// whose foot is pinned at the origin.
+pub fn a02_error(r: &AnalysisResult, n: usize) -> f64 {
+    let (t, x, y) = (
+        column(r, "time_s"),
+        column(r, "bar_0.position_world_x_m"),
+        column(r, "bar_0.position_world_y_m"),
+    );
+    let reference = a02_reference(n, &t);
+    (0..t.len())
+        .map(|k| (2.0 * x[k] - reference[k][0]).hypot(2.0 * y[k] - reference[k][1]))
+        .fold(0.0, f64::max)
+}
