@@ -1,8 +1,9 @@
-//! The FMI 3.0 co-simulation functions of the free-running expander: the
-//! shared library an importing tool loads from the FMU that `expander fmu`
-//! writes. The unit reads its parameter file from the archive's
-//! `resources/`, exposes the variables of [`expander::fmu::variables`] and
-//! advances [`expander::machine::FreeMachine`] at every `fmi3DoStep`.
+//! The FMI 3.0 co-simulation functions: the shared library an importing
+//! tool loads from the FMU that `expander fmu` writes. The unit reads its
+//! file from the archive's `resources/` ([`unit::Unit`]: the free-running
+//! expander of [`expander_unit`], its parameter file, the variables of
+//! [`expander::fmu::variables`] and [`expander::machine::FreeMachine`])
+//! and advances its machine at every `fmi3DoStep`.
 //!
 //! Written by hand over the C interface rather than with a derive-macro
 //! exporter, because the variables are not known when the library is
@@ -11,15 +12,14 @@
 //! function runs under `catch_unwind`, and every refusal is a status code
 //! with the message sent to the importer's logger.
 
+pub mod expander_unit;
+pub mod unit;
+
 use expander::error::short_number;
-use expander::fmu::{
-    instantiation_token, variables, Causality, Variable, INPUT_VR, OUTPUT_VR, PARAMS_RESOURCE,
-};
-use expander::machine::{FreeMachine, MachineInputs, INPUTS, OUTPUTS};
-use expander::ExpanderParams;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
+use unit::{Machine, Unit};
 
 /// `fmi3Status`.
 pub type Status = c_int;
@@ -51,32 +51,45 @@ enum Mode {
     Failed,
 }
 
-/// One instance: the parameters and inputs set so far, and the machine
-/// once initialised.
+/// What a value reference names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Slot {
+    Time,
+    Input(usize),
+    Output(usize),
+    Parameter(usize),
+}
+
+/// One instance: the unit it runs, the parameters and inputs set so far,
+/// and the machine once initialised.
 struct Instance {
     name: String,
     env: *mut c_void,
     log: LogMessage,
-    base: ExpanderParams,
-    parameters: Vec<Variable>,
+    unit: Box<dyn Unit>,
     parameter_values: Vec<f64>,
-    inputs: [f64; 4],
+    inputs: Vec<f64>,
     start_time: f64,
-    machine: Option<FreeMachine>,
+    machine: Option<Box<dyn Machine>>,
     mode: Mode,
+}
+
+/// Sends `message` to the importer's logger `log` as `name`'s.
+fn log_to(log: LogMessage, env: *mut c_void, name: &str, status: Status, message: &str) {
+    let Some(log) = log else { return };
+    let clean = |s: &str| CString::new(s.replace('\0', " ")).unwrap_or_default();
+    let text = clean(&format!("{name}: {message}"));
+    let category = clean("logStatusError");
+    // SAFETY: the importer gave the callback and its environment for
+    // this instance's lifetime; the strings live across the call.
+    unsafe { log(env, status, category.as_ptr(), text.as_ptr()) };
 }
 
 impl Instance {
     /// Sends `message` to the importer's logger (errors always, whatever
     /// the debug-logging flag says: they are what the importer needs).
     fn log(&self, status: Status, message: &str) {
-        let Some(log) = self.log else { return };
-        let clean = |s: &str| CString::new(s.replace('\0', " ")).unwrap_or_default();
-        let text = clean(&format!("{}: {message}", self.name));
-        let category = clean("logStatusError");
-        // SAFETY: the importer gave the callback and its environment for
-        // this instance's lifetime; the strings live across the call.
-        unsafe { log(self.env, status, category.as_ptr(), text.as_ptr()) };
+        log_to(self.log, self.env, &self.name, status, message);
     }
 
     /// Logs `message` and returns `fmi3Error`.
@@ -87,11 +100,25 @@ impl Instance {
 
     /// The start values of every variable, as the description has them.
     fn restart(&mut self) {
-        self.parameter_values = self.parameters.iter().filter_map(|v| v.start).collect();
-        self.inputs = MachineInputs::of(&self.base).values();
+        let ports = self.unit.ports();
+        self.parameter_values = ports.parameters.iter().map(|p| p.start).collect();
+        self.inputs = ports.inputs.iter().map(|p| p.start).collect();
         self.machine = None;
         self.start_time = 0.0;
         self.mode = Mode::Instantiated;
+    }
+
+    /// What `vr` names.
+    fn slot(&self, vr: u32) -> Option<Slot> {
+        if vr == 0 {
+            return Some(Slot::Time);
+        }
+        let ports = self.unit.ports();
+        let find = |list: &[unit::Port]| list.iter().position(|p| p.vr == vr);
+        find(&ports.inputs)
+            .map(Slot::Input)
+            .or_else(|| find(&ports.outputs).map(Slot::Output))
+            .or_else(|| find(&ports.parameters).map(Slot::Parameter))
     }
 
     /// The machine of the parameters and inputs set: the parameters'
@@ -100,50 +127,34 @@ impl Instance {
         if self.machine.is_some() {
             return Ok(());
         }
-        let values: Vec<(&str, f64)> = self
-            .parameters
-            .iter()
-            .zip(&self.parameter_values)
-            .map(|(v, &x)| (v.name.as_str(), x))
-            .collect();
-        let params = self.base.with_all(&values).map_err(|e| e.to_string())?;
-        let inputs = MachineInputs::from_values(self.inputs);
-        let machine = FreeMachine::with_inputs(&params, inputs).map_err(|e| e.to_string())?;
-        self.machine = Some(machine);
+        self.machine = Some(self.unit.build(&self.parameter_values, &self.inputs)?);
         Ok(())
     }
 
     fn get(&mut self, vr: u32) -> Result<f64, String> {
-        if vr == 0 {
-            let t = self.machine.as_ref().map_or(0.0, FreeMachine::time);
-            return Ok(self.start_time + t);
-        }
-        if let Some(k) = index(vr, INPUT_VR, INPUTS.len()) {
-            return Ok(self.inputs[k]);
-        }
-        if let Some(k) = index(vr, OUTPUT_VR, OUTPUTS.len()) {
-            if self.mode == Mode::Instantiated {
-                return Err(format!(
-                    "the output {} is known from initialisation on",
-                    OUTPUTS[k].0
-                ));
+        match self.slot(vr) {
+            Some(Slot::Time) => {
+                let t = self.machine.as_ref().map_or(0.0, |m| m.time());
+                Ok(self.start_time + t)
             }
-            if self.mode == Mode::Initialization {
-                self.build()?;
+            Some(Slot::Input(k)) => Ok(self.inputs[k]),
+            Some(Slot::Output(k)) => {
+                let name = &self.unit.ports().outputs[k].name;
+                if self.mode == Mode::Instantiated {
+                    return Err(format!("the output {name} is known from initialisation on"));
+                }
+                let name = name.clone();
+                if self.mode == Mode::Initialization {
+                    self.build()?;
+                }
+                match &self.machine {
+                    Some(m) => Ok(m.output(k)),
+                    None => Err(format!("the output {name} is not available")),
+                }
             }
-            return match &self.machine {
-                Some(m) => Ok(m.outputs().values()[k]),
-                None => Err(format!("the output {} is not available", OUTPUTS[k].0)),
-            };
-        }
-        match self.parameter(vr) {
-            Some(k) => Ok(self.parameter_values[k]),
+            Some(Slot::Parameter(k)) => Ok(self.parameter_values[k]),
             None => Err(format!("no Float64 variable has value reference {vr}")),
         }
-    }
-
-    fn parameter(&self, vr: u32) -> Option<usize> {
-        self.parameters.iter().position(|v| v.vr == vr)
     }
 
     /// Sets the values; inputs are applied together (once per call), so
@@ -152,41 +163,46 @@ impl Instance {
         if matches!(self.mode, Mode::Terminated | Mode::Failed) {
             return self.error("values cannot be set after termination or a failed step");
         }
-        let mut inputs = self.inputs;
+        let mut inputs = self.inputs.clone();
         let mut changed_parameter = false;
         for (&vr, &x) in vrs.iter().zip(values) {
-            if let Some(k) = index(vr, INPUT_VR, INPUTS.len()) {
-                if !x.is_finite() {
+            match self.slot(vr) {
+                Some(Slot::Input(k)) => {
+                    if !x.is_finite() {
+                        return self.error(&format!(
+                            "input {} = {}: must be a finite number",
+                            self.unit.ports().inputs[k].name,
+                            short_number(x, 12)
+                        ));
+                    }
+                    inputs[k] = x;
+                }
+                Some(Slot::Parameter(k)) => {
+                    if self.mode == Mode::Step {
+                        return self.error(&format!(
+                            "the parameter {} is fixed after initialisation",
+                            self.unit.ports().parameters[k].name
+                        ));
+                    }
+                    self.parameter_values[k] = x;
+                    changed_parameter = true;
+                }
+                Some(Slot::Time | Slot::Output(_)) => {
                     return self.error(&format!(
-                        "input {} = {}: must be a finite number",
-                        INPUTS[k].0,
-                        short_number(x, 12)
+                        "value reference {vr} is the time or an output: it cannot be set"
                     ));
                 }
-                inputs[k] = x;
-            } else if let Some(k) = self.parameter(vr) {
-                if self.mode == Mode::Step {
-                    return self.error(&format!(
-                        "the parameter {} is fixed after initialisation",
-                        self.parameters[k].name
-                    ));
+                None => {
+                    return self.error(&format!("no Float64 variable has value reference {vr}"))
                 }
-                self.parameter_values[k] = x;
-                changed_parameter = true;
-            } else if vr == 0 || index(vr, OUTPUT_VR, OUTPUTS.len()).is_some() {
-                return self.error(&format!(
-                    "value reference {vr} is the time or an output: it cannot be set"
-                ));
-            } else {
-                return self.error(&format!("no Float64 variable has value reference {vr}"));
             }
         }
         if changed_parameter {
             self.machine = None;
         }
         if let Some(m) = &mut self.machine {
-            if let Err(e) = m.set_inputs(MachineInputs::from_values(inputs)) {
-                return self.error(&format!("inputs refused: {e}"));
+            if let Err(e) = m.set_inputs(&inputs) {
+                return self.error(&e);
             }
         }
         self.inputs = inputs;
@@ -236,12 +252,6 @@ impl Instance {
     }
 }
 
-/// `vr - first` when it is below `count`.
-fn index(vr: u32, first: u32, count: usize) -> Option<usize> {
-    let k = vr.checked_sub(first)? as usize;
-    (k < count).then_some(k)
-}
-
 /// Runs `f` on the instance behind `ptr`, catching a panic (reported as
 /// `fmi3Fatal` with its message logged).
 fn with_instance(ptr: *mut c_void, f: impl FnOnce(&mut Instance) -> Status) -> Status {
@@ -287,9 +297,22 @@ pub extern "C" fn fmi3GetVersion() -> *const c_char {
     c"3.0".as_ptr()
 }
 
-/// `fmi3InstantiateCoSimulation`: reads `resources/expander.toml`, checks
-/// it against the description's token; null (with the reason logged) when
-/// it cannot.
+/// The unit of the archive's resources in `dir`, the one whose file is
+/// there, checked against the description's `token`.
+fn load_unit(dir: &Path, token: Option<&str>) -> Result<Box<dyn Unit>, String> {
+    if let Some(unit) = expander_unit::ExpanderUnit::load(dir, token) {
+        return Ok(Box::new(unit?));
+    }
+    Err(format!(
+        "{} holds no file the unit reads ({})",
+        dir.display(),
+        expander::fmu::PARAMS_RESOURCE
+    ))
+}
+
+/// `fmi3InstantiateCoSimulation`: reads the unit's file from the
+/// resources, checks it against the description's token; null (with the
+/// reason logged) when it cannot.
 ///
 /// # Safety
 /// The arguments are as the standard states them.
@@ -309,62 +332,36 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     log_message: LogMessage,
     _intermediate_update: *mut c_void,
 ) -> *mut c_void {
-    let name = text(instance_name).unwrap_or("expander").to_string();
+    let name = text(instance_name).unwrap_or("unit").to_string();
     let token = text(instantiation_token).map(str::to_string);
     let resources = text(resource_path).map(str::to_string);
     let made = catch_unwind(AssertUnwindSafe(|| {
-        let mut inst = Instance {
-            name,
-            env: instance_environment,
-            log: log_message,
-            base: ExpanderParams::default(),
-            parameters: Vec::new(),
-            parameter_values: Vec::new(),
-            inputs: [0.0; 4],
-            start_time: 0.0,
-            machine: None,
-            mode: Mode::Instantiated,
-        };
-        let result = (|| {
-            let dir = resources
-                .ok_or("no resource path was given: the unit reads its parameters there")?;
-            let file = Path::new(&dir).join(PARAMS_RESOURCE);
-            let body = std::fs::read_to_string(&file)
-                .map_err(|e| format!("cannot read {}: {e}", file.display()))?;
-            if token.as_deref() != Some(instantiation_token_of(&body).as_str()) {
-                return Err(format!(
-                    "the instantiation token {} is not the one of {} ({}): the description and the \
-                     resources are of different exports",
-                    token.as_deref().unwrap_or("(none)"),
-                    file.display(),
-                    instantiation_token_of(&body)
-                ));
-            }
-            let base = ExpanderParams::from_toml_str(&body).map_err(|e| e.to_string())?;
-            let all = variables(&base).map_err(|e| e.to_string())?;
-            Ok((base, all))
-        })();
-        match result {
-            Ok((base, all)) => {
-                inst.base = base;
-                inst.parameters = all
-                    .into_iter()
-                    .filter(|v| v.causality == Causality::Parameter)
-                    .collect();
+        let loaded = resources
+            .ok_or_else(|| "no resource path was given: the unit reads its model there".to_string())
+            .and_then(|dir| load_unit(Path::new(&dir), token.as_deref()));
+        match loaded {
+            Ok(unit) => {
+                let mut inst = Instance {
+                    name,
+                    env: instance_environment,
+                    log: log_message,
+                    unit,
+                    parameter_values: Vec::new(),
+                    inputs: Vec::new(),
+                    start_time: 0.0,
+                    machine: None,
+                    mode: Mode::Instantiated,
+                };
                 inst.restart();
                 Box::into_raw(Box::new(inst)).cast::<c_void>()
             }
             Err(message) => {
-                inst.log(ERROR, &message);
+                log_to(log_message, instance_environment, &name, ERROR, &message);
                 std::ptr::null_mut()
             }
         }
     }));
     made.unwrap_or(std::ptr::null_mut())
-}
-
-fn instantiation_token_of(body: &str) -> String {
-    instantiation_token(body)
 }
 
 /// `fmi3FreeInstance`.
