@@ -428,6 +428,7 @@ pub(crate) fn description_with(
         outputs: Outputs::default(),
         initial_conditions: Default::default(),
         plots: Vec::new(),
+        fmu: None,
     };
     if let ShaftDrive::ConstantSpeed { omega } = drive {
         if omega.is_finite() && omega > 0.0 {

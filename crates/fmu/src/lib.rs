@@ -1,9 +1,11 @@
 //! The FMI 3.0 co-simulation functions: the shared library an importing
-//! tool loads from the FMU that `expander fmu` writes. The unit reads its
-//! file from the archive's `resources/` ([`unit::Unit`]: the free-running
-//! expander of [`expander_unit`], its parameter file, the variables of
-//! [`expander::fmu::variables`] and [`expander::machine::FreeMachine`])
-//! and advances its machine at every `fmi3DoStep`.
+//! tool loads from the FMUs that `expander fmu` and `mbs fmu` write. The
+//! library reads its unit ([`unit::Unit`]) from the archive's
+//! `resources/`: the free-running expander's parameter file
+//! ([`expander_unit`], advancing [`expander::machine::FreeMachine`]) or a
+//! model file ([`model_unit`], advancing
+//! [`mbs::fmu::machine::ModelMachine`]), and advances its machine at every
+//! `fmi3DoStep`.
 //!
 //! Written by hand over the C interface rather than with a derive-macro
 //! exporter, because the variables are not known when the library is
@@ -13,6 +15,7 @@
 //! with the message sent to the importer's logger.
 
 pub mod expander_unit;
+pub mod model_unit;
 pub mod unit;
 
 use expander::error::short_number;
@@ -303,10 +306,15 @@ fn load_unit(dir: &Path, token: Option<&str>) -> Result<Box<dyn Unit>, String> {
     if let Some(unit) = expander_unit::ExpanderUnit::load(dir, token) {
         return Ok(Box::new(unit?));
     }
+    if let Some(unit) = model_unit::ModelUnit::load(dir, token) {
+        return Ok(Box::new(unit?));
+    }
     Err(format!(
-        "{} holds no file the unit reads ({})",
+        "{} holds no file the unit reads ({}, {} or {})",
         dir.display(),
-        expander::fmu::PARAMS_RESOURCE
+        expander::fmu::PARAMS_RESOURCE,
+        mbs::fmu::resource_name(mbs::Format::Toml),
+        mbs::fmu::resource_name(mbs::Format::Json)
     ))
 }
 

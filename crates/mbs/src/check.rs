@@ -132,6 +132,7 @@ fn assess(built: &Built, t: f64) -> multibody::Result<(Vec<EquationRef>, Vec<Joi
 pub fn check(file: &ModelFile) -> Result<CheckReport> {
     let with = build(file, true)?;
     prepare(file, &with)?;
+    crate::fmu::plan(file, &with)?;
     let without = build(file, false)?;
     let t = start_time(file);
     let failed = |what| {

@@ -98,6 +98,10 @@ pub enum MbsError {
         /// The cause.
         message: String,
     },
+    /// A co-simulation unit's fault: a refused input, a failed step, an
+    /// archive that cannot be made.
+    #[error("{0}")]
+    Fmu(String),
 }
 
 impl From<outputs::OutputError> for MbsError {

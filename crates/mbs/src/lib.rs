@@ -9,6 +9,8 @@ pub mod build;
 pub mod check;
 pub mod error;
 pub mod file;
+pub mod fmi;
+pub mod fmu;
 pub mod initial;
 pub mod linear;
 pub mod output;

@@ -399,7 +399,7 @@ impl Recorder {
     }
 
     /// Reads one row from `sol` into `row` (cleared first).
-    fn record(
+    pub(crate) fn record(
         &self,
         sol: &Solution,
         energies: Option<&Energies>,
@@ -719,7 +719,7 @@ pub fn row_count(a: &AnalysisSpec) -> usize {
     }
 }
 
-fn policy(r: RedundancySpec) -> RedundancyPolicy {
+pub(crate) fn policy(r: RedundancySpec) -> RedundancyPolicy {
     match r {
         RedundancySpec::Error => RedundancyPolicy::Error,
         RedundancySpec::DropDependentRows => RedundancyPolicy::DropDependentRows,
@@ -878,7 +878,7 @@ fn check_step_count(path: &str, time: &TimeGrid, opts: &ForwardOptions) -> Resul
     Ok(())
 }
 
-fn forward_options(
+pub(crate) fn forward_options(
     path: &str,
     integrator: &IntegratorSpec,
     max_step: Option<f64>,
@@ -1033,7 +1033,7 @@ fn solve_over_time<T: OutputTimes + ?Sized>(
 /// the consistent velocities of the file's initial conditions if it has
 /// any; the given body velocities the projection changes are reported in
 /// `facts` (`initial_velocity_changes`).
-fn start_state(
+pub(crate) fn start_state(
     file: &ModelFile,
     built: &Built,
     index: usize,

@@ -81,6 +81,74 @@ pub struct ModelFile {
     /// velocities are made to meet.
     #[serde(default, skip_serializing_if = "InitialConditions::is_empty")]
     pub initial_conditions: InitialConditions,
+    /// The file as a co-simulation unit (`mbs fmu`): which forward
+    /// dynamics it integrates, its inputs and its outputs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fmu: Option<FmuSpec>,
+}
+
+/// The file as an FMI co-simulation unit: the forward dynamics of one
+/// analysis (its integrator, options, start time and initial state), with
+/// inputs held constant between communication points and outputs read
+/// from the analysis's table.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FmuSpec {
+    /// The forward_dynamics analysis (optional when the file has one).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub analysis: Option<String>,
+    /// Values the importer sets.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub inputs: Vec<FmuInputSpec>,
+    /// Columns of the analysis's table (`outputs` decides which exist),
+    /// by name: `crank.rotation_rad`, `slide.force_world_y_n`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub outputs: Vec<String>,
+}
+
+/// An input of the unit: one component of a constant force's load, its
+/// start value the file's.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FmuInputSpec {
+    /// The variable's name (unique among the unit's variables).
+    pub name: String,
+    /// A force of type `constant`.
+    pub force: String,
+    /// The component the input sets, in the force's frame.
+    pub component: LoadComponent,
+}
+
+/// A component of a load vector: force [N] or torque [N m] along x, y, z.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum LoadComponent {
+    /// Force along x [N].
+    ForceX,
+    /// Force along y [N].
+    ForceY,
+    /// Force along z [N].
+    ForceZ,
+    /// Torque about x [N m].
+    TorqueX,
+    /// Torque about y [N m].
+    TorqueY,
+    /// Torque about z [N m].
+    TorqueZ,
+}
+
+impl LoadComponent {
+    /// Torque (true) or force, and the axis index.
+    pub fn split(self) -> (bool, usize) {
+        match self {
+            LoadComponent::ForceX => (false, 0),
+            LoadComponent::ForceY => (false, 1),
+            LoadComponent::ForceZ => (false, 2),
+            LoadComponent::TorqueX => (true, 0),
+            LoadComponent::TorqueY => (true, 1),
+            LoadComponent::TorqueZ => (true, 2),
+        }
+    }
 }
 
 /// Conditions on the initial velocities beside the bodies' own: the

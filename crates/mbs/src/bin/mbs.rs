@@ -53,6 +53,16 @@ enum Command {
         #[arg(long, value_name = "JOINT,...|all", value_delimiter = ',')]
         animate_forces: Vec<String>,
     },
+    /// Write the file as an FMI 3.0 co-simulation unit (FMU): the forward
+    /// dynamics of the analysis its [fmu] table names, with that table's
+    /// inputs and outputs and the file's numeric parameters.
+    Fmu {
+        /// The model file (.toml or .json), with an [fmu] table.
+        file: PathBuf,
+        /// The FMU to write.
+        #[arg(long, default_value = "model.fmu")]
+        out: PathBuf,
+    },
     /// Convert a model file between TOML and JSON (formats from the names).
     Convert {
         /// The file to read.
@@ -164,6 +174,40 @@ fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
                 out.display()
             ));
         }
+        Command::Fmu { file: path, out } => {
+            file::read(&path).map_err(at(&path))?;
+            let text = std::fs::read_to_string(&path).map_err(|source| {
+                (
+                    None,
+                    MbsError::Io {
+                        path: path.display().to_string(),
+                        source,
+                    },
+                )
+            })?;
+            let format = Format::of_path(&path).map_err(at(&path))?;
+            let library =
+                std::fs::read(library_path().map_err(|e| (None, e))?).map_err(|source| {
+                    (
+                        None,
+                        MbsError::Io {
+                            path: mbs::fmu::library_file_name(mbs::fmu::LIBRARY),
+                            source,
+                        },
+                    )
+                })?;
+            let made = mbs::fmu::export(&text, format, &library).map_err(at(&path))?;
+            outputs::files::write_atomic(&out, &made.bytes).map_err(|e| (None, e.into()))?;
+            let count = |c| made.variables.iter().filter(|v| v.causality == c).count();
+            use mbs::fmi::Causality;
+            say(&format!(
+                "{}: FMI 3.0 co-simulation, {} input(s), {} output(s), {} parameter(s)\n",
+                out.display(),
+                count(Causality::Input),
+                count(Causality::Output),
+                count(Causality::Parameter)
+            ));
+        }
         Command::Convert { input, output } => {
             let model = file::read(&input).map_err(at(&input))?;
             let format = Format::of_path(&output).map_err(|e| (None, e))?;
@@ -180,6 +224,34 @@ fn run_command(cli: Cli) -> Result<(), (Option<PathBuf>, MbsError)> {
         }
     }
     Ok(())
+}
+
+/// The FMU's shared library next to this executable (or, for a test
+/// binary in `deps/`, one folder up), with the command that builds it when
+/// absent.
+fn library_path() -> Result<PathBuf, MbsError> {
+    let name = mbs::fmu::library_file_name(mbs::fmu::LIBRARY);
+    let exe = std::env::current_exe().map_err(|source| MbsError::Io {
+        path: "(this program)".into(),
+        source,
+    })?;
+    let mut tried = Vec::new();
+    for dir in exe
+        .parent()
+        .into_iter()
+        .flat_map(|d| [d.to_path_buf(), d.join("..")])
+    {
+        let p = dir.join(&name);
+        if p.is_file() {
+            return Ok(p);
+        }
+        tried.push(p.display().to_string());
+    }
+    Err(MbsError::Fmu(format!(
+        "the FMU's shared library {name} is not next to this program (looked for {}): build it \
+         with `cargo build --release -p ranotor-fmu` (a plain `cargo build --release` builds it too)",
+        tried.join(", ")
+    )))
 }
 
 fn main() {
