@@ -156,7 +156,7 @@ impl ModelMachine {
         };
         machine.set_input_values(inputs)?;
         // The row at the start: the analysis's first.
-        machine.integrate_to(start)?;
+        machine.probe()?;
         Ok(machine)
     }
 
@@ -228,8 +228,7 @@ impl ModelMachine {
         }
         let before = self.inputs.clone();
         self.set_input_values(inputs)?;
-        let t = self.state.time;
-        if let Err(e) = self.integrate_to(t) {
+        if let Err(e) = self.probe() {
             self.set_input_values(&before)?;
             return Err(e);
         }
@@ -254,43 +253,101 @@ impl ModelMachine {
         self.integrate_to(target)
     }
 
+    /// The table's row at the present time, solved on a copy of the state
+    /// in a workspace of its own: the state the integrator goes on from is
+    /// left as it was (a solve projects the velocities once more, which
+    /// would change the run in its last digits).
+    fn probe(&mut self) -> Result<()> {
+        let mut state = self.state.clone();
+        let mut ws = Workspace::new(&self.built.model).map_err(|e| self.failed(e))?;
+        ws.set_redundancy(self.ws.redundancy());
+        let t = state.time;
+        let (row, _) = record_run(self, &mut state, &mut ws, t).map_err(|e| self.failed(e))?;
+        self.row = row;
+        self.check_row()
+    }
+
+    fn failed(&self, e: multibody::MultibodyError) -> MbsError {
+        let index = self.plan.analysis;
+        analysis_error(index, self.file.analyses[index].name(), e)
+    }
+
     /// One run of the integrator to model time `target`, recording the
     /// table's row there.
     fn integrate_to(&mut self, target: f64) -> Result<()> {
-        let index = self.plan.analysis;
-        let name = self.file.analyses[index].name().to_string();
-        let recorder = &self.plan.recorder;
-        let works = self.works;
-        let mut row = std::mem::take(&mut self.row);
-        let report = simulate(
+        let Self { state, ws, .. } = self;
+        let (row, e) = record_run_split(
             &self.built.model,
-            &mut self.state,
-            &mut self.ws,
             &self.options,
-            &[target],
-            |sol, e| {
-                let total = Energies {
-                    applied_work: works[0] + e.applied_work,
-                    driver_work: works[1] + e.driver_work,
-                    dissipated: works[2] + e.dissipated,
-                    ..*e
-                };
-                recorder.record(sol, Some(&total), &mut row)
-            },
-        );
+            &self.plan.recorder,
+            self.works,
+            state,
+            ws,
+            target,
+        )
+        .map_err(|e| self.failed(e))?;
         self.row = row;
-        let report = report.map_err(|e| analysis_error(index, &name, e))?;
-        let e = report.energies;
         self.works[0] += e.applied_work;
         self.works[1] += e.driver_work;
         self.works[2] += e.dissipated;
+        self.check_row()
+    }
+
+    /// An error unless every value of the row is finite.
+    fn check_row(&self) -> Result<()> {
         if let Some(k) = self.row.iter().position(|x| !x.is_finite()) {
-            let column = &recorder.columns()[k];
+            let index = self.plan.analysis;
             return Err(MbsError::Fmu(format!(
-                "analyses[{index}] ('{name}'): {column} is {} at t = {} s",
-                self.row[k], self.state.time
+                "analyses[{index}] ('{}'): {} is {} at t = {} s",
+                self.file.analyses[index].name(),
+                self.plan.recorder.columns()[k],
+                self.row[k],
+                self.state.time
             )));
         }
         Ok(())
     }
+}
+
+/// One run of the integrator from `state` to model time `target`: the
+/// table's row there and the run's energies (works of this run only; the
+/// row's are `works` more).
+fn record_run(
+    m: &ModelMachine,
+    state: &mut State,
+    ws: &mut Workspace,
+    target: f64,
+) -> multibody::Result<(Vec<f64>, Energies)> {
+    record_run_split(
+        &m.built.model,
+        &m.options,
+        &m.plan.recorder,
+        m.works,
+        state,
+        ws,
+        target,
+    )
+}
+
+/// [`record_run`] of the machine's parts.
+fn record_run_split(
+    model: &multibody::Model,
+    options: &ForwardOptions,
+    recorder: &crate::run::Recorder,
+    works: [f64; 3],
+    state: &mut State,
+    ws: &mut Workspace,
+    target: f64,
+) -> multibody::Result<(Vec<f64>, Energies)> {
+    let mut row = Vec::with_capacity(recorder.columns().len());
+    let report = simulate(model, state, ws, options, &[target], |sol, e| {
+        let total = Energies {
+            applied_work: works[0] + e.applied_work,
+            driver_work: works[1] + e.driver_work,
+            dissipated: works[2] + e.dissipated,
+            ..*e
+        };
+        recorder.record(sol, Some(&total), &mut row)
+    })?;
+    Ok((row, report.energies))
 }

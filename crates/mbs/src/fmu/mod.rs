@@ -103,7 +103,7 @@ pub fn plan(file: &ModelFile, built: &Built) -> Result<Option<Plan>> {
                 return Err(invalid(
                     "fmu.analysis",
                     format!(
-                        "\"{name}\" is a {} analysis; the unit integrates a forward_dynamics one",
+                        "\"{name}\" is an analysis of type {}; the unit integrates a forward_dynamics one",
                         crate::run::analysis_kind(&file.analyses[k])
                     ),
                 ));
