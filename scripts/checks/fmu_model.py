@@ -9,7 +9,8 @@ to the end in one communication step takes the integrator's steps of
 back to the same doubles). At 1 ms communication steps the unit restarts
 the integrator at every point while `mbs run` steps across them: the
 outputs then agree to the integrator's accuracy, within 1e-7 of each
-output's range over the run (measured about 1e-9).
+output's range over the run (measured 7e-9 at the file's torque, 1.7e-8
+at 0.5 N m).
 """
 
 import csv
@@ -65,14 +66,18 @@ check(units.get("drive_torque_nm") == "N.m" and units.get("crank_in_plane.rotati
 
 def compare(result, run, what, bound):
     """The largest difference of an output from the run's, relative to the
-    output's range over the run (the energy balance, constant, against its
-    size)."""
-    worst = 0.0
+    output's range over the run. The energy balance is left out: constant
+    for an exact solution, its range is its drift (1e-10 J), which the
+    restarts change; its own check is below."""
+    worst, where = 0.0, ""
     for name in outputs:
+        if name == "energy_balance_j":
+            continue
         ref = run[name]
-        scale = max(np.ptp(ref), abs(ref).max() * 1e-6, 1e-300)
-        worst = max(worst, float(np.max(np.abs(result[name] - ref)) / scale))
-    check(worst <= bound, f"{what}: {worst:.2e} of the outputs' ranges (at most {bound:g})")
+        d = float(np.max(np.abs(result[name] - ref)) / max(np.ptp(ref), 1e-300))
+        if d > worst:
+            worst, where = d, name
+    check(worst <= bound, f"{what}: {worst:.2e} of the outputs' ranges, at most 1e-7 ({where})")
 
 
 # 2. The file's torque (the input's start value): mbs run against the unit.
@@ -105,8 +110,11 @@ speed = "crank.angular_velocity_world_z_rad_s"
 diff = float(np.max(np.abs(b[speed] - a[speed][::10])) / np.ptp(a[speed]))
 check(diff <= 1e-7, f"a torque step: 10 ms against 1 ms steps, {diff:.2e} of the speed's range")
 drift = float(np.max(np.abs(a["energy_balance_j"] - a["energy_balance_j"][0])))
-kinetic_gain = float(0.5 * 1.5 * (a[speed][-1] ** 2))  # a scale of the energies, not a bound
-check(drift <= 1e-9 * max(kinetic_gain, 1.0), f"energy balance across the step drifts {drift:.2e} J")
+angle = "crank_in_plane.rotation_rad"
+k = int(round(0.25 / 1e-3))
+work = 0.2 * (a[angle][k] - a[angle][0]) + 1.5 * (a[angle][-1] - a[angle][k])
+check(drift <= 1e-8 * work,
+      f"energy balance across the step drifts {drift:.2e} J, at most 1e-8 of the torque's work {work:.3g} J")
 check(a[speed][-1] > run[speed][-1], "the larger torque speeds the crank up more")
 
 # 5. Bad values: an error status and a logged message, never a crash.

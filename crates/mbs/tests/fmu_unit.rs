@@ -72,7 +72,7 @@ fn worst_over_points(m: &mut ModelMachine, columns: &[String], rows: &[Vec<f64>]
 fn every_communication_point_matches_mbs_run_to_the_integrator_s_accuracy() {
     // The unit restarts the integrator at each point (with the analysis's
     // first step), the run steps across them: at rtol 1e-10 the two agree
-    // to about 1e-9 of each output's range (measured below); 1e-7 leaves
+    // to 7e-9 of each output's range (measured); 1e-7 leaves
     // room for another platform's rounding and fails on any error of
     // state, inputs or time.
     let (columns, rows) = run_rows(FILE);
