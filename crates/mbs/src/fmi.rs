@@ -1,7 +1,7 @@
 //! The parts of an FMI 3.0 co-simulation unit (FMU) that do not depend on
 //! the model: its variables, the model description that declares them,
 //! the token that ties the description to the resources, and the archive.
-//! `mbs fmu` writes a model file's unit with them ([`crate::fmu`]).
+//! `mbs fmu` writes a model file's unit with them (module fmu).
 
 use crate::error::{MbsError, Result};
 use std::io::Write;
