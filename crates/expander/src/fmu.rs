@@ -1,14 +1,16 @@
 //! The expander as an FMI 3.0 co-simulation unit (FMU): its variables, the
 //! model description that declares them, and the archive that carries the
 //! description, the shared library (`crates/fmu`, which runs
-//! [`crate::machine::FreeMachine`]) and the parameter file it reads.
+//! [`crate::machine::FreeMachine`], or with the shaft speed as input
+//! [`crate::imposed_speed::ImposedSpeedMachine`]) and the files it reads.
 //!
 //! The variables are made from one parameter set by [`variables`], here
 //! for the description and in the shared library for the value references,
 //! so that the two agree whatever paths the set has (counterweights).
 
 use crate::error::{short_number, ExpanderError};
-use crate::machine::{is_run_parameter, INPUTS, OUTPUTS};
+use crate::imposed_speed::{is_imposed_run_parameter, ImposedInputs, IMPOSED_INPUTS};
+use crate::machine::{is_run_parameter, MachineInputs, INPUTS, OUTPUTS};
 use crate::params::{parameter_paths, unit_of};
 use crate::ExpanderParams;
 use std::io::Write;
@@ -19,6 +21,63 @@ pub const MODEL_IDENTIFIER: &str = "ranotor_expander";
 
 /// The parameter file inside the archive's `resources/`.
 pub const PARAMS_RESOURCE: &str = "expander.toml";
+
+/// The file inside the archive's `resources/` that names the shaft's
+/// input ([`ShaftInput::name`]).
+pub const SHAFT_INPUT_RESOURCE: &str = "shaft_input.txt";
+
+/// What the importer sets on the shaft: the variant of the unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ShaftInput {
+    /// The load torque: the free-running machine (forward dynamics).
+    LoadTorque,
+    /// The shaft speed: the machine held at that speed (inverse dynamics),
+    /// the shaft torque an output.
+    ImposedSpeed,
+}
+
+impl ShaftInput {
+    /// The name in [`SHAFT_INPUT_RESOURCE`].
+    pub fn name(self) -> &'static str {
+        match self {
+            ShaftInput::LoadTorque => "load_torque",
+            ShaftInput::ImposedSpeed => "imposed_speed",
+        }
+    }
+
+    /// The variant of a [`SHAFT_INPUT_RESOURCE`] text.
+    pub fn parse(text: &str) -> Option<Self> {
+        match text.trim() {
+            "load_torque" => Some(ShaftInput::LoadTorque),
+            "imposed_speed" => Some(ShaftInput::ImposedSpeed),
+            _ => None,
+        }
+    }
+
+    /// The inputs' names, units and descriptions.
+    pub fn inputs(self) -> [(&'static str, &'static str, &'static str); 4] {
+        match self {
+            ShaftInput::LoadTorque => INPUTS,
+            ShaftInput::ImposedSpeed => IMPOSED_INPUTS,
+        }
+    }
+
+    /// The inputs' start values from a parameter set.
+    pub fn start_inputs(self, params: &ExpanderParams) -> [f64; 4] {
+        match self {
+            ShaftInput::LoadTorque => MachineInputs::of(params).values(),
+            ShaftInput::ImposedSpeed => ImposedInputs::of(params).values(),
+        }
+    }
+
+    /// Whether a parameter path is fixed during a run of this variant.
+    pub fn is_parameter(self, path: &str) -> bool {
+        match self {
+            ShaftInput::LoadTorque => is_run_parameter(path),
+            ShaftInput::ImposedSpeed => is_imposed_run_parameter(path),
+        }
+    }
+}
 
 /// First value reference of the inputs, outputs and parameters (0 is time).
 pub const INPUT_VR: u32 = 1;
@@ -68,10 +127,13 @@ fn fmi_unit(unit: &str) -> Option<String> {
 /// from `params`), the outputs, and every path of `params` fixed during a
 /// run with a value (an absent optional value, the derived cylinder radius,
 /// is left to its derivation).
-pub fn variables(params: &ExpanderParams) -> Result<Vec<Variable>, ExpanderError> {
+pub fn variables(
+    params: &ExpanderParams,
+    shaft: ShaftInput,
+) -> Result<Vec<Variable>, ExpanderError> {
     let mut out = Vec::new();
-    let starts = crate::machine::MachineInputs::of(params).values();
-    for (k, ((name, unit, description), start)) in INPUTS.iter().zip(starts).enumerate() {
+    let starts = shaft.start_inputs(params);
+    for (k, ((name, unit, description), start)) in shaft.inputs().iter().zip(starts).enumerate() {
         out.push(Variable {
             name: name.to_string(),
             vr: INPUT_VR + k as u32,
@@ -94,7 +156,7 @@ pub fn variables(params: &ExpanderParams) -> Result<Vec<Variable>, ExpanderError
     let listed = parameter_paths()?;
     let mut vr = PARAMETER_VR;
     for path in params.paths()? {
-        if !is_run_parameter(&path) {
+        if !shaft.is_parameter(&path) {
             continue;
         }
         let Some(value) = params.get(&path)? else {
@@ -127,12 +189,13 @@ pub fn variables(params: &ExpanderParams) -> Result<Vec<Variable>, ExpanderError
     Ok(out)
 }
 
-/// The token that ties the description to the parameter file the library
-/// reads: a 64-bit FNV-1a hash of the file's text, in the standard's
-/// brace form.
-pub fn instantiation_token(params_text: &str) -> String {
+/// The token that ties the description to the files the library reads: a
+/// 64-bit FNV-1a hash of the shaft input's name, a new line and the
+/// parameter file's text, in the standard's brace form.
+pub fn instantiation_token(shaft: ShaftInput, params_text: &str) -> String {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in params_text.bytes() {
+    let name = shaft.name().bytes().chain(std::iter::once(b'\n'));
+    for b in name.chain(params_text.bytes()) {
         h ^= u64::from(b);
         h = h.wrapping_mul(0x0100_0000_01b3);
     }
@@ -185,7 +248,18 @@ fn base_unit(unit: &str) -> Option<(&'static str, f64)> {
 }
 
 /// The FMI 3.0 model description of the variables.
-pub fn model_description(variables: &[Variable], token: &str) -> String {
+pub fn model_description(variables: &[Variable], token: &str, shaft: ShaftInput) -> String {
+    let what = match shaft {
+        ShaftInput::LoadTorque => {
+            "free running: the 12-body forward dynamics of `expander free` with steam pressures, \
+             filling and load torque as inputs"
+        }
+        ShaftInput::ImposedSpeed => {
+            "shaft speed imposed: the 12-body inverse dynamics of `expander run` at the speed \
+             given, with steam pressures, filling and shaft speed as inputs and the shaft torque \
+             as output"
+        }
+    };
     let mut units: Vec<&str> = variables.iter().filter_map(|v| v.unit.as_deref()).collect();
     units.push("s");
     units.sort_unstable();
@@ -195,9 +269,8 @@ pub fn model_description(variables: &[Variable], token: &str) -> String {
     s.push_str(&format!(
         "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"{MODEL_IDENTIFIER}\" \
          instantiationToken=\"{token}\" description=\"The Ranotor axial-piston steam expander, \
-         free running: the 12-body forward dynamics of `expander free` with steam pressures, \
-         filling and load torque as inputs\" generationTool=\"expander {}\" \
-         variableNamingConvention=\"flat\">\n",
+         {}\" generationTool=\"expander {}\" variableNamingConvention=\"flat\">\n",
+        xml(what),
         env!("CARGO_PKG_VERSION")
     ));
     s.push_str(&format!(
@@ -271,6 +344,84 @@ pub fn model_description(variables: &[Variable], token: &str) -> String {
     s
 }
 
+/// The FMI 2.0 model description of the same variables (value references
+/// and names as in 3.0; no time variable, 2.0 has none in co-simulation),
+/// for the same library's `fmi2` functions.
+pub fn model_description_fmi2(variables: &[Variable], token: &str, shaft: ShaftInput) -> String {
+    let three = model_description(variables, token, shaft);
+    // The header's description and the unit definitions are those of 3.0.
+    let description = three
+        .split("description=\"")
+        .nth(1)
+        .and_then(|d| d.split('"').next())
+        .unwrap_or_default()
+        .to_string();
+    let units = three
+        .split("<UnitDefinitions>")
+        .nth(1)
+        .and_then(|u| u.split("</UnitDefinitions>").next())
+        .unwrap_or_default()
+        .to_string();
+    let mut s = String::new();
+    s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    s.push_str(&format!(
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{MODEL_IDENTIFIER}\" \
+         guid=\"{token}\" description=\"{description}\" generationTool=\"expander {}\" \
+         variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n",
+        env!("CARGO_PKG_VERSION")
+    ));
+    s.push_str(&format!(
+        "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" needsExecutionTool=\"false\" \
+         canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" \
+         maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" \
+         canBeInstantiatedOnlyOncePerProcess=\"false\" \
+         canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"false\" \
+         canSerializeFMUstate=\"false\" providesDirectionalDerivative=\"false\"/>\n"
+    ));
+    s.push_str(&format!("  <UnitDefinitions>{units}</UnitDefinitions>\n"));
+    s.push_str(
+        "  <LogCategories>\n    <Category name=\"logStatusError\" description=\"refused \
+         values, failed steps and calls out of order\"/>\n  </LogCategories>\n",
+    );
+    s.push_str("  <DefaultExperiment startTime=\"0\" stopTime=\"0.5\" stepSize=\"0.001\"/>\n");
+    s.push_str("  <ModelVariables>\n");
+    let mut outputs = Vec::new();
+    for (k, v) in variables.iter().enumerate() {
+        let (causality, variability, initial) = match v.causality {
+            Causality::Input => ("input", "continuous", ""),
+            Causality::Output => {
+                outputs.push(k + 1);
+                ("output", "continuous", " initial=\"calculated\"")
+            }
+            Causality::Parameter => ("parameter", "fixed", " initial=\"exact\""),
+        };
+        s.push_str(&format!(
+            "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"{causality}\" \
+             variability=\"{variability}\"{initial} description=\"{}\">\n      <Real",
+            xml(&v.name),
+            v.vr,
+            xml(&v.description)
+        ));
+        if let Some(u) = &v.unit {
+            s.push_str(&format!(" unit=\"{}\"", xml(u)));
+        }
+        if let Some(x) = v.start {
+            s.push_str(&format!(" start=\"{}\"", short_number(x, 17)));
+        }
+        s.push_str("/>\n    </ScalarVariable>\n");
+    }
+    s.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
+    for k in &outputs {
+        s.push_str(&format!("      <Unknown index=\"{k}\"/>\n"));
+    }
+    s.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    for k in &outputs {
+        s.push_str(&format!("      <Unknown index=\"{k}\"/>\n"));
+    }
+    s.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
+    s
+}
+
 /// The platform folder of the archive's `binaries/` for this build.
 pub fn platform() -> Result<&'static str, ExpanderError> {
     match (std::env::consts::ARCH, std::env::consts::OS) {
@@ -285,6 +436,19 @@ pub fn platform() -> Result<&'static str, ExpanderError> {
     }
 }
 
+/// The platform folder of an FMI 2.0 archive's `binaries/` for this build
+/// (2.0 names only the operating system and the word size).
+pub fn platform_fmi2() -> Result<&'static str, ExpanderError> {
+    match (std::env::consts::ARCH, std::env::consts::OS) {
+        ("x86_64", "linux") => Ok("linux64"),
+        ("x86_64", "macos") | ("aarch64", "macos") => Ok("darwin64"),
+        ("x86_64", "windows") => Ok("win64"),
+        (arch, os) => Err(ExpanderError::Output(format!(
+            "an FMI 2.0 unit for {arch}-{os} has no platform folder in the standard"
+        ))),
+    }
+}
+
 /// The shared library's file name on this platform.
 pub fn library_file_name(identifier: &str) -> String {
     format!(
@@ -295,10 +459,11 @@ pub fn library_file_name(identifier: &str) -> String {
 }
 
 /// The FMU archive: the description, the library as
-/// `binaries/PLATFORM/IDENTIFIER.so` and the resources, in memory, for the
-/// caller to write atomically.
+/// `binaries/PLATFORM/IDENTIFIER.so` ([`platform`] or [`platform_fmi2`])
+/// and the resources, in memory, for the caller to write atomically.
 pub fn archive(
     description: &str,
+    platform: &str,
     identifier: &str,
     library: &[u8],
     resources: &[(&str, &[u8])],
@@ -309,8 +474,7 @@ pub fn archive(
         .compression_method(zip::CompressionMethod::Stored)
         .unix_permissions(0o644);
     let lib_name = format!(
-        "binaries/{}/{identifier}{}",
-        platform()?,
+        "binaries/{platform}/{identifier}{}",
         std::env::consts::DLL_SUFFIX
     );
     let mut files: Vec<(String, &[u8])> = vec![

@@ -1,11 +1,11 @@
-//! The FMI 3.0 co-simulation functions: the shared library an importing
-//! tool loads from the FMUs that `expander fmu` and `mbs fmu` write. The
-//! library reads its unit ([`unit::Unit`]) from the archive's
-//! `resources/`: the free-running expander's parameter file
-//! ([`expander_unit`], advancing [`expander::machine::FreeMachine`]) or a
-//! model file ([`model_unit`], advancing
-//! [`mbs::fmu::machine::ModelMachine`]), and advances its machine at every
-//! `fmi3DoStep`.
+//! The FMI 3.0 (and 2.0, [`fmi2`]) co-simulation functions: the shared
+//! library an importing tool loads from the FMUs that `expander fmu` and
+//! `mbs fmu` write. The library reads its unit ([`unit::Unit`]) from the
+//! archive's `resources/`: the expander's parameter file and shaft input
+//! ([`expander_unit`], advancing [`expander::machine::FreeMachine`] or
+//! [`expander::imposed_speed::ImposedSpeedMachine`]) or a model file
+//! ([`model_unit`], advancing [`mbs::fmu::machine::ModelMachine`]), and
+//! advances its machine at every `fmi3DoStep`.
 //!
 //! Written by hand over the C interface rather than with a derive-macro
 //! exporter, because the variables are not known when the library is
@@ -22,9 +22,12 @@ use expander::error::short_number;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
-use unit::{Machine, Unit};
+pub(crate) use unit::Machine;
+use unit::Unit;
 
-/// `fmi3Status`.
+pub mod fmi2;
+
+/// `fmi3Status` (and `fmi2Status`: the same numbers).
 pub type Status = c_int;
 /// `fmi3OK`.
 pub const OK: Status = 0;
@@ -42,6 +45,13 @@ pub type LogMessage = Option<
         message: *const c_char,
     ),
 >;
+
+/// The importer's logger, of either version of the standard.
+#[derive(Clone, Copy)]
+pub(crate) enum Logger {
+    Fmi3(LogMessage),
+    Fmi2(fmi2::CallbackLogger),
+}
 
 /// Where an instance is in the standard's state machine.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -65,10 +75,10 @@ enum Slot {
 
 /// One instance: the unit it runs, the parameters and inputs set so far,
 /// and the machine once initialised.
-struct Instance {
+pub(crate) struct Instance {
     name: String,
     env: *mut c_void,
-    log: LogMessage,
+    log: Logger,
     unit: Box<dyn Unit>,
     parameter_values: Vec<f64>,
     inputs: Vec<f64>,
@@ -77,22 +87,36 @@ struct Instance {
     mode: Mode,
 }
 
-/// Sends `message` to the importer's logger `log` as `name`'s.
-fn log_to(log: LogMessage, env: *mut c_void, name: &str, status: Status, message: &str) {
-    let Some(log) = log else { return };
-    let clean = |s: &str| CString::new(s.replace('\0', " ")).unwrap_or_default();
-    let text = clean(&format!("{name}: {message}"));
-    let category = clean("logStatusError");
-    // SAFETY: the importer gave the callback and its environment for
-    // this instance's lifetime; the strings live across the call.
-    unsafe { log(env, status, category.as_ptr(), text.as_ptr()) };
-}
-
 impl Instance {
     /// Sends `message` to the importer's logger (errors always, whatever
     /// the debug-logging flag says: they are what the importer needs).
     fn log(&self, status: Status, message: &str) {
-        log_to(self.log, self.env, &self.name, status, message);
+        let clean = |s: &str| CString::new(s.replace('\0', " ")).unwrap_or_default();
+        let category = clean("logStatusError");
+        match self.log {
+            Logger::Fmi3(Some(log)) => {
+                let text = clean(&format!("{}: {message}", self.name));
+                // SAFETY: the importer gave the callback and its environment
+                // for this instance's lifetime; the strings live across the call.
+                unsafe { log(self.env, status, category.as_ptr(), text.as_ptr()) };
+            }
+            Logger::Fmi2(Some(log)) => {
+                // FMI 2.0's message is a printf format: a literal % doubled.
+                let text = clean(&message.replace('%', "%%"));
+                let name = clean(&self.name);
+                // SAFETY: as above (FMI 2.0's callback takes the instance name).
+                unsafe {
+                    log(
+                        self.env,
+                        name.as_ptr(),
+                        status,
+                        category.as_ptr(),
+                        text.as_ptr(),
+                    )
+                };
+            }
+            Logger::Fmi3(None) | Logger::Fmi2(None) => {}
+        }
     }
 
     /// Logs `message` and returns `fmi3Error`.
@@ -215,7 +239,7 @@ impl Instance {
     fn do_step(&mut self, point: f64, h: f64, reached: &mut f64) -> Status {
         *reached = point;
         if self.mode != Mode::Step {
-            return self.error("fmi3DoStep is allowed in step mode only (after initialisation)");
+            return self.error("doStep is allowed in step mode only (after initialisation)");
         }
         if !(h.is_finite() && h >= 0.0) {
             return self.error(&format!(
@@ -300,27 +324,9 @@ pub extern "C" fn fmi3GetVersion() -> *const c_char {
     c"3.0".as_ptr()
 }
 
-/// The unit of the archive's resources in `dir`, the one whose file is
-/// there, checked against the description's `token`.
-fn load_unit(dir: &Path, token: Option<&str>) -> Result<Box<dyn Unit>, String> {
-    if let Some(unit) = expander_unit::ExpanderUnit::load(dir, token) {
-        return Ok(Box::new(unit?));
-    }
-    if let Some(unit) = model_unit::ModelUnit::load(dir, token) {
-        return Ok(Box::new(unit?));
-    }
-    Err(format!(
-        "{} holds no file the unit reads ({}, {} or {})",
-        dir.display(),
-        expander::fmu::PARAMS_RESOURCE,
-        mbs::fmu::resource_name(mbs::Format::Toml),
-        mbs::fmu::resource_name(mbs::Format::Json)
-    ))
-}
-
-/// `fmi3InstantiateCoSimulation`: reads the unit's file from the
-/// resources, checks it against the description's token; null (with the
-/// reason logged) when it cannot.
+/// `fmi3InstantiateCoSimulation`: reads `resources/expander.toml`, checks
+/// it against the description's token; null (with the reason logged) when
+/// it cannot.
 ///
 /// # Safety
 /// The arguments are as the standard states them.
@@ -340,36 +346,74 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     log_message: LogMessage,
     _intermediate_update: *mut c_void,
 ) -> *mut c_void {
-    let name = text(instance_name).unwrap_or("unit").to_string();
+    let name = text(instance_name).unwrap_or("expander").to_string();
     let token = text(instantiation_token).map(str::to_string);
     let resources = text(resource_path).map(str::to_string);
+    instantiate(
+        name,
+        instance_environment,
+        Logger::Fmi3(log_message),
+        token,
+        resources,
+    )
+}
+
+/// A new instance reading its files from the `resources` folder, checked
+/// against the description's `token`: null (with the reason logged) when
+/// it cannot.
+pub(crate) fn instantiate(
+    name: String,
+    env: *mut c_void,
+    log: Logger,
+    token: Option<String>,
+    resources: Option<String>,
+) -> *mut c_void {
     let made = catch_unwind(AssertUnwindSafe(|| {
         let loaded = resources
             .ok_or_else(|| "no resource path was given: the unit reads its model there".to_string())
             .and_then(|dir| load_unit(Path::new(&dir), token.as_deref()));
+        let mut inst = Instance {
+            name,
+            env,
+            log,
+            unit: Box::new(unit::NoUnit),
+            parameter_values: Vec::new(),
+            inputs: Vec::new(),
+            start_time: 0.0,
+            machine: None,
+            mode: Mode::Instantiated,
+        };
         match loaded {
             Ok(unit) => {
-                let mut inst = Instance {
-                    name,
-                    env: instance_environment,
-                    log: log_message,
-                    unit,
-                    parameter_values: Vec::new(),
-                    inputs: Vec::new(),
-                    start_time: 0.0,
-                    machine: None,
-                    mode: Mode::Instantiated,
-                };
+                inst.unit = unit;
                 inst.restart();
                 Box::into_raw(Box::new(inst)).cast::<c_void>()
             }
             Err(message) => {
-                log_to(log_message, instance_environment, &name, ERROR, &message);
+                inst.log(ERROR, &message);
                 std::ptr::null_mut()
             }
         }
     }));
     made.unwrap_or(std::ptr::null_mut())
+}
+
+/// The unit of the archive's resources in `dir`, the one whose file is
+/// there, checked against the description's `token`.
+fn load_unit(dir: &Path, token: Option<&str>) -> Result<Box<dyn Unit>, String> {
+    if let Some(unit) = expander_unit::ExpanderUnit::load(dir, token) {
+        return Ok(Box::new(unit?));
+    }
+    if let Some(unit) = model_unit::ModelUnit::load(dir, token) {
+        return Ok(Box::new(unit?));
+    }
+    Err(format!(
+        "{} holds no file the unit reads ({}, {} or {})",
+        dir.display(),
+        expander::fmu::PARAMS_RESOURCE,
+        mbs::fmu::resource_name(mbs::Format::Toml),
+        mbs::fmu::resource_name(mbs::Format::Json)
+    ))
 }
 
 /// `fmi3FreeInstance`.

@@ -47,3 +47,23 @@ pub trait Machine {
     /// Integrates to `t` [s], at or after the present time.
     fn advance_to(&mut self, t: f64) -> Result<(), String>;
 }
+
+/// What an instance holds before its unit is read: no variables, no
+/// machine (it can only log why it was not made).
+pub struct NoUnit;
+
+static NO_PORTS: Ports = Ports {
+    inputs: Vec::new(),
+    outputs: Vec::new(),
+    parameters: Vec::new(),
+};
+
+impl Unit for NoUnit {
+    fn ports(&self) -> &Ports {
+        &NO_PORTS
+    }
+
+    fn build(&self, _: &[f64], _: &[f64]) -> Result<Box<dyn Machine>, String> {
+        Err("the unit was not read".into())
+    }
+}
