@@ -57,8 +57,11 @@ def test_a_negative_inertia_is_the_librarys_parameter_error():
 
 
 def test_an_unknown_output_names_the_joints():
-    with pytest.raises(rt.ModelError, match="no joint named \"nope\""):
+    # A field naming no element is the model file's Invalid error: a
+    # ParameterError (a ModelError too), whatever the message's words.
+    with pytest.raises(rt.ModelError, match="no joint named \"nope\"") as e:
         m.slider_crank().outputs(reactions=["nope"]).inverse_dynamics(0.01, 2)
+    assert type(e.value) is rt.ParameterError
 
 
 def test_a_loop_that_cannot_close_is_an_assembly_error():
@@ -155,3 +158,98 @@ def test_random_arguments_raise_and_never_crash():
         except expected:
             pass
     assert calls == 400
+
+
+def test_random_arguments_to_the_listed_times_and_studies_never_crash():
+    rng = random.Random(20261226)
+    expected = (TypeError, ValueError, KeyError, rt.RanotorError, OverflowError)
+    model = m.slider_crank().outputs(body_poses=["slider"])
+    paths = ["bodies.rod.mass", "gravity", "bodies", "", "a.b[3]", "markers.o.position[7]"]
+    for _ in range(60):
+        calls = [
+            lambda: model.inverse_dynamics(times=rng.choice(WEIRD)),
+            lambda: model.kinematics(rng.choice(WEIRD + [None]), rng.choice(WEIRD + [None]), times=rng.choice(WEIRD)),
+            lambda: model.sensitivities([rng.choice(WEIRD + paths)], rng.choice(WEIRD)),
+            lambda: model.sensitivities([("p", rng.choice(WEIRD), rng.choice(WEIRD))], [0.0, 0.01]),
+            lambda: rt.expander.sensitivity(rng.choice(WEIRD), 45, steps=8, wrt=rng.choice(WEIRD + paths),
+                                            progress=False),
+            lambda: rt.expander.free(rng.choice(WEIRD), revolutions=rng.choice(WEIRD), progress=False),
+            lambda: rt.expander.optimize(rng.choice(WEIRD + ["steam_work_j"]), rng.choice(WEIRD + [{"x": (0, 1)}]),
+                                         steps=8, max_iterations=1, progress=False),
+        ]
+        try:
+            rng.choice(calls)()
+        except expected:
+            pass
+
+
+# One test per class, each raised by the library's error variant (the
+# class is chosen from the variant, never from the message's words).
+
+def test_text_that_is_not_a_model_file_is_exactly_a_model_error():
+    with pytest.raises(rt.ModelError) as e:
+        rt.parse("name = \"x\"\nbodies = 3\n", "toml")
+    assert type(e.value) is rt.ModelError
+
+
+def test_a_value_the_file_cannot_have_is_exactly_a_parameter_error():
+    # The library's message begins "no ..." for a missing name and names a
+    # value otherwise: both are the one variant, one class.
+    for outputs in (dict(body_poses=["nobody"]), dict(driver_efforts=["no_such_driver"])):
+        with pytest.raises(rt.ParameterError) as e:
+            m.slider_crank().outputs(**outputs).inverse_dynamics(0.01, 2)
+        assert type(e.value) is rt.ParameterError
+        assert "no " in str(e.value)
+
+
+def test_a_loop_that_cannot_close_is_exactly_an_assembly_error():
+    b = rt.ModelBuilder("pinned-rod")
+    rod = b.add_body("rod", 1.0, [1e-2] * 3, position=[0.5, 0, 0])
+    # Both ends pinned to ground 3 m apart: a 1 m rod cannot reach.
+    b.ball("a", b.add_marker("ra", rod, [-0.5, 0, 0]), b.add_marker("ga", b.ground, [0, 0, 0]))
+    b.ball("b", b.add_marker("rb", rod, [0.5, 0, 0]), b.add_marker("gb", b.ground, [3.0, 0, 0]))
+    with pytest.raises(rt.AssemblyError) as e:
+        b.build().outputs(reactions=["a"]).assemble()
+    assert type(e.value) is rt.AssemblyError
+
+
+def test_dependent_equations_are_exactly_a_redundancy_error():
+    b = rt.ModelBuilder("double-hinge")
+    door = b.add_body("door", 1.0, [1e-2] * 3, position=[0.5, 0, 0])
+    b.revolute("top", b.add_marker("dt", door, [-0.5, 0, 0.5]), b.add_marker("gt", b.ground, [0, 0, 0.5]))
+    b.revolute("bottom", b.add_marker("db", door, [-0.5, 0, -0.5]), b.add_marker("gb", b.ground, [0, 0, -0.5]))
+    with pytest.raises(rt.RedundancyError) as e:
+        b.build().inverse_dynamics(times=[0.0, 0.1])
+    assert type(e.value) is rt.RedundancyError
+
+
+def test_a_step_limit_is_exactly_an_integration_error():
+    with pytest.raises(rt.IntegrationError) as e:
+        m.pendulum().forward_dynamics(10.0, 2, integrator=rt.dormand_prince(rtol=1e-12), max_steps=20)
+    assert type(e.value) is rt.IntegrationError
+
+
+def test_no_static_equilibrium_is_exactly_a_solver_error():
+    # A block on a vertical prismatic joint under gravity, nothing holding it.
+    b = rt.ModelBuilder("falling-block")
+    b.gravity([0.0, -9.81, 0.0])
+    block = b.add_body("block", 1.0, [1e-2] * 3)
+    b.prismatic("guide", b.add_axis_marker("bm", block, [0, 0, 0], [0, 1, 0]),
+                b.add_axis_marker("gm", b.ground, [0, 0, 0], [0, 1, 0]))
+    with pytest.raises(rt.SolverError) as e:
+        b.build().equilibrium()
+    assert type(e.value) is rt.SolverError
+
+
+def test_an_expander_parameter_out_of_range_is_exactly_a_parameter_error():
+    # The expander's Param variant (its validation), naming the path and the limit.
+    with pytest.raises(rt.ParameterError, match="geometry.rod_length_m` = 0.001: must be greater than") as e:
+        rt.expander.run(2000, set={"geometry.rod_length_m": 1e-3}, steps=8, progress=False)
+    assert type(e.value) is rt.ParameterError
+
+
+def test_an_optimisation_that_is_not_well_posed_is_exactly_a_parameter_error():
+    with pytest.raises(rt.ParameterError) as e:
+        rt.expander.optimize("shaft_bearing_moment_peak_nm", {"bodies.counterweights[0].mass_kg": (0, 2)},
+                             rpm=6000, no_steam=True, steps=8, progress=False)
+    assert type(e.value) is rt.ParameterError

@@ -14,8 +14,10 @@ pub mod friction;
 pub mod implicit;
 pub mod inverse_over_time;
 pub mod linearize;
+pub(crate) mod measure;
 pub mod modes;
 pub(crate) mod rank;
+pub(crate) mod rates;
 pub(crate) mod reaction;
 pub(crate) mod relative;
 pub mod sensitivity;
@@ -39,8 +41,8 @@ pub use inverse_over_time::{
     InverseOverTimeOptions, InverseOverTimeReport, Solved, Start, UniformTimes,
 };
 pub use linearize::{
-    linearize, Derivative, IndependentCoordinates, LinearInput, LinearOutput, Linearization,
-    LinearizeOptions, Measure,
+    hold_coordinates, linearize, Derivative, IndependentCoordinates, LinearInput, LinearOutput,
+    Linearization, LinearizeOptions, Measure,
 };
 pub use modes::{modes, VibrationMode};
 pub use sensitivity::{
