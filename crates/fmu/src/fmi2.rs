@@ -256,7 +256,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: *mut c_void, kind: c_int, value: *
         if kind != LAST_SUCCESSFUL_TIME || value.is_null() {
             return inst.error("fmi2GetRealStatus gives fmi2LastSuccessfulTime only");
         }
-        let t = inst.machine.as_ref().map_or(0.0, crate::Machine::time);
+        let t = inst.machine.as_ref().map_or(0.0, |m| m.time());
         *value = inst.start_time + t;
         OK
     })

@@ -1,10 +1,11 @@
-//! The FMI 3.0 co-simulation functions of the expander: the shared library
-//! an importing tool loads from the FMU that `expander fmu` writes. The
-//! unit reads its parameter file and its shaft input (the load torque or
-//! the imposed speed) from the archive's `resources/`, exposes the
-//! variables of [`expander::fmu::variables`] and advances
-//! [`expander::machine::FreeMachine`] (or
-//! [`expander::imposed_speed::ImposedSpeedMachine`]) at every `fmi3DoStep`.
+//! The FMI 3.0 (and 2.0, [`fmi2`]) co-simulation functions: the shared
+//! library an importing tool loads from the FMUs that `expander fmu` and
+//! `mbs fmu` write. The library reads its unit ([`unit::Unit`]) from the
+//! archive's `resources/`: the expander's parameter file and shaft input
+//! ([`expander_unit`], advancing [`expander::machine::FreeMachine`] or
+//! [`expander::imposed_speed::ImposedSpeedMachine`]) or a model file
+//! ([`model_unit`], advancing [`mbs::fmu::machine::ModelMachine`]), and
+//! advances its machine at every `fmi3DoStep`.
 //!
 //! Written by hand over the C interface rather than with a derive-macro
 //! exporter, because the variables are not known when the library is
@@ -13,18 +14,16 @@
 //! function runs under `catch_unwind`, and every refusal is a status code
 //! with the message sent to the importer's logger.
 
+pub mod expander_unit;
+pub mod model_unit;
+pub mod unit;
+
 use expander::error::short_number;
-use expander::error::ExpanderError;
-use expander::fmu::{
-    variables, Causality, ShaftInput, Variable, INPUT_VR, OUTPUT_VR, PARAMS_RESOURCE,
-    SHAFT_INPUT_RESOURCE,
-};
-use expander::imposed_speed::{ImposedInputs, ImposedSpeedMachine};
-use expander::machine::{FreeMachine, MachineInputs, MachineOutputs, OUTPUTS};
-use expander::ExpanderParams;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
+pub(crate) use unit::Machine;
+use unit::Unit;
 
 pub mod fmi2;
 
@@ -65,73 +64,26 @@ enum Mode {
     Failed,
 }
 
-/// The machine of either variant, behind one interface.
-#[derive(Debug)]
-enum Machine {
-    Free(FreeMachine),
-    Imposed(ImposedSpeedMachine),
+/// What a value reference names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Slot {
+    Time,
+    Input(usize),
+    Output(usize),
+    Parameter(usize),
 }
 
-impl Machine {
-    fn new(
-        shaft: ShaftInput,
-        params: &ExpanderParams,
-        inputs: [f64; 4],
-    ) -> Result<Self, ExpanderError> {
-        Ok(match shaft {
-            ShaftInput::LoadTorque => Machine::Free(FreeMachine::with_inputs(
-                params,
-                MachineInputs::from_values(inputs),
-            )?),
-            ShaftInput::ImposedSpeed => Machine::Imposed(ImposedSpeedMachine::with_inputs(
-                params,
-                ImposedInputs::from_values(inputs),
-            )?),
-        })
-    }
-
-    fn time(&self) -> f64 {
-        match self {
-            Machine::Free(m) => m.time(),
-            Machine::Imposed(m) => m.time(),
-        }
-    }
-
-    fn outputs(&self) -> &MachineOutputs {
-        match self {
-            Machine::Free(m) => m.outputs(),
-            Machine::Imposed(m) => m.outputs(),
-        }
-    }
-
-    fn set_inputs(&mut self, inputs: [f64; 4]) -> Result<(), ExpanderError> {
-        match self {
-            Machine::Free(m) => m.set_inputs(MachineInputs::from_values(inputs)),
-            Machine::Imposed(m) => m.set_inputs(ImposedInputs::from_values(inputs)),
-        }
-    }
-
-    fn advance_to(&mut self, t: f64) -> Result<(), ExpanderError> {
-        match self {
-            Machine::Free(m) => m.advance_to(t),
-            Machine::Imposed(m) => m.advance_to(t),
-        }
-    }
-}
-
-/// One instance: the parameters and inputs set so far, and the machine
-/// once initialised.
+/// One instance: the unit it runs, the parameters and inputs set so far,
+/// and the machine once initialised.
 pub(crate) struct Instance {
     name: String,
     env: *mut c_void,
     log: Logger,
-    base: ExpanderParams,
-    shaft: ShaftInput,
-    parameters: Vec<Variable>,
+    unit: Box<dyn Unit>,
     parameter_values: Vec<f64>,
-    inputs: [f64; 4],
+    inputs: Vec<f64>,
     start_time: f64,
-    machine: Option<Machine>,
+    machine: Option<Box<dyn Machine>>,
     mode: Mode,
 }
 
@@ -175,11 +127,25 @@ impl Instance {
 
     /// The start values of every variable, as the description has them.
     fn restart(&mut self) {
-        self.parameter_values = self.parameters.iter().filter_map(|v| v.start).collect();
-        self.inputs = self.shaft.start_inputs(&self.base);
+        let ports = self.unit.ports();
+        self.parameter_values = ports.parameters.iter().map(|p| p.start).collect();
+        self.inputs = ports.inputs.iter().map(|p| p.start).collect();
         self.machine = None;
         self.start_time = 0.0;
         self.mode = Mode::Instantiated;
+    }
+
+    /// What `vr` names.
+    fn slot(&self, vr: u32) -> Option<Slot> {
+        if vr == 0 {
+            return Some(Slot::Time);
+        }
+        let ports = self.unit.ports();
+        let find = |list: &[unit::Port]| list.iter().position(|p| p.vr == vr);
+        find(&ports.inputs)
+            .map(Slot::Input)
+            .or_else(|| find(&ports.outputs).map(Slot::Output))
+            .or_else(|| find(&ports.parameters).map(Slot::Parameter))
     }
 
     /// The machine of the parameters and inputs set: the parameters'
@@ -188,49 +154,34 @@ impl Instance {
         if self.machine.is_some() {
             return Ok(());
         }
-        let values: Vec<(&str, f64)> = self
-            .parameters
-            .iter()
-            .zip(&self.parameter_values)
-            .map(|(v, &x)| (v.name.as_str(), x))
-            .collect();
-        let params = self.base.with_all(&values).map_err(|e| e.to_string())?;
-        let machine = Machine::new(self.shaft, &params, self.inputs).map_err(|e| e.to_string())?;
-        self.machine = Some(machine);
+        self.machine = Some(self.unit.build(&self.parameter_values, &self.inputs)?);
         Ok(())
     }
 
     fn get(&mut self, vr: u32) -> Result<f64, String> {
-        if vr == 0 {
-            let t = self.machine.as_ref().map_or(0.0, Machine::time);
-            return Ok(self.start_time + t);
-        }
-        if let Some(k) = index(vr, INPUT_VR, self.inputs.len()) {
-            return Ok(self.inputs[k]);
-        }
-        if let Some(k) = index(vr, OUTPUT_VR, OUTPUTS.len()) {
-            if self.mode == Mode::Instantiated {
-                return Err(format!(
-                    "the output {} is known from initialisation on",
-                    OUTPUTS[k].0
-                ));
+        match self.slot(vr) {
+            Some(Slot::Time) => {
+                let t = self.machine.as_ref().map_or(0.0, |m| m.time());
+                Ok(self.start_time + t)
             }
-            if self.mode == Mode::Initialization {
-                self.build()?;
+            Some(Slot::Input(k)) => Ok(self.inputs[k]),
+            Some(Slot::Output(k)) => {
+                let name = &self.unit.ports().outputs[k].name;
+                if self.mode == Mode::Instantiated {
+                    return Err(format!("the output {name} is known from initialisation on"));
+                }
+                let name = name.clone();
+                if self.mode == Mode::Initialization {
+                    self.build()?;
+                }
+                match &self.machine {
+                    Some(m) => Ok(m.output(k)),
+                    None => Err(format!("the output {name} is not available")),
+                }
             }
-            return match &self.machine {
-                Some(m) => Ok(m.outputs().values()[k]),
-                None => Err(format!("the output {} is not available", OUTPUTS[k].0)),
-            };
-        }
-        match self.parameter(vr) {
-            Some(k) => Ok(self.parameter_values[k]),
+            Some(Slot::Parameter(k)) => Ok(self.parameter_values[k]),
             None => Err(format!("no Float64 variable has value reference {vr}")),
         }
-    }
-
-    fn parameter(&self, vr: u32) -> Option<usize> {
-        self.parameters.iter().position(|v| v.vr == vr)
     }
 
     /// Sets the values; inputs are applied together (once per call), so
@@ -239,41 +190,46 @@ impl Instance {
         if matches!(self.mode, Mode::Terminated | Mode::Failed) {
             return self.error("values cannot be set after termination or a failed step");
         }
-        let mut inputs = self.inputs;
+        let mut inputs = self.inputs.clone();
         let mut changed_parameter = false;
         for (&vr, &x) in vrs.iter().zip(values) {
-            if let Some(k) = index(vr, INPUT_VR, inputs.len()) {
-                if !x.is_finite() {
+            match self.slot(vr) {
+                Some(Slot::Input(k)) => {
+                    if !x.is_finite() {
+                        return self.error(&format!(
+                            "input {} = {}: must be a finite number",
+                            self.unit.ports().inputs[k].name,
+                            short_number(x, 12)
+                        ));
+                    }
+                    inputs[k] = x;
+                }
+                Some(Slot::Parameter(k)) => {
+                    if self.mode == Mode::Step {
+                        return self.error(&format!(
+                            "the parameter {} is fixed after initialisation",
+                            self.unit.ports().parameters[k].name
+                        ));
+                    }
+                    self.parameter_values[k] = x;
+                    changed_parameter = true;
+                }
+                Some(Slot::Time | Slot::Output(_)) => {
                     return self.error(&format!(
-                        "input {} = {}: must be a finite number",
-                        self.shaft.inputs()[k].0,
-                        short_number(x, 12)
+                        "value reference {vr} is the time or an output: it cannot be set"
                     ));
                 }
-                inputs[k] = x;
-            } else if let Some(k) = self.parameter(vr) {
-                if self.mode == Mode::Step {
-                    return self.error(&format!(
-                        "the parameter {} is fixed after initialisation",
-                        self.parameters[k].name
-                    ));
+                None => {
+                    return self.error(&format!("no Float64 variable has value reference {vr}"))
                 }
-                self.parameter_values[k] = x;
-                changed_parameter = true;
-            } else if vr == 0 || index(vr, OUTPUT_VR, OUTPUTS.len()).is_some() {
-                return self.error(&format!(
-                    "value reference {vr} is the time or an output: it cannot be set"
-                ));
-            } else {
-                return self.error(&format!("no Float64 variable has value reference {vr}"));
             }
         }
         if changed_parameter {
             self.machine = None;
         }
         if let Some(m) = &mut self.machine {
-            if let Err(e) = m.set_inputs(inputs) {
-                return self.error(&format!("inputs refused: {e}"));
+            if let Err(e) = m.set_inputs(&inputs) {
+                return self.error(&e);
             }
         }
         self.inputs = inputs;
@@ -321,12 +277,6 @@ impl Instance {
             }
         }
     }
-}
-
-/// `vr - first` when it is below `count`.
-fn index(vr: u32, first: u32, count: usize) -> Option<usize> {
-    let k = vr.checked_sub(first)? as usize;
-    (k < count).then_some(k)
 }
 
 /// Runs `f` on the instance behind `ptr`, catching a panic (reported as
@@ -419,57 +369,23 @@ pub(crate) fn instantiate(
     resources: Option<String>,
 ) -> *mut c_void {
     let made = catch_unwind(AssertUnwindSafe(|| {
+        let loaded = resources
+            .ok_or_else(|| "no resource path was given: the unit reads its model there".to_string())
+            .and_then(|dir| load_unit(Path::new(&dir), token.as_deref()));
         let mut inst = Instance {
             name,
             env,
             log,
-            base: ExpanderParams::default(),
-            shaft: ShaftInput::LoadTorque,
-            parameters: Vec::new(),
+            unit: Box::new(unit::NoUnit),
             parameter_values: Vec::new(),
-            inputs: [0.0; 4],
+            inputs: Vec::new(),
             start_time: 0.0,
             machine: None,
             mode: Mode::Instantiated,
         };
-        let result = (|| {
-            let dir = resources
-                .ok_or("no resource path was given: the unit reads its parameters there")?;
-            let read = |name: &str| {
-                let file = Path::new(&dir).join(name);
-                std::fs::read_to_string(&file)
-                    .map(|body| (file.display().to_string(), body))
-                    .map_err(|e| format!("cannot read {}: {e}", file.display()))
-            };
-            let (file, body) = read(PARAMS_RESOURCE)?;
-            let (shaft_file, shaft_text) = read(SHAFT_INPUT_RESOURCE)?;
-            let shaft = ShaftInput::parse(&shaft_text).ok_or_else(|| {
-                format!(
-                    "{shaft_file} names the shaft input `{}`: the unit knows load_torque and \
-                     imposed_speed",
-                    shaft_text.trim()
-                )
-            })?;
-            let expected = expander::fmu::instantiation_token(shaft, &body);
-            if token.as_deref() != Some(expected.as_str()) {
-                return Err(format!(
-                    "the instantiation token {} is not the one of {file} and {shaft_file} \
-                     ({expected}): the description and the resources are of different exports",
-                    token.as_deref().unwrap_or("(none)"),
-                ));
-            }
-            let base = ExpanderParams::from_toml_str(&body).map_err(|e| e.to_string())?;
-            let all = variables(&base, shaft).map_err(|e| e.to_string())?;
-            Ok((base, shaft, all))
-        })();
-        match result {
-            Ok((base, shaft, all)) => {
-                inst.base = base;
-                inst.shaft = shaft;
-                inst.parameters = all
-                    .into_iter()
-                    .filter(|v| v.causality == Causality::Parameter)
-                    .collect();
+        match loaded {
+            Ok(unit) => {
+                inst.unit = unit;
                 inst.restart();
                 Box::into_raw(Box::new(inst)).cast::<c_void>()
             }
@@ -480,6 +396,24 @@ pub(crate) fn instantiate(
         }
     }));
     made.unwrap_or(std::ptr::null_mut())
+}
+
+/// The unit of the archive's resources in `dir`, the one whose file is
+/// there, checked against the description's `token`.
+fn load_unit(dir: &Path, token: Option<&str>) -> Result<Box<dyn Unit>, String> {
+    if let Some(unit) = expander_unit::ExpanderUnit::load(dir, token) {
+        return Ok(Box::new(unit?));
+    }
+    if let Some(unit) = model_unit::ModelUnit::load(dir, token) {
+        return Ok(Box::new(unit?));
+    }
+    Err(format!(
+        "{} holds no file the unit reads ({}, {} or {})",
+        dir.display(),
+        expander::fmu::PARAMS_RESOURCE,
+        mbs::fmu::resource_name(mbs::Format::Toml),
+        mbs::fmu::resource_name(mbs::Format::Json)
+    ))
 }
 
 /// `fmi3FreeInstance`.

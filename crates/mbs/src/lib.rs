@@ -10,6 +10,8 @@ pub mod campbell;
 pub mod check;
 pub mod error;
 pub mod file;
+pub mod fmi;
+pub mod fmu;
 pub mod initial;
 pub mod linear;
 pub mod output;
