@@ -106,7 +106,8 @@ pub fn mbs_error(e: &MbsError) -> PyErr {
 /// model file (`Parse`, a format or file that is not one) is a
 /// `ModelError`; a field whose value cannot be right (`Invalid`: out of
 /// range, not finite, or naming no element) a `ParameterError`, which is a
-/// `ModelError` too; an analysis's failure the class of the solver's error.
+/// `ModelError` too; an analysis's failure the class of the solver's error;
+/// a file, an output or a co-simulation unit's fault the base class.
 fn mbs_error_with(e: &MbsError, message: String) -> PyErr {
     match e {
         MbsError::Parse { .. }
@@ -118,7 +119,9 @@ fn mbs_error_with(e: &MbsError, message: String) -> PyErr {
             multibody_error(source, message)
         }
         MbsError::Stopped { source, .. } => mbs_error_with(source, message),
-        MbsError::Io { .. } | MbsError::Output { .. } => RanotorError::new_err(message),
+        MbsError::Io { .. } | MbsError::Output { .. } | MbsError::Fmu(_) => {
+            RanotorError::new_err(message)
+        }
     }
 }
 
