@@ -13,7 +13,8 @@ use crate::imposed_speed::{is_imposed_run_parameter, ImposedInputs, IMPOSED_INPU
 use crate::machine::{is_run_parameter, MachineInputs, INPUTS, OUTPUTS};
 use crate::params::{parameter_paths, unit_of};
 use crate::ExpanderParams;
-use std::io::Write;
+use mbs::fmi::{xml, Header};
+pub use mbs::fmi::{Causality, Variable};
 
 /// The model identifier: the shared library's file name in the archive
 /// and the prefix of nothing (the functions are the standard's names).
@@ -85,34 +86,6 @@ pub const INPUT_VR: u32 = 1;
 pub const OUTPUT_VR: u32 = 101;
 /// See [`INPUT_VR`].
 pub const PARAMETER_VR: u32 = 1001;
-
-/// What a variable is to the importer.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    /// Set by the importer at any communication point.
-    Input,
-    /// Computed by the unit.
-    Output,
-    /// Fixed during a run, settable before initialisation.
-    Parameter,
-}
-
-/// One Float64 variable.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Variable {
-    /// Name (a parameter path, or an input or output name).
-    pub name: String,
-    /// Value reference.
-    pub vr: u32,
-    /// Input, output or parameter.
-    pub causality: Causality,
-    /// Unit as the description names it (`N.m`), `None` when dimensionless.
-    pub unit: Option<String>,
-    /// Start value (inputs and parameters).
-    pub start: Option<f64>,
-    /// Description (limits of a parameter, as the validation states them).
-    pub description: String,
-}
 
 /// The unit names of the parameter listing (`kg m^2`) as the description's
 /// (`kg.m2`); `None` for dimensionless.
@@ -189,62 +162,11 @@ pub fn variables(
     Ok(out)
 }
 
-/// The token that ties the description to the files the library reads: a
-/// 64-bit FNV-1a hash of the shaft input's name, a new line and the
-/// parameter file's text, in the standard's brace form.
+/// The token that ties the description to the files the library reads:
+/// the shared token ([`mbs::fmi::instantiation_token`]) of the shaft
+/// input's name, a new line and the parameter file's text.
 pub fn instantiation_token(shaft: ShaftInput, params_text: &str) -> String {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    let name = shaft.name().bytes().chain(std::iter::once(b'\n'));
-    for b in name.chain(params_text.bytes()) {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0100_0000_01b3);
-    }
-    let g = h.to_be_bytes();
-    format!(
-        "{{{:02x}{:02x}{:02x}{:02x}-{:02x}{:02x}-{:02x}{:02x}-{}}}",
-        g[0], g[1], g[2], g[3], g[4], g[5], g[6], g[7], "0000-000000000000"
-    )
-}
-
-/// Text with the XML attribute specials escaped.
-fn xml(text: &str) -> String {
-    let mut s = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => s.push_str("&amp;"),
-            '<' => s.push_str("&lt;"),
-            '>' => s.push_str("&gt;"),
-            '"' => s.push_str("&quot;"),
-            '\'' => s.push_str("&apos;"),
-            c => s.push(c),
-        }
-    }
-    s
-}
-
-/// The SI base units of a unit name, with its factor to them; `None` for
-/// a name without a known decomposition (declared without one).
-fn base_unit(unit: &str) -> Option<(&'static str, f64)> {
-    use std::f64::consts::PI;
-    Some(match unit {
-        "Pa" => (r#"kg="1" m="-1" s="-2""#, 1.0),
-        "deg" => (r#"rad="1""#, PI / 180.0),
-        "rad" => (r#"rad="1""#, 1.0),
-        "rad/s" => (r#"rad="1" s="-1""#, 1.0),
-        "rpm" => (r#"rad="1" s="-1""#, PI / 30.0),
-        "N.m" => (r#"kg="1" m="2" s="-2""#, 1.0),
-        "J" => (r#"kg="1" m="2" s="-2""#, 1.0),
-        "W" => (r#"kg="1" m="2" s="-3""#, 1.0),
-        "N" => (r#"kg="1" m="1" s="-2""#, 1.0),
-        "kg" => (r#"kg="1""#, 1.0),
-        "m" => (r#"m="1""#, 1.0),
-        "s" => (r#"s="1""#, 1.0),
-        "kg.m2" => (r#"kg="1" m="2""#, 1.0),
-        "N.m.s" => (r#"kg="1" m="2" s="-1""#, 1.0),
-        "m/s" => (r#"m="1" s="-1""#, 1.0),
-        "m/s2" => (r#"m="1" s="-2""#, 1.0),
-        _ => return None,
-    })
+    mbs::fmi::instantiation_token(&format!("{}\n{params_text}", shaft.name()))
 }
 
 /// The FMI 3.0 model description of the variables.
@@ -260,88 +182,18 @@ pub fn model_description(variables: &[Variable], token: &str, shaft: ShaftInput)
              as output"
         }
     };
-    let mut units: Vec<&str> = variables.iter().filter_map(|v| v.unit.as_deref()).collect();
-    units.push("s");
-    units.sort_unstable();
-    units.dedup();
-    let mut s = String::new();
-    s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    s.push_str(&format!(
-        "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"{MODEL_IDENTIFIER}\" \
-         instantiationToken=\"{token}\" description=\"The Ranotor axial-piston steam expander, \
-         {}\" generationTool=\"expander {}\" variableNamingConvention=\"flat\">\n",
-        xml(what),
-        env!("CARGO_PKG_VERSION")
-    ));
-    s.push_str(&format!(
-        "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" \
-         canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"false\" \
-         canSerializeFMUState=\"false\" providesDirectionalDerivatives=\"false\" \
-         providesAdjointDerivatives=\"false\" hasEventMode=\"false\" \
-         canReturnEarlyAfterIntermediateUpdate=\"false\" needsExecutionTool=\"false\" \
-         canBeInstantiatedOnlyOncePerProcess=\"false\"/>\n"
-    ));
-    s.push_str("  <UnitDefinitions>\n");
-    for u in &units {
-        match base_unit(u) {
-            Some((base, factor)) if factor != 1.0 => s.push_str(&format!(
-                "    <Unit name=\"{}\"><BaseUnit {base} factor=\"{}\"/></Unit>\n",
-                xml(u),
-                factor
-            )),
-            Some((base, _)) => s.push_str(&format!(
-                "    <Unit name=\"{}\"><BaseUnit {base}/></Unit>\n",
-                xml(u)
-            )),
-            None => s.push_str(&format!("    <Unit name=\"{}\"/>\n", xml(u))),
-        }
-    }
-    s.push_str("  </UnitDefinitions>\n");
-    s.push_str(
-        "  <LogCategories>\n    <Category name=\"logStatusError\" description=\"refused \
-         values, failed steps and calls out of order\"/>\n  </LogCategories>\n",
-    );
-    s.push_str("  <DefaultExperiment startTime=\"0\" stopTime=\"0.5\" stepSize=\"0.001\"/>\n");
-    s.push_str("  <ModelVariables>\n");
-    s.push_str(
-        "    <Float64 name=\"time\" valueReference=\"0\" causality=\"independent\" \
-         variability=\"continuous\" unit=\"s\" description=\"time since the start\"/>\n",
-    );
-    for v in variables {
-        let (causality, variability) = match v.causality {
-            Causality::Input => ("input", "continuous"),
-            Causality::Output => ("output", "continuous"),
-            Causality::Parameter => ("parameter", "fixed"),
-        };
-        s.push_str(&format!(
-            "    <Float64 name=\"{}\" valueReference=\"{}\" causality=\"{causality}\" \
-             variability=\"{variability}\"",
-            xml(&v.name),
-            v.vr
-        ));
-        if let Some(u) = &v.unit {
-            s.push_str(&format!(" unit=\"{}\"", xml(u)));
-        }
-        if let Some(x) = v.start {
-            s.push_str(&format!(" start=\"{}\"", short_number(x, 17)));
-        }
-        s.push_str(&format!(" description=\"{}\"/>\n", xml(&v.description)));
-    }
-    s.push_str("  </ModelVariables>\n  <ModelStructure>\n");
-    let outputs = variables
-        .iter()
-        .filter(|v| v.causality == Causality::Output);
-    for v in outputs.clone() {
-        s.push_str(&format!("    <Output valueReference=\"{}\"/>\n", v.vr));
-    }
-    for v in outputs {
-        s.push_str(&format!(
-            "    <InitialUnknown valueReference=\"{}\"/>\n",
-            v.vr
-        ));
-    }
-    s.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
-    s
+    let description = format!("The Ranotor axial-piston steam expander, {what}");
+    mbs::fmi::model_description(
+        &Header {
+            identifier: MODEL_IDENTIFIER,
+            model_name: MODEL_IDENTIFIER,
+            description: &description,
+            token,
+            generation_tool: concat!("expander ", env!("CARGO_PKG_VERSION")),
+            experiment: [0.0, 0.5, 0.001],
+        },
+        variables,
+    )
 }
 
 /// The FMI 2.0 model description of the same variables (value references
@@ -424,43 +276,18 @@ pub fn model_description_fmi2(variables: &[Variable], token: &str, shaft: ShaftI
 
 /// The platform folder of the archive's `binaries/` for this build.
 pub fn platform() -> Result<&'static str, ExpanderError> {
-    match (std::env::consts::ARCH, std::env::consts::OS) {
-        ("x86_64", "linux") => Ok("x86_64-linux"),
-        ("aarch64", "linux") => Ok("aarch64-linux"),
-        ("x86_64", "macos") => Ok("x86_64-darwin"),
-        ("aarch64", "macos") => Ok("aarch64-darwin"),
-        ("x86_64", "windows") => Ok("x86_64-windows"),
-        (arch, os) => Err(ExpanderError::Output(format!(
-            "an FMU for {arch}-{os} has no platform folder in the FMI standard"
-        ))),
-    }
+    mbs::fmi::platform().map_err(|e| ExpanderError::Output(e.to_string()))
 }
 
-/// The platform folder of an FMI 2.0 archive's `binaries/` for this build
-/// (2.0 names only the operating system and the word size).
+/// The platform folder of an FMI 2.0 archive's `binaries/` for this build.
 pub fn platform_fmi2() -> Result<&'static str, ExpanderError> {
-    match (std::env::consts::ARCH, std::env::consts::OS) {
-        ("x86_64", "linux") => Ok("linux64"),
-        ("x86_64", "macos") | ("aarch64", "macos") => Ok("darwin64"),
-        ("x86_64", "windows") => Ok("win64"),
-        (arch, os) => Err(ExpanderError::Output(format!(
-            "an FMI 2.0 unit for {arch}-{os} has no platform folder in the standard"
-        ))),
-    }
+    mbs::fmi::platform_fmi2().map_err(|e| ExpanderError::Output(e.to_string()))
 }
 
-/// The shared library's file name on this platform.
-pub fn library_file_name(identifier: &str) -> String {
-    format!(
-        "{}{identifier}{}",
-        std::env::consts::DLL_PREFIX,
-        std::env::consts::DLL_SUFFIX
-    )
-}
+pub use mbs::fmu::library_file_name;
 
-/// The FMU archive: the description, the library as
-/// `binaries/PLATFORM/IDENTIFIER.so` ([`platform`] or [`platform_fmi2`])
-/// and the resources, in memory, for the caller to write atomically.
+/// The FMU archive ([`mbs::fmi::archive`]), in memory, for the caller to
+/// write atomically.
 pub fn archive(
     description: &str,
     platform: &str,
@@ -468,27 +295,6 @@ pub fn archive(
     library: &[u8],
     resources: &[(&str, &[u8])],
 ) -> Result<Vec<u8>, ExpanderError> {
-    let fail = |e: zip::result::ZipError| ExpanderError::Output(format!("the FMU archive: {e}"));
-    let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
-    let opts = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Stored)
-        .unix_permissions(0o644);
-    let lib_name = format!(
-        "binaries/{platform}/{identifier}{}",
-        std::env::consts::DLL_SUFFIX
-    );
-    let mut files: Vec<(String, &[u8])> = vec![
-        ("modelDescription.xml".to_string(), description.as_bytes()),
-        (lib_name, library),
-    ];
-    for (name, bytes) in resources {
-        files.push((format!("resources/{name}"), bytes));
-    }
-    for (name, bytes) in files {
-        zip.start_file(name.as_str(), opts).map_err(fail)?;
-        zip.write_all(bytes)
-            .map_err(|e| ExpanderError::Output(format!("the FMU archive: {e}")))?;
-    }
-    let cursor = zip.finish().map_err(fail)?;
-    Ok(cursor.into_inner())
+    mbs::fmi::archive(description, platform, identifier, library, resources)
+        .map_err(|e| ExpanderError::Output(e.to_string()))
 }

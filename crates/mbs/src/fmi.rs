@@ -1,7 +1,8 @@
 //! The parts of an FMI 3.0 co-simulation unit (FMU) that do not depend on
 //! the model: its variables, the model description that declares them,
 //! the token that ties the description to the resources, and the archive.
-//! `mbs fmu` writes a model file's unit with them (module fmu).
+//! `mbs fmu` writes a model file's unit with them (module fmu), and the
+//! expander's unit is declared and packed by the same functions.
 
 use crate::error::{MbsError, Result};
 use std::io::Write;
@@ -45,6 +46,8 @@ pub struct Header<'a> {
     pub description: &'a str,
     /// The instantiation token ([`instantiation_token`]).
     pub token: &'a str,
+    /// The program that wrote the description, with its version.
+    pub generation_tool: &'a str,
     /// The default experiment: start, stop and step [s].
     pub experiment: [f64; 3],
 }
@@ -65,7 +68,7 @@ pub fn instantiation_token(text: &str) -> String {
 }
 
 /// Text with the XML attribute specials escaped.
-fn xml(text: &str) -> String {
+pub fn xml(text: &str) -> String {
     let mut s = String::with_capacity(text.len());
     for c in text.chars() {
         match c {
@@ -97,6 +100,7 @@ fn base_unit(unit: &str) -> Option<(&'static str, f64)> {
         "m" => (r#"m="1""#, 1.0),
         "s" => (r#"s="1""#, 1.0),
         "kg.m2" => (r#"kg="1" m="2""#, 1.0),
+        "N.m.s" => (r#"kg="1" m="2" s="-1""#, 1.0),
         "m/s" => (r#"m="1" s="-1""#, 1.0),
         "m/s2" => (r#"m="1" s="-2""#, 1.0),
         "Pa.m/s" => (r#"kg="1" s="-3""#, 1.0),
@@ -152,11 +156,11 @@ pub fn model_description(header: &Header, variables: &[Variable]) -> String {
     s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     s.push_str(&format!(
         "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"{}\" instantiationToken=\"{}\" \
-         description=\"{}\" generationTool=\"mbs {}\" variableNamingConvention=\"flat\">\n",
+         description=\"{}\" generationTool=\"{}\" variableNamingConvention=\"flat\">\n",
         xml(header.model_name),
         xml(header.token),
         xml(header.description),
-        env!("CARGO_PKG_VERSION")
+        xml(header.generation_tool)
     ));
     s.push_str(&format!(
         "  <CoSimulation modelIdentifier=\"{}\" \
@@ -250,11 +254,25 @@ pub fn platform() -> Result<&'static str> {
     }
 }
 
+/// The platform folder of an FMI 2.0 archive's `binaries/` for this build
+/// (2.0 names only the operating system and the word size).
+pub fn platform_fmi2() -> Result<&'static str> {
+    match (std::env::consts::ARCH, std::env::consts::OS) {
+        ("x86_64", "linux") => Ok("linux64"),
+        ("x86_64", "macos") | ("aarch64", "macos") => Ok("darwin64"),
+        ("x86_64", "windows") => Ok("win64"),
+        (arch, os) => Err(MbsError::Fmu(format!(
+            "an FMI 2.0 unit for {arch}-{os} has no platform folder in the standard"
+        ))),
+    }
+}
+
 /// The FMU archive: the description, the library as
-/// `binaries/PLATFORM/IDENTIFIER.so` and the resources, in memory, for the
-/// caller to write atomically.
+/// `binaries/PLATFORM/IDENTIFIER.so` ([`platform`] or [`platform_fmi2`])
+/// and the resources, in memory, for the caller to write atomically.
 pub fn archive(
     description: &str,
+    platform: &str,
     identifier: &str,
     library: &[u8],
     resources: &[(&str, &[u8])],
@@ -265,8 +283,7 @@ pub fn archive(
         .compression_method(zip::CompressionMethod::Stored)
         .unix_permissions(0o644);
     let lib_name = format!(
-        "binaries/{}/{identifier}{}",
-        platform()?,
+        "binaries/{platform}/{identifier}{}",
         std::env::consts::DLL_SUFFIX
     );
     let mut files: Vec<(String, &[u8])> = vec![

@@ -342,6 +342,7 @@ pub fn description(file: &ModelFile, plan: &Plan, vars: &[Variable], token: &str
             model_name: &file.name,
             description: &about,
             token,
+            generation_tool: concat!("mbs ", env!("CARGO_PKG_VERSION")),
             experiment: [start, stop, step],
         },
         vars,
@@ -379,6 +380,7 @@ pub fn export(text: &str, format: Format, library: &[u8]) -> Result<Exported> {
     let xml = description(&file, &plan, &variables, &token);
     let bytes = crate::fmi::archive(
         &xml,
+        crate::fmi::platform()?,
         MODEL_IDENTIFIER,
         library,
         &[(resource_name(format), text.as_bytes())],
