@@ -14,9 +14,7 @@ use expander::params::{Counterweight, MAX_COUNTERWEIGHTS};
 use expander::report::free;
 use expander::report::table::columns;
 use expander::study::gradient::{CentralDifferences, ExactSensitivities, GradientSource};
-use expander::study::optimize::{
-    figure_value, optimize, Limit, Problem, Relation, Settings, Term, Variable,
-};
+use expander::study::optimize::{optimize, Limit, Problem, Relation, Settings, Term, Variable};
 use expander::study::sensitivity::{
     check_figure, default_paths, path_parameter, run_revolution_sensitivities_with,
 };
@@ -412,7 +410,12 @@ fn expander_optimize(
                         stop_now();
                     }
                 })
-                .map(|outcome| (report(&problem, &outcome), outcome))
+                .map(|outcome| {
+                    (
+                        expander::study::optimize::report(&problem, &outcome),
+                        outcome,
+                    )
+                })
             });
             (run, watch.into_inner())
         });
@@ -457,55 +460,4 @@ fn add_counterweights(p: &mut ExpanderParams, k: usize) -> PyResult<()> {
             .push(Counterweight::point(0.0, r, z * 0.5 * (l + r), angle));
     }
     Ok(())
-}
-
-/// `optimize.json` as the command writes it, but its program and run time.
-fn report(problem: &Problem, outcome: &expander::study::optimize::Outcome) -> serde_json::Value {
-    let value = |figures: &[expander::study::Figure], name: &str| {
-        figure_value(figures, name).unwrap_or(f64::NAN)
-    };
-    serde_json::json!({
-        "objective": {
-            "terms": problem.objective.iter().map(|t| serde_json::json!({
-                "figure": t.figure,
-                "weight": t.weight,
-                "squared": t.squared,
-                "start": value(&outcome.figures_start, &t.figure),
-                "optimum": value(&outcome.figures, &t.figure),
-            })).collect::<Vec<_>>(),
-            "start": outcome.objective_start,
-            "optimum": outcome.objective,
-        },
-        "variables": problem.variables.iter().enumerate().map(|(j, v)| serde_json::json!({
-            "path": v.path,
-            "lower": v.lower,
-            "upper": v.upper,
-            "start": outcome.start[j],
-            "optimum": outcome.x[j],
-        })).collect::<Vec<_>>(),
-        "limits": problem.limits.iter().map(|l| serde_json::json!({
-            "limit": l.to_string(),
-            "start": value(&outcome.figures_start, &l.figure),
-            "optimum": value(&outcome.figures, &l.figure),
-        })).collect::<Vec<_>>(),
-        "feasible": outcome.unmet.is_empty(),
-        "failure": outcome.failure,
-        "unmet": outcome.unmet,
-        "termination": outcome.termination,
-        "iterations": outcome.history.len().saturating_sub(1),
-        "revolutions": outcome.revolutions,
-        "gradient": outcome.gradient_source,
-        "method": "augmented Lagrangian (PHR) over argmin L-BFGS (More-Thuente line search), bounds by projection with a box penalty",
-        "history": outcome.history.iter().map(|r| serde_json::json!({
-            "pass": r.outer,
-            "iteration": r.iteration,
-            "objective": r.objective,
-            "violation": r.violation,
-            "x": r.x,
-        })).collect::<Vec<_>>(),
-        "figures": outcome.figures.iter().map(|f| (f.name.clone(), serde_json::json!({
-            "start": value(&outcome.figures_start, &f.name),
-            "optimum": f.value,
-        }))).collect::<serde_json::Map<_, _>>(),
-    })
 }

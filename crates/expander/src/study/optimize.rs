@@ -814,6 +814,57 @@ pub fn optimize(
     })
 }
 
+/// The report of an optimisation (`optimize.json` without the program and
+/// the run time, which the caller adds), one for the command and the
+/// Python package.
+pub fn report(problem: &Problem, outcome: &Outcome) -> serde_json::Value {
+    let value = |figures: &[Figure], name: &str| figure_value(figures, name).unwrap_or(f64::NAN);
+    serde_json::json!({
+        "objective": {
+            "terms": problem.objective.iter().map(|t| serde_json::json!({
+                "figure": t.figure,
+                "weight": t.weight,
+                "squared": t.squared,
+                "start": value(&outcome.figures_start, &t.figure),
+                "optimum": value(&outcome.figures, &t.figure),
+            })).collect::<Vec<_>>(),
+            "start": outcome.objective_start,
+            "optimum": outcome.objective,
+        },
+        "variables": problem.variables.iter().enumerate().map(|(j, v)| serde_json::json!({
+            "path": v.path,
+            "lower": v.lower,
+            "upper": v.upper,
+            "start": outcome.start[j],
+            "optimum": outcome.x[j],
+        })).collect::<Vec<_>>(),
+        "limits": problem.limits.iter().map(|l| serde_json::json!({
+            "limit": l.to_string(),
+            "start": value(&outcome.figures_start, &l.figure),
+            "optimum": value(&outcome.figures, &l.figure),
+        })).collect::<Vec<_>>(),
+        "feasible": outcome.unmet.is_empty(),
+        "failure": outcome.failure,
+        "unmet": outcome.unmet,
+        "termination": outcome.termination,
+        "iterations": outcome.history.len().saturating_sub(1),
+        "revolutions": outcome.revolutions,
+        "gradient": outcome.gradient_source,
+        "method": "augmented Lagrangian (PHR) over argmin L-BFGS (More-Thuente line search), bounds by projection with a box penalty",
+        "history": outcome.history.iter().map(|r| serde_json::json!({
+            "pass": r.outer,
+            "iteration": r.iteration,
+            "objective": r.objective,
+            "violation": r.violation,
+            "x": r.x,
+        })).collect::<Vec<_>>(),
+        "figures": outcome.figures.iter().map(|f| (f.name.clone(), serde_json::json!({
+            "start": value(&outcome.figures_start, &f.name),
+            "optimum": f.value,
+        }))).collect::<serde_json::Map<_, _>>(),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

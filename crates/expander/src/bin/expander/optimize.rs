@@ -9,7 +9,7 @@ use expander::report::plot::{render, Panel, Series};
 use expander::revolution::run_revolution;
 use expander::study::gradient::{CentralDifferences, ExactSensitivities, GradientSource};
 use expander::study::optimize::{
-    figure_value, optimize, HistoryRow, Limit, Outcome, Problem, Relation, Settings, Term, Variable,
+    optimize, HistoryRow, Limit, Outcome, Problem, Relation, Settings, Term, Variable,
 };
 use expander::ExpanderParams;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -329,55 +329,9 @@ fn write_outputs(
     }
     set.close_table(name, csv)?;
     // the report
-    let value = |figures: &[expander::study::Figure], name: &str| {
-        figure_value(figures, name).unwrap_or(f64::NAN)
-    };
-    let json = serde_json::json!({
-        "program": format!("expander {}", env!("CARGO_PKG_VERSION")),
-        "objective": {
-            "terms": problem.objective.iter().map(|t| serde_json::json!({
-                "figure": t.figure,
-                "weight": t.weight,
-                "squared": t.squared,
-                "start": value(&outcome.figures_start, &t.figure),
-                "optimum": value(&outcome.figures, &t.figure),
-            })).collect::<Vec<_>>(),
-            "start": outcome.objective_start,
-            "optimum": outcome.objective,
-        },
-        "variables": problem.variables.iter().enumerate().map(|(j, v)| serde_json::json!({
-            "path": v.path,
-            "lower": v.lower,
-            "upper": v.upper,
-            "start": outcome.start[j],
-            "optimum": outcome.x[j],
-        })).collect::<Vec<_>>(),
-        "limits": problem.limits.iter().map(|l| serde_json::json!({
-            "limit": l.to_string(),
-            "start": value(&outcome.figures_start, &l.figure),
-            "optimum": value(&outcome.figures, &l.figure),
-        })).collect::<Vec<_>>(),
-        "feasible": outcome.unmet.is_empty(),
-        "failure": outcome.failure,
-        "unmet": outcome.unmet,
-        "termination": outcome.termination,
-        "iterations": outcome.history.len().saturating_sub(1),
-        "revolutions": outcome.revolutions,
-        "gradient": outcome.gradient_source,
-        "method": "augmented Lagrangian (PHR) over argmin L-BFGS (More-Thuente line search), bounds by projection with a box penalty",
-        "run_time_s": elapsed.as_secs_f64(),
-        "history": outcome.history.iter().map(|r| serde_json::json!({
-            "pass": r.outer,
-            "iteration": r.iteration,
-            "objective": r.objective,
-            "violation": r.violation,
-            "x": r.x,
-        })).collect::<Vec<_>>(),
-        "figures": outcome.figures.iter().map(|f| (f.name.clone(), serde_json::json!({
-            "start": value(&outcome.figures_start, &f.name),
-            "optimum": f.value,
-        }))).collect::<serde_json::Map<_, _>>(),
-    });
+    let mut json = expander::study::optimize::report(problem, outcome);
+    json["program"] = format!("expander {}", env!("CARGO_PKG_VERSION")).into();
+    json["run_time_s"] = elapsed.as_secs_f64().into();
     let text = serde_json::to_string_pretty(&json)
         .map_err(|e| usage(format!("cannot write optimize.json: {e}")))?;
     set.write("optimize.json", text.as_bytes())?;
