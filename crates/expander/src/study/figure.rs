@@ -32,6 +32,38 @@ impl Signal {
         self.value_and_rate(rec, Some(rate)).1
     }
 
+    /// The signal as the vector it is the length of (`norm`), or as its
+    /// one signed component: linear in the record's fields, so the same
+    /// function of a record of derivatives gives the vector's derivative.
+    /// What an optimiser linearises instead of the length, whose slope
+    /// jumps where the vector passes through zero.
+    pub fn components(&self, rec: &StepRecord) -> Components {
+        let v3 = |v: Vec3| Components {
+            v: [v.x, v.y, v.z],
+            len: 3,
+            norm: true,
+        };
+        match *self {
+            Signal::JointForce(j) => v3(rec.joints[j].force_on_i_w_n),
+            Signal::JointMoment(j) => v3(rec.joints[j].torque_on_i_w_nm),
+            Signal::LateralForce(i) => Components {
+                v: [rec.lateral_radial_n[i], rec.lateral_tangential_n[i], 0.0],
+                len: 2,
+                norm: true,
+            },
+            Signal::GearToothForce => Components {
+                v: [rec.gear_tooth_force_n, 0.0, 0.0],
+                len: 1,
+                norm: true,
+            },
+            Signal::BrakeTorque => Components {
+                v: [rec.brake_torque_nm, 0.0, 0.0],
+                len: 1,
+                norm: false,
+            },
+        }
+    }
+
     fn value_and_rate(&self, rec: &StepRecord, rate: Option<&StepRecord>) -> (f64, f64) {
         let zero = Vec3::zeros();
         match *self {
@@ -57,6 +89,17 @@ impl Signal {
             Signal::BrakeTorque => (rec.brake_torque_nm, rate.map_or(0.0, |r| r.brake_torque_nm)),
         }
     }
+}
+
+/// A signal's vector at one step ([`Signal::components`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Components {
+    /// The components; those from `len` on are 0.
+    pub v: [f64; 3],
+    /// How many components the vector has (1 to 3).
+    pub len: usize,
+    /// The signal is the vector's length (else its first component, signed).
+    pub norm: bool,
 }
 
 /// One figure of merit as computed.

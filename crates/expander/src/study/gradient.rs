@@ -4,7 +4,8 @@
 //! (the `sensitivity` command's derivatives); [`CentralDifferences`] runs
 //! the revolution at x +- h e_j for every varied parameter (in parallel).
 
-use super::merit::{figures_of_merit, Figure};
+use super::local_model::{differenced, FigureModel, ModelBuilder};
+use super::merit::{figures_of_merit, Figure, MeritBuilder};
 use super::sensitivity::{figure_names, path_parameter, run_revolution_sensitivities_with};
 use crate::error::ExpanderError;
 use crate::params::{ExpanderParams, ParamError};
@@ -47,6 +48,22 @@ pub struct Evaluation {
     pub revolutions: usize,
 }
 
+/// Figures of merit at one point with the local models of some of them
+/// ([`crate::study::local_model`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelEvaluation {
+    /// The figures at the point: every figure when `complete`, else at
+    /// least the modelled ones.
+    pub figures: Vec<Figure>,
+    /// `figures` holds every figure of the revolution (the contact
+    /// interfaces' included).
+    pub complete: bool,
+    /// One model per figure asked for, in its order.
+    pub models: Vec<FigureModel>,
+    /// Revolutions run for this evaluation.
+    pub revolutions: usize,
+}
+
 /// A provider of figures of merit and their derivatives with respect to the
 /// design variables.
 pub trait GradientSource: Sync {
@@ -70,6 +87,85 @@ pub trait GradientSource: Sync {
         with_gradient: bool,
         progress: &(dyn Fn() + Sync),
     ) -> Result<Evaluation, ExpanderError>;
+
+    /// Whether [`GradientSource::evaluate_models`] gives every figure
+    /// (else a plain evaluation adds those it lacks where they are reported).
+    fn complete_models(&self) -> bool {
+        true
+    }
+
+    /// The figures at `x` with the local models of `used`. By default each
+    /// model is the figure's value and gradient (one smooth piece); the
+    /// sources of this module model the peaks step by step.
+    fn evaluate_models(
+        &self,
+        design: &Design,
+        x: &[f64],
+        used: &[&str],
+        progress: &(dyn Fn() + Sync),
+    ) -> Result<ModelEvaluation, ExpanderError> {
+        let e = self.evaluate(design, x, true, progress)?;
+        let gradient = e.gradient.unwrap_or_default();
+        let models = used
+            .iter()
+            .map(|name| {
+                let k = (e.figures.iter().position(|f| f.name == *name)).ok_or_else(|| {
+                    ExpanderError::UnknownFigure {
+                        name: name.to_string(),
+                        nearest: None,
+                    }
+                })?;
+                let g = gradient
+                    .get(k)
+                    .cloned()
+                    .unwrap_or_else(|| vec![f64::NAN; x.len()]);
+                Ok(FigureModel::smooth(name, e.figures[k].value, &g))
+            })
+            .collect::<Result<_, ExpanderError>>()?;
+        Ok(ModelEvaluation {
+            figures: e.figures,
+            complete: true,
+            models,
+            revolutions: e.revolutions,
+        })
+    }
+}
+
+/// The figures of every kind of the revolution of `params`, with the models
+/// of the values alone (no Jacobians) of `used`, calling `progress` when done.
+fn run_with_models(
+    params: &ExpanderParams,
+    used: &[&str],
+    progress: &(dyn Fn() + Sync),
+) -> Result<(Vec<Figure>, Vec<FigureModel>), ExpanderError> {
+    let mut builders: Option<(MeritBuilder, ModelBuilder)> = None;
+    let make = |joints: &[String]| -> Result<(MeritBuilder, ModelBuilder), ExpanderError> {
+        let merit = MeritBuilder::with_contacts(params, joints)?;
+        let models = ModelBuilder::new(&merit, used);
+        Ok((merit, models))
+    };
+    let info = crate::revolution::run_revolution_with(
+        params,
+        |joints, rec| {
+            if builders.is_none() {
+                builders = Some(make(joints)?);
+            }
+            if let Some((merit, models)) = builders.as_mut() {
+                merit.add(rec);
+                models.add(rec, &[]);
+            }
+            Ok(())
+        },
+        |_, _| {},
+    )?;
+    let (merit, models) = match builders {
+        Some(b) => b,
+        None => make(&info.joint_names)?,
+    };
+    let figures = merit.finish(&info);
+    let models = models.finish(&figures, |_| Vec::new())?;
+    progress();
+    Ok((figures, models))
 }
 
 /// Exact gradients: beside the plain revolution that gives every figure,
@@ -157,6 +253,53 @@ impl GradientSource for ExactSensitivities {
             figures,
             gradient: Some(gradient),
             revolutions: 2,
+        })
+    }
+
+    fn complete_models(&self) -> bool {
+        false
+    }
+
+    /// One differentiated revolution alone: every step's vectors with
+    /// their derivatives give the models, and its own figures (those with
+    /// derivatives: not the contact interfaces') the values.
+    fn evaluate_models(
+        &self,
+        design: &Design,
+        x: &[f64],
+        used: &[&str],
+        progress: &(dyn Fn() + Sync),
+    ) -> Result<ModelEvaluation, ExpanderError> {
+        let params = design.params(x)?;
+        let pistons = params.geometry.piston_count;
+        let mut builder: Option<ModelBuilder> = None;
+        let s = run_revolution_sensitivities_with(
+            &params,
+            design.paths,
+            |names, rec, rates| {
+                let b = builder.get_or_insert_with(|| {
+                    ModelBuilder::new(&MeritBuilder::new(names, pistons), used)
+                });
+                b.add(rec, rates);
+                Ok(())
+            },
+            |_, _| {},
+        )?;
+        progress();
+        let figures: Vec<Figure> = s.figures.iter().map(|f| f.figure.clone()).collect();
+        let builder = match builder {
+            Some(b) => b,
+            None => ModelBuilder::new(&MeritBuilder::new(&s.info.joint_names, pistons), used),
+        };
+        let models = builder.finish(&figures, |name| {
+            s.figure(name)
+                .map_or_else(|| vec![f64::NAN; x.len()], |f| f.derivatives.clone())
+        })?;
+        Ok(ModelEvaluation {
+            figures,
+            complete: false,
+            models,
+            revolutions: 1,
         })
     }
 }
@@ -274,6 +417,68 @@ impl GradientSource for CentralDifferences {
             gradient: Some(gradient),
             revolutions,
         })
+    }
+
+    /// The stencil's revolutions (in parallel), each step's vectors
+    /// differenced as the figures are: the models' Jacobians.
+    fn evaluate_models(
+        &self,
+        design: &Design,
+        x: &[f64],
+        used: &[&str],
+        progress: &(dyn Fn() + Sync),
+    ) -> Result<ModelEvaluation, ExpanderError> {
+        let (points, weights) = self.stencil(design, x);
+        let runs: Vec<Result<(Vec<Figure>, Vec<FigureModel>), ExpanderError>> = points
+            .par_iter()
+            .map(|p| run_with_models(&design.params(p)?, used, progress))
+            .collect();
+        let runs = runs.into_iter().collect::<Result<Vec<_>, _>>()?;
+        let revolutions = runs.len();
+        let (figures, centre) = runs[0].clone();
+        let models: Vec<Vec<FigureModel>> = runs.iter().map(|(_, m)| m.clone()).collect();
+        // a smooth figure's one piece is its value: differenced as the rest
+        let models = differenced(&centre, &models, &weights);
+        Ok(ModelEvaluation {
+            figures,
+            complete: true,
+            models,
+            revolutions,
+        })
+    }
+}
+
+impl CentralDifferences {
+    /// The stencil's points (the first is `x`) and, per variable, the
+    /// difference weights of its points: d f / d x_j = sum_p w_p (f_p -
+    /// f_0).
+    fn stencil(&self, design: &Design, x: &[f64]) -> (Vec<Vec<f64>>, Vec<Vec<(usize, f64)>>) {
+        let mut points = vec![x.to_vec()];
+        let mut weights = Vec::new();
+        for (j, (&(lo, hi), &xj)) in design.bounds.iter().zip(x).enumerate() {
+            let h = self.relative_step * (hi - lo);
+            let side = if xj - h < lo {
+                1.0
+            } else if xj + h > hi {
+                -1.0
+            } else {
+                0.0
+            };
+            let (offsets, w) = if side == 0.0 {
+                ([1.0, -1.0], [0.5 / h, -0.5 / h])
+            } else {
+                // (-3 f0 + 4 f1 - f2) / 2h with f0 folded in
+                ([side, 2.0 * side], [2.0 * side / h, -0.5 * side / h])
+            };
+            let first = points.len();
+            for a in offsets {
+                let mut p = x.to_vec();
+                p[j] += a * h;
+                points.push(p);
+            }
+            weights.push(vec![(first, w[0]), (first + 1, w[1])]);
+        }
+        (points, weights)
     }
 }
 

@@ -240,6 +240,16 @@ impl MeritBuilder {
         out
     }
 
+    /// How the figure `name` reduces which signals over the steps; `None`
+    /// for a figure that is not such a reduction (the harmonics, the steam
+    /// work, the mass, a peak's angle, the contacts' figures).
+    pub fn reduction_of(&self, name: &str) -> Option<(Reduction, &[Signal])> {
+        self.trackers
+            .iter()
+            .find(|t| t.name == name)
+            .map(|t| (t.reduction, t.signals.as_slice()))
+    }
+
     /// Adds the next step.
     pub fn add(&mut self, rec: &StepRecord) {
         self.add_with_rates(rec, &[]);

@@ -9,6 +9,7 @@ pub mod contact_merit;
 pub mod figure;
 pub mod gradient;
 pub mod harmonic;
+pub mod local_model;
 pub mod merit;
 pub mod optimize;
 pub mod sensitivity;

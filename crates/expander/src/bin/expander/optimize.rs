@@ -9,7 +9,7 @@ use expander::report::plot::{render, Panel, Series};
 use expander::revolution::run_revolution;
 use expander::study::gradient::{CentralDifferences, ExactSensitivities, GradientSource};
 use expander::study::optimize::{
-    optimize, HistoryRow, Limit, Outcome, Problem, Relation, Settings, Term, Variable,
+    optimize, HistoryRow, Limit, Method, Outcome, Problem, Relation, Settings, Term, Variable,
 };
 use expander::ExpanderParams;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -17,6 +17,15 @@ use outputs::table::Cell;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
+
+/// The optimiser's method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum MethodArg {
+    /// Trust region on the figures' step-by-step models (one evaluation per iteration).
+    TrustRegion,
+    /// Augmented Lagrangian over L-BFGS.
+    Lbfgs,
+}
 
 /// The optimiser's source of gradients.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -79,9 +88,17 @@ pub(crate) struct OptimizeArgs {
     /// low side below O (angle 180 deg).
     #[arg(long, value_name = "K", default_value_t = 0)]
     counterweights: usize,
-    /// Most L-BFGS iterations (per augmented-Lagrangian pass with limits).
+    /// Most iterations (with `--method lbfgs`: per augmented-Lagrangian
+    /// pass with limits).
     #[arg(long, default_value_t = 100)]
     max_iterations: u64,
+    /// How the optimum is searched for: `trust-region` (each iteration one
+    /// evaluation of every step's loads and their derivatives, and a convex
+    /// subproblem with each peak in epigraph form; suited to peaks) or
+    /// `lbfgs` (augmented Lagrangian over L-BFGS on the figures' values
+    /// and gradients).
+    #[arg(long, value_enum, default_value_t = MethodArg::TrustRegion)]
+    method: MethodArg,
     /// Where the gradients come from: `exact` (one differentiated
     /// revolution per gradient; the machine without joint friction) or
     /// `differences` (central differences, 2n + 1 revolutions for n
@@ -243,6 +260,10 @@ pub(crate) fn optimize_command(args: &OptimizeArgs) -> Result<(), ExpanderError>
     };
     let settings = Settings {
         max_iterations: args.max_iterations,
+        method: match args.method {
+            MethodArg::TrustRegion => Method::TrustRegion,
+            MethodArg::Lbfgs => Method::Lbfgs,
+        },
         ..Settings::default()
     };
     let set = OutputSet::create(&args.out)?;

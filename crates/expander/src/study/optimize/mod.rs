@@ -2,37 +2,24 @@
 //! over chosen parameter paths within bounds, subject to limits on other
 //! figures.
 //!
-//! Method: an augmented Lagrangian (Powell-Hestenes-Rockafellar) for the
-//! limits, each inner problem solved by argmin's L-BFGS with the More-Thuente
-//! line search, over variables scaled to their ranges, u = (x - lo) / (hi -
-//! lo), with the bounds by projection: the model is evaluated at the point
-//! projected onto the box, x = lo + (hi - lo) clamp(u, 0, 1) (it is only
-//! defined there), and a stiff quadratic penalty on the distance outside the
-//! box brings a step that left it back onto the bound. The optimum reported
-//! is the projected point. The objective is divided by its magnitude at the
-//! start, each limit by its bound's magnitude, so that every tolerance is
+//! Two methods ([`Method`]): the default, a trust-region method on the
+//! figures' step-by-step models (`trust_region`: each iteration one
+//! evaluation with exact derivatives and one convex subproblem), suited to
+//! peaks over the revolution, which are not smooth; and the augmented
+//! Lagrangian over L-BFGS (`lbfgs`), which needs only each figure's value
+//! and gradient. Both work over the variables scaled to their ranges,
+//! u = (x - lo) / (hi - lo), with the objective divided by its magnitude at
+//! the start and each limit by its bound's, so that every tolerance is
 //! relative.
-//!
-//! The merit of the inner problems is
-//!
-//!   L(u) = J(x) / J_0 + sum_i (mu / 2) (max(0, g_i + lambda_i / mu)^2 - (lambda_i / mu)^2)
-//!          + (mu_box / 2) |u - clamp(u, 0, 1)|^2,
-//!
-//! g_i <= 0 the scaled limits; after each inner solve lambda_i <- max(0,
-//! lambda_i + mu g_i), and mu grows tenfold when the largest violation did
-//! not fall below a quarter of the previous one. A figure whose minimum is
-//! a cone (an amplitude reaching zero) is best minimised squared (`NAME^2`):
-//! L-BFGS converges on a smooth bowl, and only slowly on a kink.
 
-use super::gradient::{Design, Evaluation, GradientSource};
+mod lbfgs;
+mod subproblem;
+mod trust_region;
+
+use super::gradient::{Design, GradientSource};
 use super::merit::Figure;
 use crate::error::{short_number, ExpanderError};
 use crate::params::{ExpanderParams, ParamError, ValueKind};
-use argmin::core::observers::{Observe, ObserverMode};
-use argmin::core::{CostFunction, Executor, Gradient, State, TerminationStatus, KV};
-use argmin::solver::linesearch::MoreThuenteLineSearch;
-use argmin::solver::quasinewton::LBFGS;
-use std::sync::{Arc, Mutex};
 
 /// Errors of an optimisation's set-up and run.
 #[derive(Debug, thiserror::Error)]
@@ -206,10 +193,33 @@ pub struct Problem {
     pub limits: Vec<Limit>,
 }
 
-/// Stopping rules.
+/// How the optimum is searched for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Method {
+    /// Trust region on the figures' step-by-step models, each subproblem a
+    /// second-order cone program (Clarabel): one evaluation per iteration.
+    #[default]
+    TrustRegion,
+    /// Augmented Lagrangian over argmin's L-BFGS, bounds by projection.
+    Lbfgs,
+}
+
+impl Method {
+    /// The method as `optimize.json` names it.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Method::TrustRegion => "trust region on the figures' step-by-step models (epigraph of each peak, limits with an exact l1 penalty), each subproblem a second-order cone program solved by Clarabel",
+            Method::Lbfgs => "augmented Lagrangian (PHR) over argmin L-BFGS (More-Thuente line search), bounds by projection with a box penalty",
+        }
+    }
+}
+
+/// The method and its stopping rules.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
-    /// Most L-BFGS iterations of each inner solve.
+    /// The method.
+    pub method: Method,
+    /// Most iterations (of each inner solve with L-BFGS).
     pub max_iterations: u64,
     /// Most augmented-Lagrangian updates (without limits: one solve).
     pub max_outer: usize,
@@ -220,24 +230,29 @@ pub struct Settings {
     pub cost_tolerance: f64,
     /// A scaled limit is met when g <= this.
     pub feasibility_tolerance: f64,
+    /// The trust region stops when a step is below this in every scaled
+    /// variable (a fraction of its range).
+    pub step_tolerance: f64,
 }
 
 impl Default for Settings {
     fn default() -> Self {
         Settings {
+            method: Method::TrustRegion,
             max_iterations: 100,
             max_outer: 12,
             gradient_tolerance: 1e-8,
             cost_tolerance: 1e-14,
             feasibility_tolerance: 1e-6,
+            step_tolerance: 1e-12,
         }
     }
 }
 
-/// One L-BFGS iteration (or the start) as recorded.
+/// One iteration (or the start) as recorded.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HistoryRow {
-    /// Augmented-Lagrangian pass (0 without limits).
+    /// Augmented-Lagrangian pass (0 without limits, and for the trust region).
     pub outer: usize,
     /// Iteration within the pass (0: its start).
     pub iteration: u64,
@@ -273,6 +288,8 @@ pub struct Outcome {
     pub revolutions: usize,
     /// How the gradients were had.
     pub gradient_source: String,
+    /// The method that searched.
+    pub method: Method,
     /// Why the run has no valid optimum (the model failed at a point the
     /// minimiser asked for, or the objective is not a number); `None` when
     /// it ended as the minimiser decided.
@@ -460,163 +477,6 @@ fn figure_index(figures: &[Figure], name: &str) -> Result<usize, OptimizeError> 
         .unwrap_or_default())
 }
 
-/// Stiffness of the box penalty, per scaled range squared: a step 1e-3 of
-/// the range outside costs 1 (the scaled objective's size).
-const BOX_PENALTY: f64 = 1e6;
-
-/// The scaled variable projected onto the box, mapped to x.
-fn to_x(v: &Variable, u: f64) -> f64 {
-    v.lower + (v.upper - v.lower) * u.clamp(0.0, 1.0)
-}
-fn to_u(v: &Variable, x: f64) -> f64 {
-    (x - v.lower) / (v.upper - v.lower)
-}
-
-/// Evaluations kept by point (the line search asks for the cost and then
-/// the gradient at the same point).
-#[derive(Default)]
-struct Memo {
-    points: Vec<(Vec<f64>, Evaluation)>,
-    revolutions: usize,
-    /// The first point at which the model failed, and why: the minimiser
-    /// stops there (argmin reports it as a line search's end).
-    failure: Option<(Vec<f64>, String)>,
-}
-
-/// One inner problem for argmin: the augmented Lagrangian in u.
-struct Merit<'a> {
-    problem: &'a Problem,
-    design: Design<'a>,
-    source: &'a dyn GradientSource,
-    objective_scale: f64,
-    multipliers: Vec<f64>,
-    penalty: f64,
-    memo: &'a Mutex<Memo>,
-    tick: &'a (dyn Fn() + Sync),
-}
-
-impl Merit<'_> {
-    fn x_of(&self, u: &[f64]) -> Vec<f64> {
-        self.problem
-            .variables
-            .iter()
-            .zip(u)
-            .map(|(v, &ui)| to_x(v, ui))
-            .collect()
-    }
-
-    /// The evaluation at u (from the memo when it has what is asked).
-    fn evaluation(&self, u: &[f64], with_gradient: bool) -> Result<Evaluation, OptimizeError> {
-        let x = self.x_of(u);
-        let memo = |m: &Memo| {
-            m.points
-                .iter()
-                .find(|(p, e)| *p == x && (e.gradient.is_some() || !with_gradient))
-                .map(|(_, e)| e.clone())
-        };
-        let known = memo(&*self.memo.lock().map_err(poisoned)?);
-        if let Some(e) = known {
-            return Ok(e);
-        }
-        let e = match self
-            .source
-            .evaluate(&self.design, &x, with_gradient, self.tick)
-        {
-            Ok(e) => e,
-            Err(e) => {
-                let mut m = self.memo.lock().map_err(poisoned)?;
-                m.failure.get_or_insert_with(|| (x.clone(), e.to_string()));
-                return Err(e.into());
-            }
-        };
-        let mut m = self.memo.lock().map_err(poisoned)?;
-        m.revolutions += e.revolutions;
-        m.points.push((x, e.clone()));
-        Ok(e)
-    }
-
-    /// L(u) and dL/du.
-    fn merit(&self, u: &[f64], with_gradient: bool) -> Result<(f64, Vec<f64>), OptimizeError> {
-        let e = self.evaluation(u, with_gradient)?;
-        let g = e.gradient.as_deref();
-        let (j, dj) = self.problem.objective(&e.figures, g)?;
-        let mut l = j / self.objective_scale;
-        let mut dl: Vec<f64> = dj.iter().map(|d| d / self.objective_scale).collect();
-        let mu = self.penalty;
-        for ((gi, dgi), &lambda) in self
-            .problem
-            .violations(&e.figures, g)?
-            .into_iter()
-            .zip(&self.multipliers)
-        {
-            let active = (gi + lambda / mu).max(0.0);
-            l += 0.5 * mu * (active * active - (lambda / mu) * (lambda / mu));
-            for (d, dg) in dl.iter_mut().zip(&dgi) {
-                *d += mu * active * dg;
-            }
-        }
-        // inside the box dx/du is the range; outside, the projection holds x
-        let mut du = Vec::with_capacity(u.len());
-        for ((v, &ui), &d) in self.problem.variables.iter().zip(u).zip(&dl) {
-            let outside = ui - ui.clamp(0.0, 1.0);
-            l += 0.5 * BOX_PENALTY * outside * outside;
-            let inside = if outside == 0.0 {
-                d * (v.upper - v.lower)
-            } else {
-                0.0
-            };
-            du.push(inside + BOX_PENALTY * outside);
-        }
-        Ok((l, du))
-    }
-}
-
-fn poisoned<T>(_: std::sync::PoisonError<T>) -> OptimizeError {
-    OptimizeError::Solver("an evaluation thread panicked".into())
-}
-
-impl CostFunction for Merit<'_> {
-    type Param = Vec<f64>;
-    type Output = f64;
-    fn cost(&self, u: &Vec<f64>) -> Result<f64, argmin::core::Error> {
-        Ok(self.merit(u, false)?.0)
-    }
-}
-
-impl Gradient for Merit<'_> {
-    type Param = Vec<f64>;
-    type Gradient = Vec<f64>;
-    fn gradient(&self, u: &Vec<f64>) -> Result<Vec<f64>, argmin::core::Error> {
-        Ok(self.merit(u, true)?.1)
-    }
-}
-
-/// The iterates as (iteration, point), shared with the observer.
-type IterateLog = Arc<Mutex<Vec<(u64, Vec<f64>)>>>;
-
-/// Records the start and the point of every iteration, numbered from 0.
-struct Iterates(IterateLog);
-
-impl Iterates {
-    fn record<I: State<Param = Vec<f64>>>(&self, state: &I) {
-        if let (Some(p), Ok(mut v)) = (state.get_param(), self.0.lock()) {
-            let k = v.len() as u64;
-            v.push((k, p.clone()));
-        }
-    }
-}
-
-impl<I: State<Param = Vec<f64>>> Observe<I> for Iterates {
-    fn observe_init(&mut self, _: &str, state: &I, _: &KV) -> Result<(), argmin::core::Error> {
-        self.record(state);
-        Ok(())
-    }
-    fn observe_iter(&mut self, state: &I, _: &KV) -> Result<(), argmin::core::Error> {
-        self.record(state);
-        Ok(())
-    }
-}
-
 /// Minimises `problem` with gradients from `source`; `tick` is called after
 /// every revolution, `on_iteration` after every recorded iteration.
 pub fn optimize(
@@ -643,175 +503,22 @@ pub fn optimize(
         }
     }
     source.check(&design, &problem.used_figures())?;
-    let memo = Mutex::new(Memo::default());
-    // the start itself (the figures before)
-    let first = source.evaluate(&design, &start, false, tick)?;
-    memo.lock().map_err(poisoned)?.revolutions += first.revolutions;
-    for name in problem.used_figures() {
-        figure_value(&first.figures, name)?;
+    match settings.method {
+        Method::TrustRegion => {
+            trust_region::minimize(problem, design, start, source, settings, tick, on_iteration)
+        }
+        Method::Lbfgs => {
+            lbfgs::minimize(problem, design, start, source, settings, tick, on_iteration)
+        }
     }
-    let (objective_start, _) = problem.objective(&first.figures, None)?;
-    let objective_scale = if objective_start.abs() > 0.0 && objective_start.is_finite() {
-        objective_start.abs()
-    } else {
-        1.0
-    };
-    let mut u: Vec<f64> = (problem.variables.iter().zip(&start))
-        .map(|(v, &x)| to_u(v, x))
-        .collect();
-    let mut multipliers = vec![0.0; problem.limits.len()];
-    let mut penalty = 100.0;
-    let mut previous_violation = f64::INFINITY;
-    let mut history: Vec<HistoryRow> = Vec::new();
-    let mut termination = String::new();
-    let outer_passes = if problem.limits.is_empty() {
-        1
-    } else {
-        settings.max_outer.max(1)
-    };
-    for outer in 0..outer_passes {
-        // The merit of this pass's multipliers and penalty.
-        let pass_merit = || Merit {
-            problem,
-            design,
-            source,
-            objective_scale,
-            multipliers: multipliers.clone(),
-            penalty,
-            memo: &memo,
-            tick,
-        };
-        let merit = pass_merit();
-        let iterates = Arc::new(Mutex::new(Vec::new()));
-        let solver = LBFGS::new(MoreThuenteLineSearch::new(), 7)
-            .with_tolerance_grad(settings.gradient_tolerance)
-            .and_then(|s| s.with_tolerance_cost(settings.cost_tolerance))
-            .map_err(|e| OptimizeError::Solver(e.to_string()))?;
-        let run = Executor::new(merit, solver)
-            .configure(|state| state.param(u.clone()).max_iters(settings.max_iterations))
-            .add_observer(Iterates(Arc::clone(&iterates)), ObserverMode::Always)
-            .run();
-        let points = std::mem::take(&mut *iterates.lock().map_err(poisoned)?);
-        let merit = pass_merit();
-        for (iteration, p) in &points {
-            let x = merit.x_of(p);
-            let e = merit.evaluation(p, false)?;
-            let (objective, _) = problem.objective(&e.figures, None)?;
-            let violation = problem
-                .violations(&e.figures, None)?
-                .iter()
-                .fold(0.0f64, |a, (g, _)| a.max(*g));
-            let row = HistoryRow {
-                outer,
-                iteration: *iteration,
-                objective,
-                violation,
-                x,
-            };
-            on_iteration(&row);
-            history.push(row);
-        }
-        match run {
-            Ok(result) => {
-                let state = result.state();
-                if let Some(best) = state.get_best_param() {
-                    u = best.clone();
-                }
-                termination = match state.get_termination_status() {
-                    TerminationStatus::Terminated(r) => r.text().to_string(),
-                    TerminationStatus::NotTerminated => "running".to_string(),
-                };
-            }
-            // A line search that finds no descent near the optimum ends the
-            // pass at its last iterate (noise in the gradient, a kink).
-            Err(e) => {
-                if let Some((_, last)) = points.last() {
-                    u = last.clone();
-                }
-                termination = format!("line search stopped: {e}");
-            }
-        }
-        if problem.limits.is_empty() {
-            break;
-        }
-        let e = merit.evaluation(&u, false)?;
-        let g = problem.violations(&e.figures, None)?;
-        let violation = g.iter().fold(0.0f64, |a, (gi, _)| a.max(*gi));
-        for (lambda, (gi, _)) in multipliers.iter_mut().zip(&g) {
-            *lambda = (*lambda + penalty * gi).max(0.0);
-        }
-        if violation <= settings.feasibility_tolerance
-            && outer > 0
-            && (violation - previous_violation).abs() <= settings.feasibility_tolerance
-        {
-            break;
-        }
-        if violation > 0.25 * previous_violation {
-            penalty *= 10.0;
-        }
-        previous_violation = violation;
-    }
-    let x: Vec<f64> = (problem.variables.iter().zip(&u))
-        .map(|(v, &ui)| to_x(v, ui))
-        .collect();
-    let params = design.params(&x)?;
-    let last = Merit {
-        problem,
-        design,
-        source,
-        objective_scale,
-        multipliers,
-        penalty,
-        memo: &memo,
-        tick,
-    }
-    .evaluation(&u, false)?;
-    let (objective, _) = problem.objective(&last.figures, None)?;
-    let unmet: Vec<String> = (problem.limits.iter())
-        .zip(problem.violations(&last.figures, None)?)
-        .filter(|(_, (g, _))| *g > settings.feasibility_tolerance)
-        .map(|(l, _)| {
-            let reached = figure_value(&last.figures, &l.figure).unwrap_or(f64::NAN);
-            format!(
-                "{l} is not met: the best point reached has {} = {}",
-                l.figure,
-                short_number(reached, 6)
-            )
-        })
-        .collect();
-    let (revolutions, failure) = {
-        let m = memo.lock().map_err(poisoned)?;
-        (m.revolutions, m.failure.clone())
-    };
-    let failure = failure.map(|(x, message)| {
-        let x: Vec<String> = (problem.variables.iter().zip(&x))
-            .map(|(v, &xi)| format!("{} = {}", v.path, short_number(xi, 8)))
-            .collect();
-        OptimizeError::ModelFailed {
-            x: x.join(", "),
-            message,
-        }
-        .to_string()
-    });
-    let failure = failure.or_else(|| {
-        (!objective.is_finite())
-            .then(|| format!("the objective at the best point is {objective}, not a number"))
-    });
-    Ok(Outcome {
-        params,
-        start,
-        x,
-        objective_start,
-        objective,
-        figures_start: first.figures,
-        figures: last.figures,
-        history,
-        termination,
-        unmet,
-        revolutions,
-        gradient_source: source.describe(),
-        failure,
-    })
+}
+
+/// The scaled variable projected onto the box, mapped to x.
+pub(super) fn to_x(v: &Variable, u: f64) -> f64 {
+    v.lower + (v.upper - v.lower) * u.clamp(0.0, 1.0)
+}
+pub(super) fn to_u(v: &Variable, x: f64) -> f64 {
+    (x - v.lower) / (v.upper - v.lower)
 }
 
 /// The report of an optimisation (`optimize.json` without the program and
@@ -850,7 +557,7 @@ pub fn report(problem: &Problem, outcome: &Outcome) -> serde_json::Value {
         "iterations": outcome.history.len().saturating_sub(1),
         "revolutions": outcome.revolutions,
         "gradient": outcome.gradient_source,
-        "method": "augmented Lagrangian (PHR) over argmin L-BFGS (More-Thuente line search), bounds by projection with a box penalty",
+        "method": outcome.method.describe(),
         "history": outcome.history.iter().map(|r| serde_json::json!({
             "pass": r.outer,
             "iteration": r.iteration,
@@ -917,22 +624,22 @@ mod tests {
             objective: vec![Term::parse("total_mass_kg", 1.0)],
             limits: Vec::new(),
         };
-        let outcome = optimize(
-            &problem,
-            &FailsAboveOne,
-            &Settings::default(),
-            &|| {},
-            &mut |_| {},
-        )
-        .unwrap();
-        let failure = outcome.failure.expect("the failure is reported");
-        assert!(
-            failure.contains("bodies.counterweights[0].mass_kg = ")
-                && failure.contains("the model broke"),
-            "{failure}"
-        );
-        // the best point reached is a valid one
-        assert!(outcome.x[0] <= 1.0, "{:?}", outcome.x);
+        for method in [Method::TrustRegion, Method::Lbfgs] {
+            let settings = Settings {
+                method,
+                ..Settings::default()
+            };
+            let outcome =
+                optimize(&problem, &FailsAboveOne, &settings, &|| {}, &mut |_| {}).unwrap();
+            let failure = outcome.failure.expect("the failure is reported");
+            assert!(
+                failure.contains("bodies.counterweights[0].mass_kg = ")
+                    && failure.contains("the model broke"),
+                "{method:?}: {failure}"
+            );
+            // the best point reached is a valid one
+            assert!(outcome.x[0] <= 1.0, "{method:?}: {:?}", outcome.x);
+        }
     }
 
     #[test]
