@@ -9,11 +9,15 @@
 //! to the model's decides: below 1e-4 the step is refused, below 1/4 the
 //! region shrinks to a quarter of the step, above 3/4 with the step on its
 //! edge it doubles. rho grows tenfold (up to 1e8) while the subproblem's
-//! step leaves a limit broken. The step of each iteration is evaluated
-//! with its models, which the next iteration's subproblem needs: one
-//! evaluation per iteration, accepted or not.
+//! step leaves a limit broken and the larger rho brings it nearer (the
+//! steering rule: a limit whose linearisation cannot be met within the
+//! region does not drown the objective). The step of each iteration is
+//! evaluated with its models, which the next iteration's subproblem needs:
+//! one evaluation per iteration, accepted or not. Subproblems that need no
+//! evaluation (a region shrunk after a solve that missed the model's
+//! minimum) are not iterations.
 
-use super::subproblem::Subproblem;
+use super::subproblem::{Step, Subproblem};
 use super::{
     figure_value, to_u, to_x, HistoryRow, Method, OptimizeError, Outcome, Problem, Settings,
 };
@@ -102,7 +106,8 @@ pub(super) fn minimize(
     history.push(first_row);
     let mut failure = None;
     let mut termination = format!("iteration limit ({}) reached", settings.max_iterations);
-    for iteration in 1..=settings.max_iterations {
+    let mut iteration = 0;
+    while iteration < settings.max_iterations {
         let sub = Subproblem::new(problem, &used, &at.evaluation.models, &at.u, scale, radius);
         let merit = |figures: &[Figure], penalty: f64| -> Result<f64, OptimizeError> {
             let (j, _) = problem.objective(figures, None)?;
@@ -111,23 +116,43 @@ pub(super) fn minimize(
                 .sum();
             Ok(j / scale + penalty * broken)
         };
-        let step = loop {
-            let size = merit(&at.evaluation.figures, penalty)?;
-            let step = match sub.solve(radius, penalty, size) {
-                Ok(s) => s,
-                Err(why) => {
-                    termination = why;
-                    break None;
-                }
-            };
-            if step.violation > settings.feasibility_tolerance && penalty < LARGEST_PENALTY {
-                penalty *= 10.0;
-                continue;
-            }
-            break Some(step);
+        let solve = |penalty: f64| -> Result<Result<Step, String>, OptimizeError> {
+            Ok(sub.solve(radius, penalty, merit(&at.evaluation.figures, penalty)?))
         };
-        let Some(step) = step else { break };
+        let mut step = match solve(penalty)? {
+            Ok(s) => s,
+            Err(why) => {
+                termination = why;
+                break;
+            }
+        };
+        // Steering: a larger penalty while it brings the step's broken
+        // limits nearer (not when the limits' linearisation cannot be met
+        // within the region, where it would only drown the objective).
+        while step.violation > settings.feasibility_tolerance && penalty < LARGEST_PENALTY {
+            match solve(10.0 * penalty)? {
+                Ok(s) if s.violation < 0.9 * step.violation => {
+                    penalty *= 10.0;
+                    step = s;
+                }
+                _ => break,
+            }
+        }
         let length = step.du.iter().fold(0.0f64, |a, d| a.max(d.abs()));
+        if step.predicted < -settings.cost_tolerance {
+            // d = 0 is feasible: the solver missed the model's minimum
+            // (round-off at large penalties or a cone's tip); a smaller
+            // region is better conditioned
+            radius = 0.25 * radius;
+            if radius <= settings.step_tolerance {
+                termination = format!(
+                    "converged: the trust region is below {} of every range",
+                    short_number(settings.step_tolerance, 3)
+                );
+                break;
+            }
+            continue;
+        }
         if step.predicted <= settings.cost_tolerance {
             termination = format!(
                 "converged: the model's decrease is below {} of the start's objective",
@@ -155,6 +180,7 @@ pub(super) fn minimize(
             }
         };
         revolutions += trial.revolutions;
+        iteration += 1;
         check_models(&trial)?;
         let before = merit(&at.evaluation.figures, penalty)?;
         let after = merit(&trial.figures, penalty)?;
