@@ -59,7 +59,7 @@ use expander::params::Counterweight;
 use expander::study::gradient::{CentralDifferences, ExactSensitivities, GradientSource};
 use expander::study::harmonic::FirstHarmonic;
 use expander::study::optimize::{
-    optimize, Limit, Outcome, Problem, Relation, Settings, Term, Variable,
+    optimize, Limit, Method, Outcome, Problem, Relation, Settings, Term, Variable,
 };
 use expander::{run_revolution, ExpanderParams};
 use multibody::Vec3;
@@ -240,10 +240,35 @@ fn one_counterweight_problem(rpm: f64, r: f64, z: f64) -> Problem {
     }
 }
 
-/// The optimum of `problem` by L-BFGS at its default settings, with the
-/// gradients of `source`.
+/// The optimum of `problem` by `method`, with the gradients of `source`.
+fn optimum_by(problem: &Problem, source: &dyn GradientSource, method: Method) -> Outcome {
+    let settings = Settings {
+        method,
+        ..Settings::default()
+    };
+    optimize(problem, source, &settings, &|| {}, &mut |_| {}).unwrap()
+}
+
+/// The optimum of `problem` by the default method (the trust region).
 fn optimum(problem: &Problem, source: &dyn GradientSource) -> Outcome {
-    optimize(problem, source, &Settings::default(), &|| {}, &mut |_| {}).unwrap()
+    optimum_by(problem, source, Method::default())
+}
+
+/// Iterations of an outcome (the history's first row is the start).
+fn iterations(out: &Outcome) -> usize {
+    out.history.len() - 1
+}
+
+/// The trust region with exact gradients runs one differentiated
+/// revolution per iteration, plus the start's two (plain and
+/// differentiated) and one plain revolution for every figure at the end.
+fn assert_one_revolution_per_iteration(out: &Outcome) {
+    assert!(
+        out.revolutions <= iterations(out) + 3,
+        "{} revolutions in {} iterations",
+        out.revolutions,
+        iterations(out)
+    );
 }
 
 /// The exact gradients agree with central differences of whole
@@ -323,23 +348,46 @@ fn optimiser_finds_the_closed_form_counterweight() {
     let size = c1[0].hypot(c1[1]);
     let differences = CentralDifferences::default();
     let sources: [&dyn GradientSource; 2] = [&ExactSensitivities, &differences];
-    for source in sources {
-        let out = optimum(&problem, source);
-        assert!(
-            out.objective < 1e-6 * size,
-            "{}: peak {} of {size}",
-            source.describe(),
-            out.objective
-        );
-        assert_counterweight(&out, mass, 1e-6 * mass, beta);
-        assert!(out.unmet.is_empty() && out.history.len() >= 2);
-        // the peak is the first harmonic: both figures agree at the optimum
-        let h1 = out
-            .figures
-            .iter()
-            .find(|f| f.name == "shaft_bearing_moment_h1_nm")
-            .unwrap();
-        assert!((h1.value - out.objective).abs() < 1e-9 * size);
+    for method in [Method::TrustRegion, Method::Lbfgs] {
+        let mut revolutions = Vec::new();
+        for source in sources {
+            let out = optimum_by(&problem, source, method);
+            let what = format!("{method:?}, {}", source.describe());
+            assert!(
+                out.objective < 1e-6 * size,
+                "{what}: peak {} of {size}",
+                out.objective
+            );
+            assert_counterweight(&out, mass, 1e-6 * mass, beta);
+            assert!(out.unmet.is_empty() && out.history.len() >= 2, "{what}");
+            // the peak is the first harmonic: both figures agree at the optimum
+            let h1 = out
+                .figures
+                .iter()
+                .find(|f| f.name == "shaft_bearing_moment_h1_nm")
+                .unwrap();
+            assert!((h1.value - out.objective).abs() < 1e-9 * size, "{what}");
+            revolutions.push(out.revolutions);
+            if method == Method::TrustRegion {
+                // the cone's tip in one linearised step, then round-off
+                assert!(
+                    iterations(&out) <= 3,
+                    "{what}: {} iterations",
+                    iterations(&out)
+                );
+            }
+            if method == Method::TrustRegion && revolutions.len() == 1 {
+                assert_one_revolution_per_iteration(&out);
+            }
+        }
+        if method == Method::TrustRegion {
+            assert!(
+                revolutions[0] <= revolutions[1],
+                "exact {} against differences {} revolutions",
+                revolutions[0],
+                revolutions[1]
+            );
+        }
     }
 }
 
@@ -362,9 +410,139 @@ fn mass_limit_is_active_at_the_optimum() {
     let w = omega(&problem.base);
     let (mass, beta) = balancing_counterweight(reference_harmonic(w, 36), r, z, w);
     assert!(mass > allowance);
-    // squared: the passes of the augmented Lagrangian then never sit on the cone's tip
-    problem.objective = vec![Term::parse("shaft_bearing_moment_peak_nm^2", 1.0)];
-    let out = optimum(&problem, &ExactSensitivities);
-    assert!(out.unmet.is_empty(), "{:?}", out.unmet);
-    assert_counterweight(&out, allowance, 1e-6 * (machine + allowance), beta);
+    // the peak and its square (which L-BFGS needs, its passes then never
+    // sitting on the cone's tip)
+    for objective in [
+        "shaft_bearing_moment_peak_nm",
+        "shaft_bearing_moment_peak_nm^2",
+    ] {
+        problem.objective = vec![Term::parse(objective, 1.0)];
+        let methods: &[Method] = if objective.ends_with("^2") {
+            &[Method::TrustRegion, Method::Lbfgs]
+        } else {
+            &[Method::TrustRegion]
+        };
+        for &method in methods {
+            let out = optimum_by(&problem, &ExactSensitivities, method);
+            assert!(
+                out.unmet.is_empty(),
+                "{objective} {method:?}: {:?}",
+                out.unmet
+            );
+            let total = out.params.total_mass_kg();
+            assert!(
+                total <= (machine + allowance) * (1.0 + 1e-6),
+                "{objective} {method:?}: {total} kg"
+            );
+            assert_counterweight(&out, allowance, 1e-6 * (machine + allowance), beta);
+            if method == Method::TrustRegion {
+                assert_one_revolution_per_iteration(&out);
+            }
+        }
+    }
+}
+
+/// The peak shaft-bearing moment |M| [N m] and force |F| [N] over the
+/// revolution of `p`, straight from the step records.
+fn bearing_peaks(p: &ExpanderParams) -> (f64, f64) {
+    let rev = run_revolution(p, |_, _| {}).unwrap();
+    rev.steps.iter().fold((0.0, 0.0), |(m, f), s| {
+        let b = s.shaft_bearing();
+        (
+            m.max(b.torque_on_i_w_nm.norm()),
+            f.max(b.force_on_i_w_n.norm()),
+        )
+    })
+}
+
+/// With steam (6000 rpm, 45 deg filling) the moment is no first harmonic
+/// and has no closed-form balance: the optimum is checked against a
+/// brute-force grid of the peaks over the two variables (0.1 kg by 10 deg,
+/// 399 revolutions). The optimiser's point must be no worse than the best
+/// grid point (its tolerance the figures' round-off, 1e-9) and lie within
+/// one grid cell of it; with a limit on the peak force (half way between the
+/// start's and the unconstrained optimum's, so that it binds), no worse
+/// than the best feasible grid point and within the limit (1e-6, the
+/// feasibility tolerance). The default needs no more revolutions than
+/// differences, and one per iteration.
+#[test]
+fn steam_optimum_is_no_worse_than_a_grid_and_meets_its_limit() {
+    let mut problem = one_counterweight_problem(6000.0, 0.05, 0.1);
+    problem.base.operation.filling_deg = Some(45.0);
+    let masses: Vec<f64> = (0..=20).map(|k| 0.1 * k as f64).collect();
+    let angles: Vec<f64> = (0..=18).map(|k| -90.0 + 10.0 * k as f64).collect();
+    let mut grid = Vec::new();
+    for &m in &masses {
+        for &a in &angles {
+            let p = problem
+                .base
+                .with_all(&[
+                    ("bodies.counterweights[0].mass_kg", m),
+                    ("bodies.counterweights[0].angle_deg", a),
+                ])
+                .unwrap();
+            let (moment, force) = bearing_peaks(&p);
+            grid.push((m, a, moment, force));
+        }
+    }
+    let best = |feasible: &dyn Fn(f64) -> bool| {
+        grid.iter()
+            .filter(|g| feasible(g.3))
+            .fold((0.0, 0.0, f64::INFINITY, 0.0), |b, g| {
+                if g.2 < b.2 {
+                    *g
+                } else {
+                    b
+                }
+            })
+    };
+    let check = |problem: &Problem, limit: f64| -> Outcome {
+        let exact = optimum(problem, &ExactSensitivities);
+        let differences = optimum(problem, &CentralDifferences::default());
+        assert!(exact.unmet.is_empty(), "{:?}", exact.unmet);
+        let (moment, force) = bearing_peaks(&exact.params);
+        assert!((moment - exact.objective).abs() <= 1e-12 * moment);
+        assert!(
+            force <= limit * (1.0 + 1e-6),
+            "peak force {force} N above {limit}"
+        );
+        let (m, a, grid_moment, _) = best(&|f| f <= limit);
+        assert!(
+            exact.objective <= grid_moment * (1.0 + 1e-9),
+            "optimum {} N m at {:?} above the grid's {grid_moment} at ({m}, {a})",
+            exact.objective,
+            exact.x
+        );
+        assert!(
+            (exact.x[0] - m).abs() <= 0.1 && (exact.x[1] - a).abs() <= 10.0,
+            "optimum at {:?}, the grid's at ({m}, {a})",
+            exact.x
+        );
+        assert_one_revolution_per_iteration(&exact);
+        assert!(
+            exact.revolutions <= differences.revolutions,
+            "exact {} against differences {} revolutions",
+            exact.revolutions,
+            differences.revolutions
+        );
+        support::close(
+            "the two gradients' optima [N m]",
+            differences.objective,
+            exact.objective,
+            1e-6 * exact.objective,
+        );
+        exact
+    };
+    let free = check(&problem, f64::INFINITY);
+    let (_, start_force) = bearing_peaks(&problem.base);
+    let (_, free_force) = bearing_peaks(&free.params);
+    assert!(free_force > start_force, "{free_force} {start_force}");
+    let limit = 0.5 * (start_force + free_force);
+    problem.limits.push(Limit {
+        figure: "shaft_bearing_force_peak_n".into(),
+        relation: Relation::AtMost,
+        value: limit,
+    });
+    let limited = check(&problem, limit);
+    assert!(limited.objective > free.objective);
 }
