@@ -330,14 +330,18 @@ fn assert_counterweight(out: &Outcome, mass: f64, mass_tol: f64, beta: f64) {
     );
 }
 
-/// The counterweight the optimiser finds (exact gradients and central
-/// differences) for the smallest
-/// peak shaft-bearing moment at 6000 rpm without steam is item 3's. The
-/// peak is |c_1 + H|, H = m r (g + omega^2 z) e^{i beta}, so at the optimum
-/// |dm| / m* and |d beta| [rad] are each at most peak / |c_1| (to first
-/// order). L-BFGS stops when the scaled objective changes by less than 1e-14
-/// or its gradient is below 1e-8 per half range; 1e-6 on both leaves room for
-/// the central differences' noise (1e-13 of the figure over a step of 2e-5).
+/// The counterweight the optimiser finds (both methods, exact gradients and
+/// central differences) for the smallest peak shaft-bearing moment at
+/// 6000 rpm without steam is item 3's. The peak is |c_1 + H|,
+/// H = m r (g + omega^2 z) e^{i beta}, so at the optimum |dm| / m* and
+/// |d beta| [rad] are each at most peak / |c_1| (to first order). L-BFGS
+/// stops when the scaled objective changes by less than 1e-14 or its
+/// gradient is below 1e-8 per half range, the trust region when its step
+/// is below 1e-12 of the ranges; 1e-6 on both leaves room for the central
+/// differences' noise (1e-13 of the figure over a step of 2e-5). The
+/// trust region's model of the peak is |v_k + J_k dx| at every step: H is
+/// linear in m at beta = 0, so the first step lands on the tip to
+/// round-off, and at most 3 iterations are allowed.
 #[test]
 fn optimiser_finds_the_closed_form_counterweight() {
     let (r, z) = (0.05, 0.1);

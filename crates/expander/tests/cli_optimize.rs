@@ -51,6 +51,7 @@ fn help_names_every_option_and_the_files() {
         "--steps",
         "--counterweights",
         "--max-iterations",
+        "--method",
         "--gradient",
         "--out",
         "optimum.toml",
@@ -139,7 +140,17 @@ fn writes_the_optimum_report_history_and_figures() {
     );
     assert!(end < 1e-3 * start, "{start} -> {end}");
     assert_eq!(json["feasible"], true);
-    assert!(json["revolutions"].as_u64().unwrap() > 5);
+    // the trust region with exact gradients: one differentiated revolution
+    // per iteration, the start's two and the optimum's plain one
+    let (revolutions, iterations) = (
+        json["revolutions"].as_u64().unwrap(),
+        json["iterations"].as_u64().unwrap(),
+    );
+    assert!(
+        iterations >= 1 && revolutions <= iterations + 3,
+        "{revolutions} revolutions in {iterations} iterations"
+    );
+    assert!(json["method"].as_str().unwrap().starts_with("trust region"));
     let history = std::fs::read_to_string(out.join("optimize_history.csv")).unwrap();
     let rows: Vec<&str> = history.lines().collect();
     assert_eq!(

@@ -278,9 +278,9 @@ pub struct Outcome {
     /// Every figure at the start and at the optimum.
     pub figures_start: Vec<Figure>,
     pub figures: Vec<Figure>,
-    /// Every L-BFGS iteration.
+    /// Every iteration, the start first.
     pub history: Vec<HistoryRow>,
-    /// Why the last inner solve stopped, and whether the limits are met.
+    /// Why the run (with L-BFGS: its last inner solve) stopped.
     pub termination: String,
     /// Limits not met at the optimum (scaled violation above the tolerance).
     pub unmet: Vec<String>,
@@ -575,6 +575,7 @@ pub fn report(problem: &Problem, outcome: &Outcome) -> serde_json::Value {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::study::gradient::Evaluation;
 
     /// total_mass_kg = (x - 1.5)^2 of the counterweight's mass x, and a
     /// model that fails above x = 1: the minimiser must reach the failing
