@@ -261,16 +261,9 @@ impl Subproblem {
     }
 
     /// The step minimising the model within `radius` of the point, the
-    /// limits at the penalty `penalty`, the objective divided by `size`
-    /// (the merit at the point, so that the solver's tolerances are
-    /// relative to it); an error names the solver's status.
-    pub(super) fn solve(&self, radius: f64, penalty: f64, size: f64) -> Result<Step, String> {
+    /// limits at the penalty `penalty`; an error names the solver's status.
+    pub(super) fn solve(&self, radius: f64, penalty: f64) -> Result<Step, String> {
         let n = self.ranges.len();
-        let size = if size > 0.0 && size.is_finite() {
-            size
-        } else {
-            1.0
-        };
         // columns: delta (du = radius delta), a t per term with a shape
         // bound by pieces, an e per limit
         let mut t_col = Vec::new();
@@ -293,6 +286,14 @@ impl Subproblem {
         let mut cones: Vec<Vec<(Vec<(usize, f64)>, f64)>> = Vec::new();
         // d(value)/d(delta_j) of a row of J (in x)
         let jd = |row: &[f64], j: usize| row[j] * self.ranges[j] * radius;
+        // the most a piece's vector moves within the region
+        let reach = |p: &Piece| {
+            (p.jacobian.iter().enumerate())
+                .map(|(k, v)| (v * self.ranges[k % n] * radius).powi(2))
+                .sum::<f64>()
+                .sqrt()
+                * (n as f64).sqrt()
+        };
         // the rows of a piece's (v + J dx) / s
         let piece_rows = |p: &Piece, s: f64, negate: bool| -> Vec<(Vec<(usize, f64)>, f64)> {
             let sign = if negate { -1.0 } else { 1.0 };
@@ -307,12 +308,17 @@ impl Subproblem {
         for (t, col) in self.terms.iter().zip(&t_col) {
             match (&t.shape, col) {
                 (Shape::Upper(pieces), Some(c)) | (Shape::Lower(pieces), Some(c)) => {
-                    let tau = pieces.iter().map(|p| p.scalar().abs()).fold(0.0, f64::max);
+                    // t in units of the largest value the pieces can reach
+                    // within the region: the cones' data are then of order
+                    // 1, at a cone's tip too
+                    let tau = (pieces.iter())
+                        .map(|p| p.scalar().abs() + reach(p))
+                        .fold(0.0, f64::max);
                     let tau = if tau > 0.0 { tau } else { 1.0 };
                     if t.squared {
-                        p_diag.push((*c, 2.0 * t.weight * tau * tau / size));
+                        p_diag.push((*c, 2.0 * t.weight * tau * tau));
                     } else {
-                        q[*c] += t.weight * tau / size;
+                        q[*c] += t.weight * tau;
                     }
                     let upper = matches!(t.shape, Shape::Upper(_));
                     for p in pieces {
@@ -339,14 +345,14 @@ impl Subproblem {
                 }
                 (Shape::Linear { gradient, .. }, _) => {
                     for j in 0..n {
-                        q[j] += t.weight * jd(gradient, j) / size;
+                        q[j] += t.weight * jd(gradient, j);
                     }
                 }
                 _ => {}
             }
         }
         for (l, &e) in self.limits.iter().zip(&e_col) {
-            q[e] += penalty / size;
+            q[e] += penalty;
             linear.push((vec![(e, -1.0)], 0.0));
             let s = l.scale;
             let at_most = l.relation == Relation::AtMost;
@@ -391,6 +397,14 @@ impl Subproblem {
             let lo = (-1.0f64).max(-self.u[j] / radius);
             linear.push((vec![(j, 1.0)], hi));
             linear.push((vec![(j, -1.0)], -lo));
+        }
+        // the objective's scale does not move its minimum: its largest
+        // coefficient 1, for the solver's relative tolerances
+        let largest = (q.iter().chain(p_diag.iter().map(|(_, v)| v)))
+            .fold(0.0f64, |a, v| a.max(v.abs()));
+        if largest > 0.0 && largest.is_finite() {
+            q.iter_mut().for_each(|v| *v /= largest);
+            p_diag.iter_mut().for_each(|(_, v)| *v /= largest);
         }
         // assemble A, b and the cones
         let (mut rows, mut cols_i, mut vals, mut b) =

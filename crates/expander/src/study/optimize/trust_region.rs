@@ -17,7 +17,7 @@
 //! evaluation (a region shrunk after a solve that missed the model's
 //! minimum) are not iterations.
 
-use super::subproblem::{Step, Subproblem};
+use super::subproblem::Subproblem;
 use super::{
     figure_value, to_u, to_x, HistoryRow, Method, OptimizeError, Outcome, Problem, Settings,
 };
@@ -116,21 +116,25 @@ pub(super) fn minimize(
                 .sum();
             Ok(j / scale + penalty * broken)
         };
-        let solve = |penalty: f64| -> Result<Result<Step, String>, OptimizeError> {
-            Ok(sub.solve(radius, penalty, merit(&at.evaluation.figures, penalty)?))
-        };
-        let mut step = match solve(penalty)? {
+        let solve = |penalty: f64| sub.solve(radius, penalty);
+        let mut step = match solve(penalty) {
             Ok(s) => s,
             Err(why) => {
-                termination = why;
-                break;
+                // ill-conditioned data (a cone's tip at round-off): a
+                // smaller region, or the end
+                radius *= 0.25;
+                if radius <= settings.step_tolerance {
+                    termination = why;
+                    break;
+                }
+                continue;
             }
         };
         // Steering: a larger penalty while it brings the step's broken
         // limits nearer (not when the limits' linearisation cannot be met
         // within the region, where it would only drown the objective).
         while step.violation > settings.feasibility_tolerance && penalty < LARGEST_PENALTY {
-            match solve(10.0 * penalty)? {
+            match solve(10.0 * penalty) {
                 Ok(s) if s.violation < 0.9 * step.violation => {
                     penalty *= 10.0;
                     step = s;
