@@ -260,11 +260,11 @@ fn iterations(out: &Outcome) -> usize {
 }
 
 /// The trust region with exact gradients runs one differentiated
-/// revolution per iteration, plus the start's two (plain and
-/// differentiated) and one plain revolution for every figure at the end.
+/// revolution per iteration and one at the start (whose records give every
+/// figure too).
 fn assert_one_revolution_per_iteration(out: &Outcome) {
     assert!(
-        out.revolutions <= iterations(out) + 3,
+        out.revolutions <= iterations(out) + 1,
         "{} revolutions in {} iterations",
         out.revolutions,
         iterations(out)

@@ -141,13 +141,13 @@ fn writes_the_optimum_report_history_and_figures() {
     assert!(end < 1e-3 * start, "{start} -> {end}");
     assert_eq!(json["feasible"], true);
     // the trust region with exact gradients: one differentiated revolution
-    // per iteration, the start's two and the optimum's plain one
+    // per iteration and the start's
     let (revolutions, iterations) = (
         json["revolutions"].as_u64().unwrap(),
         json["iterations"].as_u64().unwrap(),
     );
     assert!(
-        iterations >= 1 && revolutions <= iterations + 3,
+        iterations >= 1 && revolutions <= iterations + 1,
         "{revolutions} revolutions in {iterations} iterations"
     );
     assert!(json["method"].as_str().unwrap().starts_with("trust region"));

@@ -256,13 +256,10 @@ impl GradientSource for ExactSensitivities {
         })
     }
 
-    fn complete_models(&self) -> bool {
-        false
-    }
-
     /// One differentiated revolution alone: every step's vectors with
-    /// their derivatives give the models, and its own figures (those with
-    /// derivatives: not the contact interfaces') the values.
+    /// their derivatives give the models, and its records every figure
+    /// (the contact interfaces' too, reduced from the same records as a
+    /// plain revolution's).
     fn evaluate_models(
         &self,
         design: &Design,
@@ -272,32 +269,39 @@ impl GradientSource for ExactSensitivities {
     ) -> Result<ModelEvaluation, ExpanderError> {
         let params = design.params(x)?;
         let pistons = params.geometry.piston_count;
-        let mut builder: Option<ModelBuilder> = None;
+        let mut builders: Option<(MeritBuilder, ModelBuilder)> = None;
+        let make = |names: &[String]| -> Result<(MeritBuilder, ModelBuilder), ExpanderError> {
+            let models = ModelBuilder::new(&MeritBuilder::new(names, pistons), used);
+            Ok((MeritBuilder::with_contacts(&params, names)?, models))
+        };
         let s = run_revolution_sensitivities_with(
             &params,
             design.paths,
             |names, rec, rates| {
-                let b = builder.get_or_insert_with(|| {
-                    ModelBuilder::new(&MeritBuilder::new(names, pistons), used)
-                });
-                b.add(rec, rates);
+                if builders.is_none() {
+                    builders = Some(make(names)?);
+                }
+                if let Some((merit, models)) = builders.as_mut() {
+                    merit.add(rec);
+                    models.add(rec, rates);
+                }
                 Ok(())
             },
             |_, _| {},
         )?;
         progress();
-        let figures: Vec<Figure> = s.figures.iter().map(|f| f.figure.clone()).collect();
-        let builder = match builder {
+        let (merit, builder) = match builders {
             Some(b) => b,
-            None => ModelBuilder::new(&MeritBuilder::new(&s.info.joint_names, pistons), used),
+            None => make(&s.info.joint_names)?,
         };
+        let figures = merit.finish(&s.info);
         let models = builder.finish(&figures, |name| {
             s.figure(name)
                 .map_or_else(|| vec![f64::NAN; x.len()], |f| f.derivatives.clone())
         })?;
         Ok(ModelEvaluation {
             figures,
-            complete: false,
+            complete: true,
             models,
             revolutions: 1,
         })

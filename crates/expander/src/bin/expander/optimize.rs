@@ -381,6 +381,11 @@ fn write_outputs(
             .zip(outcome.start.iter().copied())
             .collect::<Vec<_>>(),
     )?;
+    // the two revolutions side by side
+    let (before, after) = rayon::join(
+        || bearing_moment_curve(&start_params),
+        || bearing_moment_curve(&outcome.params),
+    );
     let moment = Panel {
         title: "Shaft bearing moment over the revolution".into(),
         x_label: "shaft angle phi [deg]".into(),
@@ -388,12 +393,12 @@ fn write_outputs(
         series: vec![
             Series {
                 label: "start".into(),
-                points: bearing_moment_curve(&start_params)?,
+                points: before?,
                 shape: None,
             },
             Series {
                 label: "optimum".into(),
-                points: bearing_moment_curve(&outcome.params)?,
+                points: after?,
                 shape: None,
             },
         ],

@@ -400,8 +400,8 @@ impl Subproblem {
         }
         // the objective's scale does not move its minimum: its largest
         // coefficient 1, for the solver's relative tolerances
-        let largest = (q.iter().chain(p_diag.iter().map(|(_, v)| v)))
-            .fold(0.0f64, |a, v| a.max(v.abs()));
+        let largest =
+            (q.iter().chain(p_diag.iter().map(|(_, v)| v))).fold(0.0f64, |a, v| a.max(v.abs()));
         if largest > 0.0 && largest.is_finite() {
             q.iter_mut().for_each(|v| *v /= largest);
             p_diag.iter_mut().for_each(|(_, v)| *v /= largest);

@@ -13,7 +13,8 @@
 //! steering rule: a limit whose linearisation cannot be met within the
 //! region does not drown the objective). The step of each iteration is
 //! evaluated with its models, which the next iteration's subproblem needs:
-//! one evaluation per iteration, accepted or not. Subproblems that need no
+//! one evaluation per iteration, accepted or not (with exact gradients one
+//! differentiated revolution, whose records also give every figure). Subproblems that need no
 //! evaluation (a region shrunk after a solve that missed the model's
 //! minimum) are not iterations.
 
