@@ -131,6 +131,12 @@ pub trait GradientSource: Sync {
     }
 }
 
+/// A revolution's figures and the models of some of them.
+type FiguresAndModels = (Vec<Figure>, Vec<FigureModel>);
+
+/// The difference weights of one variable: (point, weight) pairs.
+type Weights = Vec<(usize, f64)>;
+
 /// The figures of every kind of the revolution of `params`, with the models
 /// of the values alone (no Jacobians) of `used`, calling `progress` when done.
 fn run_with_models(
@@ -433,7 +439,7 @@ impl GradientSource for CentralDifferences {
         progress: &(dyn Fn() + Sync),
     ) -> Result<ModelEvaluation, ExpanderError> {
         let (points, weights) = self.stencil(design, x);
-        let runs: Vec<Result<(Vec<Figure>, Vec<FigureModel>), ExpanderError>> = points
+        let runs: Vec<Result<FiguresAndModels, ExpanderError>> = points
             .par_iter()
             .map(|p| run_with_models(&design.params(p)?, used, progress))
             .collect();
@@ -456,7 +462,7 @@ impl CentralDifferences {
     /// The stencil's points (the first is `x`) and, per variable, the
     /// difference weights of its points: d f / d x_j = sum_p w_p (f_p -
     /// f_0).
-    fn stencil(&self, design: &Design, x: &[f64]) -> (Vec<Vec<f64>>, Vec<Vec<(usize, f64)>>) {
+    fn stencil(&self, design: &Design, x: &[f64]) -> (Vec<Vec<f64>>, Vec<Weights>) {
         let mut points = vec![x.to_vec()];
         let mut weights = Vec::new();
         for (j, (&(lo, hi), &xj)) in design.bounds.iter().zip(x).enumerate() {

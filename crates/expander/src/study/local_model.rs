@@ -95,11 +95,6 @@ impl Piece {
             .collect()
     }
 
-    /// The Frobenius norm of J: |J dx| <= it times |dx|.
-    pub fn jacobian_size(&self) -> f64 {
-        self.jacobian.iter().map(|v| v * v).sum::<f64>().sqrt()
-    }
-
     fn is_finite(&self) -> bool {
         self.value
             .iter()

@@ -22,6 +22,10 @@ use crate::study::local_model::{FigureModel, Piece};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 
+/// A row of the constraints: its (column, coefficient) entries and its
+/// right-hand side.
+type Row = (Vec<(usize, f64)>, f64);
+
 /// How a figure enters the subproblem.
 enum Shape {
     /// The largest of convex pieces (lengths, signed values): t >= each.
@@ -282,8 +286,8 @@ impl Subproblem {
         let mut q = vec![0.0; cols];
         let mut p_diag: Vec<(usize, f64)> = Vec::new();
         // rows: the linear inequalities (a x <= b), then each cone
-        let mut linear: Vec<(Vec<(usize, f64)>, f64)> = Vec::new();
-        let mut cones: Vec<Vec<(Vec<(usize, f64)>, f64)>> = Vec::new();
+        let mut linear: Vec<Row> = Vec::new();
+        let mut cones: Vec<Vec<Row>> = Vec::new();
         // d(value)/d(delta_j) of a row of J (in x)
         let jd = |row: &[f64], j: usize| row[j] * self.ranges[j] * radius;
         // the most a piece's vector moves within the region
@@ -295,7 +299,7 @@ impl Subproblem {
                 * (n as f64).sqrt()
         };
         // the rows of a piece's (v + J dx) / s
-        let piece_rows = |p: &Piece, s: f64, negate: bool| -> Vec<(Vec<(usize, f64)>, f64)> {
+        let piece_rows = |p: &Piece, s: f64, negate: bool| -> Vec<Row> {
             let sign = if negate { -1.0 } else { 1.0 };
             (0..p.value.len())
                 .map(|i| {
@@ -344,8 +348,8 @@ impl Subproblem {
                     }
                 }
                 (Shape::Linear { gradient, .. }, _) => {
-                    for j in 0..n {
-                        q[j] += t.weight * jd(gradient, j);
+                    for (j, qj) in q.iter_mut().enumerate().take(n) {
+                        *qj += t.weight * jd(gradient, j);
                     }
                 }
                 _ => {}

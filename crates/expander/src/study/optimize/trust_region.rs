@@ -148,7 +148,7 @@ pub(super) fn minimize(
             // d = 0 is feasible: the solver missed the model's minimum
             // (round-off at large penalties or a cone's tip); a smaller
             // region is better conditioned
-            radius = 0.25 * radius;
+            radius *= 0.25;
             if radius <= settings.step_tolerance {
                 termination = format!(
                     "converged: the trust region is below {} of every range",
