@@ -113,7 +113,8 @@ pub fn inverse_dynamics<'a>(
     factorize_for_inverse_dynamics(model, state, ws, options)?;
     inverse_dynamics_factorized(model, state, ws)?;
     super::rank::compute_null_vectors(model, ws);
-    Ok(Solution::new(model, state, ws, None))
+    let solve = ws.kkt.solved();
+    Ok(Solution::of_solve(model, state, ws, None, solve))
 }
 
 /// [`inverse_dynamics`] when the workspace is known to be factorised at
@@ -159,5 +160,7 @@ pub(crate) fn inverse_dynamics_factorized(
         });
     }
     ws.kkt.set_solved(Some(motion_fingerprint(state)));
+    // The evaluation above, at this state, is the workspace's last.
+    ws.rows.mark_kin_of_solve();
     Ok(())
 }

@@ -61,6 +61,8 @@ pub struct Solved<'a> {
     ws: &'a mut Workspace,
     assembly: &'a AssemblyReport,
     index: usize,
+    /// The workspace's solve stamp of this time (see [`Solution::of_solve`]).
+    solve: Option<(u64, u64)>,
 }
 
 impl Solved<'_> {
@@ -83,7 +85,13 @@ impl Solved<'_> {
     /// The solution: reactions, efforts, relative motion (its
     /// [`Solution::assembly`] is this time's).
     pub fn solution(&self) -> Solution<'_> {
-        Solution::new(self.model, self.state, self.ws, Some(self.assembly.clone()))
+        Solution::of_solve(
+            self.model,
+            self.state,
+            self.ws,
+            Some(self.assembly.clone()),
+            self.solve,
+        )
     }
     /// The model, the state and its workspace, for an analysis that uses
     /// the workspace's factorisation of this state. What it leaves in the
@@ -162,12 +170,14 @@ pub fn inverse_dynamics_over_time_with_progress<T: OutputTimes + ?Sized>(
         };
         report.iterations += assembly.iterations;
         report.solved += 1;
+        let solve = ws.kkt.solved();
         on_output(&mut Solved {
             model,
             state,
             ws,
             assembly: &assembly,
             index: k,
+            solve,
         })?;
     }
     Ok(report)

@@ -12,7 +12,7 @@ use super::evaluate::{frame_buffer, frames_at};
 use super::relative::RelativeMotion;
 use crate::error::{MultibodyError, Result};
 use crate::ids::{BodyId, JointId};
-use crate::kinematics::MarkerKin;
+use crate::kinematics::{BodyKin, MarkerKin};
 use crate::math::{Mat3, Vec3};
 use crate::model::{ConstraintBlock, Model};
 use crate::state::State;
@@ -172,20 +172,27 @@ pub struct JointOutputs {
 
 /// [`JointOutputs`] of `joint` after an inverse-dynamics solve: the same
 /// numbers as [`joint_reaction`] in the world frame, [`relative_motion`]
-/// and the second marker's z axis, each computed alone.
+/// and the second marker's z axis, each computed alone. `kin`: the bodies'
+/// kinematics at `state` if the caller has them (the solve's evaluation),
+/// else they are computed from the state.
+///
+/// Without dependent equations (every component unique) only the frames
+/// the outputs read are computed, each as the evaluation computes it, and
+/// the arithmetic of [`reaction_with`] and [`relative_motion_in`] is
+/// repeated operation for operation, so that the numbers are the same to
+/// the bit (`tests/joint_outputs.rs` compares them).
 ///
 /// [`relative_motion`]: super::relative::relative_motion
 pub(crate) fn joint_outputs(
     model: &Model,
     state: &State,
     ws: &Workspace,
+    kin: Option<&[BodyKin<f64>]>,
     joint: JointId,
 ) -> Result<JointOutputs> {
     let block = block_of(model, joint)?;
-    let geometry = BlockGeometry::new(model, state, block);
-    let reaction = reaction_with(model, state, ws, block, &geometry, Frame::World)?;
-    let motion = super::relative::relative_motion_in(model, state, block, &geometry.frames)?;
-    if model.block_markers(block).len() < 2 {
+    let markers = model.block_markers(block);
+    if markers.len() < 2 {
         return Err(MultibodyError::InvalidParameter {
             element: "joint",
             name: model.joint(joint)?.name.clone(),
@@ -193,10 +200,91 @@ pub(crate) fn joint_outputs(
             problem: "has no second marker, whose axis the outputs report".into(),
         });
     }
+    if !ws.rows.null_vectors().is_empty() {
+        let geometry = BlockGeometry::new(model, state, block);
+        let reaction = reaction_with(model, state, ws, block, &geometry, Frame::World)?;
+        let motion = super::relative::relative_motion_in(model, state, block, &geometry.frames)?;
+        return Ok(JointOutputs {
+            reaction,
+            motion,
+            axis_j_w: geometry.frames[1].z_w(),
+        });
+    }
+    let body_kin = |body: BodyId| match body.moving() {
+        None => BodyKin::GROUND,
+        Some(k) => kin.map_or_else(|| state.kin(k), |kin| kin[k]),
+    };
+    let marker = |k: usize| &model.markers()[markers[k].index()];
+    // The second marker's whole frame (its axis is an output); of the
+    // others only the origins the reaction is reported at.
+    let m1 = marker(1);
+    let frame1 = MarkerKin::new(body_kin(m1.body), &m1.position_b, &m1.rot_bm_matrix);
+    let origin = |k: usize| {
+        if k == 1 {
+            frame1.point_w
+        } else {
+            let m = marker(k);
+            MarkerKin::origin_only(body_kin(m.body), &m.position_b).point_w
+        }
+    };
+    let bodies = model.block_bodies(block);
+    let lambda = &ws.rows.lambda()[block.first_row..block.first_row + block.rows];
+    let report = |t: usize| match model.report_marker(block, t) {
+        Some(k) => origin(k),
+        None => state.position_w(bodies[t]).unwrap_or_default(),
+    };
+    let point_i = report(0);
+    let (fi, ti) = generalised_force(ws, block, 0, lambda);
+    let ki = body_kin(bodies[0]);
+    let ti = ti - (point_i - ki.position_w).cross(&fi);
+    let (fj, tj, point_j) = if bodies.len() > 1 {
+        let (f, tq) = generalised_force(ws, block, 1, lambda);
+        let p = report(1);
+        let x = state.position_w(bodies[1]).unwrap_or_default();
+        (f, tq - (p - x).cross(&f), p)
+    } else {
+        (Vec3::zeros(), Vec3::zeros(), point_i)
+    };
+    let to_frame = Mat3::identity();
+    let reaction = JointReaction {
+        force_on_i: to_frame * fi,
+        torque_on_i: to_frame * ti,
+        force_on_j: to_frame * fj,
+        torque_on_j: to_frame * tj,
+        point_i_w: point_i,
+        point_j_w: point_j,
+        frame: Frame::World,
+        unique: true,
+        force_unique: [true; 3],
+        torque_unique: [true; 3],
+    };
+    // Body i's motion relative to body j at the reaction's point.
+    let other = bodies.get(1).copied().unwrap_or(BodyId::GROUND);
+    let kj = body_kin(other);
+    let vi = ki.point_velocity_w(&(point_i - ki.position_w));
+    let vj = kj.point_velocity_w(&(point_i - kj.position_w));
+    let w = ki.omega_w - kj.omega_w;
+    let first_on_other = markers
+        .iter()
+        .position(|m| model.markers()[m.index()].body == other);
+    let z = match first_on_other {
+        None => Vec3::z(),
+        Some(1) => frame1.z_w(),
+        Some(k) => {
+            let m = marker(k);
+            MarkerKin::new(body_kin(m.body), &m.position_b, &m.rot_bm_matrix).z_w()
+        }
+    };
+    let motion = RelativeMotion {
+        velocity_w: vi - vj,
+        angular_velocity_w: w,
+        axial_speed: z.dot(&(vi - vj)),
+        axial_rate: z.dot(&w),
+    };
     Ok(JointOutputs {
         reaction,
         motion,
-        axis_j_w: geometry.frames[1].z_w(),
+        axis_j_w: frame1.z_w(),
     })
 }
 

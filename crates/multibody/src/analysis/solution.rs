@@ -11,6 +11,7 @@ use super::relative::{self, RelativeMotion};
 use super::AssemblyReport;
 use crate::error::{MultibodyError, Result};
 use crate::ids::{DriverId, JointId, ModelTag};
+use crate::kinematics::BodyKin;
 use crate::model::Model;
 use crate::state::State;
 use crate::workspace::Workspace;
@@ -30,6 +31,9 @@ pub struct Solution<'a> {
     state: &'a State,
     ws: &'a Workspace,
     assembly: Option<AssemblyReport>,
+    /// The bodies' kinematics at `state`, when the workspace still holds
+    /// them from the solve (else outputs compute them from the state).
+    kin: Option<&'a [BodyKin<f64>]>,
 }
 
 impl<'a> Solution<'a> {
@@ -44,6 +48,26 @@ impl<'a> Solution<'a> {
             state,
             ws,
             assembly,
+            kin: None,
+        }
+    }
+
+    /// The solution of `state` when the workspace's solve stamp
+    /// (`Workspace`'s `kkt.solved()`) was `solve` right after solving at
+    /// it: while the stamp is unchanged (no evaluation or solve since) and
+    /// the bodies' kinematics were not updated, the outputs read the
+    /// kinematics the solve evaluated instead of computing them again.
+    pub(crate) fn of_solve(
+        model: &'a Model,
+        state: &'a State,
+        ws: &'a Workspace,
+        assembly: Option<AssemblyReport>,
+        solve: Option<(u64, u64)>,
+    ) -> Self {
+        let current = solve.is_some() && ws.kkt.solved() == solve;
+        Solution {
+            kin: ws.rows.kin_of_solve().filter(|_| current),
+            ..Self::new(model, state, ws, assembly)
         }
     }
 
@@ -97,7 +121,7 @@ impl<'a> Solution<'a> {
                         .into(),
                 ))
             }
-            Some(_) => Ok(Solution::new(model, state, ws, None)),
+            Some(_) => Ok(Solution::of_solve(model, state, ws, None, ws.kkt.solved())),
         }
     }
 
@@ -140,7 +164,7 @@ impl<'a> Solution<'a> {
                     "the state has changed since this solution (poses, velocities or time)".into(),
                 ))
             }
-            Some(_) => Ok(Solution::new(model, state, ws, None)),
+            Some(_) => Ok(Solution::of_solve(model, state, ws, None, ws.kkt.solved())),
         }
     }
 
@@ -156,7 +180,7 @@ impl<'a> Solution<'a> {
     /// [`Solution::relative_motion`] and the marker's axis, for a third of
     /// the work.
     pub fn joint_outputs(&self, joint: JointId) -> Result<JointOutputs> {
-        reaction::joint_outputs(self.model, self.state, self.ws, joint)
+        reaction::joint_outputs(self.model, self.state, self.ws, self.kin, joint)
     }
 
     /// The wrench that `joint` applies on each of its bodies (world), at its

@@ -13,6 +13,10 @@ use crate::model::Model;
 #[derive(Debug)]
 pub(crate) struct Rows {
     kin: Vec<BodyKin<f64>>,
+    /// Whether `kin` is still that of the state of the last successful
+    /// inverse-dynamics solve (which evaluated it there), so that outputs
+    /// read from the solution need not compute it again.
+    kin_of_solve: bool,
     /// Residuals, velocity and acceleration right-hand sides, per equation.
     phi: Vec<f64>,
     vel_rhs: Vec<f64>,
@@ -45,7 +49,7 @@ pub(crate) struct Rows {
 /// The rows' buffers borrowed side by side, for the evaluation that writes
 /// them all at once.
 pub(crate) struct RowsMut<'a> {
-    pub kin: &'a mut [BodyKin<f64>],
+    pub kin: &'a [BodyKin<f64>],
     pub phi: &'a mut [f64],
     pub vel_rhs: &'a mut [f64],
     pub gamma: &'a mut [f64],
@@ -84,6 +88,7 @@ impl Rows {
         }
         Rows {
             kin: vec![BodyKin::GROUND; nb],
+            kin_of_solve: false,
             phi: vec![0.0; m],
             vel_rhs: vec![0.0; m],
             gamma: vec![0.0; m],
@@ -110,7 +115,7 @@ impl Rows {
     #[inline]
     pub(crate) fn split_mut(&mut self) -> RowsMut<'_> {
         RowsMut {
-            kin: &mut self.kin,
+            kin: &self.kin,
             phi: &mut self.phi,
             vel_rhs: &mut self.vel_rhs,
             gamma: &mut self.gamma,
@@ -146,7 +151,21 @@ impl Rows {
     /// The bodies' world kinematics, to update from a state.
     #[inline]
     pub(crate) fn kin_mut(&mut self) -> &mut [BodyKin<f64>] {
+        self.kin_of_solve = false;
         &mut self.kin
+    }
+
+    /// Records that the kinematics are those of the state just solved.
+    #[inline]
+    pub(crate) fn mark_kin_of_solve(&mut self) {
+        self.kin_of_solve = true;
+    }
+
+    /// The bodies' kinematics if they are still those of the last
+    /// successful inverse-dynamics solve's state.
+    #[inline]
+    pub(crate) fn kin_of_solve(&self) -> Option<&[BodyKin<f64>]> {
+        self.kin_of_solve.then_some(&self.kin[..])
     }
 
     /// The multipliers, to store a solve's.
