@@ -745,6 +745,17 @@ impl ModelBuilder {
             parameter_values.extend(c.parameters().into_iter().map(|(_, v)| v));
             let own = c.memory_len();
             let coords = c.coordinates().len();
+            // Where each body's reaction is reported: the constraint's own
+            // marker, else the first of the block's markers on the body.
+            let mut report_markers = [None; MAX_CONSTRAINT_BODIES];
+            for (t, slot) in report_markers.iter_mut().enumerate() {
+                *slot = c.reaction_marker(t).or_else(|| {
+                    let body = *c.bodies().get(t)?;
+                    c.markers()
+                        .iter()
+                        .position(|m| self.markers[m.index()].body == body)
+                });
+            }
             blocks.push(ConstraintBlock {
                 owner,
                 constraint: Arc::clone(c),
@@ -757,6 +768,7 @@ impl ModelBuilder {
                 params: p0..parameter_values.len(),
                 memory: memory..memory + own,
                 coordinate_memory: memory + own..memory + own + AngleTrack::LEN * coords,
+                report_markers,
             });
             row += rows;
             jac += rows * nb;

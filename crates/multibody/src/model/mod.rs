@@ -61,6 +61,10 @@ pub struct ConstraintBlock {
     /// One [`crate::math::AngleTrack`] per coordinate (its unwrapped value,
     /// rate and time), in the state's memory.
     pub coordinate_memory: Range<usize>,
+    /// Per body of the block, [`Model::report_marker`]: found once when the
+    /// model is built, as it depends on the model alone (outputs read it
+    /// for every joint at every step).
+    pub report_markers: [Option<usize>; MAX_CONSTRAINT_BODIES],
 }
 
 /// A joint of the model.
@@ -294,12 +298,7 @@ impl Model {
     /// reaction on the block's body `t` is reported, if any (else the
     /// body's centre of mass).
     pub fn report_marker(&self, block: &ConstraintBlock, t: usize) -> Option<usize> {
-        block.constraint.reaction_marker(t).or_else(|| {
-            let body = self.block_bodies(block)[t];
-            self.block_markers(block)
-                .iter()
-                .position(|m| self.markers[m.index()].body == body)
-        })
+        block.report_markers.get(t).copied().flatten()
     }
     /// The values of every force law's parameters, force by force.
     pub fn force_parameter_values(&self) -> &[f64] {
