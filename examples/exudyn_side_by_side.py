@@ -46,7 +46,12 @@ import tempfile
 import time
 import tomllib
 
-import numpy as np
+try:
+    import numpy as np
+    import exudyn as exu
+except ImportError as missing:
+    np = exu = None
+    MISSING = missing.name
 
 # Largest difference of a compared reaction, relative to that joint's peak
 # force over the revolution, from Exudyn's step STARTUP on. Exudyn integrates
@@ -225,11 +230,9 @@ def main():
     a = ap.parse_args()
     if a.rpm <= 0 or a.steps < 2 * STARTUP or a.repeats < 1 or a.rounds < 1:
         fail(f"--rpm must be positive, --steps at least {2 * STARTUP}, --repeats and --rounds at least 1")
-    try:
-        import exudyn as exu
-    except ImportError:
-        print("skipped: Exudyn is not installed (examples/exudyn_side_by_side.sh installs "
-              "exudyn==1.13.6 into a virtual environment)")
+    if exu is None:
+        print(f"skipped: {MISSING} is not installed (examples/exudyn_side_by_side.sh installs "
+              "exudyn==1.13.6 and numpy into a virtual environment)")
         return 0
     side = [os.path.join(a.target, "examples", "side_by_side"), repr(a.rpm), str(a.steps), str(a.repeats)]
     ours = json.loads(run(side))
