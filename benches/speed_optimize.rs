@@ -16,7 +16,7 @@ fn bench(c: &mut Criterion) {
     for gradients in [study::Gradients::Exact, study::Gradients::Differences] {
         let o = study::optimise(&problem, gradients);
         println!(
-            "counterweight, {gradients:?} gradients: {} iterations, {} revolutions, objective {:.6} -> {:.6} N m",
+            "counterweight, {gradients:?} gradients: {} iterations, {} revolutions, objective {:.6e} -> {:.3e} N m",
             o.history.len().saturating_sub(1),
             o.revolutions,
             o.objective_start,

@@ -143,7 +143,7 @@ fn run() -> Result<(), String> {
     let n = cases.len() as f64;
     let sum: f64 = total.iter().sum();
     println!(
-        "{} cases of the 900 (every {stride}-th), one thread, processor time per case ({:.1} s wall in all):",
+        "{} cases of the 900 (one in {stride}), one thread, processor time per case ({:.1} s wall in all):",
         cases.len(),
         started.elapsed().as_secs_f64()
     );
