@@ -34,7 +34,7 @@ fn thread_time() -> Option<f64> {
     };
     // SAFETY: `t` is a valid timespec for the call to write.
     let ok = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) } == 0;
-    ok.then(|| t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9)
+    ok.then_some(t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9)
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
