@@ -17,10 +17,11 @@ coordinate constraint on the z angle of an Rxyz node, rate omega),
 Euler-parameter nodes for the other bodies, the EigenSparse linear solver
 (EigenDense, `--solver`, took 1.3-1.5x as long when this was written), its
 generalized-alpha at 360 steps a revolution. The cylinders are generic
-joints free along z (its prismatic joint took as long). Both times include each code's
-set-up of the revolution (ours: model build, pattern, order, symbolic
-analysis, assembly; Exudyn's: Assemble) and record reactions every step
-(ours every joint's, Exudyn's the four compared).
+joints free along z (its prismatic joint took as long). Both times include
+each code's set-up of the revolution (ours: model build, pattern, order,
+symbolic analysis, assembly; Exudyn's: Assemble) and record reactions every
+step (ours every joint's, Exudyn's the four compared). The times are the
+thread's processor time, which the machine's other load changes least.
 
 The gear. Our gear is the no-slip condition at the pitch point C (its
 multiplier the tooth force at C); here the plate's spin is held by the
@@ -67,13 +68,9 @@ except ImportError as missing:
 TOLERANCE = 2e-3
 STARTUP = 10
 
-COMPARED = {
-    # our joint: (Exudyn joint key)
-    "rod1_plate_ball": "rod1_plate_ball",
-    "rod3_plate_ball": "rod3_plate_ball",
-    "rod1_piston_ball": "rod1_piston_ball",
-    "piston1_cylinder": "piston1_cylinder",
-}
+# The joints compared (the same names in the model file and in Exudyn's
+# system here).
+COMPARED = ("rod1_plate_ball", "rod3_plate_ball", "rod1_piston_ball", "piston1_cylinder")
 
 
 def fail(message):
@@ -186,7 +183,7 @@ def build(exu, machine, omega, steps):
     m_e3 = mbs.AddMarker(exu.itemInterface.MarkerNodeCoordinate(nodeNumber=node["plate"], coordinate=6))
     mbs.AddObject(exu.itemInterface.CoordinateConstraint(markerNumbers=[m_fixed, m_e3]))
     sensors = {}
-    for name in COMPARED.values():
+    for name in COMPARED:
         kind = machine.joints[name]["type"]
         # A prismatic joint gives its force in its own frame only: marker
         # 0's joint frame on body i, which the joint keeps from turning
@@ -274,16 +271,16 @@ def main():
     print(f"ratio Exudyn / ours in processor time: {min(ratios):.2f}x to {max(ratios):.2f}x over "
           f"{a.rounds} rounds (median {statistics.median(ratios):.2f}x)")
     worst = 0.0
-    for ours_name, theirs in COMPARED.items():
-        f_ours = np.array(ours["joints"][ours_name]["force_on_i_w_n"])
-        f_theirs = data[theirs][: len(f_ours)]
+    for name in COMPARED:
+        f_ours = np.array(ours["joints"][name]["force_on_i_w_n"])
+        f_theirs = data[name][: len(f_ours)]
         # Both are the force ON the joint's first body BY its second.
         diff = np.linalg.norm(f_ours - f_theirs, axis=1)
         peak = np.linalg.norm(f_ours, axis=1).max()
         settled = diff[STARTUP:].max() / peak
         start = diff[:STARTUP].max() / peak
         worst = max(worst, settled)
-        print(f"  {ours_name}: peak {peak:.3f} N, largest difference from step {STARTUP} on "
+        print(f"  {name}: peak {peak:.3f} N, largest difference from step {STARTUP} on "
               f"{diff[STARTUP:].max():.3e} N ({settled:.2e} of the peak; {start:.2e} in Exudyn's "
               f"first {STARTUP} steps)")
     if worst > TOLERANCE:
