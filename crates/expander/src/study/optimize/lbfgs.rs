@@ -7,7 +7,8 @@
 //! method, the default).
 
 use super::{
-    figure_value, to_u, to_x, HistoryRow, Method, OptimizeError, Outcome, Problem, Settings,
+    failure_message, figure_value, to_u, to_x, HistoryRow, Method, OptimizeError, Outcome, Problem,
+    Settings,
 };
 use crate::error::short_number;
 use crate::study::gradient::{Design, Evaluation, GradientSource};
@@ -317,20 +318,7 @@ pub(super) fn minimize(
         let m = memo.lock().map_err(poisoned)?;
         (m.revolutions, m.failure.clone())
     };
-    let failure = failure.map(|(x, message)| {
-        let x: Vec<String> = (problem.variables.iter().zip(&x))
-            .map(|(v, &xi)| format!("{} = {}", v.path, short_number(xi, 8)))
-            .collect();
-        OptimizeError::ModelFailed {
-            x: x.join(", "),
-            message,
-        }
-        .to_string()
-    });
-    let failure = failure.or_else(|| {
-        (!objective.is_finite())
-            .then(|| format!("the objective at the best point is {objective}, not a number"))
-    });
+    let failure = failure_message(problem, failure, objective);
     Ok(Outcome {
         params,
         start,

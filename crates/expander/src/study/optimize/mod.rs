@@ -297,6 +297,30 @@ pub struct Outcome {
 }
 
 /// The value of the figure `name` among `figures`, or the error naming the nearest.
+/// What stopped a run short of a valid optimum, as the outcome states
+/// it: the model's failure at a point the method asked for (the point
+/// named by its paths), or an objective that is not a number.
+pub(crate) fn failure_message(
+    problem: &Problem,
+    failure: Option<(Vec<f64>, String)>,
+    objective: f64,
+) -> Option<String> {
+    let failure = failure.map(|(x, message)| {
+        let x: Vec<String> = (problem.variables.iter().zip(&x))
+            .map(|(v, &xi)| format!("{} = {}", v.path, short_number(xi, 8)))
+            .collect();
+        OptimizeError::ModelFailed {
+            x: x.join(", "),
+            message,
+        }
+        .to_string()
+    });
+    failure.or_else(|| {
+        (!objective.is_finite())
+            .then(|| format!("the objective at the best point is {objective}, not a number"))
+    })
+}
+
 pub fn figure_value(figures: &[Figure], name: &str) -> Result<f64, OptimizeError> {
     figures
         .iter()
