@@ -11,6 +11,9 @@ use multibody::analysis::{
 use multibody::{SolverStats, State, Vec3, Workspace};
 use std::path::PathBuf;
 
+#[path = "support/iftomm.rs"]
+mod iftomm;
+
 /// The text of the benchmark file `name` (`examples/benchmarks/`).
 fn benchmark_text(name: &str) -> String {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -166,32 +169,13 @@ fn a04_bricard_with_six_revolutes_matches_its_non_redundant_twin() {
     }
 }
 
-/// The A02 N-four-bar in its minimal coordinate: the bars' common angle
-/// theta from the vertical (B0 at (sin theta, cos theta) m), with
-/// ((N + 1) / 3 + N) theta'' = g ((N + 1) / 2 + N) sin theta from the
-/// bars' rotation about their pivots (m L^2 / 3 each) and the couplers'
-/// translation at the bars' tip speed; theta = 0, theta' = 1 rad/s at the
-/// start. Classical Runge-Kutta at 1e-5 s (error below 1e-12 m here).
+/// B0 from the A02 minimal coordinate (`support/iftomm.rs`, shared with
+/// the work-precision example), as points in the plane z = 0.
 fn a02_reference(n: usize, times: &[f64]) -> Vec<Vec3> {
-    let n = n as f64;
-    let k = 9.81 * ((n + 1.0) / 2.0 + n) / ((n + 1.0) / 3.0 + n);
-    let f = |th: f64, om: f64| (om, k * th.sin());
-    let (mut t, mut th, mut om) = (0.0, 0.0_f64, 1.0);
-    let mut out = Vec::new();
-    for &t_out in times {
-        while t_out - t > 1e-12 {
-            let h = (t_out - t).min(1e-5);
-            let (k1t, k1o) = f(th, om);
-            let (k2t, k2o) = f(th + 0.5 * h * k1t, om + 0.5 * h * k1o);
-            let (k3t, k3o) = f(th + 0.5 * h * k2t, om + 0.5 * h * k2o);
-            let (k4t, k4o) = f(th + h * k3t, om + h * k3o);
-            th += h / 6.0 * (k1t + 2.0 * k2t + 2.0 * k3t + k4t);
-            om += h / 6.0 * (k1o + 2.0 * k2o + 2.0 * k3o + k4o);
-            t += h;
-        }
-        out.push(Vec3::new(th.sin(), th.cos(), 0.0));
-    }
-    out
+    iftomm::a02_reference(n, times)
+        .into_iter()
+        .map(|[x, y]| Vec3::new(x, y, 0.0))
+        .collect()
 }
 
 /// A02 with N = 2, with revolutes (6 redundant equations) and with planar

@@ -1,4 +1,4 @@
-//! References of the IFToMM benchmarks A01, A03 and A05 of
+//! References of the IFToMM benchmarks A01, A02, A03 and A05 of
 //! `examples/benchmarks/`, computed independently of the solver, and the
 //! error of a run's benchmark quantity against them: shared by their tests
 //! and the work-precision example (which includes this file by path).
