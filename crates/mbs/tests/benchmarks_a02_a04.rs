@@ -263,3 +263,59 @@ fn a02_forty_four_bars_cost_per_step_within_twice_the_non_redundant_model() {
         "rank tests: {redundant:?} against {planar:?}"
     );
 }
+
+/// A04 under generalized-alpha at the work-precision table's settings
+/// (defaults otherwise: spectral radius 0.8, modified Newton): fixed steps
+/// of 1e-2 and 1e-3 s, error control at rtol 1e-4, against the same
+/// reference as above (the non-redundant twin, Dormand-Prince 1e-11),
+/// over the table's 1 001 rows. At 1e-2 s the steps used to fail at
+/// t = 6.24 s ("the Newton iterations did not converge"): the row dropped
+/// since the start (`pin_2[4]`) takes a vanishing part in the dependency
+/// there, the smallest pivot of the rows kept falls from 3e-3 to 4e-13,
+/// and the rows re-decided at that output then met a factorisation made
+/// with the old ones and, in the geometric stiffness, the old multiplier
+/// of the row newly dropped. With 21 rows no output falls near the
+/// change: the failed step itself re-decides the rows and is retried.
+/// The method is second order: the 1e-2 s error must be 100x the 1e-3 s
+/// one within a factor of 4 (order 1.4 to 2.6), and the 1e-3 s error
+/// below 1e-4 m as in the test above.
+#[test]
+fn a04_bricard_with_six_revolutes_under_generalized_alpha_at_the_tables_settings() {
+    let text = benchmark_text("a04_bricard.toml");
+    let twin = text.replace(
+        "type = \"revolute\"\nname = \"pin_top\"",
+        "type = \"cylindrical\"\nname = \"pin_top\"",
+    );
+    assert_ne!(twin, text, "the twin's joint was not found");
+    let p3 = Vec3::new(0.0, 0.0, 0.5);
+    let mut errors = Vec::new();
+    for rows in [1000, 20] {
+        let times = grid(10.0, rows);
+        let reference = run(&twin, dormand_prince(1e-11), &times, "rod_3", p3).unwrap();
+        for (what, integrator, tolerance) in [
+            ("1e-2 s", Integrator::generalized_alpha(1e-2), 4e-3),
+            ("1e-3 s", Integrator::generalized_alpha(1e-3), 1e-4),
+            (
+                "error control 1e-4",
+                Integrator::generalized_alpha_adaptive(1e-4, 1e-3),
+                1e-2,
+            ),
+        ] {
+            let what = format!("generalized-alpha {what}, {} rows", rows + 1);
+            let got = run(&text, integrator, &times, "rod_3", p3)
+                .unwrap_or_else(|e| panic!("{what}: {e}"));
+            let error = largest_distance(&got.points, &reference.points);
+            println!(
+                "{what}: P3 within {error:.2e} m, {} steps, {} re-decisions, energy drift {:.2e} J",
+                got.steps, got.stats.redecisions, got.drift
+            );
+            assert!(error < tolerance, "{what}: P3 off by {error} m");
+            errors.push(error);
+        }
+    }
+    let ratio = errors[0] / errors[1];
+    assert!(
+        (25.0..=400.0).contains(&ratio),
+        "the 1e-2 s error is {ratio} times the 1e-3 s one, not about 100"
+    );
+}

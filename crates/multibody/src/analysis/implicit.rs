@@ -230,8 +230,11 @@ struct GeneralizedAlpha {
     values: Vec<f64>,
     solver: IterationSolver,
     tangents: Tangents,
-    /// The step the current factorisation was made for.
+    /// The step the current factorisation was made for, and the count of
+    /// re-decisions of the dropped rows then (a factorisation belongs to
+    /// its active rows).
     factored_step: Option<f64>,
+    factored_redecisions: usize,
     iterations: usize,
     factorizations: usize,
     solves: usize,
@@ -289,6 +292,7 @@ impl GeneralizedAlpha {
             solver,
             tangents,
             factored_step: None,
+            factored_redecisions: 0,
             iterations: 0,
             factorizations: 0,
             solves: 0,
@@ -439,13 +443,22 @@ impl GeneralizedAlpha {
     ) -> std::result::Result<(), NotConverged> {
         let c = self.c;
         self.predict(h, t1);
+        // A row dropped since the last step keeps no multiplier: its stale
+        // one would still enter the geometric stiffness.
+        for (l, &on) in self.lambda.iter_mut().zip(ws.rows.row_active()) {
+            if !on {
+                *l = 0.0;
+            }
+        }
         let beta_prime = (1.0 - c.alpha_m) / ((1.0 - c.alpha_f) * c.beta * h * h);
         let gamma_prime = c.gamma / (c.beta * h);
         let (c_q, c_v) = (1.0 / beta_prime, gamma_prime / beta_prime);
         let n = 6 * self.x0.len();
         if self.newton == NewtonMethod::Modified {
             if let Some(h_f) = self.factored_step {
-                if !(h / h_f <= STEP_RATIO_KEPT && h_f / h <= STEP_RATIO_KEPT) {
+                if !(h / h_f <= STEP_RATIO_KEPT && h_f / h <= STEP_RATIO_KEPT)
+                    || ws.kkt.stats().redecisions != self.factored_redecisions
+                {
                     self.factored_step = None;
                 }
             }
@@ -481,6 +494,7 @@ impl GeneralizedAlpha {
             };
             if refresh {
                 self.factorize(model, ws, c_q, c_v)?;
+                self.factored_redecisions = ws.kkt.stats().redecisions;
                 self.factored_step = Some(h);
                 with_this_matrix = 0;
             }
@@ -767,6 +781,8 @@ pub(crate) fn simulate_implicit(
     check_output_times(output_times, ga.t0)?;
     let t_end = output_times.last_time().unwrap_or(ga.t0);
     let (t_start, mut fixed_steps) = (ga.t0, 0usize);
+    // The start of the step whose failure last re-decided the dropped rows.
+    let mut redecided_at: Option<f64> = None;
     // Interpolated outputs are solved in their own workspace.
     let mut out_state = state.clone();
     let mut out_ws: Option<Workspace> = None;
@@ -815,6 +831,26 @@ pub(crate) fn simulate_implicit(
                 if ga.factored_step != Some(h_try) {
                     ga.factored_step = None;
                     ga.restore();
+                    report.rejected += 1;
+                    continue;
+                }
+            }
+            if redecided_at != Some(ga.t0) && !ws.rows.dependent().is_empty() {
+                // The dropped rows chosen earlier may leave the others nearly
+                // dependent over this step (the dependency moving to other
+                // rows): choose them again for conditioning, once per step.
+                redecided_at = Some(ga.t0);
+                ga.restore();
+                let redecided = super::rank::redecide_for_conditioning(model, &ga.work, ws)
+                    .map_err(|e| {
+                        integration_error(
+                            &ga.work,
+                            h_try,
+                            format!("re-deciding the dropped rows: {e}"),
+                        )
+                    })?;
+                if redecided {
+                    ga.factored_step = None;
                     report.rejected += 1;
                     continue;
                 }

@@ -14,11 +14,11 @@
 //! equations are independent, it is repeated without regularisation and the
 //! solves are refined in extended precision ([`crate::kkt::refine`]).
 
-use super::evaluate::{evaluate_rows, fill_matrix, fingerprint, Metric};
+use super::evaluate::{evaluate_rows, fill_matrix, fingerprint, scaled_row, Metric};
 use super::singular::{singular_rows, ProbeAssembly};
 use crate::error::{Analysis, EquationRef, MultibodyError, Result};
 use crate::kkt::FactorError;
-use crate::model::Model;
+use crate::model::{Model, MAX_CONSTRAINT_BODIES};
 use crate::state::State;
 use crate::workspace::RedundancyPolicy;
 use crate::workspace::Workspace;
@@ -377,4 +377,125 @@ pub(crate) fn compute_null_vectors(model: &Model, ws: &mut Workspace) {
             };
         }
     }
+}
+
+/// A dropped row is exchanged for an active one only when that one's
+/// coefficient in the dependency is this many times larger: a margin
+/// against exchanging back and forth where two take equal parts.
+const EXCHANGE_MARGIN: f64 = 2.0;
+
+/// Re-decides the dropped rows at `state` for the conditioning of those
+/// kept, and returns whether they changed. The rank test drops the last
+/// row of each dependency in its fixed elimination order, and keeps that
+/// choice until a pivot vanishes; along a motion a dropped row's part in
+/// its dependency can shrink towards zero (Bricard's loop), leaving the
+/// active rows nearly dependent long before any pivot vanishes: an
+/// implicit step whose end lies beyond that point cannot converge with
+/// them. Here each dependency is written over rows of unit norm (unit
+/// metric), `g_d = sum_s c_s g_s`, from the null directions of the present
+/// choice, and the dropped rows are chosen by elimination with complete
+/// pivoting over the coefficients: each dependency drops the row with the
+/// largest part in it (a present choice is kept unless another row's part
+/// is [`EXCHANGE_MARGIN`] times larger), so that no kept row's part is
+/// larger than the dropped one's. Allocates (rare: the caller's step
+/// failed).
+pub(crate) fn redecide_for_conditioning(
+    model: &Model,
+    state: &State,
+    ws: &mut Workspace,
+) -> Result<bool> {
+    if ws.rows.dependent().is_empty() {
+        return Ok(false);
+    }
+    evaluate_rows(model, state, ws);
+    ws.kkt.count_rank_test();
+    let factorized = factorize_unit_metric(model, ws);
+    let chosen = factorized.map(|_| {
+        compute_null_vectors(model, ws);
+        exchanged_rows(model, ws)
+    });
+    ws.kkt.write_body_blocks(model, Metric::Mass);
+    ws.kkt.set_factored_for(None);
+    let old = ws.rows.dependent().to_vec();
+    let new = chosen?;
+    if new.iter().all(|r| old.contains(r)) {
+        return Ok(false);
+    }
+    ws.kkt.count_redecision();
+    ws.rows.redecide(new);
+    for i in 0..ws.rows.dependent().len() {
+        let r = ws.rows.dependent()[i];
+        ws.rows.set_active(r, false);
+    }
+    Ok(true)
+}
+
+/// The rows to drop by elimination with complete pivoting over the
+/// dependencies' coefficients on rows of unit norm (see
+/// [`redecide_for_conditioning`]; the rows evaluated, the unit metric
+/// factorised and the null directions of the present choice computed).
+fn exchanged_rows(model: &Model, ws: &mut Workspace) -> Vec<usize> {
+    let m = ws.kkt.m();
+    let dependent = ws.rows.dependent().to_vec();
+    let mut coef = [[0.0; 6]; MAX_CONSTRAINT_BODIES];
+    // A dropped row's scale is not the factorisation's (it had none there).
+    let mut scale = ws.rows.row_scale().to_vec();
+    for &d in &dependent {
+        let block = model.block_of_row(d);
+        let base = block.jac_offset + (d - block.first_row) * block.bodies.len();
+        let (pattern, _) = ws.kkt.pattern_and_rhs_mut();
+        scale[d] = scaled_row::<false>(
+            model,
+            ws.rows.kin(),
+            &ws.rows.jac()[base..],
+            ws.rows.inv_inertia(),
+            pattern.row_bodies(d),
+            &mut coef,
+        );
+    }
+    // w[i][r]: row r's part in dependency i on unit rows, 1 for its own row.
+    let mut w: Vec<Vec<f64>> = ws
+        .rows
+        .null_vectors()
+        .chunks(m)
+        .zip(&dependent)
+        .map(|(v, &d)| {
+            (0..m)
+                .map(|r| match scale[r] {
+                    0.0 => 0.0,
+                    s => scale[d] * v[r] / s,
+                })
+                .collect()
+        })
+        .collect();
+    let mut was_dropped = vec![false; m];
+    for &d in &dependent {
+        was_dropped[d] = true;
+    }
+    let mut chosen = vec![false; m];
+    let mut open: Vec<usize> = (0..w.len()).collect();
+    while !open.is_empty() {
+        let (mut best, mut at) = (0.0, (open[0], dependent[open[0]]));
+        for &i in &open {
+            for (r, x) in w[i].iter().enumerate() {
+                let weight = if was_dropped[r] { EXCHANGE_MARGIN } else { 1.0 };
+                if !chosen[r] && x.abs() * weight > best {
+                    (best, at) = (x.abs() * weight, (i, r));
+                }
+            }
+        }
+        let (i, r) = at;
+        open.retain(|&j| j != i);
+        for &j in &open {
+            let f = w[j][r] / w[i][r];
+            if f != 0.0 && f.is_finite() {
+                for c in 0..m {
+                    let x = w[i][c];
+                    w[j][c] -= f * x;
+                }
+            }
+        }
+        chosen[r] = true;
+    }
+    (0..m).filter(|&r| chosen[r]).collect()
 }
