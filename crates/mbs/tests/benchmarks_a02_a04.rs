@@ -319,3 +319,154 @@ fn a04_bricard_with_six_revolutes_under_generalized_alpha_at_the_tables_settings
         "the 1e-2 s error is {ratio} times the 1e-3 s one, not about 100"
     );
 }
+
+/// The bars' absolute angles [rad] about z (each body's x axis from the
+/// world's) and B0 at every row of a run of an A02 file with `bars` bars,
+/// and the energy the run lost from its first row to its last [J].
+struct BarsRun {
+    angles: Vec<Vec<f64>>,
+    b0: Vec<Vec3>,
+    loss: f64,
+    steps: usize,
+}
+
+fn run_bars(text: &str, integrator: Integrator, times: &[f64], bars: usize) -> BarsRun {
+    let file = mbs::parse(text, mbs::Format::Toml).unwrap();
+    let built = mbs::build::build(&file, true).unwrap();
+    let model = &built.model;
+    let ids: Vec<usize> = (0..bars)
+        .map(|i| built.bodies[&format!("bar_{i}")].moving().unwrap())
+        .collect();
+    let mut state = State::initial(model);
+    let mut ws = Workspace::new(model)
+        .unwrap()
+        .with_redundancy(RedundancyPolicy::DropDependentRows);
+    let options = ForwardOptions {
+        integrator,
+        ..Default::default()
+    };
+    let (mut angles, mut b0, mut balances) = (Vec::new(), Vec::new(), Vec::new());
+    let report = simulate(model, &mut state, &mut ws, &options, times, |sol, e| {
+        let s = sol.state();
+        angles.push(
+            ids.iter()
+                .map(|&k| {
+                    let x = s.rot_wb[k] * Vec3::x();
+                    x.y.atan2(x.x)
+                })
+                .collect(),
+        );
+        b0.push(s.position_w[ids[0]] + s.rot_wb[ids[0]] * Vec3::new(0.0, 0.5, 0.0));
+        balances.push(e.balance());
+        Ok(())
+    })
+    .unwrap_or_else(|e| panic!("{e}"));
+    BarsRun {
+        angles,
+        b0,
+        loss: balances[0] - balances[balances.len() - 1],
+        steps: report.steps,
+    }
+}
+
+/// B0 from the A02 minimal coordinate with the viscous damping [1/s] that
+/// takes `loss` [J] out of the mechanism by the last of `times`. The loss
+/// is nearly proportional to a small damping (the damping times the
+/// integral of the mechanism's inertia times its rate squared), so the
+/// damping is found by a few steps of `c <- c loss / lost(c)`.
+fn a02_damped_reference(n: usize, times: &[f64], loss: f64) -> Vec<Vec3> {
+    let end = *times.last().unwrap();
+    let start = iftomm::a02_energy(n, 0.0, 1.0);
+    let lost = |c: f64| {
+        let [th, om] = iftomm::a02_minimal_coordinate(n, &[end], c)[0];
+        start - iftomm::a02_energy(n, th, om)
+    };
+    assert!(loss > 0.0, "the run lost {loss} J");
+    let mut c = 1e-4;
+    for _ in 0..4 {
+        c *= loss / lost(c);
+    }
+    let got = lost(c);
+    assert!(
+        (got - loss).abs() <= 1e-2 * loss,
+        "a damping of {c} /s takes out {got} J, not {loss} J"
+    );
+    iftomm::a02_minimal_coordinate(n, times, c)
+        .into_iter()
+        .map(|[th, _]| Vec3::new(th.sin(), th.cos(), 0.0))
+        .collect()
+}
+
+/// A02 under generalized-alpha with error control at the work-precision
+/// table's tolerances (rtol 1e-4 and 1e-6, N = 2 with revolutes and with
+/// planar joints; rtol 1e-4 at N = 40), where B0 ends up to 0.9 m from the
+/// minimal coordinate at rtol 1e-4. That is a phase error, not a change of
+/// branch:
+///
+/// * at the level positions each window could fold over into its crossed
+///   branch, where its two bars no longer turn alike: every bar's angle
+///   stays bar 0's (to 1e-9 rad) at every row;
+/// * the lag is that of the energy the method's numerical damping
+///   (spectral radius 0.8) takes out. The bars pass close to upright, an
+///   unstable position where their kinetic energy is only 1.5 J of the
+///   35.8 J in all (N = 2), so that a small loss slows every revolution:
+///   the minimal coordinate with a viscous damping that takes out the
+///   same energy over the 10 s as the run lost (0.25 J at rtol 1e-4,
+///   1.07e-3 J at 1e-6, N = 2, revolutes) lags the undamped one by about
+///   as much as the run does (0.71 m against the run's 0.77 m, 2.9e-3 m
+///   against 3.6e-3 m; at N = 40, 0.89 m against 0.89 m, 5.7 J lost).
+///   B0's error must be that lag within a factor of 2 either
+///   way (the method's damping is not viscous: it grows with the step and
+///   the bars' rates): a change of branch, or an error that the energy
+///   lost does not explain, fails it.
+///
+/// The loss itself falls with the tolerance: it must be at least 50 times
+/// smaller at 1e-6 than at 1e-4 (measured 236 and 200 times).
+#[test]
+fn a02_generalized_alpha_with_error_control_stays_on_its_branch_and_lags_by_its_energy_loss() {
+    let times = grid(10.0, 1000);
+    for (file, n, rtols) in [
+        ("a02_four_bars_n2.toml", 2, &[1e-4, 1e-6][..]),
+        ("a02_four_bars_n2_planar.toml", 2, &[1e-4, 1e-6][..]),
+        ("a02_four_bars_n40.toml", 40, &[1e-4][..]),
+    ] {
+        let text = benchmark_text(file);
+        let reference = a02_reference(n, &times);
+        let mut losses = Vec::new();
+        for &rtol in rtols {
+            let got = run_bars(
+                &text,
+                Integrator::generalized_alpha_adaptive(rtol, 1e-3),
+                &times,
+                n + 1,
+            );
+            let branch = got
+                .angles
+                .iter()
+                .flat_map(|a| a.iter().map(move |x| (x - a[0]).abs()))
+                .fold(0.0, f64::max);
+            assert!(
+                branch < 1e-9,
+                "{file} rtol {rtol}: the bars' angles differ by {branch} rad"
+            );
+            let lag = largest_distance(&a02_damped_reference(n, &times, got.loss), &reference);
+            let error = largest_distance(&got.b0, &reference);
+            println!(
+                "{file} rtol {rtol}: B0 within {error:.3e} m, the energy lost ({:.3e} J) lags by {lag:.3e} m, {} steps, bars alike to {branch:.1e} rad",
+                got.loss, got.steps
+            );
+            assert!(
+                (0.5 * lag..=2.0 * lag).contains(&error),
+                "{file} rtol {rtol}: B0 off by {error} m, the {} J lost lag by {lag} m",
+                got.loss
+            );
+            losses.push(got.loss);
+        }
+        if losses.len() == 2 {
+            assert!(
+                losses[1] * 50.0 <= losses[0],
+                "{file}: energy lost {losses:?} J at rtol 1e-4 and 1e-6"
+            );
+        }
+    }
+}

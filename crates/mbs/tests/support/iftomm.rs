@@ -276,9 +276,28 @@ pub fn a05_error(r: &AnalysisResult, reference: &[f64]) -> f64 {
 /// 1 rad/s at the start. Classical Runge-Kutta at 1e-5 s (error below
 /// 1e-12 m here). B0's position [m] at each of `times`.
 pub fn a02_reference(n: usize, times: &[f64]) -> Vec<[f64; 2]> {
+    a02_minimal_coordinate(n, times, 0.0)
+        .into_iter()
+        .map(|[th, _]| [th.sin(), th.cos()])
+        .collect()
+}
+
+/// The mechanism's inertia [kg m^2] about the minimal coordinate and its
+/// energy [J] at angle `theta` and rate `rate` (potential zero with the
+/// bars level), for `n` windows of the A02 file.
+pub fn a02_energy(n: usize, theta: f64, rate: f64) -> f64 {
+    let n = n as f64;
+    let inertia = (n + 1.0) / 3.0 + n;
+    0.5 * inertia * rate * rate + 9.81 * ((n + 1.0) / 2.0 + n) * theta.cos()
+}
+
+/// The minimal coordinate of [`a02_reference`], with a viscous damping
+/// `damping` [1/s] added (`theta'' = k sin theta - damping theta'`):
+/// theta and theta' at each of `times`.
+pub fn a02_minimal_coordinate(n: usize, times: &[f64], damping: f64) -> Vec<[f64; 2]> {
     let n = n as f64;
     let k = 9.81 * ((n + 1.0) / 2.0 + n) / ((n + 1.0) / 3.0 + n);
-    let f = |th: f64, om: f64| (om, k * th.sin());
+    let f = |th: f64, om: f64| (om, k * th.sin() - damping * om);
     let (mut t, mut th, mut om) = (0.0, 0.0_f64, 1.0);
     let mut out = Vec::new();
     for &t_out in times {
@@ -292,7 +311,7 @@ pub fn a02_reference(n: usize, times: &[f64]) -> Vec<[f64; 2]> {
             om += h / 6.0 * (k1o + 2.0 * k2o + 2.0 * k3o + k4o);
             t += h;
         }
-        out.push([th.sin(), th.cos()]);
+        out.push([th, om]);
     }
     out
 }
