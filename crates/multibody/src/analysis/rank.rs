@@ -486,12 +486,12 @@ fn exchanged_rows(model: &Model, ws: &mut Workspace) -> Vec<usize> {
         }
         let (i, r) = at;
         open.retain(|&j| j != i);
+        let pivot_row = std::mem::take(&mut w[i]);
         for &j in &open {
-            let f = w[j][r] / w[i][r];
+            let f = w[j][r] / pivot_row[r];
             if f != 0.0 && f.is_finite() {
-                for c in 0..m {
-                    let x = w[i][c];
-                    w[j][c] -= f * x;
+                for (x, p) in w[j].iter_mut().zip(&pivot_row) {
+                    *x -= f * p;
                 }
             }
         }
