@@ -1407,6 +1407,10 @@ pub fn run_analysis(
             facts.push(("factorizations".into(), report.factorizations.into()));
             facts.push(("linear_solves".into(), report.solves.into()));
             facts.push(("newton_iterations".into(), report.newton_iterations.into()));
+            facts.push((
+                "steps_placed_over_singular_positions".into(),
+                report.placed_steps.into(),
+            ));
             "forward_dynamics"
         }
     };

@@ -40,6 +40,20 @@ struct Run {
     drift: f64,
     stats: SolverStats,
     steps: usize,
+    placed: usize,
+}
+
+/// Dormand-Prince as a model file sets it with only `rtol` given (the
+/// work-precision table's settings): absolute tolerances 1e-10 (of the
+/// length scale, and rad).
+fn dormand_prince_file(rtol: f64) -> Integrator {
+    Integrator::DormandPrince {
+        rtol,
+        atol_length: LengthTolerance::Relative(1e-10),
+        atol_angle: 1e-10,
+        initial_step: 1e-4,
+        min_step: 1e-12,
+    }
 }
 
 fn run(
@@ -75,6 +89,7 @@ fn run(
         drift,
         stats: ws.stats(),
         steps: report.steps,
+        placed: report.placed_steps,
     })
 }
 
@@ -179,33 +194,47 @@ fn a02_reference(n: usize, times: &[f64]) -> Vec<Vec3> {
 }
 
 /// A02 with N = 2, with revolutes (6 redundant equations) and with planar
-/// joints and in-line pins (none), under the files' own Dormand-Prince
-/// 1e-8: B0 over 10 s against the minimal coordinate. The bars lie level
-/// eight times (theta passes odd multiples of pi/2), where two more
-/// equations are dependent; these runs pass because no stage lands within
-/// about 1e-5 rad of those positions (tighter tolerances can, and stop
-/// there with a singular position: not yet solved).
+/// joints and in-line pins (none): B0 over 10 s against the minimal
+/// coordinate, with every explicit setting of the work-precision table
+/// (Dormand-Prince 1e-8 with absolute tolerances 1e-3 of rtol, as the
+/// other tests here; 1e-10 and 1e-12 as the files set it).
+/// The bars lie level ten times (theta passes odd multiples of pi/2),
+/// where two more equations are dependent: a singular position the
+/// motion passes. RK4 at 1e-4 s and Dormand-Prince at 1e-10 and 1e-12
+/// used to stop there (a stage within about 1e-4 rad of it); the steps are
+/// now placed so that none lands there (`analysis/crossing.rs`). Between
+/// crossings the bars pass upright, where an error grows about tenfold in
+/// 0.7 s, so each bound is the setting's error with that growth (measured:
+/// Dormand-Prince 1e-8 2e-7 and 1e-5 m; 1e-10 5e-8 and 2.3e-7 m; 1e-12
+/// 2.5e-8 and 8.7e-8 m; RK4 1e-3 s 1.4e-8 and 1.4e-9 m; 1e-4 s 1.9e-5 and
+/// 2.5e-6 m, where the crossings' error, not the method's, is left).
 #[test]
 fn a02_two_four_bars_match_the_minimal_coordinate() {
     let times = grid(10.0, 100);
     let reference = a02_reference(2, &times);
     let b0 = Vec3::new(0.0, 0.5, 0.0);
     for file in ["a02_four_bars_n2.toml", "a02_four_bars_n2_planar.toml"] {
-        let got = run(
-            &benchmark_text(file),
-            dormand_prince(1e-8),
-            &times,
-            "bar_0",
-            b0,
-        )
-        .unwrap_or_else(|e| panic!("{file}: {e}"));
-        let error = largest_distance(&got.points, &reference);
-        println!(
-            "{file}: B0 within {error:.2e} m, {} steps, energy drift {:.2e} J",
-            got.steps, got.drift
-        );
-        assert!(error < 1e-5, "{file}: B0 off by {error} m");
-        assert!(got.drift < 1e-4, "{file}: energy drift {} J", got.drift);
+        for (what, integrator, bound) in [
+            ("Dormand-Prince 1e-8", dormand_prince(1e-8), 1e-5),
+            ("Dormand-Prince 1e-10", dormand_prince_file(1e-10), 2e-6),
+            ("Dormand-Prince 1e-12", dormand_prince_file(1e-12), 1e-6),
+            ("RK4 1e-3 s", Integrator::Rk4 { step: 1e-3 }, 1e-6),
+            ("RK4 1e-4 s", Integrator::Rk4 { step: 1e-4 }, 1e-4),
+        ] {
+            let got = run(&benchmark_text(file), integrator, &times, "bar_0", b0)
+                .unwrap_or_else(|e| panic!("{file}, {what}: {e}"));
+            let error = largest_distance(&got.points, &reference);
+            println!(
+                "{file}, {what}: B0 within {error:.2e} m, {} steps ({} placed), energy drift {:.2e} J",
+                got.steps, got.placed, got.drift
+            );
+            assert!(error < bound, "{file}, {what}: B0 off by {error} m");
+            assert!(
+                got.drift < 1e-4,
+                "{file}, {what}: energy drift {} J",
+                got.drift
+            );
+        }
     }
 }
 

@@ -14,6 +14,7 @@
 
 use super::assemble::{assemble, AssemblyOptions, LengthTolerance, RedundancyPolicy};
 use super::budget::StepBudget;
+use super::crossing::{Crossing, DP_NODES, RK4_NODES};
 use super::dynamics::{
     ensure_factorized, inverse_dynamics_factorized, project_velocities_factorized,
 };
@@ -239,6 +240,10 @@ pub struct ForwardReport {
     pub min_step: f64,
     /// Largest accepted step [s].
     pub max_step: f64,
+    /// Steps of an explicit method whose length was chosen to pass a
+    /// singular position instead of the method's own (a fixed-step run's
+    /// grid moves by them; `analysis/crossing.rs`).
+    pub placed_steps: usize,
     /// Final energies.
     pub energies: Energies,
 }
@@ -474,28 +479,15 @@ impl Stepper {
                 }
             }
             if let Some((ecoef, scales)) = e {
-                for k in 0..nb {
-                    let mut sum = 0.0;
-                    for comp in 0..4 {
-                        let mut d = Vec3::zeros();
+                for (k, body_err) in self.err.iter_mut().enumerate() {
+                    for (comp, d) in body_err.iter_mut().enumerate() {
+                        *d = Vec3::zeros();
                         for (j, ej) in ecoef.iter().enumerate() {
-                            d += h * ej * stages[j][k][comp];
-                        }
-                        self.err[k][comp] = d;
-                        // Rates count through the position error they make in one step.
-                        let (atol, weight) = match comp {
-                            0 => (scales.length, 1.0),
-                            1 => (scales.angle, 1.0),
-                            2 => (scales.length, h),
-                            _ => (scales.angle, h),
-                        };
-                        for i in 0..3 {
-                            let size = y0[k][comp][i].abs().max(y[k][comp][i].abs()) * weight;
-                            sum += (d[i] * weight / (atol + scales.rtol * size)).powi(2);
+                            *d += h * ej * stages[j][k][comp];
                         }
                     }
-                    err_norm = f64::max(err_norm, (sum / 12.0).sqrt());
                 }
+                err_norm = error_norm(&y0, &y, &self.err, h, scales);
             }
         }
         self.y0 = y0;
@@ -595,6 +587,41 @@ impl Stepper {
         works
     }
 
+    /// The error norm of the last step with its position and velocity
+    /// errors projected (in the mass metric) onto the motions the joints
+    /// allow at the step's last stage, whose factorisation `ws` holds: the
+    /// part across the joints is what the projection after the step
+    /// removes. Used for steps placed over a singular position, where the
+    /// error across the joints (along the motion the position would add,
+    /// whose stiffness vanishes there) is large and projected away.
+    fn tangent_error_norm(
+        &mut self,
+        model: &Model,
+        ws: &mut Workspace,
+        h: f64,
+        scales: ErrorScales,
+    ) -> f64 {
+        let bodies = model.bodies();
+        for (lin, ang) in [(0, 1), (2, 3)] {
+            let (_, rhs) = ws.kkt.pattern_and_rhs_mut();
+            rhs.fill(0.0);
+            for (k, b) in bodies.iter().enumerate() {
+                let (f, t) = (b.mass * self.err[k][lin], b.inertia_b * self.err[k][ang]);
+                for a in 0..3 {
+                    rhs[6 * k + a] = f[a];
+                    rhs[6 * k + 3 + a] = t[a];
+                }
+            }
+            ws.kkt.solve_rhs();
+            let x = ws.kkt.rhs();
+            for k in 0..bodies.len() {
+                self.err[k][lin] = Vec3::new(x[6 * k], x[6 * k + 1], x[6 * k + 2]);
+                self.err[k][ang] = Vec3::new(x[6 * k + 3], x[6 * k + 4], x[6 * k + 5]);
+            }
+        }
+        error_norm(&self.y0, &self.y_new, &self.err, h, scales)
+    }
+
     /// Restores the state at the start of the step (after a rejected step).
     fn restore(&self, state: &mut State, t0: f64) {
         for k in 0..state.position_w.len() {
@@ -605,6 +632,37 @@ impl Stepper {
         }
         state.time = t0;
     }
+}
+
+/// The largest over the bodies of the root mean square of the errors `err`
+/// of a step of `h` from `y0` to `y`, each relative to its tolerance.
+fn error_norm(
+    y0: &[BodyVars],
+    y: &[BodyVars],
+    err: &[BodyVars],
+    h: f64,
+    scales: ErrorScales,
+) -> f64 {
+    let mut err_norm = 0.0;
+    for k in 0..err.len() {
+        let mut sum = 0.0;
+        for comp in 0..4 {
+            let d = err[k][comp];
+            // Rates count through the position error they make in one step.
+            let (atol, weight) = match comp {
+                0 => (scales.length, 1.0),
+                1 => (scales.angle, 1.0),
+                2 => (scales.length, h),
+                _ => (scales.angle, h),
+            };
+            for i in 0..3 {
+                let size = y0[k][comp][i].abs().max(y[k][comp][i].abs()) * weight;
+                sum += (d[i] * weight / (atol + scales.rtol * size)).powi(2);
+            }
+        }
+        err_norm = f64::max(err_norm, (sum / 12.0).sqrt());
+    }
+    err_norm
 }
 
 /// The cubic Hermite interpolant at `t0 + s h` of a quantity `y0` at
@@ -839,6 +897,8 @@ pub(crate) fn simulate_explicit(
         ..start
     };
     let mut stepper = Stepper::new(state.position_w.len());
+    let mut crossing = Crossing::default();
+    let mut pivot0 = ws.kkt.row_pivot_summary(ws.rows.row_active()).1;
     let mut works = [0.0; 3];
     let mut h = match options.integrator {
         Integrator::Rk4 { step } => step,
@@ -871,7 +931,11 @@ pub(crate) fn simulate_explicit(
         let t0 = state.time;
         memory0.copy_from_slice(&state.memory);
         let adaptive = matches!(options.integrator, Integrator::DormandPrince { .. });
+        let nodes: &[f64] = if adaptive { &DP_NODES } else { &RK4_NODES };
         let h_try = step_toward_output(h.min(options.max_step), t_end - t0, adaptive);
+        let h_placed = crossing.step(t0, h_try, nodes);
+        report.placed_steps += usize::from(h_placed != h_try);
+        let h_try = h_placed;
         budget.charge(t0, h_try)?;
         on_step(t0);
         let (c, a, b, e): Tableau = match options.integrator {
@@ -903,11 +967,23 @@ pub(crate) fn simulate_explicit(
             Integrator::DormandPrince { min_step, .. } => min_step,
         };
         let (err, step_works) = match outcome {
+            Ok((err, works)) if err > 1.0 && crossing.at.is_some() => {
+                let Some((_, scales)) = e else {
+                    unreachable!("an error estimate without its scales")
+                };
+                (stepper.tangent_error_norm(model, ws, h_try, scales), works)
+            }
             Ok(x) => x,
             Err(cause) => {
                 stepper.restore(state, t0);
                 let policy = ws.redundancy();
                 solve_at(model, state, ws, policy)?; // the stages overwrote its accelerations
+                if let MultibodyError::SingularConfiguration { time, .. } = cause {
+                    if crossing.met(time) {
+                        report.rejected += 1;
+                        continue;
+                    }
+                }
                 if matches!(options.integrator, Integrator::Rk4 { .. }) || h_try * 0.25 < min_step {
                     return Err(integration_error(
                         state,
@@ -924,6 +1000,7 @@ pub(crate) fn simulate_explicit(
             stepper.restore(state, t0);
             let policy = ws.redundancy();
             solve_at(model, state, ws, policy)?; // the stages overwrote its accelerations
+            crossing.rejected();
             let factor = (0.9 * err.powf(-0.2)).clamp(0.1, 0.9);
             h = h_try * factor;
             report.rejected += 1;
@@ -944,12 +1021,25 @@ pub(crate) fn simulate_explicit(
             .and_then(|_| project_velocities_factorized(model, state, ws))
             .and_then(|_| inverse_dynamics_factorized(model, state, ws))
         {
+            if let MultibodyError::SingularConfiguration { time, .. } = cause {
+                // The step ended at the position: place it again.
+                if crossing.met(time) {
+                    stepper.restore(state, t0);
+                    let policy = ws.redundancy();
+                    solve_at(model, state, ws, policy)?;
+                    report.rejected += 1;
+                    continue;
+                }
+            }
             return Err(integration_error(
                 state,
                 h_try,
                 format!("projection onto the constraints failed: {cause}"),
             ));
         }
+        let pivot = ws.kkt.row_pivot_summary(ws.rows.row_active()).1;
+        crossing.watch((t0, pivot0), (state.time, pivot), 3.0 * h_try);
+        pivot0 = pivot;
         let works0 = works;
         for (w, d) in works.iter_mut().zip(step_works) {
             *w += d;

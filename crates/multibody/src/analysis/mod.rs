@@ -3,6 +3,7 @@
 pub(crate) mod applied;
 pub mod assemble;
 pub(crate) mod budget;
+pub(crate) mod crossing;
 pub mod derivatives;
 pub(crate) mod diagnose;
 pub mod dynamics;
