@@ -239,7 +239,7 @@ mod tests {
         assert!(!crossing.met(1.0));
         assert!(crossing.at.is_none() && crossing.given_up == Some(1.0));
         assert!(!crossing.met(1.0));
-        crossing.watch((1.1, 1e-3), (1.2, 1e-4), 1.0);
+        crossing.watch((1.1, 1e-4), (1.2, 1e-3), 1.0); // a rising pivot
         assert!(crossing.given_up.is_none() && crossing.at.is_none());
         // Past a position, the crossing is forgotten.
         assert!(crossing.met(1.3));
