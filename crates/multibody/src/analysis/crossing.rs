@@ -103,7 +103,10 @@ impl Crossing {
     /// singular position) announces where it would vanish, when that is
     /// within `reach` [s]; the stages are then kept where the pivot is at
     /// least [`CLEAR_PIVOT`].
-    pub(crate) fn watch(&mut self, (t0, p0): (f64, f64), (t1, p1): (f64, f64), reach: f64) {
+    /// Returns whether it announced a position (which
+    /// [`Crossing::forget`] takes back, when the falling pivot turns out to
+    /// be a dependency moving to another row).
+    pub(crate) fn watch(&mut self, (t0, p0): (f64, f64), (t1, p1): (f64, f64), reach: f64) -> bool {
         if let Some(tg) = self.given_up {
             if t1 > tg {
                 self.given_up = None;
@@ -111,14 +114,27 @@ impl Crossing {
         }
         if self.at.is_some() || self.given_up.is_some() || !(p1 < WATCH_BELOW && p1 < p0 && t1 > t0)
         {
-            return;
+            return false;
         }
         let rate = (p0.sqrt() - p1.sqrt()) / (t1 - t0);
         let ahead = p1.sqrt() / rate;
-        if ahead.is_finite() && ahead <= reach {
+        let clearance = CLEAR_PIVOT.sqrt() / rate;
+        // Announced before a step could end within the clearance, where
+        // the projection after it is as inaccurate as the stages would be.
+        if ahead.is_finite() && ahead <= reach + 2.0 * clearance {
             self.at = Some(t1 + ahead);
-            self.clearance = CLEAR_PIVOT.sqrt() / rate;
+            self.clearance = clearance;
+            return true;
         }
+        false
+    }
+
+    /// Takes back an announced position.
+    pub(crate) fn forget(&mut self) {
+        *self = Crossing {
+            given_up: self.given_up,
+            ..Crossing::default()
+        };
     }
 
     /// The step to take from `t0` instead of `h` (the step the method would

@@ -39,6 +39,25 @@ pub(crate) fn ensure_factorized(
     )
 }
 
+/// Re-decides the dependent rows at `state` when the kept rows' falling
+/// pivot is a dependency moving to another row, not a singular position
+/// ahead (as [`super::rank::redecide_ahead`]); whether it did.
+pub(crate) fn redecide_ahead(
+    model: &Model,
+    state: &State,
+    ws: &mut Workspace,
+    redundancy: RedundancyPolicy,
+) -> Result<bool> {
+    super::rank::redecide_ahead(
+        model,
+        state,
+        ws,
+        redundancy,
+        Analysis::ForwardDynamics,
+        super::assemble::probe,
+    )
+}
+
 /// Checks that `state` and `ws` belong to `model` and makes sure the
 /// factorisation is that of `state` under the options' policy: what the
 /// velocity projection and inverse dynamics start from.

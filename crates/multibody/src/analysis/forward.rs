@@ -16,7 +16,7 @@ use super::assemble::{assemble, AssemblyOptions, LengthTolerance, RedundancyPoli
 use super::budget::StepBudget;
 use super::crossing::{Crossing, DP_NODES, RK4_NODES};
 use super::dynamics::{
-    ensure_factorized, inverse_dynamics_factorized, project_velocities_factorized,
+    ensure_factorized, inverse_dynamics_factorized, project_velocities_factorized, redecide_ahead,
 };
 use super::energy::applied_power_unchecked;
 use super::solution::Solution;
@@ -1037,8 +1037,16 @@ pub(crate) fn simulate_explicit(
                 format!("projection onto the constraints failed: {cause}"),
             ));
         }
-        let pivot = ws.kkt.row_pivot_summary(ws.rows.row_active()).1;
-        crossing.watch((t0, pivot0), (state.time, pivot), 3.0 * h_try);
+        let mut pivot = ws.kkt.row_pivot_summary(ws.rows.row_active()).1;
+        if crossing.watch((t0, pivot0), (state.time, pivot), 3.0 * h_try) {
+            let policy = ws.redundancy();
+            if redecide_ahead(model, state, ws, policy)? {
+                // The dependency moves to another row, not a singular position.
+                crossing.forget();
+                inverse_dynamics_factorized(model, state, ws)?;
+                pivot = ws.kkt.row_pivot_summary(ws.rows.row_active()).1;
+            }
+        }
         pivot0 = pivot;
         let works0 = works;
         for (w, d) in works.iter_mut().zip(step_works) {

@@ -173,7 +173,7 @@ pub(crate) fn factorize_checked(
             } else if found.len() == known + 1 {
                 // One more small pivot: the dependency moving across the
                 // elimination order, or a rank lost here.
-                well_conditioned_choice(model, ws, &found)?
+                well_conditioned_choice(model, ws, &found)?.map(|(_, rows)| rows)
             } else {
                 None
             };
@@ -205,6 +205,84 @@ pub(crate) fn factorize_checked(
     Ok(())
 }
 
+/// Where the smallest pivot of the kept equations falls toward zero, tells
+/// a dependency about to move to another row from a singular position
+/// ahead, and in the first case re-decides the dependent rows now, at
+/// `state` (rows evaluated there), before the pivot vanishes. Returns
+/// whether it re-decided (the dynamics then refactorised at `state`).
+///
+/// Along Bricard's loop the rank of all the equations stays that of the
+/// mechanism: the rows kept lose rank at some time only because the row
+/// dropped for the redundancy no longer carries the dependency, and
+/// dropping another row keeps the rest well conditioned. At a singular
+/// position (the N-four-bar with its bars level) the rank of all the
+/// equations falls, and every choice of dropped rows falls with it. The
+/// test: of the equations with the smallest pivots in a mass-free
+/// factorisation of all of them, one more than the redundancy, the choice
+/// of dropped rows that leaves the others the largest smallest pivot
+/// ([`well_conditioned_choice`]); it is taken when that pivot is
+/// [`MOVING_GAIN`] times the present choice's or more.
+pub(crate) fn redecide_ahead(
+    model: &Model,
+    state: &State,
+    ws: &mut Workspace,
+    policy: RedundancyPolicy,
+    analysis: Analysis,
+    probe: ProbeAssembly,
+) -> Result<bool> {
+    let known = ws.rows.dependent().to_vec();
+    if known.is_empty() || policy != RedundancyPolicy::DropDependentRows {
+        return Ok(false);
+    }
+    ws.kkt.count_rank_test();
+    let result = factorize_unit_metric(model, ws);
+    let present = ws.kkt.row_pivot_summary(ws.rows.row_active()).1;
+    let all = vec![true; ws.rows.row_active().len()];
+    let saved = ws.rows.replace_active(all);
+    let result = result.and_then(|_| {
+        ws.kkt.count_rank_test();
+        factorize_unit_metric(model, ws)
+    });
+    let mut by_pivot: Vec<(f64, usize)> = (0..ws.kkt.m())
+        .map(|r| (ws.kkt.row_pivot(r).abs(), r))
+        .collect();
+    ws.rows.replace_active(saved);
+    ws.kkt.write_body_blocks(model, Metric::Mass);
+    ws.kkt.set_factored_for(None);
+    result?;
+    by_pivot.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let found: Vec<usize> = by_pivot.iter().take(known.len() + 1).map(|p| p.1).collect();
+    let choice = well_conditioned_choice(model, ws, &found)?;
+    let moved = match choice {
+        Some((smallest, rows)) if smallest >= MOVING_GAIN * present => {
+            let mut same = rows.clone();
+            same.sort_unstable();
+            let mut old = known.clone();
+            old.sort_unstable();
+            if same == old {
+                false
+            } else {
+                ws.kkt.count_redecision();
+                ws.rows.redecide(rows);
+                true
+            }
+        }
+        _ => false,
+    };
+    evaluate_rows(model, state, ws);
+    factorize_checked(model, state, ws, policy, analysis, probe)?;
+    Ok(moved)
+}
+
+/// How much larger the smallest pivot of another choice of dropped rows
+/// must be than the present one's for [`redecide_ahead`] to call the
+/// falling pivot a dependency moving. On Bricard's loop, when the falling
+/// pivot is announced, the present choice's is 4e-3 to 3e-2 while the
+/// other keeps 0.12 to 0.27 (16 to 28 times more, and more as the pivot
+/// falls); at A02's singular positions every other choice leaves a
+/// vanishing pivot and the best is the present one (ratio 1).
+const MOVING_GAIN: f64 = 4.0;
+
 /// Of the equations `found` dependent in the rank test's order, one more
 /// than the redundancy of the mechanism: the rows to drop, all of `found`
 /// but one, that leave the others with the largest smallest pivot (unit
@@ -225,7 +303,7 @@ fn well_conditioned_choice(
     model: &Model,
     ws: &mut Workspace,
     found: &[usize],
-) -> Result<Option<Vec<usize>>> {
+) -> Result<Option<(f64, Vec<usize>)>> {
     let saved = ws.rows.row_active().to_vec();
     let mut best: Option<(f64, Vec<usize>)> = None;
     let mut result = Ok(());
@@ -249,7 +327,7 @@ fn well_conditioned_choice(
     ws.rows.replace_active(saved);
     ws.kkt.write_body_blocks(model, Metric::Mass);
     ws.kkt.set_factored_for(None);
-    result.map(|_| best.map(|(_, rows)| rows))
+    result.map(|_| best)
 }
 
 /// Applies the policy to the known dependent equations: an error, or the
