@@ -197,29 +197,41 @@ fn a02_reference(n: usize, times: &[f64]) -> Vec<Vec3> {
 /// joints and in-line pins (none): B0 over 10 s against the minimal
 /// coordinate, with every explicit setting of the work-precision table
 /// (Dormand-Prince 1e-8 with absolute tolerances 1e-3 of rtol, as the
-/// other tests here; 1e-10 and 1e-12 as the files set it).
+/// other tests here; 1e-6, 1e-10 and 1e-12 as the files set it).
 /// The bars lie level ten times (theta passes odd multiples of pi/2),
 /// where two more equations are dependent: a singular position the
 /// motion passes. RK4 at 1e-4 s and Dormand-Prince at 1e-10 and 1e-12
-/// used to stop there (a stage within about 1e-4 rad of it); the steps are
-/// now placed so that none lands there (`analysis/crossing.rs`). Between
-/// crossings the bars pass upright, where an error grows about tenfold in
-/// 0.7 s, so each bound is the setting's error with that growth (measured:
-/// Dormand-Prince 1e-8 2e-7 and 1e-5 m; 1e-10 5e-8 and 2.3e-7 m; 1e-12
-/// 2.5e-8 and 8.7e-8 m; RK4 1e-3 s 1.4e-8 and 1.4e-9 m; 1e-4 s 1.9e-5 and
-/// 2.5e-6 m, where the crossings' error, not the method's, is left).
+/// used to stop there (a stage within about 1e-4 rad of it), and RK4 at
+/// 1e-3 s passed 7e-5 m off; the steps are now placed so that none lands
+/// there (`analysis/crossing.rs`). Between crossings the bars pass
+/// upright, where an error grows about tenfold in 0.7 s, so each bound is
+/// the setting's error with that growth (measured, revolutes and planar:
+/// Dormand-Prince 1e-6 2.2e-4 and 8.7e-4 m; 1e-8 3e-7 and 9e-6 m; 1e-10
+/// 4.4e-8 and 2.3e-7 m; 1e-12 6.7e-9 and 1.6e-7 m; RK4 1e-3 s 1.9e-8 and
+/// 2.5e-9 m; 1e-4 s 2.8e-8 and 3.1e-9 m).
 #[test]
 fn a02_two_four_bars_match_the_minimal_coordinate() {
     let times = grid(10.0, 100);
     let reference = a02_reference(2, &times);
     let b0 = Vec3::new(0.0, 0.5, 0.0);
     for file in ["a02_four_bars_n2.toml", "a02_four_bars_n2_planar.toml"] {
-        for (what, integrator, bound) in [
-            ("Dormand-Prince 1e-8", dormand_prince(1e-8), 1e-5),
-            ("Dormand-Prince 1e-10", dormand_prince_file(1e-10), 2e-6),
-            ("Dormand-Prince 1e-12", dormand_prince_file(1e-12), 1e-6),
-            ("RK4 1e-3 s", Integrator::Rk4 { step: 1e-3 }, 1e-6),
-            ("RK4 1e-4 s", Integrator::Rk4 { step: 1e-4 }, 1e-4),
+        for (what, integrator, bound, drift) in [
+            ("Dormand-Prince 1e-6", dormand_prince_file(1e-6), 1e-2, 1e-3),
+            ("Dormand-Prince 1e-8", dormand_prince(1e-8), 1e-4, 1e-4),
+            (
+                "Dormand-Prince 1e-10",
+                dormand_prince_file(1e-10),
+                2e-6,
+                1e-4,
+            ),
+            (
+                "Dormand-Prince 1e-12",
+                dormand_prince_file(1e-12),
+                2e-6,
+                1e-4,
+            ),
+            ("RK4 1e-3 s", Integrator::Rk4 { step: 1e-3 }, 1e-6, 1e-4),
+            ("RK4 1e-4 s", Integrator::Rk4 { step: 1e-4 }, 1e-6, 1e-4),
         ] {
             let got = run(&benchmark_text(file), integrator, &times, "bar_0", b0)
                 .unwrap_or_else(|e| panic!("{file}, {what}: {e}"));
@@ -230,7 +242,56 @@ fn a02_two_four_bars_match_the_minimal_coordinate() {
             );
             assert!(error < bound, "{file}, {what}: B0 off by {error} m");
             assert!(
-                got.drift < 1e-4,
+                got.drift < drift,
+                "{file}, {what}: energy drift {} J",
+                got.drift
+            );
+        }
+    }
+}
+
+/// A02 with N = 40 (81 bodies; 120 redundant equations with revolutes,
+/// none with planar joints), B0 over 10 s against the minimal coordinate
+/// with the explicit settings of the work-precision table, as the files
+/// set them. All 40 windows reach their change points at once, 40 more
+/// equations dependent there. Dormand-Prince 1e-10 and 1e-12 and RK4
+/// 1e-3 s used to stop at the first. Bounds as for N = 2 (measured,
+/// revolutes and planar: 1e-6 2.0e-4 and 1.0e-3 m; 1e-8 3.1e-7 and
+/// 1.1e-5 m; 1e-10 2.3e-8 and 2.6e-7 m; 1e-12 1.1e-8 and 2.0e-7 m; RK4
+/// 1e-3 s 1.4e-8 and 9.1e-9 m).
+#[test]
+fn a02_forty_four_bars_match_the_minimal_coordinate() {
+    let times = grid(10.0, 100);
+    let reference = a02_reference(40, &times);
+    let b0 = Vec3::new(0.0, 0.5, 0.0);
+    for file in ["a02_four_bars_n40.toml", "a02_four_bars_n40_planar.toml"] {
+        for (what, integrator, bound, drift) in [
+            ("Dormand-Prince 1e-6", dormand_prince_file(1e-6), 1e-2, 1e-2),
+            ("Dormand-Prince 1e-8", dormand_prince_file(1e-8), 1e-4, 1e-3),
+            (
+                "Dormand-Prince 1e-10",
+                dormand_prince_file(1e-10),
+                2e-6,
+                1e-3,
+            ),
+            (
+                "Dormand-Prince 1e-12",
+                dormand_prince_file(1e-12),
+                2e-6,
+                1e-3,
+            ),
+            ("RK4 1e-3 s", Integrator::Rk4 { step: 1e-3 }, 1e-6, 1e-3),
+        ] {
+            let got = run(&benchmark_text(file), integrator, &times, "bar_0", b0)
+                .unwrap_or_else(|e| panic!("{file}, {what}: {e}"));
+            let error = largest_distance(&got.points, &reference);
+            println!(
+                "{file}, {what}: B0 within {error:.2e} m, {} steps ({} placed), energy drift {:.2e} J",
+                got.steps, got.placed, got.drift
+            );
+            assert!(error < bound, "{file}, {what}: B0 off by {error} m");
+            assert!(
+                got.drift < drift,
                 "{file}, {what}: energy drift {} J",
                 got.drift
             );

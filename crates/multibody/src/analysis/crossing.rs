@@ -56,6 +56,9 @@ pub(crate) struct Crossing {
     pub tries: usize,
     /// The distance [s] the stages keep from it (0 when not estimated).
     pub clearance: f64,
+    /// Whether `at` is an extrapolation of the pivot (refined at each
+    /// accepted step), not the time of a stage found singular.
+    pub estimated: bool,
     /// A position given up (its time [s]): not placed for again, so that
     /// a run that cannot pass it stops (at the minimum step, or with the
     /// singular position's error) instead of placing steps for ever.
@@ -89,6 +92,7 @@ impl Crossing {
             return false;
         }
         self.at = Some(time);
+        self.estimated = false;
         self.tries += 1;
         if self.tries > MAX_TRIES {
             self.give_up();
@@ -103,27 +107,49 @@ impl Crossing {
     /// singular position) announces where it would vanish, when that is
     /// within `reach` [s]; the stages are then kept where the pivot is at
     /// least [`CLEAR_PIVOT`].
+    /// With `refine` (steps of an adaptive method), an announced time is
+    /// estimated again at each accepted step while the pivot falls.
     /// Returns whether it announced a position (which
     /// [`Crossing::forget`] takes back, when the falling pivot turns out to
     /// be a dependency moving to another row).
-    pub(crate) fn watch(&mut self, (t0, p0): (f64, f64), (t1, p1): (f64, f64), reach: f64) -> bool {
+    pub(crate) fn watch(
+        &mut self,
+        (t0, p0): (f64, f64),
+        (t1, p1): (f64, f64),
+        reach: f64,
+        refine: bool,
+    ) -> bool {
         if let Some(tg) = self.given_up {
             if t1 > tg {
                 self.given_up = None;
             }
         }
-        if self.at.is_some() || self.given_up.is_some() || !(p1 < WATCH_BELOW && p1 < p0 && t1 > t0)
+        let refining = refine && self.at.is_some() && self.estimated;
+        if (self.at.is_some() && !refining)
+            || self.given_up.is_some()
+            || !(p1 < WATCH_BELOW && p1 < p0 && t1 > t0)
         {
             return false;
         }
         let rate = (p0.sqrt() - p1.sqrt()) / (t1 - t0);
         let ahead = p1.sqrt() / rate;
         let clearance = CLEAR_PIVOT.sqrt() / rate;
-        // Announced before a step could end within the clearance, where
-        // the projection after it is as inaccurate as the stages would be.
-        if ahead.is_finite() && ahead <= reach + 2.0 * clearance {
+        if !ahead.is_finite() {
+            return false;
+        }
+        if refining {
+            // Nearer the position the square root of the pivot is nearer
+            // linear: the newer estimate is the better one.
             self.at = Some(t1 + ahead);
             self.clearance = clearance;
+            return false;
+        }
+        // Announced before a step could end within the clearance, where
+        // the projection after it is as inaccurate as the stages would be.
+        if ahead <= reach + 2.0 * clearance {
+            self.at = Some(t1 + ahead);
+            self.clearance = clearance;
+            self.estimated = true;
             return true;
         }
         false
@@ -144,9 +170,7 @@ impl Crossing {
     pub(crate) fn step(&mut self, t0: f64, h: f64, nodes: &[f64]) -> f64 {
         match self.at {
             Some(ts) if ts <= t0 => {
-                self.at = None;
-                self.tries = 0;
-                self.clearance = 0.0;
+                self.forget();
                 h
             }
             Some(ts) => {
@@ -255,7 +279,7 @@ mod tests {
         assert!(!crossing.met(1.0));
         assert!(crossing.at.is_none() && crossing.given_up == Some(1.0));
         assert!(!crossing.met(1.0));
-        crossing.watch((1.1, 1e-4), (1.2, 1e-3), 1.0); // a rising pivot
+        crossing.watch((1.1, 1e-4), (1.2, 1e-3), 1.0, true); // a rising pivot
         assert!(crossing.given_up.is_none() && crossing.at.is_none());
         // Past a position, the crossing is forgotten.
         assert!(crossing.met(1.3));

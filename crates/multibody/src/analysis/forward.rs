@@ -1038,7 +1038,7 @@ pub(crate) fn simulate_explicit(
             ));
         }
         let mut pivot = ws.kkt.row_pivot_summary(ws.rows.row_active()).1;
-        if crossing.watch((t0, pivot0), (state.time, pivot), 3.0 * h_try) {
+        if crossing.watch((t0, pivot0), (state.time, pivot), 3.0 * h_try, adaptive) {
             let policy = ws.redundancy();
             if redecide_ahead(model, state, ws, policy)? {
                 // The dependency moves to another row, not a singular position.
