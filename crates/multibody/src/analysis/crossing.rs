@@ -45,6 +45,11 @@ pub(crate) const WATCH_BELOW: f64 = 1e-2;
 /// 8.4e-4 m and 1.9e-5 m); 1e-4 gave no better than 1e-5.
 pub(crate) const CLEAR_PIVOT: f64 = 1e-5;
 
+/// How far, in units of the watch's reach (three steps), the clearance
+/// may extend the announcement of a position (RK4 at 1e-4 s on A02: a
+/// clearance of 6e-4 s, twice the reach).
+const EARLY_REACH: f64 = 16.0;
+
 /// A singular position met or announced ahead and the placements tried
 /// around it.
 #[derive(Debug, Default, Clone, Copy)]
@@ -145,8 +150,12 @@ impl Crossing {
             return false;
         }
         // Announced before a step could end within the clearance, where
-        // the projection after it is as inaccurate as the stages would be.
-        if ahead <= reach + 2.0 * clearance {
+        // the projection after it is as inaccurate as the stages would be;
+        // not for a pivot already as small (met by the stages if it is a
+        // position) or one that falls too slowly to be one (a small pivot
+        // of independent equations moving by round-off).
+        let early = p1 >= CLEAR_PIVOT && clearance <= EARLY_REACH * reach;
+        if ahead <= reach || (early && ahead <= reach + 2.0 * clearance) {
             self.at = Some(t1 + ahead);
             self.clearance = clearance;
             self.estimated = true;
@@ -266,6 +275,38 @@ mod tests {
         let step = step_over(0.0, h, 0.3 * h, &RK4_NODES, 0.0);
         let c = clearance(0.0, step, 0.3 * h, &RK4_NODES);
         assert!((c - 0.25 * step).abs() < 1e-15, "{step} {c}");
+    }
+
+    #[test]
+    fn only_a_pivot_falling_toward_a_position_is_announced() {
+        // A02's pivot, 25 (t - t*)^2 with t* = 1 s, seen by RK4 at 1e-4 s:
+        // announced while the steps still end outside the clearance
+        // (sqrt(1e-5) / 5 = 6.3e-4 s from t*), not only three steps ahead.
+        let pivot = |t: f64| 25.0 * (t - 1.0f64).powi(2);
+        let h = 1e-4;
+        let mut crossing = Crossing::default();
+        let mut t = 0.99;
+        let mut announced = None;
+        while t < 1.0 && announced.is_none() {
+            if crossing.watch((t, pivot(t)), (t + h, pivot(t + h)), 3.0 * h, false) {
+                announced = Some(t + h);
+            }
+            t += h;
+        }
+        let at = announced.expect("announced");
+        let ts = crossing.at.expect("a time");
+        assert!((ts - 1.0).abs() < 1e-9, "{ts}");
+        assert!(
+            1.0 - at > 2.0 * crossing.clearance,
+            "{at} {}",
+            crossing.clearance
+        );
+        // A small pivot of independent equations that moves by round-off
+        // (a point mass's, 1e-10 and constant) is not a position ahead.
+        let mut crossing = Crossing::default();
+        assert!(!crossing.watch((0.0, 2e-5), (h, 2e-5 * (1.0 - 1e-12)), 3.0 * h, true));
+        assert!(!crossing.watch((0.0, 1e-10), (h, 1e-10 * (1.0 - 1e-9)), 3.0 * h, true));
+        assert!(crossing.at.is_none());
     }
 
     #[test]
