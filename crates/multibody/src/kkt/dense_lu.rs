@@ -32,11 +32,10 @@ impl DenseLuSolver {
     /// Copies the lower triangle into the full dense matrix and factorises it.
     pub fn factorize(&mut self, pattern: &KktPattern) {
         self.dense.fill(0.0);
-        let s = pattern.lower.symbolic();
-        let vals = pattern.lower.val();
+        let s = pattern.lower.as_ref();
         for col in 0..s.ncols() {
-            let range = s.col_ptr()[col]..s.col_ptr()[col + 1];
-            for (&row, &v) in s.row_idx()[range.clone()].iter().zip(&vals[range]) {
+            for idx in s.col_ptr()[col]..s.col_ptr()[col + 1] {
+                let (row, v) = (s.row_idx()[idx], pattern.lower_value(idx));
                 self.dense[(row, col)] = v;
                 self.dense[(col, row)] = v;
             }

@@ -232,7 +232,13 @@ impl IterationSolver {
     /// Symbolic analysis of `pattern`.
     pub fn new(pattern: &IterationPattern) -> Result<Self> {
         Ok(IterationSolver {
-            ldlt: LdltSolver::from_lower(&pattern.lower, pattern.n, &pattern.forward, false)?,
+            ldlt: LdltSolver::from_lower(
+                pattern.lower.symbolic(),
+                None,
+                pattern.n,
+                &pattern.forward,
+                false,
+            )?,
         })
     }
 

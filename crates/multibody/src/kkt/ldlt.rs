@@ -13,7 +13,7 @@ use faer::sparse::linalg::cholesky::{
     SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
-use faer::sparse::SparseColMat;
+use faer::sparse::{SparseColMat, SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
 use faer::{Par, Side};
 
 /// Equation pivots of magnitude at most this (rows are scaled to unit Schur
@@ -24,15 +24,21 @@ pub const DELTA: f64 = 1e-8;
 
 /// The symbolic and numeric parts of the LDL^T factorisation.
 ///
-/// The matrix is kept a second time, already in body-first order and as an
-/// upper triangle (what faer's simplicial kernel works on), so a numeric
-/// factorisation gathers the values once instead of having faer permute and
-/// transpose the matrix on every call.
+/// faer's simplicial kernel works on the upper triangle in the elimination
+/// order. The values are either given in that layout already (the KKT
+/// system's, laid out so by [`LdltSolver::adopt_upper_layout`]: nothing is
+/// copied), or gathered into a copy of that matrix once per factorisation
+/// (the plain order's fallback, the implicit integrator's matrix), instead
+/// of having faer permute and transpose the matrix on every call.
 pub struct LdltSolver {
     symbolic: SymbolicCholesky<u32>,
-    upper: SparseColMat<u32, f64>,
-    /// For each value of `pattern.lower`, its slot in `upper`.
+    /// The structure of the upper triangle in the elimination order.
+    upper: SymbolicSparseColMat<u32>,
+    /// For each value as the caller stores them, its slot in `upper`;
+    /// empty when the caller stores them in `upper`'s own order.
     gather: Vec<u32>,
+    /// The values gathered into `upper`'s order (unused without `gather`).
+    upper_values: Vec<f64>,
     l_values: Vec<f64>,
     signs: Vec<i8>,
     /// Whether a pivot of the wrong sign (a negative body pivot, a positive
@@ -69,16 +75,25 @@ impl LdltSolver {
     /// (`forward[new] = old`; body coordinates before the equations that
     /// need them).
     pub fn new(pattern: &KktPattern, forward: &[usize]) -> Result<Self> {
-        Self::from_lower(&pattern.lower, pattern.n, forward, true)
+        Self::from_lower(
+            pattern.lower.as_ref(),
+            Some(&pattern.lower_slot),
+            pattern.n,
+            forward,
+            true,
+        )
     }
 
-    /// Symbolic analysis of any symmetric matrix stored as its lower
-    /// triangle `lower`, whose first `n` unknowns are body coordinates and
-    /// the others equations, in the elimination order `forward`. With
-    /// `sign_aware`, pivots of the wrong sign for a quasi-definite matrix
-    /// are regularised like vanishing ones.
+    /// Symbolic analysis of any symmetric matrix of lower triangle `lower`,
+    /// whose first `n` unknowns are body coordinates and the others
+    /// equations, in the elimination order `forward`. The values are stored
+    /// in the order of `lower`'s entries, or with `storage`, the
+    /// `idx`-th entry's at `storage[idx]`. With `sign_aware`, pivots of the
+    /// wrong sign for a quasi-definite matrix are regularised like
+    /// vanishing ones.
     pub fn from_lower(
-        lower: &SparseColMat<usize, f64>,
+        lower: SymbolicSparseColMatRef<'_, usize>,
+        storage: Option<&[u32]>,
         n: usize,
         forward: &[usize],
         sign_aware: bool,
@@ -91,24 +106,28 @@ impl LdltSolver {
         let inv = &inverse;
         // Each stored entry (row, col) of the lower triangle goes, renumbered
         // body-first, to the upper triangle of the permuted matrix.
-        let ls = lower.symbolic();
-        let mut entries = Vec::with_capacity(lower.val().len());
+        let ls = lower;
+        let nnz = ls.row_idx().len();
+        let mut entries = Vec::with_capacity(nnz);
         for col in 0..dim {
             for idx in ls.col_ptr()[col]..ls.col_ptr()[col + 1] {
                 let (a, b) = (inv[ls.row_idx()[idx]], inv[col]);
                 entries.push((a.min(b), a.max(b)));
             }
         }
-        let (upper, gather) = csc_from_entries(dim, dim, &entries);
+        let (upper, slot_of_entry) = csc_from_entries(dim, dim, &entries);
         let upper = narrow_indices(upper)?;
         // Fits: the upper triangle has as many entries as the pattern.
-        let gather = gather.into_iter().map(|g| g as u32).collect();
+        let mut gather = vec![0u32; nnz];
+        for (idx, &slot) in slot_of_entry.iter().enumerate() {
+            gather[storage.map_or(idx, |s| s[idx] as usize)] = slot as u32;
+        }
         let params = CholeskySymbolicParams {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
             ..Default::default()
         };
         let symbolic = factorize_symbolic_cholesky(
-            upper.symbolic(),
+            upper.as_ref(),
             Side::Upper,
             SymmetricOrdering::Identity,
             params,
@@ -143,6 +162,7 @@ impl LdltSolver {
             symbolic,
             upper,
             gather,
+            upper_values: vec![0.0; nnz],
             signs,
             sign_aware,
             pivot_slot,
@@ -158,7 +178,16 @@ impl LdltSolver {
         })
     }
 
-    /// Numeric factorisation of the current values of `pattern.lower`. With
+    /// For each value in the caller's storage order, its slot in the upper
+    /// triangle this solver factorises; from now on the values are taken in
+    /// that order as they are (the caller moves them there, as
+    /// [`KktPattern::relayout`] does), and nothing is gathered.
+    pub fn adopt_upper_layout(&mut self) -> Vec<u32> {
+        self.upper_values = Vec::new();
+        std::mem::take(&mut self.gather)
+    }
+
+    /// Numeric factorisation of the current values of the pattern. With
     /// `regularize`, equation pivots of magnitude at most [`EPSILON`] (or
     /// positive) are replaced by `-DELTA`: dependent rows get a multiplier
     /// of zero. Body pivots (masses and inertias) are never changed.
@@ -167,21 +196,26 @@ impl LdltSolver {
         pattern: &KktPattern,
         regularize: bool,
     ) -> std::result::Result<(), FactorError> {
-        self.factorize_values(pattern.lower.val(), regularize)
+        self.factorize_values(&pattern.values, regularize)
     }
 
-    /// Numeric factorisation of the lower-triangle values `values` (in the
-    /// storage order of the matrix given to [`LdltSolver::from_lower`]).
+    /// Numeric factorisation of the matrix values `values` (in the storage
+    /// order given to [`LdltSolver::from_lower`], or this solver's own after
+    /// [`LdltSolver::adopt_upper_layout`]).
     pub fn factorize_values(
         &mut self,
         values: &[f64],
         regularize: bool,
     ) -> std::result::Result<(), FactorError> {
         self.row_values_current = false;
-        let uv = self.upper.val_mut();
-        for (value, &slot) in values.iter().zip(&self.gather) {
-            uv[slot as usize] = *value;
-        }
+        let upper = if self.gather.is_empty() {
+            SparseColMatRef::new(self.upper.as_ref(), values)
+        } else {
+            for (value, &slot) in values.iter().zip(&self.gather) {
+                self.upper_values[slot as usize] = *value;
+            }
+            SparseColMatRef::new(self.upper.as_ref(), &self.upper_values)
+        };
         let reg = LdltRegularization {
             dynamic_regularization_signs: self.sign_aware.then_some(&self.signs[..]),
             dynamic_regularization_delta: DELTA,
@@ -190,7 +224,7 @@ impl LdltSolver {
         self.symbolic
             .factorize_numeric_ldlt(
                 &mut self.l_values,
-                self.upper.as_ref(),
+                upper,
                 Side::Upper,
                 reg,
                 Par::Seq,
@@ -408,9 +442,9 @@ fn describe(forward: &[usize], e: faer::linalg::cholesky::ldlt::factor::LdltErro
     }
 }
 
-/// The pattern with 32-bit indices: a quarter less memory traffic in the
+/// The structure with 32-bit indices: a quarter less memory traffic in the
 /// factorisation and the solves, which are bound by it on large models.
-fn narrow_indices(m: SparseColMat<usize, f64>) -> Result<SparseColMat<u32, f64>> {
+fn narrow_indices(m: SparseColMat<usize, f64>) -> Result<SymbolicSparseColMat<u32>> {
     let too_large = || {
         MultibodyError::LinearSolver(format!(
             "the KKT matrix ({} unknowns, {} entries) exceeds 32-bit indices",
@@ -426,14 +460,13 @@ fn narrow_indices(m: SparseColMat<usize, f64>) -> Result<SparseColMat<u32, f64>>
     };
     let col_ptr = narrow(s.col_ptr())?;
     let row_idx = narrow(s.row_idx())?;
-    let symbolic = faer::sparse::SymbolicSparseColMat::new_checked(
+    Ok(SymbolicSparseColMat::new_checked(
         m.nrows(),
         m.ncols(),
         col_ptr,
         None,
         row_idx,
-    );
-    Ok(SparseColMat::new(symbolic, m.val().to_vec()))
+    ))
 }
 
 #[cfg(test)]
@@ -467,9 +500,30 @@ mod tests {
         let lower = SparseColMat::<usize, f64>::try_new_from_triplets(dim, dim, &entries).unwrap();
         // An elimination order that mixes bodies and equations: fill-in.
         let forward = [4, 0, 2, 1, 3, 5, 6, 7];
-        let mut solver = LdltSolver::from_lower(&lower, n, &forward, true).unwrap();
+        let mut solver = LdltSolver::from_lower(lower.symbolic(), None, n, &forward, true).unwrap();
         solver.factorize_values(lower.val(), true).unwrap();
         (lower, solver)
+    }
+
+    /// Values moved into the upper triangle's own layout
+    /// ([`LdltSolver::adopt_upper_layout`]) factorise to the same factor, bit
+    /// for bit, as the same values gathered from the lower triangle's order;
+    /// a wrong slot would move or swap entries of K.
+    #[test]
+    fn values_in_the_upper_layout_factorise_as_gathered_ones() {
+        let (lower, gathered) = factored_example();
+        let forward = gathered.forward.clone();
+        let mut direct = LdltSolver::from_lower(lower.symbolic(), None, 5, &forward, true).unwrap();
+        let layout = direct.adopt_upper_layout();
+        let mut moved = vec![f64::NAN; lower.val().len()];
+        for (v, &slot) in lower.val().iter().zip(&layout) {
+            moved[slot as usize] = *v;
+        }
+        direct.factorize_values(&moved, true).unwrap();
+        assert_eq!(direct.l_values.len(), gathered.l_values.len());
+        for (a, b) in direct.l_values.iter().zip(&gathered.l_values) {
+            assert_eq!(a.to_bits(), b.to_bits(), "{a} against {b}");
+        }
     }
 
     /// The solve over the factor's slices gives faer's simplicial solve's

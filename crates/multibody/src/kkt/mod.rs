@@ -189,6 +189,17 @@ impl KktSolver {
             KktStrategy::DenseLu => KktSolver::DenseLu(DenseLuSolver::new(pattern)),
         })
     }
+    /// For LDL^T, the slot of each value of the pattern in the upper
+    /// triangle the default order factorises, which from now on takes the
+    /// values in that layout as they are (the caller moves them there with
+    /// [`KktPattern::relayout`]); `None` for the other strategies, which
+    /// read the pattern's layout.
+    pub fn adopt_upper_layout(&mut self) -> Option<Vec<u32>> {
+        match self {
+            KktSolver::Ldlt(s) => Some(s.fast.adopt_upper_layout()),
+            _ => None,
+        }
+    }
     /// Numeric factorisation of the current values; `regularize` replaces
     /// vanishing pivots (dependent rows) where the strategy can.
     pub fn factorize(

@@ -7,7 +7,7 @@
 //! An equation may involve any number of bodies (a coupler of three joints).
 
 use crate::model::Model;
-use faer::sparse::SparseColMat;
+use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 
 /// A body with at least this many neighbours in the body graph is a hub:
 /// the equations joining it to a neighbour are eliminated with that
@@ -15,15 +15,26 @@ use faer::sparse::SparseColMat;
 /// O(N^3) (see [`body_first_order`]).
 pub const HUB_DEGREE: usize = 6;
 
-/// Where each contribution lands in the value array of the lower-triangle matrix.
+/// Where each contribution lands in the value array of the KKT matrix.
+///
+/// The values are kept apart from the structure of the lower triangle, in
+/// the order of the matrix the factorisation reads (for LDL^T, faer's upper
+/// triangle in the elimination order, see [`KktPattern::relayout`]), so that
+/// the refill writes each value where it is factorised and no copy is made
+/// per factorisation.
 #[derive(Debug, Clone)]
 pub struct KktPattern {
     /// Number of velocity coordinates.
     pub n: usize,
     /// Number of equations.
     pub m: usize,
-    /// The lower triangle, values refilled each step.
-    pub lower: SparseColMat<usize, f64>,
+    /// The structure of the lower triangle (rows sorted in each column).
+    pub lower: SymbolicSparseColMat<usize>,
+    /// The matrix values, refilled each step, in the storage order.
+    pub values: Vec<f64>,
+    /// For each stored entry of `lower` (in its column order), its slot in
+    /// `values`.
+    pub lower_slot: Vec<u32>,
     /// Per body: slots of m (x3), then J's lower triangle (00, 10, 20, 11, 21, 22).
     pub body_slots: Vec<[usize; 9]>,
     /// Each equation's moving bodies and value slots.
@@ -161,8 +172,9 @@ impl KktPattern {
         }
         row_body_start.push(row_bodies.len() as u32);
         let (lower, slots) = csc_from_entries(n + m, n + m, &entries);
-        if u32::try_from(lower.val().len()).is_err() || lower.val().len() == u32::MAX as usize {
-            return Err(too_large("entries", lower.val().len()));
+        let (lower, values) = lower.into_parts();
+        if u32::try_from(values.len()).is_err() || values.len() == u32::MAX as usize {
+            return Err(too_large("entries", values.len()));
         }
         if u32::try_from(n + m).is_err() {
             return Err(too_large("unknowns", n + m));
@@ -188,7 +200,9 @@ impl KktPattern {
         Ok(KktPattern {
             n,
             m,
+            lower_slot: (0..values.len() as u32).collect(),
             lower,
+            values,
             body_slots,
             rows: RowMap {
                 body_start: row_body_start,
@@ -204,7 +218,39 @@ impl KktPattern {
 
     /// Number of stored entries of the lower triangle.
     pub fn nnz(&self) -> usize {
-        self.lower.val().len()
+        self.values.len()
+    }
+
+    /// The value of the `idx`-th stored entry of `lower` (column order).
+    #[inline]
+    pub fn lower_value(&self, idx: usize) -> f64 {
+        self.values[self.lower_slot[idx] as usize]
+    }
+
+    /// Moves every value to a new slot, `to[s]` for the value now at slot
+    /// `s` (a permutation), and every slot map with it: what makes the
+    /// storage order that of the matrix a factorisation reads.
+    ///
+    /// # Panics
+    /// If `to` is not a permutation of the slots.
+    pub fn relayout(&mut self, to: &[u32]) {
+        assert_eq!(to.len(), self.values.len(), "relayout: one slot per value");
+        let mut values = vec![0.0; self.values.len()];
+        let mut taken = vec![false; self.values.len()];
+        for (&v, &t) in self.values.iter().zip(to) {
+            assert!(!taken[t as usize], "relayout: slot {t} taken twice");
+            taken[t as usize] = true;
+            values[t as usize] = v;
+        }
+        self.values = values;
+        for s in self.lower_slot.iter_mut().chain(self.rows.slots.iter_mut()) {
+            *s = to[*s as usize];
+        }
+        for b in &mut self.body_slots {
+            for s in b.iter_mut() {
+                *s = to[*s] as usize;
+            }
+        }
     }
 
     /// The moving bodies of equation `r` and their positions among its block's bodies.

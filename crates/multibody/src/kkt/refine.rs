@@ -10,7 +10,8 @@
 //! doubles) and corrects `x` with the same factorisation, gaining about
 //! `-log10(cond * eps)` digits, until the correction is at round-off.
 
-use faer::sparse::SparseColMat;
+use super::pattern::KktPattern;
+use faer::sparse::SymbolicSparseColMatRef;
 
 /// The most refinement steps per solve (each gains about
 /// `-log10(cond * eps)` digits; 1e12 mass ratios need two or three).
@@ -80,11 +81,24 @@ fn sub_product(hi: &mut f64, lo: &mut f64, v: f64, x: f64) {
     *hi = t;
 }
 
-/// `r = b - K x` for the symmetric matrix whose lower triangle is `lower`,
-/// accumulated in double-double and rounded once. `lo` is scratch of the
-/// same length.
-pub fn residual(
-    lower: &SparseColMat<usize, f64>,
+/// `r = b - K x` for the KKT matrix of `pattern`, accumulated in
+/// double-double and rounded once. `lo` is scratch of the same length.
+pub fn residual(pattern: &KktPattern, x: &[f64], b: &[f64], r: &mut [f64], lo: &mut [f64]) {
+    residual_of(
+        pattern.lower.as_ref(),
+        |idx| pattern.lower_value(idx),
+        x,
+        b,
+        r,
+        lo,
+    )
+}
+
+/// [`residual`] for the symmetric matrix of lower triangle `lower`, the
+/// value of its `idx`-th entry `value(idx)`.
+fn residual_of(
+    lower: SymbolicSparseColMatRef<'_, usize>,
+    value: impl Fn(usize) -> f64,
     x: &[f64],
     b: &[f64],
     r: &mut [f64],
@@ -92,11 +106,11 @@ pub fn residual(
 ) {
     r.copy_from_slice(b);
     lo.fill(0.0);
-    let s = lower.symbolic();
-    let (cp, ri, vals) = (s.col_ptr(), s.row_idx(), lower.val());
+    let s = lower;
+    let (cp, ri) = (s.col_ptr(), s.row_idx());
     for c in 0..s.ncols() {
         for idx in cp[c]..cp[c + 1] {
-            let (row, v) = (ri[idx], vals[idx]);
+            let (row, v) = (ri[idx], value(idx));
             sub_product(&mut r[row], &mut lo[row], v, x[c]);
             if row != c {
                 sub_product(&mut r[c], &mut lo[c], v, x[row]);
@@ -127,7 +141,7 @@ mod tests {
         // b computed exactly in double-double and rounded:
         let b = [1e12 + 3.0, 1.0 + 3e-12];
         let (mut r, mut lo) = ([0.0; 2], [0.0; 2]);
-        residual(&m, &x, &b, &mut r, &mut lo);
+        residual_of(m.symbolic(), |i| m.val()[i], &x, &b, &mut r, &mut lo);
         // The residual is the rounding error of b only.
         assert!(r[0].abs() <= 1e12 * f64::EPSILON);
         assert!(r[1].abs() <= 1e-15, "{r:?}");

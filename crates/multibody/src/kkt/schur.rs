@@ -148,7 +148,7 @@ impl SchurSolver {
     }
 
     fn g(pattern: &KktPattern, r: usize, side: usize) -> [f64; 6] {
-        let vals = pattern.lower.val();
+        let vals = &pattern.values;
         let s = pattern.row_slots(r);
         std::array::from_fn(|c| vals[s[6 * side + c] as usize])
     }
@@ -161,7 +161,7 @@ impl SchurSolver {
 
     /// Assembles S from the KKT values and factorises it.
     pub fn factorize(&mut self, pattern: &KktPattern) -> std::result::Result<(), FactorError> {
-        let vals = pattern.lower.val();
+        let vals = &pattern.values;
         let nb = self.inv_mass.len();
         for k in 0..nb {
             let s = &pattern.body_slots[k];

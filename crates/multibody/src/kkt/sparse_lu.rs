@@ -30,7 +30,7 @@ impl SparseLuSolver {
     /// Builds the full pattern and the symbolic analysis.
     pub fn new(pattern: &KktPattern) -> Result<Self> {
         let d = pattern.n + pattern.m;
-        let ls = pattern.lower.symbolic();
+        let ls = pattern.lower.as_ref();
         // Each lower entry, then its mirror (the diagonal mirrors onto itself).
         let mut entries = Vec::with_capacity(2 * pattern.nnz());
         for col in 0..d {
@@ -59,11 +59,10 @@ impl SparseLuSolver {
 
     /// Copies the values into the full matrix and factorises it.
     pub fn factorize(&mut self, pattern: &KktPattern) -> std::result::Result<(), FactorError> {
-        let lv = pattern.lower.val();
         let fv = self.full.val_mut();
         for (l, &(a, b)) in self.map.iter().enumerate() {
-            fv[a] = lv[l];
-            fv[b] = lv[l];
+            fv[a] = pattern.lower_value(l);
+            fv[b] = pattern.lower_value(l);
         }
         self.symbolic
             .factorize_numeric_lu(

@@ -72,8 +72,12 @@ impl KktSystem {
     /// Pattern, ordering and symbolic factorisation of `model`, with the
     /// body blocks of the masses written.
     pub(crate) fn new(model: &Model, strategy: KktStrategy) -> Result<Self> {
-        let pattern = KktPattern::new(model)?;
-        let solver = KktSolver::new(&pattern, strategy)?;
+        let mut pattern = KktPattern::new(model)?;
+        let mut solver = KktSolver::new(&pattern, strategy)?;
+        // The refill then writes each value where the factorisation reads it.
+        if let Some(layout) = solver.adopt_upper_layout() {
+            pattern.relayout(&layout);
+        }
         let dim = pattern.n + pattern.m;
         let mut kkt = KktSystem {
             pattern,
@@ -110,13 +114,13 @@ impl KktSystem {
     /// The pattern's row layout and the matrix values, to refill the rows.
     #[inline]
     pub(crate) fn rows_and_values(&mut self) -> (&super::pattern::RowMap, &mut [f64]) {
-        (&self.pattern.rows, self.pattern.lower.val_mut())
+        (&self.pattern.rows, &mut self.pattern.values)
     }
 
-    /// The matrix values, in the pattern's order.
+    /// The matrix values, in the pattern's storage order.
     #[cfg(feature = "bench-internals")]
     pub(crate) fn values(&self) -> &[f64] {
-        self.pattern.lower.val()
+        &self.pattern.values
     }
 
     /// Overwrites the matrix values: the factorisation and any solution
@@ -125,12 +129,12 @@ impl KktSystem {
     pub(crate) fn set_values(&mut self, values: &[f64]) {
         self.generation += 1;
         self.factored_for = None;
-        self.pattern.lower.val_mut().copy_from_slice(values);
+        self.pattern.values.copy_from_slice(values);
     }
 
     /// Writes the body blocks of the metric into the matrix values.
     pub(crate) fn write_body_blocks(&mut self, model: &Model, metric: Metric) {
-        let vals = self.pattern.lower.val_mut();
+        let vals = &mut self.pattern.values;
         let l2 = model.length_scale * model.length_scale;
         for (k, b) in model.bodies().iter().enumerate() {
             let s = self.pattern.body_slots[k];
@@ -220,7 +224,7 @@ impl KktSystem {
         self.solver.solve_in_place(&self.pattern, &mut self.rhs);
         for _ in 0..super::refine::MAX_STEPS {
             super::refine::residual(
-                &self.pattern.lower,
+                &self.pattern,
                 &self.rhs,
                 &self.refine_b,
                 &mut self.refine_r,
