@@ -288,13 +288,22 @@ pub(crate) fn scaled_row<const MASS: bool>(
     }
 }
 
+/// One value folded into a fingerprint.
+#[inline(always)]
+fn mix(h: u64, x: f64) -> u64 {
+    h.rotate_left(7) ^ x.to_bits().wrapping_mul(0x9E37_79B9_7F4A_7C15)
+}
+
 /// A cheap fingerprint of the configuration and time, to know whether the
-/// current factorisation belongs to `state`.
+/// current factorisation belongs to `state`. Each body's seven pose values
+/// are named one by one (a chain of iterators over the vectors cost four
+/// times as many instructions).
 pub(crate) fn fingerprint(state: &State) -> u64 {
     let mut h: u64 = state.time.to_bits();
     for (p, q) in state.position_w.iter().zip(&state.rot_wb) {
-        for x in p.iter().chain(q.coords.iter()) {
-            h = h.rotate_left(7) ^ x.to_bits().wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        let c = &q.coords;
+        for x in [p.x, p.y, p.z, c.x, c.y, c.z, c.w] {
+            h = mix(h, x);
         }
     }
     h
@@ -305,8 +314,8 @@ pub(crate) fn fingerprint(state: &State) -> u64 {
 pub(crate) fn motion_fingerprint(state: &State) -> u64 {
     let mut h = fingerprint(state);
     for (v, w) in state.velocity_w.iter().zip(&state.angular_velocity_b) {
-        for x in v.iter().chain(w.iter()) {
-            h = h.rotate_left(7) ^ x.to_bits().wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        for x in [v.x, v.y, v.z, w.x, w.y, w.z] {
+            h = mix(h, x);
         }
     }
     h
