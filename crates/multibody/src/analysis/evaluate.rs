@@ -5,7 +5,9 @@
 use crate::joint::constraint::{ConstraintRows, Jac, Need, RowBuffers, Unit};
 use crate::kinematics::BodyKin;
 use crate::math::{AngleTrack, Mat3};
-use crate::model::frames::{block_frames, block_input, coordinate_rate, track_slots};
+use crate::model::frames::{
+    block_frames, block_frames_into, block_input, coordinate_rate, track_slots,
+};
 pub(crate) use crate::model::frames::{frame_buffer, frames_at};
 use crate::model::{ConstraintBlock, Model, MAX_CONSTRAINT_BODIES};
 use crate::state::State;
@@ -32,15 +34,44 @@ pub(crate) fn evaluate_rates(model: &Model, state: &State, ws: &mut Workspace) {
     evaluate(model, state, ws, Need::Gamma);
 }
 
+/// Updates the velocities alone of the bodies' kinematics and of the
+/// blocks' marker frames, whose poses are those of `state` already: the
+/// numbers [`update_kinematics`] and the frames' evaluation would give.
+fn update_velocities(model: &Model, state: &State, ws: &mut Workspace) {
+    let (kin, frames) = ws.rows.velocities_mut();
+    for (k, kin) in kin.iter_mut().enumerate() {
+        kin.velocity_w = state.velocity_w[k];
+        kin.omega_w = kin.rot_wb * state.angular_velocity_b[k];
+    }
+    for (frame, id) in frames.iter_mut().zip(&model.block_markers) {
+        if let Some(k) = model.markers[id.index()].body.moving() {
+            frame.body.velocity_w = kin[k].velocity_w;
+            frame.body.omega_w = kin[k].omega_w;
+        }
+    }
+}
+
 fn evaluate(model: &Model, state: &State, ws: &mut Workspace, need: Need) {
-    update_kinematics(state, ws);
+    // The acceleration right-hand sides after the velocity projection are
+    // evaluated at the poses of the position level: its frames are kept,
+    // with new velocities.
+    let poses = fingerprint(state);
+    let same_poses = need == Need::Gamma && ws.rows.frames_of() == Some(poses);
+    if same_poses {
+        update_velocities(model, state, ws);
+    } else {
+        update_kinematics(state, ws);
+    }
     ws.kkt.count_evaluation();
-    let mut frames = frame_buffer();
     let time = state.time;
     let w = ws.rows.split_mut();
+    *w.frames_of = Some(poses);
     for block in model.constraint_blocks() {
-        let n = block_frames(model, w.kin, block, &mut frames);
-        let input = block_input(model, block, &frames[..n], time, &state.memory, need);
+        let frames = &mut w.frames[block.markers.clone()];
+        if !same_poses {
+            block_frames_into(model, w.kin, block, frames);
+        }
+        let input = block_input(model, block, frames, time, &state.memory, need);
         let rows = block.first_row..block.first_row + block.rows;
         let nb = block.bodies.len();
         let buffers = RowBuffers {
@@ -319,4 +350,79 @@ pub(crate) fn motion_fingerprint(state: &State) -> u64 {
         }
     }
     h
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::{exp_rotation, Rot, Vec3};
+    use crate::model::{Body, ModelBuilder};
+
+    /// Two links, a revolute to the ground and a ball between them, their
+    /// markers away from the centres of mass and turned, so that every
+    /// acceleration right-hand side depends on poses and velocities.
+    fn two_links() -> Model {
+        let mut b = ModelBuilder::new();
+        let turn = Rot::from_scaled_axis(Vec3::new(0.3, -0.2, 0.4));
+        let l1 = b
+            .add_body(Body::new("l1", 1.0, [0.1, 0.2, 0.3]).at(Vec3::new(0.1, 0.0, -0.2), turn))
+            .unwrap();
+        let l2 = b
+            .add_body(Body::new("l2", 2.0, [0.2, 0.1, 0.3]).at(Vec3::new(0.3, 0.1, -0.4), turn))
+            .unwrap();
+        let g = b
+            .add_marker("g", b.ground(), Vec3::zeros(), Rot::identity())
+            .unwrap();
+        let p1 = b
+            .add_marker("p1", l1, Vec3::new(-0.1, 0.05, 0.2), turn)
+            .unwrap();
+        let q1 = b
+            .add_marker("q1", l1, Vec3::new(0.1, -0.05, -0.1), Rot::identity())
+            .unwrap();
+        let q2 = b
+            .add_marker("q2", l2, Vec3::new(-0.1, 0.0, 0.1), Rot::identity())
+            .unwrap();
+        b.revolute("pin", p1, g).unwrap();
+        b.ball("ball", q2, q1).unwrap();
+        b.build().unwrap()
+    }
+
+    /// The acceleration right-hand sides at `state` in a new workspace
+    /// (every frame evaluated from the state).
+    fn fresh_gamma(model: &Model, state: &State) -> Vec<f64> {
+        let mut ws = Workspace::new(model).unwrap();
+        evaluate_rates(model, state, &mut ws);
+        ws.rows.gamma().to_vec()
+    }
+
+    fn assert_same_bits(got: &[f64], want: &[f64]) {
+        assert!(want.iter().any(|&g| g != 0.0), "gamma {want:?}");
+        for (a, b) in got.iter().zip(want) {
+            assert_eq!(a.to_bits(), b.to_bits(), "{got:?} against {want:?}");
+        }
+    }
+
+    /// At the poses of the last position-level evaluation the rates keep
+    /// its frames and update their velocities: the numbers of a fresh
+    /// evaluation, to the bit. At other poses nothing is kept.
+    #[test]
+    fn rates_keep_the_frames_of_the_same_poses_only() {
+        let model = two_links();
+        let mut state = State::initial(&model);
+        let mut ws = Workspace::new(&model).unwrap();
+        state.velocity_w[0] = Vec3::new(0.5, -0.2, 0.1);
+        state.angular_velocity_b[0] = Vec3::new(1.0, 2.0, -0.5);
+        evaluate_rows(&model, &state, &mut ws);
+        // New velocities at the same poses.
+        state.velocity_w[1] = Vec3::new(-0.3, 0.4, 0.2);
+        state.angular_velocity_b[1] = Vec3::new(-1.5, 0.7, 2.5);
+        state.angular_velocity_b[0] = Vec3::new(0.2, -3.0, 1.0);
+        evaluate_rates(&model, &state, &mut ws);
+        assert_same_bits(ws.rows.gamma(), &fresh_gamma(&model, &state));
+        // Moved poses, no position-level evaluation in between.
+        state.position_w[1] += Vec3::new(0.02, -0.01, 0.03);
+        state.rot_wb[0] *= exp_rotation(&Vec3::new(0.1, 0.05, -0.2));
+        evaluate_rates(&model, &state, &mut ws);
+        assert_same_bits(ws.rows.gamma(), &fresh_gamma(&model, &state));
+    }
 }

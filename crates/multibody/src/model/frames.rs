@@ -19,6 +19,26 @@ pub(crate) fn block_frames(
     marker_frames(model, block, block.axes, |k| kin[k], out)
 }
 
+/// [`block_frames`] into a slice of the block's marker count.
+#[inline(always)]
+pub(crate) fn block_frames_into(
+    model: &Model,
+    kin: &[BodyKin<f64>],
+    block: &ConstraintBlock,
+    out: &mut [MarkerKin<f64>],
+) {
+    let ids = model.block_markers(block);
+    for (slot, id) in out.iter_mut().zip(ids) {
+        let m = &model.markers[id.index()];
+        let body = m.body.moving().map_or(BodyKin::GROUND, |k| kin[k]);
+        *slot = if block.axes {
+            MarkerKin::new(body, &m.position_b, &m.rot_bm_matrix)
+        } else {
+            MarkerKin::origin_only(body, &m.position_b)
+        };
+    }
+}
+
 /// The frames of a block's markers at `state` (outputs; computes the
 /// kinematics of the bodies involved from the state).
 pub(crate) fn frames_at(

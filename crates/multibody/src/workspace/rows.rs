@@ -5,7 +5,7 @@
 //! handed out, so that no step can grow or allocate them.
 
 use crate::joint::constraint::{Jac, Unit};
-use crate::kinematics::BodyKin;
+use crate::kinematics::{BodyKin, MarkerKin};
 use crate::math::Mat3;
 use crate::model::Model;
 
@@ -17,6 +17,13 @@ pub(crate) struct Rows {
     /// inverse-dynamics solve (which evaluated it there), so that outputs
     /// read from the solution need not compute it again.
     kin_of_solve: bool,
+    /// Every block's marker frames at the last evaluation (in the order of
+    /// `Model::block_markers`), and the configuration fingerprint they and
+    /// `kin`'s orientations belong to (`None` once `kin` is written
+    /// elsewhere): the acceleration right-hand sides, evaluated at the
+    /// same poses with new velocities, only update their velocities.
+    frames: Vec<MarkerKin<f64>>,
+    frames_of: Option<u64>,
     /// Residuals, velocity and acceleration right-hand sides, per equation.
     phi: Vec<f64>,
     vel_rhs: Vec<f64>,
@@ -50,6 +57,8 @@ pub(crate) struct Rows {
 /// them all at once.
 pub(crate) struct RowsMut<'a> {
     pub kin: &'a [BodyKin<f64>],
+    pub frames: &'a mut [MarkerKin<f64>],
+    pub frames_of: &'a mut Option<u64>,
     pub phi: &'a mut [f64],
     pub vel_rhs: &'a mut [f64],
     pub gamma: &'a mut [f64],
@@ -89,6 +98,8 @@ impl Rows {
         Rows {
             kin: vec![BodyKin::GROUND; nb],
             kin_of_solve: false,
+            frames: vec![MarkerKin::ground_origin(); model.block_markers.len()],
+            frames_of: None,
             phi: vec![0.0; m],
             vel_rhs: vec![0.0; m],
             gamma: vec![0.0; m],
@@ -116,6 +127,8 @@ impl Rows {
     pub(crate) fn split_mut(&mut self) -> RowsMut<'_> {
         RowsMut {
             kin: &self.kin,
+            frames: &mut self.frames,
+            frames_of: &mut self.frames_of,
             phi: &mut self.phi,
             vel_rhs: &mut self.vel_rhs,
             gamma: &mut self.gamma,
@@ -152,7 +165,24 @@ impl Rows {
     #[inline]
     pub(crate) fn kin_mut(&mut self) -> &mut [BodyKin<f64>] {
         self.kin_of_solve = false;
+        self.frames_of = None;
         &mut self.kin
+    }
+
+    /// The bodies' kinematics and the blocks' marker frames, to update
+    /// their velocities alone at unchanged poses (the frames keep the
+    /// fingerprint of their poses).
+    #[inline]
+    pub(crate) fn velocities_mut(&mut self) -> (&mut [BodyKin<f64>], &mut [MarkerKin<f64>]) {
+        self.kin_of_solve = false;
+        (&mut self.kin, &mut self.frames)
+    }
+
+    /// The configuration fingerprint of the marker frames and the bodies'
+    /// orientations (`None` if they were written otherwise since).
+    #[inline]
+    pub(crate) fn frames_of(&self) -> Option<u64> {
+        self.frames_of
     }
 
     /// Records that the kinematics are those of the state just solved.
