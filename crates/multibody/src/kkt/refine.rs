@@ -109,8 +109,9 @@ fn residual_of(
     let s = lower;
     let (cp, ri) = (s.col_ptr(), s.row_idx());
     for c in 0..s.ncols() {
-        for idx in cp[c]..cp[c + 1] {
-            let (row, v) = (ri[idx], value(idx));
+        let range = cp[c]..cp[c + 1];
+        for (idx, &row) in range.clone().zip(&ri[range]) {
+            let v = value(idx);
             sub_product(&mut r[row], &mut lo[row], v, x[c]);
             if row != c {
                 sub_product(&mut r[c], &mut lo[c], v, x[row]);
