@@ -193,6 +193,33 @@ fn a02_reference(n: usize, times: &[f64]) -> Vec<Vec3> {
         .collect()
 }
 
+/// Runs the A02 file `file` with each of `settings` (what, integrator,
+/// bound on B0's error [m], bound on the energy drift [J]) and checks B0,
+/// the top of bar 0, against `reference` at `times`.
+fn check_b0(
+    file: &str,
+    times: &[f64],
+    reference: &[Vec3],
+    settings: impl IntoIterator<Item = (&'static str, Integrator, f64, f64)>,
+) {
+    let b0 = Vec3::new(0.0, 0.5, 0.0);
+    for (what, integrator, bound, drift) in settings {
+        let got = run(&benchmark_text(file), integrator, times, "bar_0", b0)
+            .unwrap_or_else(|e| panic!("{file}, {what}: {e}"));
+        let error = largest_distance(&got.points, reference);
+        println!(
+            "{file}, {what}: B0 within {error:.2e} m, {} steps ({} placed), energy drift {:.2e} J",
+            got.steps, got.placed, got.drift
+        );
+        assert!(error < bound, "{file}, {what}: B0 off by {error} m");
+        assert!(
+            got.drift < drift,
+            "{file}, {what}: energy drift {} J",
+            got.drift
+        );
+    }
+}
+
 /// A02 with N = 2, with revolutes (6 redundant equations) and with planar
 /// joints and in-line pins (none): B0 over 10 s against the minimal
 /// coordinate, with every explicit setting of the work-precision table
@@ -213,9 +240,8 @@ fn a02_reference(n: usize, times: &[f64]) -> Vec<Vec3> {
 fn a02_two_four_bars_match_the_minimal_coordinate() {
     let times = grid(10.0, 100);
     let reference = a02_reference(2, &times);
-    let b0 = Vec3::new(0.0, 0.5, 0.0);
     for file in ["a02_four_bars_n2.toml", "a02_four_bars_n2_planar.toml"] {
-        for (what, integrator, bound, drift) in [
+        let settings = [
             ("Dormand-Prince 1e-6", dormand_prince_file(1e-6), 1e-2, 1e-3),
             ("Dormand-Prince 1e-8", dormand_prince(1e-8), 1e-4, 1e-4),
             (
@@ -232,21 +258,8 @@ fn a02_two_four_bars_match_the_minimal_coordinate() {
             ),
             ("RK4 1e-3 s", Integrator::Rk4 { step: 1e-3 }, 1e-6, 1e-4),
             ("RK4 1e-4 s", Integrator::Rk4 { step: 1e-4 }, 1e-6, 1e-4),
-        ] {
-            let got = run(&benchmark_text(file), integrator, &times, "bar_0", b0)
-                .unwrap_or_else(|e| panic!("{file}, {what}: {e}"));
-            let error = largest_distance(&got.points, &reference);
-            println!(
-                "{file}, {what}: B0 within {error:.2e} m, {} steps ({} placed), energy drift {:.2e} J",
-                got.steps, got.placed, got.drift
-            );
-            assert!(error < bound, "{file}, {what}: B0 off by {error} m");
-            assert!(
-                got.drift < drift,
-                "{file}, {what}: energy drift {} J",
-                got.drift
-            );
-        }
+        ];
+        check_b0(file, &times, &reference, settings);
     }
 }
 
@@ -263,9 +276,8 @@ fn a02_two_four_bars_match_the_minimal_coordinate() {
 fn a02_forty_four_bars_match_the_minimal_coordinate() {
     let times = grid(10.0, 100);
     let reference = a02_reference(40, &times);
-    let b0 = Vec3::new(0.0, 0.5, 0.0);
     for file in ["a02_four_bars_n40.toml", "a02_four_bars_n40_planar.toml"] {
-        for (what, integrator, bound, drift) in [
+        let settings = [
             ("Dormand-Prince 1e-6", dormand_prince_file(1e-6), 1e-2, 1e-2),
             ("Dormand-Prince 1e-8", dormand_prince_file(1e-8), 1e-4, 1e-3),
             (
@@ -281,21 +293,8 @@ fn a02_forty_four_bars_match_the_minimal_coordinate() {
                 1e-3,
             ),
             ("RK4 1e-3 s", Integrator::Rk4 { step: 1e-3 }, 1e-6, 1e-3),
-        ] {
-            let got = run(&benchmark_text(file), integrator, &times, "bar_0", b0)
-                .unwrap_or_else(|e| panic!("{file}, {what}: {e}"));
-            let error = largest_distance(&got.points, &reference);
-            println!(
-                "{file}, {what}: B0 within {error:.2e} m, {} steps ({} placed), energy drift {:.2e} J",
-                got.steps, got.placed, got.drift
-            );
-            assert!(error < bound, "{file}, {what}: B0 off by {error} m");
-            assert!(
-                got.drift < drift,
-                "{file}, {what}: energy drift {} J",
-                got.drift
-            );
-        }
+        ];
+        check_b0(file, &times, &reference, settings);
     }
 }
 
