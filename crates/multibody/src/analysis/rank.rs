@@ -254,18 +254,13 @@ pub(crate) fn redecide_ahead(
     let found: Vec<usize> = by_pivot.iter().take(known.len() + 1).map(|p| p.1).collect();
     let choice = well_conditioned_choice(model, ws, &found)?;
     let moved = match choice {
-        Some((smallest, rows)) if smallest >= MOVING_GAIN * present => {
-            let mut same = rows.clone();
-            same.sort_unstable();
-            let mut old = known.clone();
-            old.sort_unstable();
-            if same == old {
-                false
-            } else {
-                ws.kkt.count_redecision();
-                ws.rows.redecide(rows);
-                true
-            }
+        // As many rows as `known`: the same choice unless one is new.
+        Some((smallest, rows))
+            if smallest >= MOVING_GAIN * present && rows.iter().any(|r| !known.contains(r)) =>
+        {
+            ws.kkt.count_redecision();
+            ws.rows.redecide(rows);
+            true
         }
         _ => false,
     };
